@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.21)
+project(vam VERSION 0.1.0 LANGUAGES CXX
+  DESCRIPTION "Kinetostatic analysis and mode-switching motion planning for the 3-RRR variable actuated mechanism")
+
+option(VAM_BUILD_PLANNER "Build the OMPL-based planner (vam::planner)" ON)
+option(VAM_BUILD_EXAMPLES "Build the vam program and the API examples" ${PROJECT_IS_TOP_LEVEL})
+option(VAM_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(VAM_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(VAM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(VAM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(VamTargetOptions)
+
+add_subdirectory(kinematics)
+if(VAM_BUILD_PLANNER)
+  add_subdirectory(planner)
+endif()
+if(VAM_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(VAM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VAM_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(VAM_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
+include(VamInstall)

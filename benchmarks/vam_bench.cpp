@@ -1,0 +1,288 @@
+// vam-bench: the committed query set (benchmarks/queries/) against the mode-switching
+// planner, OMPL's stock planners on the same space, checkers and objective (through
+// vam::planner::plan()), the mode-switching roadmap kept to each single actuating mode,
+// and the committed lattice optimum. Writes one OMPL benchmark log per query (for
+// ompl_benchmark_statistics), a JSON summary and a markdown table. Exit status 1 when a
+// run crashed, raised an error or emitted a path that fails the re-check; timings never
+// fail it.
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "bench_run.hpp"
+#include "ompl_log.hpp"
+#include "queries.hpp"
+
+namespace {
+
+using namespace vam;
+using namespace vam::bench;
+
+struct Run {
+    const Query* query;
+    const PlannerConfig* config;
+    std::uint32_t seed;
+    RunRecord record;
+};
+
+double quantile(std::vector<double> v, double q) {
+    if (v.empty()) return NAN;
+    std::sort(v.begin(), v.end());
+    const double pos = q * static_cast<double>(v.size() - 1);
+    const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+    const std::size_t hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+std::string num(double v) { return std::isfinite(v) ? fmt(v) : "nan"; }
+
+std::string host_name() {
+    char buf[256] = {};
+    gethostname(buf, sizeof buf - 1);
+    return buf;
+}
+
+std::string cpu_model() {
+    std::ifstream in("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+    }
+    return "unknown";
+}
+
+// Per configuration and class: what the targets are stated in.
+struct Summary {
+    std::string config, cls;
+    int runs = 0, solved = 0;
+    double first_median = NAN, first_p90 = NAN, ratio_median = NAN, ratio_max = NAN;
+    double switches_mean = NAN, memory_max_mb = 0.0;
+};
+
+Summary summarize(const std::vector<Run>& runs, const std::string& config, const std::string& cls,
+                  const std::map<std::string, LatticeOptimum>& optima) {
+    Summary s{config, cls};
+    std::vector<double> first, ratio, switches;
+    for (const Run& r : runs) {
+        if (r.config->name != config || (cls != "all" && r.query->cls != cls)) continue;
+        ++s.runs;
+        s.memory_max_mb = std::max(s.memory_max_mb, r.record.memory_mb);
+        if (r.record.status != RunStatus::Solved) continue;
+        ++s.solved;
+        first.push_back(r.record.first_s);
+        switches.push_back(r.record.switches);
+        const auto it = optima.find(r.query->id);
+        if (it != optima.end()) ratio.push_back(r.record.cost / it->second.cost);
+    }
+    s.first_median = quantile(first, 0.5);
+    s.first_p90 = quantile(first, 0.9);
+    s.ratio_median = quantile(ratio, 0.5);
+    s.ratio_max = ratio.empty() ? NAN : *std::max_element(ratio.begin(), ratio.end());
+    double sum = 0.0;
+    for (double v : switches) sum += v;
+    s.switches_mean = switches.empty() ? NAN : sum / static_cast<double>(switches.size());
+    return s;
+}
+
+OmplLogExperiment experiment_log(const Query& q, const std::vector<Run>& runs, const std::vector<PlannerConfig>& configs,
+                                 const LatticeOptimum* optimum, double time_limit_s, int seeds) {
+    OmplLogExperiment e;
+    e.name = q.id;
+    e.properties = {{"query_class TEXT", q.cls}};
+    e.host = host_name();
+    const std::time_t now = std::time(nullptr);
+    char date[64];
+    std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
+    e.date = date;
+    std::ostringstream setup;
+    setup << "vam-bench query " << q.id << " (" << q.cls << "): start (" << q.start.x << ", " << q.start.y << ", "
+          << rad_to_deg(q.start.phi) << " deg) modes {" << mode_list(q.start_modes) << "}, goal (" << q.goal.x << ", "
+          << q.goal.y << ", " << rad_to_deg(q.goal.phi) << " deg) modes {" << mode_list(q.goal_modes)
+          << "}; default PlanningSettings, objective length + 1 x switches";
+    e.setup = setup.str();
+    e.cpu_info = cpu_model();
+    e.seed = 1;
+    e.time_limit_s = time_limit_s;
+    e.runs_per_planner = seeds;
+    e.enums = {{"status", "Exact solution", "No solution", "Not applicable", "Error", "Crash"}};
+    const std::vector<std::string> props = {"time REAL",        "first solution time REAL", "solved BOOLEAN",
+                                            "status ENUM",      "best cost REAL",           "solution length REAL",
+                                            "switches INTEGER", "clutch changes INTEGER",   "cost ratio REAL",
+                                            "correct solution BOOLEAN", "memory REAL",      "seed INTEGER"};
+    for (const PlannerConfig& c : configs) {
+        OmplLogPlanner p{c.name, {"planner = " + c.planner}, props, {}};
+        if (c.single_mode) p.settings.push_back("single mode = " + std::to_string(c.single_mode->number()));
+        for (const Run& r : runs) {
+            if (r.query != &q || r.config != &c) continue;
+            const RunRecord& x = r.record;
+            e.total_time_s += x.time_s;
+            const bool ok = x.status == RunStatus::Solved;
+            p.runs.push_back({num(x.time_s), ok ? num(x.first_s) : "nan", ok ? "1" : "0",
+                              std::to_string(static_cast<int>(x.status)), ok ? num(x.cost) : "nan",
+                              ok ? num(x.length) : "nan", ok ? std::to_string(x.switches) : "",
+                              ok ? std::to_string(x.clutch_changes) : "",
+                              ok && optimum ? num(x.cost / optimum->cost) : "nan", x.verified ? "1" : "0",
+                              num(x.memory_mb), std::to_string(r.seed)});
+        }
+        e.planners.push_back(p);
+    }
+    if (optimum) {  // the committed optimum, as a planner with one run and no timing
+        OmplLogPlanner p{"lattice optimum", {"xy resolution = 0.05", "phi resolution deg = 1", "connect radius = 2"},
+                         props, {}};
+        p.runs.push_back({"nan", "nan", "1", "0", num(optimum->cost), num(optimum->length),
+                          std::to_string(optimum->switches), "", "1", "1", "nan", "0"});
+        e.planners.push_back(p);
+    }
+    return e;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"vam-bench: planners on the committed query set (BENCHMARKS.md)"};
+    std::string queries_path = "benchmarks/queries/queries.csv", optima_path = "benchmarks/queries/lattice_optima.csv";
+    std::string log_dir = "vam-bench-logs", json_path, markdown_path;
+    std::vector<std::string> planners{"vamrm", "RRTConnect", "PRM", "LazyPRMstar", "RRTstar", "BITstar"};
+    int seeds = 5;
+    double time_limit_s = 1.0;
+    bool quick = false, single_modes = true;
+    app.add_option("--queries", queries_path, "query set (CSV)");
+    app.add_option("--optima", optima_path, "lattice optima (CSV)");
+    app.add_option("--planners", planners, "plan() planners to run")->delimiter(',');
+    app.add_option("--seeds", seeds, "runs per planner and query (seeds 1..N)")->check(CLI::PositiveNumber);
+    app.add_option("--time", time_limit_s, "time limit per run, seconds")->check(CLI::PositiveNumber);
+    app.add_flag("--quick", quick, "one query per class, 2 seeds, 0.5 s (for CI)");
+    app.add_flag("!--no-single-modes", single_modes, "skip the single-mode runs");
+    app.add_option("--log-dir", log_dir, "directory for the OMPL benchmark logs (one per query)");
+    app.add_option("--json", json_path, "JSON summary file");
+    app.add_option("--markdown", markdown_path, "markdown table file (default: standard output)");
+    CLI11_PARSE(app, argc, argv);
+    if (quick) {
+        seeds = 2;
+        time_limit_s = 0.5;
+    }
+
+    std::vector<Query> queries;
+    std::map<std::string, LatticeOptimum> optima;
+    try {
+        queries = read_queries(queries_path);
+        optima = read_optima(optima_path);
+    } catch (const std::exception& e) {
+        std::cerr << "vam-bench: " << e.what() << '\n';
+        return 3;
+    }
+    if (quick) {  // the first query of each class
+        std::vector<Query> first;
+        for (const auto& cls : query_classes()) {
+            const auto it = std::find_if(queries.begin(), queries.end(), [&](const Query& q) { return q.cls == cls; });
+            if (it != queries.end()) first.push_back(*it);
+        }
+        queries = first;
+    }
+    std::vector<PlannerConfig> configs;
+    for (const auto& p : planners) configs.push_back({p, p, std::nullopt});
+    if (single_modes) {
+        for (const ActuatingMode& m : all_actuating_modes()) {
+            configs.push_back({"vamrm mode " + std::to_string(m.number()), "vamrm", m});
+        }
+    }
+
+    std::vector<Run> runs;
+    int failures = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const Query& q : queries) {
+        for (const PlannerConfig& c : configs) {
+            for (int s = 1; s <= seeds; ++s) {
+                Run r{&q, &c, static_cast<std::uint32_t>(s), run_isolated(q, c, static_cast<std::uint32_t>(s), time_limit_s)};
+                const RunRecord& x = r.record;
+                const bool bad = x.status == RunStatus::Error || x.status == RunStatus::Crash ||
+                                 (x.status == RunStatus::Solved && !x.verified);
+                if (bad) {
+                    ++failures;
+                    std::cerr << "FAILED " << q.id << ' ' << c.name << " seed " << s << ": " << to_string(x.status) << ' '
+                              << x.message << '\n';
+                }
+                runs.push_back(r);
+            }
+        }
+        std::cerr << "[" << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s] "
+                  << q.id << " done\n";
+    }
+
+    std::filesystem::create_directories(log_dir);
+    for (const Query& q : queries) {
+        const auto it = optima.find(q.id);
+        std::ofstream out(log_dir + "/" + q.id + ".log");
+        write_ompl_log(out, experiment_log(q, runs, configs, it == optima.end() ? nullptr : &it->second, time_limit_s, seeds));
+    }
+
+    std::vector<std::string> classes = query_classes();
+    classes.push_back("all");
+    std::vector<Summary> table;
+    for (const PlannerConfig& c : configs) {
+        for (const auto& cls : classes) {
+            const Summary s = summarize(runs, c.name, cls, optima);
+            if (s.runs > 0) table.push_back(s);
+        }
+    }
+    std::ostringstream md;
+    md << "| planner | class | runs | solved | time to first median (ms) | p90 (ms) | cost / lattice optimum "
+          "(median, max) | switches (mean) | peak memory (MB) |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    auto ms = [](double s) {
+        char b[32];
+        std::snprintf(b, sizeof b, std::isfinite(s) ? "%.1f" : "-", s * 1000.0);
+        return std::string(b);
+    };
+    auto two = [](double v) {
+        char b[32];
+        std::snprintf(b, sizeof b, std::isfinite(v) ? "%.3f" : "-", v);
+        return std::string(b);
+    };
+    for (const Summary& s : table) {
+        md << "| " << s.config << " | " << s.cls << " | " << s.runs << " | "
+           << static_cast<int>(std::lround(100.0 * s.solved / s.runs)) << "% | " << ms(s.first_median) << " | "
+           << ms(s.first_p90) << " | " << two(s.ratio_median) << ", " << two(s.ratio_max) << " | "
+           << two(s.switches_mean) << " | " << two(s.memory_max_mb) << " |\n";
+    }
+    if (markdown_path.empty()) {
+        std::cout << md.str();
+    } else {
+        std::ofstream(markdown_path) << md.str();
+    }
+    if (!json_path.empty()) {
+        nlohmann::json j;
+        j["machine"] = {{"host", host_name()}, {"cpu", cpu_model()}, {"cpus", sysconf(_SC_NPROCESSORS_ONLN)}};
+        j["settings"] = {{"time_limit_s", time_limit_s}, {"seeds", seeds}, {"queries", queries.size()},
+                         {"quick", quick}};
+        for (const Summary& s : table) {
+            j["summary"].push_back({{"planner", s.config}, {"class", s.cls}, {"runs", s.runs}, {"solved", s.solved},
+                                    {"time_to_first_median_s", s.first_median}, {"time_to_first_p90_s", s.first_p90},
+                                    {"cost_ratio_median", s.ratio_median}, {"cost_ratio_max", s.ratio_max},
+                                    {"switches_mean", s.switches_mean}, {"peak_memory_mb", s.memory_max_mb}});
+        }
+        for (const Run& r : runs) {
+            const RunRecord& x = r.record;
+            j["runs"].push_back({{"query", r.query->id}, {"class", r.query->cls}, {"planner", r.config->name},
+                                 {"seed", r.seed}, {"status", to_string(x.status)}, {"time_s", x.time_s},
+                                 {"time_to_first_s", x.first_s}, {"cost", x.cost}, {"switches", x.switches},
+                                 {"verified", x.verified}, {"peak_memory_mb", x.memory_mb}, {"message", x.message}});
+        }
+        j["failures"] = failures;
+        std::ofstream(json_path) << j.dump(1) << '\n';
+    }
+    if (failures > 0) std::cerr << "vam-bench: " << failures << " run(s) crashed, failed or emitted an invalid path\n";
+    return failures > 0 ? 1 : 0;
+}

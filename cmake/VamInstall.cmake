@@ -1,0 +1,31 @@
+include(CMakePackageConfigHelpers)
+
+set(VAM_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/vam")
+set(vam_export_targets vam_kinematics)
+if(TARGET vam_planner)
+  list(APPEND vam_export_targets vam_planner)
+endif()
+
+install(TARGETS ${vam_export_targets} EXPORT vamTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY kinematics/include/vam DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(TARGET vam_planner)
+  install(DIRECTORY planner/include/vam DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(FILES cmake/VamOmpl.cmake DESTINATION ${VAM_INSTALL_CMAKEDIR})
+endif()
+install(EXPORT vamTargets NAMESPACE vam:: DESTINATION ${VAM_INSTALL_CMAKEDIR})
+
+set(VAM_WITH_PLANNER OFF)
+if(TARGET vam_planner)
+  set(VAM_WITH_PLANNER ON)
+endif()
+configure_package_config_file(cmake/vamConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/vamConfig.cmake"
+  INSTALL_DESTINATION ${VAM_INSTALL_CMAKEDIR})
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/vamConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/vamConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/vamConfigVersion.cmake"
+  DESTINATION ${VAM_INSTALL_CMAKEDIR})

@@ -1,0 +1,28 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+file(GLOB vam_cli_sources CONFIGURE_DEPENDS vam/*.cpp)
+if(NOT TARGET vam::planner)
+  # cmd_plan.cpp and plan_*.cpp need the planner library.
+  list(FILTER vam_cli_sources EXCLUDE REGEX "/(cmd_plan|plan_[^/]*)\\.cpp$")
+endif()
+add_executable(vam ${vam_cli_sources})
+target_link_libraries(vam PRIVATE vam::kinematics CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(TARGET vam::planner)
+  target_link_libraries(vam PRIVATE vam::planner)
+  target_compile_definitions(vam PRIVATE VAM_HAVE_PLANNER=1)
+endif()
+vam_target_options(vam)
+install(TARGETS vam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Numbered API examples, each a small program that CI runs.
+file(GLOB vam_api_examples CONFIGURE_DEPENDS [0-9][0-9]_*.cpp)
+foreach(src IN LISTS vam_api_examples)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(example_${name} ${src})
+  target_link_libraries(example_${name} PRIVATE vam::kinematics)
+  if(name MATCHES "plan" AND TARGET vam::planner)
+    target_link_libraries(example_${name} PRIVATE vam::planner)
+  endif()
+  vam_target_options(example_${name})
+endforeach()

@@ -1,0 +1,52 @@
+#pragma once
+// Shared pieces of the vam program: common options, loading the model, output.
+
+#include <cstddef>
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "vam/kinematics/geometry.hpp"
+#include "vam/kinematics/indices.hpp"
+
+namespace vam::cli {
+
+/// Options every subcommand shares.
+struct CommonOptions {
+    std::string geometry_path;
+    double min_inv_kappa = 0.15;
+    double max_psi_deg = 75.0;
+    std::string index = "J";
+    double length = 0.0;  // 0: the index's default
+};
+
+/// --geometry, --min-inv-kappa, --max-psi.
+void add_model_options(CLI::App& command, CommonOptions& options);
+/// --index J|A, --length L.
+void add_index_options(CLI::App& command, CommonOptions& options);
+
+/// Builds the validated model from the options; throws vam::Error.
+Mechanism load_mechanism(const CommonOptions& options);
+Thresholds load_thresholds(const CommonOptions& options);
+IndexOptions load_index_options(const CommonOptions& options);
+
+/// "%.17g": enough digits to round-trip a double.
+std::string format_double(double value);
+
+/// Writes to `path` through a temporary file in the same folder and a rename, so a
+/// failure never leaves a partial file; an existing device or pipe is written in place.
+/// Throws vam::Error(Io) naming the path.
+void write_file_atomically(const std::string& path, const std::string& content);
+
+/// Inputs larger than this are rejected (InvalidInput): about 100 million CSV rows.
+constexpr std::size_t kMaxInputBytes = std::size_t{1} << 30;
+
+/// Reads a whole file (or stdin for "-"); throws vam::Error(Io) when it cannot be read
+/// (a directory included), InvalidInput when it exceeds kMaxInputBytes.
+std::string read_file(const std::string& path);
+
+/// A subcommand's work, run after parsing; returns the exit status.
+using Job = std::function<int()>;
+
+}  // namespace vam::cli

@@ -1,0 +1,87 @@
+// vam indices: CSV of poses in, CSV of indices per pose and mode out (SPEC section 6).
+
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "csv.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/kinematics/indices.hpp"
+
+namespace vam::cli {
+namespace {
+
+struct IndicesOptions {
+    CommonOptions common;
+    std::string input = "-";
+};
+
+int run_indices(const IndicesOptions& options) {
+    const Mechanism mechanism = load_mechanism(options.common);
+    const ModeEvaluator evaluator(mechanism, load_index_options(options.common), load_thresholds(options.common));
+
+    // Two passes over the text: the first validates every row, so a bad row writes
+    // nothing; the second evaluates and writes in chunks. Nothing per row is kept, so
+    // memory stays at the size of the input however many rows it has.
+    const std::string text = read_file(options.input);
+    const std::vector<std::string> header{"x", "y", "phi_deg", "mode"};
+    struct Row {
+        Pose pose;
+        double phi_deg = 0.0;
+        int mode = 0;
+    };
+    auto parse_row = [](const CsvRow& r) {
+        Row row;
+        row.pose.x = parse_number(r, 0);
+        row.pose.y = parse_number(r, 1);
+        row.phi_deg = parse_number(r, 2);
+        row.pose.phi = deg_to_rad(row.phi_deg);
+        row.mode = parse_integer(r, 3);
+        if (row.mode < 0 || row.mode > 8) {
+            throw_invalid(r.where(3), "mode must be 1 to 8, or 0 for all eight, got " + r.fields[3]);
+        }
+        return row;
+    };
+    for_each_csv_row(text, header, "input", [&](const CsvRow& r) { parse_row(r); });
+
+    std::string out = "x,y,phi_deg,mode,reachable,inv_kappa,psi_deg,valid\n";
+    auto flush = [&out] {
+        std::cout.write(out.data(), static_cast<std::streamsize>(out.size()));
+        if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
+        out.clear();
+    };
+    PoseEvaluation e;
+    for_each_csv_row(text, header, "input", [&](const CsvRow& r) {
+        const Row row = parse_row(r);
+        evaluator.evaluate(row.pose, e);
+        const int first = row.mode == 0 ? 1 : row.mode;
+        const int last = row.mode == 0 ? 8 : row.mode;
+        for (int n = first; n <= last; ++n) {
+            const ModeIndices& m = e.modes[n - 1];
+            out += format_double(row.pose.x) + ',' + format_double(row.pose.y) + ',' + format_double(row.phi_deg) +
+                   ',' + std::to_string(n) + ',' + (e.reachable ? '1' : '0') + ',' + format_double(m.inv_kappa) +
+                   ',' + format_double(m.psi_deg()) + ',' + (m.valid ? '1' : '0') + '\n';
+        }
+        if (out.size() > (1u << 20)) flush();
+    });
+    flush();
+    std::cout.flush();
+    if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
+    return 0;
+}
+
+}  // namespace
+
+void add_indices_command(CLI::App& app, Job& job) {
+    auto options = std::make_shared<IndicesOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "indices", "Kinetostatic indices of poses: CSV x,y,phi_deg,mode on stdin (mode 0 = all eight), CSV out");
+    add_model_options(*cmd, options->common);
+    add_index_options(*cmd, options->common);
+    cmd->add_option("--input", options->input, "Input CSV file ('-' for stdin)")->capture_default_str();
+    cmd->callback([options, &job] { job = [options] { return run_indices(*options); }; });
+}
+
+}  // namespace vam::cli

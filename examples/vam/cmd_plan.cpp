@@ -1,0 +1,210 @@
+// vam plan: a motion from a start pose to a goal pose with actuating-mode switches
+// (SPEC sections 5 and 6), written as plan.json and optionally plan.svg.
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <ompl/util/Console.h>
+
+#include "commands.hpp"
+#include "plan_along.hpp"
+#include "plan_output.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/planner/objective.hpp"
+#include "vam/planner/planner.hpp"
+
+namespace vam::cli {
+namespace {
+
+constexpr int kExitNoPath = 2;
+
+struct PlanArgs {
+    CommonOptions common;
+    std::string start, goal;
+    double time_s = 1.0;
+    std::uint32_t seed = 1;
+    double switch_cost = 1.0;
+    std::string out = "plan.json";
+    std::string svg;
+    std::string planner = "vamrm";
+    std::size_t iterations = 0;
+    int start_mode = 0, goal_mode = 0;  // 0: free
+    std::string objective = "length";
+    std::string along;
+};
+
+/// "X,Y,PHI" with PHI in degrees; every field a finite number.
+Pose parse_pose(const std::string& flag, const std::string& text) {
+    std::vector<std::string> fields;
+    std::stringstream ss(text);
+    std::string field;
+    while (std::getline(ss, field, ',')) fields.push_back(field);
+    if (!text.empty() && text.back() == ',') fields.push_back("");
+    if (fields.size() != 3) {
+        throw_invalid(flag, "expected X,Y,PHI (three comma-separated numbers, PHI in degrees), got \"" + text + "\"");
+    }
+    static const char* names[3] = {"X", "Y", "PHI"};
+    double v[3];
+    for (int i = 0; i < 3; ++i) {
+        const std::string& f = fields[static_cast<std::size_t>(i)];
+        const char* begin = f.c_str();
+        char* end = nullptr;
+        errno = 0;
+        v[i] = std::strtod(begin, &end);
+        while (end != nullptr && *end == ' ') ++end;
+        if (f.empty() || end == begin || *end != '\0') {
+            throw_invalid(flag, std::string(names[i]) + " \"" + f + "\" is not a number (in \"" + text + "\")");
+        }
+        if (!std::isfinite(v[i]) || errno == ERANGE) {
+            throw_invalid(flag, std::string(names[i]) + " \"" + f + "\" is not a finite number");
+        }
+    }
+    return Pose{v[0], v[1], deg_to_rad(v[2])};
+}
+
+std::optional<ActuatingMode> parse_mode(const std::string& flag, int number) {
+    if (number == 0) return std::nullopt;
+    if (number < 1 || number > 8) {
+        throw_invalid(flag, "actuating mode must be 1 to 8 (0 or absent: free), got " + std::to_string(number));
+    }
+    return ActuatingMode::from_number(number);
+}
+
+planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
+    planner::PlanRequest r;
+    r.settings.mechanism = load_mechanism(a.common);
+    r.settings.index = load_index_options(a.common);
+    r.settings.thresholds = load_thresholds(a.common);
+    if (!std::isfinite(a.switch_cost) || a.switch_cost < 0.0) {
+        throw_invalid("--switch-cost", "must be a finite number >= 0, got " + format_double(a.switch_cost));
+    }
+    r.settings.switch_cost = a.switch_cost;
+    if (!std::isfinite(a.time_s) || !(a.time_s > 0.0)) {
+        throw_invalid("--time", "must be a positive number of seconds, got " + format_double(a.time_s));
+    }
+    r.time_limit_s = a.time_s;
+    r.iterations = a.iterations;
+    if (a.seed == 0) throw_invalid("--seed", "must be at least 1 (OMPL's generator cannot be seeded with 0)");
+    r.seed = a.seed;
+    const auto& names = planner::planner_names();
+    if (std::find(names.begin(), names.end(), a.planner) == names.end()) {
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+        throw_invalid("--planner", "unknown planner \"" + a.planner + "\"; known: " + list);
+    }
+    r.planner = a.planner;
+    const auto& objectives = planner::objective_names();
+    if (std::find(objectives.begin(), objectives.end(), a.objective) == objectives.end()) {
+        throw_invalid("--objective", "must be length or clearance, got \"" + a.objective + "\"");
+    }
+    r.objective = a.objective;
+    r.start_mode = parse_mode("--start-mode", a.start_mode);
+    r.goal_mode = parse_mode("--goal-mode", a.goal_mode);
+    if (demo) {
+        // The library's demonstration query: no single mode is valid at both ends.
+        const planner::PlanRequest d = planner::demonstration_request();
+        r.start = d.start;
+        r.goal = d.goal;
+    } else if (a.along.empty()) {
+        r.start = parse_pose("--start", a.start);
+        r.goal = parse_pose("--goal", a.goal);
+    }
+    return r;
+}
+
+void write_outputs(const std::string& json_path, const std::string& json, const std::string& svg_path,
+                   const std::string& svg) {
+    write_file_atomically(json_path, json);
+    if (svg_path.empty()) return;
+    try {
+        write_file_atomically(svg_path, svg);
+    } catch (...) {
+        std::remove(json_path.c_str());  // status 1 leaves no output behind
+        throw;
+    }
+}
+
+int run_plan(const PlanArgs& a) {
+    const bool has_start = !a.start.empty(), has_goal = !a.goal.empty();
+    if (has_start != has_goal) throw_invalid(has_start ? "--goal" : "--start", "--start and --goal go together");
+    if (!a.along.empty() && has_start) throw_invalid("--along", "takes the place of --start and --goal");
+    const bool demo = !has_start && a.along.empty();
+    // OMPL's progress messages would bury the command's own output; keep its warnings.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+
+    planner::PlanRequest request = make_request(a, demo);
+    const planner::PlanResult result =
+        a.along.empty() ? planner::plan(request) : plan_along(a.along, request);
+    if (!a.along.empty() && !result.path.waypoints.empty()) {
+        request.start = result.path.waypoints.front().pose;
+        request.goal = result.path.waypoints.back().pose;
+    }
+
+    const std::string svg_path = !a.svg.empty() ? a.svg : demo ? std::string("plan.svg") : std::string();
+    write_outputs(a.out, plan_json(result), svg_path, svg_path.empty() ? std::string() : plan_svg(result, request));
+
+    if (result.status != planner::PlanStatus::Solved) {
+        std::cout << "no path: " << result.reason << "; wrote " << a.out << "\n";
+        return kExitNoPath;
+    }
+    char line[256];
+    std::snprintf(line, sizeof line, "solved by %s: cost %.6g (length %.6g, %d switch%s, %d clutch change%s), "
+                  "first solution after %.3g s",
+                  result.planner.c_str(), result.cost, result.length, result.switches,
+                  result.switches == 1 ? "" : "es", result.clutch_changes, result.clutch_changes == 1 ? "" : "s",
+                  result.time_to_first_s);
+    std::cout << (demo ? "demonstration query: " : "") << line << "; wrote " << a.out
+              << (svg_path.empty() ? "" : " and " + svg_path) << "\n";
+    return 0;
+}
+
+std::string planner_help() {
+    std::string text = "Planner:";
+    for (const auto& n : planner::planner_names()) text += "\n    " + n + ": " + planner::planner_description(n);
+    return text;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, Job& job) {
+    auto a = std::make_shared<PlanArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "plan", "Plan a motion from a start pose to a goal pose keeping the thresholds in the active actuating mode, "
+                "switching modes where needed. Without --start and --goal: a built-in demonstration that needs a "
+                "switch (also writes plan.svg)");
+    add_model_options(*cmd, a->common);
+    add_index_options(*cmd, a->common);
+    cmd->add_option("--start", a->start, "Start pose X,Y,PHI (PHI in degrees)");
+    cmd->add_option("--goal", a->goal, "Goal pose X,Y,PHI (PHI in degrees)");
+    cmd->add_option("--time", a->time_s, "Planning time limit in seconds (ignored with --iterations)")
+        ->capture_default_str();
+    cmd->add_option("--iterations", a->iterations,
+                    "Work budget instead of time: planner iterations (vamrm: roadmap samples); makes the result "
+                    "depend on the seed alone");
+    cmd->add_option("--seed", a->seed, "Seed of OMPL's random generator (>= 1)")->capture_default_str();
+    cmd->add_option("--switch-cost", a->switch_cost, "Cost of one actuating-mode switch (cost = length + C x switches)")
+        ->capture_default_str();
+    cmd->add_option("--out", a->out, "Output JSON file")->capture_default_str();
+    cmd->add_option("--svg", a->svg, "Also draw the plan as SVG into this file");
+    cmd->add_option("--planner", a->planner, planner_help())->capture_default_str();
+    cmd->add_option("--start-mode", a->start_mode, "Actuating mode at the start, 1-8 (default: free)");
+    cmd->add_option("--goal-mode", a->goal_mode, "Actuating mode at the goal, 1-8 (default: free)");
+    cmd->add_option("--objective", a->objective,
+                    "length: length + switch cost; clearance: also keeps away from the thresholds")
+        ->capture_default_str();
+    cmd->add_option("--along", a->along,
+                    "Schedule actuating modes along a given pose path (CSV with header x,y,phi_deg) instead of "
+                    "planning one");
+    cmd->callback([a, &job] { job = [a] { return run_plan(*a); }; });
+}
+
+}  // namespace vam::cli

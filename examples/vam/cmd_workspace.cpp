@@ -1,0 +1,300 @@
+// vam workspace: the paper's Tables 2 and 3 beside the project's numbers, and the
+// maps of its Figures 3 and 4 as SVG (SPEC sections 4 and 6).
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/kinematics/workspace.hpp"
+#include "vam/kinematics/workspace_svg.hpp"
+
+namespace vam::cli {
+namespace {
+
+using nlohmann::json;
+
+struct WorkspaceArgs {
+    CommonOptions common;
+    std::string table = "both";
+    double phi_deg = 17.5;
+    int grid = 401;
+    double phi_step_deg = 1.0;
+    int threads = 2;
+    std::string svg_dir;
+    std::string json_path;
+};
+
+// The paper's Table 2 (phi = 17.5 deg) and Table 3 (phi in [5, 25] deg): kappa / psi
+// columns, per mode 1..8 and (Table 3) the VAM last.
+constexpr std::array<double, 8> kPaperTable2Kappa{{88.27, 75.33, 75.33, 75.33, 62.26, 62.26, 62.26, 52.15}};
+constexpr std::array<double, 8> kPaperTable2Psi{{83.16, 71.93, 71.93, 71.93, 70.76, 70.76, 70.76, 71.86}};
+constexpr std::array<double, 9> kPaperTable3Kappa{{1.89, 1.47, 1.47, 1.47, 1.45, 1.45, 1.45, 1.23, 2.60}};
+constexpr std::array<double, 9> kPaperTable3Psi{{2.18, 1.65, 1.65, 1.65, 1.66, 1.66, 1.66, 1.35, 2.71}};
+
+double paper_value(int table, WorkspaceCriterion c, int k) {
+    const bool psi = c == WorkspaceCriterion::Psi;
+    if (table == 2) return psi ? kPaperTable2Psi[k] : kPaperTable2Kappa[k];
+    return psi ? kPaperTable3Psi[k] : kPaperTable3Kappa[k];
+}
+
+ModeChoice choice_at(int k) {  // k = 0..7: mode k+1; 8: the VAM
+    return k == 8 ? ModeChoice::vam() : ModeChoice::single(ActuatingMode::from_number(k + 1));
+}
+
+std::string fixed(double v, int decimals, bool sign = false) {
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, sign ? "%+.*f" : "%.*f", decimals, v);
+    return buffer;
+}
+
+std::string brief(double v) {  // for text: 0.15 rather than %.17g's 0.14999999999999999
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", v);
+    return buffer;
+}
+
+std::string pad(const std::string& s, std::size_t width, bool left = false) {
+    if (s.size() >= width) return s;
+    return left ? s + std::string(width - s.size(), ' ') : std::string(width - s.size(), ' ') + s;
+}
+
+struct Context {
+    Mechanism mechanism;
+    WorkspaceOptions options;
+    OrientationSweep sweep;
+    IndexOptions index;  // the --index/--length choice, for the combined map at Table 2's phi
+    double length[kWorkspaceCriterionCount] = {0.0, 0.0, 0.0};  // normalising length per criterion
+};
+
+std::string criterion_text(const Context& ctx, WorkspaceCriterion c) {
+    const Thresholds& t = ctx.options.thresholds;
+    if (c == WorkspaceCriterion::Psi) return "psi < " + brief(t.max_psi_deg) + " deg";
+    return std::string("kappa_F^-1(") + (c == WorkspaceCriterion::KappaJ ? "J" : "A") + ", L = " +
+           brief(ctx.length[static_cast<int>(c)]) + ") > " + brief(t.min_inv_kappa);
+}
+
+// Prints "[vam workspace] label: 10% 20% ... 100%" on stderr as the work proceeds.
+std::function<void(double)> progress_printer(const std::string& label) {
+    auto shown = std::make_shared<int>(-1);
+    return [label, shown](double fraction) {
+        const int tenth = static_cast<int>(std::floor(fraction * 10.0 + 1e-9));
+        if (tenth <= *shown) return;
+        if (*shown < 0) std::cerr << "vam workspace: " << label << ":";
+        *shown = tenth;
+        std::cerr << " " << tenth * 10 << "%" << (tenth == 10 ? "\n" : "") << std::flush;
+    };
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void report_table2(const Context& ctx, const WorkspaceSlice& slice, double seconds, std::ostream& out, json& doc) {
+    out << "Table 2: workspace size ratio [%] of each AM to the VAM, phi = " << brief(rad_to_deg(slice.phi))
+        << " deg\n  grid " << slice.grid.nx << " x " << slice.grid.ny << " nodes over the reachable box, step "
+        << fixed(slice.grid.step, 6) << "; area where the criterion holds in the AM / in at least one AM ("
+        << fixed(seconds, 2) << " s)\n";
+    out << "  criterion  AM    project    paper     diff   condition\n";
+    for (WorkspaceCriterion c : kWorkspaceCriteria) {
+        const auto ratios = slice.area_ratio_percent(c);
+        json& column = doc["table2"][to_string(c)];
+        for (int k = 0; k < 8; ++k) {
+            const double paper = paper_value(2, c, k);
+            out << "  " << pad(to_string(c), 9, true) << pad(std::to_string(k + 1), 4) << pad(fixed(ratios[k], 3), 11)
+                << pad(fixed(paper, 2), 9) << pad(fixed(ratios[k] - paper, 3, true), 9) << "   "
+                << criterion_text(ctx, c) << "\n";
+            column[std::to_string(k + 1)] = ratios[k];
+        }
+        doc["table2_union_area"][to_string(c)] = slice.area(c, ModeSet::all());
+    }
+    out << "\n";
+}
+
+void report_table3(const Context& ctx, const DextrousMap& map, const RdwTable& rdw, double seconds, std::ostream& out,
+                   json& doc) {
+    const std::string range = "[" + brief(ctx.sweep.lo_deg) + ", " + brief(ctx.sweep.hi_deg) + "] deg";
+    out << "Table 3: regular dextrous workspace (RDW) radius, phi in " << range << " every "
+        << brief(ctx.sweep.step_deg) << " deg (ends included)\n  grid " << map.grid.nx << " x " << map.grid.ny
+        << " nodes, step " << fixed(map.grid.step, 6) << "; largest disc of good nodes by an exact Euclidean distance"
+        << " transform, centre searched over all nodes (" << fixed(seconds, 2) << " s)\n";
+    out << "  criterion  AM    project   paper     diff   centre (x, y)      condition\n";
+    for (WorkspaceCriterion c : kWorkspaceCriteria) {
+        json& column = doc["table3"][to_string(c)];
+        for (int k = 0; k < 9; ++k) {
+            const Disc& d = rdw.at(c, choice_at(k));
+            const double paper = paper_value(3, c, k);
+            const std::string label = choice_at(k).label();
+            out << "  " << pad(to_string(c), 9, true) << pad(label, 4) << pad(fixed(d.radius, 4), 11)
+                << pad(fixed(paper, 2), 8) << pad(fixed(d.radius - paper, 4, true), 9) << "   "
+                << pad("(" + fixed(d.centre.x(), 3) + ", " + fixed(d.centre.y(), 3) + ")", 16, true) << "   "
+                << criterion_text(ctx, c) << "\n";
+            column[label] = d.radius;
+            doc["table3_centres"][to_string(c)][label] = {d.centre.x(), d.centre.y()};
+        }
+    }
+    const Disc& bound = rdw.reachability;
+    out << "  reachability only (phi can sweep " << range << "): radius " << fixed(bound.radius, 4) << " at ("
+        << fixed(bound.centre.x(), 3) << ", " << fixed(bound.centre.y(), 3) << "); it bounds every RDW\n\n";
+    doc["reachability_bound"] = {{"radius", bound.radius}, {"centre", {bound.centre.x(), bound.centre.y()}}};
+}
+
+std::string figure_title(const Context& ctx, WorkspaceCriterion c, ModeChoice choice) {
+    const std::string who = choice.is_vam() ? std::string("VAM")
+                            : choice.mode().number() == 2 ? std::string("AM 2 (as AMs 3, 4)")
+                            : choice.mode().number() == 5 ? std::string("AM 5 (as AMs 6, 7)")
+                                                          : "AM " + choice.label();
+    const std::string figure = c == WorkspaceCriterion::Psi ? "Fig. 4" : c == WorkspaceCriterion::KappaJ ? "Fig. 3" : "Fig. 3 (A index)";
+    return figure + ": RDW, " + criterion_text(ctx, c) + ", " + who;
+}
+
+void write_svgs(const Context& ctx, const DextrousMap* map, const RdwTable* rdw, double table2_phi,
+                const std::string& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir)) {
+        throw Error(Error::Kind::Io, dir, "cannot create the SVG folder" + (ec ? ": " + ec.message() : std::string()));
+    }
+    const std::filesystem::path base(dir);
+    if (map) {
+        // The five panels of Figures 3 and 4; AMs 2,3,4 and 5,6,7 alike by symmetry.
+        for (WorkspaceCriterion c : kWorkspaceCriteria) {
+            for (int k : {8, 0, 1, 4, 7}) {
+                const ModeChoice choice = choice_at(k);
+                const std::string name = "rdw_" + to_string(c) + "_" + (choice.is_vam() ? "vam" : "am" + choice.label());
+                write_file_atomically((base / (name + ".svg")).string(),
+                                      dextrous_map_svg(*map, c, choice, rdw->at(c, choice), figure_title(ctx, c, choice)));
+            }
+        }
+    }
+    if (std::isfinite(table2_phi)) {
+        // The valid workspace at Table 2's orientation under both thresholds, as the
+        // planner draws it under a path.
+        const ModeEvaluator evaluator(ctx.mechanism, ctx.index, ctx.options.thresholds);
+        const std::string title = "Valid in at least one AM, phi = " + brief(rad_to_deg(table2_phi)) +
+                                  " deg, kappa_F^-1(" + to_string(ctx.index.index) + ", L = " +
+                                  brief(evaluator.normalizing_length()) + ") > " +
+                                  brief(ctx.options.thresholds.min_inv_kappa) + ", psi < " +
+                                  brief(ctx.options.thresholds.max_psi_deg) + " deg";
+        const SvgMap svg = workspace_map_at(evaluator, table2_phi, ModeSet::all(), std::min(ctx.options.grid, 401), title);
+        write_file_atomically((base / "workspace_phi.svg").string(), svg.str());
+    }
+}
+
+int run_workspace(const WorkspaceArgs& args) {
+    // Validate everything before computing or writing anything.
+    Context ctx{load_mechanism(args.common), {}, {}, {}, {}};
+    ctx.options.thresholds = load_thresholds(args.common);
+    ctx.index = load_index_options(args.common);
+    // --index names the index whose normalising length --length sets; the other keeps its default.
+    (ctx.index.index == ConditionIndex::J ? ctx.options.kappa_j_length : ctx.options.kappa_a_length) =
+        ctx.index.normalizing_length;
+    ctx.options.grid = args.grid;
+    ctx.options.threads = args.threads;
+    ctx.options.validate();
+    require_finite("--phi", args.phi_deg);
+    ctx.sweep.step_deg = args.phi_step_deg;
+    ctx.sweep.validate();
+    for (WorkspaceCriterion c : kWorkspaceCriteria) {
+        ctx.length[static_cast<int>(c)] = ctx.options.index_options(c).length(ctx.mechanism);
+    }
+    const bool want2 = args.table != "3", want3 = args.table != "2";
+    if (!args.json_path.empty()) {
+        // Fail before the long computation rather than after it.
+        const std::filesystem::path parent = std::filesystem::path(args.json_path).parent_path();
+        if (!parent.empty() && !std::filesystem::is_directory(parent)) {
+            throw Error(Error::Kind::Io, args.json_path, "cannot be written: no folder " + parent.string());
+        }
+    }
+
+    std::ostringstream out;
+    json doc;
+    out << "vam workspace: drive model " << to_string(ctx.mechanism.geometry().drive) << ", working mode "
+        << ctx.mechanism.geometry().working_mode.str() << ", thresholds kappa_F^-1 > "
+        << brief(ctx.options.thresholds.min_inv_kappa) << ", psi < "
+        << brief(ctx.options.thresholds.max_psi_deg) << " deg, each criterion alone plus reachability\n\n";
+    if (want2) {
+        const auto t0 = std::chrono::steady_clock::now();
+        WorkspaceOptions o = ctx.options;
+        if (static_cast<double>(args.grid) * args.grid > 2e6) o.progress = progress_printer("Table 2");
+        const WorkspaceSlice slice = compute_workspace_slice(ctx.mechanism, deg_to_rad(args.phi_deg), o);
+        report_table2(ctx, slice, seconds_since(t0), out, doc);
+    }
+    std::unique_ptr<DextrousMap> map;
+    std::unique_ptr<RdwTable> rdw;
+    if (want3) {
+        const auto t0 = std::chrono::steady_clock::now();
+        WorkspaceOptions o = ctx.options;
+        o.progress = progress_printer("Table 3");
+        map = std::make_unique<DextrousMap>(compute_dextrous_map(ctx.mechanism, ctx.sweep, o));
+        rdw = std::make_unique<RdwTable>(regular_dextrous_workspace_table(*map, ctx.options.threads));
+        report_table3(ctx, *map, *rdw, seconds_since(t0), out, doc);
+    }
+    out << "Paper values: kappa column = the paper's kappa_F^-1(J) > 0.15 (shown beside both kappa indices), psi column"
+           " = psi < 75 deg. The project's numbers are not tuned to them.\n";
+    std::cout << out.str() << std::flush;
+    if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
+
+    if (!args.svg_dir.empty()) write_svgs(ctx, map.get(), rdw.get(), want2 ? deg_to_rad(args.phi_deg) : NAN, args.svg_dir);
+    if (!args.json_path.empty()) {
+        doc["method"] = {
+            {"table2", "grid of nodes over the reachable box at phi; ratio of node counts"},
+            {"table3", "grid of nodes; per node, phi sampled over the range with both ends included and the sweep's "
+                       "reachability checked exactly; largest disc of good nodes by an exact Euclidean distance "
+                       "transform of the bad nodes (outside the grid counts as bad), radius = step * (distance in "
+                       "nodes to the nearest bad node), centre searched over all nodes"}};
+        doc["settings"] = {{"grid", ctx.options.grid},
+                           {"phi_deg", args.phi_deg},
+                           {"phi_range_deg", {ctx.sweep.lo_deg, ctx.sweep.hi_deg}},
+                           {"phi_step_deg", ctx.sweep.step_deg},
+                           {"min_inv_kappa", ctx.options.thresholds.min_inv_kappa},
+                           {"max_psi_deg", ctx.options.thresholds.max_psi_deg},
+                           {"lengths", {{"kappa_J", ctx.length[1]}, {"kappa_A", ctx.length[2]}}},
+                           {"drive", to_string(ctx.mechanism.geometry().drive)}};
+        json paper;
+        for (int k = 0; k < 9; ++k) {
+            const std::string label = choice_at(k).label();
+            if (k < 8) paper["table2"]["kappa"][label] = kPaperTable2Kappa[k], paper["table2"]["psi"][label] = kPaperTable2Psi[k];
+            paper["table3"]["kappa"][label] = kPaperTable3Kappa[k];
+            paper["table3"]["psi"][label] = kPaperTable3Psi[k];
+        }
+        doc["paper"] = paper;
+        write_file_atomically(args.json_path, doc.dump(2) + "\n");
+    }
+    return 0;
+}
+
+}  // namespace
+
+void add_workspace_command(CLI::App& app, Job& job) {
+    auto args = std::make_shared<WorkspaceArgs>();
+    CLI::App* cmd = app.add_subcommand("workspace", "The paper's Tables 2 and 3 beside the project's numbers, and the "
+                                                    "maps of its Figures 3 and 4 as SVG");
+    add_model_options(*cmd, args->common);
+    add_index_options(*cmd, args->common);
+    cmd->add_option("--table", args->table, "Which table: 2, 3 or both")
+        ->check(CLI::IsMember({"2", "3", "both"}))
+        ->capture_default_str();
+    cmd->add_option("--phi", args->phi_deg, "Orientation of Table 2 (degrees)")->capture_default_str();
+    cmd->add_option("--grid", args->grid,
+                    "Positions along the longer side of the box (square cells), " +
+                        std::to_string(PositionGrid::kMinGridSize) + " to " + std::to_string(PositionGrid::kMaxGridSize))
+        ->capture_default_str();
+    cmd->add_option("--phi-step", args->phi_step_deg, "Orientation step of Table 3 over [5, 25] degrees")
+        ->capture_default_str();
+    cmd->add_option("--threads", args->threads, "Worker threads")->capture_default_str();
+    cmd->add_option("--svg", args->svg_dir, "Write the maps of Figures 3 and 4 into this folder (created if missing)");
+    cmd->add_option("--json", args->json_path, "Write the tables as JSON to this file");
+    cmd->callback([args, &job] { job = [args] { return run_workspace(*args); }; });
+}
+
+}  // namespace vam::cli

@@ -1,0 +1,61 @@
+// vam: the command-line front end of the library (SPEC section 6).
+// Exit status: 0 success; 2 no path within the budget; 3 invalid input; 1 I/O or
+// internal failure. Errors are mapped to statuses here and nowhere else.
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli.hpp"
+#include "commands.hpp"
+#include "vam/kinematics/error.hpp"
+
+namespace {
+
+constexpr int kExitInvalidInput = 3;
+constexpr int kExitFailure = 1;
+
+int exit_status(const vam::Error& error) {
+    return error.kind() == vam::Error::Kind::InvalidInput ? kExitInvalidInput : kExitFailure;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"vam: kinetostatic analysis and mode-switching motion planning of the 3-RRR "
+                 "variable actuated mechanism"};
+    app.require_subcommand(0, 1);
+    vam::cli::Job job;
+    vam::cli::register_commands(app, job);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "vam: invalid input: " << e.what() << "\n";
+        return kExitInvalidInput;
+    }
+
+    if (!job) {
+        std::cerr << app.help();
+        return kExitInvalidInput;
+    }
+    try {
+        return job();
+    } catch (const vam::Error& e) {
+        std::cerr << "vam: " << (e.kind() == vam::Error::Kind::InvalidInput ? "invalid input: " : "error: ")
+                  << e.what() << "\n";
+        return exit_status(e);
+    } catch (const std::bad_alloc&) {
+        std::cerr << "vam: error: out of memory\n";
+        return kExitFailure;
+    } catch (const std::exception& e) {
+        std::cerr << "vam: internal error: " << e.what() << "\n";
+        return kExitFailure;
+    }
+}

@@ -1,0 +1,47 @@
+#include <nlohmann/json.hpp>
+
+#include "plan_output.hpp"
+
+namespace vam::cli {
+namespace {
+
+nlohmann::json location(double value, const planner::PathLocation& at) {
+    return {{"value", value},
+            {"x", at.pose.x},
+            {"y", at.pose.y},
+            {"phi_deg", rad_to_deg(at.pose.phi)},
+            {"mode", at.mode.number()}};
+}
+
+}  // namespace
+
+std::string plan_json(const planner::PlanResult& result) {
+    // nlohmann writes doubles with the shortest text that reads back to the same value.
+    nlohmann::json j;
+    j["status"] = planner::to_string(result.status);
+    j["planner"] = result.planner;
+    j["seed"] = result.seed;
+    j["switch_cost"] = result.switch_cost;
+    j["planning_time_s"] = result.planning_time_s;
+    if (result.status == planner::PlanStatus::Solved) {
+        j["cost"] = result.cost;
+        j["length"] = result.length;
+        j["switches"] = result.switches;
+        j["clutch_changes"] = result.clutch_changes;
+        j["time_to_first_s"] = result.time_to_first_s;
+        j["simplified"] = result.simplified;
+        j["min_inv_kappa"] = location(result.min_inv_kappa, result.min_inv_kappa_at);
+        j["max_psi_deg"] = location(result.max_psi_deg, result.max_psi_at);
+        nlohmann::json waypoints = nlohmann::json::array();
+        for (const planner::Waypoint& w : result.path.waypoints) {
+            waypoints.push_back(
+                {{"x", w.pose.x}, {"y", w.pose.y}, {"phi_deg", rad_to_deg(w.pose.phi)}, {"mode", w.mode.number()}});
+        }
+        j["waypoints"] = std::move(waypoints);
+    } else {
+        j["reason"] = result.reason;
+    }
+    return j.dump(2) + "\n";
+}
+
+}  // namespace vam::cli

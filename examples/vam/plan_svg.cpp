@@ -1,0 +1,139 @@
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "plan_output.hpp"
+#include "vam/kinematics/inverse_kinematics.hpp"
+#include "vam/kinematics/workspace_svg.hpp"
+
+namespace vam::cli {
+namespace {
+
+// One colour per actuating mode (1..8), distinguishable on the grey map.
+const std::array<const char*, 8> kModeColours{
+    {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#17becf"}};
+const char* mode_colour(ActuatingMode m) { return kModeColours[static_cast<std::size_t>(m.number() - 1)]; }
+
+std::string num(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.2f", v);
+    return buffer;
+}
+
+std::string line(const SvgFrame& f, const Vec2& a, const Vec2& b, const std::string& stroke, double width) {
+    const Vec2 p = f.to_pixel(a), q = f.to_pixel(b);
+    return "<line x1=\"" + num(p.x()) + "\" y1=\"" + num(p.y()) + "\" x2=\"" + num(q.x()) + "\" y2=\"" + num(q.y()) +
+           "\" stroke=\"" + stroke + "\" stroke-width=\"" + num(width) + "\" stroke-linecap=\"round\"/>";
+}
+
+std::string dot(const SvgFrame& f, const Vec2& c, double r, const std::string& fill, const std::string& stroke) {
+    const Vec2 p = f.to_pixel(c);
+    return "<circle cx=\"" + num(p.x()) + "\" cy=\"" + num(p.y()) + "\" r=\"" + num(r) + "\" fill=\"" + fill +
+           "\" stroke=\"" + stroke + "\" stroke-width=\"1\"/>";
+}
+
+/// The legs and platform at a pose; the driven joint of each leg (A_i for alpha_i, B_i
+/// for delta_i) is a filled dot, so the picture shows the actuating mode too.
+std::string mechanism_at(const SvgFrame& f, const Mechanism& mechanism, const Pose& pose, ActuatingMode mode) {
+    Posture q;
+    if (!inverse_kinematics(mechanism, pose, q)) return {};
+    const std::string colour = mode_colour(mode);
+    std::string out = "<g opacity=\"0.9\">";
+    std::string platform = "<polygon points=\"";
+    for (int i = 0; i < 3; ++i) {
+        const Vec2 c = f.to_pixel(q.c[static_cast<std::size_t>(i)]);
+        platform += num(c.x()) + "," + num(c.y()) + " ";
+    }
+    out += platform + "\" fill=\"" + colour + "\" fill-opacity=\"0.25\" stroke=\"" + colour +
+           "\" stroke-width=\"1.5\"/>";
+    for (std::size_t i = 0; i < 3; ++i) {
+        out += line(f, q.a[i], q.b[i], "#222222", 1.5);
+        out += line(f, q.b[i], q.c[i], "#222222", 1.5);
+        const bool delta = mode.drives_delta(static_cast<int>(i));
+        out += dot(f, q.a[i], 3.0, delta ? "white" : colour, "#222222");
+        out += dot(f, q.b[i], 3.0, delta ? colour : "white", "#222222");
+    }
+    return out + "</g>";
+}
+
+Box2 picture_box(const Mechanism& mechanism, double phi) {
+    Box2 box = mechanism.reachable_box(phi);
+    for (const Vec2& a : mechanism.geometry().base_points) {
+        box.lo = box.lo.cwiseMin(a);
+        box.hi = box.hi.cwiseMax(a);
+    }
+    box.lo -= Vec2(0.5, 0.5);
+    box.hi += Vec2(0.5, 0.5);
+    return box;
+}
+
+}  // namespace
+
+std::string plan_svg(const planner::PlanResult& result, const planner::PlanRequest& request) {
+    const planner::PlanningSettings& s = request.settings;
+    const Mechanism& mechanism = s.mechanism;
+    const ModeEvaluator exact(mechanism, s.index, s.thresholds);
+    const double phi = request.start.phi;
+    char title[160];
+    std::snprintf(title, sizeof title, "vam plan (%s): %s; map at phi = %.4g deg", result.planner.c_str(),
+                  planner::to_string(result.status).c_str(), rad_to_deg(phi));
+    const Box2 world = picture_box(mechanism, phi);
+    SvgMap map(world, title, 560.0);
+
+    // Background: 0 unreachable, 1 reachable but valid in no mode, 2 valid in some mode.
+    const PositionGrid grid = PositionGrid::covering(world, 181);
+    std::vector<std::uint8_t> shade(grid.size());
+    for (int iy = 0; iy < grid.ny; ++iy) {
+        for (int ix = 0; ix < grid.nx; ++ix) {
+            const Vec2 p = grid.node(ix, iy);
+            const Pose pose{p.x(), p.y(), phi};
+            const Reachability r = reachability(mechanism, pose);
+            shade[grid.index(ix, iy)] = !r.reachable ? 0 : exact.valid_modes(pose).empty() ? 1 : 2;
+        }
+    }
+    const MapPalette palette;
+    map.add_cells(grid, shade, {palette.dark, palette.mid, palette.light});
+    map.add_legend(palette.light, "valid in some mode");
+    map.add_legend(palette.mid, "reachable, valid in none");
+    map.add_legend(palette.dark, "unreachable");
+
+    const auto& base = mechanism.geometry().base_points;
+    map.add_polyline({base[0], base[1], base[2], base[0]}, "#555555", 1.0);
+
+    const auto& w = result.path.waypoints;
+    ModeSet used;
+    for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+        if (w[i].mode != w[i + 1].mode) continue;
+        map.add_polyline({Vec2(w[i].pose.x, w[i].pose.y), Vec2(w[i + 1].pose.x, w[i + 1].pose.y)},
+                         mode_colour(w[i].mode), 3.0);
+        used.insert(w[i].mode);
+    }
+    for (const ActuatingMode& m : all_actuating_modes()) {
+        if (used.contains(m)) map.add_legend(mode_colour(m), "mode " + std::to_string(m.number()) + " " +
+                                                                   m.active_joints(), true);
+    }
+
+    const Pose& start = w.empty() ? request.start : w.front().pose;
+    const Pose& goal = w.empty() ? request.goal : w.back().pose;
+    if (!w.empty()) {
+        map.add_element(mechanism_at(map.frame(), mechanism, start, w.front().mode));
+        map.add_element(mechanism_at(map.frame(), mechanism, goal, w.back().mode));
+    }
+    int switch_number = 0;
+    for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+        if (w[i].mode == w[i + 1].mode) continue;
+        map.add_element(mechanism_at(map.frame(), mechanism, w[i].pose, w[i + 1].mode));
+        map.add_point(Vec2(w[i].pose.x, w[i].pose.y), "black",
+                      "switch " + std::to_string(++switch_number) + ": " + std::to_string(w[i].mode.number()) +
+                          " to " + std::to_string(w[i + 1].mode.number()),
+                      5.0);
+    }
+    if (switch_number > 0) map.add_legend("black", "switch (clutches change at rest)");
+    map.add_point(Vec2(start.x, start.y), "white", "start", 5.0);
+    map.add_point(Vec2(goal.x, goal.y), "white", "goal", 5.0);
+    return map.str();
+}
+
+}  // namespace vam::cli

@@ -1,0 +1,165 @@
+#include "plan_trajectory_output.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "cli.hpp"
+#include "vam/kinematics/inverse_kinematics.hpp"
+
+namespace vam::cli {
+
+std::string trajectory_csv(const Mechanism& mechanism, const planner::Trajectory& trajectory, bool with_torques) {
+    const bool motor = mechanism.geometry().drive == DriveModel::Parallelogram;
+    std::ostringstream out;
+    out << "t,x,y,phi_deg,mode,q1,q2,q3,alpha1,alpha2,alpha3,delta1,delta2,delta3";
+    if (motor) out << ",motor1,motor2,motor3";
+    if (with_torques) out << ",tau1,tau2,tau3";
+    out << '\n';
+    auto deg3 = [&](const std::array<double, 3>& v) {
+        for (double a : v) out << ',' << format_double(rad_to_deg(a));
+    };
+    for (const auto& s : trajectory.samples) {
+        out << format_double(s.t) << ',' << format_double(s.pose.x) << ',' << format_double(s.pose.y) << ','
+            << format_double(rad_to_deg(s.pose.phi)) << ',' << s.mode.number();
+        deg3(s.q);
+        deg3(s.alpha);
+        deg3(s.delta);
+        if (motor) deg3(s.theta);
+        if (with_torques) {
+            for (double t : s.torque) out << ',' << format_double(t);
+        }
+        out << '\n';
+    }
+    return out.str();
+}
+
+nlohmann::json trajectory_summary(const planner::Trajectory& trajectory, const planner::TrajectoryOptions& options) {
+    nlohmann::json j;
+    j["duration_s"] = trajectory.duration;
+    j["samples"] = trajectory.samples.size();
+    j["limits"] = {{"max_velocity_deg_s", options.max_velocity_deg_s},
+                   {"max_acceleration_deg_s2", options.max_acceleration_deg_s2},
+                   {"switch_duration_s", options.switch_duration_s},
+                   {"dt_s", options.dt}};
+    nlohmann::json events = nlohmann::json::array();
+    for (const auto& e : trajectory.switches) {
+        events.push_back({{"t_start_s", e.t_start},
+                          {"t_end_s", e.t_end},
+                          {"from_mode", e.from.number()},
+                          {"to_mode", e.to.number()},
+                          {"clutch_changes", e.from.clutch_changes_to(e.to)},
+                          {"x", e.pose.x},
+                          {"y", e.pose.y},
+                          {"phi_deg", rad_to_deg(e.pose.phi)}});
+    }
+    j["switch_events"] = events;
+    if (options.payload) {
+        j["payload"] = {options.payload->x(), options.payload->y(), options.payload->z()};
+        j["peak_torque"] = trajectory.peak_torque;
+    }
+    return j;
+}
+
+namespace {
+
+// Frames for the page: at most ~1500, always including the last sample.
+nlohmann::json frames(const Mechanism& m, const planner::Trajectory& tr) {
+    const std::size_t n = tr.samples.size();
+    const std::size_t stride = std::max<std::size_t>(1, n / 1500);
+    nlohmann::json f = nlohmann::json::array();
+    auto r4 = [](double v) { return std::round(v * 1e4) / 1e4; };
+    for (std::size_t k = 0; k < n; k = (k + stride < n || k == n - 1) ? k + stride : n - 1) {
+        const auto& s = tr.samples[k];
+        Posture q;
+        if (!inverse_kinematics(m, s.pose, q)) continue;
+        nlohmann::json row = {r4(s.t), s.mode.number(), r4(rad_to_deg(s.pose.phi))};
+        for (int i = 0; i < 3; ++i) {
+            row.push_back(r4(q.b[i].x()));
+            row.push_back(r4(q.b[i].y()));
+            row.push_back(r4(q.c[i].x()));
+            row.push_back(r4(q.c[i].y()));
+        }
+        f.push_back(row);
+        if (k == n - 1) break;
+    }
+    return f;
+}
+
+}  // namespace
+
+std::string animation_html(const Mechanism& mechanism, const planner::Trajectory& trajectory) {
+    const Box2 box = mechanism.reachable_box();
+    nlohmann::json base = nlohmann::json::array();
+    for (const auto& a : mechanism.geometry().base_points) base.push_back({a.x(), a.y()});
+    nlohmann::json data = {{"base", base},
+                           {"box", {box.lo.x(), box.lo.y(), box.hi.x(), box.hi.y()}},
+                           {"duration", trajectory.duration},
+                           {"frames", frames(mechanism, trajectory)}};
+    std::ostringstream html;
+    html << R"html(<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>vam trajectory</title>
+<style>body{font-family:sans-serif;margin:12px}svg{border:1px solid #ccc;background:#fafafa}
+.leg{stroke:#555;stroke-width:0.08;fill:none}.plat{fill:#9ecae1;stroke:#08519c;stroke-width:0.06}
+.base{fill:none;stroke:#999;stroke-width:0.05;stroke-dasharray:0.2 0.1}.joint{fill:#fff;stroke:#333;stroke-width:0.04}
+.active{fill:#d62728;stroke:#7f0000;stroke-width:0.04}#info{margin:6px 0}</style></head>
+<body><h3>3-RRR variable actuated mechanism: planned trajectory</h3>
+<div id="info"><button id="play">pause</button> <input id="slider" type="range" min="0" max="1000" value="0" style="width:400px">
+<span id="status">loading</span></div>
+<svg id="view" width="640" height="600"></svg>
+<p>Red joints are driven: at A<sub>i</sub> when leg i drives &alpha;<sub>i</sub>, at B<sub>i</sub> when it drives &delta;<sub>i</sub>.</p>
+<script>
+const D = )html"
+         << data.dump() << R"html(;
+const NS = "http://www.w3.org/2000/svg";
+const svg = document.getElementById("view");
+const pad = 1.5, bx = D.base.map(p => p[0]), by = D.base.map(p => p[1]);
+const x0 = Math.min(...bx) - pad, x1 = Math.max(...bx) + pad, y0 = Math.min(...by) - pad, y1 = Math.max(...by) + pad;
+svg.setAttribute("viewBox", `${x0} ${-y1} ${x1 - x0} ${y1 - y0}`);
+const root = document.createElementNS(NS, "g");
+root.setAttribute("transform", "scale(1,-1)");
+svg.appendChild(root);
+function el(tag, attrs) { const e = document.createElementNS(NS, tag); for (const k in attrs) e.setAttribute(k, attrs[k]); root.appendChild(e); return e; }
+el("polygon", {class: "base", points: D.base.map(p => p.join(",")).join(" ")});
+const legs = [0, 1, 2].map(() => el("polyline", {class: "leg"}));
+const plat = el("polygon", {class: "plat"});
+const jA = D.base.map(p => el("circle", {cx: p[0], cy: p[1], r: 0.18, class: "joint"}));
+const jB = [0, 1, 2].map(() => el("circle", {r: 0.15, class: "joint"}));
+const jC = [0, 1, 2].map(() => el("circle", {r: 0.1, class: "joint"}));
+const DELTA = {1: [0,0,0], 2: [0,0,1], 3: [0,1,0], 4: [1,0,0], 5: [0,1,1], 6: [1,1,0], 7: [1,0,1], 8: [1,1,1]};
+const status = document.getElementById("status"), slider = document.getElementById("slider");
+function show(k) {
+  const f = D.frames[k], mode = f[1], delta = DELTA[mode];
+  const C = [];
+  for (let i = 0; i < 3; i++) {
+    const b = [f[3 + 4 * i], f[4 + 4 * i]], c = [f[5 + 4 * i], f[6 + 4 * i]];
+    C.push(c);
+    legs[i].setAttribute("points", `${D.base[i].join(",")} ${b.join(",")} ${c.join(",")}`);
+    jB[i].setAttribute("cx", b[0]); jB[i].setAttribute("cy", b[1]);
+    jC[i].setAttribute("cx", c[0]); jC[i].setAttribute("cy", c[1]);
+    jA[i].setAttribute("class", delta[i] ? "joint" : "active");
+    jB[i].setAttribute("class", delta[i] ? "active" : "joint");
+  }
+  plat.setAttribute("points", C.map(p => p.join(",")).join(" "));
+  status.textContent = `t = ${f[0].toFixed(2)} s of ${D.duration.toFixed(2)} s, actuating mode ${mode}, phi = ${f[2].toFixed(1)} deg`;
+}
+let playing = true, start = null, offset = 0;
+function frameAt(t) { let lo = 0, hi = D.frames.length - 1; while (lo < hi) { const m = (lo + hi + 1) >> 1; if (D.frames[m][0] <= t) lo = m; else hi = m - 1; } return lo; }
+function tick(now) {
+  if (playing) {
+    if (start === null) start = now - offset * 1000;
+    offset = ((now - start) / 1000) % Math.max(D.duration, 1e-3);
+    slider.value = Math.round(1000 * offset / Math.max(D.duration, 1e-3));
+    show(frameAt(offset));
+  }
+  requestAnimationFrame(tick);
+}
+document.getElementById("play").onclick = e => { playing = !playing; start = null; e.target.textContent = playing ? "pause" : "play"; };
+slider.oninput = () => { playing = false; document.getElementById("play").textContent = "play"; offset = slider.value / 1000 * D.duration; show(frameAt(offset)); };
+if (D.frames.length) { show(0); requestAnimationFrame(tick); } else status.textContent = "no frames";
+</script></body></html>
+)html";
+    return html.str();
+}
+
+}  // namespace vam::cli

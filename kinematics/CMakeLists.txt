@@ -1,0 +1,15 @@
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+
+file(GLOB vam_kinematics_sources CONFIGURE_DEPENDS src/*.cpp)
+add_library(vam_kinematics ${vam_kinematics_sources})
+add_library(vam::kinematics ALIAS vam_kinematics)
+set_target_properties(vam_kinematics PROPERTIES EXPORT_NAME kinematics OUTPUT_NAME vam_kinematics
+  POSITION_INDEPENDENT_CODE ON)
+target_include_directories(vam_kinematics PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(vam_kinematics PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(vam_kinematics PRIVATE Threads::Threads)
+vam_target_options(vam_kinematics)

@@ -1,0 +1,47 @@
+#pragma once
+// Inverse kinematics of each leg for the mechanism's working mode (SPEC section 1).
+
+#include <array>
+#include <string>
+
+#include "vam/kinematics/geometry.hpp"
+#include "vam/kinematics/pose.hpp"
+
+namespace vam {
+
+/// Joint positions at a pose: a_i (base), b_i (elbow), c_i (platform), p.
+struct Posture {
+    std::array<Vec2, 3> a, b, c;
+    Vec2 p;
+    double phi = 0.0;
+};
+
+/// Why a pose is not reachable, leg by leg.
+struct Reachability {
+    bool reachable = true;
+    int leg = -1;             ///< first failing leg (0-based), -1 when reachable
+    double distance = 0.0;    ///< |A_iC_i| of that leg
+    double min_reach = 0.0;   ///< the open lower bound |l1 - l2|
+    double max_reach = 0.0;   ///< the closed upper bound l1 + l2
+    std::string describe() const;  ///< human-readable reason; empty when reachable
+};
+
+Reachability reachability(const Mechanism& mechanism, const Pose& pose);
+
+/// Computes the posture; returns false (leaving `out` unspecified) when the pose is
+/// not reachable. Allocates nothing.
+bool inverse_kinematics(const Mechanism& mechanism, const Pose& pose, Posture& out);
+
+/// Joint angles of a posture, radians. alpha_i: direction of A_iB_i. delta_i: as the
+/// drive model defines it (relative: B_iC_i relative to A_iB_i, in (-pi, pi];
+/// parallelogram: direction of B_iC_i). theta_i: direction of B_iC_i whatever the drive.
+struct JointAngles {
+    std::array<double, 3> alpha{}, delta{}, theta{};
+};
+JointAngles joint_angles(const Mechanism& mechanism, const Posture& posture);
+
+/// The three actuated joint values of a mode (alpha_i or delta_i per leg), radians.
+std::array<double, 3> actuated_joints(const Mechanism& mechanism, const Posture& posture,
+                                      ActuatingMode mode);
+
+}  // namespace vam

@@ -1,0 +1,77 @@
+#pragma once
+// SVG maps of the position plane: the paper's Figures 3 and 4, and the workspace at one
+// orientation as a background for other pictures (e.g. a planned path).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "vam/kinematics/workspace.hpp"
+
+namespace vam {
+
+/// World (x, y) to SVG pixels, x to the right and y up the page.
+struct SvgFrame {
+    Box2 world;          ///< the region drawn
+    double scale = 1.0;  ///< pixels per length unit
+    Vec2 offset{0.0, 0.0};  ///< pixel position of the world's top-left corner (lo.x, hi.y)
+    double width = 0.0, height = 0.0;  ///< the whole canvas, pixels
+
+    Vec2 to_pixel(const Vec2& p) const {
+        return Vec2(offset.x() + scale * (p.x() - world.lo.x()), offset.y() + scale * (world.hi.y() - p.y()));
+    }
+};
+
+/// Shades of Figures 3 and 4 (and of workspace_map_at), darkest first.
+struct MapPalette {
+    std::string dark = "#3c3c3c";   ///< phi cannot sweep the range / unreachable
+    std::string mid = "#8c8c8c";    ///< reachable, criterion fails somewhere
+    std::string light = "#e4e4e4";  ///< good
+    std::string circle = "#d62728"; ///< RDW circle
+};
+
+/// An SVG picture of the position plane: title, axes with ticks, a legend, and layers
+/// drawn in the order they are added, clipped to the plot.
+class SvgMap {
+public:
+    /// `plot_width_px`: width of the plot area; its height follows the world's aspect.
+    SvgMap(const Box2& world, std::string title, double plot_width_px = 480.0);
+
+    const SvgFrame& frame() const noexcept { return frame_; }
+
+    /// The grid's cells filled with palette[shade[node]]; an empty colour is not drawn.
+    /// One rectangle per run of equal shades along a row.
+    void add_cells(const PositionGrid& grid, const std::vector<std::uint8_t>& shade,
+                   const std::vector<std::string>& palette);
+    void add_circle(const Vec2& centre, double radius, const std::string& stroke, double stroke_px = 2.0);
+    void add_polyline(const std::vector<Vec2>& points, const std::string& stroke, double stroke_px = 2.0);
+    /// A dot with an optional text label beside it.
+    void add_point(const Vec2& p, const std::string& fill, const std::string& label = "", double radius_px = 4.0);
+    /// Raw SVG in pixel coordinates (use frame().to_pixel), clipped to the plot.
+    void add_element(const std::string& svg);
+    /// A legend entry: a swatch ("fill") or, with `line` set, a stroke sample.
+    void add_legend(const std::string& colour, const std::string& label, bool line = false);
+
+    /// The whole document.
+    std::string str() const;
+
+private:
+    SvgFrame frame_;
+    std::string title_;
+    std::string layers_;
+    std::vector<std::pair<std::string, std::pair<std::string, bool>>> legend_;
+};
+
+/// Figures 3-4: the three shades of `map` for one criterion and mode choice, the RDW
+/// circle, and a legend; `title` goes above the plot.
+std::string dextrous_map_svg(const DextrousMap& map, WorkspaceCriterion criterion, ModeChoice choice,
+                             const Disc& rdw, const std::string& title, const MapPalette& palette = {});
+
+/// The workspace at orientation `phi` (radians) on a grid of `grid` nodes over
+/// Mechanism::reachable_box(phi): light where the pose is valid (the evaluator's own
+/// rule and thresholds) in at least one mode of `modes`, mid where it is reachable
+/// but not, dark where it is not reachable. Add a path with add_polyline and call str().
+SvgMap workspace_map_at(const ModeEvaluator& evaluator, double phi, ModeSet modes = ModeSet::all(),
+                        int grid = 201, const std::string& title = "", const MapPalette& palette = {});
+
+}  // namespace vam

@@ -1,0 +1,194 @@
+#include "vam/kinematics/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "vam/kinematics/error.hpp"
+
+namespace vam {
+namespace {
+
+double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
+
+void validate_triangle(const std::array<Vec2, 3>& pts, const std::string& field) {
+    double scale = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        require_finite(field + "[" + std::to_string(i) + "][0]", pts[i].x());
+        require_finite(field + "[" + std::to_string(i) + "][1]", pts[i].y());
+        scale = std::max(scale, (pts[i] - pts[(i + 1) % 3]).norm());
+    }
+    const double area2 = std::abs(cross(pts[1] - pts[0], pts[2] - pts[0]));
+    if (!(scale > 0.0) || area2 <= 1e-9 * scale * scale) {
+        throw_invalid(field, "the three points are collinear or coincide (degenerate triangle)");
+    }
+}
+
+}  // namespace
+
+std::string to_string(DriveModel drive) { return drive == DriveModel::Relative ? "relative" : "parallelogram"; }
+
+DriveModel parse_drive_model(const std::string& text) {
+    if (text == "relative") return DriveModel::Relative;
+    if (text == "parallelogram") return DriveModel::Parallelogram;
+    throw_invalid("drive", "must be \"relative\" or \"parallelogram\", got \"" + text + "\"");
+}
+
+Geometry::Geometry() {
+    const double s3 = std::sqrt(3.0);
+    base_points = {Vec2(0.0, 0.0), Vec2(10.0, 0.0), Vec2(5.0, 5.0 * s3)};
+    platform_points = {Vec2(-2.5, -5.0 / (2.0 * s3)), Vec2(2.5, -5.0 / (2.0 * s3)), Vec2(0.0, 5.0 / s3)};
+}
+
+void Geometry::validate() const {
+    validate_triangle(base_points, "base_points");
+    validate_triangle(platform_points, "platform_points");
+    for (int i = 0; i < 3; ++i) {
+        const std::string idx = "[" + std::to_string(i) + "]";
+        require_finite("proximal_lengths" + idx, proximal_lengths[i]);
+        require_finite("distal_lengths" + idx, distal_lengths[i]);
+        if (!(proximal_lengths[i] > 0.0)) throw_invalid("proximal_lengths" + idx, "must be positive");
+        if (!(distal_lengths[i] > 0.0)) throw_invalid("distal_lengths" + idx, "must be positive");
+        if (platform_points[i].norm() == 0.0) {
+            throw_invalid("platform_points" + idx, "coincides with the operation point P");
+        }
+    }
+}
+
+namespace {
+
+std::array<Vec2, 3> read_points(const nlohmann::json& j, const std::string& field) {
+    if (!j.is_array() || j.size() != 3) throw_invalid(field, "must be an array of three [x, y] points");
+    std::array<Vec2, 3> pts;
+    for (int i = 0; i < 3; ++i) {
+        const auto& p = j[i];
+        const std::string f = field + "[" + std::to_string(i) + "]";
+        if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
+            throw_invalid(f, "must be a pair of numbers [x, y]");
+        }
+        pts[i] = Vec2(p[0].get<double>(), p[1].get<double>());
+    }
+    return pts;
+}
+
+std::array<double, 3> read_lengths(const nlohmann::json& j, const std::string& field) {
+    if (!j.is_array() || j.size() != 3) throw_invalid(field, "must be an array of three numbers");
+    std::array<double, 3> v{};
+    for (int i = 0; i < 3; ++i) {
+        if (!j[i].is_number()) throw_invalid(field + "[" + std::to_string(i) + "]", "must be a number");
+        v[i] = j[i].get<double>();
+    }
+    return v;
+}
+
+std::string read_string(const nlohmann::json& j, const std::string& field) {
+    if (!j.is_string()) throw_invalid(field, "must be a string");
+    return j.get<std::string>();
+}
+
+// Runs a parser whose errors name a bare field, and names `field` instead.
+template <class F>
+auto with_field(const std::string& field, F&& parse) {
+    try {
+        return parse();
+    } catch (const Error& e) {
+        throw Error(e.kind(), field, e.reason());
+    }
+}
+
+}  // namespace
+
+Geometry Geometry::from_json(const std::string& text, const std::string& source) {
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::exception& e) {
+        throw_invalid(source, std::string("malformed JSON: ") + e.what());
+    }
+    if (!j.is_object()) throw_invalid(source, "must be a JSON object");
+    Geometry g;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        const std::string& key = it.key();
+        const std::string field = source + "." + key;
+        if (key == "base_points") g.base_points = read_points(*it, field);
+        else if (key == "platform_points") g.platform_points = read_points(*it, field);
+        else if (key == "proximal_lengths") g.proximal_lengths = read_lengths(*it, field);
+        else if (key == "distal_lengths") g.distal_lengths = read_lengths(*it, field);
+        else if (key == "working_mode") g.working_mode = with_field(field, [&] { return WorkingMode::parse(read_string(*it, field)); });
+        else if (key == "drive") g.drive = with_field(field, [&] { return parse_drive_model(read_string(*it, field)); });
+        else throw_invalid(field, "unknown key (expected base_points, platform_points, proximal_lengths, "
+                                  "distal_lengths, working_mode, drive)");
+    }
+    try {
+        g.validate();
+    } catch (const Error& e) {
+        throw_invalid(source + "." + e.field(), e.reason());
+    }
+    return g;
+}
+
+Geometry Geometry::load(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(Error::Kind::Io, path, "cannot be read");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return from_json(ss.str(), path);
+}
+
+std::string Geometry::to_json() const {
+    nlohmann::json j;
+    auto pts = [](const std::array<Vec2, 3>& p) {
+        nlohmann::json a = nlohmann::json::array();
+        for (const auto& v : p) a.push_back({v.x(), v.y()});
+        return a;
+    };
+    j["base_points"] = pts(base_points);
+    j["platform_points"] = pts(platform_points);
+    j["proximal_lengths"] = proximal_lengths;
+    j["distal_lengths"] = distal_lengths;
+    j["working_mode"] = working_mode.str();
+    j["drive"] = to_string(drive);
+    return j.dump(2);
+}
+
+Mechanism::Mechanism() : Mechanism(Geometry{}) {}
+
+Mechanism::Mechanism(const Geometry& geometry) : geometry_(geometry) {
+    geometry_.validate();
+    rho_ = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        rho_ += geometry_.platform_points[i].norm() / 3.0;
+        reach_min_[i] = std::abs(geometry_.proximal_lengths[i] - geometry_.distal_lengths[i]);
+        reach_max_[i] = geometry_.proximal_lengths[i] + geometry_.distal_lengths[i];
+    }
+}
+
+Box2 Mechanism::reachable_box(double phi) const {
+    // P = A_i + r u - R(phi) c_i with |r| <= reach_max: P lies in the disc of radius
+    // reach_max about A_i - R(phi) c_i, for every leg; the box bounds the intersection.
+    const double c = std::cos(phi), s = std::sin(phi);
+    Box2 box{Vec2(-1e300, -1e300), Vec2(1e300, 1e300)};
+    for (int i = 0; i < 3; ++i) {
+        const Vec2& ci = geometry_.platform_points[i];
+        const Vec2 centre = geometry_.base_points[i] - Vec2(c * ci.x() - s * ci.y(), s * ci.x() + c * ci.y());
+        box.lo = box.lo.cwiseMax(Vec2(centre.array() - reach_max_[i]));
+        box.hi = box.hi.cwiseMin(Vec2(centre.array() + reach_max_[i]));
+    }
+    return box;
+}
+
+Box2 Mechanism::reachable_box() const {
+    // Over all phi, A_i - R(phi) c_i sweeps the circle of radius |c_i| about A_i.
+    Box2 box{Vec2(-1e300, -1e300), Vec2(1e300, 1e300)};
+    for (int i = 0; i < 3; ++i) {
+        const double r = reach_max_[i] + geometry_.platform_points[i].norm();
+        box.lo = box.lo.cwiseMax(Vec2(geometry_.base_points[i].array() - r));
+        box.hi = box.hi.cwiseMin(Vec2(geometry_.base_points[i].array() + r));
+    }
+    return box;
+}
+
+}  // namespace vam

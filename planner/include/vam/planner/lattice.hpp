@@ -1,0 +1,51 @@
+#pragma once
+// A resolution-complete lattice planner over (x, y, phi, mode): the optimality and
+// feasibility baseline of the sampling-based planners (SPEC section 5 cost).
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "vam/planner/path.hpp"
+#include "vam/planner/settings.hpp"
+
+namespace vam::planner {
+
+struct LatticeOptions {
+    double xy_resolution = 0.05;       ///< lattice spacing in x and y
+    double phi_resolution_deg = 1.0;   ///< spacing in phi; 360 / it must be an integer
+    /// Start and goal are joined to every lattice node within this many cells along
+    /// each axis of their cell (1: the 8 corners of the cell; 2: 64 nodes).
+    int connect_radius = 2;
+    std::optional<ActuatingMode> start_mode;  ///< empty: any mode valid at the start
+    std::optional<ActuatingMode> goal_mode;   ///< empty: any mode valid at the goal
+    std::size_t max_expansions = 5'000'000;   ///< search budget (vertices examined)
+
+    void validate() const;  ///< throws vam::Error naming the field
+};
+
+struct LatticeResult {
+    bool solved = false;
+    ModePath path;       ///< start first, goal last; empty when not solved
+    double cost = 0.0;   ///< path.cost(rho, settings.switch_cost) when solved
+    std::string reason;  ///< why not solved
+    std::size_t expanded = 0;       ///< vertices examined by A*
+    std::size_t motion_checks = 0;  ///< motions checked (each for all candidate modes at once)
+};
+
+/// A* (Boost.Graph, astar_search_no_init on an implicit graph) over the lattice nodes
+/// x = lo.x + i h, y = lo.y + j h, phi = k h_phi of the reachable box, each in every
+/// mode valid there under the planning thresholds. Edges: motions to the 26
+/// neighbours in (x, y, phi) in the same mode (checked at settings.check_step, as
+/// ModeMotionValidator does), switches to the other modes valid at the node (cost
+/// switch_cost), the start and goal joined to nearby nodes (connect_radius) by checked
+/// motions, and start joined to goal directly when that motion is valid. Heuristic:
+/// metric distance to the goal (+ switch_cost when the goal mode is fixed and
+/// differs), consistent, so the result is optimal on the lattice. Nodes and motions
+/// are evaluated lazily when A* reaches them and cached (one motion check serves all
+/// eight modes). Collinear lattice steps in one mode are merged into one motion.
+/// Throws vam::Error for invalid settings, options or a non-finite pose.
+LatticeResult plan_lattice(const PlanningSettings& settings, const Pose& start, const Pose& goal,
+                           const LatticeOptions& options = {});
+
+}  // namespace vam::planner

@@ -1,0 +1,111 @@
+#pragma once
+// One call from a query to a checked path: validate the start and goal, plan with the
+// project's planners or OMPL's, simplify, re-check against the exact thresholds
+// (SPEC section 5) and report. A path that fails the re-check is never returned.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vam/kinematics/indices.hpp"
+#include "vam/planner/path.hpp"
+#include "vam/planner/settings.hpp"
+#include "vam/planner/verify.hpp"
+
+namespace vam::planner {
+
+/// Planner names plan() accepts, the default ("vamrm") first.
+const std::vector<std::string>& planner_names();
+/// One line on what the named planner is; throws vam::Error for an unknown name.
+std::string planner_description(const std::string& name);
+
+struct PlanRequest {
+    Pose start;  ///< phi in radians
+    Pose goal;
+    /// Mode at the start / goal; empty: any mode valid there (the planner chooses).
+    std::optional<ActuatingMode> start_mode, goal_mode;
+    std::string planner = "vamrm";     ///< one of planner_names()
+    std::string objective = "length";  ///< one of objective_names()
+    /// Wall-clock budget in seconds; used only when iterations is 0.
+    double time_limit_s = 1.0;
+    /// When positive, the budget is this many planner iterations (for vamrm: roadmap
+    /// samples) and no clock is consulted, so the result depends on the seed alone.
+    std::size_t iterations = 0;
+    std::uint32_t seed = 1;  ///< OMPL's generator, seeded before anything draws; >= 1
+    /// Mechanism, index, exact thresholds, planning margins, switch cost, check step.
+    PlanningSettings settings;
+    bool simplify = true;  ///< shortcut the planner's path and move its switches
+
+    /// Throws vam::Error naming the field ("start.x", "planner", "time_limit_s", ...).
+    /// Checks values only; whether start and goal are valid poses is plan()'s job.
+    void validate() const;
+    /// validate() without the planner name (plan_along() schedules, it does not plan).
+    void validate_values() const;
+};
+
+enum class PlanStatus { Solved, NoPath };
+std::string to_string(PlanStatus status);  ///< "solved" / "no_path"
+
+struct PlanResult {
+    PlanStatus status = PlanStatus::NoPath;
+    ModePath path;  ///< empty unless solved; start first, goal last
+    double cost = 0.0;    ///< SPEC cost: length + switch_cost x switches
+    double length = 0.0;  ///< SPEC metric
+    int switches = 0;
+    int clutch_changes = 0;
+    double time_to_first_s = -1.0;  ///< negative when no solution was found
+    double planning_time_s = 0.0;   ///< the planner's run, without the re-check
+    std::string planner;
+    std::uint32_t seed = 1;
+    double switch_cost = 1.0;
+    /// Extremes over the re-check's samples, under the exact thresholds.
+    double min_inv_kappa = 0.0;
+    PathLocation min_inv_kappa_at;
+    double max_psi_deg = 0.0;
+    PathLocation max_psi_at;
+    /// True when the returned path is the simplified one; false when simplification
+    /// was off or its result failed the re-check and the planner's own path was kept.
+    bool simplified = false;
+    std::string reason;  ///< why there is no path; empty when solved
+};
+
+/// Plans `request`. Throws vam::Error(InvalidInput) for a bad request and for a start
+/// or goal that is unreachable, valid in no mode (the message lists, mode by mode, the
+/// kappa_F^-1 and psi values against the thresholds), valid only inside the planning
+/// margins, or not valid in the requested mode. Returns NoPath when the budget ran out.
+/// If the simplified path fails the exact re-check the planner's own path is returned
+/// when it passes; when neither passes, throws vam::Error(Internal) with the re-check's
+/// reason: no unchecked path ever leaves this function.
+/// Not thread-safe: it seeds OMPL's process-wide generator (that is what makes a
+/// seed reproduce a run), so run one plan() at a time per process.
+PlanResult plan(const PlanRequest& request);
+
+/// Schedules actuating modes along a given pose path instead of planning one
+/// (`vam plan --along`): the poses' modes with the fewest switches (then fewest clutch
+/// changes), switching at the given poses or between them (motions are split every
+/// 0.05 in the metric). Uses the request's settings, switch cost and start / goal
+/// modes; the poses' start and goal replace the request's. Throws
+/// vam::Error(InvalidInput) naming the pose ("pose 3 ...") when a pose is unreachable
+/// or valid in no mode; NoPath (with the reason) when some motion no mode serves.
+/// The result is re-checked like plan()'s, and never simplified.
+PlanResult plan_along(const PlanRequest& request, const std::vector<Pose>& poses);
+
+/// The built-in demonstration query (`vam plan` without --start and --goal), default
+/// settings otherwise: start (4.2, 0.25, 10 deg), valid only in modes {4, 7}, low in
+/// the workspace near the base line A1A2; goal (7.65, 3.6, 10 deg), valid only in
+/// {3, 6}, at the right beside A2A3. No single mode is valid at both ends, so every
+/// path switches at least once; the VAM joins them across the middle of the workspace.
+PlanRequest demonstration_request();
+
+/// Why `pose` cannot be a start or goal in `mode` (or in any mode when empty), in the
+/// words of plan()'s errors (whose field is `what`, e.g. "goal"): "the pose (x, y,
+/// phi deg) is reachable but valid in no actuating mode: mode 1: kappa_F^-1 = ... <=
+/// 0.15 (short by ...), psi = ... deg >= 75 deg (over by ... deg); mode 2: ...".
+/// Empty when it can. Throws vam::Error for non-finite values or invalid settings.
+std::string describe_endpoint_problem(const std::string& what, const Pose& pose,
+                                      const std::optional<ActuatingMode>& mode,
+                                      const PlanningSettings& settings);
+
+}  // namespace vam::planner

@@ -1,0 +1,34 @@
+#pragma once
+// Post-processing of a planned path (SPEC section 5 cost): shortcuts and switch moves.
+
+#include "vam/planner/path.hpp"
+#include "vam/planner/settings.hpp"
+
+namespace vam::planner {
+
+struct SimplifyOptions {
+    int random_shortcuts = 100;  ///< OMPL-style shortcut attempts between random points
+    int switch_samples = 16;     ///< candidate positions per adjoining motion when moving a switch
+    int rounds = 3;              ///< passes of the whole pipeline (stops early without gain)
+    unsigned seed = 1;           ///< for the random shortcuts; the result is deterministic
+
+    void validate() const;  ///< throws vam::Error naming the field
+};
+
+/// Lowers the cost (length + switch_cost x switches) of a path, keeping its first and
+/// last waypoint (pose and mode):
+///  - drops zero-length motions and collapses consecutive switches at one pose;
+///  - greedy shortcuts: from each waypoint, the farthest later waypoint reachable by
+///    one motion in the current mode (then a switch there if the modes differ) that
+///    lowers the cost; within a same-mode run this is the classic shortcut, across a
+///    switch it removes the switch when one mode serves both sides;
+///  - random shortcuts between points inside two motions, as OMPL's PathSimplifier;
+///  - moves each switch along its two adjoining motions (both modes valid at the new
+///    switch pose, both new motions valid) where that shortens the path.
+/// Every motion it creates is checked as ModeMotionValidator checks (planning
+/// thresholds, settings.check_step, singularity signs); motions it keeps are the
+/// input's. Never returns a path of higher cost than its input (it returns the input
+/// when nothing improves). Throws vam::Error for an empty path or invalid settings.
+ModePath simplify_path(const PlanningSettings& settings, const ModePath& path, const SimplifyOptions& options = {});
+
+}  // namespace vam::planner

@@ -1,0 +1,132 @@
+// Validation of plan requests and of their start and goal poses.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "planner_internal.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/kinematics/inverse_kinematics.hpp"
+#include "vam/planner/objective.hpp"
+#include "vam/planner/planner.hpp"
+
+namespace vam::planner {
+namespace {
+
+std::string number(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", value);
+    return buffer;
+}
+
+std::string pose_text(const Pose& p) {
+    return "(" + number(p.x) + ", " + number(p.y) + ", " + number(rad_to_deg(p.phi)) + " deg)";
+}
+
+/// "mode 2: kappa_F^-1 = 0.1234 <= 0.15 (short by 0.0266), psi = 80.1 deg >= 75 deg
+/// (over by 5.1 deg)", or "mode 2: valid" when both hold.
+std::string describe_mode(const ModeEvaluator& evaluator, const Pose& pose, ActuatingMode mode) {
+    const ModeIndices m = evaluator.evaluate(pose, mode);
+    const Thresholds& t = evaluator.thresholds();
+    std::string out = "mode " + std::to_string(mode.number()) + ": ";
+    std::vector<std::string> fails;
+    if (!(m.inv_kappa > t.min_inv_kappa)) {
+        fails.push_back("kappa_F^-1 = " + number(m.inv_kappa) + " <= " + number(t.min_inv_kappa) + " (short by " +
+                        number(t.min_inv_kappa - m.inv_kappa) + ")");
+    }
+    const double psi = m.psi_deg();
+    if (!(psi < t.max_psi_deg)) {
+        fails.push_back("psi = " + number(psi) + " deg >= " + number(t.max_psi_deg) + " deg (over by " +
+                        number(psi - t.max_psi_deg) + " deg)");
+    }
+    if (fails.empty()) return out + "valid";
+    for (std::size_t i = 0; i < fails.size(); ++i) out += (i ? ", " : "") + fails[i];
+    return out;
+}
+
+std::string describe_modes(const ModeEvaluator& evaluator, const Pose& pose, ModeSet only) {
+    std::string out;
+    for (const ActuatingMode& m : all_actuating_modes()) {
+        if (!only.contains(m)) continue;
+        out += (out.empty() ? "" : "; ") + describe_mode(evaluator, pose, m);
+    }
+    return out;
+}
+
+}  // namespace
+
+std::string describe_endpoint_problem(const std::string& what, const Pose& pose,
+                                      const std::optional<ActuatingMode>& mode, const PlanningSettings& settings) {
+    settings.validate();
+    require_finite(what + ".x", pose.x);
+    require_finite(what + ".y", pose.y);
+    require_finite(what + ".phi", pose.phi);
+    const std::string at = "the pose " + pose_text(pose);
+    const Reachability reach = reachability(settings.mechanism, pose);
+    if (!reach.reachable) return at + " is not reachable: " + reach.describe();
+
+    const ModeEvaluator exact(settings.mechanism, settings.index, settings.thresholds);
+    const ModeEvaluator planning(settings.mechanism, settings.index, settings.planning_thresholds());
+    const ModeSet valid = exact.valid_modes(pose);
+    const ModeSet usable = planning.valid_modes(pose);
+    if (valid.empty()) {
+        return at + " is reachable but valid in no actuating mode: " + describe_modes(exact, pose, ModeSet::all());
+    }
+    if (usable.empty()) {
+        return at + " is valid in modes " + valid.str() +
+               " only inside the planning margins (kappa_F^-1 margin " + number(settings.inv_kappa_margin) +
+               ", psi margin " + number(settings.psi_margin_deg) + " deg): " +
+               describe_modes(planning, pose, valid);
+    }
+    if (mode && !usable.contains(*mode)) {
+        const ModeSet one = ModeSet(static_cast<std::uint8_t>(1u << (mode->number() - 1)));
+        const std::string why = valid.contains(*mode) ? "only inside the planning margins: " : "";
+        return at + " is not valid in actuating mode " + std::to_string(mode->number()) + " (" + why +
+               describe_modes(valid.contains(*mode) ? planning : exact, pose, one) + "); it is valid in modes " +
+               usable.str();
+    }
+    return {};
+}
+
+namespace detail {
+
+ModeSet endpoint_modes(const std::string& what, const Pose& pose, const std::optional<ActuatingMode>& mode,
+                       const PlanningSettings& settings) {
+    const std::string problem = describe_endpoint_problem(what, pose, mode, settings);
+    if (!problem.empty()) throw_invalid(what, problem);
+    if (mode) return ModeSet(static_cast<std::uint8_t>(1u << (mode->number() - 1)));
+    return ModeEvaluator(settings.mechanism, settings.index, settings.planning_thresholds()).valid_modes(pose);
+}
+
+}  // namespace detail
+
+void PlanRequest::validate() const {
+    validate_values();
+    const auto& names = planner_names();
+    if (std::find(names.begin(), names.end(), planner) == names.end()) {
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+        throw_invalid("planner", "unknown planner \"" + planner + "\"; known: " + list);
+    }
+}
+
+void PlanRequest::validate_values() const {
+    require_finite("start.x", start.x);
+    require_finite("start.y", start.y);
+    require_finite("start.phi", start.phi);
+    require_finite("goal.x", goal.x);
+    require_finite("goal.y", goal.y);
+    require_finite("goal.phi", goal.phi);
+    const auto& objectives = objective_names();
+    if (std::find(objectives.begin(), objectives.end(), objective) == objectives.end()) {
+        throw_invalid("objective", "unknown objective \"" + objective + "\"; known: length, clearance");
+    }
+    // Checked even when iterations bound the work: a negative limit is a mistake.
+    require_finite("time_limit_s", time_limit_s);
+    if (!(time_limit_s > 0.0)) throw_invalid("time_limit_s", "must be positive, got " + number(time_limit_s));
+    if (seed == 0) throw_invalid("seed", "must be at least 1 (OMPL's generator cannot be seeded with 0)");
+    settings.validate();
+}
+
+}  // namespace vam::planner

@@ -1,0 +1,66 @@
+#pragma once
+// Pieces of plan() shared by its source files. Internal.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <ompl/base/Goal.h>
+#include <ompl/base/Planner.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include "vam/kinematics/indices.hpp"
+#include "vam/planner/path.hpp"
+#include "vam/planner/settings.hpp"
+
+namespace vam::planner {
+struct PlanRequest;
+}
+
+namespace vam::planner::detail {
+
+/// What a planner run hands back to plan(), before simplification and re-check.
+struct PlannerRun {
+    ModePath path;
+    bool solved = false;
+    double time_to_first_s = -1.0;
+    double planning_time_s = 0.0;
+    std::string reason;  ///< why not solved
+};
+
+/// The lattice baseline on the request (planner "lattice").
+PlannerRun run_lattice(const PlanRequest& request, ModeSet start_modes, ModeSet goal_modes);
+
+/// Mode scheduling along a given pose path (plan_along).
+PlannerRun run_schedule(const PlanRequest& request, const std::vector<Pose>& poses);
+
+/// Shortcutting and switch moving under the request's planning settings.
+ModePath simplify_for_plan(const ModePath& path, const PlanningSettings& settings, unsigned seed);
+
+/// The modes a start or goal may take: `mode` when given, else every mode valid there
+/// under the planning thresholds. Throws vam::Error(InvalidInput) with
+/// describe_endpoint_problem()'s message when there is none.
+ModeSet endpoint_modes(const std::string& what, const Pose& pose, const std::optional<ActuatingMode>& mode,
+                       const PlanningSettings& settings);
+
+/// An OMPL planner by name (planner_names(), except "lattice"); null for other names.
+ompl::base::PlannerPtr make_ompl_planner(const std::string& name, const ompl::base::SpaceInformationPtr& si);
+
+/// The goal pose in any of `modes`: a GoalStates whose distance counts only goal
+/// states of the same mode, so that arriving at the goal pose in another mode does not
+/// satisfy it (OMPL's GoalStates ignores the mode, which has no length).
+ompl::base::GoalPtr make_mode_goal(const ompl::base::SpaceInformationPtr& si, const Pose& pose, ModeSet modes);
+
+/// Lets OMPL's own planners switch: with probability `rate` the space's sampler
+/// returns an earlier valid sample's pose in another mode valid there. Tree and roadmap
+/// planners then find the earlier sample at distance 0 (the mode has no length) and
+/// connect the two by a switch, which they could otherwise never produce (a switch
+/// needs bit-identical poses).
+void use_switch_proposing_sampler(const ompl::base::SpaceInformationPtr& si, const ModeEvaluator& evaluator,
+                                  double rate);
+
+/// States to waypoints; consecutive duplicates (same pose and mode) are dropped.
+ModePath to_mode_path(const ompl::geometric::PathGeometric& path);
+
+}  // namespace vam::planner::detail

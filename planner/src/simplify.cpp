@@ -1,0 +1,176 @@
+#include "vam/planner/simplify.hpp"
+
+#include <random>
+
+#include "motion_check.hpp"
+#include "vam/kinematics/error.hpp"
+
+namespace vam::planner {
+namespace {
+
+class Simplifier {
+public:
+    Simplifier(const PlanningSettings& s)
+        : ev_(s.mechanism, s.index, s.planning_thresholds()), rho_(s.mechanism.characteristic_length()),
+          step_(s.check_step), switch_cost_(s.switch_cost) {}
+
+    double cost(const std::vector<Waypoint>& w, std::size_t from, std::size_t to) const {
+        double c = 0.0;
+        for (std::size_t i = from; i < to; ++i)
+            c += w[i].mode == w[i + 1].mode ? pose_distance(w[i].pose, w[i + 1].pose, rho_) : switch_cost_;
+        return c;
+    }
+    bool motion_ok(const Pose& a, const Pose& b, ActuatingMode m) const {
+        return detail::motion_valid(ev_, a, b, m, rho_, step_);
+    }
+    bool valid(const Pose& p, ActuatingMode m) const { return ev_.is_valid(p, m); }
+
+    // Zero-length motions and runs of switches at one pose (m1 -> m2 -> m3 is m1 -> m3).
+    static void tidy(std::vector<Waypoint>& w) {
+        std::vector<Waypoint> out;
+        for (const Waypoint& p : w) {
+            if (!out.empty() && detail::same_pose(out.back().pose, p.pose)) {
+                if (out.back().mode == p.mode) continue;
+                if (out.size() >= 2 && detail::same_pose(out[out.size() - 2].pose, p.pose) &&
+                    out[out.size() - 2].mode != out.back().mode) {
+                    out.pop_back();  // the middle of two switches at one pose
+                    if (out.back().mode == p.mode) continue;
+                }
+            }
+            out.push_back(p);
+        }
+        w.swap(out);
+    }
+
+    // Replaces w[i..j] by a motion in w[i]'s mode to w[j]'s pose, then a switch to w[j]'s
+    // mode if needed; true when that is valid and cheaper.
+    bool try_connect(std::vector<Waypoint>& w, std::size_t i, std::size_t j) const {
+        const ActuatingMode m = w[i].mode;
+        const bool needs_switch = w[j].mode != m;
+        const double new_cost = pose_distance(w[i].pose, w[j].pose, rho_) + (needs_switch ? switch_cost_ : 0.0);
+        if (!(new_cost < cost(w, i, j) - 1e-12)) return false;
+        if (needs_switch && !valid(w[j].pose, m)) return false;
+        if (!motion_ok(w[i].pose, w[j].pose, m)) return false;
+        std::vector<Waypoint> mid;
+        if (needs_switch) mid.push_back(Waypoint{w[j].pose, m});
+        w.erase(w.begin() + static_cast<long>(i) + 1, w.begin() + static_cast<long>(j));
+        w.insert(w.begin() + static_cast<long>(i) + 1, mid.begin(), mid.end());
+        return true;
+    }
+
+    bool greedy_shortcuts(std::vector<Waypoint>& w) const {
+        bool changed = false;
+        for (std::size_t i = 0; i + 2 < w.size(); ++i)
+            for (std::size_t j = w.size() - 1; j > i + 1; --j)
+                if (try_connect(w, i, j)) {
+                    changed = true;
+                    break;
+                }
+        return changed;
+    }
+
+    // OMPL PathSimplifier::shortcutPath: join points inside two different motions.
+    bool random_shortcuts(std::vector<Waypoint>& w, int attempts, std::mt19937& rng) const {
+        bool changed = false;
+        for (int n = 0; n < attempts; ++n) {
+            std::vector<std::size_t> motions;  // index of each motion's first waypoint
+            for (std::size_t i = 0; i + 1 < w.size(); ++i)
+                if (w[i].mode == w[i + 1].mode) motions.push_back(i);
+            if (motions.size() < 2) return changed;
+            std::uniform_int_distribution<std::size_t> pick(0, motions.size() - 1);
+            std::size_t a = motions[pick(rng)], b = motions[pick(rng)];
+            if (a == b) continue;
+            if (a > b) std::swap(a, b);
+            std::uniform_real_distribution<double> u(0.0, 1.0);
+            const Pose p = interpolate(w[a].pose, w[a + 1].pose, u(rng));
+            const Pose q = interpolate(w[b].pose, w[b + 1].pose, u(rng));
+            const ActuatingMode ma = w[a].mode, mb = w[b].mode;
+            const bool sw = ma != mb;
+            const double old_cost = pose_distance(p, w[a + 1].pose, rho_) + cost(w, a + 1, b) +
+                                    pose_distance(w[b].pose, q, rho_);
+            const double new_cost = pose_distance(p, q, rho_) + (sw ? switch_cost_ : 0.0);
+            if (!(new_cost < old_cost - 1e-12)) continue;
+            if (!motion_ok(w[a].pose, p, ma) || !motion_ok(p, q, ma) || (sw && !valid(q, mb)) ||
+                !motion_ok(q, w[b + 1].pose, mb))
+                continue;
+            std::vector<Waypoint> mid{Waypoint{p, ma}, Waypoint{q, ma}};
+            if (sw) mid.push_back(Waypoint{q, mb});
+            w.erase(w.begin() + static_cast<long>(a) + 1, w.begin() + static_cast<long>(b) + 1);
+            w.insert(w.begin() + static_cast<long>(a) + 1, mid.begin(), mid.end());
+            changed = true;
+        }
+        return changed;
+    }
+
+    // A switch w[s] -> w[s+1] between motions P -> S (mode a) and S -> N (mode b): try
+    // switch poses Q on P -> S and on S -> N; take the cheapest valid one.
+    bool move_switches(std::vector<Waypoint>& w, int samples) const {
+        bool changed = false;
+        for (std::size_t s = 1; s + 2 < w.size(); ++s) {
+            if (w[s].mode == w[s + 1].mode || w[s - 1].mode != w[s].mode || w[s + 1].mode != w[s + 2].mode) continue;
+            const Pose P = w[s - 1].pose, S = w[s].pose, N = w[s + 2].pose;
+            const ActuatingMode a = w[s].mode, b = w[s + 1].mode;
+            const double base = pose_distance(P, S, rho_) + pose_distance(S, N, rho_);
+            double best = base - 1e-12;
+            Pose best_q = S;
+            for (int side = 0; side < 2; ++side)
+                for (int k = 1; k < samples; ++k) {
+                    const double t = static_cast<double>(k) / samples;
+                    const Pose q = side == 0 ? interpolate(P, S, t) : interpolate(S, N, t);
+                    const double c = pose_distance(P, q, rho_) + pose_distance(q, N, rho_);
+                    if (!(c < best)) continue;
+                    if (!valid(q, a) || !valid(q, b) || !motion_ok(P, q, a) || !motion_ok(q, N, b)) continue;
+                    best = c;
+                    best_q = q;
+                }
+            if (best < base - 1e-12) {
+                w[s].pose = best_q;
+                w[s + 1].pose = best_q;
+                changed = true;
+            }
+        }
+        return changed;
+    }
+
+private:
+    ModeEvaluator ev_;
+    double rho_, step_, switch_cost_;
+};
+
+}  // namespace
+
+void SimplifyOptions::validate() const {
+    if (random_shortcuts < 0) throw_invalid("simplify.random_shortcuts", "must not be negative");
+    if (switch_samples < 2) throw_invalid("simplify.switch_samples", "must be at least 2");
+    if (rounds < 0) throw_invalid("simplify.rounds", "must not be negative");
+}
+
+ModePath simplify_path(const PlanningSettings& settings, const ModePath& path, const SimplifyOptions& options) {
+    settings.validate();
+    options.validate();
+    if (path.waypoints.empty()) throw_invalid("path.waypoints", "is empty");
+    for (std::size_t i = 0; i < path.waypoints.size(); ++i) {
+        const Pose& p = path.waypoints[i].pose;
+        const std::string f = "path.waypoints[" + std::to_string(i) + "]";
+        require_finite(f + ".x", p.x);
+        require_finite(f + ".y", p.y);
+        require_finite(f + ".phi", p.phi);
+    }
+    const Simplifier simplifier(settings);
+    std::vector<Waypoint> w = path.waypoints;
+    Simplifier::tidy(w);
+    std::mt19937 rng(options.seed);
+    for (int r = 0; r < options.rounds; ++r) {
+        bool changed = simplifier.greedy_shortcuts(w);
+        changed |= simplifier.random_shortcuts(w, options.random_shortcuts, rng);
+        changed |= simplifier.move_switches(w, options.switch_samples);
+        Simplifier::tidy(w);
+        if (!changed) break;
+    }
+    const double rho = settings.mechanism.characteristic_length();
+    ModePath out{w};
+    if (!(out.cost(rho, settings.switch_cost) <= path.cost(rho, settings.switch_cost))) return path;
+    return out;
+}
+
+}  // namespace vam::planner

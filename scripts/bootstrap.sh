@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# One entry point for a fresh Debian 12 machine (as root, or with sudo):
+#   scripts/bootstrap.sh demo   install what is missing, build, plan the demonstration query
+#   scripts/bootstrap.sh test   install what is missing (with test tools), build, run every test
+# Environment: BUILD_DIR (default build), JOBS (default: number of cores).
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$here"
+what="${1:-demo}"
+build_dir="${BUILD_DIR:-build}"
+jobs="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
+
+stage_start=$SECONDS
+stage() {
+  local now=$SECONDS
+  echo "==> [$((now - stage_start)) s] $*" >&2
+  stage_start=$now
+}
+
+case "$what" in
+  demo) scripts/install-deps.sh ;;
+  test) scripts/install-deps.sh --tests ;;
+  *) echo "usage: $0 demo|test" >&2; exit 2 ;;
+esac
+stage "dependencies ready"
+
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build_dir" -j "$jobs"
+stage "built in $build_dir"
+
+case "$what" in
+  demo)
+    mkdir -p "$build_dir/demo"
+    (cd "$build_dir/demo" && "../examples/vam" plan)
+    echo "wrote $build_dir/demo/plan.json and $build_dir/demo/plan.svg" >&2
+    stage "demo planned"
+    ;;
+  test)
+    ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
+    stage "tests passed"
+    if [[ -x scripts/extra-checks.sh ]]; then
+      scripts/extra-checks.sh "$build_dir"
+      stage "extra checks passed"
+    fi
+    ;;
+esac

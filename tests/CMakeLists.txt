@@ -1,0 +1,44 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One test executable per module folder; every *.cpp in it is a test source.
+function(vam_add_test_module name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/catch_main.cpp ${sources})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    VAM_CLI="$<TARGET_FILE:vam>" VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    VAM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  vam_target_options(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600)
+endfunction()
+
+find_package(nlohmann_json 3 REQUIRED)
+vam_add_test_module(test_kinematics kinematics vam::kinematics nlohmann_json::nlohmann_json)
+if(TARGET vam::planner)
+  vam_add_test_module(test_planner planner vam::planner nlohmann_json::nlohmann_json)
+endif()
+vam_add_test_module(test_cli cli vam::kinematics nlohmann_json::nlohmann_json)
+if(TARGET test_cli)
+  add_dependencies(test_cli vam)
+endif()
+
+# find_package(vam) from an install tree, by a separate consumer project.
+add_test(NAME consumer_find_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer-test -P ${PROJECT_SOURCE_DIR}/cmake/ConsumerTest.cmake)
+set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 900)
+
+# The numbered API examples run as tests.
+file(GLOB vam_api_example_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/[0-9][0-9]_*.cpp)
+foreach(src IN LISTS vam_api_example_sources)
+  get_filename_component(name ${src} NAME_WE)
+  if(TARGET example_${name})
+    add_test(NAME example:${name} COMMAND example_${name})
+    set_tests_properties(example:${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  endif()
+endforeach()

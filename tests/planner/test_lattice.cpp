@@ -1,0 +1,89 @@
+// The lattice planner: finds a path needing a switch where no mode serves both ends,
+// the path verifies, and fixed modes are honoured.
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+#include "switch_query.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/planner/lattice.hpp"
+#include "vam/planner/verify.hpp"
+
+using namespace vam;
+using namespace vam::planner;
+
+namespace {
+
+LatticeOptions coarse() {
+    LatticeOptions o;
+    o.xy_resolution = 0.1;
+    o.phi_resolution_deg = 2.0;
+    return o;
+}
+
+}  // namespace
+
+TEST_CASE("the lattice planner solves queries that need a switch, and its paths verify") {
+    const PlanningSettings settings;
+    const ModeEvaluator exact(settings.mechanism, settings.index, settings.thresholds);
+    const ModeEvaluator planning(settings.mechanism, settings.index, settings.planning_thresholds());
+    const double rho = settings.mechanism.characteristic_length();
+    for (unsigned seed : {1u, 2u, 3u}) {
+        const auto [start, goal] = test::find_switch_query(settings, seed, 0.4);
+        REQUIRE((planning.valid_modes(start) & planning.valid_modes(goal)).empty());
+        const auto t0 = std::chrono::steady_clock::now();
+        const LatticeResult r = plan_lattice(settings, start, goal, coarse());
+        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        INFO("seed " << seed << ": " << r.reason << ", expanded " << r.expanded << ", " << secs << " s");
+        if (!r.solved) {
+            // Possible in principle (the two regions need not be connected); it must say why.
+            REQUIRE(!r.reason.empty());
+            continue;
+        }
+        REQUIRE(r.path.switches() >= 1);
+        REQUIRE(r.cost == Approx(r.path.cost(rho, settings.switch_cost)));
+        REQUIRE(r.cost >= pose_distance(start, goal, rho) + settings.switch_cost - 1e-9);
+        const PathCheck check = verify_path(exact, r.path, 0.0, start, goal);
+        INFO(check.reason);
+        REQUIRE(check.ok);
+        REQUIRE(r.path.waypoints.front().pose.x == start.x);
+        REQUIRE(r.path.waypoints.back().pose.phi == goal.phi);
+        for (std::size_t i = 1; i < r.path.waypoints.size(); ++i)
+            if (r.path.waypoints[i].mode != r.path.waypoints[i - 1].mode)
+                REQUIRE(std::memcmp(&r.path.waypoints[i].pose, &r.path.waypoints[i - 1].pose, sizeof(Pose)) == 0);
+    }
+}
+
+TEST_CASE("the lattice planner honours fixed start and goal modes") {
+    const PlanningSettings settings;
+    const ModeEvaluator planning(settings.mechanism, settings.index, settings.planning_thresholds());
+    const auto [start, goal] = test::find_switch_query(settings, 4, 0.3);
+    LatticeOptions o = coarse();
+    for (ActuatingMode m : all_actuating_modes())
+        if (!planning.is_valid(start, m)) {
+            o.start_mode = m;
+            const LatticeResult r = plan_lattice(settings, start, goal, o);
+            REQUIRE_FALSE(r.solved);
+            REQUIRE(r.reason.find("start") != std::string::npos);
+            break;
+        }
+    o.start_mode.reset();
+    for (ActuatingMode m : all_actuating_modes())
+        if (planning.is_valid(goal, m)) o.goal_mode = m;
+    const LatticeResult r = plan_lattice(settings, start, goal, o);
+    if (r.solved) REQUIRE(r.path.waypoints.back().mode == *o.goal_mode);
+}
+
+TEST_CASE("the lattice planner validates its options") {
+    const PlanningSettings settings;
+    LatticeOptions o;
+    o.phi_resolution_deg = 7.0;  // 360 / 7 is not an integer
+    REQUIRE_THROWS_AS(plan_lattice(settings, Pose{5, 3, 0}, Pose{5, 3, 0}, o), vam::Error);
+    o = LatticeOptions{};
+    o.xy_resolution = 0.0;
+    REQUIRE_THROWS_AS(plan_lattice(settings, Pose{5, 3, 0}, Pose{5, 3, 0}, o), vam::Error);
+    REQUIRE_THROWS_AS(plan_lattice(settings, Pose{NAN, 3, 0}, Pose{5, 3, 0}), vam::Error);
+}
