@@ -37,7 +37,7 @@ case "$what" in
     stage "demo planned"
     ;;
   test)
-    ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
+    VAM_REQUIRE_BROWSER=1 ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
     stage "tests passed"
     if [[ -x scripts/extra-checks.sh ]]; then
       scripts/extra-checks.sh "$build_dir"

@@ -11,7 +11,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev
 )
 if [[ "${1:-}" == "--tests" ]]; then
-  packages+=(catch2 libbenchmark-dev ompl-demos python3 sqlite3)
+  packages+=(catch2 libbenchmark-dev ompl-demos python3 sqlite3 chromium clang libclang-rt-14-dev)
 fi
 
 missing=()

@@ -2,6 +2,7 @@
 // (SPEC sections 5 and 6), written as plan.json and optionally plan.svg.
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include "commands.hpp"
 #include "plan_along.hpp"
 #include "plan_output.hpp"
+#include "plan_trajectory_output.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/objective.hpp"
 #include "vam/planner/planner.hpp"
@@ -40,20 +42,23 @@ struct PlanArgs {
     int start_mode = 0, goal_mode = 0;  // 0: free
     std::string objective = "length";
     std::string along;
+    // Trajectory (timed motion in the actuated joints).
+    std::string trajectory, animate, payload;
+    planner::TrajectoryOptions timing;
 };
 
-/// "X,Y,PHI" with PHI in degrees; every field a finite number.
-Pose parse_pose(const std::string& flag, const std::string& text) {
+/// Three comma-separated finite numbers named `names` (for messages).
+std::array<double, 3> parse_triple(const std::string& flag, const std::string& text, const char* const names[3],
+                                   const char* expected) {
     std::vector<std::string> fields;
     std::stringstream ss(text);
     std::string field;
     while (std::getline(ss, field, ',')) fields.push_back(field);
     if (!text.empty() && text.back() == ',') fields.push_back("");
     if (fields.size() != 3) {
-        throw_invalid(flag, "expected X,Y,PHI (three comma-separated numbers, PHI in degrees), got \"" + text + "\"");
+        throw_invalid(flag, std::string("expected ") + expected + ", got \"" + text + "\"");
     }
-    static const char* names[3] = {"X", "Y", "PHI"};
-    double v[3];
+    std::array<double, 3> v{};
     for (int i = 0; i < 3; ++i) {
         const std::string& f = fields[static_cast<std::size_t>(i)];
         const char* begin = f.c_str();
@@ -68,7 +73,21 @@ Pose parse_pose(const std::string& flag, const std::string& text) {
             throw_invalid(flag, std::string(names[i]) + " \"" + f + "\" is not a finite number");
         }
     }
+    return v;
+}
+
+/// "X,Y,PHI" with PHI in degrees.
+Pose parse_pose(const std::string& flag, const std::string& text) {
+    static const char* const names[3] = {"X", "Y", "PHI"};
+    const auto v = parse_triple(flag, text, names, "X,Y,PHI (three comma-separated numbers, PHI in degrees)");
     return Pose{v[0], v[1], deg_to_rad(v[2])};
+}
+
+/// "FX,FY,MZ": a wrench on the platform at P.
+Eigen::Vector3d parse_payload(const std::string& text) {
+    static const char* const names[3] = {"FX", "FY", "MZ"};
+    const auto v = parse_triple("--payload", text, names, "FX,FY,MZ (three comma-separated numbers)");
+    return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
 std::optional<ActuatingMode> parse_mode(const std::string& flag, int number) {
@@ -107,6 +126,18 @@ planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
         throw_invalid("--objective", "must be length or clearance, got \"" + a.objective + "\"");
     }
     r.objective = a.objective;
+    try {
+        a.timing.validate();
+    } catch (const Error& e) {
+        static const std::pair<const char*, const char*> flags[] = {
+            {"max_velocity_deg_s", "--max-joint-velocity"}, {"max_acceleration_deg_s2", "--max-joint-acceleration"},
+            {"switch_duration_s", "--switch-duration"}, {"dt", "--dt"}};
+        for (const auto& [field, flag] : flags) {
+            if (e.field() == field) throw_invalid(flag, e.reason());
+        }
+        throw;
+    }
+    if (!a.payload.empty()) parse_payload(a.payload);
     r.start_mode = parse_mode("--start-mode", a.start_mode);
     r.goal_mode = parse_mode("--goal-mode", a.goal_mode);
     if (demo) {
@@ -121,17 +152,22 @@ planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
     return r;
 }
 
-void write_outputs(const std::string& json_path, const std::string& json, const std::string& svg_path,
-                   const std::string& svg) {
-    write_file_atomically(json_path, json);
-    if (svg_path.empty()) return;
+/// Writes every output or none: a failure removes what was already written, so
+/// status 1 leaves nothing behind. Empty paths are skipped.
+void write_outputs(const std::vector<std::pair<std::string, std::string>>& files) {
+    std::vector<std::string> written;
     try {
-        write_file_atomically(svg_path, svg);
+        for (const auto& [path, content] : files) {
+            if (path.empty()) continue;
+            write_file_atomically(path, content);
+            written.push_back(path);
+        }
     } catch (...) {
-        std::remove(json_path.c_str());  // status 1 leaves no output behind
+        for (const auto& path : written) std::remove(path.c_str());
         throw;
     }
 }
+
 
 int run_plan(const PlanArgs& a) {
     const bool has_start = !a.start.empty(), has_goal = !a.goal.empty();
@@ -150,7 +186,21 @@ int run_plan(const PlanArgs& a) {
     }
 
     const std::string svg_path = !a.svg.empty() ? a.svg : demo ? std::string("plan.svg") : std::string();
-    write_outputs(a.out, plan_json(result), svg_path, svg_path.empty() ? std::string() : plan_svg(result, request));
+    nlohmann::json document = plan_document(result);
+    std::string trajectory_text, animation_text;
+    if (result.status == planner::PlanStatus::Solved && (!a.trajectory.empty() || !a.animate.empty())) {
+        planner::TrajectoryOptions timing = a.timing;
+        if (!a.payload.empty()) timing.payload = parse_payload(a.payload);
+        const Mechanism& mechanism = request.settings.mechanism;
+        const planner::Trajectory trajectory = planner::time_parameterize(mechanism, result.path, timing);
+        document["trajectory"] = trajectory_summary(trajectory, timing);
+        if (!a.trajectory.empty()) trajectory_text = trajectory_csv(mechanism, trajectory, timing.payload.has_value());
+        if (!a.animate.empty()) animation_text = animation_html(mechanism, trajectory);
+    }
+    write_outputs({{a.out, document.dump(2) + "\n"},
+                   {svg_path, svg_path.empty() ? std::string() : plan_svg(result, request)},
+                   {trajectory_text.empty() ? std::string() : a.trajectory, trajectory_text},
+                   {animation_text.empty() ? std::string() : a.animate, animation_text}});
 
     if (result.status != planner::PlanStatus::Solved) {
         std::cout << "no path: " << result.reason << "; wrote " << a.out << "\n";
@@ -204,6 +254,22 @@ void add_plan_command(CLI::App& app, Job& job) {
     cmd->add_option("--along", a->along,
                     "Schedule actuating modes along a given pose path (CSV with header x,y,phi_deg) instead of "
                     "planning one");
+    cmd->add_option("--trajectory", a->trajectory,
+                    "Also time the path and write the joint trajectory as CSV "
+                    "(t,x,y,phi_deg,mode,q1..q3,alpha1..3,delta1..3; degrees)");
+    cmd->add_option("--animate", a->animate, "Also write a self-contained HTML page that plays the trajectory");
+    cmd->add_option("--dt", a->timing.dt, "Trajectory sample period, seconds")->capture_default_str();
+    cmd->add_option("--max-joint-velocity", a->timing.max_velocity_deg_s,
+                    "Velocity limit of every actuated joint, degrees per second")
+        ->capture_default_str();
+    cmd->add_option("--max-joint-acceleration", a->timing.max_acceleration_deg_s2,
+                    "Acceleration limit of every actuated joint, degrees per second squared")
+        ->capture_default_str();
+    cmd->add_option("--switch-duration", a->timing.switch_duration_s,
+                    "Time the mechanism stands still at each switch while the clutches change, seconds")
+        ->capture_default_str();
+    cmd->add_option("--payload", a->payload,
+                    "Wrench FX,FY,MZ on the platform at P: adds the static actuator torques tau = J^T w");
     cmd->callback([a, &job] { job = [a] { return run_plan(*a); }; });
 }
 

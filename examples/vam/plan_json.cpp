@@ -15,7 +15,9 @@ nlohmann::json location(double value, const planner::PathLocation& at) {
 
 }  // namespace
 
-std::string plan_json(const planner::PlanResult& result) {
+std::string plan_json(const planner::PlanResult& result) { return plan_document(result).dump(2) + "\n"; }
+
+nlohmann::json plan_document(const planner::PlanResult& result) {
     // nlohmann writes doubles with the shortest text that reads back to the same value.
     nlohmann::json j;
     j["status"] = planner::to_string(result.status);
@@ -39,9 +41,13 @@ std::string plan_json(const planner::PlanResult& result) {
         }
         j["waypoints"] = std::move(waypoints);
     } else {
+        // The SPEC's fields are present either way; a failed plan has no values for them.
+        j["cost"] = nullptr;
+        j["length"] = nullptr;
+        j["switches"] = nullptr;
         j["reason"] = result.reason;
     }
-    return j.dump(2) + "\n";
+    return j;
 }
 
 }  // namespace vam::cli

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "vam/planner/planner.hpp"
 
 namespace vam::cli {
@@ -11,6 +13,8 @@ namespace vam::cli {
 /// switch_cost, the extreme indices with where they occur, and the waypoints (start
 /// first, goal last, phi in degrees); no waypoints unless solved.
 std::string plan_json(const planner::PlanResult& result);
+/// The same document as JSON, for callers that add to it (e.g. the trajectory summary).
+nlohmann::json plan_document(const planner::PlanResult& result);
 
 /// The workspace validity map at the start's orientation (union over the modes), the
 /// path coloured by mode with a legend, the switches marked, and the mechanism drawn

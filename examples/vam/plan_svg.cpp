@@ -58,11 +58,29 @@ std::string mechanism_at(const SvgFrame& f, const Mechanism& mechanism, const Po
     return out + "</g>";
 }
 
-Box2 picture_box(const Mechanism& mechanism, double phi) {
+/// The reachable box at phi, grown to hold the base and every joint of the drawn postures.
+/// "(alpha1, delta2, alpha3)" -> "(α1, δ2, α3)", to keep the legend short.
+std::string greek(std::string text) {
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"alpha", "α"}, {"delta", "δ"}}) {
+        for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at)) text.replace(at, from.size(), to);
+    }
+    return text;
+}
+
+Box2 picture_box(const Mechanism& mechanism, double phi, const std::vector<planner::Waypoint>& drawn) {
     Box2 box = mechanism.reachable_box(phi);
-    for (const Vec2& a : mechanism.geometry().base_points) {
-        box.lo = box.lo.cwiseMin(a);
-        box.hi = box.hi.cwiseMax(a);
+    auto include = [&box](const Vec2& p) {
+        box.lo = box.lo.cwiseMin(p);
+        box.hi = box.hi.cwiseMax(p);
+    };
+    for (const Vec2& a : mechanism.geometry().base_points) include(a);
+    for (const planner::Waypoint& w : drawn) {
+        Posture q;
+        if (!inverse_kinematics(mechanism, w.pose, q)) continue;
+        for (std::size_t i = 0; i < 3; ++i) {
+            include(q.b[i]);
+            include(q.c[i]);
+        }
     }
     box.lo -= Vec2(0.5, 0.5);
     box.hi += Vec2(0.5, 0.5);
@@ -79,7 +97,12 @@ std::string plan_svg(const planner::PlanResult& result, const planner::PlanReque
     char title[160];
     std::snprintf(title, sizeof title, "vam plan (%s): %s; map at phi = %.4g deg", result.planner.c_str(),
                   planner::to_string(result.status).c_str(), rad_to_deg(phi));
-    const Box2 world = picture_box(mechanism, phi);
+    const auto& w = result.path.waypoints;
+    std::vector<planner::Waypoint> drawn;  // start, goal and every switch
+    for (std::size_t i = 0; i < w.size(); ++i) {
+        if (i == 0 || i + 1 == w.size() || w[i].mode != w[i + 1].mode) drawn.push_back(w[i]);
+    }
+    const Box2 world = picture_box(mechanism, phi, drawn);
     SvgMap map(world, title, 560.0);
 
     // Background: 0 unreachable, 1 reachable but valid in no mode, 2 valid in some mode.
@@ -102,7 +125,6 @@ std::string plan_svg(const planner::PlanResult& result, const planner::PlanReque
     const auto& base = mechanism.geometry().base_points;
     map.add_polyline({base[0], base[1], base[2], base[0]}, "#555555", 1.0);
 
-    const auto& w = result.path.waypoints;
     ModeSet used;
     for (std::size_t i = 0; i + 1 < w.size(); ++i) {
         if (w[i].mode != w[i + 1].mode) continue;
@@ -111,8 +133,7 @@ std::string plan_svg(const planner::PlanResult& result, const planner::PlanReque
         used.insert(w[i].mode);
     }
     for (const ActuatingMode& m : all_actuating_modes()) {
-        if (used.contains(m)) map.add_legend(mode_colour(m), "mode " + std::to_string(m.number()) + " " +
-                                                                   m.active_joints(), true);
+        if (used.contains(m)) map.add_legend(mode_colour(m), "mode " + std::to_string(m.number()) + " " + greek(m.active_joints()), true);
     }
 
     const Pose& start = w.empty() ? request.start : w.front().pose;
@@ -130,7 +151,7 @@ std::string plan_svg(const planner::PlanResult& result, const planner::PlanReque
                           " to " + std::to_string(w[i + 1].mode.number()),
                       5.0);
     }
-    if (switch_number > 0) map.add_legend("black", "switch (clutches change at rest)");
+    if (switch_number > 0) map.add_legend("black", "switch (at rest)");
     map.add_point(Vec2(start.x, start.y), "white", "start", 5.0);
     map.add_point(Vec2(goal.x, goal.y), "white", "goal", 5.0);
     return map.str();

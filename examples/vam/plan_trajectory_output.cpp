@@ -113,7 +113,10 @@ const D = )html"
          << data.dump() << R"html(;
 const NS = "http://www.w3.org/2000/svg";
 const svg = document.getElementById("view");
-const pad = 1.5, bx = D.base.map(p => p[0]), by = D.base.map(p => p[1]);
+// The view holds the base and every joint the trajectory visits.
+const bx = D.base.map(p => p[0]), by = D.base.map(p => p[1]);
+for (const f of D.frames) for (let i = 0; i < 3; i++) { bx.push(f[3 + 4 * i], f[5 + 4 * i]); by.push(f[4 + 4 * i], f[6 + 4 * i]); }
+const pad = 0.6;
 const x0 = Math.min(...bx) - pad, x1 = Math.max(...bx) + pad, y0 = Math.min(...by) - pad, y1 = Math.max(...by) + pad;
 svg.setAttribute("viewBox", `${x0} ${-y1} ${x1 - x0} ${y1 - y0}`);
 const root = document.createElementNS(NS, "g");

@@ -12,7 +12,7 @@
 namespace vam {
 namespace {
 
-constexpr double kMarginLeft = 56.0, kMarginRight = 190.0, kMarginTop = 44.0, kMarginBottom = 48.0;
+constexpr double kMarginLeft = 56.0, kMarginRight = 250.0, kMarginTop = 44.0, kMarginBottom = 48.0;
 
 std::string num(double v) {
     char buffer[32];

@@ -1,0 +1,57 @@
+#pragma once
+// Running the vam program from the CLI tests.
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace vam::test {
+
+namespace fs = std::filesystem;
+
+/// A fresh, empty folder under the build tree.
+inline fs::path scratch_dir(const std::string& suite, const std::string& name) {
+    const fs::path dir = fs::path(VAM_BINARY_DIR) / suite / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+/// Runs `vam <args>` in `dir`, stdout and stderr to stdout.txt and stderr.txt there;
+/// returns the exit status (-1 when it did not exit normally, e.g. a crash).
+inline int run_vam(const std::string& args, const fs::path& dir) {
+    const std::string command =
+        "cd \"" + dir.string() + "\" && \"" + std::string(VAM_CLI) + "\" " + args + " > stdout.txt 2> stderr.txt";
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+inline std::string slurp(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+/// Splits CSV text into rows of fields (no quoting: the project's CSV has none).
+inline std::vector<std::vector<std::string>> read_csv(const std::string& text) {
+    std::vector<std::vector<std::string>> rows;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty()) continue;
+        std::vector<std::string> fields;
+        std::istringstream ls(line);
+        std::string f;
+        while (std::getline(ls, f, ',')) fields.push_back(f);
+        rows.push_back(fields);
+    }
+    return rows;
+}
+
+}  // namespace vam::test
