@@ -38,7 +38,7 @@ struct PlanArgs {
     std::string out = "plan.json";
     std::string svg;
     std::string planner = "vamrm";
-    std::size_t iterations = 0;
+    long long iterations = 0;  // signed, so that a negative budget is an error, not a huge one
     int start_mode = 0, goal_mode = 0;  // 0: free
     std::string objective = "length";
     std::string along;
@@ -66,7 +66,9 @@ std::array<double, 3> parse_triple(const std::string& flag, const std::string& t
         errno = 0;
         v[i] = std::strtod(begin, &end);
         while (end != nullptr && *end == ' ') ++end;
-        if (f.empty() || end == begin || *end != '\0') {
+        // Decimal only, as in every CSV reader of the program (strtod alone would take hex).
+        const bool decimal = f.find_first_not_of("0123456789+-.eE ") == std::string::npos;
+        if (f.empty() || !decimal || end == begin || *end != '\0') {
             throw_invalid(flag, std::string(names[i]) + " \"" + f + "\" is not a number (in \"" + text + "\")");
         }
         if (!std::isfinite(v[i]) || errno == ERANGE) {
@@ -111,7 +113,10 @@ planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
         throw_invalid("--time", "must be a positive number of seconds, got " + format_double(a.time_s));
     }
     r.time_limit_s = a.time_s;
-    r.iterations = a.iterations;
+    if (a.iterations < 0) {
+        throw_invalid("--iterations", "must be a non-negative whole number, got " + std::to_string(a.iterations));
+    }
+    r.iterations = static_cast<std::size_t>(a.iterations);
     if (a.seed == 0) throw_invalid("--seed", "must be at least 1 (OMPL's generator cannot be seeded with 0)");
     r.seed = a.seed;
     const auto& names = planner::planner_names();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -131,10 +132,13 @@ Geometry Geometry::from_json(const std::string& text, const std::string& source)
 }
 
 Geometry Geometry::load(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw Error(Error::Kind::Io, path, "is a directory, not a file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(Error::Kind::Io, path, "cannot be read");
     std::ostringstream ss;
     ss << in.rdbuf();
+    if (in.bad()) throw Error(Error::Kind::Io, path, "read failed");
     return from_json(ss.str(), path);
 }
 

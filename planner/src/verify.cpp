@@ -134,7 +134,16 @@ PathCheck verify_path(const ModeEvaluator& exact_evaluator, const ModePath& path
         }
         // Uniform samples t = j/n, both ends included, spacing <= step (SPEC section 5).
         const double d = pose_distance(a.pose, b.pose, rho);
-        const int n = d > 0.0 ? static_cast<int>(std::ceil(d / step)) : 1;
+        // No valid motion is that long (both ends lie in the workspace); the bound keeps
+        // the count an int.
+        const double segments = d > 0.0 ? std::ceil(d / step) : 1.0;
+        if (!(segments <= 1e8)) {
+            check.fail(PathLocation{wi, -1, b.pose, b.mode},
+                       "motion " + ends + " is too long to be valid (" + describe_pose(a.pose) + " to " +
+                           describe_pose(b.pose) + ")");
+            continue;
+        }
+        const int n = static_cast<int>(segments);
         const Mechanism& mech = exact_evaluator.mechanism();
         const int signs0 = singular_signs(mech, a.pose, a.mode);
         for (int j = 0; j <= n; ++j) {
@@ -149,6 +158,12 @@ PathCheck verify_path(const ModeEvaluator& exact_evaluator, const ModePath& path
                            where() + " at " + describe_pose(p) +
                                ": a singularity is crossed since the previous sample (the sign of det A or of "
                                "some B_ii changes)");
+            // The rest of a motion that already failed changes nothing but the run time
+            // (a motion towards a far-away pose would be sampled for minutes).
+            if (!out.reason.empty() && j < n) {
+                check.sample(b.pose, a.mode, wi, n, where);
+                break;
+            }
         }
     }
     out.ok = out.reason.empty();

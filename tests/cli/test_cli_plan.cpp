@@ -15,34 +15,21 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_support.hpp"
+
 #include "vam/kinematics/indices.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(VAM_BINARY_DIR) / "test_cli_plan" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
+fs::path scratch(const std::string& name) { return vam::test::scratch_dir("test_cli_plan", name); }
 
 // Runs `vam plan <args>` inside `dir` (so default outputs land there), stdout and
 // stderr into files; returns the exit status.
-int run_plan(const std::string& args, const fs::path& dir) {
-    const std::string command = "cd \"" + dir.string() + "\" && \"" + std::string(VAM_CLI) + "\" plan " + args +
-                                " > stdout.txt 2> stderr.txt";
-    const int status = std::system(command.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run_plan(const std::string& args, const fs::path& dir) { return vam::test::run_vam("plan " + args, dir); }
 
-std::string slurp(const fs::path& path) {
-    std::ifstream in(path);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using vam::test::slurp;
 
 bool dir_has_only_logs(const fs::path& dir) {
     for (const auto& entry : fs::directory_iterator(dir)) {

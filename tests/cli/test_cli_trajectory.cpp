@@ -23,10 +23,12 @@ struct Run {
     std::vector<std::vector<std::string>> csv;
 };
 
-const Run& demo_run() {
-    static const Run run = [] {
-        Run r;
-        r.dir = test::scratch_dir("test_cli_trajectory", "demo");
+// ctest runs each test case in its own process, possibly at the same time: each gets
+// its own folder.
+Run demo_run(const std::string& folder) {
+    Run r;
+    {
+        r.dir = test::scratch_dir("test_cli_trajectory", folder);
         const int status = test::run_vam(
             "plan --iterations 400 --seed 5 --out plan.json --svg plan.svg --trajectory traj.csv --animate anim.html "
             "--dt 0.005 --max-joint-velocity 40 --max-joint-acceleration 80 --switch-duration 0.3 --payload 0,-10,0.2",
@@ -34,9 +36,8 @@ const Run& demo_run() {
         REQUIRE(status == 0);
         r.plan = nlohmann::json::parse(test::slurp(r.dir / "plan.json"));
         r.csv = test::read_csv(test::slurp(r.dir / "traj.csv"));
-        return r;
-    }();
-    return run;
+    }
+    return r;
 }
 
 double num(const std::vector<std::string>& row, std::size_t i) { return std::stod(row.at(i)); }
@@ -44,7 +45,7 @@ double num(const std::vector<std::string>& row, std::size_t i) { return std::sto
 }  // namespace
 
 TEST_CASE("trajectory CSV: columns, limits, rest at switches and ends") {
-    const Run& r = demo_run();
+    const Run r = demo_run("limits");
     REQUIRE(r.csv.size() > 10);
     const std::vector<std::string> header = {"t", "x", "y", "phi_deg", "mode", "q1", "q2", "q3", "alpha1", "alpha2",
                                              "alpha3", "delta1", "delta2", "delta3", "tau1", "tau2", "tau3"};
@@ -89,7 +90,7 @@ TEST_CASE("trajectory CSV: columns, limits, rest at switches and ends") {
 }
 
 TEST_CASE("trajectory joints agree with the pose through the IK") {
-    const Run& r = demo_run();
+    const Run r = demo_run("ik");
     const Mechanism m;
     for (std::size_t j = 1; j < r.csv.size(); j += 7) {
         const auto& s = r.csv[j];
@@ -106,9 +107,10 @@ TEST_CASE("trajectory joints agree with the pose through the IK") {
 }
 
 TEST_CASE("bad trajectory options are invalid input and write nothing") {
+    int k = 0;
     for (const std::string bad : {"--max-joint-velocity 0", "--max-joint-acceleration -3", "--dt nan",
                                   "--switch-duration -1", "--payload 1,2", "--payload 1,x,3"}) {
-        const path dir = test::scratch_dir("test_cli_trajectory", "bad");
+        const path dir = test::scratch_dir("test_cli_trajectory", "bad" + std::to_string(++k));
         INFO(bad);
         CHECK(test::run_vam("plan --iterations 50 --trajectory t.csv --out p.json " + bad, dir) == 3);
         CHECK_FALSE(test::fs::exists(dir / "t.csv"));
@@ -118,7 +120,7 @@ TEST_CASE("bad trajectory options are invalid input and write nothing") {
 }
 
 TEST_CASE("the animation page plays in headless Chromium") {
-    const Run& r = demo_run();
+    const Run r = demo_run("browser");
     const std::string html = test::slurp(r.dir / "anim.html");
     CHECK(html.find("http://www.w3.org/2000/svg") != std::string::npos);  // the SVG namespace, not a fetch
     CHECK(html.find("src=") == std::string::npos);                         // nothing loaded from outside

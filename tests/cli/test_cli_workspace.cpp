@@ -13,31 +13,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_support.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(VAM_BINARY_DIR) / "test_cli_workspace" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
+fs::path scratch(const std::string& name) { return vam::test::scratch_dir("test_cli_workspace", name); }
 
-// Runs `vam workspace <args>`, stdout and stderr into files in `dir`; returns the exit status.
-int run_workspace(const std::string& args, const fs::path& dir) {
-    const std::string command = std::string("\"") + VAM_CLI + "\" workspace " + args + " > \"" +
-                                (dir / "stdout.txt").string() + "\" 2> \"" + (dir / "stderr.txt").string() + "\"";
-    const int status = std::system(command.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+// Runs `vam workspace <args>` in `dir`, stdout and stderr into files there; returns the exit status.
+int run_workspace(const std::string& args, const fs::path& dir) { return vam::test::run_vam("workspace " + args, dir); }
 
-std::string slurp(const fs::path& path) {
-    std::ifstream in(path);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using vam::test::slurp;
 
 }  // namespace
 

@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# Checks run after the main tests (scripts/bootstrap.sh test passes its build folder):
+#   1. a second tree built with -DVAM_SANITIZE=ON (ASan + UBSan, no recovery), whose
+#      whole test suite must pass with no sanitizer report;
+#   2. a third tree with clang's libFuzzer targets, each run for a bounded time on its
+#      committed seed corpus (fuzz/corpus/<target>/).
+# Every stage prints its time. docs/robustness.md explains the choices.
+# Usage: scripts/extra-checks.sh BUILD_DIR
+# Environment: JOBS (default: number of cores), FUZZ_SECONDS per target (default 15),
+#   ASAN_BUILD_DIR / FUZZ_BUILD_DIR (default BUILD_DIR-asan / BUILD_DIR-fuzz),
+#   VAM_SKIP_SANITIZE=1 / VAM_SKIP_FUZZ=1 to leave a stage out.
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$here"
+main_build="${1:?usage: $0 BUILD_DIR}"
+jobs="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
+asan_dir="${ASAN_BUILD_DIR:-${main_build}-asan}"
+fuzz_dir="${FUZZ_BUILD_DIR:-${main_build}-fuzz}"
+fuzz_seconds="${FUZZ_SECONDS:-15}"
+
+total_start=$SECONDS
+stage_start=$SECONDS
+stage() {
+  local now=$SECONDS
+  echo "==> [extra-checks] [$((now - stage_start)) s] $*" >&2
+  stage_start=$now
+}
+
+# A sanitizer report must never pass for one of vam's own exit statuses (1 is "I/O
+# failure"), so reports exit with 86. Leak checking stays on, with one suppression for
+# a leak inside OMPL 1.5.2 (scripts/lsan-suppressions.txt); OMPL is built without frame
+# pointers, so allocation stacks are unwound the slow way to see whose leak it is.
+export ASAN_OPTIONS="exitcode=86:detect_leaks=1:fast_unwind_on_malloc=0:malloc_context_size=20:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1"
+export LSAN_OPTIONS="suppressions=$here/scripts/lsan-suppressions.txt:print_suppressions=0"
+export UBSAN_OPTIONS="exitcode=86:print_stacktrace=1:halt_on_error=1"
+
+if [[ "${VAM_SKIP_SANITIZE:-0}" != 1 ]]; then
+  cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVAM_SANITIZE=ON -DVAM_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake --build "$asan_dir" -j "$jobs"
+  stage "sanitizer build (ASan + UBSan) in $asan_dir"
+  ctest --test-dir "$asan_dir" --output-on-failure -j "$jobs"
+  stage "test suite passed under ASan + UBSan"
+fi
+
+if [[ "${VAM_SKIP_FUZZ:-0}" != 1 ]]; then
+  clang=""
+  for c in clang++-14 clang++; do
+    if command -v "$c" >/dev/null; then clang="$c"; break; fi
+  done
+  if [[ -z "$clang" ]] || ! compgen -G "/usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a" >/dev/null; then
+    # libFuzzer ships with clang's runtime libraries (Debian: libclang-rt-14-dev).
+    SUDO=""
+    if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends clang-14 libclang-rt-14-dev \
+      || { DEBIAN_FRONTEND=noninteractive $SUDO apt-get update -q &&
+           DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends clang-14 libclang-rt-14-dev; }
+    clang=clang++-14
+    stage "installed clang-14 and libFuzzer"
+  fi
+  CXX="$clang" cmake -S . -B "$fuzz_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVAM_BUILD_FUZZERS=ON \
+    -DVAM_BUILD_TESTS=OFF -DVAM_BUILD_EXAMPLES=OFF -DVAM_BUILD_BENCHMARKS=OFF >/dev/null
+  targets=()
+  for src in fuzz/fuzz_*.cpp; do
+    name="$(basename "$src" .cpp)"
+    if [[ "$name" == fuzz_verify_path ]] && ! grep -q '^VAM_BUILD_PLANNER:BOOL=ON' "$fuzz_dir/CMakeCache.txt"; then
+      continue
+    fi
+    targets+=("$name")
+  done
+  cmake --build "$fuzz_dir" -j "$jobs" --target "${targets[@]}"
+  stage "fuzzers built with $clang in $fuzz_dir: ${targets[*]}"
+  for t in "${targets[@]}"; do
+    # New inputs go to a scratch folder first on the command line, so the committed
+    # seeds are only read; a crashing input is saved under $fuzz_dir/artifacts/.
+    work="$fuzz_dir/corpus-work/$t"
+    mkdir -p "$work" "$fuzz_dir/artifacts"
+    if ! "$fuzz_dir/fuzz/$t" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+        -artifact_prefix="$fuzz_dir/artifacts/$t-" "$work" "fuzz/corpus/$t" >"$fuzz_dir/$t.log" 2>&1; then
+      tail -n 60 "$fuzz_dir/$t.log" >&2
+      echo "extra-checks: $t failed; the input is in $fuzz_dir/artifacts/ (reproduce: $fuzz_dir/fuzz/$t FILE)" >&2
+      exit 1
+    fi
+    runs="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$fuzz_dir/$t.log" | grep -o '[0-9]*$' || echo '?')"
+    stage "fuzzed $t for ${fuzz_seconds} s: $runs inputs, no failure"
+  done
+fi
+
+echo "==> [extra-checks] total $((SECONDS - total_start)) s" >&2
