@@ -138,6 +138,7 @@ PathCheck verify_path(const ModeEvaluator& exact_evaluator, const ModePath& path
         // the count an int.
         const double segments = d > 0.0 ? std::ceil(d / step) : 1.0;
         if (!(segments <= 1e8)) {
+            check.sample(a.pose, a.mode, wi, 0, [&] { return "motion " + ends + ", its start"; });
             check.fail(PathLocation{wi, -1, b.pose, b.mode},
                        "motion " + ends + " is too long to be valid (" + describe_pose(a.pose) + " to " +
                            describe_pose(b.pose) + ")");
