@@ -131,18 +131,6 @@ planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
         throw_invalid("--objective", "must be length or clearance, got \"" + a.objective + "\"");
     }
     r.objective = a.objective;
-    try {
-        a.timing.validate();
-    } catch (const Error& e) {
-        static const std::pair<const char*, const char*> flags[] = {
-            {"max_velocity_deg_s", "--max-joint-velocity"}, {"max_acceleration_deg_s2", "--max-joint-acceleration"},
-            {"switch_duration_s", "--switch-duration"}, {"dt", "--dt"}};
-        for (const auto& [field, flag] : flags) {
-            if (e.field() == field) throw_invalid(flag, e.reason());
-        }
-        throw;
-    }
-    if (!a.payload.empty()) parse_payload(a.payload);
     r.start_mode = parse_mode("--start-mode", a.start_mode);
     r.goal_mode = parse_mode("--goal-mode", a.goal_mode);
     if (demo) {
@@ -157,13 +145,31 @@ planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
     return r;
 }
 
+/// The trajectory options of the flags, validated and with the payload parsed; errors
+/// name the flag.
+planner::TrajectoryOptions load_timing(const PlanArgs& a) {
+    planner::TrajectoryOptions timing = a.timing;
+    if (!a.payload.empty()) timing.payload = parse_payload(a.payload);
+    try {
+        timing.validate();
+    } catch (const Error& e) {
+        static const std::pair<const char*, const char*> flags[] = {
+            {"max_velocity_deg_s", "--max-joint-velocity"}, {"max_acceleration_deg_s2", "--max-joint-acceleration"},
+            {"switch_duration_s", "--switch-duration"}, {"dt", "--dt"}};
+        for (const auto& [field, flag] : flags) {
+            if (e.field() == field) throw_invalid(flag, e.reason());
+        }
+        throw;
+    }
+    return timing;
+}
+
 /// Writes every output or none: a failure removes what was already written, so
-/// status 1 leaves nothing behind. Empty paths are skipped.
+/// status 1 leaves nothing behind.
 void write_outputs(const std::vector<std::pair<std::string, std::string>>& files) {
     std::vector<std::string> written;
     try {
         for (const auto& [path, content] : files) {
-            if (path.empty()) continue;
             write_file_atomically(path, content);
             written.push_back(path);
         }
@@ -172,7 +178,6 @@ void write_outputs(const std::vector<std::pair<std::string, std::string>>& files
         throw;
     }
 }
-
 
 int run_plan(const PlanArgs& a) {
     const bool has_start = !a.start.empty(), has_goal = !a.goal.empty();
@@ -183,6 +188,7 @@ int run_plan(const PlanArgs& a) {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
     planner::PlanRequest request = make_request(a, demo);
+    const planner::TrajectoryOptions timing = load_timing(a);  // bad options fail before planning
     const planner::PlanResult result =
         a.along.empty() ? planner::plan(request) : plan_along(a.along, request);
     if (!a.along.empty() && !result.path.waypoints.empty()) {
@@ -192,20 +198,19 @@ int run_plan(const PlanArgs& a) {
 
     const std::string svg_path = !a.svg.empty() ? a.svg : demo ? std::string("plan.svg") : std::string();
     nlohmann::json document = plan_document(result);
-    std::string trajectory_text, animation_text;
+    std::vector<std::pair<std::string, std::string>> files;  // written after plan.json
+    if (!svg_path.empty()) files.emplace_back(svg_path, plan_svg(result, request));
     if (result.status == planner::PlanStatus::Solved && (!a.trajectory.empty() || !a.animate.empty())) {
-        planner::TrajectoryOptions timing = a.timing;
-        if (!a.payload.empty()) timing.payload = parse_payload(a.payload);
         const Mechanism& mechanism = request.settings.mechanism;
         const planner::Trajectory trajectory = planner::time_parameterize(mechanism, result.path, timing);
         document["trajectory"] = trajectory_summary(trajectory, timing);
-        if (!a.trajectory.empty()) trajectory_text = trajectory_csv(mechanism, trajectory, timing.payload.has_value());
-        if (!a.animate.empty()) animation_text = animation_html(mechanism, trajectory);
+        if (!a.trajectory.empty()) {
+            files.emplace_back(a.trajectory, trajectory_csv(mechanism, trajectory, timing.payload.has_value()));
+        }
+        if (!a.animate.empty()) files.emplace_back(a.animate, animation_html(mechanism, trajectory));
     }
-    write_outputs({{a.out, document.dump(2) + "\n"},
-                   {svg_path, svg_path.empty() ? std::string() : plan_svg(result, request)},
-                   {trajectory_text.empty() ? std::string() : a.trajectory, trajectory_text},
-                   {animation_text.empty() ? std::string() : a.animate, animation_text}});
+    files.insert(files.begin(), {a.out, document.dump(2) + "\n"});
+    write_outputs(files);
 
     if (result.status != planner::PlanStatus::Solved) {
         std::cout << "no path: " << result.reason << "; wrote " << a.out << "\n";

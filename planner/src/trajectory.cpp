@@ -77,8 +77,8 @@ TimedMotion time_motion(const Mechanism& m, const Pose& a, const Pose& b, Actuat
     tm.mode = mode;
     const Eigen::Vector3d d = pose_delta(a, b);
     const double length = pose_distance(a, b, m.characteristic_length());
-    posture_at(m, a);  // both ends reachable (throws otherwise), so the motion is short
-    posture_at(m, b);
+    // The cap keeps the count an int for any length: a motion that long leaves the
+    // workspace, and the IK below rejects it at its first unreachable grid point.
     const int n = std::max(o.grid_per_motion, static_cast<int>(std::min(1e6, std::ceil(length / 0.002))));
     const double ds = 1.0 / n;
     const double v = o.limit_fraction * deg_to_rad(o.max_velocity_deg_s);
