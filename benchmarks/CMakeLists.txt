@@ -1,6 +1,6 @@
 # Benchmark programs: fixed, committed workloads with machine-readable output
 # (BENCHMARKS.md says how to run them and what they measured).
-find_package(benchmark QUIET)
+# Google Benchmark was looked for by the top level (VAM_BUILD_BENCHMARKS).
 
 # Timings of unoptimised code mean nothing: the benchmark programs always get the
 # Release flags, and say so when the library itself is built otherwise.
@@ -15,7 +15,7 @@ if(NOT CMAKE_CONFIGURATION_TYPES AND NOT CMAKE_BUILD_TYPE STREQUAL "Release")
                   "configure with -DCMAKE_BUILD_TYPE=Release")
 endif()
 
-if(benchmark_FOUND)
+if(VAM_MICROBENCH_ENABLED)
   add_executable(vam_microbench microbench.cpp reference.cpp)
   target_link_libraries(vam_microbench PRIVATE vam::kinematics benchmark::benchmark)
   if(TARGET vam::planner)
@@ -23,8 +23,6 @@ if(benchmark_FOUND)
     target_compile_definitions(vam_microbench PRIVATE VAM_HAVE_PLANNER=1)
   endif()
   vam_benchmark_options(vam_microbench)
-else()
-  message(STATUS "Google Benchmark not found: vam_microbench is not built")
 endif()
 
 # The planning benchmark (vam-bench) and the generator of its committed query set.
@@ -41,17 +39,30 @@ if(TARGET vam::planner)
   add_executable(vam_bench vam_bench.cpp bench_run.cpp)
   set_target_properties(vam_bench PROPERTIES OUTPUT_NAME vam-bench)
   target_link_libraries(vam_bench PRIVATE vam::planner CLI11::CLI11 nlohmann_json::nlohmann_json)
+  # Its default query set: the source tree's when run from the build, the data folder's
+  # when installed (query_files.hpp).
+  target_compile_definitions(vam_bench PRIVATE VAM_SOURCE_QUERIES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/queries")
   vam_benchmark_options(vam_bench)
+  install(TARGETS vam_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES queries/queries.csv queries/lattice_optima.csv DESTINATION ${CMAKE_INSTALL_DATADIR}/vam/queries)
 
   # CI: the quick run must not crash nor emit a path that fails the re-check (it never
   # fails on timing), and its logs must load into ompl_benchmark_statistics' database.
-  if(VAM_BUILD_TESTS)
+  if(VAM_TESTS_ENABLED)
     set(quick_dir ${CMAKE_CURRENT_BINARY_DIR}/quick)
     add_test(NAME vam_bench_quick
       COMMAND vam_bench --quick --queries ${CMAKE_CURRENT_SOURCE_DIR}/queries/queries.csv
               --optima ${CMAKE_CURRENT_SOURCE_DIR}/queries/lattice_optima.csv
               --log-dir ${quick_dir}/logs --json ${quick_dir}/summary.json --markdown ${quick_dir}/summary.md)
     set_tests_properties(vam_bench_quick PROPERTIES TIMEOUT 600 FIXTURES_SETUP vam_bench_logs)
+    # Started in another folder with no --queries / --optima, it finds the committed set
+    # (query_files.hpp); one short vamrm run per query and a long run beside it.
+    set(elsewhere_dir ${CMAKE_CURRENT_BINARY_DIR}/elsewhere)
+    file(MAKE_DIRECTORY ${elsewhere_dir})
+    add_test(NAME vam_bench_default_queries
+      COMMAND vam_bench --planners vamrm --no-single-modes --seeds 1 --time 0.05 --long-time 0.2
+              --log-dir logs --json summary.json --markdown summary.md)
+    set_tests_properties(vam_bench_default_queries PROPERTIES TIMEOUT 600 WORKING_DIRECTORY ${elsewhere_dir})
     find_program(OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
     find_package(Python3 COMPONENTS Interpreter)
     if(OMPL_BENCHMARK_STATISTICS AND Python3_FOUND)

@@ -25,6 +25,7 @@
 #include "bench_run.hpp"
 #include "ompl_log.hpp"
 #include "queries.hpp"
+#include "query_files.hpp"
 
 namespace {
 
@@ -37,6 +38,45 @@ struct Run {
     std::uint32_t seed;
     RunRecord record;
 };
+
+// --long-time: every planner once more per query (seed 1) with a long budget, beside its
+// seed-1 run at the main budget: an anytime planner must stay within its memory and never
+// end worse than it was after the short budget.
+struct LongRun {
+    const Query* query;
+    const PlannerConfig* config;
+    RunRecord record;
+    const RunRecord* short_record;  // the same query, planner and seed at the main budget
+};
+
+struct MemoryRow {
+    std::string config;
+    double short_time_s = 0.0, long_time_s = 0.0;
+    int queries = 0, solved_short = 0, solved_long = 0, worse = 0;
+    double short_peak_mb = 0.0, long_peak_mb = 0.0;
+};
+
+std::vector<MemoryRow> memory_rows(const std::vector<LongRun>& runs, const std::vector<PlannerConfig>& configs,
+                                   double short_s, double long_s) {
+    std::vector<MemoryRow> rows;
+    for (const PlannerConfig& c : configs) {
+        if (c.single_mode) continue;
+        MemoryRow row{c.name, short_s, long_s};
+        for (const LongRun& r : runs) {
+            if (r.config != &c) continue;
+            ++row.queries;
+            const bool a = r.short_record->status == RunStatus::Solved, b = r.record.status == RunStatus::Solved;
+            row.solved_short += a;
+            row.solved_long += b;
+            // Worse: solved after the short budget but not after the long one, or costlier.
+            if (a && (!b || r.record.cost > r.short_record->cost + 1e-9)) ++row.worse;
+            row.short_peak_mb = std::max(row.short_peak_mb, r.short_record->memory_mb);
+            row.long_peak_mb = std::max(row.long_peak_mb, r.record.memory_mb);
+        }
+        if (row.queries > 0) rows.push_back(row);
+    }
+    return rows;
+}
 
 double quantile(std::vector<double> v, double q) {
     if (v.empty()) return NAN;
@@ -153,17 +193,21 @@ OmplLogExperiment experiment_log(const Query& q, const std::vector<Run>& runs, c
 
 int main(int argc, char** argv) {
     CLI::App app{"vam-bench: planners on the committed query set (BENCHMARKS.md)"};
-    std::string queries_path = "benchmarks/queries/queries.csv", optima_path = "benchmarks/queries/lattice_optima.csv";
+    std::string queries_path, optima_path;  // default: the committed set (query_files.hpp)
     std::string log_dir = "vam-bench-logs", json_path, markdown_path;
     std::vector<std::string> planners{"vamrm", "RRTConnect", "PRM", "LazyPRMstar", "RRTstar", "BITstar"};
     int seeds = 5;
-    double time_limit_s = 1.0;
+    double time_limit_s = 1.0, long_time_s = 0.0;
     bool quick = false, single_modes = true;
-    app.add_option("--queries", queries_path, "query set (CSV)");
-    app.add_option("--optima", optima_path, "lattice optima (CSV)");
+    app.add_option("--queries", queries_path, "query set (CSV; default: the committed queries.csv)");
+    app.add_option("--optima", optima_path, "lattice optima (CSV; default: the committed lattice_optima.csv)");
     app.add_option("--planners", planners, "plan() planners to run")->delimiter(',');
     app.add_option("--seeds", seeds, "runs per planner and query (seeds 1..N)")->check(CLI::PositiveNumber);
     app.add_option("--time", time_limit_s, "time limit per run, seconds")->check(CLI::PositiveNumber);
+    app.add_option("--long-time", long_time_s,
+                   "also run each planner once per query (seed 1) for this many seconds and report its peak memory "
+                   "and cost beside the --time run's")
+        ->check(CLI::PositiveNumber);
     app.add_flag("--quick", quick, "one query per class, 2 seeds, 0.5 s (for CI)");
     app.add_flag("!--no-single-modes", single_modes, "skip the single-mode runs");
     app.add_option("--log-dir", log_dir, "directory for the OMPL benchmark logs (one per query)");
@@ -177,6 +221,16 @@ int main(int argc, char** argv) {
 
     std::vector<Query> queries;
     std::map<std::string, LatticeOptimum> optima;
+    for (auto [path, file] : {std::pair<std::string*, const char*>{&queries_path, "queries.csv"},
+                              std::pair<std::string*, const char*>{&optima_path, "lattice_optima.csv"}}) {
+        if (!path->empty()) continue;
+        std::string error;
+        *path = default_query_file(file, error);
+        if (path->empty()) {
+            std::cerr << "vam-bench: " << error << '\n';
+            return 3;
+        }
+    }
     try {
         queries = read_queries(queries_path);
         optima = read_optima(optima_path);
@@ -222,6 +276,30 @@ int main(int argc, char** argv) {
                   << q.id << " done\n";
     }
 
+    std::vector<LongRun> long_runs;
+    if (long_time_s > 0.0) {
+        for (const Query& q : queries) {
+            for (const PlannerConfig& c : configs) {
+                if (c.single_mode) continue;
+                const auto same = std::find_if(runs.begin(), runs.end(), [&](const Run& r) {
+                    return r.query == &q && r.config == &c && r.seed == 1;
+                });
+                LongRun r{&q, &c, run_isolated(q, c, 1, long_time_s), &same->record};
+                const RunRecord& x = r.record;
+                if (x.status == RunStatus::Error || x.status == RunStatus::Crash ||
+                    (x.status == RunStatus::Solved && !x.verified)) {
+                    ++failures;
+                    std::cerr << "FAILED " << q.id << ' ' << c.name << " long run: " << to_string(x.status) << ' '
+                              << x.message << '\n';
+                }
+                long_runs.push_back(r);
+            }
+            std::cerr << "[" << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
+                      << " s] " << q.id << " long runs done\n";
+        }
+    }
+    const std::vector<MemoryRow> memory = memory_rows(long_runs, configs, time_limit_s, long_time_s);
+
     std::filesystem::create_directories(log_dir);
     for (const Query& q : queries) {
         const auto it = optima.find(q.id);
@@ -257,6 +335,15 @@ int main(int argc, char** argv) {
            << ms(s.first_p90) << " | " << two(s.ratio_median) << ", " << two(s.ratio_max) << " | "
            << two(s.switches_mean) << " | " << two(s.memory_max_mb) << " |\n";
     }
+    if (!memory.empty()) {
+        md << "\n| planner | queries | solved at " << two(time_limit_s) << " s / " << two(long_time_s)
+           << " s | peak memory at " << two(time_limit_s) << " s (MB, max) | at " << two(long_time_s)
+           << " s (MB, max) | queries worse after the long run |\n|---|---:|---:|---:|---:|---:|\n";
+        for (const MemoryRow& r : memory) {
+            md << "| " << r.config << " | " << r.queries << " | " << r.solved_short << " / " << r.solved_long << " | "
+               << two(r.short_peak_mb) << " | " << two(r.long_peak_mb) << " | " << r.worse << " |\n";
+        }
+    }
     if (markdown_path.empty()) {
         std::cout << md.str();
     } else {
@@ -280,6 +367,20 @@ int main(int argc, char** argv) {
                                  {"time_to_first_s", x.first_s}, {"cost", x.cost}, {"switches", x.switches},
                                  {"verified", x.verified}, {"peak_memory_mb", x.memory_mb}, {"message", x.message}});
         }
+        for (const MemoryRow& r : memory) {
+            j["memory"].push_back({{"planner", r.config}, {"queries", r.queries}, {"short_time_s", r.short_time_s},
+                                   {"long_time_s", r.long_time_s}, {"solved_short", r.solved_short},
+                                   {"solved_long", r.solved_long}, {"peak_memory_short_mb", r.short_peak_mb},
+                                   {"peak_memory_long_mb", r.long_peak_mb}, {"worse_after_long", r.worse}});
+        }
+        for (const LongRun& r : long_runs) {
+            const RunRecord& x = r.record;
+            j["long_runs"].push_back({{"query", r.query->id}, {"planner", r.config->name}, {"time_limit_s", long_time_s},
+                                      {"status", to_string(x.status)}, {"cost", x.cost},
+                                      {"cost_at_short", r.short_record->cost}, {"verified", x.verified},
+                                      {"peak_memory_mb", x.memory_mb}, {"peak_memory_short_mb", r.short_record->memory_mb}});
+        }
+        j["settings"]["long_time_s"] = long_time_s;
         j["failures"] = failures;
         std::ofstream(json_path) << j.dump(1) << '\n';
     }

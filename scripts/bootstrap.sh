@@ -2,7 +2,10 @@
 # One entry point for a fresh Debian 12 machine (as root, or with sudo):
 #   scripts/bootstrap.sh demo   install what is missing, build, plan the demonstration query
 #   scripts/bootstrap.sh test   install what is missing (with test tools), build, run every test
-# Environment: BUILD_DIR (default build), JOBS (default: number of cores).
+# Environment: BUILD_DIR (default build), JOBS (default: number of cores),
+#   VAM_CMAKE_ARGS (extra configure arguments, split on spaces).
+# The demo needs only the runtime dependencies and builds only the `vam` program; the
+# test path requires every optional part (VAM_BUILD_*=ON: a missing package is an error).
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -25,8 +28,18 @@ case "$what" in
 esac
 stage "dependencies ready"
 
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release
-cmake --build "$build_dir" -j "$jobs"
+read -r -a extra_args <<<"${VAM_CMAKE_ARGS:-}"
+case "$what" in
+  demo)
+    cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${extra_args[@]}"
+    cmake --build "$build_dir" -j "$jobs" --target vam
+    ;;
+  test)
+    cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=ON \
+      "${extra_args[@]}"
+    cmake --build "$build_dir" -j "$jobs"
+    ;;
+esac
 stage "built in $build_dir"
 
 case "$what" in

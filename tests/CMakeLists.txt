@@ -1,4 +1,4 @@
-find_package(Catch2 2 REQUIRED)
+# Catch2 was found by the top level (VAM_BUILD_TESTS).
 include(Catch)
 
 # One test executable per module folder; every *.cpp in it is a test source.

@@ -35,6 +35,7 @@ struct PlanArgs {
     double time_s = 1.0;
     std::uint32_t seed = 1;
     double switch_cost = 1.0;
+    double max_memory_mb = planner::kDefaultMemoryBudgetMb;
     std::string out = "plan.json";
     std::string svg;
     std::string planner = "vamrm";
@@ -119,6 +120,11 @@ planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
     r.iterations = static_cast<std::size_t>(a.iterations);
     if (a.seed == 0) throw_invalid("--seed", "must be at least 1 (OMPL's generator cannot be seeded with 0)");
     r.seed = a.seed;
+    if (!std::isfinite(a.max_memory_mb) || !(a.max_memory_mb >= planner::kMinMemoryBudgetMb)) {
+        throw_invalid("--max-memory", "must be a number of megabytes >= " + format_double(planner::kMinMemoryBudgetMb) +
+                                          ", got " + format_double(a.max_memory_mb));
+    }
+    r.max_memory_mb = a.max_memory_mb;
     const auto& names = planner::planner_names();
     if (std::find(names.begin(), names.end(), a.planner) == names.end()) {
         std::string list;
@@ -251,6 +257,10 @@ void add_plan_command(CLI::App& app, Job& job) {
                     "Work budget instead of time: planner iterations (vamrm: roadmap samples); makes the result "
                     "depend on the seed alone");
     cmd->add_option("--seed", a->seed, "Seed of OMPL's random generator (>= 1)")->capture_default_str();
+    cmd->add_option("--max-memory", a->max_memory_mb,
+                    "Memory budget of the planner's own data in MB (vamrm prunes its roadmap to stay within it; "
+                    "the lattice stops at it)")
+        ->capture_default_str();
     cmd->add_option("--switch-cost", a->switch_cost, "Cost of one actuating-mode switch (cost = length + C x switches)")
         ->capture_default_str();
     cmd->add_option("--out", a->out, "Output JSON file")->capture_default_str();

@@ -25,6 +25,8 @@ nlohmann::json plan_document(const planner::PlanResult& result) {
     j["seed"] = result.seed;
     j["switch_cost"] = result.switch_cost;
     j["planning_time_s"] = result.planning_time_s;
+    j["planner_memory_mb"] = result.planner_memory_mb;
+    j["max_memory_mb"] = result.max_memory_mb;
     if (result.status == planner::PlanStatus::Solved) {
         j["cost"] = result.cost;
         j["length"] = result.length;

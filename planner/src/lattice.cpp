@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <cstdio>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -84,6 +85,13 @@ struct EdgeWeight {
 
 struct Found {};
 struct OutOfBudget {};
+struct OutOfMemory {};
+
+// Bytes per lattice vertex (its key, hash-map entry, A* distance, cost, predecessor and
+// colour, queue slot) and per cache entry (an unordered_map node and its bucket),
+// 64-bit glibc; measured against the peak resident set on the committed queries.
+constexpr std::size_t kLatticeVertexBytes = 120;
+constexpr std::size_t kLatticeCacheBytes = 48;
 
 ModeSet only(ActuatingMode m) {
     ModeSet s;
@@ -97,6 +105,7 @@ public:
         : settings_(settings), opt_(opt), evaluator_(settings.mechanism, settings.index, settings.planning_thresholds()),
           rho_(settings.mechanism.characteristic_length()), start_(start), goal_(goal) {
         const Box2 box = settings.mechanism.reachable_box();
+        memory_budget_ = static_cast<std::size_t>(opt.max_memory_mb * 1e6);
         h_ = opt.xy_resolution;
         x0_ = box.lo.x();
         y0_ = box.lo.y();
@@ -119,6 +128,11 @@ public:
     void examine(Vertex v) {
         if (keys_[v] == special_ + 17) throw Found{};
         if (++expanded_ > opt_.max_expansions) throw OutOfBudget{};
+        if (memory_bytes() > memory_budget_) throw OutOfMemory{};
+    }
+    std::size_t memory_bytes() const {
+        return keys_.size() * kLatticeVertexBytes +
+               (node_cache_.size() + edge_cache_.size() + goal_link_.size()) * kLatticeCacheBytes;
     }
 
     std::vector<double> dist_, cost_;
@@ -238,6 +252,7 @@ private:
     // for the next vertex's.
     std::vector<LatticeEdge> buffer_;
     std::size_t expanded_ = 0, motion_checks_ = 0;
+    std::size_t memory_budget_ = 0;
 
     friend LatticeResult plan_lattice(const PlanningSettings&, const Pose&, const Pose&, const LatticeOptions&);
 };
@@ -382,7 +397,14 @@ LatticeResult LatticeSearch::run() {
         result.cost = result.path.cost(rho_, settings_.switch_cost);
     } catch (const OutOfBudget&) {
         result.reason = "search budget of " + std::to_string(opt_.max_expansions) + " expansions exhausted";
+    } catch (const OutOfMemory&) {
+        char budget[32];
+        std::snprintf(budget, sizeof budget, "%g", opt_.max_memory_mb);
+        result.reason = "memory budget of " + std::string(budget) + " MB reached after " + std::to_string(expanded_) +
+                        " expansions (" + std::to_string(keys_.size()) +
+                        " lattice states); raise the budget (--max-memory) or coarsen the lattice";
     }
+    result.memory_bytes = memory_bytes();
     result.expanded = expanded_;
     result.motion_checks = motion_checks_;
     return result;
@@ -401,6 +423,10 @@ void LatticeOptions::validate() const {
         throw_invalid("lattice.phi_resolution_deg", "360 must be an integer multiple of it");
     if (connect_radius < 1 || connect_radius > 4) throw_invalid("lattice.connect_radius", "must be in 1..4");
     if (max_expansions == 0) throw_invalid("lattice.max_expansions", "must be positive");
+    require_finite("lattice.max_memory_mb", max_memory_mb);
+    if (!(max_memory_mb >= kMinMemoryBudgetMb)) {
+        throw_invalid("lattice.max_memory_mb", "must be at least " + std::to_string(static_cast<int>(kMinMemoryBudgetMb)) + " MB");
+    }
 }
 
 LatticeResult plan_lattice(const PlanningSettings& settings, const Pose& start, const Pose& goal,

@@ -71,6 +71,7 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
 
     ob::PlannerPtr planner = detail::make_ompl_planner(request.planner, si);
     if (!planner) throw Error(Error::Kind::Internal, "planner", "\"" + request.planner + "\" is not an OMPL planner");
+    if (auto* roadmap = dynamic_cast<ModeSwitchingRoadmap*>(planner.get())) roadmap->setMaxMemory(request.max_memory_mb);
     planner->setProblemDefinition(pdef);
     planner->setup();
     const ob::PlannerTerminationCondition ptc = request.iterations > 0
@@ -80,6 +81,10 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
     const ob::PlannerStatus status = planner->solve(ptc);
     run.planning_time_s = ompl::time::seconds(ompl::time::now() - t0);
 
+    if (auto* roadmap = dynamic_cast<ModeSwitchingRoadmap*>(planner.get())) {
+        run.memory_mb = static_cast<double>(roadmap->peakMemoryBytes()) / 1e6;
+        run.pruned_poses = roadmap->prunedPoseCount();
+    }
     run.solved = status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution();
     if (!run.solved) {
         run.time_to_first_s = -1.0;
@@ -130,6 +135,9 @@ PlanResult finish(const PlanRequest& request, const detail::PlannerRun& run, Mod
     result.seed = request.seed;
     result.switch_cost = settings.switch_cost;
     result.planning_time_s = run.planning_time_s;
+    result.planner_memory_mb = run.memory_mb;
+    result.max_memory_mb = request.max_memory_mb;
+    result.pruned_poses = run.pruned_poses;
     if (!run.solved) {
         result.reason = run.reason;
         return result;

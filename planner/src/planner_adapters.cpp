@@ -22,11 +22,13 @@ PlannerRun run_lattice(const PlanRequest& request, ModeSet, ModeSet) {
     options.goal_mode = request.goal_mode;
     // The lattice is deterministic; a work budget bounds its search instead of samples.
     if (request.iterations > 0) options.max_expansions = request.iterations;
+    options.max_memory_mb = request.max_memory_mb;
     const ompl::time::point t0 = ompl::time::now();
     const LatticeResult lattice = plan_lattice(request.settings, request.start, request.goal, options);
     PlannerRun run;
     run.planning_time_s = ompl::time::seconds(ompl::time::now() - t0);
     run.solved = lattice.solved;
+    run.memory_mb = static_cast<double>(lattice.memory_bytes) / 1e6;
     if (run.solved) {
         run.path = lattice.path;
         run.time_to_first_s = run.planning_time_s;

@@ -126,6 +126,10 @@ void PlanRequest::validate_values() const {
     require_finite("time_limit_s", time_limit_s);
     if (!(time_limit_s > 0.0)) throw_invalid("time_limit_s", "must be positive, got " + number(time_limit_s));
     if (seed == 0) throw_invalid("seed", "must be at least 1 (OMPL's generator cannot be seeded with 0)");
+    require_finite("max_memory_mb", max_memory_mb);
+    if (!(max_memory_mb >= kMinMemoryBudgetMb)) {
+        throw_invalid("max_memory_mb", "must be at least " + number(kMinMemoryBudgetMb) + " MB, got " + number(max_memory_mb));
+    }
     settings.validate();
 }
 

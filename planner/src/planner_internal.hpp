@@ -27,6 +27,8 @@ struct PlannerRun {
     double time_to_first_s = -1.0;
     double planning_time_s = 0.0;
     std::string reason;  ///< why not solved
+    double memory_mb = 0.0;        ///< the planner's peak memory estimate (vamrm, lattice)
+    std::size_t pruned_poses = 0;  ///< vamrm: poses forgotten to stay within the budget
 };
 
 /// The lattice baseline on the request (planner "lattice").

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include <ompl/base/PlannerData.h>
@@ -27,6 +28,7 @@ struct ModeSwitchingRoadmap::Impl {
     double search_growth = 0.05;
     double max_edge_length = 0.0;
     int edge_probes = 3;
+    double max_memory_mb = kDefaultMemoryBudgetMb;
 
     std::unique_ptr<detail::Roadmap> roadmap;
     ob::OptimizationObjectivePtr objective;
@@ -43,12 +45,22 @@ struct ModeSwitchingRoadmap::Impl {
     std::size_t samples = 0;
     std::size_t poses_at_last_search = 0;
     bool dirty = false;  ///< the graph changed since the last search
+    /// Samples whose cost bound is not below this are rejected; lowered from infinity
+    /// only when the memory budget forced a cut below the best cost.
+    double sample_bound = std::numeric_limits<double>::infinity();
+    double cost_at_last_prune = std::numeric_limits<double>::infinity();
+    std::size_t poses_after_last_prune = 0;
+    std::size_t prunes = 0;
+    std::size_t peak_memory = 0;  ///< the largest memory estimate since the last clear()
 };
 
 namespace {
 
 // PRM*'s connection constant e (1 + 1/d) for the three dimensions of a pose.
 constexpr double kPrmStarConstant = 2.718281828459045 * (1.0 + 1.0 / 3.0);
+// A pruning forced by the memory budget leaves the roadmap at this share of it, so that
+// the next one is due only after as many new poses again.
+constexpr double kMemoryTarget = 0.6;
 
 void require_range(const std::string& field, double value, double lo, double hi, bool lo_open) {
     require_finite(field, value);
@@ -75,6 +87,7 @@ ModeSwitchingRoadmap::ModeSwitchingRoadmap(const ob::SpaceInformationPtr& si)
     declareParam<double>("search_growth", this, &Self::setSearchGrowth, &Self::getSearchGrowth, "0.01:0.01:1.");
     declareParam<double>("max_edge_length", this, &Self::setMaxEdgeLength, &Self::getMaxEdgeLength, "0.:0.5:10.");
     declareParam<int>("edge_probes", this, &Self::setEdgeProbes, &Self::getEdgeProbes, "0:1:15");
+    declareParam<double>("max_memory_mb", this, &Self::setMaxMemory, &Self::getMaxMemory, "16.:16.:4096.");
 
     addPlannerProgressProperty("best cost REAL", [this] { return ompl::toString(impl_->best.cost); });
     addPlannerProgressProperty("poses INTEGER", [this] { return std::to_string(poseCount()); });
@@ -118,6 +131,17 @@ void ModeSwitchingRoadmap::setEdgeProbes(int probes) {
     impl_->edge_probes = probes;
 }
 int ModeSwitchingRoadmap::getEdgeProbes() const { return impl_->edge_probes; }
+void ModeSwitchingRoadmap::setMaxMemory(double megabytes) {
+    require_range("vamrm.max_memory_mb", megabytes, kMinMemoryBudgetMb, 1e7, false);
+    impl_->max_memory_mb = megabytes;
+}
+double ModeSwitchingRoadmap::getMaxMemory() const { return impl_->max_memory_mb; }
+std::size_t ModeSwitchingRoadmap::memoryBytes() const { return impl_->roadmap ? impl_->roadmap->memory_bytes() : 0; }
+std::size_t ModeSwitchingRoadmap::peakMemoryBytes() const { return std::max(impl_->peak_memory, memoryBytes()); }
+std::size_t ModeSwitchingRoadmap::prunedPoseCount() const {
+    return impl_->roadmap ? impl_->roadmap->pruned_poses() : 0;
+}
+std::size_t ModeSwitchingRoadmap::pruneCount() const { return impl_->prunes; }
 
 double ModeSwitchingRoadmap::timeToFirstSolution() const { return impl_->time_to_first; }
 std::size_t ModeSwitchingRoadmap::sampleCount() const { return impl_->samples; }
@@ -179,6 +203,11 @@ void ModeSwitchingRoadmap::clear() {
     I.samples = 0;
     I.poses_at_last_search = 0;
     I.dirty = false;
+    I.sample_bound = std::numeric_limits<double>::infinity();
+    I.cost_at_last_prune = std::numeric_limits<double>::infinity();
+    I.poses_after_last_prune = 0;
+    I.prunes = 0;
+    I.peak_memory = 0;
 }
 
 void ModeSwitchingRoadmap::clearQuery() {
@@ -190,6 +219,8 @@ void ModeSwitchingRoadmap::clearQuery() {
     I.terminal_poses.clear();
     I.time_to_first = -1.0;
     I.dirty = false;
+    I.sample_bound = std::numeric_limits<double>::infinity();
+    I.cost_at_last_prune = std::numeric_limits<double>::infinity();
 }
 
 std::size_t ModeSwitchingRoadmap::neighbourCount() const {
@@ -296,12 +327,13 @@ ob::PlannerStatus ModeSwitchingRoadmap::solve(const ob::PlannerTerminationCondit
         ++I.samples;
         Pose pose;
         if (!samplePose(pose)) continue;
-        if (!I.best.empty() && !(I.roadmap->cost_bound_through(pose) < I.best.cost)) continue;
+        if (!(I.roadmap->cost_bound_through(pose) < std::min(I.best.cost, I.sample_bound))) continue;
         const ModeSet modes = I.valid_modes(pose);
         if (modes.empty()) continue;
         I.roadmap->add_pose(pose, modes, neighbourCount(), I.max_edge_length);
         I.dirty = true;
         if (searchDue()) search(start);
+        if (pruneDue()) prune();
     }
     if (I.dirty) search(start);
     if (I.best.empty()) return ob::PlannerStatus::TIMEOUT;
@@ -310,6 +342,75 @@ ob::PlannerStatus ModeSwitchingRoadmap::solve(const ob::PlannerTerminationCondit
     for (detail::Vertex v : I.best.vertices) path->append(I.roadmap->graph()[v].state);
     pdef_->addSolutionPath(path, false, 0.0, getName());
     return ob::PlannerStatus::EXACT_SOLUTION;
+}
+
+bool ModeSwitchingRoadmap::pruneDue() {
+    Impl& I = *impl_;
+    const detail::Roadmap& R = *I.roadmap;
+    const std::size_t bytes = R.memory_bytes();
+    I.peak_memory = std::max(I.peak_memory, bytes);
+    if (static_cast<double>(bytes) > I.max_memory_mb * 1e6) return true;
+    // Informed pruning once the best cost has improved and the roadmap has grown by a
+    // quarter since the last pruning (so that its O(n) pass is paid once per n / 4 poses).
+    return I.best.cost < I.cost_at_last_prune &&
+           static_cast<double>(R.pose_count()) > 1.25 * static_cast<double>(std::max<std::size_t>(I.poses_after_last_prune, 1000));
+}
+
+void ModeSwitchingRoadmap::prune() {
+    Impl& I = *impl_;
+    detail::Roadmap& R = *I.roadmap;
+    const std::size_t n = R.pose_count();
+    std::vector<double> bound(n);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (std::size_t id = 0; id < n; ++id) {
+        bound[id] = R.cost_bound_through(R.pose(id).pose);
+        lowest = std::min(lowest, bound[id]);
+    }
+    // 1. Informed pruning (as BIT* and informed PRM* do): a pose whose lower bound of the
+    //    cost through it is not below the best cost cannot be on a better path.
+    double cut = I.best.cost;
+    std::vector<bool> keep(n);
+    std::size_t kept = 0;
+    for (std::size_t id = 0; id < n; ++id) kept += (keep[id] = bound[id] < cut);
+
+    // 2. Over the memory budget: shrink to kMemoryTarget of it, first by lowering the cut
+    //    (denser sampling where a better path can be: the cut also bounds new samples),
+    //    but never below halfway from the lowest bound to the best cost, then by thinning
+    //    the rest at random (with the planner's generator, so a seed still fixes the run).
+    const double budget = I.max_memory_mb * 1e6;
+    const double per_pose = static_cast<double>(R.memory_bytes()) / static_cast<double>(std::max<std::size_t>(n, 1));
+    const auto target = static_cast<std::size_t>(kMemoryTarget * budget / std::max(per_pose, 1.0));
+    if (kept > target) {
+        std::vector<double> kept_bounds;
+        kept_bounds.reserve(kept);
+        for (std::size_t id = 0; id < n; ++id) {
+            if (keep[id]) kept_bounds.push_back(bound[id]);
+        }
+        std::nth_element(kept_bounds.begin(), kept_bounds.begin() + static_cast<std::ptrdiff_t>(target),
+                         kept_bounds.end());
+        double quantile = kept_bounds[target];
+        if (!I.best.empty()) {
+            quantile = std::max(quantile, lowest + 0.5 * (I.best.cost - lowest));
+            I.sample_bound = std::min(I.sample_bound, quantile);
+        }
+        kept = 0;
+        for (std::size_t id = 0; id < n; ++id) kept += (keep[id] = keep[id] && bound[id] < quantile);
+        if (kept > target) {
+            const double fraction = static_cast<double>(target) / static_cast<double>(kept);
+            for (std::size_t id = 0; id < n; ++id) {
+                if (keep[id]) keep[id] = I.rng.uniform01() < fraction;
+            }
+        }
+    }
+    const auto& graph = R.graph();
+    for (detail::Vertex v : I.best.vertices) keep[graph[v].pose] = true;
+
+    const std::vector<detail::Vertex> renumber = R.prune(std::move(keep));
+    for (detail::Vertex& v : I.best.vertices) v = renumber[v];
+    I.cost_at_last_prune = I.best.cost;
+    I.poses_after_last_prune = R.pose_count();
+    I.poses_at_last_search = std::min(I.poses_at_last_search, R.pose_count());
+    ++I.prunes;
 }
 
 void ModeSwitchingRoadmap::getPlannerData(ob::PlannerData& data) const {

@@ -151,6 +151,92 @@ void Roadmap::update_heuristics() {
     for (PoseNode& node : poses_) node.heuristic = pose_heuristic(node.pose);
 }
 
+namespace {
+// Bytes per item (glibc malloc, 64-bit): a pose (PoseNode, its slot in the
+// nearest-neighbour tree), a vertex (boost's stored vertex with its out-edge vector, an
+// OMPL compound state of several allocations, the union-find slots) and an undirected
+// edge (boost's 64-byte list node and its two out-edge entries with the vectors' growth
+// slack, about 110 bytes, rounded up for the allocator's fragmentation after lazy edge
+// removals and prunings). Against the peak resident set of the demonstration query
+// (docs/planner.md): the estimate is within -5 % .. +45 % of the resident growth, so a
+// budget bounds the process with a margin. Edges are ~90 % of the total.
+constexpr std::size_t kPoseBytes = 160;
+constexpr std::size_t kVertexBytes = 400;
+constexpr std::size_t kEdgeBytes = 160;
+}  // namespace
+
+std::size_t Roadmap::memory_bytes() const {
+    return poses_.size() * kPoseBytes + boost::num_vertices(graph_) * kVertexBytes +
+           boost::num_edges(graph_) * kEdgeBytes;
+}
+
+std::vector<Vertex> Roadmap::prune(std::vector<bool> keep) {
+    keep.resize(poses_.size(), false);
+    for (std::size_t id : start_poses_) keep[id] = true;
+    for (std::size_t id : goal_poses_) keep[id] = true;
+
+    // New descriptors: the virtual source and sink first (as in the constructor), then
+    // the kept poses' vertices in order. States of kept vertices move; the others' are freed.
+    std::vector<Vertex> renumber(boost::num_vertices(graph_), kNoVertex);
+    std::vector<RoadmapVertex> vertices;
+    for (Vertex v : {source_, sink_}) {
+        renumber[v] = vertices.size();
+        vertices.push_back(graph_[v]);
+    }
+    std::vector<PoseNode> poses;
+    std::vector<std::size_t> new_id(poses_.size(), poses_.size());
+    for (std::size_t id = 0; id < poses_.size(); ++id) {
+        PoseNode node = poses_[id];
+        for (Vertex& v : node.vertex) {
+            if (v == kNoVertex) continue;
+            if (!keep[id]) {
+                si_->freeState(graph_[v].state);
+                continue;
+            }
+            RoadmapVertex data = graph_[v];
+            data.pose = poses.size();
+            renumber[v] = vertices.size();
+            v = vertices.size();
+            vertices.push_back(data);
+        }
+        if (!keep[id]) {
+            ++pruned_poses_;
+            continue;
+        }
+        new_id[id] = poses.size();
+        poses.push_back(node);
+    }
+    // The kept edges as a flat list (a fifth of the graph's bytes per edge), so that the
+    // old graph is released before the new one is built: the peak stays near the old size.
+    struct FlatEdge {
+        Vertex a, b;
+        RoadmapEdge data;
+    };
+    std::vector<FlatEdge> edges;
+    for (auto e : boost::make_iterator_range(boost::edges(graph_))) {
+        const Vertex a = renumber[boost::source(e, graph_)], b = renumber[boost::target(e, graph_)];
+        if (a != kNoVertex && b != kNoVertex) edges.push_back({a, b, graph_[e]});
+    }
+    graph_ = RoadmapGraph(vertices.size());
+    for (std::size_t v = 0; v < vertices.size(); ++v) graph_[v] = vertices[v];
+    vertices = {};
+    // Edges keep their insertion order, so searches stay deterministic.
+    for (const FlatEdge& e : edges) boost::add_edge(e.a, e.b, e.data, graph_);
+    edges = {};
+    poses_ = std::move(poses);
+    for (std::size_t& id : start_poses_) id = new_id[id];
+    for (std::size_t& id : goal_poses_) id = new_id[id];
+
+    parent_.assign(boost::num_vertices(graph_), 0);
+    rank_.assign(boost::num_vertices(graph_), 0);
+    rebuild_components();
+    nn_.clear();
+    std::vector<std::size_t> ids(poses_.size());
+    for (std::size_t id = 0; id < ids.size(); ++id) ids[id] = id;
+    nn_.add(ids);
+    return renumber;
+}
+
 void Roadmap::set_edge_probes(std::function<ModeSet(const Pose&)> valid_modes, int probes) {
     if (probes < 0) throw_invalid("roadmap.edge_probes", "must be >= 0");
     if (probes > 0 && !valid_modes) throw_invalid("roadmap.edge_probes", "need a mode evaluation");

@@ -87,6 +87,17 @@ public:
     /// found cannot improve it (informed sampling by rejection).
     double cost_bound_through(const Pose& pose) const;
 
+    /// Estimated bytes the roadmap holds: poses, vertices with their states, edges and the
+    /// nearest-neighbour structure, from counts and per-item sizes measured on this
+    /// implementation (docs/planner.md). A count, not an allocator query, so that a
+    /// memory budget keeps a run a function of its seed.
+    std::size_t memory_bytes() const;
+    /// Keeps the poses with keep[id] true and the start and goal poses, forgets the
+    /// others with their vertices and edges, and compacts the graph (ids and vertex
+    /// descriptors change). Returns the new descriptor of each old vertex (kNoVertex for
+    /// a removed one) so that a caller can renumber the paths it holds.
+    std::vector<Vertex> prune(std::vector<bool> keep);
+
     /// True when the lazy graph (unchecked edges included) joins source and sink.
     bool maybe_connected();
     /// LazyPRM search: the cheapest source-sink path whose edges are all checked valid,
@@ -101,6 +112,7 @@ public:
     bool has_source_edges() const { return boost::degree(source_, graph_) > 0; }
     bool has_sink_edges() const { return boost::degree(sink_, graph_) > 0; }
     std::size_t checked_edges() const { return checked_edges_; }
+    std::size_t pruned_poses() const { return pruned_poses_; }
     std::size_t searches() const { return searches_; }
 
 private:
@@ -133,6 +145,7 @@ private:
     int probes_ = 0;
     std::size_t checked_edges_ = 0;
     std::size_t searches_ = 0;
+    std::size_t pruned_poses_ = 0;
 };
 
 }  // namespace vam::planner::detail

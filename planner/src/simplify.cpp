@@ -132,6 +132,50 @@ public:
         return changed;
     }
 
+    // A motion shorter than min_length is a stop in a timed trajectory for no gain: fold
+    // it into a neighbour. Each way out keeps the endpoints and never lengthens the path
+    // (triangle inequality): merge it with the motion before or after it in its mode, or
+    // move the switch at its far end to its near end (or the other way round). Returns
+    // true when one was folded; a motion none of those can fold stays.
+    bool fold_short_motion(std::vector<Waypoint>& w, double min_length) const {
+        const std::size_t n = w.size();
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+            const ActuatingMode m = w[i].mode;
+            if (w[i + 1].mode != m || !(pose_distance(w[i].pose, w[i + 1].pose, rho_) < min_length)) continue;
+            const bool motion_before = i >= 1 && w[i - 1].mode == m;
+            const bool motion_after = i + 2 < n && w[i + 2].mode == m;
+            const bool switch_before = i >= 2 && w[i - 1].mode != m && w[i - 2].mode == w[i - 1].mode;
+            const bool switch_after = i + 3 < n && w[i + 2].mode != m && w[i + 3].mode == w[i + 2].mode;
+            if (motion_before && motion_ok(w[i - 1].pose, w[i + 1].pose, m)) {
+                w.erase(w.begin() + static_cast<long>(i));
+                return true;
+            }
+            if (motion_after && motion_ok(w[i].pose, w[i + 2].pose, m)) {
+                w.erase(w.begin() + static_cast<long>(i) + 1);
+                return true;
+            }
+            // X (a) -> P (a) | P (m) -> Q (m) ...  becomes  X (a) -> Q (a) | Q (m) ...
+            if (switch_before) {
+                const ActuatingMode a = w[i - 1].mode;
+                if (valid(w[i + 1].pose, a) && motion_ok(w[i - 2].pose, w[i + 1].pose, a)) {
+                    w[i - 1].pose = w[i + 1].pose;
+                    w.erase(w.begin() + static_cast<long>(i));  // Q (m) follows Q (a) directly
+                    return true;
+                }
+            }
+            // ... P (m) -> Q (m) | Q (b) -> Y (b)  becomes  ... P (m) | P (b) -> Y (b)
+            if (switch_after) {
+                const ActuatingMode b = w[i + 2].mode;
+                if (valid(w[i].pose, b) && motion_ok(w[i].pose, w[i + 3].pose, b)) {
+                    w[i + 2].pose = w[i].pose;
+                    w.erase(w.begin() + static_cast<long>(i) + 1);
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
 private:
     ModeEvaluator ev_;
     double rho_, step_, switch_cost_;
@@ -143,6 +187,8 @@ void SimplifyOptions::validate() const {
     if (random_shortcuts < 0) throw_invalid("simplify.random_shortcuts", "must not be negative");
     if (switch_samples < 2) throw_invalid("simplify.switch_samples", "must be at least 2");
     if (rounds < 0) throw_invalid("simplify.rounds", "must not be negative");
+    require_finite("simplify.min_motion_length", min_motion_length);
+    if (min_motion_length < 0.0) throw_invalid("simplify.min_motion_length", "must not be negative");
 }
 
 ModePath simplify_path(const PlanningSettings& settings, const ModePath& path, const SimplifyOptions& options) {
@@ -166,6 +212,10 @@ ModePath simplify_path(const PlanningSettings& settings, const ModePath& path, c
         changed |= simplifier.move_switches(w, options.switch_samples);
         Simplifier::tidy(w);
         if (!changed) break;
+    }
+    // Each fold removes a waypoint, so this ends.
+    if (options.min_motion_length > 0.0) {
+        while (simplifier.fold_short_motion(w, options.min_motion_length)) Simplifier::tidy(w);
     }
     const double rho = settings.mechanism.characteristic_length();
     ModePath out{w};

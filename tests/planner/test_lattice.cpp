@@ -87,3 +87,28 @@ TEST_CASE("the lattice planner validates its options") {
     REQUIRE_THROWS_AS(plan_lattice(settings, Pose{5, 3, 0}, Pose{5, 3, 0}, o), vam::Error);
     REQUIRE_THROWS_AS(plan_lattice(settings, Pose{NAN, 3, 0}, Pose{5, 3, 0}), vam::Error);
 }
+
+TEST_CASE("the lattice stops at its memory budget and says so") {
+    const PlanningSettings settings;
+    // The demonstration query at a fine lattice: its search holds far more than 16 MB.
+    const Pose start{4.2, 0.25, deg_to_rad(10.0)}, goal{7.65, 3.6, deg_to_rad(10.0)};
+    LatticeOptions o;
+    o.xy_resolution = 0.02;
+    o.phi_resolution_deg = 0.5;
+    o.max_memory_mb = 16.0;
+    const LatticeResult r = plan_lattice(settings, start, goal, o);
+    REQUIRE_FALSE(r.solved);
+    CHECK_THAT(r.reason, Catch::Contains("memory budget of 16 MB"));
+    CHECK(static_cast<double>(r.memory_bytes) <= 16e6 + 4096);
+    CHECK(r.memory_bytes > 15e6);
+    // The same search with room to spare solves it (so the stop above is the budget's).
+    LatticeOptions roomy = coarse();
+    roomy.max_memory_mb = 160.0;
+    const LatticeResult ok = plan_lattice(settings, start, goal, roomy);
+    INFO(ok.reason);
+    CHECK(ok.solved);
+    CHECK(ok.memory_bytes > 16e6);
+    CHECK(static_cast<double>(ok.memory_bytes) <= 160e6);
+    o.max_memory_mb = 4.0;
+    CHECK_THROWS_AS(plan_lattice(settings, start, goal, o), vam::Error);
+}

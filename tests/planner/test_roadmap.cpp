@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <memory>
 
 #include <ompl/base/PlannerData.h>
@@ -205,4 +206,50 @@ TEST_CASE("vamrm exports its roadmap and reuses it for a second query", "[roadma
     REQUIRE(q.planner->solve(samples(0)) == ob::PlannerStatus::EXACT_SOLUTION);
     CHECK(q.planner->poseCount() == poses);
     REQUIRE(recheck(solution(q), demo.goal, demo.start).ok);
+}
+
+TEST_CASE("vamrm stays within its memory budget, keeps improving, and stays deterministic", "[roadmap][memory]") {
+    const PlanRequest demo = demonstration_request();
+    constexpr double kBudgetMb = 16.0;
+    auto run = [&](unsigned n, std::uint32_t seed, double budget_mb) {
+        Query q = make_query(demo.start, demo.goal, {}, {}, seed);
+        q.planner->setMaxMemory(budget_mb);
+        REQUIRE(q.planner->solve(samples(n)) == ob::PlannerStatus::EXACT_SOLUTION);
+        return q;
+    };
+    const Query small = run(1500, 2, kBudgetMb);
+    const Query large = run(20000, 2, kBudgetMb);
+    // The budget held: pruning ran and the estimate ends within it.
+    CHECK(large.planner->pruneCount() >= 1);
+    CHECK(large.planner->prunedPoseCount() > 0);
+    CHECK(static_cast<double>(large.planner->memoryBytes()) <= kBudgetMb * 1e6);
+    // Without a tight budget the same run keeps far more poses.
+    const Query free = run(20000, 2, 4096.0);
+    CHECK(free.planner->poseCount() > large.planner->poseCount());
+    CHECK(static_cast<double>(free.planner->memoryBytes()) > kBudgetMb * 1e6);
+    // The first 1500 samples of both runs are the same, and pruning never drops the best
+    // path, so the longer run's cost is no worse; its path still re-checks.
+    const double rho = PlanningSettings{}.mechanism.characteristic_length();
+    const ModePath a = solution(small), b = solution(large);
+    CHECK(b.cost(rho, 1.0) <= a.cost(rho, 1.0) + 1e-9);
+    const PathCheck check = recheck(b, demo.start, demo.goal);
+    INFO(check.reason);
+    CHECK(check.ok);
+    // Pruning draws from the planner's generator: the same seed gives the same path.
+    const ModePath again = solution(run(20000, 2, kBudgetMb));
+    REQUIRE(again.waypoints.size() == b.waypoints.size());
+    for (std::size_t i = 0; i < b.waypoints.size(); ++i) {
+        CHECK(again.waypoints[i].pose.x == b.waypoints[i].pose.x);
+        CHECK(again.waypoints[i].mode == b.waypoints[i].mode);
+    }
+}
+
+TEST_CASE("vamrm rejects a memory budget below the minimum", "[roadmap][memory]") {
+    const PlanRequest demo = demonstration_request();
+    Query q = make_query(demo.start, demo.goal);
+    CHECK_THROWS_AS(q.planner->setMaxMemory(1.0), vam::Error);
+    CHECK_THROWS_AS(q.planner->setMaxMemory(std::nan("")), vam::Error);
+    PlanRequest request = demo;
+    request.max_memory_mb = 8.0;
+    CHECK_THROWS_WITH(request.validate(), Catch::Contains("max_memory_mb"));
 }

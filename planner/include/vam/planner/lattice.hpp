@@ -20,6 +20,9 @@ struct LatticeOptions {
     std::optional<ActuatingMode> start_mode;  ///< empty: any mode valid at the start
     std::optional<ActuatingMode> goal_mode;   ///< empty: any mode valid at the goal
     std::size_t max_expansions = 5'000'000;   ///< search budget (vertices examined)
+    /// Memory budget of the search (its vertices, caches and queue, estimated from their
+    /// counts), in megabytes; the search stops unsolved, saying so, when it is reached.
+    double max_memory_mb = kDefaultMemoryBudgetMb;
 
     void validate() const;  ///< throws vam::Error naming the field
 };
@@ -31,6 +34,7 @@ struct LatticeResult {
     std::string reason;  ///< why not solved
     std::size_t expanded = 0;       ///< vertices examined by A*
     std::size_t motion_checks = 0;  ///< motions checked (each for all candidate modes at once)
+    std::size_t memory_bytes = 0;   ///< the search's memory estimate when it ended
 };
 
 /// A* (Boost.Graph, astar_search_no_init on an implicit graph) over the lattice nodes

@@ -34,6 +34,10 @@ struct PlanRequest {
     /// samples) and no clock is consulted, so the result depends on the seed alone.
     std::size_t iterations = 0;
     std::uint32_t seed = 1;  ///< OMPL's generator, seeded before anything draws; >= 1
+    /// Budget of the planner's own data in megabytes (10^6 bytes): vamrm's roadmap
+    /// prunes itself to stay within it (roadmap.hpp), the lattice stops its search
+    /// before its graph would exceed it. OMPL's stock planners ignore it.
+    double max_memory_mb = kDefaultMemoryBudgetMb;
     /// Mechanism, index, exact thresholds, planning margins, switch cost, check step.
     PlanningSettings settings;
     bool simplify = true;  ///< shortcut the planner's path and move its switches
@@ -57,6 +61,11 @@ struct PlanResult {
     int clutch_changes = 0;
     double time_to_first_s = -1.0;  ///< negative when no solution was found
     double planning_time_s = 0.0;   ///< the planner's run, without the re-check
+    /// The planner's own data at its largest, by its estimate (vamrm's roadmap, the
+    /// lattice's search; 0 for OMPL's planners), and the request's budget for it.
+    double planner_memory_mb = 0.0;
+    double max_memory_mb = kDefaultMemoryBudgetMb;
+    std::size_t pruned_poses = 0;  ///< vamrm: poses forgotten by pruning
     std::string planner;
     std::uint32_t seed = 1;
     double switch_cost = 1.0;

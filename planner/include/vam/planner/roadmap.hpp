@@ -16,6 +16,7 @@
 #include <ompl/util/Time.h>
 
 #include "vam/kinematics/pose.hpp"
+#include "vam/planner/settings.hpp"
 
 namespace vam::planner {
 
@@ -68,6 +69,20 @@ public:
     void setEdgeProbes(int probes);
     int getEdgeProbes() const;
 
+    /// Budget of the roadmap's memory (its own estimate, memoryBytes()), in megabytes;
+    /// >= kMinMemoryBudgetMb. Whenever the roadmap would exceed it, poses that cannot
+    /// improve the best path are forgotten first (informed pruning), then the least
+    /// promising ones, until it holds 60 % of the budget; the planner keeps sampling
+    /// and improving within it. Informed pruning also runs without memory pressure
+    /// each time the best cost has improved and the roadmap has grown by a quarter.
+    void setMaxMemory(double megabytes);
+    double getMaxMemory() const;
+    /// The roadmap's memory estimate in bytes; poses forgotten by pruning, and prunings.
+    std::size_t memoryBytes() const;
+    std::size_t peakMemoryBytes() const;  ///< the largest memoryBytes() since the last clear()
+    std::size_t prunedPoseCount() const;
+    std::size_t pruneCount() const;
+
     /// Seconds from the start of solve() to the first solution; negative when none.
     double timeToFirstSolution() const;
     /// Samples drawn (valid or not), poses kept, graph vertices and edges, and motion
@@ -86,6 +101,8 @@ private:
     bool addTerminals();
     bool samplePose(Pose& pose);
     bool searchDue();
+    bool pruneDue();
+    void prune();
     void search(const ompl::time::point& start);
 
     struct Impl;

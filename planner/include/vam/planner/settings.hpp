@@ -8,6 +8,12 @@
 
 namespace vam::planner {
 
+/// Default and smallest memory budget of a planner's own data (vamrm's roadmap, the
+/// lattice's search), in megabytes (10^6 bytes). The default keeps the peak resident
+/// memory of `vam plan` under 256 MB however long it runs (BENCHMARKS.md).
+constexpr double kDefaultMemoryBudgetMb = 160.0;
+constexpr double kMinMemoryBudgetMb = 16.0;
+
 /// Final re-check step of SPEC section 5: 0.005 rho / 2.887 in the SPEC metric, which is
 /// 0.005 (to 1e-4 relative) for the paper's platform.
 double verification_step(double rho);

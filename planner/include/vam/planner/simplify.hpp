@@ -11,6 +11,9 @@ struct SimplifyOptions {
     int switch_samples = 16;     ///< candidate positions per adjoining motion when moving a switch
     int rounds = 3;              ///< passes of the whole pipeline (stops early without gain)
     unsigned seed = 1;           ///< for the random shortcuts; the result is deterministic
+    /// Motions shorter than this (SPEC metric) are folded into a neighbouring motion or
+    /// switch where that is valid; each would be a stop in a timed trajectory. 0: keep.
+    double min_motion_length = 1e-3;
 
     void validate() const;  ///< throws vam::Error naming the field
 };
@@ -24,7 +27,9 @@ struct SimplifyOptions {
 ///    switch it removes the switch when one mode serves both sides;
 ///  - random shortcuts between points inside two motions, as OMPL's PathSimplifier;
 ///  - moves each switch along its two adjoining motions (both modes valid at the new
-///    switch pose, both new motions valid) where that shortens the path.
+///    switch pose, both new motions valid) where that shortens the path;
+///  - folds motions shorter than min_motion_length (unless the path is that one motion)
+///    into the motion before or after them, or moves the adjoining switch over them.
 /// Every motion it creates is checked as ModeMotionValidator checks (planning
 /// thresholds, settings.check_step, singularity signs); motions it keeps are the
 /// input's. Never returns a path of higher cost than its input (it returns the input
