@@ -57,6 +57,7 @@ void Geometry::validate() const {
             throw_invalid("platform_points" + idx, "coincides with the operation point P");
         }
     }
+    joint_limits.validate();
 }
 
 namespace {
@@ -90,6 +91,52 @@ std::string read_string(const nlohmann::json& j, const std::string& field) {
     return j.get<std::string>();
 }
 
+bool is_pair(const nlohmann::json& j) {
+    return j.is_array() && j.size() == 2 && j[0].is_number() && j[1].is_number();
+}
+
+// SPEC section 7: one [lo, hi] for every leg, or three (null = that leg unlimited).
+std::array<std::optional<AngleInterval>, 3> read_leg_limits(const nlohmann::json& j, const std::string& field) {
+    std::array<std::optional<AngleInterval>, 3> out;
+    if (is_pair(j)) {
+        out.fill(AngleInterval{j[0].get<double>(), j[1].get<double>()});
+        return out;
+    }
+    if (!j.is_array() || j.size() != 3)
+        throw_invalid(field, "must be one [lo, hi] pair in degrees for every leg, or three (null for an unlimited leg)");
+    for (int i = 0; i < 3; ++i) {
+        if (j[i].is_null()) continue;
+        if (!is_pair(j[i])) throw_invalid(field + "[" + std::to_string(i) + "]", "must be a pair of numbers [lo, hi] or null");
+        out[i] = AngleInterval{j[i][0].get<double>(), j[i][1].get<double>()};
+    }
+    return out;
+}
+
+JointLimits read_joint_limits(const nlohmann::json& j, const std::string& field) {
+    if (!j.is_object()) throw_invalid(field, "must be an object with keys alpha, elbow, absolute_distal, platform");
+    JointLimits limits;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        const std::string f = field + "." + it.key();
+        if (it.key() == "alpha") limits.alpha = read_leg_limits(*it, f);
+        else if (it.key() == "elbow") limits.elbow = read_leg_limits(*it, f);
+        else if (it.key() == "absolute_distal") limits.absolute_distal = read_leg_limits(*it, f);
+        else if (it.key() == "platform") limits.platform = read_leg_limits(*it, f);
+        else throw_invalid(f, "unknown joint (expected alpha, elbow, absolute_distal, platform)");
+    }
+    return limits;
+}
+
+nlohmann::json leg_limits_json(const std::array<std::optional<AngleInterval>, 3>& legs) {
+    auto pair = [](const std::optional<AngleInterval>& l) {
+        return l ? nlohmann::json::array({l->lo_deg, l->hi_deg}) : nlohmann::json(nullptr);
+    };
+    const bool same = legs[0] && legs[1] && legs[2] && legs[0]->lo_deg == legs[1]->lo_deg &&
+                      legs[0]->lo_deg == legs[2]->lo_deg && legs[0]->hi_deg == legs[1]->hi_deg &&
+                      legs[0]->hi_deg == legs[2]->hi_deg;
+    if (same) return pair(legs[0]);
+    return nlohmann::json::array({pair(legs[0]), pair(legs[1]), pair(legs[2])});
+}
+
 // Runs a parser whose errors name a bare field, and names `field` instead.
 template <class F>
 auto with_field(const std::string& field, F&& parse) {
@@ -120,8 +167,9 @@ Geometry Geometry::from_json(const std::string& text, const std::string& source)
         else if (key == "distal_lengths") g.distal_lengths = read_lengths(*it, field);
         else if (key == "working_mode") g.working_mode = with_field(field, [&] { return WorkingMode::parse(read_string(*it, field)); });
         else if (key == "drive") g.drive = with_field(field, [&] { return parse_drive_model(read_string(*it, field)); });
+        else if (key == "joint_limits") g.joint_limits = read_joint_limits(*it, field);
         else throw_invalid(field, "unknown key (expected base_points, platform_points, proximal_lengths, "
-                                  "distal_lengths, working_mode, drive)");
+                                  "distal_lengths, working_mode, drive, joint_limits)");
     }
     try {
         g.validate();
@@ -155,6 +203,17 @@ std::string Geometry::to_json() const {
     j["distal_lengths"] = distal_lengths;
     j["working_mode"] = working_mode.str();
     j["drive"] = to_string(drive);
+    if (!joint_limits.empty()) {
+        nlohmann::json limits = nlohmann::json::object();
+        auto put = [&](const char* name, const std::array<std::optional<AngleInterval>, 3>& legs) {
+            if (legs[0] || legs[1] || legs[2]) limits[name] = leg_limits_json(legs);
+        };
+        put("alpha", joint_limits.alpha);
+        put("elbow", joint_limits.elbow);
+        put("absolute_distal", joint_limits.absolute_distal);
+        put("platform", joint_limits.platform);
+        j["joint_limits"] = limits;
+    }
     return j.dump(2);
 }
 

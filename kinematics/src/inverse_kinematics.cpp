@@ -71,22 +71,6 @@ bool inverse_kinematics(const Mechanism& mechanism, const Pose& pose, Posture& o
     return true;
 }
 
-JointAngles joint_angles(const Mechanism& mechanism, const Posture& posture) {
-    JointAngles q;
-    for (int i = 0; i < 3; ++i) {
-        const Vec2 u = posture.b[i] - posture.a[i];
-        const Vec2 w = posture.c[i] - posture.b[i];
-        q.alpha[i] = std::atan2(u.y(), u.x());
-        q.theta[i] = std::atan2(w.y(), w.x());
-        if (mechanism.geometry().drive == DriveModel::Relative) {
-            q.delta[i] = std::atan2(u.x() * w.y() - u.y() * w.x(), u.dot(w));
-        } else {
-            q.delta[i] = q.theta[i];
-        }
-    }
-    return q;
-}
-
 std::array<double, 3> actuated_joints(const Mechanism& mechanism, const Posture& posture, ActuatingMode mode) {
     const JointAngles q = joint_angles(mechanism, posture);
     std::array<double, 3> out{};

@@ -245,7 +245,7 @@ Trajectory time_parameterize(const Mechanism& m, const ModePath& path, const Tra
         for (int leg = 0; leg < 3; ++leg) {
             s.alpha[leg] = ja.alpha[leg];
             s.delta[leg] = ja.delta[leg];
-            s.theta[leg] = ja.theta[leg];
+            s.theta[leg] = ja.absolute_distal[leg];
             if (!out.samples.empty()) {
                 const TrajectorySample& prev = out.samples.back();
                 s.alpha[leg] = unwrap(s.alpha[leg], prev.alpha[leg]);

@@ -83,7 +83,7 @@ TEST_CASE("joint angles are consistent with the posture") {
             const double t = rel.alpha[i] + rel.delta[i];
             const Vec2 c = q.b[i] + 3.0 * Vec2(std::cos(t), std::sin(t));
             CHECK((c - q.c[i]).norm() == Approx(0.0).margin(1e-12));
-            CHECK(par.delta[i] == Approx(rel.theta[i]));
+            CHECK(par.delta[i] == Approx(rel.absolute_distal[i]));
         }
         const auto act = actuated_joints(m, q, ActuatingMode::from_number(2));
         CHECK(act[0] == rel.alpha[0]);

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "vam/kinematics/actuating_mode.hpp"
+#include "vam/kinematics/joint_limits.hpp"
 
 namespace vam {
 
@@ -29,11 +30,13 @@ struct Geometry {
     std::array<double, 3> distal_lengths{{3.0, 3.0, 3.0}};    ///< |B_iC_i|
     WorkingMode working_mode;
     DriveModel drive = DriveModel::Relative;
+    JointLimits joint_limits;  ///< SPEC section 7; empty (the default) = unlimited joints
 
     Geometry();  ///< the paper's mechanism
 
     /// Throws vam::Error naming the field: non-finite values, non-positive lengths,
-    /// degenerate (collinear) base or platform triangles, a platform point at P.
+    /// degenerate (collinear) base or platform triangles, a platform point at P, bad
+    /// joint limits.
     void validate() const;
 
     /// Parses the JSON geometry format of SPEC section 1; every key is optional,

@@ -75,6 +75,7 @@ struct ModeIndices {
 /// All eight modes at one pose; `modes[n - 1]` is mode n.
 struct PoseEvaluation {
     bool reachable = false;
+    bool within_limits = false;  ///< reachable and inside the geometry's joint limits (SPEC section 7)
     std::array<ModeIndices, 8> modes{};
     ModeSet valid;  ///< the modes in which the pose is valid
 };
@@ -82,7 +83,9 @@ struct PoseEvaluation {
 /// Evaluates all eight actuating modes at a pose, sharing the inverse kinematics and
 /// what the modes share (each leg has only two A rows and two force lines).
 /// Allocates nothing; thread-safe (const). An unreachable pose gives the worst values:
-/// inv_kappa 0, cos_psi 0 (psi 90 degrees), invalid in every mode.
+/// inv_kappa 0, cos_psi 0 (psi 90 degrees), invalid in every mode. A pose outside the
+/// geometry's joint limits is invalid in every mode (SPEC section 7), its indices are
+/// still computed; without limits the check costs one branch.
 class ModeEvaluator {
 public:
     explicit ModeEvaluator(const Mechanism& mechanism, const IndexOptions& options = {},
@@ -108,6 +111,7 @@ private:
     double min_inv_kappa_sq_;
     double min_cos_psi_;
     double min_cos_psi_sq_;
+    bool limited_;  // the geometry has joint limits
 };
 
 }  // namespace vam

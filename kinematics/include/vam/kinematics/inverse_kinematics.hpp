@@ -32,13 +32,7 @@ Reachability reachability(const Mechanism& mechanism, const Pose& pose);
 /// not reachable. Allocates nothing.
 bool inverse_kinematics(const Mechanism& mechanism, const Pose& pose, Posture& out);
 
-/// Joint angles of a posture, radians. alpha_i: direction of A_iB_i. delta_i: as the
-/// drive model defines it (relative: B_iC_i relative to A_iB_i, in (-pi, pi];
-/// parallelogram: direction of B_iC_i). theta_i: direction of B_iC_i whatever the drive.
-struct JointAngles {
-    std::array<double, 3> alpha{}, delta{}, theta{};
-};
-JointAngles joint_angles(const Mechanism& mechanism, const Posture& posture);
+// joint_angles() and the joint limits: joint_limits.hpp.
 
 /// The three actuated joint values of a mode (alpha_i or delta_i per leg), radians.
 std::array<double, 3> actuated_joints(const Mechanism& mechanism, const Posture& posture,
