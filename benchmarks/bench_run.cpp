@@ -87,7 +87,7 @@ planner::PlanResult plan_one_mode(const Query& q, ActuatingMode mode, std::uint3
     const auto& states = pdef->getSolutionPath()->as<og::PathGeometric>()->getStates();
     for (const ob::State* s : states) r.path.waypoints.push_back({ModeStateSpace::pose(s), ModeStateSpace::mode(s)});
     const planner::ModePath simplified = planner::simplify_path(settings, r.path);
-    const ModeEvaluator exact(settings.mechanism, settings.index, settings.thresholds);
+    const ModeEvaluator exact = settings.exact_evaluator();
     if (planner::verify_path(exact, simplified, 0.0, q.start, q.goal).ok) r.path = simplified;
     const double rho = settings.mechanism.characteristic_length();
     r.status = planner::PlanStatus::Solved;
@@ -126,7 +126,7 @@ RunRecord run_here(const Query& q, const PlannerConfig& config, std::uint32_t se
         if (rec.status == RunStatus::Solved) {
             // vam-bench's own re-check, at the SPEC step, of every path a planner emits.
             const planner::PlanningSettings settings;
-            const ModeEvaluator exact(settings.mechanism, settings.index, settings.thresholds);
+            const ModeEvaluator exact = settings.exact_evaluator();
             const planner::PathCheck check = planner::verify_path(exact, r.path, 0.0, q.start, q.goal);
             rec.verified = check.ok && (!config.single_mode || r.switches == 0);
             if (!check.ok) set_message(rec, "re-check failed: " + check.reason);

@@ -106,8 +106,8 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
 
     const PlanningSettings settings;
-    const ModeEvaluator planning(settings.mechanism, settings.index, settings.planning_thresholds());
-    const ModeEvaluator exact(settings.mechanism, settings.index, settings.thresholds);
+    const ModeEvaluator planning = settings.planning_evaluator();
+    const ModeEvaluator exact = settings.exact_evaluator();
     const double rho = settings.mechanism.characteristic_length();
     LatticeOptions coarse;
     coarse.xy_resolution = 0.15;

@@ -1,5 +1,6 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Boost 1.71 REQUIRED)  # header-only Boost.Geometry for the scene's distances
 
 file(GLOB vam_kinematics_sources CONFIGURE_DEPENDS src/*.cpp)
 add_library(vam_kinematics ${vam_kinematics_sources})
@@ -9,7 +10,12 @@ set_target_properties(vam_kinematics PROPERTIES EXPORT_NAME kinematics OUTPUT_NA
 target_include_directories(vam_kinematics PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(vam_kinematics PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(vam_kinematics PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json Boost::headers)
 find_package(Threads REQUIRED)
 target_link_libraries(vam_kinematics PRIVATE Threads::Threads)
 vam_target_options(vam_kinematics)
+# GCC 12 reports -Wmaybe-uninitialized inside Boost.Geometry's rescale policy (a false
+# positive in the library's headers, not in this code).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/scene.cpp src/feasibility.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()

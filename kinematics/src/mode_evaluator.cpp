@@ -188,7 +188,8 @@ std::uint8_t to_mode_set(unsigned mask_bits) {
 
 }  // namespace
 
-ModeEvaluator::ModeEvaluator(const Mechanism& mechanism, const IndexOptions& options, const Thresholds& thresholds)
+ModeEvaluator::ModeEvaluator(const Mechanism& mechanism, const IndexOptions& options, const Thresholds& thresholds,
+                             std::shared_ptr<const Scene> scene)
     : mechanism_(mechanism), options_(options), thresholds_(thresholds) {
     options_.validate();
     thresholds_.validate();
@@ -196,7 +197,8 @@ ModeEvaluator::ModeEvaluator(const Mechanism& mechanism, const IndexOptions& opt
     min_inv_kappa_sq_ = thresholds_.min_inv_kappa * thresholds_.min_inv_kappa;
     min_cos_psi_ = thresholds_.max_psi_deg >= 90.0 ? 0.0 : std::cos(deg_to_rad(thresholds_.max_psi_deg));
     min_cos_psi_sq_ = min_cos_psi_ * min_cos_psi_;
-    limited_ = !mechanism_.geometry().joint_limits.empty();
+    auto feasibility = std::make_shared<const Feasibility>(mechanism_, std::move(scene));
+    if (feasibility->active()) feasibility_ = std::move(feasibility);
 }
 
 void ModeEvaluator::evaluate(const Pose& pose, PoseEvaluation& out) const {
@@ -204,11 +206,16 @@ void ModeEvaluator::evaluate(const Pose& pose, PoseEvaluation& out) const {
     out.valid = ModeSet{};
     out.reachable = inverse_kinematics(mechanism_, pose, q);
     if (!out.reachable) {
-        out.within_limits = false;
+        out.within_limits = out.collision_free = false;
         for (auto& m : out.modes) m = ModeIndices{};
         return;
     }
-    out.within_limits = !limited_ || within_joint_limits(mechanism_, q);
+    out.within_limits = out.collision_free = true;
+    if (feasibility_) {
+        out.within_limits = feasibility_->within_limits(q);
+        out.collision_free = feasibility_->collision_free(q);
+    }
+    const bool feasible = out.within_limits && out.collision_free;
     const Settings s = settings_of(*this);
     PoseTerms t;
     all_leg_terms(q, s, t);
@@ -222,17 +229,17 @@ void ModeEvaluator::evaluate(const Pose& pose, PoseEvaluation& out) const {
             mask_bits |= valid << mode_mask(0, a2, a3);
             for (int a1 = 0; a1 < 2; ++a1) {
                 out.modes[ActuatingMode::mask_to_number(mode_mask(a1, a2, a3)) - 1] =
-                    indices_of(m, a1, out.within_limits && ((valid >> a1) & 1u));
+                    indices_of(m, a1, feasible && ((valid >> a1) & 1u));
             }
         }
     }
-    out.valid = out.within_limits ? ModeSet(to_mode_set(mask_bits)) : ModeSet{};
+    out.valid = feasible ? ModeSet(to_mode_set(mask_bits)) : ModeSet{};
 }
 
 ModeSet ModeEvaluator::valid_modes(const Pose& pose) const {
     Posture q;
     if (!inverse_kinematics(mechanism_, pose, q)) return ModeSet{};
-    if (limited_ && !within_joint_limits(mechanism_, q)) return ModeSet{};  // once, before the eight modes
+    if (feasibility_ && !feasibility_->feasible(q)) return ModeSet{};  // once, before the eight modes
     const Settings s = settings_of(*this);
     PoseTerms t;
     all_leg_terms(q, s, t);
@@ -257,14 +264,14 @@ ModeIndices ModeEvaluator::evaluate(const Pose& pose, ActuatingMode mode) const 
     all_leg_terms(q, s, t);
     pair_rows(t, a2, a3, s.length_sq);
     const ModeLanes m = mode_lanes(t, a2, a3);
-    const bool within = !limited_ || within_joint_limits(mechanism_, q);
+    const bool within = !feasibility_ || feasibility_->feasible(q);
     return indices_of(m, a1, within && ((valid_lanes(m, min_inv_kappa_sq_, min_cos_psi_sq_) >> a1) & 1u));
 }
 
 bool ModeEvaluator::is_valid(const Pose& pose, ActuatingMode mode) const {
     Posture q;
     if (!inverse_kinematics(mechanism_, pose, q)) return false;
-    if (limited_ && !within_joint_limits(mechanism_, q)) return false;
+    if (feasibility_ && !feasibility_->feasible(q)) return false;
     const Settings s = settings_of(*this);
     const int a1 = mode.drives_delta(0), a2 = mode.drives_delta(1), a3 = mode.drives_delta(2);
     PoseTerms t;

@@ -94,7 +94,7 @@ ModeSet only(ActuatingMode m) {
 class LatticeSearch {
 public:
     LatticeSearch(const PlanningSettings& settings, const Pose& start, const Pose& goal, const LatticeOptions& opt)
-        : settings_(settings), opt_(opt), evaluator_(settings.mechanism, settings.index, settings.planning_thresholds()),
+        : settings_(settings), opt_(opt), evaluator_(settings.planning_evaluator()),
           rho_(settings.mechanism.characteristic_length()), start_(start), goal_(goal) {
         const Box2 box = settings.mechanism.reachable_box();
         h_ = opt.xy_resolution;

@@ -80,6 +80,7 @@ ModeSet motion_valid_modes(const ModeEvaluator& evaluator, const Pose& a, const 
     };
     if (valid.empty() || !singularity_signs(mech, a, valid, start_signs)) return ModeSet();
     if (!check(0) || !check(n)) return ModeSet();
+    if (!motion_feasible(evaluator, a, b)) return ModeSet();
     int top = 1;
     while (top * 2 <= n) top *= 2;
     // Each interior sample once, halving the stride: a failure anywhere is found early.
@@ -96,6 +97,11 @@ bool motion_valid(const ModeEvaluator& evaluator, const Pose& a, const Pose& b, 
     return !motion_valid_modes(evaluator, a, b, only, rho, step).empty();
 }
 
+bool motion_feasible(const ModeEvaluator& evaluator, const Pose& a, const Pose& b) {
+    const Feasibility* f = evaluator.feasibility();
+    return !f || f->check_motion(a, b).feasible;
+}
+
 double last_valid_fraction(const ModeEvaluator& evaluator, const Pose& a, const Pose& b, ActuatingMode mode,
                            double rho, double step) {
     ModeSet only;
@@ -104,8 +110,15 @@ double last_valid_fraction(const ModeEvaluator& evaluator, const Pose& a, const 
     if (!evaluator.is_valid(a, mode) || !singularity_signs(evaluator.mechanism(), a, only, start_signs)) return -1.0;
     const int k = mode.number() - 1;
     const int n = segment_count(pose_distance(a, b, rho), step);
+    // Feasibility is certified up to some t: the samples beyond it do not count.
+    double certified = 1.0;
+    if (const Feasibility* f = evaluator.feasibility()) {
+        const MotionFeasibility mf = f->check_motion(a, b);
+        if (!mf.feasible) certified = mf.certified;
+    }
     for (int i = 1; i <= n; ++i) {
         const Pose p = motion_sample(a, b, i, n);
+        if (static_cast<double>(i) / n > certified) return static_cast<double>(i - 1) / n;
         if (!evaluator.is_valid(p, mode) || !singularity_signs(evaluator.mechanism(), p, only, signs) ||
             signs[k] != start_signs[k])
             return static_cast<double>(i - 1) / n;

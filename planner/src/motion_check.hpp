@@ -32,12 +32,17 @@ bool singularity_signs(const Mechanism& mechanism, const Pose& pose, ModeSet mod
 
 /// The modes among `candidates` valid at every sample (both ends included) of the
 /// motion a -> b sampled at `step` in the SPEC metric, with the singularity sign
-/// pattern of every sample equal to the start's. Coarse-to-fine order, so an invalid
+/// pattern of every sample equal to the start's, and the motion feasible
+/// (motion_feasible: no tunnelling through obstacles or joint limits). Coarse-to-fine order, so an invalid
 /// motion is usually rejected after few evaluations.
 ModeSet motion_valid_modes(const ModeEvaluator& evaluator, const Pose& a, const Pose& b, ModeSet candidates,
                            double rho, double step);
 bool motion_valid(const ModeEvaluator& evaluator, const Pose& a, const Pose& b, ActuatingMode mode, double rho,
                   double step);
+
+/// The conservative feasibility certificate of the motion (SPEC section 7), when the
+/// evaluator has joint limits or a scene; true otherwise.
+bool motion_feasible(const ModeEvaluator& evaluator, const Pose& a, const Pose& b);
 
 /// Walks the motion from a in order (same checks as motion_valid_modes); returns the fraction of the last valid sample
 /// before the first invalid one (1 when all are valid, -1 when a itself is invalid).

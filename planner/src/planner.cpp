@@ -48,7 +48,7 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
     const ob::SpaceInformationPtr si = make_space_information(settings);
     if (request.planner != "vamrm") {
         detail::use_switch_proposing_sampler(
-            si, ModeEvaluator(settings.mechanism, settings.index, settings.planning_thresholds()),
+            si, settings.planning_evaluator(),
             kSwitchProposalRate);
     }
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -134,7 +134,7 @@ PlanResult finish(const PlanRequest& request, const detail::PlannerRun& run, Mod
         result.reason = run.reason;
         return result;
     }
-    const ModeEvaluator exact(settings.mechanism, settings.index, settings.thresholds);
+    const ModeEvaluator exact = settings.exact_evaluator();
     PathCheck check;
     result.path = checked_path(request, run.path, exact, simplify, check, result.simplified);
     const ModePath& path = result.path;

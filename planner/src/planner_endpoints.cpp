@@ -66,8 +66,13 @@ std::string describe_endpoint_problem(const std::string& what, const Pose& pose,
     const Reachability reach = reachability(settings.mechanism, pose);
     if (!reach.reachable) return at + " is not reachable: " + reach.describe();
 
-    const ModeEvaluator exact(settings.mechanism, settings.index, settings.thresholds);
-    const ModeEvaluator planning(settings.mechanism, settings.index, settings.planning_thresholds());
+    const ModeEvaluator exact = settings.exact_evaluator();
+    const ModeEvaluator planning = settings.planning_evaluator();
+    // SPEC section 7: the cause alone, e.g. "elbow of leg 1 at 171.2° is outside [-170, 170]".
+    if (const Feasibility* f = exact.feasibility()) {
+        const FeasibilityReport fr = f->check(pose);
+        if (!fr.feasible()) return fr.cause;
+    }
     const ModeSet valid = exact.valid_modes(pose);
     const ModeSet usable = planning.valid_modes(pose);
     if (valid.empty()) {
@@ -96,7 +101,7 @@ ModeSet endpoint_modes(const std::string& what, const Pose& pose, const std::opt
     const std::string problem = describe_endpoint_problem(what, pose, mode, settings);
     if (!problem.empty()) throw_invalid(what, problem);
     if (mode) return ModeSet(static_cast<std::uint8_t>(1u << (mode->number() - 1)));
-    return ModeEvaluator(settings.mechanism, settings.index, settings.planning_thresholds()).valid_modes(pose);
+    return settings.planning_evaluator().valid_modes(pose);
 }
 
 }  // namespace detail

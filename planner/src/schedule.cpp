@@ -73,7 +73,7 @@ ScheduleResult schedule_modes(const PlanningSettings& settings, const std::vecto
         require_finite(f + ".y", given[i].y);
         require_finite(f + ".phi", given[i].phi);
     }
-    const ModeEvaluator ev(settings.mechanism, settings.index, settings.planning_thresholds());
+    const ModeEvaluator ev = settings.planning_evaluator();
     const double rho = settings.mechanism.characteristic_length();
 
     // Subdivide; origin[i] is the given pose a subdivided pose follows (or is).

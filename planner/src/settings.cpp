@@ -27,10 +27,17 @@ void PlanningSettings::validate() const {
     if (switch_cost < 0.0) throw_invalid("settings.switch_cost", "must not be negative");
     require_finite("settings.check_step", check_step);
     if (!(check_step > 0.0)) throw_invalid("settings.check_step", "must be positive");
+    if (scene) scene->validate("settings.scene");
 }
 
 Thresholds PlanningSettings::planning_thresholds() const {
     return thresholds.tightened(inv_kappa_margin, psi_margin_deg);
+}
+
+ModeEvaluator PlanningSettings::exact_evaluator() const { return ModeEvaluator(mechanism, index, thresholds, scene); }
+
+ModeEvaluator PlanningSettings::planning_evaluator() const {
+    return ModeEvaluator(mechanism, index, planning_thresholds(), scene);
 }
 
 }  // namespace vam::planner

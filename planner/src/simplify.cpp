@@ -11,7 +11,7 @@ namespace {
 class Simplifier {
 public:
     Simplifier(const PlanningSettings& s)
-        : ev_(s.mechanism, s.index, s.planning_thresholds()), rho_(s.mechanism.characteristic_length()),
+        : ev_(s.planning_evaluator()), rho_(s.mechanism.characteristic_length()),
           step_(s.check_step), switch_cost_(s.switch_cost) {}
 
     double cost(const std::vector<Waypoint>& w, std::size_t from, std::size_t to) const {

@@ -1,6 +1,7 @@
 #include "vam/planner/validity.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "motion_check.hpp"
 #include "vam/kinematics/error.hpp"
@@ -31,13 +32,21 @@ bool ModeValidityChecker::isValid(const ob::State* state) const {
 
 bool ModeValidityChecker::isValid(const ob::State* state, double& dist) const {
     const ModeIndices m = evaluator_->evaluate(ModeStateSpace::pose(state), ModeStateSpace::mode(state));
-    dist = threshold_margin(m, evaluator_->thresholds());
+    dist = std::min(threshold_margin(m, evaluator_->thresholds()), obstacle_margin(ModeStateSpace::pose(state)));
     return m.valid;
 }
 
 double ModeValidityChecker::clearance(const ob::State* state) const {
-    return threshold_margin(evaluator_->evaluate(ModeStateSpace::pose(state), ModeStateSpace::mode(state)),
-                            evaluator_->thresholds());
+    const Pose pose = ModeStateSpace::pose(state);
+    return std::min(threshold_margin(evaluator_->evaluate(pose, ModeStateSpace::mode(state)), evaluator_->thresholds()),
+                    obstacle_margin(pose));
+}
+
+double ModeValidityChecker::obstacle_margin(const Pose& pose) const {
+    const Feasibility* f = evaluator_->feasibility();
+    if (!f || !f->scene()) return std::numeric_limits<double>::infinity();
+    const FeasibilityReport r = f->check(pose);
+    return (r.distance - f->scene()->clearance) / evaluator_->mechanism().characteristic_length();
 }
 
 ModeMotionValidator::ModeMotionValidator(ob::SpaceInformation* si, std::shared_ptr<const ModeEvaluator> evaluator,
@@ -91,7 +100,7 @@ ob::SpaceInformationPtr make_space_information(const PlanningSettings& settings)
     auto space = std::make_shared<ModeStateSpace>(settings.mechanism);
     auto si = std::make_shared<ob::SpaceInformation>(space);
     auto evaluator =
-        std::make_shared<const ModeEvaluator>(settings.mechanism, settings.index, settings.planning_thresholds());
+        std::make_shared<const ModeEvaluator>(settings.planning_evaluator());
     si->setStateValidityChecker(std::make_shared<ModeValidityChecker>(si.get(), evaluator));
     si->setMotionValidator(std::make_shared<ModeMotionValidator>(si.get(), evaluator, settings.check_step));
     // Keeps validSegmentCount() (used by OMPL's path interpolation and some planners)

@@ -29,6 +29,10 @@ bool bit_identical(const Pose& a, const Pose& b) {
 std::string why_invalid(const ModeEvaluator& ev, const Pose& p, const ModeIndices& m) {
     const Reachability r = reachability(ev.mechanism(), p);
     if (!r.reachable) return "not reachable: " + r.describe();
+    if (const Feasibility* f = ev.feasibility()) {
+        const FeasibilityReport fr = f->check(p);
+        if (!fr.feasible()) return "infeasible: " + fr.cause;
+    }
     char buf[200];
     const Thresholds& t = ev.thresholds();
     if (!(m.inv_kappa > t.min_inv_kappa))
@@ -146,6 +150,22 @@ PathCheck verify_path(const ModeEvaluator& exact_evaluator, const ModePath& path
         }
         const int n = static_cast<int>(segments);
         const Mechanism& mech = exact_evaluator.mechanism();
+        // SPEC section 7: sampling alone can step over a thin obstacle; the conservative
+        // certificate cannot (the same feasibility model as planning, by design: it is
+        // geometry, not a planning heuristic).
+        if (const Feasibility* f = exact_evaluator.feasibility()) {
+            const MotionFeasibility mf = f->check_motion(a.pose, b.pose);
+            if (!mf.feasible) {
+                const Pose at = interpolate(a.pose, b.pose, mf.certified);
+                const FeasibilityReport fr = f->check(at);
+                check.fail(PathLocation{wi, -1, at, a.mode},
+                           "motion " + ends + " is not certified feasible beyond t = " + std::to_string(mf.certified) +
+                               " (at " + describe_pose(at) + ": " +
+                               (fr.feasible() ? "a body or joint could reach its limit before the next check"
+                                              : fr.cause) +
+                               ")");
+            }
+        }
         const int signs0 = singular_signs(mech, a.pose, a.mode);
         for (int j = 0; j <= n; ++j) {
             const Pose p = j == 0 ? a.pose : j == n ? b.pose : interpolate(a.pose, b.pose, double(j) / n);

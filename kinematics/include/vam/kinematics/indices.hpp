@@ -3,10 +3,12 @@
 // kappa_F^-1 (Eq. 9) and the transmission angle psi (Eqs. 10-14), and validity.
 
 #include <array>
+#include <memory>
 #include <string>
 
 #include <Eigen/Core>
 
+#include "vam/kinematics/feasibility.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 
 namespace vam {
@@ -75,7 +77,8 @@ struct ModeIndices {
 /// All eight modes at one pose; `modes[n - 1]` is mode n.
 struct PoseEvaluation {
     bool reachable = false;
-    bool within_limits = false;  ///< reachable and inside the geometry's joint limits (SPEC section 7)
+    bool within_limits = false;   ///< reachable and inside the geometry's joint limits (SPEC section 7)
+    bool collision_free = false;  ///< reachable and collision-free in the evaluator's scene (SPEC section 7)
     std::array<ModeIndices, 8> modes{};
     ModeSet valid;  ///< the modes in which the pose is valid
 };
@@ -84,12 +87,13 @@ struct PoseEvaluation {
 /// what the modes share (each leg has only two A rows and two force lines).
 /// Allocates nothing; thread-safe (const). An unreachable pose gives the worst values:
 /// inv_kappa 0, cos_psi 0 (psi 90 degrees), invalid in every mode. A pose outside the
-/// geometry's joint limits is invalid in every mode (SPEC section 7), its indices are
-/// still computed; without limits the check costs one branch.
+/// geometry's joint limits or colliding in the scene is infeasible, hence invalid in
+/// every mode (SPEC section 7); its indices are still computed. Feasibility is tested
+/// once per pose, before the modes; without limits and scene it costs one branch.
 class ModeEvaluator {
 public:
     explicit ModeEvaluator(const Mechanism& mechanism, const IndexOptions& options = {},
-                           const Thresholds& thresholds = {});
+                           const Thresholds& thresholds = {}, std::shared_ptr<const Scene> scene = nullptr);
 
     void evaluate(const Pose& pose, PoseEvaluation& out) const;
     /// Only the set of valid modes, with no square root or division (fastest path).
@@ -102,6 +106,9 @@ public:
     const Thresholds& thresholds() const noexcept { return thresholds_; }
     const IndexOptions& options() const noexcept { return options_; }
     double normalizing_length() const noexcept { return length_; }
+    /// The feasibility model every check applies; null without joint limits and scene.
+    const Feasibility* feasibility() const noexcept { return feasibility_.get(); }
+    const std::shared_ptr<const Feasibility>& feasibility_ptr() const noexcept { return feasibility_; }
 
 private:
     Mechanism mechanism_;
@@ -111,7 +118,7 @@ private:
     double min_inv_kappa_sq_;
     double min_cos_psi_;
     double min_cos_psi_sq_;
-    bool limited_;  // the geometry has joint limits
+    std::shared_ptr<const Feasibility> feasibility_;
 };
 
 }  // namespace vam

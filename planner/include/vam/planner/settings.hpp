@@ -3,8 +3,11 @@
 // thresholds of SPEC section 3, the planning margins of SPEC section 5, the switch
 // cost and the motion-check resolution.
 
+#include <memory>
+
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/indices.hpp"
+#include "vam/kinematics/scene.hpp"
 
 namespace vam::planner {
 
@@ -36,11 +39,18 @@ struct PlanningSettings {
     double psi_margin_deg = 0.5;      ///< planning keeps psi < max - this
     double switch_cost = 1.0;         ///< cost of one switch (SPEC section 5)
     double check_step = 0.01;         ///< motion-check step in the SPEC metric
+    /// Obstacles, body widths, clearance (SPEC section 7); null = no scene. Joint limits
+    /// come from mechanism.geometry().joint_limits.
+    std::shared_ptr<const Scene> scene;
 
     /// Throws vam::Error naming the field ("settings.check_step", ...).
     void validate() const;
     /// thresholds tightened by the margins: what every planning check uses.
     Thresholds planning_thresholds() const;
+    /// The evaluators every checker is built from: index, thresholds (exact or
+    /// tightened by the margins) and feasibility (joint limits and scene), in one place.
+    ModeEvaluator exact_evaluator() const;
+    ModeEvaluator planning_evaluator() const;
 };
 
 }  // namespace vam::planner

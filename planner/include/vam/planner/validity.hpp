@@ -29,8 +29,12 @@ public:
 
     bool isValid(const ompl::base::State* state) const override;
     bool isValid(const ompl::base::State* state, double& dist) const override;
-    /// threshold_margin() of the state's mode at its pose, under the evaluator's thresholds.
+    /// threshold_margin() of the state's mode at its pose, under the evaluator's
+    /// thresholds; with a scene, the smaller of that and obstacle_margin().
     double clearance(const ompl::base::State* state) const override;
+    /// (smallest body distance - scene clearance) / rho: scale-free like the threshold
+    /// margin, 0 on contact; +infinity without a scene.
+    double obstacle_margin(const Pose& pose) const;
 
     const ModeEvaluator& evaluator() const noexcept { return *evaluator_; }
 

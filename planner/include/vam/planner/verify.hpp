@@ -39,7 +39,9 @@ struct PathCheck {
 /// in the motion's mode and with the signs of det A and the B_ii of the motion's first
 /// sample (a change means a singularity was crossed between two samples, inside an
 /// invalid band too thin for the step to see); every switch at bit-identical poses valid in both modes; the
-/// extreme kappa_F^-1 and psi over all samples and switch poses. `step` = 0 selects
+/// extreme kappa_F^-1 and psi over all samples and switch poses. With joint limits or a
+/// scene in the evaluator, every sample must be feasible and every motion pass the
+/// conservative no-tunnelling check (Feasibility::check_motion, SPEC section 7). `step` = 0 selects
 /// verification_step(rho), the SPEC value; a larger step than that, a non-finite pose
 /// or an empty path throws vam::Error. When start / goal are given they must be the
 /// first / last waypoint's pose (to within 1e-9 in the metric: a planner may store
