@@ -36,6 +36,16 @@ Mechanism load_mechanism(const CommonOptions& options) {
     return Mechanism{Geometry::from_json(read_file(options.geometry_path), options.geometry_path)};
 }
 
+void add_scene_option(CLI::App& command, CommonOptions& options) {
+    command.add_option("--scene", options.scene_path,
+                       "Scene file (JSON, SPEC section 7): obstacles, link and platform widths, clearance");
+}
+
+std::shared_ptr<const Scene> load_scene(const CommonOptions& options) {
+    if (options.scene_path.empty()) return nullptr;
+    return std::make_shared<const Scene>(Scene::from_json(read_file(options.scene_path), options.scene_path));
+}
+
 Thresholds load_thresholds(const CommonOptions& options) {
     Thresholds t;
     t.min_inv_kappa = options.min_inv_kappa;

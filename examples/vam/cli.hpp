@@ -3,12 +3,14 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/indices.hpp"
+#include "vam/kinematics/scene.hpp"
 
 namespace vam::cli {
 
@@ -19,12 +21,19 @@ struct CommonOptions {
     double max_psi_deg = 75.0;
     std::string index = "J";
     double length = 0.0;  // 0: the index's default
+    std::string scene_path;  // empty: no scene
 };
 
 /// --geometry, --min-inv-kappa, --max-psi.
 void add_model_options(CLI::App& command, CommonOptions& options);
 /// --index J|A, --length L.
 void add_index_options(CLI::App& command, CommonOptions& options);
+
+/// --scene FILE (SPEC section 7).
+void add_scene_option(CLI::App& command, CommonOptions& options);
+
+/// The scene of --scene, or null without one; throws vam::Error.
+std::shared_ptr<const Scene> load_scene(const CommonOptions& options);
 
 /// Builds the validated model from the options; throws vam::Error.
 Mechanism load_mechanism(const CommonOptions& options);

@@ -20,7 +20,12 @@ struct IndicesOptions {
 
 int run_indices(const IndicesOptions& options) {
     const Mechanism mechanism = load_mechanism(options.common);
-    const ModeEvaluator evaluator(mechanism, load_index_options(options.common), load_thresholds(options.common));
+    const std::shared_ptr<const Scene> scene = load_scene(options.common);
+    const ModeEvaluator evaluator(mechanism, load_index_options(options.common), load_thresholds(options.common),
+                                  scene);
+    // SPEC section 7: the feasibility columns appear only with a scene or joint limits,
+    // so that every other output stays as it was.
+    const bool feasibility_columns = evaluator.feasibility() != nullptr;
 
     // Two passes over the text: the first validates every row, so a bad row writes
     // nothing; the second evaluates and writes in chunks. Nothing per row is kept, so
@@ -46,7 +51,8 @@ int run_indices(const IndicesOptions& options) {
     };
     for_each_csv_row(text, header, "input", [&](const CsvRow& r) { parse_row(r); });
 
-    std::string out = "x,y,phi_deg,mode,reachable,inv_kappa,psi_deg,valid\n";
+    std::string out = "x,y,phi_deg,mode,reachable,inv_kappa,psi_deg,valid";
+    out += feasibility_columns ? ",within_limits,collision_free\n" : "\n";
     auto flush = [&out] {
         std::cout.write(out.data(), static_cast<std::streamsize>(out.size()));
         if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
@@ -62,7 +68,14 @@ int run_indices(const IndicesOptions& options) {
             const ModeIndices& m = e.modes[n - 1];
             out += format_double(row.pose.x) + ',' + format_double(row.pose.y) + ',' + format_double(row.phi_deg) +
                    ',' + std::to_string(n) + ',' + (e.reachable ? '1' : '0') + ',' + format_double(m.inv_kappa) +
-                   ',' + format_double(m.psi_deg()) + ',' + (m.valid ? '1' : '0') + '\n';
+                   ',' + format_double(m.psi_deg()) + ',' + (m.valid ? '1' : '0');
+            if (feasibility_columns) {
+                out += ',';
+                out += e.within_limits ? '1' : '0';
+                out += ',';
+                out += e.collision_free ? '1' : '0';
+            }
+            out += '\n';
         }
         if (out.size() > (1u << 20)) flush();
     });
@@ -80,6 +93,7 @@ void add_indices_command(CLI::App& app, Job& job) {
         "indices", "Kinetostatic indices of poses: CSV x,y,phi_deg,mode on stdin (mode 0 = all eight), CSV out");
     add_model_options(*cmd, options->common);
     add_index_options(*cmd, options->common);
+    add_scene_option(*cmd, options->common);
     cmd->add_option("--input", options->input, "Input CSV file ('-' for stdin)")->capture_default_str();
     cmd->callback([options, &job] { job = [options] { return run_indices(*options); }; });
 }

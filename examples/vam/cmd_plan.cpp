@@ -105,6 +105,7 @@ planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
     r.settings.mechanism = load_mechanism(a.common);
     r.settings.index = load_index_options(a.common);
     r.settings.thresholds = load_thresholds(a.common);
+    r.settings.scene = load_scene(a.common);
     if (!std::isfinite(a.switch_cost) || a.switch_cost < 0.0) {
         throw_invalid("--switch-cost", "must be a finite number >= 0, got " + format_double(a.switch_cost));
     }
@@ -243,6 +244,7 @@ void add_plan_command(CLI::App& app, Job& job) {
                 "switch (also writes plan.svg)");
     add_model_options(*cmd, a->common);
     add_index_options(*cmd, a->common);
+    add_scene_option(*cmd, a->common);
     cmd->add_option("--start", a->start, "Start pose X,Y,PHI (PHI in degrees)");
     cmd->add_option("--goal", a->goal, "Goal pose X,Y,PHI (PHI in degrees)");
     cmd->add_option("--time", a->time_s, "Planning time limit in seconds (ignored with --iterations)")

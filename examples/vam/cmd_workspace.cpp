@@ -16,6 +16,7 @@
 #include "commands.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/workspace.hpp"
+#include "vam/kinematics/scene_svg.hpp"
 #include "vam/kinematics/workspace_svg.hpp"
 
 namespace vam::cli {
@@ -207,6 +208,7 @@ int run_workspace(const WorkspaceArgs& args) {
     for (WorkspaceCriterion c : kWorkspaceCriteria) {
         ctx.length[static_cast<int>(c)] = ctx.options.index_options(c).length(ctx.mechanism);
     }
+    const std::shared_ptr<const Scene> scene = load_scene(args.common);
     const bool want2 = args.table != "3", want3 = args.table != "2";
     if (!args.json_path.empty()) {
         // Fail before the long computation rather than after it.
@@ -241,10 +243,30 @@ int run_workspace(const WorkspaceArgs& args) {
     }
     out << "Paper values: kappa column = the paper's kappa_F^-1(J) > 0.15 (shown beside both kappa indices), psi column"
            " = psi < 75 deg. The project's numbers are not tuned to them.\n";
+    // SPEC section 7: the paper ignores feasibility, so the tables do too; the map at
+    // Table 2's phi shows where the scene (and the joint limits) remove poses.
+    std::unique_ptr<FeasibilityMap> removed;
+    if (scene) {
+        const ModeEvaluator with_scene(ctx.mechanism, ctx.index, ctx.options.thresholds, scene);
+        removed = std::make_unique<FeasibilityMap>(feasibility_map_at(
+            with_scene, deg_to_rad(args.phi_deg), std::min(ctx.options.grid, 401),
+            "Where the scene " + args.common.scene_path + " removes poses, phi = " + brief(args.phi_deg) + " deg"));
+        const long before = removed->valid + removed->removed;
+        out << "\nScene " << args.common.scene_path << " at phi = " << brief(args.phi_deg) << " deg: removes "
+            << removed->removed << " of the " << before << " grid positions valid in some mode ("
+            << fixed(before > 0 ? 100.0 * removed->removed / before : 0.0, 2)
+            << " %); the tables above ignore the scene.\n";
+        doc["scene"] = {{"file", args.common.scene_path}, {"phi_deg", args.phi_deg},
+                        {"valid_positions", removed->valid}, {"removed_positions", removed->removed}};
+    }
     std::cout << out.str() << std::flush;
     if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
 
-    if (!args.svg_dir.empty()) write_svgs(ctx, map.get(), rdw.get(), want2 ? deg_to_rad(args.phi_deg) : NAN, args.svg_dir);
+    if (!args.svg_dir.empty()) {
+        write_svgs(ctx, map.get(), rdw.get(), want2 ? deg_to_rad(args.phi_deg) : NAN, args.svg_dir);
+        if (removed)
+            write_file_atomically((std::filesystem::path(args.svg_dir) / "scene_phi.svg").string(), removed->svg.str());
+    }
     if (!args.json_path.empty()) {
         doc["method"] = {
             {"table2", "grid of nodes over the reachable box at phi; ratio of node counts"},
@@ -281,6 +303,7 @@ void add_workspace_command(CLI::App& app, Job& job) {
                                                     "maps of its Figures 3 and 4 as SVG");
     add_model_options(*cmd, args->common);
     add_index_options(*cmd, args->common);
+    add_scene_option(*cmd, args->common);
     cmd->add_option("--table", args->table, "Which table: 2, 3 or both")
         ->check(CLI::IsMember({"2", "3", "both"}))
         ->capture_default_str();

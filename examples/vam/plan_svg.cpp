@@ -6,6 +6,7 @@
 
 #include "plan_output.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
+#include "vam/kinematics/scene_svg.hpp"
 #include "vam/kinematics/workspace_svg.hpp"
 
 namespace vam::cli {
@@ -92,7 +93,7 @@ Box2 picture_box(const Mechanism& mechanism, double phi, const std::vector<plann
 std::string plan_svg(const planner::PlanResult& result, const planner::PlanRequest& request) {
     const planner::PlanningSettings& s = request.settings;
     const Mechanism& mechanism = s.mechanism;
-    const ModeEvaluator exact(mechanism, s.index, s.thresholds);
+    const ModeEvaluator exact = s.exact_evaluator();  // the background applies feasibility too
     const double phi = request.start.phi;
     char title[160];
     std::snprintf(title, sizeof title, "vam plan (%s): %s; map at phi = %.4g deg", result.planner.c_str(),
@@ -124,6 +125,22 @@ std::string plan_svg(const planner::PlanResult& result, const planner::PlanReque
 
     const auto& base = mechanism.geometry().base_points;
     map.add_polyline({base[0], base[1], base[2], base[0]}, "#555555", 1.0);
+    if (s.scene) {
+        add_obstacles(map, *s.scene);
+        // The platform swept along the path (outlines every 0.2 in the metric), so that a
+        // reader sees it pass the obstacles.
+        const double rho = mechanism.characteristic_length();
+        for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+            if (w[i].mode != w[i + 1].mode) continue;
+            const int n = std::max(1, static_cast<int>(pose_distance(w[i].pose, w[i + 1].pose, rho) / 0.2));
+            for (int k = 0; k <= n; ++k) {
+                Posture q;
+                if (!inverse_kinematics(mechanism, interpolate(w[i].pose, w[i + 1].pose, double(k) / n), q)) continue;
+                map.add_polyline({q.c[0], q.c[1], q.c[2], q.c[0]}, mode_colour(w[i].mode), 0.6);
+            }
+        }
+        map.add_legend("#888888", "platform swept along the path", true);
+    }
 
     ModeSet used;
     for (std::size_t i = 0; i + 1 < w.size(); ++i) {
@@ -139,6 +156,13 @@ std::string plan_svg(const planner::PlanResult& result, const planner::PlanReque
     const Pose& start = w.empty() ? request.start : w.front().pose;
     const Pose& goal = w.empty() ? request.goal : w.back().pose;
     if (!w.empty()) {
+        if (s.scene) {  // the links and platform at their true widths
+            for (const planner::Waypoint& d : drawn) {
+                Posture q;
+                if (inverse_kinematics(mechanism, d.pose, q))
+                    map.add_element(bodies_svg(map.frame(), q, *s.scene, mode_colour(d.mode), 0.3));
+            }
+        }
         map.add_element(mechanism_at(map.frame(), mechanism, start, w.front().mode));
         map.add_element(mechanism_at(map.frame(), mechanism, goal, w.back().mode));
     }

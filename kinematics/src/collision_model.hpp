@@ -13,11 +13,16 @@ namespace vam {
 
 namespace bgi = boost::geometry::index;
 
+/// An axis-aligned box.
+struct Box {
+    double lo_x, lo_y, hi_x, hi_y;
+};
+
 struct Feasibility::Model {
     Mechanism mechanism;
     std::shared_ptr<const Scene> scene;  // null: joint limits only
     bool limited = false;                // the geometry has joint limits
-    std::vector<detail::BgPolygon> polygons;           // per obstacle (empty for a circle)
+    std::vector<Box> boxes;                             // per obstacle
     std::array<std::vector<int>, 3> obstacles_of_kind;  // obstacles on each body kind's layer
     using Entry = std::pair<detail::BgBox, int>;
     std::unique_ptr<bgi::rtree<Entry, bgi::quadratic<16>>> rtree;  // when there are many obstacles

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "collision_model.hpp"
+#include "distance_kernel.hpp"
 #include "vam/kinematics/error.hpp"
 
 namespace vam {
@@ -13,44 +14,25 @@ namespace {
 namespace bg = boost::geometry;
 using detail::BgBox;
 using detail::BgPoint;
-using detail::BgSegment;
-using detail::to_bg;
-
-double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
 
 // The bodies' cores at a posture: segments for the links, the triangle for the platform.
 struct Cores {
-    std::array<BgSegment, 3> proximal, distal, edges;  // edges: C_iC_{i+1}
+    std::array<std::array<Vec2, 2>, 3> proximal, distal;
     std::array<Vec2, 3> tri;
 };
 
 Cores cores_of(const Posture& q) {
     Cores c;
     for (int i = 0; i < 3; ++i) {
-        c.proximal[i] = BgSegment(to_bg(q.a[i]), to_bg(q.b[i]));
-        c.distal[i] = BgSegment(to_bg(q.b[i]), to_bg(q.c[i]));
-        c.edges[i] = BgSegment(to_bg(q.c[i]), to_bg(q.c[(i + 1) % 3]));
+        c.proximal[i] = {q.a[i], q.b[i]};
+        c.distal[i] = {q.b[i], q.c[i]};
         c.tri[i] = q.c[i];
     }
     return c;
 }
 
-bool in_triangle(const std::array<Vec2, 3>& t, const Vec2& p) {
-    const double d0 = cross(t[1] - t[0], p - t[0]), d1 = cross(t[2] - t[1], p - t[1]), d2 = cross(t[0] - t[2], p - t[2]);
-    return (d0 >= 0 && d1 >= 0 && d2 >= 0) || (d0 <= 0 && d1 <= 0 && d2 <= 0);
-}
-
-Vec2 from_bg(const BgPoint& p) { return Vec2(p.x(), p.y()); }
-
-// Distance from the platform triangle (filled) to a geometry `g` whose filled
-// interior may contain the triangle or lie inside it: min over the edges, 0 when
-// `inside` reports containment.
-template <class G>
-double triangle_distance(const Cores& c, const G& g, bool g_point_inside_triangle) {
-    if (g_point_inside_triangle) return 0.0;
-    double d = std::numeric_limits<double>::infinity();
-    for (const BgSegment& e : c.edges) d = std::min(d, static_cast<double>(bg::distance(e, g)));
-    return d;
+const std::array<Vec2, 2>& segment_of(const Cores& c, const Body& b) {
+    return b.kind == Body::Kind::Proximal ? c.proximal[b.leg] : c.distal[b.leg];
 }
 
 // Core distance from a body to obstacle k: >= 0 for a polygon (0 when they meet),
@@ -58,44 +40,48 @@ double triangle_distance(const Cores& c, const G& g, bool g_point_inside_triangl
 double core_obstacle_distance(const Feasibility::Model& m, const Cores& c, const Body& b, int k) {
     const Obstacle& o = m.scene->obstacles[k];
     if (o.shape == Obstacle::Shape::Circle) {
-        const BgPoint centre = to_bg(o.center);
         double d;
-        if (b.kind == Body::Kind::Platform)
-            d = in_triangle(c.tri, o.center) ? 0.0 : triangle_distance(c, centre, false);
-        else
-            d = bg::distance(centre, b.kind == Body::Kind::Proximal ? c.proximal[b.leg] : c.distal[b.leg]);
+        if (b.kind == Body::Kind::Platform) {
+            d = detail::triangle_point(c.tri, o.center);
+        } else {
+            const auto& s = segment_of(c, b);
+            d = std::sqrt(detail::point_segment_sq(o.center, s[0], s[1]));
+        }
         return d - o.radius;
     }
-    const detail::BgPolygon& poly = m.polygons[k];
-    if (b.kind == Body::Kind::Platform) {
-        // A triangle containing the polygon has a polygon vertex inside it.
-        // A triangle inside the polygon meets it along its edges (bg::distance is 0 then).
-        return triangle_distance(c, poly, in_triangle(c.tri, o.polygon.front()));
-    }
-    return bg::distance(b.kind == Body::Kind::Proximal ? c.proximal[b.leg] : c.distal[b.leg], poly);
-}
-
-const BgSegment& segment_of(const Cores& c, const Body& b) {
-    return b.kind == Body::Kind::Proximal ? c.proximal[b.leg] : c.distal[b.leg];
+    if (b.kind == Body::Kind::Platform) return detail::triangle_polygon(c.tri, o.polygon);
+    const auto& s = segment_of(c, b);
+    return detail::segment_polygon(s[0], s[1], o.polygon);
 }
 
 double core_body_distance(const Cores& c, const Body& a, const Body& b) {
-    if (b.kind == Body::Kind::Platform) {
-        const BgSegment& s = segment_of(c, a);
-        return triangle_distance(c, s, in_triangle(c.tri, from_bg(s.first)));
-    }
-    return bg::distance(segment_of(c, a), segment_of(c, b));
+    const auto& s = segment_of(c, a);
+    if (b.kind == Body::Kind::Platform) return detail::triangle_segment(c.tri, s[0], s[1]);
+    const auto& t = segment_of(c, b);
+    return detail::segment_segment(s[0], s[1], t[0], t[1]);
 }
 
-BgBox envelope_of(const Cores& c, const Body& b) {
-    BgBox box;
+Box envelope_of(const Cores& c, const Body& b) {
+    Box box{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    auto add = [&box](const Vec2& p) {
+        box.lo_x = std::min(box.lo_x, p.x());
+        box.lo_y = std::min(box.lo_y, p.y());
+        box.hi_x = std::max(box.hi_x, p.x());
+        box.hi_y = std::max(box.hi_y, p.y());
+    };
     if (b.kind == Body::Kind::Platform) {
-        bg::envelope(c.edges[0], box);
-        bg::expand(box, c.edges[1].second);
+        for (const Vec2& p : c.tri) add(p);
     } else {
-        bg::envelope(segment_of(c, b), box);
+        for (const Vec2& p : segment_of(c, b)) add(p);
     }
     return box;
+}
+
+// A lower bound of the distance between anything in two boxes.
+double box_distance(const Box& a, const Box& b) {
+    const double dx = std::max({0.0, b.lo_x - a.hi_x, a.lo_x - b.hi_x});
+    const double dy = std::max({0.0, b.lo_y - a.hi_y, a.lo_y - b.hi_y});
+    return std::sqrt(dx * dx + dy * dy);
 }
 
 std::string format(double v) {
@@ -128,7 +114,14 @@ Feasibility::Model::Model(const Mechanism& m, std::shared_ptr<const Scene> s) : 
     const Body::Kind kinds[3] = {Body::Kind::Proximal, Body::Kind::Distal, Body::Kind::Platform};
     for (std::size_t k = 0; k < scene->obstacles.size(); ++k) {
         const Obstacle& o = scene->obstacles[k];
-        polygons.push_back(o.shape == Obstacle::Shape::Polygon ? detail::make_polygon(o.polygon) : detail::BgPolygon{});
+        Box box{o.center.x() - o.radius, o.center.y() - o.radius, o.center.x() + o.radius, o.center.y() + o.radius};
+        if (o.shape == Obstacle::Shape::Polygon) {
+            box = Box{INFINITY, INFINITY, -INFINITY, -INFINITY};
+            for (const Vec2& v : o.polygon)
+                box = Box{std::min(box.lo_x, v.x()), std::min(box.lo_y, v.y()), std::max(box.hi_x, v.x()),
+                          std::max(box.hi_y, v.y())};
+        }
+        boxes.push_back(box);
         for (int kind = 0; kind < 3; ++kind)
             if (o.on_layer(layer(kinds[kind]))) obstacles_of_kind[kind].push_back(static_cast<int>(k));
     }
@@ -136,14 +129,8 @@ Feasibility::Model::Model(const Mechanism& m, std::shared_ptr<const Scene> s) : 
         std::vector<Entry> entries;
         for (std::size_t k = 0; k < scene->obstacles.size(); ++k) {
             const Obstacle& o = scene->obstacles[k];
-            BgBox box;
-            if (o.shape == Obstacle::Shape::Polygon) {
-                bg::envelope(polygons[k], box);
-            } else {
-                box = BgBox(BgPoint(o.center.x() - o.radius, o.center.y() - o.radius),
-                            BgPoint(o.center.x() + o.radius, o.center.y() + o.radius));
-            }
-            entries.emplace_back(box, static_cast<int>(k));
+            const Box& b = boxes[k];
+            entries.emplace_back(BgBox(BgPoint(b.lo_x, b.lo_y), BgPoint(b.hi_x, b.hi_y)), static_cast<int>(k));
         }
         rtree = std::make_unique<bgi::rtree<Entry, bgi::quadratic<16>>>(entries);  // packed construction
     }
@@ -190,7 +177,11 @@ void detail::nearest_pairs(const Feasibility::Model& m, const Posture& q, double
         for (int leg = 0; leg < legs; ++leg) {
             const Body b{kinds[kind], leg};
             const double r = m.radius(b.kind);
+            const Box body_box = envelope_of(c, b);
             auto consider = [&](int k) {
+                // The boxes bound the distance from below: an obstacle that cannot be
+                // nearer than the nearest so far is skipped, exactly.
+                if (box_distance(body_box, m.boxes[k]) - r >= obstacle.distance) return;
                 const double d = core_obstacle_distance(m, c, b, k) - r;
                 if (d < obstacle.distance) obstacle = Proximity{d, b, k, Body{}};
             };
@@ -198,10 +189,9 @@ void detail::nearest_pairs(const Feasibility::Model& m, const Posture& q, double
                 for (int k : on_layer) consider(k);
                 continue;
             }
-            BgBox box = envelope_of(c, b);
             const double grow = r + horizon;
-            box.min_corner() = BgPoint(box.min_corner().x() - grow, box.min_corner().y() - grow);
-            box.max_corner() = BgPoint(box.max_corner().x() + grow, box.max_corner().y() + grow);
+            const BgBox box(BgPoint(body_box.lo_x - grow, body_box.lo_y - grow),
+                            BgPoint(body_box.hi_x + grow, body_box.hi_y + grow));
             const int layer = m.layer(b.kind);
             m.rtree->query(bgi::intersects(box), boost::make_function_output_iterator([&](const Feasibility::Model::Entry& e) {
                                if (m.scene->obstacles[e.second].on_layer(layer)) consider(e.second);

@@ -236,10 +236,15 @@ void ModeEvaluator::evaluate(const Pose& pose, PoseEvaluation& out) const {
     out.valid = feasible ? ModeSet(to_mode_set(mask_bits)) : ModeSet{};
 }
 
-ModeSet ModeEvaluator::valid_modes(const Pose& pose) const {
+ModeSet ModeEvaluator::valid_modes(const Pose& pose) const { return valid_modes(pose, true); }
+ModeSet ModeEvaluator::index_valid_modes(const Pose& pose) const { return valid_modes(pose, false); }
+bool ModeEvaluator::is_valid(const Pose& pose, ActuatingMode mode) const { return is_valid(pose, mode, true); }
+bool ModeEvaluator::index_valid(const Pose& pose, ActuatingMode mode) const { return is_valid(pose, mode, false); }
+
+ModeSet ModeEvaluator::valid_modes(const Pose& pose, bool feasibility) const {
     Posture q;
     if (!inverse_kinematics(mechanism_, pose, q)) return ModeSet{};
-    if (feasibility_ && !feasibility_->feasible(q)) return ModeSet{};  // once, before the eight modes
+    if (feasibility && feasibility_ && !feasibility_->feasible(q)) return ModeSet{};  // once, before the eight modes
     const Settings s = settings_of(*this);
     PoseTerms t;
     all_leg_terms(q, s, t);
@@ -268,10 +273,10 @@ ModeIndices ModeEvaluator::evaluate(const Pose& pose, ActuatingMode mode) const 
     return indices_of(m, a1, within && ((valid_lanes(m, min_inv_kappa_sq_, min_cos_psi_sq_) >> a1) & 1u));
 }
 
-bool ModeEvaluator::is_valid(const Pose& pose, ActuatingMode mode) const {
+bool ModeEvaluator::is_valid(const Pose& pose, ActuatingMode mode, bool feasibility) const {
     Posture q;
     if (!inverse_kinematics(mechanism_, pose, q)) return false;
-    if (feasibility_ && !feasibility_->feasible(q)) return false;
+    if (feasibility && feasibility_ && !feasibility_->feasible(q)) return false;
     const Settings s = settings_of(*this);
     const int a1 = mode.drives_delta(0), a2 = mode.drives_delta(1), a3 = mode.drives_delta(2);
     PoseTerms t;

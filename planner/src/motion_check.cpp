@@ -62,12 +62,14 @@ ModeSet motion_valid_modes(const ModeEvaluator& evaluator, const Pose& a, const 
     const int n = segment_count(pose_distance(a, b, rho), step);
     const Mechanism& mech = evaluator.mechanism();
     std::array<std::uint8_t, 8> start_signs{}, signs{};
+    // Feasibility along the whole motion is certified by motion_feasible below: the
+    // samples test the indices alone.
     auto check = [&](int i) {
         const Pose p = motion_sample(a, b, i, n);
         if (single) {
-            if (!evaluator.is_valid(p, only)) valid = ModeSet();
+            if (!evaluator.index_valid(p, only)) valid = ModeSet();
         } else {
-            valid = valid & evaluator.valid_modes(p);
+            valid = valid & evaluator.index_valid_modes(p);
         }
         if (valid.empty() || !singularity_signs(mech, p, valid, signs)) return false;
         for (ActuatingMode m : all_actuating_modes())
@@ -119,7 +121,7 @@ double last_valid_fraction(const ModeEvaluator& evaluator, const Pose& a, const 
     for (int i = 1; i <= n; ++i) {
         const Pose p = motion_sample(a, b, i, n);
         if (static_cast<double>(i) / n > certified) return static_cast<double>(i - 1) / n;
-        if (!evaluator.is_valid(p, mode) || !singularity_signs(evaluator.mechanism(), p, only, signs) ||
+        if (!evaluator.index_valid(p, mode) || !singularity_signs(evaluator.mechanism(), p, only, signs) ||
             signs[k] != start_signs[k])
             return static_cast<double>(i - 1) / n;
     }

@@ -313,3 +313,46 @@ TEST_CASE("no tunnelling through a joint limit: a joint cannot leave and re-ente
     g.joint_limits.elbow[0] = AngleInterval{std::min(ea, eb) - 1.0, std::max(ea, eb) + 1.0};
     CHECK(Feasibility(Mechanism(g), nullptr).check_motion(a, b).feasible);
 }
+
+// The hand-written distance kernel (kinematics/src/distance_kernel.hpp) against
+// Boost.Geometry on random segments, triangles and polygons.
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+#include <boost/geometry/geometries/segment.hpp>
+
+#include "../../kinematics/src/distance_kernel.hpp"
+
+TEST_CASE("the distance kernel agrees with Boost.Geometry on random cases") {
+    namespace bg = boost::geometry;
+    using Pt = bg::model::d2::point_xy<double>;
+    using Seg = bg::model::segment<Pt>;
+    using Poly = bg::model::polygon<Pt, false, true>;
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<double> u(-2.0, 2.0);
+    auto pt = [](const Vec2& v) { return Pt(v.x(), v.y()); };
+    int zero = 0;
+    for (int k = 0; k < 3000; ++k) {
+        const Obstacle o = random_obstacle(rng);
+        if (o.shape != Obstacle::Shape::Polygon) continue;
+        Poly poly;
+        for (const Vec2& v : o.polygon) poly.outer().push_back(pt(v));
+        bg::correct(poly);
+        const Vec2 c = o.polygon.front();
+        const Vec2 a = c + Vec2(u(rng), u(rng)), b = c + Vec2(u(rng), u(rng));
+        const double seg_kernel = detail::segment_polygon(a, b, o.polygon);
+        const double seg_boost = bg::distance(Seg(pt(a), pt(b)), poly);
+        CHECK(seg_kernel == Approx(seg_boost).margin(1e-12));
+        zero += seg_kernel == 0.0;
+        const std::array<Vec2, 3> tri{a, b, c + Vec2(u(rng), u(rng))};
+        Poly tp;
+        for (const Vec2& v : tri) tp.outer().push_back(pt(v));
+        bg::correct(tp);
+        CHECK(detail::triangle_polygon(tri, o.polygon) == Approx(static_cast<double>(bg::distance(tp, poly))).margin(1e-12));
+        const Vec2 d = c + Vec2(u(rng), u(rng)), e = c + Vec2(u(rng), u(rng));
+        CHECK(detail::segment_segment(a, b, d, e) == Approx(static_cast<double>(bg::distance(Seg(pt(a), pt(b)), Seg(pt(d), pt(e))))).margin(1e-12));
+        CHECK(detail::triangle_point(tri, d) == Approx(static_cast<double>(bg::distance(pt(d), tp))).margin(1e-12));
+        CHECK(detail::triangle_segment(tri, d, e) == Approx(static_cast<double>(bg::distance(Seg(pt(d), pt(e)), tp))).margin(1e-12));
+    }
+    CHECK(zero > 100);  // both overlapping and separate cases occur
+}

@@ -101,6 +101,11 @@ public:
     /// Indices of one mode.
     ModeIndices evaluate(const Pose& pose, ActuatingMode mode) const;
     bool is_valid(const Pose& pose, ActuatingMode mode) const;
+    /// valid_modes / is_valid by the indices alone, without joint limits and scene: for
+    /// motion checks that certify feasibility along the whole motion themselves
+    /// (Feasibility::check_motion), so that each sample does not pay for it again.
+    ModeSet index_valid_modes(const Pose& pose) const;
+    bool index_valid(const Pose& pose, ActuatingMode mode) const;
 
     const Mechanism& mechanism() const noexcept { return mechanism_; }
     const Thresholds& thresholds() const noexcept { return thresholds_; }
@@ -111,6 +116,9 @@ public:
     const std::shared_ptr<const Feasibility>& feasibility_ptr() const noexcept { return feasibility_; }
 
 private:
+    ModeSet valid_modes(const Pose& pose, bool feasibility) const;
+    bool is_valid(const Pose& pose, ActuatingMode mode, bool feasibility) const;
+
     Mechanism mechanism_;
     IndexOptions options_;
     Thresholds thresholds_;

@@ -1,0 +1,186 @@
+// Planning with physical feasibility (SPEC section 7): the committed scenes make the
+// demonstration's straight motion collide, every planner still solves it, and every
+// path re-checks with the scene; infeasible start / goal poses name their cause; the
+// motion validator cannot be fooled by a wall thinner than its sampling step.
+
+#include <catch2/catch.hpp>
+
+#include <memory>
+#include <string>
+
+#include <ompl/util/Console.h>
+
+#include "vam/kinematics/error.hpp"
+#include "vam/planner/lattice.hpp"
+#include "vam/planner/planner.hpp"
+#include "vam/planner/schedule.hpp"
+#include "vam/planner/state_space.hpp"
+#include "vam/planner/validity.hpp"
+#include "vam/planner/verify.hpp"
+
+using namespace vam;
+using namespace vam::planner;
+using Catch::Matchers::Contains;
+namespace ob = ompl::base;
+
+namespace {
+
+std::shared_ptr<const Scene> committed_scene(const std::string& name) {
+    return std::make_shared<const Scene>(Scene::load(std::string(VAM_SOURCE_DIR) + "/examples/scenes/" + name));
+}
+
+PlanRequest scene_request(const std::string& scene, const std::string& planner) {
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    PlanRequest r = demonstration_request();
+    r.planner = planner;
+    r.iterations = planner == "vamrm" ? 3000 : 0;
+    r.time_limit_s = 1.0;
+    r.settings.scene = committed_scene(scene);
+    return r;
+}
+
+// The test's own re-check of a returned path: the SPEC re-check with the scene, plus
+// every motion certified and every sample feasible by the scene's own model.
+void require_feasible(const PlanRequest& r, const PlanResult& result) {
+    REQUIRE(result.status == PlanStatus::Solved);
+    const PathCheck check = verify_path(r.settings.exact_evaluator(), result.path, 0.0, r.start, r.goal);
+    INFO(r.planner << ": " << check.reason);
+    REQUIRE(check.ok);
+    const Feasibility f(r.settings.mechanism, r.settings.scene);
+    const auto& w = result.path.waypoints;
+    for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+        CHECK(f.check(w[i].pose).feasible());
+        if (w[i].mode == w[i + 1].mode) CHECK(f.check_motion(w[i].pose, w[i + 1].pose).feasible);
+    }
+}
+
+std::string error_message(const PlanRequest& r) {
+    try {
+        plan(r);
+    } catch (const Error& e) {
+        CHECK(e.kind() == Error::Kind::InvalidInput);
+        return e.what();
+    }
+    FAIL("plan() accepted the request");
+    return {};
+}
+
+}  // namespace
+
+TEST_CASE("the committed scenes block the demonstration's straight motion, not its ends", "[plan][scene]") {
+    for (const char* name : {"pegs.json", "wall_gap.json"}) {
+        INFO(name);
+        const PlanRequest r = scene_request(name, "vamrm");
+        const Feasibility f(r.settings.mechanism, r.settings.scene);
+        CHECK(f.check(r.start).feasible());
+        CHECK(f.check(r.goal).feasible());
+        CHECK_FALSE(f.check_motion(r.start, r.goal).feasible);
+        // Without the scene the path found crosses an obstacle.
+        PlanRequest free = r;
+        free.settings.scene = nullptr;
+        const PlanResult fr = plan(free);
+        REQUIRE(fr.status == PlanStatus::Solved);
+        CHECK_FALSE(verify_path(r.settings.exact_evaluator(), fr.path, 0.0, r.start, r.goal).ok);
+    }
+}
+
+TEST_CASE("every planner solves the scene queries with feasible paths", "[plan][scene]") {
+    for (const char* name : {"pegs.json", "wall_gap.json"}) {
+        // The lattice planner has its own, coarser test below (its default resolution
+        // takes tens of seconds here).
+        for (const char* planner : {"vamrm", "RRTConnect"}) {
+            INFO(name << " " << planner);
+            const PlanRequest r = scene_request(name, planner);
+            require_feasible(r, plan(r));
+        }
+    }
+}
+
+TEST_CASE("the lattice planner applies the scene", "[lattice][scene]") {
+    const PlanRequest r = scene_request("wall_gap.json", "lattice");
+    LatticeOptions o;
+    o.xy_resolution = 0.15;
+    o.phi_resolution_deg = 3.0;
+    const LatticeResult lr = plan_lattice(r.settings, r.start, r.goal, o);
+    REQUIRE(lr.solved);
+    const PathCheck check = verify_path(r.settings.exact_evaluator(), lr.path, 0.0, r.start, r.goal);
+    INFO(check.reason);
+    CHECK(check.ok);
+}
+
+TEST_CASE("infeasible start and goal poses are invalid input naming the cause", "[plan][scene]") {
+    PlanRequest r = scene_request("pegs.json", "vamrm");
+    // A disc on distal link 2 of the start posture, 0.04 from its capsule, clearance 0.05.
+    Posture q;
+    REQUIRE(inverse_kinematics(r.settings.mechanism, r.start, q));
+    const Vec2 d = (q.c[1] - q.b[1]).normalized();
+    Obstacle disc;
+    disc.shape = Obstacle::Shape::Circle;
+    disc.radius = 0.1;
+    disc.center = 0.5 * (q.b[1] + q.c[1]) + Vec2(-d.y(), d.x()) * (0.1 + 0.04 + 0.1);
+    auto s = std::make_shared<Scene>(*r.settings.scene);
+    s->obstacles.push_back(disc);
+    s->clearance = 0.05;
+    r.settings.scene = s;
+    CHECK_THAT(error_message(r), Contains("start: distal link 2 and obstacle 4 are 0.04 apart (clearance 0.05)"));
+
+    // The goal's elbow 1 outside a limit that admits the start's.
+    PlanRequest g = demonstration_request();
+    Posture qg;
+    REQUIRE(inverse_kinematics(g.settings.mechanism, g.goal, qg));
+    const double e = rad_to_deg(joint_angles(g.settings.mechanism, qg).elbow[0]);
+    Geometry geo;
+    geo.joint_limits.elbow[0] = AngleInterval{e + 0.5, e + 359.0};
+    g.settings.mechanism = Mechanism(geo);
+    const std::string msg = error_message(g);
+    CHECK_THAT(msg, Contains("goal: elbow of leg 1 at "));
+    CHECK_THAT(msg, Contains("is outside ["));
+}
+
+TEST_CASE("the OMPL motion validator rejects a motion across a wall 0.01 wide", "[validity][scene]") {
+    PlanningSettings settings;
+    const Pose a{4.8, 2.8867513459481287, 0.0}, b{5.2, 2.8867513459481287, 0.0};
+    Posture q;
+    REQUIRE(inverse_kinematics(settings.mechanism, interpolate(a, b, 0.5), q));
+    // A wall through B_1's position halfway, across its path, touching only proximal links.
+    Obstacle wall;
+    const Vec2 c = q.b[0];
+    wall.polygon = {c + Vec2(-0.005, -0.03), c + Vec2(0.005, -0.03), c + Vec2(0.005, 0.03), c + Vec2(-0.005, 0.03)};
+    Posture qa;
+    REQUIRE(inverse_kinematics(settings.mechanism, a, qa));
+    const Vec2 path = q.b[0] - qa.b[0];
+    const Vec2 n = Vec2(-path.y(), path.x()).normalized();  // the wall stands across the path
+    for (Vec2& v : wall.polygon) {
+        const Vec2 r = v - c;
+        v = c + r.x() * path.normalized() * 1.0 + r.y() * n;
+    }
+    wall.layers = std::vector<int>{0};
+    auto scene = std::make_shared<Scene>();
+    scene->obstacles = {wall};
+    scene->link_radius = 0.0;
+    settings.scene = scene;
+    const auto si = make_space_information(settings);
+    ob::State* s1 = si->allocState();
+    ob::State* s2 = si->allocState();
+    const ModeEvaluator ev = settings.planning_evaluator();
+    const ModeSet both = ev.valid_modes(a) & ev.valid_modes(b);
+    REQUIRE_FALSE(both.empty());
+    ActuatingMode m;
+    for (ActuatingMode k : all_actuating_modes())
+        if (both.contains(k)) m = k;
+    ModeStateSpace::set(s1, a, m);
+    ModeStateSpace::set(s2, b, m);
+    CHECK(si->isValid(s1));
+    CHECK(si->isValid(s2));
+    CHECK_FALSE(si->checkMotion(s1, s2));
+    std::pair<ob::State*, double> last{nullptr, 0.0};
+    CHECK_FALSE(si->getMotionValidator()->checkMotion(s1, s2, last));
+    CHECK(last.second < 0.5);
+    // Without the wall the motion is fine.
+    PlanningSettings open = settings;
+    open.scene = std::make_shared<Scene>();
+    const auto si_open = make_space_information(open);
+    CHECK(si_open->checkMotion(s1, s2));
+    si->freeState(s1);
+    si->freeState(s2);
+}
