@@ -62,12 +62,14 @@ ModeSet motion_valid_modes(const ModeEvaluator& evaluator, const Pose& a, const 
     const int n = segment_count(pose_distance(a, b, rho), step);
     const Mechanism& mech = evaluator.mechanism();
     std::array<std::uint8_t, 8> start_signs{}, signs{};
+    // Feasibility along the whole motion is certified by motion_feasible below: the
+    // samples test the indices alone.
     auto check = [&](int i) {
         const Pose p = motion_sample(a, b, i, n);
         if (single) {
-            if (!evaluator.is_valid(p, only)) valid = ModeSet();
+            if (!evaluator.index_valid(p, only)) valid = ModeSet();
         } else {
-            valid = valid & evaluator.valid_modes(p);
+            valid = valid & evaluator.index_valid_modes(p);
         }
         if (valid.empty() || !singularity_signs(mech, p, valid, signs)) return false;
         for (ActuatingMode m : all_actuating_modes())
@@ -80,6 +82,7 @@ ModeSet motion_valid_modes(const ModeEvaluator& evaluator, const Pose& a, const 
     };
     if (valid.empty() || !singularity_signs(mech, a, valid, start_signs)) return ModeSet();
     if (!check(0) || !check(n)) return ModeSet();
+    if (!motion_feasible(evaluator, a, b)) return ModeSet();
     int top = 1;
     while (top * 2 <= n) top *= 2;
     // Each interior sample once, halving the stride: a failure anywhere is found early.
@@ -96,6 +99,11 @@ bool motion_valid(const ModeEvaluator& evaluator, const Pose& a, const Pose& b, 
     return !motion_valid_modes(evaluator, a, b, only, rho, step).empty();
 }
 
+bool motion_feasible(const ModeEvaluator& evaluator, const Pose& a, const Pose& b) {
+    const Feasibility* f = evaluator.feasibility();
+    return !f || f->check_motion(a, b).feasible;
+}
+
 double last_valid_fraction(const ModeEvaluator& evaluator, const Pose& a, const Pose& b, ActuatingMode mode,
                            double rho, double step) {
     ModeSet only;
@@ -104,9 +112,16 @@ double last_valid_fraction(const ModeEvaluator& evaluator, const Pose& a, const 
     if (!evaluator.is_valid(a, mode) || !singularity_signs(evaluator.mechanism(), a, only, start_signs)) return -1.0;
     const int k = mode.number() - 1;
     const int n = segment_count(pose_distance(a, b, rho), step);
+    // Feasibility is certified up to some t: the samples beyond it do not count.
+    double certified = 1.0;
+    if (const Feasibility* f = evaluator.feasibility()) {
+        const MotionFeasibility mf = f->check_motion(a, b);
+        if (!mf.feasible) certified = mf.certified;
+    }
     for (int i = 1; i <= n; ++i) {
         const Pose p = motion_sample(a, b, i, n);
-        if (!evaluator.is_valid(p, mode) || !singularity_signs(evaluator.mechanism(), p, only, signs) ||
+        if (static_cast<double>(i) / n > certified) return static_cast<double>(i - 1) / n;
+        if (!evaluator.index_valid(p, mode) || !singularity_signs(evaluator.mechanism(), p, only, signs) ||
             signs[k] != start_signs[k])
             return static_cast<double>(i - 1) / n;
     }
