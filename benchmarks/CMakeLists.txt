@@ -33,6 +33,9 @@ if(TARGET vam::planner)
   find_package(Threads REQUIRED)
   target_link_libraries(vam_make_queries PRIVATE vam::planner CLI11::CLI11 Threads::Threads)
   vam_benchmark_options(vam_make_queries)
+  add_executable(vam_make_scene_queries make_scene_queries.cpp)
+  target_link_libraries(vam_make_scene_queries PRIVATE vam::planner CLI11::CLI11 Threads::Threads)
+  vam_benchmark_options(vam_make_scene_queries)
 endif()
 
 if(TARGET vam::planner)
@@ -44,7 +47,9 @@ if(TARGET vam::planner)
   target_compile_definitions(vam_bench PRIVATE VAM_SOURCE_QUERIES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/queries")
   vam_benchmark_options(vam_bench)
   install(TARGETS vam_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  install(FILES queries/queries.csv queries/lattice_optima.csv DESTINATION ${CMAKE_INSTALL_DATADIR}/vam/queries)
+  install(FILES queries/queries.csv queries/lattice_optima.csv queries/scene_queries.csv
+                queries/scene_lattice_optima.csv DESTINATION ${CMAKE_INSTALL_DATADIR}/vam/queries)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vam/scenes)
 
   # CI: the quick run must not crash nor emit a path that fails the re-check (it never
   # fails on timing), and its logs must load into ompl_benchmark_statistics' database.

@@ -56,6 +56,13 @@ double resident_mb() {
     return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
+/// Default settings with the query's scene, if it has one.
+planner::PlanningSettings query_settings(const Query& q) {
+    planner::PlanningSettings settings;
+    if (!q.scene_path.empty()) settings.scene = std::make_shared<const Scene>(Scene::load(q.scene_path));
+    return settings;
+}
+
 void set_message(RunRecord& r, const std::string& text) {
     std::snprintf(r.message, sizeof r.message, "%s", text.c_str());
 }
@@ -63,7 +70,7 @@ void set_message(RunRecord& r, const std::string& text) {
 // The vamrm planner with every state kept to one mode, on the space, checkers and
 // objective plan() uses; simplified and re-checked like plan()'s paths.
 planner::PlanResult plan_one_mode(const Query& q, ActuatingMode mode, std::uint32_t seed, double time_limit_s) {
-    const planner::PlanningSettings settings;
+    const planner::PlanningSettings settings = query_settings(q);
     const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     ompl::RNG::setSeed(seed);
@@ -119,13 +126,14 @@ RunRecord run_here(const Query& q, const PlannerConfig& config, std::uint32_t se
             req.planner = config.planner;
             req.time_limit_s = time_limit_s;
             req.seed = seed;
+            req.settings = query_settings(q);
             r = planner::plan(req);
         }
         rec.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         rec.status = r.status == planner::PlanStatus::Solved ? RunStatus::Solved : RunStatus::NoPath;
         if (rec.status == RunStatus::Solved) {
             // vam-bench's own re-check, at the SPEC step, of every path a planner emits.
-            const planner::PlanningSettings settings;
+            const planner::PlanningSettings settings = query_settings(q);
             const ModeEvaluator exact = settings.exact_evaluator();
             const planner::PathCheck check = planner::verify_path(exact, r.path, 0.0, q.start, q.goal);
             rec.verified = check.ok && (!config.single_mode || r.switches == 0);

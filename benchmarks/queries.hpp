@@ -3,6 +3,7 @@
 // labelled by what a path between them needs, and their lattice optima.
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -20,16 +21,20 @@ namespace vam::bench {
 /// switches (LatticeOptimum::min_switches says whether one mode alone can do it).
 /// single_mode: the lattice optimum keeps one mode. multi_switch: every path needs two
 /// or more switches (the lattice with a prohibitive switch cost still switches twice).
+/// Scene queries (scene_queries.csv) have the class "scene_<name>": a query over the
+/// committed scene examples/scenes/<name>.json whose straight motion collides.
 inline const std::vector<std::string>& query_classes() {
     static const std::vector<std::string> c{"needs_switch", "single_mode_but_switch_helps", "single_mode",
-                                            "multi_switch"};
+                                            "multi_switch", "scene_pegs", "scene_wall_gap"};
     return c;
 }
 
 struct Query {
     std::string id, cls;
     Pose start, goal;  // phi in radians
-    ModeSet start_modes, goal_modes;  // valid under the planning thresholds
+    ModeSet start_modes, goal_modes;  // valid under the planning thresholds (and the scene)
+    std::string scene;                // name of a committed scene; empty: none
+    std::string scene_path;           // the scene file, resolved by the reader of the query set
 };
 
 /// The lattice baseline of a query (lattice_optima.csv).
@@ -73,19 +78,42 @@ inline std::string fmt(double v) {
 }
 
 constexpr const char* kQueryHeader = "id,class,start_x,start_y,start_phi_deg,goal_x,goal_y,goal_phi_deg,start_modes,goal_modes";
+constexpr const char* kSceneQueryHeader =
+    "id,class,scene,start_x,start_y,start_phi_deg,goal_x,goal_y,goal_phi_deg,start_modes,goal_modes";
 
+/// The file of a committed scene named in a query set at `queries_path`: the source
+/// tree keeps the scenes in examples/scenes/, an installed copy in share/vam/scenes/.
+inline std::string scene_file(const std::string& queries_path, const std::string& name) {
+    const std::filesystem::path dir = std::filesystem::path(queries_path).parent_path();
+    for (const auto& candidate : {dir / ".." / ".." / "examples" / "scenes", dir / ".." / "scenes"}) {
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(candidate / (name + ".json"), ec)) {
+            return (candidate / (name + ".json")).lexically_normal().string();
+        }
+    }
+    throw std::runtime_error(queries_path + ": scene \"" + name + "\" not found beside it (examples/scenes/" + name +
+                             ".json)");
+}
+
+/// Reads queries.csv or scene_queries.csv (the same columns and a scene after the class).
 inline std::vector<Query> read_queries(const std::string& path) {
     std::ifstream in(path);
     if (!in) throw std::runtime_error(path + ": cannot be read");
     std::string line;
     std::getline(in, line);
-    if (line != kQueryHeader) throw std::runtime_error(path + ": unexpected header");
+    const bool scenes = line == kSceneQueryHeader;
+    if (!scenes && line != kQueryHeader) throw std::runtime_error(path + ": unexpected header");
     std::vector<Query> out;
     while (std::getline(in, line)) {
         if (line.empty()) continue;
-        const auto f = split_csv(line);
-        if (f.size() != 10) throw std::runtime_error(path + ": malformed row: " + line);
+        auto f = split_csv(line);
+        if (f.size() != (scenes ? 11u : 10u)) throw std::runtime_error(path + ": malformed row: " + line);
         Query q;
+        if (scenes) {
+            q.scene = f[2];
+            q.scene_path = scene_file(path, q.scene);
+            f.erase(f.begin() + 2);
+        }
         q.id = f[0];
         q.cls = f[1];
         q.start = {std::stod(f[2]), std::stod(f[3]), deg_to_rad(std::stod(f[4]))};

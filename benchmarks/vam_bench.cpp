@@ -194,6 +194,8 @@ OmplLogExperiment experiment_log(const Query& q, const std::vector<Run>& runs, c
 int main(int argc, char** argv) {
     CLI::App app{"vam-bench: planners on the committed query set (BENCHMARKS.md)"};
     std::string queries_path, optima_path;  // default: the committed set (query_files.hpp)
+    std::string scene_queries_path, scene_optima_path;
+    bool scenes = true;
     std::string log_dir = "vam-bench-logs", json_path, markdown_path;
     std::vector<std::string> planners{"vamrm", "RRTConnect", "PRM", "LazyPRMstar", "RRTstar", "BITstar"};
     int seeds = 5;
@@ -201,6 +203,11 @@ int main(int argc, char** argv) {
     bool quick = false, single_modes = true;
     app.add_option("--queries", queries_path, "query set (CSV; default: the committed queries.csv)");
     app.add_option("--optima", optima_path, "lattice optima (CSV; default: the committed lattice_optima.csv)");
+    app.add_option("--scene-queries", scene_queries_path,
+                   "scene query set (CSV; default: the committed scene_queries.csv)");
+    app.add_option("--scene-optima", scene_optima_path,
+                   "their lattice optima (CSV; default: the committed scene_lattice_optima.csv)");
+    app.add_flag("!--no-scenes", scenes, "skip the scene queries");
     app.add_option("--planners", planners, "plan() planners to run")->delimiter(',');
     app.add_option("--seeds", seeds, "runs per planner and query (seeds 1..N)")->check(CLI::PositiveNumber);
     app.add_option("--time", time_limit_s, "time limit per run, seconds")->check(CLI::PositiveNumber);
@@ -222,8 +229,10 @@ int main(int argc, char** argv) {
     std::vector<Query> queries;
     std::map<std::string, LatticeOptimum> optima;
     for (auto [path, file] : {std::pair<std::string*, const char*>{&queries_path, "queries.csv"},
-                              std::pair<std::string*, const char*>{&optima_path, "lattice_optima.csv"}}) {
-        if (!path->empty()) continue;
+                              std::pair<std::string*, const char*>{&optima_path, "lattice_optima.csv"},
+                              std::pair<std::string*, const char*>{&scene_queries_path, "scene_queries.csv"},
+                              std::pair<std::string*, const char*>{&scene_optima_path, "scene_lattice_optima.csv"}}) {
+        if (!path->empty() || (!scenes && std::string(file).rfind("scene", 0) == 0)) continue;
         std::string error;
         *path = default_query_file(file, error);
         if (path->empty()) {
@@ -234,6 +243,10 @@ int main(int argc, char** argv) {
     try {
         queries = read_queries(queries_path);
         optima = read_optima(optima_path);
+        if (scenes) {
+            for (Query& q : read_queries(scene_queries_path)) queries.push_back(std::move(q));
+            for (auto& [id, o] : read_optima(scene_optima_path)) optima[id] = o;
+        }
     } catch (const std::exception& e) {
         std::cerr << "vam-bench: " << e.what() << '\n';
         return 3;
