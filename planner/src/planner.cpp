@@ -2,6 +2,7 @@
 
 #include "vam/planner/planner.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <memory>
 
@@ -64,9 +65,15 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
 
     detail::PlannerRun run;
     ompl::time::point t0 = ompl::time::now();
-    pdef->setIntermediateSolutionCallback([&run, &t0](const ob::Planner*, const std::vector<const ob::State*>&,
-                                                      const ob::Cost) {
+    const bool keep_improvements = request.planner == "vamrm";  // its callback lists start to goal
+    pdef->setIntermediateSolutionCallback([&run, &t0, keep_improvements](const ob::Planner*,
+                                                                         const std::vector<const ob::State*>& states,
+                                                                         const ob::Cost) {
         if (run.time_to_first_s < 0.0) run.time_to_first_s = ompl::time::seconds(ompl::time::now() - t0);
+        if (!keep_improvements) return;
+        ModePath path;
+        for (const ob::State* s : states) path.waypoints.push_back({ModeStateSpace::pose(s), ModeStateSpace::mode(s)});
+        run.improvements.push_back(std::move(path));
     });
 
     ob::PlannerPtr planner = detail::make_ompl_planner(request.planner, si);
@@ -103,17 +110,35 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
     return run;
 }
 
-/// The path to return: simplified when that passes the exact re-check, else the
-/// planner's own when that passes; never one that fails.
-ModePath checked_path(const PlanRequest& request, const ModePath& raw, const ModeEvaluator& exact, bool simplify,
-                      PathCheck& check, bool& simplified) {
+/// The path to return: the cheapest simplified candidate that passes the exact re-check,
+/// else the planner's own when that passes; never one that fails. The candidates are
+/// the planner's final path and, for vamrm, every improving solution before it: the
+/// simplifier is greedy, so a cheaper raw path can simplify to a costlier one, and
+/// taking the best over all of them makes a longer budget (same seed) never end worse,
+/// since it passes through every solution a shorter one found.
+ModePath checked_path(const PlanRequest& request, const detail::PlannerRun& run, const ModeEvaluator& exact,
+                      bool simplify, PathCheck& check, bool& simplified) {
+    const ModePath& raw = run.path;
     const double step = verification_step(request.settings.mechanism.characteristic_length());
     if (simplify) {
-        ModePath better = detail::simplify_for_plan(raw, request.settings, request.seed);
-        check = verify_path(exact, better, step, request.start, request.goal);
-        if (check.ok) {
-            simplified = true;
-            return better;
+        const double rho = request.settings.mechanism.characteristic_length();
+        const double switch_cost = request.settings.switch_cost;
+        std::vector<const ModePath*> candidates{&raw};
+        for (const ModePath& p : run.improvements) candidates.push_back(&p);
+        std::vector<std::pair<double, ModePath>> better;
+        for (const ModePath* c : candidates) {
+            ModePath s = detail::simplify_for_plan(*c, request.settings, request.seed);
+            const double cost = s.cost(rho, switch_cost);
+            better.emplace_back(cost, std::move(s));
+        }
+        std::stable_sort(better.begin(), better.end(),
+                         [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (const auto& [cost, path] : better) {
+            check = verify_path(exact, path, step, request.start, request.goal);
+            if (check.ok) {
+                simplified = true;
+                return path;
+            }
         }
     }
     check = verify_path(exact, raw, step, request.start, request.goal);
@@ -144,7 +169,7 @@ PlanResult finish(const PlanRequest& request, const detail::PlannerRun& run, Mod
     }
     const ModeEvaluator exact(settings.mechanism, settings.index, settings.thresholds);
     PathCheck check;
-    result.path = checked_path(request, run.path, exact, simplify, check, result.simplified);
+    result.path = checked_path(request, run, exact, simplify, check, result.simplified);
     const ModePath& path = result.path;
     if (!start_modes.contains(path.waypoints.front().mode) || !goal_modes.contains(path.waypoints.back().mode)) {
         throw Error(Error::Kind::Internal, "plan",

@@ -335,7 +335,11 @@ ob::PlannerStatus ModeSwitchingRoadmap::solve(const ob::PlannerTerminationCondit
         if (searchDue()) search(start);
         if (pruneDue()) prune();
     }
-    if (I.dirty) search(start);
+    // No extra search when the budget ends: every search happens at a point fixed by the
+    // number of poses, so a run with a longer budget passes through every solution a
+    // shorter one (same seed) found, and plan() can promise that its cost is no worse.
+    // Before the first solution a search runs whenever the roadmap joins start and
+    // goal, so nothing is lost there.
     if (I.best.empty()) return ob::PlannerStatus::TIMEOUT;
 
     auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
