@@ -45,6 +45,10 @@ struct PlanArgs {
     // Trajectory (timed motion in the actuated joints).
     std::string trajectory, animate, payload;
     planner::TrajectoryOptions timing;
+    double rate_hz = 100.0;
+    double blend = 0.1;
+    const CLI::Option* dt_option = nullptr;
+    const CLI::Option* blend_option = nullptr;
 };
 
 /// Three comma-separated finite numbers named `names` (for messages).
@@ -150,12 +154,22 @@ planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
 planner::TrajectoryOptions load_timing(const PlanArgs& a) {
     planner::TrajectoryOptions timing = a.timing;
     if (!a.payload.empty()) timing.payload = parse_payload(a.payload);
+    const bool dt_given = a.dt_option && a.dt_option->count() > 0;
+    if (!dt_given) {
+        if (!std::isfinite(a.rate_hz) || !(a.rate_hz > 0.0))
+            throw_invalid("--rate", "must be a positive number of samples per second, got " + format_double(a.rate_hz));
+        timing.dt = 1.0 / a.rate_hz;
+    }
+    // Blends: within --blend of each given pose along --along (default 0.1); a planned
+    // path's corners are blended as far as validity allows unless --blend is given.
+    if (!a.along.empty() || (a.blend_option && a.blend_option->count() > 0)) timing.blend = a.blend;
     try {
         timing.validate();
     } catch (const Error& e) {
         static const std::pair<const char*, const char*> flags[] = {
             {"max_velocity_deg_s", "--max-joint-velocity"}, {"max_acceleration_deg_s2", "--max-joint-acceleration"},
-            {"switch_duration_s", "--switch-duration"}, {"dt", "--dt"}};
+            {"max_jerk_deg_s3", "--max-joint-jerk"}, {"blend", "--blend"},
+            {"switch_duration_s", "--switch-duration"}, {"dt", dt_given ? "--dt" : "--rate"}};
         for (const auto& [field, flag] : flags) {
             if (e.field() == field) throw_invalid(flag, e.reason());
         }
@@ -202,7 +216,7 @@ int run_plan(const PlanArgs& a) {
     if (!svg_path.empty()) files.emplace_back(svg_path, plan_svg(result, request));
     if (result.status == planner::PlanStatus::Solved && (!a.trajectory.empty() || !a.animate.empty())) {
         const Mechanism& mechanism = request.settings.mechanism;
-        const planner::Trajectory trajectory = planner::time_parameterize(mechanism, result.path, timing);
+        const planner::Trajectory trajectory = planner::time_parameterize(request.settings, result.path, timing);
         document["trajectory"] = trajectory_summary(trajectory, timing);
         if (!a.trajectory.empty()) {
             files.emplace_back(a.trajectory, trajectory_csv(mechanism, trajectory, timing.payload.has_value()));
@@ -268,7 +282,18 @@ void add_plan_command(CLI::App& app, Job& job) {
                     "Also time the path and write the joint trajectory as CSV "
                     "(t,x,y,phi_deg,mode,q1..q3,alpha1..3,delta1..3; degrees)");
     cmd->add_option("--animate", a->animate, "Also write a self-contained HTML page that plays the trajectory");
-    cmd->add_option("--dt", a->timing.dt, "Trajectory sample period, seconds")->capture_default_str();
+    cmd->add_option("--rate", a->rate_hz, "Trajectory sample rate, samples per second (plus a row at every rest "
+                                          "instant)")
+        ->capture_default_str();
+    a->dt_option = cmd->add_option("--dt", a->timing.dt, "Trajectory sample period, seconds (instead of --rate)")
+                       ->excludes("--rate");
+    a->blend_option = cmd->add_option("--blend", a->blend,
+                                      "Corner blends pass within this distance (SPEC metric) of each waypoint; 0: "
+                                      "stop at every corner. Default 0.1 with --along; planned paths are blended "
+                                      "as far as validity allows unless given");
+    cmd->add_option("--max-joint-jerk", a->timing.max_jerk_deg_s3,
+                    "Jerk limit of every actuated joint, degrees per second cubed (0: none)")
+        ->capture_default_str();
     cmd->add_option("--max-joint-velocity", a->timing.max_velocity_deg_s,
                     "Velocity limit of every actuated joint, degrees per second")
         ->capture_default_str();

@@ -40,8 +40,28 @@ nlohmann::json trajectory_summary(const planner::Trajectory& trajectory, const p
     j["samples"] = trajectory.samples.size();
     j["limits"] = {{"max_velocity_deg_s", options.max_velocity_deg_s},
                    {"max_acceleration_deg_s2", options.max_acceleration_deg_s2},
+                   {"max_jerk_deg_s3", options.max_jerk_deg_s3 > 0.0 ? nlohmann::json(options.max_jerk_deg_s3)
+                                                                      : nlohmann::json(nullptr)},
                    {"switch_duration_s", options.switch_duration_s},
-                   {"dt_s", options.dt}};
+                   {"dt_s", options.dt},
+                   {"rate_hz", 1.0 / options.dt},
+                   {"blend", options.blend ? nlohmann::json(*options.blend) : nlohmann::json(nullptr)}};
+    j["stops"] = trajectory.stops.size();
+    nlohmann::json stops = nlohmann::json::array();
+    for (const auto& s : trajectory.stops) {
+        stops.push_back({{"t_s", s.t},
+                         {"x", s.pose.x},
+                         {"y", s.pose.y},
+                         {"phi_deg", rad_to_deg(s.pose.phi)},
+                         {"mode", s.mode.number()},
+                         {"reason", planner::to_string(s.reason)}});
+    }
+    j["stop_events"] = stops;
+    j["blends"] = trajectory.blends;
+    j["min_inv_kappa"] = trajectory.min_inv_kappa;
+    j["max_psi_deg"] = trajectory.max_psi_deg;
+    // With a scene (SPEC section 7) the library fills min_distance; without one it is absent.
+    if (trajectory.min_distance) j["min_distance"] = *trajectory.min_distance;
     nlohmann::json events = nlohmann::json::array();
     for (const auto& e : trajectory.switches) {
         events.push_back({{"t_start_s", e.t_start},

@@ -16,7 +16,9 @@ namespace vam::cli {
 std::string trajectory_csv(const Mechanism& mechanism, const planner::Trajectory& trajectory, bool with_torques);
 
 /// {"duration_s", "samples", "switch_events": [{"t_start_s", "t_end_s", "from_mode", "to_mode",
-/// "clutch_changes", "x", "y", "phi_deg"}], "peak_torque" (with a payload), "limits"}.
+/// "clutch_changes", "x", "y", "phi_deg"}], "stops", "stop_events": [{"t_s", "x", "y",
+/// "phi_deg", "mode", "reason"}], "blends", "min_inv_kappa", "max_psi_deg", "min_distance"
+/// (with a scene), "peak_torque" (with a payload), "limits"}.
 nlohmann::json trajectory_summary(const planner::Trajectory& trajectory, const planner::TrajectoryOptions& options);
 
 /// An HTML page (inline SVG and a short script, no network) that plays the mechanism

@@ -2,140 +2,86 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <cstdio>
+#include <string>
 
-#include <Eigen/Dense>
-
+#include "trajectory_timing.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/kinematics/jacobian.hpp"
+#include "vam/planner/curve_validator.hpp"
 
 namespace vam::planner {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void require_positive(const char* field, double v) {
     require_finite(field, v);
     if (!(v > 0.0)) throw_invalid(field, "must be positive");
 }
 
-Eigen::Vector3d pose_delta(const Pose& a, const Pose& b) {
-    return {b.x - a.x, b.y - a.y, shortest_angle(a.phi, b.phi)};
+std::string describe(const Pose& p, ActuatingMode mode) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "(%.17g, %.17g, %.17g deg) in mode %d", p.x, p.y, rad_to_deg(p.phi),
+                  mode.number());
+    return buf;
 }
 
-Posture posture_at(const Mechanism& m, const Pose& p) {
-    Posture q;
-    if (!inverse_kinematics(m, p, q)) {
-        throw Error(Error::Kind::InvalidInput, "path", reachability(m, p).describe());
-    }
-    return q;
-}
-
-// One rest-to-rest motion timed on a phase-plane grid in s in [0, 1].
-struct TimedMotion {
-    Pose a, b;
-    ActuatingMode mode;
-    double t0 = 0.0;
-    std::vector<double> x;  // sdot^2 at s_k = k / (size - 1)
-    std::vector<double> t;  // time at s_k, from t0
-    double duration() const { return t.empty() ? 0.0 : t.back(); }
-
-    double s_at(double tau) const {
-        const std::size_t n = t.size() - 1;
-        if (tau <= 0.0) return 0.0;
-        if (tau >= t.back()) return 1.0;
-        const std::size_t k = std::min<std::size_t>(
-            n - 1, static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), tau) - t.begin()) - 1);
-        const double ds = 1.0 / n, dt = tau - t[k];
-        const double u = (x[k + 1] - x[k]) / (2.0 * ds);  // constant sddot on the interval
-        const double s = k * ds + std::sqrt(x[k]) * dt + 0.5 * u * dt * dt;
-        return std::clamp(s, k * ds, (k + 1) * ds);
-    }
+// One item of the timeline: a timed curve or a switch hold.
+struct Item {
+    double t0 = 0.0, duration = 0.0;
+    const SmoothCurve* curve = nullptr;
+    TimeScaling scaling;
+    const SwitchEvent* hold = nullptr;
 };
 
-// Feasible sddot for sdot^2 = x: the intersection of -a <= q'_i u + q''_i x <= a.
-std::pair<double, double> accel_range(const Eigen::Vector3d& qp, const Eigen::Vector3d& qpp, double x, double a) {
-    double lo = -kInf, hi = kInf;
-    for (int i = 0; i < 3; ++i) {
-        if (std::abs(qp[i]) > 1e-12) {
-            const double b1 = (-a - qpp[i] * x) / qp[i], b2 = (a - qpp[i] * x) / qp[i];
-            lo = std::max(lo, std::min(b1, b2));
-            hi = std::min(hi, std::max(b1, b2));
-        } else if (std::abs(qpp[i] * x) > a) {
-            return {kInf, -kInf};
-        }
+// Re-checks a curve at the validator's step (SPEC section 5's re-check applied to the
+// curve) and folds its extremes into `out`.
+void recheck(const CurveValidator& v, const SmoothCurve& c, Trajectory& out) {
+    Pose prev = c.pose(0.0);
+    bool first = true;
+    for (double s : c.check_points(v.step())) {
+        const Pose p = c.pose(s);
+        const bool ok = first ? v.pose_valid(p, c.mode()) : v.step_valid(prev, p, c.mode());
+        if (!ok)
+            throw Error(Error::Kind::InvalidInput, "path",
+                        "the smoothed path is not valid at " + describe(p, c.mode()) +
+                            " (a straight piece of the given path, or a singularity crossed)");
+        const ModeIndices m = v.indices(p, c.mode());
+        out.min_inv_kappa = std::min(out.min_inv_kappa, m.inv_kappa);
+        out.max_psi_deg = std::max(out.max_psi_deg, m.psi_deg());
+        if (const auto d = v.min_distance(p)) out.min_distance = std::min(out.min_distance.value_or(*d), *d);
+        prev = p;
+        first = false;
     }
-    return {lo, hi};
-}
-
-TimedMotion time_motion(const Mechanism& m, const Pose& a, const Pose& b, ActuatingMode mode,
-                        const TrajectoryOptions& o) {
-    TimedMotion tm;
-    tm.a = a;
-    tm.b = b;
-    tm.mode = mode;
-    const Eigen::Vector3d d = pose_delta(a, b);
-    const double length = pose_distance(a, b, m.characteristic_length());
-    // The cap keeps the count an int for any length: a motion that long leaves the
-    // workspace, and the IK below rejects it at its first unreachable grid point.
-    const int n = std::max(o.grid_per_motion, static_cast<int>(std::min(1e6, std::ceil(length / 0.002))));
-    const double ds = 1.0 / n;
-    const double v = o.limit_fraction * deg_to_rad(o.max_velocity_deg_s);
-    const double acc = o.limit_fraction * deg_to_rad(o.max_acceleration_deg_s2);
-
-    std::vector<Eigen::Vector3d> qp(n + 1), qpp(n + 1);
-    for (int k = 0; k <= n; ++k) {
-        const Posture q = posture_at(m, interpolate(a, b, k * ds));
-        const auto kj = actuated_rates_jacobian(m, q, mode);
-        if (!kj) throw Error(Error::Kind::InvalidInput, "path", "passes through a serial singularity");
-        qp[k] = *kj * d;  // dq/ds, Eq. (8)
-    }
-    for (int k = 0; k <= n; ++k) {
-        const int lo = std::max(0, k - 1), hi = std::min(n, k + 1);
-        qpp[k] = (qp[hi] - qp[lo]) / ((hi - lo) * ds);
-    }
-    // Maximum-velocity curve from the velocity and the acceleration limits.
-    std::vector<double> xmax(n + 1);
-    for (int k = 0; k <= n; ++k) {
-        const double qmax = qp[k].cwiseAbs().maxCoeff();
-        double xv = qmax > 0.0 ? (v / qmax) * (v / qmax) : kInf;
-        if (!std::isfinite(xv)) xv = 1e12;
-        auto feasible = [&](double x) {
-            const auto r = accel_range(qp[k], qpp[k], x, acc);
-            return r.first <= r.second;
-        };
-        if (!feasible(xv)) {
-            double lo = 0.0, hi = xv;
-            for (int it = 0; it < 60; ++it) (feasible(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
-            xv = lo;
-        }
-        xmax[k] = xv;
-    }
-    xmax[0] = xmax[n] = 0.0;  // rest to rest
-    // Backward pass at maximum deceleration, forward pass at maximum acceleration.
-    std::vector<double> beta(n + 1);
-    beta[n] = 0.0;
-    for (int k = n - 1; k >= 0; --k) {
-        const double lo = accel_range(qp[k + 1], qpp[k + 1], beta[k + 1], acc).first;
-        beta[k] = std::clamp(beta[k + 1] - 2.0 * ds * lo, 0.0, xmax[k]);
-    }
-    tm.x.assign(n + 1, 0.0);
-    for (int k = 0; k < n; ++k) {
-        const double hi = accel_range(qp[k], qpp[k], tm.x[k], acc).second;
-        tm.x[k + 1] = std::clamp(tm.x[k] + 2.0 * ds * hi, 0.0, beta[k + 1]);
-    }
-    tm.t.assign(n + 1, 0.0);
-    for (int k = 0; k < n; ++k) {
-        const double speed = std::sqrt(tm.x[k]) + std::sqrt(tm.x[k + 1]);
-        if (!(speed > 0.0)) throw Error(Error::Kind::Internal, "trajectory", "the time scaling stalls on a motion");
-        tm.t[k + 1] = tm.t[k] + 2.0 * ds / speed;
-    }
-    return tm;
 }
 
 double unwrap(double value, double previous) {
     return value + 2.0 * kPi * std::round((previous - value) / (2.0 * kPi));
+}
+
+TrajectorySample make_sample(const Mechanism& m, double t, const Pose& pose, ActuatingMode mode,
+                             const TrajectorySample* prev, const TrajectoryOptions& o) {
+    TrajectorySample s;
+    s.t = t;
+    s.pose = pose;
+    s.mode = mode;
+    Posture q;
+    if (!inverse_kinematics(m, pose, q)) throw Error(Error::Kind::InvalidInput, "path", reachability(m, pose).describe());
+    const JointAngles ja = joint_angles(m, q);
+    for (int leg = 0; leg < 3; ++leg) {
+        s.alpha[leg] = prev ? unwrap(ja.alpha[leg], prev->alpha[leg]) : ja.alpha[leg];
+        s.delta[leg] = prev ? unwrap(ja.delta[leg], prev->delta[leg]) : ja.delta[leg];
+        s.theta[leg] = prev ? unwrap(ja.theta[leg], prev->theta[leg]) : ja.theta[leg];
+        s.q[leg] = mode.drives_delta(leg) ? s.delta[leg] : s.alpha[leg];
+    }
+    if (o.payload) {
+        // Static balance by virtual work: tau^T qdot = w^T t with t = J qdot, so tau = J^T w.
+        const auto j = kinematic_jacobian(m, q, mode);
+        if (!j) throw Error(Error::Kind::InvalidInput, "path", "passes through a parallel singularity");
+        const Eigen::Vector3d tau = j->transpose() * *o.payload;
+        for (int leg = 0; leg < 3; ++leg) s.torque[leg] = tau[leg];
+    }
+    return s;
 }
 
 }  // namespace
@@ -143,34 +89,102 @@ double unwrap(double value, double previous) {
 void TrajectoryOptions::validate() const {
     require_positive("max_velocity_deg_s", max_velocity_deg_s);
     require_positive("max_acceleration_deg_s2", max_acceleration_deg_s2);
+    require_finite("max_jerk_deg_s3", max_jerk_deg_s3);
+    if (max_jerk_deg_s3 < 0.0) throw_invalid("max_jerk_deg_s3", "must not be negative (0: no jerk limit)");
     require_finite("switch_duration_s", switch_duration_s);
     if (switch_duration_s < 0.0) throw_invalid("switch_duration_s", "must not be negative");
     require_positive("dt", dt);
+    if (blend) {
+        require_finite("blend", *blend);
+        if (*blend < 0.0) throw_invalid("blend", "must not be negative (0: stop at every corner)");
+    }
     require_positive("limit_fraction", limit_fraction);
     if (limit_fraction > 1.0) throw_invalid("limit_fraction", "must not exceed 1");
     if (grid_per_motion < 10 || grid_per_motion > 1000000) throw_invalid("grid_per_motion", "must lie in [10, 1e6]");
+    require_positive("grid_step", grid_step);
     if (payload && !payload->allFinite()) throw_invalid("payload", "must be three finite numbers");
 }
 
-Trajectory time_parameterize(const Mechanism& m, const ModePath& path, const TrajectoryOptions& o) {
+Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& path, const TrajectoryOptions& o) {
     o.validate();
     if (path.waypoints.empty()) throw_invalid("path", "has no waypoints");
-
-    // The timeline: motions and holds (switches), back to back.
-    std::vector<TimedMotion> motions;
-    Trajectory out;
-    double t = 0.0;
+    const CurveValidator validator = make_curve_validator(settings);
+    const Mechanism& m = settings.mechanism;
     const auto& w = path.waypoints;
+    for (const Waypoint& p : w) {
+        require_finite("path.x", p.pose.x);
+        require_finite("path.y", p.pose.y);
+        require_finite("path.phi", p.pose.phi);
+    }
+
+    // Runs between switches, smoothed; the timeline of curves and holds, back to back.
+    Trajectory out;
+    std::vector<SmoothCurve> curves;
+    std::vector<std::pair<std::size_t, StopReason>> stop_after;  // curve index, reason
+    out.switches.reserve(w.size());
+    std::vector<std::pair<bool, std::size_t>> order;  // (is curve, index)
+    std::vector<Pose> run{w[0].pose};
+    auto close_run = [&](ActuatingMode mode) {
+        SmoothRun r = smooth_run(validator, run, mode, o.blend);
+        out.blends += r.blends;
+        out.shrunk_blends += r.shrunk;
+        for (std::size_t k = 0; k < r.curves.size(); ++k) {
+            curves.push_back(std::move(r.curves[k]));
+            order.emplace_back(true, curves.size() - 1);
+            if (k < r.stops.size()) stop_after.emplace_back(curves.size() - 1, r.stops[k]);
+        }
+    };
     for (std::size_t i = 1; i < w.size(); ++i) {
         if (w[i].mode == w[i - 1].mode) {
-            if (pose_distance(w[i - 1].pose, w[i].pose, m.characteristic_length()) == 0.0) continue;
-            TimedMotion tm = time_motion(m, w[i - 1].pose, w[i].pose, w[i].mode, o);
-            tm.t0 = t;
-            t += tm.duration();
-            motions.push_back(std::move(tm));
+            run.push_back(w[i].pose);
+            continue;
+        }
+        close_run(w[i - 1].mode);
+        out.switches.push_back(SwitchEvent{0.0, 0.0, w[i - 1].mode, w[i].mode, w[i].pose});
+        order.emplace_back(false, out.switches.size() - 1);
+        run.assign(1, w[i].pose);
+    }
+    close_run(w.back().mode);
+
+    for (const SmoothCurve& c : curves) recheck(validator, c, out);
+    for (const SwitchEvent& e : out.switches) {
+        for (const ActuatingMode mode : {e.from, e.to}) {
+            if (!validator.pose_valid(e.pose, mode))
+                throw Error(Error::Kind::InvalidInput, "path", "the switch pose " + describe(e.pose, mode) + " is not valid");
+            const ModeIndices idx = validator.indices(e.pose, mode);
+            out.min_inv_kappa = std::min(out.min_inv_kappa, idx.inv_kappa);
+            out.max_psi_deg = std::max(out.max_psi_deg, idx.psi_deg());
+        }
+    }
+    if (w.size() == 1 || (curves.empty() && out.switches.empty())) {
+        const ModeIndices idx = validator.indices(w[0].pose, w[0].mode);
+        out.min_inv_kappa = idx.inv_kappa;
+        out.max_psi_deg = idx.psi_deg();
+    }
+
+    std::vector<Item> items;
+    double t = 0.0;
+    std::size_t next_stop = 0;
+    for (const auto& [is_curve, index] : order) {
+        Item it;
+        it.t0 = t;
+        if (is_curve) {
+            it.curve = &curves[index];
+            it.scaling = detail::time_curve(m, curves[index], o);
+            it.duration = it.scaling.duration();
         } else {
-            out.switches.push_back(SwitchEvent{t, t + o.switch_duration_s, w[i - 1].mode, w[i].mode, w[i].pose});
-            t += o.switch_duration_s;
+            SwitchEvent& e = out.switches[index];
+            e.t_start = t;
+            e.t_end = t + o.switch_duration_s;
+            it.hold = &e;
+            it.duration = o.switch_duration_s;
+        }
+        t += it.duration;
+        items.push_back(std::move(it));
+        if (is_curve && next_stop < stop_after.size() && stop_after[next_stop].first == index) {
+            const SmoothCurve& c = curves[index];
+            out.stops.push_back(StopEvent{t, c.pose(c.length()), c.mode(), stop_after[next_stop].second});
+            ++next_stop;
         }
     }
     out.duration = t;
@@ -180,90 +194,44 @@ Trajectory time_parameterize(const Mechanism& m, const ModePath& path, const Tra
     const auto steps = static_cast<long long>(std::floor(t / o.dt));
     if (steps > 50'000'000) throw_invalid("dt", "gives more than 5e7 samples for this trajectory");
     for (long long j = 0; j <= steps; ++j) times.push_back(j * o.dt);
-    for (const auto& tm : motions) times.push_back(tm.t0 + tm.duration());
-    for (const auto& s : out.switches) {
-        times.push_back(s.t_start);
-        times.push_back(s.t_end);
+    for (const Item& it : items) {
+        times.push_back(it.t0);
+        times.push_back(it.t0 + it.duration);
     }
     times.push_back(t);
     std::sort(times.begin(), times.end());
     times.erase(std::unique(times.begin(), times.end(), [](double x, double y) { return y - x < 1e-9; }),
                 times.end());
 
-    // Pieces in time order: motions and holds. At a shared boundary the later piece
-    // speaks, so a hold's end shows the new mode and a motion's start its own mode.
-    struct Piece {
-        double t0;
-        const TimedMotion* motion;
-        const SwitchEvent* hold;
-    };
-    std::vector<Piece> pieces;
-    {
-        std::size_t mi = 0, si = 0;
-        while (mi < motions.size() || si < out.switches.size()) {
-            const bool take_motion =
-                si >= out.switches.size() || (mi < motions.size() && motions[mi].t0 <= out.switches[si].t_start);
-            if (take_motion) {
-                pieces.push_back({motions[mi].t0, &motions[mi], nullptr});
-                ++mi;
-            } else {
-                pieces.push_back({out.switches[si].t_start, nullptr, &out.switches[si]});
-                ++si;
-            }
-        }
-    }
+    // At a shared boundary the later item speaks, so a hold's end shows the new mode and
+    // a curve's start its own mode.
+    const ModeEvaluator exact(m, settings.index, settings.thresholds);
     for (double ti : times) {
         Pose pose = w.back().pose;
         ActuatingMode mode = w.back().mode;
-        const auto it = std::upper_bound(pieces.begin(), pieces.end(), ti + 1e-12,
-                                         [](double x, const Piece& p) { return x < p.t0; });
-        if (it != pieces.begin()) {
-            const Piece& p = *(it - 1);
-            if (p.motion && ti <= p.motion->t0 + p.motion->duration() + 1e-12) {
-                pose = interpolate(p.motion->a, p.motion->b, p.motion->s_at(ti - p.motion->t0));
-                mode = p.motion->mode;
-            } else if (p.hold && ti < p.hold->t_end - 1e-12) {
-                pose = p.hold->pose;
-                mode = p.hold->from;
-            } else if (p.hold) {
-                pose = p.hold->pose;
-                mode = p.hold->to;
-            } else {
-                pose = p.motion->b;
-                mode = p.motion->mode;
-            }
-        } else {
+        const auto it = std::upper_bound(items.begin(), items.end(), ti + 1e-12,
+                                         [](double x, const Item& p) { return x < p.t0; });
+        if (it == items.begin() && !items.empty()) {
             pose = w.front().pose;
             mode = w.front().mode;
-        }
-        TrajectorySample s;
-        s.t = ti;
-        s.pose = pose;
-        s.mode = mode;
-        const Posture q = posture_at(m, pose);
-        const JointAngles ja = joint_angles(m, q);
-        for (int leg = 0; leg < 3; ++leg) {
-            s.alpha[leg] = ja.alpha[leg];
-            s.delta[leg] = ja.delta[leg];
-            s.theta[leg] = ja.theta[leg];
-            if (!out.samples.empty()) {
-                const TrajectorySample& prev = out.samples.back();
-                s.alpha[leg] = unwrap(s.alpha[leg], prev.alpha[leg]);
-                s.delta[leg] = unwrap(s.delta[leg], prev.delta[leg]);
-                s.theta[leg] = unwrap(s.theta[leg], prev.theta[leg]);
-            }
-            s.q[leg] = mode.drives_delta(leg) ? s.delta[leg] : s.alpha[leg];
-        }
-        if (o.payload) {
-            // Static balance by virtual work: tau^T qdot = w^T t with t = J qdot, so tau = J^T w.
-            const auto j = kinematic_jacobian(m, q, mode);
-            if (!j) throw Error(Error::Kind::InvalidInput, "path", "passes through a parallel singularity");
-            const Eigen::Vector3d tau = j->transpose() * *o.payload;
-            for (int leg = 0; leg < 3; ++leg) {
-                s.torque[leg] = tau[leg];
-                out.peak_torque[leg] = std::max(out.peak_torque[leg], std::abs(tau[leg]));
+        } else if (it != items.begin()) {
+            const Item& p = *(it - 1);
+            if (p.curve) {
+                pose = p.curve->pose(p.scaling.s_at(ti - p.t0));
+                mode = p.curve->mode();
+            } else {
+                pose = p.hold->pose;
+                mode = ti < p.hold->t_end - 1e-12 ? p.hold->from : p.hold->to;
             }
         }
+        const TrajectorySample s = make_sample(m, ti, pose, mode, out.samples.empty() ? nullptr : &out.samples.back(), o);
+        const ModeIndices idx = exact.evaluate(pose, mode);
+        if (!idx.valid)
+            throw Error(Error::Kind::Internal, "trajectory", "the sample at t = " + std::to_string(ti) + " s, " +
+                                                                 describe(pose, mode) + ", fails the thresholds");
+        out.min_inv_kappa = std::min(out.min_inv_kappa, idx.inv_kappa);
+        out.max_psi_deg = std::max(out.max_psi_deg, idx.psi_deg());
+        for (int leg = 0; leg < 3; ++leg) out.peak_torque[leg] = std::max(out.peak_torque[leg], std::abs(s.torque[leg]));
         out.samples.push_back(s);
     }
     return out;

@@ -8,6 +8,7 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
+#include "vam/planner/settings.hpp"
 #include "vam/planner/trajectory.hpp"
 
 using namespace vam;
@@ -29,6 +30,12 @@ ModePath hand_path(const Mechanism& m) {
     return ModePath{{{a, first}, {b, first}, {b, second}, {c, second}}};
 }
 
+PlanningSettings settings_of(const Mechanism& m) {
+    PlanningSettings s;
+    s.mechanism = m;
+    return s;
+}
+
 }  // namespace
 
 TEST_CASE("trajectory respects the joint limits and rests at switches and ends") {
@@ -39,7 +46,7 @@ TEST_CASE("trajectory respects the joint limits and rests at switches and ends")
     o.max_velocity_deg_s = 30.0;
     o.max_acceleration_deg_s2 = 60.0;
     o.switch_duration_s = 0.4;
-    const Trajectory tr = time_parameterize(m, path, o);
+    const Trajectory tr = time_parameterize(settings_of(m), path, o);
     REQUIRE(tr.switches.size() == 1);
     CHECK(tr.switches[0].t_end - tr.switches[0].t_start == Approx(0.4));
     CHECK(tr.samples.front().t == 0.0);
@@ -96,7 +103,7 @@ TEST_CASE("trajectory respects the joint limits and rests at switches and ends")
 
 TEST_CASE("trajectory joints agree with the pose through the inverse kinematics") {
     const Mechanism m;
-    const Trajectory tr = time_parameterize(m, hand_path(m), TrajectoryOptions{});
+    const Trajectory tr = time_parameterize(settings_of(m), hand_path(m), TrajectoryOptions{});
     for (const auto& s : tr.samples) {
         Posture q;
         REQUIRE(inverse_kinematics(m, s.pose, q));
@@ -113,8 +120,8 @@ TEST_CASE("trajectory is reproducible and its torques follow J^T w") {
     const Mechanism m;
     TrajectoryOptions o;
     o.payload = Eigen::Vector3d(0.0, -10.0, 0.5);
-    const Trajectory a = time_parameterize(m, hand_path(m), o);
-    const Trajectory b = time_parameterize(m, hand_path(m), o);
+    const Trajectory a = time_parameterize(settings_of(m), hand_path(m), o);
+    const Trajectory b = time_parameterize(settings_of(m), hand_path(m), o);
     CHECK(a.duration == b.duration);
     REQUIRE(a.samples.size() == b.samples.size());
     CHECK(a.peak_torque[0] > 0.0);
@@ -135,11 +142,11 @@ TEST_CASE("trajectory options and paths are validated") {
     const Mechanism m;
     TrajectoryOptions o;
     o.max_velocity_deg_s = 0.0;
-    CHECK_THROWS_AS(time_parameterize(m, hand_path(m), o), Error);
+    CHECK_THROWS_AS(time_parameterize(settings_of(m), hand_path(m), o), Error);
     o = TrajectoryOptions{};
     o.dt = std::nan("");
-    CHECK_THROWS_AS(time_parameterize(m, hand_path(m), o), Error);
-    CHECK_THROWS_AS(time_parameterize(m, ModePath{}, TrajectoryOptions{}), Error);
+    CHECK_THROWS_AS(time_parameterize(settings_of(m), hand_path(m), o), Error);
+    CHECK_THROWS_AS(time_parameterize(settings_of(m), ModePath{}, TrajectoryOptions{}), Error);
     const ModePath unreachable{{{Pose{50, 50, 0}, ActuatingMode{}}, {Pose{51, 50, 0}, ActuatingMode{}}}};
-    CHECK_THROWS_AS(time_parameterize(m, unreachable, TrajectoryOptions{}), Error);
+    CHECK_THROWS_AS(time_parameterize(settings_of(m), unreachable, TrajectoryOptions{}), Error);
 }

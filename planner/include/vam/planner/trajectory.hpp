@@ -1,17 +1,21 @@
 #pragma once
-// Time parameterisation of a planned path in the actuated joints (switches at rest).
+// Timed trajectories in the actuated joints that stop only where the clutches change
+// (SPEC section 8).
 //
-// Scheme: every motion of a ModePath is a straight line in (x, y) and the shortest arc in
-// phi. Following a polyline exactly with bounded joint accelerations forces a stop at each
-// corner (the joint velocity direction jumps there), so each motion is timed rest to rest,
-// and each switch holds the pose still for the clutch-switch duration. Along a motion the
-// path parameter s in [0, 1] is timed by the classical phase-plane method (TOPP by
-// numerical integration): with q' = dq/ds = K dpose/ds (K = B^-1 A, Eq. 8) and q'' its
-// derivative, the limits |q'_i sdot| <= v and |q'_i sddot + q''_i sdot^2| <= a bound
-// x = sdot^2 by a maximum-velocity curve; a backward pass at maximum deceleration and a
-// forward pass at maximum acceleration give the fastest profile under that curve on the
-// grid. Limits are applied with a safety factor (`limit_fraction`) that absorbs the
-// grid's discretisation error, so the sampled output respects the full limits.
+// Scheme: the path is cut into same-mode runs at its switches. Each run's polyline is
+// smoothed (smooth_path.hpp): every corner replaced by a quintic Bezier blend in the metric
+// space (x, y, rho phi), as large as the curve validator (curve_validator.hpp) accepts,
+// so that the curve passes exactly through the start, the goal and every switch pose and
+// the mechanism stops nowhere else, except where no blend is valid (a fallback), where the
+// path reverses on itself, or where blends are off. Each piece between stops is timed rest
+// to rest by TOPP-RA (time_optimal.hpp) under the velocity and acceleration limits of the
+// three actuated joints of its mode, with q' = K du/ds (K = B^-1 A, Eq. 8) and q'' its
+// derivative along the curve. Limits are applied with a safety factor (`limit_fraction`)
+// that absorbs the grid's discretisation error, so the sampled output respects the full
+// limits. A jerk limit is met by averaging s(t) over a moving time window (which bounds
+// the jump of sddot into a ramp) and, if that is not enough, by dilating time, choosing
+// among a few window lengths the shortest result whose sampled jerk is within the limit.
+// Each switch holds the pose still for the clutch-switch duration.
 
 #include <array>
 #include <optional>
@@ -19,18 +23,25 @@
 
 #include <Eigen/Core>
 
-#include "vam/kinematics/geometry.hpp"
 #include "vam/planner/path.hpp"
+#include "vam/planner/settings.hpp"
+#include "vam/planner/smooth_path.hpp"
 
 namespace vam::planner {
 
 struct TrajectoryOptions {
     double max_velocity_deg_s = 45.0;        ///< |qdot_i| of every actuated joint
     double max_acceleration_deg_s2 = 90.0;   ///< |qddot_i| of every actuated joint
+    double max_jerk_deg_s3 = 0.0;            ///< |qdddot_i| of every actuated joint; 0: no limit
     double switch_duration_s = 0.5;          ///< the mechanism stands still while clutches change
-    double dt = 0.01;                        ///< output sample period, seconds
+    double dt = 0.01;                        ///< output sample period, seconds (1 / rate)
+    /// Corner blends: empty: as large as validity allows; 0: none (a stop at every corner,
+    /// each motion timed rest to rest); D > 0: each blend passes within D of its corner
+    /// (SPEC metric).
+    std::optional<double> blend;
     double limit_fraction = 0.97;            ///< share of the limits used while timing
-    int grid_per_motion = 400;               ///< phase-plane grid points per motion (minimum)
+    int grid_per_motion = 400;               ///< time-scaling grid points per rest-to-rest piece (minimum)
+    double grid_step = 0.002;                ///< time-scaling grid spacing along the curve (maximum)
     std::optional<Eigen::Vector3d> payload;  ///< wrench (Fx, Fy, Mz) on the platform at P
 
     void validate() const;  ///< throws vam::Error naming the field
@@ -56,15 +67,35 @@ struct SwitchEvent {
     Pose pose;
 };
 
+/// An interior rest that is not a switch (SPEC section 8's `stops`).
+struct StopEvent {
+    double t = 0.0;
+    Pose pose;
+    ActuatingMode mode;
+    StopReason reason = StopReason::Fallback;
+};
+
 struct Trajectory {
     std::vector<TrajectorySample> samples;  ///< uniform in t, plus every rest instant
     std::vector<SwitchEvent> switches;
+    std::vector<StopEvent> stops;
     double duration = 0.0;
-    std::array<double, 3> peak_torque{};     ///< max |tau_i| over the samples
+    std::array<double, 3> peak_torque{};    ///< max |tau_i| over the samples
+    int blends = 0;                         ///< corners passed without stopping
+    int shrunk_blends = 0;                  ///< of which shrunk below their geometric bound
+    /// Extremes of the smoothed path over the re-check samples (at verification_step)
+    /// and the output samples, each in its mode; every one is valid under the exact thresholds.
+    double min_inv_kappa = 1.0;
+    double max_psi_deg = 0.0;
+    std::optional<double> min_distance;     ///< with a scene (SPEC section 7); empty without one
 };
 
-/// Times `path` under `options`. Throws vam::Error for an empty path, bad options, or a
-/// pose the mechanism cannot reach or at which K is singular.
-Trajectory time_parameterize(const Mechanism& mechanism, const ModePath& path, const TrajectoryOptions& options);
+/// Smooths and times `path` (a re-checked plan) under `settings` (mechanism, index,
+/// thresholds, margins) and `options`. Throws vam::Error(InvalidInput) for an empty path,
+/// bad options or settings, or a path that is unreachable, singular or not valid in its
+/// modes; vam::Error(Internal) if an output sample fails the exact thresholds (never
+/// expected: the curve was checked at the re-check step).
+Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& path,
+                             const TrajectoryOptions& options);
 
 }  // namespace vam::planner

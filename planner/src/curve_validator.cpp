@@ -1,0 +1,43 @@
+#include "vam/planner/curve_validator.hpp"
+
+#include <array>
+#include <cstdint>
+
+#include "motion_check.hpp"
+
+namespace vam::planner {
+
+CurveValidator::CurveValidator(const PlanningSettings& settings, const Thresholds& curve_thresholds)
+    : evaluator_(settings.mechanism, settings.index, curve_thresholds),
+      rho_(settings.mechanism.characteristic_length()),
+      step_(verification_step(rho_)) {}
+
+bool CurveValidator::pose_valid(const Pose& pose, ActuatingMode mode) const {
+    return evaluator_.is_valid(pose, mode);
+}
+
+bool CurveValidator::step_valid(const Pose& a, const Pose& b, ActuatingMode mode) const {
+    if (!evaluator_.is_valid(b, mode)) return false;
+    ModeSet only;
+    only.insert(mode);
+    std::array<std::uint8_t, 8> sa{}, sb{};
+    const Mechanism& m = evaluator_.mechanism();
+    if (!detail::singularity_signs(m, a, only, sa) || !detail::singularity_signs(m, b, only, sb)) return false;
+    return sa[mode.number() - 1] == sb[mode.number() - 1];
+}
+
+ModeIndices CurveValidator::indices(const Pose& pose, ActuatingMode mode) const {
+    return evaluator_.evaluate(pose, mode);
+}
+
+std::optional<double> CurveValidator::min_distance(const Pose&) const { return std::nullopt; }
+
+CurveValidator make_curve_validator(const PlanningSettings& settings) {
+    settings.validate();
+    const double fraction = 0.1;  // of the planning margins; see the class comment
+    return CurveValidator(settings,
+                          settings.thresholds.tightened(fraction * settings.inv_kappa_margin,
+                                                        fraction * settings.psi_margin_deg));
+}
+
+}  // namespace vam::planner

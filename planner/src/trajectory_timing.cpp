@@ -1,0 +1,123 @@
+#include "trajectory_timing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "vam/kinematics/error.hpp"
+#include "vam/kinematics/inverse_kinematics.hpp"
+#include "vam/kinematics/jacobian.hpp"
+
+namespace vam::planner::detail {
+namespace {
+
+constexpr int kMinPerPiece = 16;
+
+Posture posture_at(const Mechanism& m, const Pose& p) {
+    Posture q;
+    if (!inverse_kinematics(m, p, q)) throw Error(Error::Kind::InvalidInput, "path", reachability(m, p).describe());
+    return q;
+}
+
+// dq/ds = K du/ds at s (Eq. 8).
+Eigen::Vector3d joint_tangent(const Mechanism& m, const SmoothCurve& c, double s) {
+    const auto k = actuated_rates_jacobian(m, posture_at(m, c.pose(s)), c.mode());
+    if (!k) throw Error(Error::Kind::InvalidInput, "path", "passes through a serial singularity");
+    Eigen::Vector3d d1, d2;
+    c.derivatives(s, d1, d2);
+    return *k * d1;
+}
+
+}  // namespace
+
+std::array<double, 3> actuated_at(const Mechanism& m, const Pose& pose, ActuatingMode mode) {
+    return actuated_joints(m, posture_at(m, pose), mode);
+}
+
+std::vector<PathGridPoint> joint_path_grid(const Mechanism& m, const SmoothCurve& c, const TrajectoryOptions& o) {
+    std::vector<double> s{0.0};
+    const double scale = std::max(1.0, o.grid_per_motion / (c.length() / o.grid_step));
+    for (const SmoothCurve::Piece& p : c.pieces()) {
+        const int n = std::max(kMinPerPiece, static_cast<int>(std::ceil(scale * p.len / o.grid_step)));
+        for (int j = 1; j <= n; ++j) s.push_back(j == n ? p.s0 + p.len : p.s0 + p.len * j / n);
+    }
+    s.back() = c.length();
+    std::vector<PathGridPoint> grid(s.size());
+    const double eps = 1e-6 * std::max(1.0, c.length());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        PathGridPoint& g = grid[i];
+        g.s = s[i];
+        g.qp = joint_tangent(m, c, s[i]);
+        // q'' = d/ds (K du/ds): central differences of q' (one-sided at the ends), whose
+        // error O(eps^2) is far below the grid's own.
+        const double lo = std::max(0.0, s[i] - eps), hi = std::min(c.length(), s[i] + eps);
+        g.qpp = (joint_tangent(m, c, hi) - joint_tangent(m, c, lo)) / (hi - lo);
+    }
+    return grid;
+}
+
+SampledPeaks sampled_peaks(const Mechanism& m, const SmoothCurve& c, const TimeScaling& scaling, double h) {
+    const double duration = scaling.duration();
+    const long n = static_cast<long>(std::ceil(duration / h));
+    std::vector<std::array<double, 3>> q;
+    // Three samples of rest on each side: the differences see the start and the stop.
+    for (long j = -3; j <= n + 3; ++j) {
+        const double t = std::clamp(j * h, 0.0, duration);
+        std::array<double, 3> v = actuated_at(m, c.pose(scaling.s_at(t)), c.mode());
+        if (!q.empty())
+            for (int i = 0; i < 3; ++i) v[i] = q.back()[i] + std::remainder(v[i] - q.back()[i], 2.0 * kPi);
+        q.push_back(v);
+    }
+    SampledPeaks p;
+    for (std::size_t j = 3; j < q.size(); ++j) {
+        for (int i = 0; i < 3; ++i) {
+            const double d1 = q[j][i] - q[j - 1][i];
+            const double d2 = q[j][i] - 2 * q[j - 1][i] + q[j - 2][i];
+            const double d3 = q[j][i] - 3 * q[j - 1][i] + 3 * q[j - 2][i] - q[j - 3][i];
+            p.velocity = std::max(p.velocity, std::abs(d1) / h);
+            p.acceleration = std::max(p.acceleration, std::abs(d2) / (h * h));
+            p.jerk = std::max(p.jerk, std::abs(d3) / (h * h * h));
+        }
+    }
+    return p;
+}
+
+TimeScaling time_curve(const Mechanism& m, const SmoothCurve& c, const TrajectoryOptions& o) {
+    const double v = o.limit_fraction * deg_to_rad(o.max_velocity_deg_s);
+    const double a = o.limit_fraction * deg_to_rad(o.max_acceleration_deg_s2);
+    const std::vector<std::shared_ptr<const PathConstraint>> constraints{
+        std::make_shared<JointVelocityConstraint>(v), std::make_shared<JointAccelerationConstraint>(a)};
+    const TimeScaling optimal = time_optimal_scaling(joint_path_grid(m, c, o), constraints);
+    if (!(o.max_jerk_deg_s3 > 0.0)) return optimal;
+
+    // Jerk: a window w turns each jump of sddot into a ramp of duration w; a jump from +a
+    // to -a in a joint then has jerk 2a / w. Path curvature adds terms a window cannot
+    // remove (3 q'' sdot sddot + q''' sdot^3), so whatever the sampled peaks still exceed
+    // is removed by dilating time by lambda (velocity / lambda, acceleration / lambda^2,
+    // jerk / lambda^3). A few windows are tried; the shortest result wins.
+    const double j = o.limit_fraction * deg_to_rad(o.max_jerk_deg_s3);
+    const double vf = deg_to_rad(o.max_velocity_deg_s) * 0.995, af = deg_to_rad(o.max_acceleration_deg_s2) * 0.995;
+    const double h = std::min(o.dt, 0.002);  // finer than the output, so any output rate passes
+    TimeScaling best;
+    bool have = false;
+    for (const double factor : {1.0, 2.0, 4.0}) {
+        const double window = factor * a / j;
+        double lambda = 1.0;
+        for (int it = 0; it < 12; ++it) {
+            const TimeScaling candidate = optimal.with_smoothing(window, lambda);
+            const SampledPeaks p = sampled_peaks(m, c, candidate, h);
+            const double over = std::max({p.velocity / vf, std::sqrt(p.acceleration / af), std::cbrt(p.jerk / j)});
+            if (over <= 1.0) {
+                if (!have || candidate.duration() < best.duration()) best = candidate;
+                have = true;
+                break;
+            }
+            lambda *= over * 1.002;
+        }
+    }
+    if (!have) throw Error(Error::Kind::Internal, "trajectory", "the jerk limit could not be met on a piece");
+    return best;
+}
+
+}  // namespace vam::planner::detail
+

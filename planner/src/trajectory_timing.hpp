@@ -1,0 +1,38 @@
+#pragma once
+// Timing of one rest-to-rest piece of a smoothed path (trajectory.hpp describes the scheme).
+
+#include <array>
+#include <vector>
+
+#include "vam/kinematics/geometry.hpp"
+#include "vam/planner/smooth_path.hpp"
+#include "vam/planner/time_optimal.hpp"
+#include "vam/planner/trajectory.hpp"
+
+namespace vam::planner::detail {
+
+/// The actuated joints of `mode` at `pose`; throws vam::Error(InvalidInput) when the pose
+/// is unreachable.
+std::array<double, 3> actuated_at(const Mechanism& mechanism, const Pose& pose, ActuatingMode mode);
+
+/// q' and q'' of the curve's actuated joints on the time-scaling grid: every piece gets at
+/// least 16 points, the spacing is at most options.grid_step, the curve at least
+/// options.grid_per_motion points. q' = K du/ds (Eq. 8); q'' = dK/ds du/ds + K d^2u/ds^2 with
+/// dK/ds by central differences along the curve. Throws vam::Error(InvalidInput) at a
+/// serial singularity.
+std::vector<PathGridPoint> joint_path_grid(const Mechanism& mechanism, const SmoothCurve& curve,
+                                           const TrajectoryOptions& options);
+
+/// Largest finite differences of the actuated joints at step h over the whole timed curve
+/// (rest before and after included): velocity, acceleration and jerk, rad/s^k.
+struct SampledPeaks {
+    double velocity = 0.0, acceleration = 0.0, jerk = 0.0;
+};
+SampledPeaks sampled_peaks(const Mechanism& mechanism, const SmoothCurve& curve, const TimeScaling& scaling,
+                           double h);
+
+/// The curve's time scaling: TOPP-RA under limit_fraction of the velocity and acceleration
+/// limits; with a jerk limit, smoothed and dilated as trajectory.hpp describes.
+TimeScaling time_curve(const Mechanism& mechanism, const SmoothCurve& curve, const TrajectoryOptions& options);
+
+}  // namespace vam::planner::detail
