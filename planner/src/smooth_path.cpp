@@ -21,6 +21,7 @@ constexpr double kCollinear = 1e-10;
 // have a curvature of 1 / kMerge, for nothing. The straight piece that replaces them leaves
 // the given polyline by less than this; the caller's re-check of the curve covers it.
 constexpr double kMerge = 1e-4;
+constexpr double kTinyLine = 1e-9;
 constexpr int kHalvings = 20;
 constexpr int kBisections = 4;
 
@@ -229,7 +230,9 @@ SmoothRun smooth_run(const CurveValidator& validator, const std::vector<Pose>& p
     Vec3 at = u[0];
     auto add_line = [&](const Vec3& to) {
         const double s0 = pieces.empty() ? 0.0 : pieces.back().s0 + pieces.back().len;
-        if ((to - at).norm() > 0.0) pieces.push_back(line_piece(at, to, s0));
+        // Two blends that share a whole segment leave a rounding-sized line between them:
+        // dropped, since its direction would be noise.
+        if ((to - at).norm() > kTinyLine) pieces.push_back(line_piece(at, to, s0));
         at = to;
     };
     for (std::size_t k = 1; k < n; ++k) {

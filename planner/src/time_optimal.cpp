@@ -51,6 +51,21 @@ double largest_feasible_x(const std::vector<ConstraintRow>& rows, double cap) {
     return lo;
 }
 
+// The rows of interval [s_i, s_(i+1)], on which sddot = u is constant: those of s_i, and
+// those of s_(i+1) with x_(i+1) = x_i + 2 ds u substituted (a row a u + b x_(i+1) becomes
+// (a + 2 ds b) u + b x_i). Imposing the limits at both ends of every interval, not only at
+// its start (TOPP-RA's collocation), keeps them where the path's curvature changes fast,
+// as on a small corner blend.
+std::vector<ConstraintRow> interval_rows(const std::vector<ConstraintRow>& here, const std::vector<ConstraintRow>& next,
+                                         double ds) {
+    std::vector<ConstraintRow> r = here;
+    for (ConstraintRow row : next) {
+        row.a += 2.0 * ds * row.b;
+        r.push_back(row);
+    }
+    return r;
+}
+
 }  // namespace
 
 void JointVelocityConstraint::rows(const PathGridPoint& p, std::vector<ConstraintRow>& out) const {
@@ -131,9 +146,11 @@ TimeScaling time_optimal_scaling(const std::vector<PathGridPoint>& grid,
     }
     // Backward: the controllable set [0, reach[i]] (rest at the end).
     std::vector<double> reach(n, 0.0);
+    std::vector<std::vector<ConstraintRow>> interval(n - 1);
+    for (std::size_t i = 0; i + 1 < n; ++i) interval[i] = interval_rows(rows[i], rows[i + 1], grid[i + 1].s - grid[i].s);
     for (std::size_t i = n - 1; i-- > 0;) {
         const double ds = grid[i + 1].s - grid[i].s;
-        std::vector<ConstraintRow> r = rows[i];
+        std::vector<ConstraintRow> r = interval[i];
         r.push_back({2.0 * ds, 1.0, 0.0, reach[i + 1]});  // x_(i+1) in the next controllable set
         reach[i] = largest_feasible_x(r, cap[i]);
     }
@@ -142,7 +159,7 @@ TimeScaling time_optimal_scaling(const std::vector<PathGridPoint>& grid,
     for (std::size_t i = 0; i < n; ++i) s[i] = grid[i].s;
     for (std::size_t i = 0; i + 1 < n; ++i) {
         const double ds = s[i + 1] - s[i];
-        const Interval u = controls(rows[i], x[i]);
+        const Interval u = controls(interval[i], x[i]);
         const double u_max = std::min(u.hi, (reach[i + 1] - x[i]) / (2.0 * ds));
         x[i + 1] = std::clamp(x[i] + 2.0 * ds * std::max(u_max, u.lo), 0.0, reach[i + 1]);
     }

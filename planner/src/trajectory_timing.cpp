@@ -11,7 +11,7 @@
 namespace vam::planner::detail {
 namespace {
 
-constexpr int kMinPerPiece = 16;
+constexpr int kMinPerPiece = 32;
 
 Posture posture_at(const Mechanism& m, const Pose& p) {
     Posture q;

@@ -16,7 +16,7 @@ namespace vam::planner::detail {
 std::array<double, 3> actuated_at(const Mechanism& mechanism, const Pose& pose, ActuatingMode mode);
 
 /// q' and q'' of the curve's actuated joints on the time-scaling grid: every piece gets at
-/// least 16 points, the spacing is at most options.grid_step, the curve at least
+/// least 32 points, the spacing is at most options.grid_step, the curve at least
 /// options.grid_per_motion points. q' = K du/ds (Eq. 8); q'' = dK/ds du/ds + K d^2u/ds^2 with
 /// dK/ds by central differences along the curve. Throws vam::Error(InvalidInput) at a
 /// serial singularity.

@@ -5,8 +5,9 @@
 //
 // On a grid s_0 < ... < s_N of the path parameter, the state is x_i = sdot^2 at s_i and the
 // control u_i = sddot on [s_i, s_(i+1)], so x_(i+1) = x_i + 2 (s_(i+1) - s_i) u_i. Every
-// constraint is a set of rows lo <= a u_i + b x_i <= hi at s_i. A backward pass computes the
-// largest x_i from which rest at s_N is still reachable (a two-variable linear program per
+// constraint is a set of rows lo <= a u + b x <= hi at each grid point, imposed at both
+// ends of every interval (with x_(i+1) written in terms of x_i and u_i). A backward pass
+// computes the largest x_i from which rest at s_N is still reachable (a two-variable linear program per
 // grid point); a forward pass from rest at s_0 takes the largest control that keeps x_(i+1)
 // in that set. The profile is time-optimal on the grid; between grid points the limits hold
 // to O(grid step), which the caller absorbs with a safety factor.
