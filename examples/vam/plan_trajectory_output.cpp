@@ -100,6 +100,8 @@ nlohmann::json frames(const Mechanism& m, const planner::Trajectory& tr) {
             row.push_back(r4(q.c[i].x()));
             row.push_back(r4(q.c[i].y()));
         }
+        row.push_back(r4(s.pose.x));
+        row.push_back(r4(s.pose.y));
         f.push_back(row);
         if (k == n - 1) break;
     }
@@ -112,9 +114,20 @@ std::string animation_html(const Mechanism& mechanism, const planner::Trajectory
     const Box2 box = mechanism.reachable_box();
     nlohmann::json base = nlohmann::json::array();
     for (const auto& a : mechanism.geometry().base_points) base.push_back({a.x(), a.y()});
+    // Where the mechanism rests on its way: switches (clutches change) and other stops.
+    nlohmann::json marks = nlohmann::json::array();
+    for (const auto& e : trajectory.switches)
+        marks.push_back({{"t", e.t_start}, {"x", e.pose.x}, {"y", e.pose.y}, {"kind", "switch"},
+                         {"label", "switch " + std::to_string(e.from.number()) + " to " + std::to_string(e.to.number())}});
+    for (const auto& e : trajectory.stops)
+        marks.push_back({{"t", e.t}, {"x", e.pose.x}, {"y", e.pose.y}, {"kind", "stop"},
+                         {"label", std::string("stop (") + planner::to_string(e.reason) + ")"}});
     nlohmann::json data = {{"base", base},
+                           {"marks", marks},
                            {"box", {box.lo.x(), box.lo.y(), box.hi.x(), box.hi.y()}},
                            {"duration", trajectory.duration},
+                           {"hold", trajectory.switches.empty() ? 0.0
+                                                                : trajectory.switches[0].t_end - trajectory.switches[0].t_start},
                            {"frames", frames(mechanism, trajectory)}};
     std::ostringstream html;
     html << R"html(<!DOCTYPE html>
@@ -122,12 +135,16 @@ std::string animation_html(const Mechanism& mechanism, const planner::Trajectory
 <style>body{font-family:sans-serif;margin:12px}svg{border:1px solid #ccc;background:#fafafa}
 .leg{stroke:#555;stroke-width:0.08;fill:none}.plat{fill:#9ecae1;stroke:#08519c;stroke-width:0.06}
 .base{fill:none;stroke:#999;stroke-width:0.05;stroke-dasharray:0.2 0.1}.joint{fill:#fff;stroke:#333;stroke-width:0.04}
-.active{fill:#d62728;stroke:#7f0000;stroke-width:0.04}#info{margin:6px 0}</style></head>
+.active{fill:#d62728;stroke:#7f0000;stroke-width:0.04}#info{margin:6px 0}
+.trace{fill:none;stroke:#238b45;stroke-width:0.03}.switch{fill:#fd8d3c;stroke:#7f2704;stroke-width:0.02;fill-opacity:0.8}
+.stop{fill:#6a3d9a;stroke:#3f007d;stroke-width:0.02;fill-opacity:0.8}</style></head>
 <body><h3>3-RRR variable actuated mechanism: planned trajectory</h3>
 <div id="info"><button id="play">pause</button> <input id="slider" type="range" min="0" max="1000" value="0" style="width:400px">
 <span id="status">loading</span></div>
 <svg id="view" width="640" height="600"></svg>
-<p>Red joints are driven: at A<sub>i</sub> when leg i drives &alpha;<sub>i</sub>, at B<sub>i</sub> when it drives &delta;<sub>i</sub>.</p>
+<p>Red joints are driven: at A<sub>i</sub> when leg i drives &alpha;<sub>i</sub>, at B<sub>i</sub> when it drives &delta;<sub>i</sub>.
+Green: the path of P. The mechanism comes to rest only at the start, the goal, the orange squares (actuating-mode
+switches) and the purple discs (other stops: <span id="stops">none</span>).</p>
 <script>
 const D = )html"
          << data.dump() << R"html(;
@@ -149,6 +166,15 @@ const plat = el("polygon", {class: "plat"});
 const jA = D.base.map(p => el("circle", {cx: p[0], cy: p[1], r: 0.18, class: "joint"}));
 const jB = [0, 1, 2].map(() => el("circle", {r: 0.15, class: "joint"}));
 const jC = [0, 1, 2].map(() => el("circle", {r: 0.1, class: "joint"}));
+// Drawn over the platform, which covers the path of P.
+el("polyline", {class: "trace", points: D.frames.map(f => `${f[15]},${f[16]}`).join(" ")});
+for (const m of D.marks) {
+  const e = m.kind === "switch" ? el("rect", {class: "switch", x: m.x - 0.09, y: m.y - 0.09, width: 0.18, height: 0.18})
+                                : el("circle", {class: "stop", cx: m.x, cy: m.y, r: 0.09});
+  const title = document.createElementNS(NS, "title"); title.textContent = `${m.label} at t = ${m.t.toFixed(2)} s`; e.appendChild(title);
+}
+const nstops = D.marks.filter(m => m.kind === "stop").length;
+document.getElementById("stops").textContent = nstops ? String(nstops) : "none";
 const DELTA = {1: [0,0,0], 2: [0,0,1], 3: [0,1,0], 4: [1,0,0], 5: [0,1,1], 6: [1,1,0], 7: [1,0,1], 8: [1,1,1]};
 const status = document.getElementById("status"), slider = document.getElementById("slider");
 function show(k) {
@@ -164,7 +190,8 @@ function show(k) {
     jB[i].setAttribute("class", delta[i] ? "active" : "joint");
   }
   plat.setAttribute("points", C.map(p => p.join(",")).join(" "));
-  status.textContent = `t = ${f[0].toFixed(2)} s of ${D.duration.toFixed(2)} s, actuating mode ${mode}, phi = ${f[2].toFixed(1)} deg`;
+  const at = D.marks.find(m => Math.abs(m.t - f[0]) < 0.02 || (m.kind === "switch" && f[0] >= m.t && f[0] <= m.t + D.hold));
+  status.textContent = `t = ${f[0].toFixed(2)} s of ${D.duration.toFixed(2)} s, actuating mode ${mode}, phi = ${f[2].toFixed(1)} deg` + (at ? `, at rest: ${at.label}` : "");
 }
 let playing = true, start = null, offset = 0;
 function frameAt(t) { let lo = 0, hi = D.frames.length - 1; while (lo < hi) { const m = (lo + hi + 1) >> 1; if (D.frames[m][0] <= t) lo = m; else hi = m - 1; } return lo; }

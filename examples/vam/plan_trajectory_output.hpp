@@ -22,7 +22,8 @@ std::string trajectory_csv(const Mechanism& mechanism, const planner::Trajectory
 nlohmann::json trajectory_summary(const planner::Trajectory& trajectory, const planner::TrajectoryOptions& options);
 
 /// An HTML page (inline SVG and a short script, no network) that plays the mechanism
-/// along the trajectory: base, legs, platform, the driven joints highlighted, mode shown.
+/// along the trajectory: base, legs, platform, the driven joints highlighted, mode shown, the
+/// path of P drawn with its switches and other stops marked.
 std::string animation_html(const Mechanism& mechanism, const planner::Trajectory& trajectory);
 
 }  // namespace vam::cli

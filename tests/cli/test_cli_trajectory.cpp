@@ -4,7 +4,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
+#include <fstream>
 #include <map>
 
 #include <nlohmann/json.hpp>
@@ -31,7 +33,7 @@ Run demo_run(const std::string& folder) {
         r.dir = test::scratch_dir("test_cli_trajectory", folder);
         const int status = test::run_vam(
             "plan --iterations 400 --seed 5 --out plan.json --svg plan.svg --trajectory traj.csv --animate anim.html "
-            "--dt 0.005 --max-joint-velocity 40 --max-joint-acceleration 80 --switch-duration 0.3 --payload 0,-10,0.2",
+            "--rate 200 --max-joint-velocity 40 --max-joint-acceleration 80 --switch-duration 0.3 --payload 0,-10,0.2",
             r.dir);
         REQUIRE(status == 0);
         r.plan = nlohmann::json::parse(test::slurp(r.dir / "plan.json"));
@@ -84,6 +86,15 @@ TEST_CASE("trajectory CSV: columns, limits, rest at switches and ends") {
         still_at(e.at("t_end_s").get<double>());
         CHECK(e.at("t_end_s").get<double>() - e.at("t_start_s").get<double>() == Approx(0.3));
     }
+    // The smoothed path's record: no stop but the switches, its validity extremes inside
+    // the thresholds, the rate.
+    CHECK(traj.at("stops").get<int>() == 0);
+    CHECK(traj.at("stop_events").empty());
+    CHECK(traj.at("min_inv_kappa").get<double>() > 0.15);
+    CHECK(traj.at("max_psi_deg").get<double>() < 75.0);
+    CHECK_FALSE(traj.contains("min_distance"));  // no scene
+    CHECK(traj.at("limits").at("rate_hz").get<double>() == Approx(200.0));
+    CHECK(traj.at("limits").at("max_jerk_deg_s3").is_null());
     // Modes along the trajectory follow the plan's waypoints.
     CHECK(std::stoi(r.csv[1][4]) == r.plan.at("waypoints").front().at("mode").get<int>());
     CHECK(std::stoi(r.csv.back()[4]) == r.plan.at("waypoints").back().at("mode").get<int>());
@@ -109,7 +120,9 @@ TEST_CASE("trajectory joints agree with the pose through the IK") {
 TEST_CASE("bad trajectory options are invalid input and write nothing") {
     int k = 0;
     for (const std::string bad : {"--max-joint-velocity 0", "--max-joint-acceleration -3", "--dt nan",
-                                  "--switch-duration -1", "--payload 1,2", "--payload 1,x,3"}) {
+                                  "--switch-duration -1", "--payload 1,2", "--payload 1,x,3", "--rate 0",
+                                  "--rate nan", "--rate 100 --dt 0.01", "--max-joint-jerk -1", "--blend -0.5",
+                                  "--blend nan"}) {
         const path dir = test::scratch_dir("test_cli_trajectory", "bad" + std::to_string(++k));
         INFO(bad);
         CHECK(test::run_vam("plan --iterations 50 --trajectory t.csv --out p.json " + bad, dir) == 3);
@@ -147,4 +160,97 @@ TEST_CASE("the animation page plays in headless Chromium") {
     REQUIRE(std::system(shot_cmd.c_str()) == 0);
     REQUIRE(test::fs::exists(r.dir / "anim.png"));
     CHECK(test::fs::file_size(r.dir / "anim.png") > 5000);
+}
+
+namespace {
+
+// The poses of a zig-zag `--along` file: corners turning by ~90 degrees in the middle of
+// the workspace.
+std::vector<std::array<double, 3>> zigzag_poses() {
+    std::vector<std::array<double, 3>> p;
+    for (int k = 0; k <= 5; ++k) p.push_back({4.0 + 0.4 * k, k % 2 ? 3.1 : 2.7, 10.0 + k});
+    return p;
+}
+
+Run along_run(const std::string& folder, const std::string& options) {
+    Run r;
+    r.dir = test::scratch_dir("test_cli_trajectory", folder);
+    {
+        std::ofstream f(r.dir / "zigzag.csv");
+        f << "x,y,phi_deg\n";
+        for (const auto& p : zigzag_poses()) f << p[0] << ',' << p[1] << ',' << p[2] << '\n';
+    }
+    REQUIRE(test::run_vam("plan --along zigzag.csv --out plan.json --trajectory traj.csv " + options, r.dir) == 0);
+    r.plan = nlohmann::json::parse(test::slurp(r.dir / "plan.json"));
+    r.csv = test::read_csv(test::slurp(r.dir / "traj.csv"));
+    return r;
+}
+
+// Largest |k-th divided difference| x k! of q1..q3 over windows of k + 1 rows in one mode.
+double peak_difference(const std::vector<std::vector<std::string>>& csv, int k) {
+    double peak = 0.0;
+    for (std::size_t j = static_cast<std::size_t>(k) + 1; j < csv.size(); ++j) {
+        bool same = true;
+        for (int i = 1; i <= k; ++i) same = same && csv[j - i][4] == csv[j][4] && num(csv[j - i + 1], 0) - num(csv[j - i], 0) > 1e-4;
+        if (!same) continue;
+        for (std::size_t c = 5; c < 8; ++c) {
+            std::vector<double> d, t;
+            for (int i = k; i >= 0; --i) {
+                d.push_back(num(csv[j - static_cast<std::size_t>(i)], c));
+                t.push_back(num(csv[j - static_cast<std::size_t>(i)], 0));
+            }
+            for (int order = 1; order <= k; ++order)
+                for (int i = k; i >= order; --i) d[i] = (d[i] - d[i - 1]) / (t[i] - t[i - order]);
+            double factorial = 1.0;
+            for (int i = 2; i <= k; ++i) factorial *= i;
+            peak = std::max(peak, std::abs(d[static_cast<std::size_t>(k)]) * factorial);
+        }
+    }
+    return peak;
+}
+
+}  // namespace
+
+TEST_CASE("along a zig-zag: blended within --blend of every pose, no stop, faster than stopping at each") {
+    const Run blended = along_run("along_blend", "--blend 0.1");
+    const Run stopping = along_run("along_stop", "--blend 0");
+    const auto& tb = blended.plan.at("trajectory");
+    const auto& ts = stopping.plan.at("trajectory");
+    CHECK(tb.at("stops").get<int>() == 0);
+    CHECK(tb.at("limits").at("blend").get<double>() == 0.1);
+    CHECK(ts.at("stops").get<int>() == 4);
+    for (const auto& e : ts.at("stop_events")) CHECK(e.at("reason") == "requested");
+    CHECK(tb.at("duration_s").get<double>() < 0.85 * ts.at("duration_s").get<double>());
+    CHECK(tb.at("limits").at("rate_hz").get<double>() == 100.0);  // the default rate
+    // Every given pose is passed within 0.1 in the metric (rho = 5 / sqrt 3), up to the
+    // distance covered between two rows.
+    const double rho = 5.0 / std::sqrt(3.0);
+    double step = 0.0;
+    for (std::size_t j = 2; j < blended.csv.size(); ++j) {
+        const double dx = num(blended.csv[j], 1) - num(blended.csv[j - 1], 1);
+        const double dy = num(blended.csv[j], 2) - num(blended.csv[j - 1], 2);
+        const double dp = deg_to_rad(num(blended.csv[j], 3) - num(blended.csv[j - 1], 3)) * rho;
+        step = std::max(step, std::sqrt(dx * dx + dy * dy + dp * dp));
+    }
+    for (const auto& p : zigzag_poses()) {
+        double nearest = 1e9;
+        for (std::size_t j = 1; j < blended.csv.size(); ++j) {
+            const double dx = num(blended.csv[j], 1) - p[0], dy = num(blended.csv[j], 2) - p[1];
+            const double dp = deg_to_rad(num(blended.csv[j], 3) - p[2]) * rho;
+            nearest = std::min(nearest, std::sqrt(dx * dx + dy * dy + dp * dp));
+        }
+        CHECK(nearest <= 0.1 + step / 2);
+    }
+    CHECK(peak_difference(blended.csv, 1) <= 45.0 * 1.01);
+    CHECK(peak_difference(blended.csv, 2) <= 90.0 * 1.01);
+    CHECK(peak_difference(stopping.csv, 2) <= 90.0 * 1.01);
+}
+
+TEST_CASE("a jerk limit bounds the sampled jerk and is recorded") {
+    const Run r = along_run("jerk", "--max-joint-jerk 500 --rate 250");
+    CHECK(r.plan.at("trajectory").at("limits").at("max_jerk_deg_s3").get<double>() == 500.0);
+    CHECK(peak_difference(r.csv, 1) <= 45.0 * 1.01);
+    CHECK(peak_difference(r.csv, 2) <= 90.0 * 1.01);
+    CHECK(peak_difference(r.csv, 3) <= 500.0 * 1.01);
+    CHECK(num(r.csv[2], 0) - num(r.csv[1], 0) == Approx(0.004));
 }
