@@ -38,6 +38,11 @@ if(TARGET vam::planner)
 endif()
 
 if(TARGET vam::planner)
+  add_executable(vam_trajectory_bench trajectory_bench.cpp)
+  set_target_properties(vam_trajectory_bench PROPERTIES OUTPUT_NAME vam-trajectory-bench)
+  target_link_libraries(vam_trajectory_bench PRIVATE vam::planner CLI11::CLI11 nlohmann_json::nlohmann_json)
+  vam_benchmark_options(vam_trajectory_bench)
+
   add_executable(vam_bench vam_bench.cpp bench_run.cpp)
   set_target_properties(vam_bench PROPERTIES OUTPUT_NAME vam-bench)
   target_link_libraries(vam_bench PRIVATE vam::planner CLI11::CLI11 nlohmann_json::nlohmann_json)
