@@ -131,22 +131,28 @@ std::vector<double> SmoothCurve::junctions() const {
     return s;
 }
 
+std::optional<Pose> first_invalid_sample(const CurveValidator& v, const SmoothCurve& c,
+                                         const std::function<void(const Pose&)>& visit) {
+    Pose prev = c.pose(0.0);
+    bool first = true;
+    for (double s : c.check_points(v.step())) {
+        const Pose p = c.pose(s);
+        if (!(first ? v.pose_valid(p, c.mode()) : v.step_valid(prev, p, c.mode()))) return p;
+        if (visit) visit(p);
+        prev = p;
+        first = false;
+    }
+    return std::nullopt;
+}
+
 namespace {
 
-// Every check point of a lone blend valid (its first point by pose_valid, the others by
-// step_valid from their predecessor).
+// Every check point of a lone blend valid.
 bool blend_valid(const CurveValidator& v, const Vec3& c, const Vec3& e_in, const Vec3& e_out, double d,
                  ActuatingMode mode) {
     const SmoothCurve::Piece p = blend_piece(c, e_in, e_out, d, 0.0);
     const SmoothCurve curve(mode, to_pose(p.b[0], v.rho()), to_pose(p.b[5], v.rho()), {p}, v.rho());
-    Pose prev = curve.pose(0.0);
-    if (!v.pose_valid(prev, mode)) return false;
-    for (double s : curve.check_points(v.step())) {
-        const Pose q = curve.pose(s);
-        if (!v.step_valid(prev, q, mode)) return false;
-        prev = q;
-    }
-    return true;
+    return !first_invalid_sample(v, curve);
 }
 
 // The largest valid blend size up to `cap`: halving until one is valid, then a few

@@ -37,22 +37,16 @@ struct Item {
 // Re-checks a curve at the validator's step (SPEC section 5's re-check applied to the
 // curve) and folds its extremes into `out`.
 void recheck(const CurveValidator& v, const SmoothCurve& c, Trajectory& out) {
-    Pose prev = c.pose(0.0);
-    bool first = true;
-    for (double s : c.check_points(v.step())) {
-        const Pose p = c.pose(s);
-        const bool ok = first ? v.pose_valid(p, c.mode()) : v.step_valid(prev, p, c.mode());
-        if (!ok)
-            throw Error(Error::Kind::InvalidInput, "path",
-                        "the smoothed path is not valid at " + describe(p, c.mode()) +
-                            " (a straight piece of the given path, or a singularity crossed)");
+    const auto bad = first_invalid_sample(v, c, [&](const Pose& p) {
         const ModeIndices m = v.indices(p, c.mode());
         out.min_inv_kappa = std::min(out.min_inv_kappa, m.inv_kappa);
         out.max_psi_deg = std::max(out.max_psi_deg, m.psi_deg());
         if (const auto d = v.min_distance(p)) out.min_distance = std::min(out.min_distance.value_or(*d), *d);
-        prev = p;
-        first = false;
-    }
+    });
+    if (bad)
+        throw Error(Error::Kind::InvalidInput, "path",
+                    "the smoothed path is not valid at " + describe(*bad, c.mode()) +
+                        " (a straight piece of the given path, or a singularity crossed)");
 }
 
 double unwrap(double value, double previous) {

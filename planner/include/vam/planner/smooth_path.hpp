@@ -4,6 +4,7 @@
 // as large as the curve validator accepts, so that the mechanism need not stop there.
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -59,6 +60,12 @@ private:
     double rho_;
     double length_ = 0.0;
 };
+
+/// The curve checked by `validator` at its step: the first check point by pose_valid(), each
+/// next by step_valid() from its predecessor; `visit` sees every accepted sample. Returns
+/// the first sample that fails, or nothing when the whole curve is valid.
+std::optional<Pose> first_invalid_sample(const CurveValidator& validator, const SmoothCurve& curve,
+                                         const std::function<void(const Pose&)>& visit = {});
 
 /// Why the timed path comes to rest at an interior pose of a run.
 enum class StopReason {
