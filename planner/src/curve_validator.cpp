@@ -9,6 +9,7 @@ namespace vam::planner {
 
 CurveValidator::CurveValidator(const PlanningSettings& settings, const Thresholds& curve_thresholds)
     : evaluator_(settings.mechanism, settings.index, curve_thresholds),
+      exact_(settings.mechanism, settings.index, settings.thresholds),
       rho_(settings.mechanism.characteristic_length()),
       step_(verification_step(rho_)) {}
 
@@ -24,6 +25,10 @@ bool CurveValidator::step_valid(const Pose& a, const Pose& b, ActuatingMode mode
     const Mechanism& m = evaluator_.mechanism();
     if (!detail::singularity_signs(m, a, only, sa) || !detail::singularity_signs(m, b, only, sb)) return false;
     return sa[mode.number() - 1] == sb[mode.number() - 1];
+}
+
+bool CurveValidator::exactly_valid(const Pose& pose, ActuatingMode mode) const {
+    return exact_.is_valid(pose, mode);
 }
 
 ModeIndices CurveValidator::indices(const Pose& pose, ActuatingMode mode) const {

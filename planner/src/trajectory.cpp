@@ -199,7 +199,6 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
 
     // At a shared boundary the later item speaks, so a hold's end shows the new mode and
     // a curve's start its own mode.
-    const ModeEvaluator exact(m, settings.index, settings.thresholds);
     for (double ti : times) {
         Pose pose = w.back().pose;
         ActuatingMode mode = w.back().mode;
@@ -219,8 +218,8 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
             }
         }
         const TrajectorySample s = make_sample(m, ti, pose, mode, out.samples.empty() ? nullptr : &out.samples.back(), o);
-        const ModeIndices idx = exact.evaluate(pose, mode);
-        if (!idx.valid)
+        const ModeIndices idx = validator.indices(pose, mode);
+        if (!validator.exactly_valid(pose, mode))
             throw Error(Error::Kind::Internal, "trajectory", "the sample at t = " + std::to_string(ti) + " s, " +
                                                                  describe(pose, mode) + ", fails the thresholds");
         out.min_inv_kappa = std::min(out.min_inv_kappa, idx.inv_kappa);

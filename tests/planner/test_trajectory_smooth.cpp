@@ -201,11 +201,13 @@ TEST_CASE("the curve validator applies the exact thresholds tightened by a tenth
                            settings.thresholds.tightened(0.1 * settings.inv_kappa_margin, 0.1 * settings.psi_margin_deg));
     std::uint32_t state = 12345;
     auto uniform = [&] { return (state = state * 1664525u + 1013904223u) / 4294967296.0; };
+    const ModeEvaluator exact(settings.mechanism, settings.index, settings.thresholds);
     int disagreements = 0, valid = 0;
     for (int i = 0; i < 2000; ++i) {
         const Pose p{2.0 + 6.0 * uniform(), 0.5 + 5.5 * uniform(), deg_to_rad(-30.0 + 60.0 * uniform())};
         const ActuatingMode m = ActuatingMode::from_number(1 + static_cast<int>(8 * uniform()) % 8);
         if (v.pose_valid(p, m) != ev.is_valid(p, m)) ++disagreements;
+        if (v.exactly_valid(p, m) != exact.is_valid(p, m)) ++disagreements;
         if (v.pose_valid(p, m)) ++valid;
     }
     CHECK(disagreements == 0);

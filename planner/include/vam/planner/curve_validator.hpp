@@ -33,6 +33,9 @@ public:
     /// change means a thin invalid band was crossed between the samples). `a` and `b` are
     /// at most step() apart.
     bool step_valid(const Pose& a, const Pose& b, ActuatingMode mode) const;
+    /// The pose is valid in `mode` under the exact thresholds: the final check of every
+    /// output sample (which must never fail after the curve checks above).
+    bool exactly_valid(const Pose& pose, ActuatingMode mode) const;
     /// The indices in `mode` (for the extremes plan.json reports).
     ModeIndices indices(const Pose& pose, ActuatingMode mode) const;
     /// Smallest distance between bodies and obstacles at the pose, when a scene is
@@ -45,6 +48,7 @@ public:
 
 private:
     ModeEvaluator evaluator_;
+    ModeEvaluator exact_;
     double rho_;
     double step_;
 };
