@@ -76,6 +76,13 @@ void JointAccelerationConstraint::rows(const PathGridPoint& p, std::vector<Const
     for (int i = 0; i < 3; ++i) out.push_back({p.qp[i], p.qpp[i], -limit_, limit_});
 }
 
+void JointJerkSpeedConstraint::rows(const PathGridPoint& p, std::vector<ConstraintRow>& out) const {
+    for (int i = 0; i < 3; ++i) {
+        const double d3 = std::abs(p.qppp[i]);
+        if (d3 > 0.0) out.push_back({0.0, 1.0, -kInf, std::pow(share_ * limit_ / d3, 2.0 / 3.0)});
+    }
+}
+
 TimeScaling::TimeScaling(std::vector<double> s, std::vector<double> x) : s_(std::move(s)), x_(std::move(x)) {
     const std::size_t n = s_.size();
     t_.assign(n, 0.0);

@@ -85,10 +85,19 @@ SampledPeaks sampled_peaks(const Mechanism& m, const SmoothCurve& c, const TimeS
 TimeScaling time_curve(const Mechanism& m, const SmoothCurve& c, const TrajectoryOptions& o) {
     const double v = o.limit_fraction * deg_to_rad(o.max_velocity_deg_s);
     const double a = o.limit_fraction * deg_to_rad(o.max_acceleration_deg_s2);
-    const std::vector<std::shared_ptr<const PathConstraint>> constraints{
+    std::vector<std::shared_ptr<const PathConstraint>> constraints{
         std::make_shared<JointVelocityConstraint>(v), std::make_shared<JointAccelerationConstraint>(a)};
-    const TimeScaling optimal = time_optimal_scaling(joint_path_grid(m, c, o), constraints);
-    if (!(o.max_jerk_deg_s3 > 0.0)) return optimal;
+    std::vector<PathGridPoint> grid = joint_path_grid(m, c, o);
+    if (!(o.max_jerk_deg_s3 > 0.0)) return time_optimal_scaling(grid, constraints);
+
+    // q''' by differences of q'' along the grid, for the jerk's path term (a share of half
+    // the limit leaves the other half to the terms the window and the dilation shape).
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+        const std::size_t lo = i == 0 ? 0 : i - 1, hi = std::min(grid.size() - 1, i + 1);
+        grid[i].qppp = (grid[hi].qpp - grid[lo].qpp) / (grid[hi].s - grid[lo].s);
+    }
+    constraints.push_back(std::make_shared<JointJerkSpeedConstraint>(deg_to_rad(o.max_jerk_deg_s3), 0.5));
+    const TimeScaling optimal = time_optimal_scaling(grid, constraints);
 
     // Jerk: a window w turns each jump of sddot into a ramp of duration w; a jump from +a
     // to -a in a joint then has jerk 2a / w. Path curvature adds terms a window cannot
@@ -100,7 +109,7 @@ TimeScaling time_curve(const Mechanism& m, const SmoothCurve& c, const Trajector
     const double h = std::min(o.dt, 0.002);  // finer than the output, so any output rate passes
     TimeScaling best;
     bool have = false;
-    for (const double factor : {1.0, 2.0, 4.0}) {
+    for (const double factor : {0.25, 0.5, 1.0, 2.0, 4.0}) {
         const double window = factor * a / j;
         double lambda = 1.0;
         for (int it = 0; it < 12; ++it) {

@@ -32,7 +32,8 @@ SampledPeaks sampled_peaks(const Mechanism& mechanism, const SmoothCurve& curve,
                            double h);
 
 /// The curve's time scaling: TOPP-RA under limit_fraction of the velocity and acceleration
-/// limits; with a jerk limit, smoothed and dilated as trajectory.hpp describes.
+/// limits; with a jerk limit, also JointJerkSpeedConstraint, then smoothed and dilated as
+/// trajectory.hpp describes.
 TimeScaling time_curve(const Mechanism& mechanism, const SmoothCurve& curve, const TrajectoryOptions& options);
 
 }  // namespace vam::planner::detail

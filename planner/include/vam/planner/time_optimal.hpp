@@ -19,11 +19,13 @@
 
 namespace vam::planner {
 
-/// The path at one grid point: q' = dq/ds and q'' = d^2q/ds^2 of the actuated joints.
+/// The path at one grid point: q' = dq/ds, q'' = d^2q/ds^2 and q''' = d^3q/ds^3 of the
+/// actuated joints (q''' only where a constraint needs it).
 struct PathGridPoint {
     double s = 0.0;
     Eigen::Vector3d qp = Eigen::Vector3d::Zero();
     Eigen::Vector3d qpp = Eigen::Vector3d::Zero();
+    Eigen::Vector3d qppp = Eigen::Vector3d::Zero();
 };
 
 /// lo <= a * sddot + b * sdot^2 <= hi.
@@ -56,6 +58,21 @@ public:
 
 private:
     double limit_;
+};
+
+/// The part of the joint jerk that the path's own third derivative causes, |q'''_i| sdot^3,
+/// kept within `share` x limit: sdot^2 <= (share limit / |q'''_i|)^(2/3). The jerk
+/// q''' sdot^3 + 3 q'' sdot sddot + q' sdddot is not linear in (sddot, sdot^2); this
+/// term is the one that neither a smoother sddot nor slowing down elsewhere removes, and it
+/// is large only where the path bends tightly (a small corner blend), so bounding it there
+/// keeps the rest of the path fast (trajectory.hpp handles the other terms).
+class JointJerkSpeedConstraint : public PathConstraint {
+public:
+    JointJerkSpeedConstraint(double limit, double share) : limit_(limit), share_(share) {}
+    void rows(const PathGridPoint& point, std::vector<ConstraintRow>& out) const override;
+
+private:
+    double limit_, share_;
 };
 
 /// s(t) of a rest-to-rest motion along a path of extent s_N: the grid profile (constant

@@ -12,9 +12,11 @@
 // three actuated joints of its mode, with q' = K du/ds (K = B^-1 A, Eq. 8) and q'' its
 // derivative along the curve. Limits are applied with a safety factor (`limit_fraction`)
 // that absorbs the grid's discretisation error, so the sampled output respects the full
-// limits. A jerk limit is met by averaging s(t) over a moving time window (which bounds
-// the jump of sddot into a ramp) and, if that is not enough, by dilating time, choosing
-// among a few window lengths the shortest result whose sampled jerk is within the limit.
+// limits. A jerk limit bounds the speed where the path's third derivative is large (a
+// TOPP-RA constraint), then s(t) is averaged over a moving time window (which turns each
+// jump of sddot into a ramp) and, where that is not enough, time is dilated, choosing
+// among a few window lengths the shortest result whose sampled jerk, acceleration and
+// velocity are within the limits (docs/planner.md: not time-optimal under the jerk limit).
 // Each switch holds the pose still for the clutch-switch duration.
 
 #include <array>
