@@ -83,6 +83,13 @@ void JointJerkSpeedConstraint::rows(const PathGridPoint& p, std::vector<Constrai
     }
 }
 
+void SpeedCapConstraint::rows(const PathGridPoint& p, std::vector<ConstraintRow>& out) const {
+    const auto it = std::lower_bound(s_.begin(), s_.end(), p.s);
+    if (it == s_.end() || *it != p.s) return;
+    const double cap = cap_[static_cast<std::size_t>(it - s_.begin())];
+    if (cap < kInf) out.push_back({0.0, 1.0, -kInf, cap});
+}
+
 TimeScaling::TimeScaling(std::vector<double> s, std::vector<double> x) : s_(std::move(s)), x_(std::move(x)) {
     const std::size_t n = s_.size();
     t_.assign(n, 0.0);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "vam/kinematics/error.hpp"
@@ -56,14 +57,17 @@ std::vector<PathGridPoint> joint_path_grid(const Mechanism& m, const SmoothCurve
     return grid;
 }
 
-SampledPeaks sampled_peaks(const Mechanism& m, const SmoothCurve& c, const TimeScaling& scaling, double h) {
+SampledPeaks sampled_peaks(const Mechanism& m, const SmoothCurve& c, const TimeScaling& scaling, double h,
+                           const Eigen::Vector3d& limits) {
     const double duration = scaling.duration();
     const long n = static_cast<long>(std::ceil(duration / h));
     std::vector<std::array<double, 3>> q;
+    std::vector<double> at;
     // Three samples of rest on each side: the differences see the start and the stop.
     for (long j = -3; j <= n + 3; ++j) {
         const double t = std::clamp(j * h, 0.0, duration);
-        std::array<double, 3> v = actuated_at(m, c.pose(scaling.s_at(t)), c.mode());
+        at.push_back(scaling.s_at(t));
+        std::array<double, 3> v = actuated_at(m, c.pose(at.back()), c.mode());
         if (!q.empty())
             for (int i = 0; i < 3; ++i) v[i] = q.back()[i] + std::remainder(v[i] - q.back()[i], 2.0 * kPi);
         q.push_back(v);
@@ -77,6 +81,11 @@ SampledPeaks sampled_peaks(const Mechanism& m, const SmoothCurve& c, const TimeS
             p.velocity = std::max(p.velocity, std::abs(d1) / h);
             p.acceleration = std::max(p.acceleration, std::abs(d2) / (h * h));
             p.jerk = std::max(p.jerk, std::abs(d3) / (h * h * h));
+            if (limits[0] > 0.0) {
+                const double r = std::max({std::abs(d1) / h / limits[0], std::sqrt(std::abs(d2) / (h * h) / limits[1]),
+                                           std::cbrt(std::abs(d3) / (h * h * h) / limits[2])});
+                if (r > 1.0) p.over.emplace_back(at[j - 1], r);
+            }
         }
     }
     return p;
@@ -100,29 +109,58 @@ TimeScaling time_curve(const Mechanism& m, const SmoothCurve& c, const Trajector
     const TimeScaling optimal = time_optimal_scaling(grid, constraints);
 
     // Jerk: a window w turns each jump of sddot into a ramp of duration w; a jump from +a
-    // to -a in a joint then has jerk 2a / w. Path curvature adds terms a window cannot
-    // remove (3 q'' sdot sddot + q''' sdot^3), so whatever the sampled peaks still exceed
-    // is removed by dilating time by lambda (velocity / lambda, acceleration / lambda^2,
-    // jerk / lambda^3). A few windows are tried; the shortest result wins.
+    // to -a in a joint then has jerk 2a / w. Averaging in time also carries speed into a
+    // tight blend, and path curvature adds terms a window cannot remove (3 q'' sdot sddot
+    // + q''' sdot^3): where the sampled peaks exceed a limit, sdot^2 is capped on the grid
+    // around them and the profile recomputed (a few rounds), and whatever still exceeds is
+    // removed by dilating time by lambda (velocity / lambda, acceleration / lambda^2, jerk
+    // / lambda^3). A few windows are tried; the shortest result within every limit wins.
     const double j = o.limit_fraction * deg_to_rad(o.max_jerk_deg_s3);
     const double vf = deg_to_rad(o.max_velocity_deg_s) * 0.995, af = deg_to_rad(o.max_acceleration_deg_s2) * 0.995;
+    const Eigen::Vector3d limits(vf, af, j);
     const double h = std::min(o.dt, 0.002);  // finer than the output, so any output rate passes
     TimeScaling best;
     bool have = false;
-    for (const double factor : {0.25, 0.5, 1.0, 2.0, 4.0}) {
-        const double window = factor * a / j;
+    // The shortest result within the limits, of dilating a scaling averaged over `window`.
+    auto dilate = [&](const TimeScaling& base, double window) {
         double lambda = 1.0;
         for (int it = 0; it < 12; ++it) {
-            const TimeScaling candidate = optimal.with_smoothing(window, lambda);
+            const TimeScaling candidate = base.with_smoothing(window, lambda);
             const SampledPeaks p = sampled_peaks(m, c, candidate, h);
             const double over = std::max({p.velocity / vf, std::sqrt(p.acceleration / af), std::cbrt(p.jerk / j)});
             if (over <= 1.0) {
                 if (!have || candidate.duration() < best.duration()) best = candidate;
                 have = true;
-                break;
+                return;
             }
             lambda *= over * 1.002;
         }
+    };
+    for (const double factor : {0.5, 1.0, 2.0, 4.0}) {
+        const double window = factor * a / j;
+        // First slow down locally: where the averaged profile exceeds a limit, cap sdot^2
+        // on the grid around it (as far as the window reaches) below what it was there.
+        std::vector<double> caps(grid.size(), std::numeric_limits<double>::infinity());
+        TimeScaling base = optimal;
+        for (int it = 0; it < 6; ++it) {
+            const SampledPeaks p = sampled_peaks(m, c, base.with_smoothing(window, 1.0), h, limits);
+            if (p.over.empty()) break;
+            const auto& gs = base.grid_s();
+            const auto& gx = base.grid_x();
+            for (const auto& [s_over, ratio] : p.over) {
+                const std::size_t k = static_cast<std::size_t>(std::lower_bound(gs.begin(), gs.end(), s_over) - gs.begin());
+                const double reach = 2.0 * window * std::sqrt(gx[std::min(k, gx.size() - 1)]) + 1e-6;
+                for (std::size_t i = 0; i < gs.size(); ++i)
+                    if (std::abs(gs[i] - s_over) <= reach) caps[i] = std::min(caps[i], 0.9 * gx[i] / (ratio * ratio));
+            }
+            std::vector<std::shared_ptr<const PathConstraint>> capped = constraints;
+            capped.push_back(std::make_shared<SpeedCapConstraint>(gs, caps));
+            base = time_optimal_scaling(grid, capped);
+        }
+        // Then dilate time for whatever remains; dilating the unslowed profile alone is
+        // sometimes shorter (on straight pieces), so both are tried.
+        dilate(optimal, window);
+        dilate(base, window);
     }
     if (!have) throw Error(Error::Kind::Internal, "trajectory", "the jerk limit could not be met on a piece");
     return best;

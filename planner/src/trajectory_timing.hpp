@@ -25,11 +25,14 @@ std::vector<PathGridPoint> joint_path_grid(const Mechanism& mechanism, const Smo
 
 /// Largest finite differences of the actuated joints at step h over the whole timed curve
 /// (rest before and after included): velocity, acceleration and jerk, rad/s^k.
+/// With limits given, also where (the path parameter s) and by how much the samples
+/// exceed them: max(v / vmax, sqrt(a / amax), cbrt(j / jmax)) > 1.
 struct SampledPeaks {
     double velocity = 0.0, acceleration = 0.0, jerk = 0.0;
+    std::vector<std::pair<double, double>> over;  ///< (s, ratio)
 };
 SampledPeaks sampled_peaks(const Mechanism& mechanism, const SmoothCurve& curve, const TimeScaling& scaling,
-                           double h);
+                           double h, const Eigen::Vector3d& limits = Eigen::Vector3d::Zero());
 
 /// The curve's time scaling: TOPP-RA under limit_fraction of the velocity and acceleration
 /// limits; with a jerk limit, also JointJerkSpeedConstraint, then smoothed and dilated as

@@ -75,6 +75,17 @@ private:
     double limit_, share_;
 };
 
+/// sdot^2 <= cap_k at the grid point s_k (exact matches of the grid's s; +inf: no cap). A
+/// local speed limit, e.g. where a smoothed profile has to slow down.
+class SpeedCapConstraint : public PathConstraint {
+public:
+    SpeedCapConstraint(std::vector<double> s, std::vector<double> cap) : s_(std::move(s)), cap_(std::move(cap)) {}
+    void rows(const PathGridPoint& point, std::vector<ConstraintRow>& out) const override;
+
+private:
+    std::vector<double> s_, cap_;
+};
+
 /// s(t) of a rest-to-rest motion along a path of extent s_N: the grid profile (constant
 /// sddot between grid points), optionally averaged over a moving time window (which bounds
 /// the jerk, see trajectory.hpp) and dilated in time.
