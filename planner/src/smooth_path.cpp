@@ -22,6 +22,7 @@ constexpr double kCollinear = 1e-10;
 // the given polyline by less than this; the caller's re-check of the curve covers it.
 constexpr double kMerge = 1e-4;
 constexpr double kTinyLine = 1e-9;
+constexpr double kMaxBlendSteps = 1e5;
 constexpr int kHalvings = 20;
 constexpr int kBisections = 4;
 
@@ -221,6 +222,9 @@ SmoothRun smooth_run(const CurveValidator& validator, const std::vector<Pose>& p
         if (stop[k]) continue;
         double cap = std::min(len[k - 1] * (share(k - 1) ? 0.5 : 1.0), len[k] * (share(k + 1) ? 0.5 : 1.0));
         if (max_deviation) cap = std::min(cap, *max_deviation * 32.0 / (7.0 * (e[k] - e[k - 1]).norm()));
+        // Bounds the samples of one check (a blend that long would leave any workspace; this
+        // only keeps a bad path from being sampled for minutes before it is rejected).
+        cap = std::min(cap, kMaxBlendSteps * validator.step());
         d[k] = largest_valid_blend(validator, u[k], e[k - 1], e[k], cap, mode);
         if (d[k] == 0.0) {
             stop[k] = StopReason::Fallback;

@@ -96,6 +96,7 @@ void TrajectoryOptions::validate() const {
     if (limit_fraction > 1.0) throw_invalid("limit_fraction", "must not exceed 1");
     if (grid_per_motion < 10 || grid_per_motion > 1000000) throw_invalid("grid_per_motion", "must lie in [10, 1e6]");
     require_positive("grid_step", grid_step);
+    if (grid_step < 1e-6) throw_invalid("grid_step", "must be at least 1e-6");
     if (payload && !payload->allFinite()) throw_invalid("payload", "must be three finite numbers");
 }
 
@@ -105,10 +106,15 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
     const CurveValidator validator = make_curve_validator(settings);
     const Mechanism& m = settings.mechanism;
     const auto& w = path.waypoints;
-    for (const Waypoint& p : w) {
-        require_finite("path.x", p.pose.x);
-        require_finite("path.y", p.pose.y);
-        require_finite("path.phi", p.pose.phi);
+    for (std::size_t i = 0; i < w.size(); ++i) {
+        const std::string field = "path.waypoints[" + std::to_string(i) + "]";
+        require_finite(field + ".x", w[i].pose.x);
+        require_finite(field + ".y", w[i].pose.y);
+        require_finite(field + ".phi", w[i].pose.phi);
+        // Reachable waypoints bound every segment by the workspace, hence the samples of
+        // every check below.
+        const Reachability r = reachability(m, w[i].pose);
+        if (!r.reachable) throw_invalid(field, "is not reachable: " + r.describe());
     }
 
     // Runs between switches, smoothed; the timeline of curves and holds, back to back.

@@ -39,7 +39,9 @@ std::vector<PathGridPoint> joint_path_grid(const Mechanism& m, const SmoothCurve
     std::vector<double> s{0.0};
     const double scale = std::max(1.0, o.grid_per_motion / (c.length() / o.grid_step));
     for (const SmoothCurve::Piece& p : c.pieces()) {
-        const int n = std::max(kMinPerPiece, static_cast<int>(std::ceil(scale * p.len / o.grid_step)));
+        // The cap keeps the count an int for any length (a path that long is rejected by
+        // its re-check before it is timed).
+        const int n = std::max(kMinPerPiece, static_cast<int>(std::min(1e6, std::ceil(scale * p.len / o.grid_step))));
         for (int j = 1; j <= n; ++j) s.push_back(j == n ? p.s0 + p.len : p.s0 + p.len * j / n);
     }
     s.back() = c.length();

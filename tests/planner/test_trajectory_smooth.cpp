@@ -303,6 +303,9 @@ TEST_CASE("trajectory options: jerk and blend are validated") {
     // A path through an invalid pose is rejected, not timed.
     const ModePath bad_path = in_one_mode({{4.5, 2.8, 0.2}, {9.5, 0.5, 0.2}}, ActuatingMode::from_number(1));
     CHECK_THROWS_AS(time_parameterize(settings, bad_path, TrajectoryOptions{}), Error);
+    // A waypoint far outside the workspace is rejected at once, naming it.
+    const ModePath far = in_one_mode({{4.5, 2.8, 0.2}, {1e7, 0.0, 0.2}}, ActuatingMode::from_number(1));
+    CHECK_THROWS_WITH(time_parameterize(settings, far, TrajectoryOptions{}), Catch::Contains("waypoints[1]"));
 }
 
 TEST_CASE("committed queries: samples valid, limits kept, rest only at the ends, switches and reported stops") {
