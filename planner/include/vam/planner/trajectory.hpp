@@ -14,9 +14,10 @@
 // that absorbs the grid's discretisation error, so the sampled output respects the full
 // limits. A jerk limit bounds the speed where the path's third derivative is large (a
 // TOPP-RA constraint), then s(t) is averaged over a moving time window (which turns each
-// jump of sddot into a ramp) and, where that is not enough, time is dilated, choosing
-// among a few window lengths the shortest result whose sampled jerk, acceleration and
-// velocity are within the limits (docs/planner.md: not time-optimal under the jerk limit).
+// jump of sddot into a ramp); where the sampled peaks still exceed a limit the speed is
+// capped locally and the profile recomputed, then time is dilated; among a few window
+// lengths the shortest result whose sampled jerk, acceleration and velocity are within the
+// limits wins (docs/planner.md: not time-optimal under the jerk limit).
 // Each switch holds the pose still for the clutch-switch duration.
 
 #include <array>
