@@ -1,5 +1,7 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
+# Google Highway: SIMD with run-time dispatch for the batch evaluator (batch_kernel.cpp).
+find_package(hwy REQUIRED)
 
 file(GLOB vam_kinematics_sources CONFIGURE_DEPENDS src/*.cpp)
 add_library(vam_kinematics ${vam_kinematics_sources})
@@ -13,3 +15,8 @@ target_link_libraries(vam_kinematics PUBLIC Eigen3::Eigen PRIVATE nlohmann_json:
 find_package(Threads REQUIRED)
 target_link_libraries(vam_kinematics PRIVATE Threads::Threads)
 vam_target_options(vam_kinematics)
+target_link_libraries(vam_kinematics PRIVATE hwy::hwy)
+# The kernel re-includes itself once per SIMD target (HWY_TARGET_INCLUDE), and must
+# compute the scalar evaluator's bits: no contraction into fused multiply-adds.
+target_include_directories(vam_kinematics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set_source_files_properties(src/batch_kernel.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>")

@@ -9,6 +9,7 @@ packages=(
   libboost-filesystem-dev libboost-system-dev libboost-serialization-dev
   libboost-program-options-dev
   libcli11-dev nlohmann-json3-dev
+  libnlopt-cxx-dev libhwy-dev
 )
 if [[ "${1:-}" == "--tests" ]]; then
   packages+=(catch2 libbenchmark-dev ompl-demos python3 sqlite3 chromium clang libclang-rt-14-dev)

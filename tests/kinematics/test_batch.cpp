@@ -1,0 +1,135 @@
+// The batch evaluator against the scalar ModeEvaluator: the same bits, pose by pose,
+// in every mode, for both indices and both drive models, whatever the batch size and
+// the thread count.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+
+#include "test_support.hpp"
+#include "vam/kinematics/batch.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/kinematics/workspace.hpp"
+
+using namespace vam;
+
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Poses over the reachable box at any phi (about half unreachable), seeded, plus the
+// awkward ones: stretched legs (serial singularities), non-finite coordinates.
+PoseBatch mixed_poses(const Mechanism& m, int count, unsigned seed) {
+    std::mt19937 rng(seed);
+    const Box2 box = m.reachable_box();
+    std::uniform_real_distribution<double> ux(box.lo.x(), box.hi.x()), uy(box.lo.y(), box.hi.y()), uphi(-3.2, 3.2);
+    PoseBatch b;
+    for (int i = 0; i < count; ++i) b.push_back(Pose{ux(rng), uy(rng), uphi(rng)});
+    for (int leg = 0; leg < 3; ++leg) b.push_back(test::stretched_leg_pose(m, leg));
+    b.push_back(Pose{std::numeric_limits<double>::quiet_NaN(), 5.0, 0.1});
+    b.push_back(Pose{5.0, std::numeric_limits<double>::infinity(), 0.1});
+    return b;
+}
+
+void require_same_as_scalar(const BatchEvaluator& batch, const PoseBatch& poses, int threads) {
+    BatchEvaluation out;
+    batch.evaluate(poses, out, kBatchValid | kBatchCriteria | kBatchIndices, threads);
+    REQUIRE(out.size() == poses.size());
+    const ModeEvaluator& scalar = batch.scalar();
+    const double min_cos_psi = std::cos(deg_to_rad(scalar.thresholds().max_psi_deg));
+    std::size_t mismatches = 0, valid_count = 0, reachable_but_invalid = 0;
+    PoseEvaluation e;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        scalar.evaluate(poses.at(i), e);
+        bool same = out.feasible[i] == (e.reachable ? 1 : 0) && out.valid[i] == scalar.valid_modes(poses.at(i)) &&
+                    out.valid[i] == e.valid;
+        ModeSet psi, kappa;
+        for (int n = 1; n <= 8; ++n) {
+            const ModeIndices& m = e.modes[n - 1];
+            same = same && same_bits(out.inv_kappa[(n - 1) * poses.size() + i], m.inv_kappa) &&
+                   same_bits(out.cos_psi[(n - 1) * poses.size() + i], m.cos_psi);
+            if (e.reachable && m.cos_psi > min_cos_psi) psi.insert(ActuatingMode::from_number(n));
+            if (e.reachable && m.inv_kappa > scalar.thresholds().min_inv_kappa) kappa.insert(ActuatingMode::from_number(n));
+        }
+        same = same && out.psi_holds[i] == psi && out.kappa_holds[i] == kappa;
+        valid_count += static_cast<std::size_t>(e.valid.size());
+        reachable_but_invalid += e.reachable && e.valid.size() < 8;
+        if (!same) {
+            ++mismatches;
+            UNSCOPED_INFO("pose " << i << ": " << poses.x[i] << ", " << poses.y[i] << ", " << poses.phi[i]);
+        }
+    }
+    CHECK(mismatches == 0);
+    // The workload exercises valid and invalid modes alike.
+    CHECK(valid_count > poses.size() / 4);
+    CHECK(reachable_but_invalid > poses.size() / 10);
+}
+
+}  // namespace
+
+TEST_CASE("batch evaluator: the scalar evaluator's bits in every mode", "[batch]") {
+    INFO("SIMD target " << BatchEvaluator::simd_target());
+    Geometry parallelogram;
+    parallelogram.drive = DriveModel::Parallelogram;
+    Geometry other;  // unequal legs, another working mode
+    other.proximal_lengths = {3.5, 2.5, 3.0};
+    other.distal_lengths = {2.5, 3.5, 3.2};
+    other.working_mode = WorkingMode::parse("+-+");
+    unsigned seed = 11;
+    for (const Geometry& g : {Geometry{}, parallelogram, other}) {
+        const Mechanism m(g);
+        for (ConditionIndex index : {ConditionIndex::J, ConditionIndex::A}) {
+            IndexOptions o;
+            o.index = index;
+            const BatchEvaluator batch(m, o, Thresholds{0.2, 60.0});
+            require_same_as_scalar(batch, mixed_poses(m, 3000, seed++), 1);
+        }
+    }
+    // Default thresholds, the grid of Table 2, two threads.
+    const Mechanism m;
+    PoseBatch grid;
+    const PositionGrid g = PositionGrid::covering(m.reachable_box(deg_to_rad(17.5)), 120);
+    for (int iy = 0; iy < g.ny; ++iy) {
+        for (int ix = 0; ix < g.nx; ++ix) grid.push_back(Pose{g.node(ix, iy).x(), g.node(ix, iy).y(), deg_to_rad(17.5)});
+    }
+    require_same_as_scalar(BatchEvaluator(m), grid, 2);
+}
+
+TEST_CASE("batch evaluator: results do not depend on batch size, offset or threads", "[batch]") {
+    const Mechanism m;
+    const BatchEvaluator batch(m);
+    const PoseBatch all = mixed_poses(m, 9000, 5);
+    BatchEvaluation whole, two;
+    batch.evaluate(all, whole, kBatchValid | kBatchIndices, 1);
+    batch.evaluate(all, two, kBatchValid | kBatchIndices, 2);
+    CHECK(whole.valid == two.valid);
+    CHECK(whole.inv_kappa == two.inv_kappa);
+    for (std::size_t first : {0u, 1u, 3u, 7u}) {
+        for (std::size_t count : {0u, 1u, 2u, 5u, 9u, 17u}) {
+            BatchEvaluation part;
+            batch.evaluate(all.x.data() + first, all.y.data() + first, all.phi.data() + first, count, part, kBatchValid);
+            REQUIRE(part.size() == count);
+            for (std::size_t i = 0; i < count; ++i) CHECK(part.valid[i] == whole.valid[first + i]);
+        }
+    }
+    const auto in_mode = whole.poses_valid_in(ActuatingMode::from_number(5));
+    REQUIRE(!in_mode.empty());
+    for (std::size_t i : in_mode) CHECK(whole.valid[i].contains(ActuatingMode::from_number(5)));
+}
+
+TEST_CASE("batch evaluator: bad input is rejected", "[batch]") {
+    const BatchEvaluator batch{Mechanism{}};
+    PoseBatch b;
+    b.push_back(Pose{5.0, 3.0, 0.0});
+    b.phi.push_back(0.0);
+    BatchEvaluation out;
+    CHECK_THROWS_AS(batch.evaluate(b, out), Error);
+    b.phi.pop_back();
+    CHECK_THROWS_AS(batch.evaluate(b, out, kBatchValid, 0), Error);
+    CHECK_THROWS_AS(batch.evaluate(b, out, 8u), Error);
+    batch.evaluate(b, out);
+    CHECK(out.size() == 1);
+}
