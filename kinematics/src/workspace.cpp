@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "vam/kinematics/batch.hpp"
 #include "vam/kinematics/error.hpp"
 
 namespace vam {
@@ -132,6 +133,59 @@ void for_each_row(int rows, int threads, const std::function<void(double)>& prog
     if (progress) progress(1.0);
 }
 
+// Poses of one grid row (each tagged with its caller's index) and the criteria there.
+class RowBatch {
+public:
+    void clear() {
+        poses_.clear();
+        tags_.clear();
+    }
+    void add(const Vec2& p, double phi, std::size_t tag = 0) {
+        poses_.push_back(Pose{p.x(), p.y(), phi});
+        tags_.push_back(tag);
+    }
+    std::size_t size() const noexcept { return tags_.size(); }
+    std::size_t tag(std::size_t i) const noexcept { return tags_[i]; }
+    CriterionModes holds(std::size_t i) const { return {psi_j_[i], kappa_j_[i], kappa_a_[i]}; }
+
+private:
+    friend class BatchCriteria;
+    PoseBatch poses_;
+    std::vector<std::size_t> tags_;
+    std::vector<ModeSet> psi_j_, kappa_j_, kappa_a_;
+    BatchEvaluation scratch_;
+};
+
+// CriteriaEvaluator over a batch: the J evaluator gives psi and kappa_J (psi does not
+// depend on the index), the A evaluator kappa_A; the same decisions, bit for bit.
+class BatchCriteria {
+public:
+    BatchCriteria(const Mechanism& mechanism, const WorkspaceOptions& options)
+        : j_(mechanism, options.index_options(WorkspaceCriterion::KappaJ), options.thresholds),
+          a_(mechanism, options.index_options(WorkspaceCriterion::KappaA), options.thresholds) {}
+
+    // Only the criteria in `wanted` (bit c for criterion c); the others come back empty.
+    void evaluate(RowBatch& row, unsigned wanted) const {
+        const std::size_t n = row.size();
+        row.psi_j_.assign(n, ModeSet{});
+        row.kappa_j_.assign(n, ModeSet{});
+        row.kappa_a_.assign(n, ModeSet{});
+        if (n == 0) return;
+        if (wanted & 0x3u) {
+            j_.evaluate(row.poses_, row.scratch_, kBatchCriteria);
+            row.psi_j_ = row.scratch_.psi_holds;
+            row.kappa_j_ = row.scratch_.kappa_holds;
+        }
+        if (wanted & 0x4u) {
+            a_.evaluate(row.poses_, row.scratch_, kBatchCriteria);
+            row.kappa_a_ = row.scratch_.kappa_holds;
+        }
+    }
+
+private:
+    BatchEvaluator j_, a_;
+};
+
 }  // namespace
 
 double WorkspaceSlice::area(WorkspaceCriterion criterion, ModeSet modes) const {
@@ -164,12 +218,12 @@ WorkspaceSlice compute_workspace_slice(const Mechanism& mechanism, double phi, c
     s.phi = phi;
     s.grid = PositionGrid::covering(mechanism.reachable_box(phi), options.grid);
     s.holds.assign(s.grid.size(), CriterionModes{});
-    const CriteriaEvaluator evaluator(mechanism, options);
+    const BatchCriteria evaluator(mechanism, options);
     for_each_row(s.grid.ny, options.threads, options.progress, [&](int iy) {
-        for (int ix = 0; ix < s.grid.nx; ++ix) {
-            const Vec2 p = s.grid.node(ix, iy);
-            s.holds[s.grid.index(ix, iy)] = evaluator.evaluate(Pose{p.x(), p.y(), phi});
-        }
+        RowBatch row;
+        for (int ix = 0; ix < s.grid.nx; ++ix) row.add(s.grid.node(ix, iy), phi);
+        evaluator.evaluate(row, 0x7u);
+        for (int ix = 0; ix < s.grid.nx; ++ix) s.holds[s.grid.index(ix, iy)] = row.holds(ix);
     });
     return s;
 }
@@ -244,29 +298,46 @@ DextrousMap compute_dextrous_map(const Mechanism& mechanism, const OrientationSw
     map.sweepable.assign(map.grid.size(), 0);
     map.good_modes.assign(map.grid.size(), CriterionModes{});
     map.good_vam.assign(map.grid.size(), 0);
-    const CriteriaEvaluator evaluator(mechanism, options);
+    const BatchCriteria evaluator(mechanism, options);
     for_each_row(map.grid.ny, options.threads, options.progress, [&](int iy) {
+        std::vector<int> alive;  // the row's nodes where something can still hold
+        std::vector<CriterionModes> good;
+        std::vector<unsigned> vam;
         for (int ix = 0; ix < map.grid.nx; ++ix) {
-            const std::size_t node = map.grid.index(ix, iy);
-            const Vec2 p = map.grid.node(ix, iy);
-            if (!sweep_reachable(mechanism, p, phis.front(), phis.back())) continue;
-            map.sweepable[node] = 1;
-            // Table 3: a single AM must satisfy the criterion at every phi; the VAM
-            // needs at every phi at least one AM. Stop once nothing can still hold.
-            CriterionModes good{ModeSet::all(), ModeSet::all(), ModeSet::all()};
-            unsigned vam = 0x7u;
-            for (double phi : phis) {
-                unsigned wanted = vam;
-                for (int c = 0; c < kWorkspaceCriterionCount; ++c) wanted |= good[c].empty() ? 0u : 1u << c;
-                if (!wanted) break;
-                const CriterionModes holds = evaluator.evaluate(Pose{p.x(), p.y(), phi}, wanted);
-                for (int c = 0; c < kWorkspaceCriterionCount; ++c) {
-                    good[c] = good[c] & holds[c];
-                    if (holds[c].empty()) vam &= ~(1u << c);
+            if (!sweep_reachable(mechanism, map.grid.node(ix, iy), phis.front(), phis.back())) continue;
+            map.sweepable[map.grid.index(ix, iy)] = 1;
+            alive.push_back(ix);
+        }
+        good.assign(alive.size(), CriterionModes{ModeSet::all(), ModeSet::all(), ModeSet::all()});
+        vam.assign(alive.size(), 0x7u);
+        // Table 3: a single AM must satisfy the criterion at every phi; the VAM needs at
+        // every phi at least one AM. A node leaves the batch once nothing can still
+        // hold there, and each index is evaluated only where one of its criteria can.
+        RowBatch row;
+        for (double phi : phis) {
+            for (unsigned index_bits : {0x3u, 0x4u}) {
+                row.clear();
+                for (std::size_t n = 0; n < alive.size(); ++n) {
+                    unsigned wanted = vam[n];
+                    for (int c = 0; c < kWorkspaceCriterionCount; ++c) wanted |= good[n][c].empty() ? 0u : 1u << c;
+                    if (wanted & index_bits) row.add(map.grid.node(alive[n], iy), phi, n);
+                }
+                evaluator.evaluate(row, index_bits);
+                for (std::size_t r = 0; r < row.size(); ++r) {
+                    const std::size_t n = row.tag(r);
+                    const CriterionModes holds = row.holds(r);
+                    for (int c = 0; c < kWorkspaceCriterionCount; ++c) {
+                        if (!((index_bits >> c) & 1u)) continue;
+                        good[n][c] = good[n][c] & holds[c];
+                        if (holds[c].empty()) vam[n] &= ~(1u << c);
+                    }
                 }
             }
-            map.good_modes[node] = good;
-            map.good_vam[node] = static_cast<std::uint8_t>(vam);
+        }
+        for (std::size_t n = 0; n < alive.size(); ++n) {
+            const std::size_t node = map.grid.index(alive[n], iy);
+            map.good_modes[node] = good[n];
+            map.good_vam[node] = static_cast<std::uint8_t>(vam[n]);
         }
     });
     return map;
