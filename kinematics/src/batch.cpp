@@ -42,8 +42,28 @@ std::vector<std::size_t> BatchEvaluation::poses_valid_in(ActuatingMode mode) con
 
 namespace {
 
-// Joint limits of the geometry as the kernel tests them; none yet.
-void add_joint_limits(const Geometry&, detail::BatchConstants&) {}
+// The geometry's joint limits as the kernel tests them: by the middle and half-width
+// of each interval (batch_kernel.hpp). A full turn holds every angle and is dropped.
+void add_joint_limits(const JointLimits& limits, detail::BatchConstants& k) {
+    using detail::LimitedAngle;
+    const std::array<std::pair<LimitedAngle, const std::array<std::optional<AngleInterval>, 3>*>, 4> joints{{
+        {LimitedAngle::Alpha, &limits.alpha},
+        {LimitedAngle::Elbow, &limits.elbow},
+        {LimitedAngle::AbsoluteDistal, &limits.absolute_distal},
+        {LimitedAngle::Platform, &limits.platform},
+    }};
+    for (const auto& joint : joints) {
+        for (int leg = 0; leg < 3; ++leg) {
+            const auto& interval = (*joint.second)[leg];
+            if (!interval || interval->hi_deg - interval->lo_deg >= 360.0) continue;
+            detail::AngleLimit& l = k.limits[static_cast<std::size_t>(k.limit_count++)];
+            l.angle = joint.first;
+            l.leg = leg;
+            const double mid = deg_to_rad(0.5 * (interval->lo_deg + interval->hi_deg));
+            l.interval = {std::cos(mid), std::sin(mid), std::cos(deg_to_rad(0.5 * (interval->hi_deg - interval->lo_deg)))};
+        }
+    }
+}
 
 std::shared_ptr<const detail::BatchConstants> constants_of(const ModeEvaluator& e) {
     auto k = std::make_shared<detail::BatchConstants>();
@@ -76,7 +96,7 @@ std::shared_ptr<const detail::BatchConstants> constants_of(const ModeEvaluator& 
     for (unsigned mask = 0; mask < 8; ++mask) {
         k->mode_bit[mask] = static_cast<double>(1u << (ActuatingMode::mask_to_number(mask) - 1));
     }
-    add_joint_limits(g, *k);
+    add_joint_limits(g.joint_limits, *k);
     return k;
 }
 

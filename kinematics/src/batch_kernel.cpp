@@ -151,7 +151,9 @@ struct Accumulated {
     V valid, psi, kappa;  // sums of mode bits
 };
 
-void modes(const BatchConstants& k, const Leg* l, M feasible, unsigned wanted, double* inv_kappa, double* cos_psi,
+// `feasible` gates validity and the criteria; `reach` the indices, which ModeEvaluator
+// computes outside the joint limits too.
+void modes(const BatchConstants& k, const Leg* l, M reach, M feasible, unsigned wanted, double* inv_kappa, double* cos_psi,
            std::size_t stride, Accumulated& acc) {
     const D d;
     const V length_sq = hn::Set(d, k.length_sq);
@@ -188,16 +190,16 @@ void modes(const BatchConstants& k, const Leg* l, M feasible, unsigned wanted, d
                 }
                 if (wanted & 6u) {  // detail::inverse_kappa and ModeEvaluator's indices_of
                     const M defined = hn::And(num > zero, den > zero);
-                    const V ik = hn::IfThenElseZero(hn::And(feasible, defined), min_of(one, hn::Sqrt(num / den)));
+                    const V ik = hn::IfThenElseZero(hn::And(reach, defined), min_of(one, hn::Sqrt(num / den)));
                     V worst = one;
                     for (int i = 0; i < 3; ++i) {
                         const M moves = norm_sq[i] > zero;
                         worst = min_of(worst, hn::IfThenElseZero(moves, cross_sq[i] / norm_sq[i]));
                     }
-                    const V cp = hn::IfThenElseZero(feasible, hn::Sqrt(worst));
+                    const V cp = hn::IfThenElseZero(reach, hn::Sqrt(worst));
                     if (wanted & 2u) {  // CriteriaEvaluator: each threshold on the value
-                        acc.psi = acc.psi + hn::IfThenElseZero(cp > min_cos_psi, bit);
-                        acc.kappa = acc.kappa + hn::IfThenElseZero(ik > min_inv_kappa, bit);
+                        acc.psi = acc.psi + hn::IfThenElseZero(hn::And(feasible, cp > min_cos_psi), bit);
+                        acc.kappa = acc.kappa + hn::IfThenElseZero(hn::And(feasible, ik > min_inv_kappa), bit);
                     }
                     if (wanted & 4u) {
                         const std::size_t row = static_cast<std::size_t>(ActuatingMode::mask_to_number(mask) - 1) * stride;
@@ -222,18 +224,18 @@ void block(const BatchConstants& k, const BlockInput& in, const BatchSpan& s, st
     const V x = hn::LoadU(d, in.x), y = hn::LoadU(d, in.y);
     const V cphi = hn::LoadU(d, in.cos_phi), sphi = hn::LoadU(d, in.sin_phi);
     Leg legs[3];
-    M feasible = leg_terms(k, 0, x, y, cphi, sphi, legs[0]);
-    for (int i = 1; i < 3; ++i) feasible = hn::And(feasible, leg_terms(k, i, x, y, cphi, sphi, legs[i]));
+    M reach = leg_terms(k, 0, x, y, cphi, sphi, legs[0]);
+    for (int i = 1; i < 3; ++i) reach = hn::And(reach, leg_terms(k, i, x, y, cphi, sphi, legs[i]));
     for (int i = 0; i < 3; ++i) {
         const Leg &lj = legs[(i + 1) % 3], &lk = legs[(i + 2) % 3];
         for (int a = 0; a < 2; ++a) {
             legs[i].row_s2[a] = (hn::Set(d, k.length_sq) * legs[i].d_sq[a] + legs[i].m[a] * legs[i].m[a]) * (lj.s2 * lk.s2);
         }
     }
-    feasible = within_limits(k, legs, feasible);
+    const M feasible = within_limits(k, legs, reach);
     Accumulated acc{hn::Zero(d), hn::Zero(d), hn::Zero(d)};
     if (!hn::AllFalse(d, feasible) || (s.wanted & 4u)) {
-        modes(k, legs, feasible, s.wanted, inv_kappa, cos_psi, stride, acc);
+        modes(k, legs, reach, feasible, s.wanted, inv_kappa, cos_psi, stride, acc);
     }
     constexpr std::size_t kMax = HWY_MAX_BYTES / sizeof(double);
     HWY_ALIGN double f[kMax], v[kMax], p[kMax], q[kMax];

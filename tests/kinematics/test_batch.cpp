@@ -12,6 +12,7 @@
 #include "test_support.hpp"
 #include "vam/kinematics/batch.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/joint_limits.hpp"
 #include "vam/kinematics/workspace.hpp"
 
 using namespace vam;
@@ -40,32 +41,41 @@ void require_same_as_scalar(const BatchEvaluator& batch, const PoseBatch& poses,
     REQUIRE(out.size() == poses.size());
     const ModeEvaluator& scalar = batch.scalar();
     const double min_cos_psi = std::cos(deg_to_rad(scalar.thresholds().max_psi_deg));
-    std::size_t mismatches = 0, valid_count = 0, reachable_but_invalid = 0;
+    std::size_t mismatches = 0, valid_count = 0, reachable_but_invalid = 0, outside_limits = 0;
     PoseEvaluation e;
     for (std::size_t i = 0; i < poses.size(); ++i) {
         scalar.evaluate(poses.at(i), e);
-        bool same = out.feasible[i] == (e.reachable ? 1 : 0) && out.valid[i] == scalar.valid_modes(poses.at(i)) &&
+        const bool feasible = e.reachable && e.within_limits;
+        bool same = out.feasible[i] == (feasible ? 1 : 0) && out.valid[i] == scalar.valid_modes(poses.at(i)) &&
                     out.valid[i] == e.valid;
         ModeSet psi, kappa;
         for (int n = 1; n <= 8; ++n) {
             const ModeIndices& m = e.modes[n - 1];
             same = same && same_bits(out.inv_kappa[(n - 1) * poses.size() + i], m.inv_kappa) &&
                    same_bits(out.cos_psi[(n - 1) * poses.size() + i], m.cos_psi);
-            if (e.reachable && m.cos_psi > min_cos_psi) psi.insert(ActuatingMode::from_number(n));
-            if (e.reachable && m.inv_kappa > scalar.thresholds().min_inv_kappa) kappa.insert(ActuatingMode::from_number(n));
+            if (feasible && m.cos_psi > min_cos_psi) psi.insert(ActuatingMode::from_number(n));
+            if (feasible && m.inv_kappa > scalar.thresholds().min_inv_kappa) kappa.insert(ActuatingMode::from_number(n));
         }
         same = same && out.psi_holds[i] == psi && out.kappa_holds[i] == kappa;
         valid_count += static_cast<std::size_t>(e.valid.size());
         reachable_but_invalid += e.reachable && e.valid.size() < 8;
-        if (!same) {
+        outside_limits += e.reachable && !e.within_limits;
+        // The joint-limit test compares directions, the scalar one angles: they may
+        // disagree by rounding at a limit's end, nowhere else.
+        Posture q;
+        const bool at_limit_end = e.reachable && inverse_kinematics(scalar.mechanism(), poses.at(i), q) &&
+                                  std::abs(joint_limit_margin(scalar.mechanism().geometry().joint_limits,
+                                                              joint_angles(scalar.mechanism(), q))) < 1e-9;
+        if (!same && !at_limit_end) {
             ++mismatches;
             UNSCOPED_INFO("pose " << i << ": " << poses.x[i] << ", " << poses.y[i] << ", " << poses.phi[i]);
         }
     }
     CHECK(mismatches == 0);
     // The workload exercises valid and invalid modes alike.
-    CHECK(valid_count > poses.size() / 4);
+    CHECK(valid_count > poses.size() / 8);
     CHECK(reachable_but_invalid > poses.size() / 20);
+    if (!scalar.mechanism().geometry().joint_limits.empty()) CHECK(outside_limits > poses.size() / 50);
 }
 
 }  // namespace
@@ -78,8 +88,13 @@ TEST_CASE("batch evaluator: the scalar evaluator's bits in every mode", "[batch]
     other.proximal_lengths = {3.5, 2.5, 3.0};
     other.distal_lengths = {2.5, 3.5, 3.2};
     other.working_mode = WorkingMode::parse("+-+");
+    Geometry limited;  // every kind of joint limit, some legs only
+    limited.joint_limits.elbow = {AngleInterval{-160.0, 160.0}, AngleInterval{-160.0, 160.0}, AngleInterval{-160.0, 160.0}};
+    limited.joint_limits.alpha[0] = AngleInterval{-90.0, 170.0};
+    limited.joint_limits.absolute_distal[1] = AngleInterval{100.0, 350.0};
+    limited.joint_limits.platform[2] = AngleInterval{-150.0, 150.0};
     unsigned seed = 11;
-    for (const Geometry& g : {Geometry{}, parallelogram, other}) {
+    for (const Geometry& g : {Geometry{}, parallelogram, other, limited}) {
         const Mechanism m(g);
         for (ConditionIndex index : {ConditionIndex::J, ConditionIndex::A}) {
             IndexOptions o;

@@ -4,8 +4,8 @@
 // chosen at run time) and optionally split over threads. The arithmetic is the scalar
 // ModeEvaluator's, operation for operation and without fused multiply-adds, so the
 // validity bits and the indices are the same bits as ModeEvaluator's (tested); only the
-// joint-limit test differs, by rounding at a limit's ends (it compares directions by
-// dot products instead of angles by atan2; see docs/design.md).
+// joint-limit test may differ, by rounding, within 1e-9 rad of a limit's end (it
+// compares directions by dot products instead of angles by atan2; tested).
 
 #include <cstddef>
 #include <cstdint>
@@ -48,7 +48,9 @@ struct BatchEvaluation {
     std::vector<ModeSet> valid;          ///< kappa_F^-1 > min and psi < max in the mode
     std::vector<ModeSet> psi_holds;      ///< cos psi > cos max_psi (psi alone)
     std::vector<ModeSet> kappa_holds;    ///< kappa_F^-1 > min (the evaluator's index alone)
-    std::vector<double> inv_kappa, cos_psi;  ///< 0 for an infeasible pose, never NaN
+    /// As ModeEvaluator::evaluate: 0 for an unreachable pose (computed outside the
+    /// joint limits too), never NaN.
+    std::vector<double> inv_kappa, cos_psi;
 
     std::size_t size() const noexcept { return feasible.size(); }
     /// The poses valid in `mode`, in increasing order (needs kBatchValid).
