@@ -18,6 +18,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(VamTargetOptions)
 
 add_subdirectory(kinematics)
+add_subdirectory(design)
 if(VAM_BUILD_PLANNER)
   add_subdirectory(planner)
 endif()

@@ -19,6 +19,7 @@ endfunction()
 
 find_package(nlohmann_json 3 REQUIRED)
 vam_add_test_module(test_kinematics kinematics vam::kinematics nlohmann_json::nlohmann_json)
+vam_add_test_module(test_design design vam::design nlohmann_json::nlohmann_json)
 if(TARGET vam::planner)
   vam_add_test_module(test_planner planner vam::planner nlohmann_json::nlohmann_json)
 endif()

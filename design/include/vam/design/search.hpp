@@ -1,0 +1,59 @@
+#pragma once
+// The design search of SPEC section 10: maximise the VAM's RDW radius over the free
+// variables with NLopt, a global method (CRS2 with local mutation, seeded) on a coarse
+// position grid, then a local one (BOBYQA) on a finer grid from the best point found,
+// and the best point's radius on a grid of step <= final_step.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "vam/design/problem.hpp"
+#include "vam/design/rdw.hpp"
+
+namespace vam::design {
+
+struct SearchSettings {
+    std::uint32_t seed = 1;
+    int budget = 300;          ///< evaluations in all, the final ones excluded
+    double global_share = 0.6; ///< of the budget, for the global stage
+    int global_grid = 101;     ///< position grid (nodes along the longer side) of each stage
+    int local_grid = 201;
+    int threads = 2;
+    /// Called after every evaluation (stderr progress); may be empty.
+    std::function<void(int evaluations, double best_radius)> progress;
+
+    void validate() const;  ///< throws vam::Error naming the field
+};
+
+/// One evaluation of the objective.
+struct Evaluation {
+    std::string stage;  ///< "global", "local"
+    int grid = 0;       ///< position grid nodes along the longer side
+    DesignPoint point{};
+    double radius = 0.0;
+    double best_radius = 0.0;  ///< the best of this stage so far
+};
+
+/// A design evaluated at the final resolution: the VAM's disc and Table 3's row.
+struct DesignReport {
+    DesignPoint point{};
+    Geometry geometry;
+    RdwResult rdw;  ///< per_mode and shades
+};
+
+struct SearchResult {
+    DesignReport best, paper;  ///< the best design, and the paper's geometry under the same limits
+    std::vector<Evaluation> evaluations;
+    double grid_step = 0.0;  ///< of the final evaluations
+    std::string global_algorithm, local_algorithm;
+};
+
+/// The RDW of a design at the final resolution (step <= problem.final_step).
+DesignReport evaluate_design(const DesignProblem& problem, const DesignPoint& point, int threads = 2);
+
+/// Runs the search; deterministic for a seed (the thread count does not change it).
+SearchResult search(const DesignProblem& problem, const SearchSettings& settings);
+
+}  // namespace vam::design

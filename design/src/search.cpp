@@ -1,0 +1,155 @@
+#include "vam/design/search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include <nlopt.hpp>
+
+#include "vam/kinematics/error.hpp"
+
+namespace vam::design {
+
+void SearchSettings::validate() const {
+    if (budget < 1 || budget > 100000) throw_invalid("budget", "must lie in [1, 100000] evaluations, got " + std::to_string(budget));
+    if (!(global_share >= 0.0 && global_share <= 1.0)) throw_invalid("global_share", "must lie in [0, 1]");
+    for (int g : {global_grid, local_grid}) {
+        if (g < PositionGrid::kMinGridSize || g > PositionGrid::kMaxGridSize) {
+            throw_invalid("grid", "must lie in [" + std::to_string(PositionGrid::kMinGridSize) + ", " +
+                                      std::to_string(PositionGrid::kMaxGridSize) + "], got " + std::to_string(g));
+        }
+    }
+    if (threads < 1 || threads > 256) throw_invalid("threads", "must lie in [1, 256], got " + std::to_string(threads));
+}
+
+namespace {
+
+RdwSettings rdw_settings(const DesignProblem& problem, int threads) {
+    RdwSettings r;
+    r.criterion = problem.criterion;
+    r.thresholds = problem.thresholds;
+    r.sweep = problem.sweep;
+    r.threads = threads;
+    return r;
+}
+
+// The objective over the free variables at one position grid, logging every call.
+// The radius is piecewise constant in the variables (it moves in grid steps), so
+// the optimisers get no gradient; an impossible geometry scores 0.
+struct Stage {
+    const DesignProblem& problem;
+    const SearchSettings& settings;
+    std::vector<int> free;
+    std::string name;
+    int grid;
+    std::vector<Evaluation>& log;
+    double best = -1.0;
+    DesignPoint best_point{};
+
+    DesignPoint point_of(const std::vector<double>& x) const {
+        DesignPoint p = problem.centre();
+        for (std::size_t k = 0; k < free.size(); ++k) {
+            const Variable& v = problem.variables[free[k]];
+            p[free[k]] = std::clamp(x[k], v.lo, v.hi);
+        }
+        return p;
+    }
+
+    double operator()(const std::vector<double>& x) {
+        const DesignPoint p = point_of(x);
+        double radius = 0.0;
+        try {
+            RdwSettings r = rdw_settings(problem, settings.threads);
+            r.grid = grid;
+            radius = regular_dextrous_workspace(Mechanism(problem.geometry_at(p)), r).vam.radius;
+        } catch (const Error& e) {
+            if (e.kind() != Error::Kind::InvalidInput) throw;
+        }
+        if (radius > best) {
+            best = radius;
+            best_point = p;
+        }
+        log.push_back(Evaluation{name, grid, p, radius, best});
+        if (settings.progress) settings.progress(static_cast<int>(log.size()), best);
+        return radius;
+    }
+};
+
+double call_stage(const std::vector<double>& x, std::vector<double>& /*grad*/, void* data) {
+    return (*static_cast<Stage*>(data))(x);
+}
+
+// Runs `algorithm` on the stage from x for at most `evaluations` calls. NLopt's own
+// stopping (tolerances, round-off) ends the stage early; the stage keeps the best.
+void optimise(Stage& stage, nlopt::algorithm algorithm, std::vector<double> x, int evaluations) {
+    const std::size_t n = stage.free.size();
+    nlopt::opt opt(algorithm, static_cast<unsigned>(n));
+    std::vector<double> lo(n), hi(n), step(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const Variable& v = stage.problem.variables[stage.free[k]];
+        lo[k] = v.lo, hi[k] = v.hi, step[k] = 0.1 * (v.hi - v.lo);
+    }
+    opt.set_lower_bounds(lo);
+    opt.set_upper_bounds(hi);
+    opt.set_max_objective(call_stage, &stage);
+    opt.set_maxeval(evaluations);
+    // Below a thousandth of the range the radius cannot change at any grid used here.
+    std::vector<double> xtol(n);
+    for (std::size_t k = 0; k < n; ++k) xtol[k] = 1e-3 * (hi[k] - lo[k]);
+    opt.set_xtol_abs(xtol);
+    if (algorithm != nlopt::GN_CRS2_LM) opt.set_initial_step(step);
+    double value = 0.0;
+    try {
+        opt.optimize(x, value);
+    } catch (const nlopt::roundoff_limited&) {
+    } catch (const nlopt::forced_stop&) {
+    }
+}
+
+}  // namespace
+
+DesignReport evaluate_design(const DesignProblem& problem, const DesignPoint& point, int threads) {
+    DesignReport r;
+    r.point = point;
+    r.geometry = problem.geometry_at(point);
+    RdwSettings s = rdw_settings(problem, threads);
+    s.step = problem.final_step;
+    s.per_mode = true;
+    s.shades = true;
+    r.rdw = regular_dextrous_workspace(Mechanism(r.geometry), s);
+    return r;
+}
+
+SearchResult search(const DesignProblem& problem, const SearchSettings& settings) {
+    problem.validate();
+    settings.validate();
+    SearchResult result;
+    const std::vector<int> free = problem.free_variables();
+    DesignPoint best = problem.centre();
+    result.global_algorithm = "GN_CRS2_LM";
+    result.local_algorithm = free.size() >= 2 ? "LN_BOBYQA" : "LN_COBYLA";  // BOBYQA needs two variables
+    if (!free.empty()) {
+        nlopt::srand(settings.seed);
+        const int global_budget = static_cast<int>(std::lround(settings.global_share * settings.budget));
+        const int local_budget = settings.budget - global_budget;
+        std::vector<double> x;
+        for (int i : free) x.push_back(problem.centre()[i]);
+        Stage global{problem, settings, free, "global", settings.global_grid, result.evaluations};
+        if (global_budget > 0) {
+            optimise(global, nlopt::GN_CRS2_LM, x, global_budget);
+            best = global.best_point;
+        }
+        Stage local{problem, settings, free, "local", settings.local_grid, result.evaluations};
+        if (local_budget > 0) {
+            for (std::size_t k = 0; k < free.size(); ++k) x[k] = best[free[k]];
+            optimise(local, free.size() >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA, x, local_budget);
+            best = local.best_point;
+        }
+    }
+    result.best = evaluate_design(problem, best, settings.threads);
+    result.paper = evaluate_design(problem, DesignProblem::paper_point(), settings.threads);
+    result.grid_step = result.best.rdw.grid.step;
+    return result;
+}
+
+}  // namespace vam::design

@@ -1,0 +1,208 @@
+// vam design: the geometry whose VAM has the largest regular dextrous workspace (SPEC
+// section 10). Writes the best geometry, a JSON report, the convergence and the best
+// design's RDW map as SVG (beside the report: <report>-convergence.svg, <report>-rdw.svg).
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "vam/design/search.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/kinematics/workspace_svg.hpp"
+
+namespace vam::cli {
+namespace {
+
+using nlohmann::json;
+using namespace vam::design;
+
+struct DesignArgs {
+    std::string design_path, criterion, out_path, report_path;
+    std::uint32_t seed = 1;
+    int budget = SearchSettings{}.budget;
+    int threads = 2;
+};
+
+json variables_json(const DesignPoint& p) {
+    return {{"proximal_length", p[kProximalLength]},
+            {"distal_length", p[kLegLengthSum] - p[kProximalLength]},
+            {"leg_length_sum", p[kLegLengthSum]},
+            {"platform_radius", p[kPlatformRadius]}};
+}
+
+json disc_json(const Disc& d) { return {{"center", {d.centre.x(), d.centre.y()}}, {"radius", d.radius}}; }
+
+json report_json(const DesignReport& r) {
+    json table3;
+    for (int n = 1; n <= 8; ++n) table3[std::to_string(n)] = r.rdw.modes[n - 1].radius;
+    table3["VAM"] = r.rdw.vam.radius;
+    return {{"variables", variables_json(r.point)}, {"rdw", disc_json(r.rdw.vam)}, {"table3", table3}};
+}
+
+std::string brief(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4g", v);
+    return b;
+}
+
+// Each evaluation's radius (dots, by stage) and the best so far (line) against the
+// evaluation count.
+std::string convergence_svg(const SearchResult& r) {
+    const double w = 560, h = 320, left = 60, right = 20, top = 40, bottom = 50;
+    double top_radius = 0.0;
+    for (const Evaluation& e : r.evaluations) top_radius = std::max(top_radius, e.radius);
+    top_radius = std::max(top_radius, 1e-9) * 1.05;
+    const std::size_t n = std::max<std::size_t>(r.evaluations.size(), 2);
+    const auto px = [&](double i) { return left + (w - left - right) * i / double(n - 1); };
+    const auto py = [&](double v) { return top + (h - top - bottom) * (1.0 - v / top_radius); };
+    std::ostringstream s;
+    s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << "<text x=\"" << left << "\" y=\"20\" font-size=\"14\">vam design: VAM RDW radius per evaluation (" << r.global_algorithm
+      << " then " << r.local_algorithm << ")</text>\n"
+      << "<line x1=\"" << left << "\" y1=\"" << h - bottom << "\" x2=\"" << w - right << "\" y2=\"" << h - bottom << "\" stroke=\"black\"/>\n"
+      << "<line x1=\"" << left << "\" y1=\"" << top << "\" x2=\"" << left << "\" y2=\"" << h - bottom << "\" stroke=\"black\"/>\n"
+      << "<text x=\"" << (w / 2) << "\" y=\"" << h - 15 << "\" text-anchor=\"middle\">evaluation</text>\n"
+      << "<text x=\"15\" y=\"" << h / 2 << "\" transform=\"rotate(-90 15 " << h / 2 << ")\" text-anchor=\"middle\">radius</text>\n";
+    for (int k = 0; k <= 4; ++k) {
+        const double v = top_radius * k / 4.0;
+        s << "<text x=\"" << left - 5 << "\" y=\"" << py(v) + 4 << "\" text-anchor=\"end\">" << brief(v) << "</text>\n";
+    }
+    s << "<text x=\"" << w - right << "\" y=\"" << h - bottom + 15 << "\" text-anchor=\"end\">" << r.evaluations.size() << "</text>\n";
+    std::string line;
+    double best = 0.0;
+    for (std::size_t i = 0; i < r.evaluations.size(); ++i) {
+        const Evaluation& e = r.evaluations[i];
+        best = std::max(best, e.radius);
+        s << "<circle cx=\"" << px(double(i)) << "\" cy=\"" << py(e.radius) << "\" r=\"2\" fill=\""
+          << (e.stage == "global" ? "#1f77b4" : "#ff7f0e") << "\"/>\n";
+        line += (i ? " " : "") + std::to_string(px(double(i))) + "," + std::to_string(py(best));
+    }
+    s << "<polyline fill=\"none\" stroke=\"#d62728\" stroke-width=\"1.5\" points=\"" << line << "\"/>\n"
+      << "<text x=\"" << w - right << "\" y=\"" << top - 8 << "\" text-anchor=\"end\"><tspan fill=\"#1f77b4\">global</tspan>"
+      << " <tspan fill=\"#ff7f0e\">local</tspan> <tspan fill=\"#d62728\">best so far</tspan></text>\n</svg>\n";
+    return s.str();
+}
+
+std::string rdw_svg(const DesignReport& r, const DesignProblem& problem) {
+    const RdwResult& w = r.rdw;
+    std::vector<std::uint8_t> shade(w.grid.size());
+    for (std::size_t i = 0; i < shade.size(); ++i) shade[i] = !w.sweepable[i] ? 0 : w.good[i] ? 2 : 1;
+    const MapPalette palette;
+    SvgMap map(w.grid.bounds(), "Best design: VAM RDW radius " + brief(w.vam.radius) + ", criterion " +
+                                    to_string(problem.criterion) + ", l1 = " + brief(r.point[kProximalLength]) +
+                                    ", l2 = " + brief(r.point[kLegLengthSum] - r.point[kProximalLength]) +
+                                    ", r_p = " + brief(r.point[kPlatformRadius]));
+    map.add_cells(w.grid, shade, {palette.dark, palette.mid, palette.light});
+    if (w.vam.found) map.add_circle(w.vam.centre, w.vam.radius, palette.circle);
+    for (int i = 0; i < 3; ++i) map.add_point(r.geometry.base_points[i], "black", "A" + std::to_string(i + 1));
+    map.add_legend(palette.dark, "phi cannot sweep the range");
+    map.add_legend(palette.mid, "criterion fails at some phi in every mode");
+    map.add_legend(palette.light, "good (VAM)");
+    map.add_legend(palette.circle, "RDW", true);
+    return map.str();
+}
+
+std::string svg_path(const std::string& report, const std::string& suffix) {
+    std::filesystem::path p(report);
+    p.replace_extension();
+    return p.string() + suffix;
+}
+
+void require_folder(const std::string& path) {
+    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty() && !std::filesystem::is_directory(parent)) {
+        throw Error(Error::Kind::Io, path, "cannot be written: no folder " + parent.string());
+    }
+}
+
+int run_design(const DesignArgs& args) {
+    // Validate everything before the search, and write nothing before it succeeds.
+    DesignProblem problem = args.design_path.empty() ? DesignProblem{} : DesignProblem::load(args.design_path);
+    if (!args.criterion.empty()) problem.criterion = parse_criterion(args.criterion);
+    problem.validate();
+    SearchSettings settings;
+    settings.seed = args.seed;
+    settings.budget = args.budget;
+    settings.threads = args.threads;
+    settings.validate();
+    require_folder(args.out_path);
+    require_folder(args.report_path);
+    settings.progress = [&](int evaluations, double best) {
+        if (evaluations % 10 == 0 || evaluations == settings.budget) {
+            std::cerr << "vam design: " << evaluations << "/" << settings.budget << " evaluations, best radius "
+                      << brief(best) << "\n";
+        }
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    const SearchResult r = search(problem, settings);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    json report;
+    report["best"] = report_json(r.best);
+    report["default"] = report_json(r.paper);
+    json bounds;
+    for (const Variable& v : problem.variables) bounds[v.name] = {v.lo, v.hi};
+    const json limits = json::parse(r.best.geometry.to_json()).value("joint_limits", json::object());
+    report["settings"] = {{"criterion", to_string(problem.criterion)},
+                          {"grid_step", r.grid_step},
+                          {"phi_range_deg", {problem.sweep.lo_deg, problem.sweep.hi_deg}},
+                          {"phi_step_deg", problem.sweep.step_deg},
+                          {"thresholds", {{"min_inv_kappa", problem.thresholds.min_inv_kappa},
+                                          {"max_psi_deg", problem.thresholds.max_psi_deg}}},
+                          {"joint_limits", limits},
+                          {"bounds", bounds},
+                          {"seed", settings.seed},
+                          {"budget", settings.budget},
+                          {"global", {{"algorithm", r.global_algorithm}, {"grid", settings.global_grid}}},
+                          {"local", {{"algorithm", r.local_algorithm}, {"grid", settings.local_grid}}},
+                          {"normalizing_length", "rho of the design's platform"}};
+    json log = json::array(), best_after = json::array();
+    double best = 0.0;
+    for (const Evaluation& e : r.evaluations) {
+        best = std::max(best, e.radius);
+        best_after.push_back(best);
+        log.push_back({{"stage", e.stage}, {"grid", e.grid}, {"variables", variables_json(e.point)}, {"radius", e.radius}});
+    }
+    report["evaluations"] = {{"count", r.evaluations.size()}, {"best_radius", best_after}, {"log", log}};
+    report["seconds"] = seconds;
+
+    write_file_atomically(args.out_path, r.best.geometry.to_json() + "\n");
+    write_file_atomically(args.report_path, report.dump(2) + "\n");
+    write_file_atomically(svg_path(args.report_path, "-convergence.svg"), convergence_svg(r));
+    write_file_atomically(svg_path(args.report_path, "-rdw.svg"), rdw_svg(r.best, problem));
+    std::cout << "vam design: " << r.evaluations.size() << " evaluations in " << brief(seconds) << " s; best l1 = "
+              << format_double(r.best.point[kProximalLength]) << ", l2 = "
+              << format_double(r.best.point[kLegLengthSum] - r.best.point[kProximalLength])
+              << ", r_p = " << format_double(r.best.point[kPlatformRadius]) << ": VAM RDW radius "
+              << brief(r.best.rdw.vam.radius) << " at (" << brief(r.best.rdw.vam.centre.x()) << ", "
+              << brief(r.best.rdw.vam.centre.y()) << "); default geometry under the same limits "
+              << brief(r.paper.rdw.vam.radius) << " (grid step " << brief(r.grid_step) << ")\n";
+    return 0;
+}
+
+}  // namespace
+
+void add_design_command(CLI::App& app, Job& job) {
+    auto args = std::make_shared<DesignArgs>();
+    CLI::App* cmd = app.add_subcommand("design", "Search the geometry whose VAM has the largest regular dextrous "
+                                                 "workspace (SPEC section 10)");
+    cmd->add_option("--design", args->design_path, "Design file (JSON): variables, bounds, limits, thresholds, phi range");
+    cmd->add_option("--criterion", args->criterion, "both (kappa and psi in the same mode), psi or kappa; "
+                                                    "overrides the design file (default both)");
+    cmd->add_option("--seed", args->seed, "Seed of the global optimiser")->capture_default_str();
+    cmd->add_option("--budget", args->budget, "Objective evaluations of the search")->capture_default_str();
+    cmd->add_option("--threads", args->threads, "Worker threads")->capture_default_str();
+    cmd->add_option("--out", args->out_path, "Best geometry (a geometry file)")->required();
+    cmd->add_option("--report", args->report_path, "Report (JSON); the SVGs are written beside it")->required();
+    cmd->callback([args, &job] { job = [args] { return run_design(*args); }; });
+}
+
+}  // namespace vam::cli
