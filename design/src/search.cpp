@@ -130,20 +130,30 @@ SearchResult search(const DesignProblem& problem, const SearchSettings& settings
     result.local_algorithm = free.size() >= 2 ? "LN_BOBYQA" : "LN_COBYLA";  // BOBYQA needs two variables
     if (!free.empty()) {
         nlopt::srand(settings.seed);
+        // Coarse to fine: the global stage on the coarse grid, then the local method
+        // from the best point so far on the local grid and again on twice as fine a
+        // one. Evaluations a stage leaves unused go to the next.
+        const nlopt::algorithm local = free.size() >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA;
         const int global_budget = static_cast<int>(std::lround(settings.global_share * settings.budget));
-        const int local_budget = settings.budget - global_budget;
-        std::vector<double> x;
-        for (int i : free) x.push_back(problem.centre()[i]);
-        Stage global{problem, settings, free, "global", settings.global_grid, result.evaluations};
-        if (global_budget > 0) {
-            optimise(global, nlopt::GN_CRS2_LM, x, global_budget);
-            best = global.best_point;
-        }
-        Stage local{problem, settings, free, "local", settings.local_grid, result.evaluations};
-        if (local_budget > 0) {
-            for (std::size_t k = 0; k < free.size(); ++k) x[k] = best[free[k]];
-            optimise(local, free.size() >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA, x, local_budget);
-            best = local.best_point;
+        const int fine_grid = std::min(PositionGrid::kMaxGridSize, 2 * settings.local_grid - 1);
+        struct Plan {
+            const char* name;
+            nlopt::algorithm algorithm;
+            int grid;
+            int end;  // the stage stops when the log reaches this many evaluations
+        };
+        const int rest = settings.budget - global_budget;
+        const Plan plans[] = {{"global", nlopt::GN_CRS2_LM, settings.global_grid, global_budget},
+                              {"local", local, settings.local_grid, global_budget + rest / 2},
+                              {"refine", local, fine_grid, settings.budget}};
+        for (const Plan& plan : plans) {
+            const int evaluations = plan.end - static_cast<int>(result.evaluations.size());
+            if (evaluations <= 0) continue;
+            std::vector<double> x;
+            for (int i : free) x.push_back(best[i]);
+            Stage stage{problem, settings, free, plan.name, plan.grid, result.evaluations};
+            optimise(stage, plan.algorithm, x, evaluations);
+            if (stage.best >= 0.0) best = stage.best_point;
         }
     }
     result.best = evaluate_design(problem, best, settings.threads);

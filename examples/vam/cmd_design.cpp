@@ -28,6 +28,8 @@ struct DesignArgs {
     std::uint32_t seed = 1;
     int budget = SearchSettings{}.budget;
     int threads = 2;
+    int global_grid = SearchSettings{}.global_grid;
+    int local_grid = SearchSettings{}.local_grid;
 };
 
 json variables_json(const DesignPoint& p) {
@@ -82,12 +84,12 @@ std::string convergence_svg(const SearchResult& r) {
         const Evaluation& e = r.evaluations[i];
         best = std::max(best, e.radius);
         s << "<circle cx=\"" << px(double(i)) << "\" cy=\"" << py(e.radius) << "\" r=\"2\" fill=\""
-          << (e.stage == "global" ? "#1f77b4" : "#ff7f0e") << "\"/>\n";
+          << (e.stage == "global" ? "#1f77b4" : e.stage == "local" ? "#ff7f0e" : "#2ca02c") << "\"/>\n";
         line += (i ? " " : "") + std::to_string(px(double(i))) + "," + std::to_string(py(best));
     }
     s << "<polyline fill=\"none\" stroke=\"#d62728\" stroke-width=\"1.5\" points=\"" << line << "\"/>\n"
       << "<text x=\"" << w - right << "\" y=\"" << top - 8 << "\" text-anchor=\"end\"><tspan fill=\"#1f77b4\">global</tspan>"
-      << " <tspan fill=\"#ff7f0e\">local</tspan> <tspan fill=\"#d62728\">best so far</tspan></text>\n</svg>\n";
+      << " <tspan fill=\"#ff7f0e\">local</tspan> <tspan fill=\"#2ca02c\">refine</tspan> <tspan fill=\"#d62728\">best so far</tspan></text>\n</svg>\n";
     return s.str();
 }
 
@@ -132,6 +134,8 @@ int run_design(const DesignArgs& args) {
     settings.seed = args.seed;
     settings.budget = args.budget;
     settings.threads = args.threads;
+    settings.global_grid = args.global_grid;
+    settings.local_grid = args.local_grid;
     settings.validate();
     require_folder(args.out_path);
     require_folder(args.report_path);
@@ -162,7 +166,8 @@ int run_design(const DesignArgs& args) {
                           {"seed", settings.seed},
                           {"budget", settings.budget},
                           {"global", {{"algorithm", r.global_algorithm}, {"grid", settings.global_grid}}},
-                          {"local", {{"algorithm", r.local_algorithm}, {"grid", settings.local_grid}}},
+                          {"local", {{"algorithm", r.local_algorithm}, {"grid", settings.local_grid},
+                                     {"refine_grid", 2 * settings.local_grid - 1}}},
                           {"normalizing_length", "rho of the design's platform"}};
     json log = json::array(), best_after = json::array();
     double best = 0.0;
@@ -200,6 +205,10 @@ void add_design_command(CLI::App& app, Job& job) {
     cmd->add_option("--seed", args->seed, "Seed of the global optimiser")->capture_default_str();
     cmd->add_option("--budget", args->budget, "Objective evaluations of the search")->capture_default_str();
     cmd->add_option("--threads", args->threads, "Worker threads")->capture_default_str();
+    cmd->add_option("--global-grid", args->global_grid, "Position grid (nodes along the longer side) of the global stage")
+        ->capture_default_str();
+    cmd->add_option("--local-grid", args->local_grid, "Position grid of the local stage (the refining stage: twice as fine)")
+        ->capture_default_str();
     cmd->add_option("--out", args->out_path, "Best geometry (a geometry file)")->required();
     cmd->add_option("--report", args->report_path, "Report (JSON); the SVGs are written beside it")->required();
     cmd->callback([args, &job] { job = [args] { return run_design(*args); }; });
