@@ -23,6 +23,11 @@ if(benchmark_FOUND)
     target_compile_definitions(vam_microbench PRIVATE VAM_HAVE_PLANNER=1)
   endif()
   vam_benchmark_options(vam_microbench)
+  # The batch evaluator beside the scalar one, the machine's multiply-add rate, and one
+  # RDW evaluation of the design search.
+  add_executable(vam_batchbench batch_bench.cpp)
+  target_link_libraries(vam_batchbench PRIVATE vam::kinematics vam::design benchmark::benchmark)
+  vam_benchmark_options(vam_batchbench)
 else()
   message(STATUS "Google Benchmark not found: vam_microbench is not built")
 endif()
