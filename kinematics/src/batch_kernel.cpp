@@ -167,6 +167,8 @@ void modes(const BatchConstants& k, const Leg* l, M reach, M feasible, unsigned 
     const V kappa_sq = hn::Set(d, k.min_inv_kappa_sq), cos_sq = hn::Set(d, k.min_cos_psi_sq);
     const V min_inv_kappa = hn::Set(d, k.min_inv_kappa), min_cos_psi = hn::Set(d, k.min_cos_psi);
     const V zero = hn::Zero(d), one = hn::Set(d, 1.0);
+    const V upper = hn::Set(d, 1.0 + 1e-12), lower = hn::Set(d, 1.0 - 1e-12);
+    const bool products_decide = k.min_inv_kappa_sq > 0.0 && k.min_cos_psi_sq > 0.0;
     for (int a3 = 0; a3 < 2; ++a3) {
         for (int a2 = 0; a2 < 2; ++a2) {
             const Pair &q0 = p0[a2], &q1 = p1[a3], &q2 = p2[a2];
@@ -188,18 +190,42 @@ void modes(const BatchConstants& k, const Leg* l, M reach, M feasible, unsigned 
                     for (int i = 0; i < 3; ++i) ok = hn::And(ok, cross_sq[i] > cos_sq * norm_sq[i]);
                     acc.valid = acc.valid + hn::IfThenElseZero(ok, bit);
                 }
-                if (wanted & 6u) {  // detail::inverse_kappa and ModeEvaluator's indices_of
+                if (wanted & 6u) {
+                    // The criteria decide on the values (CriteriaEvaluator: sqrt(num / den)
+                    // > k, min_i sqrt(cross^2 / norm^2) > c). Far from a threshold the
+                    // products decide the same way: the two sides differ by more than
+                    // their rounding (a few ulps) when they differ by a factor 1 +- 1e-12.
+                    // Only a vector with a lane in that band takes the divisions.
                     const M defined = hn::And(num > zero, den > zero);
-                    const V ik = hn::IfThenElseZero(hn::And(reach, defined), min_of(one, hn::Sqrt(num / den)));
-                    V worst = one;
+                    const V kd = kappa_sq * den;
+                    M kappa_ok = hn::And(defined, num > kd * upper);
+                    M kappa_unsure = hn::And(hn::And(defined, num <= kd * upper), num >= kd * lower);
+                    M psi_ok = feasible, psi_fails = hn::Not(feasible);
                     for (int i = 0; i < 3; ++i) {
-                        const M moves = norm_sq[i] > zero;
-                        worst = min_of(worst, hn::IfThenElseZero(moves, cross_sq[i] / norm_sq[i]));
+                        const V cn = cos_sq * norm_sq[i];
+                        psi_ok = hn::And(psi_ok, hn::And(norm_sq[i] > zero, cross_sq[i] > cn * upper));
+                        psi_fails = hn::Or(psi_fails, hn::Or(hn::Not(norm_sq[i] > zero), cross_sq[i] < cn * lower));
                     }
-                    const V cp = hn::IfThenElseZero(reach, hn::Sqrt(worst));
-                    if (wanted & 2u) {  // CriteriaEvaluator: each threshold on the value
-                        acc.psi = acc.psi + hn::IfThenElseZero(hn::And(feasible, cp > min_cos_psi), bit);
-                        acc.kappa = acc.kappa + hn::IfThenElseZero(hn::And(feasible, ik > min_inv_kappa), bit);
+                    const M psi_unsure = hn::AndNot(hn::Or(psi_ok, psi_fails), feasible);
+                    // A zero threshold compares with 0, where a quotient's underflow
+                    // could matter: the values decide then.
+                    const bool exact = (wanted & 4u) || !products_decide ||
+                                       !hn::AllFalse(d, hn::And(feasible, hn::Or(kappa_unsure, psi_unsure)));
+                    V ik = zero, cp = zero;
+                    if (exact) {  // detail::inverse_kappa and ModeEvaluator's indices_of
+                        ik = hn::IfThenElseZero(hn::And(reach, defined), min_of(one, hn::Sqrt(num / den)));
+                        V worst = one;
+                        for (int i = 0; i < 3; ++i) {
+                            const M moves = norm_sq[i] > zero;
+                            worst = min_of(worst, hn::IfThenElseZero(moves, cross_sq[i] / norm_sq[i]));
+                        }
+                        cp = hn::IfThenElseZero(reach, hn::Sqrt(worst));
+                        kappa_ok = ik > min_inv_kappa;
+                        psi_ok = cp > min_cos_psi;
+                    }
+                    if (wanted & 2u) {
+                        acc.psi = acc.psi + hn::IfThenElseZero(hn::And(feasible, psi_ok), bit);
+                        acc.kappa = acc.kappa + hn::IfThenElseZero(hn::And(feasible, kappa_ok), bit);
                     }
                     if (wanted & 4u) {
                         const std::size_t row = static_cast<std::size_t>(ActuatingMode::mask_to_number(mask) - 1) * stride;

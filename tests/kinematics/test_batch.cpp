@@ -72,6 +72,11 @@ void require_same_as_scalar(const BatchEvaluator& batch, const PoseBatch& poses,
         }
     }
     CHECK(mismatches == 0);
+    // The criteria alone (decided by products away from the thresholds): the same sets.
+    BatchEvaluation alone;
+    batch.evaluate(poses, alone, kBatchCriteria, threads);
+    CHECK(alone.psi_holds == out.psi_holds);
+    CHECK(alone.kappa_holds == out.kappa_holds);
     // The workload exercises valid and invalid modes alike.
     CHECK(valid_count > poses.size() / 8);
     CHECK(reachable_but_invalid > poses.size() / 20);
@@ -194,4 +199,40 @@ TEST_CASE("workspace maps on the batch evaluator: the scalar criteria, node by n
         }
     }
     CHECK(differing == 0);
+}
+
+TEST_CASE("batch evaluator: criteria at poses right on the thresholds", "[batch]") {
+    // Thresholds taken from the poses' own values put those poses within rounding of
+    // them, where the batch kernel decides by the values themselves.
+    const Mechanism m;
+    const auto poses = test::random_reachable_poses(m, 40, 9);
+    PoseBatch batch;
+    for (const Pose& p : poses) batch.push_back(p);
+    const ModeEvaluator reference(m);
+    std::size_t checked = 0;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        PoseEvaluation e;
+        reference.evaluate(poses[i], e);
+        const ModeIndices& v = e.modes[i % 8];
+        if (!(v.inv_kappa > 0.0 && v.inv_kappa < 1.0 && v.cos_psi > 0.0 && v.cos_psi < 1.0)) continue;
+        const Thresholds t{v.inv_kappa, rad_to_deg(std::acos(v.cos_psi))};
+        if (t.max_psi_deg <= 0.0 || t.max_psi_deg > 90.0) continue;
+        const BatchEvaluator ev(m, IndexOptions{}, t);
+        BatchEvaluation out;
+        ev.evaluate(batch, out, kBatchCriteria);
+        const double min_cos_psi = std::cos(deg_to_rad(t.max_psi_deg));
+        for (std::size_t j = 0; j < poses.size(); ++j) {
+            PoseEvaluation f;
+            ev.scalar().evaluate(poses[j], f);
+            ModeSet psi, kappa;
+            for (int n = 1; n <= 8; ++n) {
+                if (f.modes[n - 1].cos_psi > min_cos_psi) psi.insert(ActuatingMode::from_number(n));
+                if (f.modes[n - 1].inv_kappa > t.min_inv_kappa) kappa.insert(ActuatingMode::from_number(n));
+            }
+            CHECK(out.psi_holds[j] == psi);
+            CHECK(out.kappa_holds[j] == kappa);
+        }
+        ++checked;
+    }
+    CHECK(checked > 10);
 }
