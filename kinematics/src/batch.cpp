@@ -65,7 +65,7 @@ void add_joint_limits(const JointLimits& limits, detail::BatchConstants& k) {
     }
 }
 
-std::shared_ptr<const detail::BatchConstants> constants_of(const ModeEvaluator& e) {
+std::shared_ptr<const detail::BatchConstants> constants_of(const ModeEvaluator& e, const IndexOptions* second) {
     auto k = std::make_shared<detail::BatchConstants>();
     const Mechanism& m = e.mechanism();
     const Geometry& g = m.geometry();
@@ -96,6 +96,14 @@ std::shared_ptr<const detail::BatchConstants> constants_of(const ModeEvaluator& 
     for (unsigned mask = 0; mask < 8; ++mask) {
         k->mode_bit[mask] = static_cast<double>(1u << (ActuatingMode::mask_to_number(mask) - 1));
     }
+    if (second) {
+        second->validate();
+        const double l2 = second->length(m);
+        k->second = true;
+        k->second_use_b = second->index == ConditionIndex::J;
+        k->second_length_sq = l2 * l2;
+        k->second_kappa_factor = 9.0 * k->second_length_sq;
+    }
     add_joint_limits(g.joint_limits, *k);
     return k;
 }
@@ -113,7 +121,11 @@ T* data_if(std::vector<T>& v, bool wanted, std::size_t n) {
 }  // namespace
 
 BatchEvaluator::BatchEvaluator(const Mechanism& mechanism, const IndexOptions& options, const Thresholds& thresholds)
-    : scalar_(mechanism, options, thresholds), constants_(constants_of(scalar_)) {}
+    : scalar_(mechanism, options, thresholds), constants_(constants_of(scalar_, nullptr)) {}
+
+BatchEvaluator::BatchEvaluator(const Mechanism& mechanism, const IndexOptions& options, const Thresholds& thresholds,
+                               const IndexOptions& second_index)
+    : scalar_(mechanism, options, thresholds), constants_(constants_of(scalar_, &second_index)) {}
 
 const char* BatchEvaluator::simd_target() { return detail::batch_kernel_target(); }
 
@@ -125,7 +137,10 @@ void BatchEvaluator::evaluate(const PoseBatch& batch, BatchEvaluation& out, unsi
 void BatchEvaluator::evaluate(const double* x, const double* y, const double* phi, std::size_t count,
                               BatchEvaluation& out, unsigned wanted, int threads) const {
     if (threads < 1 || threads > 256) throw_invalid("threads", "must lie in [1, 256], got " + std::to_string(threads));
-    if (wanted & ~7u) throw_invalid("wanted", "unknown BatchOutput flags");
+    if (wanted & ~15u) throw_invalid("wanted", "unknown BatchOutput flags");
+    if ((wanted & kBatchSecondKappa) && !constants_->second) {
+        throw_invalid("wanted", "kBatchSecondKappa needs an evaluator built with a second index");
+    }
     detail::BatchSpan span;
     span.count = count;
     span.wanted = wanted;
@@ -135,6 +150,7 @@ void BatchEvaluator::evaluate(const double* x, const double* y, const double* ph
     span.valid = data_if(out.valid, wanted & kBatchValid, count);
     span.psi_holds = data_if(out.psi_holds, wanted & kBatchCriteria, count);
     span.kappa_holds = data_if(out.kappa_holds, wanted & kBatchCriteria, count);
+    span.second_kappa_holds = data_if(out.second_kappa_holds, wanted & kBatchSecondKappa, count);
     span.inv_kappa = data_if(out.inv_kappa, wanted & kBatchIndices, 8 * count);
     span.cos_psi = data_if(out.cos_psi, wanted & kBatchIndices, 8 * count);
     out.cos_phi.resize(count);
@@ -167,6 +183,7 @@ void BatchEvaluator::evaluate(const double* x, const double* y, const double* ph
         if (part.valid) part.valid += begin;
         if (part.psi_holds) part.psi_holds += begin;
         if (part.kappa_holds) part.kappa_holds += begin;
+        if (part.second_kappa_holds) part.second_kappa_holds += begin;
         if (part.inv_kappa) part.inv_kappa += begin;
         if (part.cos_psi) part.cos_psi += begin;
         detail::evaluate_batch_kernel(*constants_, part);

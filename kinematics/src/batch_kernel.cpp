@@ -43,6 +43,7 @@ struct Leg {
     V row_s2[2];     // |a_i|^2 prod_{j != i} s_j^2
     V cx, cy, c_sq;  // c_i - p
     V s2;            // B_ii^2 (Eq. 6), or 1 for the A index
+    V row2[2], s2b;  // row_s2 and s2 of the second index
     V ux, uy;        // B_i - A_i, for the joint limits
     V wx, wy;        // C_i - B_i
 };
@@ -56,11 +57,11 @@ Line fixed(const Leg& l, int a) { return {{l.dx[a], l.dx[a]}, {l.dy[a], l.dy[a]}
 
 // Legs j and k opposite leg i (mode_evaluator.cpp's PairTerms).
 struct Pair {
-    V det[2], cross_s2[2];
+    V det[2], cross_s2[2], cross2[2];  // cross2: cross_s2 of the second index
     V wx[2], wy[2], wsq[2];  // C_i's motion with legs j and k locked (kappa.hpp)
 };
 
-Pair pair_terms(const Leg& li, const Line& j, const Line& k, V length_sq) {
+Pair pair_terms(const Leg& li, const Line& j, const Line& k, V length_sq, V second_length_sq, bool second) {
     const D d;
     const V immobile = hn::Set(d, kImmobileTolerance);
     Pair p;
@@ -70,6 +71,7 @@ Pair pair_terms(const Leg& li, const Line& j, const Line& k, V length_sq) {
         const V u_sq = ux * ux + uy * uy;
         p.det[a] = det;
         p.cross_s2[a] = li.s2 * (u_sq + length_sq * det * det);
+        if (second) p.cross2[a] = li.s2b * (u_sq + second_length_sq * det * det);
         const V wx = det * li.cx - ux, wy = det * li.cy - uy;
         const V sq = wx * wx + wy * wy;
         const M moves = sq > immobile * (det * det * li.c_sq + u_sq);
@@ -116,6 +118,7 @@ M leg_terms(const BatchConstants& k, int i, V x, V y, V cphi, V sphi, Leg& l) {
     }
     const V bii = (bx - ax) * (cy - by) - (by - ay) * (cx - bx);
     l.s2 = k.use_b ? bii * bii : hn::Set(d, 1.0);
+    l.s2b = k.second_use_b ? bii * bii : hn::Set(d, 1.0);
     l.ux = bx - ax;
     l.uy = by - ay;
     l.wx = l.dx[0];
@@ -148,22 +151,43 @@ M within_limits(const BatchConstants& k, const Leg* legs, M feasible) {
 
 // Per-lane results of one block, before they are spread to the outputs.
 struct Accumulated {
-    V valid, psi, kappa;  // sums of mode bits
+    V valid, psi, kappa, kappa2;  // sums of mode bits
 };
+
+// kappa_F^-1 = min(1, sqrt(num / den)) > k decided by products (num > k^2 den): `ok`
+// where they decide, `unsure` within a factor 1 +- 1e-12 of the threshold, where the
+// value must (the two sides' rounding is a few ulps).
+struct ProductDecision {
+    M ok, unsure;
+};
+ProductDecision kappa_by_products(V num, V den, V kappa_sq, V upper, V lower) {
+    const M defined = hn::And(num > hn::Zero(D()), den > hn::Zero(D()));
+    const V kd = kappa_sq * den;
+    return {hn::And(defined, num > kd * upper), hn::And(hn::And(defined, num <= kd * upper), num >= kd * lower)};
+}
+
+// detail::inverse_kappa: 0 at a singularity and for an unreachable pose.
+V inverse_kappa(V num, V den, M reach) {
+    const D d;
+    const M defined = hn::And(num > hn::Zero(d), den > hn::Zero(d));
+    return hn::IfThenElseZero(hn::And(reach, defined), min_of(hn::Set(d, 1.0), hn::Sqrt(num / den)));
+}
 
 // `feasible` gates validity and the criteria; `reach` the indices, which ModeEvaluator
 // computes outside the joint limits too.
 void modes(const BatchConstants& k, const Leg* l, M reach, M feasible, unsigned wanted, double* inv_kappa, double* cos_psi,
            std::size_t stride, Accumulated& acc) {
     const D d;
-    const V length_sq = hn::Set(d, k.length_sq);
+    const V length_sq = hn::Set(d, k.length_sq), length2_sq = hn::Set(d, k.second_length_sq);
+    const bool second = k.second && (wanted & 8u);
     Pair p0[2], p1[2], p2[2];  // mode_evaluator.cpp's pair[0..2][a]
     for (int a = 0; a < 2; ++a) {
-        p0[a] = pair_terms(l[0], fixed(l[1], a), both(l[2]), length_sq);
-        p1[a] = pair_terms(l[1], fixed(l[2], a), both(l[0]), length_sq);
-        p2[a] = pair_terms(l[2], both(l[0]), fixed(l[1], a), length_sq);
+        p0[a] = pair_terms(l[0], fixed(l[1], a), both(l[2]), length_sq, length2_sq, second);
+        p1[a] = pair_terms(l[1], fixed(l[2], a), both(l[0]), length_sq, length2_sq, second);
+        p2[a] = pair_terms(l[2], both(l[0]), fixed(l[1], a), length_sq, length2_sq, second);
     }
     const V kappa_scale = hn::Set(d, k.kappa_factor) * l[0].s2 * l[1].s2 * l[2].s2;
+    const V kappa_scale2 = hn::Set(d, k.second_kappa_factor) * l[0].s2b * l[1].s2b * l[2].s2b;
     const V kappa_sq = hn::Set(d, k.min_inv_kappa_sq), cos_sq = hn::Set(d, k.min_cos_psi_sq);
     const V min_inv_kappa = hn::Set(d, k.min_inv_kappa), min_cos_psi = hn::Set(d, k.min_cos_psi);
     const V zero = hn::Zero(d), one = hn::Set(d, 1.0);
@@ -190,16 +214,20 @@ void modes(const BatchConstants& k, const Leg* l, M reach, M feasible, unsigned 
                     for (int i = 0; i < 3; ++i) ok = hn::And(ok, cross_sq[i] > cos_sq * norm_sq[i]);
                     acc.valid = acc.valid + hn::IfThenElseZero(ok, bit);
                 }
-                if (wanted & 6u) {
+                if (wanted & 14u) {
                     // The criteria decide on the values (CriteriaEvaluator: sqrt(num / den)
                     // > k, min_i sqrt(cross^2 / norm^2) > c). Far from a threshold the
-                    // products decide the same way: the two sides differ by more than
-                    // their rounding (a few ulps) when they differ by a factor 1 +- 1e-12.
-                    // Only a vector with a lane in that band takes the divisions.
-                    const M defined = hn::And(num > zero, den > zero);
-                    const V kd = kappa_sq * den;
-                    M kappa_ok = hn::And(defined, num > kd * upper);
-                    M kappa_unsure = hn::And(hn::And(defined, num <= kd * upper), num >= kd * lower);
+                    // products decide the same way; only a vector with a lane within
+                    // rounding of a threshold takes the divisions and square roots.
+                    ProductDecision kappa = kappa_by_products(num, den, kappa_sq, upper, lower);
+                    ProductDecision kappa2{hn::Not(feasible), hn::Not(feasible)};  // both empty where it counts
+                    V num2 = zero, den2 = zero;
+                    if (second) {
+                        num2 = kappa_scale2 * det * det;
+                        den2 = (l[0].row2[a1] + (l[1].row2[a2] + l[2].row2[a3])) *
+                               (q0.cross2[a3] + q1.cross2[a1] + q2.cross2[a1]);
+                        kappa2 = kappa_by_products(num2, den2, kappa_sq, upper, lower);
+                    }
                     M psi_ok = feasible, psi_fails = hn::Not(feasible);
                     for (int i = 0; i < 3; ++i) {
                         const V cn = cos_sq * norm_sq[i];
@@ -207,26 +235,28 @@ void modes(const BatchConstants& k, const Leg* l, M reach, M feasible, unsigned 
                         psi_fails = hn::Or(psi_fails, hn::Or(hn::Not(norm_sq[i] > zero), cross_sq[i] < cn * lower));
                     }
                     const M psi_unsure = hn::AndNot(hn::Or(psi_ok, psi_fails), feasible);
+                    const M unsure = hn::Or(hn::Or(kappa.unsure, psi_unsure), second ? kappa2.unsure : kappa.unsure);
                     // A zero threshold compares with 0, where a quotient's underflow
                     // could matter: the values decide then.
-                    const bool exact = (wanted & 4u) || !products_decide ||
-                                       !hn::AllFalse(d, hn::And(feasible, hn::Or(kappa_unsure, psi_unsure)));
+                    const bool exact = (wanted & 4u) || !products_decide || !hn::AllFalse(d, hn::And(feasible, unsure));
                     V ik = zero, cp = zero;
                     if (exact) {  // detail::inverse_kappa and ModeEvaluator's indices_of
-                        ik = hn::IfThenElseZero(hn::And(reach, defined), min_of(one, hn::Sqrt(num / den)));
+                        ik = inverse_kappa(num, den, reach);
                         V worst = one;
                         for (int i = 0; i < 3; ++i) {
                             const M moves = norm_sq[i] > zero;
                             worst = min_of(worst, hn::IfThenElseZero(moves, cross_sq[i] / norm_sq[i]));
                         }
                         cp = hn::IfThenElseZero(reach, hn::Sqrt(worst));
-                        kappa_ok = ik > min_inv_kappa;
+                        kappa.ok = ik > min_inv_kappa;
                         psi_ok = cp > min_cos_psi;
+                        if (second) kappa2.ok = inverse_kappa(num2, den2, reach) > min_inv_kappa;
                     }
                     if (wanted & 2u) {
                         acc.psi = acc.psi + hn::IfThenElseZero(hn::And(feasible, psi_ok), bit);
-                        acc.kappa = acc.kappa + hn::IfThenElseZero(hn::And(feasible, kappa_ok), bit);
+                        acc.kappa = acc.kappa + hn::IfThenElseZero(hn::And(feasible, kappa.ok), bit);
                     }
+                    if (second) acc.kappa2 = acc.kappa2 + hn::IfThenElseZero(hn::And(feasible, kappa2.ok), bit);
                     if (wanted & 4u) {
                         const std::size_t row = static_cast<std::size_t>(ActuatingMode::mask_to_number(mask) - 1) * stride;
                         hn::StoreU(ik, d, inv_kappa + row);
@@ -256,19 +286,24 @@ void block(const BatchConstants& k, const BlockInput& in, const BatchSpan& s, st
         const Leg &lj = legs[(i + 1) % 3], &lk = legs[(i + 2) % 3];
         for (int a = 0; a < 2; ++a) {
             legs[i].row_s2[a] = (hn::Set(d, k.length_sq) * legs[i].d_sq[a] + legs[i].m[a] * legs[i].m[a]) * (lj.s2 * lk.s2);
+            if (k.second) {
+                legs[i].row2[a] =
+                    (hn::Set(d, k.second_length_sq) * legs[i].d_sq[a] + legs[i].m[a] * legs[i].m[a]) * (lj.s2b * lk.s2b);
+            }
         }
     }
     const M feasible = within_limits(k, legs, reach);
-    Accumulated acc{hn::Zero(d), hn::Zero(d), hn::Zero(d)};
+    Accumulated acc{hn::Zero(d), hn::Zero(d), hn::Zero(d), hn::Zero(d)};
     if (!hn::AllFalse(d, feasible) || (s.wanted & 4u)) {
         modes(k, legs, reach, feasible, s.wanted, inv_kappa, cos_psi, stride, acc);
     }
     constexpr std::size_t kMax = HWY_MAX_BYTES / sizeof(double);
-    HWY_ALIGN double f[kMax], v[kMax], p[kMax], q[kMax];
+    HWY_ALIGN double f[kMax], v[kMax], p[kMax], q[kMax], q2[kMax];
     hn::Store(hn::IfThenElseZero(feasible, hn::Set(d, 1.0)), d, f);
     hn::Store(acc.valid, d, v);
     hn::Store(acc.psi, d, p);
     hn::Store(acc.kappa, d, q);
+    hn::Store(acc.kappa2, d, q2);
     for (std::size_t n = 0; n < lanes; ++n) {
         s.feasible[first + n] = static_cast<std::uint8_t>(f[n]);
         if (s.wanted & 1u) s.valid[first + n] = ModeSet(static_cast<std::uint8_t>(v[n]));
@@ -276,6 +311,7 @@ void block(const BatchConstants& k, const BlockInput& in, const BatchSpan& s, st
             s.psi_holds[first + n] = ModeSet(static_cast<std::uint8_t>(p[n]));
             s.kappa_holds[first + n] = ModeSet(static_cast<std::uint8_t>(q[n]));
         }
+        if (s.wanted & 8u) s.second_kappa_holds[first + n] = ModeSet(static_cast<std::uint8_t>(q2[n]));
     }
 }
 

@@ -37,6 +37,10 @@ struct BatchConstants {
     bool use_b = true;     // J index (divides by B) or A index
     double length_sq = 1.0;
     double kappa_factor = 9.0;  // 9 L^2
+    // An optional second condition index, evaluated with the first for its kappa
+    // criterion only (Tables 2-3 want J and A at every pose).
+    bool second = false, second_use_b = false;
+    double second_length_sq = 1.0, second_kappa_factor = 9.0;
     double min_inv_kappa = 0.15, min_cos_psi = 0.0;          // the criteria, as CriteriaEvaluator
     double min_inv_kappa_sq = 0.0225, min_cos_psi_sq = 0.0;  // validity, as ModeEvaluator
     std::array<double, 8> mode_bit{};  // by mask: 2^(number - 1), as a double the kernel adds up
@@ -49,7 +53,7 @@ struct BatchSpan {
     std::size_t count = 0;
     unsigned wanted = 0;  // BatchOutput flags
     std::uint8_t* feasible = nullptr;
-    ModeSet *valid = nullptr, *psi_holds = nullptr, *kappa_holds = nullptr;
+    ModeSet *valid = nullptr, *psi_holds = nullptr, *kappa_holds = nullptr, *second_kappa_holds = nullptr;
     double *inv_kappa = nullptr, *cos_psi = nullptr;  // mode-major, rows `stride` apart
     std::size_t stride = 0;
 };

@@ -146,44 +146,32 @@ public:
     }
     std::size_t size() const noexcept { return tags_.size(); }
     std::size_t tag(std::size_t i) const noexcept { return tags_[i]; }
-    CriterionModes holds(std::size_t i) const { return {psi_j_[i], kappa_j_[i], kappa_a_[i]}; }
+    CriterionModes holds(std::size_t i) const {
+        return {scratch_.psi_holds[i], scratch_.kappa_holds[i], scratch_.second_kappa_holds[i]};
+    }
 
 private:
     friend class BatchCriteria;
     PoseBatch poses_;
     std::vector<std::size_t> tags_;
-    std::vector<ModeSet> psi_j_, kappa_j_, kappa_a_;
     BatchEvaluation scratch_;
 };
 
-// CriteriaEvaluator over a batch: the J evaluator gives psi and kappa_J (psi does not
-// depend on the index), the A evaluator kappa_A; the same decisions, bit for bit.
+// CriteriaEvaluator over a batch, in one pass: the J index gives psi and kappa_J (psi
+// does not depend on the index), the A index, second, kappa_A; the same decisions,
+// bit for bit.
 class BatchCriteria {
 public:
     BatchCriteria(const Mechanism& mechanism, const WorkspaceOptions& options)
-        : j_(mechanism, options.index_options(WorkspaceCriterion::KappaJ), options.thresholds),
-          a_(mechanism, options.index_options(WorkspaceCriterion::KappaA), options.thresholds) {}
+        : evaluator_(mechanism, options.index_options(WorkspaceCriterion::KappaJ), options.thresholds,
+                     options.index_options(WorkspaceCriterion::KappaA)) {}
 
-    // Only the criteria in `wanted` (bit c for criterion c); the others come back empty.
-    void evaluate(RowBatch& row, unsigned wanted) const {
-        const std::size_t n = row.size();
-        row.psi_j_.assign(n, ModeSet{});
-        row.kappa_j_.assign(n, ModeSet{});
-        row.kappa_a_.assign(n, ModeSet{});
-        if (n == 0) return;
-        if (wanted & 0x3u) {
-            j_.evaluate(row.poses_, row.scratch_, kBatchCriteria);
-            row.psi_j_ = row.scratch_.psi_holds;
-            row.kappa_j_ = row.scratch_.kappa_holds;
-        }
-        if (wanted & 0x4u) {
-            a_.evaluate(row.poses_, row.scratch_, kBatchCriteria);
-            row.kappa_a_ = row.scratch_.kappa_holds;
-        }
+    void evaluate(RowBatch& row) const {
+        evaluator_.evaluate(row.poses_, row.scratch_, kBatchCriteria | kBatchSecondKappa);
     }
 
 private:
-    BatchEvaluator j_, a_;
+    BatchEvaluator evaluator_;
 };
 
 }  // namespace
@@ -222,7 +210,7 @@ WorkspaceSlice compute_workspace_slice(const Mechanism& mechanism, double phi, c
     for_each_row(s.grid.ny, options.threads, options.progress, [&](int iy) {
         RowBatch row;
         for (int ix = 0; ix < s.grid.nx; ++ix) row.add(s.grid.node(ix, iy), phi);
-        evaluator.evaluate(row, 0x7u);
+        evaluator.evaluate(row);
         for (int ix = 0; ix < s.grid.nx; ++ix) s.holds[s.grid.index(ix, iy)] = row.holds(ix);
     });
     return s;
@@ -312,25 +300,24 @@ DextrousMap compute_dextrous_map(const Mechanism& mechanism, const OrientationSw
         vam.assign(alive.size(), 0x7u);
         // Table 3: a single AM must satisfy the criterion at every phi; the VAM needs at
         // every phi at least one AM. A node leaves the batch once nothing can still
-        // hold there, and each index is evaluated only where one of its criteria can.
+        // hold there (the criteria already lost there stay lost: evaluating them
+        // again changes nothing).
         RowBatch row;
         for (double phi : phis) {
-            for (unsigned index_bits : {0x3u, 0x4u}) {
-                row.clear();
-                for (std::size_t n = 0; n < alive.size(); ++n) {
-                    unsigned wanted = vam[n];
-                    for (int c = 0; c < kWorkspaceCriterionCount; ++c) wanted |= good[n][c].empty() ? 0u : 1u << c;
-                    if (wanted & index_bits) row.add(map.grid.node(alive[n], iy), phi, n);
-                }
-                evaluator.evaluate(row, index_bits);
-                for (std::size_t r = 0; r < row.size(); ++r) {
-                    const std::size_t n = row.tag(r);
-                    const CriterionModes holds = row.holds(r);
-                    for (int c = 0; c < kWorkspaceCriterionCount; ++c) {
-                        if (!((index_bits >> c) & 1u)) continue;
-                        good[n][c] = good[n][c] & holds[c];
-                        if (holds[c].empty()) vam[n] &= ~(1u << c);
-                    }
+            row.clear();
+            for (std::size_t n = 0; n < alive.size(); ++n) {
+                unsigned wanted = vam[n];
+                for (int c = 0; c < kWorkspaceCriterionCount; ++c) wanted |= good[n][c].empty() ? 0u : 1u << c;
+                if (wanted) row.add(map.grid.node(alive[n], iy), phi, n);
+            }
+            if (row.size() == 0) break;
+            evaluator.evaluate(row);
+            for (std::size_t r = 0; r < row.size(); ++r) {
+                const std::size_t n = row.tag(r);
+                const CriterionModes holds = row.holds(r);
+                for (int c = 0; c < kWorkspaceCriterionCount; ++c) {
+                    good[n][c] = good[n][c] & holds[c];
+                    if (holds[c].empty()) vam[n] &= ~(1u << c);
                 }
             }
         }

@@ -236,3 +236,29 @@ TEST_CASE("batch evaluator: criteria at poses right on the thresholds", "[batch]
     }
     CHECK(checked > 10);
 }
+
+TEST_CASE("batch evaluator: a second index in the same pass decides as its own evaluator", "[batch]") {
+    Geometry limited;
+    limited.joint_limits.elbow = {AngleInterval{-150.0, 150.0}, std::nullopt, AngleInterval{-150.0, 150.0}};
+    for (const Geometry& g : {Geometry{}, limited}) {
+        const Mechanism m(g);
+        const PoseBatch poses = mixed_poses(m, 4000, 21);
+        IndexOptions j, a;
+        a.index = ConditionIndex::A;
+        a.normalizing_length = 7.0;
+        for (const auto& [first, second] : {std::pair{j, a}, std::pair{a, j}}) {
+            const Thresholds t{0.15, 75.0};
+            BatchEvaluation both, alone_first, alone_second;
+            BatchEvaluator(m, first, t, second).evaluate(poses, both, kBatchCriteria | kBatchSecondKappa | kBatchValid);
+            BatchEvaluator(m, first, t).evaluate(poses, alone_first, kBatchCriteria | kBatchValid);
+            BatchEvaluator(m, second, t).evaluate(poses, alone_second, kBatchCriteria);
+            CHECK(both.valid == alone_first.valid);
+            CHECK(both.psi_holds == alone_first.psi_holds);
+            CHECK(both.kappa_holds == alone_first.kappa_holds);
+            CHECK(both.second_kappa_holds == alone_second.kappa_holds);
+            CHECK(both.second_kappa_holds != both.kappa_holds);  // the two indices do differ here
+        }
+    }
+    BatchEvaluation out;
+    CHECK_THROWS_AS(BatchEvaluator(Mechanism{}).evaluate(PoseBatch{}, out, kBatchSecondKappa), Error);
+}

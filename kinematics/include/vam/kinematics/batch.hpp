@@ -37,6 +37,7 @@ enum BatchOutput : unsigned {
     kBatchValid = 1u,     ///< `valid`: ModeEvaluator::valid_modes
     kBatchCriteria = 2u,  ///< `psi_holds`, `kappa_holds`: each threshold alone, as Tables 2-3 use them
     kBatchIndices = 4u,   ///< `inv_kappa`, `cos_psi`: the values, as ModeEvaluator::evaluate gives them
+    kBatchSecondKappa = 8u,  ///< `second_kappa_holds`: kappa_F^-1 > min of the second index
 };
 
 /// Results of one batch. Vectors not asked for are left empty; the others have one
@@ -48,6 +49,7 @@ struct BatchEvaluation {
     std::vector<ModeSet> valid;          ///< kappa_F^-1 > min and psi < max in the mode
     std::vector<ModeSet> psi_holds;      ///< cos psi > cos max_psi (psi alone)
     std::vector<ModeSet> kappa_holds;    ///< kappa_F^-1 > min (the evaluator's index alone)
+    std::vector<ModeSet> second_kappa_holds;  ///< the same for the second index
     /// As ModeEvaluator::evaluate: 0 for an unreachable pose (computed outside the
     /// joint limits too), never NaN.
     std::vector<double> inv_kappa, cos_psi;
@@ -67,6 +69,11 @@ class BatchEvaluator {
 public:
     explicit BatchEvaluator(const Mechanism& mechanism, const IndexOptions& options = {},
                             const Thresholds& thresholds = {});
+    /// With a second condition index whose kappa criterion (kBatchSecondKappa) comes
+    /// from the same pass, as a CriteriaEvaluator's A evaluator gives it beside J:
+    /// the inverse kinematics and the force lines are computed once for both.
+    BatchEvaluator(const Mechanism& mechanism, const IndexOptions& options, const Thresholds& thresholds,
+                   const IndexOptions& second_index);
 
     /// Fills `out` for every pose of `batch` with what `wanted` asks for (BatchOutput
     /// flags). `threads` > 1 splits a large batch over that many threads; the results
