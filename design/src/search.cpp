@@ -81,13 +81,13 @@ double call_stage(const std::vector<double>& x, std::vector<double>& /*grad*/, v
 
 // Runs `algorithm` on the stage from x for at most `evaluations` calls. NLopt's own
 // stopping (tolerances, round-off) ends the stage early; the stage keeps the best.
-void optimise(Stage& stage, nlopt::algorithm algorithm, std::vector<double> x, int evaluations) {
+void optimise(Stage& stage, nlopt::algorithm algorithm, std::vector<double> x, int evaluations, double initial_step) {
     const std::size_t n = stage.free.size();
     nlopt::opt opt(algorithm, static_cast<unsigned>(n));
     std::vector<double> lo(n), hi(n), step(n);
     for (std::size_t k = 0; k < n; ++k) {
         const Variable& v = stage.problem.variables[stage.free[k]];
-        lo[k] = v.lo, hi[k] = v.hi, step[k] = 0.1 * (v.hi - v.lo);
+        lo[k] = v.lo, hi[k] = v.hi, step[k] = initial_step * (v.hi - v.lo);
     }
     opt.set_lower_bounds(lo);
     opt.set_upper_bounds(hi);
@@ -131,28 +131,32 @@ SearchResult search(const DesignProblem& problem, const SearchSettings& settings
     if (!free.empty()) {
         nlopt::srand(settings.seed);
         // Coarse to fine: the global stage on the coarse grid, then the local method
-        // from the best point so far on the local grid and again on twice as fine a
-        // one. Evaluations a stage leaves unused go to the next.
+        // from the best point so far on the local grid, and again on grids twice and
+        // four times as fine with half and a quarter of the initial step: the radius
+        // only resolves differences of about a grid step. Evaluations a stage leaves
+        // unused go to the next.
         const nlopt::algorithm local = free.size() >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA;
-        const int global_budget = static_cast<int>(std::lround(settings.global_share * settings.budget));
-        const int fine_grid = std::min(PositionGrid::kMaxGridSize, 2 * settings.local_grid - 1);
+        const auto finer = [](int grid, int times) { return std::min(PositionGrid::kMaxGridSize, times * (grid - 1) + 1); };
         struct Plan {
             const char* name;
             nlopt::algorithm algorithm;
             int grid;
-            int end;  // the stage stops when the log reaches this many evaluations
+            double step;  // initial step of the local method, in ranges
+            double end;   // the stage stops when the log reaches this share of the budget
         };
-        const int rest = settings.budget - global_budget;
-        const Plan plans[] = {{"global", nlopt::GN_CRS2_LM, settings.global_grid, global_budget},
-                              {"local", local, settings.local_grid, global_budget + rest / 2},
-                              {"refine", local, fine_grid, settings.budget}};
+        const double g = settings.global_share, rest = 1.0 - g;
+        const Plan plans[] = {{"global", nlopt::GN_CRS2_LM, settings.global_grid, 0.0, g},
+                              {"local", local, settings.local_grid, 0.1, g + 0.4 * rest},
+                              {"refine", local, finer(settings.local_grid, 2), 0.05, g + 0.7 * rest},
+                              {"polish", local, finer(settings.local_grid, 4), 0.025, 1.0}};
         for (const Plan& plan : plans) {
-            const int evaluations = plan.end - static_cast<int>(result.evaluations.size());
+            const int end = plan.end >= 1.0 ? settings.budget : static_cast<int>(std::lround(plan.end * settings.budget));
+            const int evaluations = end - static_cast<int>(result.evaluations.size());
             if (evaluations <= 0) continue;
             std::vector<double> x;
             for (int i : free) x.push_back(best[i]);
             Stage stage{problem, settings, free, plan.name, plan.grid, result.evaluations};
-            optimise(stage, plan.algorithm, x, evaluations);
+            optimise(stage, plan.algorithm, x, evaluations, plan.step);
             if (stage.best >= 0.0) best = stage.best_point;
         }
     }

@@ -84,12 +84,12 @@ std::string convergence_svg(const SearchResult& r) {
         const Evaluation& e = r.evaluations[i];
         best = std::max(best, e.radius);
         s << "<circle cx=\"" << px(double(i)) << "\" cy=\"" << py(e.radius) << "\" r=\"2\" fill=\""
-          << (e.stage == "global" ? "#1f77b4" : e.stage == "local" ? "#ff7f0e" : "#2ca02c") << "\"/>\n";
+          << (e.stage == "global" ? "#1f77b4" : e.stage == "local" ? "#ff7f0e" : e.stage == "refine" ? "#2ca02c" : "#9467bd") << "\"/>\n";
         line += (i ? " " : "") + std::to_string(px(double(i))) + "," + std::to_string(py(best));
     }
     s << "<polyline fill=\"none\" stroke=\"#d62728\" stroke-width=\"1.5\" points=\"" << line << "\"/>\n"
       << "<text x=\"" << w - right << "\" y=\"" << top - 8 << "\" text-anchor=\"end\"><tspan fill=\"#1f77b4\">global</tspan>"
-      << " <tspan fill=\"#ff7f0e\">local</tspan> <tspan fill=\"#2ca02c\">refine</tspan> <tspan fill=\"#d62728\">best so far</tspan></text>\n</svg>\n";
+      << " <tspan fill=\"#ff7f0e\">local</tspan> <tspan fill=\"#2ca02c\">refine</tspan> <tspan fill=\"#9467bd\">polish</tspan> <tspan fill=\"#d62728\">best so far</tspan></text>\n</svg>\n";
     return s.str();
 }
 
@@ -167,7 +167,7 @@ int run_design(const DesignArgs& args) {
                           {"budget", settings.budget},
                           {"global", {{"algorithm", r.global_algorithm}, {"grid", settings.global_grid}}},
                           {"local", {{"algorithm", r.local_algorithm}, {"grid", settings.local_grid},
-                                     {"refine_grid", 2 * settings.local_grid - 1}}},
+                                     {"refine_grids", {2 * (settings.local_grid - 1) + 1, 4 * (settings.local_grid - 1) + 1}}}},
                           {"normalizing_length", "rho of the design's platform"}};
     json log = json::array(), best_after = json::array();
     double best = 0.0;

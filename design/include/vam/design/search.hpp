@@ -2,8 +2,8 @@
 // The design search of SPEC section 10: maximise the VAM's RDW radius over the free
 // variables with NLopt, a global method (CRS2 with local mutation, seeded) on a coarse
 // position grid, then a local one (BOBYQA; COBYLA for one variable) from the best
-// point found on a finer grid and again on one twice as fine, and the best point's
-// radius on a grid of step <= final_step.
+// point found on a finer grid, and again on grids twice and four times as fine, and
+// the best point's radius on a grid of step <= final_step.
 
 #include <cstdint>
 #include <functional>
@@ -20,7 +20,7 @@ struct SearchSettings {
     int budget = 300;          ///< evaluations in all, the final ones excluded
     double global_share = 0.6; ///< of the budget, for the global stage
     int global_grid = 101;     ///< position grid (nodes along the longer side) of each stage
-    int local_grid = 201;      ///< the refining stage uses 2 local_grid - 1
+    int local_grid = 201;      ///< the refining stages use 2 and 4 times as fine grids
     int threads = 2;
     /// Called after every evaluation (stderr progress); may be empty.
     std::function<void(int evaluations, double best_radius)> progress;
@@ -30,7 +30,7 @@ struct SearchSettings {
 
 /// One evaluation of the objective.
 struct Evaluation {
-    std::string stage;  ///< "global", "local", "refine"
+    std::string stage;  ///< "global", "local", "refine", "polish"
     int grid = 0;       ///< position grid nodes along the longer side
     DesignPoint point{};
     double radius = 0.0;
