@@ -108,14 +108,14 @@ void optimise(Stage& stage, nlopt::algorithm algorithm, std::vector<double> x, i
 
 }  // namespace
 
-DesignReport evaluate_design(const DesignProblem& problem, const DesignPoint& point, int threads) {
+DesignReport evaluate_design(const DesignProblem& problem, const DesignPoint& point, int threads, bool maps) {
     DesignReport r;
     r.point = point;
     r.geometry = problem.geometry_at(point);
     RdwSettings s = rdw_settings(problem, threads);
     s.step = problem.final_step;
     s.per_mode = true;
-    s.shades = true;
+    s.shades = maps;
     r.rdw = regular_dextrous_workspace(Mechanism(r.geometry), s);
     return r;
 }
@@ -160,8 +160,8 @@ SearchResult search(const DesignProblem& problem, const SearchSettings& settings
             if (stage.best >= 0.0) best = stage.best_point;
         }
     }
-    result.best = evaluate_design(problem, best, settings.threads);
-    result.paper = evaluate_design(problem, DesignProblem::paper_point(), settings.threads);
+    result.best = evaluate_design(problem, best, settings.threads, settings.maps);
+    result.paper = evaluate_design(problem, DesignProblem::paper_point(), settings.threads, settings.maps);
     result.grid_step = result.best.rdw.grid.step;
     return result;
 }

@@ -57,7 +57,7 @@ std::string brief(double v) {
 // Each evaluation's radius (dots, by stage) and the best so far (line) against the
 // evaluation count.
 std::string convergence_svg(const SearchResult& r) {
-    const double w = 560, h = 320, left = 60, right = 20, top = 40, bottom = 50;
+    const double w = 680, h = 320, left = 60, right = 20, top = 40, bottom = 50;
     double top_radius = 0.0;
     for (const Evaluation& e : r.evaluations) top_radius = std::max(top_radius, e.radius);
     top_radius = std::max(top_radius, 1e-9) * 1.05;

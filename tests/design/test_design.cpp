@@ -75,6 +75,7 @@ TEST_CASE("design search: no design of an exhaustive grid is better by more than
     s.budget = 60;
     s.global_grid = kGrid;
     s.local_grid = kGrid;
+    s.maps = false;
     const SearchResult r = search(p, s);
     REQUIRE(!r.evaluations.empty());
     CHECK(static_cast<int>(r.evaluations.size()) <= s.budget);
@@ -110,6 +111,7 @@ TEST_CASE("design search: the same seed gives the same answer, whatever the thre
     s.budget = 24;
     s.global_grid = 31;
     s.local_grid = 41;
+    s.maps = false;
     const SearchResult a = search(p, s);
     s.threads = 1;
     const SearchResult b = search(p, s);

@@ -22,6 +22,7 @@ struct SearchSettings {
     int global_grid = 101;     ///< position grid (nodes along the longer side) of each stage
     int local_grid = 201;      ///< the refining stages use 2 and 4 times as fine grids
     int threads = 2;
+    bool maps = true;  ///< the final evaluations' map shades too (RdwResult::sweepable)
     /// Called after every evaluation (stderr progress); may be empty.
     std::function<void(int evaluations, double best_radius)> progress;
 
@@ -41,7 +42,7 @@ struct Evaluation {
 struct DesignReport {
     DesignPoint point{};
     Geometry geometry;
-    RdwResult rdw;  ///< per_mode and shades
+    RdwResult rdw;  ///< per_mode, and shades when asked
 };
 
 struct SearchResult {
@@ -52,7 +53,7 @@ struct SearchResult {
 };
 
 /// The RDW of a design at the final resolution (step <= problem.final_step).
-DesignReport evaluate_design(const DesignProblem& problem, const DesignPoint& point, int threads = 2);
+DesignReport evaluate_design(const DesignProblem& problem, const DesignPoint& point, int threads = 2, bool maps = true);
 
 /// Runs the search; deterministic for a seed (the thread count does not change it).
 SearchResult search(const DesignProblem& problem, const SearchSettings& settings);
