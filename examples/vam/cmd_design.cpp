@@ -2,6 +2,7 @@
 // section 10). Writes the best geometry, a JSON report, the convergence and the best
 // design's RDW map as SVG (beside the report: <report>-convergence.svg, <report>-rdw.svg).
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -54,42 +55,58 @@ std::string brief(double v) {
     return b;
 }
 
+constexpr std::array<std::pair<const char*, const char*>, 4> kStageColours{
+    {{"global", "#1f77b4"}, {"local", "#ff7f0e"}, {"refine", "#2ca02c"}, {"polish", "#9467bd"}}};
+
+const char* stage_colour(const std::string& stage) {
+    for (const auto& [name, colour] : kStageColours) {
+        if (stage == name) return colour;
+    }
+    return "black";
+}
+
 // Each evaluation's radius (dots, by stage) and the best so far (line) against the
 // evaluation count.
 std::string convergence_svg(const SearchResult& r) {
-    const double w = 680, h = 320, left = 60, right = 20, top = 40, bottom = 50;
+    const double w = 680, h = 340, left = 60, right = 20, top = 40, bottom = 70;
     double top_radius = 0.0;
     for (const Evaluation& e : r.evaluations) top_radius = std::max(top_radius, e.radius);
     top_radius = std::max(top_radius, 1e-9) * 1.05;
     const std::size_t n = std::max<std::size_t>(r.evaluations.size(), 2);
     const auto px = [&](double i) { return left + (w - left - right) * i / double(n - 1); };
     const auto py = [&](double v) { return top + (h - top - bottom) * (1.0 - v / top_radius); };
+    const auto text = [](double x, double y, const std::string& anchor, const std::string& body) {
+        std::ostringstream t;
+        t << "<text x=\"" << x << "\" y=\"" << y << "\" text-anchor=\"" << anchor << "\">" << body << "</text>\n";
+        return t.str();
+    };
+    const auto segment = [](double x1, double y1, double x2, double y2) {
+        std::ostringstream t;
+        t << "<line x1=\"" << x1 << "\" y1=\"" << y1 << "\" x2=\"" << x2 << "\" y2=\"" << y2 << "\" stroke=\"black\"/>\n";
+        return t.str();
+    };
     std::ostringstream s;
-    s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
-      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << "<text x=\"" << left << "\" y=\"20\" font-size=\"14\">vam design: VAM RDW radius per evaluation (" << r.global_algorithm
-      << " then " << r.local_algorithm << ")</text>\n"
-      << "<line x1=\"" << left << "\" y1=\"" << h - bottom << "\" x2=\"" << w - right << "\" y2=\"" << h - bottom << "\" stroke=\"black\"/>\n"
-      << "<line x1=\"" << left << "\" y1=\"" << top << "\" x2=\"" << left << "\" y2=\"" << h - bottom << "\" stroke=\"black\"/>\n"
-      << "<text x=\"" << (w / 2) << "\" y=\"" << h - 15 << "\" text-anchor=\"middle\">evaluation</text>\n"
-      << "<text x=\"15\" y=\"" << h / 2 << "\" transform=\"rotate(-90 15 " << h / 2 << ")\" text-anchor=\"middle\">radius</text>\n";
-    for (int k = 0; k <= 4; ++k) {
-        const double v = top_radius * k / 4.0;
-        s << "<text x=\"" << left - 5 << "\" y=\"" << py(v) + 4 << "\" text-anchor=\"end\">" << brief(v) << "</text>\n";
-    }
-    s << "<text x=\"" << w - right << "\" y=\"" << h - bottom + 15 << "\" text-anchor=\"end\">" << r.evaluations.size() << "</text>\n";
+    s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h
+      << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << text(left, 20, "start",
+              "vam design: VAM RDW radius per evaluation (" + r.global_algorithm + ", then " + r.local_algorithm + ")")
+      << segment(left, h - bottom, w - right, h - bottom) << segment(left, top, left, h - bottom)
+      << text(w / 2, h - bottom + 30, "middle", "evaluation")
+      << text(left, h - bottom + 15, "middle", "1") << text(w - right, h - bottom + 15, "middle", std::to_string(n));
+    for (int k = 0; k <= 4; ++k) s << text(left - 5, py(top_radius * k / 4.0) + 4, "end", brief(top_radius * k / 4.0));
     std::string line;
     double best = 0.0;
     for (std::size_t i = 0; i < r.evaluations.size(); ++i) {
         const Evaluation& e = r.evaluations[i];
         best = std::max(best, e.radius);
         s << "<circle cx=\"" << px(double(i)) << "\" cy=\"" << py(e.radius) << "\" r=\"2\" fill=\""
-          << (e.stage == "global" ? "#1f77b4" : e.stage == "local" ? "#ff7f0e" : e.stage == "refine" ? "#2ca02c" : "#9467bd") << "\"/>\n";
+          << stage_colour(e.stage) << "\"/>\n";
         line += (i ? " " : "") + std::to_string(px(double(i))) + "," + std::to_string(py(best));
     }
-    s << "<polyline fill=\"none\" stroke=\"#d62728\" stroke-width=\"1.5\" points=\"" << line << "\"/>\n"
-      << "<text x=\"" << w - right << "\" y=\"" << top - 8 << "\" text-anchor=\"end\"><tspan fill=\"#1f77b4\">global</tspan>"
-      << " <tspan fill=\"#ff7f0e\">local</tspan> <tspan fill=\"#2ca02c\">refine</tspan> <tspan fill=\"#9467bd\">polish</tspan> <tspan fill=\"#d62728\">best so far</tspan></text>\n</svg>\n";
+    s << "<polyline fill=\"none\" stroke=\"#d62728\" stroke-width=\"1.5\" points=\"" << line << "\"/>\n<text x=\""
+      << left << "\" y=\"" << h - 12 << "\">radius of each evaluation on its stage's grid: ";
+    for (const auto& [name, colour] : kStageColours) s << "<tspan fill=\"" << colour << "\">" << name << "</tspan> ";
+    s << "<tspan fill=\"#d62728\">best so far</tspan></text>\n</svg>\n";
     return s.str();
 }
 
@@ -198,7 +215,7 @@ int run_design(const DesignArgs& args) {
 void add_design_command(CLI::App& app, Job& job) {
     auto args = std::make_shared<DesignArgs>();
     CLI::App* cmd = app.add_subcommand("design", "Search the geometry whose VAM has the largest regular dextrous "
-                                                 "workspace (SPEC section 10)");
+                                                 "workspace (docs/design.md)");
     cmd->add_option("--design", args->design_path, "Design file (JSON): variables, bounds, limits, thresholds, phi range");
     cmd->add_option("--criterion", args->criterion, "both (kappa and psi in the same mode), psi or kappa; "
                                                     "overrides the design file (default both)");
@@ -207,7 +224,8 @@ void add_design_command(CLI::App& app, Job& job) {
     cmd->add_option("--threads", args->threads, "Worker threads")->capture_default_str();
     cmd->add_option("--global-grid", args->global_grid, "Position grid (nodes along the longer side) of the global stage")
         ->capture_default_str();
-    cmd->add_option("--local-grid", args->local_grid, "Position grid of the local stage (the refining stage: twice as fine)")
+    cmd->add_option("--local-grid", args->local_grid,
+                    "Position grid of the local stage (the refining stages: two and four times as fine)")
         ->capture_default_str();
     cmd->add_option("--out", args->out_path, "Best geometry (a geometry file)")->required();
     cmd->add_option("--report", args->report_path, "Report (JSON); the SVGs are written beside it")->required();
