@@ -160,6 +160,13 @@ SearchResult search(const DesignProblem& problem, const SearchSettings& settings
             if (stage.best >= 0.0) best = stage.best_point;
         }
     }
+    if (!settings.final_evaluations) {
+        result.best.point = best;
+        result.best.geometry = problem.geometry_at(best);
+        result.paper.point = DesignProblem::paper_point();
+        result.paper.geometry = problem.geometry_at(result.paper.point);
+        return result;
+    }
     result.best = evaluate_design(problem, best, settings.threads, settings.maps);
     result.paper = evaluate_design(problem, DesignProblem::paper_point(), settings.threads, settings.maps);
     result.grid_step = result.best.rdw.grid.step;

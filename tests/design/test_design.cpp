@@ -111,7 +111,7 @@ TEST_CASE("design search: the same seed gives the same answer, whatever the thre
     s.budget = 24;
     s.global_grid = 31;
     s.local_grid = 41;
-    s.maps = false;
+    s.final_evaluations = false;
     const SearchResult a = search(p, s);
     s.threads = 1;
     const SearchResult b = search(p, s);

@@ -23,6 +23,9 @@ struct SearchSettings {
     int local_grid = 201;      ///< the refining stages use 2 and 4 times as fine grids
     int threads = 2;
     bool maps = true;  ///< the final evaluations' map shades too (RdwResult::sweepable)
+    /// Evaluate the best point and the paper's geometry at the final resolution; off,
+    /// SearchResult::best and paper carry only their points (a quick search).
+    bool final_evaluations = true;
     /// Called after every evaluation (stderr progress); may be empty.
     std::function<void(int evaluations, double best_radius)> progress;
 
