@@ -23,6 +23,11 @@ if(VAM_MICROBENCH_ENABLED)
     target_compile_definitions(vam_microbench PRIVATE VAM_HAVE_PLANNER=1)
   endif()
   vam_benchmark_options(vam_microbench)
+  # The batch evaluator beside the scalar one, the machine's multiply-add rate, and one
+  # RDW evaluation of the design search.
+  add_executable(vam_batchbench batch_bench.cpp)
+  target_link_libraries(vam_batchbench PRIVATE vam::kinematics vam::design benchmark::benchmark)
+  vam_benchmark_options(vam_batchbench)
 endif()
 
 # The planning benchmark (vam-bench) and the generator of its committed query set.
