@@ -228,11 +228,14 @@ void motion_reference(benchmark::State& state) {
 }
 
 #ifdef VAM_HAVE_PLANNER
-// The planner's own motion validator on the same motions (OMPL states, its step).
-void motion_validator(benchmark::State& state) {
+// The planner's own motion validator on the same motions (OMPL states, its step),
+// without a scene or with a committed one (examples/scenes/, SPEC section 7).
+void motion_validator(benchmark::State& state, const std::string& scene) {
     const Workload& w = workload();
     planner::PlanningSettings settings;
     settings.check_step = kMotionStep;
+    if (!scene.empty())
+        settings.scene = std::make_shared<const Scene>(Scene::load(std::string(VAM_SOURCE_DIR) + "/examples/scenes/" + scene));
     const auto si = planner::make_space_information(settings);
     std::vector<std::pair<ompl::base::State*, ompl::base::State*>> states;
     for (const bench::Motion& m : w.motions) {
@@ -270,7 +273,11 @@ void register_all() {
     benchmark::RegisterBenchmark("motion_check/motions/vam", motion_vam);
     benchmark::RegisterBenchmark("motion_check/motions/reference", motion_reference);
 #ifdef VAM_HAVE_PLANNER
-    benchmark::RegisterBenchmark("motion_check/motions/ModeMotionValidator", motion_validator);
+    benchmark::RegisterBenchmark("motion_check/motions/ModeMotionValidator", motion_validator, std::string());
+    benchmark::RegisterBenchmark("motion_check/motions/ModeMotionValidator+pegs", motion_validator,
+                                 std::string("pegs.json"));
+    benchmark::RegisterBenchmark("motion_check/motions/ModeMotionValidator+wall_gap", motion_validator,
+                                 std::string("wall_gap.json"));
 #endif
 }
 

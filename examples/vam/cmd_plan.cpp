@@ -208,7 +208,8 @@ int run_plan(const PlanArgs& a) {
         if (!a.trajectory.empty()) {
             files.emplace_back(a.trajectory, trajectory_csv(mechanism, trajectory, timing.payload.has_value()));
         }
-        if (!a.animate.empty()) files.emplace_back(a.animate, animation_html(mechanism, trajectory));
+        if (!a.animate.empty())
+            files.emplace_back(a.animate, animation_html(mechanism, trajectory, request.settings.scene.get()));
     }
     files.insert(files.begin(), {a.out, document.dump(2) + "\n"});
     write_outputs(files);

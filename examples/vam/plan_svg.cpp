@@ -126,7 +126,6 @@ std::string plan_svg(const planner::PlanResult& result, const planner::PlanReque
     const auto& base = mechanism.geometry().base_points;
     map.add_polyline({base[0], base[1], base[2], base[0]}, "#555555", 1.0);
     if (s.scene) {
-        add_obstacles(map, *s.scene);
         // The platform swept along the path (outlines every 0.2 in the metric), so that a
         // reader sees it pass the obstacles.
         const double rho = mechanism.characteristic_length();
@@ -136,10 +135,13 @@ std::string plan_svg(const planner::PlanResult& result, const planner::PlanReque
             for (int k = 0; k <= n; ++k) {
                 Posture q;
                 if (!inverse_kinematics(mechanism, interpolate(w[i].pose, w[i + 1].pose, double(k) / n), q)) continue;
-                map.add_polyline({q.c[0], q.c[1], q.c[2], q.c[0]}, mode_colour(w[i].mode), 0.6);
+                map.add_element("<g opacity=\"0.35\">");
+                map.add_polyline({q.c[0], q.c[1], q.c[2], q.c[0]}, mode_colour(w[i].mode), 0.5);
+                map.add_element("</g>");
             }
         }
-        map.add_legend("#888888", "platform swept along the path", true);
+        map.add_legend("#888888", "platform, swept", true);
+        add_obstacles(map, *s.scene);
     }
 
     ModeSet used;

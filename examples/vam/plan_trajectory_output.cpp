@@ -88,13 +88,28 @@ nlohmann::json frames(const Mechanism& m, const planner::Trajectory& tr) {
 
 }  // namespace
 
-std::string animation_html(const Mechanism& mechanism, const planner::Trajectory& trajectory) {
+std::string animation_html(const Mechanism& mechanism, const planner::Trajectory& trajectory, const Scene* scene) {
     const Box2 box = mechanism.reachable_box();
+    // SPEC section 7: the obstacles (numbered from 1 as in messages) and the links' width.
+    nlohmann::json obstacles = nlohmann::json::array();
+    if (scene) {
+        for (const Obstacle& o : scene->obstacles) {
+            if (o.shape == Obstacle::Shape::Circle) {
+                obstacles.push_back({{"circle", {o.center.x(), o.center.y(), o.radius}}});
+            } else {
+                nlohmann::json poly = nlohmann::json::array();
+                for (const Vec2& v : o.polygon) poly.push_back({v.x(), v.y()});
+                obstacles.push_back({{"polygon", poly}});
+            }
+        }
+    }
     nlohmann::json base = nlohmann::json::array();
     for (const auto& a : mechanism.geometry().base_points) base.push_back({a.x(), a.y()});
     nlohmann::json data = {{"base", base},
                            {"box", {box.lo.x(), box.lo.y(), box.hi.x(), box.hi.y()}},
                            {"duration", trajectory.duration},
+                           {"obstacles", obstacles},
+                           {"link_width", scene ? 2.0 * scene->link_radius : 0.08},
                            {"frames", frames(mechanism, trajectory)}};
     std::ostringstream html;
     html << R"html(<!DOCTYPE html>
@@ -124,7 +139,11 @@ root.setAttribute("transform", "scale(1,-1)");
 svg.appendChild(root);
 function el(tag, attrs) { const e = document.createElementNS(NS, tag); for (const k in attrs) e.setAttribute(k, attrs[k]); root.appendChild(e); return e; }
 el("polygon", {class: "base", points: D.base.map(p => p.join(",")).join(" ")});
-const legs = [0, 1, 2].map(() => el("polyline", {class: "leg"}));
+for (const o of D.obstacles) {
+  if (o.circle) el("circle", {cx: o.circle[0], cy: o.circle[1], r: o.circle[2], fill: "#a0522d", "fill-opacity": 0.85});
+  else el("polygon", {points: o.polygon.map(p => p.join(",")).join(" "), fill: "#a0522d", "fill-opacity": 0.85});
+}
+const legs = [0, 1, 2].map(() => el("polyline", {class: "leg", "stroke-width": D.link_width, "stroke-linecap": "round"}));
 const plat = el("polygon", {class: "plat"});
 const jA = D.base.map(p => el("circle", {cx: p[0], cy: p[1], r: 0.18, class: "joint"}));
 const jB = [0, 1, 2].map(() => el("circle", {r: 0.15, class: "joint"}));

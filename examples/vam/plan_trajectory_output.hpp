@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vam/kinematics/geometry.hpp"
+#include "vam/kinematics/scene.hpp"
 #include "vam/planner/trajectory.hpp"
 
 namespace vam::cli {
@@ -21,6 +22,8 @@ nlohmann::json trajectory_summary(const planner::Trajectory& trajectory, const p
 
 /// An HTML page (inline SVG and a short script, no network) that plays the mechanism
 /// along the trajectory: base, legs, platform, the driven joints highlighted, mode shown.
-std::string animation_html(const Mechanism& mechanism, const planner::Trajectory& trajectory);
+/// With a scene, the page draws its obstacles and the links at their width.
+std::string animation_html(const Mechanism& mechanism, const planner::Trajectory& trajectory,
+                           const Scene* scene = nullptr);
 
 }  // namespace vam::cli

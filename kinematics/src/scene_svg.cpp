@@ -39,7 +39,7 @@ void add_obstacles(SvgMap& map, const Scene& scene, const std::string& fill) {
         map.add_element("<text x=\"" + num(p.x()) + "\" y=\"" + num(p.y() + 4.0) +
                         "\" font-size=\"10\" text-anchor=\"middle\" fill=\"white\">" + std::to_string(k + 1) + "</text>");
     }
-    if (!scene.obstacles.empty()) map.add_legend(fill, "obstacle (numbered as in messages)");
+    if (!scene.obstacles.empty()) map.add_legend(fill, "obstacle k");
 }
 
 std::string bodies_svg(const SvgFrame& f, const Posture& q, const Scene& scene, const std::string& colour,

@@ -40,6 +40,10 @@ std::string describe(const Pose& p) {
 std::string why_no_mode(const ModeEvaluator& ev, const Pose& p) {
     const Reachability r = reachability(ev.mechanism(), p);
     if (!r.reachable) return "not reachable: " + r.describe();
+    if (const Feasibility* f = ev.feasibility()) {
+        const FeasibilityReport fr = f->check(p);
+        if (!fr.feasible()) return "infeasible: " + fr.cause;
+    }
     PoseEvaluation e;
     ev.evaluate(p, e);
     double best_k = 0.0, best_psi = 90.0;

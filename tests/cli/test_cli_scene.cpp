@@ -73,8 +73,8 @@ TEST_CASE("vam plan --scene: a feasible plan, status 3 naming the cause, nothing
     const nlohmann::json j = nlohmann::json::parse(slurp(dir / "p.json"));
     CHECK(j["status"] == "solved");
     const std::string svg = slurp(dir / "p.svg");
-    CHECK(svg.find("obstacle (numbered as in messages)") != std::string::npos);
-    CHECK(svg.find("platform swept along the path") != std::string::npos);
+    CHECK(svg.find("obstacle k") != std::string::npos);
+    CHECK(svg.find("platform, swept") != std::string::npos);
 
     // A disc under the start's platform, on every layer.
     write(dir / "s.json", R"({"obstacles": [{"circle": {"center": [3.2, 0.9], "radius": 0.25}}]})");

@@ -184,3 +184,42 @@ TEST_CASE("the OMPL motion validator rejects a motion across a wall 0.01 wide", 
     si->freeState(s1);
     si->freeState(s2);
 }
+
+TEST_CASE("mode scheduling along a path applies the scene", "[schedule][scene]") {
+    PlanningSettings settings;
+    settings.scene = committed_scene("pegs.json");
+    const PlanRequest demo = demonstration_request();
+    // The straight line in three pieces: every given pose feasible, a piece blocked.
+    std::vector<Pose> poses{demo.start, interpolate(demo.start, demo.goal, 1.0 / 3), interpolate(demo.start, demo.goal, 2.0 / 3),
+                            demo.goal};
+    const ScheduleResult r = schedule_modes(settings, poses);
+    CHECK_FALSE(r.ok);
+    INFO(r.failure.reason);
+    CHECK((r.failure.segment >= 0 || r.failure.pose_index >= 0));
+    settings.scene = nullptr;
+    CHECK(schedule_modes(settings, poses).ok);
+}
+
+TEST_CASE("the clearance of a state counts the distance to obstacles", "[validity][scene]") {
+    PlanningSettings settings;
+    settings.scene = committed_scene("pegs.json");
+    const auto si = make_space_information(settings);
+    PlanningSettings free_settings;
+    const auto si_free = make_space_information(free_settings);
+    const Feasibility f(settings.mechanism, settings.scene);
+    const double rho = settings.mechanism.characteristic_length();
+    ob::State* s = si->allocState();
+    const PlanRequest demo = demonstration_request();
+    int bounded = 0;
+    for (int k = 0; k <= 20; ++k) {
+        const Pose p = interpolate(demo.start, demo.goal, k / 20.0);
+        ModeStateSpace::set(s, p, ActuatingMode::from_number(4));
+        const double c = si->getStateValidityChecker()->clearance(s);
+        const double c_free = si_free->getStateValidityChecker()->clearance(s);
+        const double obstacle = (f.check(p).distance - settings.scene->clearance) / rho;
+        CHECK(c == Approx(std::min(c_free, obstacle)));
+        bounded += obstacle < c_free;
+    }
+    CHECK(bounded > 0);
+    si->freeState(s);
+}
