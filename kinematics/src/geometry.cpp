@@ -2,12 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "text_file.hpp"
 #include "vam/kinematics/error.hpp"
 
 namespace vam {
@@ -179,16 +177,7 @@ Geometry Geometry::from_json(const std::string& text, const std::string& source)
     return g;
 }
 
-Geometry Geometry::load(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw Error(Error::Kind::Io, path, "is a directory, not a file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(Error::Kind::Io, path, "cannot be read");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) throw Error(Error::Kind::Io, path, "read failed");
-    return from_json(ss.str(), path);
-}
+Geometry Geometry::load(const std::string& path) { return from_json(detail::read_text_file(path), path); }
 
 std::string Geometry::to_json() const {
     nlohmann::json j;

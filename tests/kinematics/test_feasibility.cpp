@@ -356,3 +356,33 @@ TEST_CASE("the distance kernel agrees with Boost.Geometry on random cases") {
     }
     CHECK(zero > 100);  // both overlapping and separate cases occur
 }
+
+TEST_CASE("a motion the walk accepts is feasible at every point of a dense sampling", "[tunnelling]") {
+    const Mechanism m;
+    std::mt19937 rng(77);
+    std::uniform_real_distribution<double> step(-0.3, 0.3), turn(-0.2, 0.2);
+    int accepted = 0, dense_feasible = 0;
+    for (int scene_k = 0; scene_k < 8; ++scene_k) {
+        std::vector<Obstacle> obs;
+        for (int k = 0; k < 8; ++k) obs.push_back(random_obstacle(rng));
+        auto s = std::make_shared<Scene>();
+        s->obstacles = obs;
+        s->link_radius = 0.05;
+        s->clearance = 0.01;
+        s->layers = {0, 0, 0};  // every pair of non-adjacent bodies is tested too
+        const Feasibility f(m, s);
+        for (const Pose& a : test::random_reachable_poses(m, 200, 100 + scene_k, 0.2)) {
+            const Pose b{a.x + step(rng), a.y + step(rng), a.phi + turn(rng)};
+            if (!f.check(a).feasible() || !f.check(b).feasible()) continue;
+            bool all = true;
+            for (int k = 0; k <= 1000 && all; ++k) all = f.check(interpolate(a, b, k / 1000.0)).feasible();
+            dense_feasible += all;
+            if (!f.check_motion(a, b).feasible) continue;
+            ++accepted;
+            CHECK(all);
+        }
+    }
+    // Not so conservative that it refuses most feasible motions.
+    CHECK(accepted > 0.7 * dense_feasible);
+    CHECK(accepted > 50);
+}
