@@ -1,5 +1,5 @@
 # libFuzzer targets (clang only), one per reader: the CSV reader of the vam program,
-# the geometry JSON reader, geometry values straight into the kinematics, and the
+# the geometry and scene JSON readers, geometry values straight into the kinematics, and the
 # planner's path re-check. Each has a seed corpus in corpus/<target>/.
 # Run: build/fuzz/fuzz_csv -max_total_time=60 fuzz/corpus/fuzz_csv (docs/robustness.md).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -32,6 +32,9 @@ target_link_libraries(fuzz_json PRIVATE vam::kinematics)
 
 vam_add_fuzzer(fuzz_geometry)
 target_link_libraries(fuzz_geometry PRIVATE vam::kinematics)
+
+vam_add_fuzzer(fuzz_scene)
+target_link_libraries(fuzz_scene PRIVATE vam::kinematics)
 
 if(TARGET vam::planner)
   vam_add_fuzzer(fuzz_verify_path)

@@ -197,8 +197,9 @@ ModeEvaluator::ModeEvaluator(const Mechanism& mechanism, const IndexOptions& opt
     min_inv_kappa_sq_ = thresholds_.min_inv_kappa * thresholds_.min_inv_kappa;
     min_cos_psi_ = thresholds_.max_psi_deg >= 90.0 ? 0.0 : std::cos(deg_to_rad(thresholds_.max_psi_deg));
     min_cos_psi_sq_ = min_cos_psi_ * min_cos_psi_;
-    auto feasibility = std::make_shared<const Feasibility>(mechanism_, std::move(scene));
-    if (feasibility->active()) feasibility_ = std::move(feasibility);
+    // Without limits and scene there is nothing to build: the evaluator stays as it was.
+    if (scene || !mechanism_.geometry().joint_limits.empty())
+        feasibility_ = std::make_shared<const Feasibility>(mechanism_, std::move(scene));
 }
 
 void ModeEvaluator::evaluate(const Pose& pose, PoseEvaluation& out) const {
