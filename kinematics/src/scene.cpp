@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 
 #include <nlohmann/json.hpp>
 
@@ -72,27 +73,43 @@ Obstacle read_obstacle(const json& j, const std::string& field) {
     return o;
 }
 
+// Scenes are in the mechanism's length units; beyond this, Boost.Geometry's robust
+// predicates overflow (its rescaling to integers) and nothing useful is near anyway.
+constexpr double kMaxCoordinate = 1e6;
+
+void require_coordinate(const std::string& field, double v) {
+    require_finite(field, v);
+    if (!(std::abs(v) <= kMaxCoordinate)) throw_invalid(field, "must lie within +-1e6, got " + std::to_string(v));
+}
+
 void validate_obstacle(const Obstacle& o, const std::string& field) {
     if (o.shape == Obstacle::Shape::Circle) {
-        require_finite(field + " center", o.center.x());
-        require_finite(field + " center", o.center.y());
-        require_finite(field + " radius", o.radius);
+        require_coordinate(field + " center", o.center.x());
+        require_coordinate(field + " center", o.center.y());
+        require_coordinate(field + " radius", o.radius);
         if (!(o.radius > 0.0)) throw_invalid(field, "circle radius must be positive, got " + std::to_string(o.radius));
         return;
     }
     if (o.polygon.size() < 3)
         throw_invalid(field, "polygon has " + std::to_string(o.polygon.size()) + " vertices; it needs at least 3");
     for (std::size_t k = 0; k < o.polygon.size(); ++k) {
-        require_finite(field + " vertex " + std::to_string(k + 1), o.polygon[k].x());
-        require_finite(field + " vertex " + std::to_string(k + 1), o.polygon[k].y());
+        require_coordinate(field + " vertex " + std::to_string(k + 1), o.polygon[k].x());
+        require_coordinate(field + " vertex " + std::to_string(k + 1), o.polygon[k].y());
     }
     const detail::BgPolygon p = detail::make_polygon(o.polygon);
-    detail::bg::validity_failure_type failure = detail::bg::no_failure;
-    detail::bg::is_valid(p, failure);
-    if (failure == detail::bg::failure_self_intersections || detail::bg::intersects(p)) throw_invalid(field, "polygon is self-intersecting");
-    if (!(std::abs(detail::bg::area(p)) > 0.0)) throw_invalid(field, "polygon has zero area");
+    bool self_intersecting = false, valid = false;
     std::string message;
-    if (!detail::bg::is_valid(p, message)) throw_invalid(field, "polygon is not simple: " + message);
+    try {
+        detail::bg::validity_failure_type failure = detail::bg::no_failure;
+        detail::bg::is_valid(p, failure);
+        self_intersecting = failure == detail::bg::failure_self_intersections || detail::bg::intersects(p);
+        valid = detail::bg::is_valid(p, message);
+    } catch (const std::exception& e) {  // Boost.Geometry's numeric conversions
+        throw_invalid(field, std::string("polygon cannot be checked: ") + e.what());
+    }
+    if (self_intersecting) throw_invalid(field, "polygon is self-intersecting");
+    if (!(std::abs(detail::bg::area(p)) > 0.0)) throw_invalid(field, "polygon has zero area");
+    if (!valid) throw_invalid(field, "polygon is not simple: " + message);
 }
 
 }  // namespace
@@ -106,7 +123,7 @@ void Scene::validate(const std::string& source) const {
     const std::pair<const char*, double> radii[] = {
         {"link_radius", link_radius}, {"platform_radius", platform_radius}, {"clearance", clearance}};
     for (const auto& r : radii) {
-        require_finite(source + "." + r.first, r.second);
+        require_coordinate(source + "." + r.first, r.second);
         if (r.second < 0.0) throw_invalid(source + "." + r.first, "must not be negative, got " + std::to_string(r.second));
     }
 }

@@ -94,6 +94,8 @@ TEST_CASE("scene JSON: every error of SPEC section 7 names the item, obstacles f
     CHECK(contains(error_of(R"({"layers": {"elbow": 1}})"), "s.layers.elbow"));
     CHECK(contains(error_of(R"({"self_interference": 1})"), "s.self_interference"));
     CHECK(contains(error_of("[1, 2"), "malformed JSON"));
+    CHECK(contains(error_of(R"({"obstacles": [{"polygon": [[0,0],[1,0],[6e52,1]]}]})"), "s obstacle 1 vertex 3: must lie within"));
+    CHECK(contains(error_of(R"({"obstacles": [{"circle": {"center": [0, 0], "radius": 1e300}}]})"), "s obstacle 1 radius"));
     // A closing vertex equal to the first is not a fourth vertex; a triangle is enough.
     CHECK(error_of(R"({"obstacles": [{"polygon": [[0,0],[1,0],[0,1],[0,0]]}]})") == "(accepted)");
 }
