@@ -20,7 +20,7 @@ if(VAM_MICROBENCH_ENABLED)
   target_link_libraries(vam_microbench PRIVATE vam::kinematics benchmark::benchmark)
   if(TARGET vam::planner)
     target_link_libraries(vam_microbench PRIVATE vam::planner)
-    target_compile_definitions(vam_microbench PRIVATE VAM_HAVE_PLANNER=1)
+    target_compile_definitions(vam_microbench PRIVATE VAM_HAVE_PLANNER=1 VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
   vam_benchmark_options(vam_microbench)
   # The batch evaluator beside the scalar one, the machine's multiply-add rate, and one
