@@ -27,6 +27,11 @@ if(TARGET test_cli)
   add_dependencies(test_cli vam)
 endif()
 
+# The Python module's tests (pytest), when the module is built.
+if(TARGET vam_python)
+  add_subdirectory(python)
+endif()
+
 # find_package(vam) from an install tree, by a separate consumer project.
 add_test(NAME consumer_find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "workspace_json.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/workspace.hpp"
 #include "vam/kinematics/workspace_svg.hpp"
@@ -33,23 +34,6 @@ struct WorkspaceArgs {
     std::string svg_dir;
     std::string json_path;
 };
-
-// The paper's Table 2 (phi = 17.5 deg) and Table 3 (phi in [5, 25] deg): kappa / psi
-// columns, per mode 1..8 and (Table 3) the VAM last.
-constexpr std::array<double, 8> kPaperTable2Kappa{{88.27, 75.33, 75.33, 75.33, 62.26, 62.26, 62.26, 52.15}};
-constexpr std::array<double, 8> kPaperTable2Psi{{83.16, 71.93, 71.93, 71.93, 70.76, 70.76, 70.76, 71.86}};
-constexpr std::array<double, 9> kPaperTable3Kappa{{1.89, 1.47, 1.47, 1.47, 1.45, 1.45, 1.45, 1.23, 2.60}};
-constexpr std::array<double, 9> kPaperTable3Psi{{2.18, 1.65, 1.65, 1.65, 1.66, 1.66, 1.66, 1.35, 2.71}};
-
-double paper_value(int table, WorkspaceCriterion c, int k) {
-    const bool psi = c == WorkspaceCriterion::Psi;
-    if (table == 2) return psi ? kPaperTable2Psi[k] : kPaperTable2Kappa[k];
-    return psi ? kPaperTable3Psi[k] : kPaperTable3Kappa[k];
-}
-
-ModeChoice choice_at(int k) {  // k = 0..7: mode k+1; 8: the VAM
-    return k == 8 ? ModeChoice::vam() : ModeChoice::single(ActuatingMode::from_number(k + 1));
-}
 
 std::string fixed(double v, int decimals, bool sign = false) {
     char buffer[48];
@@ -99,7 +83,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void report_table2(const Context& ctx, const WorkspaceSlice& slice, double seconds, std::ostream& out, json& doc) {
+void report_table2(const Context& ctx, const WorkspaceSlice& slice, double seconds, std::ostream& out) {
     out << "Table 2: workspace size ratio [%] of each AM to the VAM, phi = " << brief(rad_to_deg(slice.phi))
         << " deg\n  grid " << slice.grid.nx << " x " << slice.grid.ny << " nodes over the reachable box, step "
         << fixed(slice.grid.step, 6) << "; area where the criterion holds in the AM / in at least one AM ("
@@ -107,21 +91,17 @@ void report_table2(const Context& ctx, const WorkspaceSlice& slice, double secon
     out << "  criterion  AM    project    paper     diff   condition\n";
     for (WorkspaceCriterion c : kWorkspaceCriteria) {
         const auto ratios = slice.area_ratio_percent(c);
-        json& column = doc["table2"][to_string(c)];
         for (int k = 0; k < 8; ++k) {
             const double paper = paper_value(2, c, k);
             out << "  " << pad(to_string(c), 9, true) << pad(std::to_string(k + 1), 4) << pad(fixed(ratios[k], 3), 11)
                 << pad(fixed(paper, 2), 9) << pad(fixed(ratios[k] - paper, 3, true), 9) << "   "
                 << criterion_text(ctx, c) << "\n";
-            column[std::to_string(k + 1)] = ratios[k];
         }
-        doc["table2_union_area"][to_string(c)] = slice.area(c, ModeSet::all());
     }
     out << "\n";
 }
 
-void report_table3(const Context& ctx, const DextrousMap& map, const RdwTable& rdw, double seconds, std::ostream& out,
-                   json& doc) {
+void report_table3(const Context& ctx, const DextrousMap& map, const RdwTable& rdw, double seconds, std::ostream& out) {
     const std::string range = "[" + brief(ctx.sweep.lo_deg) + ", " + brief(ctx.sweep.hi_deg) + "] deg";
     out << "Table 3: regular dextrous workspace (RDW) radius, phi in " << range << " every "
         << brief(ctx.sweep.step_deg) << " deg (ends included)\n  grid " << map.grid.nx << " x " << map.grid.ny
@@ -129,7 +109,6 @@ void report_table3(const Context& ctx, const DextrousMap& map, const RdwTable& r
         << " transform, centre searched over all nodes (" << fixed(seconds, 2) << " s)\n";
     out << "  criterion  AM    project   paper     diff   centre (x, y)      condition\n";
     for (WorkspaceCriterion c : kWorkspaceCriteria) {
-        json& column = doc["table3"][to_string(c)];
         for (int k = 0; k < 9; ++k) {
             const Disc& d = rdw.at(c, choice_at(k));
             const double paper = paper_value(3, c, k);
@@ -138,14 +117,11 @@ void report_table3(const Context& ctx, const DextrousMap& map, const RdwTable& r
                 << pad(fixed(paper, 2), 8) << pad(fixed(d.radius - paper, 4, true), 9) << "   "
                 << pad("(" + fixed(d.centre.x(), 3) + ", " + fixed(d.centre.y(), 3) + ")", 16, true) << "   "
                 << criterion_text(ctx, c) << "\n";
-            column[label] = d.radius;
-            doc["table3_centres"][to_string(c)][label] = {d.centre.x(), d.centre.y()};
         }
     }
     const Disc& bound = rdw.reachability;
     out << "  reachability only (phi can sweep " << range << "): radius " << fixed(bound.radius, 4) << " at ("
         << fixed(bound.centre.x(), 3) << ", " << fixed(bound.centre.y(), 3) << "); it bounds every RDW\n\n";
-    doc["reachability_bound"] = {{"radius", bound.radius}, {"centre", {bound.centre.x(), bound.centre.y()}}};
 }
 
 std::string figure_title(const Context& ctx, WorkspaceCriterion c, ModeChoice choice) {
@@ -217,17 +193,17 @@ int run_workspace(const WorkspaceArgs& args) {
     }
 
     std::ostringstream out;
-    json doc;
     out << "vam workspace: drive model " << to_string(ctx.mechanism.geometry().drive) << ", working mode "
         << ctx.mechanism.geometry().working_mode.str() << ", thresholds kappa_F^-1 > "
         << brief(ctx.options.thresholds.min_inv_kappa) << ", psi < "
         << brief(ctx.options.thresholds.max_psi_deg) << " deg, each criterion alone plus reachability\n\n";
+    std::unique_ptr<WorkspaceSlice> slice;
     if (want2) {
         const auto t0 = std::chrono::steady_clock::now();
         WorkspaceOptions o = ctx.options;
         if (static_cast<double>(args.grid) * args.grid > 2e6) o.progress = progress_printer("Table 2");
-        const WorkspaceSlice slice = compute_workspace_slice(ctx.mechanism, deg_to_rad(args.phi_deg), o);
-        report_table2(ctx, slice, seconds_since(t0), out, doc);
+        slice = std::make_unique<WorkspaceSlice>(compute_workspace_slice(ctx.mechanism, deg_to_rad(args.phi_deg), o));
+        report_table2(ctx, *slice, seconds_since(t0), out);
     }
     std::unique_ptr<DextrousMap> map;
     std::unique_ptr<RdwTable> rdw;
@@ -237,7 +213,7 @@ int run_workspace(const WorkspaceArgs& args) {
         o.progress = progress_printer("Table 3");
         map = std::make_unique<DextrousMap>(compute_dextrous_map(ctx.mechanism, ctx.sweep, o));
         rdw = std::make_unique<RdwTable>(regular_dextrous_workspace_table(*map, ctx.options.threads));
-        report_table3(ctx, *map, *rdw, seconds_since(t0), out, doc);
+        report_table3(ctx, *map, *rdw, seconds_since(t0), out);
     }
     out << "Paper values: kappa column = the paper's kappa_F^-1(J) > 0.15 (shown beside both kappa indices), psi column"
            " = psi < 75 deg. The project's numbers are not tuned to them.\n";
@@ -246,28 +222,13 @@ int run_workspace(const WorkspaceArgs& args) {
 
     if (!args.svg_dir.empty()) write_svgs(ctx, map.get(), rdw.get(), want2 ? deg_to_rad(args.phi_deg) : NAN, args.svg_dir);
     if (!args.json_path.empty()) {
-        doc["method"] = {
-            {"table2", "grid of nodes over the reachable box at phi; ratio of node counts"},
-            {"table3", "grid of nodes; per node, phi sampled over the range with both ends included and the sweep's "
-                       "reachability checked exactly; largest disc of good nodes by an exact Euclidean distance "
-                       "transform of the bad nodes (outside the grid counts as bad), radius = step * (distance in "
-                       "nodes to the nearest bad node), centre searched over all nodes"}};
-        doc["settings"] = {{"grid", ctx.options.grid},
-                           {"phi_deg", args.phi_deg},
-                           {"phi_range_deg", {ctx.sweep.lo_deg, ctx.sweep.hi_deg}},
-                           {"phi_step_deg", ctx.sweep.step_deg},
-                           {"min_inv_kappa", ctx.options.thresholds.min_inv_kappa},
-                           {"max_psi_deg", ctx.options.thresholds.max_psi_deg},
-                           {"lengths", {{"kappa_J", ctx.length[1]}, {"kappa_A", ctx.length[2]}}},
-                           {"drive", to_string(ctx.mechanism.geometry().drive)}};
-        json paper;
-        for (int k = 0; k < 9; ++k) {
-            const std::string label = choice_at(k).label();
-            if (k < 8) paper["table2"]["kappa"][label] = kPaperTable2Kappa[k], paper["table2"]["psi"][label] = kPaperTable2Psi[k];
-            paper["table3"]["kappa"][label] = kPaperTable3Kappa[k];
-            paper["table3"]["psi"][label] = kPaperTable3Psi[k];
-        }
-        doc["paper"] = paper;
+        WorkspaceRun run;
+        run.options = ctx.options;
+        run.sweep = ctx.sweep;
+        run.phi_deg = args.phi_deg;
+        run.drive = ctx.mechanism.geometry().drive;
+        for (int c = 0; c < kWorkspaceCriterionCount; ++c) run.length[c] = ctx.length[c];
+        const json doc = workspace_document(run, slice.get(), rdw.get());
         write_file_atomically(args.json_path, doc.dump(2) + "\n");
     }
     return 0;

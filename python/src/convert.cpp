@@ -1,0 +1,96 @@
+#include "convert.hpp"
+
+#include <cstdio>
+
+#include "../../examples/vam/cli.hpp"
+#include "vam/kinematics/error.hpp"
+
+namespace vam::python {
+
+bool is_path(const py::handle& value) {
+    static const py::object path_like = py::module_::import("os").attr("PathLike");
+    return py::isinstance<py::str>(value) || py::isinstance(value, path_like);
+}
+
+std::string read_input_file(const py::handle& path, std::string& path_out) {
+    path_out = py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+    if (path_out.empty()) throw_invalid("path", "is empty");
+    try {
+        return cli::read_file(path_out);
+    } catch (const Error& e) {
+        if (e.kind() == Error::Kind::Io) throw Error(Error::Kind::InvalidInput, e.field(), e.reason());
+        throw;
+    }
+}
+
+std::string json_text(const py::handle& value, const std::string& what) {
+    // numpy arrays and scalars become lists and numbers; anything else JSON cannot say
+    // is named in the error.
+    const py::cpp_function to_plain([what](py::handle item) -> py::object {
+        if (py::hasattr(item, "tolist")) return item.attr("tolist")();
+        throw Error(Error::Kind::InvalidInput, what,
+                    "holds a value JSON cannot represent: " + py::repr(item).cast<std::string>() + " (" +
+                        py::str(py::type::handle_of(item).attr("__name__")).cast<std::string>() + ")");
+    });
+    try {
+        return py::module_::import("json").attr("dumps")(value, py::arg("default") = to_plain,
+                                                         py::arg("allow_nan") = false)
+            .cast<std::string>();
+    } catch (py::error_already_set& e) {
+        if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError)) throw;
+        // allow_nan=False: NaN and infinities are not JSON (the file format has none either).
+        throw Error(Error::Kind::InvalidInput, what, std::string("cannot be written as JSON: ") + e.what());
+    }
+}
+
+Mechanism mechanism_from(const py::handle& geometry) {
+    if (geometry.is_none()) return Mechanism{};
+    if (is_path(geometry)) {
+        std::string path;
+        const std::string text = read_input_file(geometry, path);
+        return Mechanism{Geometry::from_json(text, path)};
+    }
+    if (py::isinstance<py::dict>(geometry)) return Mechanism{Geometry::from_json(json_text(geometry, "geometry"), "geometry")};
+    throw_invalid("geometry", "must be None, a geometry file path or a dict in that file's form, got " +
+                                  py::str(py::type::handle_of(geometry).attr("__name__")).cast<std::string>());
+}
+
+IndexOptions index_options_from(const std::string& index, double length) {
+    IndexOptions o;
+    o.index = parse_condition_index(index);  // its field is already "index"
+    o.normalizing_length = length;
+    try {
+        o.validate();
+    } catch (const Error& e) {
+        throw Error(e.kind(), "length", e.reason() + ", got " + number_text(length));
+    }
+    return o;
+}
+
+Thresholds thresholds_from(double min_inv_kappa, double max_psi) {
+    Thresholds t;
+    t.min_inv_kappa = min_inv_kappa;
+    t.max_psi_deg = max_psi;
+    try {
+        t.validate();
+    } catch (const Error& e) {
+        const bool kappa = e.field() == "min_inv_kappa";
+        throw Error(e.kind(), kappa ? "min_inv_kappa" : "max_psi",
+                    e.reason() + ", got " + number_text(kappa ? min_inv_kappa : max_psi));
+    }
+    return t;
+}
+
+void require_no_scene(const py::handle& scene) {
+    if (!scene.is_none()) throw_invalid("scene", "scenes are not supported by this build");
+}
+
+py::object to_python(const nlohmann::json& document) {
+    // nlohmann writes the shortest text that reads back to the same double, and
+    // Python's float() reads it back exactly: the values are the CLI's, bit for bit.
+    return py::module_::import("json").attr("loads")(document.dump());
+}
+
+std::string number_text(double value) { return cli::format_double(value); }
+
+}  // namespace vam::python

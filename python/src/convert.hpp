@@ -1,0 +1,48 @@
+#pragma once
+// Conversions between Python values and the library's inputs, shared by every part of
+// the module. Errors are vam::Error(InvalidInput) naming the Python argument, so the
+// module's translator turns them into ValueError with the CLI's wording.
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <pybind11/pybind11.h>
+
+#include "vam/kinematics/geometry.hpp"
+#include "vam/kinematics/indices.hpp"
+
+namespace vam::python {
+
+namespace py = pybind11;
+
+/// Text of a file named by a str or os.PathLike, read as the CLI reads it. A missing or
+/// unreadable file is invalid input here (SPEC section 9), not an I/O failure.
+/// Returns the path as given in `path_out` (it names the file in messages).
+std::string read_input_file(const py::handle& path, std::string& path_out);
+
+/// True for str and os.PathLike values.
+bool is_path(const py::handle& value);
+
+/// JSON text of a dict (nested lists, numbers, strings; numpy arrays and scalars too,
+/// through their tolist()). `what` names the argument in messages.
+std::string json_text(const py::handle& value, const std::string& what);
+
+/// The validated model: the paper's mechanism for None, else a geometry file path or a
+/// dict in that file's form (SPEC section 1).
+Mechanism mechanism_from(const py::handle& geometry);
+
+/// The index options and thresholds of the keyword arguments, validated; messages name
+/// the arguments ("index", "length", "min_inv_kappa", "max_psi").
+IndexOptions index_options_from(const std::string& index, double length);
+Thresholds thresholds_from(double min_inv_kappa, double max_psi);
+
+/// Until scenes are part of this build: None passes, anything else is a ValueError.
+void require_no_scene(const py::handle& scene);
+
+/// A JSON document as Python objects (dict, list, float, int, str, None).
+py::object to_python(const nlohmann::json& document);
+
+/// "%.17g".
+std::string number_text(double value);
+
+}  // namespace vam::python

@@ -1,0 +1,183 @@
+#include "indices.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <pybind11/numpy.h>
+
+#include "convert.hpp"
+#include "mechanism.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/kinematics/indices.hpp"
+
+namespace vam::python {
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// Below this many poses a second thread costs more than it saves (measured: starting
+// one is ~50 us, a pose ~0.3 us in all eight modes).
+constexpr std::size_t kPosesPerThread = 20000;
+
+struct Inputs {
+    const double* x;
+    const double* y;
+    const double* phi_deg;
+    std::size_t n;
+};
+
+struct Outputs {
+    std::uint8_t* reachable;  // per pose
+    double* inv_kappa;        // per pose, times 8 when every mode is asked for
+    double* psi_deg;
+    std::uint8_t* valid;
+};
+
+// The CLI's evaluation of a row (examples/vam/cmd_indices.cpp): one ModeEvaluator call
+// gives all eight modes; an unreachable pose has the worst values (inv_kappa 0, psi 90).
+void evaluate_range(const ModeEvaluator& evaluator, const Inputs& in, int mode, const Outputs& out,
+                    std::size_t begin, std::size_t end) {
+    PoseEvaluation e;
+    const int first = mode == 0 ? 1 : mode;
+    const int last = mode == 0 ? 8 : mode;
+    const std::size_t width = static_cast<std::size_t>(last - first + 1);
+    for (std::size_t i = begin; i < end; ++i) {
+        evaluator.evaluate(Pose{in.x[i], in.y[i], deg_to_rad(in.phi_deg[i])}, e);
+        out.reachable[i] = e.reachable ? 1 : 0;
+        for (int n = first; n <= last; ++n) {
+            const ModeIndices& m = e.modes[static_cast<std::size_t>(n - 1)];
+            const std::size_t k = i * width + static_cast<std::size_t>(n - first);
+            out.inv_kappa[k] = m.inv_kappa;
+            out.psi_deg[k] = m.psi_deg();
+            out.valid[k] = m.valid ? 1 : 0;
+        }
+    }
+}
+
+// "x[2, 1]" for the element at flat index `flat` of an array of `shape`.
+std::string element_name(const char* name, std::size_t flat, const std::vector<py::ssize_t>& shape) {
+    if (shape.empty()) return name;
+    std::vector<std::size_t> index(shape.size());
+    for (std::size_t d = shape.size(); d-- > 0;) {
+        const auto extent = static_cast<std::size_t>(shape[d]);
+        index[d] = flat % extent;
+        flat /= extent;
+    }
+    std::string text = std::string(name) + "[";
+    for (std::size_t d = 0; d < index.size(); ++d) text += (d ? ", " : "") + std::to_string(index[d]);
+    return text + "]";
+}
+
+// x, y and phi_deg broadcast to one shape, as C-contiguous float64 arrays.
+std::vector<Array> broadcast(const py::object& x, const py::object& y, const py::object& phi_deg) {
+    const py::module_ np = py::module_::import("numpy");
+    const char* names[3] = {"x", "y", "phi_deg"};
+    const py::object values[3] = {x, y, phi_deg};
+    py::list arrays;
+    for (int k = 0; k < 3; ++k) {
+        try {
+            arrays.append(np.attr("asarray")(values[k], py::arg("dtype") = np.attr("float64")));
+        } catch (py::error_already_set& e) {
+            if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError)) throw;
+            throw_invalid(names[k], std::string("must be a number or an array of numbers: ") + e.what());
+        }
+    }
+    py::object shaped;
+    try {
+        shaped = np.attr("broadcast_arrays")(*arrays);
+    } catch (py::error_already_set& e) {
+        if (!e.matches(PyExc_ValueError)) throw;
+        std::string shapes;
+        for (int k = 0; k < 3; ++k) {
+            shapes += std::string(k ? ", " : "") + names[k] + " " + py::str(arrays[k].attr("shape")).cast<std::string>();
+        }
+        throw_invalid("x, y, phi_deg", "shapes do not broadcast to one shape: " + shapes);
+    }
+    std::vector<Array> out;
+    // asarray keeps a 0-d array 0-d (ascontiguousarray would make it 1-d): a scalar pose
+    // gives scalar results.
+    for (const py::handle a : shaped) out.push_back(Array::ensure(np.attr("asarray")(a, py::arg("order") = "C")));
+    return out;
+}
+
+py::dict indices(const PyMechanism& self, const py::object& x, const py::object& y, const py::object& phi_deg,
+                 int mode, const std::string& index, double length, const py::object& scene, double min_inv_kappa,
+                 double max_psi, int threads) {
+    if (mode < 0 || mode > 8) throw_invalid("mode", "must be 1 to 8, or 0 for all eight, got " + std::to_string(mode));
+    if (threads < 0) throw_invalid("threads", "must be 0 (automatic) or a positive number, got " + std::to_string(threads));
+    require_no_scene(scene);
+    const ModeEvaluator evaluator(self.model(), index_options_from(index, length), thresholds_from(min_inv_kappa, max_psi));
+
+    const std::vector<Array> arrays = broadcast(x, y, phi_deg);
+    const std::vector<py::ssize_t> shape(arrays[0].shape(), arrays[0].shape() + arrays[0].ndim());
+    const Inputs in{arrays[0].data(), arrays[1].data(), arrays[2].data(), static_cast<std::size_t>(arrays[0].size())};
+    const char* names[3] = {"x", "y", "phi_deg"};
+    for (int k = 0; k < 3; ++k) {
+        const double* v = arrays[static_cast<std::size_t>(k)].data();
+        const double* bad = std::find_if(v, v + in.n, [](double value) { return !std::isfinite(value); });
+        if (bad != v + in.n) {
+            throw_invalid(element_name(names[k], static_cast<std::size_t>(bad - v), shape),
+                          "must be a finite number, got " + number_text(*bad));
+        }
+    }
+
+    std::vector<py::ssize_t> mode_shape = shape;
+    if (mode == 0) mode_shape.push_back(8);
+    py::array_t<bool> reachable(shape);
+    py::array_t<double> inv_kappa(mode_shape), psi(mode_shape);
+    py::array_t<bool> valid(mode_shape);
+    const Outputs out{reinterpret_cast<std::uint8_t*>(reachable.mutable_data()), inv_kappa.mutable_data(),
+                      psi.mutable_data(), reinterpret_cast<std::uint8_t*>(valid.mutable_data())};
+    {
+        py::gil_scoped_release release;
+        std::size_t workers = threads > 0 ? static_cast<std::size_t>(threads)
+                                          : std::min<std::size_t>(2, std::max(1u, std::thread::hardware_concurrency()));
+        workers = std::max<std::size_t>(1, std::min(workers, in.n / kPosesPerThread));
+        std::vector<std::thread> pool;
+        const std::size_t chunk = (in.n + workers - 1) / std::max<std::size_t>(workers, 1);
+        for (std::size_t w = 1; w < workers; ++w) {
+            const std::size_t begin = std::min(in.n, w * chunk), end = std::min(in.n, begin + chunk);
+            pool.emplace_back([&, begin, end] { evaluate_range(evaluator, in, mode, out, begin, end); });
+        }
+        evaluate_range(evaluator, in, mode, out, 0, std::min(in.n, chunk));
+        for (auto& t : pool) t.join();
+    }
+    py::dict result;
+    result["reachable"] = reachable;
+    result["inv_kappa"] = inv_kappa;
+    result["psi_deg"] = psi;
+    result["valid"] = valid;
+    return result;
+}
+
+}  // namespace
+
+void bind_indices(py::module_&, py::class_<PyMechanism>& mechanism) {
+    mechanism.def("indices", &indices, py::arg("x"), py::arg("y"), py::arg("phi_deg"), py::arg("mode") = 0,
+                  py::arg("index") = "J", py::arg("length") = 0.0, py::arg("scene") = py::none(), py::kw_only(),
+                  py::arg("min_inv_kappa") = 0.15, py::arg("max_psi") = 75.0, py::arg("threads") = 0,
+                  R"doc(Kinetostatic indices of poses, vectorised (SPEC sections 3 and 9).
+
+x, y, phi_deg: numbers or arrays that broadcast to one shape (phi in degrees).
+mode: 1-8 for one actuating mode (numbered as the paper's Table 1), or 0 for all
+    eight, which adds a last axis of 8 (modes 1..8) to the per-mode arrays.
+index: "J" (the kinematic Jacobian, default) or "A" (the direct Jacobian).
+length: normalising length of the index; 0 picks its default (rho for J, 8 for A).
+scene: reserved for obstacle scenes; must be None in this build.
+min_inv_kappa, max_psi: the validity thresholds (kappa_F^-1 > 0.15, psi < 75 deg).
+threads: 0 splits large inputs over up to two threads; n forces n.
+
+Returns a dict of numpy arrays keyed like the columns of `vam indices`:
+reachable (bool, the input's shape), inv_kappa, psi_deg (float64) and valid (bool),
+per mode. An unreachable pose has inv_kappa 0 and psi_deg 90, never NaN. The work is
+done in C++ with the GIL released, all eight modes in one evaluation per pose.
+Raises ValueError naming the bad value (a non-finite coordinate, a mode outside
+0-8, shapes that do not broadcast, a bad index or threshold).)doc");
+}
+
+}  // namespace vam::python

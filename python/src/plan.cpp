@@ -1,0 +1,305 @@
+#include "plan.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include <ompl/util/Console.h>
+#include <pybind11/numpy.h>
+
+#include "../../examples/vam/plan_output.hpp"
+#include "../../examples/vam/plan_trajectory_output.hpp"
+#include "convert.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/planner/planner.hpp"
+#include "vam/planner/trajectory.hpp"
+
+namespace vam::python {
+namespace {
+
+// plan() seeds OMPL's process-wide generator: one plan at a time per process.
+std::mutex plan_mutex;
+
+std::string type_name(const py::handle& value) {
+    return py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>();
+}
+
+double finite_number(const py::handle& value, const std::string& field) {
+    double v = 0.0;
+    try {
+        v = py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>();
+    } catch (py::error_already_set&) {
+        throw_invalid(field, "must be a number, got " + py::repr(value).cast<std::string>());
+    }
+    if (!std::isfinite(v)) throw_invalid(field, "must be a finite number, got " + number_text(v));
+    return v;
+}
+
+/// Three finite numbers; `expected` says what they are, for messages.
+std::array<double, 3> triple_from(const py::handle& value, const std::string& field, const char* expected) {
+    if (py::isinstance<py::str>(value) || !py::isinstance<py::sequence>(value) || py::len(value) != 3) {
+        throw_invalid(field, std::string("expected ") + expected + ", got " + py::repr(value).cast<std::string>());
+    }
+    const py::sequence s = py::reinterpret_borrow<py::sequence>(value);
+    return {finite_number(s[0], field + "[0]"), finite_number(s[1], field + "[1]"), finite_number(s[2], field + "[2]")};
+}
+
+/// (x, y, phi_deg) as a Pose (phi in radians).
+Pose pose_from(const py::handle& value, const std::string& field) {
+    const auto v = triple_from(value, field, "(x, y, phi_deg), three numbers with phi in degrees");
+    return Pose{v[0], v[1], deg_to_rad(v[2])};
+}
+
+std::optional<ActuatingMode> mode_from(int number, const std::string& field) {
+    if (number == 0) return std::nullopt;
+    if (number < 1 || number > 8) {
+        throw_invalid(field, "actuating mode must be 1 to 8 (0: free), got " + std::to_string(number));
+    }
+    return ActuatingMode::from_number(number);
+}
+
+/// The timing options of the keyword arguments, validated; messages name the arguments.
+planner::TrajectoryOptions timing_from(const py::dict& options) {
+    planner::TrajectoryOptions t;
+    static const std::pair<const char*, const char*> names[] = {
+        {"max_joint_velocity", "max_velocity_deg_s"}, {"max_joint_acceleration", "max_acceleration_deg_s2"},
+        {"switch_duration", "switch_duration_s"}, {"dt", "dt"}};
+    for (const auto item : options) {
+        const std::string key = py::str(item.first).cast<std::string>();
+        if (key == "max_joint_velocity") t.max_velocity_deg_s = finite_number(item.second, key);
+        else if (key == "max_joint_acceleration") t.max_acceleration_deg_s2 = finite_number(item.second, key);
+        else if (key == "switch_duration") t.switch_duration_s = finite_number(item.second, key);
+        else if (key == "dt") t.dt = finite_number(item.second, key);
+        else if (key == "payload") {
+            if (item.second.is_none()) continue;
+            const auto w = triple_from(item.second, "payload", "(fx, fy, mz), three numbers");
+            t.payload = Eigen::Vector3d(w[0], w[1], w[2]);
+        } else {
+            throw_invalid(key, "unknown trajectory option (expected max_joint_velocity, max_joint_acceleration, "
+                               "switch_duration, dt, payload)");
+        }
+    }
+    try {
+        t.validate();
+    } catch (const Error& e) {
+        for (const auto& [python_name, field] : names) {
+            if (e.field() == field) throw_invalid(python_name, e.reason());
+        }
+        throw;
+    }
+    return t;
+}
+
+/// The waypoints of a plan dict (or a list of waypoint dicts) as a ModePath.
+planner::ModePath path_from(const py::handle& plan) {
+    py::object waypoints = py::reinterpret_borrow<py::object>(plan);
+    if (py::isinstance<py::dict>(plan)) {
+        const py::dict d = py::reinterpret_borrow<py::dict>(plan);
+        if (d.contains("status") && !py::str(d["status"]).equal(py::str("solved"))) {
+            throw_invalid("plan", "has no path to time (status " + py::str(d["status"]).cast<std::string>() + ")");
+        }
+        if (!d.contains("waypoints")) throw_invalid("plan", "has no \"waypoints\"");
+        waypoints = d["waypoints"];
+    }
+    if (!py::isinstance<py::list>(waypoints) && !py::isinstance<py::tuple>(waypoints)) {
+        throw_invalid("plan", "must be a dict returned by vam.plan or a list of waypoint dicts, got " + type_name(plan));
+    }
+    planner::ModePath path;
+    int k = 0;
+    for (const py::handle w : waypoints) {
+        const std::string field = "plan.waypoints[" + std::to_string(k++) + "]";
+        if (!py::isinstance<py::dict>(w)) throw_invalid(field, "must be a dict with x, y, phi_deg and mode");
+        const py::dict d = py::reinterpret_borrow<py::dict>(w);
+        for (const char* key : {"x", "y", "phi_deg", "mode"}) {
+            if (!d.contains(key)) throw_invalid(field, std::string("has no \"") + key + "\"");
+        }
+        const double number = finite_number(d["mode"], field + ".mode");
+        if (number != std::floor(number) || number < 1 || number > 8) {
+            throw_invalid(field + ".mode", "actuating mode must be 1 to 8, got " + number_text(number));
+        }
+        path.waypoints.push_back({Pose{finite_number(d["x"], field + ".x"), finite_number(d["y"], field + ".y"),
+                                       deg_to_rad(finite_number(d["phi_deg"], field + ".phi_deg"))},
+                                  ActuatingMode::from_number(static_cast<int>(number))});
+    }
+    if (path.waypoints.empty()) throw_invalid("plan", "has no waypoints");
+    return path;
+}
+
+py::array_t<double> column(const planner::Trajectory& tr, double (*get)(const planner::TrajectorySample&)) {
+    py::array_t<double> a(static_cast<py::ssize_t>(tr.samples.size()));
+    double* out = a.mutable_data();
+    for (const auto& s : tr.samples) *out++ = get(s);
+    return a;
+}
+
+py::array_t<double> joints(const planner::Trajectory& tr, std::array<double, 3> planner::TrajectorySample::*member,
+                           bool degrees) {
+    py::array_t<double> a({static_cast<py::ssize_t>(tr.samples.size()), py::ssize_t{3}});
+    double* out = a.mutable_data();
+    for (const auto& s : tr.samples) {
+        for (double v : s.*member) *out++ = degrees ? rad_to_deg(v) : v;
+    }
+    return a;
+}
+
+/// trajectory_summary's fields (plan.json's "trajectory") plus the samples as arrays,
+/// in the units and columns of `vam plan --trajectory`'s CSV.
+py::dict trajectory_dict(const Mechanism& mechanism, const planner::ModePath& path,
+                         const planner::TrajectoryOptions& timing) {
+    planner::Trajectory tr;
+    {
+        py::gil_scoped_release release;
+        tr = planner::time_parameterize(mechanism, path, timing);
+    }
+    py::dict d = to_python(cli::trajectory_summary(tr, timing));
+    d["t"] = column(tr, [](const planner::TrajectorySample& s) { return s.t; });
+    d["x"] = column(tr, [](const planner::TrajectorySample& s) { return s.pose.x; });
+    d["y"] = column(tr, [](const planner::TrajectorySample& s) { return s.pose.y; });
+    d["phi_deg"] = column(tr, [](const planner::TrajectorySample& s) { return rad_to_deg(s.pose.phi); });
+    py::array_t<std::int8_t> modes(static_cast<py::ssize_t>(tr.samples.size()));
+    std::int8_t* m = modes.mutable_data();
+    for (const auto& s : tr.samples) *m++ = static_cast<std::int8_t>(s.mode.number());
+    d["mode"] = modes;
+    d["q"] = joints(tr, &planner::TrajectorySample::q, true);
+    d["alpha"] = joints(tr, &planner::TrajectorySample::alpha, true);
+    d["delta"] = joints(tr, &planner::TrajectorySample::delta, true);
+    d["theta"] = joints(tr, &planner::TrajectorySample::theta, true);
+    if (timing.payload) d["torque"] = joints(tr, &planner::TrajectorySample::torque, false);
+    return d;
+}
+
+py::dict plan(const py::object& start, const py::object& goal, const py::object& geometry, const py::object& scene,
+              double time, long long iterations, long long seed, double switch_cost, const std::string& planner_name,
+              const std::string& objective, int start_mode, int goal_mode, const std::string& index, double length,
+              double min_inv_kappa, double max_psi, const py::object& trajectory) {
+    require_no_scene(scene);
+    if (start.is_none() != goal.is_none()) {
+        throw_invalid(start.is_none() ? "start" : "goal", "start and goal go together (neither: the demonstration query)");
+    }
+    planner::PlanRequest r;
+    r.settings.mechanism = mechanism_from(geometry);
+    r.settings.index = index_options_from(index, length);
+    r.settings.thresholds = thresholds_from(min_inv_kappa, max_psi);
+    if (!std::isfinite(switch_cost) || switch_cost < 0.0) {
+        throw_invalid("switch_cost", "must be a finite number >= 0, got " + number_text(switch_cost));
+    }
+    r.settings.switch_cost = switch_cost;
+    if (!std::isfinite(time) || !(time > 0.0)) {
+        throw_invalid("time", "must be a positive number of seconds, got " + number_text(time));
+    }
+    r.time_limit_s = time;
+    if (iterations < 0) {
+        throw_invalid("iterations", "must be a non-negative whole number, got " + std::to_string(iterations));
+    }
+    r.iterations = static_cast<std::size_t>(iterations);
+    if (seed < 1 || seed > 0xFFFFFFFFLL) {
+        throw_invalid("seed", "must be 1 to 4294967295 (OMPL's generator cannot be seeded with 0), got " +
+                                  std::to_string(seed));
+    }
+    r.seed = static_cast<std::uint32_t>(seed);
+    r.planner = planner_name;
+    r.objective = objective;
+    r.start_mode = mode_from(start_mode, "start_mode");
+    r.goal_mode = mode_from(goal_mode, "goal_mode");
+    if (start.is_none()) {
+        const planner::PlanRequest demo = planner::demonstration_request();
+        r.start = demo.start;
+        r.goal = demo.goal;
+    } else {
+        r.start = pose_from(start, "start");
+        r.goal = pose_from(goal, "goal");
+    }
+    std::optional<planner::TrajectoryOptions> timing;
+    if (py::isinstance<py::dict>(trajectory)) timing = timing_from(py::reinterpret_borrow<py::dict>(trajectory));
+    else if (py::isinstance<py::bool_>(trajectory) && trajectory.cast<bool>()) timing = timing_from(py::dict());
+    else if (!py::isinstance<py::bool_>(trajectory) && !trajectory.is_none()) {
+        throw_invalid("trajectory", "must be False, True or a dict of timing options, got " + type_name(trajectory));
+    }
+    r.validate();  // names the planner and objective when unknown
+
+    planner::PlanResult result;
+    {
+        py::gil_scoped_release release;
+        const std::lock_guard<std::mutex> lock(plan_mutex);
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // as the CLI: OMPL's progress would bury the output
+        result = planner::plan(r);
+    }
+    py::dict d = to_python(cli::plan_document(result));
+    if (timing && result.status == planner::PlanStatus::Solved) {
+        d["trajectory"] = trajectory_dict(r.settings.mechanism, result.path, *timing);
+    }
+    return d;
+}
+
+py::dict trajectory(const py::object& plan_result, const py::object& geometry, const py::kwargs& options) {
+    const Mechanism mechanism = mechanism_from(geometry);
+    const planner::TrajectoryOptions timing = timing_from(options);
+    return trajectory_dict(mechanism, path_from(plan_result), timing);
+}
+
+}  // namespace
+
+void bind_plan(py::module_& m) {
+    m.def("plan", &plan, py::arg("start") = py::none(), py::arg("goal") = py::none(), py::kw_only(),
+          py::arg("geometry") = py::none(), py::arg("scene") = py::none(), py::arg("time") = 1.0,
+          py::arg("iterations") = 0, py::arg("seed") = 1, py::arg("switch_cost") = 1.0,
+          py::arg("planner") = "vamrm", py::arg("objective") = "length", py::arg("start_mode") = 0,
+          py::arg("goal_mode") = 0, py::arg("index") = "J", py::arg("length") = 0.0,
+          py::arg("min_inv_kappa") = 0.15, py::arg("max_psi") = 75.0, py::arg("trajectory") = false,
+          R"doc(Plan a motion from start to goal with actuating-mode switches (SPEC sections 5, 6).
+
+start, goal: (x, y, phi_deg); both None plans the demonstration query of `vam plan`
+    (see demonstration_query()), which needs a switch.
+geometry: None (the paper's mechanism), a geometry file path or a dict in its form.
+scene: reserved for obstacle scenes; must be None in this build.
+time: the planning budget in seconds, used when iterations is 0.
+iterations: > 0 replaces the time budget (for vamrm: roadmap samples), so the
+    result depends on the seed alone.
+seed: OMPL's random seed (>= 1). switch_cost: cost of one switch (cost = length +
+    switch_cost x switches). planner: "vamrm" (default) or an OMPL planner, as
+    `vam plan --planner`. objective: "length" or "clearance".
+start_mode, goal_mode: 1-8 to fix the mode at an end, 0 to leave it free.
+index, length, min_inv_kappa, max_psi: the index and thresholds, as in indices().
+trajectory: True (or a dict of vam.trajectory's options) also times the path and
+    adds "trajectory" (see vam.trajectory()).
+
+Returns a dict with the fields of `vam plan`'s plan.json: status ("solved" or
+"no_path"), cost, length, switches, clutch_changes, planner, seed, switch_cost,
+timings, min_inv_kappa and max_psi_deg with where they occur, and waypoints (a list
+of {"x", "y", "phi_deg", "mode"}, start first, goal last; a switch is two waypoints
+with the same pose). No path within the budget is status "no_path" with a "reason",
+not an exception. Every returned path passed the SPEC section 5 re-check.
+Raises ValueError for bad arguments and for a start or goal that is unreachable or
+valid in no actuating mode (with the CLI's message), RuntimeError otherwise.
+The GIL is released while planning; plans run one at a time.)doc");
+
+    m.def("trajectory", &trajectory, py::arg("plan"), py::kw_only(), py::arg("geometry") = py::none(),
+          R"doc(Time a planned path in the actuated joints; switches at rest (SPEC section 8).
+
+plan: a dict returned by vam.plan (status "solved") or its list of waypoints.
+geometry: the mechanism the plan was made for (None: the paper's).
+Keyword options, as `vam plan --trajectory`'s flags: max_joint_velocity (deg/s,
+default 45), max_joint_acceleration (deg/s^2, 90), switch_duration (s, 0.5),
+dt (sample period, s, 0.01), payload ((fx, fy, mz) on the platform at P, or None).
+
+Returns a dict with the fields of plan.json's "trajectory" (duration_s, samples,
+limits, switch_events) and the samples as numpy arrays: t, x, y, phi_deg, mode,
+and (n, 3) arrays q (the active mode's actuated joints), alpha, delta, theta in
+degrees, unwrapped; torque (J^T w) with a payload.)doc");
+
+    m.def(
+        "demonstration_query",
+        [] {
+            const planner::PlanRequest d = planner::demonstration_request();
+            return py::make_tuple(py::make_tuple(d.start.x, d.start.y, rad_to_deg(d.start.phi)),
+                                  py::make_tuple(d.goal.x, d.goal.y, rad_to_deg(d.goal.phi)));
+        },
+        R"doc(The built-in demonstration query of `vam plan` as (start, goal), each
+(x, y, phi_deg): the start is valid only in modes {4, 7}, the goal only in {3, 6},
+so every path switches at least once.)doc");
+}
+
+}  // namespace vam::python

@@ -1,0 +1,10 @@
+#pragma once
+// vam.plan, vam.trajectory and vam.demonstration_query (SPEC sections 5, 6, 8, 9).
+
+#include <pybind11/pybind11.h>
+
+namespace vam::python {
+
+void bind_plan(pybind11::module_& m);
+
+}  // namespace vam::python
