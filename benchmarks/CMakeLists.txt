@@ -62,3 +62,21 @@ if(TARGET vam::planner)
     endif()
   endif()
 endif()
+
+# The Python bindings' overhead: indices of 10^6 poses through vam.Mechanism().indices
+# (python_indices.py) against this program doing the same work in C++.
+find_package(CLI11 QUIET)
+if(CLI11_FOUND)
+  add_executable(vam_indices_bench indices_bench.cpp)
+  find_package(Threads REQUIRED)
+  target_link_libraries(vam_indices_bench PRIVATE vam::kinematics CLI11::CLI11 Threads::Threads)
+  vam_benchmark_options(vam_indices_bench)
+  if(TARGET vam_python AND VAM_BUILD_TESTS AND NOT VAM_SANITIZE)
+    # Keeps the script and the program from drifting apart; times nothing.
+    add_test(NAME python:bench_smoke
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_indices.py
+              --cpp $<TARGET_FILE:vam_indices_bench> --side 40 --repeat 1)
+    set_tests_properties(python:bench_smoke PROPERTIES TIMEOUT 120
+      ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:vam_python>;PYTHONDONTWRITEBYTECODE=1")
+  endif()
+endif()

@@ -65,11 +65,19 @@ naming it.)doc");
         "normalising length and the metric's angle scale (5/sqrt(3) for the paper's platform).");
     mechanism.def(
         "reachable_box",
-        [](const PyMechanism& self) {
-            const vam::Box2 b = self.model().reachable_box();
+        [](const PyMechanism& self, const py::object& phi_deg) {
+            if (phi_deg.is_none()) {
+                const vam::Box2 b = self.model().reachable_box();
+                return py::make_tuple(b.lo.x(), b.lo.y(), b.hi.x(), b.hi.y());
+            }
+            const double phi = phi_deg.cast<double>();
+            vam::require_finite("phi_deg", phi);
+            const vam::Box2 b = self.model().reachable_box(vam::deg_to_rad(phi));
             return py::make_tuple(b.lo.x(), b.lo.y(), b.hi.x(), b.hi.y());
         },
-        "(x_lo, y_lo, x_hi, y_hi): a box containing every reachable position of P at any orientation.");
+        py::arg("phi_deg") = py::none(),
+        "(x_lo, y_lo, x_hi, y_hi): a box containing every reachable position of P at the orientation "
+        "phi_deg, or at any orientation when it is None.");
     mechanism.def("__repr__", [](const PyMechanism& self) {
         return "vam.Mechanism(" + py::repr(py::module_::import("json").attr("loads")(self.model().geometry().to_json())).cast<std::string>() + ")";
     });
