@@ -135,3 +135,29 @@ def test_the_mechanism_describes_itself():
     assert "proximal_lengths" in repr(mech)
     for obj in (vam, vam.Mechanism, vam.Mechanism.indices, vam.Mechanism.workspace_tables, vam.plan, vam.trajectory):
         assert obj.__doc__ and len(obj.__doc__) > 80, obj
+
+
+def test_indices_release_the_gil():
+    import threading
+    import time
+
+    x, y, phi = random_poses(400000, seed=16)
+    mech = vam.Mechanism()
+    span = []
+
+    def work():
+        t0 = time.perf_counter()
+        mech.indices(x, y, phi, threads=1)
+        span.extend((t0, time.perf_counter()))
+
+    t = threading.Thread(target=work)
+    seen = []
+    t.start()
+    while t.is_alive():  # pure Python: runs during the call only if the call releases the GIL
+        seen.append(time.perf_counter())
+        time.sleep(0.0005)
+    t.join()
+    start, end = span
+    assert end - start > 0.02
+    during = [s for s in seen if start + 0.01 < s < end - 0.005]
+    assert len(during) > 5, (len(during), end - start)
