@@ -8,13 +8,13 @@
 namespace vam::python {
 
 bool is_path(const py::handle& value) {
-    static const py::object path_like = py::module_::import("os").attr("PathLike");
-    return py::isinstance<py::str>(value) || py::isinstance(value, path_like);
+    // Looked up per call: a static py::object would outlive the interpreter.
+    return py::isinstance<py::str>(value) || py::isinstance(value, py::module_::import("os").attr("PathLike"));
 }
 
-std::string read_input_file(const py::handle& path, std::string& path_out) {
+std::string read_input_file(const py::handle& path, const std::string& what, std::string& path_out) {
     path_out = py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
-    if (path_out.empty()) throw_invalid("path", "is empty");
+    if (path_out.empty()) throw_invalid(what, "is an empty path");
     try {
         return cli::read_file(path_out);
     } catch (const Error& e) {
@@ -26,11 +26,9 @@ std::string read_input_file(const py::handle& path, std::string& path_out) {
 std::string json_text(const py::handle& value, const std::string& what) {
     // numpy arrays and scalars become lists and numbers; anything else JSON cannot say
     // is named in the error.
-    const py::cpp_function to_plain([what](py::handle item) -> py::object {
+    const py::cpp_function to_plain([](py::handle item) -> py::object {
         if (py::hasattr(item, "tolist")) return item.attr("tolist")();
-        throw Error(Error::Kind::InvalidInput, what,
-                    "holds a value JSON cannot represent: " + py::repr(item).cast<std::string>() + " (" +
-                        py::str(py::type::handle_of(item).attr("__name__")).cast<std::string>() + ")");
+        throw py::type_error("holds " + py::repr(item).cast<std::string>() + ", which JSON cannot represent");
     });
     try {
         return py::module_::import("json").attr("dumps")(value, py::arg("default") = to_plain,
@@ -39,7 +37,8 @@ std::string json_text(const py::handle& value, const std::string& what) {
     } catch (py::error_already_set& e) {
         if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError)) throw;
         // allow_nan=False: NaN and infinities are not JSON (the file format has none either).
-        throw Error(Error::Kind::InvalidInput, what, std::string("cannot be written as JSON: ") + e.what());
+        throw Error(Error::Kind::InvalidInput, what,
+                    "cannot be written as JSON: " + py::str(e.value()).cast<std::string>());
     }
 }
 
@@ -47,7 +46,7 @@ Mechanism mechanism_from(const py::handle& geometry) {
     if (geometry.is_none()) return Mechanism{};
     if (is_path(geometry)) {
         std::string path;
-        const std::string text = read_input_file(geometry, path);
+        const std::string text = read_input_file(geometry, "geometry", path);
         return Mechanism{Geometry::from_json(text, path)};
     }
     if (py::isinstance<py::dict>(geometry)) return Mechanism{Geometry::from_json(json_text(geometry, "geometry"), "geometry")};

@@ -17,8 +17,9 @@ namespace py = pybind11;
 
 /// Text of a file named by a str or os.PathLike, read as the CLI reads it. A missing or
 /// unreadable file is invalid input here (SPEC section 9), not an I/O failure.
-/// Returns the path as given in `path_out` (it names the file in messages).
-std::string read_input_file(const py::handle& path, std::string& path_out);
+/// Returns the path as given in `path_out` (it names the file in messages); `what`
+/// names the argument when the path itself is wrong.
+std::string read_input_file(const py::handle& path, const std::string& what, std::string& path_out);
 
 /// True for str and os.PathLike values.
 bool is_path(const py::handle& value);

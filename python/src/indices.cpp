@@ -23,6 +23,7 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 // Below this many poses a second thread costs more than it saves (measured: starting
 // one is ~50 us, a pose ~0.3 us in all eight modes).
 constexpr std::size_t kPosesPerThread = 20000;
+constexpr std::size_t kMaxThreads = 64;
 
 struct Inputs {
     const double* x;
@@ -84,7 +85,7 @@ std::vector<Array> broadcast(const py::object& x, const py::object& y, const py:
             arrays.append(np.attr("asarray")(values[k], py::arg("dtype") = np.attr("float64")));
         } catch (py::error_already_set& e) {
             if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError)) throw;
-            throw_invalid(names[k], std::string("must be a number or an array of numbers: ") + e.what());
+            throw_invalid(names[k], "must be a number or an array of numbers (" + py::str(e.value()).cast<std::string>() + ")");
         }
     }
     py::object shaped;
@@ -137,7 +138,7 @@ py::dict indices(const PyMechanism& self, const py::object& x, const py::object&
         py::gil_scoped_release release;
         std::size_t workers = threads > 0 ? static_cast<std::size_t>(threads)
                                           : std::min<std::size_t>(2, std::max(1u, std::thread::hardware_concurrency()));
-        workers = std::max<std::size_t>(1, std::min(workers, in.n / kPosesPerThread));
+        workers = std::max<std::size_t>(1, std::min({workers, in.n / kPosesPerThread, kMaxThreads}));
         std::vector<std::thread> pool;
         const std::size_t chunk = (in.n + workers - 1) / std::max<std::size_t>(workers, 1);
         for (std::size_t w = 1; w < workers; ++w) {
@@ -170,7 +171,8 @@ index: "J" (the kinematic Jacobian, default) or "A" (the direct Jacobian).
 length: normalising length of the index; 0 picks its default (rho for J, 8 for A).
 scene: reserved for obstacle scenes; must be None in this build.
 min_inv_kappa, max_psi: the validity thresholds (kappa_F^-1 > 0.15, psi < 75 deg).
-threads: 0 splits large inputs over up to two threads; n forces n.
+threads: 0 splits inputs of 40000 poses or more over two threads; n > 0 uses up
+    to n (at most one per 20000 poses). The results do not depend on it.
 
 Returns a dict of numpy arrays keyed like the columns of `vam indices`:
 reachable (bool, the input's shape), inv_kappa, psi_deg (float64) and valid (bool),

@@ -29,6 +29,9 @@ std::string type_name(const py::handle& value) {
 
 double finite_number(const py::handle& value, const std::string& field) {
     double v = 0.0;
+    if (py::isinstance<py::str>(value) || py::isinstance<py::bytes>(value)) {
+        throw_invalid(field, "must be a number, got " + py::repr(value).cast<std::string>());
+    }
     try {
         v = py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>();
     } catch (py::error_already_set&) {

@@ -48,8 +48,10 @@ def test_unreadable_geometry_files_raise_the_cli_message(cli, tmp_path):
 
 
 @pytest.mark.parametrize("geometry,named", [
-    (42, "geometry"), ([1, 2], "geometry"), ({"drive": object()}, "geometry"),
-    ({"distal_lengths": [3, math.nan, 3]}, "geometry"), ("", "path"),
+    (42, "geometry: must be None, a geometry file path or a dict"), ([1, 2], "geometry: must be"),
+    ({"drive": object()}, "geometry: cannot be written as JSON: holds <object object"),
+    ({"distal_lengths": [3, math.nan, 3]}, "geometry: cannot be written as JSON: Out of range float"),
+    ("", "geometry: is an empty path"),
 ])
 def test_geometry_of_the_wrong_kind(geometry, named):
     with pytest.raises(ValueError, match=f"^{named}"):
@@ -102,6 +104,7 @@ def test_bad_endpoints_raise_the_cli_message(cli, tmp_path):
     ({"start": (5, 2.9), "goal": (5, 2.9, 0)}, r"^start: expected \(x, y, phi_deg\)"),
     ({"start": "5,2.9,0", "goal": (5, 2.9, 0)}, r"^start: expected"),
     ({"start": (5, "a", 0), "goal": (5, 2.9, 0)}, r"^start\[1\]: must be a number"),
+    ({"start": ("5", 2.9, 0), "goal": (5, 2.9, 0)}, r"^start\[0\]: must be a number, got '5'$"),
     ({"start": (5, 2.9, math.nan), "goal": (5, 2.9, 0)}, r"^start\[2\]: must be a finite number, got nan$"),
     ({"time": 0}, r"^time: must be a positive number of seconds, got 0$"),
     ({"time": math.nan}, r"^time: "),
