@@ -80,8 +80,18 @@ Thresholds thresholds_from(double min_inv_kappa, double max_psi) {
     return t;
 }
 
-void require_no_scene(const py::handle& scene) {
-    if (!scene.is_none()) throw_invalid("scene", "scenes are not supported by this build");
+std::shared_ptr<const Scene> scene_from(const py::handle& scene) {
+    if (scene.is_none()) return nullptr;
+    if (is_path(scene)) {
+        std::string path;
+        const std::string text = read_input_file(scene, "scene", path);
+        return std::make_shared<const Scene>(Scene::from_json(text, path));
+    }
+    if (py::isinstance<py::dict>(scene)) {
+        return std::make_shared<const Scene>(Scene::from_json(json_text(scene, "scene"), "scene"));
+    }
+    throw_invalid("scene", "must be None, a scene file path or a dict in that file's form, got " +
+                               py::str(py::type::handle_of(scene).attr("__name__")).cast<std::string>());
 }
 
 py::object to_python(const nlohmann::json& document) {

@@ -3,6 +3,7 @@
 // the module. Errors are vam::Error(InvalidInput) naming the Python argument, so the
 // module's translator turns them into ValueError with the CLI's wording.
 
+#include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/indices.hpp"
+#include "vam/kinematics/scene.hpp"
 
 namespace vam::python {
 
@@ -37,8 +39,9 @@ Mechanism mechanism_from(const py::handle& geometry);
 IndexOptions index_options_from(const std::string& index, double length);
 Thresholds thresholds_from(double min_inv_kappa, double max_psi);
 
-/// Until scenes are part of this build: None passes, anything else is a ValueError.
-void require_no_scene(const py::handle& scene);
+/// The obstacle scene (SPEC section 7): null for None, else a scene file path or a dict
+/// in that file's form, validated.
+std::shared_ptr<const Scene> scene_from(const py::handle& scene);
 
 /// A JSON document as Python objects (dict, list, float, int, str, None).
 py::object to_python(const nlohmann::json& document);

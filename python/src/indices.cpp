@@ -34,6 +34,8 @@ struct Inputs {
 
 struct Outputs {
     std::uint8_t* reachable;  // per pose
+    std::uint8_t* within_limits;   // per pose; null without joint limits and scene
+    std::uint8_t* collision_free;
     double* inv_kappa;        // per pose, times 8 when every mode is asked for
     double* psi_deg;
     std::uint8_t* valid;
@@ -50,6 +52,10 @@ void evaluate_range(const ModeEvaluator& evaluator, const Inputs& in, int mode, 
     for (std::size_t i = begin; i < end; ++i) {
         evaluator.evaluate(Pose{in.x[i], in.y[i], deg_to_rad(in.phi_deg[i])}, e);
         out.reachable[i] = e.reachable ? 1 : 0;
+        if (out.within_limits) {
+            out.within_limits[i] = e.within_limits ? 1 : 0;
+            out.collision_free[i] = e.collision_free ? 1 : 0;
+        }
         for (int n = first; n <= last; ++n) {
             const ModeIndices& m = e.modes[static_cast<std::size_t>(n - 1)];
             const std::size_t k = i * width + static_cast<std::size_t>(n - first);
@@ -111,8 +117,9 @@ py::dict indices(const PyMechanism& self, const py::object& x, const py::object&
                  double max_psi, int threads) {
     if (mode < 0 || mode > 8) throw_invalid("mode", "must be 1 to 8, or 0 for all eight, got " + std::to_string(mode));
     if (threads < 0) throw_invalid("threads", "must be 0 (automatic) or a positive number, got " + std::to_string(threads));
-    require_no_scene(scene);
-    const ModeEvaluator evaluator(self.model(), index_options_from(index, length), thresholds_from(min_inv_kappa, max_psi));
+    const ModeEvaluator evaluator(self.model(), index_options_from(index, length), thresholds_from(min_inv_kappa, max_psi),
+                                  scene_from(scene));
+    const bool feasibility = evaluator.feasibility() != nullptr;  // joint limits or a scene
 
     const std::vector<Array> arrays = broadcast(x, y, phi_deg);
     const std::vector<py::ssize_t> shape(arrays[0].shape(), arrays[0].shape() + arrays[0].ndim());
@@ -132,8 +139,12 @@ py::dict indices(const PyMechanism& self, const py::object& x, const py::object&
     py::array_t<bool> reachable(shape);
     py::array_t<double> inv_kappa(mode_shape), psi(mode_shape);
     py::array_t<bool> valid(mode_shape);
-    const Outputs out{reinterpret_cast<std::uint8_t*>(reachable.mutable_data()), inv_kappa.mutable_data(),
-                      psi.mutable_data(), reinterpret_cast<std::uint8_t*>(valid.mutable_data())};
+    py::array_t<bool> within_limits(feasibility ? shape : std::vector<py::ssize_t>{0});
+    py::array_t<bool> collision_free(feasibility ? shape : std::vector<py::ssize_t>{0});
+    auto bytes = [](py::array_t<bool>& a) { return reinterpret_cast<std::uint8_t*>(a.mutable_data()); };
+    const Outputs out{bytes(reachable), feasibility ? bytes(within_limits) : nullptr,
+                      feasibility ? bytes(collision_free) : nullptr, inv_kappa.mutable_data(), psi.mutable_data(),
+                      bytes(valid)};
     {
         py::gil_scoped_release release;
         std::size_t workers = threads > 0 ? static_cast<std::size_t>(threads)
@@ -153,6 +164,10 @@ py::dict indices(const PyMechanism& self, const py::object& x, const py::object&
     result["inv_kappa"] = inv_kappa;
     result["psi_deg"] = psi;
     result["valid"] = valid;
+    if (feasibility) {
+        result["within_limits"] = within_limits;
+        result["collision_free"] = collision_free;
+    }
     return result;
 }
 
@@ -169,17 +184,19 @@ mode: 1-8 for one actuating mode (numbered as the paper's Table 1), or 0 for all
     eight, which adds a last axis of 8 (modes 1..8) to the per-mode arrays.
 index: "J" (the kinematic Jacobian, default) or "A" (the direct Jacobian).
 length: normalising length of the index; 0 picks its default (rho for J, 8 for A).
-scene: reserved for obstacle scenes; must be None in this build.
+scene: None, a scene file path or a dict in its form (SPEC section 7): obstacles,
+    link and platform widths, clearance, layers, self-interference.
 min_inv_kappa, max_psi: the validity thresholds (kappa_F^-1 > 0.15, psi < 75 deg).
 threads: 0 splits inputs of 40000 poses or more over two threads; n > 0 uses up
     to n (at most one per 20000 poses). The results do not depend on it.
 
 Returns a dict of numpy arrays keyed like the columns of `vam indices`:
 reachable (bool, the input's shape), inv_kappa, psi_deg (float64) and valid (bool),
-per mode. An unreachable pose has inv_kappa 0 and psi_deg 90, never NaN. The work is
+per mode; with joint limits in the geometry or a scene, also within_limits and
+collision_free (bool, the input's shape), and valid includes them. An unreachable pose has inv_kappa 0 and psi_deg 90, never NaN. The work is
 done in C++ with the GIL released, all eight modes in one evaluation per pose.
 Raises ValueError naming the bad value (a non-finite coordinate, a mode outside
-0-8, shapes that do not broadcast, a bad index or threshold).)doc");
+0-8, shapes that do not broadcast, a bad index, threshold or scene).)doc");
 }
 
 }  // namespace vam::python

@@ -178,12 +178,12 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
               double time, long long iterations, long long seed, double switch_cost, const std::string& planner_name,
               const std::string& objective, int start_mode, int goal_mode, const std::string& index, double length,
               double min_inv_kappa, double max_psi, const py::object& trajectory) {
-    require_no_scene(scene);
     if (start.is_none() != goal.is_none()) {
         throw_invalid(start.is_none() ? "start" : "goal", "start and goal go together (neither: the demonstration query)");
     }
     planner::PlanRequest r;
     r.settings.mechanism = mechanism_from(geometry);
+    r.settings.scene = scene_from(scene);
     r.settings.index = index_options_from(index, length);
     r.settings.thresholds = thresholds_from(min_inv_kappa, max_psi);
     if (!std::isfinite(switch_cost) || switch_cost < 0.0) {
@@ -257,7 +257,8 @@ void bind_plan(py::module_& m) {
 start, goal: (x, y, phi_deg); both None plans the demonstration query of `vam plan`
     (see demonstration_query()), which needs a switch.
 geometry: None (the paper's mechanism), a geometry file path or a dict in its form.
-scene: reserved for obstacle scenes; must be None in this build.
+scene: None, a scene file path or a dict in its form (SPEC section 7); the geometry's
+    joint limits apply too. Every motion is checked against them without tunnelling.
 time: the planning budget in seconds, used when iterations is 0.
 iterations: > 0 replaces the time budget (for vamrm: roadmap samples), so the
     result depends on the seed alone.
@@ -275,7 +276,8 @@ timings, min_inv_kappa and max_psi_deg with where they occur, and waypoints (a l
 of {"x", "y", "phi_deg", "mode"}, start first, goal last; a switch is two waypoints
 with the same pose). No path within the budget is status "no_path" with a "reason",
 not an exception. Every returned path passed the SPEC section 5 re-check.
-Raises ValueError for bad arguments and for a start or goal that is unreachable or
+Raises ValueError for bad arguments and for a start or goal that is unreachable,
+infeasible (the joint and its angle, or the bodies / obstacle and their distance) or
 valid in no actuating mode (with the CLI's message), RuntimeError otherwise.
 The GIL is released while planning; plans run one at a time.)doc");
 

@@ -20,7 +20,7 @@ def motion_samples(a, b, step):
     return a["x"] + t * (b["x"] - a["x"]), a["y"] + t * (b["y"] - a["y"]), a["phi_deg"] + t * dphi
 
 
-def assert_path_valid(plan, mech=None, step=0.004):
+def assert_path_valid(plan, mech=None, step=0.004, scene=None):
     """Re-validates a plan with Mechanism.indices: every motion sampled, switches at one pose."""
     mech = mech or vam.Mechanism()
     w = plan["waypoints"]
@@ -30,11 +30,11 @@ def assert_path_valid(plan, mech=None, step=0.004):
         if a["mode"] != b["mode"]:
             switches += 1
             assert (a["x"], a["y"], a["phi_deg"]) == (b["x"], b["y"], b["phi_deg"])
-            both = mech.indices(a["x"], a["y"], a["phi_deg"])["valid"]
+            both = mech.indices(a["x"], a["y"], a["phi_deg"], scene=scene)["valid"]
             assert both[a["mode"] - 1] and both[b["mode"] - 1]
             continue
         x, y, phi = motion_samples(a, b, step)
-        assert mech.indices(x, y, phi, mode=a["mode"])["valid"].all()
+        assert mech.indices(x, y, phi, mode=a["mode"], scene=scene)["valid"].all()
     assert switches == plan["switches"]
 
 
