@@ -37,7 +37,9 @@ def fixed_sum(values):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--cpp", required=True, help="path of vam_indices_bench")
+    parser.add_argument("--cpp", help="path of vam_indices_bench (required unless --calls)")
+    parser.add_argument("--calls", type=int, help="only call indices this many times on one thread, untimed "
+                        "(for instruction counts under callgrind; compare with vam_indices_bench --repeat)")
     parser.add_argument("--side", type=int, default=1000, help="grid nodes per side (side^2 poses)")
     parser.add_argument("--repeat", type=int, default=5, help="timed runs (the minimum is reported)")
     args = parser.parse_args()
@@ -45,6 +47,12 @@ def main():
     mech = vam.Mechanism()
     phi_deg = 17.5
     x, y = grid(mech, args.side, phi_deg)
+    if args.calls is not None:
+        for _ in range(args.calls):
+            mech.indices(x, y, phi_deg, threads=1)
+        return 0
+    if not args.cpp:
+        parser.error("--cpp is required")
     report = {"benchmark": "indices_python", "poses": int(x.size), "modes": 8, "repeat": args.repeat, "runs": []}
     for threads in (1, 2):
         # Alternating the two sides spreads the load of a shared machine over both.
