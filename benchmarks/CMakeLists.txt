@@ -71,7 +71,7 @@ if(CLI11_FOUND)
   find_package(Threads REQUIRED)
   target_link_libraries(vam_indices_bench PRIVATE vam::kinematics CLI11::CLI11 Threads::Threads)
   vam_benchmark_options(vam_indices_bench)
-  if(TARGET vam_python AND VAM_BUILD_TESTS AND NOT VAM_SANITIZE)
+  if(TARGET vam_python AND (VAM_TESTS_ENABLED OR VAM_BUILD_TESTS) AND NOT VAM_SANITIZE)
     # Keeps the script and the program from drifting apart; times nothing.
     add_test(NAME python:bench_smoke
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_indices.py
