@@ -9,6 +9,10 @@ import pytest
 import vam  # noqa: F401  (fails the collection at once when the module is missing)
 
 
+# The planner is optional in the build (VAM_BUILD_PLANNER): so are vam.plan and vam.trajectory.
+needs_planner = pytest.mark.skipif(not hasattr(vam, "plan"), reason="the module was built without the planner")
+
+
 @pytest.fixture(scope="session")
 def cli():
     """Path of the `vam` program the module is compared with (ctest sets VAM_CLI)."""

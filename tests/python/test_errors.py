@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import vam
-from conftest import cli_message, run_cli
+from conftest import cli_message, needs_planner, run_cli
 
 BAD_GEOMETRIES = [
     {"foo": 1},
@@ -88,6 +88,7 @@ def test_bad_arguments_raise_value_error_naming_them(call, message):
         call(vam.Mechanism())
 
 
+@needs_planner
 def test_bad_endpoints_raise_the_cli_message(cli, tmp_path):
     cases = [("5,2.9,10", "9.5,0.3,10"), ("5,2.9,10", "0,0,0"), ("5,2.9,10", "5,2.9,80")]
     for start, goal in cases:
@@ -98,6 +99,7 @@ def test_bad_endpoints_raise_the_cli_message(cli, tmp_path):
     assert not (tmp_path / "p.json").exists()
 
 
+@needs_planner
 @pytest.mark.parametrize("kwargs,message", [
     ({"start": (5, 2.9, 10)}, r"^goal: start and goal go together"),
     ({"goal": (5, 2.9, 10)}, r"^start: "),
@@ -131,6 +133,7 @@ def test_bad_plan_arguments_raise_value_error_naming_them(kwargs, message):
         vam.plan(**kwargs)
 
 
+@needs_planner
 @pytest.mark.parametrize("plan,message", [
     ({"status": "no_path", "cost": None}, r"^plan: has no path to time \(status no_path\)$"),
     ({"status": "solved"}, r'^plan: has no "waypoints"$'),
@@ -147,6 +150,7 @@ def test_bad_plans_to_time_raise_value_error(plan, message):
         vam.trajectory(plan)
 
 
+@needs_planner
 def test_a_pose_the_timing_cannot_reach_is_a_clear_error():
     with pytest.raises(ValueError):
         vam.trajectory([{"x": 0.0, "y": 0.0, "phi_deg": 0.0, "mode": 1}, {"x": 0.1, "y": 0.0, "phi_deg": 0.0, "mode": 1}])

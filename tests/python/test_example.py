@@ -15,6 +15,7 @@ def test_there_are_examples():
     assert EXAMPLES
 
 
+@pytest.mark.skipif(not hasattr(__import__("vam"), "plan"), reason="the module was built without the planner")
 @pytest.mark.parametrize("script", EXAMPLES, ids=lambda p: p.name)
 def test_the_example_runs(script, tmp_path):
     env = dict(os.environ, MPLBACKEND="Agg")

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import vam
-from conftest import random_poses
+from conftest import needs_planner, random_poses
 from test_plan import assert_path_valid
 
 FAR_AWAY = {"obstacles": [{"circle": {"center": [100, 100], "radius": 1}}], "self_interference": False}
@@ -65,8 +65,9 @@ def test_a_scene_as_dict_or_file(tmp_path):
 def test_bad_scenes_raise_value_error_naming_the_item(scene, message):
     with pytest.raises(ValueError, match=message):
         vam.Mechanism().indices(5, 2.9, 10, scene=scene)
-    with pytest.raises(ValueError, match=message):
-        vam.plan((4.6, 2.6, 12), (5.5, 2.7, 22), scene=scene, iterations=10)
+    if hasattr(vam, "plan"):
+        with pytest.raises(ValueError, match=message):
+            vam.plan((4.6, 2.6, 12), (5.5, 2.7, 22), scene=scene, iterations=10)
 
 
 def test_bad_joint_limits_raise_value_error_naming_the_joint():
@@ -74,6 +75,7 @@ def test_bad_joint_limits_raise_value_error_naming_the_joint():
         vam.Mechanism({"joint_limits": {"elbow": [10, -10]}})
 
 
+@needs_planner
 def test_plans_keep_out_of_obstacles_and_limits():
     start, goal = (4.6, 2.6, 12), (5.5, 2.7, 22)
     plan = vam.plan(start, goal, scene=FAR_AWAY, iterations=300)

@@ -133,7 +133,8 @@ def test_the_mechanism_describes_itself():
     lo_x, lo_y, hi_x, hi_y = vam.Mechanism().reachable_box()
     assert lo_x < 5 < hi_x and lo_y < 2.9 < hi_y
     assert "proximal_lengths" in repr(mech)
-    for obj in (vam, vam.Mechanism, vam.Mechanism.indices, vam.Mechanism.workspace_tables, vam.plan, vam.trajectory):
+    planning = [vam.plan, vam.trajectory, vam.demonstration_query] if hasattr(vam, "plan") else []
+    for obj in [vam, vam.Mechanism, vam.Mechanism.indices, vam.Mechanism.workspace_tables, *planning]:
         assert obj.__doc__ and len(obj.__doc__) > 80, obj
 
 

@@ -7,7 +7,9 @@ import numpy as np
 import pytest
 
 import vam
-from conftest import run_cli
+from conftest import needs_planner, run_cli
+
+pytestmark = needs_planner
 
 RHO = 5 / math.sqrt(3)
 
