@@ -232,8 +232,6 @@ int run_workspace(const WorkspaceArgs& args) {
             << removed->removed << " of the " << before << " grid positions valid in some mode ("
             << fixed(before > 0 ? 100.0 * removed->removed / before : 0.0, 2)
             << " %); the tables above ignore the scene.\n";
-        doc["scene"] = {{"file", args.common.scene_path}, {"phi_deg", args.phi_deg},
-                        {"valid_positions", removed->valid}, {"removed_positions", removed->removed}};
     }
     std::cout << out.str() << std::flush;
     if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
@@ -250,7 +248,11 @@ int run_workspace(const WorkspaceArgs& args) {
         run.phi_deg = args.phi_deg;
         run.drive = ctx.mechanism.geometry().drive;
         for (int c = 0; c < kWorkspaceCriterionCount; ++c) run.length[c] = ctx.length[c];
-        const json doc = workspace_document(run, slice.get(), rdw.get());
+        json doc = workspace_document(run, slice.get(), rdw.get());
+        if (removed) {
+            doc["scene"] = {{"file", args.common.scene_path}, {"phi_deg", args.phi_deg},
+                            {"valid_positions", removed->valid}, {"removed_positions", removed->removed}};
+        }
         write_file_atomically(args.json_path, doc.dump(2) + "\n");
     }
     return 0;

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import vam
-from conftest import needs_planner, random_poses
+from conftest import cli_message, needs_planner, random_poses, run_cli
 from test_plan import assert_path_valid
 
 FAR_AWAY = {"obstacles": [{"circle": {"center": [100, 100], "radius": 1}}], "self_interference": False}
@@ -103,3 +103,41 @@ def test_plans_keep_out_of_obstacles_and_limits():
     assert around["status"] == "solved"
     assert around["length"] > vam.plan(start, goal, iterations=1500)["length"]
     assert_path_valid(around, mech, scene=wall)
+
+
+def test_feasibility_columns_agree_with_the_cli(cli, tmp_path):
+    geometry = {"joint_limits": {"elbow": [-150, 150], "platform": [-170, 170]}}
+    scene = {"obstacles": [{"circle": {"center": [5, 2.9], "radius": 0.3}},
+                           {"polygon": [[2, 5], [3, 5], [3, 6]], "layers": [1]}],
+             "link_radius": 0.08, "clearance": 0.02}
+    (tmp_path / "g.json").write_text(json.dumps(geometry))
+    (tmp_path / "s.json").write_text(json.dumps(scene))
+    x, y, phi = random_poses(300, seed=24)
+    rows = "".join(f"{a!r},{b!r},{c!r},0\n" for a, b, c in zip(x.tolist(), y.tolist(), phi.tolist()))
+    p = run_cli(cli, ["indices", "--geometry", "g.json", "--scene", "s.json"], stdin="x,y,phi_deg,mode\n" + rows,
+                cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    lines = p.stdout.strip().splitlines()
+    assert lines[0] == "x,y,phi_deg,mode,reachable,inv_kappa,psi_deg,valid,within_limits,collision_free"
+    table = np.array([[float(v) for v in line.split(",")] for line in lines[1:]]).reshape(len(x), 8, 10)
+    ours = vam.Mechanism(tmp_path / "g.json").indices(x, y, phi, scene=tmp_path / "s.json")
+    np.testing.assert_array_equal(ours["reachable"], table[:, 0, 4] == 1)
+    np.testing.assert_array_equal(ours["inv_kappa"], table[:, :, 5])
+    np.testing.assert_array_equal(ours["psi_deg"], table[:, :, 6])
+    np.testing.assert_array_equal(ours["valid"], table[:, :, 7] == 1)
+    np.testing.assert_array_equal(ours["within_limits"], table[:, 0, 8] == 1)
+    np.testing.assert_array_equal(ours["collision_free"], table[:, 0, 9] == 1)
+    reachable = ours["reachable"]
+    for key in ("within_limits", "collision_free"):
+        assert (ours[key] & reachable).any() and (~ours[key] & reachable).any(), key
+
+
+def test_bad_scene_files_raise_the_cli_message(cli, tmp_path):
+    bad = {"obstacles": [{"circle": {"center": [1, 1], "radius": 1}}, {"polygon": [[0, 0], [1, 1], [1, 0], [0, 1]]}]}
+    (tmp_path / "bad.json").write_text(json.dumps(bad))
+    p = run_cli(cli, ["indices", "--scene", "bad.json"], stdin="x,y,phi_deg,mode\n", cwd=tmp_path)
+    expected = cli_message(p)
+    with pytest.raises(ValueError) as error:
+        vam.Mechanism().indices(5, 2.9, 10, scene=str(tmp_path / "bad.json"))
+    assert str(error.value) == expected.replace("bad.json", str(tmp_path / "bad.json"), 1)
+    assert "obstacle 2" in expected
