@@ -69,20 +69,29 @@ planner::TrajectoryOptions timing_from(const py::dict& options) {
     planner::TrajectoryOptions t;
     static const std::pair<const char*, const char*> names[] = {
         {"max_joint_velocity", "max_velocity_deg_s"}, {"max_joint_acceleration", "max_acceleration_deg_s2"},
-        {"switch_duration", "switch_duration_s"}, {"dt", "dt"}};
+        {"switch_duration", "switch_duration_s"}, {"dt", "dt"}, {"max_joint_jerk", "max_jerk_deg_s3"},
+        {"blend", "blend"}};
     for (const auto item : options) {
         const std::string key = py::str(item.first).cast<std::string>();
         if (key == "max_joint_velocity") t.max_velocity_deg_s = finite_number(item.second, key);
         else if (key == "max_joint_acceleration") t.max_acceleration_deg_s2 = finite_number(item.second, key);
         else if (key == "switch_duration") t.switch_duration_s = finite_number(item.second, key);
         else if (key == "dt") t.dt = finite_number(item.second, key);
+        else if (key == "rate") {
+            const double rate = finite_number(item.second, key);
+            if (!(rate > 0.0)) throw_invalid(key, "must be a positive number of samples per second, got " + number_text(rate));
+            t.dt = 1.0 / rate;
+        } else if (key == "max_joint_jerk") t.max_jerk_deg_s3 = finite_number(item.second, key);
+        else if (key == "blend") {
+            if (!item.second.is_none()) t.blend = finite_number(item.second, key);
+        }
         else if (key == "payload") {
             if (item.second.is_none()) continue;
             const auto w = triple_from(item.second, "payload", "(fx, fy, mz), three numbers");
             t.payload = Eigen::Vector3d(w[0], w[1], w[2]);
         } else {
             throw_invalid(key, "unknown trajectory option (expected max_joint_velocity, max_joint_acceleration, "
-                               "switch_duration, dt, payload)");
+                               "max_joint_jerk, switch_duration, rate, dt, blend, payload)");
         }
     }
     try {
@@ -150,12 +159,12 @@ py::array_t<double> joints(const planner::Trajectory& tr, std::array<double, 3> 
 
 /// trajectory_summary's fields (plan.json's "trajectory") plus the samples as arrays,
 /// in the units and columns of `vam plan --trajectory`'s CSV.
-py::dict trajectory_dict(const Mechanism& mechanism, const planner::ModePath& path,
+py::dict trajectory_dict(const planner::PlanningSettings& settings, const planner::ModePath& path,
                          const planner::TrajectoryOptions& timing) {
     planner::Trajectory tr;
     {
         py::gil_scoped_release release;
-        tr = planner::time_parameterize(mechanism, path, timing);
+        tr = planner::time_parameterize(settings, path, timing);
     }
     py::dict d = to_python(cli::trajectory_summary(tr, timing));
     d["t"] = column(tr, [](const planner::TrajectorySample& s) { return s.t; });
@@ -232,15 +241,22 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
     }
     py::dict d = to_python(cli::plan_document(result));
     if (timing && result.status == planner::PlanStatus::Solved) {
-        d["trajectory"] = trajectory_dict(r.settings.mechanism, result.path, *timing);
+        d["trajectory"] = trajectory_dict(r.settings, result.path, *timing);
     }
     return d;
 }
 
 py::dict trajectory(const py::object& plan_result, const py::object& geometry, const py::kwargs& options) {
-    const Mechanism mechanism = mechanism_from(geometry);
-    const planner::TrajectoryOptions timing = timing_from(options);
-    return trajectory_dict(mechanism, path_from(plan_result), timing);
+    planner::PlanningSettings settings;
+    settings.mechanism = mechanism_from(geometry);
+    py::dict timing_options;
+    for (const auto item : options) {
+        // The scene the plan was made in: the smoothed curve must keep clear of it too.
+        if (py::str(item.first).cast<std::string>() == "scene") settings.scene = scene_from(item.second);
+        else timing_options[item.first] = item.second;
+    }
+    const planner::TrajectoryOptions timing = timing_from(timing_options);
+    return trajectory_dict(settings, path_from(plan_result), timing);
 }
 
 }  // namespace
@@ -282,16 +298,21 @@ valid in no actuating mode (with the CLI's message), RuntimeError otherwise.
 The GIL is released while planning; plans run one at a time.)doc");
 
     m.def("trajectory", &trajectory, py::arg("plan"), py::kw_only(), py::arg("geometry") = py::none(),
-          R"doc(Time a planned path in the actuated joints; switches at rest (SPEC section 8).
+          R"doc(Time a planned path in the actuated joints (SPEC section 8): each same-mode run
+smoothed by corner blends that stay valid in its mode, timed time-optimally, at rest
+only at the start, the goal and through each switch (and at any fallback stop).
 
 plan: a dict returned by vam.plan (status "solved") or its list of waypoints.
 geometry: the mechanism the plan was made for (None: the paper's).
+scene: the scene the plan was made in (path or dict), so the curve keeps clear of it.
 Keyword options, as `vam plan --trajectory`'s flags: max_joint_velocity (deg/s,
-default 45), max_joint_acceleration (deg/s^2, 90), switch_duration (s, 0.5),
-dt (sample period, s, 0.01), payload ((fx, fy, mz) on the platform at P, or None).
+default 45), max_joint_acceleration (deg/s^2, 90), max_joint_jerk (deg/s^3, 0 = no
+limit), switch_duration (s, 0.5), rate (samples per second, 100) or dt (its inverse),
+blend (None: as large as validity allows; 0: stop at every corner; D: within D of
+each corner), payload ((fx, fy, mz) on the platform at P, or None).
 
 Returns a dict with the fields of plan.json's "trajectory" (duration_s, samples,
-limits, switch_events) and the samples as numpy arrays: t, x, y, phi_deg, mode,
+limits, switch_events, stops, min_inv_kappa, max_psi_deg) and the samples as numpy arrays: t, x, y, phi_deg, mode,
 and (n, 3) arrays q (the active mode's actuated joints), alpha, delta, theta in
 degrees, unwrapped; torque (J^T w) with a payload.)doc");
 
