@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <limits>
 #include <memory>
 
 #include <ompl/base/ProblemDefinition.h>
@@ -44,6 +45,17 @@ void seed_ompl(std::uint32_t seed) {
     ompl::msg::setLogLevel(level);
 }
 
+// Raw solutions up to this factor above the best simplified cost are still simplified:
+// shortcuts take a few per cent off a roadmap path, so one a little above can still end
+// below (on the demonstration query 1.0 gave 5.822, 1.02 and 1.05 give 5.809); far
+// above, they only cost time (every one simplified: 16 s after a 1 s budget on scene
+// query s14; with 1.05, 3.3 s; with 1.02, 1.1 s).
+constexpr double kSimplifyWindow = 1.02;
+
+/// Whether plan() simplifies the request's path: shortcutting towards the thresholds
+/// would undo what the clearance objective bought.
+bool simplifies(const PlanRequest& request) { return request.simplify && request.objective == "length"; }
+
 detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_modes, ModeSet goal_modes) {
     const PlanningSettings& settings = request.settings;
     const ob::SpaceInformationPtr si = make_space_information(settings);
@@ -65,15 +77,24 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
 
     detail::PlannerRun run;
     ompl::time::point t0 = ompl::time::now();
-    const bool keep_improvements = request.planner == "vamrm";  // its callback lists start to goal
-    pdef->setIntermediateSolutionCallback([&run, &t0, keep_improvements](const ob::Planner*,
-                                                                         const std::vector<const ob::State*>& states,
-                                                                         const ob::Cost) {
+    // vamrm (whose callback lists start to goal): each improving solution is simplified as
+    // it arrives, within the planning budget, unless its raw cost is kSimplifyWindow or
+    // more times the best simplified cost so far. That rule depends only on the run's history, so a longer
+    // run (same seed) makes the same choices over a shorter run's solutions and then
+    // more: its best simplified cost is never higher (checked_path).
+    const bool simplify_improvements = request.planner == "vamrm" && simplifies(request);
+    const double rho = settings.mechanism.characteristic_length();
+    double best_simplified = std::numeric_limits<double>::infinity();
+    pdef->setIntermediateSolutionCallback([&](const ob::Planner*, const std::vector<const ob::State*>& states,
+                                              const ob::Cost) {
         if (run.time_to_first_s < 0.0) run.time_to_first_s = ompl::time::seconds(ompl::time::now() - t0);
-        if (!keep_improvements) return;
+        if (!simplify_improvements) return;
         ModePath path;
         for (const ob::State* s : states) path.waypoints.push_back({ModeStateSpace::pose(s), ModeStateSpace::mode(s)});
-        run.improvements.push_back(std::move(path));
+        if (!(path.cost(rho, settings.switch_cost) < kSimplifyWindow * best_simplified)) return;
+        ModePath simplified = detail::simplify_for_plan(path, settings, request.seed);
+        best_simplified = std::min(best_simplified, simplified.cost(rho, settings.switch_cost));
+        run.improvements.push_back(std::move(simplified));
     });
 
     ob::PlannerPtr planner = detail::make_ompl_planner(request.planner, si);
@@ -112,10 +133,10 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
 
 /// The path to return: the cheapest simplified candidate that passes the exact re-check,
 /// else the planner's own when that passes; never one that fails. The candidates are
-/// the planner's final path and, for vamrm, every improving solution before it: the
-/// simplifier is greedy, so a cheaper raw path can simplify to a costlier one, and
-/// taking the best over all of them makes a longer budget (same seed) never end worse,
-/// since it passes through every solution a shorter one found.
+/// the planner's final path simplified and, for vamrm, the improving solutions it
+/// simplified while planning: the simplifier is greedy, so a cheaper raw path can
+/// simplify to a costlier one, and taking the best of them makes a longer budget (same
+/// seed) never end worse, since it passes through every solution a shorter one found.
 ModePath checked_path(const PlanRequest& request, const detail::PlannerRun& run, const ModeEvaluator& exact,
                       bool simplify, PathCheck& check, bool& simplified) {
     const ModePath& raw = run.path;
@@ -123,14 +144,12 @@ ModePath checked_path(const PlanRequest& request, const detail::PlannerRun& run,
     if (simplify) {
         const double rho = request.settings.mechanism.characteristic_length();
         const double switch_cost = request.settings.switch_cost;
-        std::vector<const ModePath*> candidates{&raw};
-        for (const ModePath& p : run.improvements) candidates.push_back(&p);
         std::vector<std::pair<double, ModePath>> better;
-        for (const ModePath* c : candidates) {
-            ModePath s = detail::simplify_for_plan(*c, request.settings, request.seed);
-            const double cost = s.cost(rho, switch_cost);
-            better.emplace_back(cost, std::move(s));
+        if (run.improvements.empty()) {
+            ModePath s = detail::simplify_for_plan(raw, request.settings, request.seed);
+            better.emplace_back(s.cost(rho, switch_cost), std::move(s));
         }
+        for (const ModePath& p : run.improvements) better.emplace_back(p.cost(rho, switch_cost), p);
         std::stable_sort(better.begin(), better.end(),
                          [](const auto& a, const auto& b) { return a.first < b.first; });
         for (const auto& [cost, path] : better) {
@@ -211,8 +230,7 @@ PlanResult plan(const PlanRequest& request) {
     const detail::PlannerRun run = request.planner == "lattice"
                                        ? detail::run_lattice(request, start_modes, goal_modes)
                                        : run_ompl_planner(request, start_modes, goal_modes);
-    // Shortcutting towards the thresholds would undo what the clearance objective bought.
-    return finish(request, run, start_modes, goal_modes, request.simplify && request.objective == "length");
+    return finish(request, run, start_modes, goal_modes, simplifies(request));
 }
 
 PlanResult plan_along(const PlanRequest& request, const std::vector<Pose>& poses) {

@@ -28,7 +28,7 @@ struct PlannerRun {
     double planning_time_s = 0.0;
     std::string reason;  ///< why not solved
     double memory_mb = 0.0;        ///< the planner's peak memory estimate (vamrm, lattice)
-    /// vamrm: every improving solution in the order found (the last is `path`).
+    /// vamrm: the improving solutions it simplified while planning (planner.cpp).
     std::vector<ModePath> improvements;
     std::size_t pruned_poses = 0;  ///< vamrm: poses forgotten to stay within the budget
 };
