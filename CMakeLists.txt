@@ -41,6 +41,7 @@ vam_feature_resolve(VAM_BUILD_BENCHMARKS "${benchmark_FOUND}" "Google Benchmark 
   VAM_MICROBENCH_ENABLED)
 
 add_subdirectory(kinematics)
+add_subdirectory(io)
 add_subdirectory(design)
 if(VAM_BUILD_PLANNER)
   add_subdirectory(planner)

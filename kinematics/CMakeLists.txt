@@ -12,7 +12,7 @@ set_target_properties(vam_kinematics PROPERTIES EXPORT_NAME kinematics OUTPUT_NA
 target_include_directories(vam_kinematics PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(vam_kinematics PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json Boost::headers)
+target_link_libraries(vam_kinematics PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE Boost::headers)
 find_package(Threads REQUIRED)
 target_link_libraries(vam_kinematics PRIVATE Threads::Threads)
 vam_target_options(vam_kinematics)

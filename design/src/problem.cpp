@@ -1,13 +1,12 @@
 #include "vam/design/problem.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/input_file.hpp"
+#include "vam/kinematics/json_document.hpp"
 
 namespace vam::design {
 
@@ -109,13 +108,7 @@ Variable read_variable(const json& j, const std::string& name, const std::string
 }  // namespace
 
 DesignProblem DesignProblem::from_json(const std::string& text, const std::string& source) {
-    json j;
-    try {
-        j = json::parse(text);
-    } catch (const json::exception& e) {
-        throw_invalid(source, std::string("malformed JSON: ") + e.what());
-    }
-    if (!j.is_object()) throw_invalid(source, "must be a JSON object");
+    const json j = parse_json_object(text, source);
     DesignProblem p;
     json geometry = json::object();
     bool limits_given = false;
@@ -182,13 +175,7 @@ DesignProblem DesignProblem::from_json(const std::string& text, const std::strin
 }
 
 DesignProblem DesignProblem::load(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw Error(Error::Kind::Io, path, "is a directory, not a file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(Error::Kind::Io, path, "cannot be read");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return from_json(ss.str(), path);
+    return from_json(read_input_file(path, kMaxJsonBytes), path);
 }
 
 }  // namespace vam::design

@@ -1,13 +1,6 @@
 #include "cli.hpp"
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <iostream>
-
-#include <unistd.h>
 
 #include "vam/kinematics/error.hpp"
 
@@ -79,67 +72,6 @@ std::string format_double(double value) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.17g", value);
     return buffer;
-}
-
-void write_file_atomically(const std::string& path, const std::string& content) {
-    if (path.empty()) throw Error(Error::Kind::InvalidInput, "output path", "is empty");
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (std::filesystem::is_directory(status)) throw Error(Error::Kind::Io, path, "cannot be written: is a directory");
-    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
-        // A device or pipe (/dev/stdout, a FIFO) is written in place: renaming over it
-        // would replace the device node itself, and a stream has no partial file to leave.
-        std::ofstream out(path, std::ios::binary);
-        out << content;
-        out.flush();
-        if (!out) throw Error(Error::Kind::Io, path, "write failed");
-        return;
-    }
-    const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) {
-            throw Error(Error::Kind::Io, path, std::string("cannot be written: ") + std::strerror(errno));
-        }
-        out << content;
-        out.flush();
-        if (!out) {
-            out.close();
-            std::remove(tmp.c_str());
-            throw Error(Error::Kind::Io, path, "write failed");
-        }
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const std::string why = std::strerror(errno);
-        std::remove(tmp.c_str());
-        throw Error(Error::Kind::Io, path, "cannot be written: " + why);
-    }
-}
-
-std::string read_file(const std::string& path) {
-    std::ifstream file;
-    std::istream* in = &std::cin;
-    const std::string name = path == "-" ? std::string("stdin") : path;
-    if (path != "-") {
-        std::error_code ec;
-        if (std::filesystem::is_directory(path, ec)) throw Error(Error::Kind::Io, path, "cannot be read: is a directory");
-        file.open(path, std::ios::binary);
-        if (!file) throw Error(Error::Kind::Io, path, std::string("cannot be read: ") + std::strerror(errno));
-        in = &file;
-    }
-    // Read in blocks up to a memory guard, so /dev/zero or a runaway pipe is an error
-    // and not an out-of-memory kill.
-    std::string text;
-    char block[1 << 16];
-    while (in->read(block, sizeof block) || in->gcount() > 0) {
-        if (text.size() + static_cast<std::size_t>(in->gcount()) > kMaxInputBytes) {
-            throw Error(Error::Kind::InvalidInput, name,
-                        "is larger than " + std::to_string(kMaxInputBytes >> 20) + " MiB, the input size limit");
-        }
-        text.append(block, static_cast<std::size_t>(in->gcount()));
-    }
-    if (in->bad()) throw Error(Error::Kind::Io, name, "read failed");
-    return text;
 }
 
 }  // namespace vam::cli

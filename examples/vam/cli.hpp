@@ -10,6 +10,7 @@
 
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/indices.hpp"
+#include "vam/kinematics/input_file.hpp"
 #include "vam/kinematics/scene.hpp"
 
 namespace vam::cli {
@@ -43,17 +44,8 @@ IndexOptions load_index_options(const CommonOptions& options);
 /// "%.17g": enough digits to round-trip a double.
 std::string format_double(double value);
 
-/// Writes to `path` through a temporary file in the same folder and a rename, so a
-/// failure never leaves a partial file; an existing device or pipe is written in place.
-/// Throws vam::Error(Io) naming the path.
-void write_file_atomically(const std::string& path, const std::string& content);
-
-/// Inputs larger than this are rejected (InvalidInput): about 100 million CSV rows.
-constexpr std::size_t kMaxInputBytes = std::size_t{1} << 30;
-
-/// Reads a whole file (or stdin for "-"); throws vam::Error(Io) when it cannot be read
-/// (a directory included), InvalidInput when it exceeds kMaxInputBytes.
-std::string read_file(const std::string& path);
+/// Reads a whole input file (or stdin for "-"), bounded: vam::read_input_file.
+inline std::string read_file(const std::string& path) { return read_input_file(path); }
 
 /// A subcommand's work, run after parsing; returns the exit status.
 using Job = std::function<int()>;

@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "vam/design/search.hpp"
+#include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/workspace_svg.hpp"
 
@@ -154,6 +155,9 @@ int run_design(const DesignArgs& args) {
     settings.global_grid = args.global_grid;
     settings.local_grid = args.local_grid;
     settings.validate();
+    io::OutputFiles::require_distinct({{args.out_path, "--out"}, {args.report_path, "--report"},
+                                       {svg_path(args.report_path, "-convergence.svg"), "--report's convergence plot"},
+                                       {svg_path(args.report_path, "-rdw.svg"), "--report's RDW map"}});
     require_folder(args.out_path);
     require_folder(args.report_path);
     settings.progress = [&](int evaluations, double best) {
@@ -196,10 +200,12 @@ int run_design(const DesignArgs& args) {
     report["evaluations"] = {{"count", r.evaluations.size()}, {"best_radius", best_after}, {"log", log}};
     report["seconds"] = seconds;
 
-    write_file_atomically(args.out_path, r.best.geometry.to_json() + "\n");
-    write_file_atomically(args.report_path, report.dump(2) + "\n");
-    write_file_atomically(svg_path(args.report_path, "-convergence.svg"), convergence_svg(r));
-    write_file_atomically(svg_path(args.report_path, "-rdw.svg"), rdw_svg(r.best, problem));
+    io::OutputFiles files;
+    files.add(args.out_path, r.best.geometry.to_json() + "\n", "--out");
+    files.add(args.report_path, report.dump(2) + "\n", "--report");
+    files.add(svg_path(args.report_path, "-convergence.svg"), convergence_svg(r), "--report's convergence plot");
+    files.add(svg_path(args.report_path, "-rdw.svg"), rdw_svg(r.best, problem), "--report's RDW map");
+    files.commit();
     std::cout << "vam design: " << r.evaluations.size() << " evaluations in " << brief(seconds) << " s; best l1 = "
               << format_double(r.best.point[kProximalLength]) << ", l2 = "
               << format_double(r.best.point[kLegLengthSum] - r.best.point[kProximalLength])

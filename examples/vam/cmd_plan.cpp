@@ -20,6 +20,7 @@
 #include "plan_along.hpp"
 #include "plan_output.hpp"
 #include "plan_trajectory_output.hpp"
+#include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/objective.hpp"
 #include "vam/planner/planner.hpp"
@@ -185,26 +186,14 @@ planner::TrajectoryOptions load_timing(const PlanArgs& a) {
     return timing;
 }
 
-/// Writes every output or none: a failure removes what was already written, so
-/// status 1 leaves nothing behind.
-void write_outputs(const std::vector<std::pair<std::string, std::string>>& files) {
-    std::vector<std::string> written;
-    try {
-        for (const auto& [path, content] : files) {
-            write_file_atomically(path, content);
-            written.push_back(path);
-        }
-    } catch (...) {
-        for (const auto& path : written) std::remove(path.c_str());
-        throw;
-    }
-}
-
 int run_plan(const PlanArgs& a) {
     const bool has_start = !a.start.empty(), has_goal = !a.goal.empty();
     if (has_start != has_goal) throw_invalid(has_start ? "--goal" : "--start", "--start and --goal go together");
     if (!a.along.empty() && has_start) throw_invalid("--along", "takes the place of --start and --goal");
     const bool demo = !has_start && a.along.empty();
+    const std::string svg_path = !a.svg.empty() ? a.svg : demo ? std::string("plan.svg") : std::string();
+    io::OutputFiles::require_distinct({{a.out, "--out"}, {svg_path, a.svg.empty() ? "the demonstration's plan.svg" : "--svg"},
+                                       {a.trajectory, "--trajectory"}, {a.animate, "--animate"}});
     // OMPL's progress messages would bury the command's own output; keep its warnings.
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
@@ -217,22 +206,21 @@ int run_plan(const PlanArgs& a) {
         request.goal = result.path.waypoints.back().pose;
     }
 
-    const std::string svg_path = !a.svg.empty() ? a.svg : demo ? std::string("plan.svg") : std::string();
     nlohmann::json document = plan_document(result);
-    std::vector<std::pair<std::string, std::string>> files;  // written after plan.json
-    if (!svg_path.empty()) files.emplace_back(svg_path, plan_svg(result, request));
+    io::OutputFiles files;
+    if (!svg_path.empty()) files.add(svg_path, plan_svg(result, request), a.svg.empty() ? "plan.svg" : "--svg");
     if (result.status == planner::PlanStatus::Solved && (!a.trajectory.empty() || !a.animate.empty())) {
         const Mechanism& mechanism = request.settings.mechanism;
         const planner::Trajectory trajectory = planner::time_parameterize(request.settings, result.path, timing);
         document["trajectory"] = trajectory_summary(trajectory, timing);
         if (!a.trajectory.empty()) {
-            files.emplace_back(a.trajectory, trajectory_csv(mechanism, trajectory, timing.payload.has_value()));
+            files.add(a.trajectory, trajectory_csv(mechanism, trajectory, timing.payload.has_value()), "--trajectory");
         }
         if (!a.animate.empty())
-            files.emplace_back(a.animate, animation_html(mechanism, trajectory, request.settings.scene.get()));
+            files.add(a.animate, animation_html(mechanism, trajectory, request.settings.scene.get()), "--animate");
     }
-    files.insert(files.begin(), {a.out, document.dump(2) + "\n"});
-    write_outputs(files);
+    files.add(a.out, document.dump(2) + "\n", "--out");
+    files.commit();
 
     if (result.status != planner::PlanStatus::Solved) {
         std::cout << "no path: " << result.reason << "; wrote " << a.out << "\n";

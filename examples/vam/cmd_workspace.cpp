@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "workspace_json.hpp"
+#include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/workspace.hpp"
 #include "vam/kinematics/scene_svg.hpp"
@@ -134,8 +135,8 @@ std::string figure_title(const Context& ctx, WorkspaceCriterion c, ModeChoice ch
     return figure + ": RDW, " + criterion_text(ctx, c) + ", " + who;
 }
 
-void write_svgs(const Context& ctx, const DextrousMap* map, const RdwTable* rdw, double table2_phi,
-                const std::string& dir) {
+void add_svgs(const Context& ctx, const DextrousMap* map, const RdwTable* rdw, double table2_phi,
+              const std::string& dir, io::OutputFiles& files) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec || !std::filesystem::is_directory(dir)) {
@@ -148,8 +149,8 @@ void write_svgs(const Context& ctx, const DextrousMap* map, const RdwTable* rdw,
             for (int k : {8, 0, 1, 4, 7}) {
                 const ModeChoice choice = choice_at(k);
                 const std::string name = "rdw_" + to_string(c) + "_" + (choice.is_vam() ? "vam" : "am" + choice.label());
-                write_file_atomically((base / (name + ".svg")).string(),
-                                      dextrous_map_svg(*map, c, choice, rdw->at(c, choice), figure_title(ctx, c, choice)));
+                files.add((base / (name + ".svg")).string(),
+                          dextrous_map_svg(*map, c, choice, rdw->at(c, choice), figure_title(ctx, c, choice)), "--svg");
             }
         }
     }
@@ -163,7 +164,7 @@ void write_svgs(const Context& ctx, const DextrousMap* map, const RdwTable* rdw,
                                   brief(ctx.options.thresholds.min_inv_kappa) + ", psi < " +
                                   brief(ctx.options.thresholds.max_psi_deg) + " deg";
         const SvgMap svg = workspace_map_at(evaluator, table2_phi, ModeSet::all(), std::min(ctx.options.grid, 401), title);
-        write_file_atomically((base / "workspace_phi.svg").string(), svg.str());
+        files.add((base / "workspace_phi.svg").string(), svg.str(), "--svg");
     }
 }
 
@@ -236,10 +237,10 @@ int run_workspace(const WorkspaceArgs& args) {
     std::cout << out.str() << std::flush;
     if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
 
+    io::OutputFiles files;
     if (!args.svg_dir.empty()) {
-        write_svgs(ctx, map.get(), rdw.get(), want2 ? deg_to_rad(args.phi_deg) : NAN, args.svg_dir);
-        if (removed)
-            write_file_atomically((std::filesystem::path(args.svg_dir) / "scene_phi.svg").string(), removed->svg.str());
+        add_svgs(ctx, map.get(), rdw.get(), want2 ? deg_to_rad(args.phi_deg) : NAN, args.svg_dir, files);
+        if (removed) files.add((std::filesystem::path(args.svg_dir) / "scene_phi.svg").string(), removed->svg.str(), "--svg");
     }
     if (!args.json_path.empty()) {
         WorkspaceRun run;
@@ -253,8 +254,9 @@ int run_workspace(const WorkspaceArgs& args) {
             doc["scene"] = {{"file", args.common.scene_path}, {"phi_deg", args.phi_deg},
                             {"valid_positions", removed->valid}, {"removed_positions", removed->removed}};
         }
-        write_file_atomically(args.json_path, doc.dump(2) + "\n");
+        files.add(args.json_path, doc.dump(2) + "\n", "--json");
     }
+    files.commit();
     return 0;
 }
 

@@ -46,7 +46,11 @@ int main(int argc, char** argv) {
         return kExitInvalidInput;
     }
     try {
-        return job();
+        const int status = job();
+        // Output that never reached stdout (a full disk, a closed pipe) is a failure.
+        std::cout.flush();
+        if (!std::cout) throw vam::Error(vam::Error::Kind::Io, "stdout", "write failed");
+        return status;
     } catch (const vam::Error& e) {
         std::cerr << "vam: " << (e.kind() == vam::Error::Kind::InvalidInput ? "invalid input: " : "error: ")
                   << e.what() << "\n";

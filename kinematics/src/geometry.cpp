@@ -5,8 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "text_file.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/input_file.hpp"
+#include "vam/kinematics/json_document.hpp"
 
 namespace vam {
 namespace {
@@ -148,13 +149,7 @@ auto with_field(const std::string& field, F&& parse) {
 }  // namespace
 
 Geometry Geometry::from_json(const std::string& text, const std::string& source) {
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::exception& e) {
-        throw_invalid(source, std::string("malformed JSON: ") + e.what());
-    }
-    if (!j.is_object()) throw_invalid(source, "must be a JSON object");
+    const nlohmann::json j = parse_json_object(text, source);
     Geometry g;
     for (auto it = j.begin(); it != j.end(); ++it) {
         const std::string& key = it.key();
@@ -177,7 +172,7 @@ Geometry Geometry::from_json(const std::string& text, const std::string& source)
     return g;
 }
 
-Geometry Geometry::load(const std::string& path) { return from_json(detail::read_text_file(path), path); }
+Geometry Geometry::load(const std::string& path) { return from_json(read_input_file(path, kMaxJsonBytes), path); }
 
 std::string Geometry::to_json() const {
     nlohmann::json j;

@@ -7,8 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "boost_geometry.hpp"
-#include "text_file.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/input_file.hpp"
+#include "vam/kinematics/json_document.hpp"
 
 namespace vam {
 namespace {
@@ -129,13 +130,7 @@ void Scene::validate(const std::string& source) const {
 }
 
 Scene Scene::from_json(const std::string& text, const std::string& source) {
-    json j;
-    try {
-        j = json::parse(text);
-    } catch (const json::exception& e) {
-        throw_invalid(source, std::string("malformed JSON: ") + e.what());
-    }
-    if (!j.is_object()) throw_invalid(source, "must be a JSON object");
+    const json j = parse_json_object(text, source);
     Scene s;
     for (auto it = j.begin(); it != j.end(); ++it) {
         const std::string& key = it.key();
@@ -181,7 +176,7 @@ Scene Scene::from_json(const std::string& text, const std::string& source) {
     return s;
 }
 
-Scene Scene::load(const std::string& path) { return from_json(detail::read_text_file(path), path); }
+Scene Scene::load(const std::string& path) { return from_json(read_input_file(path, kMaxJsonBytes), path); }
 
 std::string Scene::to_json() const {
     json j;

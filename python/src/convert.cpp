@@ -4,6 +4,7 @@
 
 #include "../../examples/vam/cli.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/input_file.hpp"
 
 namespace vam::python {
 
@@ -16,7 +17,7 @@ std::string read_input_file(const py::handle& path, const std::string& what, std
     path_out = py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
     if (path_out.empty()) throw_invalid(what, "is an empty path");
     try {
-        return cli::read_file(path_out);
+        return ::vam::read_input_file(path_out);
     } catch (const Error& e) {
         if (e.kind() == Error::Kind::Io) throw Error(Error::Kind::InvalidInput, e.field(), e.reason());
         throw;

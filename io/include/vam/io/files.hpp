@@ -1,0 +1,56 @@
+#pragma once
+// Writing output files with the guarantee every front end (the vam program, the Python
+// module, the benchmarks) gives its users: a command's outputs are written all together
+// or not at all (docs/conventions.md section 6). Inputs are read by
+// vam/kinematics/input_file.hpp.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace vam::io {
+
+/// The outputs of one command, written as one transaction.
+///
+/// commit() writes each regular-file target to a temporary file beside it and, only
+/// once every one is complete, renames them into place. On a failure it removes its own
+/// temporaries and nothing else: a file that existed before keeps its bytes, and a
+/// device, FIFO or symlink'd special file is never removed. A target that exists and
+/// is not a regular file (/dev/stdout, a FIFO, a character device) cannot be replaced
+/// by a rename, so it is written in place, after every temporary is complete and before
+/// the renames. Symlinks to regular files are followed: the file they name is replaced.
+class OutputFiles {
+public:
+    /// Queues `content` for `path`. `what` names the option that asked for it (e.g.
+    /// "--svg") in messages. Throws InvalidInput when the path is empty, or when it names
+    /// the same file as an output already queued (two outputs on one path).
+    void add(const std::string& path, std::string content, const std::string& what);
+
+    /// Whether an output for `path` (the same file) is already queued.
+    bool contains(const std::string& path) const;
+
+    /// Throws InvalidInput when two of the (path, option) pairs name the same file (empty
+    /// paths are skipped): lets a command refuse its flags before doing any work.
+    static void require_distinct(const std::vector<std::pair<std::string, std::string>>& paths);
+
+    /// Writes every queued output or none; throws vam::Error(Io) naming the path that
+    /// failed. Outputs are committed once; the queue is empty afterwards.
+    void commit();
+
+    std::size_t size() const noexcept { return outputs_.size(); }
+
+private:
+    struct Output {
+        std::string path;
+        std::string key;     // the absolute, normalised path, to find duplicates
+        std::string target;  // where it is written (a symlink's regular file, else path)
+        std::string content;
+        std::string what;
+    };
+    std::vector<Output> outputs_;
+};
+
+/// Writes one output as a transaction of one (see OutputFiles).
+void write_file_atomically(const std::string& path, const std::string& content);
+
+}  // namespace vam::io

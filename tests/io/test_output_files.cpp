@@ -1,0 +1,146 @@
+// The transactional output writer: every output or none, and a failed commit leaves
+// every file that existed before byte-identical and every special file in place.
+
+#include <catch2/catch.hpp>
+
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "vam/io/files.hpp"
+#include "vam/kinematics/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::path(VAM_BINARY_DIR) / "test_io" / (name + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::string slurp(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void spit(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+int entries(const fs::path& dir) {
+    int n = 0;
+    for (auto it = fs::directory_iterator(dir); it != fs::directory_iterator(); ++it) ++n;
+    return n;
+}
+
+// An output that cannot be written: its folder does not exist.
+std::string unwritable(const fs::path& dir) { return (dir / "no-such-folder" / "x.svg").string(); }
+
+vam::Error::Kind commit_error(vam::io::OutputFiles& files) {
+    try {
+        files.commit();
+    } catch (const vam::Error& e) {
+        return e.kind();
+    }
+    FAIL("the commit succeeded");
+    return vam::Error::Kind::Internal;
+}
+
+}  // namespace
+
+TEST_CASE("OutputFiles writes every output, and leaves no temporary", "[io][outputs]") {
+    const fs::path dir = scratch("all");
+    spit(dir / "old.json", "ORIGINAL\n");
+    vam::io::OutputFiles files;
+    files.add((dir / "old.json").string(), "new\n", "--out");
+    files.add((dir / "fresh.svg").string(), "<svg/>\n", "--svg");
+    files.commit();
+    CHECK(slurp(dir / "old.json") == "new\n");
+    CHECK(slurp(dir / "fresh.svg") == "<svg/>\n");
+    CHECK(entries(dir) == 2);
+    CHECK(files.size() == 0);
+}
+
+TEST_CASE("A failed commit keeps existing files byte-identical and removes only its temporaries", "[io][outputs]") {
+    const fs::path dir = scratch("rollback");
+    const std::string original = "ORIGINAL bytes \x01\x02\n";
+    spit(dir / "p.json", original);
+    for (int order = 0; order < 2; ++order) {
+        INFO("failing output " << (order == 0 ? "last" : "first"));
+        vam::io::OutputFiles files;
+        if (order == 1) files.add(unwritable(dir), "<svg/>", "--svg");
+        files.add((dir / "p.json").string(), "replacement", "--out");
+        files.add((dir / "new.csv").string(), "a,b\n", "--trajectory");
+        if (order == 0) files.add(unwritable(dir), "<svg/>", "--svg");
+        CHECK(commit_error(files) == vam::Error::Kind::Io);
+        CHECK(slurp(dir / "p.json") == original);
+        CHECK_FALSE(fs::exists(dir / "new.csv"));
+        CHECK(entries(dir) == 1);
+    }
+}
+
+TEST_CASE("Special files are written in place and never removed", "[io][outputs]") {
+    const fs::path dir = scratch("special");
+    const fs::path fifo = dir / "pipe";
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    // A character device like /dev/null, made here so that nothing outside is at stake;
+    // creating one needs root (CI runs as root).
+    const fs::path device = dir / "null";
+    const bool have_device = ::mknod(device.c_str(), S_IFCHR | 0600, makedev(1, 3)) == 0;
+    if (!have_device) WARN("cannot create a character device here (" << std::strerror(errno) << "): that part is skipped");
+
+    vam::io::OutputFiles failing;
+    failing.add(fifo.string(), "never read", "--svg");
+    if (have_device) failing.add(device.string(), "to the device", "--trajectory");
+    failing.add(unwritable(dir), "x", "--animate");
+    CHECK(commit_error(failing) == vam::Error::Kind::Io);
+    CHECK(fs::is_fifo(fifo));
+    if (have_device) CHECK(fs::is_character_file(device));
+
+    if (have_device) {
+        vam::io::OutputFiles ok;
+        ok.add(device.string(), "discarded by the device", "--out");
+        ok.add((dir / "beside.json").string(), "{}", "--svg");
+        ok.commit();
+        CHECK(fs::is_character_file(device));
+        CHECK(slurp(dir / "beside.json") == "{}");
+    }
+}
+
+TEST_CASE("A symlink to a regular file survives: the file it names is replaced", "[io][outputs]") {
+    const fs::path dir = scratch("symlink");
+    spit(dir / "real.json", "old");
+    fs::create_symlink("real.json", dir / "link.json");
+    vam::io::write_file_atomically((dir / "link.json").string(), "new");
+    CHECK(fs::is_symlink(dir / "link.json"));
+    CHECK(slurp(dir / "real.json") == "new");
+}
+
+TEST_CASE("Two outputs on one file are invalid input naming both options", "[io][outputs][bad-input]") {
+    const fs::path dir = scratch("same");
+    const std::string a = (dir / "x.json").string(), b = (dir / "." / "x.json").string();
+    vam::io::OutputFiles files;
+    files.add(a, "1", "--out");
+    CHECK(files.contains(b));
+    try {
+        files.add(b, "2", "--svg");
+        FAIL("two outputs on one path were accepted");
+    } catch (const vam::Error& e) {
+        CHECK(e.kind() == vam::Error::Kind::InvalidInput);
+        CHECK(e.field() == "--svg");
+        CHECK(std::string(e.what()).find("--out") != std::string::npos);
+    }
+    CHECK_THROWS_AS(vam::io::OutputFiles::require_distinct({{a, "--out"}, {"", "--svg"}, {b, "--json"}}), vam::Error);
+    CHECK_NOTHROW(vam::io::OutputFiles::require_distinct({{a, "--out"}, {"", "--svg"}, {"", "--json"}}));
+    CHECK_THROWS_AS(files.add("", "x", "--svg"), vam::Error);
+}
