@@ -1,5 +1,5 @@
 # vam::design: the geometry whose VAM has the largest regular dextrous workspace
-# (SPEC section 10), searched with NLopt on the batch evaluator.
+# (docs/conventions.md section 10), searched with NLopt on the batch evaluator.
 find_package(NLopt REQUIRED)  # Debian: libnlopt-cxx-dev
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)

@@ -35,7 +35,7 @@ double circumradius(const std::array<Vec2, 3>& p) {
 }
 
 DesignProblem::DesignProblem() {
-    // SPEC section 10: without an elbow limit the optimum folds the legs flat.
+    // docs/conventions.md section 10: without an elbow limit the optimum folds the legs flat.
     base.joint_limits.elbow = {AngleInterval{-160.0, 160.0}, AngleInterval{-160.0, 160.0}, AngleInterval{-160.0, 160.0}};
 }
 
@@ -55,7 +55,8 @@ void DesignProblem::validate() const {
     thresholds.validate();
     sweep.validate();
     if (!(final_step > 0.0) || !std::isfinite(final_step) || final_step > 0.01) {
-        throw_invalid("final_step", "must lie in (0, 0.01] (SPEC section 10), got " + std::to_string(final_step));
+        throw_invalid("final_step",
+                      "must lie in (0, 0.01] (docs/conventions.md section 10), got " + std::to_string(final_step));
     }
 }
 

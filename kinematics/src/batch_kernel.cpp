@@ -126,7 +126,7 @@ M leg_terms(const BatchConstants& k, int i, V x, V y, V cphi, V sphi, Leg& l) {
     return reach;
 }
 
-// The one place where joint limits enter (SPEC section 7): a pose outside any limit is
+// The one place where joint limits enter (docs/conventions.md section 7): a pose outside any limit is
 // infeasible in every mode.
 M within_limits(const BatchConstants& k, const Leg* legs, M feasible) {
     const D d;

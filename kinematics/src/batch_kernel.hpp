@@ -10,7 +10,7 @@
 
 namespace vam::detail {
 
-// A joint angle is inside [lo, hi] (SPEC section 7, width <= 360 deg) when its angular
+// A joint angle is inside [lo, hi] (docs/conventions.md section 7, width <= 360 deg) when its angular
 // distance from the middle of the interval is at most half its width: with v the
 // direction whose angle it is, v . (cos mid, sin mid) >= cos(half) |v|.
 struct AngleInterval2 {

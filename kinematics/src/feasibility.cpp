@@ -135,7 +135,7 @@ Feasibility::Model::Model(const Mechanism& m, std::shared_ptr<const Scene> s) : 
         rtree = std::make_unique<bgi::rtree<Entry, bgi::quadratic<16>>>(entries);  // packed construction
     }
     if (!scene->self_interference) return;
-    // Pairs that share no joint (SPEC section 7): A_iB_i-B_iC_i share B_i and every
+    // Pairs that share no joint (docs/conventions.md section 7): A_iB_i-B_iC_i share B_i and every
     // B_iC_i shares C_i with the platform; the rest are tested when on one layer.
     std::vector<Body> bodies;
     for (int i = 0; i < 3; ++i) bodies.push_back({Body::Kind::Proximal, i});

@@ -1,4 +1,4 @@
-// The conservative motion check of SPEC section 7 ("no tunnelling"). Along the motion
+// The conservative motion check of docs/conventions.md section 7 ("no tunnelling"). Along the motion
 // pose(t) = interpolate(a, b, t), t in [0, 1], with dp = |p_b - p_a| and dphi the
 // shortest arc, every body point moves at a bounded rate (per unit of t):
 //   platform points and C_i:  |d/dt| <= dp + max_i |c_i| dphi                  (rigid body)

@@ -93,7 +93,7 @@ bool is_pair(const nlohmann::json& j) {
     return j.is_array() && j.size() == 2 && j[0].is_number() && j[1].is_number();
 }
 
-// SPEC section 7: one [lo, hi] for every leg, or three (null = that leg unlimited).
+// docs/conventions.md section 7: one [lo, hi] for every leg, or three (null = that leg unlimited).
 std::array<std::optional<AngleInterval>, 3> read_leg_limits(const nlohmann::json& j, const std::string& field) {
     std::array<std::optional<AngleInterval>, 3> out;
     if (is_pair(j)) {

@@ -33,7 +33,8 @@ std::string number(double v) {
 using LegLimits = std::array<std::optional<AngleInterval>, 3>;
 using LegAngles = std::array<double, 3>;
 
-// The four joints in SPEC order, so that every loop over them reads the same list.
+// The four joints in the order of docs/conventions.md section 7, so that every loop over
+// them reads the same list.
 template <class F>
 void for_each_joint(const JointLimits& limits, const JointAngles& angles, F&& f) {
     const std::array<std::pair<const char*, std::pair<const LegLimits*, const LegAngles*>>, 4> joints{{

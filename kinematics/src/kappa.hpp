@@ -1,6 +1,6 @@
 #pragma once
 // Division-free pieces of kappa_F^-1 and of the transmission angle, shared by the
-// per-mode functions and the all-modes evaluator (SPEC section 3), so that both decide
+// per-mode functions and the all-modes evaluator (docs/conventions.md section 3), so that both decide
 // validity by the same arithmetic.
 
 #include <algorithm>

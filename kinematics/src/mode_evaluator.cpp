@@ -1,4 +1,4 @@
-// All eight actuating modes at one pose (SPEC section 3). The modes share most of the
+// All eight actuating modes at one pose (docs/conventions.md section 3). The modes share most of the
 // work: each leg has only two A rows (Eq. 5), one |B_ii| (Eq. 6) and two force lines,
 // and each pair of legs only four combinations of them. Those are computed once per
 // pose; a mode then costs about thirty flops, with no division or square root.

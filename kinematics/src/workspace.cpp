@@ -80,7 +80,7 @@ CriterionModes CriteriaEvaluator::evaluate(const Pose& pose, unsigned wanted) co
     CriterionModes out{};
     const auto collect = [](const PoseEvaluation& e, auto&& holds) {
         std::uint8_t bits = 0;
-        if (e.reachable && e.within_limits) {  // outside a joint limit: no mode (SPEC section 7)
+        if (e.reachable && e.within_limits) {  // outside a joint limit: no mode (docs/conventions.md section 7)
             for (int n = 0; n < 8; ++n) {
                 if (holds(e.modes[n])) bits |= static_cast<std::uint8_t>(1u << n);
             }

@@ -1,5 +1,5 @@
 #pragma once
-// The design problem of SPEC section 10: which geometry gives the VAM the largest
+// The design problem of docs/conventions.md section 10: which geometry gives the VAM the largest
 // regular dextrous workspace. Its variables, their bounds, and everything the
 // evaluation of one design needs (criterion, thresholds, orientation range, limits).
 
@@ -13,7 +13,7 @@
 
 namespace vam::design {
 
-/// What must hold at a pose for it to count (SPEC section 10). Both: kappa_F^-1(J) >
+/// What must hold at a pose for it to count (docs/conventions.md section 10). Both: kappa_F^-1(J) >
 /// min and psi < max in the same mode (ModeEvaluator's validity, as the planner uses);
 /// Psi, Kappa: each alone, as Table 3 (kappa_F^-1 of J normalised by the design's rho).
 enum class Criterion { Both, Psi, Kappa };
@@ -48,10 +48,10 @@ struct DesignProblem {
     Criterion criterion = Criterion::Both;
     Thresholds thresholds;
     OrientationSweep sweep;  ///< [5, 25] deg every 1 deg
-    /// Position grid of the reported radius: step at most this (SPEC section 10).
+    /// Position grid of the reported radius: step at most this (docs/conventions.md section 10).
     double final_step = 0.01;
 
-    DesignProblem();  ///< the defaults of SPEC section 10
+    DesignProblem();  ///< the defaults of docs/conventions.md section 10
 
     /// Throws vam::Error naming the field: bad bounds, l1 not below l1 + l2, ...
     void validate() const;

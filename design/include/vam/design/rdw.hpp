@@ -1,5 +1,5 @@
 #pragma once
-// The regular dextrous workspace of one design (SPEC sections 4 and 10), on the batch
+// The regular dextrous workspace of one design (docs/conventions.md sections 4 and 10), on the batch
 // evaluator: per grid node, whether phi can sweep the range and whether at every
 // sampled phi the criterion holds in at least one mode (the VAM) or in a given mode.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The design search of SPEC section 10: maximise the VAM's RDW radius over the free
+// The design search of docs/conventions.md section 10: maximise the VAM's RDW radius over the free
 // variables with NLopt, a global method (CRS2 with local mutation, seeded) on a coarse
 // position grid, then a local one (BOBYQA; COBYLA for one variable) from the best
 // point found on a finer grid, and again on grids twice and four times as fine, and

@@ -1,5 +1,5 @@
 #pragma once
-// Many poses at once (SPEC sections 3 and 7): the eight actuating modes of every pose
+// Many poses at once (docs/conventions.md sections 3 and 7): the eight actuating modes of every pose
 // of a batch, SIMD across poses (Google Highway, the widest vector unit of the machine
 // chosen at run time) and optionally split over threads. The arithmetic is the scalar
 // ModeEvaluator's, operation for operation and without fused multiply-adds, so the

@@ -1,5 +1,5 @@
 #pragma once
-// Physical feasibility of poses and motions (SPEC section 7): reachable, within the
+// Physical feasibility of poses and motions (docs/conventions.md section 7): reachable, within the
 // joint limits and collision-free. The collision model (the bodies, the obstacles on
 // their layers, the pairs to test) is built once from a Mechanism and a Scene and is
 // immutable; every check is a const call, so one model serves every checker and
@@ -16,7 +16,7 @@
 
 namespace vam {
 
-/// The bodies of SPEC section 7: proximal link i (capsule about A_iB_i), distal link i
+/// The bodies of docs/conventions.md section 7: proximal link i (capsule about A_iB_i), distal link i
 /// (capsule about B_iC_i), the platform (triangle C1C2C3 grown by platform_radius).
 struct Body {
     enum class Kind { Proximal, Distal, Platform };

@@ -1,5 +1,5 @@
 #pragma once
-// The mechanism's dimensions (SPEC section 1) and its immutable model.
+// The mechanism's dimensions (docs/conventions.md section 1) and its immutable model.
 
 #include <array>
 #include <string>
@@ -30,7 +30,7 @@ struct Geometry {
     std::array<double, 3> distal_lengths{{3.0, 3.0, 3.0}};    ///< |B_iC_i|
     WorkingMode working_mode;
     DriveModel drive = DriveModel::Relative;
-    JointLimits joint_limits;  ///< SPEC section 7; empty (the default) = unlimited joints
+    JointLimits joint_limits;  ///< docs/conventions.md section 7; empty (the default) = unlimited joints
 
     Geometry();  ///< the paper's mechanism
 
@@ -39,7 +39,7 @@ struct Geometry {
     /// joint limits.
     void validate() const;
 
-    /// Parses the JSON geometry format of SPEC section 1; every key is optional,
+    /// Parses the JSON geometry format of docs/conventions.md section 1; every key is optional,
     /// unknown keys and impossible values are errors. `source` names the input in
     /// messages.
     static Geometry from_json(const std::string& text, const std::string& source = "geometry");

@@ -1,5 +1,5 @@
 #pragma once
-// Kinetostatic performance indices (SPEC section 3): the inverse condition number
+// Kinetostatic performance indices (docs/conventions.md section 3): the inverse condition number
 // kappa_F^-1 (Eq. 9) and the transmission angle psi (Eqs. 10-14), and validity.
 
 #include <array>
@@ -52,11 +52,11 @@ struct Thresholds {
 double inverse_condition_number(const Eigen::Matrix3d& m);
 
 /// kappa_F^-1 of the index chosen by `options`, computed without dividing by B_ii or
-/// det A (SPEC section 3), so it is exactly 0 at both kinds of singularity.
+/// det A (docs/conventions.md section 3), so it is exactly 0 at both kinds of singularity.
 double inverse_condition_number(const Mechanism& mechanism, const Posture& posture, ActuatingMode mode,
                                 const IndexOptions& options);
 
-/// Transmission angle of every leg, by the vector construction of SPEC section 3.
+/// Transmission angle of every leg, by the vector construction of docs/conventions.md section 3.
 struct TransmissionAngles {
     std::array<double, 3> cos_psi{};  ///< cos psi_i in [0, 1]
     double max_psi_deg = 90.0;        ///< psi = max psi_i (Eq. 14), degrees
@@ -74,11 +74,12 @@ struct ModeIndices {
     double psi_deg() const;  ///< acos(cos_psi) in degrees
 };
 
-/// All eight modes at one pose; `modes[n - 1]` is mode n.
+/// All eight modes at one pose; `modes[n - 1]` is mode n. Feasibility (within_limits,
+/// collision_free) as docs/conventions.md section 7 defines it.
 struct PoseEvaluation {
     bool reachable = false;
-    bool within_limits = false;   ///< reachable and inside the geometry's joint limits (SPEC section 7)
-    bool collision_free = false;  ///< reachable and collision-free in the evaluator's scene (SPEC section 7)
+    bool within_limits = false;   ///< reachable and inside the geometry's joint limits
+    bool collision_free = false;  ///< reachable and collision-free in the evaluator's scene
     std::array<ModeIndices, 8> modes{};
     ModeSet valid;  ///< the modes in which the pose is valid
 };
@@ -88,7 +89,7 @@ struct PoseEvaluation {
 /// Allocates nothing; thread-safe (const). An unreachable pose gives the worst values:
 /// inv_kappa 0, cos_psi 0 (psi 90 degrees), invalid in every mode. A pose outside the
 /// geometry's joint limits or colliding in the scene is infeasible, hence invalid in
-/// every mode (SPEC section 7); its indices are still computed. Feasibility is tested
+/// every mode (docs/conventions.md section 7); its indices are still computed. Feasibility is tested
 /// once per pose, before the modes; without limits and scene it costs one branch.
 class ModeEvaluator {
 public:

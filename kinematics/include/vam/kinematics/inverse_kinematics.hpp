@@ -1,5 +1,5 @@
 #pragma once
-// Inverse kinematics of each leg for the mechanism's working mode (SPEC section 1).
+// Inverse kinematics of each leg for the mechanism's working mode (docs/conventions.md section 1).
 
 #include <array>
 #include <string>

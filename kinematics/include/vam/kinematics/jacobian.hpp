@@ -27,7 +27,7 @@ ForceLine force_line(const Mechanism& mechanism, const Posture& posture, int leg
 Eigen::RowVector3d direct_jacobian_row(const Mechanism& mechanism, const Posture& posture, int leg,
                                        Actuation actuation);
 /// B_ii: (c_i - b_i)^T E (b_i - a_i) when alpha_i is driven, its opposite when
-/// delta_i is driven (Eq. 6 with the idle rate eliminated; SPEC section 2).
+/// delta_i is driven (Eq. 6 with the idle rate eliminated; docs/conventions.md section 2).
 double inverse_jacobian_entry(const Mechanism& mechanism, const Posture& posture, int leg,
                               Actuation actuation);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Joint angles and joint limits (SPEC section 7). The paper's mechanism has none; a
+// Joint angles and joint limits (docs/conventions.md section 7). The paper's mechanism has none; a
 // real one has a limited parallelogram range, elbows that must not fold onto their
 // link and platform joints that turn only so far. A pose outside a limit is
 // infeasible in every actuating mode.
@@ -39,8 +39,8 @@ struct JointLimits {
     void validate() const;
 };
 
-/// The joint angles of a posture, radians in (-pi, pi], SPEC section 7's definitions
-/// (alpha, elbow, absolute_distal, platform), plus `delta`: the second joint as the
+/// The joint angles of a posture, radians in (-pi, pi], as docs/conventions.md section 7
+/// defines them (alpha, elbow, absolute_distal, platform), plus `delta`: the second joint as the
 /// drive model actuates it (the elbow for the relative drive, the absolute distal
 /// angle for the parallelogram drive).
 struct JointAngles {

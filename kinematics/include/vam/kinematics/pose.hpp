@@ -19,7 +19,7 @@ constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 /// The shortest signed angle from a to b, in (-pi, pi].
 double shortest_angle(double from, double to);
 
-/// SPEC section 5 metric: sqrt(dx^2 + dy^2 + (rho*dphi)^2), dphi along the shortest arc.
+/// Path metric (docs/conventions.md section 5): sqrt(dx^2 + dy^2 + (rho*dphi)^2), dphi along the shortest arc.
 double pose_distance(const Pose& a, const Pose& b, double rho);
 
 /// Point at fraction t in [0, 1] of the straight line in (x, y) and the shortest arc

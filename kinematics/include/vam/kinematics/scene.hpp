@@ -1,5 +1,5 @@
 #pragma once
-// What stands around the mechanism (SPEC section 7): obstacles, the widths of its
+// What stands around the mechanism (docs/conventions.md section 7): obstacles, the widths of its
 // links and platform, a clearance, layers and self-interference. The scene is plain
 // data; feasibility.hpp checks poses and motions against it.
 
@@ -46,7 +46,7 @@ struct Scene {
     /// radii or clearance.
     void validate(const std::string& source = "scene") const;
 
-    /// Parses SPEC section 7's scene JSON (every key optional; unknown keys are errors),
+    /// Parses the scene JSON of docs/conventions.md section 7 (every key optional; unknown keys are errors),
     /// orients the polygons counter-clockwise and validates.
     static Scene from_json(const std::string& text, const std::string& source = "scene");
     /// Reads and parses a file; Error::Kind::Io if it cannot be read.

@@ -1,5 +1,5 @@
 #pragma once
-// Pictures of a scene (SPEC section 7): obstacles over an SvgMap, and the map of where
+// Pictures of a scene (docs/conventions.md section 7): obstacles over an SvgMap, and the map of where
 // feasibility (joint limits, scene) removes poses that the indices alone would allow.
 
 #include <string>

@@ -16,7 +16,7 @@ namespace vam {
 
 /// A criterion of Tables 2 and 3, each taken alone (plus reachability):
 /// Psi: psi < max_psi (Eq. 14); KappaJ: kappa_F^-1 of the J index > min_inv_kappa;
-/// KappaA: kappa_F^-1 of the A index > min_inv_kappa (SPEC section 3).
+/// KappaA: kappa_F^-1 of the A index > min_inv_kappa (docs/conventions.md section 3).
 enum class WorkspaceCriterion : int { Psi = 0, KappaJ = 1, KappaA = 2 };
 constexpr int kWorkspaceCriterionCount = 3;
 constexpr std::array<WorkspaceCriterion, 3> kWorkspaceCriteria{
@@ -124,7 +124,7 @@ struct OrientationSweep {
 };
 
 /// True when phi can sweep [phi_lo, phi_hi] (radians) continuously at position p with
-/// every leg reachable (SPEC section 1). Exact: |A_iC_i|^2 is a sinusoid in phi.
+/// every leg reachable (docs/conventions.md section 1). Exact: |A_iC_i|^2 is a sinusoid in phi.
 bool sweep_reachable(const Mechanism& mechanism, const Vec2& p, double phi_lo, double phi_hi);
 
 /// Per node of a grid, what Figures 3 and 4 shade: whether phi can sweep the range, and
