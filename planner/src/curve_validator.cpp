@@ -19,8 +19,8 @@ bool CurveValidator::pose_valid(const Pose& pose, ActuatingMode mode) const {
 
 bool CurveValidator::step_valid(const Pose& a, const Pose& b, ActuatingMode mode) const {
     if (!evaluator_.is_valid(b, mode)) return false;
-    // Joint limits and scene: the conservative certificate of the chord a -> b (SPEC
-    // section 7: no body can touch anything between the two samples). Between two
+    // Joint limits and scene: the conservative certificate of the chord a -> b
+    // (docs/conventions.md section 7: no body can touch anything between the two samples). Between two
     // samples at most step() apart the curve stays within step^2 / (8 R) of the chord
     // (R its smallest radius of curvature), a few 1e-5 for the blends, far inside the
     // certificate's slack at every check.

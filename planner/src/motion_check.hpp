@@ -10,7 +10,7 @@
 
 namespace vam::planner::detail {
 
-/// Bit-identical poses (a switch, SPEC section 5): -0.0 and 0.0 differ, NaN never matches.
+/// Bit-identical poses (a switch, docs/conventions.md section 5): -0.0 and 0.0 differ, NaN never matches.
 bool same_pose(const Pose& a, const Pose& b);
 
 /// Number of equal segments so that each is at most `step` long (at least 1).
@@ -21,7 +21,7 @@ Pose motion_sample(const Pose& a, const Pose& b, int i, int n);
 
 /// Sign pattern of det A (bit 0) and of B_11, B_22, B_33 (bits 1-3) in each mode of
 /// `modes` (index number - 1). None of them vanishes on a valid pose (kappa_F^-1 = 0
-/// at both kinds of singularity, SPEC section 3), so along a valid motion the pattern
+/// at both kinds of singularity, docs/conventions.md section 3), so along a valid motion the pattern
 /// is constant: a change between two samples means the motion crossed a singularity
 /// between them, however thin the invalid band around it. Sampling alone misses such
 /// crossings: where the singular surface is steep, the band with kappa_F^-1 < 0.15 is
@@ -31,7 +31,7 @@ bool singularity_signs(const Mechanism& mechanism, const Pose& pose, ModeSet mod
                        std::array<std::uint8_t, 8>& signs);
 
 /// The modes among `candidates` valid at every sample (both ends included) of the
-/// motion a -> b sampled at `step` in the SPEC metric, with the singularity sign
+/// motion a -> b sampled at `step` in the path metric, with the singularity sign
 /// pattern of every sample equal to the start's, and the motion feasible
 /// (motion_feasible: no tunnelling through obstacles or joint limits). Coarse-to-fine order, so an invalid
 /// motion is usually rejected after few evaluations.
@@ -40,7 +40,7 @@ ModeSet motion_valid_modes(const ModeEvaluator& evaluator, const Pose& a, const 
 bool motion_valid(const ModeEvaluator& evaluator, const Pose& a, const Pose& b, ActuatingMode mode, double rho,
                   double step);
 
-/// The conservative feasibility certificate of the motion (SPEC section 7), when the
+/// The conservative feasibility certificate of the motion (docs/conventions.md section 7), when the
 /// evaluator has joint limits or a scene; true otherwise.
 bool motion_feasible(const ModeEvaluator& evaluator, const Pose& a, const Pose& b);
 

@@ -16,7 +16,7 @@ PathCostObjective::PathCostObjective(const ob::SpaceInformationPtr& si, double s
         throw_invalid("si", "needs a SpaceInformation on a ModeStateSpace");
     require_finite("switch_cost", switch_cost);
     if (switch_cost < 0.0) throw_invalid("switch_cost", "must not be negative");
-    description_ = "length + switch cost (SPEC section 5)";
+    description_ = "length + switch cost (docs/conventions.md section 5)";
     setCostToGoHeuristic(&ob::goalRegionCostToGo);
 }
 

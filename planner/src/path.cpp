@@ -18,7 +18,7 @@ double ModePath::length(double rho) const {
     require_positive("rho", rho);
     double total = 0.0;
     for (std::size_t i = 1; i < waypoints.size(); ++i)
-        if (waypoints[i].mode == waypoints[i - 1].mode)  // a motion (SPEC section 5)
+        if (waypoints[i].mode == waypoints[i - 1].mode)  // a motion (docs/conventions.md section 5)
             total += pose_distance(waypoints[i - 1].pose, waypoints[i].pose, rho);
     return total;
 }

@@ -12,7 +12,7 @@
 namespace vam::planner::detail {
 
 namespace {
-// plan_along() switches between the given poses too, at this spacing (SPEC metric).
+// plan_along() switches between the given poses too, at this spacing (path metric).
 constexpr double kScheduleSegment = 0.05;
 }  // namespace
 

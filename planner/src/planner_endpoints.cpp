@@ -68,7 +68,8 @@ std::string describe_endpoint_problem(const std::string& what, const Pose& pose,
 
     const ModeEvaluator exact = settings.exact_evaluator();
     const ModeEvaluator planning = settings.planning_evaluator();
-    // SPEC section 7: the cause alone, e.g. "elbow of leg 1 at 171.2° is outside [-170, 170]".
+    // The cause alone (docs/conventions.md section 7), e.g. "elbow of leg 1 at 171.2° is
+    // outside [-170, 170]".
     if (const Feasibility* f = exact.feasibility()) {
         const FeasibilityReport fr = f->check(pose);
         if (!fr.feasible()) return fr.cause;

@@ -9,7 +9,7 @@ namespace vam::planner {
 double verification_step(double rho) {
     require_finite("rho", rho);
     if (!(rho > 0.0)) throw_invalid("rho", "must be positive");
-    return 0.005 * rho / 2.887;  // SPEC section 5
+    return 0.005 * rho / 2.887;  // docs/conventions.md section 5
 }
 
 void PlanningSettings::validate() const {

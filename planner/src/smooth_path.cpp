@@ -11,7 +11,7 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 
 // Turns sharper than this make the path reverse on itself: the mechanism stops there
-// (SPEC section 8 allows it) rather than swinging through a hairpin blend.
+// (docs/conventions.md section 8 allows it) rather than swinging through a hairpin blend.
 const double kReversalCos = std::cos(deg_to_rad(170.0));
 // Interior points closer to a straight line than this (1 - cos of the turn) are dropped:
 // the mode scheduler splits motions into collinear pieces, which are not corners.

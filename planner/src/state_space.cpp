@@ -29,7 +29,7 @@ void write_pose(SE2State* s, const Pose& p) {
     s->setYaw(p.phi);
 }
 
-// Pose interpolation of SPEC section 5 with the ends returned bit for bit (a switch
+// Pose interpolation of docs/conventions.md section 5 with the ends returned bit for bit (a switch
 // needs bit-identical poses, so t = 0 and t = 1 must not round).
 Pose interpolate_pose(const Pose& a, const Pose& b, double t) {
     if (t <= 0.0) return a;
@@ -39,7 +39,7 @@ Pose interpolate_pose(const Pose& a, const Pose& b, double t) {
     return p;
 }
 
-// SE(2) measured with the SPEC metric instead of OMPL's |dp| + 0.5 |dphi|.
+// SE(2) measured with the path metric instead of OMPL's |dp| + 0.5 |dphi|.
 class PoseSubspace : public ob::SE2StateSpace {
 public:
     PoseSubspace(double rho, const Box2& box) : rho_(rho) {
@@ -69,7 +69,7 @@ private:
 };
 
 // Modes 1..8. OMPL's DiscreteStateSpace rounds (1 -> 8 would pass through 2..7); a
-// motion keeps its start mode until its very end (SPEC section 5: modes change only
+// motion keeps its start mode until its very end (docs/conventions.md section 5: modes change only
 // at a switch). A switch has no length, so the mode adds nothing to the distance.
 class ModeSubspace : public ob::DiscreteStateSpace {
 public:

@@ -34,7 +34,7 @@ struct Item {
     const SwitchEvent* hold = nullptr;
 };
 
-// Re-checks a curve at the validator's step (SPEC section 5's re-check applied to the
+// Re-checks a curve at the validator's step (the re-check of docs/conventions.md section 5 applied to the
 // curve) and folds its extremes into `out`.
 void recheck(const CurveValidator& v, const SmoothCurve& c, Trajectory& out) {
     const auto bad = first_invalid_sample(v, c, [&](const Pose& p) {

@@ -62,7 +62,7 @@ bool ModeMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) 
     const Pose a = ModeStateSpace::pose(s1), b = ModeStateSpace::pose(s2);
     const ActuatingMode ma = ModeStateSpace::mode(s1), mb = ModeStateSpace::mode(s2);
     bool ok;
-    if (ma != mb)  // a switch: at rest, valid on both sides (SPEC section 5)
+    if (ma != mb)  // a switch: at rest, valid on both sides (docs/conventions.md section 5)
         ok = detail::same_pose(a, b) && evaluator_->is_valid(a, ma) && evaluator_->is_valid(b, mb);
     else
         ok = detail::motion_valid(*evaluator_, a, b, ma, rho_, step_);

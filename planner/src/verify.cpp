@@ -25,7 +25,7 @@ bool bit_identical(const Pose& a, const Pose& b) {
            std::memcmp(&a.phi, &b.phi, sizeof(double)) == 0;
 }
 
-// Why a pose is invalid in a mode, naming the index and its value (SPEC section 3).
+// Why a pose is invalid in a mode, naming the index and its value (docs/conventions.md section 3).
 std::string why_invalid(const ModeEvaluator& ev, const Pose& p, const ModeIndices& m) {
     const Reachability r = reachability(ev.mechanism(), p);
     if (!r.reachable) return "not reachable: " + r.describe();
@@ -96,7 +96,8 @@ PathCheck verify_path(const ModeEvaluator& exact_evaluator, const ModePath& path
     require_finite("step", step);
     if (step == 0.0) step = spec_step;
     if (!(step > 0.0) || step > spec_step)
-        throw_invalid("step", "must be in (0, " + std::to_string(spec_step) + "] (SPEC section 5)");
+        throw_invalid("step", "must be in (0, " + std::to_string(spec_step) +
+                                  "] (the re-check step, docs/conventions.md section 5)");
     if (path.waypoints.empty()) throw_invalid("path.waypoints", "is empty");
     for (std::size_t i = 0; i < path.waypoints.size(); ++i) {
         const Pose& p = path.waypoints[i].pose;
@@ -136,7 +137,7 @@ PathCheck verify_path(const ModeEvaluator& exact_evaluator, const ModePath& path
             check.sample(b.pose, b.mode, wi, -1, [&] { return where + ", after"; });
             continue;
         }
-        // Uniform samples t = j/n, both ends included, spacing <= step (SPEC section 5).
+        // Uniform samples t = j/n, both ends included, spacing <= step (docs/conventions.md section 5).
         const double d = pose_distance(a.pose, b.pose, rho);
         // No valid motion is that long (both ends lie in the workspace); the bound keeps
         // the count an int.
@@ -150,7 +151,7 @@ PathCheck verify_path(const ModeEvaluator& exact_evaluator, const ModePath& path
         }
         const int n = static_cast<int>(segments);
         const Mechanism& mech = exact_evaluator.mechanism();
-        // SPEC section 7: sampling alone can step over a thin obstacle; the conservative
+        // docs/conventions.md section 7: sampling alone can step over a thin obstacle; the conservative
         // certificate cannot (the same feasibility model as planning, by design: it is
         // geometry, not a planning heuristic).
         if (const Feasibility* f = exact_evaluator.feasibility()) {

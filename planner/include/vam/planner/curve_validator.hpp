@@ -1,5 +1,5 @@
 #pragma once
-// The one place that decides whether a smoothed trajectory curve is valid (SPEC section 8):
+// The one place that decides whether a smoothed trajectory curve is valid (docs/conventions.md section 8):
 // every check of the curve, while choosing corner blends and in the final re-check of the
 // whole curve, goes through a CurveValidator built by make_curve_validator().
 
@@ -11,10 +11,10 @@
 namespace vam::planner {
 
 /// Validity of curve samples in one actuating mode. A curve is accepted when its samples,
-/// spaced at most step() apart in the SPEC metric (the re-check step of SPEC section 5),
+/// spaced at most step() apart in the path metric (the re-check step of docs/conventions.md section 5),
 /// pass pose_valid() at the first one and step_valid() from each to the next.
 ///
-/// Thresholds: the exact ones of SPEC section 3 tightened by a tenth of the planning
+/// Thresholds: the exact ones of docs/conventions.md section 3 tightened by a tenth of the planning
 /// margins (PlanningSettings::inv_kappa_margin, psi_margin_deg). A corner blend cuts the
 /// inside of a corner, where a shortcut path runs close to the invalid set: the planning
 /// margins themselves would leave almost no room to blend there, while the exact
@@ -27,7 +27,7 @@ public:
     CurveValidator(const PlanningSettings& settings, const Thresholds& curve_thresholds);
 
     /// The pose is valid in `mode` under the curve thresholds, feasibility included
-    /// (joint limits and scene, SPEC section 7).
+    /// (joint limits and scene, docs/conventions.md section 7).
     bool pose_valid(const Pose& pose, ActuatingMode mode) const;
     /// `b` is valid in `mode`, the chord from `a` to `b` is certified feasible
     /// (Feasibility::check_motion), and no singularity lies between them: the signs of
@@ -41,7 +41,7 @@ public:
     /// The indices in `mode` (for the extremes plan.json reports).
     ModeIndices indices(const Pose& pose, ActuatingMode mode) const;
     /// Smallest distance between bodies and obstacles (or two bodies) at the pose, when a
-    /// scene is configured (SPEC section 7); empty without one.
+    /// scene is configured (docs/conventions.md section 7); empty without one.
     std::optional<double> min_distance(const Pose& pose) const;
 
     double step() const noexcept { return step_; }

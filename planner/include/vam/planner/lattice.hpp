@@ -1,6 +1,6 @@
 #pragma once
 // A resolution-complete lattice planner over (x, y, phi, mode): the optimality and
-// feasibility baseline of the sampling-based planners (SPEC section 5 cost).
+// feasibility baseline of the sampling-based planners (cost as in docs/conventions.md section 5).
 
 #include <cstddef>
 #include <optional>

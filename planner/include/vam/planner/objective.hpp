@@ -1,5 +1,5 @@
 #pragma once
-// Optimisation objectives on ModeStateSpace (SPEC section 5): cost = length +
+// Optimisation objectives on ModeStateSpace (docs/conventions.md section 5): cost = length +
 // switch_cost x switches, and a variant that also keeps away from the thresholds.
 
 #include <string>
@@ -10,7 +10,7 @@
 
 namespace vam::planner {
 
-/// motionCost: the SPEC metric length of a same-mode motion; switch_cost for a switch
+/// motionCost: the path-metric length of a same-mode motion; switch_cost for a switch
 /// (a mode change at an identical pose, whose length is 0; a mode change with a pose
 /// change, which the motion validator rejects anyway, costs its length plus the switch).
 /// stateCost is 0, so a path's cost is length + switch_cost x switches.

@@ -1,5 +1,5 @@
 #pragma once
-// A planned path: poses with actuating modes (SPEC section 5).
+// A planned path: poses with actuating modes (docs/conventions.md section 5).
 
 #include <string>
 #include <vector>

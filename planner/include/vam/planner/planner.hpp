@@ -1,7 +1,7 @@
 #pragma once
 // One call from a query to a checked path: validate the start and goal, plan with the
 // project's planners or OMPL's, simplify, re-check against the exact thresholds
-// (SPEC section 5) and report. A path that fails the re-check is never returned.
+// (docs/conventions.md section 5) and report. A path that fails the re-check is never returned.
 
 #include <cstddef>
 #include <cstdint>
@@ -55,8 +55,8 @@ std::string to_string(PlanStatus status);  ///< "solved" / "no_path"
 struct PlanResult {
     PlanStatus status = PlanStatus::NoPath;
     ModePath path;  ///< empty unless solved; start first, goal last
-    double cost = 0.0;    ///< SPEC cost: length + switch_cost x switches
-    double length = 0.0;  ///< SPEC metric
+    double cost = 0.0;    ///< length + switch_cost x switches (docs/conventions.md section 5)
+    double length = 0.0;  ///< in the path metric (docs/conventions.md section 5)
     int switches = 0;
     int clutch_changes = 0;
     double time_to_first_s = -1.0;  ///< negative when no solution was found

@@ -1,6 +1,6 @@
 #pragma once
 // The mode-switching roadmap ("vamrm"): a lazy, anytime PRM* over (pose, actuating
-// mode) built for the VAM's planning problem (SPEC section 5).
+// mode) built for the VAM's planning problem (docs/conventions.md section 5).
 //
 // Each sampled pose becomes one vertex per actuating mode valid there; the modes of a
 // pose are joined by switch edges (cost: the objective's switch cost), and vertices of
@@ -52,14 +52,14 @@ public:
     /// solution) or around the best path (after it), in [0, 1).
     void setFocusFraction(double fraction);
     double getFocusFraction() const;
-    /// Standard deviation of focused samples, in the SPEC metric; positive.
+    /// Standard deviation of focused samples, in the path metric; positive.
     void setFocusRadius(double radius);
     double getFocusRadius() const;
     /// Once a path is known, search again when the number of poses has grown by this
     /// fraction since the last search; positive.
     void setSearchGrowth(double growth);
     double getSearchGrowth() const;
-    /// Motion edges longer than this (SPEC metric) are not added; 0 means no limit.
+    /// Motion edges longer than this (path metric) are not added; 0 means no limit.
     void setMaxEdgeLength(double length);
     double getMaxEdgeLength() const;
 

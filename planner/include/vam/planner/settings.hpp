@@ -1,7 +1,7 @@
 #pragma once
 // What a planning query is checked against: the mechanism, the index, the exact
-// thresholds of SPEC section 3, the planning margins of SPEC section 5, the switch
-// cost and the motion-check resolution.
+// thresholds (docs/conventions.md section 3), the planning margins (section 5), the
+// switch cost and the motion-check resolution.
 
 #include <memory>
 
@@ -17,12 +17,12 @@ namespace vam::planner {
 constexpr double kDefaultMemoryBudgetMb = 160.0;
 constexpr double kMinMemoryBudgetMb = 16.0;
 
-/// Final re-check step of SPEC section 5: 0.005 rho / 2.887 in the SPEC metric, which is
-/// 0.005 (to 1e-4 relative) for the paper's platform.
+/// Final re-check step of docs/conventions.md section 5: 0.005 rho / 2.887 in the path
+/// metric, which is 0.005 (to 1e-4 relative) for the paper's platform.
 double verification_step(double rho);
 
-/// Planning margins and resolution (SPEC section 5: "motions keep a small margin
-/// inside both thresholds while planning"). Why these defaults, measured on the
+/// Planning margins and resolution (docs/conventions.md section 5: while planning,
+/// motions stay a margin inside both thresholds). Why these defaults, measured on the
 /// paper's mechanism (J index, 20k seeded motions grazing the planning boundary):
 /// - The indices are steep near the thresholds: |d kappa_F^-1 / ds| has a median of
 ///   0.35 but a 99th percentile of 5 and a maximum of ~100 per unit of the metric;
@@ -33,19 +33,19 @@ double verification_step(double rho);
 /// - The motion checks therefore also require the signs of det A and the B_ii to stay
 ///   those of the motion's start (they vanish only at singularities). With that check,
 ///   margins 0.005 and 0.5 deg and check_step 0.01, no grazing motion failed the exact
-///   re-check, on the SPEC grid shifted at random or at step 2e-4; the worst values
+///   re-check, on the re-check grid shifted at random or at step 2e-4; the worst values
 ///   seen were kappa_F^-1 = 0.15499 and psi = 74.5001 deg, i.e. sampling at 0.01 used
 ///   ~1e-5 of the 0.005 margin. Without margins, 0.3 % failed.
 /// check_step 0.01 costs ~0.5 us of evaluation per sample.
 struct PlanningSettings {
     Mechanism mechanism;
     IndexOptions index;
-    Thresholds thresholds;          ///< the exact thresholds (SPEC section 3)
+    Thresholds thresholds;          ///< the exact thresholds (docs/conventions.md section 3)
     double inv_kappa_margin = 0.005;  ///< planning keeps kappa_F^-1 > min + this
     double psi_margin_deg = 0.5;      ///< planning keeps psi < max - this
-    double switch_cost = 1.0;         ///< cost of one switch (SPEC section 5)
-    double check_step = 0.01;         ///< motion-check step in the SPEC metric
-    /// Obstacles, body widths, clearance (SPEC section 7); null = no scene. Joint limits
+    double switch_cost = 1.0;         ///< cost of one switch (docs/conventions.md section 5)
+    double check_step = 0.01;         ///< motion-check step in the path metric
+    /// Obstacles, body widths, clearance (docs/conventions.md section 7); null = no scene. Joint limits
     /// come from mechanism.geometry().joint_limits.
     std::shared_ptr<const Scene> scene;
 

@@ -1,5 +1,6 @@
 #pragma once
-// Post-processing of a planned path (SPEC section 5 cost): shortcuts and switch moves.
+// Post-processing of a planned path for the cost of docs/conventions.md section 5:
+// shortcuts and switch moves.
 
 #include "vam/planner/path.hpp"
 #include "vam/planner/settings.hpp"
@@ -11,7 +12,7 @@ struct SimplifyOptions {
     int switch_samples = 16;     ///< candidate positions per adjoining motion when moving a switch
     int rounds = 3;              ///< passes of the whole pipeline (stops early without gain)
     unsigned seed = 1;           ///< for the random shortcuts; the result is deterministic
-    /// Motions shorter than this (SPEC metric) are folded into a neighbouring motion or
+    /// Motions shorter than this (path metric) are folded into a neighbouring motion or
     /// switch where that is valid; each would be a stop in a timed trajectory. 0: keep.
     double min_motion_length = 1e-3;
 

@@ -1,5 +1,5 @@
 #pragma once
-// Geometric smoothing of a same-mode run of a planned path (SPEC section 8): the polyline's
+// Geometric smoothing of a same-mode run of a planned path (docs/conventions.md section 8): the polyline's
 // corners replaced by quintic Bezier blends in the metric space u = (x, y, rho phi), each
 // as large as the curve validator accepts, so that the mechanism need not stop there.
 
@@ -44,7 +44,7 @@ public:
     /// d pose / ds and d^2 pose / ds^2 (x, y, phi) at s.
     void derivatives(double s, Eigen::Vector3d& d1, Eigen::Vector3d& d2) const;
     /// s values at which to check the curve: both ends, every junction, spacing <= `step`
-    /// in the SPEC metric.
+    /// in the path metric.
     std::vector<double> check_points(double step) const;
     /// Junctions of the pieces (including 0 and length()), for grids that must resolve each piece.
     std::vector<double> junctions() const;

@@ -1,6 +1,6 @@
 #pragma once
 // The planning state space: SE(2) poses plus a discrete actuating mode, with the
-// SPEC section 5 metric, and the accessors every planner in the project uses.
+// path metric (docs/conventions.md section 5), and the accessors every planner in the project uses.
 
 #include <ompl/base/StateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -19,7 +19,7 @@ namespace vam::planner {
 /// length; its cost comes from the optimisation objective). Both subspaces measure
 /// with the same metric (the pose subspace overrides SE2's |dp| + 0.5 |dphi|, the
 /// mode subspace has weight 0 and distance 0), so whatever OMPL code asks a subspace
-/// or the whole space sees the SPEC metric. getMaximumExtent() is the metric's
+/// or the whole space sees the path metric. getMaximumExtent() is the metric's
 /// diameter of the bounds, validSegmentCount() uses the metric, the default sampler
 /// is uniform in pose and mode, and the default projection is (x, y).
 class ModeStateSpace : public ompl::base::CompoundStateSpace {

@@ -1,6 +1,6 @@
 #pragma once
 // Timed trajectories in the actuated joints that stop only where the clutches change
-// (SPEC section 8).
+// (docs/conventions.md section 8).
 //
 // Scheme: the path is cut into same-mode runs at its switches. Each run's polyline is
 // smoothed (smooth_path.hpp): every corner replaced by a quintic Bezier blend in the metric
@@ -40,7 +40,7 @@ struct TrajectoryOptions {
     double dt = 0.01;                        ///< output sample period, seconds (1 / rate)
     /// Corner blends: empty: as large as validity allows; 0: none (a stop at every corner,
     /// each motion timed rest to rest); D > 0: each blend passes within D of its corner
-    /// (SPEC metric).
+    /// (path metric).
     std::optional<double> blend;
     double limit_fraction = 0.97;            ///< share of the limits used while timing
     int grid_per_motion = 400;               ///< time-scaling grid points per rest-to-rest piece (minimum)
@@ -70,7 +70,7 @@ struct SwitchEvent {
     Pose pose;
 };
 
-/// An interior rest that is not a switch (SPEC section 8's `stops`).
+/// An interior rest that is not a switch (`stops`, docs/conventions.md section 8).
 struct StopEvent {
     double t = 0.0;
     Pose pose;
@@ -90,7 +90,7 @@ struct Trajectory {
     /// and the output samples, each in its mode; every one is valid under the exact thresholds.
     double min_inv_kappa = 1.0;
     double max_psi_deg = 0.0;
-    std::optional<double> min_distance;     ///< with a scene (SPEC section 7); empty without one
+    std::optional<double> min_distance;     ///< with a scene (docs/conventions.md section 7); empty without one
 };
 
 /// Smooths and times `path` (a re-checked plan) under `settings` (mechanism, index,

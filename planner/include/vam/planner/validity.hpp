@@ -1,5 +1,5 @@
 #pragma once
-// OMPL validity checking for the mode-switching problem (SPEC section 5): a state is
+// OMPL validity checking for the mode-switching problem (docs/conventions.md section 5): a state is
 // valid when its pose is valid in its mode; a motion keeps its mode and is valid at
 // every sample; a switch changes the mode at a bit-identical pose valid in both modes.
 
@@ -18,7 +18,7 @@ namespace vam::planner {
 /// min((inv_kappa - min) / (1 - min), (cos_psi - cos max) / (1 - cos max)).
 /// Each term is 1 at the ideal value (isotropic; psi = 0) and 0 on its threshold, so the
 /// margin is > 0 exactly when both thresholds hold strictly (the validity rule of
-/// SPEC section 3 for a reachable pose; an unreachable pose gives a negative margin).
+/// docs/conventions.md section 3 for a reachable pose; an unreachable pose gives a negative margin).
 double threshold_margin(const ModeIndices& indices, const Thresholds& thresholds);
 
 /// Valid when the pose is valid in the state's mode under the evaluator's thresholds
@@ -42,9 +42,9 @@ private:
     std::shared_ptr<const ModeEvaluator> evaluator_;
 };
 
-/// SPEC section 5 motions and switches. Same mode: the pose path of
+/// Motions and switches as in docs/conventions.md section 5. Same mode: the pose path of
 /// ModeStateSpace::interpolate sampled uniformly with both ends, at a step <= `step`
-/// in the SPEC metric, every sample valid. Different modes: valid only when the two
+/// in the path metric, every sample valid. Different modes: valid only when the two
 /// poses are bit-identical and valid in their modes; any pose change is invalid.
 class ModeMotionValidator : public ompl::base::MotionValidator {
 public:

@@ -1,5 +1,5 @@
 #pragma once
-// The final, independent re-check of a path (SPEC section 5), run before any path is
+// The final, independent re-check of a path (docs/conventions.md section 5), run before any path is
 // emitted. It shares no code with the motion validator: it samples with
 // vam::interpolate / vam::pose_distance directly and evaluates with the caller's
 // evaluator, which should carry the exact (untightened) thresholds.
@@ -41,9 +41,10 @@ struct PathCheck {
 /// invalid band too thin for the step to see); every switch at bit-identical poses valid in both modes; the
 /// extreme kappa_F^-1 and psi over all samples and switch poses. With joint limits or a
 /// scene in the evaluator, every sample must be feasible and every motion pass the
-/// conservative no-tunnelling check (Feasibility::check_motion, SPEC section 7). `step` = 0 selects
-/// verification_step(rho), the SPEC value; a larger step than that, a non-finite pose
-/// or an empty path throws vam::Error. When start / goal are given they must be the
+/// conservative no-tunnelling check (Feasibility::check_motion, docs/conventions.md
+/// section 7). `step` = 0 selects verification_step(rho), the re-check step of
+/// docs/conventions.md section 5; a larger step than that, a non-finite pose or an
+/// empty path throws vam::Error. When start / goal are given they must be the
 /// first / last waypoint's pose (to within 1e-9 in the metric: a planner may store
 /// phi wrapped into [-pi, pi)).
 PathCheck verify_path(const ModeEvaluator& exact_evaluator, const ModePath& path, double step = 0.0,
