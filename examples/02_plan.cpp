@@ -1,5 +1,5 @@
 // Plan a motion through the library: a start and a goal that no single actuating mode
-// serves, solved by switching modes on the way (SPEC section 5).
+// serves, solved by switching modes on the way (docs/conventions.md section 5).
 
 #include <cstdio>
 #include <exception>

@@ -1,4 +1,4 @@
-# The Python module `vam` (SPEC section 9), built with pybind11 against an interpreter
+# The Python module `vam` (docs/conventions.md section 9), built with pybind11 against an interpreter
 # that has numpy. VAM_BUILD_PYTHON: AUTO builds it when pybind11, the interpreter's
 # headers and numpy are found; ON requires them; OFF skips this folder.
 #

@@ -14,7 +14,7 @@
 namespace vam::cli {
 
 void add_model_options(CLI::App& command, CommonOptions& options) {
-    command.add_option("--geometry", options.geometry_path, "Geometry file (JSON, SPEC section 1)");
+    command.add_option("--geometry", options.geometry_path, "Geometry file (JSON, docs/conventions.md section 1)");
     command.add_option("--min-inv-kappa", options.min_inv_kappa, "Validity needs kappa_F^-1 above this")
         ->capture_default_str();
     command.add_option("--max-psi", options.max_psi_deg, "Validity needs psi below this (degrees)")
@@ -38,7 +38,7 @@ Mechanism load_mechanism(const CommonOptions& options) {
 
 void add_scene_option(CLI::App& command, CommonOptions& options) {
     command.add_option("--scene", options.scene_path,
-                       "Scene file (JSON, SPEC section 7): obstacles, link and platform widths, clearance");
+                       "Scene file (JSON, docs/conventions.md section 7): obstacles, link and platform widths, clearance");
 }
 
 std::shared_ptr<const Scene> load_scene(const CommonOptions& options) {

@@ -29,7 +29,7 @@ void add_model_options(CLI::App& command, CommonOptions& options);
 /// --index J|A, --length L.
 void add_index_options(CLI::App& command, CommonOptions& options);
 
-/// --scene FILE (SPEC section 7).
+/// --scene FILE (docs/conventions.md section 7).
 void add_scene_option(CLI::App& command, CommonOptions& options);
 
 /// The scene of --scene, or null without one; throws vam::Error.

@@ -1,5 +1,5 @@
-// vam design: the geometry whose VAM has the largest regular dextrous workspace (SPEC
-// section 10). Writes the best geometry, a JSON report, the convergence and the best
+// vam design: the geometry whose VAM has the largest regular dextrous workspace
+// (docs/conventions.md section 10). Writes the best geometry, a JSON report, the convergence and the best
 // design's RDW map as SVG (beside the report: <report>-convergence.svg, <report>-rdw.svg).
 
 #include <array>

@@ -1,4 +1,4 @@
-// vam indices: CSV of poses in, CSV of indices per pose and mode out (SPEC section 6).
+// vam indices: CSV of poses in, CSV of indices per pose and mode out (docs/conventions.md section 6).
 
 #include <cmath>
 #include <iostream>
@@ -23,7 +23,7 @@ int run_indices(const IndicesOptions& options) {
     const std::shared_ptr<const Scene> scene = load_scene(options.common);
     const ModeEvaluator evaluator(mechanism, load_index_options(options.common), load_thresholds(options.common),
                                   scene);
-    // SPEC section 7: the feasibility columns appear only with a scene or joint limits,
+    // docs/conventions.md section 7: the feasibility columns appear only with a scene or joint limits,
     // so that every other output stays as it was.
     const bool feasibility_columns = evaluator.feasibility() != nullptr;
 

@@ -1,5 +1,5 @@
 // vam plan: a motion from a start pose to a goal pose with actuating-mode switches
-// (SPEC sections 5 and 6), written as plan.json and optionally plan.svg.
+// (docs/conventions.md sections 5 and 6), written as plan.json and optionally plan.svg.
 
 #include <algorithm>
 #include <array>
@@ -301,7 +301,7 @@ void add_plan_command(CLI::App& app, Job& job) {
     a->dt_option = cmd->add_option("--dt", a->timing.dt, "Trajectory sample period, seconds (instead of --rate)")
                        ->excludes("--rate");
     a->blend_option = cmd->add_option("--blend", a->blend,
-                                      "Corner blends pass within this distance (SPEC metric) of each waypoint; 0: "
+                                      "Corner blends pass within this distance (path metric) of each waypoint; 0: "
                                       "stop at every corner. Default 0.1 with --along; planned paths are blended "
                                       "as far as validity allows unless given");
     cmd->add_option("--max-joint-jerk", a->timing.max_jerk_deg_s3,

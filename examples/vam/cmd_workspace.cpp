@@ -1,5 +1,5 @@
 // vam workspace: the paper's Tables 2 and 3 beside the project's numbers, and the
-// maps of its Figures 3 and 4 as SVG (SPEC sections 4 and 6).
+// maps of its Figures 3 and 4 as SVG (docs/conventions.md sections 4 and 6).
 
 #include <array>
 #include <chrono>
@@ -219,7 +219,7 @@ int run_workspace(const WorkspaceArgs& args) {
     }
     out << "Paper values: kappa column = the paper's kappa_F^-1(J) > 0.15 (shown beside both kappa indices), psi column"
            " = psi < 75 deg. The project's numbers are not tuned to them.\n";
-    // SPEC section 7: the paper ignores feasibility, so the tables do too; the map at
+    // docs/conventions.md section 7: the paper ignores feasibility, so the tables do too; the map at
     // Table 2's phi shows where the scene (and the joint limits) remove poses.
     std::unique_ptr<FeasibilityMap> removed;
     if (scene) {

@@ -1,4 +1,4 @@
-// vam: the command-line front end of the library (SPEC section 6).
+// vam: the command-line front end of the library (docs/conventions.md section 6).
 // Exit status: 0 success; 2 no path within the budget; 3 invalid input; 1 I/O or
 // internal failure. Errors are mapped to statuses here and nowhere else.
 

@@ -43,7 +43,8 @@ nlohmann::json plan_document(const planner::PlanResult& result) {
         }
         j["waypoints"] = std::move(waypoints);
     } else {
-        // The SPEC's fields are present either way; a failed plan has no values for them.
+        // The fields listed in docs/conventions.md section 6 are present either way; a
+        // failed plan has no values for them.
         j["cost"] = nullptr;
         j["length"] = nullptr;
         j["switches"] = nullptr;

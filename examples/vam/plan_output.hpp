@@ -1,5 +1,5 @@
 #pragma once
-// What `vam plan` writes: plan.json (SPEC section 6) and the plan.svg picture.
+// What `vam plan` writes: plan.json (docs/conventions.md section 6) and the plan.svg picture.
 
 #include <string>
 

@@ -60,7 +60,7 @@ nlohmann::json trajectory_summary(const planner::Trajectory& trajectory, const p
     j["blends"] = trajectory.blends;
     j["min_inv_kappa"] = trajectory.min_inv_kappa;
     j["max_psi_deg"] = trajectory.max_psi_deg;
-    // With a scene (SPEC section 7) the library fills min_distance; without one it is absent.
+    // With a scene (docs/conventions.md section 7) the library fills min_distance; without one it is absent.
     if (trajectory.min_distance) j["min_distance"] = *trajectory.min_distance;
     nlohmann::json events = nlohmann::json::array();
     for (const auto& e : trajectory.switches) {
@@ -112,7 +112,7 @@ nlohmann::json frames(const Mechanism& m, const planner::Trajectory& tr) {
 
 std::string animation_html(const Mechanism& mechanism, const planner::Trajectory& trajectory, const Scene* scene) {
     const Box2 box = mechanism.reachable_box();
-    // SPEC section 7: the obstacles (numbered from 1 as in messages) and the links' width.
+    // docs/conventions.md section 7: the obstacles (numbered from 1 as in messages) and the links' width.
     nlohmann::json obstacles = nlohmann::json::array();
     if (scene) {
         for (const Obstacle& o : scene->obstacles) {

@@ -18,7 +18,7 @@ namespace vam::python {
 namespace py = pybind11;
 
 /// Text of a file named by a str or os.PathLike, read as the CLI reads it. A missing or
-/// unreadable file is invalid input here (SPEC section 9), not an I/O failure.
+/// unreadable file is invalid input here (docs/conventions.md section 9), not an I/O failure.
 /// Returns the path as given in `path_out` (it names the file in messages); `what`
 /// names the argument when the path itself is wrong.
 std::string read_input_file(const py::handle& path, const std::string& what, std::string& path_out);
@@ -31,7 +31,7 @@ bool is_path(const py::handle& value);
 std::string json_text(const py::handle& value, const std::string& what);
 
 /// The validated model: the paper's mechanism for None, else a geometry file path or a
-/// dict in that file's form (SPEC section 1).
+/// dict in that file's form (docs/conventions.md section 1).
 Mechanism mechanism_from(const py::handle& geometry);
 
 /// The index options and thresholds of the keyword arguments, validated; messages name
@@ -39,7 +39,7 @@ Mechanism mechanism_from(const py::handle& geometry);
 IndexOptions index_options_from(const std::string& index, double length);
 Thresholds thresholds_from(double min_inv_kappa, double max_psi);
 
-/// The obstacle scene (SPEC section 7): null for None, else a scene file path or a dict
+/// The obstacle scene (docs/conventions.md section 7): null for None, else a scene file path or a dict
 /// in that file's form, validated.
 std::shared_ptr<const Scene> scene_from(const py::handle& scene);
 

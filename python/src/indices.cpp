@@ -177,14 +177,14 @@ void bind_indices(py::module_&, py::class_<PyMechanism>& mechanism) {
     mechanism.def("indices", &indices, py::arg("x"), py::arg("y"), py::arg("phi_deg"), py::arg("mode") = 0,
                   py::arg("index") = "J", py::arg("length") = 0.0, py::arg("scene") = py::none(), py::kw_only(),
                   py::arg("min_inv_kappa") = 0.15, py::arg("max_psi") = 75.0, py::arg("threads") = 0,
-                  R"doc(Kinetostatic indices of poses, vectorised (SPEC sections 3 and 9).
+                  R"doc(Kinetostatic indices of poses, vectorised (docs/conventions.md sections 3 and 9).
 
 x, y, phi_deg: numbers or arrays that broadcast to one shape (phi in degrees).
 mode: 1-8 for one actuating mode (numbered as the paper's Table 1), or 0 for all
     eight, which adds a last axis of 8 (modes 1..8) to the per-mode arrays.
 index: "J" (the kinematic Jacobian, default) or "A" (the direct Jacobian).
 length: normalising length of the index; 0 picks its default (rho for J, 8 for A).
-scene: None, a scene file path or a dict in its form (SPEC section 7): obstacles,
+scene: None, a scene file path or a dict in its form (docs/conventions.md section 7): obstacles,
     link and platform widths, clearance, layers, self-interference.
 min_inv_kappa, max_psi: the validity thresholds (kappa_F^-1 > 0.15, psi < 75 deg).
 threads: 0 splits inputs of 40000 poses or more over two threads; n > 0 uses up

@@ -1,5 +1,5 @@
 #pragma once
-// Mechanism.indices: the kinetostatic indices of arrays of poses (SPEC sections 3, 9).
+// Mechanism.indices: the kinetostatic indices of arrays of poses (docs/conventions.md sections 3, 9).
 
 #include <pybind11/pybind11.h>
 

@@ -1,4 +1,4 @@
-// The Python module `vam` (SPEC section 9): the library's model, indices, planner and
+// The Python module `vam` (docs/conventions.md section 9): the library's model, indices, planner and
 // workspace analysis over numpy arrays. Invalid input raises ValueError with the
 // message the `vam` program prints after "vam: invalid input: "; any other failure
 // raises RuntimeError.
@@ -50,7 +50,7 @@ any other failure raises RuntimeError. Computations release the GIL.)doc";
 
 Mechanism(geometry=None): None is the paper's mechanism (base side 10, platform side
 5, links 3, working mode +++, relative drive); otherwise a geometry file path or a
-dict in that file's form (SPEC section 1), e.g.
+dict in that file's form (docs/conventions.md section 1), e.g.
     vam.Mechanism({"distal_lengths": [3.2, 3.2, 3.2], "drive": "parallelogram"})
 Every key is optional; an unknown key or an impossible value raises ValueError
 naming it.)doc");

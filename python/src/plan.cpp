@@ -268,12 +268,12 @@ void bind_plan(py::module_& m) {
           py::arg("planner") = "vamrm", py::arg("objective") = "length", py::arg("start_mode") = 0,
           py::arg("goal_mode") = 0, py::arg("index") = "J", py::arg("length") = 0.0,
           py::arg("min_inv_kappa") = 0.15, py::arg("max_psi") = 75.0, py::arg("trajectory") = false,
-          R"doc(Plan a motion from start to goal with actuating-mode switches (SPEC sections 5, 6).
+          R"doc(Plan a motion from start to goal with actuating-mode switches (docs/conventions.md sections 5, 6).
 
 start, goal: (x, y, phi_deg); both None plans the demonstration query of `vam plan`
     (see demonstration_query()), which needs a switch.
 geometry: None (the paper's mechanism), a geometry file path or a dict in its form.
-scene: None, a scene file path or a dict in its form (SPEC section 7); the geometry's
+scene: None, a scene file path or a dict in its form (docs/conventions.md section 7); the geometry's
     joint limits apply too. Every motion is checked against them without tunnelling.
 time: the planning budget in seconds, used when iterations is 0.
 iterations: > 0 replaces the time budget (for vamrm: roadmap samples), so the
@@ -291,14 +291,14 @@ Returns a dict with the fields of `vam plan`'s plan.json: status ("solved" or
 timings, min_inv_kappa and max_psi_deg with where they occur, and waypoints (a list
 of {"x", "y", "phi_deg", "mode"}, start first, goal last; a switch is two waypoints
 with the same pose). No path within the budget is status "no_path" with a "reason",
-not an exception. Every returned path passed the SPEC section 5 re-check.
+not an exception. Every returned path passed the re-check of docs/conventions.md section 5.
 Raises ValueError for bad arguments and for a start or goal that is unreachable,
 infeasible (the joint and its angle, or the bodies / obstacle and their distance) or
 valid in no actuating mode (with the CLI's message), RuntimeError otherwise.
 The GIL is released while planning; plans run one at a time.)doc");
 
     m.def("trajectory", &trajectory, py::arg("plan"), py::kw_only(), py::arg("geometry") = py::none(),
-          R"doc(Time a planned path in the actuated joints (SPEC section 8): each same-mode run
+          R"doc(Time a planned path in the actuated joints (docs/conventions.md section 8): each same-mode run
 smoothed by corner blends that stay valid in its mode, timed time-optimally, at rest
 only at the start, the goal and through each switch (and at any fallback stop).
 

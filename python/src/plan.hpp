@@ -1,5 +1,5 @@
 #pragma once
-// vam.plan, vam.trajectory and vam.demonstration_query (SPEC sections 5, 6, 8, 9).
+// vam.plan, vam.trajectory and vam.demonstration_query (docs/conventions.md sections 5, 6, 8, 9).
 
 #include <pybind11/pybind11.h>
 
