@@ -132,7 +132,8 @@ RunRecord run_here(const Query& q, const PlannerConfig& config, std::uint32_t se
         rec.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         rec.status = r.status == planner::PlanStatus::Solved ? RunStatus::Solved : RunStatus::NoPath;
         if (rec.status == RunStatus::Solved) {
-            // vam-bench's own re-check, at the SPEC step, of every path a planner emits.
+            // vam-bench's own re-check of every path a planner emits, at the step of
+            // docs/conventions.md section 5.
             const planner::PlanningSettings settings = query_settings(q);
             const ModeEvaluator exact = settings.exact_evaluator();
             const planner::PathCheck check = planner::verify_path(exact, r.path, 0.0, q.start, q.goal);

@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
     app.add_option("--out-dir", out_dir, "where queries.csv and lattice_optima.csv go");
     app.add_option("--per-class", per_class, "queries wanted per class");
     app.add_option("--max-candidates", max_candidates, "pairs classified at most");
-    app.add_option("--min-distance", min_distance, "least start-goal distance (SPEC metric)");
+    app.add_option("--min-distance", min_distance, "least start-goal distance (path metric)");
     CLI11_PARSE(app, argc, argv);
 
     const PlanningSettings settings;

@@ -1,7 +1,7 @@
 // Generates vam-bench's scene queries (benchmarks/queries/scene_queries.csv) and their
 // lattice optima computed with feasibility (scene_lattice_optima.csv): over each
 // committed scene, seeded start / goal pairs, both feasible and valid in some mode,
-// whose straight motion collides (a pose on it, sampled at the SPEC re-check step, is
+// whose straight motion collides (a pose on it, sampled at the re-check step, is
 // not collision-free), and which the lattice solves. Deterministic for a seed:
 //
 //     vam_make_scene_queries --seed 11 --out-dir benchmarks/queries
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
     app.add_option("--scenes", scenes, "scene names")->delimiter(',');
     app.add_option("--per-scene", per_scene, "queries wanted per scene");
     app.add_option("--max-candidates", max_candidates, "pairs tried on the coarse lattice per scene, at most");
-    app.add_option("--min-distance", min_distance, "least start-goal distance (SPEC metric)");
+    app.add_option("--min-distance", min_distance, "least start-goal distance (path metric)");
     CLI11_PARSE(app, argc, argv);
 
     LatticeOptions coarse;

@@ -36,7 +36,7 @@ constexpr double kMotionStep = 0.01;  // PlanningSettings::check_step's default
 struct Workload {
     Mechanism mechanism;
     IndexOptions index;
-    Thresholds thresholds;        // the exact ones (SPEC section 3)
+    Thresholds thresholds;        // the exact ones (docs/conventions.md section 3)
     Thresholds motion_thresholds; // tightened by the planner's default margins
     double length;
     std::vector<Pose> grid, reachable;
@@ -229,7 +229,7 @@ void motion_reference(benchmark::State& state) {
 
 #ifdef VAM_HAVE_PLANNER
 // The planner's own motion validator on the same motions (OMPL states, its step),
-// without a scene or with a committed one (examples/scenes/, SPEC section 7).
+// without a scene or with a committed one (examples/scenes/, docs/conventions.md section 7).
 void motion_validator(benchmark::State& state, const std::string& scene) {
     const Workload& w = workload();
     planner::PlanningSettings settings;

@@ -37,7 +37,7 @@ namespace {
 
 double cross(const Eigen::VectorXd& u, const Eigen::VectorXd& v) { return u(0) * v(1) - u(1) * v(0); }
 
-// Force-line direction of leg i (SPEC section 3).
+// Force-line direction of leg i (docs/conventions.md section 3).
 Eigen::VectorXd direction(const Geometry& g, const Posture& q, int i, bool delta) {
     if (!delta) return q.c.col(i) - q.b.col(i);
     if (g.drive == DriveModel::Relative) return q.c.col(i) - q.a.col(i);

@@ -1,6 +1,6 @@
 #pragma once
 // The straightforward implementation the benchmarks compare against: the same maths as
-// the library (SPEC sections 1-3) written the textbook way with dynamic-size Eigen
+// the library (docs/conventions.md sections 1-3) written the textbook way with dynamic-size Eigen
 // matrices. Angles by atan2 / acos, K = B^-1 A by an LU solve, kappa_F from the
 // Frobenius norms of K and K^-1, psi from the explicit intersection of two force lines.
 // It allocates on every call, as such code does; it is a yardstick, not a library.

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Table 2 of the paper (phi = 17.5 deg) in vectorised numpy: the same maths as
-`vam workspace --table 2` (SPEC sections 1-4: inverse kinematics, kappa_F^-1 of J and
+`vam workspace --table 2` (docs/conventions.md sections 1-4: inverse kinematics, kappa_F^-1 of J and
 of A by the division-free formula, psi by vectors, the three criteria of each mode on
 the same grid), so that the speed ratio is measured, not quoted.
 
@@ -82,7 +82,7 @@ def criteria(x, y, phi, min_inv_kappa=0.15, max_psi_deg=75.0, length_a=8.0):
         dx = [legs[i]["d"][a[i]][0] for i in range(3)]
         dy = [legs[i]["d"][a[i]][1] for i in range(3)]
         mm = [legs[i]["m"][a[i]] for i in range(3)]
-        # psi: C_i turns about where the other two force lines meet (SPEC section 3).
+        # psi: C_i turns about where the other two force lines meet (docs/conventions.md section 3).
         worst = np.ones(x.shape)
         for i in range(3):
             j, k = (i + 1) % 3, (i + 2) % 3
@@ -98,7 +98,7 @@ def criteria(x, y, phi, min_inv_kappa=0.15, max_psi_deg=75.0, length_a=8.0):
                 cos2 = np.where(moves, cr * cr / ((dx[i] ** 2 + dy[i] ** 2) * w2), 0.0)
             worst = np.minimum(worst, cos2)
         out["psi"] |= ((reach & (np.sqrt(worst) > cos_max)).astype(np.uint8) << n)
-        # kappa_F^-1 without dividing by B_ii or det A (SPEC section 3).
+        # kappa_F^-1 without dividing by B_ii or det A (docs/conventions.md section 3).
         for key, length, use_b in (("kappa_J", RHO, True), ("kappa_A", length_a, False)):
             rows = [np.stack([length * dx[i], length * dy[i], mm[i]], axis=-1) for i in range(3)]
             s2 = [legs[i]["s2"] if use_b else np.ones(x.shape) for i in range(3)]

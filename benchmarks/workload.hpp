@@ -48,13 +48,13 @@ inline std::vector<Pose> seeded_reachable_poses(const Mechanism& mechanism, std:
     return poses;
 }
 
-/// A same-mode motion (SPEC section 5).
+/// A same-mode motion (docs/conventions.md section 5).
 struct Motion {
     Pose from, to;
     ActuatingMode mode;
 };
 
-/// Samples of a motion at `step` in the SPEC metric, both ends included.
+/// Samples of a motion at `step` in the path metric, both ends included.
 inline int motion_samples(const Motion& m, double rho, double step) {
     return 1 + std::max(1, static_cast<int>(std::ceil(pose_distance(m.from, m.to, rho) / step)));
 }

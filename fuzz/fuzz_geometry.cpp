@@ -1,6 +1,6 @@
 // Geometry values straight from the fuzzer's bytes (any double, NaN included), then
 // poses: a Geometry is either rejected by vam::Error(InvalidInput) or makes a Mechanism
-// whose indices are always in range and never NaN (SPEC section 3), at any pose.
+// whose indices are always in range and never NaN (docs/conventions.md section 3), at any pose.
 
 #include <cmath>
 

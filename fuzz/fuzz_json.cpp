@@ -1,4 +1,4 @@
-// The geometry file reader (Geometry::from_json, SPEC section 1) on arbitrary bytes:
+// The geometry file reader (Geometry::from_json, docs/conventions.md section 1) on arbitrary bytes:
 // it may only throw vam::Error(InvalidInput); an accepted geometry must make a valid
 // Mechanism and survive a round trip through to_json unchanged.
 

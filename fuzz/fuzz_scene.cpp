@@ -1,4 +1,4 @@
-// The scene file reader (Scene::from_json, SPEC section 7) on arbitrary bytes: it may
+// The scene file reader (Scene::from_json, docs/conventions.md section 7) on arbitrary bytes: it may
 // only throw vam::Error(InvalidInput) naming the scene; an accepted scene survives a
 // round trip through to_json, and its feasibility checks of poses and motions finish
 // with a named cause or a finite certificate, never NaN.

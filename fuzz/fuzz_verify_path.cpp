@@ -1,8 +1,8 @@
-// Plan re-validation (planner::verify_path, SPEC section 5) on arbitrary paths: it
+// Plan re-validation (planner::verify_path, docs/conventions.md section 5) on arbitrary paths: it
 // throws vam::Error(InvalidInput) for what it refuses, and otherwise returns a verdict
 // that agrees with the evaluator at the waypoints it must have checked.
 //
-// Motions are short (a total length of at most kMaxLength in the SPEC metric): the
+// Motions are short (a total length of at most kMaxLength in the path metric): the
 // re-check samples every motion at a fixed step, so its time grows with the length and
 // a longer path only makes the fuzzer slower, not the search wider. Motions longer than
 // kHuge are let through too: their sample count no longer fits an int, and the

@@ -1,4 +1,4 @@
-// The bad-input matrix of SPEC section 6 for every vam subcommand: status 3 for bad
+// The bad-input matrix of docs/conventions.md section 6 for every vam subcommand: status 3 for bad
 // input with stderr naming the value, 1 for I/O, never a crash, and no output file (nor
 // a temporary one) left behind on 1 or 3. Also what the CSV reader accepts, a linear-
 // time check on a large input, and determinism of `vam plan` under an iteration budget.

@@ -1,4 +1,4 @@
-// `vam design` (SPEC section 10): the outputs and their shape, a best geometry that
+// `vam design` (docs/conventions.md section 10): the outputs and their shape, a best geometry that
 // `--geometry` accepts, exit status 3 naming the bad value, nothing written then.
 
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// `vam plan` (SPEC section 6): plan.json shape, the demonstration and its SVG,
+// `vam plan` (docs/conventions.md section 6): plan.json shape, the demonstration and its SVG,
 // reproducible runs, exit statuses, and that a rejected invocation writes nothing.
 
 #include <catch2/catch.hpp>
@@ -63,7 +63,8 @@ void check_plan_json(const nlohmann::json& doc) {
     CHECK(doc.at("switches").get<int>() == switches);
 
     // The written path itself, re-checked from the file: every motion sampled at the
-    // SPEC step in its mode under the default exact thresholds.
+    // re-check step (docs/conventions.md section 5) in its mode under the default exact
+    // thresholds.
     const vam::Mechanism mechanism;
     const vam::ModeEvaluator exact(mechanism);
     auto pose = [](const nlohmann::json& p) {

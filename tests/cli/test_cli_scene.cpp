@@ -1,4 +1,4 @@
-// SPEC section 7 on the command line: --scene on indices, plan and workspace, the
+// docs/conventions.md section 7 on the command line: --scene on indices, plan and workspace, the
 // feasibility columns, status 3 naming the cause, nothing written on failure.
 
 #include <catch2/catch.hpp>

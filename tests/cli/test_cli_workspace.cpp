@@ -1,4 +1,4 @@
-// `vam workspace` (SPEC section 6): JSON shape, SVG files, exit statuses, and that a
+// `vam workspace` (docs/conventions.md section 6): JSON shape, SVG files, exit statuses, and that a
 // rejected invocation writes nothing.
 
 #include <catch2/catch.hpp>

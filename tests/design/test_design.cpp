@@ -1,4 +1,4 @@
-// The design search (SPEC section 10): its RDW against the workspace maps', its result
+// The design search (docs/conventions.md section 10): its RDW against the workspace maps', its result
 // against an exhaustive grid over the default variables, determinism, bad input.
 
 #include <catch2/catch.hpp>
@@ -144,7 +144,7 @@ TEST_CASE("design problem: the file format and bad input", "[design]") {
     const Geometry g = p.geometry_at({3.0, 6.0, 2.5});
     CHECK(circumradius(g.platform_points) == Approx(2.5));
     CHECK(g.distal_lengths[1] == Approx(3.0));
-    // The default keeps the elbow limit of SPEC section 10.
+    // The default keeps the elbow limit of docs/conventions.md section 10.
     REQUIRE(DesignProblem{}.base.joint_limits.elbow[0]);
     CHECK(DesignProblem{}.base.joint_limits.elbow[0]->lo_deg == -160.0);
 

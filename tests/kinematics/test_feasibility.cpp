@@ -156,7 +156,7 @@ TEST_CASE("self-interference: non-adjacent bodies on one layer, adjacent ones ne
     flat->layers = {0, 0, 0};
     const FeasibilityReport rf = Feasibility(m, flat).check(home);
     CHECK(rf.self.distance <= r.self.distance);
-    // The SPEC's distance between two capsules: core distance minus both radii.
+    // The distance between two capsules (docs/conventions.md section 7): core distance minus both radii.
     const Posture q = posture_at(m, home);
     auto seg_seg = [](const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
         double best = 1e300;
@@ -178,7 +178,7 @@ TEST_CASE("self-interference: non-adjacent bodies on one layer, adjacent ones ne
     CHECK(std::isinf(Feasibility(m, off).check(home).self.distance));
 }
 
-TEST_CASE("infeasible poses name their cause with SPEC section 7's wording") {
+TEST_CASE("infeasible poses name their cause with the wording of docs/conventions.md section 7") {
     const Mechanism m;
     const Pose home{5.0, 2.8867513459481287, 0.0};
     const Posture q = posture_at(m, home);

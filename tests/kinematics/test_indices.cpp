@@ -19,7 +19,7 @@ Vec2 centre(const Mechanism& m) {
 }
 
 // psi_i by an independent construction: solve for I_i with a 2x2 system, take angles
-// with atan2 (SPEC section 3).
+// with atan2 (docs/conventions.md section 3).
 double psi_reference_deg(const Mechanism& m, const Posture& q, ActuatingMode mode) {
     double worst = 0.0;
     for (int i = 0; i < 3; ++i) {

@@ -1,4 +1,4 @@
-// K = B^-1 A must map the twist to the actual actuated rates (SPEC section 2): checked
+// K = B^-1 A must map the twist to the actual actuated rates (docs/conventions.md section 2): checked
 // against central finite differences of the inverse kinematics, for all eight modes and
 // both drive models.
 

@@ -101,7 +101,7 @@ TEST_CASE("joint limits: bad values name their field") {
     CHECK(field_of(R"({"joint_limits": {"alpha": [100, 460]}})") == "(accepted)");
 }
 
-TEST_CASE("joint angles follow SPEC section 7's definitions") {
+TEST_CASE("joint angles follow the definitions of docs/conventions.md section 7") {
     const Mechanism m;
     for (const Pose& pose : test::random_reachable_poses(m, 100, 11)) {
         Posture q;

@@ -67,7 +67,7 @@ TEST_CASE("scene JSON: every key optional, values read, round trip") {
     CHECK_FALSE(back.self_interference);
 }
 
-TEST_CASE("scene JSON: every error of SPEC section 7 names the item, obstacles from 1") {
+TEST_CASE("scene JSON: every error of docs/conventions.md section 7 names the item, obstacles from 1") {
     CHECK(contains(error_of(R"({"walls": []})"), "s.walls"));
     CHECK(contains(error_of(R"({"obstacles": [{"circle": {"center": [0, 0], "radius": 1}},
                                               {"polygon": [[0, 0], [1, 1]]}]})"),

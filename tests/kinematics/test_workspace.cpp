@@ -51,7 +51,8 @@ Disc brute_force_disc(const PositionGrid& g, const std::vector<std::uint8_t>& go
 }  // namespace
 
 TEST_CASE("Table 2's psi column is reproduced within 0.3 points", "[workspace][table2]") {
-    // Paper Table 2, phi = 17.5 deg, psi < 75 deg; SPEC section 4 expects ~0.1 on a fine grid.
+    // Paper Table 2, phi = 17.5 deg, psi < 75 deg (docs/conventions.md section 4); within
+    // about 0.1 on a fine grid, 0.3 on this coarse one.
     const double paper[8] = {83.16, 71.93, 71.93, 71.93, 70.76, 70.76, 70.76, 71.86};
     const WorkspaceSlice slice = compute_workspace_slice(Mechanism{}, deg_to_rad(17.5), options_with_grid(251));
     const auto ratios = slice.area_ratio_percent(WorkspaceCriterion::Psi);
@@ -179,7 +180,7 @@ TEST_CASE("Table 3: reachability bound and RDW ordering", "[workspace][table3]")
     sweep.step_deg = 2.0;
     const DextrousMap map = compute_dextrous_map(Mechanism{}, sweep, options_with_grid(301));
     const RdwTable table = regular_dextrous_workspace_table(map, 2);
-    // SPEC section 4: with the default geometry the bound is 2.615, centred at O.
+    // docs/conventions.md section 4: with the default geometry the bound is 2.615, centred at O.
     CHECK(table.reachability.radius == Approx(2.615).margin(1.5 * map.grid.step));
     CHECK((table.reachability.centre - Vec2(5.0, 5.0 / std::sqrt(3.0))).norm() < 2.0 * map.grid.step);
     for (WorkspaceCriterion c : kWorkspaceCriteria) {
@@ -209,7 +210,7 @@ TEST_CASE("The tables are computable under the parallelogram drive", "[workspace
     const WorkspaceSlice slice = compute_workspace_slice(m, deg_to_rad(17.5), options_with_grid(101));
     const auto relative = compute_workspace_slice(Mechanism{}, deg_to_rad(17.5), options_with_grid(101));
     // AM 1 drives no delta, so its region is the same; AM 8 drives only deltas, and the
-    // parallelogram turns its force lines from A_iC_i to A_iB_i (SPEC section 1).
+    // parallelogram turns its force lines from A_iC_i to A_iB_i (docs/conventions.md section 1).
     for (WorkspaceCriterion c : kWorkspaceCriteria) {
         INFO(to_string(c));
         CHECK(slice.area(c, ModeSet(0x01)) == Approx(relative.area(c, ModeSet(0x01))).epsilon(1e-12));

@@ -30,7 +30,8 @@ PlanRequest request(const Pose& start, const Pose& goal, const std::string& plan
 
 Pose deg(double x, double y, double phi_deg) { return Pose{x, y, deg_to_rad(phi_deg)}; }
 
-// The test's own re-check, at the SPEC step and exact thresholds, of what plan() returned.
+// The test's own re-check of what plan() returned, at the step and exact thresholds of
+// docs/conventions.md section 5.
 void require_valid(const PlanRequest& r, const PlanResult& result) {
     REQUIRE(result.status == PlanStatus::Solved);
     const ModeEvaluator exact(r.settings.mechanism, r.settings.index, r.settings.thresholds);

@@ -1,4 +1,4 @@
-// Planning with physical feasibility (SPEC section 7): the committed scenes make the
+// Planning with physical feasibility (docs/conventions.md section 7): the committed scenes make the
 // demonstration's straight motion collide, every planner still solves it, and every
 // path re-checks with the scene; infeasible start / goal poses name their cause; the
 // motion validator cannot be fooled by a wall thinner than its sampling step.
@@ -39,8 +39,9 @@ PlanRequest scene_request(const std::string& scene, const std::string& planner) 
     return r;
 }
 
-// The test's own re-check of a returned path: the SPEC re-check with the scene, plus
-// every motion certified and every sample feasible by the scene's own model.
+// The test's own re-check of a returned path: the re-check of docs/conventions.md
+// section 5 with the scene, plus every motion certified and every sample feasible by
+// the scene's own model.
 void require_feasible(const PlanRequest& r, const PlanResult& result) {
     REQUIRE(result.status == PlanStatus::Solved);
     const PathCheck check = verify_path(r.settings.exact_evaluator(), result.path, 0.0, r.start, r.goal);

@@ -1,4 +1,4 @@
-// ModeStateSpace: the SPEC section 5 metric everywhere, modes never invented by
+// ModeStateSpace: the path metric of docs/conventions.md section 5 everywhere, modes never invented by
 // interpolation, ends bit for bit, sampler uniform in pose and mode.
 
 #include <catch2/catch.hpp>
@@ -31,7 +31,7 @@ bool bits_equal(const Pose& a, const Pose& b) { return std::memcmp(&a, &b, sizeo
 
 }  // namespace
 
-TEST_CASE("state space distance is the SPEC metric, for the space and its pose subspace") {
+TEST_CASE("state space distance is the path metric, for the space and its pose subspace") {
     const Mechanism mech;
     auto space = std::make_shared<ModeStateSpace>(mech);
     space->setup();

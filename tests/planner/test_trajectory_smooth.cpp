@@ -1,4 +1,4 @@
-// Smoothed, time-optimal trajectories (SPEC section 8): the time-optimal solver against a
+// Smoothed, time-optimal trajectories (docs/conventions.md section 8): the time-optimal solver against a
 // closed form and against dynamic programming on a fine (s, sdot) grid written here; the
 // blends' geometry; and, on the committed benchmark queries, every sample valid and within
 // the limits, at rest at the start, the goal and through every switch and nowhere else.

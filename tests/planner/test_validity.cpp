@@ -1,4 +1,4 @@
-// The state validity checker and the motion validator against SPEC section 5.
+// The state validity checker and the motion validator against docs/conventions.md section 5.
 
 #include <catch2/catch.hpp>
 
@@ -55,7 +55,7 @@ TEST_CASE("the validity checker agrees with ModeEvaluator under the planning thr
         ModeStateSpace::set(s.get(), p, m);
         const bool expected = f.planning.is_valid(p, m);
         REQUIRE(checker->isValid(s.get()) == expected);
-        // clearance is positive exactly on valid states (SPEC section 3, strict thresholds)
+        // clearance is positive exactly on valid states (docs/conventions.md section 3, strict thresholds)
         REQUIRE((checker->clearance(s.get()) > 0.0) == expected);
         double dist = 0;
         REQUIRE(checker->isValid(s.get(), dist) == expected);

@@ -82,7 +82,7 @@ TEST_CASE("verify_path checks start and goal, the step and its input") {
     REQUIRE(verify_path(exact, path, 0.0, p, p).ok);
     REQUIRE_FALSE(verify_path(exact, path, 0.0, Pose{p.x + 0.1, p.y, p.phi}, p).ok);
     REQUIRE_FALSE(verify_path(exact, path, 0.0, p, Pose{p.x, p.y, p.phi + 0.1}).ok);
-    REQUIRE_THROWS_AS(verify_path(exact, path, 0.01), vam::Error);  // coarser than SPEC
+    REQUIRE_THROWS_AS(verify_path(exact, path, 0.01), vam::Error);  // coarser than the re-check step
     REQUIRE_THROWS_AS(verify_path(exact, ModePath{}), vam::Error);
     REQUIRE(verification_step(5.0 / std::sqrt(3.0)) == Approx(0.005).epsilon(1e-3));
 }

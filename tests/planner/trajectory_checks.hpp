@@ -1,5 +1,5 @@
 #pragma once
-// Checks of a timed trajectory from its output samples alone (SPEC section 8): limits by
+// Checks of a timed trajectory from its output samples alone (docs/conventions.md section 8): limits by
 // divided differences, validity under the exact thresholds, rest at the rest instants and
 // nowhere else.
 

@@ -1,4 +1,4 @@
-"""Joint limits (geometry) and scenes (obstacles) through indices and plan (SPEC section 7)."""
+"""Joint limits (geometry) and scenes (obstacles) through indices and plan (docs/conventions.md section 7)."""
 
 import json
 

@@ -108,7 +108,7 @@ def test_unreachable_poses_get_the_worst_values_never_nan():
     assert (r["inv_kappa"][far] == 0).all() and (r["psi_deg"][far] == 90).all() and not r["valid"][far].any()
     assert ((r["inv_kappa"] >= 0) & (r["inv_kappa"] <= 1)).all()
     assert ((r["psi_deg"] >= 0) & (r["psi_deg"] <= 90)).all()
-    # Validity is the thresholds (SPEC section 3), away from rounding at the boundary.
+    # Validity is the thresholds (docs/conventions.md section 3), away from rounding at the boundary.
     clear = (np.abs(r["inv_kappa"] - 0.15) > 1e-9) & (np.abs(r["psi_deg"] - 75) > 1e-9)
     expected = r["reachable"][:, None] & (r["inv_kappa"] > 0.15) & (r["psi_deg"] < 75)
     np.testing.assert_array_equal(r["valid"][clear], expected[clear])

@@ -56,7 +56,7 @@ def test_the_figure_maps_hold_the_discs(tables):
             assert not (shade == 2)[~vam_good].any() or label == "VAM"
             radius = tables["table3"][criterion][label]
             cx, cy = tables["table3_centres"][criterion][label]
-            # Every node strictly inside the reported disc is good (SPEC section 4).
+            # Every node strictly inside the reported disc is good (docs/conventions.md section 4).
             gx, gy = np.meshgrid(x, y)
             inside = (gx - cx) ** 2 + (gy - cy) ** 2 < (radius - 1e-9) ** 2
             assert radius > 0 and inside.any()
