@@ -41,8 +41,11 @@ vam_feature_resolve(VAM_BUILD_BENCHMARKS "${benchmark_FOUND}" "Google Benchmark 
   VAM_MICROBENCH_ENABLED)
 
 add_subdirectory(kinematics)
-add_subdirectory(io)
 add_subdirectory(design)
+add_subdirectory(path)
+add_subdirectory(trajectory)
+add_subdirectory(io)
+add_subdirectory(render)
 if(VAM_BUILD_PLANNER)
   add_subdirectory(planner)
 endif()

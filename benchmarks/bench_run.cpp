@@ -23,7 +23,7 @@
 #include "vam/planner/simplify.hpp"
 #include "vam/planner/state_space.hpp"
 #include "vam/planner/validity.hpp"
-#include "vam/planner/verify.hpp"
+#include "vam/path/verify.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -57,8 +57,8 @@ double resident_mb() {
 }
 
 /// Default settings with the query's scene, if it has one.
-planner::PlanningSettings query_settings(const Query& q) {
-    planner::PlanningSettings settings;
+vam::PlanningSettings query_settings(const Query& q) {
+    vam::PlanningSettings settings;
     if (!q.scene_path.empty()) settings.scene = std::make_shared<const Scene>(Scene::load(q.scene_path));
     return settings;
 }
@@ -69,8 +69,8 @@ void set_message(RunRecord& r, const std::string& text) {
 
 // The vamrm planner with every state kept to one mode, on the space, checkers and
 // objective plan() uses; simplified and re-checked like plan()'s paths.
-planner::PlanResult plan_one_mode(const Query& q, ActuatingMode mode, std::uint32_t seed, double time_limit_s) {
-    const planner::PlanningSettings settings = query_settings(q);
+vam::PlanResult plan_one_mode(const Query& q, ActuatingMode mode, std::uint32_t seed, double time_limit_s) {
+    const vam::PlanningSettings settings = query_settings(q);
     const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     ompl::RNG::setSeed(seed);
@@ -88,16 +88,16 @@ planner::PlanResult plan_one_mode(const Query& q, ActuatingMode mode, std::uint3
     roadmap->setup();
     const auto t0 = std::chrono::steady_clock::now();
     const ob::PlannerStatus status = roadmap->solve(ob::timedPlannerTerminationCondition(time_limit_s));
-    planner::PlanResult r;
+    vam::PlanResult r;
     r.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return r;
     const auto& states = pdef->getSolutionPath()->as<og::PathGeometric>()->getStates();
     for (const ob::State* s : states) r.path.waypoints.push_back({ModeStateSpace::pose(s), ModeStateSpace::mode(s)});
-    const planner::ModePath simplified = planner::simplify_path(settings, r.path);
+    const vam::ModePath simplified = planner::simplify_path(settings, r.path);
     const ModeEvaluator exact = settings.exact_evaluator();
-    if (planner::verify_path(exact, simplified, 0.0, q.start, q.goal).ok) r.path = simplified;
+    if (vam::verify_path(exact, simplified, 0.0, q.start, q.goal).ok) r.path = simplified;
     const double rho = settings.mechanism.characteristic_length();
-    r.status = planner::PlanStatus::Solved;
+    r.status = vam::PlanStatus::Solved;
     r.cost = r.path.cost(rho, settings.switch_cost);
     r.length = r.path.length(rho);
     r.switches = r.path.switches();
@@ -111,7 +111,7 @@ RunRecord run_here(const Query& q, const PlannerConfig& config, std::uint32_t se
     const double base_mb = resident_mb();
     const auto t0 = std::chrono::steady_clock::now();
     try {
-        planner::PlanResult r;
+        vam::PlanResult r;
         if (config.single_mode) {
             if (!(q.start_modes & q.goal_modes).contains(*config.single_mode)) {
                 rec.status = RunStatus::NotApplicable;
@@ -130,13 +130,13 @@ RunRecord run_here(const Query& q, const PlannerConfig& config, std::uint32_t se
             r = planner::plan(req);
         }
         rec.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        rec.status = r.status == planner::PlanStatus::Solved ? RunStatus::Solved : RunStatus::NoPath;
+        rec.status = r.status == vam::PlanStatus::Solved ? RunStatus::Solved : RunStatus::NoPath;
         if (rec.status == RunStatus::Solved) {
             // vam-bench's own re-check of every path a planner emits, at the step of
             // docs/conventions.md section 5.
-            const planner::PlanningSettings settings = query_settings(q);
+            const vam::PlanningSettings settings = query_settings(q);
             const ModeEvaluator exact = settings.exact_evaluator();
-            const planner::PathCheck check = planner::verify_path(exact, r.path, 0.0, q.start, q.goal);
+            const vam::PathCheck check = vam::verify_path(exact, r.path, 0.0, q.start, q.goal);
             rec.verified = check.ok && (!config.single_mode || r.switches == 0);
             if (!check.ok) set_message(rec, "re-check failed: " + check.reason);
             rec.first_s = r.time_to_first_s;

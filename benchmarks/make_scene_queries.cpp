@@ -24,7 +24,7 @@
 #include "vam/planner/lattice.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/planner/simplify.hpp"
-#include "vam/planner/verify.hpp"
+#include "vam/path/verify.hpp"
 #include "workload.hpp"
 
 namespace {

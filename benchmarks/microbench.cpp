@@ -20,7 +20,7 @@
 #include "workload.hpp"
 
 #ifdef VAM_HAVE_PLANNER
-#include "vam/planner/settings.hpp"
+#include "vam/path/settings.hpp"
 #include "vam/planner/state_space.hpp"
 #include "vam/planner/validity.hpp"
 #endif
@@ -232,7 +232,7 @@ void motion_reference(benchmark::State& state) {
 // without a scene or with a committed one (examples/scenes/, docs/conventions.md section 7).
 void motion_validator(benchmark::State& state, const std::string& scene) {
     const Workload& w = workload();
-    planner::PlanningSettings settings;
+    vam::PlanningSettings settings;
     settings.check_step = kMotionStep;
     if (!scene.empty())
         settings.scene = std::make_shared<const Scene>(Scene::load(std::string(VAM_SOURCE_DIR) + "/examples/scenes/" + scene));

@@ -19,7 +19,7 @@
 
 #include "queries.hpp"
 #include "vam/planner/planner.hpp"
-#include "vam/planner/trajectory.hpp"
+#include "vam/trajectory/trajectory.hpp"
 
 namespace {
 
@@ -27,27 +27,27 @@ using namespace vam;
 using Clock = std::chrono::steady_clock;
 
 struct Timed {
-    planner::Trajectory trajectory;
+    vam::Trajectory trajectory;
     double compute_s = 0.0;
 };
 
 // The best of `repeats` runs (the machine is shared; the minimum is the least disturbed).
-Timed time_it(const planner::PlanningSettings& settings, const planner::ModePath& path,
-              const planner::TrajectoryOptions& options, int repeats) {
+Timed time_it(const vam::PlanningSettings& settings, const vam::ModePath& path,
+              const vam::TrajectoryOptions& options, int repeats) {
     Timed best;
     best.compute_s = 1e300;
     for (int r = 0; r < repeats; ++r) {
         const auto t0 = Clock::now();
-        planner::Trajectory tr = planner::time_parameterize(settings, path, options);
+        vam::Trajectory tr = vam::time_parameterize(settings, path, options);
         const double s = std::chrono::duration<double>(Clock::now() - t0).count();
         if (s < best.compute_s) best = Timed{std::move(tr), s};
     }
     return best;
 }
 
-nlohmann::json compare(const std::string& id, const planner::PlanningSettings& settings, const planner::ModePath& path,
-                       planner::TrajectoryOptions smooth, int repeats) {
-    planner::TrajectoryOptions stop = smooth;
+nlohmann::json compare(const std::string& id, const vam::PlanningSettings& settings, const vam::ModePath& path,
+                       vam::TrajectoryOptions smooth, int repeats) {
+    vam::TrajectoryOptions stop = smooth;
     stop.blend = 0.0;
     const Timed a = time_it(settings, path, stop, repeats);
     const Timed b = time_it(settings, path, smooth, repeats);
@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
-    planner::TrajectoryOptions options;
+    vam::TrajectoryOptions options;
     options.max_jerk_deg_s3 = jerk;
     nlohmann::json rows = nlohmann::json::array();
     for (const bench::Query& q : bench::read_queries(queries)) {
@@ -114,8 +114,8 @@ int main(int argc, char** argv) {
         r.goal = q.goal;
         r.iterations = static_cast<std::size_t>(iterations);
         r.seed = 1;
-        const planner::PlanResult plan = planner::plan(r);
-        if (plan.status != planner::PlanStatus::Solved) {
+        const vam::PlanResult plan = planner::plan(r);
+        if (plan.status != vam::PlanStatus::Solved) {
             std::cerr << q.id << ": no path\n";
             continue;
         }
@@ -136,8 +136,8 @@ int main(int argc, char** argv) {
         for (int k = 0; k <= corners + 1; ++k)
             poses.push_back(Pose{4.0 + step * k, k % 2 ? 3.1 : 2.7, deg_to_rad(10.0 + k)});
         planner::PlanRequest r;
-        const planner::PlanResult plan = planner::plan_along(r, poses);
-        planner::TrajectoryOptions o = options;
+        const vam::PlanResult plan = planner::plan_along(r, poses);
+        vam::TrajectoryOptions o = options;
         o.blend = 0.1;  // vam plan --along's default
         along.push_back(compare("zigzag_" + std::to_string(corners) + "_blend_0.1", r.settings, plan.path, o, repeats));
         o.blend.reset();  // as large as validity and the segments allow

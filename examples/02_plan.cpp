@@ -19,15 +19,15 @@ int main() {
         request.iterations = 3000;  // a work budget: the same path on every run
         request.seed = 1;
 
-        const planner::PlanResult result = planner::plan(request);
-        if (result.status != planner::PlanStatus::Solved) {
+        const vam::PlanResult result = planner::plan(request);
+        if (result.status != vam::PlanStatus::Solved) {
             std::printf("no path within the budget\n");
             return 2;
         }
         std::printf("cost %.4f = length %.4f + %g x %d switch(es); min kappa_F^-1 %.3f, max psi %.1f deg\n",
                     result.cost, result.length, result.switch_cost, result.switches, result.min_inv_kappa,
                     result.max_psi_deg);
-        for (const planner::Waypoint& w : result.path.waypoints) {
+        for (const vam::Waypoint& w : result.path.waypoints) {
             std::printf("  x %.4f  y %.4f  phi %7.3f deg  mode %d %s\n", w.pose.x, w.pose.y, rad_to_deg(w.pose.phi),
                         w.mode.number(), w.mode.active_joints().c_str());
         }

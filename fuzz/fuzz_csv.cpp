@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "csv.hpp"
+#include "vam/io/csv.hpp"
 #include "fuzz_support.hpp"
 #include "vam/kinematics/error.hpp"
 
@@ -15,20 +15,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     static const std::vector<std::string> header{"x", "y", "phi_deg", "mode"};
     std::size_t rows = 0;
     try {
-        vam::cli::for_each_csv_row(text, header, "input", [&](const vam::cli::CsvRow& row) {
+        vam::io::for_each_csv_row(text, header, "input", [&](const vam::io::CsvRow& row) {
             VAM_FUZZ_REQUIRE(row.fields.size() == header.size());
             VAM_FUZZ_REQUIRE(row.line >= 2);
             ++rows;
             for (std::size_t c = 0; c < 3; ++c) {
                 try {
-                    VAM_FUZZ_REQUIRE(std::isfinite(vam::cli::parse_number(row, c)));
+                    VAM_FUZZ_REQUIRE(std::isfinite(vam::io::parse_number(row, c)));
                 } catch (const vam::Error& e) {
                     VAM_FUZZ_REQUIRE(e.kind() == vam::Error::Kind::InvalidInput);
                     VAM_FUZZ_REQUIRE(e.field().find("line") != std::string::npos);
                 }
             }
             try {
-                const int mode = vam::cli::parse_integer(row, 3);
+                const int mode = vam::io::parse_integer(row, 3);
                 VAM_FUZZ_REQUIRE(mode >= -1000000 && mode <= 1000000);
             } catch (const vam::Error& e) {
                 VAM_FUZZ_REQUIRE(e.kind() == vam::Error::Kind::InvalidInput);
@@ -40,6 +40,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return 0;
     }
     // Accepted: the whole-table reader must agree row for row.
-    VAM_FUZZ_REQUIRE(vam::cli::parse_csv(text, header, "input").rows.size() == rows);
+    VAM_FUZZ_REQUIRE(vam::io::parse_csv(text, header, "input").rows.size() == rows);
     return 0;
 }

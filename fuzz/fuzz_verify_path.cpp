@@ -1,4 +1,4 @@
-// Plan re-validation (planner::verify_path, docs/conventions.md section 5) on arbitrary paths: it
+// Plan re-validation (vam::verify_path, docs/conventions.md section 5) on arbitrary paths: it
 // throws vam::Error(InvalidInput) for what it refuses, and otherwise returns a verdict
 // that agrees with the evaluator at the waypoints it must have checked.
 //
@@ -12,7 +12,7 @@
 
 #include "fuzz_support.hpp"
 #include "vam/kinematics/error.hpp"
-#include "vam/planner/verify.hpp"
+#include "vam/path/verify.hpp"
 
 namespace {
 constexpr double kMaxLength = 20.0;
@@ -27,10 +27,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
     const std::uint8_t flags = in.byte();
     const double step = flags & 1 ? in.raw_double() : 0.0;
-    vam::planner::ModePath path;
+    vam::ModePath path;
     double length = 0.0;
     while (!in.empty() && path.waypoints.size() < 64) {
-        vam::planner::Waypoint w;
+        vam::Waypoint w;
         w.mode = vam::ActuatingMode::from_mask(in.byte() & 7u);
         const std::uint8_t kind = in.byte() % 4;
         if (kind == 0 && !path.waypoints.empty()) {
@@ -52,7 +52,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::optional<vam::Pose> start =
         flags & 2 && !path.waypoints.empty() ? std::optional<vam::Pose>(path.waypoints.front().pose) : std::nullopt;
     try {
-        const vam::planner::PathCheck check = vam::planner::verify_path(evaluator, path, step, start);
+        const vam::PathCheck check = vam::verify_path(evaluator, path, step, start);
         VAM_FUZZ_REQUIRE(check.ok == check.reason.empty());
         VAM_FUZZ_REQUIRE(check.samples >= 1);
         VAM_FUZZ_REQUIRE(!std::isnan(check.min_inv_kappa) && !std::isnan(check.max_psi_deg));

@@ -1,5 +1,6 @@
-# vam::io: the documents the front ends read and write (input files, the one
-# transactional output writer). Built on the model; no OMPL.
+# vam::io: the documents the front ends read and write: CSV, plan.json, the workspace
+# tables, the trajectory CSV and summary, and the one transactional output writer.
+# Used by the vam program, the Python module, the benchmarks and the fuzzers; no OMPL.
 file(GLOB vam_io_sources CONFIGURE_DEPENDS src/*.cpp)
 add_library(vam_io ${vam_io_sources})
 add_library(vam::io ALIAS vam_io)
@@ -7,5 +8,6 @@ set_target_properties(vam_io PROPERTIES EXPORT_NAME io OUTPUT_NAME vam_io POSITI
 target_include_directories(vam_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(vam_io PUBLIC vam::kinematics)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(vam_io PUBLIC vam::path vam::trajectory nlohmann_json::nlohmann_json)
 vam_target_options(vam_io)

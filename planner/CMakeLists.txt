@@ -9,5 +9,5 @@ set_target_properties(vam_planner PROPERTIES EXPORT_NAME planner OUTPUT_NAME vam
 target_include_directories(vam_planner PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(vam_planner PUBLIC vam::kinematics vam_ompl::ompl)
+target_link_libraries(vam_planner PUBLIC vam::path vam_ompl::ompl)
 vam_target_options(vam_planner)

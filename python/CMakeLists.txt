@@ -31,10 +31,9 @@ else()
     set(vam_python_missing "pybind11 (Debian: pybind11-dev)")
   endif()
 endif()
-find_package(CLI11 QUIET)
 find_package(nlohmann_json 3 QUIET)
-if(NOT vam_python_missing AND NOT (CLI11_FOUND AND nlohmann_json_FOUND))
-  set(vam_python_missing "CLI11 and nlohmann-json (Debian: libcli11-dev nlohmann-json3-dev)")
+if(NOT vam_python_missing AND NOT nlohmann_json_FOUND)
+  set(vam_python_missing "nlohmann-json (Debian: nlohmann-json3-dev)")
 endif()
 
 if(vam_python_missing)
@@ -51,27 +50,22 @@ if(vam_python_missing)
 endif()
 message(STATUS "Python module vam: built for ${Python3_EXECUTABLE} (Python ${Python3_VERSION}, numpy ${Python3_NumPy_VERSION})")
 
-# The module shares the `vam` program's output code (plan.json, the trajectory summary,
+# The module writes its documents with vam::io, as the `vam` program does (plan.json, the trajectory summary,
 # the workspace document, reading an input file), so that both front ends write the
 # same fields with the same messages.
-set(vam_python_sources
-  src/module.cpp src/convert.cpp src/indices.cpp src/workspace.cpp
-  ${PROJECT_SOURCE_DIR}/examples/vam/cli.cpp
-  ${PROJECT_SOURCE_DIR}/examples/vam/workspace_json.cpp)
+set(vam_python_sources src/module.cpp src/convert.cpp src/indices.cpp src/workspace.cpp)
 if(TARGET vam::planner)
-  list(APPEND vam_python_sources src/plan.cpp
-    ${PROJECT_SOURCE_DIR}/examples/vam/plan_json.cpp
-    ${PROJECT_SOURCE_DIR}/examples/vam/plan_trajectory_output.cpp)
+  list(APPEND vam_python_sources src/plan.cpp)
 endif()
 # NO_EXTRAS: no link-time optimisation (the hot loops live in the libraries, which are
 # not built for it, so it only slowed the link); symbols hidden as pybind11 advises.
 pybind11_add_module(vam_python MODULE NO_EXTRAS ${vam_python_sources})
 set_target_properties(vam_python PROPERTIES OUTPUT_NAME vam LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_link_libraries(vam_python PRIVATE vam::kinematics vam::io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(vam_python PRIVATE vam::kinematics vam::io nlohmann_json::nlohmann_json)
 target_compile_definitions(vam_python PRIVATE VAM_VERSION="${PROJECT_VERSION}")
 if(TARGET vam::planner)
-  target_link_libraries(vam_python PRIVATE vam::planner)
+  target_link_libraries(vam_python PRIVATE vam::planner vam::trajectory)
   target_compile_definitions(vam_python PRIVATE VAM_HAVE_PLANNER=1)
 endif()
 vam_target_options(vam_python)

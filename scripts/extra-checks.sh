@@ -59,13 +59,10 @@ if [[ "${VAM_SKIP_FUZZ:-0}" != 1 ]]; then
     stage "installed clang-14 and libFuzzer"
   fi
   CXX="$clang" cmake -S . -B "$fuzz_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVAM_BUILD_FUZZERS=ON \
-    -DVAM_BUILD_TESTS=OFF -DVAM_BUILD_EXAMPLES=OFF -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF >/dev/null
+    -DVAM_BUILD_PLANNER=OFF -DVAM_BUILD_TESTS=OFF -DVAM_BUILD_EXAMPLES=OFF -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF >/dev/null
   targets=()
   for src in fuzz/fuzz_*.cpp; do
     name="$(basename "$src" .cpp)"
-    if [[ "$name" == fuzz_verify_path ]] && ! grep -q '^VAM_BUILD_PLANNER:BOOL=ON' "$fuzz_dir/CMakeCache.txt"; then
-      continue
-    fi
     targets+=("$name")
   done
   cmake --build "$fuzz_dir" -j "$jobs" --target "${targets[@]}"

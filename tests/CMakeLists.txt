@@ -1,14 +1,20 @@
 # Catch2 was found by the top level (VAM_BUILD_TESTS).
 include(Catch)
 
+# Catch2's main is compiled once for every test executable (the single header's
+# implementation is the slowest translation unit of the suite).
+add_library(vam_catch_main STATIC catch_main.cpp)
+target_link_libraries(vam_catch_main PUBLIC Catch2::Catch2)
+vam_target_options(vam_catch_main)
+
 # One test executable per module folder; every *.cpp in it is a test source.
 function(vam_add_test_module name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${folder}/*.cpp)
   if(NOT sources)
     return()
   endif()
-  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/catch_main.cpp ${sources})
-  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARGN})
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE vam_catch_main ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     VAM_CLI="$<TARGET_FILE:vam>" VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -18,11 +24,13 @@ function(vam_add_test_module name folder)
 endfunction()
 
 find_package(nlohmann_json 3 REQUIRED)
-vam_add_test_module(test_kinematics kinematics vam::kinematics nlohmann_json::nlohmann_json)
+vam_add_test_module(test_kinematics kinematics vam::kinematics vam::render nlohmann_json::nlohmann_json)
 vam_add_test_module(test_design design vam::design nlohmann_json::nlohmann_json)
 vam_add_test_module(test_io io vam::io)
+vam_add_test_module(test_path path vam::path)
+vam_add_test_module(test_trajectory trajectory vam::trajectory)
 if(TARGET vam::planner)
-  vam_add_test_module(test_planner planner vam::planner nlohmann_json::nlohmann_json)
+  vam_add_test_module(test_planner planner vam::planner vam::trajectory nlohmann_json::nlohmann_json)
 endif()
 vam_add_test_module(test_cli cli vam::kinematics nlohmann_json::nlohmann_json)
 if(TARGET test_cli)

@@ -68,10 +68,5 @@ IndexOptions load_index_options(const CommonOptions& options) {
     return o;
 }
 
-std::string format_double(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.17g", value);
-    return buffer;
-}
 
 }  // namespace vam::cli

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "vam/io/number_format.hpp"
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/input_file.hpp"
@@ -41,8 +42,7 @@ Mechanism load_mechanism(const CommonOptions& options);
 Thresholds load_thresholds(const CommonOptions& options);
 IndexOptions load_index_options(const CommonOptions& options);
 
-/// "%.17g": enough digits to round-trip a double.
-std::string format_double(double value);
+using io::format_double;
 
 /// Reads a whole input file (or stdin for "-"), bounded: vam::read_input_file.
 inline std::string read_file(const std::string& path) { return read_input_file(path); }

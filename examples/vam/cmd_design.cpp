@@ -17,7 +17,7 @@
 #include "vam/design/search.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
-#include "vam/kinematics/workspace_svg.hpp"
+#include "vam/render/workspace_svg.hpp"
 
 namespace vam::cli {
 namespace {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "csv.hpp"
+#include "vam/io/csv.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/indices.hpp"
 
@@ -37,19 +37,19 @@ int run_indices(const IndicesOptions& options) {
         double phi_deg = 0.0;
         int mode = 0;
     };
-    auto parse_row = [](const CsvRow& r) {
+    auto parse_row = [](const io::CsvRow& r) {
         Row row;
-        row.pose.x = parse_number(r, 0);
-        row.pose.y = parse_number(r, 1);
-        row.phi_deg = parse_number(r, 2);
+        row.pose.x = io::parse_number(r, 0);
+        row.pose.y = io::parse_number(r, 1);
+        row.phi_deg = io::parse_number(r, 2);
         row.pose.phi = deg_to_rad(row.phi_deg);
-        row.mode = parse_integer(r, 3);
+        row.mode = io::parse_integer(r, 3);
         if (row.mode < 0 || row.mode > 8) {
             throw_invalid(r.where(3), "mode must be 1 to 8, or 0 for all eight, got " + r.fields[3]);
         }
         return row;
     };
-    for_each_csv_row(text, header, "input", [&](const CsvRow& r) { parse_row(r); });
+    io::for_each_csv_row(text, header, "input", [&](const io::CsvRow& r) { parse_row(r); });
 
     std::string out = "x,y,phi_deg,mode,reachable,inv_kappa,psi_deg,valid";
     out += feasibility_columns ? ",within_limits,collision_free\n" : "\n";
@@ -59,7 +59,7 @@ int run_indices(const IndicesOptions& options) {
         out.clear();
     };
     PoseEvaluation e;
-    for_each_csv_row(text, header, "input", [&](const CsvRow& r) {
+    io::for_each_csv_row(text, header, "input", [&](const io::CsvRow& r) {
         const Row row = parse_row(r);
         evaluator.evaluate(row.pose, e);
         const int first = row.mode == 0 ? 1 : row.mode;

@@ -18,8 +18,10 @@
 
 #include "commands.hpp"
 #include "plan_along.hpp"
-#include "plan_output.hpp"
-#include "plan_trajectory_output.hpp"
+#include "vam/io/plan_document.hpp"
+#include "vam/render/plan_svg.hpp"
+#include "vam/io/trajectory_document.hpp"
+#include "vam/render/animation.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/objective.hpp"
@@ -36,7 +38,7 @@ struct PlanArgs {
     double time_s = 1.0;
     std::uint32_t seed = 1;
     double switch_cost = 1.0;
-    double max_memory_mb = planner::kDefaultMemoryBudgetMb;
+    double max_memory_mb = vam::kDefaultMemoryBudgetMb;
     std::string out = "plan.json";
     std::string svg;
     std::string planner = "vamrm";
@@ -46,7 +48,7 @@ struct PlanArgs {
     std::string along;
     // Trajectory (timed motion in the actuated joints).
     std::string trajectory, animate, payload;
-    planner::TrajectoryOptions timing;
+    vam::TrajectoryOptions timing;
     double rate_hz = 100.0;
     double blend = 0.1;
     const CLI::Option* dt_option = nullptr;
@@ -126,8 +128,8 @@ planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
     r.iterations = static_cast<std::size_t>(a.iterations);
     if (a.seed == 0) throw_invalid("--seed", "must be at least 1 (OMPL's generator cannot be seeded with 0)");
     r.seed = a.seed;
-    if (!std::isfinite(a.max_memory_mb) || !(a.max_memory_mb >= planner::kMinMemoryBudgetMb)) {
-        throw_invalid("--max-memory", "must be a number of megabytes >= " + format_double(planner::kMinMemoryBudgetMb) +
+    if (!std::isfinite(a.max_memory_mb) || !(a.max_memory_mb >= vam::kMinMemoryBudgetMb)) {
+        throw_invalid("--max-memory", "must be a number of megabytes >= " + format_double(vam::kMinMemoryBudgetMb) +
                                           ", got " + format_double(a.max_memory_mb));
     }
     r.max_memory_mb = a.max_memory_mb;
@@ -159,8 +161,8 @@ planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
 
 /// The trajectory options of the flags, validated and with the payload parsed; errors
 /// name the flag.
-planner::TrajectoryOptions load_timing(const PlanArgs& a) {
-    planner::TrajectoryOptions timing = a.timing;
+vam::TrajectoryOptions load_timing(const PlanArgs& a) {
+    vam::TrajectoryOptions timing = a.timing;
     if (!a.payload.empty()) timing.payload = parse_payload(a.payload);
     const bool dt_given = a.dt_option && a.dt_option->count() > 0;
     if (!dt_given) {
@@ -198,23 +200,23 @@ int run_plan(const PlanArgs& a) {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
     planner::PlanRequest request = make_request(a, demo);
-    const planner::TrajectoryOptions timing = load_timing(a);  // bad options fail before planning
-    const planner::PlanResult result =
+    const vam::TrajectoryOptions timing = load_timing(a);  // bad options fail before planning
+    const vam::PlanResult result =
         a.along.empty() ? planner::plan(request) : plan_along(a.along, request);
     if (!a.along.empty() && !result.path.waypoints.empty()) {
         request.start = result.path.waypoints.front().pose;
         request.goal = result.path.waypoints.back().pose;
     }
 
-    nlohmann::json document = plan_document(result);
+    nlohmann::json document = io::plan_document(result);
     io::OutputFiles files;
-    if (!svg_path.empty()) files.add(svg_path, plan_svg(result, request), a.svg.empty() ? "plan.svg" : "--svg");
-    if (result.status == planner::PlanStatus::Solved && (!a.trajectory.empty() || !a.animate.empty())) {
+    if (!svg_path.empty()) files.add(svg_path, plan_svg(result, request.settings, request.start, request.goal), a.svg.empty() ? "plan.svg" : "--svg");
+    if (result.status == vam::PlanStatus::Solved && (!a.trajectory.empty() || !a.animate.empty())) {
         const Mechanism& mechanism = request.settings.mechanism;
-        const planner::Trajectory trajectory = planner::time_parameterize(request.settings, result.path, timing);
-        document["trajectory"] = trajectory_summary(trajectory, timing);
+        const vam::Trajectory trajectory = vam::time_parameterize(request.settings, result.path, timing);
+        document["trajectory"] = io::trajectory_summary(trajectory, timing);
         if (!a.trajectory.empty()) {
-            files.add(a.trajectory, trajectory_csv(mechanism, trajectory, timing.payload.has_value()), "--trajectory");
+            files.add(a.trajectory, io::trajectory_csv(mechanism, trajectory, timing.payload.has_value()), "--trajectory");
         }
         if (!a.animate.empty())
             files.add(a.animate, animation_html(mechanism, trajectory, request.settings.scene.get()), "--animate");
@@ -222,7 +224,7 @@ int run_plan(const PlanArgs& a) {
     files.add(a.out, document.dump(2) + "\n", "--out");
     files.commit();
 
-    if (result.status != planner::PlanStatus::Solved) {
+    if (result.status != vam::PlanStatus::Solved) {
         std::cout << "no path: " << result.reason << "; wrote " << a.out << "\n";
         return kExitNoPath;
     }

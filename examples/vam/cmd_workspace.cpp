@@ -14,12 +14,12 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "workspace_json.hpp"
+#include "vam/io/workspace_document.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/workspace.hpp"
-#include "vam/kinematics/scene_svg.hpp"
-#include "vam/kinematics/workspace_svg.hpp"
+#include "vam/render/scene_svg.hpp"
+#include "vam/render/workspace_svg.hpp"
 
 namespace vam::cli {
 namespace {
@@ -94,7 +94,7 @@ void report_table2(const Context& ctx, const WorkspaceSlice& slice, double secon
     for (WorkspaceCriterion c : kWorkspaceCriteria) {
         const auto ratios = slice.area_ratio_percent(c);
         for (int k = 0; k < 8; ++k) {
-            const double paper = paper_value(2, c, k);
+            const double paper = io::paper_value(2, c, k);
             out << "  " << pad(to_string(c), 9, true) << pad(std::to_string(k + 1), 4) << pad(fixed(ratios[k], 3), 11)
                 << pad(fixed(paper, 2), 9) << pad(fixed(ratios[k] - paper, 3, true), 9) << "   "
                 << criterion_text(ctx, c) << "\n";
@@ -112,9 +112,9 @@ void report_table3(const Context& ctx, const DextrousMap& map, const RdwTable& r
     out << "  criterion  AM    project   paper     diff   centre (x, y)      condition\n";
     for (WorkspaceCriterion c : kWorkspaceCriteria) {
         for (int k = 0; k < 9; ++k) {
-            const Disc& d = rdw.at(c, choice_at(k));
-            const double paper = paper_value(3, c, k);
-            const std::string label = choice_at(k).label();
+            const Disc& d = rdw.at(c, io::choice_at(k));
+            const double paper = io::paper_value(3, c, k);
+            const std::string label = io::choice_at(k).label();
             out << "  " << pad(to_string(c), 9, true) << pad(label, 4) << pad(fixed(d.radius, 4), 11)
                 << pad(fixed(paper, 2), 8) << pad(fixed(d.radius - paper, 4, true), 9) << "   "
                 << pad("(" + fixed(d.centre.x(), 3) + ", " + fixed(d.centre.y(), 3) + ")", 16, true) << "   "
@@ -147,7 +147,7 @@ void add_svgs(const Context& ctx, const DextrousMap* map, const RdwTable* rdw, d
         // The five panels of Figures 3 and 4; AMs 2,3,4 and 5,6,7 alike by symmetry.
         for (WorkspaceCriterion c : kWorkspaceCriteria) {
             for (int k : {8, 0, 1, 4, 7}) {
-                const ModeChoice choice = choice_at(k);
+                const ModeChoice choice = io::choice_at(k);
                 const std::string name = "rdw_" + to_string(c) + "_" + (choice.is_vam() ? "vam" : "am" + choice.label());
                 files.add((base / (name + ".svg")).string(),
                           dextrous_map_svg(*map, c, choice, rdw->at(c, choice), figure_title(ctx, c, choice)), "--svg");
@@ -243,13 +243,13 @@ int run_workspace(const WorkspaceArgs& args) {
         if (removed) files.add((std::filesystem::path(args.svg_dir) / "scene_phi.svg").string(), removed->svg.str(), "--svg");
     }
     if (!args.json_path.empty()) {
-        WorkspaceRun run;
+        io::WorkspaceRun run;
         run.options = ctx.options;
         run.sweep = ctx.sweep;
         run.phi_deg = args.phi_deg;
         run.drive = ctx.mechanism.geometry().drive;
         for (int c = 0; c < kWorkspaceCriterionCount; ++c) run.length[c] = ctx.length[c];
-        json doc = workspace_document(run, slice.get(), rdw.get());
+        json doc = io::workspace_document(run, slice.get(), rdw.get());
         if (removed) {
             doc["scene"] = {{"file", args.common.scene_path}, {"phi_deg", args.phi_deg},
                             {"valid_positions", removed->valid}, {"removed_positions", removed->removed}};

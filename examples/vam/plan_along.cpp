@@ -3,16 +3,16 @@
 #include <vector>
 
 #include "cli.hpp"
-#include "csv.hpp"
+#include "vam/io/csv.hpp"
 #include "vam/kinematics/error.hpp"
 
 namespace vam::cli {
 
-planner::PlanResult plan_along(const std::string& csv_path, const planner::PlanRequest& request) {
-    const CsvTable table = parse_csv(read_file(csv_path), {"x", "y", "phi_deg"}, csv_path);
+vam::PlanResult plan_along(const std::string& csv_path, const planner::PlanRequest& request) {
+    const io::CsvTable table = io::parse_csv(read_file(csv_path), {"x", "y", "phi_deg"}, csv_path);
     std::vector<Pose> poses;
-    for (const CsvRow& row : table.rows) {
-        poses.push_back(Pose{parse_number(row, 0), parse_number(row, 1), deg_to_rad(parse_number(row, 2))});
+    for (const io::CsvRow& row : table.rows) {
+        poses.push_back(Pose{io::parse_number(row, 0), io::parse_number(row, 1), deg_to_rad(io::parse_number(row, 2))});
     }
     if (poses.size() < 2) throw_invalid(csv_path, "needs at least two poses, got " + std::to_string(poses.size()));
     try {

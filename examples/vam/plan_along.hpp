@@ -11,6 +11,6 @@ namespace vam::cli {
 /// the request's settings, switch cost and start / goal modes, re-checks the result
 /// and reports it like plan(). Throws vam::Error naming the file and line for bad
 /// input; NoPath when no schedule keeps every pose valid.
-planner::PlanResult plan_along(const std::string& csv_path, const planner::PlanRequest& request);
+vam::PlanResult plan_along(const std::string& csv_path, const planner::PlanRequest& request);
 
 }  // namespace vam::cli

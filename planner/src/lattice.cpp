@@ -12,7 +12,7 @@
 #include <boost/graph/astar_search.hpp>
 #include <boost/property_map/property_map.hpp>
 
-#include "motion_check.hpp"
+#include "vam/path/motion_check.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/state_space.hpp"
 
@@ -200,7 +200,7 @@ private:
     }
     ModeSet motion_modes(const Pose& a, const Pose& b, ModeSet candidates) {
         ++motion_checks_;
-        return detail::motion_valid_modes(evaluator_, a, b, candidates, rho_, settings_.check_step);
+        return motion::motion_valid_modes(evaluator_, a, b, candidates, rho_, settings_.check_step);
     }
     // Motion between neighbouring nodes, checked once for every mode valid at both.
     ModeSet edge_modes(std::uint64_t p, std::uint64_t q, int dir) {
@@ -338,7 +338,7 @@ ModePath LatticeSearch::extract_path(Vertex sink) {
         Item it{Waypoint{pose_of(*n), ActuatingMode::from_number(n->mode)}, n->kind == 0, 0, 0, 0, {0, 0, 0}, 0};
         if (it.lattice) indices(n->pose_key, it.i, it.j, it.k);
         if (it.lattice && !out.empty() && out.back().lattice && out.back().w.mode == it.w.mode &&
-            !detail::same_pose(out.back().w.pose, it.w.pose)) {
+            !motion::same_pose(out.back().w.pose, it.w.pose)) {
             Item& last = out.back();
             int dk = it.k - last.k;
             if (dk > 1) dk -= nk_;

@@ -217,7 +217,6 @@ PlanRequest demonstration_request() {
     return r;
 }
 
-std::string to_string(PlanStatus status) { return status == PlanStatus::Solved ? "solved" : "no_path"; }
 
 PlanResult plan(const PlanRequest& request) {
     request.validate();

@@ -11,8 +11,8 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include "vam/kinematics/indices.hpp"
-#include "vam/planner/path.hpp"
-#include "vam/planner/settings.hpp"
+#include "vam/path/path.hpp"
+#include "vam/path/settings.hpp"
 
 namespace vam::planner {
 struct PlanRequest;

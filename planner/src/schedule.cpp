@@ -7,7 +7,7 @@
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 
-#include "motion_check.hpp"
+#include "vam/path/motion_check.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 
@@ -86,10 +86,10 @@ ScheduleResult schedule_modes(const PlanningSettings& settings, const std::vecto
     std::vector<bool> is_given{true};
     for (std::size_t i = 0; i + 1 < given.size(); ++i) {
         const int n = options.max_segment > 0.0
-                          ? detail::segment_count(pose_distance(given[i], given[i + 1], rho), options.max_segment)
+                          ? motion::segment_count(pose_distance(given[i], given[i + 1], rho), options.max_segment)
                           : 1;
         for (int j = 1; j <= n; ++j) {
-            poses.push_back(detail::motion_sample(given[i], given[i + 1], j, n));
+            poses.push_back(motion::motion_sample(given[i], given[i + 1], j, n));
             origin.push_back(j == n ? static_cast<int>(i) + 1 : static_cast<int>(i));
             is_given.push_back(j == n);
         }
@@ -133,7 +133,7 @@ ScheduleResult schedule_modes(const PlanningSettings& settings, const std::vecto
         }
         if (i + 1 == n) break;
         const ModeSet both = valid[i] & valid[i + 1];
-        const ModeSet along = detail::motion_valid_modes(ev, poses[i], poses[i + 1], both, rho, settings.check_step);
+        const ModeSet along = motion::motion_valid_modes(ev, poses[i], poses[i + 1], both, rho, settings.check_step);
         if (along.empty()) {
             // Name the motion and, for each mode valid at both ends, where it fails.
             std::string why = "no actuating mode keeps the motion from " + describe(poses[i]) + " to " +
@@ -144,8 +144,8 @@ ScheduleResult schedule_modes(const PlanningSettings& settings, const std::vecto
                                      "; ScheduleOptions::max_segment allows switches in between)";
             for (ActuatingMode m : all_actuating_modes()) {
                 if (!both.contains(m)) continue;
-                const double t = detail::last_valid_fraction(ev, poses[i], poses[i + 1], m, rho, settings.check_step);
-                const int steps = detail::segment_count(pose_distance(poses[i], poses[i + 1], rho), settings.check_step);
+                const double t = motion::last_valid_fraction(ev, poses[i], poses[i + 1], m, rho, settings.check_step);
+                const int steps = motion::segment_count(pose_distance(poses[i], poses[i + 1], rho), settings.check_step);
                 const Pose bad = interpolate(poses[i], poses[i + 1], std::min(1.0, t + 1.0 / steps));
                 if (!have_bad) first_bad = bad;
                 have_bad = true;

@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "motion_check.hpp"
+#include "vam/path/motion_check.hpp"
 #include "vam/kinematics/error.hpp"
 
 namespace vam::planner {
@@ -21,7 +21,7 @@ public:
         return c;
     }
     bool motion_ok(const Pose& a, const Pose& b, ActuatingMode m) const {
-        return detail::motion_valid(ev_, a, b, m, rho_, step_);
+        return motion::motion_valid(ev_, a, b, m, rho_, step_);
     }
     bool valid(const Pose& p, ActuatingMode m) const { return ev_.is_valid(p, m); }
 
@@ -29,9 +29,9 @@ public:
     static void tidy(std::vector<Waypoint>& w) {
         std::vector<Waypoint> out;
         for (const Waypoint& p : w) {
-            if (!out.empty() && detail::same_pose(out.back().pose, p.pose)) {
+            if (!out.empty() && motion::same_pose(out.back().pose, p.pose)) {
                 if (out.back().mode == p.mode) continue;
-                if (out.size() >= 2 && detail::same_pose(out[out.size() - 2].pose, p.pose) &&
+                if (out.size() >= 2 && motion::same_pose(out[out.size() - 2].pose, p.pose) &&
                     out[out.size() - 2].mode != out.back().mode) {
                     out.pop_back();  // the middle of two switches at one pose
                     if (out.back().mode == p.mode) continue;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "motion_check.hpp"
+#include "vam/path/motion_check.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/state_space.hpp"
 
@@ -63,9 +63,9 @@ bool ModeMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) 
     const ActuatingMode ma = ModeStateSpace::mode(s1), mb = ModeStateSpace::mode(s2);
     bool ok;
     if (ma != mb)  // a switch: at rest, valid on both sides (docs/conventions.md section 5)
-        ok = detail::same_pose(a, b) && evaluator_->is_valid(a, ma) && evaluator_->is_valid(b, mb);
+        ok = motion::same_pose(a, b) && evaluator_->is_valid(a, ma) && evaluator_->is_valid(b, mb);
     else
-        ok = detail::motion_valid(*evaluator_, a, b, ma, rho_, step_);
+        ok = motion::motion_valid(*evaluator_, a, b, ma, rho_, step_);
     if (ok)
         ++valid_;
     else
@@ -79,11 +79,11 @@ bool ModeMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
     const ActuatingMode ma = ModeStateSpace::mode(s1), mb = ModeStateSpace::mode(s2);
     double t;
     if (ma != mb) {
-        const bool ok = detail::same_pose(a, b) && evaluator_->is_valid(a, ma) && evaluator_->is_valid(b, mb);
+        const bool ok = motion::same_pose(a, b) && evaluator_->is_valid(a, ma) && evaluator_->is_valid(b, mb);
         t = ok ? 1.0 : 0.0;
     } else {
         // -1 (s1 invalid) is reported as fraction 0 at s1, as OMPL's validators do.
-        t = std::max(0.0, detail::last_valid_fraction(*evaluator_, a, b, ma, rho_, step_));
+        t = std::max(0.0, motion::last_valid_fraction(*evaluator_, a, b, ma, rho_, step_));
     }
     if (t >= 1.0) {
         ++valid_;

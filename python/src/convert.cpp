@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
-#include "../../examples/vam/cli.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/io/number_format.hpp"
 #include "vam/kinematics/input_file.hpp"
 
 namespace vam::python {
@@ -101,6 +101,6 @@ py::object to_python(const nlohmann::json& document) {
     return py::module_::import("json").attr("loads")(document.dump());
 }
 
-std::string number_text(double value) { return cli::format_double(value); }
+std::string number_text(double value) { return io::format_double(value); }
 
 }  // namespace vam::python

@@ -10,12 +10,12 @@
 #include <ompl/util/Console.h>
 #include <pybind11/numpy.h>
 
-#include "../../examples/vam/plan_output.hpp"
-#include "../../examples/vam/plan_trajectory_output.hpp"
+#include "vam/io/plan_document.hpp"
+#include "vam/io/trajectory_document.hpp"
 #include "convert.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/planner.hpp"
-#include "vam/planner/trajectory.hpp"
+#include "vam/trajectory/trajectory.hpp"
 
 namespace vam::python {
 namespace {
@@ -65,8 +65,8 @@ std::optional<ActuatingMode> mode_from(int number, const std::string& field) {
 }
 
 /// The timing options of the keyword arguments, validated; messages name the arguments.
-planner::TrajectoryOptions timing_from(const py::dict& options) {
-    planner::TrajectoryOptions t;
+vam::TrajectoryOptions timing_from(const py::dict& options) {
+    vam::TrajectoryOptions t;
     static const std::pair<const char*, const char*> names[] = {
         {"max_joint_velocity", "max_velocity_deg_s"}, {"max_joint_acceleration", "max_acceleration_deg_s2"},
         {"switch_duration", "switch_duration_s"}, {"dt", "dt"}, {"max_joint_jerk", "max_jerk_deg_s3"},
@@ -106,7 +106,7 @@ planner::TrajectoryOptions timing_from(const py::dict& options) {
 }
 
 /// The waypoints of a plan dict (or a list of waypoint dicts) as a ModePath.
-planner::ModePath path_from(const py::handle& plan) {
+vam::ModePath path_from(const py::handle& plan) {
     py::object waypoints = py::reinterpret_borrow<py::object>(plan);
     if (py::isinstance<py::dict>(plan)) {
         const py::dict d = py::reinterpret_borrow<py::dict>(plan);
@@ -119,7 +119,7 @@ planner::ModePath path_from(const py::handle& plan) {
     if (!py::isinstance<py::list>(waypoints) && !py::isinstance<py::tuple>(waypoints)) {
         throw_invalid("plan", "must be a dict returned by vam.plan or a list of waypoint dicts, got " + type_name(plan));
     }
-    planner::ModePath path;
+    vam::ModePath path;
     int k = 0;
     for (const py::handle w : waypoints) {
         const std::string field = "plan.waypoints[" + std::to_string(k++) + "]";
@@ -140,14 +140,14 @@ planner::ModePath path_from(const py::handle& plan) {
     return path;
 }
 
-py::array_t<double> column(const planner::Trajectory& tr, double (*get)(const planner::TrajectorySample&)) {
+py::array_t<double> column(const vam::Trajectory& tr, double (*get)(const vam::TrajectorySample&)) {
     py::array_t<double> a(static_cast<py::ssize_t>(tr.samples.size()));
     double* out = a.mutable_data();
     for (const auto& s : tr.samples) *out++ = get(s);
     return a;
 }
 
-py::array_t<double> joints(const planner::Trajectory& tr, std::array<double, 3> planner::TrajectorySample::*member,
+py::array_t<double> joints(const vam::Trajectory& tr, std::array<double, 3> vam::TrajectorySample::*member,
                            bool degrees) {
     py::array_t<double> a({static_cast<py::ssize_t>(tr.samples.size()), py::ssize_t{3}});
     double* out = a.mutable_data();
@@ -159,27 +159,27 @@ py::array_t<double> joints(const planner::Trajectory& tr, std::array<double, 3> 
 
 /// trajectory_summary's fields (plan.json's "trajectory") plus the samples as arrays,
 /// in the units and columns of `vam plan --trajectory`'s CSV.
-py::dict trajectory_dict(const planner::PlanningSettings& settings, const planner::ModePath& path,
-                         const planner::TrajectoryOptions& timing) {
-    planner::Trajectory tr;
+py::dict trajectory_dict(const vam::PlanningSettings& settings, const vam::ModePath& path,
+                         const vam::TrajectoryOptions& timing) {
+    vam::Trajectory tr;
     {
         py::gil_scoped_release release;
-        tr = planner::time_parameterize(settings, path, timing);
+        tr = vam::time_parameterize(settings, path, timing);
     }
-    py::dict d = to_python(cli::trajectory_summary(tr, timing));
-    d["t"] = column(tr, [](const planner::TrajectorySample& s) { return s.t; });
-    d["x"] = column(tr, [](const planner::TrajectorySample& s) { return s.pose.x; });
-    d["y"] = column(tr, [](const planner::TrajectorySample& s) { return s.pose.y; });
-    d["phi_deg"] = column(tr, [](const planner::TrajectorySample& s) { return rad_to_deg(s.pose.phi); });
+    py::dict d = to_python(vam::io::trajectory_summary(tr, timing));
+    d["t"] = column(tr, [](const vam::TrajectorySample& s) { return s.t; });
+    d["x"] = column(tr, [](const vam::TrajectorySample& s) { return s.pose.x; });
+    d["y"] = column(tr, [](const vam::TrajectorySample& s) { return s.pose.y; });
+    d["phi_deg"] = column(tr, [](const vam::TrajectorySample& s) { return rad_to_deg(s.pose.phi); });
     py::array_t<std::int8_t> modes(static_cast<py::ssize_t>(tr.samples.size()));
     std::int8_t* m = modes.mutable_data();
     for (const auto& s : tr.samples) *m++ = static_cast<std::int8_t>(s.mode.number());
     d["mode"] = modes;
-    d["q"] = joints(tr, &planner::TrajectorySample::q, true);
-    d["alpha"] = joints(tr, &planner::TrajectorySample::alpha, true);
-    d["delta"] = joints(tr, &planner::TrajectorySample::delta, true);
-    d["theta"] = joints(tr, &planner::TrajectorySample::theta, true);
-    if (timing.payload) d["torque"] = joints(tr, &planner::TrajectorySample::torque, false);
+    d["q"] = joints(tr, &vam::TrajectorySample::q, true);
+    d["alpha"] = joints(tr, &vam::TrajectorySample::alpha, true);
+    d["delta"] = joints(tr, &vam::TrajectorySample::delta, true);
+    d["theta"] = joints(tr, &vam::TrajectorySample::theta, true);
+    if (timing.payload) d["torque"] = joints(tr, &vam::TrajectorySample::torque, false);
     return d;
 }
 
@@ -224,7 +224,7 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
         r.start = pose_from(start, "start");
         r.goal = pose_from(goal, "goal");
     }
-    std::optional<planner::TrajectoryOptions> timing;
+    std::optional<vam::TrajectoryOptions> timing;
     if (py::isinstance<py::dict>(trajectory)) timing = timing_from(py::reinterpret_borrow<py::dict>(trajectory));
     else if (py::isinstance<py::bool_>(trajectory) && trajectory.cast<bool>()) timing = timing_from(py::dict());
     else if (!py::isinstance<py::bool_>(trajectory) && !trajectory.is_none()) {
@@ -232,22 +232,22 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
     }
     r.validate();  // names the planner and objective when unknown
 
-    planner::PlanResult result;
+    vam::PlanResult result;
     {
         py::gil_scoped_release release;
         const std::lock_guard<std::mutex> lock(plan_mutex);
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // as the CLI: OMPL's progress would bury the output
         result = planner::plan(r);
     }
-    py::dict d = to_python(cli::plan_document(result));
-    if (timing && result.status == planner::PlanStatus::Solved) {
+    py::dict d = to_python(vam::io::plan_document(result));
+    if (timing && result.status == vam::PlanStatus::Solved) {
         d["trajectory"] = trajectory_dict(r.settings, result.path, *timing);
     }
     return d;
 }
 
 py::dict trajectory(const py::object& plan_result, const py::object& geometry, const py::kwargs& options) {
-    planner::PlanningSettings settings;
+    vam::PlanningSettings settings;
     settings.mechanism = mechanism_from(geometry);
     py::dict timing_options;
     for (const auto item : options) {
@@ -255,7 +255,7 @@ py::dict trajectory(const py::object& plan_result, const py::object& geometry, c
         if (py::str(item.first).cast<std::string>() == "scene") settings.scene = scene_from(item.second);
         else timing_options[item.first] = item.second;
     }
-    const planner::TrajectoryOptions timing = timing_from(timing_options);
+    const vam::TrajectoryOptions timing = timing_from(timing_options);
     return trajectory_dict(settings, path_from(plan_result), timing);
 }
 

@@ -6,7 +6,7 @@
 
 #include <pybind11/numpy.h>
 
-#include "../../examples/vam/workspace_json.hpp"
+#include "vam/io/workspace_document.hpp"
 #include "convert.hpp"
 #include "mechanism.hpp"
 #include "vam/kinematics/error.hpp"
@@ -45,7 +45,7 @@ py::dict figure_maps(const DextrousMap& map) {
     for (WorkspaceCriterion c : kWorkspaceCriteria) {
         py::dict per_choice;
         for (int k = 0; k < 9; ++k) {
-            const ModeChoice choice = cli::choice_at(k);
+            const ModeChoice choice = vam::io::choice_at(k);
             py::array_t<std::uint8_t> shade(shape);
             std::uint8_t* out = shade.mutable_data();
             for (std::size_t node = 0; node < map.grid.size(); ++node) {
@@ -85,7 +85,7 @@ py::dict workspace_tables(const PyMechanism& self, int grid, double phi_step_deg
     }
     // As `vam workspace`: --index names the index whose normalising length --length
     // sets; the other keeps its default.
-    cli::WorkspaceRun run;
+    vam::io::WorkspaceRun run;
     run.options.thresholds = thresholds_from(min_inv_kappa, max_psi);
     const IndexOptions chosen = index_options_from(index, length);
     (chosen.index == ConditionIndex::J ? run.options.kappa_j_length : run.options.kappa_a_length) =
@@ -115,7 +115,7 @@ py::dict workspace_tables(const PyMechanism& self, int grid, double phi_step_deg
             rdw = std::make_unique<RdwTable>(regular_dextrous_workspace_table(*map, run.options.threads));
         }
     }
-    py::dict d = to_python(cli::workspace_document(run, slice.get(), rdw.get()));
+    py::dict d = to_python(vam::io::workspace_document(run, slice.get(), rdw.get()));
     if (maps) {
         py::dict m;
         if (slice) m["table2"] = slice_maps(*slice);

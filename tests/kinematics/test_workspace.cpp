@@ -8,7 +8,7 @@
 
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/workspace.hpp"
-#include "vam/kinematics/workspace_svg.hpp"
+#include "vam/render/workspace_svg.hpp"
 
 using namespace vam;
 

@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "vam/kinematics/indices.hpp"
-#include "vam/planner/settings.hpp"
+#include "vam/path/settings.hpp"
 
 namespace vam::planner::test {
 

@@ -10,7 +10,7 @@
 #include "switch_query.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/lattice.hpp"
-#include "vam/planner/verify.hpp"
+#include "vam/path/verify.hpp"
 
 using namespace vam;
 using namespace vam::planner;

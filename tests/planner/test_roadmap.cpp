@@ -20,7 +20,7 @@
 #include "vam/planner/roadmap.hpp"
 #include "vam/planner/state_space.hpp"
 #include "vam/planner/validity.hpp"
-#include "vam/planner/verify.hpp"
+#include "vam/path/verify.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

@@ -11,7 +11,7 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/lattice.hpp"
 #include "vam/planner/planner.hpp"
-#include "vam/planner/verify.hpp"
+#include "vam/path/verify.hpp"
 
 using namespace vam;
 using namespace vam::planner;

@@ -16,7 +16,7 @@
 #include "vam/planner/schedule.hpp"
 #include "vam/planner/state_space.hpp"
 #include "vam/planner/validity.hpp"
-#include "vam/planner/verify.hpp"
+#include "vam/path/verify.hpp"
 
 using namespace vam;
 using namespace vam::planner;

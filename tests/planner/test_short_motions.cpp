@@ -7,7 +7,7 @@
 #include "committed_queries.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/planner/simplify.hpp"
-#include "vam/planner/verify.hpp"
+#include "vam/path/verify.hpp"
 
 using namespace vam;
 using namespace vam::planner;

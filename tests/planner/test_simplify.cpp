@@ -5,7 +5,7 @@
 #include "switch_query.hpp"
 #include "vam/planner/lattice.hpp"
 #include "vam/planner/simplify.hpp"
-#include "vam/planner/verify.hpp"
+#include "vam/path/verify.hpp"
 
 using namespace vam;
 using namespace vam::planner;

@@ -15,11 +15,11 @@
 #include "trajectory_checks.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
-#include "vam/planner/curve_validator.hpp"
+#include "vam/trajectory/curve_validator.hpp"
 #include "vam/planner/planner.hpp"
-#include "vam/planner/smooth_path.hpp"
-#include "vam/planner/time_optimal.hpp"
-#include "vam/planner/trajectory.hpp"
+#include "vam/trajectory/smooth_path.hpp"
+#include "vam/trajectory/time_optimal.hpp"
+#include "vam/trajectory/trajectory.hpp"
 
 using namespace vam;
 using namespace vam::planner;

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "vam/kinematics/indices.hpp"
-#include "vam/planner/trajectory.hpp"
+#include "vam/trajectory/trajectory.hpp"
 
 namespace vam::test {
 
@@ -20,7 +20,7 @@ namespace vam::test {
 /// samples in one mode, spaced at least `min_gap` apart: by the mean-value theorem for
 /// divided differences it never exceeds the largest |d^k q / dt^k| (for q in C^(k-1) with
 /// a bounded k-th derivative it is a weighted average of it).
-inline double peak_divided_difference(const planner::Trajectory& tr, int k, double min_gap) {
+inline double peak_divided_difference(const vam::Trajectory& tr, int k, double min_gap) {
     double peak = 0.0;
     const auto& s = tr.samples;
     for (std::size_t j = static_cast<std::size_t>(k); j < s.size(); ++j) {
@@ -46,7 +46,7 @@ inline double peak_divided_difference(const planner::Trajectory& tr, int k, doub
 }
 
 /// Every sample valid in its mode under the exact thresholds.
-inline void check_samples_valid(const planner::Trajectory& tr, const ModeEvaluator& exact) {
+inline void check_samples_valid(const vam::Trajectory& tr, const ModeEvaluator& exact) {
     int invalid = 0;
     for (const auto& s : tr.samples)
         if (!exact.is_valid(s.pose, s.mode)) ++invalid;
@@ -55,7 +55,7 @@ inline void check_samples_valid(const planner::Trajectory& tr, const ModeEvaluat
 
 /// The instants at which the trajectory must be at rest: start, end, each switch hold's
 /// start and end, each reported stop.
-inline std::vector<double> rest_instants(const planner::Trajectory& tr) {
+inline std::vector<double> rest_instants(const vam::Trajectory& tr) {
     std::vector<double> r{0.0, tr.duration};
     for (const auto& e : tr.switches) {
         r.push_back(e.t_start);
@@ -69,7 +69,7 @@ inline std::vector<double> rest_instants(const planner::Trajectory& tr) {
 /// (when `no_other_stops`) nowhere else: an interval of samples that contains a stop has
 /// every joint move by at most amax h^2 / 2, so every interval that touches no rest
 /// instant, nor is next to one, must move some joint by more.
-inline void check_rest(const planner::Trajectory& tr, double amax, bool no_other_stops) {
+inline void check_rest(const vam::Trajectory& tr, double amax, bool no_other_stops) {
     const std::vector<double> rests = rest_instants(tr);
     auto is_rest = [&](double t) {
         return std::any_of(rests.begin(), rests.end(), [&](double r) { return std::abs(r - t) < 1e-9; });
@@ -81,7 +81,7 @@ inline void check_rest(const planner::Trajectory& tr, double amax, bool no_other
     };
     auto in_hold = [&](double a, double b) {
         return std::any_of(tr.switches.begin(), tr.switches.end(),
-                           [&](const planner::SwitchEvent& e) { return a >= e.t_start - 1e-9 && b <= e.t_end + 1e-9; });
+                           [&](const vam::SwitchEvent& e) { return a >= e.t_start - 1e-9 && b <= e.t_end + 1e-9; });
     };
     int moving_at_rest = 0, stopped_elsewhere = 0;
     std::ostringstream where;

@@ -10,9 +10,10 @@
 #include <vector>
 
 #include "vam/kinematics/indices.hpp"
-#include "vam/planner/path.hpp"
-#include "vam/planner/settings.hpp"
-#include "vam/planner/verify.hpp"
+#include "vam/path/path.hpp"
+#include "vam/path/plan_result.hpp"
+#include "vam/path/settings.hpp"
+#include "vam/path/verify.hpp"
 
 namespace vam::planner {
 
@@ -47,37 +48,6 @@ struct PlanRequest {
     void validate() const;
     /// validate() without the planner name (plan_along() schedules, it does not plan).
     void validate_values() const;
-};
-
-enum class PlanStatus { Solved, NoPath };
-std::string to_string(PlanStatus status);  ///< "solved" / "no_path"
-
-struct PlanResult {
-    PlanStatus status = PlanStatus::NoPath;
-    ModePath path;  ///< empty unless solved; start first, goal last
-    double cost = 0.0;    ///< length + switch_cost x switches (docs/conventions.md section 5)
-    double length = 0.0;  ///< in the path metric (docs/conventions.md section 5)
-    int switches = 0;
-    int clutch_changes = 0;
-    double time_to_first_s = -1.0;  ///< negative when no solution was found
-    double planning_time_s = 0.0;   ///< the planner's run, without the re-check
-    /// The planner's own data at its largest, by its estimate (vamrm's roadmap, the
-    /// lattice's search; 0 for OMPL's planners), and the request's budget for it.
-    double planner_memory_mb = 0.0;
-    double max_memory_mb = kDefaultMemoryBudgetMb;
-    std::size_t pruned_poses = 0;  ///< vamrm: poses forgotten by pruning
-    std::string planner;
-    std::uint32_t seed = 1;
-    double switch_cost = 1.0;
-    /// Extremes over the re-check's samples, under the exact thresholds.
-    double min_inv_kappa = 0.0;
-    PathLocation min_inv_kappa_at;
-    double max_psi_deg = 0.0;
-    PathLocation max_psi_at;
-    /// True when the returned path is the simplified one; false when simplification
-    /// was off or its result failed the re-check and the planner's own path was kept.
-    bool simplified = false;
-    std::string reason;  ///< why there is no path; empty when solved
 };
 
 /// Plans `request`. Throws vam::Error(InvalidInput) for a bad request and for a start

@@ -16,7 +16,7 @@
 #include <ompl/util/Time.h>
 
 #include "vam/kinematics/pose.hpp"
-#include "vam/planner/settings.hpp"
+#include "vam/path/settings.hpp"
 
 namespace vam::planner {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "vam/planner/path.hpp"
-#include "vam/planner/settings.hpp"
+#include "vam/path/path.hpp"
+#include "vam/path/settings.hpp"
 
 namespace vam::planner {
 

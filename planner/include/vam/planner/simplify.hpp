@@ -2,8 +2,8 @@
 // Post-processing of a planned path for the cost of docs/conventions.md section 5:
 // shortcuts and switch moves.
 
-#include "vam/planner/path.hpp"
-#include "vam/planner/settings.hpp"
+#include "vam/path/path.hpp"
+#include "vam/path/settings.hpp"
 
 namespace vam::planner {
 

@@ -10,7 +10,7 @@
 #include <ompl/base/StateValidityChecker.h>
 
 #include "vam/kinematics/indices.hpp"
-#include "vam/planner/settings.hpp"
+#include "vam/path/settings.hpp"
 
 namespace vam::planner {
 

@@ -1,0 +1,34 @@
+# Build settings that make builds faster without changing a line of code
+# (docs/building.md has the measurements):
+#   VAM_USE_CCACHE           compile through ccache when it is installed (default ON);
+#   VAM_PRECOMPILED_HEADERS  precompile the heavy third-party headers per target
+#                            (Catch2, CLI11, nlohmann/json, Eigen, OMPL, pybind11;
+#                            default ON).
+# Both are settings of the top-level project only; a project that adds vam with
+# add_subdirectory() keeps its own.
+
+option(VAM_USE_CCACHE "Compile through ccache when it is installed" ON)
+option(VAM_PRECOMPILED_HEADERS "Precompile heavy third-party headers" ON)
+
+if(PROJECT_IS_TOP_LEVEL AND VAM_USE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(VAM_CCACHE_PROGRAM ccache)
+  if(VAM_CCACHE_PROGRAM)
+    # Precompiled headers are cached only with these sloppiness settings (ccache's
+    # manual, "Precompiled headers").
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
+        "CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime" ${VAM_CCACHE_PROGRAM})
+    message(STATUS "Compiling through ${VAM_CCACHE_PROGRAM}")
+  endif()
+endif()
+
+# vam_precompile_headers(<target> <header>...): precompiles the given system headers
+# for <target> when VAM_PRECOMPILED_HEADERS is on (and vam is the top-level project).
+function(vam_precompile_headers target)
+  if(PROJECT_IS_TOP_LEVEL AND VAM_PRECOMPILED_HEADERS)
+    set(headers)
+    foreach(h IN LISTS ARGN)
+      list(APPEND headers "<${h}>")
+    endforeach()
+    target_precompile_headers(${target} PRIVATE ${headers})
+  endif()
+endfunction()

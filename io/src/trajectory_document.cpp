@@ -1,0 +1,84 @@
+#include "vam/io/trajectory_document.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "vam/io/number_format.hpp"
+#include "vam/kinematics/inverse_kinematics.hpp"
+
+namespace vam::io {
+
+std::string trajectory_csv(const Mechanism& mechanism, const vam::Trajectory& trajectory, bool with_torques) {
+    const bool motor = mechanism.geometry().drive == DriveModel::Parallelogram;
+    std::ostringstream out;
+    out << "t,x,y,phi_deg,mode,q1,q2,q3,alpha1,alpha2,alpha3,delta1,delta2,delta3";
+    if (motor) out << ",motor1,motor2,motor3";
+    if (with_torques) out << ",tau1,tau2,tau3";
+    out << '\n';
+    auto deg3 = [&](const std::array<double, 3>& v) {
+        for (double a : v) out << ',' << format_double(rad_to_deg(a));
+    };
+    for (const auto& s : trajectory.samples) {
+        out << format_double(s.t) << ',' << format_double(s.pose.x) << ',' << format_double(s.pose.y) << ','
+            << format_double(rad_to_deg(s.pose.phi)) << ',' << s.mode.number();
+        deg3(s.q);
+        deg3(s.alpha);
+        deg3(s.delta);
+        if (motor) deg3(s.theta);
+        if (with_torques) {
+            for (double t : s.torque) out << ',' << format_double(t);
+        }
+        out << '\n';
+    }
+    return out.str();
+}
+
+nlohmann::json trajectory_summary(const vam::Trajectory& trajectory, const vam::TrajectoryOptions& options) {
+    nlohmann::json j;
+    j["duration_s"] = trajectory.duration;
+    j["samples"] = trajectory.samples.size();
+    j["limits"] = {{"max_velocity_deg_s", options.max_velocity_deg_s},
+                   {"max_acceleration_deg_s2", options.max_acceleration_deg_s2},
+                   {"max_jerk_deg_s3", options.max_jerk_deg_s3 > 0.0 ? nlohmann::json(options.max_jerk_deg_s3)
+                                                                      : nlohmann::json(nullptr)},
+                   {"switch_duration_s", options.switch_duration_s},
+                   {"dt_s", options.dt},
+                   {"rate_hz", 1.0 / options.dt},
+                   {"blend", options.blend ? nlohmann::json(*options.blend) : nlohmann::json(nullptr)}};
+    j["stops"] = trajectory.stops.size();
+    nlohmann::json stops = nlohmann::json::array();
+    for (const auto& s : trajectory.stops) {
+        stops.push_back({{"t_s", s.t},
+                         {"x", s.pose.x},
+                         {"y", s.pose.y},
+                         {"phi_deg", rad_to_deg(s.pose.phi)},
+                         {"mode", s.mode.number()},
+                         {"reason", vam::to_string(s.reason)}});
+    }
+    j["stop_events"] = stops;
+    j["blends"] = trajectory.blends;
+    j["min_inv_kappa"] = trajectory.min_inv_kappa;
+    j["max_psi_deg"] = trajectory.max_psi_deg;
+    // With a scene (docs/conventions.md section 7) the library fills min_distance; without one it is absent.
+    if (trajectory.min_distance) j["min_distance"] = *trajectory.min_distance;
+    nlohmann::json events = nlohmann::json::array();
+    for (const auto& e : trajectory.switches) {
+        events.push_back({{"t_start_s", e.t_start},
+                          {"t_end_s", e.t_end},
+                          {"from_mode", e.from.number()},
+                          {"to_mode", e.to.number()},
+                          {"clutch_changes", e.from.clutch_changes_to(e.to)},
+                          {"x", e.pose.x},
+                          {"y", e.pose.y},
+                          {"phi_deg", rad_to_deg(e.pose.phi)}});
+    }
+    j["switch_events"] = events;
+    if (options.payload) {
+        j["payload"] = {options.payload->x(), options.payload->y(), options.payload->z()};
+        j["peak_torque"] = trajectory.peak_torque;
+    }
+    return j;
+}
+
+}  // namespace vam::io

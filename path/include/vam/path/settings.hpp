@@ -1,0 +1,62 @@
+#pragma once
+// What a planning query is checked against: the mechanism, the index, the exact
+// thresholds (docs/conventions.md section 3), the planning margins (section 5), the
+// switch cost and the motion-check resolution.
+
+#include <memory>
+
+#include "vam/kinematics/geometry.hpp"
+#include "vam/kinematics/indices.hpp"
+#include "vam/kinematics/scene.hpp"
+
+namespace vam {
+
+/// Default and smallest memory budget of a planner's own data (vamrm's roadmap, the
+/// lattice's search), in megabytes (10^6 bytes). The default keeps the peak resident
+/// memory of `vam plan` under 256 MB however long it runs (BENCHMARKS.md).
+constexpr double kDefaultMemoryBudgetMb = 160.0;
+constexpr double kMinMemoryBudgetMb = 16.0;
+
+/// Final re-check step of docs/conventions.md section 5: 0.005 rho / 2.887 in the path
+/// metric, which is 0.005 (to 1e-4 relative) for the paper's platform.
+double verification_step(double rho);
+
+/// Planning margins and resolution (docs/conventions.md section 5: while planning,
+/// motions stay a margin inside both thresholds). Why these defaults, measured on the
+/// paper's mechanism (J index, 20k seeded motions grazing the planning boundary):
+/// - The indices are steep near the thresholds: |d kappa_F^-1 / ds| has a median of
+///   0.35 but a 99th percentile of 5 and a maximum of ~100 per unit of the metric;
+///   |d psi / ds| 19 deg, 136 deg and ~8000 deg. The steep cases are thin invalid bands
+///   around singular surfaces (kappa_F^-1 -> 0, psi -> 90 deg): sampling alone, at
+///   any practical step, jumps them (0.1-0.5 % of grazing motions accepted at steps
+///   0.0025-0.01 failed a dense exact check, with or without margins).
+/// - The motion checks therefore also require the signs of det A and the B_ii to stay
+///   those of the motion's start (they vanish only at singularities). With that check,
+///   margins 0.005 and 0.5 deg and check_step 0.01, no grazing motion failed the exact
+///   re-check, on the re-check grid shifted at random or at step 2e-4; the worst values
+///   seen were kappa_F^-1 = 0.15499 and psi = 74.5001 deg, i.e. sampling at 0.01 used
+///   ~1e-5 of the 0.005 margin. Without margins, 0.3 % failed.
+/// check_step 0.01 costs ~0.5 us of evaluation per sample.
+struct PlanningSettings {
+    Mechanism mechanism;
+    IndexOptions index;
+    Thresholds thresholds;          ///< the exact thresholds (docs/conventions.md section 3)
+    double inv_kappa_margin = 0.005;  ///< planning keeps kappa_F^-1 > min + this
+    double psi_margin_deg = 0.5;      ///< planning keeps psi < max - this
+    double switch_cost = 1.0;         ///< cost of one switch (docs/conventions.md section 5)
+    double check_step = 0.01;         ///< motion-check step in the path metric
+    /// Obstacles, body widths, clearance (docs/conventions.md section 7); null = no scene. Joint limits
+    /// come from mechanism.geometry().joint_limits.
+    std::shared_ptr<const Scene> scene;
+
+    /// Throws vam::Error naming the field ("settings.check_step", ...).
+    void validate() const;
+    /// thresholds tightened by the margins: what every planning check uses.
+    Thresholds planning_thresholds() const;
+    /// The evaluators every checker is built from: index, thresholds (exact or
+    /// tightened by the margins) and feasibility (joint limits and scene), in one place.
+    ModeEvaluator exact_evaluator() const;
+    ModeEvaluator planning_evaluator() const;
+};
+
+}  // namespace vam

@@ -1,0 +1,43 @@
+#include "vam/path/settings.hpp"
+
+#include <cmath>
+
+#include "vam/kinematics/error.hpp"
+
+namespace vam {
+
+double verification_step(double rho) {
+    require_finite("rho", rho);
+    if (!(rho > 0.0)) throw_invalid("rho", "must be positive");
+    return 0.005 * rho / 2.887;  // docs/conventions.md section 5
+}
+
+void PlanningSettings::validate() const {
+    index.validate();
+    thresholds.validate();
+    require_finite("settings.inv_kappa_margin", inv_kappa_margin);
+    if (inv_kappa_margin < 0.0) throw_invalid("settings.inv_kappa_margin", "must not be negative");
+    if (thresholds.min_inv_kappa + inv_kappa_margin >= 1.0)
+        throw_invalid("settings.inv_kappa_margin", "leaves no kappa_F^-1 below 1 to plan in");
+    require_finite("settings.psi_margin_deg", psi_margin_deg);
+    if (psi_margin_deg < 0.0) throw_invalid("settings.psi_margin_deg", "must not be negative");
+    if (psi_margin_deg >= thresholds.max_psi_deg)
+        throw_invalid("settings.psi_margin_deg", "must be below the psi threshold");
+    require_finite("settings.switch_cost", switch_cost);
+    if (switch_cost < 0.0) throw_invalid("settings.switch_cost", "must not be negative");
+    require_finite("settings.check_step", check_step);
+    if (!(check_step > 0.0)) throw_invalid("settings.check_step", "must be positive");
+    if (scene) scene->validate("settings.scene");
+}
+
+Thresholds PlanningSettings::planning_thresholds() const {
+    return thresholds.tightened(inv_kappa_margin, psi_margin_deg);
+}
+
+ModeEvaluator PlanningSettings::exact_evaluator() const { return ModeEvaluator(mechanism, index, thresholds, scene); }
+
+ModeEvaluator PlanningSettings::planning_evaluator() const {
+    return ModeEvaluator(mechanism, index, planning_thresholds(), scene);
+}
+
+}  // namespace vam

@@ -1,0 +1,33 @@
+#pragma once
+// Pictures of a scene (docs/conventions.md section 7): obstacles over an SvgMap, and the map of where
+// feasibility (joint limits, scene) removes poses that the indices alone would allow.
+
+#include <string>
+
+#include "vam/kinematics/indices.hpp"
+#include "vam/kinematics/scene.hpp"
+#include "vam/render/workspace_svg.hpp"
+
+namespace vam {
+
+/// Draws every obstacle, filled, numbered from 1 as in messages; adds a legend entry.
+void add_obstacles(SvgMap& map, const Scene& scene, const std::string& fill = "#a0522d");
+
+/// Link bodies at their true width (capsules of the scene's link_radius) and the grown
+/// platform, as SVG in map pixels.
+std::string bodies_svg(const SvgFrame& frame, const Posture& posture, const Scene& scene,
+                       const std::string& colour, double opacity = 0.35);
+
+struct FeasibilityMap {
+    SvgMap svg;
+    long valid = 0;    ///< grid nodes valid in some mode with feasibility
+    long removed = 0;  ///< nodes valid in some mode by the indices alone, infeasible
+};
+
+/// The workspace at orientation `phi` (radians): as workspace_map_at, plus a shade for
+/// poses valid by the indices but removed by the evaluator's feasibility (joint limits,
+/// scene), and the obstacles on top.
+FeasibilityMap feasibility_map_at(const ModeEvaluator& evaluator, double phi, int grid = 201,
+                                  const std::string& title = "");
+
+}  // namespace vam

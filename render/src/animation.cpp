@@ -1,0 +1,163 @@
+#include "vam/render/animation.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "vam/kinematics/inverse_kinematics.hpp"
+
+namespace vam {
+
+namespace {
+
+// Frames for the page: at most ~1500, always including the last sample.
+nlohmann::json frames(const Mechanism& m, const vam::Trajectory& tr) {
+    const std::size_t n = tr.samples.size();
+    const std::size_t stride = std::max<std::size_t>(1, n / 1500);
+    nlohmann::json f = nlohmann::json::array();
+    auto r4 = [](double v) { return std::round(v * 1e4) / 1e4; };
+    for (std::size_t k = 0; k < n; k = (k + stride < n || k == n - 1) ? k + stride : n - 1) {
+        const auto& s = tr.samples[k];
+        Posture q;
+        if (!inverse_kinematics(m, s.pose, q)) continue;
+        nlohmann::json row = {r4(s.t), s.mode.number(), r4(rad_to_deg(s.pose.phi))};
+        for (int i = 0; i < 3; ++i) {
+            row.push_back(r4(q.b[i].x()));
+            row.push_back(r4(q.b[i].y()));
+            row.push_back(r4(q.c[i].x()));
+            row.push_back(r4(q.c[i].y()));
+        }
+        row.push_back(r4(s.pose.x));
+        row.push_back(r4(s.pose.y));
+        f.push_back(row);
+        if (k == n - 1) break;
+    }
+    return f;
+}
+
+}  // namespace
+
+std::string animation_html(const Mechanism& mechanism, const vam::Trajectory& trajectory, const Scene* scene) {
+    const Box2 box = mechanism.reachable_box();
+    // docs/conventions.md section 7: the obstacles (numbered from 1 as in messages) and the links' width.
+    nlohmann::json obstacles = nlohmann::json::array();
+    if (scene) {
+        for (const Obstacle& o : scene->obstacles) {
+            if (o.shape == Obstacle::Shape::Circle) {
+                obstacles.push_back({{"circle", {o.center.x(), o.center.y(), o.radius}}});
+            } else {
+                nlohmann::json poly = nlohmann::json::array();
+                for (const Vec2& v : o.polygon) poly.push_back({v.x(), v.y()});
+                obstacles.push_back({{"polygon", poly}});
+            }
+        }
+    }
+    nlohmann::json base = nlohmann::json::array();
+    for (const auto& a : mechanism.geometry().base_points) base.push_back({a.x(), a.y()});
+    // Where the mechanism rests on its way: switches (clutches change) and other stops.
+    nlohmann::json marks = nlohmann::json::array();
+    for (const auto& e : trajectory.switches)
+        marks.push_back({{"t", e.t_start}, {"x", e.pose.x}, {"y", e.pose.y}, {"kind", "switch"},
+                         {"label", "switch " + std::to_string(e.from.number()) + " to " + std::to_string(e.to.number())}});
+    for (const auto& e : trajectory.stops)
+        marks.push_back({{"t", e.t}, {"x", e.pose.x}, {"y", e.pose.y}, {"kind", "stop"},
+                         {"label", std::string("stop (") + vam::to_string(e.reason) + ")"}});
+    nlohmann::json data = {{"base", base},
+                           {"marks", marks},
+                           {"box", {box.lo.x(), box.lo.y(), box.hi.x(), box.hi.y()}},
+                           {"duration", trajectory.duration},
+                           {"hold", trajectory.switches.empty() ? 0.0
+                                                                : trajectory.switches[0].t_end - trajectory.switches[0].t_start},
+                           {"obstacles", obstacles},
+                           {"link_width", scene ? 2.0 * scene->link_radius : 0.08},
+                           {"frames", frames(mechanism, trajectory)}};
+    std::ostringstream html;
+    html << R"html(<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>vam trajectory</title>
+<style>body{font-family:sans-serif;margin:12px}svg{border:1px solid #ccc;background:#fafafa}
+.leg{stroke:#555;stroke-width:0.08;fill:none}.plat{fill:#9ecae1;stroke:#08519c;stroke-width:0.06}
+.base{fill:none;stroke:#999;stroke-width:0.05;stroke-dasharray:0.2 0.1}.joint{fill:#fff;stroke:#333;stroke-width:0.04}
+.active{fill:#d62728;stroke:#7f0000;stroke-width:0.04}#info{margin:6px 0}
+.trace{fill:none;stroke:#238b45;stroke-width:0.03}.switch{fill:#fd8d3c;stroke:#7f2704;stroke-width:0.02;fill-opacity:0.8}
+.stop{fill:#6a3d9a;stroke:#3f007d;stroke-width:0.02;fill-opacity:0.8}</style></head>
+<body><h3>3-RRR variable actuated mechanism: planned trajectory</h3>
+<div id="info"><button id="play">pause</button> <input id="slider" type="range" min="0" max="1000" value="0" style="width:400px">
+<span id="status">loading</span></div>
+<svg id="view" width="640" height="600"></svg>
+<p>Red joints are driven: at A<sub>i</sub> when leg i drives &alpha;<sub>i</sub>, at B<sub>i</sub> when it drives &delta;<sub>i</sub>.
+Green: the path of P. The mechanism comes to rest only at the start, the goal, the orange squares (actuating-mode
+switches) and the purple discs (other stops: <span id="stops">none</span>).</p>
+<script>
+const D = )html"
+         << data.dump() << R"html(;
+const NS = "http://www.w3.org/2000/svg";
+const svg = document.getElementById("view");
+// The view holds the base and every joint the trajectory visits.
+const bx = D.base.map(p => p[0]), by = D.base.map(p => p[1]);
+for (const f of D.frames) for (let i = 0; i < 3; i++) { bx.push(f[3 + 4 * i], f[5 + 4 * i]); by.push(f[4 + 4 * i], f[6 + 4 * i]); }
+const pad = 0.6;
+const x0 = Math.min(...bx) - pad, x1 = Math.max(...bx) + pad, y0 = Math.min(...by) - pad, y1 = Math.max(...by) + pad;
+svg.setAttribute("viewBox", `${x0} ${-y1} ${x1 - x0} ${y1 - y0}`);
+const root = document.createElementNS(NS, "g");
+root.setAttribute("transform", "scale(1,-1)");
+svg.appendChild(root);
+function el(tag, attrs) { const e = document.createElementNS(NS, tag); for (const k in attrs) e.setAttribute(k, attrs[k]); root.appendChild(e); return e; }
+el("polygon", {class: "base", points: D.base.map(p => p.join(",")).join(" ")});
+for (const o of D.obstacles) {
+  if (o.circle) el("circle", {cx: o.circle[0], cy: o.circle[1], r: o.circle[2], fill: "#a0522d", "fill-opacity": 0.85});
+  else el("polygon", {points: o.polygon.map(p => p.join(",")).join(" "), fill: "#a0522d", "fill-opacity": 0.85});
+}
+const legs = [0, 1, 2].map(() => el("polyline", {class: "leg", "stroke-width": D.link_width, "stroke-linecap": "round"}));
+const plat = el("polygon", {class: "plat"});
+const jA = D.base.map(p => el("circle", {cx: p[0], cy: p[1], r: 0.18, class: "joint"}));
+const jB = [0, 1, 2].map(() => el("circle", {r: 0.15, class: "joint"}));
+const jC = [0, 1, 2].map(() => el("circle", {r: 0.1, class: "joint"}));
+// Drawn over the platform, which covers the path of P.
+el("polyline", {class: "trace", points: D.frames.map(f => `${f[15]},${f[16]}`).join(" ")});
+for (const m of D.marks) {
+  const e = m.kind === "switch" ? el("rect", {class: "switch", x: m.x - 0.09, y: m.y - 0.09, width: 0.18, height: 0.18})
+                                : el("circle", {class: "stop", cx: m.x, cy: m.y, r: 0.09});
+  const title = document.createElementNS(NS, "title"); title.textContent = `${m.label} at t = ${m.t.toFixed(2)} s`; e.appendChild(title);
+}
+const nstops = D.marks.filter(m => m.kind === "stop").length;
+document.getElementById("stops").textContent = nstops ? String(nstops) : "none";
+const DELTA = {1: [0,0,0], 2: [0,0,1], 3: [0,1,0], 4: [1,0,0], 5: [0,1,1], 6: [1,1,0], 7: [1,0,1], 8: [1,1,1]};
+const status = document.getElementById("status"), slider = document.getElementById("slider");
+function show(k) {
+  const f = D.frames[k], mode = f[1], delta = DELTA[mode];
+  const C = [];
+  for (let i = 0; i < 3; i++) {
+    const b = [f[3 + 4 * i], f[4 + 4 * i]], c = [f[5 + 4 * i], f[6 + 4 * i]];
+    C.push(c);
+    legs[i].setAttribute("points", `${D.base[i].join(",")} ${b.join(",")} ${c.join(",")}`);
+    jB[i].setAttribute("cx", b[0]); jB[i].setAttribute("cy", b[1]);
+    jC[i].setAttribute("cx", c[0]); jC[i].setAttribute("cy", c[1]);
+    jA[i].setAttribute("class", delta[i] ? "joint" : "active");
+    jB[i].setAttribute("class", delta[i] ? "active" : "joint");
+  }
+  plat.setAttribute("points", C.map(p => p.join(",")).join(" "));
+  const at = D.marks.find(m => Math.abs(m.t - f[0]) < 0.02 || (m.kind === "switch" && f[0] >= m.t && f[0] <= m.t + D.hold));
+  status.textContent = `t = ${f[0].toFixed(2)} s of ${D.duration.toFixed(2)} s, actuating mode ${mode}, phi = ${f[2].toFixed(1)} deg` + (at ? `, at rest: ${at.label}` : "");
+}
+let playing = true, start = null, offset = 0;
+function frameAt(t) { let lo = 0, hi = D.frames.length - 1; while (lo < hi) { const m = (lo + hi + 1) >> 1; if (D.frames[m][0] <= t) lo = m; else hi = m - 1; } return lo; }
+function tick(now) {
+  if (playing) {
+    if (start === null) start = now - offset * 1000;
+    offset = ((now - start) / 1000) % Math.max(D.duration, 1e-3);
+    slider.value = Math.round(1000 * offset / Math.max(D.duration, 1e-3));
+    show(frameAt(offset));
+  }
+  requestAnimationFrame(tick);
+}
+document.getElementById("play").onclick = e => { playing = !playing; start = null; e.target.textContent = playing ? "pause" : "play"; };
+slider.oninput = () => { playing = false; document.getElementById("play").textContent = "play"; offset = slider.value / 1000 * D.duration; show(frameAt(offset)); };
+if (D.frames.length) { show(0); requestAnimationFrame(tick); } else status.textContent = "no frames";
+</script></body></html>
+)html";
+    return html.str();
+}
+
+}  // namespace vam

@@ -1,0 +1,104 @@
+#pragma once
+// Timed trajectories in the actuated joints that stop only where the clutches change
+// (docs/conventions.md section 8).
+//
+// Scheme: the path is cut into same-mode runs at its switches. Each run's polyline is
+// smoothed (smooth_path.hpp): every corner replaced by a quintic Bezier blend in the metric
+// space (x, y, rho phi), as large as the curve validator (curve_validator.hpp) accepts,
+// so that the curve passes exactly through the start, the goal and every switch pose and
+// the mechanism stops nowhere else, except where no blend is valid (a fallback), where the
+// path reverses on itself, or where blends are off. Each piece between stops is timed rest
+// to rest by TOPP-RA (time_optimal.hpp) under the velocity and acceleration limits of the
+// three actuated joints of its mode, with q' = K du/ds (K = B^-1 A, Eq. 8) and q'' its
+// derivative along the curve. Limits are applied with a safety factor (`limit_fraction`)
+// that absorbs the grid's discretisation error, so the sampled output respects the full
+// limits. A jerk limit bounds the speed where the path's third derivative is large (a
+// TOPP-RA constraint), then s(t) is averaged over a moving time window (which turns each
+// jump of sddot into a ramp); where the sampled peaks still exceed a limit the speed is
+// capped locally and the profile recomputed, then time is dilated; among a few window
+// lengths the shortest result whose sampled jerk, acceleration and velocity are within the
+// limits wins (docs/planner.md: not time-optimal under the jerk limit).
+// Each switch holds the pose still for the clutch-switch duration.
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vam/path/path.hpp"
+#include "vam/path/settings.hpp"
+#include "vam/trajectory/smooth_path.hpp"
+
+namespace vam {
+
+struct TrajectoryOptions {
+    double max_velocity_deg_s = 45.0;        ///< |qdot_i| of every actuated joint
+    double max_acceleration_deg_s2 = 90.0;   ///< |qddot_i| of every actuated joint
+    double max_jerk_deg_s3 = 0.0;            ///< |qdddot_i| of every actuated joint; 0: no limit
+    double switch_duration_s = 0.5;          ///< the mechanism stands still while clutches change
+    double dt = 0.01;                        ///< output sample period, seconds (1 / rate)
+    /// Corner blends: empty: as large as validity allows; 0: none (a stop at every corner,
+    /// each motion timed rest to rest); D > 0: each blend passes within D of its corner
+    /// (path metric).
+    std::optional<double> blend;
+    double limit_fraction = 0.97;            ///< share of the limits used while timing
+    int grid_per_motion = 400;               ///< time-scaling grid points per rest-to-rest piece (minimum)
+    double grid_step = 0.002;                ///< time-scaling grid spacing along the curve (maximum)
+    std::optional<Eigen::Vector3d> payload;  ///< wrench (Fx, Fy, Mz) on the platform at P
+
+    void validate() const;  ///< throws vam::Error naming the field
+};
+
+/// One output sample. Angles in radians, unwrapped along the trajectory.
+struct TrajectorySample {
+    double t = 0.0;
+    Pose pose;
+    ActuatingMode mode;
+    std::array<double, 3> q{};      ///< the actuated joints of `mode`
+    std::array<double, 3> alpha{};  ///< direction of A_iB_i
+    std::array<double, 3> delta{};  ///< as the drive model defines it
+    std::array<double, 3> theta{};  ///< direction of B_iC_i (the parallelogram motor angle)
+    std::array<double, 3> torque{}; ///< J^T w for the payload (zero without one)
+};
+
+/// A switch: the pose is still from t_start to t_end while the clutches change.
+struct SwitchEvent {
+    double t_start = 0.0;
+    double t_end = 0.0;
+    ActuatingMode from, to;
+    Pose pose;
+};
+
+/// An interior rest that is not a switch (`stops`, docs/conventions.md section 8).
+struct StopEvent {
+    double t = 0.0;
+    Pose pose;
+    ActuatingMode mode;
+    StopReason reason = StopReason::Fallback;
+};
+
+struct Trajectory {
+    std::vector<TrajectorySample> samples;  ///< uniform in t, plus every rest instant
+    std::vector<SwitchEvent> switches;
+    std::vector<StopEvent> stops;
+    double duration = 0.0;
+    std::array<double, 3> peak_torque{};    ///< max |tau_i| over the samples
+    int blends = 0;                         ///< corners passed without stopping
+    int shrunk_blends = 0;                  ///< of which shrunk below their geometric bound
+    /// Extremes of the smoothed path over the re-check samples (at verification_step)
+    /// and the output samples, each in its mode; every one is valid under the exact thresholds.
+    double min_inv_kappa = 1.0;
+    double max_psi_deg = 0.0;
+    std::optional<double> min_distance;     ///< with a scene (docs/conventions.md section 7); empty without one
+};
+
+/// Smooths and times `path` (a re-checked plan) under `settings` (mechanism, index,
+/// thresholds, margins) and `options`. Throws vam::Error(InvalidInput) for an empty path,
+/// bad options or settings, or a path that is unreachable, singular or not valid in its
+/// modes; vam::Error(Internal) if an output sample fails the exact thresholds (never
+/// expected: the curve was checked at the re-check step).
+Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& path,
+                             const TrajectoryOptions& options);
+
+}  // namespace vam

@@ -1,0 +1,60 @@
+#include "vam/trajectory/curve_validator.hpp"
+
+#include <array>
+#include <cstdint>
+
+#include "vam/path/motion_check.hpp"
+
+namespace vam {
+
+CurveValidator::CurveValidator(const PlanningSettings& settings, const Thresholds& curve_thresholds)
+    : evaluator_(settings.mechanism, settings.index, curve_thresholds, settings.scene),
+      exact_(settings.exact_evaluator()),
+      rho_(settings.mechanism.characteristic_length()),
+      step_(verification_step(rho_)) {}
+
+bool CurveValidator::pose_valid(const Pose& pose, ActuatingMode mode) const {
+    return evaluator_.is_valid(pose, mode);
+}
+
+bool CurveValidator::step_valid(const Pose& a, const Pose& b, ActuatingMode mode) const {
+    if (!evaluator_.is_valid(b, mode)) return false;
+    // Joint limits and scene: the conservative certificate of the chord a -> b
+    // (docs/conventions.md section 7: no body can touch anything between the two samples). Between two
+    // samples at most step() apart the curve stays within step^2 / (8 R) of the chord
+    // (R its smallest radius of curvature), a few 1e-5 for the blends, far inside the
+    // certificate's slack at every check.
+    if (const Feasibility* f = evaluator_.feasibility()) {
+        if (!f->check_motion(a, b).feasible) return false;
+    }
+    ModeSet only;
+    only.insert(mode);
+    std::array<std::uint8_t, 8> sa{}, sb{};
+    const Mechanism& m = evaluator_.mechanism();
+    if (!motion::singularity_signs(m, a, only, sa) || !motion::singularity_signs(m, b, only, sb)) return false;
+    return sa[mode.number() - 1] == sb[mode.number() - 1];
+}
+
+bool CurveValidator::exactly_valid(const Pose& pose, ActuatingMode mode) const {
+    return exact_.is_valid(pose, mode);
+}
+
+ModeIndices CurveValidator::indices(const Pose& pose, ActuatingMode mode) const {
+    return evaluator_.evaluate(pose, mode);
+}
+
+std::optional<double> CurveValidator::min_distance(const Pose& pose) const {
+    const Feasibility* f = exact_.feasibility();
+    if (f == nullptr || f->scene() == nullptr) return std::nullopt;
+    return f->check(pose).distance;
+}
+
+CurveValidator make_curve_validator(const PlanningSettings& settings) {
+    settings.validate();
+    const double fraction = 0.1;  // of the planning margins; see the class comment
+    return CurveValidator(settings,
+                          settings.thresholds.tightened(fraction * settings.inv_kappa_margin,
+                                                        fraction * settings.psi_margin_deg));
+}
+
+}  // namespace vam

@@ -1,0 +1,184 @@
+#include "vam/trajectory/time_optimal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "vam/kinematics/error.hpp"
+
+namespace vam {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Rows whose sddot coefficient is this small bound sdot^2 alone (a joint at rest on the
+// path has q'_i = 0 there).
+constexpr double kTinyA = 1e-12;
+// No path here is traversed faster than this sdot^2 (a cap for points with q' = 0).
+constexpr double kMaxX = 1e12;
+
+// The feasible sddot for sdot^2 = x under the rows (empty when lo > hi).
+struct Interval {
+    double lo = -kInf, hi = kInf;
+};
+
+Interval controls(const std::vector<ConstraintRow>& rows, double x) {
+    Interval u;
+    for (const ConstraintRow& r : rows) {
+        const double rest = r.b * x;
+        if (std::abs(r.a) <= kTinyA) {
+            if (rest < r.lo || rest > r.hi) return Interval{kInf, -kInf};
+            continue;
+        }
+        double a = (r.lo - rest) / r.a, b = (r.hi - rest) / r.a;
+        if (a > b) std::swap(a, b);
+        u.lo = std::max(u.lo, a);
+        u.hi = std::min(u.hi, b);
+    }
+    return u;
+}
+
+// The largest sdot^2 in [0, cap] for which some sddot satisfies every row. x = 0 is
+// feasible for every row set built here (sddot = 0 at rest breaks no limit), and the
+// feasible set is an interval (a projection of a convex polygon), so bisection finds its top.
+double largest_feasible_x(const std::vector<ConstraintRow>& rows, double cap) {
+    auto ok = [&](double x) {
+        const Interval u = controls(rows, x);
+        return u.lo <= u.hi;
+    };
+    if (ok(cap)) return cap;
+    double lo = 0.0, hi = cap;
+    for (int it = 0; it < 100 && hi - lo > 1e-14 * hi; ++it) (ok(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+    return lo;
+}
+
+// The rows of interval [s_i, s_(i+1)], on which sddot = u is constant: those of s_i, and
+// those of s_(i+1) with x_(i+1) = x_i + 2 ds u substituted (a row a u + b x_(i+1) becomes
+// (a + 2 ds b) u + b x_i). Imposing the limits at both ends of every interval, not only at
+// its start (TOPP-RA's collocation), keeps them where the path's curvature changes fast,
+// as on a small corner blend.
+std::vector<ConstraintRow> interval_rows(const std::vector<ConstraintRow>& here, const std::vector<ConstraintRow>& next,
+                                         double ds) {
+    std::vector<ConstraintRow> r = here;
+    for (ConstraintRow row : next) {
+        row.a += 2.0 * ds * row.b;
+        r.push_back(row);
+    }
+    return r;
+}
+
+}  // namespace
+
+void JointVelocityConstraint::rows(const PathGridPoint& p, std::vector<ConstraintRow>& out) const {
+    for (int i = 0; i < 3; ++i) out.push_back({0.0, p.qp[i] * p.qp[i], -kInf, limit_ * limit_});
+}
+
+void JointAccelerationConstraint::rows(const PathGridPoint& p, std::vector<ConstraintRow>& out) const {
+    for (int i = 0; i < 3; ++i) out.push_back({p.qp[i], p.qpp[i], -limit_, limit_});
+}
+
+void JointJerkSpeedConstraint::rows(const PathGridPoint& p, std::vector<ConstraintRow>& out) const {
+    for (int i = 0; i < 3; ++i) {
+        const double d3 = std::abs(p.qppp[i]);
+        if (d3 > 0.0) out.push_back({0.0, 1.0, -kInf, std::pow(share_ * limit_ / d3, 2.0 / 3.0)});
+    }
+}
+
+void SpeedCapConstraint::rows(const PathGridPoint& p, std::vector<ConstraintRow>& out) const {
+    const auto it = std::lower_bound(s_.begin(), s_.end(), p.s);
+    if (it == s_.end() || *it != p.s) return;
+    const double cap = cap_[static_cast<std::size_t>(it - s_.begin())];
+    if (cap < kInf) out.push_back({0.0, 1.0, -kInf, cap});
+}
+
+TimeScaling::TimeScaling(std::vector<double> s, std::vector<double> x) : s_(std::move(s)), x_(std::move(x)) {
+    const std::size_t n = s_.size();
+    t_.assign(n, 0.0);
+    integral_.assign(n, 0.0);
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+        const double ds = s_[k + 1] - s_[k];
+        const double speed = std::sqrt(x_[k]) + std::sqrt(x_[k + 1]);
+        if (!(speed > 0.0)) throw Error(Error::Kind::Internal, "trajectory", "the time scaling stalls on the path");
+        const double dt = 2.0 * ds / speed;  // constant sddot on the interval
+        t_[k + 1] = t_[k] + dt;
+        const double u = (x_[k + 1] - x_[k]) / (2.0 * ds);
+        integral_[k + 1] = integral_[k] + s_[k] * dt + std::sqrt(x_[k]) * dt * dt / 2.0 + u * dt * dt * dt / 6.0;
+    }
+}
+
+double TimeScaling::base_s(double t) const {
+    if (t <= 0.0) return s_.front();
+    if (t >= t_.back()) return s_.back();
+    const std::size_t k = std::min<std::size_t>(
+        t_.size() - 2, static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1);
+    const double ds = s_[k + 1] - s_[k], tau = t - t_[k];
+    const double u = (x_[k + 1] - x_[k]) / (2.0 * ds);
+    return std::clamp(s_[k] + std::sqrt(x_[k]) * tau + 0.5 * u * tau * tau, s_[k], s_[k + 1]);
+}
+
+double TimeScaling::base_integral(double t) const {
+    if (t <= 0.0) return 0.0;
+    if (t >= t_.back()) return integral_.back() + s_.back() * (t - t_.back());
+    const std::size_t k = std::min<std::size_t>(
+        t_.size() - 2, static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1);
+    const double ds = s_[k + 1] - s_[k], tau = t - t_[k];
+    const double u = (x_[k + 1] - x_[k]) / (2.0 * ds);
+    return integral_[k] + s_[k] * tau + std::sqrt(x_[k]) * tau * tau / 2.0 + u * tau * tau * tau / 6.0;
+}
+
+double TimeScaling::s_at(double t) const {
+    if (s_.empty()) return 0.0;
+    if (t >= duration()) return s_.back();
+    if (t <= 0.0) return s_.front();
+    const double tb = t / dilation_;
+    if (window_ <= 0.0) return base_s(tb);
+    // Moving average (1/w) * integral over [tb - w, tb] of s, s = 0 before the start.
+    const double v = (base_integral(tb) - base_integral(tb - window_)) / window_;
+    return std::clamp(v, s_.front(), s_.back());
+}
+
+TimeScaling TimeScaling::with_smoothing(double window, double dilation) const {
+    TimeScaling out = *this;
+    out.window_ = window;
+    out.dilation_ = dilation;
+    return out;
+}
+
+TimeScaling time_optimal_scaling(const std::vector<PathGridPoint>& grid,
+                                 const std::vector<std::shared_ptr<const PathConstraint>>& constraints) {
+    const std::size_t n = grid.size();
+    if (n < 2) throw Error(Error::Kind::Internal, "trajectory", "a time-scaling grid needs two points");
+    std::vector<std::vector<ConstraintRow>> rows(n);
+    std::vector<double> cap(n, kMaxX);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (const auto& c : constraints) c->rows(grid[i], rows[i]);
+        // Rows without sddot bound sdot^2 directly: they set the search interval.
+        for (const ConstraintRow& r : rows[i]) {
+            if (std::abs(r.a) > kTinyA || r.b <= 0.0) continue;
+            cap[i] = std::min(cap[i], r.hi / r.b);
+        }
+        cap[i] = std::max(0.0, cap[i]);
+    }
+    // Backward: the controllable set [0, reach[i]] (rest at the end).
+    std::vector<double> reach(n, 0.0);
+    std::vector<std::vector<ConstraintRow>> interval(n - 1);
+    for (std::size_t i = 0; i + 1 < n; ++i) interval[i] = interval_rows(rows[i], rows[i + 1], grid[i + 1].s - grid[i].s);
+    for (std::size_t i = n - 1; i-- > 0;) {
+        const double ds = grid[i + 1].s - grid[i].s;
+        std::vector<ConstraintRow> r = interval[i];
+        r.push_back({2.0 * ds, 1.0, 0.0, reach[i + 1]});  // x_(i+1) in the next controllable set
+        reach[i] = largest_feasible_x(r, cap[i]);
+    }
+    // Forward from rest: the largest control that stays controllable.
+    std::vector<double> x(n, 0.0), s(n);
+    for (std::size_t i = 0; i < n; ++i) s[i] = grid[i].s;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        const double ds = s[i + 1] - s[i];
+        const Interval u = controls(interval[i], x[i]);
+        const double u_max = std::min(u.hi, (reach[i + 1] - x[i]) / (2.0 * ds));
+        x[i + 1] = std::clamp(x[i] + 2.0 * ds * std::max(u_max, u.lo), 0.0, reach[i + 1]);
+    }
+    x.back() = 0.0;
+    return TimeScaling(std::move(s), std::move(x));
+}
+
+}  // namespace vam

@@ -1,0 +1,239 @@
+#include "vam/trajectory/trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "trajectory_timing.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/kinematics/inverse_kinematics.hpp"
+#include "vam/kinematics/jacobian.hpp"
+#include "vam/trajectory/curve_validator.hpp"
+
+namespace vam {
+namespace {
+
+void require_positive(const char* field, double v) {
+    require_finite(field, v);
+    if (!(v > 0.0)) throw_invalid(field, "must be positive");
+}
+
+std::string describe(const Pose& p, ActuatingMode mode) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "(%.17g, %.17g, %.17g deg) in mode %d", p.x, p.y, rad_to_deg(p.phi),
+                  mode.number());
+    return buf;
+}
+
+// One item of the timeline: a timed curve or a switch hold.
+struct Item {
+    double t0 = 0.0, duration = 0.0;
+    const SmoothCurve* curve = nullptr;
+    TimeScaling scaling;
+    const SwitchEvent* hold = nullptr;
+};
+
+// Re-checks a curve at the validator's step (the re-check of docs/conventions.md section 5 applied to the
+// curve) and folds its extremes into `out`.
+void recheck(const CurveValidator& v, const SmoothCurve& c, Trajectory& out) {
+    const auto bad = first_invalid_sample(v, c, [&](const Pose& p) {
+        const ModeIndices m = v.indices(p, c.mode());
+        out.min_inv_kappa = std::min(out.min_inv_kappa, m.inv_kappa);
+        out.max_psi_deg = std::max(out.max_psi_deg, m.psi_deg());
+        if (const auto d = v.min_distance(p)) out.min_distance = std::min(out.min_distance.value_or(*d), *d);
+    });
+    if (bad)
+        throw Error(Error::Kind::InvalidInput, "path",
+                    "the smoothed path is not valid at " + describe(*bad, c.mode()) +
+                        " (a straight piece of the given path, or a singularity crossed)");
+}
+
+double unwrap(double value, double previous) {
+    return value + 2.0 * kPi * std::round((previous - value) / (2.0 * kPi));
+}
+
+TrajectorySample make_sample(const Mechanism& m, double t, const Pose& pose, ActuatingMode mode,
+                             const TrajectorySample* prev, const TrajectoryOptions& o) {
+    TrajectorySample s;
+    s.t = t;
+    s.pose = pose;
+    s.mode = mode;
+    Posture q;
+    if (!inverse_kinematics(m, pose, q)) throw Error(Error::Kind::InvalidInput, "path", reachability(m, pose).describe());
+    const JointAngles ja = joint_angles(m, q);
+    for (int leg = 0; leg < 3; ++leg) {
+        s.alpha[leg] = prev ? unwrap(ja.alpha[leg], prev->alpha[leg]) : ja.alpha[leg];
+        s.delta[leg] = prev ? unwrap(ja.delta[leg], prev->delta[leg]) : ja.delta[leg];
+        s.theta[leg] = prev ? unwrap(ja.absolute_distal[leg], prev->theta[leg]) : ja.absolute_distal[leg];
+        s.q[leg] = mode.drives_delta(leg) ? s.delta[leg] : s.alpha[leg];
+    }
+    if (o.payload) {
+        // Static balance by virtual work: tau^T qdot = w^T t with t = J qdot, so tau = J^T w.
+        const auto j = kinematic_jacobian(m, q, mode);
+        if (!j) throw Error(Error::Kind::InvalidInput, "path", "passes through a parallel singularity");
+        const Eigen::Vector3d tau = j->transpose() * *o.payload;
+        for (int leg = 0; leg < 3; ++leg) s.torque[leg] = tau[leg];
+    }
+    return s;
+}
+
+}  // namespace
+
+void TrajectoryOptions::validate() const {
+    require_positive("max_velocity_deg_s", max_velocity_deg_s);
+    require_positive("max_acceleration_deg_s2", max_acceleration_deg_s2);
+    require_finite("max_jerk_deg_s3", max_jerk_deg_s3);
+    if (max_jerk_deg_s3 < 0.0) throw_invalid("max_jerk_deg_s3", "must not be negative (0: no jerk limit)");
+    require_finite("switch_duration_s", switch_duration_s);
+    if (switch_duration_s < 0.0) throw_invalid("switch_duration_s", "must not be negative");
+    require_positive("dt", dt);
+    if (blend) {
+        require_finite("blend", *blend);
+        if (*blend < 0.0) throw_invalid("blend", "must not be negative (0: stop at every corner)");
+    }
+    require_positive("limit_fraction", limit_fraction);
+    if (limit_fraction > 1.0) throw_invalid("limit_fraction", "must not exceed 1");
+    if (grid_per_motion < 10 || grid_per_motion > 1000000) throw_invalid("grid_per_motion", "must lie in [10, 1e6]");
+    require_positive("grid_step", grid_step);
+    if (grid_step < 1e-6) throw_invalid("grid_step", "must be at least 1e-6");
+    if (payload && !payload->allFinite()) throw_invalid("payload", "must be three finite numbers");
+}
+
+Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& path, const TrajectoryOptions& o) {
+    o.validate();
+    if (path.waypoints.empty()) throw_invalid("path", "has no waypoints");
+    const CurveValidator validator = make_curve_validator(settings);
+    const Mechanism& m = settings.mechanism;
+    const auto& w = path.waypoints;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+        const std::string field = "path.waypoints[" + std::to_string(i) + "]";
+        require_finite(field + ".x", w[i].pose.x);
+        require_finite(field + ".y", w[i].pose.y);
+        require_finite(field + ".phi", w[i].pose.phi);
+        // Reachable waypoints bound every segment by the workspace, hence the samples of
+        // every check below.
+        const Reachability r = reachability(m, w[i].pose);
+        if (!r.reachable) throw_invalid(field, "is not reachable: " + r.describe());
+    }
+
+    // Runs between switches, smoothed; the timeline of curves and holds, back to back.
+    Trajectory out;
+    std::vector<SmoothCurve> curves;
+    std::vector<std::pair<std::size_t, StopReason>> stop_after;  // curve index, reason
+    out.switches.reserve(w.size());
+    std::vector<std::pair<bool, std::size_t>> order;  // (is curve, index)
+    std::vector<Pose> run{w[0].pose};
+    auto close_run = [&](ActuatingMode mode) {
+        SmoothRun r = smooth_run(validator, run, mode, o.blend);
+        out.blends += r.blends;
+        out.shrunk_blends += r.shrunk;
+        for (std::size_t k = 0; k < r.curves.size(); ++k) {
+            curves.push_back(std::move(r.curves[k]));
+            order.emplace_back(true, curves.size() - 1);
+            if (k < r.stops.size()) stop_after.emplace_back(curves.size() - 1, r.stops[k]);
+        }
+    };
+    for (std::size_t i = 1; i < w.size(); ++i) {
+        if (w[i].mode == w[i - 1].mode) {
+            run.push_back(w[i].pose);
+            continue;
+        }
+        close_run(w[i - 1].mode);
+        out.switches.push_back(SwitchEvent{0.0, 0.0, w[i - 1].mode, w[i].mode, w[i].pose});
+        order.emplace_back(false, out.switches.size() - 1);
+        run.assign(1, w[i].pose);
+    }
+    close_run(w.back().mode);
+
+    for (const SmoothCurve& c : curves) recheck(validator, c, out);
+    for (const SwitchEvent& e : out.switches) {
+        for (const ActuatingMode mode : {e.from, e.to}) {
+            if (!validator.pose_valid(e.pose, mode))
+                throw Error(Error::Kind::InvalidInput, "path", "the switch pose " + describe(e.pose, mode) + " is not valid");
+            const ModeIndices idx = validator.indices(e.pose, mode);
+            out.min_inv_kappa = std::min(out.min_inv_kappa, idx.inv_kappa);
+            out.max_psi_deg = std::max(out.max_psi_deg, idx.psi_deg());
+        }
+    }
+    if (w.size() == 1 || (curves.empty() && out.switches.empty())) {
+        const ModeIndices idx = validator.indices(w[0].pose, w[0].mode);
+        out.min_inv_kappa = idx.inv_kappa;
+        out.max_psi_deg = idx.psi_deg();
+    }
+
+    std::vector<Item> items;
+    double t = 0.0;
+    std::size_t next_stop = 0;
+    for (const auto& [is_curve, index] : order) {
+        Item it;
+        it.t0 = t;
+        if (is_curve) {
+            it.curve = &curves[index];
+            it.scaling = detail::time_curve(m, curves[index], o);
+            it.duration = it.scaling.duration();
+        } else {
+            SwitchEvent& e = out.switches[index];
+            e.t_start = t;
+            e.t_end = t + o.switch_duration_s;
+            it.hold = &e;
+            it.duration = o.switch_duration_s;
+        }
+        t += it.duration;
+        items.push_back(std::move(it));
+        if (is_curve && next_stop < stop_after.size() && stop_after[next_stop].first == index) {
+            const SmoothCurve& c = curves[index];
+            out.stops.push_back(StopEvent{t, c.pose(c.length()), c.mode(), stop_after[next_stop].second});
+            ++next_stop;
+        }
+    }
+    out.duration = t;
+
+    // Sample times: the uniform grid plus every rest instant.
+    std::vector<double> times;
+    const auto steps = static_cast<long long>(std::floor(t / o.dt));
+    if (steps > 50'000'000) throw_invalid("dt", "gives more than 5e7 samples for this trajectory");
+    for (long long j = 0; j <= steps; ++j) times.push_back(j * o.dt);
+    for (const Item& it : items) {
+        times.push_back(it.t0);
+        times.push_back(it.t0 + it.duration);
+    }
+    times.push_back(t);
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end(), [](double x, double y) { return y - x < 1e-9; }),
+                times.end());
+
+    // At a shared boundary the later item speaks, so a hold's end shows the new mode and
+    // a curve's start its own mode.
+    for (double ti : times) {
+        Pose pose = w.back().pose;
+        ActuatingMode mode = w.back().mode;
+        const auto it = std::upper_bound(items.begin(), items.end(), ti + 1e-12,
+                                         [](double x, const Item& p) { return x < p.t0; });
+        if (it == items.begin() && !items.empty()) {
+            pose = w.front().pose;
+            mode = w.front().mode;
+        } else if (it != items.begin()) {
+            const Item& p = *(it - 1);
+            if (p.curve) {
+                pose = p.curve->pose(p.scaling.s_at(ti - p.t0));
+                mode = p.curve->mode();
+            } else {
+                pose = p.hold->pose;
+                mode = ti < p.hold->t_end - 1e-12 ? p.hold->from : p.hold->to;
+            }
+        }
+        const TrajectorySample s = make_sample(m, ti, pose, mode, out.samples.empty() ? nullptr : &out.samples.back(), o);
+        const ModeIndices idx = validator.indices(pose, mode);
+        if (!validator.exactly_valid(pose, mode))
+            throw Error(Error::Kind::Internal, "trajectory", "the sample at t = " + std::to_string(ti) + " s, " +
+                                                                 describe(pose, mode) + ", fails the thresholds");
+        out.min_inv_kappa = std::min(out.min_inv_kappa, idx.inv_kappa);
+        out.max_psi_deg = std::max(out.max_psi_deg, idx.psi_deg());
+        for (int leg = 0; leg < 3; ++leg) out.peak_torque[leg] = std::max(out.peak_torque[leg], std::abs(s.torque[leg]));
+        out.samples.push_back(s);
+    }
+    return out;
+}
+
+}  // namespace vam

@@ -1,0 +1,172 @@
+#include "trajectory_timing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "vam/kinematics/error.hpp"
+#include "vam/kinematics/inverse_kinematics.hpp"
+#include "vam/kinematics/jacobian.hpp"
+
+namespace vam::detail {
+namespace {
+
+constexpr int kMinPerPiece = 32;
+
+Posture posture_at(const Mechanism& m, const Pose& p) {
+    Posture q;
+    if (!inverse_kinematics(m, p, q)) throw Error(Error::Kind::InvalidInput, "path", reachability(m, p).describe());
+    return q;
+}
+
+// dq/ds = K du/ds at s (Eq. 8).
+Eigen::Vector3d joint_tangent(const Mechanism& m, const SmoothCurve& c, double s) {
+    const auto k = actuated_rates_jacobian(m, posture_at(m, c.pose(s)), c.mode());
+    if (!k) throw Error(Error::Kind::InvalidInput, "path", "passes through a serial singularity");
+    Eigen::Vector3d d1, d2;
+    c.derivatives(s, d1, d2);
+    return *k * d1;
+}
+
+}  // namespace
+
+std::array<double, 3> actuated_at(const Mechanism& m, const Pose& pose, ActuatingMode mode) {
+    return actuated_joints(m, posture_at(m, pose), mode);
+}
+
+std::vector<PathGridPoint> joint_path_grid(const Mechanism& m, const SmoothCurve& c, const TrajectoryOptions& o) {
+    std::vector<double> s{0.0};
+    const double scale = std::max(1.0, o.grid_per_motion / (c.length() / o.grid_step));
+    for (const SmoothCurve::Piece& p : c.pieces()) {
+        // The cap keeps the count an int for any length (a path that long is rejected by
+        // its re-check before it is timed).
+        const int n = std::max(kMinPerPiece, static_cast<int>(std::min(1e6, std::ceil(scale * p.len / o.grid_step))));
+        for (int j = 1; j <= n; ++j) s.push_back(j == n ? p.s0 + p.len : p.s0 + p.len * j / n);
+    }
+    s.back() = c.length();
+    std::vector<PathGridPoint> grid(s.size());
+    const double eps = 1e-6 * std::max(1.0, c.length());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        PathGridPoint& g = grid[i];
+        g.s = s[i];
+        g.qp = joint_tangent(m, c, s[i]);
+        // q'' = d/ds (K du/ds): central differences of q' (one-sided at the ends), whose
+        // error O(eps^2) is far below the grid's own.
+        const double lo = std::max(0.0, s[i] - eps), hi = std::min(c.length(), s[i] + eps);
+        g.qpp = (joint_tangent(m, c, hi) - joint_tangent(m, c, lo)) / (hi - lo);
+    }
+    return grid;
+}
+
+SampledPeaks sampled_peaks(const Mechanism& m, const SmoothCurve& c, const TimeScaling& scaling, double h,
+                           const Eigen::Vector3d& limits) {
+    const double duration = scaling.duration();
+    const long n = static_cast<long>(std::ceil(duration / h));
+    std::vector<std::array<double, 3>> q;
+    std::vector<double> at;
+    // Three samples of rest on each side: the differences see the start and the stop.
+    for (long j = -3; j <= n + 3; ++j) {
+        const double t = std::clamp(j * h, 0.0, duration);
+        at.push_back(scaling.s_at(t));
+        std::array<double, 3> v = actuated_at(m, c.pose(at.back()), c.mode());
+        if (!q.empty())
+            for (int i = 0; i < 3; ++i) v[i] = q.back()[i] + std::remainder(v[i] - q.back()[i], 2.0 * kPi);
+        q.push_back(v);
+    }
+    SampledPeaks p;
+    for (std::size_t j = 3; j < q.size(); ++j) {
+        for (int i = 0; i < 3; ++i) {
+            const double d1 = q[j][i] - q[j - 1][i];
+            const double d2 = q[j][i] - 2 * q[j - 1][i] + q[j - 2][i];
+            const double d3 = q[j][i] - 3 * q[j - 1][i] + 3 * q[j - 2][i] - q[j - 3][i];
+            p.velocity = std::max(p.velocity, std::abs(d1) / h);
+            p.acceleration = std::max(p.acceleration, std::abs(d2) / (h * h));
+            p.jerk = std::max(p.jerk, std::abs(d3) / (h * h * h));
+            if (limits[0] > 0.0) {
+                const double r = std::max({std::abs(d1) / h / limits[0], std::sqrt(std::abs(d2) / (h * h) / limits[1]),
+                                           std::cbrt(std::abs(d3) / (h * h * h) / limits[2])});
+                if (r > 1.0) p.over.emplace_back(at[j - 1], r);
+            }
+        }
+    }
+    return p;
+}
+
+TimeScaling time_curve(const Mechanism& m, const SmoothCurve& c, const TrajectoryOptions& o) {
+    const double v = o.limit_fraction * deg_to_rad(o.max_velocity_deg_s);
+    const double a = o.limit_fraction * deg_to_rad(o.max_acceleration_deg_s2);
+    std::vector<std::shared_ptr<const PathConstraint>> constraints{
+        std::make_shared<JointVelocityConstraint>(v), std::make_shared<JointAccelerationConstraint>(a)};
+    std::vector<PathGridPoint> grid = joint_path_grid(m, c, o);
+    if (!(o.max_jerk_deg_s3 > 0.0)) return time_optimal_scaling(grid, constraints);
+
+    // q''' by differences of q'' along the grid, for the jerk's path term (a share of half
+    // the limit leaves the other half to the terms the window and the dilation shape).
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+        const std::size_t lo = i == 0 ? 0 : i - 1, hi = std::min(grid.size() - 1, i + 1);
+        grid[i].qppp = (grid[hi].qpp - grid[lo].qpp) / (grid[hi].s - grid[lo].s);
+    }
+    constraints.push_back(std::make_shared<JointJerkSpeedConstraint>(deg_to_rad(o.max_jerk_deg_s3), 0.5));
+    const TimeScaling optimal = time_optimal_scaling(grid, constraints);
+
+    // Jerk: a window w turns each jump of sddot into a ramp of duration w; a jump from +a
+    // to -a in a joint then has jerk 2a / w. Averaging in time also carries speed into a
+    // tight blend, and path curvature adds terms a window cannot remove (3 q'' sdot sddot
+    // + q''' sdot^3): where the sampled peaks exceed a limit, sdot^2 is capped on the grid
+    // around them and the profile recomputed (a few rounds), and whatever still exceeds is
+    // removed by dilating time by lambda (velocity / lambda, acceleration / lambda^2, jerk
+    // / lambda^3). A few windows are tried; the shortest result within every limit wins.
+    const double j = o.limit_fraction * deg_to_rad(o.max_jerk_deg_s3);
+    const double vf = deg_to_rad(o.max_velocity_deg_s) * 0.995, af = deg_to_rad(o.max_acceleration_deg_s2) * 0.995;
+    const Eigen::Vector3d limits(vf, af, j);
+    const double h = std::min(o.dt, 0.002);  // finer than the output, so any output rate passes
+    TimeScaling best;
+    bool have = false;
+    // The shortest result within the limits, of dilating a scaling averaged over `window`.
+    auto dilate = [&](const TimeScaling& base, double window) {
+        double lambda = 1.0;
+        for (int it = 0; it < 12; ++it) {
+            const TimeScaling candidate = base.with_smoothing(window, lambda);
+            const SampledPeaks p = sampled_peaks(m, c, candidate, h);
+            const double over = std::max({p.velocity / vf, std::sqrt(p.acceleration / af), std::cbrt(p.jerk / j)});
+            if (over <= 1.0) {
+                if (!have || candidate.duration() < best.duration()) best = candidate;
+                have = true;
+                return;
+            }
+            lambda *= over * 1.002;
+        }
+    };
+    for (const double factor : {0.5, 1.0, 2.0, 4.0}) {
+        const double window = factor * a / j;
+        // First slow down locally: where the averaged profile exceeds a limit, cap sdot^2
+        // on the grid around it (as far as the window reaches) below what it was there.
+        std::vector<double> caps(grid.size(), std::numeric_limits<double>::infinity());
+        TimeScaling base = optimal;
+        for (int it = 0; it < 6; ++it) {
+            const SampledPeaks p = sampled_peaks(m, c, base.with_smoothing(window, 1.0), h, limits);
+            if (p.over.empty()) break;
+            const auto& gs = base.grid_s();
+            const auto& gx = base.grid_x();
+            for (const auto& [s_over, ratio] : p.over) {
+                const std::size_t k = static_cast<std::size_t>(std::lower_bound(gs.begin(), gs.end(), s_over) - gs.begin());
+                const double reach = 2.0 * window * std::sqrt(gx[std::min(k, gx.size() - 1)]) + 1e-6;
+                for (std::size_t i = 0; i < gs.size(); ++i)
+                    if (std::abs(gs[i] - s_over) <= reach) caps[i] = std::min(caps[i], 0.9 * gx[i] / (ratio * ratio));
+            }
+            std::vector<std::shared_ptr<const PathConstraint>> capped = constraints;
+            capped.push_back(std::make_shared<SpeedCapConstraint>(gs, caps));
+            base = time_optimal_scaling(grid, capped);
+        }
+        // Then dilate time for whatever remains; dilating the unslowed profile alone is
+        // sometimes shorter (on straight pieces), so both are tried.
+        dilate(optimal, window);
+        dilate(base, window);
+    }
+    if (!have) throw Error(Error::Kind::Internal, "trajectory", "the jerk limit could not be met on a piece");
+    return best;
+}
+
+}  // namespace vam::detail
+

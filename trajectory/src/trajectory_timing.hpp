@@ -1,0 +1,42 @@
+#pragma once
+// Timing of one rest-to-rest piece of a smoothed path (trajectory.hpp describes the scheme).
+
+#include <array>
+#include <vector>
+
+#include "vam/kinematics/geometry.hpp"
+#include "vam/trajectory/smooth_path.hpp"
+#include "vam/trajectory/time_optimal.hpp"
+#include "vam/trajectory/trajectory.hpp"
+
+namespace vam::detail {
+
+/// The actuated joints of `mode` at `pose`; throws vam::Error(InvalidInput) when the pose
+/// is unreachable.
+std::array<double, 3> actuated_at(const Mechanism& mechanism, const Pose& pose, ActuatingMode mode);
+
+/// q' and q'' of the curve's actuated joints on the time-scaling grid: every piece gets at
+/// least 32 points, the spacing is at most options.grid_step, the curve at least
+/// options.grid_per_motion points. q' = K du/ds (Eq. 8); q'' = dK/ds du/ds + K d^2u/ds^2 with
+/// dK/ds by central differences along the curve. Throws vam::Error(InvalidInput) at a
+/// serial singularity.
+std::vector<PathGridPoint> joint_path_grid(const Mechanism& mechanism, const SmoothCurve& curve,
+                                           const TrajectoryOptions& options);
+
+/// Largest finite differences of the actuated joints at step h over the whole timed curve
+/// (rest before and after included): velocity, acceleration and jerk, rad/s^k.
+/// With limits given, also where (the path parameter s) and by how much the samples
+/// exceed them: max(v / vmax, sqrt(a / amax), cbrt(j / jmax)) > 1.
+struct SampledPeaks {
+    double velocity = 0.0, acceleration = 0.0, jerk = 0.0;
+    std::vector<std::pair<double, double>> over;  ///< (s, ratio)
+};
+SampledPeaks sampled_peaks(const Mechanism& mechanism, const SmoothCurve& curve, const TimeScaling& scaling,
+                           double h, const Eigen::Vector3d& limits = Eigen::Vector3d::Zero());
+
+/// The curve's time scaling: TOPP-RA under limit_fraction of the velocity and acceleration
+/// limits; with a jerk limit, also JointJerkSpeedConstraint, then smoothed and dilated as
+/// trajectory.hpp describes.
+TimeScaling time_curve(const Mechanism& mechanism, const SmoothCurve& curve, const TrajectoryOptions& options);
+
+}  // namespace vam::detail
