@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dynamics_json.hpp"
 #include "text_file.hpp"
 #include "vam/kinematics/error.hpp"
 
@@ -56,6 +57,7 @@ void Geometry::validate() const {
         }
     }
     joint_limits.validate();
+    if (dynamics) dynamics->validate(drive);
 }
 
 namespace {
@@ -166,8 +168,9 @@ Geometry Geometry::from_json(const std::string& text, const std::string& source)
         else if (key == "working_mode") g.working_mode = with_field(field, [&] { return WorkingMode::parse(read_string(*it, field)); });
         else if (key == "drive") g.drive = with_field(field, [&] { return parse_drive_model(read_string(*it, field)); });
         else if (key == "joint_limits") g.joint_limits = read_joint_limits(*it, field);
+        else if (key == "dynamics") g.dynamics = detail::read_dynamics(*it, field);
         else throw_invalid(field, "unknown key (expected base_points, platform_points, proximal_lengths, "
-                                  "distal_lengths, working_mode, drive, joint_limits)");
+                                  "distal_lengths, working_mode, drive, joint_limits, dynamics)");
     }
     try {
         g.validate();
@@ -203,6 +206,7 @@ std::string Geometry::to_json() const {
         put("platform", joint_limits.platform);
         j["joint_limits"] = limits;
     }
+    if (dynamics) j["dynamics"] = detail::dynamics_json(*dynamics);
     return j.dump(2);
 }
 

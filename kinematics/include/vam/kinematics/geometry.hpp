@@ -2,11 +2,13 @@
 // The mechanism's dimensions (SPEC section 1) and its immutable model.
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
 
 #include "vam/kinematics/actuating_mode.hpp"
+#include "vam/kinematics/dynamics_parameters.hpp"
 #include "vam/kinematics/joint_limits.hpp"
 
 namespace vam {
@@ -31,12 +33,14 @@ struct Geometry {
     WorkingMode working_mode;
     DriveModel drive = DriveModel::Relative;
     JointLimits joint_limits;  ///< SPEC section 7; empty (the default) = unlimited joints
+    /// Masses and inertias (docs/dynamics.md); none (the default) = a kinematic model only.
+    std::optional<DynamicsParameters> dynamics;
 
     Geometry();  ///< the paper's mechanism
 
     /// Throws vam::Error naming the field: non-finite values, non-positive lengths,
     /// degenerate (collinear) base or platform triangles, a platform point at P, bad
-    /// joint limits.
+    /// joint limits, bad dynamics parameters.
     void validate() const;
 
     /// Parses the JSON geometry format of SPEC section 1; every key is optional,
