@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "vam/kinematics/dynamics_parameters.hpp"
+#include "test_support.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 
 namespace vam::test {
@@ -87,6 +88,23 @@ inline double potential_energy(const Mechanism& m, const DynamicsParameters& d, 
     double v = 0.0;
     for (const BodyPlacement& b : body_placements(m, d, q)) v -= b.mass * d.gravity.dot(b.com);
     return v;
+}
+
+// Poses well inside the workspace: every leg 0.3 short of full reach, and away from
+// serial and parallel singularities in every mode.
+inline std::vector<Pose> interior_poses(const Mechanism& m, int count, unsigned seed) {
+    std::vector<Pose> out;
+    for (const Pose& pose : random_reachable_poses(m, 20 * count, seed, 0.2)) {
+        Posture q;
+        inverse_kinematics(m, pose, q);
+        bool ok = true;
+        for (int i = 0; i < 3; ++i) ok &= (q.c[i] - q.a[i]).norm() < m.max_reach(i) - 0.3;
+        for (ActuatingMode mode : all_actuating_modes())
+            ok = ok && singularity_report(m, q, mode, m.characteristic_length()).parallel > 0.1;
+        if (ok) out.push_back(pose);
+        if (static_cast<int>(out.size()) == count) break;
+    }
+    return out;
 }
 
 /// Random positive parameters for `drive`, with explicit and default inertias mixed.

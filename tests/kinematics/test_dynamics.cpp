@@ -34,23 +34,6 @@ std::vector<Case> cases() {
     return {{relative, 0.05, 21}, {parallelogram, 0.05, 22}, {relative, 1.0, 23}, {other, 0.1, 24}};
 }
 
-// Poses well inside the workspace: every leg 0.3 short of full reach, and away from
-// serial and parallel singularities in every mode.
-std::vector<Pose> interior_poses(const Mechanism& m, int count, unsigned seed) {
-    std::vector<Pose> out;
-    for (const Pose& pose : test::random_reachable_poses(m, 20 * count, seed, 0.2)) {
-        Posture q;
-        inverse_kinematics(m, pose, q);
-        bool ok = true;
-        for (int i = 0; i < 3; ++i) ok &= (q.c[i] - q.a[i]).norm() < m.max_reach(i) - 0.3;
-        for (ActuatingMode mode : all_actuating_modes())
-            ok = ok && singularity_report(m, q, mode, m.characteristic_length()).parallel > 0.1;
-        if (ok) out.push_back(pose);
-        if (static_cast<int>(out.size()) == count) break;
-    }
-    return out;
-}
-
 Eigen::Vector3d si(const Pose& p, double unit) { return {p.x * unit, p.y * unit, p.phi}; }
 
 // J in SI units from the kinematics module's J (geometry units): t_si = diag(L, L, 1) t.
@@ -69,7 +52,7 @@ void for_each_state(F&& check) {
         const Mechanism m(c.geometry);
         const DynamicsParameters d = test::random_dynamics_parameters(rng, c.geometry.drive, c.unit);
         const DynamicsModel model(m, d);
-        const auto poses = interior_poses(m, 12, c.seed);
+        const auto poses = test::interior_poses(m, 12, c.seed);
         REQUIRE(poses.size() == 12);
         for (const Pose& pose : poses) {
             INFO("drive " << to_string(c.geometry.drive) << " unit " << c.unit << " pose " << pose.x << ", " << pose.y
