@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "vam/kinematics/dynamics.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 
@@ -149,4 +150,25 @@ TEST_CASE("dynamics parameters: non-finite values set in code are rejected by na
     g.dynamics = DynamicsParameters{};
     g.dynamics->proximal.inertia = LegValues{{0.0, 0.0, nan}};
     CHECK(field_of(g) == "dynamics.proximal.inertia[2]");
+}
+
+TEST_CASE("dynamics: the table-top example geometry loads and needs torques within its limit", "[dynamics][geometry]") {
+    const Geometry g = Geometry::load(VAM_SOURCE_DIR "/examples/geometries/tabletop.json");
+    REQUIRE(g.dynamics);
+    CHECK(g.drive == DriveModel::Parallelogram);
+    CHECK(g.dynamics->length_unit_m == 0.05);
+    REQUIRE(g.dynamics->max_torque);
+    const Mechanism m(g);
+    const DynamicsModel model(m);
+    DynamicsData data;
+    // 1 m/s^2 and 10 rad/s^2 from rest at a central pose: well within 3 N m in every mode.
+    const Pose centre{5.0, 3.0, 0.3};
+    const auto& all = inverse_dynamics(model, data, centre, Eigen::Vector3d::Zero(), Eigen::Vector3d(1.0, 0.0, 10.0),
+                                       Eigen::Vector3d::Zero());
+    for (ActuatingMode mode : all_actuating_modes()) {
+        INFO("mode " << mode.number() << " torques " << all[mode.number() - 1].torque.transpose());
+        REQUIRE(all[mode.number() - 1].valid());
+        CHECK(all[mode.number() - 1].torque.cwiseAbs().maxCoeff() < (*g.dynamics->max_torque)[0]);
+        CHECK(all[mode.number() - 1].torque.cwiseAbs().maxCoeff() > 0.0);
+    }
 }
