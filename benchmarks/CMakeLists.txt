@@ -28,6 +28,11 @@ if(VAM_MICROBENCH_ENABLED)
   add_executable(vam_batchbench batch_bench.cpp)
   target_link_libraries(vam_batchbench PRIVATE vam::kinematics vam::design benchmark::benchmark)
   vam_benchmark_options(vam_batchbench)
+  # Inverse dynamics per state, all eight modes, on the table-top example geometry.
+  add_executable(vam_dynamicsbench dynamics_bench.cpp)
+  target_link_libraries(vam_dynamicsbench PRIVATE vam::kinematics benchmark::benchmark)
+  target_compile_definitions(vam_dynamicsbench PRIVATE VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  vam_benchmark_options(vam_dynamicsbench)
 endif()
 
 # The planning benchmark (vam-bench) and the generator of its committed query set.

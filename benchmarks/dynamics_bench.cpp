@@ -1,0 +1,73 @@
+// Inverse dynamics per state, all eight modes in one call, on the table-top example
+// (examples/geometries/tabletop.json): a fixed workload of 4096 seeded reachable poses
+// (workload.hpp) with seeded twists and accelerations. Run with
+// --benchmark_format=json for machine-readable output; items/s counts states.
+
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "vam/kinematics/dynamics.hpp"
+#include "workload.hpp"
+
+namespace {
+
+using namespace vam;
+
+constexpr std::uint64_t kSeed = 20240917;
+
+struct State {
+    Pose pose;
+    Eigen::Vector3d twist, accel;
+};
+
+struct Workload {
+    Mechanism mechanism{Geometry::load(VAM_SOURCE_DIR "/examples/geometries/tabletop.json")};
+    DynamicsModel model{mechanism};
+    std::vector<State> states;
+
+    Workload() {
+        std::mt19937_64 rng(kSeed);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        for (const Pose& p : bench::seeded_reachable_poses(mechanism, 4096, kSeed)) {
+            const double a = u(rng), b = u(rng), c = u(rng), d = u(rng), e = u(rng), f = u(rng);
+            states.push_back({p, Eigen::Vector3d(0.5 * a, 0.5 * b, 3.0 * c), Eigen::Vector3d(2.0 * d, 2.0 * e, 20.0 * f)});
+        }
+    }
+};
+
+const Workload& workload() {
+    static const Workload w;
+    return w;
+}
+
+void inverse_dynamics_all_modes(benchmark::State& st) {
+    const Workload& w = workload();
+    DynamicsData data;
+    const Eigen::Vector3d wrench(1.0, -2.0, 0.1);
+    std::size_t i = 0;
+    for (auto _ : st) {
+        const State& s = w.states[i++ % w.states.size()];
+        benchmark::DoNotOptimize(inverse_dynamics(w.model, data, s.pose, s.twist, s.accel, wrench).data());
+    }
+    st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()));
+}
+BENCHMARK(inverse_dynamics_all_modes);
+
+void mass_matrix_one_mode(benchmark::State& st) {
+    const Workload& w = workload();
+    DynamicsData data;
+    std::size_t i = 0;
+    for (auto _ : st) {
+        const State& s = w.states[i++ % w.states.size()];
+        benchmark::DoNotOptimize(mass_matrix(w.model, data, s.pose, ActuatingMode::from_number(1 + int(i % 8))));
+    }
+    st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()));
+}
+BENCHMARK(mass_matrix_one_mode);
+
+}  // namespace
+
+BENCHMARK_MAIN();
