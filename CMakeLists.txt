@@ -15,6 +15,7 @@ include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(VamTargetOptions)
 include(VamFeatures)
+include(VamBuildSpeed)
 
 # Tests and benchmarks need packages the library does not (Catch2, Google Benchmark):
 # AUTO builds them where those are installed (cmake/VamFeatures.cmake).

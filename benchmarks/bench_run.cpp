@@ -11,43 +11,14 @@
 #include <exception>
 #include <fstream>
 
-#include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 
-#include "vam/planner/objective.hpp"
 #include "vam/planner/planner.hpp"
-#include "vam/planner/roadmap.hpp"
-#include "vam/planner/simplify.hpp"
-#include "vam/planner/state_space.hpp"
-#include "vam/planner/validity.hpp"
 #include "vam/path/verify.hpp"
-
-namespace ob = ompl::base;
-namespace og = ompl::geometric;
 
 namespace vam::bench {
 namespace {
 
-using planner::ModeStateSpace;
-
 const char* const kStatusNames[] = {"solved", "no_path", "not_applicable", "error", "crash"};
-
-// Keeps a checker's answer to the states of one mode: the roadmap, asking the checker
-// mode by mode, then builds vertices of that mode only and never switches.
-class OneModeChecker : public ob::StateValidityChecker {
-public:
-    OneModeChecker(ob::SpaceInformation* si, ob::StateValidityCheckerPtr inner, ActuatingMode mode)
-        : ob::StateValidityChecker(si), inner_(std::move(inner)), mode_(mode) {}
-    bool isValid(const ob::State* s) const override { return ModeStateSpace::mode(s) == mode_ && inner_->isValid(s); }
-    double clearance(const ob::State* s) const override { return inner_->clearance(s); }
-
-private:
-    ob::StateValidityCheckerPtr inner_;
-    ActuatingMode mode_;
-};
 
 double resident_mb() {
     std::ifstream statm("/proc/self/statm");
@@ -67,68 +38,30 @@ void set_message(RunRecord& r, const std::string& text) {
     std::snprintf(r.message, sizeof r.message, "%s", text.c_str());
 }
 
-// The vamrm planner with every state kept to one mode, on the space, checkers and
-// objective plan() uses; simplified and re-checked like plan()'s paths.
-vam::PlanResult plan_one_mode(const Query& q, ActuatingMode mode, std::uint32_t seed, double time_limit_s) {
-    const vam::PlanningSettings settings = query_settings(q);
-    const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    ompl::RNG::setSeed(seed);
-    ompl::msg::setLogLevel(level);
-    const ob::SpaceInformationPtr si = planner::make_space_information(settings);
-    si->setStateValidityChecker(std::make_shared<OneModeChecker>(si.get(), si->getStateValidityChecker(), mode));
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    ob::ScopedState<> start(si), goal(si);
-    ModeStateSpace::set(start.get(), q.start, mode);
-    ModeStateSpace::set(goal.get(), q.goal, mode);
-    pdef->setStartAndGoalStates(start, goal);
-    pdef->setOptimizationObjective(planner::make_objective("length", si, settings.switch_cost));
-    auto roadmap = std::make_shared<planner::ModeSwitchingRoadmap>(si);
-    roadmap->setProblemDefinition(pdef);
-    roadmap->setup();
-    const auto t0 = std::chrono::steady_clock::now();
-    const ob::PlannerStatus status = roadmap->solve(ob::timedPlannerTerminationCondition(time_limit_s));
-    vam::PlanResult r;
-    r.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return r;
-    const auto& states = pdef->getSolutionPath()->as<og::PathGeometric>()->getStates();
-    for (const ob::State* s : states) r.path.waypoints.push_back({ModeStateSpace::pose(s), ModeStateSpace::mode(s)});
-    const vam::ModePath simplified = planner::simplify_path(settings, r.path);
-    const ModeEvaluator exact = settings.exact_evaluator();
-    if (vam::verify_path(exact, simplified, 0.0, q.start, q.goal).ok) r.path = simplified;
-    const double rho = settings.mechanism.characteristic_length();
-    r.status = vam::PlanStatus::Solved;
-    r.cost = r.path.cost(rho, settings.switch_cost);
-    r.length = r.path.length(rho);
-    r.switches = r.path.switches();
-    r.clutch_changes = r.path.clutch_changes();
-    r.time_to_first_s = roadmap->timeToFirstSolution();
-    return r;
-}
-
 RunRecord run_here(const Query& q, const PlannerConfig& config, std::uint32_t seed, double time_limit_s) {
     RunRecord rec;
     const double base_mb = resident_mb();
     const auto t0 = std::chrono::steady_clock::now();
     try {
         vam::PlanResult r;
+        planner::PlanRequest req;
+        req.start = q.start;
+        req.goal = q.goal;
+        req.planner = planner::parse_planner(config.planner);
+        req.time_limit_s = time_limit_s;
+        req.seed = seed;
+        req.settings = query_settings(q);
         if (config.single_mode) {
             if (!(q.start_modes & q.goal_modes).contains(*config.single_mode)) {
                 rec.status = RunStatus::NotApplicable;
                 set_message(rec, "the mode is not valid at both ends");
                 return rec;
             }
-            r = plan_one_mode(q, *config.single_mode, seed, time_limit_s);
-        } else {
-            planner::PlanRequest req;
-            req.start = q.start;
-            req.goal = q.goal;
-            req.planner = config.planner;
-            req.time_limit_s = time_limit_s;
-            req.seed = seed;
-            req.settings = query_settings(q);
-            r = planner::plan(req);
+            // plan() with the modes restricted: the same search, simplification and
+            // re-check as every other row, in one mode.
+            req.settings.modes = ModeSet(static_cast<std::uint8_t>(1u << (config.single_mode->number() - 1)));
         }
+        r = planner::plan(req);
         rec.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         rec.status = r.status == vam::PlanStatus::Solved ? RunStatus::Solved : RunStatus::NoPath;
         if (rec.status == RunStatus::Solved) {

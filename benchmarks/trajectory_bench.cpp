@@ -15,7 +15,6 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
-#include <ompl/util/Console.h>
 
 #include "queries.hpp"
 #include "vam/planner/planner.hpp"
@@ -103,7 +102,7 @@ int main(int argc, char** argv) {
     app.add_option("--max-joint-jerk", jerk, "Also apply this jerk limit (deg/s^3) to both")->capture_default_str();
     app.add_option("--json", out, "Write the JSON here instead of stdout");
     CLI11_PARSE(app, argc, argv);
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    vam::planner::set_log_level(vam::planner::LogLevel::Warn);
 
     vam::TrajectoryOptions options;
     options.max_jerk_deg_s3 = jerk;

@@ -14,9 +14,11 @@ if(PROJECT_IS_TOP_LEVEL AND VAM_USE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(VAM_CCACHE_PROGRAM ccache)
   if(VAM_CCACHE_PROGRAM)
     # Precompiled headers are cached only with these sloppiness settings (ccache's
-    # manual, "Precompiled headers").
+    # manual, "Precompiled headers"); paths are hashed relative to the source tree, so
+    # two build folders of one clone (the demo's and the tests') share their objects.
     set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
-        "CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime" ${VAM_CCACHE_PROGRAM})
+        "CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime"
+        "CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}" ${VAM_CCACHE_PROGRAM})
     message(STATUS "Compiling through ${VAM_CCACHE_PROGRAM}")
   endif()
 endif()

@@ -4,14 +4,13 @@
 #include <cstdio>
 #include <exception>
 
-#include <ompl/util/Console.h>
 
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/planner.hpp"
 
 int main() {
     using namespace vam;
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    vam::planner::set_log_level(vam::planner::LogLevel::Warn);
     try {
         planner::PlanRequest request;
         request.start = Pose{4.2, 0.25, deg_to_rad(10.0)};  // valid in modes {4, 7} only

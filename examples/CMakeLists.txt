@@ -13,6 +13,7 @@ if(TARGET vam::planner)
   target_compile_definitions(vam PRIVATE VAM_HAVE_PLANNER=1)
 endif()
 vam_target_options(vam)
+vam_precompile_headers(vam CLI/CLI.hpp nlohmann/json.hpp Eigen/Dense)
 install(TARGETS vam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Numbered API examples, each a small program that CI runs.

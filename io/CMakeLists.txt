@@ -11,3 +11,4 @@ target_include_directories(vam_io PUBLIC
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(vam_io PUBLIC vam::path vam::trajectory nlohmann_json::nlohmann_json)
 vam_target_options(vam_io)
+vam_precompile_headers(vam_io nlohmann/json.hpp Eigen/Dense)

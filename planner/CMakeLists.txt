@@ -11,3 +11,5 @@ target_include_directories(vam_planner PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vam_planner PUBLIC vam::path vam_ompl::ompl)
 vam_target_options(vam_planner)
+vam_precompile_headers(vam_planner ompl/base/SpaceInformation.h ompl/base/Planner.h ompl/geometric/PathGeometric.h
+  boost/graph/adjacency_list.hpp Eigen/Dense)

@@ -69,6 +69,7 @@ if(TARGET vam::planner)
   target_compile_definitions(vam_python PRIVATE VAM_HAVE_PLANNER=1)
 endif()
 vam_target_options(vam_python)
+vam_precompile_headers(vam_python pybind11/pybind11.h pybind11/numpy.h nlohmann/json.hpp Eigen/Dense)
 if(VAM_SANITIZE)
   # An ASan module cannot be loaded by an interpreter that was not started with the
   # runtime preloaded; the sanitizer build tests the library through the C++ tests.

@@ -4,7 +4,7 @@
 # budget with a fixed seed, with its trajectory CSV and plan.svg; the workspace tables
 # (JSON and text) and their SVG maps; vam indices over a grid of poses in all modes.
 # Files are compared byte for byte, except the wall-clock figures (plan.json's
-# time_to_first_s and planning_time_s, "first solution after X s" and "(X s)" in messages), which
+# time_to_first_s and planning_time_s, "first solution after X s" and "(X s)" in messages, progress percentages), which
 # are dropped before comparing.
 # Usage: scripts/compare-outputs.sh OLD_VAM NEW_VAM [WORK_DIR]
 # Exit status 0 when every output is identical; 1 with the differing files listed.
@@ -71,6 +71,7 @@ for side in ("old", "new"):
     for f in list((work / side).glob("*.stdout")) + list((work / side).glob("*.stderr")):
         text = re.sub(r"(first solution after|in) [0-9.e+-]+ s\b", r"\1 T s", f.read_text())
         text = re.sub(r"\([0-9.e+-]+ s\)", "(T s)", text)
+        text = re.sub(r"(\d+% )*\d+%", "N%", text)  # progress, printed as time passes
         f.write_text(text)
 PY
 

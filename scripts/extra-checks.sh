@@ -36,7 +36,9 @@ export LSAN_OPTIONS="suppressions=$here/scripts/lsan-suppressions.txt:print_supp
 export UBSAN_OPTIONS="exitcode=86:print_stacktrace=1:halt_on_error=1"
 
 if [[ "${VAM_SKIP_SANITIZE:-0}" != 1 ]]; then
-  cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVAM_SANITIZE=ON -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF >/dev/null
+  # -O1 -g1: the sanitizers' usual optimisation with line tables for their reports,
+  # about half the compile time of -O2 -g.
+  cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DVAM_SANITIZE=ON -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF >/dev/null
   cmake --build "$asan_dir" -j "$jobs"
   stage "sanitizer build (ASan + UBSan) in $asan_dir"
   ctest --test-dir "$asan_dir" --output-on-failure -j "$jobs"

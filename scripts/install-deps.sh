@@ -12,7 +12,7 @@ packages=(
   libnlopt-cxx-dev libhwy-dev
 )
 if [[ "${1:-}" == "--tests" ]]; then
-  packages+=(catch2 libbenchmark-dev ompl-demos python3 sqlite3 chromium clang libclang-rt-14-dev
+  packages+=(catch2 libbenchmark-dev ompl-demos python3 sqlite3 chromium clang libclang-rt-14-dev ccache
              pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)
 fi
 

@@ -20,6 +20,7 @@ function(vam_add_test_module name folder)
     VAM_CLI="$<TARGET_FILE:vam>" VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VAM_BINARY_DIR="${PROJECT_BINARY_DIR}")
   vam_target_options(${name})
+  vam_precompile_headers(${name} catch2/catch.hpp Eigen/Dense)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600)
 endfunction()
 

@@ -14,18 +14,16 @@
 #include <string>
 #include <vector>
 
-#include <ompl/util/Console.h>
-
 #include "commands.hpp"
 #include "plan_along.hpp"
-#include "vam/io/plan_document.hpp"
-#include "vam/render/plan_svg.hpp"
-#include "vam/io/trajectory_document.hpp"
-#include "vam/render/animation.hpp"
 #include "vam/io/files.hpp"
+#include "vam/io/plan_document.hpp"
+#include "vam/io/trajectory_document.hpp"
 #include "vam/kinematics/error.hpp"
-#include "vam/planner/objective.hpp"
+#include "vam/planner/objective_kind.hpp"
 #include "vam/planner/planner.hpp"
+#include "vam/render/animation.hpp"
+#include "vam/render/plan_svg.hpp"
 
 namespace vam::cli {
 namespace {
@@ -45,6 +43,9 @@ struct PlanArgs {
     long long iterations = 0;  // signed, so that a negative budget is an error, not a huge one
     int start_mode = 0, goal_mode = 0;  // 0: free
     std::string objective = "length";
+    std::vector<std::string> planner_params;  // NAME=VALUE
+    std::string modes;                        // "1,4": the modes a path may use; empty: all
+    bool planner_help = false;
     std::string along;
     // Trajectory (timed motion in the actuated joints).
     std::string trajectory, animate, payload;
@@ -108,6 +109,30 @@ std::optional<ActuatingMode> parse_mode(const std::string& flag, int number) {
     return ActuatingMode::from_number(number);
 }
 
+/// The result of `parse`, with a vam::Error's field replaced by `flag`.
+template <class F>
+auto with_flag(const char* flag, F&& parse) {
+    try {
+        return parse();
+    } catch (const Error& e) {
+        throw Error(e.kind(), flag, e.reason());
+    }
+}
+
+/// "1,4,7": the modes a path may use.
+ModeSet parse_modes(const std::string& text) {
+    ModeSet modes;
+    std::stringstream ss(text);
+    std::string field;
+    while (std::getline(ss, field, ',')) {
+        if (field.size() != 1 || field[0] < '1' || field[0] > '8')
+            throw_invalid("--modes", "must be actuating modes 1-8 separated by commas, got \"" + text + "\"");
+        modes = modes | ModeSet(static_cast<std::uint8_t>(1u << (field[0] - '1')));
+    }
+    if (modes.empty()) throw_invalid("--modes", "names no actuating mode");
+    return modes;
+}
+
 planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
     planner::PlanRequest r;
     r.settings.mechanism = load_mechanism(a.common);
@@ -133,18 +158,15 @@ planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
                                           ", got " + format_double(a.max_memory_mb));
     }
     r.max_memory_mb = a.max_memory_mb;
-    const auto& names = planner::planner_names();
-    if (std::find(names.begin(), names.end(), a.planner) == names.end()) {
-        std::string list;
-        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-        throw_invalid("--planner", "unknown planner \"" + a.planner + "\"; known: " + list);
+    r.planner = with_flag("--planner", [&] { return planner::parse_planner(a.planner); });
+    r.objective = with_flag("--objective", [&] { return planner::parse_objective(a.objective); });
+    for (const std::string& p : a.planner_params) {
+        const std::size_t eq = p.find('=');
+        if (eq == std::string::npos || eq == 0) throw_invalid("--planner-param", "must be NAME=VALUE, got \"" + p + "\"");
+        if (!r.planner_params.emplace(p.substr(0, eq), p.substr(eq + 1)).second)
+            throw_invalid("--planner-param", "sets " + p.substr(0, eq) + " twice");
     }
-    r.planner = a.planner;
-    const auto& objectives = planner::objective_names();
-    if (std::find(objectives.begin(), objectives.end(), a.objective) == objectives.end()) {
-        throw_invalid("--objective", "must be length or clearance, got \"" + a.objective + "\"");
-    }
-    r.objective = a.objective;
+    if (!a.modes.empty()) r.settings.modes = parse_modes(a.modes);
     r.start_mode = parse_mode("--start-mode", a.start_mode);
     r.goal_mode = parse_mode("--goal-mode", a.goal_mode);
     if (demo) {
@@ -188,7 +210,24 @@ vam::TrajectoryOptions load_timing(const PlanArgs& a) {
     return timing;
 }
 
+/// `vam plan --planner-help`: every planner, and the parameters --planner-param sets.
+int print_planner_help() {
+    planner::set_log_level(planner::LogLevel::Error);
+    std::ostringstream out;
+    for (const planner::PlannerInfo& p : planner::planners()) {
+        out << p.name << (p.kind == planner::PlannerKind::Vamrm ? " (default)" : "") << ": " << p.description
+            << (p.plans_switches ? "" : "; switches modes only through the switch-proposing sampler") << "\n";
+        for (const planner::PlannerParameter& param : planner::planner_parameters(p.kind)) {
+            out << "    --planner-param " << param.name << "=" << param.value
+                << (param.range.empty() ? "" : "  (" + param.range + ")") << "\n";
+        }
+    }
+    std::cout << out.str();
+    return 0;
+}
+
 int run_plan(const PlanArgs& a) {
+    if (a.planner_help) return print_planner_help();
     const bool has_start = !a.start.empty(), has_goal = !a.goal.empty();
     if (has_start != has_goal) throw_invalid(has_start ? "--goal" : "--start", "--start and --goal go together");
     if (!a.along.empty() && has_start) throw_invalid("--along", "takes the place of --start and --goal");
@@ -197,12 +236,20 @@ int run_plan(const PlanArgs& a) {
     io::OutputFiles::require_distinct({{a.out, "--out"}, {svg_path, a.svg.empty() ? "the demonstration's plan.svg" : "--svg"},
                                        {a.trajectory, "--trajectory"}, {a.animate, "--animate"}});
     // OMPL's progress messages would bury the command's own output; keep its warnings.
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    planner::set_log_level(planner::LogLevel::Warn);
 
     planner::PlanRequest request = make_request(a, demo);
     const vam::TrajectoryOptions timing = load_timing(a);  // bad options fail before planning
-    const vam::PlanResult result =
-        a.along.empty() ? planner::plan(request) : plan_along(a.along, request);
+    const vam::PlanResult result = [&] {
+        try {
+            return a.along.empty() ? planner::plan(request) : plan_along(a.along, request);
+        } catch (const Error& e) {  // name the flag the user typed
+            const std::string prefix = "planner_params.";
+            if (e.field().rfind(prefix, 0) == 0) throw Error(e.kind(), "--planner-param " + e.field().substr(prefix.size()), e.reason());
+            if (e.field() == "settings.modes") throw Error(e.kind(), "--modes", e.reason());
+            throw;
+        }
+    }();
     if (!a.along.empty() && !result.path.waypoints.empty()) {
         request.start = result.path.waypoints.front().pose;
         request.goal = result.path.waypoints.back().pose;
@@ -273,6 +320,11 @@ void add_plan_command(CLI::App& app, Job& job) {
     cmd->add_option("--out", a->out, "Output JSON file")->capture_default_str();
     cmd->add_option("--svg", a->svg, "Also draw the plan as SVG into this file");
     cmd->add_option("--planner", a->planner, planner_help())->capture_default_str();
+    cmd->add_option("--planner-param", a->planner_params,
+                    "Set a planner parameter, NAME=VALUE (repeatable; --planner-help lists them)");
+    cmd->add_flag("--planner-help", a->planner_help, "List the planners and their parameters, then exit");
+    cmd->add_option("--modes", a->modes,
+                    "Actuating modes the path may use, e.g. 1 or 2,3,4 (default: all eight; one mode: no switches)");
     cmd->add_option("--start-mode", a->start_mode, "Actuating mode at the start, 1-8 (default: free)");
     cmd->add_option("--goal-mode", a->goal_mode, "Actuating mode at the goal, 1-8 (default: free)");
     cmd->add_option("--objective", a->objective,

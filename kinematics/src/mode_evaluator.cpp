@@ -237,10 +237,20 @@ void ModeEvaluator::evaluate(const Pose& pose, PoseEvaluation& out) const {
     out.valid = feasible ? ModeSet(to_mode_set(mask_bits)) : ModeSet{};
 }
 
-ModeSet ModeEvaluator::valid_modes(const Pose& pose) const { return valid_modes(pose, true); }
-ModeSet ModeEvaluator::index_valid_modes(const Pose& pose) const { return valid_modes(pose, false); }
-bool ModeEvaluator::is_valid(const Pose& pose, ActuatingMode mode) const { return is_valid(pose, mode, true); }
-bool ModeEvaluator::index_valid(const Pose& pose, ActuatingMode mode) const { return is_valid(pose, mode, false); }
+ModeSet ModeEvaluator::valid_modes(const Pose& pose) const { return valid_modes(pose, true) & allowed_; }
+ModeSet ModeEvaluator::index_valid_modes(const Pose& pose) const { return valid_modes(pose, false) & allowed_; }
+bool ModeEvaluator::is_valid(const Pose& pose, ActuatingMode mode) const {
+    return allowed_.contains(mode) && is_valid(pose, mode, true);
+}
+bool ModeEvaluator::index_valid(const Pose& pose, ActuatingMode mode) const {
+    return allowed_.contains(mode) && is_valid(pose, mode, false);
+}
+
+ModeEvaluator ModeEvaluator::restricted_to(ModeSet modes) const {
+    ModeEvaluator copy = *this;
+    copy.allowed_ = modes;
+    return copy;
+}
 
 ModeSet ModeEvaluator::valid_modes(const Pose& pose, bool feasibility) const {
     Posture q;

@@ -28,16 +28,19 @@ void PlanningSettings::validate() const {
     require_finite("settings.check_step", check_step);
     if (!(check_step > 0.0)) throw_invalid("settings.check_step", "must be positive");
     if (scene) scene->validate("settings.scene");
+    if (modes.empty()) throw_invalid("settings.modes", "allows no actuating mode");
 }
 
 Thresholds PlanningSettings::planning_thresholds() const {
     return thresholds.tightened(inv_kappa_margin, psi_margin_deg);
 }
 
-ModeEvaluator PlanningSettings::exact_evaluator() const { return ModeEvaluator(mechanism, index, thresholds, scene); }
+ModeEvaluator PlanningSettings::exact_evaluator() const {
+    return ModeEvaluator(mechanism, index, thresholds, scene).restricted_to(modes);
+}
 
 ModeEvaluator PlanningSettings::planning_evaluator() const {
-    return ModeEvaluator(mechanism, index, planning_thresholds(), scene);
+    return ModeEvaluator(mechanism, index, planning_thresholds(), scene).restricted_to(modes);
 }
 
 }  // namespace vam

@@ -70,11 +70,18 @@ const std::vector<std::string>& objective_names() {
     return names;
 }
 
-ob::OptimizationObjectivePtr make_objective(const std::string& name, const ob::SpaceInformationPtr& si,
+Objective parse_objective(const std::string& name) {
+    if (name == "length") return Objective::Length;
+    if (name == "clearance") return Objective::Clearance;
+    throw_invalid("objective", "unknown objective \"" + name + "\"; known: length, clearance");
+}
+
+const std::string& to_string(Objective objective) { return objective_names()[objective == Objective::Length ? 0 : 1]; }
+
+ob::OptimizationObjectivePtr make_objective(Objective objective, const ob::SpaceInformationPtr& si,
                                             double switch_cost) {
-    if (name == "length") return std::make_shared<PathCostObjective>(si, switch_cost);
-    if (name == "clearance") return std::make_shared<ClearanceCostObjective>(si, switch_cost);
-    throw_invalid("objective", "unknown objective '" + name + "' (expected length or clearance)");
+    if (objective == Objective::Length) return std::make_shared<PathCostObjective>(si, switch_cost);
+    return std::make_shared<ClearanceCostObjective>(si, switch_cost);
 }
 
 }  // namespace vam::planner

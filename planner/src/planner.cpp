@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <limits>
 #include <memory>
 
@@ -54,12 +55,12 @@ constexpr double kSimplifyWindow = 1.02;
 
 /// Whether plan() simplifies the request's path: shortcutting towards the thresholds
 /// would undo what the clearance objective bought.
-bool simplifies(const PlanRequest& request) { return request.simplify && request.objective == "length"; }
+bool simplifies(const PlanRequest& request) { return request.simplify && request.objective == Objective::Length; }
 
 detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_modes, ModeSet goal_modes) {
     const PlanningSettings& settings = request.settings;
     const ob::SpaceInformationPtr si = make_space_information(settings);
-    if (request.planner != "vamrm") {
+    if (!planner_info(request.planner).plans_switches) {
         detail::use_switch_proposing_sampler(
             si, settings.planning_evaluator(),
             kSwitchProposalRate);
@@ -82,7 +83,7 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
     // more times the best simplified cost so far. That rule depends only on the run's history, so a longer
     // run (same seed) makes the same choices over a shorter run's solutions and then
     // more: its best simplified cost is never higher (checked_path).
-    const bool simplify_improvements = request.planner == "vamrm" && simplifies(request);
+    const bool simplify_improvements = request.planner == PlannerKind::Vamrm && simplifies(request);
     const double rho = settings.mechanism.characteristic_length();
     double best_simplified = std::numeric_limits<double>::infinity();
     pdef->setIntermediateSolutionCallback([&](const ob::Planner*, const std::vector<const ob::State*>& states,
@@ -98,8 +99,14 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
     });
 
     ob::PlannerPtr planner = detail::make_ompl_planner(request.planner, si);
-    if (!planner) throw Error(Error::Kind::Internal, "planner", "\"" + request.planner + "\" is not an OMPL planner");
-    if (auto* roadmap = dynamic_cast<ModeSwitchingRoadmap*>(planner.get())) roadmap->setMaxMemory(request.max_memory_mb);
+    if (!planner) throw Error(Error::Kind::Internal, "planner", "\"" + to_string(request.planner) + "\" is not an OMPL planner");
+    // The memory budget is vamrm's declared parameter; an explicit planner parameter wins.
+    if (planner->params().hasParam("max_memory_mb")) {
+        char budget[32];
+        std::snprintf(budget, sizeof budget, "%.17g", request.max_memory_mb);
+        planner->params().setParam("max_memory_mb", budget);
+    }
+    detail::apply_planner_params(*planner, request.planner_params);
     planner->setProblemDefinition(pdef);
     planner->setup();
     const ob::PlannerTerminationCondition ptc = request.iterations > 0
@@ -116,7 +123,7 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
     run.solved = status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution();
     if (!run.solved) {
         run.time_to_first_s = -1.0;
-        run.reason = request.planner + " found no path within " +
+        run.reason = to_string(request.planner) + " found no path within " +
                      (request.iterations > 0 ? std::to_string(request.iterations) + " iterations"
                                              : std::to_string(request.time_limit_s) + " s") +
                      " (" + status.asString() + ")";
@@ -137,8 +144,8 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
 /// simplified while planning: the simplifier is greedy, so a cheaper raw path can
 /// simplify to a costlier one, and taking the best of them makes a longer budget (same
 /// seed) never end worse, since it passes through every solution a shorter one found.
-ModePath checked_path(const PlanRequest& request, const detail::PlannerRun& run, const ModeEvaluator& exact,
-                      bool simplify, PathCheck& check, bool& simplified) {
+ModePath checked_path(const PlanRequest& request, const std::string& name, const detail::PlannerRun& run,
+                      const ModeEvaluator& exact, bool simplify, PathCheck& check, bool& simplified) {
     const ModePath& raw = run.path;
     const double step = verification_step(request.settings.mechanism.characteristic_length());
     if (simplify) {
@@ -163,7 +170,7 @@ ModePath checked_path(const PlanRequest& request, const detail::PlannerRun& run,
     check = verify_path(exact, raw, step, request.start, request.goal);
     if (!check.ok) {
         throw Error(Error::Kind::Internal, "plan",
-                    "the " + request.planner + " path failed the final re-check: " + check.reason);
+                    "the " + name + " path failed the final re-check: " + check.reason);
     }
     simplified = false;
     return raw;
@@ -171,11 +178,11 @@ ModePath checked_path(const PlanRequest& request, const detail::PlannerRun& run,
 
 /// Re-checks a run's path and reports it; `simplify` is off when the path's shape is
 /// the point (a given pose path, a clearance-seeking path).
-PlanResult finish(const PlanRequest& request, const detail::PlannerRun& run, ModeSet start_modes,
-                  ModeSet goal_modes, bool simplify) {
+PlanResult finish(const PlanRequest& request, const std::string& name, const detail::PlannerRun& run,
+                  ModeSet start_modes, ModeSet goal_modes, bool simplify) {
     const PlanningSettings& settings = request.settings;
     PlanResult result;
-    result.planner = request.planner;
+    result.planner = name;
     result.seed = request.seed;
     result.switch_cost = settings.switch_cost;
     result.planning_time_s = run.planning_time_s;
@@ -188,11 +195,11 @@ PlanResult finish(const PlanRequest& request, const detail::PlannerRun& run, Mod
     }
     const ModeEvaluator exact = settings.exact_evaluator();
     PathCheck check;
-    result.path = checked_path(request, run, exact, simplify, check, result.simplified);
+    result.path = checked_path(request, name, run, exact, simplify, check, result.simplified);
     const ModePath& path = result.path;
     if (!start_modes.contains(path.waypoints.front().mode) || !goal_modes.contains(path.waypoints.back().mode)) {
         throw Error(Error::Kind::Internal, "plan",
-                    "the " + request.planner + " path starts or ends in a mode not asked for");
+                    "the " + name + " path starts or ends in a mode not asked for");
     }
     const double rho = settings.mechanism.characteristic_length();
     result.status = PlanStatus::Solved;
@@ -226,10 +233,10 @@ PlanResult plan(const PlanRequest& request) {
 
     // Before anything that draws: the space's samplers, the planner, its structures.
     seed_ompl(request.seed);
-    const detail::PlannerRun run = request.planner == "lattice"
+    const detail::PlannerRun run = request.planner == PlannerKind::Lattice
                                        ? detail::run_lattice(request, start_modes, goal_modes)
                                        : run_ompl_planner(request, start_modes, goal_modes);
-    return finish(request, run, start_modes, goal_modes, simplifies(request));
+    return finish(request, to_string(request.planner), run, start_modes, goal_modes, simplifies(request));
 }
 
 PlanResult plan_along(const PlanRequest& request, const std::vector<Pose>& poses) {
@@ -237,7 +244,6 @@ PlanResult plan_along(const PlanRequest& request, const std::vector<Pose>& poses
     PlanRequest r = request;
     r.start = poses.front();
     r.goal = poses.back();
-    r.planner = "schedule";
     r.validate_values();
     for (std::size_t i = 0; i < poses.size(); ++i) {
         const std::string what = "pose " + std::to_string(i + 1);
@@ -247,7 +253,11 @@ PlanResult plan_along(const PlanRequest& request, const std::vector<Pose>& poses
     }
     const ModeSet start_modes = detail::endpoint_modes("start", r.start, r.start_mode, r.settings);
     const ModeSet goal_modes = detail::endpoint_modes("goal", r.goal, r.goal_mode, r.settings);
-    return finish(r, detail::run_schedule(r, poses), start_modes, goal_modes, false);
+    if (!r.planner_params.empty()) {
+        throw_invalid("planner_params." + r.planner_params.begin()->first,
+                      "a pose path is scheduled, not planned: planner parameters do not apply");
+    }
+    return finish(r, "schedule", detail::run_schedule(r, poses), start_modes, goal_modes, false);
 }
 
 }  // namespace vam::planner

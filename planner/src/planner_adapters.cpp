@@ -1,5 +1,13 @@
 // plan()'s bridges to the lattice baseline, the mode scheduler and the simplifier.
 
+#include <charconv>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <vector>
+
 #include <ompl/util/Time.h>
 
 #include "planner_internal.hpp"
@@ -14,7 +22,58 @@ namespace vam::planner::detail {
 namespace {
 // plan_along() switches between the given poses too, at this spacing (path metric).
 constexpr double kScheduleSegment = 0.05;
+
+/// The whole text as a number of type T, or nothing.
+template <class T>
+std::optional<T> parse_whole(const std::string& text) {
+    T value{};
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (ec != std::errc() || ptr != end) return std::nullopt;
+    return value;
+}
+
+template <class T>
+T lattice_param(const std::string& name, const std::string& text, const char* what) {
+    const std::optional<T> v = parse_whole<T>(text);
+    if (!v) throw_invalid("planner_params." + name, "\"" + text + "\" is not " + what);
+    return *v;
+}
+
+/// The request's lattice parameters applied to `options`.
+void apply_lattice_params(const std::map<std::string, std::string>& params, LatticeOptions& options) {
+    for (const auto& [name, value] : params) {
+        if (name == "xy_resolution") options.xy_resolution = lattice_param<double>(name, value, "a number");
+        else if (name == "phi_resolution_deg") options.phi_resolution_deg = lattice_param<double>(name, value, "a number");
+        else if (name == "connect_radius") options.connect_radius = lattice_param<int>(name, value, "a decimal integer");
+        else if (name == "max_expansions")
+            options.max_expansions = lattice_param<std::size_t>(name, value, "a decimal integer");
+        else {
+            throw_invalid("planner_params." + name, "not a parameter of the lattice (its parameters: xy_resolution, "
+                                                    "phi_resolution_deg, connect_radius, max_expansions)");
+        }
+    }
+    try {
+        options.validate();
+    } catch (const Error& e) {
+        throw_invalid("planner_params." + e.field(), e.reason());
+    }
+}
+
 }  // namespace
+
+std::vector<PlannerParameter> lattice_parameters() {
+    const LatticeOptions d;
+    const auto text = [](double v) {
+        char buffer[32];
+        std::snprintf(buffer, sizeof buffer, "%g", v);
+        return std::string(buffer);
+    };
+    return {{"connect_radius", std::to_string(d.connect_radius), "1:1:4"},
+            {"max_expansions", std::to_string(d.max_expansions), ""},
+            {"phi_resolution_deg", text(d.phi_resolution_deg), "360 / it an integer"},
+            {"xy_resolution", text(d.xy_resolution), "> 0"}};
+}
 
 PlannerRun run_lattice(const PlanRequest& request, ModeSet, ModeSet) {
     LatticeOptions options;
@@ -23,6 +82,7 @@ PlannerRun run_lattice(const PlanRequest& request, ModeSet, ModeSet) {
     // The lattice is deterministic; a work budget bounds its search instead of samples.
     if (request.iterations > 0) options.max_expansions = request.iterations;
     options.max_memory_mb = request.max_memory_mb;
+    apply_lattice_params(request.planner_params, options);
     const ompl::time::point t0 = ompl::time::now();
     const LatticeResult lattice = plan_lattice(request.settings, request.start, request.goal, options);
     PlannerRun run;

@@ -76,6 +76,13 @@ std::string describe_endpoint_problem(const std::string& what, const Pose& pose,
     }
     const ModeSet valid = exact.valid_modes(pose);
     const ModeSet usable = planning.valid_modes(pose);
+    if (valid.empty() && !(settings.modes == ModeSet::all())) {
+        const ModeSet elsewhere = exact.restricted_to(ModeSet::all()).valid_modes(pose);
+        if (!elsewhere.empty()) {
+            return at + " is valid in modes " + elsewhere.str() + ", none of which the plan may use (modes " +
+                   settings.modes.str() + ")";
+        }
+    }
     if (valid.empty()) {
         return at + " is reachable but valid in no actuating mode: " + describe_modes(exact, pose, ModeSet::all());
     }
@@ -107,15 +114,7 @@ ModeSet endpoint_modes(const std::string& what, const Pose& pose, const std::opt
 
 }  // namespace detail
 
-void PlanRequest::validate() const {
-    validate_values();
-    const auto& names = planner_names();
-    if (std::find(names.begin(), names.end(), planner) == names.end()) {
-        std::string list;
-        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-        throw_invalid("planner", "unknown planner \"" + planner + "\"; known: " + list);
-    }
-}
+void PlanRequest::validate() const { validate_values(); }
 
 void PlanRequest::validate_values() const {
     require_finite("start.x", start.x);
@@ -124,10 +123,6 @@ void PlanRequest::validate_values() const {
     require_finite("goal.x", goal.x);
     require_finite("goal.y", goal.y);
     require_finite("goal.phi", goal.phi);
-    const auto& objectives = objective_names();
-    if (std::find(objectives.begin(), objectives.end(), objective) == objectives.end()) {
-        throw_invalid("objective", "unknown objective \"" + objective + "\"; known: length, clearance");
-    }
     // Checked even when iterations bound the work: a negative limit is a mistake.
     require_finite("time_limit_s", time_limit_s);
     if (!(time_limit_s > 0.0)) throw_invalid("time_limit_s", "must be positive, got " + number(time_limit_s));

@@ -1,6 +1,7 @@
 #pragma once
 // Pieces of plan() shared by its source files. Internal.
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,9 +15,7 @@
 #include "vam/path/path.hpp"
 #include "vam/path/settings.hpp"
 
-namespace vam::planner {
-struct PlanRequest;
-}
+#include "vam/planner/planner.hpp"
 
 namespace vam::planner::detail {
 
@@ -48,8 +47,15 @@ ModePath simplify_for_plan(const ModePath& path, const PlanningSettings& setting
 ModeSet endpoint_modes(const std::string& what, const Pose& pose, const std::optional<ActuatingMode>& mode,
                        const PlanningSettings& settings);
 
-/// An OMPL planner by name (planner_names(), except "lattice"); null for other names.
-ompl::base::PlannerPtr make_ompl_planner(const std::string& name, const ompl::base::SpaceInformationPtr& si);
+/// The OMPL planner of `kind`; null for the lattice.
+ompl::base::PlannerPtr make_ompl_planner(PlannerKind kind, const ompl::base::SpaceInformationPtr& si);
+
+/// Sets OMPL's declared parameters by name; throws vam::Error(InvalidInput) naming
+/// "planner_params.NAME" for an unknown name (listing the known ones) or a bad value.
+void apply_planner_params(ompl::base::Planner& planner, const std::map<std::string, std::string>& params);
+
+/// The lattice's parameters (planner_parameters(PlannerKind::Lattice)).
+std::vector<PlannerParameter> lattice_parameters();
 
 /// The goal pose in any of `modes`: a GoalStates whose distance counts only goal
 /// states of the same mode, so that arriving at the goal pose in another mode does not

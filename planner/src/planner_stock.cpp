@@ -2,13 +2,17 @@
 // mode-switching space.
 
 #include <algorithm>
+#include <exception>
 #include <array>
 #include <functional>
+#include <map>
+#include <string>
 #include <limits>
 #include <memory>
 #include <vector>
 
 #include <ompl/base/StateSampler.h>
+#include <ompl/util/Console.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/prm/LazyPRMstar.h>
@@ -23,6 +27,7 @@
 #include "vam/planner/planner.hpp"
 #include "vam/planner/roadmap.hpp"
 #include "vam/planner/state_space.hpp"
+#include "vam/planner/validity.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -31,8 +36,7 @@ namespace vam::planner {
 namespace {
 
 struct PlannerEntry {
-    const char* name;
-    const char* description;
+    PlannerInfo info;
     std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)> make;  // empty: not an OMPL planner
 };
 
@@ -42,26 +46,28 @@ ob::PlannerPtr make(const ob::SpaceInformationPtr& si) {
 }
 
 const std::vector<PlannerEntry>& registry() {
+    using K = PlannerKind;
     static const std::vector<PlannerEntry> entries{
-        {"vamrm", "mode-switching lazy PRM* over (pose, mode), anytime (the default)",
+        {{K::Vamrm, "vamrm", "mode-switching lazy PRM* over (pose, mode), anytime (the default)", true},
          make<ModeSwitchingRoadmap>},
-        {"lattice", "A* on a regular (x, y, phi) x mode lattice (resolution-optimal baseline; slow)", {}},
-        {"RRTConnect", "OMPL RRT-Connect: fast, not optimising", make<og::RRTConnect>},
-        {"RRTstar", "OMPL RRT*: asymptotically optimal tree", make<og::RRTstar>},
-        {"InformedRRTstar", "OMPL Informed RRT*", make<og::InformedRRTstar>},
-        {"PRM", "OMPL PRM: multi-query roadmap (multi-threaded: not deterministic)", make<og::PRM>},
-        {"PRMstar", "OMPL PRM* (multi-threaded: not deterministic)", make<og::PRMstar>},
-        {"LazyPRMstar", "OMPL Lazy PRM*", make<og::LazyPRMstar>},
-        {"BITstar", "OMPL Batch Informed Trees", make<og::BITstar>},
+        {{K::Lattice, "lattice", "A* on a regular (x, y, phi) x mode lattice (resolution-optimal baseline; slow)", true},
+         {}},
+        {{K::RRTConnect, "RRTConnect", "OMPL RRT-Connect: fast, not optimising"}, make<og::RRTConnect>},
+        {{K::RRTstar, "RRTstar", "OMPL RRT*: asymptotically optimal tree"}, make<og::RRTstar>},
+        {{K::InformedRRTstar, "InformedRRTstar", "OMPL Informed RRT*"}, make<og::InformedRRTstar>},
+        {{K::PRM, "PRM", "OMPL PRM: multi-query roadmap (multi-threaded: not deterministic)"}, make<og::PRM>},
+        {{K::PRMstar, "PRMstar", "OMPL PRM* (multi-threaded: not deterministic)"}, make<og::PRMstar>},
+        {{K::LazyPRMstar, "LazyPRMstar", "OMPL Lazy PRM*"}, make<og::LazyPRMstar>},
+        {{K::BITstar, "BITstar", "OMPL Batch Informed Trees"}, make<og::BITstar>},
     };
     return entries;
 }
 
-const PlannerEntry& entry(const std::string& name) {
+const PlannerEntry& entry(PlannerKind kind) {
     for (const auto& e : registry()) {
-        if (name == e.name) return e;
+        if (e.info.kind == kind) return e;
     }
-    throw_invalid("planner", "unknown planner \"" + name + "\"");
+    throw Error(Error::Kind::Internal, "planner", "a planner kind without a registry entry");
 }
 
 class ModeGoalStates : public ob::GoalStates {
@@ -125,22 +131,83 @@ private:
 
 }  // namespace
 
+const std::vector<PlannerInfo>& planners() {
+    static const std::vector<PlannerInfo> infos = [] {
+        std::vector<PlannerInfo> out;
+        for (const auto& e : registry()) out.push_back(e.info);
+        return out;
+    }();
+    return infos;
+}
+
+const PlannerInfo& planner_info(PlannerKind kind) { return entry(kind).info; }
+
+const std::string& to_string(PlannerKind kind) { return entry(kind).info.name; }
+
+PlannerKind parse_planner(const std::string& name) {
+    std::string known;
+    for (const auto& e : registry()) {
+        if (name == e.info.name) return e.info.kind;
+        known += (known.empty() ? "" : ", ") + e.info.name;
+    }
+    throw_invalid("planner", "unknown planner \"" + name + "\"; known: " + known);
+}
+
 const std::vector<std::string>& planner_names() {
     static const std::vector<std::string> names = [] {
         std::vector<std::string> out;
-        for (const auto& e : registry()) out.emplace_back(e.name);
+        for (const auto& e : registry()) out.emplace_back(e.info.name);
         return out;
     }();
     return names;
 }
 
-std::string planner_description(const std::string& name) { return entry(name).description; }
+std::string planner_description(const std::string& name) { return planner_info(parse_planner(name)).description; }
+
+std::vector<PlannerParameter> planner_parameters(PlannerKind kind) {
+    if (kind == PlannerKind::Lattice) return detail::lattice_parameters();
+    // OMPL's planners declare their parameters when constructed; any space will do.
+    const ob::PlannerPtr planner = detail::make_ompl_planner(kind, make_space_information(PlanningSettings{}));
+    std::map<std::string, std::string> values;
+    planner->params().getParams(values);
+    std::vector<PlannerParameter> out;
+    for (const auto& [name, value] : values) out.push_back({name, value, planner->params()[name].getRangeSuggestion()});
+    return out;
+}
+
+void set_log_level(LogLevel level) {
+    static const ompl::msg::LogLevel levels[] = {ompl::msg::LOG_DEBUG, ompl::msg::LOG_INFO, ompl::msg::LOG_WARN,
+                                                 ompl::msg::LOG_ERROR, ompl::msg::LOG_NONE};
+    ompl::msg::setLogLevel(levels[static_cast<int>(level)]);
+}
 
 namespace detail {
 
-ob::PlannerPtr make_ompl_planner(const std::string& name, const ob::SpaceInformationPtr& si) {
-    const PlannerEntry& e = entry(name);
+ob::PlannerPtr make_ompl_planner(PlannerKind kind, const ob::SpaceInformationPtr& si) {
+    const PlannerEntry& e = entry(kind);
     return e.make ? e.make(si) : nullptr;
+}
+
+void apply_planner_params(ob::Planner& planner, const std::map<std::string, std::string>& params) {
+    for (const auto& [name, value] : params) {
+        if (!planner.params().hasParam(name)) {
+            std::string known;
+            for (const auto& p : planner.params().getParams()) known += (known.empty() ? "" : ", ") + p.first;
+            throw_invalid("planner_params." + name, "not a parameter of " + planner.getName() + " (its parameters: " + known + ")");
+        }
+        bool set = false;
+        std::string why;
+        try {
+            set = planner.params().setParam(name, value);
+        } catch (const Error& e) {  // the planner's own setter refused the value
+            why = ": " + e.reason();
+        } catch (const std::exception&) {  // OMPL's conversion of the text
+        }
+        if (!set) {
+            throw_invalid("planner_params." + name, "\"" + value + "\" is not a valid value" +
+                                                        (why.empty() ? " (range " + planner.params()[name].getRangeSuggestion() + ")" : why));
+        }
+    }
 }
 
 ob::GoalPtr make_mode_goal(const ob::SpaceInformationPtr& si, const Pose& pose, ModeSet modes) {

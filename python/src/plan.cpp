@@ -7,7 +7,6 @@
 #include <optional>
 #include <string>
 
-#include <ompl/util/Console.h>
 #include <pybind11/numpy.h>
 
 #include "vam/io/plan_document.hpp"
@@ -186,7 +185,8 @@ py::dict trajectory_dict(const vam::PlanningSettings& settings, const vam::ModeP
 py::dict plan(const py::object& start, const py::object& goal, const py::object& geometry, const py::object& scene,
               double time, long long iterations, long long seed, double switch_cost, const std::string& planner_name,
               const std::string& objective, int start_mode, int goal_mode, const std::string& index, double length,
-              double min_inv_kappa, double max_psi, const py::object& trajectory) {
+              double min_inv_kappa, double max_psi, const py::object& trajectory, const py::object& planner_params,
+              const py::object& modes) {
     if (start.is_none() != goal.is_none()) {
         throw_invalid(start.is_none() ? "start" : "goal", "start and goal go together (neither: the demonstration query)");
     }
@@ -212,8 +212,27 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
                                   std::to_string(seed));
     }
     r.seed = static_cast<std::uint32_t>(seed);
-    r.planner = planner_name;
-    r.objective = objective;
+    r.planner = planner::parse_planner(planner_name);
+    r.objective = planner::parse_objective(objective);
+    if (!planner_params.is_none()) {
+        if (!py::isinstance<py::dict>(planner_params))
+            throw_invalid("planner_params", "must be a dict of parameter names to values, got " + type_name(planner_params));
+        for (const auto& item : py::reinterpret_borrow<py::dict>(planner_params)) {
+            r.planner_params[py::str(item.first).cast<std::string>()] = py::str(item.second).cast<std::string>();
+        }
+    }
+    if (!modes.is_none()) {
+        ModeSet allowed;
+        if (!py::isinstance<py::sequence>(modes) || py::isinstance<py::str>(modes))
+            throw_invalid("modes", "must be a sequence of actuating modes 1-8, got " + type_name(modes));
+        for (const py::handle& m : modes) {
+            const int number = py::isinstance<py::int_>(m) ? m.cast<int>() : 0;
+            if (number < 1 || number > 8) throw_invalid("modes", "holds " + py::repr(m).cast<std::string>() + ", not an actuating mode 1-8");
+            allowed = allowed | ModeSet(static_cast<std::uint8_t>(1u << (number - 1)));
+        }
+        if (allowed.empty()) throw_invalid("modes", "names no actuating mode");
+        r.settings.modes = allowed;
+    }
     r.start_mode = mode_from(start_mode, "start_mode");
     r.goal_mode = mode_from(goal_mode, "goal_mode");
     if (start.is_none()) {
@@ -236,7 +255,7 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
     {
         py::gil_scoped_release release;
         const std::lock_guard<std::mutex> lock(plan_mutex);
-        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // as the CLI: OMPL's progress would bury the output
+        planner::set_log_level(planner::LogLevel::Warn);  // as the CLI: OMPL's progress would bury the output
         result = planner::plan(r);
     }
     py::dict d = to_python(vam::io::plan_document(result));
@@ -268,6 +287,7 @@ void bind_plan(py::module_& m) {
           py::arg("planner") = "vamrm", py::arg("objective") = "length", py::arg("start_mode") = 0,
           py::arg("goal_mode") = 0, py::arg("index") = "J", py::arg("length") = 0.0,
           py::arg("min_inv_kappa") = 0.15, py::arg("max_psi") = 75.0, py::arg("trajectory") = false,
+          py::arg("planner_params") = py::none(), py::arg("modes") = py::none(),
           R"doc(Plan a motion from start to goal with actuating-mode switches (docs/conventions.md sections 5, 6).
 
 start, goal: (x, y, phi_deg); both None plans the demonstration query of `vam plan`
@@ -281,6 +301,9 @@ iterations: > 0 replaces the time budget (for vamrm: roadmap samples), so the
 seed: OMPL's random seed (>= 1). switch_cost: cost of one switch (cost = length +
     switch_cost x switches). planner: "vamrm" (default) or an OMPL planner, as
     `vam plan --planner`. objective: "length" or "clearance".
+planner_params: a dict of planner parameters (`vam plan --planner-help` lists them),
+    e.g. {"connection_factor": 2}. modes: the actuating modes the path may use, e.g.
+    [1] for a fixed-actuation mechanism (default: all eight).
 start_mode, goal_mode: 1-8 to fix the mode at an end, 0 to leave it free.
 index, length, min_inv_kappa, max_psi: the index and thresholds, as in indices().
 trajectory: True (or a dict of vam.trajectory's options) also times the path and

@@ -194,3 +194,34 @@ TEST_CASE("vam plan fails with status 1 and no file when it cannot write", "[cli
     CHECK(run_plan("--iterations 500 --out missing/dir/plan.json", dir) == 1);
     CHECK(dir_has_only_logs(dir));
 }
+
+TEST_CASE("vam plan: --planner-help lists every planner and its parameters", "[cli][plan][params]") {
+    const fs::path dir = scratch("planner_help");
+    REQUIRE(run_plan("--planner-help", dir) == 0);
+    const std::string out = slurp(dir / "stdout.txt");
+    for (const char* name : {"vamrm (default)", "lattice", "RRTConnect", "BITstar"}) CHECK(out.find(name) != std::string::npos);
+    CHECK(out.find("--planner-param connection_factor=") != std::string::npos);
+    CHECK(out.find("--planner-param xy_resolution=") != std::string::npos);
+    CHECK(dir_has_only_logs(dir));
+}
+
+TEST_CASE("vam plan: --planner-param and --modes reach the planner, bad ones name the flag", "[cli][plan][params]") {
+    const fs::path dir = scratch("planner_params");
+    const std::string query = "--start 5,2.9,0 --goal 5.6,2.9,0 --iterations 300";
+    CHECK(run_plan(query + " --planner-param no_such=1", dir) == 3);
+    CHECK(slurp(dir / "stderr.txt").find("--planner-param no_such") != std::string::npos);
+    CHECK(run_plan(query + " --planner-param connection_factor=fast", dir) == 3);
+    CHECK(slurp(dir / "stderr.txt").find("--planner-param connection_factor") != std::string::npos);
+    CHECK(run_plan(query + " --planner-param connection_factor", dir) == 3);
+    CHECK(run_plan(query + " --modes 9", dir) == 3);
+    CHECK(slurp(dir / "stderr.txt").find("--modes") != std::string::npos);
+    CHECK(dir_has_only_logs(dir));
+    // The demonstration needs a switch: one mode cannot serve both ends, and says why.
+    CHECK(run_plan("--iterations 300 --modes 4", dir) == 3);
+    CHECK(slurp(dir / "stderr.txt").find("none of which the plan may use") != std::string::npos);
+
+    REQUIRE(run_plan(query + " --modes 1 --planner-param connection_factor=2", dir) == 0);
+    const nlohmann::json doc = nlohmann::json::parse(slurp(dir / "plan.json"));
+    CHECK(doc.at("switches") == 0);
+    for (const auto& w : doc.at("waypoints")) CHECK(w.at("mode") == 1);
+}

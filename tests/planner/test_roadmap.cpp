@@ -63,7 +63,7 @@ Query make_query(const Pose& start, const Pose& goal, ModeSet start_modes = {}, 
     }
     q.si->freeState(s);
     q.pdef->setGoal(goals);
-    q.pdef->setOptimizationObjective(make_objective("length", q.si, settings.switch_cost));
+    q.pdef->setOptimizationObjective(make_objective(Objective::Length, q.si, settings.switch_cost));
     q.planner = std::make_shared<ModeSwitchingRoadmap>(q.si);
     q.planner->setProblemDefinition(q.pdef);
     q.planner->setup();

@@ -6,7 +6,6 @@
 
 #include <string>
 
-#include <ompl/util/Console.h>
 
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/lattice.hpp"
@@ -20,11 +19,11 @@ using Catch::Matchers::Contains;
 namespace {
 
 PlanRequest request(const Pose& start, const Pose& goal, const std::string& planner = "vamrm") {
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    vam::planner::set_log_level(vam::planner::LogLevel::Error);
     PlanRequest r;
     r.start = start;
     r.goal = goal;
-    r.planner = planner;
+    r.planner = parse_planner(planner);
     return r;
 }
 
@@ -36,7 +35,7 @@ void require_valid(const PlanRequest& r, const PlanResult& result) {
     REQUIRE(result.status == PlanStatus::Solved);
     const ModeEvaluator exact(r.settings.mechanism, r.settings.index, r.settings.thresholds);
     const PathCheck check = verify_path(exact, result.path, 0.0, r.start, r.goal);
-    INFO(r.planner << ": " << check.reason);
+    INFO(to_string(r.planner) << ": " << check.reason);
     REQUIRE(check.ok);
     const double rho = r.settings.mechanism.characteristic_length();
     CHECK(result.cost == Approx(result.path.cost(rho, r.settings.switch_cost)));
@@ -142,7 +141,7 @@ TEST_CASE("the clearance objective keeps farther from the thresholds", "[plan][o
     PlanRequest r = demonstration_request();
     r.iterations = 4000;
     const PlanResult shortest = plan(r);
-    r.objective = "clearance";
+    r.objective = Objective::Clearance;
     const PlanResult clear = plan(r);
     require_valid(r, shortest);
     require_valid(r, clear);
@@ -180,12 +179,17 @@ TEST_CASE("bad requests name the field", "[plan][input]") {
     r = demo;
     r.goal.phi = std::numeric_limits<double>::infinity();
     CHECK(field_of(r) == "goal.phi");
+    CHECK_THROWS_WITH(parse_planner("RRTfoo"), Catch::Contains("unknown planner") && Catch::Contains("vamrm"));
+    CHECK_THROWS_WITH(parse_objective("fast"), Catch::Contains("unknown objective"));
     r = demo;
-    r.planner = "RRTfoo";
-    CHECK(field_of(r) == "planner");
+    r.planner_params["no_such_parameter"] = "1";
+    CHECK(field_of(r) == "planner_params.no_such_parameter");
     r = demo;
-    r.objective = "fast";
-    CHECK(field_of(r) == "objective");
+    r.planner_params["connection_factor"] = "fast";
+    CHECK(field_of(r) == "planner_params.connection_factor");
+    r = demo;
+    r.settings.modes = ModeSet{};
+    CHECK(field_of(r) == "settings.modes");
     r = demo;
     r.time_limit_s = -1.0;
     CHECK(field_of(r) == "time_limit_s");
@@ -219,4 +223,48 @@ TEST_CASE("bad start and goal poses say why, mode by mode", "[plan][input]") {
     r = demo;
     r.start_mode = ActuatingMode::from_number(1);
     CHECK_THAT(error_message(r), Contains("start") && Contains("not valid in actuating mode 1"));
+}
+
+TEST_CASE("planners by kind: the registry, their parameters, and parameters set through the request",
+          "[plan][planners][params]") {
+    REQUIRE(planners().front().kind == PlannerKind::Vamrm);
+    for (const PlannerInfo& p : planners()) {
+        CHECK(parse_planner(p.name) == p.kind);
+        CHECK(to_string(p.kind) == p.name);
+    }
+    const std::vector<PlannerParameter> vamrm = planner_parameters(PlannerKind::Vamrm);
+    const auto has = [](const std::vector<PlannerParameter>& ps, const std::string& name) {
+        return std::any_of(ps.begin(), ps.end(), [&](const PlannerParameter& p) { return p.name == name; });
+    };
+    CHECK(has(vamrm, "connection_factor"));
+    CHECK(has(vamrm, "max_memory_mb"));
+    CHECK(has(planner_parameters(PlannerKind::Lattice), "xy_resolution"));
+
+    // A parameter changes the run: a coarser lattice examines fewer vertices and still
+    // returns a checked path.
+    PlanRequest r = request(deg(5.0, 2.9, 0.0), deg(5.6, 2.9, 0.0), "lattice");
+    r.iterations = 0;
+    const PlanResult fine = plan(r);
+    r.planner_params["xy_resolution"] = "0.2";
+    r.planner_params["phi_resolution_deg"] = "4";
+    const PlanResult coarse = plan(r);
+    REQUIRE(fine.status == vam::PlanStatus::Solved);
+    REQUIRE(coarse.status == vam::PlanStatus::Solved);
+    CHECK(coarse.planner_memory_mb < fine.planner_memory_mb);
+}
+
+TEST_CASE("a mode restriction plans within those modes only", "[plan][modes]") {
+    // The demonstration query needs a switch: restricted to one mode valid at the start,
+    // no goal mode is allowed.
+    PlanRequest r = demonstration_request();
+    r.iterations = 400;
+    r.settings.modes = ModeSet(static_cast<std::uint8_t>(1u << (4 - 1)));  // mode 4
+    CHECK_THROWS_AS(plan(r), Error);
+    // A query one mode can serve: every waypoint in that mode, no switch.
+    PlanRequest one = request(deg(5.0, 2.9, 0.0), deg(5.6, 2.9, 0.0));
+    one.settings.modes = ModeSet(static_cast<std::uint8_t>(1u << (1 - 1)));  // mode 1
+    const PlanResult result = plan(one);
+    REQUIRE(result.status == vam::PlanStatus::Solved);
+    CHECK(result.switches == 0);
+    for (const auto& w : result.path.waypoints) CHECK(w.mode.number() == 1);
 }

@@ -8,7 +8,6 @@
 #include <memory>
 #include <string>
 
-#include <ompl/util/Console.h>
 
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/lattice.hpp"
@@ -30,9 +29,9 @@ std::shared_ptr<const Scene> committed_scene(const std::string& name) {
 }
 
 PlanRequest scene_request(const std::string& scene, const std::string& planner) {
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    vam::planner::set_log_level(vam::planner::LogLevel::Error);
     PlanRequest r = demonstration_request();
-    r.planner = planner;
+    r.planner = parse_planner(planner);
     r.iterations = planner == "vamrm" ? 3000 : 0;
     r.time_limit_s = 1.0;
     r.settings.scene = committed_scene(scene);
@@ -45,7 +44,7 @@ PlanRequest scene_request(const std::string& scene, const std::string& planner) 
 void require_feasible(const PlanRequest& r, const PlanResult& result) {
     REQUIRE(result.status == PlanStatus::Solved);
     const PathCheck check = verify_path(r.settings.exact_evaluator(), result.path, 0.0, r.start, r.goal);
-    INFO(r.planner << ": " << check.reason);
+    INFO(to_string(r.planner) << ": " << check.reason);
     REQUIRE(check.ok);
     const Feasibility f(r.settings.mechanism, r.settings.scene);
     const auto& w = result.path.waypoints;

@@ -116,6 +116,12 @@ public:
     const Feasibility* feasibility() const noexcept { return feasibility_.get(); }
     const std::shared_ptr<const Feasibility>& feasibility_ptr() const noexcept { return feasibility_; }
 
+    /// A copy for which only the modes in `modes` can be valid (valid_modes, is_valid
+    /// and their index_ variants); evaluate() still reports every mode. Used to plan
+    /// with a subset of the actuating modes, e.g. one mode as a fixed-actuation robot.
+    ModeEvaluator restricted_to(ModeSet modes) const;
+    ModeSet allowed_modes() const noexcept { return allowed_; }
+
 private:
     ModeSet valid_modes(const Pose& pose, bool feasibility) const;
     bool is_valid(const Pose& pose, ActuatingMode mode, bool feasibility) const;
@@ -128,6 +134,7 @@ private:
     double min_cos_psi_;
     double min_cos_psi_sq_;
     std::shared_ptr<const Feasibility> feasibility_;
+    ModeSet allowed_ = ModeSet::all();
 };
 
 }  // namespace vam

@@ -48,13 +48,17 @@ struct PlanningSettings {
     /// Obstacles, body widths, clearance (docs/conventions.md section 7); null = no scene. Joint limits
     /// come from mechanism.geometry().joint_limits.
     std::shared_ptr<const Scene> scene;
+    /// The actuating modes a path may use (default all eight): with one mode, the path
+    /// is that of a fixed-actuation mechanism (no switches).
+    ModeSet modes = ModeSet::all();
 
     /// Throws vam::Error naming the field ("settings.check_step", ...).
     void validate() const;
     /// thresholds tightened by the margins: what every planning check uses.
     Thresholds planning_thresholds() const;
     /// The evaluators every checker is built from: index, thresholds (exact or
-    /// tightened by the margins) and feasibility (joint limits and scene), in one place.
+    /// tightened by the margins), feasibility (joint limits and scene) and the allowed
+    /// modes, in one place.
     ModeEvaluator exact_evaluator() const;
     ModeEvaluator planning_evaluator() const;
 };

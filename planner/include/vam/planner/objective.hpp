@@ -8,6 +8,8 @@
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include "vam/planner/objective_kind.hpp"
+
 namespace vam::planner {
 
 /// motionCost: the path-metric length of a same-mode motion; switch_cost for a switch
@@ -60,11 +62,8 @@ private:
     double floor_;
 };
 
-/// "length" (PathCostObjective) or "clearance" (ClearanceCostObjective with its
-/// defaults); throws vam::Error naming "objective" otherwise.
-ompl::base::OptimizationObjectivePtr make_objective(const std::string& name,
-                                                    const ompl::base::SpaceInformationPtr& si,
+/// PathCostObjective for Length, ClearanceCostObjective (with its defaults) for Clearance.
+ompl::base::OptimizationObjectivePtr make_objective(Objective objective, const ompl::base::SpaceInformationPtr& si,
                                                     double switch_cost);
-const std::vector<std::string>& objective_names();
 
 }  // namespace vam::planner

@@ -5,30 +5,71 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "vam/kinematics/indices.hpp"
 #include "vam/path/path.hpp"
+#include "vam/planner/objective_kind.hpp"
 #include "vam/path/plan_result.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/path/verify.hpp"
 
 namespace vam::planner {
 
+/// The planners plan() can run.
+enum class PlannerKind { Vamrm, Lattice, RRTConnect, RRTstar, InformedRRTstar, PRM, PRMstar, LazyPRMstar, BITstar };
+
+/// What the registry knows of a planner.
+struct PlannerInfo {
+    PlannerKind kind;
+    std::string name;         ///< as users write it ("vamrm", "RRTConnect", ...)
+    std::string description;  ///< one line
+    /// Whether it plans mode switches itself (vamrm, the lattice); OMPL's stock planners
+    /// switch only through the switch-proposing sampler plan() gives them.
+    bool plans_switches = false;
+};
+
+/// Every planner, the default (vamrm) first.
+const std::vector<PlannerInfo>& planners();
+const PlannerInfo& planner_info(PlannerKind kind);
+/// The planner named `name`; throws vam::Error(InvalidInput) naming "planner" and
+/// listing the known names otherwise.
+PlannerKind parse_planner(const std::string& name);
+const std::string& to_string(PlannerKind kind);
 /// Planner names plan() accepts, the default ("vamrm") first.
 const std::vector<std::string>& planner_names();
 /// One line on what the named planner is; throws vam::Error for an unknown name.
 std::string planner_description(const std::string& name);
+
+/// A parameter a planner accepts through PlanRequest::planner_params (OMPL's declared
+/// parameters for vamrm and OMPL's planners; the lattice's resolution and budget).
+struct PlannerParameter {
+    std::string name;
+    std::string value;  ///< its default
+    std::string range;  ///< OMPL's range suggestion ("lo:step:hi" or a list); may be empty
+};
+std::vector<PlannerParameter> planner_parameters(PlannerKind kind);
+
+/// What OMPL prints while planning (progress at Info, warnings, errors), process-wide.
+enum class LogLevel { Debug, Info, Warn, Error, None };
+void set_log_level(LogLevel level);
 
 struct PlanRequest {
     Pose start;  ///< phi in radians
     Pose goal;
     /// Mode at the start / goal; empty: any mode valid there (the planner chooses).
     std::optional<ActuatingMode> start_mode, goal_mode;
-    std::string planner = "vamrm";     ///< one of planner_names()
-    std::string objective = "length";  ///< one of objective_names()
+    PlannerKind planner = PlannerKind::Vamrm;
+    Objective objective = Objective::Length;
+    /// Planner parameters by name (planner_parameters()); values as text, parsed by the
+    /// planner. An unknown name or a bad value is invalid input naming it.
+    std::map<std::string, std::string> planner_params;
+    /// The modes the path may use (default all eight): a single mode plans without
+    /// switches, as a fixed-actuation mechanism would.
+    ModeSet modes = ModeSet::all();
     /// Wall-clock budget in seconds; used only when iterations is 0.
     double time_limit_s = 1.0;
     /// When positive, the budget is this many planner iterations (for vamrm: roadmap
