@@ -169,8 +169,10 @@ ModePath checked_path(const PlanRequest& request, const detail::PlannerRun& run,
     return raw;
 }
 
-/// Re-checks a run's path and reports it; `simplify` is off when the path's shape is
-/// the point (a given pose path, a clearance-seeking path).
+}  // namespace
+
+namespace detail {
+
 PlanResult finish(const PlanRequest& request, const detail::PlannerRun& run, ModeSet start_modes,
                   ModeSet goal_modes, bool simplify) {
     const PlanningSettings& settings = request.settings;
@@ -208,7 +210,7 @@ PlanResult finish(const PlanRequest& request, const detail::PlannerRun& run, Mod
     return result;
 }
 
-}  // namespace
+}  // namespace detail
 
 PlanRequest demonstration_request() {
     PlanRequest r;
@@ -229,7 +231,7 @@ PlanResult plan(const PlanRequest& request) {
     const detail::PlannerRun run = request.planner == "lattice"
                                        ? detail::run_lattice(request, start_modes, goal_modes)
                                        : run_ompl_planner(request, start_modes, goal_modes);
-    return finish(request, run, start_modes, goal_modes, simplifies(request));
+    return detail::finish(request, run, start_modes, goal_modes, simplifies(request));
 }
 
 PlanResult plan_along(const PlanRequest& request, const std::vector<Pose>& poses) {
@@ -247,7 +249,7 @@ PlanResult plan_along(const PlanRequest& request, const std::vector<Pose>& poses
     }
     const ModeSet start_modes = detail::endpoint_modes("start", r.start, r.start_mode, r.settings);
     const ModeSet goal_modes = detail::endpoint_modes("goal", r.goal, r.goal_mode, r.settings);
-    return finish(r, detail::run_schedule(r, poses), start_modes, goal_modes, false);
+    return detail::finish(r, detail::run_schedule(r, poses), start_modes, goal_modes, false);
 }
 
 }  // namespace vam::planner

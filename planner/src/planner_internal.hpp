@@ -12,6 +12,7 @@
 
 #include "vam/kinematics/indices.hpp"
 #include "vam/path/path.hpp"
+#include "vam/path/plan_result.hpp"
 #include "vam/path/settings.hpp"
 
 namespace vam::planner {
@@ -32,6 +33,12 @@ struct PlannerRun {
     std::vector<ModePath> improvements;
     std::size_t pruned_poses = 0;  ///< vamrm: poses forgotten to stay within the budget
 };
+
+/// Re-checks a run's path and reports it, as every planner's result is finished:
+/// simplified (when `simplify`; off when the path's shape is the point: a given pose
+/// path, a clearance-seeking path), re-checked under the exact thresholds, measured.
+PlanResult finish(const PlanRequest& request, const PlannerRun& run, ModeSet start_modes, ModeSet goal_modes,
+                  bool simplify);
 
 /// The lattice baseline on the request (planner "lattice").
 PlannerRun run_lattice(const PlanRequest& request, ModeSet start_modes, ModeSet goal_modes);

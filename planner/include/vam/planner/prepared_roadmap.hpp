@@ -1,0 +1,115 @@
+#pragma once
+// A prepared roadmap: the mode-switching roadmap of the whole workspace, built once for
+// a mechanism, thresholds, margins and scene, saved to a file, and queried many times
+// (docs/conventions.md section 13; the file format is in docs/planner.md).
+//
+// Vertices are (pose, actuating mode) pairs: one per mode valid at a sampled pose.
+// Motion edges join the same mode at nearby poses where the motion check of a plan
+// passes (motion_valid_modes under the planning thresholds, docs/conventions.md
+// section 5); switch edges join the modes of one pose. A query joins start and goal by
+// certified motions, searches (Dijkstra, cost = length + switch_cost x switches), and
+// finishes the path exactly as plan() does: simplified, re-checked, measured.
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "vam/kinematics/actuating_mode.hpp"
+#include "vam/kinematics/pose.hpp"
+#include "vam/path/plan_result.hpp"
+#include "vam/path/settings.hpp"
+
+namespace vam::planner {
+
+/// What a build did so far (also the progress report).
+struct RoadmapStats {
+    std::size_t samples = 0;       ///< poses drawn, valid or not
+    std::size_t poses = 0;         ///< poses kept (valid in some mode)
+    std::size_t nodes = 0;         ///< (pose, mode) vertices
+    std::size_t motion_edges = 0;  ///< (pose, pose, mode) motions, each usable both ways
+    std::size_t switch_edges = 0;  ///< unordered pairs of modes at one pose
+    double build_time_s = 0.0;
+    double memory_mb = 0.0;        ///< the roadmap's own estimate
+    bool memory_limited = false;   ///< the build stopped at its memory budget
+};
+
+struct RoadmapBuildOptions {
+    /// Poses to draw (valid or not); when positive no clock is consulted and the
+    /// roadmap depends on the seed alone. 0: draw for time_limit_s seconds.
+    std::size_t samples = 0;
+    double time_limit_s = 10.0;
+    std::uint32_t seed = 1;  ///< of the pose sequence; >= 1
+    /// Nearest poses each new pose is joined to (also, at a query, to start and goal).
+    int neighbours = 15;
+    /// The build stops once the roadmap's estimate would exceed this, in MB.
+    double max_memory_mb = kDefaultMemoryBudgetMb;
+    /// Called about every progress_interval_s seconds while building, and at the end.
+    std::function<void(const RoadmapStats&)> progress;
+    double progress_interval_s = 2.0;
+
+    void validate() const;  ///< throws vam::Error naming the field
+};
+
+struct RoadmapQuery {
+    Pose start;  ///< phi in radians
+    Pose goal;
+    /// Mode at the start / goal; empty: any mode valid there.
+    std::optional<ActuatingMode> start_mode, goal_mode;
+    double switch_cost = 1.0;  ///< cost of one switch (docs/conventions.md section 5)
+    std::uint32_t seed = 1;    ///< of the simplifier's random shortcuts; >= 1
+    bool simplify = true;
+
+    void validate() const;  ///< throws vam::Error naming the field
+};
+
+class PreparedRoadmap {
+public:
+    /// Samples the reachable box and the full phi range with a seeded uniform
+    /// sequence, keeps poses valid in some mode under the planning thresholds, joins
+    /// each to its nearest kept poses in every mode where the motion check passes.
+    /// Throws vam::Error(InvalidInput) for invalid settings or options. The settings'
+    /// switch cost is not part of the roadmap (each query gives its own).
+    static PreparedRoadmap build(const PlanningSettings& settings, const RoadmapBuildOptions& options = {});
+
+    /// Plans a query; the result has the shape of plan()'s, with planner "roadmap".
+    /// Throws as plan() does for a bad start or goal. NoPath when the roadmap joins none.
+    /// Thread-safe: queries on one roadmap may run at once (all scratch is local).
+    PlanResult plan(const RoadmapQuery& query) const;
+
+    /// The settings it was built for (switch cost: the default).
+    const PlanningSettings& settings() const;
+    const RoadmapStats& stats() const;
+    std::uint32_t seed() const;
+    int neighbours() const;
+
+    /// Empty when `settings` are those the roadmap was built for (geometry, index,
+    /// thresholds, margins, check step, scene; not the switch cost); else the first
+    /// difference, naming it, e.g. "min_inv_kappa: the roadmap was built for 0.15, not 0.2".
+    std::string difference(const PlanningSettings& settings) const;
+
+    /// The file format of docs/planner.md, as bytes.
+    std::string to_bytes() const;
+    /// Reads to_bytes()'s format. Every defect is vam::Error(InvalidInput) whose field
+    /// is `source` and whose reason names the cause ("truncated: ...", "checksum
+    /// mismatch ...", "format version 2, this program reads 1", ...).
+    static PreparedRoadmap from_bytes(const std::string& bytes, const std::string& source = "roadmap");
+    /// Writes to a temporary file beside `path` and renames it into place: an existing
+    /// file keeps its bytes when writing fails. vam::Error(Io) on failure.
+    void save(const std::string& path) const;
+    /// Reads and validates a file (from_bytes with the path as source).
+    static PreparedRoadmap load(const std::string& path);
+
+    struct Data;
+
+private:
+    explicit PreparedRoadmap(std::shared_ptr<const Data> data);
+    std::shared_ptr<const Data> data_;
+};
+
+/// The format version this program reads and writes.
+constexpr std::uint32_t kRoadmapFormatVersion = 1;
+
+}  // namespace vam::planner

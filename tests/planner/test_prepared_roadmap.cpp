@@ -1,0 +1,213 @@
+// PreparedRoadmap: every plan from it passes the exact re-check, save -> load gives the
+// same plans, queries run from several threads at once, and every damaged file is
+// refused with a message naming the cause.
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iterator>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "switch_query.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/path/verify.hpp"
+#include "vam/planner/planner.hpp"
+#include "vam/planner/prepared_roadmap.hpp"
+
+using namespace vam;
+using namespace vam::planner;
+using Catch::Matchers::Contains;
+
+namespace {
+
+/// One roadmap for the whole file: building is the slow part.
+const PreparedRoadmap& roadmap() {
+    static const PreparedRoadmap r = [] {
+        RoadmapBuildOptions o;
+        o.samples = 6000;
+        o.seed = 3;
+        return PreparedRoadmap::build(PlanningSettings{}, o);
+    }();
+    return r;
+}
+
+std::vector<RoadmapQuery> queries(int count) {
+    std::vector<RoadmapQuery> out;
+    const PlanningSettings settings;
+    for (int i = 0; i < count; ++i) {
+        const auto [s, g] = test::find_switch_query(settings, 100 + static_cast<unsigned>(i), 2.0);
+        RoadmapQuery q;
+        q.start = s;
+        q.goal = g;
+        out.push_back(q);
+    }
+    RoadmapQuery demo;
+    demo.start = demonstration_request().start;
+    demo.goal = demonstration_request().goal;
+    out.push_back(demo);
+    return out;
+}
+
+std::string file_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::string refusal(const std::string& bytes) {
+    try {
+        PreparedRoadmap::from_bytes(bytes, "roadmap.bin");
+    } catch (const Error& e) {
+        CHECK(e.kind() == Error::Kind::InvalidInput);
+        return e.what();
+    }
+    FAIL("a damaged roadmap was accepted");
+    return {};
+}
+
+}  // namespace
+
+TEST_CASE("a roadmap holds switch and motion edges over the workspace", "[prepared]") {
+    const RoadmapStats& s = roadmap().stats();
+    CHECK(s.samples == 6000);
+    CHECK(s.poses > 500);
+    CHECK(s.nodes > s.poses);
+    CHECK(s.motion_edges > s.poses);
+    CHECK(s.switch_edges > 0);
+    CHECK_FALSE(s.memory_limited);
+}
+
+TEST_CASE("every plan from a prepared roadmap passes the exact re-check", "[prepared]") {
+    const PlanningSettings settings;
+    const ModeEvaluator exact = settings.exact_evaluator();
+    int solved = 0;
+    for (const RoadmapQuery& q : queries(12)) {
+        const PlanResult r = roadmap().plan(q);
+        CHECK(r.planner == "roadmap");
+        if (r.status != PlanStatus::Solved) continue;
+        ++solved;
+        const PathCheck check = verify_path(exact, r.path, 0.0, q.start, q.goal);
+        INFO(check.reason);
+        CHECK(check.ok);
+        CHECK(r.switches >= 1);  // the queries need a switch
+        CHECK(r.cost == Approx(r.length + r.switches * q.switch_cost));
+    }
+    CHECK(solved >= 11);
+}
+
+TEST_CASE("a roadmap plan keeps fixed start and goal modes", "[prepared]") {
+    RoadmapQuery q;
+    q.start = demonstration_request().start;
+    q.goal = demonstration_request().goal;
+    q.start_mode = ActuatingMode::from_number(7);
+    q.goal_mode = ActuatingMode::from_number(3);
+    const PlanResult r = roadmap().plan(q);
+    REQUIRE(r.status == PlanStatus::Solved);
+    CHECK(r.path.waypoints.front().mode.number() == 7);
+    CHECK(r.path.waypoints.back().mode.number() == 3);
+}
+
+TEST_CASE("a bad start is refused as plan() refuses it", "[prepared]") {
+    RoadmapQuery q;
+    q.start = Pose{100.0, 0.0, 0.0};
+    q.goal = demonstration_request().goal;
+    CHECK_THROWS_AS(roadmap().plan(q), Error);
+    q.start = demonstration_request().start;
+    q.switch_cost = -1.0;
+    CHECK_THROWS_WITH(roadmap().plan(q), Contains("switch_cost"));
+}
+
+TEST_CASE("save -> load gives the same roadmap and the same plans", "[prepared][file]") {
+    const std::string path = "test_prepared_roadmap.bin";
+    roadmap().save(path);
+    const PreparedRoadmap loaded = PreparedRoadmap::load(path);
+    std::remove(path.c_str());
+    CHECK(loaded.to_bytes() == roadmap().to_bytes());
+    CHECK(loaded.difference(PlanningSettings{}).empty());
+    for (const RoadmapQuery& q : queries(4)) {
+        const PlanResult a = roadmap().plan(q), b = loaded.plan(q);
+        REQUIRE(a.path.waypoints.size() == b.path.waypoints.size());
+        CHECK(a.cost == b.cost);
+        for (std::size_t i = 0; i < a.path.waypoints.size(); ++i) {
+            CHECK(a.path.waypoints[i].pose.x == b.path.waypoints[i].pose.x);
+            CHECK(a.path.waypoints[i].mode == b.path.waypoints[i].mode);
+        }
+    }
+}
+
+TEST_CASE("queries on one roadmap run from several threads at once", "[prepared][threads]") {
+    const std::vector<RoadmapQuery> qs = queries(4);
+    std::vector<double> alone;
+    for (const RoadmapQuery& q : qs) alone.push_back(roadmap().plan(q).cost);
+    std::vector<std::vector<double>> costs(4);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t) {
+        threads.emplace_back([&, t] {
+            for (const RoadmapQuery& q : qs) costs[t].push_back(roadmap().plan(q).cost);
+        });
+    }
+    for (std::thread& t : threads) t.join();
+    for (const auto& c : costs) CHECK(c == alone);
+}
+
+TEST_CASE("damaged roadmap files are refused, naming the cause", "[prepared][file]") {
+    const std::string good = roadmap().to_bytes();
+    SECTION("truncated") {
+        CHECK_THAT(refusal(good.substr(0, good.size() - 100)), Contains("roadmap.bin: truncated"));
+        CHECK_THAT(refusal(good.substr(0, 40)), Contains("truncated"));
+        CHECK_THAT(refusal(""), Contains("truncated"));
+    }
+    SECTION("a flipped byte") {
+        std::string bad = good;
+        bad[bad.size() / 2] = static_cast<char>(bad[bad.size() / 2] ^ 0x10);
+        CHECK_THAT(refusal(bad), Contains("checksum mismatch"));
+    }
+    SECTION("another version") {
+        std::string bad = good;
+        bad[8] = 2;
+        CHECK_THAT(refusal(bad), Contains("format version 2, this program reads 1"));
+    }
+    SECTION("not a roadmap") { CHECK_THAT(refusal(std::string(200, 'x')), Contains("not a roadmap file")); }
+    SECTION("a count larger than the file") {
+        std::string bad = good;
+        bad[12 + 16 + 7] = static_cast<char>(0x7F);  // the pose count's top byte
+        CHECK_THAT(refusal(bad), Contains("truncated: the header announces"));
+    }
+    SECTION("trailing bytes") { CHECK_THAT(refusal(good + "zz"), Contains("after the checksum")); }
+}
+
+TEST_CASE("other settings than the roadmap's are named", "[prepared]") {
+    PlanningSettings s;
+    s.thresholds.min_inv_kappa = 0.2;
+    CHECK_THAT(roadmap().difference(s), Contains("min_inv_kappa: the roadmap was built for 0.15"));
+    Geometry g;
+    g.proximal_lengths[0] = 3.2;
+    PlanningSettings other;
+    other.mechanism = Mechanism(g);
+    CHECK_THAT(roadmap().difference(other), Contains("geometry") && Contains("proximal_lengths"));
+}
+
+TEST_CASE("save writes atomically: a failing save leaves the target and no temporary", "[prepared][file]") {
+    namespace fs = std::filesystem;
+    const fs::path dir = "test_prepared_roadmap_dir";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "r.bin");  // a folder where the file should go: the rename fails
+    std::ofstream(dir / "r.bin" / "keep") << "old";
+    CHECK_THROWS_AS(roadmap().save((dir / "r.bin").string()), Error);
+    CHECK(file_bytes((dir / "r.bin" / "keep").string()) == "old");
+    CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);  // no temporary left
+    // An existing file is replaced whole.
+    fs::remove_all(dir / "r.bin");
+    std::ofstream(dir / "r.bin") << "old";
+    roadmap().save((dir / "r.bin").string());
+    CHECK(file_bytes((dir / "r.bin").string()) == roadmap().to_bytes());
+    CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);
+    fs::remove_all(dir);
+}
