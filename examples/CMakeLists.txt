@@ -3,8 +3,8 @@ find_package(nlohmann_json 3 REQUIRED)
 
 file(GLOB vam_cli_sources CONFIGURE_DEPENDS vam/*.cpp)
 if(NOT TARGET vam::planner)
-  # cmd_plan.cpp and plan_*.cpp need the planner library.
-  list(FILTER vam_cli_sources EXCLUDE REGEX "/(cmd_plan|plan_[^/]*)\\.cpp$")
+  # cmd_plan.cpp, cmd_roadmap.cpp and plan_*.cpp need the planner library.
+  list(FILTER vam_cli_sources EXCLUDE REGEX "/(cmd_plan|cmd_roadmap|plan_[^/]*)\\.cpp$")
 endif()
 add_executable(vam ${vam_cli_sources})
 target_link_libraries(vam PRIVATE vam::kinematics vam::io vam::render vam::design CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -26,6 +26,7 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/objective.hpp"
 #include "vam/planner/planner.hpp"
+#include "vam/planner/prepared_roadmap.hpp"
 
 namespace vam::cli {
 namespace {
@@ -46,6 +47,8 @@ struct PlanArgs {
     int start_mode = 0, goal_mode = 0;  // 0: free
     std::string objective = "length";
     std::string along;
+    std::string roadmap;  // a prepared roadmap file (vam roadmap build)
+    const CLI::App* command = nullptr;
     // Trajectory (timed motion in the actuated joints).
     std::string trajectory, animate, payload;
     vam::TrajectoryOptions timing;
@@ -188,6 +191,36 @@ vam::TrajectoryOptions load_timing(const PlanArgs& a) {
     return timing;
 }
 
+/// The plan of a prepared roadmap: options not given take the file's values, given ones
+/// must be the file's (docs/conventions.md section 13).
+vam::PlanResult plan_with_roadmap(const PlanArgs& a, planner::PlanRequest& request) {
+    if (!a.along.empty()) throw_invalid("--along", "does not go with --roadmap");
+    if (a.objective != "length") throw_invalid("--objective", "only length goes with --roadmap");
+    const planner::PreparedRoadmap roadmap = planner::PreparedRoadmap::load(a.roadmap);
+    PlanningSettings& s = request.settings;
+    const PlanningSettings& built = roadmap.settings();
+    const auto given = [&a](const char* flag) { return a.command->count(flag) > 0; };
+    if (!given("--geometry")) s.mechanism = built.mechanism;
+    if (!given("--min-inv-kappa")) s.thresholds.min_inv_kappa = built.thresholds.min_inv_kappa;
+    if (!given("--max-psi")) s.thresholds.max_psi_deg = built.thresholds.max_psi_deg;
+    if (!given("--index")) s.index.index = built.index.index;
+    if (!given("--length")) s.index.normalizing_length = built.index.normalizing_length;
+    if (!given("--scene")) s.scene = built.scene;
+    s.inv_kappa_margin = built.inv_kappa_margin;
+    s.psi_margin_deg = built.psi_margin_deg;
+    s.check_step = built.check_step;
+    const std::string difference = roadmap.difference(s);
+    if (!difference.empty()) throw_invalid("--roadmap", a.roadmap + ": " + difference);
+    planner::RoadmapQuery q;
+    q.start = request.start;
+    q.goal = request.goal;
+    q.start_mode = request.start_mode;
+    q.goal_mode = request.goal_mode;
+    q.switch_cost = s.switch_cost;
+    q.seed = request.seed;
+    return roadmap.plan(q);
+}
+
 int run_plan(const PlanArgs& a) {
     const bool has_start = !a.start.empty(), has_goal = !a.goal.empty();
     if (has_start != has_goal) throw_invalid(has_start ? "--goal" : "--start", "--start and --goal go together");
@@ -201,8 +234,9 @@ int run_plan(const PlanArgs& a) {
 
     planner::PlanRequest request = make_request(a, demo);
     const vam::TrajectoryOptions timing = load_timing(a);  // bad options fail before planning
-    const vam::PlanResult result =
-        a.along.empty() ? planner::plan(request) : plan_along(a.along, request);
+    const vam::PlanResult result = !a.roadmap.empty() ? plan_with_roadmap(a, request)
+                                   : a.along.empty()  ? planner::plan(request)
+                                                      : plan_along(a.along, request);
     if (!a.along.empty() && !result.path.waypoints.empty()) {
         request.start = result.path.waypoints.front().pose;
         request.goal = result.path.waypoints.back().pose;
@@ -281,6 +315,9 @@ void add_plan_command(CLI::App& app, Job& job) {
     cmd->add_option("--along", a->along,
                     "Schedule actuating modes along a given pose path (CSV with header x,y,phi_deg) instead of "
                     "planning one");
+    cmd->add_option("--roadmap", a->roadmap,
+                    "Plan on a prepared roadmap file (vam roadmap build) instead of planning from scratch; "
+                    "--geometry, thresholds and --scene, when given, must be the file's");
     cmd->add_option("--trajectory", a->trajectory,
                     "Also time the path and write the joint trajectory as CSV "
                     "(t,x,y,phi_deg,mode,q1..q3,alpha1..3,delta1..3; degrees)");
@@ -308,6 +345,7 @@ void add_plan_command(CLI::App& app, Job& job) {
         ->capture_default_str();
     cmd->add_option("--payload", a->payload,
                     "Wrench FX,FY,MZ on the platform at P: adds the static actuator torques tau = J^T w");
+    a->command = cmd;
     cmd->callback([a, &job] { job = [a] { return run_plan(*a); }; });
 }
 
