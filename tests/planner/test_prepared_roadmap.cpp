@@ -14,8 +14,10 @@
 #include <thread>
 #include <vector>
 
+#include "committed_queries.hpp"
 #include "switch_query.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/scene.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
@@ -210,4 +212,44 @@ TEST_CASE("save writes atomically: a failing save leaves the target and no tempo
     CHECK(file_bytes((dir / "r.bin").string()) == roadmap().to_bytes());
     CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);
     fs::remove_all(dir);
+}
+
+TEST_CASE("every committed query is solved from a roadmap, and every path re-checks", "[prepared][committed]") {
+    RoadmapBuildOptions o;
+    o.samples = 20000;
+    const PreparedRoadmap rm = PreparedRoadmap::build(PlanningSettings{}, o);
+    const ModeEvaluator exact = PlanningSettings{}.exact_evaluator();
+    for (const test::CommittedQuery& c : test::committed_queries()) {
+        RoadmapQuery q;
+        q.start = c.start;
+        q.goal = c.goal;
+        const PlanResult r = rm.plan(q);
+        INFO(c.id << ": " << r.reason);
+        REQUIRE(r.status == PlanStatus::Solved);
+        const PathCheck check = verify_path(exact, r.path, 0.0, q.start, q.goal);
+        INFO(check.reason);
+        CHECK(check.ok);
+    }
+}
+
+TEST_CASE("a roadmap built for a scene plans feasible paths and names another scene", "[prepared][scene]") {
+    PlanningSettings s;
+    s.scene = std::make_shared<const Scene>(Scene::load(std::string(VAM_SOURCE_DIR) + "/examples/scenes/pegs.json"));
+    RoadmapBuildOptions o;
+    o.samples = 8000;
+    const PreparedRoadmap rm = PreparedRoadmap::build(s, o);
+    RoadmapQuery q;
+    q.start = demonstration_request().start;
+    q.goal = demonstration_request().goal;
+    const PlanResult r = rm.plan(q);
+    REQUIRE(r.status == PlanStatus::Solved);
+    CHECK(verify_path(s.exact_evaluator(), r.path, 0.0, q.start, q.goal).ok);
+    CHECK(rm.difference(s).empty());
+    CHECK(PreparedRoadmap::from_bytes(rm.to_bytes()).difference(s).empty());
+    CHECK_THAT(rm.difference(PlanningSettings{}), Contains("scene: the roadmap was built for a scene"));
+    PlanningSettings other = s;
+    other.scene =
+        std::make_shared<const Scene>(Scene::load(std::string(VAM_SOURCE_DIR) + "/examples/scenes/wall_gap.json"));
+    CHECK_THAT(rm.difference(other), Contains("built for another scene"));
+    CHECK_THAT(roadmap().difference(s), Contains("built without a scene"));
 }
