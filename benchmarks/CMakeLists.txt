@@ -61,6 +61,13 @@ if(TARGET vam::planner)
   # when installed (query_files.hpp).
   target_compile_definitions(vam_bench PRIVATE VAM_SOURCE_QUERIES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/queries")
   vam_benchmark_options(vam_bench)
+
+  # A prepared roadmap on the same query set: build, file, load and query times.
+  add_executable(vam_roadmap_bench roadmap_bench.cpp)
+  set_target_properties(vam_roadmap_bench PROPERTIES OUTPUT_NAME vam-roadmap-bench)
+  target_link_libraries(vam_roadmap_bench PRIVATE vam::planner CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_compile_definitions(vam_roadmap_bench PRIVATE VAM_SOURCE_QUERIES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/queries")
+  vam_benchmark_options(vam_roadmap_bench)
   install(TARGETS vam_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES queries/queries.csv queries/lattice_optima.csv queries/scene_queries.csv
                 queries/scene_lattice_optima.csv DESTINATION ${CMAKE_INSTALL_DATADIR}/vam/queries)

@@ -82,10 +82,12 @@ std::uint32_t PreparedRoadmap::Data::vertex(std::uint32_t pose, ActuatingMode mo
 void PreparedRoadmap::Data::derive() {
     const std::size_t n = poses.size();
     offsets.assign(n + 1, 0);
+    vertex_pose.clear();
     std::size_t switch_count = 0, switch_arc_count = 0;
     for (std::size_t p = 0; p < n; ++p) {
         const int count = __builtin_popcount(modes[p]);
         offsets[p + 1] = offsets[p] + static_cast<std::uint32_t>(count);
+        vertex_pose.insert(vertex_pose.end(), static_cast<std::size_t>(count), static_cast<std::uint32_t>(p));
         switch_count += switch_arcs(count) / 2;
         switch_arc_count += switch_arcs(count);
     }

@@ -53,6 +53,7 @@ struct PreparedRoadmap::Data {
 
     /// Vertex of (pose p, mode m): offsets[p] + the number of modes of p below m.
     std::vector<std::uint32_t> offsets;
+    std::vector<std::uint32_t> vertex_pose;  ///< the pose of each vertex
     RoadmapGraph graph;
     std::unique_ptr<PoseIndex> nearest;
 

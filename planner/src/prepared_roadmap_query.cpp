@@ -56,6 +56,28 @@ std::vector<Join> joins(const PreparedRoadmap::Data& d, const ModeEvaluator& eva
     return out;
 }
 
+struct SearchDone {};
+
+/// Ends the search once the next vertex's f = g + h is at least the best path to the
+/// goal found so far: h is a lower bound of what remains, so no later vertex does better.
+/// `dist` holds f (the reduced costs below), `to_goal` the goal joins' costs.
+struct GoalVisitor : boost::default_dijkstra_visitor {
+    const double* dist;
+    const double* h;
+    const double* to_goal;
+    double* best;
+    std::size_t* best_vertex;
+    template <class Graph>
+    void examine_vertex(std::size_t u, const Graph&) const {
+        if (dist[u] >= *best) throw SearchDone{};
+        const double cost = dist[u] - h[u] + to_goal[u];
+        if (cost < *best) {
+            *best = cost;
+            *best_vertex = u;
+        }
+    }
+};
+
 /// The lowest mode of `set` (set not empty).
 ActuatingMode first_mode(ModeSet set) {
     for (const ActuatingMode& m : all_actuating_modes())
@@ -103,36 +125,30 @@ detail::PlannerRun search(const PreparedRoadmap::Data& d, const ModeEvaluator& e
     std::vector<double> dist(n, kInfinity);
     std::vector<std::size_t> pred(n);
     for (std::size_t v = 0; v < n; ++v) pred[v] = v;
+    // A* as Dijkstra on reduced costs w + h(v) - h(u), h = the metric distance to the
+    // goal: a lower bound of any remaining cost (a metric, switches cost >= 0), so the
+    // reduced costs are >= 0 and dist holds f = g + h.
+    std::vector<double> h(n, -1.0);
+    const auto heuristic = [&](std::size_t v) {
+        if (h[v] < 0.0) h[v] = pose_distance(d.poses[d.vertex_pose[v]], q.goal, rho);
+        return h[v];
+    };
     std::vector<ActuatingMode> start_join(n, ActuatingMode::from_number(1));
     std::vector<std::size_t> sources;
     for (const Join& j : from) {
-        if (j.cost < dist[j.vertex]) {
+        const double f = j.cost + heuristic(j.vertex);
+        if (f < dist[j.vertex]) {
             if (dist[j.vertex] == kInfinity) sources.push_back(j.vertex);
-            dist[j.vertex] = j.cost;
+            dist[j.vertex] = f;
             start_join[j.vertex] = j.mode;
         }
     }
-    if (!sources.empty()) {
-        const auto weight = boost::make_function_property_map<RoadmapGraph::edge_descriptor, double>(
-            [&d, sc](const RoadmapGraph::edge_descriptor& e) {
-                const GraphEdge& g = d.graph[e];
-                return g.is_switch ? sc : g.length;
-            });
-        boost::dijkstra_shortest_paths_no_init(
-            d.graph, sources.begin(), sources.end(), pred.data(), dist.data(), weight,
-            boost::get(boost::vertex_index, d.graph), std::less<double>(), std::plus<double>(), 0.0,
-            boost::default_dijkstra_visitor());
-    }
-
-    // The best of: a roadmap path (start join + search + goal join), or the direct motion.
+    // The goal side: the cost from each joined vertex to the goal.
+    std::vector<double> to_goal(n, kInfinity);
+    for (const Join& j : to) to_goal[j.vertex] = std::min(to_goal[j.vertex], j.cost);
+    // The direct motion first: its cost bounds the search.
     double best = kInfinity;
-    const Join* best_to = nullptr;
-    for (const Join& j : to) {
-        if (dist[j.vertex] + j.cost < best) {
-            best = dist[j.vertex] + j.cost;
-            best_to = &j;
-        }
-    }
+    std::size_t best_vertex = n;
     const ModeSet direct_modes =
         motion::motion_valid_modes(evaluator, q.start, q.goal, evaluator.valid_modes(q.start) | start_modes,
                                    rho, d.settings.check_step);
@@ -144,9 +160,30 @@ detail::PlannerRun search(const PreparedRoadmap::Data& d, const ModeEvaluator& e
         if (cost < best) {
             best = cost;
             direct = m;
-            best_to = nullptr;
         }
     }
+    if (!sources.empty()) {
+        const auto weight = boost::make_function_property_map<RoadmapGraph::edge_descriptor, double>(
+            [&](const RoadmapGraph::edge_descriptor& e) {
+                const GraphEdge& g = d.graph[e];
+                if (g.is_switch) return sc;  // same pose: h does not change
+                // Rounding can take a reduced cost of a tight edge a hair below 0.
+                const std::size_t u = boost::source(e, d.graph), v = boost::target(e, d.graph);
+                return std::max(0.0, g.length + heuristic(v) - heuristic(u));
+            });
+        try {
+            boost::dijkstra_shortest_paths_no_init(
+                d.graph, sources.begin(), sources.end(), pred.data(), dist.data(), weight,
+                boost::get(boost::vertex_index, d.graph), std::less<double>(), std::plus<double>(), 0.0,
+                GoalVisitor{{}, dist.data(), h.data(), to_goal.data(), &best, &best_vertex});
+        } catch (const SearchDone&) {
+        }
+    }
+    const Join* best_to = nullptr;
+    for (const Join& j : to)
+        if (j.vertex == best_vertex && (best_to == nullptr || j.cost < best_to->cost)) best_to = &j;
+    if (best_to != nullptr) direct.reset();  // the roadmap path beat the direct motion
+
     if (best == kInfinity) {
         run.reason = "the roadmap (" + std::to_string(d.poses.size()) + " poses) joins no path from start to goal";
         return run;
