@@ -42,11 +42,13 @@ std::unique_ptr<PoseIndex> make_pose_index(double rho) {
 }
 
 std::size_t roadmap_bytes(std::size_t poses, std::size_t nodes, std::size_t motion_arcs, std::size_t switch_arcs) {
-    // Stored pose + modes + GNAT entry; stored edge per motion; CSR: an index per
-    // vertex, a target and a GraphEdge per arc.
-    const std::size_t arc = sizeof(std::size_t) + sizeof(GraphEdge);
-    return poses * (sizeof(Pose) + 1 + sizeof(std::uint32_t) + 3 * sizeof(void*)) +
-           nodes * sizeof(std::size_t) + (motion_arcs + switch_arcs) * arc + motion_arcs / 2 * sizeof(StoredEdge);
+    // Stored pose + modes + offset + GNAT entry and node; stored edge per motion; CSR:
+    // an index and a pose per vertex, a target and a GraphEdge per arc, and while it is
+    // built, the list of arcs and their properties once more.
+    const std::size_t arc = sizeof(std::uint32_t) + 2 * sizeof(GraphEdge) + 2 * sizeof(std::uint32_t);
+    return poses * (sizeof(Pose) + 1 + sizeof(std::uint32_t) + sizeof(PoseEntry) + 4 * sizeof(void*)) +
+           nodes * 2 * sizeof(std::uint32_t) + (motion_arcs + switch_arcs) * arc +
+           motion_arcs / 2 * sizeof(StoredEdge);
 }
 
 void RoadmapBuildOptions::validate() const {
@@ -91,7 +93,7 @@ void PreparedRoadmap::Data::derive() {
         switch_count += switch_arcs(count) / 2;
         switch_arc_count += switch_arcs(count);
     }
-    std::vector<std::pair<std::size_t, std::size_t>> arcs;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;
     std::vector<GraphEdge> props;
     std::size_t motion_arc_count = 0;
     for (const StoredEdge& e : edges) motion_arc_count += 2 * static_cast<std::size_t>(__builtin_popcount(e.modes));
@@ -104,8 +106,8 @@ void PreparedRoadmap::Data::derive() {
             if (!ModeSet(e.modes).contains(m)) continue;
             arcs.emplace_back(vertex(e.a, m), vertex(e.b, m));
             arcs.emplace_back(vertex(e.b, m), vertex(e.a, m));
-            props.push_back({length, false});
-            props.push_back({length, false});
+            props.push_back({length});
+            props.push_back({length});
         }
     }
     for (std::uint32_t p = 0; p < n; ++p) {
@@ -113,11 +115,11 @@ void PreparedRoadmap::Data::derive() {
             for (std::uint32_t j = offsets[p]; j < offsets[p + 1]; ++j) {
                 if (i == j) continue;
                 arcs.emplace_back(i, j);
-                props.push_back({0.0, true});
+                props.push_back({kSwitchArc});
             }
         }
     }
-    graph = RoadmapGraph(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), props.begin(),
+    graph = PreparedGraph(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), props.begin(),
                          offsets[n]);
     nearest = make_pose_index(rho);
     std::vector<PoseEntry> all(n);
@@ -192,7 +194,8 @@ PreparedRoadmap PreparedRoadmap::build(const PlanningSettings& settings, const R
                 motion_arcs += 2 * static_cast<std::size_t>(ok.size());
             }
             nearest->add({pose, index});
-            if (roadmap_bytes(poses.size(), stats.nodes, motion_arcs, switch_arc_count) > budget) {
+            if (roadmap_bytes(poses.size(), stats.nodes, motion_arcs, switch_arc_count) > budget ||
+                motion_arcs + switch_arc_count + 8 * 7 * static_cast<std::size_t>(options.neighbours) > kMaxArcs) {
                 stats.memory_limited = true;
                 break;
             }
@@ -200,6 +203,8 @@ PreparedRoadmap PreparedRoadmap::build(const PlanningSettings& settings, const R
         if (options.progress && seconds_since(t0) >= next_report) {
             stats.poses = poses.size();
             stats.motion_edges = motion_arcs / 2;
+            stats.switch_edges = switch_arc_count / 2;
+            stats.memory_mb = static_cast<double>(roadmap_bytes(poses.size(), stats.nodes, motion_arcs, switch_arc_count)) / 1e6;
             stats.build_time_s = seconds_since(t0);
             options.progress(stats);
             next_report = stats.build_time_s + options.progress_interval_s;

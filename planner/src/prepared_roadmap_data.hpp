@@ -20,11 +20,11 @@ struct StoredEdge {
     std::uint8_t modes = 0;
 };
 
-/// A search-graph edge: a motion of `length`, or a switch (cost: the query's).
+/// A search-graph arc: a motion of `length`, or a switch (kSwitchArc; cost: the query's).
 struct GraphEdge {
     double length = 0.0;
-    bool is_switch = false;
 };
+constexpr double kSwitchArc = -1.0;
 
 /// An entry of the nearest-pose index: a stored pose and its index (an end pose of a
 /// query is looked up with index kNoPose).
@@ -39,7 +39,10 @@ using PoseIndex = ompl::NearestNeighborsGNAT<PoseEntry>;
 /// An empty index with the path metric of docs/conventions.md section 5.
 std::unique_ptr<PoseIndex> make_pose_index(double rho);
 
-using RoadmapGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, GraphEdge>;
+/// 32-bit vertex and arc indices: 12 bytes an arc. The build stops before 2^32 arcs.
+using PreparedGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, GraphEdge,
+                                                         boost::no_property, std::uint32_t, std::uint32_t>;
+constexpr std::size_t kMaxArcs = 0xFFFFFFF0u;
 
 struct PreparedRoadmap::Data {
     PlanningSettings settings;
@@ -54,7 +57,7 @@ struct PreparedRoadmap::Data {
     /// Vertex of (pose p, mode m): offsets[p] + the number of modes of p below m.
     std::vector<std::uint32_t> offsets;
     std::vector<std::uint32_t> vertex_pose;  ///< the pose of each vertex
-    RoadmapGraph graph;
+    PreparedGraph graph;
     std::unique_ptr<PoseIndex> nearest;
 
     std::uint32_t vertex(std::uint32_t pose, ActuatingMode mode) const;
@@ -62,7 +65,7 @@ struct PreparedRoadmap::Data {
     void derive();
 };
 
-/// Memory estimate of a roadmap of these sizes, bytes (stored arrays, graph, index).
+/// Memory estimate of a roadmap of these sizes at its peak (while the graph is built), bytes.
 std::size_t roadmap_bytes(std::size_t poses, std::size_t nodes, std::size_t motion_arcs, std::size_t switch_arcs);
 
 }  // namespace vam::planner

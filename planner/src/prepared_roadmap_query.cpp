@@ -68,7 +68,7 @@ struct GoalVisitor : boost::default_dijkstra_visitor {
     double* best;
     std::size_t* best_vertex;
     template <class Graph>
-    void examine_vertex(std::size_t u, const Graph&) const {
+    void examine_vertex(std::uint32_t u, const Graph&) const {
         if (dist[u] >= *best) throw SearchDone{};
         const double cost = dist[u] - h[u] + to_goal[u];
         if (cost < *best) {
@@ -123,8 +123,8 @@ detail::PlannerRun search(const PreparedRoadmap::Data& d, const ModeEvaluator& e
 
     const std::size_t n = d.offsets.back();
     std::vector<double> dist(n, kInfinity);
-    std::vector<std::size_t> pred(n);
-    for (std::size_t v = 0; v < n; ++v) pred[v] = v;
+    std::vector<std::uint32_t> pred(n);
+    for (std::size_t v = 0; v < n; ++v) pred[v] = static_cast<std::uint32_t>(v);
     // A* as Dijkstra on reduced costs w + h(v) - h(u), h = the metric distance to the
     // goal: a lower bound of any remaining cost (a metric, switches cost >= 0), so the
     // reduced costs are >= 0 and dist holds f = g + h.
@@ -134,7 +134,7 @@ detail::PlannerRun search(const PreparedRoadmap::Data& d, const ModeEvaluator& e
         return h[v];
     };
     std::vector<ActuatingMode> start_join(n, ActuatingMode::from_number(1));
-    std::vector<std::size_t> sources;
+    std::vector<std::uint32_t> sources;
     for (const Join& j : from) {
         const double f = j.cost + heuristic(j.vertex);
         if (f < dist[j.vertex]) {
@@ -163,10 +163,10 @@ detail::PlannerRun search(const PreparedRoadmap::Data& d, const ModeEvaluator& e
         }
     }
     if (!sources.empty()) {
-        const auto weight = boost::make_function_property_map<RoadmapGraph::edge_descriptor, double>(
-            [&](const RoadmapGraph::edge_descriptor& e) {
+        const auto weight = boost::make_function_property_map<PreparedGraph::edge_descriptor, double>(
+            [&](const PreparedGraph::edge_descriptor& e) {
                 const GraphEdge& g = d.graph[e];
-                if (g.is_switch) return sc;  // same pose: h does not change
+                if (g.length == kSwitchArc) return sc;  // same pose: h does not change
                 // Rounding can take a reduced cost of a tight edge a hair below 0.
                 const std::size_t u = boost::source(e, d.graph), v = boost::target(e, d.graph);
                 return std::max(0.0, g.length + heuristic(v) - heuristic(u));
@@ -193,14 +193,14 @@ detail::PlannerRun search(const PreparedRoadmap::Data& d, const ModeEvaluator& e
         add_end(w, q.start, *direct, start_modes, true);
         add_end(w, q.goal, *direct, goal_modes, false);
     } else {
-        std::vector<std::size_t> chain;
-        for (std::size_t v = best_to->vertex;; v = pred[v]) {
+        std::vector<std::uint32_t> chain;
+        for (std::uint32_t v = best_to->vertex;; v = pred[v]) {
             chain.push_back(v);
             if (pred[v] == v) break;
         }
         std::reverse(chain.begin(), chain.end());
         add_end(w, q.start, start_join[chain.front()], start_modes, true);
-        for (const std::size_t v : chain) w.push_back(waypoint_of(d, static_cast<std::uint32_t>(v)));
+        for (const std::uint32_t v : chain) w.push_back(waypoint_of(d, v));
         add_end(w, q.goal, best_to->mode, goal_modes, false);
     }
     run.path.waypoints = std::move(w);

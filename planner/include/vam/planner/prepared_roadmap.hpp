@@ -7,7 +7,7 @@
 // Motion edges join the same mode at nearby poses where the motion check of a plan
 // passes (motion_valid_modes under the planning thresholds, docs/conventions.md
 // section 5); switch edges join the modes of one pose. A query joins start and goal by
-// certified motions, searches (Dijkstra, cost = length + switch_cost x switches), and
+// certified motions, searches (A*, cost = length + switch_cost x switches), and
 // finishes the path exactly as plan() does: simplified, re-checked, measured.
 
 #include <cstddef>
