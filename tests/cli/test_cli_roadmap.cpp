@@ -110,3 +110,17 @@ TEST_CASE("vam roadmap build refuses bad options and writes nothing", "[cli][roa
     CHECK(run_vam("roadmap build --samples 100 --out no/such/folder/r.bin", dir) == 1);
     CHECK(only_logs(dir));
 }
+
+TEST_CASE("a roadmap built for a scene keeps it, and another scene is exit 3", "[cli][roadmap][scene]") {
+    const fs::path dir = vam::test::scratch_dir("test_cli_roadmap", "scene");
+    const std::string scenes = std::string(VAM_SOURCE_DIR) + "/examples/scenes/";
+    REQUIRE(run_vam("roadmap build --quiet --samples 3000 --scene " + scenes + "pegs.json --out rm.bin", dir) == 0);
+    const std::string query = "plan --roadmap rm.bin --start 4.2,0.25,10 --goal 7.65,3.6,10 ";
+    REQUIRE(run_vam(query + "--out a.json", dir) == 0);  // the file's scene
+    REQUIRE(run_vam(query + "--scene " + scenes + "pegs.json --out b.json", dir) == 0);
+    CHECK(nlohmann::json::parse(slurp(dir / "a.json"))["waypoints"] ==
+          nlohmann::json::parse(slurp(dir / "b.json"))["waypoints"]);
+    CHECK(run_vam(query + "--scene " + scenes + "wall_gap.json --out c.json", dir) == 3);
+    CHECK_THAT(slurp(dir / "stderr.txt"), Contains("the roadmap was built for another scene"));
+    CHECK_FALSE(fs::exists(dir / "c.json"));
+}
