@@ -55,7 +55,7 @@ message(STATUS "Python module vam: built for ${Python3_EXECUTABLE} (Python ${Pyt
 # same fields with the same messages.
 set(vam_python_sources src/module.cpp src/convert.cpp src/indices.cpp src/workspace.cpp)
 if(TARGET vam::planner)
-  list(APPEND vam_python_sources src/plan.cpp)
+  list(APPEND vam_python_sources src/plan.cpp src/roadmap.cpp)
 endif()
 # NO_EXTRAS: no link-time optimisation (the hot loops live in the libraries, which are
 # not built for it, so it only slowed the link); symbols hidden as pybind11 advises.

@@ -86,6 +86,7 @@ naming it.)doc");
     vam::python::bind_workspace(m, mechanism);
 #ifdef VAM_HAVE_PLANNER
     vam::python::bind_plan(m);
+    vam::python::bind_roadmap(m);
 #endif
     m.attr("__version__") = VAM_VERSION;
 }

@@ -6,5 +6,7 @@
 namespace vam::python {
 
 void bind_plan(pybind11::module_& m);
+/// vam.Roadmap: prepared roadmaps (docs/conventions.md section 13); roadmap.cpp.
+void bind_roadmap(pybind11::module_& m);
 
 }  // namespace vam::python

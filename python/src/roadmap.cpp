@@ -1,0 +1,148 @@
+// vam.Roadmap: build a prepared roadmap once, save and load it, plan many queries on it
+// (docs/conventions.md section 13), from several threads at once.
+
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include <pybind11/pybind11.h>
+
+#include "convert.hpp"
+#include "plan.hpp"
+#include "vam/io/plan_document.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/planner/prepared_roadmap.hpp"
+
+namespace vam::python {
+namespace {
+
+using planner::PreparedRoadmap;
+
+std::string path_text(const py::handle& path, const std::string& what) {
+    if (!py::isinstance<py::str>(path) && !py::hasattr(path, "__fspath__"))
+        throw_invalid(what, "must be a path (str or os.PathLike), got " + py::repr(path).cast<std::string>());
+    return py::module_::import("os").attr("fspath")(path).cast<std::string>();
+}
+
+Pose pose_arg(const py::handle& value, const std::string& field) {
+    if (py::isinstance<py::str>(value) || !py::isinstance<py::sequence>(value) || py::len(value) != 3)
+        throw_invalid(field, "expected (x, y, phi_deg), got " + py::repr(value).cast<std::string>());
+    const py::sequence s = py::reinterpret_borrow<py::sequence>(value);
+    double v[3];
+    for (int i = 0; i < 3; ++i) {
+        try {
+            v[i] = py::float_(s[static_cast<std::size_t>(i)]).cast<double>();
+        } catch (py::error_already_set&) {
+            throw_invalid(field, "expected (x, y, phi_deg), three numbers, got " + py::repr(value).cast<std::string>());
+        }
+        if (!std::isfinite(v[i])) throw_invalid(field, "must be finite, got " + number_text(v[i]));
+    }
+    return Pose{v[0], v[1], deg_to_rad(v[2])};
+}
+
+std::optional<ActuatingMode> mode_arg(int number, const std::string& field) {
+    if (number == 0) return std::nullopt;
+    if (number < 1 || number > 8) throw_invalid(field, "actuating mode must be 1 to 8 (0: free), got " + std::to_string(number));
+    return ActuatingMode::from_number(number);
+}
+
+std::uint32_t seed_arg(long long seed) {
+    if (seed < 1 || seed > 0xFFFFFFFFLL) throw_invalid("seed", "must be 1 to 4294967295, got " + std::to_string(seed));
+    return static_cast<std::uint32_t>(seed);
+}
+
+PreparedRoadmap build(const py::object& geometry, const py::object& scene, double time, long long samples,
+                      long long seed, int neighbours, const std::string& index, double length, double min_inv_kappa,
+                      double max_psi) {
+    PlanningSettings s;
+    s.mechanism = mechanism_from(geometry);
+    s.scene = scene_from(scene);
+    s.index = index_options_from(index, length);
+    s.thresholds = thresholds_from(min_inv_kappa, max_psi);
+    planner::RoadmapBuildOptions o;
+    if (samples < 0) throw_invalid("samples", "must be >= 0 (0: build for `time` seconds), got " + std::to_string(samples));
+    o.samples = static_cast<std::size_t>(samples);
+    if (!std::isfinite(time) || !(time > 0.0)) throw_invalid("time", "must be a positive number of seconds");
+    o.time_limit_s = time;
+    o.seed = seed_arg(seed);
+    o.neighbours = neighbours;
+    py::gil_scoped_release release;
+    return PreparedRoadmap::build(s, o);
+}
+
+PreparedRoadmap load(const py::object& path, const py::object& scene) {
+    std::string name;
+    const std::string bytes = read_input_file(path, "path", name);
+    PreparedRoadmap roadmap = PreparedRoadmap::from_bytes(bytes, name);
+    if (!scene.is_none()) {
+        PlanningSettings s = roadmap.settings();
+        s.scene = scene_from(scene);
+        const std::string difference = roadmap.difference(s);
+        if (!difference.empty()) throw_invalid("scene", name + ": " + difference);
+    }
+    return roadmap;
+}
+
+py::dict plan(const PreparedRoadmap& roadmap, const py::object& start, const py::object& goal, double switch_cost,
+              int start_mode, int goal_mode, long long seed) {
+    planner::RoadmapQuery q;
+    q.start = pose_arg(start, "start");
+    q.goal = pose_arg(goal, "goal");
+    if (!std::isfinite(switch_cost) || switch_cost < 0.0)
+        throw_invalid("switch_cost", "must be a finite number >= 0, got " + number_text(switch_cost));
+    q.switch_cost = switch_cost;
+    q.start_mode = mode_arg(start_mode, "start_mode");
+    q.goal_mode = mode_arg(goal_mode, "goal_mode");
+    q.seed = seed_arg(seed);
+    PlanResult result;
+    {
+        py::gil_scoped_release release;  // queries only read the roadmap
+        result = roadmap.plan(q);
+    }
+    return to_python(io::plan_document(result));
+}
+
+py::dict stats(const PreparedRoadmap& roadmap) {
+    const planner::RoadmapStats& s = roadmap.stats();
+    py::dict d;
+    d["samples"] = s.samples;
+    d["poses"] = s.poses;
+    d["nodes"] = s.nodes;
+    d["motion_edges"] = s.motion_edges;
+    d["switch_edges"] = s.switch_edges;
+    d["build_time_s"] = s.build_time_s;
+    d["memory_mb"] = s.memory_mb;
+    d["memory_limited"] = s.memory_limited;
+    d["seed"] = roadmap.seed();
+    d["neighbours"] = roadmap.neighbours();
+    return d;
+}
+
+}  // namespace
+
+void bind_roadmap(py::module_& m) {
+    py::class_<PreparedRoadmap> rm(m, "Roadmap", R"doc(A prepared mode-switching roadmap of the whole workspace
+(docs/conventions.md section 13): built once for a mechanism, thresholds and scene, saved
+to one file, and queried in milliseconds. Queries release the GIL and may run from
+several threads at once.)doc");
+    rm.def_static("build", &build, py::kw_only(), py::arg("geometry") = py::none(), py::arg("scene") = py::none(),
+                  py::arg("time") = 10.0, py::arg("samples") = 0, py::arg("seed") = 1, py::arg("neighbours") = 15,
+                  py::arg("index") = "J", py::arg("length") = 0.0, py::arg("min_inv_kappa") = 0.15,
+                  py::arg("max_psi") = 75.0,
+                  R"doc(Build a roadmap: poses drawn for `time` seconds, or `samples` poses (then the result
+depends on the seed alone), each joined to its `neighbours` nearest in every mode where
+the motion check of a plan passes. geometry, scene, index and thresholds as vam.plan.)doc");
+    rm.def("save", [](const PreparedRoadmap& r, const py::object& path) { r.save(path_text(path, "path")); },
+           py::arg("path"), "Write the roadmap file (to a temporary name, then renamed into place).");
+    rm.def_static("load", &load, py::arg("path"), py::kw_only(), py::arg("scene") = py::none(),
+                  R"doc(Read a roadmap file; a damaged, truncated or other-version file is ValueError naming the
+cause. scene: None (the file's), or a scene that must be the file's (ValueError otherwise:
+a roadmap is built for one scene).)doc");
+    rm.def("plan", &plan, py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("switch_cost") = 1.0,
+           py::arg("start_mode") = 0, py::arg("goal_mode") = 0, py::arg("seed") = 1,
+           R"doc(Plan from start to goal, each (x, y, phi_deg), on the roadmap: the dict of vam.plan
+(plan.json's fields, planner "roadmap"); the path passed the exact re-check.)doc");
+    rm.def_property_readonly("stats", &stats, "What the roadmap holds and how it was built.");
+}
+
+}  // namespace vam::python
