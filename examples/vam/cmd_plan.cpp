@@ -196,6 +196,7 @@ vam::TrajectoryOptions load_timing(const PlanArgs& a) {
 vam::PlanResult plan_with_roadmap(const PlanArgs& a, planner::PlanRequest& request) {
     if (!a.along.empty()) throw_invalid("--along", "does not go with --roadmap");
     if (a.objective != "length") throw_invalid("--objective", "only length goes with --roadmap");
+    if (a.planner != "vamrm") throw_invalid("--planner", "does not go with --roadmap (the roadmap is the planner)");
     const planner::PreparedRoadmap roadmap = planner::PreparedRoadmap::load(a.roadmap);
     PlanningSettings& s = request.settings;
     const PlanningSettings& built = roadmap.settings();

@@ -60,7 +60,7 @@ void RoadmapBuildOptions::validate() const {
         throw_invalid("neighbours", "must be 1 to 1000, got " + std::to_string(neighbours));
     require_finite("max_memory_mb", max_memory_mb);
     if (!(max_memory_mb >= kMinMemoryBudgetMb))
-        throw_invalid("max_memory_mb", "must be at least " + std::to_string(kMinMemoryBudgetMb) + " MB");
+        throw_invalid("max_memory_mb", "must be at least " + std::to_string(static_cast<int>(kMinMemoryBudgetMb)) + " MB");
     require_finite("progress_interval_s", progress_interval_s);
     if (!(progress_interval_s > 0.0)) throw_invalid("progress_interval_s", "must be positive");
 }

@@ -1,6 +1,8 @@
 // The prepared roadmap file (docs/planner.md, "Prepared roadmaps: the file"): little
 // endian, magic and version first, sizes in the header checked against the file's
 // length before anything is allocated, an FNV-1a-64 checksum over everything before it.
+// Nothing in it depends on the clock: a roadmap built from a sample count is the same
+// file, byte for byte, for the same seed and settings.
 
 #include <charconv>
 #include <cmath>
@@ -23,8 +25,8 @@ namespace vam::planner {
 namespace {
 
 constexpr char kMagic[8] = {'V', 'A', 'M', 'R', 'M', 'A', 'P', '\0'};
-// magic, version, 4 sizes (u64), 7 f64, 4 u32 (index, seed, neighbours, memory flag), samples (u64).
-constexpr std::size_t kHeaderBytes = 8 + 4 + 4 * 8 + 7 * 8 + 4 * 4 + 8;
+// magic, version, 4 sizes (u64), 6 f64, 4 u32 (index, seed, neighbours, memory flag), samples (u64).
+constexpr std::size_t kHeaderBytes = 8 + 4 + 4 * 8 + 6 * 8 + 4 * 4 + 8;
 constexpr std::size_t kPoseBytes = 3 * 8 + 1;
 constexpr std::size_t kEdgeBytes = 2 * 4 + 1;
 constexpr std::size_t kChecksumBytes = 8;
@@ -149,7 +151,6 @@ std::string PreparedRoadmap::to_bytes() const {
     w.f64(d.settings.psi_margin_deg);
     w.f64(d.settings.check_step);
     w.f64(d.settings.index.normalizing_length);
-    w.f64(d.stats.build_time_s);
     w.u32(d.settings.index.index == ConditionIndex::J ? 0 : 1);
     w.u32(d.seed);
     w.u32(static_cast<std::uint32_t>(d.neighbours));
@@ -208,7 +209,6 @@ PreparedRoadmap PreparedRoadmap::from_bytes(const std::string& in, const std::st
     s.psi_margin_deg = r.f64();
     s.check_step = r.f64();
     s.index.normalizing_length = r.f64();
-    data->stats.build_time_s = r.f64();
     const std::uint32_t index = r.u32();
     if (index > 1) fail("unknown condition index code " + std::to_string(index));
     s.index.index = index == 0 ? ConditionIndex::J : ConditionIndex::A;

@@ -253,3 +253,29 @@ TEST_CASE("a roadmap built for a scene plans feasible paths and names another sc
     CHECK_THAT(rm.difference(other), Contains("built for another scene"));
     CHECK_THAT(roadmap().difference(s), Contains("built without a scene"));
 }
+
+TEST_CASE("a sample count and a seed give the same file; a time budget reports progress", "[prepared]") {
+    RoadmapBuildOptions o;
+    o.samples = 1500;
+    o.seed = 9;
+    const std::string a = PreparedRoadmap::build(PlanningSettings{}, o).to_bytes();
+    CHECK(PreparedRoadmap::build(PlanningSettings{}, o).to_bytes() == a);
+    o.seed = 10;
+    CHECK(PreparedRoadmap::build(PlanningSettings{}, o).to_bytes() != a);
+
+    RoadmapBuildOptions timed;
+    timed.time_limit_s = 0.3;
+    timed.progress_interval_s = 0.1;
+    int reports = 0;
+    timed.progress = [&reports](const RoadmapStats&) { ++reports; };
+    const PreparedRoadmap r = PreparedRoadmap::build(PlanningSettings{}, timed);
+    CHECK(r.stats().build_time_s >= 0.3);
+    CHECK(reports >= 2);
+    CHECK(r.stats().poses > 0);
+    RoadmapBuildOptions bad;
+    bad.neighbours = 0;
+    CHECK_THROWS_WITH(PreparedRoadmap::build(PlanningSettings{}, bad), Contains("neighbours"));
+    bad = {};
+    bad.max_memory_mb = 1.0;
+    CHECK_THROWS_WITH(PreparedRoadmap::build(PlanningSettings{}, bad), Contains("max_memory_mb"));
+}

@@ -31,7 +31,7 @@ struct RoadmapStats {
     std::size_t nodes = 0;         ///< (pose, mode) vertices
     std::size_t motion_edges = 0;  ///< (pose, pose, mode) motions, each usable both ways
     std::size_t switch_edges = 0;  ///< unordered pairs of modes at one pose
-    double build_time_s = 0.0;
+    double build_time_s = 0.0;   ///< 0 for a loaded roadmap (the file holds no clock reading)
     double memory_mb = 0.0;        ///< the roadmap's own estimate
     bool memory_limited = false;   ///< the build stopped at its memory budget
 };
