@@ -176,8 +176,10 @@ ModePath checked_path(const PlanRequest& request, const std::string& name, const
     return raw;
 }
 
-/// Re-checks a run's path and reports it; `simplify` is off when the path's shape is
-/// the point (a given pose path, a clearance-seeking path).
+}  // namespace
+
+namespace detail {
+
 PlanResult finish(const PlanRequest& request, const std::string& name, const detail::PlannerRun& run,
                   ModeSet start_modes, ModeSet goal_modes, bool simplify) {
     const PlanningSettings& settings = request.settings;
@@ -215,7 +217,7 @@ PlanResult finish(const PlanRequest& request, const std::string& name, const det
     return result;
 }
 
-}  // namespace
+}  // namespace detail
 
 PlanRequest demonstration_request() {
     PlanRequest r;
@@ -236,7 +238,7 @@ PlanResult plan(const PlanRequest& request) {
     const detail::PlannerRun run = request.planner == PlannerKind::Lattice
                                        ? detail::run_lattice(request, start_modes, goal_modes)
                                        : run_ompl_planner(request, start_modes, goal_modes);
-    return finish(request, to_string(request.planner), run, start_modes, goal_modes, simplifies(request));
+    return detail::finish(request, to_string(request.planner), run, start_modes, goal_modes, simplifies(request));
 }
 
 PlanResult plan_along(const PlanRequest& request, const std::vector<Pose>& poses) {
@@ -257,7 +259,7 @@ PlanResult plan_along(const PlanRequest& request, const std::vector<Pose>& poses
         throw_invalid("planner_params." + r.planner_params.begin()->first,
                       "a pose path is scheduled, not planned: planner parameters do not apply");
     }
-    return finish(r, "schedule", detail::run_schedule(r, poses), start_modes, goal_modes, false);
+    return detail::finish(r, "schedule", detail::run_schedule(r, poses), start_modes, goal_modes, false);
 }
 
 }  // namespace vam::planner
