@@ -28,6 +28,8 @@ vam_feature_option(VAM_BUILD_BENCHMARKS ${vam_optional_default}
   "Build the benchmarks (vam_microbench needs Google Benchmark)")
 vam_feature_option(VAM_BUILD_PYTHON ${vam_optional_default}
   "Build the Python module vam (needs pybind11 and a Python 3 with numpy)")
+vam_feature_option(VAM_BUILD_SERVER ${vam_optional_default}
+  "Build the server of `vam serve` (needs cpp-httplib and the planner)")
 vam_feature_wanted(VAM_BUILD_TESTS vam_tests_wanted)
 if(vam_tests_wanted)
   find_package(Catch2 2 QUIET)
@@ -48,6 +50,22 @@ add_subdirectory(io)
 add_subdirectory(render)
 if(VAM_BUILD_PLANNER)
   add_subdirectory(planner)
+endif()
+# The server is an optional front end, like the Python module: AUTO builds it where
+# cpp-httplib is found.
+vam_feature_wanted(VAM_BUILD_SERVER vam_server_wanted)
+set(vam_httplib_found FALSE)
+if(vam_server_wanted AND VAM_BUILD_PLANNER)
+  find_path(VAM_HTTPLIB_INCLUDE_DIR httplib.h)
+  find_library(VAM_HTTPLIB_LIBRARY cpp-httplib)
+  if(VAM_HTTPLIB_INCLUDE_DIR)
+    set(vam_httplib_found TRUE)
+  endif()
+endif()
+vam_feature_resolve(VAM_BUILD_SERVER "${vam_httplib_found}" "cpp-httplib (Debian: libcpp-httplib-dev) with the planner"
+  VAM_SERVER_ENABLED)
+if(VAM_SERVER_ENABLED)
+  add_subdirectory(server)
 endif()
 if(VAM_BUILD_EXAMPLES)
   add_subdirectory(examples)

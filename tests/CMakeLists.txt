@@ -57,3 +57,28 @@ foreach(src IN LISTS vam_api_example_sources)
     set_tests_properties(example:${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   endif()
 endforeach()
+
+# `vam serve`: the HTTP test (Python's standard library only) and the page in a
+# headless Chromium (puppeteer-core, installed into the build tree by a setup test;
+# skipped, and reported as skipped, where Chromium or puppeteer-core cannot be had).
+if(TARGET vam_server)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME server_http COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/server/test_server.py
+             $<TARGET_FILE:vam>)
+    set_tests_properties(server_http PROPERTIES TIMEOUT 300)
+  endif()
+  find_program(VAM_NODE node)
+  find_program(VAM_NPM npm)
+  find_program(VAM_CHROMIUM NAMES chromium chromium-browser)
+  set(vam_node_dir "${PROJECT_BINARY_DIR}/browser-test")
+  add_test(NAME server_browser_setup
+           COMMAND ${CMAKE_COMMAND} -DNPM=${VAM_NPM} -DPREFIX=${vam_node_dir}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/server/install_puppeteer.cmake)
+  set_tests_properties(server_browser_setup PROPERTIES FIXTURES_SETUP vam_browser TIMEOUT 300)
+  add_test(NAME server_browser
+           COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${vam_node_dir}/node_modules CHROMIUM=${VAM_CHROMIUM}
+                   SCREENSHOT_DIR=${PROJECT_BINARY_DIR}/screenshots
+                   ${VAM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/server/browser_test.mjs $<TARGET_FILE:vam>)
+  set_tests_properties(server_browser PROPERTIES FIXTURES_REQUIRED vam_browser SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

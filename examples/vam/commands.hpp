@@ -11,6 +11,7 @@ void add_indices_command(CLI::App& app, Job& job);    // cmd_indices.cpp
 void add_workspace_command(CLI::App& app, Job& job);  // cmd_workspace.cpp
 void add_plan_command(CLI::App& app, Job& job);       // cmd_plan.cpp
 void add_design_command(CLI::App& app, Job& job);     // cmd_design.cpp
+void add_serve_command(CLI::App& app, Job& job);      // cmd_serve.cpp
 
 inline void register_commands(CLI::App& app, Job& job) {
     add_indices_command(app, job);
@@ -18,6 +19,9 @@ inline void register_commands(CLI::App& app, Job& job) {
     add_design_command(app, job);
 #ifdef VAM_HAVE_PLANNER
     add_plan_command(app, job);
+#endif
+#ifdef VAM_HAVE_SERVER
+    add_serve_command(app, job);
 #endif
 }
 

@@ -21,4 +21,8 @@ std::string trajectory_csv(const Mechanism& mechanism, const vam::Trajectory& tr
 /// (with a scene), "peak_torque" (with a payload), "limits"}.
 nlohmann::json trajectory_summary(const vam::Trajectory& trajectory, const vam::TrajectoryOptions& options);
 
+/// The samples for a player: {"t", "x", "y", "phi_deg", "mode", "q_deg": [[q1, q2, q3], ...]}
+/// as arrays, every `stride`-th sample and the last (stride >= 1).
+nlohmann::json trajectory_samples(const vam::Trajectory& trajectory, std::size_t stride = 1);
+
 }  // namespace vam::io

@@ -1,0 +1,81 @@
+// vam serve: the JSON API and the page of vam::server (docs/conventions.md section 12) until
+// SIGINT or SIGTERM, which end it with status 0.
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include <pthread.h>
+
+#include "commands.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/server/server.hpp"
+
+namespace vam::cli {
+namespace {
+
+struct ServeArgs {
+    CommonOptions common;
+    server::ServerSettings settings;
+};
+
+int run_serve(ServeArgs& a) {
+    server::ServerSettings& s = a.settings;
+    s.mechanism = load_mechanism(a.common);
+    s.scene = load_scene(a.common);
+    if (s.host != "127.0.0.1" && s.host != "localhost" && s.host != "::1") {
+        std::cerr << "vam serve: warning: listening on " << s.host
+                  << ": there is no authentication, anyone who can reach it can use it\n";
+    }
+    // SIGINT and SIGTERM are taken by sigwait below, in this thread only: blocked
+    // before the server's threads start, so they inherit the mask.
+    sigset_t stop_signals;
+    sigemptyset(&stop_signals);
+    sigaddset(&stop_signals, SIGINT);
+    sigaddset(&stop_signals, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+    server::Server server(s);
+    server.bind();
+    std::cout << server.url() << std::endl;  // flushed: a caller reads the URL to connect
+    bool served = true;
+    std::atomic<bool> done{false};
+    std::thread serving([&] {
+        served = server.run();
+        done = true;
+    });
+    int signal = 0;
+    sigwait(&stop_signals, &signal);
+    // A signal that comes before the server listens would find nothing to stop: retry.
+    while (!done) {
+        server.stop();
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    serving.join();
+    if (!served) throw Error(Error::Kind::Io, s.host, "the server's socket failed");
+    return 0;
+}
+
+}  // namespace
+
+void add_serve_command(CLI::App& app, Job& job) {
+    auto a = std::make_shared<ServeArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "serve", "Serve the mechanism and its planner in a browser: one page and a JSON API (docs/serve.md), until "
+                 "SIGINT or SIGTERM");
+    cmd->add_option("--host", a->settings.host, "Address to listen on (anything but loopback: no authentication)")
+        ->capture_default_str();
+    cmd->add_option("--port", a->settings.port, "Port (0: any free port)")->capture_default_str()->check(CLI::Range(0, 65535));
+    cmd->add_option("--geometry", a->common.geometry_path, "Geometry file (JSON, docs/conventions.md section 1)");
+    add_scene_option(*cmd, a->common);
+    cmd->add_option("--max-body", a->settings.max_body_bytes, "Largest request body in bytes (larger: 413)")
+        ->capture_default_str()->check(CLI::PositiveNumber);
+    cmd->add_option("--max-plan-time", a->settings.max_plan_time_s, "Largest planning time a request may ask, seconds")
+        ->capture_default_str()->check(CLI::PositiveNumber);
+    cmd->callback([a, &job] { job = [a] { return run_serve(*a); }; });
+}
+
+}  // namespace vam::cli

@@ -1,0 +1,140 @@
+#include "requests.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <initializer_list>
+
+#include <nlohmann/json.hpp>
+
+#include "vam/io/number_format.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/kinematics/json_document.hpp"
+
+namespace vam::server {
+namespace {
+
+using nlohmann::json;
+
+/// The body as a JSON object whose keys are all among `allowed`.
+json read_object(const std::string& body, std::initializer_list<const char*> allowed) {
+    const json doc = parse_json_object(body, "request body");
+    for (auto it = doc.begin(); it != doc.end(); ++it) {
+        bool known = false;
+        for (const char* k : allowed) known = known || it.key() == k;
+        if (!known) throw_invalid(it.key(), "unknown key");
+    }
+    return doc;
+}
+
+double finite_number(const json& v, const std::string& key) {
+    if (!v.is_number()) throw_invalid(key, "must be a number, got " + std::string(v.type_name()));
+    const double d = v.get<double>();
+    require_finite(key, d);
+    return d;
+}
+
+/// A whole number in [lo, hi] (a JSON integer, or a float with no fraction).
+long long whole_number(const json& v, const std::string& key, long long lo, long long hi) {
+    const double d = finite_number(v, key);
+    if (d != std::floor(d) || d < static_cast<double>(lo) || d > static_cast<double>(hi)) {
+        throw_invalid(key, "must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                               v.dump());
+    }
+    return v.is_number_integer() ? v.get<long long>() : static_cast<long long>(d);
+}
+
+/// [x, y, phi_deg] as a pose with phi in radians.
+Pose pose_of(const json& v, const std::string& key) {
+    if (!v.is_array() || v.size() != 3) throw_invalid(key, "must be [x, y, phi_deg], three numbers");
+    return Pose{finite_number(v[0], key + "[0]"), finite_number(v[1], key + "[1]"),
+                deg_to_rad(finite_number(v[2], key + "[2]"))};
+}
+
+/// A query parameter as a finite decimal number (as the CLI reads numbers).
+double query_number(const std::string& key, const std::string& text) {
+    const char* begin = text.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(begin, &end);
+    const bool decimal = text.find_first_not_of("0123456789+-.eE") == std::string::npos;
+    if (text.empty() || !decimal || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+        throw_invalid(key, "must be a finite number, got \"" + text + "\"");
+    }
+    return v;
+}
+
+}  // namespace
+
+IndicesRequest parse_indices_request(const std::string& body, const ServerSettings& settings) {
+    const json doc = read_object(body, {"poses", "mode"});
+    IndicesRequest r;
+    if (doc.contains("mode")) r.mode = static_cast<int>(whole_number(doc["mode"], "mode", 0, 8));
+    if (!doc.contains("poses")) throw_invalid("poses", "is required: [[x, y, phi_deg], ...]");
+    const json& poses = doc["poses"];
+    if (!poses.is_array()) throw_invalid("poses", "must be an array of [x, y, phi_deg]");
+    if (poses.size() > settings.max_poses) {
+        throw_invalid("poses", "at most " + std::to_string(settings.max_poses) + " poses per request, got " +
+                                   std::to_string(poses.size()));
+    }
+    r.poses.reserve(poses.size());
+    for (std::size_t i = 0; i < poses.size(); ++i) r.poses.push_back(pose_of(poses[i], "poses[" + std::to_string(i) + "]"));
+    return r;
+}
+
+MapRequest parse_map_request(const std::multimap<std::string, std::string>& query, const ServerSettings& settings) {
+    MapRequest r;
+    for (const auto& [key, value] : query) {
+        if (query.count(key) > 1) throw_invalid(key, "given more than once");
+        if (key == "phi_deg") {
+            r.phi = deg_to_rad(query_number(key, value));
+        } else if (key == "grid") {
+            const double g = query_number(key, value);
+            if (g != std::floor(g)) throw_invalid("grid", "must be a whole number, got \"" + value + "\"");
+            if (g > settings.max_grid) {
+                throw_invalid("grid", "must be at most " + std::to_string(settings.max_grid) +
+                                          " (the server's cap), got " + value);
+            }
+            r.grid = static_cast<int>(g);  // the lower bound is PositionGrid's
+        } else {
+            throw_invalid(key, "unknown query parameter");
+        }
+    }
+    return r;
+}
+
+planner::PlanRequest parse_plan_request(const std::string& body, const ServerSettings& settings) {
+    const json doc = read_object(body, {"start", "goal", "time", "iterations", "seed", "switch_cost", "scene"});
+    planner::PlanRequest r;
+    r.settings.mechanism = settings.mechanism;
+    r.settings.scene = settings.scene;
+    for (const char* key : {"start", "goal"}) {
+        if (!doc.contains(key)) throw_invalid(key, "is required: [x, y, phi_deg]");
+    }
+    r.start = pose_of(doc["start"], "start");
+    r.goal = pose_of(doc["goal"], "goal");
+    if (doc.contains("time")) {
+        r.time_limit_s = finite_number(doc["time"], "time");
+        if (!(r.time_limit_s > 0.0)) throw_invalid("time", "must be a positive number of seconds, got " + doc["time"].dump());
+        if (r.time_limit_s > settings.max_plan_time_s) {
+            throw_invalid("time", "must be at most " + io::format_double(settings.max_plan_time_s) +
+                                      " s (the server's --max-plan-time), got " + doc["time"].dump());
+        }
+    }
+    if (doc.contains("iterations")) {
+        r.iterations = static_cast<std::size_t>(whole_number(doc["iterations"], "iterations", 0, settings.max_iterations));
+    }
+    if (doc.contains("seed")) r.seed = static_cast<std::uint32_t>(whole_number(doc["seed"], "seed", 1, 4294967295LL));
+    if (doc.contains("switch_cost")) {
+        r.settings.switch_cost = finite_number(doc["switch_cost"], "switch_cost");
+        if (r.settings.switch_cost < 0.0) throw_invalid("switch_cost", "must be a finite number >= 0, got " + doc["switch_cost"].dump());
+    }
+    if (doc.contains("scene")) {
+        if (!doc["scene"].is_object()) throw_invalid("scene", "must be a scene object");
+        r.settings.scene = std::make_shared<const Scene>(Scene::from_json(doc["scene"].dump(), "scene"));
+    }
+    r.validate();
+    return r;
+}
+
+}  // namespace vam::server

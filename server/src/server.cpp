@@ -1,0 +1,202 @@
+// The routes of `vam serve` (docs/conventions.md section 12): each handler parses with
+// requests.hpp, calls the library and writes a vam::io document. Errors: vam::Error
+// InvalidInput is 400 with {"error": message}, the message the CLI prints.
+
+#include "vam/server/server.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <string>
+
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+#include <ompl/util/Console.h>
+
+#include "assets.hpp"
+#include "requests.hpp"
+#include "vam/io/plan_document.hpp"
+#include "vam/io/pose_documents.hpp"
+#include "vam/io/trajectory_document.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/kinematics/indices.hpp"
+#include "vam/planner/planner.hpp"
+#include "vam/trajectory/trajectory.hpp"
+
+namespace vam::server {
+namespace {
+
+constexpr const char* kJson = "application/json";
+constexpr std::size_t kMaxPlayerSamples = 600;  // the page's player needs no more
+
+void send_json(httplib::Response& res, int status, const nlohmann::json& body) {
+    res.status = status;
+    res.set_content(body.dump(), kJson);
+}
+
+void send_error(httplib::Response& res, int status, const std::string& message) {
+    send_json(res, status, {{"error", message}});
+}
+
+const char* status_message(int status) {
+    switch (status) {
+        case 404: return "not found";
+        case 405: return "method not allowed";
+        case 413: return "request body too large";
+        case 503: return "busy";
+        default: return "request failed";
+    }
+}
+
+}  // namespace
+
+void ServerSettings::validate() const {
+    if (port < 0 || port > 65535) throw_invalid("port", "must be 0 (any free port) to 65535, got " + std::to_string(port));
+    if (max_body_bytes == 0) throw_invalid("max_body_bytes", "must be positive");
+    if (!std::isfinite(max_plan_time_s) || !(max_plan_time_s > 0.0)) {
+        throw_invalid("max_plan_time_s", "must be a positive number of seconds");
+    }
+    if (max_grid < 10) throw_invalid("max_grid", "must be at least 10");
+    if (threads < 1) throw_invalid("threads", "must be at least 1");
+    if (scene) scene->validate();
+}
+
+struct Server::Impl {
+    ServerSettings settings;
+    ModeEvaluator evaluator;  // the CLI's defaults: J index, thresholds 0.15 and 75 deg
+    std::timed_mutex plan_mutex;  // plan() seeds OMPL's process-wide generator: one at a time
+    httplib::Server http;
+    int port = -1;
+
+    explicit Impl(ServerSettings s)
+        : settings(std::move(s)), evaluator(settings.mechanism, IndexOptions{}, Thresholds{}, settings.scene) {
+        routes();
+    }
+
+    /// Runs `handler`, mapping the library's errors to statuses.
+    template <typename F>
+    static void guarded(httplib::Response& res, F&& handler) {
+        try {
+            handler();
+        } catch (const Error& e) {
+            send_error(res, e.kind() == Error::Kind::InvalidInput ? 400 : 500, e.what());
+        } catch (const nlohmann::json::exception& e) {
+            send_error(res, 400, std::string("request body: ") + e.what());
+        } catch (const std::bad_alloc&) {
+            send_error(res, 503, "out of memory");
+        } catch (const std::exception& e) {
+            send_error(res, 500, std::string("internal error: ") + e.what());
+        }
+    }
+
+    void indices(const httplib::Request& req, httplib::Response& res) {
+        guarded(res, [&] {
+            const IndicesRequest r = parse_indices_request(req.body, settings);
+            send_json(res, 200, io::indices_document(evaluator, r.poses, r.mode));
+        });
+    }
+
+    void map(const httplib::Request& req, httplib::Response& res) {
+        guarded(res, [&] {
+            const MapRequest r = parse_map_request(req.params, settings);
+            send_json(res, 200, io::valid_mode_map_document(evaluator, r.phi, r.grid));
+        });
+    }
+
+    void plan(const httplib::Request& req, httplib::Response& res) {
+        guarded(res, [&] {
+            const planner::PlanRequest request = parse_plan_request(req.body, settings);
+            std::unique_lock<std::timed_mutex> lock(plan_mutex, std::defer_lock);
+            const auto wait = std::chrono::duration<double>(settings.plan_wait_s);
+            if (!lock.try_lock_for(std::chrono::duration_cast<std::chrono::milliseconds>(wait))) {
+                send_error(res, 503, "busy: another plan is running; try again");
+                return;
+            }
+            // As `vam plan --trajectory` does (examples/vam/cmd_plan.cpp).
+            const PlanResult result = planner::plan(request);
+            lock.unlock();
+            nlohmann::json doc = io::plan_document(result);
+            if (result.status == PlanStatus::Solved) {
+                const TrajectoryOptions timing;
+                const Trajectory trajectory = time_parameterize(request.settings, result.path, timing);
+                doc["trajectory"] = io::trajectory_summary(trajectory, timing);
+                const std::size_t stride = trajectory.samples.size() / kMaxPlayerSamples + 1;
+                doc["trajectory"]["samples"] = io::trajectory_samples(trajectory, stride);
+            }
+            send_json(res, 200, doc);
+        });
+    }
+
+    void routes() {
+        http.Post("/api/indices", [this](const httplib::Request& q, httplib::Response& r) { indices(q, r); });
+        http.Get("/api/map", [this](const httplib::Request& q, httplib::Response& r) { map(q, r); });
+        http.Post("/api/plan", [this](const httplib::Request& q, httplib::Response& r) { plan(q, r); });
+        http.Get("/api/geometry", [this](const httplib::Request&, httplib::Response& r) {
+            r.set_content(settings.mechanism.geometry().to_json(), kJson);
+        });
+        http.Get("/api/scene", [this](const httplib::Request&, httplib::Response& r) {
+            r.set_content(settings.scene ? settings.scene->to_json() : Scene{}.to_json(), kJson);
+        });
+        for (std::size_t i = 0; i < kAssetCount; ++i) {
+            const Asset& a = kAssets[i];
+            http.Get(a.path, [&a](const httplib::Request&, httplib::Response& r) {
+                r.set_content(reinterpret_cast<const char*>(a.data), a.size, a.content_type);
+            });
+        }
+        // The wrong method on a known path is 405, with the methods it takes.
+        const std::pair<const char*, const char*> allowed[] = {
+            {"/api/indices", "POST"}, {"/api/map", "GET"},   {"/api/plan", "POST"},
+            {"/api/geometry", "GET"}, {"/api/scene", "GET"}};
+        for (const auto& [path, method] : allowed) {
+            const std::string allow = method;
+            auto refuse = [allow](const httplib::Request&, httplib::Response& r) {
+                r.set_header("Allow", allow);
+                send_error(r, 405, "method not allowed; use " + allow);
+            };
+            if (allow != "GET") http.Get(path, refuse);
+            if (allow != "POST") http.Post(path, refuse);
+            http.Put(path, refuse);
+            http.Delete(path, refuse);
+            http.Patch(path, refuse);
+        }
+        // Statuses httplib sets itself (404, 413, ...) get the same JSON body.
+        http.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request&, httplib::Response& r) {
+            if (r.body.empty()) send_error(r, r.status, status_message(r.status));
+            return httplib::Server::HandlerResponse::Handled;
+        }));
+        http.set_payload_max_length(settings.max_body_bytes);
+        http.new_task_queue = [n = settings.threads] { return new httplib::ThreadPool(static_cast<std::size_t>(n)); };
+    }
+};
+
+Server::Server(ServerSettings settings) {
+    settings.validate();
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    impl_ = std::make_unique<Impl>(std::move(settings));
+}
+
+Server::~Server() { stop(); }
+
+int Server::bind() {
+    const ServerSettings& s = impl_->settings;
+    impl_->port = s.port == 0 ? impl_->http.bind_to_any_port(s.host)
+                              : (impl_->http.bind_to_port(s.host, s.port) ? s.port : -1);
+    if (impl_->port < 0) {
+        throw Error(Error::Kind::Io, s.host + ":" + std::to_string(s.port), "cannot listen on this address");
+    }
+    return impl_->port;
+}
+
+bool Server::run() { return impl_->http.listen_after_bind(); }
+
+void Server::stop() {
+    if (impl_) impl_->http.stop();
+}
+
+std::string Server::url() const {
+    const std::string& host = impl_->settings.host;
+    const bool v6 = host.find(':') != std::string::npos;
+    return "http://" + (v6 ? "[" + host + "]" : host) + ":" + std::to_string(impl_->port) + "/";
+}
+
+}  // namespace vam::server

@@ -1,0 +1,15 @@
+# Installs puppeteer-core (no browser download) under PREFIX for the browser test, once.
+# A failure is not this test's: the browser test then reports itself skipped.
+if(EXISTS "${PREFIX}/node_modules/puppeteer-core/package.json")
+  return()
+endif()
+if(NOT NPM)
+  message(STATUS "npm not found: the browser test will be skipped")
+  return()
+endif()
+file(MAKE_DIRECTORY "${PREFIX}")
+execute_process(COMMAND "${NPM}" install --prefix "${PREFIX}" --no-audit --no-fund puppeteer-core
+                RESULT_VARIABLE result)
+if(NOT result EQUAL 0)
+  message(STATUS "npm install puppeteer-core failed (${result}): the browser test will be skipped")
+endif()

@@ -1,0 +1,264 @@
+"""HTTP test of `vam serve` (docs/serve.md): every endpoint against the library's own
+numbers (the `vam` program's outputs for the same inputs), bad inputs with their status
+and message while the server keeps serving, limits at and past their bound, a bounded
+load test, and a clean exit on SIGTERM and SIGINT.
+
+Usage: test_server.py PATH_TO_VAM. Standard library only."""
+
+import csv
+import http.client
+import io
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import urllib.error
+import urllib.request
+
+VAM = sys.argv[1]
+MAX_BODY = 200000
+MAX_PLAN_TIME = 5
+checks = 0
+failures = []
+
+
+def check(condition, what):
+    global checks
+    checks += 1
+    if not condition:
+        failures.append(what)
+        print("FAIL:", what, flush=True)
+
+
+def start_server(*extra):
+    proc = subprocess.Popen([VAM, "serve", "--port", "0", *extra], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    url = proc.stdout.readline().strip()
+    assert url.startswith("http://127.0.0.1:"), url
+    return proc, url.rstrip("/")
+
+
+def request(base, path, body=None, method=None, raw=None):
+    """(status, parsed JSON or text) of one request."""
+    data = raw if raw is not None else (json.dumps(body).encode() if body is not None else None)
+    req = urllib.request.Request(base + path, data=data, method=method,
+                                 headers={"Content-Type": "application/json"})
+    try:
+        with urllib.request.urlopen(req, timeout=60) as r:
+            status, text = r.status, r.read().decode()
+    except urllib.error.HTTPError as e:
+        status, text = e.code, e.read().decode()
+    try:
+        return status, json.loads(text)
+    except ValueError:
+        return status, text
+
+
+def vam_indices(rows):
+    """`vam indices` on (x, y, phi_deg, mode) rows, as a list of dicts of floats."""
+    text = "x,y,phi_deg,mode\n" + "".join(f"{x!r},{y!r},{p!r},{m}\n" for x, y, p, m in rows)
+    out = subprocess.run([VAM, "indices"], input=text, capture_output=True, text=True, check=True).stdout
+    return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(io.StringIO(out))]
+
+
+def test_indices(base):
+    poses = [[5.0, 2.9, 0.0], [4.2, 0.25, 10.0], [7.65, 3.6, 10.0], [5.3, 3.1, -20.0], [50.0, 50.0, 0.0]]
+    status, doc = request(base, "/api/indices", {"poses": poses, "mode": 0})
+    check(status == 200, f"indices mode 0: status {status} {doc}")
+    reference = vam_indices([(x, y, p, 0) for x, y, p in poses])
+    for i, pose in enumerate(poses):
+        for n in range(8):
+            row = reference[8 * i + n]
+            check(doc["inv_kappa"][i][n] == row["inv_kappa"], f"inv_kappa of pose {i} mode {n + 1}")
+            check(doc["psi_deg"][i][n] == row["psi_deg"], f"psi_deg of pose {i} mode {n + 1}")
+            check(doc["valid"][i][n] == bool(row["valid"]), f"valid of pose {i} mode {n + 1}")
+        check(doc["reachable"][i] == bool(reference[8 * i]["reachable"]), f"reachable of pose {i}")
+    check(doc["posture"][4] is None and doc["reachable"][4] is False, "unreachable pose: no posture")
+    check(len(doc["alpha_deg"][0]) == 3, "joint angles per pose")
+    status, doc = request(base, "/api/indices", {"poses": poses[:2], "mode": 3})
+    reference = vam_indices([(x, y, p, 3) for x, y, p in poses[:2]])
+    check(status == 200 and doc["inv_kappa"] == [r["inv_kappa"] for r in reference], "indices mode 3")
+
+
+def test_map(base):
+    status, doc = request(base, "/api/map?phi_deg=10&grid=20")
+    check(status == 200, f"map: status {status}")
+    rows = [(x, y, 10.0, 0) for y in doc["y"] for x in doc["x"]]
+    reference = vam_indices(rows)
+    counts = [sum(int(reference[8 * k + n]["valid"]) for n in range(8)) for k in range(len(rows))]
+    flat = [c for row in doc["valid_modes"] for c in row]
+    check(len(doc["valid_modes"]) == len(doc["y"]) and all(len(r) == len(doc["x"]) for r in doc["valid_modes"]),
+          "map rows by y")
+    check(flat == counts, "map counts equal vam indices")
+    check(max(flat) > 0, "some position valid in a mode")
+    status, doc = request(base, "/api/map?phi_deg=0&grid=1001")
+    check(status == 200 and max(len(doc["x"]), len(doc["y"])) == 1001, "map at the grid cap")
+    status, doc = request(base, "/api/map?grid=1002")
+    check(status == 400 and "1001" in doc["error"], f"map past the cap: {status} {doc}")
+
+
+def plan_reference(start, goal, iterations):
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "plan.json")
+        subprocess.run([VAM, "plan", "--start", ",".join(map(str, start)), "--goal", ",".join(map(str, goal)),
+                        "--iterations", str(iterations), "--seed", "3", "--out", out], check=True,
+                       capture_output=True)
+        with open(out) as f:
+            return json.load(f)
+
+
+def test_plan(base):
+    start, goal = [4.2, 0.25, 10.0], [7.65, 3.6, 10.0]
+    status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "iterations": 3000, "seed": 3})
+    check(status == 200 and doc.get("status") == "solved", f"plan: {status} {str(doc)[:200]}")
+    reference = plan_reference(start, goal, 3000)
+    for key in ("cost", "length", "switches", "waypoints"):
+        check(doc.get(key) == reference[key], f"plan {key} equals vam plan's")
+    check(doc["switches"] >= 1, "the demonstration query switches")
+    t = doc.get("trajectory", {})
+    check(t.get("duration_s", 0) > 0 and len(t["samples"]["t"]) > 2, "plan has its trajectory")
+    status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "time": MAX_PLAN_TIME + 0.5})
+    check(status == 400 and str(MAX_PLAN_TIME) in doc["error"], f"time past the cap: {doc}")
+    status, doc = request(base, "/api/plan", {"start": [50, 50, 0], "goal": goal})
+    check(status == 400 and "reachable" in doc["error"], f"unreachable start: {doc}")
+
+
+def test_documents(base):
+    status, geometry = request(base, "/api/geometry")
+    check(status == 200 and len(geometry["base_points"]) == 3, "geometry document")
+    status, scene = request(base, "/api/scene")
+    check(status == 200 and "obstacles" in scene, "scene document")
+    status, page = request(base, "/")
+    check(status == 200 and "<svg" in page, "the page")
+    for path in ("/app.js", "/style.css", "/index.html"):
+        check(request(base, path)[0] == 200, f"asset {path}")
+
+
+def raw_get(base, path):
+    host, port = base[len("http://"):].split(":")
+    c = http.client.HTTPConnection(host, int(port), timeout=10)
+    c.request("GET", path)
+    r = c.getresponse()
+    return r.status, r.read().decode()
+
+
+def test_bad_input(base):
+    cases = [
+        ("/api/indices", b"{\"poses\": [[1, 2, 3]", 400, "request body"),
+        ("/api/indices", b"{\"poses\": [[NaN, 2, 3]]}", 400, "request body"),
+        ("/api/indices", b"[1, 2]", 400, "object"),
+        ("/api/indices", b"{\"poses\": [[1, 2, 3]], \"mode\": \"3\"}", 400, "mode"),
+        ("/api/indices", b"{\"poses\": [[1, 2, 3]], \"mode\": 9}", 400, "mode"),
+        ("/api/indices", b"{\"poses\": [[1, 2, true]]}", 400, "poses[0][2]"),
+        ("/api/indices", b"{\"poses\": [[1, 2]]}", 400, "poses[0]"),
+        ("/api/indices", b"{\"poses\": [], \"colour\": 1}", 400, "colour"),
+        ("/api/indices", b"{\"poses\": [[1e999, 2, 3]]}", 400, ""),
+        ("/api/plan", b"{\"start\": [4.2, 0.25, 10]}", 400, "goal"),
+        ("/api/plan", b"{\"start\": [4.2, 0.25, 10], \"goal\": [7.65, 3.6, 10], \"seed\": 0}", 400, "seed"),
+        ("/api/plan", b"{\"start\": [4.2, 0.25, 10], \"goal\": [7.65, 3.6, 10], \"scene\": {\"walls\": 1}}", 400, "walls"),
+        ("/api/plan", b"{\"start\": [4.2, 0.25, 10], \"goal\": [7.65, 3.6, 10], \"iterations\": 1.5}", 400, "iterations"),
+    ]
+    for path, raw, want, text in cases:
+        status, doc = request(base, path, raw=raw, method="POST")
+        check(status == want and isinstance(doc, dict) and text in doc.get("error", ""),
+              f"{raw[:60]!r}: {status} {doc}")
+    for query, text in (("phi_deg=abc", "phi_deg"), ("phi_deg=nan", "phi_deg"), ("grid=5", "grid"),
+                        ("grid=2.5", "grid"), ("size=3", "size")):
+        status, doc = request(base, "/api/map?" + query)
+        check(status == 400 and text in doc["error"], f"map {query}: {status} {doc}")
+    check(request(base, "/api/plan")[0] == 405, "GET /api/plan is 405")
+    check(request(base, "/api/map", body={}, method="POST")[0] == 405, "POST /api/map is 405")
+    check(request(base, "/api/indices", method="DELETE")[0] == 405, "DELETE /api/indices is 405")
+    for path in ("/../../etc/passwd", "/%2e%2e/%2e%2e/etc/passwd", "/etc/passwd", "/api/nothing", "/index.htm"):
+        status, text = raw_get(base, path)
+        check(status == 404 and "root:" not in text, f"{path}: {status}")
+    # At and past the body limit: padding with spaces keeps the JSON valid.
+    body = b"{\"poses\": [[5, 2.9, 0]]}"
+    status, doc = request(base, "/api/indices", raw=body + b" " * (MAX_BODY - len(body)), method="POST")
+    check(status == 200, f"body at the limit: {status}")
+    try:
+        status, doc = request(base, "/api/indices", raw=body + b" " * (MAX_BODY + 1 - len(body)), method="POST")
+    except (ConnectionError, urllib.error.URLError) as e:
+        status, doc = None, str(e)
+    check(status == 413, f"body past the limit: {status} {doc}")
+
+
+def test_load(base):
+    """300 requests from 16 threads, none may fail."""
+    errors, lock = [], threading.Lock()
+    requests = [("/api/indices", {"poses": [[5.0, 2.9, k % 30]], "mode": 0}) if k % 3 == 0 else
+                ("/api/map?phi_deg=%d&grid=30" % (k % 20), None) if k % 3 == 1 else ("/api/geometry", None)
+                for k in range(300)]
+
+    def worker(items):
+        for path, body in items:
+            try:
+                status, doc = request(base, path, body)
+                ok = status == 200 and isinstance(doc, dict)
+            except Exception as e:  # noqa: BLE001 - any failure counts
+                ok, status = False, repr(e)
+            if not ok:
+                with lock:
+                    errors.append((path, status))
+
+    threads = [threading.Thread(target=worker, args=(requests[i::16],)) for i in range(16)]
+    t0 = time.time()
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    check(not errors, f"load test: {len(errors)} failures, e.g. {errors[:3]}")
+    print(f"load: 300 requests from 16 threads in {time.time() - t0:.2f} s", flush=True)
+
+
+def test_busy(base):
+    """Two plans at once: the second waits a short bound, then is 503."""
+    start, goal = [4.2, 0.25, 10.0], [7.65, 3.6, 10.0]
+    first = {}
+    t = threading.Thread(target=lambda: first.update(r=request(base, "/api/plan",
+                                                               {"start": start, "goal": goal, "time": 4})))
+    t.start()
+    time.sleep(0.5)
+    status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "time": 1})
+    check(status == 503 and "busy" in doc["error"], f"second plan while one runs: {status} {doc}")
+    check(request(base, "/api/geometry")[0] == 200, "other requests served while a plan runs")
+    t.join()
+    check(first["r"][0] == 200, "the first plan finished")
+
+
+def stop(proc, sig):
+    proc.send_signal(sig)
+    try:
+        code = proc.wait(timeout=20)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        code = "hung"
+    check(code == 0, f"exit status after signal {sig}: {code}")
+
+
+def main():
+    proc, base = start_server("--max-body", str(MAX_BODY), "--max-plan-time", str(MAX_PLAN_TIME))
+    try:
+        for test in (test_documents, test_indices, test_map, test_plan, test_bad_input, test_load, test_busy):
+            test(base)
+            check(proc.poll() is None, f"server alive after {test.__name__}")
+    finally:
+        stop(proc, signal.SIGTERM)
+    proc, base = start_server()
+    check(request(base, "/api/geometry")[0] == 200, "second server")
+    stop(proc, signal.SIGINT)
+    warn = subprocess.Popen([VAM, "serve", "--port", "0", "--host", "0.0.0.0"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    warn.stdout.readline()
+    stop(warn, signal.SIGTERM)
+    check("no authentication" in warn.stderr.read(), "warning for a non-loopback host")
+    print(f"{checks - len(failures)} of {checks} checks passed", flush=True)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
