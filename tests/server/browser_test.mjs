@@ -1,0 +1,113 @@
+// The page of `vam serve` in a headless Chromium (puppeteer-core): it loads, dragging P
+// changes the per-mode table, the demonstration query plans with a switch, the player
+// plays, and no console error appears. Screenshots go to $SCREENSHOT_DIR.
+// Usage: node browser_test.mjs PATH_TO_VAM. Exit 77 (skipped) without Chromium or puppeteer-core.
+import { spawn } from "node:child_process";
+import { createRequire } from "node:module";
+import { existsSync, mkdirSync, mkdtempSync } from "node:fs";
+import { tmpdir } from "node:os";
+import path from "node:path";
+
+const SKIP = 77;
+const chromium = process.env.CHROMIUM;
+if (!chromium || !existsSync(chromium)) {
+  console.log("SKIPPED: Chromium not found (set CHROMIUM)");
+  process.exit(SKIP);
+}
+let puppeteer;
+try {
+  puppeteer = createRequire(path.join(process.env.NODE_PATH || ".", "x.js"))("puppeteer-core");
+} catch (e) {
+  console.log("SKIPPED: puppeteer-core not installed:", e.message);
+  process.exit(SKIP);
+}
+
+const shots = process.env.SCREENSHOT_DIR || ".";
+mkdirSync(shots, { recursive: true });
+const failures = [];
+let checks = 0;
+function check(ok, what) {
+  checks++;
+  if (!ok) { failures.push(what); console.log("FAIL:", what); }
+}
+
+const server = spawn(process.argv[2], ["serve", "--port", "0"], { stdio: ["ignore", "pipe", "inherit"] });
+const url = await new Promise((resolve, reject) => {
+  let text = "";
+  server.stdout.on("data", (d) => { text += d; if (text.includes("\n")) resolve(text.trim()); });
+  server.on("exit", (code) => reject(new Error(`vam serve exited with ${code}`)));
+});
+
+const browser = await puppeteer.launch({
+  executablePath: chromium, headless: true,
+  args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+    "--disable-background-networking", "--disable-component-update", "--disable-sync",
+    `--user-data-dir=${mkdtempSync(path.join(tmpdir(), "vam-chromium-"))}`],
+});
+const errors = [];
+try {
+  const page = await browser.newPage();
+  await page.setViewport({ width: 1240, height: 760 });
+  page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
+  page.on("pageerror", (e) => errors.push(e.message));
+  await page.goto(url, { waitUntil: "networkidle0" });
+  await page.waitForSelector("body[data-ready='1']");
+  await page.waitForFunction(() => document.querySelectorAll("#modes tbody tr").length === 8);
+  await page.waitForFunction(() => document.getElementById("map").getAttribute("href"));
+  const table = () => page.$eval("#modes tbody", (t) => t.textContent);
+  const before = await table();
+  check(/yes/.test(before), "some mode valid at the first pose");
+
+  // Drag P by 60 px to the right and 40 up.
+  const h = await (await page.$("#handle")).boundingBox();
+  const [x, y] = [h.x + h.width / 2, h.y + h.height / 2];
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(x + 6 * k, y - 4 * k);
+  await page.mouse.up();
+  await page.waitForFunction((b) => document.querySelector("#modes tbody").textContent !== b, {}, before);
+  check((await table()) !== before, "dragging P changes the table");
+  await page.screenshot({ path: path.join(shots, "serve-drag.png") });
+
+  // The wheel turns phi.
+  await page.mouse.move(x, y);
+  await page.mouse.wheel({ deltaY: -100 });
+  check((await page.$eval("#phi", (e) => e.value)) === "11", "the wheel turns phi");
+
+  // The demonstration query: click start and goal, then type their exact values.
+  for (const [tool, pose] of [["start", [4.2, 0.25, 10]], ["goal", [7.65, 3.6, 10]]]) {
+    await page.click(`input[value=${tool}]`);
+    const [sx, sy] = await page.evaluate((p) => {
+      const r = document.getElementById("scene").getBoundingClientRect();
+      const [u, v] = toScreen(p);
+      return [r.left + u, r.top + v];
+    }, pose);
+    await page.mouse.click(sx, sy);
+    check((await page.$eval(`#${tool}`, (e) => e.value)) !== "", `a click sets the ${tool}`);
+    await page.$eval(`#${tool}`, (e, v) => { e.value = v; }, pose.join(", "));
+  }
+  await page.click("#plan");
+  await page.waitForFunction(() => /switch/.test(document.getElementById("plan-result").textContent) ||
+    document.getElementById("status").className === "error", { timeout: 60000 });
+  const result = await page.$eval("#plan-result", (e) => e.textContent);
+  const switches = Number((result.match(/(\d+) switch/) || [])[1]);
+  check(switches >= 1, `the demonstration plan switches: "${result}"`);
+  check((await page.$$eval("#path line", (l) => l.length)) > 0, "the path is drawn");
+  check((await page.$eval("#plot-kappa", (e) => e.querySelectorAll("polyline").length)) === 1, "kappa plot");
+
+  // Play for a second: the time advances and the pose follows.
+  await page.click("#play");
+  await new Promise((r) => setTimeout(r, 1200));
+  const t = Number(await page.$eval("#time", (e) => e.value));
+  check(t > 0.3, `the player advances (t = ${t})`);
+  await page.screenshot({ path: path.join(shots, "serve-plan.png") });
+  await page.click("#play");
+} finally {
+  await browser.close();
+  server.kill("SIGTERM");
+}
+const code = await new Promise((r) => (server.exitCode !== null ? r(server.exitCode) : server.on("exit", r)));
+check(code === 0, `vam serve exits 0 on SIGTERM (got ${code})`);
+check(errors.length === 0, `no console error: ${errors.join("; ")}`);
+console.log(`${checks - failures.length} of ${checks} checks passed; screenshots in ${shots}`);
+process.exit(failures.length ? 1 : 0);
