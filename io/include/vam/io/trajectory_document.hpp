@@ -1,6 +1,7 @@
 #pragma once
 // The documents made from a timed trajectory: the joint CSV and the summary in plan.json.
 
+#include <cstddef>
 #include <string>
 
 #include <nlohmann/json.hpp>
