@@ -123,6 +123,11 @@ def test_plan(base):
     check(t.get("duration_s", 0) > 0 and len(t["samples"]["t"]) > 2, "plan has its trajectory")
     status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "time": MAX_PLAN_TIME + 0.5})
     check(status == 400 and str(MAX_PLAN_TIME) in doc["error"], f"time past the cap: {doc}")
+    status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "time": MAX_PLAN_TIME,
+                                               "iterations": 500})
+    check(status == 200, f"time at the cap: {status} {str(doc)[:200]}")
+    status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "iterations": 200001})
+    check(status == 400 and "200000" in doc["error"], f"iterations past the cap: {doc}")
     status, doc = request(base, "/api/plan", {"start": [50, 50, 0], "goal": goal})
     check(status == 400 and "reachable" in doc["error"], f"unreachable start: {doc}")
 
@@ -157,6 +162,9 @@ def test_bad_input(base):
         ("/api/indices", b"{\"poses\": [[1, 2]]}", 400, "poses[0]"),
         ("/api/indices", b"{\"poses\": [], \"colour\": 1}", 400, "colour"),
         ("/api/indices", b"{\"poses\": [[1e999, 2, 3]]}", 400, ""),
+        ("/api/indices", b"{\"poses\": " + b"[" * 5000 + b"]" * 5000 + b"}", 400, "request body"),
+        ("/api/indices", b"{\"mode\": 1, \"mode\": 2, \"poses\": []}", 400, "mode"),
+        ("/api/indices", b"", 400, "request body"),
         ("/api/plan", b"{\"start\": [4.2, 0.25, 10]}", 400, "goal"),
         ("/api/plan", b"{\"start\": [4.2, 0.25, 10], \"goal\": [7.65, 3.6, 10], \"seed\": 0}", 400, "seed"),
         ("/api/plan", b"{\"start\": [4.2, 0.25, 10], \"goal\": [7.65, 3.6, 10], \"scene\": {\"walls\": 1}}", 400, "walls"),
@@ -173,6 +181,7 @@ def test_bad_input(base):
     check(request(base, "/api/plan")[0] == 405, "GET /api/plan is 405")
     check(request(base, "/api/map", body={}, method="POST")[0] == 405, "POST /api/map is 405")
     check(request(base, "/api/indices", method="DELETE")[0] == 405, "DELETE /api/indices is 405")
+    check(request(base, "/api/geometry", body={}, method="PUT")[0] == 405, "PUT /api/geometry is 405")
     for path in ("/../../etc/passwd", "/%2e%2e/%2e%2e/etc/passwd", "/etc/passwd", "/api/nothing", "/index.htm"):
         status, text = raw_get(base, path)
         check(status == 404 and "root:" not in text, f"{path}: {status}")
