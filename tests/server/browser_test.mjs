@@ -1,10 +1,11 @@
 // The page of `vam serve` in a headless Chromium (puppeteer-core): it loads, dragging P
-// changes the per-mode table, the demonstration query plans with a switch, the player
-// plays, and no console error appears. Screenshots go to $SCREENSHOT_DIR.
+// changes the per-mode table, the wheel turns phi, the demonstration query plans with a
+// switch, the player plays, obstacles are added, moved, deleted and downloaded as a scene
+// the program reads, and no console error appears. Screenshots go to $SCREENSHOT_DIR.
 // Usage: node browser_test.mjs PATH_TO_VAM. Exit 77 (skipped) without Chromium or puppeteer-core.
-import { spawn } from "node:child_process";
+import { spawn, spawnSync } from "node:child_process";
 import { createRequire } from "node:module";
-import { existsSync, mkdirSync, mkdtempSync } from "node:fs";
+import { existsSync, mkdirSync, mkdtempSync, readFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import path from "node:path";
 
@@ -102,6 +103,43 @@ try {
   check(t > 0.3, `the player advances (t = ${t})`);
   await page.screenshot({ path: path.join(shots, "serve-plan.png") });
   await page.click("#play");
+
+  // Obstacles: add one by a click, drag it, delete it; add another and download the scene,
+  // which `vam indices --scene` must accept.
+  const world = (p) => page.evaluate((q) => {
+    const r = document.getElementById("scene").getBoundingClientRect();
+    const [u, v] = toScreen(q);
+    return [r.left + u, r.top + v];
+  }, p);
+  const count = () => page.$$eval("#obstacles > *", (o) => o.length);
+  await page.click("input[value=obstacle]");
+  let [ox, oy] = await world([2, 6]);
+  await page.mouse.click(ox, oy);
+  check((await count()) === 1, "a click adds an obstacle");
+  await page.mouse.move(ox, oy);
+  await page.mouse.down();
+  for (let k = 1; k <= 5; k++) await page.mouse.move(ox + 4 * k, oy);
+  await page.mouse.up();
+  const moved = await page.$eval("#obstacles circle", (c) => Number(c.getAttribute("cx")));
+  check(Math.abs(moved - (ox + 20 - (await page.$eval("#scene", (e) => e.getBoundingClientRect().left)))) < 2,
+    "dragging moves the obstacle");
+  await page.click("#delete-obstacle");
+  check((await count()) === 0, "delete removes the obstacle");
+  [ox, oy] = await world([1.5, 7]);
+  await page.mouse.click(ox, oy);
+  const downloads = mkdtempSync(path.join(tmpdir(), "vam-downloads-"));
+  const cdp = await page.createCDPSession();
+  await cdp.send("Browser.setDownloadBehavior", { behavior: "allow", downloadPath: downloads });
+  await page.click("#download-scene");
+  const file = path.join(downloads, "scene.json");
+  for (let k = 0; k < 50 && !existsSync(file); k++) await new Promise((r) => setTimeout(r, 100));
+  check(existsSync(file), "the scene downloads");
+  if (existsSync(file)) {
+    const cli = spawnSync(process.argv[2], ["indices", "--scene", file], { input: "x,y,phi_deg,mode\n5,2.9,10,0\n" });
+    check(cli.status === 0 && String(cli.stdout).includes("collision_free"),
+      `vam indices accepts the downloaded scene: ${cli.stderr}`);
+    check(JSON.parse(readFileSync(file, "utf8")).obstacles.length === 1, "the downloaded scene has the obstacle");
+  }
 } finally {
   await browser.close();
   server.kill("SIGTERM");
