@@ -38,6 +38,14 @@ int run_serve(ServeArgs& a) {
     sigaddset(&stop_signals, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
+    try {
+        s.validate();
+    } catch (const Error& e) {  // name the flag the user typed, not the setting
+        const std::string flag = e.field() == "max_body_bytes"    ? "--max-body"
+                                 : e.field() == "max_plan_time_s" ? "--max-plan-time"
+                                                                  : e.field();
+        throw Error(e.kind(), flag, e.reason());
+    }
     server::Server server(s);
     server.bind();
     std::cout << server.url() << std::endl;  // flushed: a caller reads the URL to connect
@@ -72,9 +80,9 @@ void add_serve_command(CLI::App& app, Job& job) {
     cmd->add_option("--geometry", a->common.geometry_path, "Geometry file (JSON, docs/conventions.md section 1)");
     add_scene_option(*cmd, a->common);
     cmd->add_option("--max-body", a->settings.max_body_bytes, "Largest request body in bytes (larger: 413)")
-        ->capture_default_str()->check(CLI::PositiveNumber);
+        ->capture_default_str();
     cmd->add_option("--max-plan-time", a->settings.max_plan_time_s, "Largest planning time a request may ask, seconds")
-        ->capture_default_str()->check(CLI::PositiveNumber);
+        ->capture_default_str();
     cmd->callback([a, &job] { job = [a] { return run_serve(*a); }; });
 }
 

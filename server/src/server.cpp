@@ -15,6 +15,7 @@
 
 #include "assets.hpp"
 #include "requests.hpp"
+#include "vam/io/number_format.hpp"
 #include "vam/io/plan_document.hpp"
 #include "vam/io/pose_documents.hpp"
 #include "vam/io/trajectory_document.hpp"
@@ -52,9 +53,9 @@ const char* status_message(int status) {
 
 void ServerSettings::validate() const {
     if (port < 0 || port > 65535) throw_invalid("port", "must be 0 (any free port) to 65535, got " + std::to_string(port));
-    if (max_body_bytes == 0) throw_invalid("max_body_bytes", "must be positive");
+    if (max_body_bytes == 0) throw_invalid("max_body_bytes", "must be a positive number of bytes, got 0");
     if (!std::isfinite(max_plan_time_s) || !(max_plan_time_s > 0.0)) {
-        throw_invalid("max_plan_time_s", "must be a positive number of seconds");
+        throw_invalid("max_plan_time_s", "must be a positive number of seconds, got " + io::format_double(max_plan_time_s));
     }
     if (max_grid < 10) throw_invalid("max_grid", "must be at least 10");
     if (threads < 1) throw_invalid("threads", "must be at least 1");
@@ -164,6 +165,12 @@ struct Server::Impl {
             if (r.body.empty()) send_error(r, r.status, status_message(r.status));
             return httplib::Server::HandlerResponse::Handled;
         }));
+        // httplib's default also sets SO_REUSEPORT, which would let a second server share
+        // a port in use; SO_REUSEADDR alone only lets a restart reuse it at once.
+        http.set_socket_options([](socket_t sock) {
+            int yes = 1;
+            setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<void*>(&yes), sizeof yes);
+        });
         http.set_payload_max_length(settings.max_body_bytes);
         http.new_task_queue = [n = settings.threads] { return new httplib::ThreadPool(static_cast<std::size_t>(n)); };
     }

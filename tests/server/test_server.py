@@ -259,6 +259,13 @@ def main():
         stop(proc, signal.SIGTERM)
     proc, base = start_server()
     check(request(base, "/api/geometry")[0] == 200, "second server")
+    port = base.rsplit(":", 1)[1]
+    taken = subprocess.run([VAM, "serve", "--port", port], capture_output=True, text=True, timeout=10)
+    check(taken.returncode == 1 and "cannot listen" in taken.stderr, f"a port in use: {taken.returncode}")
+    for flags, text in ((["--max-body", "0"], "--max-body"), (["--max-plan-time", "-1"], "--max-plan-time"),
+                        (["--port", "70000"], "--port")):
+        bad = subprocess.run([VAM, "serve", *flags], capture_output=True, text=True, timeout=10)
+        check(bad.returncode == 3 and text in bad.stderr, f"serve {flags}: {bad.returncode} {bad.stderr}")
     stop(proc, signal.SIGINT)
     warn = subprocess.Popen([VAM, "serve", "--port", "0", "--host", "0.0.0.0"], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True)
