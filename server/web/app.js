@@ -266,20 +266,25 @@ function drawPath(waypoints) {
   }
 }
 
-function plot(id, values, lo, hi, limit) {
+// A small plot over time of one or more series, with a dashed threshold when given.
+function plot(id, series, lo, hi, limit, label) {
   const g = $(id);
   g.replaceChildren();
   const [w, h] = [g.width.baseVal.value, g.height.baseVal.value];
   const t = state.samples.t, T = t[t.length - 1] || 1;
-  const X = (v) => 4 + (w - 8) * v / T, Y = (v) => h - 14 - (h - 20) * (v - lo) / (hi - lo);
-  el("polyline", { points: values.map((v, i) => `${X(t[i])},${Y(v)}`).join(" "), fill: "none", stroke: "#236" }, g);
-  el("line", { x1: 0, x2: w, y1: Y(limit), y2: Y(limit), stroke: "#c00", "stroke-dasharray": "3 3" }, g);
-  el("text", { x: 4, y: h - 2, "font-size": 11 }, g).textContent = id === "plot-kappa" ? "κF⁻¹ over t" : "ψ (°) over t";
+  const X = (v) => 4 + (w - 8) * v / T, Y = (v) => h - 14 - (h - 20) * (v - lo) / (hi - lo || 1);
+  series.forEach((values, k) => el("polyline", { points: values.map((v, i) => `${X(t[i])},${Y(v)}`).join(" "),
+    fill: "none", stroke: ["#236", "#c60", "#393"][k] }, g));
+  if (limit !== null) el("line", { x1: 0, x2: w, y1: Y(limit), y2: Y(limit), stroke: "#c00", "stroke-dasharray": "3 3" }, g);
+  el("text", { x: 4, y: h - 2, "font-size": 11 }, g).textContent = label;
   el("line", { id: id + "-cursor", x1: X(state.t), x2: X(state.t), y1: 0, y2: h, stroke: "#888" }, g);
 }
 function drawPlots() {
-  plot("plot-kappa", state.series.kappa, 0, 1, 0.15);
-  plot("plot-psi", state.series.psi, 0, 90, 75);
+  plot("plot-kappa", [state.series.kappa], 0, 1, 0.15, "κF⁻¹ over t (threshold dashed)");
+  plot("plot-psi", [state.series.psi], 0, 90, 75, "ψ (°) over t (threshold dashed)");
+  const q = [0, 1, 2].map((j) => state.samples.q_deg.map((v) => v[j]));
+  const all = q.flat();
+  plot("plot-joints", q, Math.min(...all), Math.max(...all), null, "actuated joints q1, q2, q3 (°) over t");
 }
 
 // The pose of the trajectory at time t: the sample at or before it.
@@ -295,7 +300,7 @@ function seek(t) {
   $("time").value = t;
   $("time-value").textContent = `${t.toFixed(2)} s, mode ${s.mode[i]}`;
   updatePose(state.p, state.phi);
-  for (const id of ["plot-kappa", "plot-psi"]) {
+  for (const id of ["plot-kappa", "plot-psi", "plot-joints"]) {
     const c = $(id + "-cursor"), w = $(id).width.baseVal.value;
     const x = 4 + (w - 8) * t / (s.t[s.t.length - 1] || 1);
     c.setAttribute("x1", x); c.setAttribute("x2", x);

@@ -95,6 +95,7 @@ try {
   check(switches >= 1, `the demonstration plan switches: "${result}"`);
   check((await page.$$eval("#path line", (l) => l.length)) > 0, "the path is drawn");
   check((await page.$eval("#plot-kappa", (e) => e.querySelectorAll("polyline").length)) === 1, "kappa plot");
+  check((await page.$eval("#plot-joints", (e) => e.querySelectorAll("polyline").length)) === 3, "joints plot");
 
   // Play for a second: the time advances and the pose follows.
   await page.click("#play");
