@@ -32,7 +32,8 @@ constexpr std::size_t kMaxPlayerSamples = 600;  // the page's player needs no mo
 
 void send_json(httplib::Response& res, int status, const nlohmann::json& body) {
     res.status = status;
-    res.set_content(body.dump(), kJson);
+    // A message may quote the request's bytes: invalid UTF-8 is replaced, never thrown on.
+    res.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), kJson);
 }
 
 void send_error(httplib::Response& res, int status, const std::string& message) {

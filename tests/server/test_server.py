@@ -165,6 +165,7 @@ def test_bad_input(base):
         ("/api/indices", b"{\"poses\": " + b"[" * 5000 + b"]" * 5000 + b"}", 400, "request body"),
         ("/api/indices", b"{\"mode\": 1, \"mode\": 2, \"poses\": []}", 400, "mode"),
         ("/api/indices", b"", 400, "request body"),
+        ("/api/indices", b"{\"poses\": [], \"\xff\": 1}", 400, "UTF-8"),
         ("/api/plan", b"{\"start\": [4.2, 0.25, 10]}", 400, "goal"),
         ("/api/plan", b"{\"start\": [4.2, 0.25, 10], \"goal\": [7.65, 3.6, 10], \"seed\": 0}", 400, "seed"),
         ("/api/plan", b"{\"start\": [4.2, 0.25, 10], \"goal\": [7.65, 3.6, 10], \"scene\": {\"walls\": 1}}", 400, "walls"),
@@ -194,6 +195,30 @@ def test_bad_input(base):
     except (ConnectionError, urllib.error.URLError) as e:
         status, doc = None, str(e)
     check(status == 413, f"body past the limit: {status} {doc}")
+
+
+def test_mutations(base):
+    """Seeded random mutations of valid bodies: only 200 or 400, always JSON, never a crash."""
+    import random
+    rng = random.Random(7)
+    bodies = [("/api/indices", b'{"poses": [[5, 2.9, 10], [4.2, 0.25, 10]], "mode": 0}'),
+              ("/api/plan", b'{"start": [4.2, 0.25, 10], "goal": [7.65, 3.6, 10], "iterations": 200, "seed": 2}')]
+    bad = []
+    for k in range(150):
+        path, body = bodies[k % 2]
+        b = bytearray(body)
+        for _ in range(rng.randint(1, 4)):
+            op, i = rng.randrange(3), rng.randrange(len(b))
+            if op == 0:
+                b[i] = rng.choice(b'{}[]",:0123456789-.eE ntfa\x00\xff')
+            elif op == 1:
+                del b[i]
+            else:
+                b.insert(i, rng.choice(b'{}[]",:019-e '))
+        status, doc = request(base, path, raw=bytes(b), method="POST")
+        if status not in (200, 400) or not isinstance(doc, dict) or (status == 400 and "error" not in doc):
+            bad.append((bytes(b), status))
+    check(not bad, f"mutated bodies: {bad[:3]}")
 
 
 def test_load(base):
@@ -252,7 +277,8 @@ def stop(proc, sig):
 def main():
     proc, base = start_server("--max-body", str(MAX_BODY), "--max-plan-time", str(MAX_PLAN_TIME))
     try:
-        for test in (test_documents, test_indices, test_map, test_plan, test_bad_input, test_load, test_busy):
+        for test in (test_documents, test_indices, test_map, test_plan, test_bad_input, test_mutations, test_load,
+                     test_busy):
             test(base)
             check(proc.poll() is None, f"server alive after {test.__name__}")
     finally:
