@@ -69,6 +69,7 @@ struct Server::Impl {
     std::timed_mutex plan_mutex;  // plan() seeds OMPL's process-wide generator: one at a time
     httplib::Server http;
     int port = -1;
+    int listen_socket = -1;  // the socket being bound (httplib keeps it private)
 
     explicit Impl(ServerSettings s)
         : settings(std::move(s)), evaluator(settings.mechanism, IndexOptions{}, Thresholds{}, settings.scene) {
@@ -168,9 +169,10 @@ struct Server::Impl {
         }));
         // httplib's default also sets SO_REUSEPORT, which would let a second server share
         // a port in use; SO_REUSEADDR alone only lets a restart reuse it at once.
-        http.set_socket_options([](socket_t sock) {
+        http.set_socket_options([this](socket_t sock) {
             int yes = 1;
             setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<void*>(&yes), sizeof yes);
+            listen_socket = sock;
         });
         http.set_payload_max_length(settings.max_body_bytes);
         http.new_task_queue = [n = settings.threads] { return new httplib::ThreadPool(static_cast<std::size_t>(n)); };
@@ -192,6 +194,9 @@ int Server::bind() {
     if (impl_->port < 0) {
         throw Error(Error::Kind::Io, s.host + ":" + std::to_string(s.port), "cannot listen on this address");
     }
+    // httplib listens with a backlog of 5: a burst of connections beyond the workers
+    // would overflow it and wait for TCP retransmissions. Listening again raises it.
+    if (impl_->listen_socket >= 0) ::listen(impl_->listen_socket, SOMAXCONN);
     return impl_->port;
 }
 

@@ -285,6 +285,16 @@ def main():
         stop(proc, signal.SIGTERM)
     proc, base = start_server()
     check(request(base, "/api/geometry")[0] == 200, "second server")
+    # An idle keep-alive connection does not hold the exit back for long.
+    host, port = base[len("http://"):].split(":")
+    idle = http.client.HTTPConnection(host, int(port), timeout=10)
+    idle.request("GET", "/api/geometry")
+    idle.getresponse().read()
+    t0 = time.time()
+    stop(proc, signal.SIGTERM)
+    check(time.time() - t0 < 9, f"exit with an idle connection took {time.time() - t0:.1f} s")
+    idle.close()
+    proc, base = start_server()
     port = base.rsplit(":", 1)[1]
     taken = subprocess.run([VAM, "serve", "--port", port], capture_output=True, text=True, timeout=10)
     check(taken.returncode == 1 and "cannot listen" in taken.stderr, f"a port in use: {taken.returncode}")

@@ -22,7 +22,7 @@ struct ServerSettings {
     long long max_iterations = 200000;  ///< a plan request's "iterations" above this: 400
     std::size_t max_poses = 100000;  ///< poses of one indices request
     double plan_wait_s = 2.0;        ///< a plan waits this long for the running one, then 503
-    int threads = 8;                 ///< requests served at once
+    int threads = 16;                ///< requests served at once
     Mechanism mechanism;             ///< the geometry in use
     std::shared_ptr<const Scene> scene;  ///< null: no scene
 
