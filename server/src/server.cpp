@@ -172,6 +172,10 @@ struct Server::Impl {
         http.set_socket_options([this](socket_t sock) {
             int yes = 1;
             setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<void*>(&yes), sizeof yes);
+            // httplib writes a response's headers and body apart: without this, Nagle's
+            // algorithm holds the body for the client's delayed ACK (40 ms) on a
+            // keep-alive connection. Accepted sockets inherit it.
+            setsockopt(sock, IPPROTO_TCP, TCP_NODELAY, reinterpret_cast<void*>(&yes), sizeof yes);
             listen_socket = sock;
         });
         http.set_payload_max_length(settings.max_body_bytes);

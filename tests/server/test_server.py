@@ -249,6 +249,22 @@ def test_load(base):
     print(f"load: 300 requests from 16 threads in {time.time() - t0:.2f} s", flush=True)
 
 
+def test_keep_alive_latency(base):
+    """Requests on one connection are not held back by Nagle's algorithm (a 40 ms stall
+    per response); the bound is loose for a loaded machine."""
+    host, port = base[len("http://"):].split(":")
+    times = []
+    for k in range(20):
+        if k % 5 == 0:
+            conn = http.client.HTTPConnection(host, int(port), timeout=30)
+        t = time.perf_counter()
+        conn.request("POST", "/api/indices", body=b'{"poses": [[5, 2.9, 10]], "mode": 0}')
+        conn.getresponse().read()
+        times.append(time.perf_counter() - t)
+    median = sorted(times)[10]
+    check(median < 0.025, f"keep-alive median latency {median * 1000:.1f} ms")
+
+
 def test_busy(base):
     """Two plans at once: the second waits a short bound, then is 503."""
     start, goal = [4.2, 0.25, 10.0], [7.65, 3.6, 10.0]
@@ -278,7 +294,7 @@ def main():
     proc, base = start_server("--max-body", str(MAX_BODY), "--max-plan-time", str(MAX_PLAN_TIME))
     try:
         for test in (test_documents, test_indices, test_map, test_plan, test_bad_input, test_mutations, test_load,
-                     test_busy):
+                     test_keep_alive_latency, test_busy):
             test(base)
             check(proc.poll() is None, f"server alive after {test.__name__}")
     finally:
