@@ -76,9 +76,13 @@ if(TARGET vam_server)
            COMMAND ${CMAKE_COMMAND} -DNPM=${VAM_NPM} -DPREFIX=${vam_node_dir}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/server/install_puppeteer.cmake)
   set_tests_properties(server_browser_setup PROPERTIES FIXTURES_SETUP vam_browser TIMEOUT 300)
-  add_test(NAME server_browser
-           COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${vam_node_dir}/node_modules CHROMIUM=${VAM_CHROMIUM}
-                   SCREENSHOT_DIR=${PROJECT_BINARY_DIR}/screenshots
-                   ${VAM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/server/browser_test.mjs $<TARGET_FILE:vam>)
+  if(VAM_NODE)
+    add_test(NAME server_browser
+             COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${vam_node_dir}/node_modules CHROMIUM=${VAM_CHROMIUM}
+                     SCREENSHOT_DIR=${PROJECT_BINARY_DIR}/screenshots
+                     ${VAM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/server/browser_test.mjs $<TARGET_FILE:vam>)
+  else()
+    add_test(NAME server_browser COMMAND sh -c "echo 'SKIPPED: node not found'; exit 77")
+  endif()
   set_tests_properties(server_browser PROPERTIES FIXTURES_REQUIRED vam_browser SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
