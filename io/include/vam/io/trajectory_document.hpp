@@ -1,6 +1,7 @@
 #pragma once
 // The documents made from a timed trajectory: the joint CSV and the summary in plan.json.
 
+#include <cstddef>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -20,5 +21,9 @@ std::string trajectory_csv(const Mechanism& mechanism, const vam::Trajectory& tr
 /// "phi_deg", "mode", "reason"}], "blends", "min_inv_kappa", "max_psi_deg", "min_distance"
 /// (with a scene), "peak_torque" (with a payload), "limits"}.
 nlohmann::json trajectory_summary(const vam::Trajectory& trajectory, const vam::TrajectoryOptions& options);
+
+/// The samples for a player: {"t", "x", "y", "phi_deg", "mode", "q_deg": [[q1, q2, q3], ...]}
+/// as arrays, every `stride`-th sample and the last (stride >= 1).
+nlohmann::json trajectory_samples(const vam::Trajectory& trajectory, std::size_t stride = 1);
 
 }  // namespace vam::io
