@@ -35,7 +35,7 @@ case "$what" in
     cmake --build "$build_dir" -j "$jobs" --target vam
     ;;
   test)
-    cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=ON -DVAM_BUILD_PYTHON=ON \
+    cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=ON -DVAM_BUILD_PYTHON=ON -DVAM_BUILD_SERVER=ON \
       "${extra_args[@]}"
     cmake --build "$build_dir" -j "$jobs"
     ;;

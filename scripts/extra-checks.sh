@@ -38,7 +38,7 @@ export UBSAN_OPTIONS="exitcode=86:print_stacktrace=1:halt_on_error=1"
 if [[ "${VAM_SKIP_SANITIZE:-0}" != 1 ]]; then
   # -O1 -g1: the sanitizers' usual optimisation with line tables for their reports,
   # about half the compile time of -O2 -g.
-  cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DVAM_SANITIZE=ON -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF >/dev/null
+  cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DVAM_SANITIZE=ON -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF -DVAM_BUILD_SERVER=OFF >/dev/null
   cmake --build "$asan_dir" -j "$jobs"
   stage "sanitizer build (ASan + UBSan) in $asan_dir"
   ctest --test-dir "$asan_dir" --output-on-failure -j "$jobs"
@@ -61,7 +61,7 @@ if [[ "${VAM_SKIP_FUZZ:-0}" != 1 ]]; then
     stage "installed clang-14 and libFuzzer"
   fi
   CXX="$clang" cmake -S . -B "$fuzz_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVAM_BUILD_FUZZERS=ON \
-    -DVAM_BUILD_PLANNER=OFF -DVAM_BUILD_TESTS=OFF -DVAM_BUILD_EXAMPLES=OFF -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF >/dev/null
+    -DVAM_BUILD_PLANNER=OFF -DVAM_BUILD_TESTS=OFF -DVAM_BUILD_EXAMPLES=OFF -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF -DVAM_BUILD_SERVER=OFF >/dev/null
   targets=()
   for src in fuzz/fuzz_*.cpp; do
     name="$(basename "$src" .cpp)"

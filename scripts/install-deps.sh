@@ -12,9 +12,13 @@ packages=(
   libnlopt-cxx-dev libhwy-dev
 )
 if [[ "${1:-}" == "--tests" ]]; then
-  packages+=(catch2 libbenchmark-dev ompl-demos python3 sqlite3 chromium clang libclang-rt-14-dev ccache
+  packages+=(catch2 libbenchmark-dev ompl-demos python3 sqlite3 chromium clang libclang-rt-14-dev ccache libcpp-httplib-dev
              pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)
 fi
+
+# The browser test drives Debian's Chromium with puppeteer-core from npm; node and npm
+# come from Debian unless the machine has its own.
+if [[ "${1:-}" == "--tests" ]] && ! command -v npm >/dev/null; then packages+=(nodejs npm); fi
 
 missing=()
 for p in "${packages[@]}"; do

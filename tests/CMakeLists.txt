@@ -83,7 +83,8 @@ if(TARGET vam_server)
                      SCREENSHOT_DIR=${PROJECT_BINARY_DIR}/screenshots
                      ${VAM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/server/browser_test.mjs $<TARGET_FILE:vam>)
   else()
-    add_test(NAME server_browser COMMAND sh -c "echo 'SKIPPED: node not found'; exit 77")
+    add_test(NAME server_browser
+             COMMAND sh -c "echo 'SKIPPED: node not found'; if [ -n \"$VAM_REQUIRE_BROWSER\" ]; then exit 1; fi; exit 77")
   endif()
   set_tests_properties(server_browser PROPERTIES FIXTURES_REQUIRED vam_browser SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()

@@ -9,7 +9,9 @@ import { existsSync, mkdirSync, mkdtempSync, readFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import path from "node:path";
 
-const SKIP = 77;
+// Where a browser is required (VAM_REQUIRE_BROWSER, as the test command sets), a missing
+// one is a failure, not a skip.
+const SKIP = process.env.VAM_REQUIRE_BROWSER ? 1 : 77;
 const chromium = process.env.CHROMIUM;
 if (!chromium || !existsSync(chromium)) {
   console.log("SKIPPED: Chromium not found (set CHROMIUM)");
