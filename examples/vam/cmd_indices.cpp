@@ -26,6 +26,8 @@ int run_indices(const IndicesOptions& options) {
     // docs/conventions.md section 7: the feasibility columns appear only with a scene or joint limits,
     // so that every other output stays as it was.
     const bool feasibility_columns = evaluator.feasibility() != nullptr;
+    // docs/conventions.md section 11: the static torque ratio, after them, only with a torque limit.
+    const bool torque_column = evaluator.torque_limit() != nullptr;
 
     // Two passes over the text: the first validates every row, so a bad row writes
     // nothing; the second evaluates and writes in chunks. Nothing per row is kept, so
@@ -52,7 +54,8 @@ int run_indices(const IndicesOptions& options) {
     io::for_each_csv_row(text, header, "input", [&](const io::CsvRow& r) { parse_row(r); });
 
     std::string out = "x,y,phi_deg,mode,reachable,inv_kappa,psi_deg,valid";
-    out += feasibility_columns ? ",within_limits,collision_free\n" : "\n";
+    if (feasibility_columns) out += ",within_limits,collision_free";
+    out += torque_column ? ",static_torque_ratio\n" : "\n";
     auto flush = [&out] {
         std::cout.write(out.data(), static_cast<std::streamsize>(out.size()));
         if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
@@ -74,6 +77,10 @@ int run_indices(const IndicesOptions& options) {
                 out += e.within_limits ? '1' : '0';
                 out += ',';
                 out += e.collision_free ? '1' : '0';
+            }
+            if (torque_column) {  // empty where no static torques exist (unreachable, singular)
+                out += ',';
+                if (std::isfinite(m.static_torque_ratio)) out += format_double(m.static_torque_ratio);
             }
             out += '\n';
         }

@@ -114,6 +114,8 @@ planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
     r.settings.index = load_index_options(a.common);
     r.settings.thresholds = load_thresholds(a.common);
     r.settings.scene = load_scene(a.common);
+    // The payload's wrench loads every pose: static torques count in validity (docs/dynamics.md).
+    if (!a.payload.empty()) r.settings.static_wrench = parse_payload(a.payload);
     if (!std::isfinite(a.switch_cost) || a.switch_cost < 0.0) {
         throw_invalid("--switch-cost", "must be a finite number >= 0, got " + format_double(a.switch_cost));
     }

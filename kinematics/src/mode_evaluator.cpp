@@ -23,6 +23,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/indices.hpp"
@@ -189,7 +190,7 @@ std::uint8_t to_mode_set(unsigned mask_bits) {
 }  // namespace
 
 ModeEvaluator::ModeEvaluator(const Mechanism& mechanism, const IndexOptions& options, const Thresholds& thresholds,
-                             std::shared_ptr<const Scene> scene)
+                             std::shared_ptr<const Scene> scene, const Eigen::Vector3d& static_wrench)
     : mechanism_(mechanism), options_(options), thresholds_(thresholds) {
     options_.validate();
     thresholds_.validate();
@@ -200,6 +201,13 @@ ModeEvaluator::ModeEvaluator(const Mechanism& mechanism, const IndexOptions& opt
     // Without limits and scene there is nothing to build: the evaluator stays as it was.
     if (scene || !mechanism_.geometry().joint_limits.empty())
         feasibility_ = std::make_shared<const Feasibility>(mechanism_, std::move(scene));
+    torque_limit_ = StaticTorqueLimit::of(mechanism_, static_wrench);
+}
+
+// Without a load every static torque is 0: the criterion then leaves the indices' verdict.
+std::uint8_t ModeEvaluator::torque_filter(const Pose& pose, std::uint8_t bits) const {
+    if (!torque_limit_ || !torque_limit_->loaded() || bits == 0) return bits;
+    return static_cast<std::uint8_t>(bits & torque_limit_->within_modes(pose));
 }
 
 void ModeEvaluator::evaluate(const Pose& pose, PoseEvaluation& out) const {
@@ -209,6 +217,8 @@ void ModeEvaluator::evaluate(const Pose& pose, PoseEvaluation& out) const {
     if (!out.reachable) {
         out.within_limits = out.collision_free = false;
         for (auto& m : out.modes) m = ModeIndices{};
+        if (torque_limit_)
+            for (auto& m : out.modes) m.static_torque_ratio = std::numeric_limits<double>::infinity();
         return;
     }
     out.within_limits = out.collision_free = true;
@@ -235,6 +245,19 @@ void ModeEvaluator::evaluate(const Pose& pose, PoseEvaluation& out) const {
         }
     }
     out.valid = feasible ? ModeSet(to_mode_set(mask_bits)) : ModeSet{};
+    if (torque_limit_) apply_torque_limit(pose, out);
+}
+
+void ModeEvaluator::apply_torque_limit(const Pose& pose, PoseEvaluation& out) const {
+    const std::array<double, 8> ratio = torque_limit_->ratios(pose);
+    for (int n = 0; n < 8; ++n) {
+        ModeIndices& m = out.modes[n];
+        m.static_torque_ratio = ratio[n];
+        if (torque_limit_->loaded() && !(ratio[n] < 1.0)) m.valid = false;
+    }
+    std::uint8_t bits = 0;
+    for (int n = 0; n < 8; ++n) bits |= static_cast<std::uint8_t>((out.modes[n].valid ? 1u : 0u) << n);
+    out.valid = ModeSet(bits);
 }
 
 ModeSet ModeEvaluator::valid_modes(const Pose& pose) const { return valid_modes(pose, true); }
@@ -257,7 +280,7 @@ ModeSet ModeEvaluator::valid_modes(const Pose& pose, bool feasibility) const {
             mask_bits |= valid_lanes(mode_lanes(t, a2, a3), min_inv_kappa_sq_, min_cos_psi_sq_) << mode_mask(0, a2, a3);
         }
     }
-    return ModeSet(to_mode_set(mask_bits));
+    return ModeSet(torque_filter(pose, to_mode_set(mask_bits)));
 }
 
 // One mode costs one of the four two-lane evaluations: the other lane comes for free.
@@ -271,7 +294,12 @@ ModeIndices ModeEvaluator::evaluate(const Pose& pose, ActuatingMode mode) const 
     pair_rows(t, a2, a3, s.length_sq);
     const ModeLanes m = mode_lanes(t, a2, a3);
     const bool within = !feasibility_ || feasibility_->feasible(q);
-    return indices_of(m, a1, within && ((valid_lanes(m, min_inv_kappa_sq_, min_cos_psi_sq_) >> a1) & 1u));
+    ModeIndices r = indices_of(m, a1, within && ((valid_lanes(m, min_inv_kappa_sq_, min_cos_psi_sq_) >> a1) & 1u));
+    if (torque_limit_) {
+        r.static_torque_ratio = torque_limit_->ratios(pose)[mode.number() - 1];
+        if (torque_limit_->loaded() && !(r.static_torque_ratio < 1.0)) r.valid = false;
+    }
+    return r;
 }
 
 bool ModeEvaluator::is_valid(const Pose& pose, ActuatingMode mode, bool feasibility) const {
@@ -283,7 +311,9 @@ bool ModeEvaluator::is_valid(const Pose& pose, ActuatingMode mode, bool feasibil
     PoseTerms t;
     all_leg_terms(q, s, t);
     pair_rows(t, a2, a3, s.length_sq);
-    return (valid_lanes(mode_lanes(t, a2, a3), min_inv_kappa_sq_, min_cos_psi_sq_) >> a1) & 1u;
+    if (!((valid_lanes(mode_lanes(t, a2, a3), min_inv_kappa_sq_, min_cos_psi_sq_) >> a1) & 1u)) return false;
+    const auto bit = static_cast<std::uint8_t>(1u << (mode.number() - 1));
+    return torque_filter(pose, bit) != 0;
 }
 
 }  // namespace vam

@@ -1,6 +1,7 @@
 #include "vam/path/settings.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "vam/kinematics/error.hpp"
 
@@ -28,16 +29,19 @@ void PlanningSettings::validate() const {
     require_finite("settings.check_step", check_step);
     if (!(check_step > 0.0)) throw_invalid("settings.check_step", "must be positive");
     if (scene) scene->validate("settings.scene");
+    for (int i = 0; i < 3; ++i) require_finite("settings.static_wrench[" + std::to_string(i) + "]", static_wrench[i]);
 }
 
 Thresholds PlanningSettings::planning_thresholds() const {
     return thresholds.tightened(inv_kappa_margin, psi_margin_deg);
 }
 
-ModeEvaluator PlanningSettings::exact_evaluator() const { return ModeEvaluator(mechanism, index, thresholds, scene); }
+ModeEvaluator PlanningSettings::exact_evaluator() const {
+    return ModeEvaluator(mechanism, index, thresholds, scene, static_wrench);
+}
 
 ModeEvaluator PlanningSettings::planning_evaluator() const {
-    return ModeEvaluator(mechanism, index, planning_thresholds(), scene);
+    return ModeEvaluator(mechanism, index, planning_thresholds(), scene, static_wrench);
 }
 
 }  // namespace vam

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <thread>
 #include <vector>
@@ -39,6 +40,7 @@ struct Outputs {
     double* inv_kappa;        // per pose, times 8 when every mode is asked for
     double* psi_deg;
     std::uint8_t* valid;
+    double* static_torque_ratio;  // null without a torque limit in the geometry
 };
 
 // The CLI's evaluation of a row (examples/vam/cmd_indices.cpp): one ModeEvaluator call
@@ -62,6 +64,12 @@ void evaluate_range(const ModeEvaluator& evaluator, const Inputs& in, int mode, 
             out.inv_kappa[k] = m.inv_kappa;
             out.psi_deg[k] = m.psi_deg();
             out.valid[k] = m.valid ? 1 : 0;
+            // NaN marks where no static torques exist (unreachable, singular), the CLI's empty field.
+            if (out.static_torque_ratio) {
+                out.static_torque_ratio[k] = std::isfinite(m.static_torque_ratio)
+                                                 ? m.static_torque_ratio
+                                                 : std::numeric_limits<double>::quiet_NaN();
+            }
         }
     }
 }
@@ -120,6 +128,7 @@ py::dict indices(const PyMechanism& self, const py::object& x, const py::object&
     const ModeEvaluator evaluator(self.model(), index_options_from(index, length), thresholds_from(min_inv_kappa, max_psi),
                                   scene_from(scene));
     const bool feasibility = evaluator.feasibility() != nullptr;  // joint limits or a scene
+    const bool torque = evaluator.torque_limit() != nullptr;      // a torque limit in the geometry
 
     const std::vector<Array> arrays = broadcast(x, y, phi_deg);
     const std::vector<py::ssize_t> shape(arrays[0].shape(), arrays[0].shape() + arrays[0].ndim());
@@ -139,12 +148,13 @@ py::dict indices(const PyMechanism& self, const py::object& x, const py::object&
     py::array_t<bool> reachable(shape);
     py::array_t<double> inv_kappa(mode_shape), psi(mode_shape);
     py::array_t<bool> valid(mode_shape);
+    py::array_t<double> ratio(torque ? mode_shape : std::vector<py::ssize_t>{0});
     py::array_t<bool> within_limits(feasibility ? shape : std::vector<py::ssize_t>{0});
     py::array_t<bool> collision_free(feasibility ? shape : std::vector<py::ssize_t>{0});
     auto bytes = [](py::array_t<bool>& a) { return reinterpret_cast<std::uint8_t*>(a.mutable_data()); };
     const Outputs out{bytes(reachable), feasibility ? bytes(within_limits) : nullptr,
                       feasibility ? bytes(collision_free) : nullptr, inv_kappa.mutable_data(), psi.mutable_data(),
-                      bytes(valid)};
+                      bytes(valid), torque ? ratio.mutable_data() : nullptr};
     {
         py::gil_scoped_release release;
         std::size_t workers = threads > 0 ? static_cast<std::size_t>(threads)
@@ -168,6 +178,7 @@ py::dict indices(const PyMechanism& self, const py::object& x, const py::object&
         result["within_limits"] = within_limits;
         result["collision_free"] = collision_free;
     }
+    if (torque) result["static_torque_ratio"] = ratio;
     return result;
 }
 

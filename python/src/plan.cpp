@@ -230,6 +230,8 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
     else if (!py::isinstance<py::bool_>(trajectory) && !trajectory.is_none()) {
         throw_invalid("trajectory", "must be False, True or a dict of timing options, got " + type_name(trajectory));
     }
+    // The payload's wrench loads every pose: static torques count in validity (docs/dynamics.md).
+    if (timing && timing->payload) r.settings.static_wrench = *timing->payload;
     r.validate();  // names the planner and objective when unknown
 
     vam::PlanResult result;
@@ -256,6 +258,7 @@ py::dict trajectory(const py::object& plan_result, const py::object& geometry, c
         else timing_options[item.first] = item.second;
     }
     const vam::TrajectoryOptions timing = timing_from(timing_options);
+    if (timing.payload) settings.static_wrench = *timing.payload;
     return trajectory_dict(settings, path_from(plan_result), timing);
 }
 

@@ -162,3 +162,26 @@ def test_indices_release_the_gil():
     assert end - start > 0.02
     during = [s for s in seen if start + 0.01 < s < end - 0.005]
     assert len(during) > 5, (len(during), end - start)
+
+
+def test_static_torque_ratio_agrees_with_the_cli(cli, tmp_path):
+    geometry = {"dynamics": {"length_unit_m": 0.05, "proximal": {"mass": 0.25}, "distal": {"mass": 0.2},
+                             "platform": {"mass": 0.5}, "gravity": [0.0, -9.81], "max_torque": 0.3}}
+    path = tmp_path / "loaded.json"
+    path.write_text(json.dumps(geometry))
+    x, y, phi = random_poses(150, seed=14)
+    ours = vam.Mechanism(geometry).indices(x, y, phi)
+    rows = "".join(f"{a!r},{b!r},{c!r},0\n" for a, b, c in zip(x.tolist(), y.tolist(), phi.tolist()))
+    p = run_cli(cli, ["indices", "--geometry", str(path)], stdin="x,y,phi_deg,mode\n" + rows)
+    assert p.returncode == 0, p.stderr
+    lines = p.stdout.strip().splitlines()
+    assert lines[0] == "x,y,phi_deg,mode,reachable,inv_kappa,psi_deg,valid,static_torque_ratio"
+    fields = [line.split(",") for line in lines[1:]]
+    theirs = np.array([float(f[8]) if len(f) > 8 and f[8] else np.nan for f in fields]).reshape(len(x), 8)
+    ratio = ours["static_torque_ratio"]
+    assert ratio.shape == (len(x), 8)
+    np.testing.assert_array_equal(np.isnan(ratio), np.isnan(theirs))
+    np.testing.assert_allclose(ratio[~np.isnan(ratio)], theirs[~np.isnan(theirs)], rtol=1e-12)
+    assert (ratio[ours["valid"]] < 1.0).all()
+    assert (ratio >= 1.0).any()
+    assert "static_torque_ratio" not in vam.Mechanism().indices(x, y, phi)

@@ -10,6 +10,7 @@
 
 #include "vam/kinematics/feasibility.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
+#include "vam/kinematics/static_torque_limit.hpp"
 
 namespace vam {
 
@@ -71,6 +72,9 @@ struct ModeIndices {
     double inv_kappa = 0.0;  ///< kappa_F^-1
     double cos_psi = 0.0;    ///< min_i cos psi_i = cos psi
     bool valid = false;
+    /// max_i |tau_i| / limit_i of the static torques (docs/conventions.md section 11) when
+    /// the geometry has a torque limit, +infinity where they do not exist; 0 otherwise.
+    double static_torque_ratio = 0.0;
     double psi_deg() const;  ///< acos(cos_psi) in degrees
 };
 
@@ -91,10 +95,15 @@ struct PoseEvaluation {
 /// geometry's joint limits or colliding in the scene is infeasible, hence invalid in
 /// every mode (docs/conventions.md section 7); its indices are still computed. Feasibility is tested
 /// once per pose, before the modes; without limits and scene it costs one branch.
+/// With a torque limit in the geometry and a static load (gravity or `static_wrench`, the
+/// wrench the platform delivers), a mode is valid only where its static torques lie
+/// strictly within the limit (docs/conventions.md section 11); the index-only checks
+/// apply it too, since no motion check certifies it.
 class ModeEvaluator {
 public:
     explicit ModeEvaluator(const Mechanism& mechanism, const IndexOptions& options = {},
-                           const Thresholds& thresholds = {}, std::shared_ptr<const Scene> scene = nullptr);
+                           const Thresholds& thresholds = {}, std::shared_ptr<const Scene> scene = nullptr,
+                           const Eigen::Vector3d& static_wrench = Eigen::Vector3d::Zero());
 
     void evaluate(const Pose& pose, PoseEvaluation& out) const;
     /// Only the set of valid modes, with no square root or division (fastest path).
@@ -115,10 +124,15 @@ public:
     /// The feasibility model every check applies; null without joint limits and scene.
     const Feasibility* feasibility() const noexcept { return feasibility_.get(); }
     const std::shared_ptr<const Feasibility>& feasibility_ptr() const noexcept { return feasibility_; }
+    /// The static torque criterion; null without a torque limit in the geometry.
+    const StaticTorqueLimit* torque_limit() const noexcept { return torque_limit_.get(); }
 
 private:
     ModeSet valid_modes(const Pose& pose, bool feasibility) const;
     bool is_valid(const Pose& pose, ActuatingMode mode, bool feasibility) const;
+    /// The modes of `bits` (ModeSet bits) whose static torques are within the limit.
+    std::uint8_t torque_filter(const Pose& pose, std::uint8_t bits) const;
+    void apply_torque_limit(const Pose& pose, PoseEvaluation& out) const;
 
     Mechanism mechanism_;
     IndexOptions options_;
@@ -128,6 +142,7 @@ private:
     double min_cos_psi_;
     double min_cos_psi_sq_;
     std::shared_ptr<const Feasibility> feasibility_;
+    std::shared_ptr<const StaticTorqueLimit> torque_limit_;
 };
 
 }  // namespace vam

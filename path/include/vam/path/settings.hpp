@@ -48,6 +48,9 @@ struct PlanningSettings {
     /// Obstacles, body widths, clearance (docs/conventions.md section 7); null = no scene. Joint limits
     /// come from mechanism.geometry().joint_limits.
     std::shared_ptr<const Scene> scene;
+    /// The wrench (Fx, Fy, Mz at P, N and N m) the platform delivers while it moves: with a
+    /// torque limit in the geometry, static torques count in validity (docs/conventions.md section 11).
+    Eigen::Vector3d static_wrench = Eigen::Vector3d::Zero();
 
     /// Throws vam::Error naming the field ("settings.check_step", ...).
     void validate() const;

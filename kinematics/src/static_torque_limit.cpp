@@ -1,0 +1,52 @@
+// Static torques against the actuators' limit (docs/conventions.md section 11).
+
+#include "vam/kinematics/static_torque_limit.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "vam/kinematics/error.hpp"
+
+namespace vam {
+
+std::shared_ptr<const StaticTorqueLimit> StaticTorqueLimit::of(const Mechanism& mechanism,
+                                                               const Eigen::Vector3d& wrench) {
+    for (int i = 0; i < 3; ++i) require_finite("payload[" + std::to_string(i) + "]", wrench[i]);
+    const auto& dynamics = mechanism.geometry().dynamics;
+    if (!dynamics || !dynamics->max_torque) return nullptr;
+    return std::shared_ptr<const StaticTorqueLimit>(new StaticTorqueLimit(mechanism, wrench));
+}
+
+StaticTorqueLimit::StaticTorqueLimit(const Mechanism& mechanism, const Eigen::Vector3d& wrench)
+    : model_(mechanism), wrench_(wrench) {
+    const LegValues& limit = *model_.parameters().max_torque;
+    for (int i = 0; i < 3; ++i) inverse_limit_[i] = 1.0 / limit[i];  // validated positive
+    // grad V vanishes for every pose without gravity: the load is then the wrench alone.
+    loaded_ = !model_.gravity().isZero(0.0) || !wrench_.isZero(0.0);
+}
+
+std::array<double, 8> StaticTorqueLimit::ratios(const Pose& pose) const {
+    // tau = J^T (grad V + w): inverse dynamics at rest (docs/dynamics.md), all modes from one state.
+    DynamicsData data;
+    const auto& torques = inverse_dynamics(model_, data, pose, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), wrench_);
+    std::array<double, 8> out{};
+    for (int m = 0; m < 8; ++m) {
+        if (!torques[m].valid()) {
+            out[m] = std::numeric_limits<double>::infinity();
+            continue;
+        }
+        double worst = 0.0;
+        for (int i = 0; i < 3; ++i) worst = std::max(worst, std::abs(torques[m].torque[i]) * inverse_limit_[i]);
+        out[m] = worst;
+    }
+    return out;
+}
+
+unsigned StaticTorqueLimit::within_modes(const Pose& pose) const {
+    const std::array<double, 8> r = ratios(pose);
+    unsigned bits = 0;
+    for (int m = 0; m < 8; ++m) bits |= (r[m] < 1.0 ? 1u : 0u) << m;
+    return bits;
+}
+
+}  // namespace vam
