@@ -28,7 +28,7 @@ vam_add_test_module(test_kinematics kinematics vam::kinematics vam::render nlohm
 vam_add_test_module(test_design design vam::design nlohmann_json::nlohmann_json)
 vam_add_test_module(test_io io vam::io)
 vam_add_test_module(test_path path vam::path)
-vam_add_test_module(test_trajectory trajectory vam::trajectory)
+vam_add_test_module(test_trajectory trajectory vam::trajectory vam::io)
 if(TARGET vam::planner)
   vam_add_test_module(test_planner planner vam::planner vam::trajectory nlohmann_json::nlohmann_json)
 endif()

@@ -218,7 +218,7 @@ int run_plan(const PlanArgs& a) {
         const vam::Trajectory trajectory = vam::time_parameterize(request.settings, result.path, timing);
         document["trajectory"] = io::trajectory_summary(trajectory, timing);
         if (!a.trajectory.empty()) {
-            files.add(a.trajectory, io::trajectory_csv(mechanism, trajectory, timing.payload.has_value()), "--trajectory");
+            files.add(a.trajectory, io::trajectory_csv(mechanism, trajectory, trajectory.has_torques(timing)), "--trajectory");
         }
         if (!a.animate.empty())
             files.add(a.animate, animation_html(mechanism, trajectory, request.settings.scene.get()), "--animate");

@@ -15,7 +15,7 @@ std::string trajectory_csv(const Mechanism& mechanism, const vam::Trajectory& tr
     out << "t,x,y,phi_deg,mode,q1,q2,q3,alpha1,alpha2,alpha3,delta1,delta2,delta3";
     if (motor) out << ",motor1,motor2,motor3";
     if (with_torques) out << ",tau1,tau2,tau3";
-    out << '\n';
+    out << ",xd,yd,phid_deg_s,xdd,ydd,phidd_deg_s2\n";  // after the older columns, which stay in place
     auto deg3 = [&](const std::array<double, 3>& v) {
         for (double a : v) out << ',' << format_double(rad_to_deg(a));
     };
@@ -29,6 +29,9 @@ std::string trajectory_csv(const Mechanism& mechanism, const vam::Trajectory& tr
         if (with_torques) {
             for (double t : s.torque) out << ',' << format_double(t);
         }
+        out << ',' << format_double(s.velocity[0]) << ',' << format_double(s.velocity[1]) << ','
+            << format_double(rad_to_deg(s.velocity[2])) << ',' << format_double(s.acceleration[0]) << ','
+            << format_double(s.acceleration[1]) << ',' << format_double(rad_to_deg(s.acceleration[2]));
         out << '\n';
     }
     return out.str();
@@ -46,6 +49,10 @@ nlohmann::json trajectory_summary(const vam::Trajectory& trajectory, const vam::
                    {"dt_s", options.dt},
                    {"rate_hz", 1.0 / options.dt},
                    {"blend", options.blend ? nlohmann::json(*options.blend) : nlohmann::json(nullptr)}};
+    if (trajectory.dynamic_torques) {  // docs/dynamics.md: the full torques of every sample
+        j["limits"]["max_torque"] = trajectory.max_torque ? nlohmann::json(*trajectory.max_torque) : nlohmann::json(nullptr);
+        j["max_abs_torque"] = trajectory.peak_torque;
+    }
     j["stops"] = trajectory.stops.size();
     nlohmann::json stops = nlohmann::json::array();
     for (const auto& s : trajectory.stops) {

@@ -157,6 +157,19 @@ py::array_t<double> joints(const vam::Trajectory& tr, std::array<double, 3> vam:
     return a;
 }
 
+/// The platform's rates as the CSV has them: x, y in geometry units, phi in degrees.
+py::array_t<double> platform_rates(const vam::Trajectory& tr, std::array<double, 3> vam::TrajectorySample::*member) {
+    py::array_t<double> a({static_cast<py::ssize_t>(tr.samples.size()), py::ssize_t{3}});
+    double* out = a.mutable_data();
+    for (const auto& s : tr.samples) {
+        const std::array<double, 3>& v = s.*member;
+        *out++ = v[0];
+        *out++ = v[1];
+        *out++ = rad_to_deg(v[2]);
+    }
+    return a;
+}
+
 /// trajectory_summary's fields (plan.json's "trajectory") plus the samples as arrays,
 /// in the units and columns of `vam plan --trajectory`'s CSV.
 py::dict trajectory_dict(const vam::PlanningSettings& settings, const vam::ModePath& path,
@@ -179,7 +192,9 @@ py::dict trajectory_dict(const vam::PlanningSettings& settings, const vam::ModeP
     d["alpha"] = joints(tr, &vam::TrajectorySample::alpha, true);
     d["delta"] = joints(tr, &vam::TrajectorySample::delta, true);
     d["theta"] = joints(tr, &vam::TrajectorySample::theta, true);
-    if (timing.payload) d["torque"] = joints(tr, &vam::TrajectorySample::torque, false);
+    if (tr.has_torques(timing)) d["torque"] = joints(tr, &vam::TrajectorySample::torque, false);
+    d["velocity"] = platform_rates(tr, &vam::TrajectorySample::velocity);
+    d["acceleration"] = platform_rates(tr, &vam::TrajectorySample::acceleration);
     return d;
 }
 
@@ -317,7 +332,9 @@ each corner), payload ((fx, fy, mz) on the platform at P, or None).
 Returns a dict with the fields of plan.json's "trajectory" (duration_s, samples,
 limits, switch_events, stops, min_inv_kappa, max_psi_deg) and the samples as numpy arrays: t, x, y, phi_deg, mode,
 and (n, 3) arrays q (the active mode's actuated joints), alpha, delta, theta in
-degrees, unwrapped; torque (J^T w) with a payload.)doc");
+degrees, unwrapped; torque with a payload (J^T w) or a dynamics object (the full inverse
+dynamics, N m); velocity and acceleration (n, 3) of the platform: x, y in geometry units
+per second (squared), phi in degrees.)doc");
 
     m.def(
         "demonstration_query",

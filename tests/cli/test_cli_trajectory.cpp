@@ -50,7 +50,9 @@ TEST_CASE("trajectory CSV: columns, limits, rest at switches and ends") {
     const Run r = demo_run("limits");
     REQUIRE(r.csv.size() > 10);
     const std::vector<std::string> header = {"t", "x", "y", "phi_deg", "mode", "q1", "q2", "q3", "alpha1", "alpha2",
-                                             "alpha3", "delta1", "delta2", "delta3", "tau1", "tau2", "tau3"};
+                                             "alpha3", "delta1", "delta2", "delta3", "tau1", "tau2", "tau3",
+                                             // the platform's rates, after the older columns
+                                             "xd", "yd", "phid_deg_s", "xdd", "ydd", "phidd_deg_s2"};
     CHECK(r.csv[0] == header);
     const auto& traj = r.plan.at("trajectory");
     const auto& events = traj.at("switch_events");

@@ -117,6 +117,10 @@ def test_the_trajectory_stops_only_at_switches_and_matches_the_cli(cli, tmp_path
     np.testing.assert_array_equal(csv[:, 0], tr["t"])
     np.testing.assert_array_equal(csv[:, 4], tr["mode"])
     np.testing.assert_array_equal(csv[:, 5:8], tr["q"])
+    # The platform's rates follow the older columns (no motor or torque columns here).
+    np.testing.assert_array_equal(csv[:, 14:17], tr["velocity"])
+    np.testing.assert_array_equal(csv[:, 17:20], tr["acceleration"])
+    assert np.abs(tr["velocity"]).max() > 0
     summary = json.loads((tmp_path / "plan.json").read_text())["trajectory"]
     assert summary == {k: tr[k] for k in summary}
 

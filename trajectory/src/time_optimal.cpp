@@ -136,6 +136,37 @@ double TimeScaling::s_at(double t) const {
     return std::clamp(v, s_.front(), s_.back());
 }
 
+void TimeScaling::base_rates(double t, double& sdot, double& sddot) const {
+    sdot = sddot = 0.0;
+    if (t <= 0.0 || t >= t_.back()) return;
+    const std::size_t k = std::min<std::size_t>(
+        t_.size() - 2, static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1);
+    const double ds = s_[k + 1] - s_[k], tau = t - t_[k];
+    sddot = (x_[k + 1] - x_[k]) / (2.0 * ds);  // x = sdot^2 linear in s: sddot = dx/ds / 2
+    sdot = std::max(0.0, std::sqrt(x_[k]) + sddot * tau);
+}
+
+// d/dt of s_at: the moving average's derivative is the difference of the ends over the
+// window; time dilation by D divides sdot by D and sddot by D^2.
+void TimeScaling::rates_at(double t, double& sdot, double& sddot) const {
+    sdot = sddot = 0.0;
+    if (s_.size() < 2 || t <= 0.0 || t >= duration()) return;
+    const double tb = t / dilation_;
+    double v1 = 0.0, a1 = 0.0;
+    base_rates(tb, v1, a1);
+    if (window_ > 0.0) {
+        double v0 = 0.0, a0 = 0.0;
+        base_rates(tb - window_, v0, a0);
+        sdot = (base_s(tb) - base_s(tb - window_)) / window_;
+        sddot = (v1 - v0) / window_;
+    } else {
+        sdot = v1;
+        sddot = a1;
+    }
+    sdot /= dilation_;
+    sddot /= dilation_ * dilation_;
+}
+
 TimeScaling TimeScaling::with_smoothing(double window, double dilation) const {
     TimeScaling out = *this;
     out.window_ = window;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "sample_torques.hpp"
 #include "trajectory_timing.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
@@ -53,12 +54,31 @@ double unwrap(double value, double previous) {
     return value + 2.0 * kPi * std::round((previous - value) / (2.0 * kPi));
 }
 
+// The platform's motion along a timed curve at time t of the item (zero during a hold).
+struct PlatformMotion {
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero(), acceleration = Eigen::Vector3d::Zero();
+};
+
+PlatformMotion motion_on(const SmoothCurve& curve, const TimeScaling& scaling, double t) {
+    // xdot = x' sdot, xddot = x'' sdot^2 + x' sddot (chain rule along x(s(t))).
+    double sdot = 0.0, sddot = 0.0;
+    scaling.rates_at(t, sdot, sddot);
+    Eigen::Vector3d d1, d2;
+    curve.derivatives(scaling.s_at(t), d1, d2);
+    return {d1 * sdot, d2 * (sdot * sdot) + d1 * sddot};
+}
+
 TrajectorySample make_sample(const Mechanism& m, double t, const Pose& pose, ActuatingMode mode,
-                             const TrajectorySample* prev, const TrajectoryOptions& o) {
+                             const PlatformMotion& motion, const TrajectorySample* prev, const TrajectoryOptions& o,
+                             const DynamicsModel* dynamics) {
     TrajectorySample s;
     s.t = t;
     s.pose = pose;
     s.mode = mode;
+    for (int k = 0; k < 3; ++k) {
+        s.velocity[k] = motion.velocity[k];
+        s.acceleration[k] = motion.acceleration[k];
+    }
     Posture q;
     if (!inverse_kinematics(m, pose, q)) throw Error(Error::Kind::InvalidInput, "path", reachability(m, pose).describe());
     const JointAngles ja = joint_angles(m, q);
@@ -68,7 +88,10 @@ TrajectorySample make_sample(const Mechanism& m, double t, const Pose& pose, Act
         s.theta[leg] = prev ? unwrap(ja.absolute_distal[leg], prev->theta[leg]) : ja.absolute_distal[leg];
         s.q[leg] = mode.drives_delta(leg) ? s.delta[leg] : s.alpha[leg];
     }
-    if (o.payload) {
+    if (dynamics) {
+        s.torque = detail::sample_torques(*dynamics, pose, mode, motion.velocity, motion.acceleration,
+                                          o.payload.value_or(Eigen::Vector3d::Zero()));
+    } else if (o.payload) {
         // Static balance by virtual work: tau^T qdot = w^T t with t = J qdot, so tau = J^T w.
         const auto j = kinematic_jacobian(m, q, mode);
         if (!j) throw Error(Error::Kind::InvalidInput, "path", "passes through a parallel singularity");
@@ -188,6 +211,13 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
         }
     }
     out.duration = t;
+    // With a dynamics object every sample carries the full torques (docs/dynamics.md).
+    std::optional<DynamicsModel> dynamics;
+    if (m.geometry().dynamics) {
+        dynamics.emplace(m);
+        out.dynamic_torques = true;
+        if (const auto& limit = m.geometry().dynamics->max_torque) out.max_torque = *limit;
+    }
 
     // Sample times: the uniform grid plus every rest instant.
     std::vector<double> times;
@@ -208,6 +238,7 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
     for (double ti : times) {
         Pose pose = w.back().pose;
         ActuatingMode mode = w.back().mode;
+        PlatformMotion motion;
         const auto it = std::upper_bound(items.begin(), items.end(), ti + 1e-12,
                                          [](double x, const Item& p) { return x < p.t0; });
         if (it == items.begin() && !items.empty()) {
@@ -218,12 +249,14 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
             if (p.curve) {
                 pose = p.curve->pose(p.scaling.s_at(ti - p.t0));
                 mode = p.curve->mode();
+                motion = motion_on(*p.curve, p.scaling, ti - p.t0);
             } else {
                 pose = p.hold->pose;
                 mode = ti < p.hold->t_end - 1e-12 ? p.hold->from : p.hold->to;
             }
         }
-        const TrajectorySample s = make_sample(m, ti, pose, mode, out.samples.empty() ? nullptr : &out.samples.back(), o);
+        const TrajectorySample s = make_sample(m, ti, pose, mode, motion,
+                                               out.samples.empty() ? nullptr : &out.samples.back(), o, dynamics ? &*dynamics : nullptr);
         const ModeIndices idx = validator.indices(pose, mode);
         if (!validator.exactly_valid(pose, mode))
             throw Error(Error::Kind::Internal, "trajectory", "the sample at t = " + std::to_string(ti) + " s, " +

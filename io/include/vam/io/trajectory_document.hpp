@@ -12,13 +12,16 @@ namespace vam::io {
 
 /// Columns t,x,y,phi_deg,mode,q1,q2,q3,alpha1,alpha2,alpha3,delta1,delta2,delta3 (angles in
 /// degrees, unwrapped); motor1..3 (the parallelogram's absolute angle) under the
-/// parallelogram drive; tau1..3 when a payload is given.
+/// parallelogram drive; tau1..3 when with_torques (a payload or a dynamics object:
+/// Trajectory::has_torques); then always the platform's velocity and acceleration
+/// xd,yd,phid_deg_s,xdd,ydd,phidd_deg_s2 (geometry units, degrees).
 std::string trajectory_csv(const Mechanism& mechanism, const vam::Trajectory& trajectory, bool with_torques);
 
 /// {"duration_s", "samples", "switch_events": [{"t_start_s", "t_end_s", "from_mode", "to_mode",
 /// "clutch_changes", "x", "y", "phi_deg"}], "stops", "stop_events": [{"t_s", "x", "y",
 /// "phi_deg", "mode", "reason"}], "blends", "min_inv_kappa", "max_psi_deg", "min_distance"
-/// (with a scene), "peak_torque" (with a payload), "limits"}.
+/// (with a scene), "peak_torque" (with a payload), "limits"}; with a dynamics object also
+/// "max_abs_torque" (per actuator, N m) and "limits": {"max_torque"} (null without a limit).
 nlohmann::json trajectory_summary(const vam::Trajectory& trajectory, const vam::TrajectoryOptions& options);
 
 }  // namespace vam::io

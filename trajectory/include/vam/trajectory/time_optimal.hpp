@@ -97,6 +97,8 @@ public:
     double duration() const noexcept { return dilation_ * (base_duration() + window_); }
     /// The path parameter at time t (clamped to [0, duration()]).
     double s_at(double t) const;
+    /// sdot and sddot at time t, exactly those of s_at (0 outside (0, duration())).
+    void rates_at(double t, double& sdot, double& sddot) const;
     /// Averages s over the last `window` seconds of the grid profile's own time and then
     /// stretches time by `dilation` >= 1: rest at both ends is kept, the duration becomes
     /// dilation * (grid duration + window).
@@ -109,6 +111,8 @@ public:
 private:
     double base_duration() const { return t_.empty() ? 0.0 : t_.back(); }
     double base_s(double t) const;
+    /// sdot and sddot of the grid profile at t (constant sddot on each interval).
+    void base_rates(double t, double& sdot, double& sddot) const;
     double base_integral(double t) const;  ///< integral of base_s from 0 to t
 
     std::vector<double> s_, x_, t_, integral_;

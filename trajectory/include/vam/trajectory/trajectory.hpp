@@ -59,7 +59,13 @@ struct TrajectorySample {
     std::array<double, 3> alpha{};  ///< direction of A_iB_i
     std::array<double, 3> delta{};  ///< as the drive model defines it
     std::array<double, 3> theta{};  ///< direction of B_iC_i (the parallelogram motor angle)
-    std::array<double, 3> torque{}; ///< J^T w for the payload (zero without one)
+    /// The platform's velocity (xdot, ydot in geometry units/s, phidot rad/s) and
+    /// acceleration (geometry units/s^2, rad/s^2) along the timed curve; zero at rest.
+    std::array<double, 3> velocity{}, acceleration{};
+    /// With a dynamics object in the geometry, the full inverse dynamics of the active
+    /// mode, tau = J^T (M xddot + c + grad V + w) (docs/dynamics.md); otherwise J^T w for
+    /// the payload (zero without one). N m with dynamics; in the wrench's units otherwise.
+    std::array<double, 3> torque{};
 };
 
 /// A switch: the pose is still from t_start to t_end while the clutches change.
@@ -84,6 +90,10 @@ struct Trajectory {
     std::vector<StopEvent> stops;
     double duration = 0.0;
     std::array<double, 3> peak_torque{};    ///< max |tau_i| over the samples
+    bool dynamic_torques = false;           ///< torque is the full inverse dynamics (a dynamics object)
+    std::optional<std::array<double, 3>> max_torque;  ///< the geometry's torque limit, N m
+    /// Whether the samples carry torques: a dynamics object or a payload.
+    bool has_torques(const TrajectoryOptions& options) const { return dynamic_torques || options.payload.has_value(); }
     int blends = 0;                         ///< corners passed without stopping
     int shrunk_blends = 0;                  ///< of which shrunk below their geometric bound
     /// Extremes of the smoothed path over the re-check samples (at verification_step)

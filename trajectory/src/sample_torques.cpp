@@ -1,0 +1,30 @@
+#include "sample_torques.hpp"
+
+#include <cstdio>
+#include <string>
+
+#include "vam/kinematics/error.hpp"
+
+namespace vam::detail {
+
+std::array<double, 3> sample_torques(const DynamicsModel& model, const Pose& pose, ActuatingMode mode,
+                                     const Eigen::Vector3d& velocity, const Eigen::Vector3d& acceleration,
+                                     const Eigen::Vector3d& wrench) {
+    const Eigen::Vector3d si(model.length_unit(), model.length_unit(), 1.0);  // geometry units -> metres
+    DynamicsData data;
+    const ModeTorques& t = inverse_dynamics(model, data, pose, velocity.cwiseProduct(si),
+                                            acceleration.cwiseProduct(si), wrench)[mode.number() - 1];
+    if (!t.valid()) {
+        char where[160];
+        std::snprintf(where, sizeof where, "(%.17g, %.17g, %.17g deg) in mode %d", pose.x, pose.y,
+                      rad_to_deg(pose.phi), mode.number());
+        const char* why = t.status == DynamicsStatus::ParallelSingularity ? "a parallel singularity"
+                          : t.status == DynamicsStatus::SerialSingularity ? "a serial singularity"
+                                                                          : "an unreachable pose";
+        throw Error(Error::Kind::InvalidInput, "path",
+                    std::string("passes through ") + why + " at " + where + ": its torques do not exist");
+    }
+    return {t.torque[0], t.torque[1], t.torque[2]};
+}
+
+}  // namespace vam::detail
