@@ -263,7 +263,13 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
                                                                  describe(pose, mode) + ", fails the thresholds");
         out.min_inv_kappa = std::min(out.min_inv_kappa, idx.inv_kappa);
         out.max_psi_deg = std::max(out.max_psi_deg, idx.psi_deg());
-        for (int leg = 0; leg < 3; ++leg) out.peak_torque[leg] = std::max(out.peak_torque[leg], std::abs(s.torque[leg]));
+        for (int leg = 0; leg < 3; ++leg) {
+            out.peak_torque[leg] = std::max(out.peak_torque[leg], std::abs(s.torque[leg]));
+            if (out.max_torque && !(std::abs(s.torque[leg]) <= (*out.max_torque)[leg]))
+                throw Error(Error::Kind::Internal, "trajectory",
+                            "the sample at t = " + std::to_string(ti) + " s, " + describe(pose, mode) +
+                                ", exceeds the torque limit on actuator " + std::to_string(leg + 1));
+        }
         out.samples.push_back(s);
     }
     return out;

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/kinematics/jacobian.hpp"
+#include "vam/trajectory/torque_constraint.hpp"
 
 namespace vam::detail {
 namespace {
@@ -27,6 +29,40 @@ Eigen::Vector3d joint_tangent(const Mechanism& m, const SmoothCurve& c, double s
     Eigen::Vector3d d1, d2;
     c.derivatives(s, d1, d2);
     return *k * d1;
+}
+
+// The torque limit of the mechanism's dynamics object, if any.
+struct TorqueLimit {
+    std::shared_ptr<const DynamicsModel> model;
+    Eigen::Vector3d limit = Eigen::Vector3d::Zero();
+    Eigen::Vector3d wrench = Eigen::Vector3d::Zero();
+};
+
+std::optional<TorqueLimit> torque_limit_of(const Mechanism& m, const TrajectoryOptions& o) {
+    const auto& d = m.geometry().dynamics;
+    if (!d || !d->max_torque) return std::nullopt;
+    TorqueLimit t;
+    t.model = std::make_shared<const DynamicsModel>(m);
+    t.limit = Eigen::Vector3d((*d->max_torque)[0], (*d->max_torque)[1], (*d->max_torque)[2]);
+    t.wrench = o.payload.value_or(Eigen::Vector3d::Zero());
+    return t;
+}
+
+// The time dilation squared that brings every sampled torque within the limit:
+// tau = c + d with d = a sddot + b sdot^2 scaling as 1 / lambda^2, so
+// lambda^2 >= max |d_i| / (limit_i - |c_i|) suffices.
+double torque_dilation_sq(const TorqueLimit& t, const SmoothCurve& c, const TimeScaling& scaling, double h) {
+    double need = 0.0;
+    const long n = static_cast<long>(std::ceil(scaling.duration() / h));
+    for (long j = 0; j <= n; ++j) {
+        const double time = std::min(j * h, scaling.duration());
+        double sdot = 0.0, sddot = 0.0;
+        scaling.rates_at(time, sdot, sddot);
+        const TorqueCoefficients k = torque_coefficients(*t.model, c, scaling.s_at(time), t.wrench);
+        const Eigen::Vector3d d = k.a * sddot + k.b * (sdot * sdot);
+        for (int i = 0; i < 3; ++i) need = std::max(need, std::abs(d[i]) / (t.limit[i] - std::abs(k.c[i])));
+    }
+    return need;
 }
 
 }  // namespace
@@ -98,6 +134,12 @@ TimeScaling time_curve(const Mechanism& m, const SmoothCurve& c, const Trajector
     const double a = o.limit_fraction * deg_to_rad(o.max_acceleration_deg_s2);
     std::vector<std::shared_ptr<const PathConstraint>> constraints{
         std::make_shared<JointVelocityConstraint>(v), std::make_shared<JointAccelerationConstraint>(a)};
+    // The torque limit (docs/dynamics.md): a constraint beside the joint limits, with the
+    // same safety factor.
+    const std::optional<TorqueLimit> torque = torque_limit_of(m, o);
+    if (torque)
+        constraints.push_back(std::make_shared<JointTorqueConstraint>(torque->model, c, torque->limit, o.limit_fraction,
+                                                                      torque->wrench));
     std::vector<PathGridPoint> grid = joint_path_grid(m, c, o);
     if (!(o.max_jerk_deg_s3 > 0.0)) return time_optimal_scaling(grid, constraints);
 
@@ -129,7 +171,9 @@ TimeScaling time_curve(const Mechanism& m, const SmoothCurve& c, const Trajector
         for (int it = 0; it < 12; ++it) {
             const TimeScaling candidate = base.with_smoothing(window, lambda);
             const SampledPeaks p = sampled_peaks(m, c, candidate, h);
-            const double over = std::max({p.velocity / vf, std::sqrt(p.acceleration / af), std::cbrt(p.jerk / j)});
+            double over = std::max({p.velocity / vf, std::sqrt(p.acceleration / af), std::cbrt(p.jerk / j)});
+            // Averaging in time may also raise a torque: dilate it back within the limit.
+            if (torque) over = std::max(over, std::sqrt(torque_dilation_sq(*torque, c, candidate, h) / 0.995));
             if (over <= 1.0) {
                 if (!have || candidate.duration() < best.duration()) best = candidate;
                 have = true;
