@@ -1,0 +1,114 @@
+// Mode choice by time: never slower than the given schedule, and equal to the best of an
+// exhaustive search over every mode per motion on a small path.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "vam/kinematics/error.hpp"
+#include "vam/kinematics/indices.hpp"
+#include "vam/path/motion_check.hpp"
+#include "vam/trajectory/time_schedule.hpp"
+
+using namespace vam;
+
+namespace {
+
+Geometry torque_geometry() {
+    Geometry g;
+    DynamicsParameters d;
+    d.length_unit_m = 0.05;
+    d.proximal.mass = {{0.25, 0.25, 0.25}};
+    d.distal.mass = {{0.2, 0.2, 0.2}};
+    d.platform.mass = 0.5;
+    d.rotor_inertia = {{4.5e-4, 4.5e-4, 4.5e-4}};
+    d.gravity = Eigen::Vector2d(0.0, -9.81);
+    d.max_torque = LegValues{{2.5, 2.5, 2.5}};
+    g.dynamics = d;
+    return g;
+}
+
+const Pose kA{4.6, 2.6, deg_to_rad(12.0)}, kB{5.2, 3.0, deg_to_rad(18.0)}, kC{5.5, 2.7, deg_to_rad(22.0)};
+
+ModePath given_path() {
+    const ActuatingMode m1 = ActuatingMode::from_number(1), m8 = ActuatingMode::from_number(8);
+    const Pose mid{0.5 * (kA.x + kB.x), 0.5 * (kA.y + kB.y), 0.5 * (kA.phi + kB.phi)};
+    return ModePath{{{kA, m1}, {mid, m1}, {kB, m1}, {kB, m8}, {kC, m8}}};
+}
+
+// Every assignment of one mode per motion, valid along it; runs of equal modes timed
+// together, one hold per change.
+double exhaustive_best(const PlanningSettings& s, const std::vector<Pose>& poses, const TrajectoryOptions& o) {
+    const ModeEvaluator ev = s.planning_evaluator();
+    const double rho = s.mechanism.characteristic_length();
+    const std::size_t k = poses.size() - 1;
+    std::vector<ModeSet> along(k);
+    for (std::size_t i = 0; i < k; ++i)
+        along[i] = motion::motion_valid_modes(ev, poses[i], poses[i + 1], ModeSet::all(), rho, s.check_step);
+    double best = std::numeric_limits<double>::infinity();
+    std::vector<int> mode(k, 1);
+    for (long code = 0; code < std::lround(std::pow(8.0, double(k))); ++code) {
+        long c = code;
+        bool ok = true;
+        for (std::size_t i = 0; i < k; ++i, c /= 8) {
+            mode[i] = static_cast<int>(c % 8) + 1;
+            ok = ok && along[i].contains(ActuatingMode::from_number(mode[i]));
+        }
+        if (!ok) continue;
+        double total = 0.0;
+        for (std::size_t j = 0; j < k && std::isfinite(total);) {
+            std::size_t e = j;
+            while (e + 1 < k && mode[e + 1] == mode[j]) ++e;
+            ModePath run;
+            for (std::size_t p = j; p <= e + 1; ++p) run.waypoints.push_back({poses[p], ActuatingMode::from_number(mode[j])});
+            try {
+                total += time_parameterize(s, run, o).duration;
+            } catch (const Error&) {
+                total = std::numeric_limits<double>::infinity();
+            }
+            if (j > 0) total += o.switch_duration_s;
+            j = e + 1;
+        }
+        best = std::min(best, total);
+    }
+    return best;
+}
+
+}  // namespace
+
+TEST_CASE("the time schedule equals an exhaustive search and is never slower than the given one",
+          "[trajectory][schedule]") {
+    for (const bool dynamics : {false, true}) {
+        INFO("dynamics " << dynamics);
+        PlanningSettings s;
+        s.mechanism = dynamics ? Mechanism(torque_geometry()) : Mechanism();
+        TrajectoryOptions o;
+        o.switch_duration_s = 0.05;
+        if (dynamics) {
+            o.max_velocity_deg_s = 1e4;
+            o.max_acceleration_deg_s2 = 1e6;
+        }
+        const ModePath given = given_path();
+        const TimeSchedule t = schedule_by_time(s, given, o);
+        CHECK(t.duration <= t.given_duration);
+        CHECK(t.duration == Approx(time_parameterize(s, t.path, o).duration).epsilon(1e-12));
+        const std::vector<Pose> poses{given.waypoints[0].pose, given.waypoints[1].pose, kB, kC};
+        const double best = exhaustive_best(s, poses, o);
+        INFO("time schedule " << t.duration << " s, exhaustive " << best << " s, given " << t.given_duration << " s");
+        CHECK(t.duration == Approx(best).epsilon(1e-9));
+        CHECK(t.runs_timed > 0);
+    }
+}
+
+TEST_CASE("the time schedule keeps fixed first and last modes", "[trajectory][schedule]") {
+    PlanningSettings s;
+    const ModePath given = given_path();
+    const ActuatingMode m1 = ActuatingMode::from_number(1), m8 = ActuatingMode::from_number(8);
+    const TimeSchedule t = schedule_by_time(s, given, TrajectoryOptions{}, m1, m8);
+    CHECK(t.path.waypoints.front().mode == m1);
+    CHECK(t.path.waypoints.back().mode == m8);
+    CHECK(t.duration <= t.given_duration);
+    CHECK_THROWS_AS(schedule_by_time(s, ModePath{{given.waypoints[0]}}, TrajectoryOptions{}), Error);
+}

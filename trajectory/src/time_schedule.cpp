@@ -1,0 +1,140 @@
+#include "vam/trajectory/time_schedule.hpp"
+
+#include <limits>
+#include <map>
+#include <tuple>
+#include <vector>
+
+#include "vam/kinematics/error.hpp"
+#include "vam/path/motion_check.hpp"
+
+namespace vam {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::vector<Pose> distinct_poses(const ModePath& path) {
+    std::vector<Pose> out;
+    for (const Waypoint& w : path.waypoints) {
+        if (!out.empty() && out.back().x == w.pose.x && out.back().y == w.pose.y && out.back().phi == w.pose.phi)
+            continue;
+        out.push_back(w.pose);
+    }
+    return out;
+}
+
+// The duration of the single-mode run poses[j..i] in `mode`, memoised; +inf if it cannot be timed.
+class RunTimer {
+public:
+    RunTimer(const PlanningSettings& s, const std::vector<Pose>& poses, const TrajectoryOptions& o)
+        : settings_(s), poses_(poses), timing_(o) {}
+    double operator()(std::size_t j, std::size_t i, ActuatingMode mode) {
+        const auto key = std::make_tuple(j, i, mode.number());
+        if (const auto it = cache_.find(key); it != cache_.end()) return it->second;
+        ModePath run;
+        for (std::size_t k = j; k <= i; ++k) run.waypoints.push_back(Waypoint{poses_[k], mode});
+        double d = kInf;
+        try {
+            d = time_parameterize(settings_, run, timing_).duration;
+        } catch (const Error& e) {
+            if (e.kind() != Error::Kind::InvalidInput) throw;
+        }
+        return cache_[key] = d;
+    }
+    int timed() const { return static_cast<int>(cache_.size()); }
+
+private:
+    const PlanningSettings& settings_;
+    const std::vector<Pose>& poses_;
+    const TrajectoryOptions& timing_;
+    std::map<std::tuple<std::size_t, std::size_t, int>, double> cache_;
+};
+
+}  // namespace
+
+TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& given, const TrajectoryOptions& timing,
+                              std::optional<ActuatingMode> start_mode, std::optional<ActuatingMode> goal_mode) {
+    settings.validate();
+    timing.validate();
+    if (given.waypoints.size() < 2) throw_invalid("path", "needs at least two waypoints to schedule");
+    TimeSchedule out;
+    out.given_duration = time_parameterize(settings, given, timing).duration;
+    const std::vector<Pose> poses = distinct_poses(given);
+    const std::size_t n = poses.size();
+    if (n < 2) {  // switches at one pose only: the first and last modes decide
+        out.path = given;
+        out.duration = out.given_duration;
+        return out;
+    }
+    const ModeEvaluator ev = settings.planning_evaluator();
+    const double rho = settings.mechanism.characteristic_length();
+    std::vector<ModeSet> along(n - 1);
+    for (std::size_t k = 0; k + 1 < n; ++k)
+        along[k] = motion::motion_valid_modes(ev, poses[k], poses[k + 1], ev.valid_modes(poses[k]) & ev.valid_modes(poses[k + 1]),
+                                              rho, settings.check_step);
+
+    RunTimer run_time(settings, poses, timing);
+    // best[i][m]: the shortest schedule of poses 0..i whose last run, in mode m, ends at i.
+    std::vector<std::array<double, 8>> best(n);
+    std::vector<std::array<std::pair<std::size_t, int>, 8>> from(n);  // (run start j, previous mode or 0)
+    for (auto& b : best) b.fill(kInf);
+    for (std::size_t i = 1; i < n; ++i) {
+        for (ActuatingMode m : all_actuating_modes()) {
+            const int mi = m.number() - 1;
+            // Runs j..i in m, longest valid first: j goes down while every motion is valid in m.
+            for (std::size_t j = i; j-- > 0;) {
+                if (!along[j].contains(m)) break;
+                double start = kInf;
+                int prev = 0;
+                if (j == 0) {
+                    if (!start_mode || *start_mode == m) start = 0.0;
+                } else {
+                    for (ActuatingMode p : all_actuating_modes()) {
+                        if (p == m || !(best[j][p.number() - 1] < kInf)) continue;
+                        const double c = best[j][p.number() - 1] + timing.switch_duration_s;
+                        if (c < start) start = c, prev = p.number();
+                    }
+                }
+                if (!(start < kInf)) continue;
+                const double total = start + run_time(j, i, m);
+                if (total < best[i][mi]) {
+                    best[i][mi] = total;
+                    from[i][mi] = {j, prev};
+                }
+            }
+        }
+    }
+    int last = 0;
+    double total = kInf;
+    for (ActuatingMode m : all_actuating_modes()) {
+        if (goal_mode && *goal_mode != m) continue;
+        if (best[n - 1][m.number() - 1] < total) total = best[n - 1][m.number() - 1], last = m.number();
+    }
+    if (last == 0) {  // never expected: the given schedule is a candidate
+        out.path = given;
+        out.duration = out.given_duration;
+        out.runs_timed = run_time.timed();
+        return out;
+    }
+    // Runs back from the end; then the path, each switch as a duplicated pose.
+    std::vector<std::tuple<std::size_t, std::size_t, int>> runs;
+    for (std::size_t i = n - 1; last != 0;) {
+        const auto [j, prev] = from[i][last - 1];
+        runs.emplace_back(j, i, last);
+        last = prev;
+        i = j;
+    }
+    for (auto it = runs.rbegin(); it != runs.rend(); ++it) {
+        const auto [j, i, mode] = *it;
+        for (std::size_t k = j; k <= i; ++k) out.path.waypoints.push_back(Waypoint{poses[k], ActuatingMode::from_number(mode)});
+    }
+    out.duration = time_parameterize(settings, out.path, timing).duration;
+    out.runs_timed = run_time.timed();
+    if (out.duration > out.given_duration) {  // the given schedule is a candidate: keep it on a tie of rounding
+        out.path = given;
+        out.duration = out.given_duration;
+    }
+    return out;
+}
+
+}  // namespace vam
