@@ -18,6 +18,7 @@
 
 #include "commands.hpp"
 #include "plan_along.hpp"
+#include "vam/trajectory/time_schedule.hpp"
 #include "vam/io/plan_document.hpp"
 #include "vam/render/plan_svg.hpp"
 #include "vam/io/trajectory_document.hpp"
@@ -48,6 +49,7 @@ struct PlanArgs {
     std::string along;
     // Trajectory (timed motion in the actuated joints).
     std::string trajectory, animate, payload;
+    std::string schedule = "switches";
     vam::TrajectoryOptions timing;
     double rate_hz = 100.0;
     double blend = 0.1;
@@ -190,6 +192,20 @@ vam::TrajectoryOptions load_timing(const PlanArgs& a) {
     return timing;
 }
 
+/// --schedule time: the modes along the result's poses whose timed trajectory is
+/// shortest; the result's switch counts and cost follow the new modes.
+vam::TimeSchedule reschedule_by_time(const planner::PlanRequest& request, const vam::TrajectoryOptions& timing,
+                                     vam::PlanResult& result) {
+    vam::TimeSchedule t =
+        vam::schedule_by_time(request.settings, result.path, timing, request.start_mode, request.goal_mode);
+    const double rho = request.settings.mechanism.characteristic_length();
+    result.path = t.path;
+    result.switches = t.path.switches();
+    result.clutch_changes = t.path.clutch_changes();
+    result.cost = t.path.cost(rho, request.settings.switch_cost);
+    return t;
+}
+
 int run_plan(const PlanArgs& a) {
     const bool has_start = !a.start.empty(), has_goal = !a.goal.empty();
     if (has_start != has_goal) throw_invalid(has_start ? "--goal" : "--start", "--start and --goal go together");
@@ -203,14 +219,21 @@ int run_plan(const PlanArgs& a) {
 
     planner::PlanRequest request = make_request(a, demo);
     const vam::TrajectoryOptions timing = load_timing(a);  // bad options fail before planning
-    const vam::PlanResult result =
-        a.along.empty() ? planner::plan(request) : plan_along(a.along, request);
+    vam::PlanResult result = a.along.empty() ? planner::plan(request) : plan_along(a.along, request);
+    std::optional<vam::TimeSchedule> by_time;
+    if (a.schedule == "time" && result.status == vam::PlanStatus::Solved) by_time = reschedule_by_time(request, timing, result);
     if (!a.along.empty() && !result.path.waypoints.empty()) {
         request.start = result.path.waypoints.front().pose;
         request.goal = result.path.waypoints.back().pose;
     }
 
     nlohmann::json document = io::plan_document(result);
+    if (by_time) {  // docs/dynamics.md: the criterion, and the default schedule's duration beside it
+        document["schedule"] = {{"criterion", "time"},
+                                {"duration_s", by_time->duration},
+                                {"default_duration_s", by_time->given_duration},
+                                {"runs_timed", by_time->runs_timed}};
+    }
     io::OutputFiles files;
     if (!svg_path.empty()) files.add(svg_path, plan_svg(result, request.settings, request.start, request.goal), a.svg.empty() ? "plan.svg" : "--svg");
     if (result.status == vam::PlanStatus::Solved && (!a.trajectory.empty() || !a.animate.empty())) {
@@ -279,6 +302,11 @@ void add_plan_command(CLI::App& app, Job& job) {
     cmd->add_option("--goal-mode", a->goal_mode, "Actuating mode at the goal, 1-8 (default: free)");
     cmd->add_option("--objective", a->objective,
                     "length: length + switch cost; clearance: also keeps away from the thresholds")
+        ->capture_default_str();
+    cmd->add_option("--schedule", a->schedule,
+                    "How modes are chosen along the path: 'switches' (fewest switches, then clutch changes) or "
+                    "'time' (the shortest timed trajectory, switch holds included)")
+        ->check(CLI::IsMember({"switches", "time"}))
         ->capture_default_str();
     cmd->add_option("--along", a->along,
                     "Schedule actuating modes along a given pose path (CSV with header x,y,phi_deg) instead of "

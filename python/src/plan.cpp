@@ -15,6 +15,7 @@
 #include "convert.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/planner.hpp"
+#include "vam/trajectory/time_schedule.hpp"
 #include "vam/trajectory/trajectory.hpp"
 
 namespace vam::python {
@@ -201,7 +202,9 @@ py::dict trajectory_dict(const vam::PlanningSettings& settings, const vam::ModeP
 py::dict plan(const py::object& start, const py::object& goal, const py::object& geometry, const py::object& scene,
               double time, long long iterations, long long seed, double switch_cost, const std::string& planner_name,
               const std::string& objective, int start_mode, int goal_mode, const std::string& index, double length,
-              double min_inv_kappa, double max_psi, const py::object& trajectory) {
+              double min_inv_kappa, double max_psi, const py::object& trajectory, const std::string& schedule) {
+    if (schedule != "switches" && schedule != "time")
+        throw_invalid("schedule", "must be 'switches' or 'time', got '" + schedule + "'");
     if (start.is_none() != goal.is_none()) {
         throw_invalid(start.is_none() ? "start" : "goal", "start and goal go together (neither: the demonstration query)");
     }
@@ -256,7 +259,27 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // as the CLI: OMPL's progress would bury the output
         result = planner::plan(r);
     }
+    std::optional<vam::TimeSchedule> by_time;
+    if (schedule == "time" && result.status == vam::PlanStatus::Solved) {
+        // The modes whose timed trajectory is shortest (docs/dynamics.md); counts and cost follow them.
+        py::gil_scoped_release release;
+        by_time = vam::schedule_by_time(r.settings, result.path, timing.value_or(vam::TrajectoryOptions{}), r.start_mode,
+                                        r.goal_mode);
+        const double rho = r.settings.mechanism.characteristic_length();
+        result.path = by_time->path;
+        result.switches = by_time->path.switches();
+        result.clutch_changes = by_time->path.clutch_changes();
+        result.cost = by_time->path.cost(rho, r.settings.switch_cost);
+    }
     py::dict d = to_python(vam::io::plan_document(result));
+    if (by_time) {
+        py::dict sd;
+        sd["criterion"] = "time";
+        sd["duration_s"] = by_time->duration;
+        sd["default_duration_s"] = by_time->given_duration;
+        sd["runs_timed"] = by_time->runs_timed;
+        d["schedule"] = sd;
+    }
     if (timing && result.status == vam::PlanStatus::Solved) {
         d["trajectory"] = trajectory_dict(r.settings, result.path, *timing);
     }
@@ -286,6 +309,7 @@ void bind_plan(py::module_& m) {
           py::arg("planner") = "vamrm", py::arg("objective") = "length", py::arg("start_mode") = 0,
           py::arg("goal_mode") = 0, py::arg("index") = "J", py::arg("length") = 0.0,
           py::arg("min_inv_kappa") = 0.15, py::arg("max_psi") = 75.0, py::arg("trajectory") = false,
+          py::arg("schedule") = "switches",
           R"doc(Plan a motion from start to goal with actuating-mode switches (docs/conventions.md sections 5, 6).
 
 start, goal: (x, y, phi_deg); both None plans the demonstration query of `vam plan`
@@ -303,6 +327,10 @@ start_mode, goal_mode: 1-8 to fix the mode at an end, 0 to leave it free.
 index, length, min_inv_kappa, max_psi: the index and thresholds, as in indices().
 trajectory: True (or a dict of vam.trajectory's options) also times the path and
     adds "trajectory" (see vam.trajectory()).
+schedule: "switches" (fewest switches, then clutch changes) or "time": along the
+    path's poses, the modes whose timed trajectory (with the trajectory's options, holds
+    included) is shortest; then "schedule" holds criterion, duration_s and
+    default_duration_s (the fewest-switch schedule's).
 
 Returns a dict with the fields of `vam plan`'s plan.json: status ("solved" or
 "no_path"), cost, length, switches, clutch_changes, planner, seed, switch_cost,

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_support.hpp"
 #include "vam/kinematics/dynamics.hpp"
 
@@ -68,4 +70,21 @@ TEST_CASE("vam indices: no dynamics object, no new column", "[cli][dynamics][ind
     const auto rows = read_csv(slurp(dir / "stdout.txt"));
     REQUIRE(rows[0].size() == 8);
     REQUIRE(rows[0].back() == "valid");
+}
+
+TEST_CASE("vam plan --schedule time: never slower than the default, recorded in plan.json", "[cli][dynamics][schedule]") {
+    const fs::path dir = scratch_dir("cli_dynamics", "schedule_time");
+    write(dir / "along.csv", "x,y,phi_deg\n4.6,2.6,12\n5.2,3.0,18\n5.5,2.7,22\n5.0,2.4,5\n");
+    const std::string common = "plan --along along.csv --switch-duration 0.1 --trajectory t.csv ";
+    REQUIRE(run_vam(common + "--out default.json", dir) == 0);
+    REQUIRE(run_vam(common + "--schedule time --out time.json", dir) == 0);
+    const auto plain = nlohmann::json::parse(slurp(dir / "default.json"));
+    const auto timed = nlohmann::json::parse(slurp(dir / "time.json"));
+    CHECK_FALSE(plain.contains("schedule"));  // the default output is unchanged
+    const auto& s = timed.at("schedule");
+    CHECK(s.at("criterion") == "time");
+    CHECK(s.at("default_duration_s").get<double>() == Approx(plain.at("trajectory").at("duration_s").get<double>()));
+    CHECK(s.at("duration_s").get<double>() <= s.at("default_duration_s").get<double>());
+    CHECK(timed.at("trajectory").at("duration_s").get<double>() == Approx(s.at("duration_s").get<double>()));
+    CHECK(run_vam(common + "--schedule fastest --out bad.json", dir) != 0);
 }

@@ -145,3 +145,14 @@ def test_planning_releases_the_gil():
         stop.set()
         t.join()
     assert len(ticks) > 20
+
+
+def test_schedule_by_time_is_never_slower_than_the_default():
+    plan = vam.plan(iterations=500, seed=3, trajectory={"switch_duration": 0.05}, schedule="time")
+    assert plan["status"] == "solved"
+    s = plan["schedule"]
+    assert s["criterion"] == "time"
+    assert s["duration_s"] <= s["default_duration_s"]
+    assert plan["trajectory"]["duration_s"] == pytest.approx(s["duration_s"])
+    with pytest.raises(vam.Error if hasattr(vam, "Error") else Exception, match="schedule"):
+        vam.plan(iterations=10, schedule="fastest")
