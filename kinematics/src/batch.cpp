@@ -127,6 +127,18 @@ BatchEvaluator::BatchEvaluator(const Mechanism& mechanism, const IndexOptions& o
                                const IndexOptions& second_index)
     : scalar_(mechanism, options, thresholds), constants_(constants_of(scalar_, &second_index)) {}
 
+// The static torque criterion (docs/conventions.md section 11) on the modes the kernel
+// found valid, as ModeEvaluator applies it; nothing to do without a load.
+void BatchEvaluator::apply_torque_limit(const double* x, const double* y, const double* phi, std::size_t begin,
+                                        std::size_t end, std::vector<ModeSet>& valid) const {
+    const StaticTorqueLimit* limit = scalar_.torque_limit();
+    if (!limit || !limit->loaded()) return;
+    for (std::size_t i = begin; i < end; ++i) {
+        if (valid[i].empty()) continue;
+        valid[i] = valid[i] & ModeSet(static_cast<std::uint8_t>(limit->within_modes(Pose{x[i], y[i], phi[i]})));
+    }
+}
+
 const char* BatchEvaluator::simd_target() { return detail::batch_kernel_target(); }
 
 void BatchEvaluator::evaluate(const PoseBatch& batch, BatchEvaluation& out, unsigned wanted, int threads) const {
@@ -187,6 +199,7 @@ void BatchEvaluator::evaluate(const double* x, const double* y, const double* ph
         if (part.inv_kappa) part.inv_kappa += begin;
         if (part.cos_psi) part.cos_psi += begin;
         detail::evaluate_batch_kernel(*constants_, part);
+        if (part.valid) apply_torque_limit(x, y, phi, begin, end, out.valid);
     };
     // Threads only pay for themselves on large batches (starting one costs about as
     // much as a few hundred poses).

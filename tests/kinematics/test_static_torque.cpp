@@ -11,6 +11,7 @@
 
 #include "dynamics_reference.hpp"
 #include "test_support.hpp"
+#include "vam/kinematics/batch.hpp"
 #include "vam/kinematics/dynamics.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/indices.hpp"
@@ -156,4 +157,25 @@ TEST_CASE("a non-finite static wrench is invalid input naming it", "[dynamics][s
     } catch (const Error& e) {
         REQUIRE(e.field() == "payload[1]");
     }
+}
+
+TEST_CASE("the batch evaluator applies the static torque criterion as ModeEvaluator does", "[dynamics][static_torque]") {
+    const Mechanism m(loaded_geometry(0.8, Eigen::Vector2d(0.0, -9.81)));
+    const BatchEvaluator batch(m);
+    const auto poses = test::interior_poses(m, 60, 34);
+    PoseBatch b;
+    for (const Pose& p : poses) {
+        b.x.push_back(p.x);
+        b.y.push_back(p.y);
+        b.phi.push_back(p.phi);
+    }
+    BatchEvaluation out;
+    batch.evaluate(b, out, kBatchValid);
+    int removed = 0;
+    const ModeEvaluator plain(Mechanism(loaded_geometry(std::nullopt, Eigen::Vector2d(0.0, -9.81))));
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        REQUIRE(out.valid[i] == batch.scalar().valid_modes(poses[i]));
+        removed += plain.valid_modes(poses[i]).size() - out.valid[i].size();
+    }
+    REQUIRE(removed > 0);
 }

@@ -64,7 +64,9 @@ struct BatchEvaluation {
 
 /// Evaluates batches of poses like ModeEvaluator, for one mechanism, index and
 /// thresholds. Joint limits of the geometry, when it has any, make a pose outside them
-/// infeasible (invalid in every mode, worst indices). Thread-safe (const).
+/// infeasible (invalid in every mode, worst indices). With a torque limit and gravity in
+/// the geometry, `valid` also applies the static torque criterion as ModeEvaluator does
+/// (psi_holds and kappa_holds stay the indices alone). Thread-safe (const).
 class BatchEvaluator {
 public:
     explicit BatchEvaluator(const Mechanism& mechanism, const IndexOptions& options = {},
@@ -89,6 +91,9 @@ public:
     static const char* simd_target();
 
 private:
+    void apply_torque_limit(const double* x, const double* y, const double* phi, std::size_t begin, std::size_t end,
+                            std::vector<ModeSet>& valid) const;
+
     ModeEvaluator scalar_;  // the same settings, for tests and callers that mix both
     std::shared_ptr<const detail::BatchConstants> constants_;
 };
