@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 
 #include "convert.hpp"
+#include "dynamics.hpp"
 #include "indices.hpp"
 #include "mechanism.hpp"
 #include "vam/kinematics/error.hpp"
@@ -83,6 +84,7 @@ naming it.)doc");
     });
 
     vam::python::bind_indices(m, mechanism);
+    vam::python::bind_dynamics(m, mechanism);
     vam::python::bind_workspace(m, mechanism);
 #ifdef VAM_HAVE_PLANNER
     vam::python::bind_plan(m);
