@@ -16,6 +16,7 @@
 
 #include "commands.hpp"
 #include "plan_along.hpp"
+#include "vam/trajectory/time_schedule.hpp"
 #include "vam/io/files.hpp"
 #include "vam/io/plan_document.hpp"
 #include "vam/io/trajectory_document.hpp"
@@ -52,6 +53,7 @@ struct PlanArgs {
     const CLI::App* command = nullptr;
     // Trajectory (timed motion in the actuated joints).
     std::string trajectory, animate, payload;
+    std::string schedule = "switches";
     vam::TrajectoryOptions timing;
     double rate_hz = 100.0;
     double blend = 0.1;
@@ -142,6 +144,8 @@ planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
     r.settings.index = load_index_options(a.common);
     r.settings.thresholds = load_thresholds(a.common);
     r.settings.scene = load_scene(a.common);
+    // The payload's wrench loads every pose: static torques count in validity (docs/dynamics.md).
+    if (!a.payload.empty()) r.settings.static_wrench = parse_payload(a.payload);
     if (!std::isfinite(a.switch_cost) || a.switch_cost < 0.0) {
         throw_invalid("--switch-cost", "must be a finite number >= 0, got " + format_double(a.switch_cost));
     }
@@ -262,6 +266,20 @@ vam::PlanResult plan_with_roadmap(const PlanArgs& a, planner::PlanRequest& reque
     return roadmap.plan(q);
 }
 
+/// --schedule time: the modes along the result's poses whose timed trajectory is
+/// shortest; the result's switch counts and cost follow the new modes.
+vam::TimeSchedule reschedule_by_time(const planner::PlanRequest& request, const vam::TrajectoryOptions& timing,
+                                     vam::PlanResult& result) {
+    vam::TimeSchedule t =
+        vam::schedule_by_time(request.settings, result.path, timing, request.start_mode, request.goal_mode);
+    const double rho = request.settings.mechanism.characteristic_length();
+    result.path = t.path;
+    result.switches = t.path.switches();
+    result.clutch_changes = t.path.clutch_changes();
+    result.cost = t.path.cost(rho, request.settings.switch_cost);
+    return t;
+}
+
 int run_plan(const PlanArgs& a) {
     if (a.planner_help) return print_planner_help();
     const bool has_start = !a.start.empty(), has_goal = !a.goal.empty();
@@ -276,7 +294,7 @@ int run_plan(const PlanArgs& a) {
 
     planner::PlanRequest request = make_request(a, demo);
     const vam::TrajectoryOptions timing = load_timing(a);  // bad options fail before planning
-    const vam::PlanResult result = [&] {
+    vam::PlanResult result = [&] {
         try {
             return !a.roadmap.empty() ? plan_with_roadmap(a, request)
                    : a.along.empty()  ? planner::plan(request)
@@ -288,12 +306,20 @@ int run_plan(const PlanArgs& a) {
             throw;
         }
     }();
+    std::optional<vam::TimeSchedule> by_time;
+    if (a.schedule == "time" && result.status == vam::PlanStatus::Solved) by_time = reschedule_by_time(request, timing, result);
     if (!a.along.empty() && !result.path.waypoints.empty()) {
         request.start = result.path.waypoints.front().pose;
         request.goal = result.path.waypoints.back().pose;
     }
 
     nlohmann::json document = io::plan_document(result);
+    if (by_time) {  // docs/dynamics.md: the criterion, and the default schedule's duration beside it
+        document["schedule"] = {{"criterion", "time"},
+                                {"duration_s", by_time->duration},
+                                {"default_duration_s", by_time->given_duration},
+                                {"runs_timed", by_time->runs_timed}};
+    }
     io::OutputFiles files;
     if (!svg_path.empty()) files.add(svg_path, plan_svg(result, request.settings, request.start, request.goal), a.svg.empty() ? "plan.svg" : "--svg");
     if (result.status == vam::PlanStatus::Solved && (!a.trajectory.empty() || !a.animate.empty())) {
@@ -301,7 +327,7 @@ int run_plan(const PlanArgs& a) {
         const vam::Trajectory trajectory = vam::time_parameterize(request.settings, result.path, timing);
         document["trajectory"] = io::trajectory_summary(trajectory, timing);
         if (!a.trajectory.empty()) {
-            files.add(a.trajectory, io::trajectory_csv(mechanism, trajectory, timing.payload.has_value()), "--trajectory");
+            files.add(a.trajectory, io::trajectory_csv(mechanism, trajectory, trajectory.has_torques(timing)), "--trajectory");
         }
         if (!a.animate.empty())
             files.add(a.animate, animation_html(mechanism, trajectory, request.settings.scene.get()), "--animate");
@@ -367,6 +393,11 @@ void add_plan_command(CLI::App& app, Job& job) {
     cmd->add_option("--goal-mode", a->goal_mode, "Actuating mode at the goal, 1-8 (default: free)");
     cmd->add_option("--objective", a->objective,
                     "length: length + switch cost; clearance: also keeps away from the thresholds")
+        ->capture_default_str();
+    cmd->add_option("--schedule", a->schedule,
+                    "How modes are chosen along the path: 'switches' (fewest switches, then clutch changes) or "
+                    "'time' (the shortest timed trajectory, switch holds included)")
+        ->check(CLI::IsMember({"switches", "time"}))
         ->capture_default_str();
     cmd->add_option("--along", a->along,
                     "Schedule actuating modes along a given pose path (CSV with header x,y,phi_deg) instead of "

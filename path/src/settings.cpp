@@ -1,6 +1,7 @@
 #include "vam/path/settings.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "vam/kinematics/error.hpp"
 
@@ -29,6 +30,7 @@ void PlanningSettings::validate() const {
     if (!(check_step > 0.0)) throw_invalid("settings.check_step", "must be positive");
     if (scene) scene->validate("settings.scene");
     if (modes.empty()) throw_invalid("settings.modes", "allows no actuating mode");
+    for (int i = 0; i < 3; ++i) require_finite("settings.static_wrench[" + std::to_string(i) + "]", static_wrench[i]);
 }
 
 Thresholds PlanningSettings::planning_thresholds() const {
@@ -36,11 +38,11 @@ Thresholds PlanningSettings::planning_thresholds() const {
 }
 
 ModeEvaluator PlanningSettings::exact_evaluator() const {
-    return ModeEvaluator(mechanism, index, thresholds, scene).restricted_to(modes);
+    return ModeEvaluator(mechanism, index, thresholds, scene, static_wrench).restricted_to(modes);
 }
 
 ModeEvaluator PlanningSettings::planning_evaluator() const {
-    return ModeEvaluator(mechanism, index, planning_thresholds(), scene).restricted_to(modes);
+    return ModeEvaluator(mechanism, index, planning_thresholds(), scene, static_wrench).restricted_to(modes);
 }
 
 }  // namespace vam

@@ -14,6 +14,7 @@
 #include "convert.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/planner.hpp"
+#include "vam/trajectory/time_schedule.hpp"
 #include "vam/trajectory/trajectory.hpp"
 
 namespace vam::python {
@@ -156,6 +157,19 @@ py::array_t<double> joints(const vam::Trajectory& tr, std::array<double, 3> vam:
     return a;
 }
 
+/// The platform's rates as the CSV has them: x, y in geometry units, phi in degrees.
+py::array_t<double> platform_rates(const vam::Trajectory& tr, std::array<double, 3> vam::TrajectorySample::*member) {
+    py::array_t<double> a({static_cast<py::ssize_t>(tr.samples.size()), py::ssize_t{3}});
+    double* out = a.mutable_data();
+    for (const auto& s : tr.samples) {
+        const std::array<double, 3>& v = s.*member;
+        *out++ = v[0];
+        *out++ = v[1];
+        *out++ = rad_to_deg(v[2]);
+    }
+    return a;
+}
+
 /// trajectory_summary's fields (plan.json's "trajectory") plus the samples as arrays,
 /// in the units and columns of `vam plan --trajectory`'s CSV.
 py::dict trajectory_dict(const vam::PlanningSettings& settings, const vam::ModePath& path,
@@ -178,15 +192,19 @@ py::dict trajectory_dict(const vam::PlanningSettings& settings, const vam::ModeP
     d["alpha"] = joints(tr, &vam::TrajectorySample::alpha, true);
     d["delta"] = joints(tr, &vam::TrajectorySample::delta, true);
     d["theta"] = joints(tr, &vam::TrajectorySample::theta, true);
-    if (timing.payload) d["torque"] = joints(tr, &vam::TrajectorySample::torque, false);
+    if (tr.has_torques(timing)) d["torque"] = joints(tr, &vam::TrajectorySample::torque, false);
+    d["velocity"] = platform_rates(tr, &vam::TrajectorySample::velocity);
+    d["acceleration"] = platform_rates(tr, &vam::TrajectorySample::acceleration);
     return d;
 }
 
 py::dict plan(const py::object& start, const py::object& goal, const py::object& geometry, const py::object& scene,
               double time, long long iterations, long long seed, double switch_cost, const std::string& planner_name,
               const std::string& objective, int start_mode, int goal_mode, const std::string& index, double length,
-              double min_inv_kappa, double max_psi, const py::object& trajectory, const py::object& planner_params,
-              const py::object& modes) {
+              double min_inv_kappa, double max_psi, const py::object& trajectory, const std::string& schedule,
+              const py::object& planner_params, const py::object& modes) {
+    if (schedule != "switches" && schedule != "time")
+        throw_invalid("schedule", "must be 'switches' or 'time', got '" + schedule + "'");
     if (start.is_none() != goal.is_none()) {
         throw_invalid(start.is_none() ? "start" : "goal", "start and goal go together (neither: the demonstration query)");
     }
@@ -249,6 +267,8 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
     else if (!py::isinstance<py::bool_>(trajectory) && !trajectory.is_none()) {
         throw_invalid("trajectory", "must be False, True or a dict of timing options, got " + type_name(trajectory));
     }
+    // The payload's wrench loads every pose: static torques count in validity (docs/dynamics.md).
+    if (timing && timing->payload) r.settings.static_wrench = *timing->payload;
     r.validate();  // names the planner and objective when unknown
 
     vam::PlanResult result;
@@ -258,7 +278,27 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
         planner::set_log_level(planner::LogLevel::Warn);  // as the CLI: OMPL's progress would bury the output
         result = planner::plan(r);
     }
+    std::optional<vam::TimeSchedule> by_time;
+    if (schedule == "time" && result.status == vam::PlanStatus::Solved) {
+        // The modes whose timed trajectory is shortest (docs/dynamics.md); counts and cost follow them.
+        py::gil_scoped_release release;
+        by_time = vam::schedule_by_time(r.settings, result.path, timing.value_or(vam::TrajectoryOptions{}), r.start_mode,
+                                        r.goal_mode);
+        const double rho = r.settings.mechanism.characteristic_length();
+        result.path = by_time->path;
+        result.switches = by_time->path.switches();
+        result.clutch_changes = by_time->path.clutch_changes();
+        result.cost = by_time->path.cost(rho, r.settings.switch_cost);
+    }
     py::dict d = to_python(vam::io::plan_document(result));
+    if (by_time) {
+        py::dict sd;
+        sd["criterion"] = "time";
+        sd["duration_s"] = by_time->duration;
+        sd["default_duration_s"] = by_time->given_duration;
+        sd["runs_timed"] = by_time->runs_timed;
+        d["schedule"] = sd;
+    }
     if (timing && result.status == vam::PlanStatus::Solved) {
         d["trajectory"] = trajectory_dict(r.settings, result.path, *timing);
     }
@@ -275,6 +315,7 @@ py::dict trajectory(const py::object& plan_result, const py::object& geometry, c
         else timing_options[item.first] = item.second;
     }
     const vam::TrajectoryOptions timing = timing_from(timing_options);
+    if (timing.payload) settings.static_wrench = *timing.payload;
     return trajectory_dict(settings, path_from(plan_result), timing);
 }
 
@@ -287,7 +328,7 @@ void bind_plan(py::module_& m) {
           py::arg("planner") = "vamrm", py::arg("objective") = "length", py::arg("start_mode") = 0,
           py::arg("goal_mode") = 0, py::arg("index") = "J", py::arg("length") = 0.0,
           py::arg("min_inv_kappa") = 0.15, py::arg("max_psi") = 75.0, py::arg("trajectory") = false,
-          py::arg("planner_params") = py::none(), py::arg("modes") = py::none(),
+          py::arg("schedule") = "switches", py::arg("planner_params") = py::none(), py::arg("modes") = py::none(),
           R"doc(Plan a motion from start to goal with actuating-mode switches (docs/conventions.md sections 5, 6).
 
 start, goal: (x, y, phi_deg); both None plans the demonstration query of `vam plan`
@@ -308,6 +349,10 @@ start_mode, goal_mode: 1-8 to fix the mode at an end, 0 to leave it free.
 index, length, min_inv_kappa, max_psi: the index and thresholds, as in indices().
 trajectory: True (or a dict of vam.trajectory's options) also times the path and
     adds "trajectory" (see vam.trajectory()).
+schedule: "switches" (fewest switches, then clutch changes) or "time": along the
+    path's poses, the modes whose timed trajectory (with the trajectory's options, holds
+    included) is shortest; then "schedule" holds criterion, duration_s and
+    default_duration_s (the fewest-switch schedule's).
 
 Returns a dict with the fields of `vam plan`'s plan.json: status ("solved" or
 "no_path"), cost, length, switches, clutch_changes, planner, seed, switch_cost,
@@ -337,7 +382,9 @@ each corner), payload ((fx, fy, mz) on the platform at P, or None).
 Returns a dict with the fields of plan.json's "trajectory" (duration_s, samples,
 limits, switch_events, stops, min_inv_kappa, max_psi_deg) and the samples as numpy arrays: t, x, y, phi_deg, mode,
 and (n, 3) arrays q (the active mode's actuated joints), alpha, delta, theta in
-degrees, unwrapped; torque (J^T w) with a payload.)doc");
+degrees, unwrapped; torque with a payload (J^T w) or a dynamics object (the full inverse
+dynamics, N m); velocity and acceleration (n, 3) of the platform: x, y in geometry units
+per second (squared), phi in degrees.)doc");
 
     m.def(
         "demonstration_query",

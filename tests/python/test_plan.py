@@ -117,6 +117,10 @@ def test_the_trajectory_stops_only_at_switches_and_matches_the_cli(cli, tmp_path
     np.testing.assert_array_equal(csv[:, 0], tr["t"])
     np.testing.assert_array_equal(csv[:, 4], tr["mode"])
     np.testing.assert_array_equal(csv[:, 5:8], tr["q"])
+    # The platform's rates follow the older columns (no motor or torque columns here).
+    np.testing.assert_array_equal(csv[:, 14:17], tr["velocity"])
+    np.testing.assert_array_equal(csv[:, 17:20], tr["acceleration"])
+    assert np.abs(tr["velocity"]).max() > 0
     summary = json.loads((tmp_path / "plan.json").read_text())["trajectory"]
     assert summary == {k: tr[k] for k in summary}
 
@@ -141,3 +145,14 @@ def test_planning_releases_the_gil():
         stop.set()
         t.join()
     assert len(ticks) > 20
+
+
+def test_schedule_by_time_is_never_slower_than_the_default():
+    plan = vam.plan(iterations=500, seed=3, trajectory={"switch_duration": 0.05}, schedule="time")
+    assert plan["status"] == "solved"
+    s = plan["schedule"]
+    assert s["criterion"] == "time"
+    assert s["duration_s"] <= s["default_duration_s"]
+    assert plan["trajectory"]["duration_s"] == pytest.approx(s["duration_s"])
+    with pytest.raises(vam.Error if hasattr(vam, "Error") else Exception, match="schedule"):
+        vam.plan(iterations=10, schedule="fastest")

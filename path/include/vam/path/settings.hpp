@@ -51,6 +51,9 @@ struct PlanningSettings {
     /// The actuating modes a path may use (default all eight): with one mode, the path
     /// is that of a fixed-actuation mechanism (no switches).
     ModeSet modes = ModeSet::all();
+    /// The wrench (Fx, Fy, Mz at P, N and N m) the platform delivers while it moves: with a
+    /// torque limit in the geometry, static torques count in validity (docs/conventions.md section 11).
+    Eigen::Vector3d static_wrench = Eigen::Vector3d::Zero();
 
     /// Throws vam::Error naming the field ("settings.check_step", ...).
     void validate() const;
