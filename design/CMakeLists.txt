@@ -4,14 +4,7 @@ find_package(NLopt REQUIRED)  # Debian: libnlopt-cxx-dev
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
-file(GLOB vam_design_sources CONFIGURE_DEPENDS src/*.cpp)
-add_library(vam_design ${vam_design_sources})
-add_library(vam::design ALIAS vam_design)
-set_target_properties(vam_design PROPERTIES EXPORT_NAME design OUTPUT_NAME vam_design
-  POSITION_INDEPENDENT_CODE ON)
-target_include_directories(vam_design PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+vam_add_module(design)
 # nlopt.hpp wraps the C API; Debian ships it with both library variants.
 if(TARGET NLopt::nlopt_cxx)
   set(vam_nlopt_target NLopt::nlopt_cxx)
@@ -20,4 +13,3 @@ else()
 endif()
 target_link_libraries(vam_design PUBLIC vam::kinematics
   PRIVATE ${vam_nlopt_target} nlohmann_json::nlohmann_json Threads::Threads)
-vam_target_options(vam_design)

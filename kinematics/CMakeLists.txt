@@ -4,18 +4,10 @@ find_package(Boost 1.71 REQUIRED)  # header-only Boost.Geometry for the scene's 
 # Google Highway: SIMD with run-time dispatch for the batch evaluator (batch_kernel.cpp).
 find_package(hwy REQUIRED)
 
-file(GLOB vam_kinematics_sources CONFIGURE_DEPENDS src/*.cpp)
-add_library(vam_kinematics ${vam_kinematics_sources})
-add_library(vam::kinematics ALIAS vam_kinematics)
-set_target_properties(vam_kinematics PROPERTIES EXPORT_NAME kinematics OUTPUT_NAME vam_kinematics
-  POSITION_INDEPENDENT_CODE ON)
-target_include_directories(vam_kinematics PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+vam_add_module(kinematics)
 target_link_libraries(vam_kinematics PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE Boost::headers)
 find_package(Threads REQUIRED)
 target_link_libraries(vam_kinematics PRIVATE Threads::Threads)
-vam_target_options(vam_kinematics)
 vam_precompile_headers(vam_kinematics Eigen/Dense nlohmann/json.hpp array string vector)
 # GCC 12 reports -Wmaybe-uninitialized inside Boost.Geometry's rescale policy (a false
 # positive in the library's headers, not in this code).

@@ -11,7 +11,6 @@
 
 #include <httplib.h>
 #include <nlohmann/json.hpp>
-#include <ompl/util/Console.h>
 
 #include "assets.hpp"
 #include "requests.hpp"
@@ -185,7 +184,7 @@ struct Server::Impl {
 
 Server::Server(ServerSettings settings) {
     settings.validate();
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    planner::set_log_level(planner::LogLevel::Warn);
     impl_ = std::make_unique<Impl>(std::move(settings));
 }
 
