@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -22,7 +24,8 @@ namespace {
 /// One roadmap for the file, built once (seeded, by sample count).
 const fs::path& roadmap_file() {
     static const fs::path file = [] {
-        const fs::path dir = vam::test::scratch_dir("test_cli_roadmap", "built");
+        // One folder per process: ctest runs the test cases in parallel processes.
+        const fs::path dir = vam::test::scratch_dir("test_cli_roadmap", "built_" + std::to_string(::getpid()));
         const int status = run_vam("roadmap build --samples 4000 --seed 2 --out rm.bin", dir);
         INFO(slurp(dir / "stderr.txt"));
         REQUIRE(status == 0);
