@@ -266,20 +266,6 @@ vam::PlanResult plan_with_roadmap(const PlanArgs& a, planner::PlanRequest& reque
     return roadmap.plan(q);
 }
 
-/// --schedule time: the modes along the result's poses whose timed trajectory is
-/// shortest; the result's switch counts and cost follow the new modes.
-vam::TimeSchedule reschedule_by_time(const planner::PlanRequest& request, const vam::TrajectoryOptions& timing,
-                                     vam::PlanResult& result) {
-    vam::TimeSchedule t =
-        vam::schedule_by_time(request.settings, result.path, timing, request.start_mode, request.goal_mode);
-    const double rho = request.settings.mechanism.characteristic_length();
-    result.path = t.path;
-    result.switches = t.path.switches();
-    result.clutch_changes = t.path.clutch_changes();
-    result.cost = t.path.cost(rho, request.settings.switch_cost);
-    return t;
-}
-
 int run_plan(const PlanArgs& a) {
     if (a.planner_help) return print_planner_help();
     const bool has_start = !a.start.empty(), has_goal = !a.goal.empty();
@@ -307,7 +293,7 @@ int run_plan(const PlanArgs& a) {
         }
     }();
     std::optional<vam::TimeSchedule> by_time;
-    if (a.schedule == "time" && result.status == vam::PlanStatus::Solved) by_time = reschedule_by_time(request, timing, result);
+    if (a.schedule == "time" && result.status == vam::PlanStatus::Solved) by_time = vam::reschedule_by_time(request.settings, timing, request.start_mode, request.goal_mode, result);
     if (!a.along.empty() && !result.path.waypoints.empty()) {
         request.start = result.path.waypoints.front().pose;
         request.goal = result.path.waypoints.back().pose;

@@ -282,13 +282,8 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
     if (schedule == "time" && result.status == vam::PlanStatus::Solved) {
         // The modes whose timed trajectory is shortest (docs/dynamics.md); counts and cost follow them.
         py::gil_scoped_release release;
-        by_time = vam::schedule_by_time(r.settings, result.path, timing.value_or(vam::TrajectoryOptions{}), r.start_mode,
-                                        r.goal_mode);
-        const double rho = r.settings.mechanism.characteristic_length();
-        result.path = by_time->path;
-        result.switches = by_time->path.switches();
-        result.clutch_changes = by_time->path.clutch_changes();
-        result.cost = by_time->path.cost(rho, r.settings.switch_cost);
+        by_time = vam::reschedule_by_time(r.settings, timing.value_or(vam::TrajectoryOptions{}), r.start_mode, r.goal_mode,
+                                          result);
     }
     py::dict d = to_python(vam::io::plan_document(result));
     if (by_time) {

@@ -10,6 +10,7 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/path/motion_check.hpp"
+#include "vam/path/verify.hpp"
 #include "vam/trajectory/time_schedule.hpp"
 
 using namespace vam;
@@ -111,4 +112,24 @@ TEST_CASE("the time schedule keeps fixed first and last modes", "[trajectory][sc
     CHECK(t.path.waypoints.back().mode == m8);
     CHECK(t.duration <= t.given_duration);
     CHECK_THROWS_AS(schedule_by_time(s, ModePath{{given.waypoints[0]}}, TrajectoryOptions{}), Error);
+}
+
+TEST_CASE("a plan rescheduled by time passes the exact re-check and reports its own path",
+          "[trajectory][schedule]") {
+    PlanningSettings s;
+    TrajectoryOptions o;
+    o.switch_duration_s = 0.05;
+    PlanResult result;
+    result.status = PlanStatus::Solved;
+    result.path = given_path();
+    const TimeSchedule t = reschedule_by_time(s, o, std::nullopt, std::nullopt, result);
+    CHECK(result.path.waypoints.size() == t.path.waypoints.size());
+    const double rho = s.mechanism.characteristic_length();
+    CHECK(result.switches == t.path.switches());
+    CHECK(result.cost == Approx(t.path.cost(rho, s.switch_cost)));
+    // The test's own re-check, and the extremes it reports, at the re-check step.
+    const PathCheck check = verify_path(s.exact_evaluator(), result.path);
+    REQUIRE(check.ok);
+    CHECK(result.min_inv_kappa == check.min_inv_kappa);
+    CHECK(result.max_psi_deg == check.max_psi_deg);
 }

@@ -7,6 +7,7 @@
 
 #include "vam/kinematics/error.hpp"
 #include "vam/path/motion_check.hpp"
+#include "vam/path/verify.hpp"
 
 namespace vam {
 namespace {
@@ -135,6 +136,27 @@ TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& 
         out.duration = out.given_duration;
     }
     return out;
+}
+
+TimeSchedule reschedule_by_time(const PlanningSettings& settings, const TrajectoryOptions& timing,
+                                std::optional<ActuatingMode> start_mode, std::optional<ActuatingMode> goal_mode,
+                                PlanResult& result) {
+    TimeSchedule t = schedule_by_time(settings, result.path, timing, start_mode, goal_mode);
+    const ModePath& path = t.path;
+    const PathCheck check = verify_path(settings.exact_evaluator(), path, 0.0, path.waypoints.front().pose,
+                                        path.waypoints.back().pose);
+    if (!check.ok) throw Error(Error::Kind::Internal, "schedule", "the time schedule failed the re-check: " + check.reason);
+    const double rho = settings.mechanism.characteristic_length();
+    result.path = path;
+    result.switches = path.switches();
+    result.clutch_changes = path.clutch_changes();
+    result.cost = path.cost(rho, settings.switch_cost);
+    result.length = path.length(rho);
+    result.min_inv_kappa = check.min_inv_kappa;
+    result.min_inv_kappa_at = check.min_inv_kappa_at;
+    result.max_psi_deg = check.max_psi_deg;
+    result.max_psi_at = check.max_psi_at;
+    return t;
 }
 
 }  // namespace vam

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "vam/path/path.hpp"
+#include "vam/path/plan_result.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/trajectory.hpp"
 
@@ -31,5 +32,13 @@ struct TimeSchedule {
 TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& given, const TrajectoryOptions& timing,
                               std::optional<ActuatingMode> start_mode = std::nullopt,
                               std::optional<ActuatingMode> goal_mode = std::nullopt);
+
+/// schedule_by_time() applied to a solved plan: `result` takes the scheduled path after
+/// the exact re-check every emitted path passes (verify_path at the re-check step), and
+/// its switches, clutch changes, cost and index extremes follow that path. Throws
+/// vam::Error(Internal) when the re-check fails: the path is then not returned.
+TimeSchedule reschedule_by_time(const PlanningSettings& settings, const TrajectoryOptions& timing,
+                                std::optional<ActuatingMode> start_mode, std::optional<ActuatingMode> goal_mode,
+                                PlanResult& result);
 
 }  // namespace vam
