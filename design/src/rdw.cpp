@@ -7,14 +7,11 @@
 #include "vam/design/rdw.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <mutex>
-#include <thread>
 
 #include "vam/kinematics/batch.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/parallel.hpp"
 
 namespace vam::design {
 namespace {
@@ -111,26 +108,12 @@ RdwResult regular_dextrous_workspace(const Mechanism& mechanism, const RdwSettin
         }
     };
 
-    // Rows over the threads; the first failure is rethrown.
-    std::atomic<int> next{0};
-    std::exception_ptr failure;
-    std::mutex failure_mutex;
-    const auto work = [&] {
-        PoseBatch batch;
-        BatchEvaluation out;
-        try {
-            for (int iy; (iy = next.fetch_add(1)) < g.ny;) row(iy, batch, out);
-        } catch (...) {
-            std::lock_guard<std::mutex> lock(failure_mutex);
-            if (!failure) failure = std::current_exception();
-            next.store(g.ny);
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < std::min(s.threads, g.ny); ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
+    // Rows over the threads, each worker with its own batch; the first failure is rethrown.
+    const int workers = std::min(s.threads, g.ny);
+    std::vector<PoseBatch> batches(static_cast<std::size_t>(std::max(workers, 1)));
+    std::vector<BatchEvaluation> outs(batches.size());
+    parallel_for(static_cast<std::size_t>(g.ny), ParallelOptions{std::max(workers, 1), {}},
+                 [&](std::size_t iy, int worker) { row(static_cast<int>(iy), batches[worker], outs[worker]); });
 
     r.vam = largest_inscribed_disc(g, r.good);
     if (s.per_mode) {

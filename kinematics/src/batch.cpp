@@ -5,11 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
-#include <thread>
 
 #include "batch_kernel.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/parallel.hpp"
 
 namespace vam {
 
@@ -204,32 +203,7 @@ void BatchEvaluator::evaluate(const double* x, const double* y, const double* ph
     // Threads only pay for themselves on large batches (starting one costs about as
     // much as a few hundred poses).
     constexpr std::size_t kMinPerThread = 2048;
-    const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(threads, count / kMinPerThread));
-    if (parts == 1) {
-        run(0, count);
-        return;
-    }
-    std::vector<std::thread> pool;
-    std::vector<std::exception_ptr> failures(parts);
-    const std::size_t chunk = (count + parts - 1) / parts;
-    for (std::size_t t = 1; t < parts; ++t) {
-        pool.emplace_back([&, t] {
-            try {
-                run(t * chunk, std::min(count, (t + 1) * chunk));
-            } catch (...) {
-                failures[t] = std::current_exception();
-            }
-        });
-    }
-    try {
-        run(0, std::min(count, chunk));
-    } catch (...) {
-        failures[0] = std::current_exception();
-    }
-    for (auto& th : pool) th.join();
-    for (auto& f : failures) {
-        if (f) std::rethrow_exception(f);
-    }
+    parallel_for_ranges(count, threads, kMinPerThread, [&](std::size_t begin, std::size_t end, int) { run(begin, end); });
 }
 
 }  // namespace vam

@@ -3,14 +3,11 @@
 #include "vam/kinematics/workspace.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <mutex>
-#include <thread>
 
 #include "vam/kinematics/batch.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/parallel.hpp"
 
 namespace vam {
 
@@ -103,34 +100,12 @@ CriterionModes CriteriaEvaluator::evaluate(const Pose& pose, unsigned wanted) co
 
 namespace {
 
-// Runs row(iy) for every iy in [0, rows) on `threads` threads (the caller is one of
-// them and reports progress); rethrows the first exception of any worker.
+// Runs row(iy) for every iy in [0, rows) on `threads` threads, progress reported by
+// the caller's thread.
 template <class RowFn>
 void for_each_row(int rows, int threads, const std::function<void(double)>& progress, RowFn&& row) {
-    std::atomic<int> next{0}, done{0};
-    std::exception_ptr failure;
-    std::mutex failure_mutex;
-    const auto work = [&](bool reporter) {
-        try {
-            for (int iy; (iy = next.fetch_add(1)) < rows;) {
-                row(iy);
-                const int d = done.fetch_add(1) + 1;
-                if (reporter && progress) progress(static_cast<double>(d) / rows);
-            }
-        } catch (...) {
-            std::lock_guard<std::mutex> lock(failure_mutex);
-            if (!failure) failure = std::current_exception();
-            next.store(rows);
-        }
-    };
-    std::vector<std::thread> pool;
-    const int extra = std::max(0, std::min(threads, rows) - 1);
-    pool.reserve(static_cast<std::size_t>(extra));
-    for (int t = 0; t < extra; ++t) pool.emplace_back(work, false);
-    work(true);
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
-    if (progress) progress(1.0);
+    parallel_for(static_cast<std::size_t>(rows), ParallelOptions{threads, progress},
+                 [&](std::size_t iy, int) { row(static_cast<int>(iy)); });
 }
 
 // Poses of one grid row (each tagged with its caller's index) and the criteria there.

@@ -15,6 +15,7 @@
 #include "mechanism.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/indices.hpp"
+#include "vam/kinematics/parallel.hpp"
 
 namespace vam::python {
 namespace {
@@ -159,15 +160,11 @@ py::dict indices(const PyMechanism& self, const py::object& x, const py::object&
         py::gil_scoped_release release;
         std::size_t workers = threads > 0 ? static_cast<std::size_t>(threads)
                                           : std::min<std::size_t>(2, std::max(1u, std::thread::hardware_concurrency()));
-        workers = std::max<std::size_t>(1, std::min({workers, in.n / kPosesPerThread, kMaxThreads}));
-        std::vector<std::thread> pool;
-        const std::size_t chunk = (in.n + workers - 1) / std::max<std::size_t>(workers, 1);
-        for (std::size_t w = 1; w < workers; ++w) {
-            const std::size_t begin = std::min(in.n, w * chunk), end = std::min(in.n, begin + chunk);
-            pool.emplace_back([&, begin, end] { evaluate_range(evaluator, in, mode, out, begin, end); });
-        }
-        evaluate_range(evaluator, in, mode, out, 0, std::min(in.n, chunk));
-        for (auto& t : pool) t.join();
+        workers = std::max<std::size_t>(1, std::min(workers, kMaxThreads));
+        parallel_for_ranges(in.n, static_cast<int>(workers), kPosesPerThread,
+                            [&](std::size_t begin, std::size_t end, int) {
+                                evaluate_range(evaluator, in, mode, out, begin, end);
+                            });
     }
     py::dict result;
     result["reachable"] = reachable;
