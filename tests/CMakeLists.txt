@@ -7,6 +7,21 @@ add_library(vam_catch_main STATIC catch_main.cpp)
 target_link_libraries(vam_catch_main PUBLIC Catch2::Catch2)
 vam_target_options(vam_catch_main)
 
+# The definitions every test executable gets (where the program, the sources and the
+# build tree are).
+set(vam_test_definitions VAM_CLI="$<TARGET_FILE:vam>" VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VAM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# One precompiled header (Catch2, Eigen) for all the test executables, built once by a
+# target of its own with their flags and reused by each (it was built once per
+# executable: seven times).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+add_library(vam_test_pch OBJECT pch_anchor.cpp)
+target_link_libraries(vam_test_pch PRIVATE Catch2::Catch2 Eigen3::Eigen)
+target_compile_definitions(vam_test_pch PRIVATE ${vam_test_definitions})
+vam_target_options(vam_test_pch)
+vam_precompile_headers(vam_test_pch catch2/catch.hpp Eigen/Dense)
+
 # One test executable per module folder; every *.cpp in it is a test source.
 function(vam_add_test_module name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${folder}/*.cpp)
@@ -16,11 +31,11 @@ function(vam_add_test_module name folder)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE vam_catch_main ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE
-    VAM_CLI="$<TARGET_FILE:vam>" VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    VAM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  target_compile_definitions(${name} PRIVATE ${vam_test_definitions})
   vam_target_options(${name})
-  vam_precompile_headers(${name} catch2/catch.hpp Eigen/Dense)
+  if(PROJECT_IS_TOP_LEVEL AND VAM_PRECOMPILED_HEADERS)
+    target_precompile_headers(${name} REUSE_FROM vam_test_pch)
+  endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600)
 endfunction()
 

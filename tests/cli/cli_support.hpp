@@ -10,17 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "test_files.hpp"
+
 namespace vam::test {
 
 namespace fs = std::filesystem;
-
-/// A fresh, empty folder under the build tree.
-inline fs::path scratch_dir(const std::string& suite, const std::string& name) {
-    const fs::path dir = fs::path(VAM_BINARY_DIR) / suite / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 /// Runs `vam <args>` in `dir`, stdout and stderr to stdout.txt and stderr.txt there;
 /// returns the exit status (-1 when it did not exit normally, e.g. a crash).
@@ -29,13 +23,6 @@ inline int run_vam(const std::string& args, const fs::path& dir) {
         "cd \"" + dir.string() + "\" && \"" + std::string(VAM_CLI) + "\" " + args + " > stdout.txt 2> stderr.txt";
     const int status = std::system(command.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-inline std::string slurp(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
 }
 
 /// Splits CSV text into rows of fields (no quoting: the project's CSV has none).

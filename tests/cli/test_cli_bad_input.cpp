@@ -19,6 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "test_files.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -36,21 +38,10 @@ constexpr bool kSanitized = false;
 constexpr bool kSanitized = false;
 #endif
 
-std::string slurp(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using vam::test::slurp;
+using vam::test::spit;
 
-void spit(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(VAM_BINARY_DIR) / "test_cli_bad_input" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
+fs::path scratch(const std::string& name) { return vam::test::scratch_dir("test_cli_bad_input", name); }
 
 struct Run {
     int status = -1;  // exit status; 128 + signal when killed
@@ -59,7 +50,7 @@ struct Run {
 
 // Runs `vam <args>` in `dir` with stdin from the file `in` (or /dev/null). A run that
 // outlives `limit_s` is killed (status 124 or 137): bad input must fail fast, not hang.
-Run vam(const std::string& args, const fs::path& dir, const std::string& in = "/dev/null", int limit_s = 120) {
+Run vam_run(const std::string& args, const fs::path& dir, const std::string& in = "/dev/null", int limit_s = 120) {
     const std::string command = "cd \"" + dir.string() + "\" && timeout -k 5 " + std::to_string(limit_s) + " \"" VAM_CLI
                                 "\" " + args + " < \"" + in + "\" > stdout.txt 2> stderr.txt";
     const int raw = std::system(command.c_str());
@@ -73,13 +64,13 @@ Run vam(const std::string& args, const fs::path& dir, const std::string& in = "/
 // Runs `vam indices <args>` on `csv`.
 Run indices(const std::string& csv, const fs::path& dir, const std::string& args = "") {
     spit(dir / "input.csv", csv);
-    return vam("indices " + args, dir, (dir / "input.csv").string());
+    return vam_run("indices " + args, dir, (dir / "input.csv").string());
 }
 
 bool has_subcommand(const std::string& name) {
     // One folder per process: ctest runs the test cases in parallel processes.
     const fs::path dir = scratch("probe_" + name + "_" + std::to_string(::getpid()));
-    return vam(name + " --help", dir).status == 0;
+    return vam_run(name + " --help", dir).status == 0;
 }
 
 // Files in `dir` other than the ones the test itself made.
@@ -133,10 +124,10 @@ std::vector<Case> model_option_cases(const fs::path& dir) {
 
 TEST_CASE("vam: no subcommand, an unknown one or an unknown flag is status 3", "[cli][bad-input]") {
     const fs::path dir = scratch("top");
-    CHECK(vam("", dir).status == 3);
-    require_rejected(vam("frobnicate", dir), 3, "frobnicate", dir);
-    require_rejected(vam("--frobnicate", dir), 3, "frobnicate", dir);
-    CHECK(vam("--help", dir).status == 0);
+    CHECK(vam_run("", dir).status == 3);
+    require_rejected(vam_run("frobnicate", dir), 3, "frobnicate", dir);
+    require_rejected(vam_run("--frobnicate", dir), 3, "frobnicate", dir);
+    CHECK(vam_run("--help", dir).status == 0);
 }
 
 TEST_CASE("vam indices: bad rows name the line and column, write nothing", "[cli][bad-input][indices]") {
@@ -170,8 +161,8 @@ TEST_CASE("vam indices: bad rows name the line and column, write nothing", "[cli
         require_rejected(r, 3, c.named, dir);
         CHECK(r.out.empty());
     }
-    require_rejected(vam("indices", dir), 3, "input: is empty", dir);  // stdin is /dev/null
-    require_rejected(vam("indices --geometry", dir), 3, "--geometry", dir);  // the value is missing
+    require_rejected(vam_run("indices", dir), 3, "input: is empty", dir);  // stdin is /dev/null
+    require_rejected(vam_run("indices --geometry", dir), 3, "--geometry", dir);  // the value is missing
 }
 
 TEST_CASE("vam indices: shared options and input files", "[cli][bad-input][indices]") {
@@ -182,8 +173,8 @@ TEST_CASE("vam indices: shared options and input files", "[cli][bad-input][indic
         require_rejected(r, c.status, c.named, dir);
         CHECK(r.out.empty());
     }
-    require_rejected(vam("indices --input no-such.csv", dir), 1, "no-such.csv", dir);
-    require_rejected(vam("indices --input adir", dir), 1, "adir", dir);
+    require_rejected(vam_run("indices --input no-such.csv", dir), 1, "no-such.csv", dir);
+    require_rejected(vam_run("indices --input adir", dir), 1, "adir", dir);
     // stdout that cannot take the output is an I/O failure, not a crash.
     spit(dir / "input.csv", kHeader + kRow);
     const int raw = std::system(("\"" VAM_CLI "\" indices < \"" + (dir / "input.csv").string() + "\" > /dev/full 2> \"" +
@@ -256,7 +247,7 @@ TEST_CASE("vam workspace: bad values, files and output paths", "[cli][bad-input]
     const std::string quick = " --grid 21 --phi-step 5 --table 2";
     for (const Case& c : model_option_cases(dir)) {
         INFO(c.args);
-        require_rejected(vam("workspace " + c.args + quick + " --json out.json", dir), c.status, c.named, dir);
+        require_rejected(vam_run("workspace " + c.args + quick + " --json out.json", dir), c.status, c.named, dir);
     }
     const std::vector<Case> cases{
         {"--grid 1000000000", "grid"}, {"--grid 4002", "grid"},       {"--grid -1", "grid"},
@@ -266,13 +257,13 @@ TEST_CASE("vam workspace: bad values, files and output paths", "[cli][bad-input]
     };
     for (const Case& c : cases) {
         INFO(c.args);
-        require_rejected(vam("workspace --grid 21 " + c.args + " --json out.json", dir), 3, c.named, dir);
+        require_rejected(vam_run("workspace --grid 21 " + c.args + " --json out.json", dir), 3, c.named, dir);
     }
     for (const std::string& path : std::vector<std::string>{"/proc/vam-no-such/out.json", "missing/dir/out.json", "adir"}) {
         INFO(path);
-        require_rejected(vam("workspace" + quick + " --json " + path, dir), 1, path, dir);
+        require_rejected(vam_run("workspace" + quick + " --json " + path, dir), 1, path, dir);
     }
-    require_rejected(vam("workspace" + quick + " --svg /proc/vam-no-such", dir), 1, "/proc/vam-no-such", dir);
+    require_rejected(vam_run("workspace" + quick + " --svg /proc/vam-no-such", dir), 1, "/proc/vam-no-such", dir);
 }
 
 TEST_CASE("vam plan: bad values, files and output paths", "[cli][bad-input][plan]") {
@@ -284,7 +275,7 @@ TEST_CASE("vam plan: bad values, files and output paths", "[cli][bad-input][plan
     const std::string query = " --start 4.6,2.6,12 --goal 5.5,2.7,22 --iterations 300";
     for (const Case& c : model_option_cases(dir)) {
         INFO(c.args);
-        require_rejected(vam("plan " + c.args + query + " --out out.json", dir), c.status, c.named, dir);
+        require_rejected(vam_run("plan " + c.args + query + " --out out.json", dir), c.status, c.named, dir);
     }
     const std::vector<Case> cases{
         {"--start nan,2.6,12 --goal 5.5,2.7,22", "--start"},   {"--start 4.6,inf,12 --goal 5.5,2.7,22", "--start"},
@@ -296,7 +287,7 @@ TEST_CASE("vam plan: bad values, files and output paths", "[cli][bad-input][plan
     };
     for (const Case& c : cases) {
         INFO(c.args);
-        require_rejected(vam("plan " + c.args + " --iterations 300 --out out.json", dir), 3, c.named, dir);
+        require_rejected(vam_run("plan " + c.args + " --iterations 300 --out out.json", dir), 3, c.named, dir);
     }
     for (const Case& c : std::vector<Case>{{"--time 0", "--time"}, {"--time -1", "--time"}, {"--time nan", "--time"},
                                            {"--time inf", "--time"}, {"--time abc", "--time"}, {"--seed 0", "--seed"},
@@ -306,17 +297,17 @@ TEST_CASE("vam plan: bad values, files and output paths", "[cli][bad-input][plan
                                            {"--start-mode 9", "--start-mode"}, {"--goal-mode -1", "--goal-mode"},
                                            {"--planner ''", "--planner"}}) {
         INFO(c.args);
-        require_rejected(vam("plan --start 4.6,2.6,12 --goal 5.5,2.7,22 " + c.args + " --out out.json", dir), 3,
+        require_rejected(vam_run("plan --start 4.6,2.6,12 --goal 5.5,2.7,22 " + c.args + " --out out.json", dir), 3,
                          c.named, dir);
     }
     for (const std::string& path : std::vector<std::string>{"/proc/vam-no-such/plan.json", "missing/dir/plan.json", "adir"}) {
         INFO(path);
-        require_rejected(vam("plan" + query + " --out " + path, dir), 1, path, dir);
+        require_rejected(vam_run("plan" + query + " --out " + path, dir), 1, path, dir);
         // The plan is written first: a failing SVG must take it away again.
-        require_rejected(vam("plan" + query + " --out plan.json --svg " + path, dir), 1, path, dir);
+        require_rejected(vam_run("plan" + query + " --out plan.json --svg " + path, dir), 1, path, dir);
     }
     // A device is written in place, never replaced by a rename (we may run as root).
-    require_rejected(vam("plan" + query + " --out /dev/full", dir), 1, "/dev/full", dir);
+    require_rejected(vam_run("plan" + query + " --out /dev/full", dir), 1, "/dev/full", dir);
     struct stat st {};
     REQUIRE(::stat("/dev/full", &st) == 0);
     CHECK(S_ISCHR(st.st_mode));
@@ -338,8 +329,8 @@ TEST_CASE("vam plan: an iteration budget and a seed give identical waypoints", "
                            Query{"lattice", "--start 4.6,2.6,12 --goal 5.5,2.7,22 --iterations 20000"}}) {
         INFO(q.planner);
         const std::string args = "plan " + q.query + " --seed 11 --planner " + q.planner;
-        REQUIRE(vam(args + " --time 0.01 --out a.json", dir).status == 0);
-        REQUIRE(vam(args + " --time 30 --out b.json", dir).status == 0);
+        REQUIRE(vam_run(args + " --time 0.01 --out a.json", dir).status == 0);
+        REQUIRE(vam_run(args + " --time 30 --out b.json", dir).status == 0);
         const auto a = nlohmann::json::parse(slurp(dir / "a.json"));
         const auto b = nlohmann::json::parse(slurp(dir / "b.json"));
         REQUIRE(a.at("waypoints").size() >= 2);

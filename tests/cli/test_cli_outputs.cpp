@@ -22,7 +22,7 @@ namespace {
 
 const std::string kQuery = "plan --start 5,2.9,0 --goal 5.3,2.9,0 --iterations 200 --seed 1";
 
-void spit(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+using vam::test::spit;
 
 }  // namespace
 

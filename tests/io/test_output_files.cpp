@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "test_files.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
 
@@ -21,26 +22,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using vam::test::entries;
+using vam::test::slurp;
+using vam::test::spit;
+
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(VAM_BINARY_DIR) / "test_io" / (name + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
-std::string slurp(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-void spit(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-
-int entries(const fs::path& dir) {
-    int n = 0;
-    for (auto it = fs::directory_iterator(dir); it != fs::directory_iterator(); ++it) ++n;
-    return n;
+    return vam::test::scratch_dir("test_io", name + "_" + std::to_string(::getpid()));
 }
 
 // An output that cannot be written: its folder does not exist.

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "input_errors.hpp"
 #include "vam/kinematics/dynamics.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/geometry.hpp"
@@ -16,15 +17,7 @@ using namespace vam;
 
 namespace {
 
-std::string error_of(const std::string& json) {
-    try {
-        Geometry::from_json(json, "g");
-    } catch (const Error& e) {
-        CHECK(e.kind() == Error::Kind::InvalidInput);
-        return std::string(e.what());
-    }
-    return "(accepted)";
-}
+const auto error_of = test::geometry_error;
 
 const char* kFull = R"({"drive": "parallelogram", "dynamics": {
     "length_unit_m": 0.05,

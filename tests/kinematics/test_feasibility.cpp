@@ -12,7 +12,6 @@ using namespace vam;
 
 namespace {
 
-double cross2(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
 
 double point_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
     const Vec2 d = b - a;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "input_errors.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 
@@ -9,15 +10,7 @@ using namespace vam;
 
 namespace {
 
-std::string field_of(const std::string& json) {
-    try {
-        Geometry::from_json(json, "g");
-    } catch (const Error& e) {
-        CHECK(e.kind() == Error::Kind::InvalidInput);
-        return e.field();
-    }
-    return "(accepted)";
-}
+const auto field_of = test::geometry_error_field;
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "input_errors.hpp"
 #include "test_support.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/indices.hpp"
@@ -12,15 +13,7 @@ using namespace vam;
 
 namespace {
 
-std::string field_of(const std::string& json) {
-    try {
-        Geometry::from_json(json, "g");
-    } catch (const Error& e) {
-        CHECK(e.kind() == Error::Kind::InvalidInput);
-        return e.field();
-    }
-    return "(accepted)";
-}
+const auto field_of = test::geometry_error_field;
 
 Vec2 dir(double a) { return Vec2(std::cos(a), std::sin(a)); }
 

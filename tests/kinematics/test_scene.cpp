@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "input_errors.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/scene.hpp"
 
@@ -9,17 +10,8 @@ using namespace vam;
 
 namespace {
 
-std::string error_of(const std::string& json) {
-    try {
-        Scene::from_json(json, "s");
-    } catch (const Error& e) {
-        CHECK(e.kind() == Error::Kind::InvalidInput);
-        return e.what();
-    }
-    return "(accepted)";
-}
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+const auto error_of = test::scene_error;
+using test::contains;
 
 }  // namespace
 
