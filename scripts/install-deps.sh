@@ -10,9 +10,10 @@ packages=(
   libboost-program-options-dev
   libcli11-dev nlohmann-json3-dev
   libnlopt-cxx-dev libhwy-dev
+  ccache   # not a dependency: the build compiles through it when present (docs/building.md)
 )
 if [[ "${1:-}" == "--tests" ]]; then
-  packages+=(catch2 libbenchmark-dev ompl-demos python3 sqlite3 chromium clang libclang-rt-14-dev ccache libcpp-httplib-dev
+  packages+=(catch2 libbenchmark-dev ompl-demos python3 sqlite3 chromium clang libclang-rt-14-dev libcpp-httplib-dev
              pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)
 fi
 
