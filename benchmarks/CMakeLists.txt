@@ -68,6 +68,15 @@ if(TARGET vam::planner)
   target_link_libraries(vam_roadmap_bench PRIVATE vam::planner CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_definitions(vam_roadmap_bench PRIVATE VAM_SOURCE_QUERIES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/queries")
   vam_benchmark_options(vam_roadmap_bench)
+
+  # Torque figures on the committed queries (docs/dynamics.md): torque-limited timing,
+  # the kinematic-only timing's torques, the time schedule, single modes against the VAM.
+  add_executable(vam_dynamics_figures dynamics_figures.cpp)
+  set_target_properties(vam_dynamics_figures PROPERTIES OUTPUT_NAME vam-dynamics-figures)
+  target_link_libraries(vam_dynamics_figures PRIVATE vam::planner vam::trajectory CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_compile_definitions(vam_dynamics_figures PRIVATE VAM_SOURCE_QUERIES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/queries"
+                                                          VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  vam_benchmark_options(vam_dynamics_figures)
   install(TARGETS vam_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES queries/queries.csv queries/lattice_optima.csv queries/scene_queries.csv
                 queries/scene_lattice_optima.csv DESTINATION ${CMAKE_INSTALL_DATADIR}/vam/queries)
@@ -90,6 +99,10 @@ if(TARGET vam::planner)
       COMMAND vam_bench --planners vamrm --no-single-modes --seeds 1 --time 0.05 --long-time 0.2
               --log-dir logs --json summary.json --markdown summary.md)
     set_tests_properties(vam_bench_default_queries PROPERTIES TIMEOUT 600 WORKING_DIRECTORY ${elsewhere_dir})
+    # Keeps the dynamics figures program from rotting: two queries, a small budget.
+    add_test(NAME vam_dynamics_figures_smoke
+      COMMAND vam_dynamics_figures --count 2 --iterations 100 --repeats 1)
+    set_tests_properties(vam_dynamics_figures_smoke PROPERTIES TIMEOUT 300)
     find_program(OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
     find_package(Python3 COMPONENTS Interpreter)
     if(OMPL_BENCHMARK_STATISTICS AND Python3_FOUND)
