@@ -26,6 +26,7 @@
 #include "vam/planner/prepared_roadmap.hpp"
 #include "vam/render/animation.hpp"
 #include "vam/render/plan_svg.hpp"
+#include "vam/render/torque_plot.hpp"
 
 namespace vam::cli {
 namespace {
@@ -307,6 +308,7 @@ int run_plan(const PlanArgs& a) {
                                 {"runs_timed", by_time->runs_timed}};
     }
     io::OutputFiles files;
+    std::string torques_svg;  // the torque plot beside svg_path, when written
     if (!svg_path.empty()) files.add(svg_path, plan_svg(result, request.settings, request.start, request.goal), a.svg.empty() ? "plan.svg" : "--svg");
     if (result.status == vam::PlanStatus::Solved && (!a.trajectory.empty() || !a.animate.empty())) {
         const Mechanism& mechanism = request.settings.mechanism;
@@ -317,6 +319,11 @@ int run_plan(const PlanArgs& a) {
         }
         if (!a.animate.empty())
             files.add(a.animate, animation_html(mechanism, trajectory, request.settings.scene.get()), "--animate");
+        // The torques over time beside plan.svg (docs/dynamics.md, "Torque plots").
+        if (!svg_path.empty() && has_torque_plot(trajectory) && !torque_plot_path(svg_path).empty()) {
+            torques_svg = torque_plot_path(svg_path);
+            files.add(torques_svg, torque_plot_svg(trajectory), "the torque plot beside " + svg_path);
+        }
     }
     files.add(a.out, document.dump(2) + "\n", "--out");
     files.commit();
@@ -332,7 +339,8 @@ int run_plan(const PlanArgs& a) {
                   result.switches == 1 ? "" : "es", result.clutch_changes, result.clutch_changes == 1 ? "" : "s",
                   result.time_to_first_s);
     std::cout << (demo ? "demonstration query: " : "") << line << "; wrote " << a.out
-              << (svg_path.empty() ? "" : " and " + svg_path) << "\n";
+              << (svg_path.empty() ? "" : " and " + svg_path) << (torques_svg.empty() ? "" : " and " + torques_svg)
+              << "\n";
     return 0;
 }
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vam/kinematics/inverse_kinematics.hpp"
+#include "vam/render/torque_plot.hpp"
 
 namespace vam {
 
@@ -86,6 +87,11 @@ std::string animation_html(const Mechanism& mechanism, const vam::Trajectory& tr
 <div id="info"><button id="play">pause</button> <input id="slider" type="range" min="0" max="1000" value="0" style="width:400px">
 <span id="status">loading</span></div>
 <svg id="view" width="640" height="600"></svg>
+)html" << (has_torque_plot(trajectory) ? "<div id=\"torques\">\n" + torque_plot_element(trajectory) +
+                                                     "<p>Each actuator's torque over time against its limit (dashed); "
+                                                     "shaded: the mode-switch holds. The black line follows the "
+                                                     "playback.</p></div>\n"
+                                                   : std::string()) << R"html(
 <p>Red joints are driven: at A<sub>i</sub> when leg i drives &alpha;<sub>i</sub>, at B<sub>i</sub> when it drives &delta;<sub>i</sub>.
 Green: the path of P. The mechanism comes to rest only at the start, the goal, the orange squares (actuating-mode
 switches) and the purple discs (other stops: <span id="stops">none</span>).</p>
@@ -125,6 +131,9 @@ const nstops = D.marks.filter(m => m.kind === "stop").length;
 document.getElementById("stops").textContent = nstops ? String(nstops) : "none";
 const DELTA = {1: [0,0,0], 2: [0,0,1], 3: [0,1,0], 4: [1,0,0], 5: [0,1,1], 6: [1,1,0], 7: [1,0,1], 8: [1,1,1]};
 const status = document.getElementById("status"), slider = document.getElementById("slider");
+// The torque plot's time cursor (when the geometry has a dynamics object).
+const cursor = document.getElementById("torque-cursor"), tplot = cursor ? cursor.ownerSVGElement : null;
+const cx0 = tplot ? Number(tplot.dataset.x0) : 0, pxps = tplot ? Number(tplot.dataset.pxPerS) : 0;
 function show(k) {
   const f = D.frames[k], mode = f[1], delta = DELTA[mode];
   const C = [];
@@ -138,6 +147,7 @@ function show(k) {
     jB[i].setAttribute("class", delta[i] ? "active" : "joint");
   }
   plat.setAttribute("points", C.map(p => p.join(",")).join(" "));
+  if (cursor) { const cx = cx0 + f[0] * pxps; cursor.setAttribute("x1", cx); cursor.setAttribute("x2", cx); }
   const at = D.marks.find(m => Math.abs(m.t - f[0]) < 0.02 || (m.kind === "switch" && f[0] >= m.t && f[0] <= m.t + D.hold));
   status.textContent = `t = ${f[0].toFixed(2)} s of ${D.duration.toFixed(2)} s, actuating mode ${mode}, phi = ${f[2].toFixed(1)} deg` + (at ? `, at rest: ${at.label}` : "");
 }

@@ -1,0 +1,214 @@
+#include "vam/render/torque_plot.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "vam/kinematics/error.hpp"
+
+namespace vam {
+namespace {
+
+// Page layout, in pixels: the plot area and the legend to its right.
+constexpr double kWidth = 840, kHeight = 380;
+constexpr double kLeft = 72, kRight = 590, kTop = 36, kBottom = 318;
+constexpr const char* kLegColour[3] = {"#1f77b4", "#d62728", "#2ca02c"};
+
+std::string num(double v, int decimals = 2) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    std::string s = buf;
+    if (s == "-0" || s.find_first_not_of("-0.") == std::string::npos) s = decimals > 0 ? "0" : "0";
+    return s;
+}
+
+// A limit as the user wrote it: up to 6 significant digits, no trailing zeros.
+std::string short_num(double v) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
+// A round tick step (1, 2 or 5 times a power of ten) giving about `target` intervals over `span`.
+double nice_step(double span, int target) {
+    const double raw = span / target;
+    const double p = std::pow(10.0, std::floor(std::log10(raw)));
+    const double f = raw / p;
+    return (f <= 1.0 ? 1.0 : f <= 2.0 ? 2.0 : f <= 5.0 ? 5.0 : 10.0) * p;
+}
+
+// Decimals that print every multiple of `step` exactly (step = d * 10^k, d in {1, 2, 5}).
+int decimals_of(double step) { return std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9))); }
+
+struct Axis {
+    double lo = 0, hi = 1, step = 1;
+    int decimals = 0;
+};
+
+// [lo, hi] widened to multiples of a round step.
+Axis round_axis(double lo, double hi, int target) {
+    if (!(hi > lo)) {
+        const double pad = std::max(1.0, std::abs(lo)) * 0.5;
+        lo -= pad;
+        hi += pad;
+    }
+    Axis a;
+    a.step = nice_step(hi - lo, target);
+    a.lo = std::floor(lo / a.step + 1e-9) * a.step;
+    a.hi = std::ceil(hi / a.step - 1e-9) * a.step;
+    a.decimals = decimals_of(a.step);
+    return a;
+}
+
+struct Frame {
+    Axis t, tau;
+    double x(double time) const { return kLeft + (time - t.lo) / (t.hi - t.lo) * (kRight - kLeft); }
+    double y(double torque) const { return kBottom - (torque - tau.lo) / (tau.hi - tau.lo) * (kBottom - kTop); }
+};
+
+std::string body(const Trajectory& tr, bool cursor) {
+    if (!has_torque_plot(tr))
+        throw_invalid("trajectory", tr.samples.empty() ? "has no samples to plot"
+                                                       : "carries no inverse-dynamics torques (the geometry has no "
+                                                         "dynamics object)");
+    double lo = 0.0, hi = 0.0;
+    for (const TrajectorySample& s : tr.samples)
+        for (int i = 0; i < 3; ++i) {
+            lo = std::min(lo, s.torque[i]);
+            hi = std::max(hi, s.torque[i]);
+        }
+    if (tr.max_torque)
+        for (int i = 0; i < 3; ++i) {
+            lo = std::min(lo, -(*tr.max_torque)[i]);
+            hi = std::max(hi, (*tr.max_torque)[i]);
+        }
+    const double pad = 0.04 * (hi - lo);
+    Frame f;
+    f.tau = round_axis(lo - pad, hi + pad, 6);
+    f.t = round_axis(0.0, std::max(tr.duration, tr.samples.back().t), 8);
+    f.t.lo = 0.0;
+
+    std::ostringstream o;
+    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(kWidth, 0) << "\" height=\"" << num(kHeight, 0)
+      << "\" viewBox=\"0 0 " << num(kWidth, 0) << " " << num(kHeight, 0) << "\" font-family=\"sans-serif\" font-size=\"12\""
+      << " data-x0=\"" << num(f.x(0.0), 3) << "\" data-px-per-s=\"" << num((kRight - kLeft) / (f.t.hi - f.t.lo), 6)
+      << "\">\n";
+    o << "<title>Actuator torques over time</title>\n";
+    o << "<rect x=\"0\" y=\"0\" width=\"" << num(kWidth, 0) << "\" height=\"" << num(kHeight, 0) << "\" fill=\"#ffffff\"/>\n";
+    o << "<text x=\"" << num(kLeft, 0) << "\" y=\"20\" font-size=\"14\" font-weight=\"bold\">Actuator torques over time</text>\n";
+
+    // Switch holds: the clutches change while the pose is still.
+    for (const SwitchEvent& e : tr.switches) {
+        const double x0 = f.x(e.t_start), x1 = f.x(e.t_end);
+        o << "<g class=\"switch-hold\" data-t-start=\"" << num(e.t_start, 6) << "\" data-t-end=\"" << num(e.t_end, 6) << "\">"
+          << "<title>switch " << e.from.number() << " to " << e.to.number() << ", t = " << num(e.t_start, 3) << " to "
+          << num(e.t_end, 3) << " s</title>"
+          << "<rect x=\"" << num(x0) << "\" y=\"" << num(kTop) << "\" width=\"" << num(std::max(x1 - x0, 1.0))
+          << "\" height=\"" << num(kBottom - kTop) << "\" fill=\"#fd8d3c\" fill-opacity=\"0.25\"/>"
+          << "<text x=\"" << num(0.5 * (x0 + x1)) << "\" y=\"" << num(kTop + 12) << "\" text-anchor=\"middle\" "
+          << "font-size=\"10\" fill=\"#7f2704\">mode " << e.from.number() << "\u2192" << e.to.number() << "</text></g>\n";
+    }
+
+    // Grid and ticks: each tick a group translated to its position, with its value as text.
+    o << "<g class=\"axes\" stroke=\"#000\" fill=\"none\">"
+      << "<rect x=\"" << num(kLeft) << "\" y=\"" << num(kTop) << "\" width=\"" << num(kRight - kLeft) << "\" height=\""
+      << num(kBottom - kTop) << "\"/></g>\n";
+    const int nt = static_cast<int>(std::lround((f.t.hi - f.t.lo) / f.t.step));
+    for (int k = 0; k <= nt; ++k) {
+        const double v = f.t.lo + k * f.t.step;
+        o << "<g class=\"xtick\" transform=\"translate(" << num(f.x(v)) << "," << num(kBottom) << ")\">"
+          << "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"5\" stroke=\"#000\"/>"
+          << "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"" << num(kTop - kBottom) << "\" stroke=\"#e0e0e0\"/>"
+          << "<text x=\"0\" y=\"18\" text-anchor=\"middle\">" << num(v, f.t.decimals) << "</text></g>\n";
+    }
+    const int ny = static_cast<int>(std::lround((f.tau.hi - f.tau.lo) / f.tau.step));
+    for (int k = 0; k <= ny; ++k) {
+        const double v = f.tau.lo + k * f.tau.step;
+        o << "<g class=\"ytick\" transform=\"translate(" << num(kLeft) << "," << num(f.y(v)) << ")\">"
+          << "<line x1=\"-5\" y1=\"0\" x2=\"0\" y2=\"0\" stroke=\"#000\"/>"
+          << "<line x1=\"0\" y1=\"0\" x2=\"" << num(kRight - kLeft) << "\" y2=\"0\" stroke=\"#e0e0e0\"/>"
+          << "<text x=\"-8\" y=\"4\" text-anchor=\"end\">" << num(v, f.tau.decimals) << "</text></g>\n";
+    }
+    o << "<text class=\"xlabel\" x=\"" << num(0.5 * (kLeft + kRight)) << "\" y=\"" << num(kBottom + 38)
+      << "\" text-anchor=\"middle\">time t (s)</text>\n";
+    o << "<text class=\"ylabel\" transform=\"translate(18," << num(0.5 * (kTop + kBottom))
+      << ") rotate(-90)\" text-anchor=\"middle\">actuator torque \u03c4 (N\u00b7m)</text>\n";
+
+    // The limits: one dashed pair when the three are equal, one per leg otherwise.
+    bool same_limit = true;
+    if (tr.max_torque)
+        for (int i = 1; i < 3; ++i) same_limit = same_limit && (*tr.max_torque)[i] == (*tr.max_torque)[0];
+    if (tr.max_torque) {
+        for (int i = 0; i < (same_limit ? 1 : 3); ++i) {
+            const double l = (*tr.max_torque)[i];
+            const char* colour = same_limit ? "#444444" : kLegColour[i];
+            for (const double v : {l, -l})
+                o << "<line class=\"limit\" data-leg=\"" << (same_limit ? 0 : i + 1) << "\" x1=\"" << num(kLeft)
+                  << "\" y1=\"" << num(f.y(v)) << "\" x2=\"" << num(kRight) << "\" y2=\"" << num(f.y(v)) << "\" stroke=\""
+                  << colour << "\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"/>\n";
+        }
+    }
+
+    // One polyline per actuator, every sample.
+    for (int i = 0; i < 3; ++i) {
+        o << "<polyline class=\"torque\" data-leg=\"" << i + 1 << "\" fill=\"none\" stroke=\"" << kLegColour[i]
+          << "\" stroke-width=\"1.5\" stroke-linejoin=\"round\" points=\"";
+        for (std::size_t k = 0; k < tr.samples.size(); ++k) {
+            const TrajectorySample& s = tr.samples[k];
+            o << (k ? " " : "") << num(f.x(s.t)) << "," << num(f.y(s.torque[i]));
+        }
+        o << "\"/>\n";
+    }
+    if (cursor)
+        o << "<line id=\"torque-cursor\" x1=\"" << num(f.x(0.0)) << "\" y1=\"" << num(kTop) << "\" x2=\"" << num(f.x(0.0))
+          << "\" y2=\"" << num(kBottom) << "\" stroke=\"#000\" stroke-width=\"1\"/>\n";
+
+    // Legend: the three actuators, then the limit and the switch holds when drawn.
+    o << "<g class=\"legend\" transform=\"translate(" << num(kRight + 16) << "," << num(kTop + 6) << ")\">\n";
+    double y = 0.0;
+    for (int i = 0; i < 3; ++i, y += 20) {
+        const double peak = tr.peak_torque[i];
+        o << "<g class=\"legend-entry actuator\" data-leg=\"" << i + 1 << "\" transform=\"translate(0," << num(y) << ")\">"
+          << "<line x1=\"0\" y1=\"0\" x2=\"22\" y2=\"0\" stroke=\"" << kLegColour[i] << "\" stroke-width=\"2\"/>"
+          << "<text x=\"28\" y=\"4\">\u03c4" << i + 1 << ", leg " << i + 1 << " (peak " << num(peak, 2) << " N\u00b7m)</text></g>\n";
+    }
+    if (tr.max_torque) {
+        for (int i = 0; i < (same_limit ? 1 : 3); ++i, y += 20) {
+            o << "<g class=\"legend-entry limit\" transform=\"translate(0," << num(y) << ")\">"
+              << "<line x1=\"0\" y1=\"0\" x2=\"22\" y2=\"0\" stroke=\"" << (same_limit ? "#444444" : kLegColour[i])
+              << "\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"/><text x=\"28\" y=\"4\">"
+              << (same_limit ? std::string("limit") : "leg " + std::to_string(i + 1) + " limit") << " \u00b1"
+              << short_num((*tr.max_torque)[i]) << " N\u00b7m</text></g>\n";
+        }
+    }
+    if (!tr.switches.empty())
+        o << "<g class=\"legend-entry switches\" transform=\"translate(0," << num(y) << ")\">"
+          << "<rect x=\"0\" y=\"-6\" width=\"22\" height=\"12\" fill=\"#fd8d3c\" fill-opacity=\"0.25\"/>"
+          << "<text x=\"28\" y=\"4\">mode switch (hold)</text></g>\n";
+    o << "</g>\n</svg>\n";
+    return o.str();
+}
+
+}  // namespace
+
+bool has_torque_plot(const Trajectory& trajectory) { return trajectory.dynamic_torques && !trajectory.samples.empty(); }
+
+std::string torque_plot_svg(const Trajectory& trajectory) {
+    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + body(trajectory, false);
+}
+
+std::string torque_plot_path(const std::string& svg_path) {
+    const std::string ext = ".svg";
+    if (svg_path.size() <= ext.size() || svg_path.compare(svg_path.size() - ext.size(), ext.size(), ext) != 0) return {};
+    const std::string stem = svg_path.substr(0, svg_path.size() - ext.size());
+    if (stem.back() == '/') return {};  // "dir/.svg": no stem to extend
+    return stem + "-torques.svg";
+}
+
+std::string torque_plot_element(const Trajectory& trajectory) { return body(trajectory, true); }
+
+}  // namespace vam
