@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -42,6 +43,13 @@ using Clock = std::chrono::steady_clock;
 using Json = nlohmann::json;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// This thread's CPU time: less disturbed than the wall clock on a shared machine.
+double thread_cpu_s() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 double median(std::vector<double> v) {
     if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -77,19 +85,24 @@ double peak_static(const DynamicsModel& model, const Trajectory& t) {
 
 struct Timed {
     Trajectory trajectory;
-    double compute_s = 0.0;
+    double compute_s = 0.0;      ///< wall clock, the fastest run
+    double compute_cpu_s = 0.0;  ///< thread CPU time, the fastest run
 };
 
 // The fastest of `repeats` runs (the machine is shared).
 Timed time_it(const PlanningSettings& settings, const ModePath& path, const TrajectoryOptions& options, int repeats) {
     Timed best;
     best.compute_s = std::numeric_limits<double>::infinity();
+    double best_cpu = std::numeric_limits<double>::infinity();
     for (int r = 0; r < repeats; ++r) {
         const auto t0 = Clock::now();
+        const double c0 = thread_cpu_s();
         Trajectory tr = time_parameterize(settings, path, options);
         const double s = seconds_since(t0);
-        if (s < best.compute_s) best = Timed{std::move(tr), s};
+        best_cpu = std::min(best_cpu, thread_cpu_s() - c0);
+        if (s < best.compute_s) best = Timed{std::move(tr), s, 0.0};
     }
+    best.compute_cpu_s = best_cpu;
     return best;
 }
 
@@ -176,7 +189,7 @@ int main(int argc, char** argv) {
               {"switch_duration_s", options.switch_duration_s},
               {"build", VAM_BUILD_TYPE}});
 
-        std::vector<double> single_duration_ratio, compute_ms, kin_compute_ms, duration_s, kin_ratio, gains, single_ratio;
+        std::vector<double> compute_cpu_ms, slowdown, single_duration_ratio, compute_ms, kin_compute_ms, duration_s, kin_ratio, gains, single_ratio;
         int schedule_errors = 0, untimed = 0, untimed_internal = 0, untimed_single = 0, planned = 0, skipped = 0, skipped_torque = 0, no_path = 0, exceeding = 0, single_solvable = 0, vam_lower = 0;
         std::vector<bench::Query> list = bench::read_queries(queries);
         if (count > 0 && static_cast<std::size_t>(count) < list.size()) list.resize(static_cast<std::size_t>(count));
@@ -222,6 +235,8 @@ int main(int argc, char** argv) {
                 row["duration_s"] = limited.trajectory.duration;
                 limited_duration = limited.trajectory.duration;
                 row["compute_ms"] = 1e3 * limited.compute_s;
+                row["compute_cpu_ms"] = 1e3 * limited.compute_cpu_s;
+                compute_cpu_ms.push_back(1e3 * limited.compute_cpu_s);
                 row["peak_torque_nm"] = limited.trajectory.peak_torque;
                 compute_ms.push_back(1e3 * limited.compute_s);
                 duration_s.push_back(limited.trajectory.duration);
@@ -232,6 +247,7 @@ int main(int argc, char** argv) {
                 kin_compute_ms.push_back(1e3 * free.compute_s);
                 const double ratio = peak_ratio(free.trajectory, limit);
                 row["kinematic_duration_s"] = free.trajectory.duration;
+                slowdown.push_back(limited.trajectory.duration / free.trajectory.duration);
                 row["kinematic_peak_ratio"] = ratio;
                 kin_ratio.push_back(ratio);
                 if (ratio > 1.0) ++exceeding;
@@ -334,7 +350,11 @@ int main(int argc, char** argv) {
                         {"single_mode_torque_timing_refused", untimed_single},
                         {"torque_limited_compute_ms_median", median(compute_ms)},
                         {"torque_limited_compute_ms_max", max_of(compute_ms)},
+                        {"torque_limited_compute_cpu_ms_median", median(compute_cpu_ms)},
+                        {"torque_limited_compute_cpu_ms_max", max_of(compute_cpu_ms)},
                         {"kinematic_compute_ms_median", median(kin_compute_ms)},
+                        {"torque_limited_over_kinematic_duration_median", median(slowdown)},
+                        {"torque_limited_over_kinematic_duration_max", max_of(slowdown)},
                         {"torque_limited_duration_s_median", median(duration_s)},
                         {"kinematic_exceeding", exceeding},
                         {"kinematic_peak_ratio_median", median(kin_ratio)},
