@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
     std::string queries, geometry_path = std::string(VAM_SOURCE_DIR) + "/examples/geometries/tabletop.json";
     int iterations = 300, repeats = 3, count = 0;
     std::uint32_t seed = 1;
-    double gravity = 9.81, payload_mass = 0.5;
+    double gravity = 9.81, payload_mass = 0.5, switch_spacing = 0.0;
     bool single_modes = true, schedule = true;
     TrajectoryOptions options;
     app.add_option("--queries", queries, "Query set (CSV); default: the committed queries.csv");
@@ -144,6 +144,10 @@ int main(int argc, char** argv) {
     app.add_option("--switch-duration", options.switch_duration_s, "s")->capture_default_str();
     app.add_flag("!--no-single-modes", single_modes, "Skip (d), the eight single-mode plans per query");
     app.add_flag("!--no-schedule", schedule, "Skip (c), the time schedule");
+    app.add_option("--switch-spacing", switch_spacing,
+                   "(c): also consider switches between the path's poses, every this much of the path metric "
+                   "(0: at its poses only)")
+        ->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     planner::set_log_level(planner::LogLevel::Error);
 
@@ -187,6 +191,7 @@ int main(int argc, char** argv) {
               {"max_velocity_deg_s", options.max_velocity_deg_s},
               {"max_acceleration_deg_s2", options.max_acceleration_deg_s2},
               {"switch_duration_s", options.switch_duration_s},
+              {"switch_spacing", switch_spacing},
               {"build", VAM_BUILD_TYPE}});
 
         std::vector<double> compute_cpu_ms, slowdown, single_duration_ratio, compute_ms, kin_compute_ms, duration_s, kin_ratio, gains, single_ratio;
@@ -266,12 +271,14 @@ int main(int argc, char** argv) {
             if (schedule) {
                 try {
                     const auto t0 = Clock::now();
-                    const TimeSchedule ts = schedule_by_time(settings, plan.path, options);
+                    const TimeSchedule ts =
+                        schedule_by_time(settings, plan.path, options, std::nullopt, std::nullopt, switch_spacing);
                     row["schedule_ms"] = 1e3 * seconds_since(t0);
                     row["default_schedule_s"] = ts.given_duration;
                     row["time_schedule_s"] = ts.duration;
                     row["time_schedule_modes"] = mode_numbers(ts.path);
                     row["runs_timed"] = ts.runs_timed;
+                    row["candidate_poses"] = ts.candidate_poses;
                     gains.push_back(1.0 - ts.duration / ts.given_duration);
                 } catch (const Error& e) {  // a run whose timing fails its own output check
                     row["schedule_error"] = std::string(e.kind() == Error::Kind::Internal ? "internal: " : "") +

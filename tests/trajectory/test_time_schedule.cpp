@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <tuple>
 #include <vector>
 
 #include "vam/kinematics/error.hpp"
@@ -40,8 +42,9 @@ ModePath given_path() {
 }
 
 // Every assignment of one mode per motion, valid along it; runs of equal modes timed
-// together, one hold per change.
+// together (each distinct run once), one hold per change.
 double exhaustive_best(const PlanningSettings& s, const std::vector<Pose>& poses, const TrajectoryOptions& o) {
+    std::map<std::tuple<std::size_t, std::size_t, int>, double> timed;
     const ModeEvaluator ev = s.planning_evaluator();
     const double rho = s.mechanism.characteristic_length();
     const std::size_t k = poses.size() - 1;
@@ -62,13 +65,18 @@ double exhaustive_best(const PlanningSettings& s, const std::vector<Pose>& poses
         for (std::size_t j = 0; j < k && std::isfinite(total);) {
             std::size_t e = j;
             while (e + 1 < k && mode[e + 1] == mode[j]) ++e;
-            ModePath run;
-            for (std::size_t p = j; p <= e + 1; ++p) run.waypoints.push_back({poses[p], ActuatingMode::from_number(mode[j])});
-            try {
-                total += time_parameterize(s, run, o).duration;
-            } catch (const Error&) {
-                total = std::numeric_limits<double>::infinity();
+            const auto key = std::make_tuple(j, e + 1, mode[j]);
+            if (timed.find(key) == timed.end()) {
+                ModePath run;
+                for (std::size_t p = j; p <= e + 1; ++p)
+                    run.waypoints.push_back({poses[p], ActuatingMode::from_number(mode[j])});
+                try {
+                    timed[key] = time_parameterize(s, run, o).duration;
+                } catch (const Error&) {
+                    timed[key] = std::numeric_limits<double>::infinity();
+                }
             }
+            total += timed[key];
             if (j > 0) total += o.switch_duration_s;
             j = e + 1;
         }
@@ -92,15 +100,67 @@ TEST_CASE("the time schedule equals an exhaustive search and is never slower tha
             o.max_acceleration_deg_s2 = 1e6;
         }
         const ModePath given = given_path();
-        const TimeSchedule t = schedule_by_time(s, given, o);
+        const TimeSchedule t = schedule_by_time(s, given, o, std::nullopt, std::nullopt, 0.25);
         CHECK(t.duration <= t.given_duration);
         CHECK(t.duration == Approx(time_parameterize(s, t.path, o).duration).epsilon(1e-12));
-        const std::vector<Pose> poses{given.waypoints[0].pose, given.waypoints[1].pose, kB, kC};
+        // The candidates: the given poses and the points between them, every 0.25 at most.
+        const std::vector<Pose> poses = schedule_switch_poses(given, s.mechanism.characteristic_length(), 0.25);
+        REQUIRE(poses.size() == static_cast<std::size_t>(t.candidate_poses));
+        REQUIRE(poses.size() > 4);
+        REQUIRE(poses.size() <= 8);  // 8^7 assignments at most
         const double best = exhaustive_best(s, poses, o);
         INFO("time schedule " << t.duration << " s, exhaustive " << best << " s, given " << t.given_duration << " s");
         CHECK(t.duration == Approx(best).epsilon(1e-9));
         CHECK(t.runs_timed > 0);
+        // Switching only at the given poses: the exhaustive search over those alone, and
+        // never faster than with the candidates between them.
+        const TimeSchedule at_given = schedule_by_time(s, given, o);  // the default: the given poses only
+        CHECK(at_given.candidate_poses == 4);
+        CHECK(at_given.duration == Approx(exhaustive_best(s, {given.waypoints[0].pose, given.waypoints[1].pose, kB, kC}, o))
+                                       .epsilon(1e-9));
+        CHECK(t.duration <= at_given.duration * (1.0 + 1e-12));
+        CHECK(at_given.duration <= at_given.given_duration);
     }
+}
+
+TEST_CASE("candidate switch poses cut each motion into equal pieces on its own line", "[trajectory][schedule]") {
+    const ModePath given = given_path();
+    const double rho = Mechanism().characteristic_length();
+    for (const double spacing : {0.05, 0.1, 0.25, 1.0}) {
+        INFO("spacing " << spacing);
+        const std::vector<Pose> c = schedule_switch_poses(given, rho, spacing);
+        // The given distinct poses, in order, bit for bit.
+        const std::vector<Pose> own{given.waypoints[0].pose, given.waypoints[1].pose, kB, kC};
+        std::size_t next = 0;
+        for (const Pose& p : c)
+            if (next < own.size() && p.x == own[next].x && p.y == own[next].y && p.phi == own[next].phi) ++next;
+        CHECK(next == own.size());
+        CHECK(c.front().x == kA.x);
+        CHECK(c.back().x == kC.x);
+        for (std::size_t k = 0; k + 1 < c.size(); ++k) {
+            CHECK(pose_distance(c[k], c[k + 1], rho) <= spacing * (1.0 + 1e-12));
+            CHECK(pose_distance(c[k], c[k + 1], rho) > 0.0);
+        }
+        // Between two given poses the pieces are equal and on the straight motion.
+        for (std::size_t g = 0; g + 1 < own.size(); ++g) {
+            const double whole = pose_distance(own[g], own[g + 1], rho);
+            const int pieces = static_cast<int>(std::ceil(whole / spacing - 1e-12));
+            std::size_t at = 0;
+            while (!(c[at].x == own[g].x && c[at].y == own[g].y && c[at].phi == own[g].phi)) ++at;
+            for (int k = 1; k < pieces; ++k) {
+                const Pose& p = c[at + static_cast<std::size_t>(k)];
+                CHECK(pose_distance(own[g], p, rho) == Approx(whole * k / pieces).epsilon(1e-9));
+                CHECK(pose_distance(p, own[g + 1], rho) == Approx(whole * (pieces - k) / pieces).epsilon(1e-9));
+            }
+        }
+    }
+    CHECK(schedule_switch_poses(given, rho, 0.0).size() == 4);
+    CHECK(schedule_switch_poses(given, rho, std::numeric_limits<double>::infinity()).size() == 4);
+    CHECK_THROWS_AS(schedule_by_time(PlanningSettings{}, given, TrajectoryOptions{}, std::nullopt, std::nullopt, -1.0),
+                    Error);
+    CHECK_THROWS_AS(schedule_by_time(PlanningSettings{}, given, TrajectoryOptions{}, std::nullopt, std::nullopt,
+                                     std::numeric_limits<double>::quiet_NaN()),
+                    Error);
 }
 
 TEST_CASE("the time schedule keeps fixed first and last modes", "[trajectory][schedule]") {

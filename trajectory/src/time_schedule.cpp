@@ -1,5 +1,6 @@
 #include "vam/trajectory/time_schedule.hpp"
 
+#include <cmath>
 #include <limits>
 #include <map>
 #include <tuple>
@@ -13,16 +14,39 @@ namespace vam {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// At most this many pieces per motion, whatever the spacing (the search times O(K^2) runs).
+constexpr int kMaxPiecesPerMotion = 16;
 
-std::vector<Pose> distinct_poses(const ModePath& path) {
+// The candidate switch poses; original[k] says whether pose k is one of the path's own.
+std::vector<Pose> switch_poses(const ModePath& path, double rho, double switch_spacing, std::vector<char>* original) {
     std::vector<Pose> out;
     for (const Waypoint& w : path.waypoints) {
         if (!out.empty() && out.back().x == w.pose.x && out.back().y == w.pose.y && out.back().phi == w.pose.phi)
             continue;
+        if (!out.empty() && switch_spacing > 0.0 && std::isfinite(switch_spacing)) {
+            // Equal pieces of at most switch_spacing along the motion (interpolate: the
+            // motion's own straight line in x, y and the shortest arc in phi).
+            const Pose from = out.back();
+            const double pieces = std::ceil(pose_distance(from, w.pose, rho) / switch_spacing);
+            const int n = pieces < kMaxPiecesPerMotion ? static_cast<int>(pieces) : kMaxPiecesPerMotion;
+            for (int k = 1; k < n; ++k) {
+                out.push_back(interpolate(from, w.pose, static_cast<double>(k) / n));
+                if (original) original->push_back(0);
+            }
+        }
         out.push_back(w.pose);
+        if (original) original->push_back(1);
     }
     return out;
 }
+
+}  // namespace
+
+std::vector<Pose> schedule_switch_poses(const ModePath& path, double rho, double switch_spacing) {
+    return switch_poses(path, rho, switch_spacing, nullptr);
+}
+
+namespace {
 
 // The duration of the single-mode run poses[j..i] in `mode`, memoised; +inf if it cannot be timed.
 class RunTimer {
@@ -54,13 +78,18 @@ private:
 }  // namespace
 
 TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& given, const TrajectoryOptions& timing,
-                              std::optional<ActuatingMode> start_mode, std::optional<ActuatingMode> goal_mode) {
+                              std::optional<ActuatingMode> start_mode, std::optional<ActuatingMode> goal_mode,
+                              double switch_spacing) {
     settings.validate();
     timing.validate();
     if (given.waypoints.size() < 2) throw_invalid("path", "needs at least two waypoints to schedule");
+    if (!(switch_spacing >= 0.0))  // also NaN; +infinity: the given poses only
+        throw_invalid("switch_spacing", "must be >= 0 (0: switch only at the given poses)");
     TimeSchedule out;
     out.given_duration = time_parameterize(settings, given, timing).duration;
-    const std::vector<Pose> poses = distinct_poses(given);
+    std::vector<char> original;
+    const std::vector<Pose> poses =
+        switch_poses(given, settings.mechanism.characteristic_length(), switch_spacing, &original);
     const std::size_t n = poses.size();
     if (n < 2) {  // switches at one pose only: the first and last modes decide
         out.path = given;
@@ -69,6 +98,7 @@ TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& 
     }
     const ModeEvaluator ev = settings.planning_evaluator();
     const double rho = settings.mechanism.characteristic_length();
+    out.candidate_poses = static_cast<int>(n);
     std::vector<ModeSet> along(n - 1);
     for (std::size_t k = 0; k + 1 < n; ++k)
         along[k] = motion::motion_valid_modes(ev, poses[k], poses[k + 1], ev.valid_modes(poses[k]) & ev.valid_modes(poses[k + 1]),
@@ -127,7 +157,9 @@ TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& 
     }
     for (auto it = runs.rbegin(); it != runs.rend(); ++it) {
         const auto [j, i, mode] = *it;
-        for (std::size_t k = j; k <= i; ++k) out.path.waypoints.push_back(Waypoint{poses[k], ActuatingMode::from_number(mode)});
+        // The path's own poses, and the added candidates only where a run starts or ends.
+        for (std::size_t k = j; k <= i; ++k)
+            if (original[k] || k == j || k == i) out.path.waypoints.push_back(Waypoint{poses[k], ActuatingMode::from_number(mode)});
     }
     out.duration = time_parameterize(settings, out.path, timing).duration;
     out.runs_timed = run_time.timed();
@@ -140,8 +172,8 @@ TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& 
 
 TimeSchedule reschedule_by_time(const PlanningSettings& settings, const TrajectoryOptions& timing,
                                 std::optional<ActuatingMode> start_mode, std::optional<ActuatingMode> goal_mode,
-                                PlanResult& result) {
-    TimeSchedule t = schedule_by_time(settings, result.path, timing, start_mode, goal_mode);
+                                PlanResult& result, double switch_spacing) {
+    TimeSchedule t = schedule_by_time(settings, result.path, timing, start_mode, goal_mode, switch_spacing);
     const ModePath& path = t.path;
     const PathCheck check = verify_path(settings.exact_evaluator(), path, 0.0, path.waypoints.front().pose,
                                         path.waypoints.back().pose);

@@ -4,6 +4,7 @@
 // shortest.
 
 #include <optional>
+#include <vector>
 
 #include "vam/path/path.hpp"
 #include "vam/path/plan_result.hpp"
@@ -13,25 +14,38 @@
 namespace vam {
 
 struct TimeSchedule {
-    ModePath path;                  ///< the poses of the given path, each in its mode
+    ModePath path;                  ///< the given path's poses, each in its mode, plus the switch poses chosen between them
     double duration = 0.0;          ///< of time_parameterize(settings, path, timing)
     double given_duration = 0.0;    ///< of the given path's own schedule
     int runs_timed = 0;             ///< distinct single-mode runs timed by the search
+    int candidate_poses = 0;        ///< distinct poses where a run may start or end
 };
 
-/// Candidate switch poses: the distinct consecutive poses of `given` (which must be valid
-/// in its modes, e.g. the fewest-switch schedule). A run j..i in mode m is a candidate
+/// The candidate switch poses along `path`: its distinct consecutive poses and, on each
+/// motion between two of them, the points that cut it into equal pieces of at most
+/// `switch_spacing` in the path metric (at most 16 pieces per motion; 0 or +infinity:
+/// none), on the motion's own line (vam::interpolate).
+std::vector<Pose> schedule_switch_poses(const ModePath& path, double rho, double switch_spacing);
+
+/// Candidate switch poses: schedule_switch_poses() of `given` (which must be valid in
+/// its modes, e.g. the fewest-switch schedule): the given poses and, with a positive
+/// `switch_spacing` (path metric), points along each motion, so that a switch may happen
+/// between the given poses (docs/dynamics.md measures what that costs and gains; the
+/// default 0 switches at the given poses only). A run j..i in mode m is a candidate
 /// when every motion of it is valid in m (motion_valid_modes under the planning
 /// thresholds); its cost is its own timed duration, and a trajectory's duration is the
 /// sum of its runs' plus one hold per switch (each run is smoothed and timed on its own).
 /// Dynamic programming over (pose, mode): best(i, m) = min over j < i of
 /// [j = 0 ? 0 : min_{m' != m} best(j, m') + hold] + T(j..i, m), with the first and last
 /// modes fixed when given. The given schedule is one candidate, so the result is never
-/// slower. Runs that cannot be timed (vam::Error InvalidInput) are not candidates.
-/// Throws vam::Error(InvalidInput) for a path with fewer than two waypoints.
+/// slower. Runs that cannot be timed (vam::Error InvalidInput) are not candidates. The
+/// returned path keeps the given poses and adds a candidate pose only where it switches.
+/// Throws vam::Error(InvalidInput) for a path with fewer than two waypoints or a negative
+/// or NaN spacing.
 TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& given, const TrajectoryOptions& timing,
                               std::optional<ActuatingMode> start_mode = std::nullopt,
-                              std::optional<ActuatingMode> goal_mode = std::nullopt);
+                              std::optional<ActuatingMode> goal_mode = std::nullopt,
+                              double switch_spacing = 0.0);
 
 /// schedule_by_time() applied to a solved plan: `result` takes the scheduled path after
 /// the exact re-check every emitted path passes (verify_path at the re-check step), and
@@ -39,6 +53,6 @@ TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& 
 /// vam::Error(Internal) when the re-check fails: the path is then not returned.
 TimeSchedule reschedule_by_time(const PlanningSettings& settings, const TrajectoryOptions& timing,
                                 std::optional<ActuatingMode> start_mode, std::optional<ActuatingMode> goal_mode,
-                                PlanResult& result);
+                                PlanResult& result, double switch_spacing = 0.0);
 
 }  // namespace vam
