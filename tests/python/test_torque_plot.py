@@ -11,6 +11,8 @@ import json
 import math
 import os
 import re
+import shutil
+import subprocess
 import xml.etree.ElementTree as ET
 
 import pytest
@@ -158,3 +160,30 @@ def test_companion_only_when_it_applies(cli, tmp_path):
                         "--trajectory", "plan-torques.svg"], cwd=tmp_path)
     assert run.returncode == 3 and "plan-torques.svg" in run.stderr
     assert list(tmp_path.iterdir()) == []
+
+
+def test_animation_cursor_follows_the_playback(cli, tmp_path):
+    """In headless Chromium the page's script moves the cursor to the time it shows."""
+    if shutil.which("chromium") is None:
+        if os.environ.get("VAM_REQUIRE_BROWSER"):
+            pytest.fail("chromium is not installed")
+        pytest.skip("chromium is not installed")
+    run = run_cli(cli, ["plan", "--geometry", TABLETOP, *QUERY, "--out", "plan.json", "--animate", "a.html"],
+                  cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    dom = subprocess.run(
+        ["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
+         "--disable-component-update", "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}",
+         "--virtual-time-budget=1500", "--dump-dom", f"file://{tmp_path / 'a.html'}"],
+        capture_output=True, text=True, timeout=120).stdout
+    shown = re.search(r"t = ([0-9.]+) s of", dom)
+    assert shown, "the script did not run"
+    plot = re.search(r'<div id="torques">\s*(<svg.*?</svg>)', dom, re.S)
+    assert plot
+    root = ET.fromstring(plot.group(1))
+    xs, xo = axis_map(root, "xtick", 0)
+    cursor = next(l for l in root.iter(SVG + "line") if l.get("id") == "torque-cursor")
+    assert cursor.get("x1") == cursor.get("x2")
+    # The status prints t to two decimals.
+    assert (float(cursor.get("x1")) - xo) / xs == pytest.approx(float(shown.group(1)), abs=0.006)
+    assert float(shown.group(1)) > 0.0, "the playback did not advance"
