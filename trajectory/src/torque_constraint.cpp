@@ -55,7 +55,7 @@ void JointTorqueConstraint::rows(const PathGridPoint& point, std::vector<Constra
     for (int i = 0; i < 3; ++i) {
         if (!(std::abs(k.c[i]) < limit_[i])) {
             char buf[96];
-            std::snprintf(buf, sizeof buf, "actuator %d needs %.6g N m at rest, beyond its limit %.6g N m", i + 1,
+            std::snprintf(buf, sizeof buf, "actuator %d needs %.9g N m at rest, beyond its limit %.9g N m", i + 1,
                           k.c[i], limit_[i]);
             throw Error(Error::Kind::InvalidInput, "path",
                         "is not slow-feasible at " + where(curve_->pose(point.s), curve_->mode()) + ": " + buf);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sample_torques.hpp"
+#include "torque_margin.hpp"
 #include "trajectory_timing.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
@@ -194,6 +195,7 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
         if (is_curve) {
             it.curve = &curves[index];
             it.scaling = detail::time_curve(m, curves[index], o);
+            it.scaling = detail::within_torque_limit(m, curves[index], it.scaling, o);  // between grid points
             it.duration = it.scaling.duration();
         } else {
             SwitchEvent& e = out.switches[index];
