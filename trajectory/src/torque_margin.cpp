@@ -29,14 +29,18 @@ constexpr int kRounds = 8;
 // [0, (sign(d_i) limit_i - c_i) / d_i]. A sample with |c_i| >= limit_i (a curve that
 // touches the static limit between the checks of its validity) is no matter of timing:
 // the output's own validity check judges it.
+// `clock` places the output's samples: they fall at t = k * clock.period - clock.start of
+// the piece's own time, and are evaluated too.
+struct OutputClock {
+    double start = 0.0, period = 0.0;
+};
+
 double largest_mu(const DynamicsModel& model, const SmoothCurve& curve, const TimeScaling& scaling,
-                  const Eigen::Vector3d& limit, const Eigen::Vector3d& wrench, double h) {
+                  const Eigen::Vector3d& limit, const Eigen::Vector3d& wrench, double h, const OutputClock& clock) {
     double mu = 1.0;
     DynamicsData data;
     const double duration = scaling.duration();
-    const long n = static_cast<long>(std::ceil(duration / h));
-    for (long j = 0; j <= n; ++j) {
-        const double t = std::min(static_cast<double>(j) * h, duration);
+    auto probe = [&](double t) {
         double sdot = 0.0, sddot = 0.0;
         scaling.rates_at(t, sdot, sddot);
         // The sample's torques (as the output computes them) and the static ones at its pose.
@@ -47,24 +51,33 @@ double largest_mu(const DynamicsModel& model, const SmoothCurve& curve, const Ti
         const std::array<double, 3> tau =
             sample_torques(model, pose, curve.mode(), d1 * sdot, d2 * (sdot * sdot) + d1 * sddot, wrench);
         const ModeTorques stat = static_torques(model, data, pose, curve.mode(), wrench);
-        if (!stat.valid()) continue;  // not where sample_torques found torques
+        if (!stat.valid()) return;  // not where sample_torques found torques
         for (int i = 0; i < 3; ++i) {
             const double c = stat.torque[i], d = tau[i] - c, l = limit[i];
             if (!(std::abs(c) < l) || std::abs(tau[i]) <= l) continue;
             mu = std::min(mu, ((d > 0.0 ? l : -l) - c) / d);
         }
-    }
+    };
+    const long n = static_cast<long>(std::ceil(duration / h));
+    for (long j = 0; j <= n; ++j) probe(std::min(static_cast<double>(j) * h, duration));
+    if (clock.period > 0.0)
+        for (auto k = static_cast<long long>(std::ceil(clock.start / clock.period));; ++k) {
+            const double t = static_cast<double>(k) * clock.period - clock.start;
+            if (t > duration) break;
+            probe(t);
+        }
     return mu;
 }
 
 }  // namespace
 
 TimeScaling within_torque_limit(const DynamicsModel& model, const SmoothCurve& curve, const TimeScaling& scaling,
-                                const Eigen::Vector3d& limit, const Eigen::Vector3d& wrench, double h) {
+                                const Eigen::Vector3d& limit, const Eigen::Vector3d& wrench, double h,
+                                double start, double period) {
     double lambda = 1.0;
     TimeScaling out = scaling;
     for (int round = 0; round < kRounds; ++round) {
-        const double mu = largest_mu(model, curve, out, limit, wrench, h);
+        const double mu = largest_mu(model, curve, out, limit, wrench, h, OutputClock{start, period});
         if (mu >= 1.0) return out;
         // mu is measured on the profile dilated so far: the dilations multiply.
         lambda *= (1.0 + kMargin) / std::sqrt(mu);
@@ -75,14 +88,14 @@ TimeScaling within_torque_limit(const DynamicsModel& model, const SmoothCurve& c
 }
 
 TimeScaling within_torque_limit(const Mechanism& m, const SmoothCurve& curve, const TimeScaling& scaling,
-                                const TrajectoryOptions& o) {
+                                const TrajectoryOptions& o, double start) {
     const auto& d = m.geometry().dynamics;
     if (!d || !d->max_torque || o.max_jerk_deg_s3 > 0.0) return scaling;
     const DynamicsModel model(m);
     const Eigen::Vector3d limit((*d->max_torque)[0], (*d->max_torque)[1], (*d->max_torque)[2]);
     const Eigen::Vector3d wrench = o.payload.value_or(Eigen::Vector3d::Zero());
-    const double h = std::min(o.dt / 4.0, 1e-3);
-    TimeScaling best = within_torque_limit(model, curve, scaling, limit, wrench, h);
+    const double h = std::min(o.dt / 3.0, 1e-3);
+    TimeScaling best = within_torque_limit(model, curve, scaling, limit, wrench, h, start, o.dt);
     // Where the static torques come close to the limit, the dynamic share they leave
     // changes fast along the curve and the grid points miss its narrowest place: a uniform
     // dilation of the whole piece is then far longer than needed. Timing the piece again
@@ -93,7 +106,7 @@ TimeScaling within_torque_limit(const Mechanism& m, const SmoothCurve& curve, co
         TrajectoryOptions finer = o;
         finer.grid_step = o.grid_step / refine;
         finer.grid_per_motion = static_cast<int>(std::min(1e6, o.grid_per_motion * refine));
-        const TimeScaling candidate = within_torque_limit(model, curve, time_curve(m, curve, finer), limit, wrench, h);
+        const TimeScaling candidate = within_torque_limit(model, curve, time_curve(m, curve, finer), limit, wrench, h, start, o.dt);
         if (candidate.duration() < best.duration()) best = candidate;
     }
     return best;

@@ -195,7 +195,7 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
         if (is_curve) {
             it.curve = &curves[index];
             it.scaling = detail::time_curve(m, curves[index], o);
-            it.scaling = detail::within_torque_limit(m, curves[index], it.scaling, o);  // between grid points
+            it.scaling = detail::within_torque_limit(m, curves[index], it.scaling, o, t);  // between grid points
             it.duration = it.scaling.duration();
         } else {
             SwitchEvent& e = out.switches[index];
