@@ -16,10 +16,16 @@ namespace {
 constexpr double kMargin = 2e-3;
 constexpr int kRounds = 8;
 
-// The largest mu = 1 / lambda^2 (at most 1) that brings the torques sampled every h within
-// the limit. Time dilated uniformly by lambda, t' = lambda t, gives s'(t') = s(t' / lambda),
-// so sdot' = sdot / lambda and sddot' = sddot / lambda^2; with x' and x'' the curve's own
-// derivatives, xdot = x' sdot' and xddot = x' sddot' + x'' sdot'^2 (the chain rule of
+// `clock` places the output's samples: they fall at t = k * clock.period - clock.start of
+// the piece's own time, and are evaluated too.
+struct OutputClock {
+    double start = 0.0, period = 0.0;
+};
+
+// The largest mu = 1 / lambda^2 (at most 1) that brings the torques sampled every h and at
+// the output's samples within the limit. Time dilated uniformly by lambda, t' = lambda t,
+// gives s'(t') = s(t' / lambda), so sdot' = sdot / lambda and sddot' = sddot / lambda^2;
+// with x' and x'' the curve's own derivatives, xdot = x' sdot' and xddot = x' sddot' + x'' sdot'^2 (the chain rule of
 // docs/dynamics.md; likewise qdot = q' sdot', qddot = q' sddot' + q'' sdot'^2) scale as
 // 1 / lambda and 1 / lambda^2. The inertial and velocity-product terms of
 // tau = J^T (M xddot + c(x, xdot) + grad V + w) are linear in xddot and quadratic in xdot,
@@ -29,12 +35,6 @@ constexpr int kRounds = 8;
 // [0, (sign(d_i) limit_i - c_i) / d_i]. A sample with |c_i| >= limit_i (a curve that
 // touches the static limit between the checks of its validity) is no matter of timing:
 // the output's own validity check judges it.
-// `clock` places the output's samples: they fall at t = k * clock.period - clock.start of
-// the piece's own time, and are evaluated too.
-struct OutputClock {
-    double start = 0.0, period = 0.0;
-};
-
 double largest_mu(const DynamicsModel& model, const SmoothCurve& curve, const TimeScaling& scaling,
                   const Eigen::Vector3d& limit, const Eigen::Vector3d& wrench, double h, const OutputClock& clock) {
     double mu = 1.0;
@@ -106,7 +106,8 @@ TimeScaling within_torque_limit(const Mechanism& m, const SmoothCurve& curve, co
         TrajectoryOptions finer = o;
         finer.grid_step = o.grid_step / refine;
         finer.grid_per_motion = static_cast<int>(std::min(1e6, o.grid_per_motion * refine));
-        const TimeScaling candidate = within_torque_limit(model, curve, time_curve(m, curve, finer), limit, wrench, h, start, o.dt);
+        const TimeScaling candidate =
+            within_torque_limit(model, curve, time_curve(m, curve, finer), limit, wrench, h, start, o.dt);
         if (candidate.duration() < best.duration()) best = candidate;
     }
     return best;
