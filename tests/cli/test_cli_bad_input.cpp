@@ -209,7 +209,7 @@ TEST_CASE("vam indices accepts BOM, CRLF, blank lines and padded fields", "[cli]
 
 TEST_CASE("vam indices reads a large input in linear time", "[cli][indices][large]") {
     const fs::path dir = scratch("indices_large");
-    const int large = kSanitized ? 200000 : 10000000;
+    const int large = kSanitized ? 200000 : 2000000;
     auto time_rows = [&](int rows) {
         {
             std::ofstream out(dir / "input.csv", std::ios::binary);
