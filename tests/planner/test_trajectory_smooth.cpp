@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "committed_queries.hpp"
 #include "trajectory_checks.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
@@ -247,17 +249,17 @@ TEST_CASE("zig-zag trajectory: valid, within the limits, no stop at the corners,
     const double vmax = deg_to_rad(o.max_velocity_deg_s), amax = deg_to_rad(o.max_acceleration_deg_s2);
     CHECK(tr.stops.empty());
     CHECK(tr.blends == 4);
-    test::check_samples_valid(tr, ModeEvaluator(settings.mechanism, settings.index, settings.thresholds));
-    CHECK(test::peak_divided_difference(tr, 1, 1e-4) <= vmax * 1.01);
-    CHECK(test::peak_divided_difference(tr, 2, 1e-4) <= amax * 1.01);
-    test::check_rest(tr, amax, true);
+    vam::test::check_samples_valid(tr, ModeEvaluator(settings.mechanism, settings.index, settings.thresholds));
+    CHECK(vam::test::peak_divided_difference(tr, 1, 1e-4) <= vmax * 1.01);
+    CHECK(vam::test::peak_divided_difference(tr, 2, 1e-4) <= amax * 1.01);
+    vam::test::check_rest(tr, amax, true);
     CHECK(tr.min_inv_kappa > 0.15);
     CHECK(tr.max_psi_deg < 75.0);
 
     o.blend = 0.0;
     const Trajectory stops = time_parameterize(settings, path, o);
     CHECK(stops.stops.size() == 4);
-    test::check_rest(stops, amax, true);
+    vam::test::check_rest(stops, amax, true);
     CHECK(tr.duration < 0.85 * stops.duration);  // measured 0.80
 }
 
@@ -268,13 +270,13 @@ TEST_CASE("with a jerk limit the sampled jerk, acceleration and velocity stay wi
     o.blend = 0.1;
     o.max_jerk_deg_s3 = 400.0;
     const Trajectory tr = time_parameterize(settings, path, o);
-    CHECK(test::peak_divided_difference(tr, 1, 1e-4) <= deg_to_rad(o.max_velocity_deg_s) * 1.01);
-    CHECK(test::peak_divided_difference(tr, 2, 1e-4) <= deg_to_rad(o.max_acceleration_deg_s2) * 1.01);
-    const double jerk = test::peak_divided_difference(tr, 3, 1e-4);
+    CHECK(vam::test::peak_divided_difference(tr, 1, 1e-4) <= deg_to_rad(o.max_velocity_deg_s) * 1.01);
+    CHECK(vam::test::peak_divided_difference(tr, 2, 1e-4) <= deg_to_rad(o.max_acceleration_deg_s2) * 1.01);
+    const double jerk = vam::test::peak_divided_difference(tr, 3, 1e-4);
     CHECK(jerk <= deg_to_rad(o.max_jerk_deg_s3) * 1.01);
     CHECK(jerk >= 0.5 * deg_to_rad(o.max_jerk_deg_s3));  // the limit is what shapes the timing
-    test::check_rest(tr, deg_to_rad(o.max_acceleration_deg_s2), false);
-    test::check_samples_valid(tr, ModeEvaluator(settings.mechanism, settings.index, settings.thresholds));
+    vam::test::check_rest(tr, deg_to_rad(o.max_acceleration_deg_s2), false);
+    vam::test::check_samples_valid(tr, ModeEvaluator(settings.mechanism, settings.index, settings.thresholds));
 }
 
 TEST_CASE("a path that turns back on itself stops at the turn, and only there") {
@@ -286,7 +288,7 @@ TEST_CASE("a path that turns back on itself stops at the turn, and only there") 
     CHECK(tr.stops[0].reason == StopReason::Reversal);
     CHECK(tr.stops[0].pose.x == poses[1].x);
     CHECK(tr.blends == 1);
-    test::check_rest(tr, deg_to_rad(TrajectoryOptions{}.max_acceleration_deg_s2), true);
+    vam::test::check_rest(tr, deg_to_rad(TrajectoryOptions{}.max_acceleration_deg_s2), true);
 }
 
 TEST_CASE("trajectory options: jerk and blend are validated") {
@@ -330,14 +332,78 @@ TEST_CASE("committed queries: samples valid, limits kept, rest only at the ends,
         REQUIRE(plan.status == PlanStatus::Solved);
         const Trajectory tr = time_parameterize(r.settings, plan.path, o);
         CHECK(tr.switches.size() == static_cast<std::size_t>(plan.switches));
-        test::check_samples_valid(tr, ModeEvaluator(r.settings.mechanism, r.settings.index, r.settings.thresholds));
-        CHECK(test::peak_divided_difference(tr, 1, 1e-4) <= vmax * 1.01);
-        CHECK(test::peak_divided_difference(tr, 2, 1e-4) <= amax * 1.01);
-        test::check_rest(tr, amax, true);
+        vam::test::check_samples_valid(tr, ModeEvaluator(r.settings.mechanism, r.settings.index, r.settings.thresholds));
+        CHECK(vam::test::peak_divided_difference(tr, 1, 1e-4) <= vmax * 1.01);
+        CHECK(vam::test::peak_divided_difference(tr, 2, 1e-4) <= amax * 1.01);
+        vam::test::check_rest(tr, amax, true);
         for (const auto& s : tr.stops) fallbacks += s.reason == StopReason::Fallback;
         CHECK(tr.stops.size() == 0);  // measured: no query needs a fallback or reverses
         ++queries;
     }
     CHECK(queries == 32);
     CHECK(fallbacks == 0);
+}
+
+TEST_CASE("with a jerk limit, the smoothed trajectory is never slower than stopping at every corner, "
+          "on every committed query, and every sample stays within the limits",
+          "[trajectory][jerk]") {
+    TrajectoryOptions o;
+    o.max_jerk_deg_s3 = 500.0;
+    o.dt = 0.005;
+    const double vmax = deg_to_rad(o.max_velocity_deg_s), amax = deg_to_rad(o.max_acceleration_deg_s2),
+                 jmax = deg_to_rad(o.max_jerk_deg_s3);
+    TrajectoryOptions stop = o;
+    stop.blend = 0.0;
+    int queries = 0, faster = 0;
+    double worst = 0.0;
+    for (const vam::planner::test::CommittedQuery& q : vam::planner::test::committed_queries()) {
+        PlanRequest r;
+        r.start = q.start;
+        r.goal = q.goal;
+        r.iterations = 300;
+        r.seed = 1;
+        const PlanResult plan = planner::plan(r);
+        INFO("query " << q.id);
+        REQUIRE(plan.status == PlanStatus::Solved);
+        const Trajectory smooth = time_parameterize(r.settings, plan.path, o);
+        const Trajectory rest = time_parameterize(r.settings, plan.path, stop);
+        CHECK(smooth.duration <= rest.duration * (1.0 + 1e-9));
+        worst = std::max(worst, smooth.duration / rest.duration);
+        for (const Trajectory* tr : {&smooth, &rest}) {
+            // Divided differences of the sampled joints (trajectory_checks.hpp): at most the
+            // largest derivative, so these are checks of the limits on the samples.
+            CHECK(vam::test::peak_divided_difference(*tr, 1, 1e-4) <= vmax);
+            CHECK(vam::test::peak_divided_difference(*tr, 2, 1e-4) <= amax);
+            CHECK(vam::test::peak_divided_difference(*tr, 3, 1e-4) <= jmax);
+            vam::test::check_samples_valid(*tr, ModeEvaluator(r.settings.mechanism, r.settings.index, r.settings.thresholds));
+            vam::test::check_rest(*tr, amax, false);
+            // Rest only where reported: within h of a rest, a joint moves at most
+            // jmax h^3 / 6, so a sample interval that holds an unreported stop moves every
+            // joint by at most jmax h^3 / 3. Intervals within 0.05 s of a reported rest
+            // are not judged (a jerk-limited start moves less than that there).
+            const std::vector<double> rests = vam::test::rest_instants(*tr);
+            int still = 0;
+            for (std::size_t k = 1; k < tr->samples.size(); ++k) {
+                const auto& p = tr->samples[k - 1];
+                const auto& n = tr->samples[k];
+                const bool near = std::any_of(rests.begin(), rests.end(), [&](double t) {
+                    return t >= p.t - 0.05 - 1e-9 && t <= n.t + 0.05 + 1e-9;
+                });
+                const bool hold = std::any_of(tr->switches.begin(), tr->switches.end(), [&](const SwitchEvent& e) {
+                    return p.t >= e.t_start - 1e-9 && n.t <= e.t_end + 1e-9;
+                });
+                if (near || hold || p.mode != n.mode) continue;
+                double moved = 0.0;
+                for (int i = 0; i < 3; ++i) moved = std::max(moved, std::abs(n.q[i] - p.q[i]));
+                const double h = n.t - p.t;
+                if (!(moved > jmax * h * h * h / 3.0)) ++still;
+            }
+            CHECK(still == 0);
+        }
+        for (const auto& s : smooth.stops) faster += s.reason == StopReason::Faster;
+        ++queries;
+    }
+    CHECK(queries == 32);
+    INFO("worst smoothed / rest-to-rest " << worst << ", corners where stopping was faster " << faster);
+    CHECK(worst <= 1.0 + 1e-9);
 }

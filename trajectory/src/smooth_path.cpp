@@ -59,6 +59,7 @@ const char* to_string(StopReason reason) {
         case StopReason::Requested: return "requested";
         case StopReason::Reversal: return "reversal";
         case StopReason::Fallback: return "fallback";
+        case StopReason::Faster: return "faster";
     }
     return "unknown";
 }
@@ -212,6 +213,7 @@ SmoothRun smooth_run(const CurveValidator& validator, const std::vector<Pose>& p
         e[k] = (u[k + 1] - u[k]) / len[k];
     }
     std::vector<double> d(n, 0.0);
+    std::vector<bool> shrunk(n, false);
     std::vector<std::optional<StopReason>> stop(n);
     for (std::size_t k = 1; k + 1 < n; ++k) {
         if (e[k - 1].dot(e[k]) < kReversalCos) stop[k] = StopReason::Reversal;
@@ -231,6 +233,7 @@ SmoothRun smooth_run(const CurveValidator& validator, const std::vector<Pose>& p
         } else {
             ++run.blends;
             if (d[k] < cap) ++run.shrunk;
+            shrunk[k] = d[k] < cap;
         }
     }
 
@@ -255,6 +258,9 @@ SmoothRun smooth_run(const CurveValidator& validator, const std::vector<Pose>& p
         }
         add_line(u[k]);
         run.curves.emplace_back(mode, given[first], given[k], std::move(pieces), rho);
+        run.segments.push_back(k - first);
+        run.shrunk_in.push_back(static_cast<int>(std::count(shrunk.begin() + static_cast<long>(first) + 1,
+                                                            shrunk.begin() + static_cast<long>(k), true)));
         pieces.clear();
         if (k + 1 < n) run.stops.push_back(*stop[k]);
         first = k;

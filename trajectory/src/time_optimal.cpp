@@ -105,6 +105,26 @@ TimeScaling::TimeScaling(std::vector<double> s, std::vector<double> x) : s_(std:
     }
 }
 
+TimeScaling TimeScaling::from_jerk_segments(std::vector<JerkSegment> segments, double extent, double duration) {
+    if (segments.empty() || !(duration > 0.0) || !(extent > 0.0))
+        throw Error(Error::Kind::Internal, "trajectory", "an empty jerk-limited profile");
+    TimeScaling out;
+    out.s_ = {0.0, extent};
+    out.x_ = {0.0, 0.0};
+    out.jerk_ = std::move(segments);
+    out.jerk_duration_ = duration;
+    return out;
+}
+
+void TimeScaling::cubic_state(double t, double& s, double& sdot, double& sddot) const {
+    const auto it = std::upper_bound(jerk_.begin(), jerk_.end(), t, [](double v, const JerkSegment& g) { return v < g.t0; });
+    const JerkSegment& g = it == jerk_.begin() ? jerk_.front() : *(it - 1);
+    const double tau = std::max(0.0, t - g.t0);
+    s = std::clamp(g.s0 + tau * (g.v0 + tau * (g.a0 / 2.0 + tau * g.jerk / 6.0)), s_.front(), s_.back());
+    sdot = std::max(0.0, g.v0 + tau * (g.a0 + tau * g.jerk / 2.0));
+    sddot = g.a0 + tau * g.jerk;
+}
+
 double TimeScaling::base_s(double t) const {
     if (t <= 0.0) return s_.front();
     if (t >= t_.back()) return s_.back();
@@ -130,6 +150,11 @@ double TimeScaling::s_at(double t) const {
     if (t >= duration()) return s_.back();
     if (t <= 0.0) return s_.front();
     const double tb = t / dilation_;
+    if (!jerk_.empty()) {
+        double s = 0.0, v = 0.0, a = 0.0;
+        cubic_state(tb, s, v, a);
+        return s;
+    }
     if (window_ <= 0.0) return base_s(tb);
     // Moving average (1/w) * integral over [tb - w, tb] of s, s = 0 before the start.
     const double v = (base_integral(tb) - base_integral(tb - window_)) / window_;
@@ -153,7 +178,12 @@ void TimeScaling::rates_at(double t, double& sdot, double& sddot) const {
     if (s_.size() < 2 || t <= 0.0 || t >= duration()) return;
     const double tb = t / dilation_;
     double v1 = 0.0, a1 = 0.0;
-    base_rates(tb, v1, a1);
+    if (!jerk_.empty()) {
+        double s = 0.0;
+        cubic_state(tb, s, v1, a1);
+    } else {
+        base_rates(tb, v1, a1);
+    }
     if (window_ > 0.0) {
         double v0 = 0.0, a0 = 0.0;
         base_rates(tb - window_, v0, a0);
@@ -169,7 +199,7 @@ void TimeScaling::rates_at(double t, double& sdot, double& sddot) const {
 
 TimeScaling TimeScaling::with_smoothing(double window, double dilation) const {
     TimeScaling out = *this;
-    out.window_ = window;
+    out.window_ = jerk_.empty() ? window : 0.0;
     out.dilation_ = dilation;
     return out;
 }

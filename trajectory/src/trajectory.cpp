@@ -147,15 +147,68 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
     out.switches.reserve(w.size());
     std::vector<std::pair<bool, std::size_t>> order;  // (is curve, index)
     std::vector<Pose> run{w[0].pose};
+    // Under a jerk limit each curve with blends is also timed as the rest-to-rest motions
+    // along the segments of the polyline it replaces (exactly as blend = 0 times them),
+    // and the faster of the two is kept: smoothing never loses to stopping
+    // (docs/planner.md, "Jerk").
+    const bool compare_stops = o.max_jerk_deg_s3 > 0.0 && !(o.blend && *o.blend == 0.0);
+    std::vector<std::optional<TimeScaling>> timed;  // per curve, when timed while smoothing
     auto close_run = [&](ActuatingMode mode) {
         SmoothRun r = smooth_run(validator, run, mode, o.blend);
+        std::optional<SmoothRun> stopping;
+        if (compare_stops && r.blends > 0) {
+            stopping = smooth_run(validator, run, mode, 0.0);
+            std::size_t total = 0;
+            for (const std::size_t n : r.segments) total += n;
+            if (stopping->curves.size() != total) stopping.reset();  // never expected: the same cleaned polyline
+        }
+        std::size_t segment = 0;
+        for (std::size_t k = 0; k < r.curves.size(); ++k) {
+            const std::size_t spans = r.segments[k];
+            bool replaced = false;
+            if (stopping && spans > 1) {
+                Trajectory blended_extremes;
+                recheck(validator, r.curves[k], blended_extremes);
+                TimeScaling blended = detail::time_curve(m, r.curves[k], o);
+                Trajectory stop_extremes;
+                std::vector<TimeScaling> pieces;
+                double stop_duration = 0.0;
+                for (std::size_t q = 0; q < spans; ++q) {
+                    const SmoothCurve& c = stopping->curves[segment + q];
+                    recheck(validator, c, stop_extremes);
+                    pieces.push_back(detail::time_curve(m, c, o));
+                    stop_duration += pieces.back().duration();
+                }
+                replaced = stop_duration < blended.duration();
+                const Trajectory& kept = replaced ? stop_extremes : blended_extremes;
+                out.min_inv_kappa = std::min(out.min_inv_kappa, kept.min_inv_kappa);
+                out.max_psi_deg = std::max(out.max_psi_deg, kept.max_psi_deg);
+                if (kept.min_distance) out.min_distance = std::min(out.min_distance.value_or(*kept.min_distance), *kept.min_distance);
+                if (replaced) {
+                    for (std::size_t q = 0; q < spans; ++q) {
+                        curves.push_back(std::move(stopping->curves[segment + q]));
+                        timed.push_back(std::move(pieces[q]));
+                        order.emplace_back(true, curves.size() - 1);
+                        if (q + 1 < spans) stop_after.emplace_back(curves.size() - 1, StopReason::Faster);
+                    }
+                    const auto& p = r.curves[k].pieces();
+                    r.blends -= static_cast<int>(std::count_if(p.begin(), p.end(), [](const auto& x) { return x.blend; }));
+                    r.shrunk -= r.shrunk_in[k];
+                } else {
+                    curves.push_back(std::move(r.curves[k]));
+                    timed.push_back(std::move(blended));
+                    order.emplace_back(true, curves.size() - 1);
+                }
+            } else {
+                curves.push_back(std::move(r.curves[k]));
+                timed.emplace_back();
+                order.emplace_back(true, curves.size() - 1);
+            }
+            if (k < r.stops.size()) stop_after.emplace_back(curves.size() - 1, r.stops[k]);
+            segment += spans;
+        }
         out.blends += r.blends;
         out.shrunk_blends += r.shrunk;
-        for (std::size_t k = 0; k < r.curves.size(); ++k) {
-            curves.push_back(std::move(r.curves[k]));
-            order.emplace_back(true, curves.size() - 1);
-            if (k < r.stops.size()) stop_after.emplace_back(curves.size() - 1, r.stops[k]);
-        }
     };
     for (std::size_t i = 1; i < w.size(); ++i) {
         if (w[i].mode == w[i - 1].mode) {
@@ -169,7 +222,8 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
     }
     close_run(w.back().mode);
 
-    for (const SmoothCurve& c : curves) recheck(validator, c, out);
+    for (std::size_t k = 0; k < curves.size(); ++k)
+        if (!timed[k]) recheck(validator, curves[k], out);  // the others were checked while smoothing
     for (const SwitchEvent& e : out.switches) {
         for (const ActuatingMode mode : {e.from, e.to}) {
             if (!validator.pose_valid(e.pose, mode))
@@ -193,7 +247,7 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
         it.t0 = t;
         if (is_curve) {
             it.curve = &curves[index];
-            it.scaling = detail::time_curve(m, curves[index], o);
+            it.scaling = timed[index] ? *timed[index] : detail::time_curve(m, curves[index], o);
             it.duration = it.scaling.duration();
         } else {
             SwitchEvent& e = out.switches[index];

@@ -9,6 +9,7 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/kinematics/jacobian.hpp"
+#include "vam/trajectory/jerk_profile.hpp"
 #include "vam/trajectory/torque_constraint.hpp"
 
 namespace vam::detail {
@@ -129,63 +130,46 @@ SampledPeaks sampled_peaks(const Mechanism& m, const SmoothCurve& c, const TimeS
     return p;
 }
 
-TimeScaling time_curve(const Mechanism& m, const SmoothCurve& c, const TrajectoryOptions& o) {
-    const double v = o.limit_fraction * deg_to_rad(o.max_velocity_deg_s);
-    const double a = o.limit_fraction * deg_to_rad(o.max_acceleration_deg_s2);
-    std::vector<std::shared_ptr<const PathConstraint>> constraints{
-        std::make_shared<JointVelocityConstraint>(v), std::make_shared<JointAccelerationConstraint>(a)};
-    // The torque limit (docs/dynamics.md): a constraint beside the joint limits, with the
-    // same safety factor.
-    const std::optional<TorqueLimit> torque = torque_limit_of(m, o);
-    if (torque)
-        constraints.push_back(std::make_shared<JointTorqueConstraint>(torque->model, c, torque->limit, o.limit_fraction,
-                                                                      torque->wrench));
-    std::vector<PathGridPoint> grid = joint_path_grid(m, c, o);
-    if (!(o.max_jerk_deg_s3 > 0.0)) return time_optimal_scaling(grid, constraints);
+namespace {
 
-    // q''' by differences of q'' along the grid, for the jerk's path term (a share of half
-    // the limit leaves the other half to the terms the window and the dilation shape).
-    for (std::size_t i = 0; i < grid.size(); ++i) {
-        const std::size_t lo = i == 0 ? 0 : i - 1, hi = std::min(grid.size() - 1, i + 1);
-        grid[i].qppp = (grid[hi].qpp - grid[lo].qpp) / (grid[hi].s - grid[lo].s);
+// The time dilation that brings `scaling` within the limits as sampled at step h (the
+// velocity, acceleration and jerk of the actuated joints, and the torques with a torque
+// limit): velocity / lambda, acceleration / lambda^2, jerk / lambda^3, and the dynamic part
+// of the torques / lambda^2. Returns the dilated scaling, or nothing after 12 rounds.
+std::optional<TimeScaling> within_limits(const Mechanism& m, const SmoothCurve& c, const TimeScaling& base,
+                                         double window, const Eigen::Vector3d& limits,
+                                         const std::optional<TorqueLimit>& torque, double h) {
+    double lambda = 1.0;
+    for (int it = 0; it < 12; ++it) {
+        TimeScaling candidate = base.with_smoothing(window, lambda);
+        const SampledPeaks p = sampled_peaks(m, c, candidate, h);
+        double over = std::max({p.velocity / limits[0], std::sqrt(p.acceleration / limits[1]), std::cbrt(p.jerk / limits[2])});
+        if (torque) over = std::max(over, std::sqrt(torque_dilation_sq(*torque, c, candidate, h) / 0.995));
+        if (over <= 1.0) return candidate;
+        lambda *= over * 1.002;
     }
+    return std::nullopt;
+}
+
+// The averaged profile: TOPP-RA with JointJerkSpeedConstraint, s(t) averaged over a moving
+// window w (each jump of sddot becomes a ramp of duration w), sdot^2 capped on the grid
+// where the sampled peaks exceed a limit and the profile recomputed (a few rounds), then
+// time dilated; a few windows, the shortest result within every limit.
+std::optional<TimeScaling> averaged_scaling(const Mechanism& m, const SmoothCurve& c, const TrajectoryOptions& o,
+                                            const std::vector<PathGridPoint>& grid,
+                                            std::vector<std::shared_ptr<const PathConstraint>> constraints,
+                                            const Eigen::Vector3d& limits, const std::optional<TorqueLimit>& torque,
+                                            double h) {
+    const double a = o.limit_fraction * deg_to_rad(o.max_acceleration_deg_s2);
+    const double j = o.limit_fraction * deg_to_rad(o.max_jerk_deg_s3);
     constraints.push_back(std::make_shared<JointJerkSpeedConstraint>(deg_to_rad(o.max_jerk_deg_s3), 0.5));
     const TimeScaling optimal = time_optimal_scaling(grid, constraints);
-
-    // Jerk: a window w turns each jump of sddot into a ramp of duration w; a jump from +a
-    // to -a in a joint then has jerk 2a / w. Averaging in time also carries speed into a
-    // tight blend, and path curvature adds terms a window cannot remove (3 q'' sdot sddot
-    // + q''' sdot^3): where the sampled peaks exceed a limit, sdot^2 is capped on the grid
-    // around them and the profile recomputed (a few rounds), and whatever still exceeds is
-    // removed by dilating time by lambda (velocity / lambda, acceleration / lambda^2, jerk
-    // / lambda^3). A few windows are tried; the shortest result within every limit wins.
-    const double j = o.limit_fraction * deg_to_rad(o.max_jerk_deg_s3);
-    const double vf = deg_to_rad(o.max_velocity_deg_s) * 0.995, af = deg_to_rad(o.max_acceleration_deg_s2) * 0.995;
-    const Eigen::Vector3d limits(vf, af, j);
-    const double h = std::min(o.dt, 0.002);  // finer than the output, so any output rate passes
-    TimeScaling best;
-    bool have = false;
-    // The shortest result within the limits, of dilating a scaling averaged over `window`.
-    auto dilate = [&](const TimeScaling& base, double window) {
-        double lambda = 1.0;
-        for (int it = 0; it < 12; ++it) {
-            const TimeScaling candidate = base.with_smoothing(window, lambda);
-            const SampledPeaks p = sampled_peaks(m, c, candidate, h);
-            double over = std::max({p.velocity / vf, std::sqrt(p.acceleration / af), std::cbrt(p.jerk / j)});
-            // Averaging in time may also raise a torque: dilate it back within the limit.
-            if (torque) over = std::max(over, std::sqrt(torque_dilation_sq(*torque, c, candidate, h) / 0.995));
-            if (over <= 1.0) {
-                if (!have || candidate.duration() < best.duration()) best = candidate;
-                have = true;
-                return;
-            }
-            lambda *= over * 1.002;
-        }
+    std::optional<TimeScaling> best;
+    auto keep = [&](const std::optional<TimeScaling>& t) {
+        if (t && (!best || t->duration() < best->duration())) best = t;
     };
     for (const double factor : {0.5, 1.0, 2.0, 4.0}) {
         const double window = factor * a / j;
-        // First slow down locally: where the averaged profile exceeds a limit, cap sdot^2
-        // on the grid around it (as far as the window reaches) below what it was there.
         std::vector<double> caps(grid.size(), std::numeric_limits<double>::infinity());
         TimeScaling base = optimal;
         for (int it = 0; it < 6; ++it) {
@@ -203,13 +187,58 @@ TimeScaling time_curve(const Mechanism& m, const SmoothCurve& c, const Trajector
             capped.push_back(std::make_shared<SpeedCapConstraint>(gs, caps));
             base = time_optimal_scaling(grid, capped);
         }
-        // Then dilate time for whatever remains; dilating the unslowed profile alone is
-        // sometimes shorter (on straight pieces), so both are tried.
-        dilate(optimal, window);
-        dilate(base, window);
+        keep(within_limits(m, c, optimal, window, limits, torque, h));
+        keep(within_limits(m, c, base, window, limits, torque, h));
     }
-    if (!have) throw Error(Error::Kind::Internal, "trajectory", "the jerk limit could not be met on a piece");
     return best;
+}
+
+}  // namespace
+
+TimeScaling time_curve(const Mechanism& m, const SmoothCurve& c, const TrajectoryOptions& o) {
+    const double v = o.limit_fraction * deg_to_rad(o.max_velocity_deg_s);
+    const double a = o.limit_fraction * deg_to_rad(o.max_acceleration_deg_s2);
+    std::vector<std::shared_ptr<const PathConstraint>> constraints{
+        std::make_shared<JointVelocityConstraint>(v), std::make_shared<JointAccelerationConstraint>(a)};
+    // The torque limit (docs/dynamics.md): a constraint beside the joint limits, with the
+    // same safety factor.
+    const std::optional<TorqueLimit> torque = torque_limit_of(m, o);
+    if (torque)
+        constraints.push_back(std::make_shared<JointTorqueConstraint>(torque->model, c, torque->limit, o.limit_fraction,
+                                                                      torque->wrench));
+    std::vector<PathGridPoint> grid = joint_path_grid(m, c, o);
+    if (!(o.max_jerk_deg_s3 > 0.0)) return time_optimal_scaling(grid, constraints);
+
+    // q''' by differences of q'' along the grid (the jerk's path term).
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+        const std::size_t lo = i == 0 ? 0 : i - 1, hi = std::min(grid.size() - 1, i + 1);
+        grid[i].qppp = (grid[hi].qpp - grid[lo].qpp) / (grid[hi].s - grid[lo].s);
+    }
+    // Jerk: candidates, each checked by its sampled peaks and dilated in time where they
+    // (or the torques) exceed 99.5 % of the limits; the shortest wins. The third-order
+    // profile of jerk_profile.hpp under limit_fraction of the limits, each piece within
+    // conservative bounds of its own: the curve's pieces whole, and cut where the local
+    // speed bound varies by more than 2 and 1.25 (tighter bounds, more junctions at zero
+    // acceleration); and the averaged TOPP-RA profile, which follows the path's varying
+    // bounds (and the torque limit) where a long piece's conservative bound is slow.
+    const double j = o.limit_fraction * deg_to_rad(o.max_jerk_deg_s3);
+    const Eigen::Vector3d limits(deg_to_rad(o.max_velocity_deg_s) * 0.995, deg_to_rad(o.max_acceleration_deg_s2) * 0.995,
+                                 deg_to_rad(o.max_jerk_deg_s3) * 0.995);
+    const double h = std::min(o.dt, 0.002);  // finer than the output, so any output rate passes
+    std::optional<TimeScaling> best;
+    auto keep = [&](const std::optional<TimeScaling>& t) {
+        if (t && (!best || t->duration() < best->duration())) best = t;
+    };
+    for (const double variation : {0.0, 2.0, 1.25}) {
+        try {
+            keep(within_limits(m, c, jerk_limited_scaling(grid, c.junctions(), v, a, j, variation), 0.0, limits, torque, h));
+        } catch (const Error& e) {
+            if (e.kind() != Error::Kind::Internal) throw;  // no such profile: the other candidates remain
+        }
+    }
+    keep(averaged_scaling(m, c, o, grid, constraints, limits, torque, h));
+    if (!best) throw Error(Error::Kind::Internal, "trajectory", "the jerk limit could not be met on a piece");
+    return *best;
 }
 
 }  // namespace vam::detail

@@ -72,12 +72,15 @@ enum class StopReason {
     Requested,  ///< blends were switched off (options.blend == 0)
     Reversal,   ///< the path turns back on itself (a turn above 170 degrees in the metric space)
     Fallback,   ///< no blend of any size down to 2^-20 of the largest was valid
+    Faster,     ///< under a jerk limit, stopping at the corners of this piece is faster than its blends
 };
 const char* to_string(StopReason reason);
 
 struct SmoothRun {
     std::vector<SmoothCurve> curves;  ///< timed rest to rest, back to back
     std::vector<StopReason> stops;    ///< between curves k and k + 1
+    std::vector<std::size_t> segments;  ///< how many segments of the cleaned polyline each curve spans
+    std::vector<int> shrunk_in;         ///< how many of each curve's blends are shrunk
     int blends = 0;                   ///< corners blended
     int shrunk = 0;                   ///< of which smaller than their geometric bound
 };

@@ -86,13 +86,23 @@ private:
     std::vector<double> s_, cap_;
 };
 
+/// One piece of a piecewise-cubic s(t): from t0 on, s = s0 + v0 tau + a0 tau^2 / 2 + jerk tau^3 / 6
+/// (tau = t - t0).
+struct JerkSegment {
+    double t0 = 0.0, s0 = 0.0, v0 = 0.0, a0 = 0.0, jerk = 0.0;
+};
+
 /// s(t) of a rest-to-rest motion along a path of extent s_N: the grid profile (constant
 /// sddot between grid points), optionally averaged over a moving time window (which bounds
-/// the jerk, see trajectory.hpp) and dilated in time.
+/// the jerk, see trajectory.hpp) and dilated in time; or a piecewise-cubic profile of
+/// constant jerk per segment (jerk_profile.hpp), optionally dilated.
 class TimeScaling {
 public:
     TimeScaling() = default;
     TimeScaling(std::vector<double> s, std::vector<double> x);
+    /// The piecewise-cubic profile of `segments` (back to back from t0 = 0, starting at rest
+    /// at s = 0), which reaches `extent` at rest at time `duration`.
+    static TimeScaling from_jerk_segments(std::vector<JerkSegment> segments, double extent, double duration);
 
     double duration() const noexcept { return dilation_ * (base_duration() + window_); }
     /// The path parameter at time t (clamped to [0, duration()]).
@@ -101,21 +111,27 @@ public:
     void rates_at(double t, double& sdot, double& sddot) const;
     /// Averages s over the last `window` seconds of the grid profile's own time and then
     /// stretches time by `dilation` >= 1: rest at both ends is kept, the duration becomes
-    /// dilation * (grid duration + window).
+    /// dilation * (grid duration + window). A piecewise-cubic profile is only dilated
+    /// (its window stays 0).
     TimeScaling with_smoothing(double window, double dilation) const;
+    bool piecewise_cubic() const noexcept { return !jerk_.empty(); }
 
     const std::vector<double>& grid_s() const noexcept { return s_; }
     const std::vector<double>& grid_x() const noexcept { return x_; }
     const std::vector<double>& grid_t() const noexcept { return t_; }
 
 private:
-    double base_duration() const { return t_.empty() ? 0.0 : t_.back(); }
+    double base_duration() const { return !jerk_.empty() ? jerk_duration_ : t_.empty() ? 0.0 : t_.back(); }
+    /// The piecewise-cubic profile's s, sdot, sddot at (undilated) time t.
+    void cubic_state(double t, double& s, double& sdot, double& sddot) const;
     double base_s(double t) const;
     /// sdot and sddot of the grid profile at t (constant sddot on each interval).
     void base_rates(double t, double& sdot, double& sddot) const;
     double base_integral(double t) const;  ///< integral of base_s from 0 to t
 
     std::vector<double> s_, x_, t_, integral_;
+    std::vector<JerkSegment> jerk_;
+    double jerk_duration_ = 0.0;
     double window_ = 0.0, dilation_ = 1.0;
 };
 
