@@ -35,8 +35,10 @@ SampledPeaks sampled_peaks(const Mechanism& mechanism, const SmoothCurve& curve,
                            double h, const Eigen::Vector3d& limits = Eigen::Vector3d::Zero());
 
 /// The curve's time scaling: TOPP-RA under limit_fraction of the velocity and acceleration
-/// limits; with a jerk limit, also JointJerkSpeedConstraint, then smoothed and dilated as
-/// trajectory.hpp describes.
+/// limits (and the torque limit); with a jerk limit, the shortest of the jerk-limited
+/// profiles of jerk_profile.hpp and the averaged TOPP-RA profile, each dilated within the
+/// sampled limits, as trajectory.hpp describes. A deterministic function of the curve, so
+/// the same curve always gets the same timing.
 TimeScaling time_curve(const Mechanism& mechanism, const SmoothCurve& curve, const TrajectoryOptions& options);
 
 }  // namespace vam::detail

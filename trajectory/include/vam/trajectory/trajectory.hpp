@@ -12,12 +12,15 @@
 // three actuated joints of its mode, with q' = K du/ds (K = B^-1 A, Eq. 8) and q'' its
 // derivative along the curve. Limits are applied with a safety factor (`limit_fraction`)
 // that absorbs the grid's discretisation error, so the sampled output respects the full
-// limits. A jerk limit bounds the speed where the path's third derivative is large (a
-// TOPP-RA constraint), then s(t) is averaged over a moving time window (which turns each
-// jump of sddot into a ramp); where the sampled peaks still exceed a limit the speed is
-// capped locally and the profile recomputed, then time is dilated; among a few window
-// lengths the shortest result whose sampled jerk, acceleration and velocity are within the
-// limits wins (docs/planner.md: not time-optimal under the jerk limit).
+// limits. Under a jerk limit each piece is timed by a third-order (S-curve) profile
+// with conservative bounds per piece (jerk_profile.hpp) and by the TOPP-RA profile
+// averaged over a moving time window (with a jerk speed bound where the path's third
+// derivative is large, and local speed caps), each dilated in time until its sampled
+// velocity, acceleration, jerk and torques are within the limits; the shorter wins. A
+// blended piece is kept only where it is faster than the rest-to-rest motions along the
+// segments it replaces (as blend = 0 times them); otherwise the trajectory stops at those
+// corners (StopReason::Faster), so under a jerk limit smoothing is never slower than
+// stopping (docs/planner.md, "Jerk": neither is time-optimal under the jerk limit).
 // Each switch holds the pose still for the clutch-switch duration.
 
 #include <array>
