@@ -8,8 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
+#include "vam/kinematics/error.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/jerk_profile.hpp"
@@ -181,4 +183,20 @@ TEST_CASE("a straight segment under a jerk limit: within the limits and near the
     const double bound = scurve_time(moved, vmax, amax, jmax);
     CHECK(tr.duration >= bound);
     CHECK(tr.duration <= 1.3 * bound);
+}
+
+TEST_CASE("jerk-limited timing: bad input is named", "[trajectory][jerk]") {
+    const auto grid = linear_grid(Eigen::Vector3d(0.5, 0.2, 0.1), 1.0, 50);
+    CHECK_THROWS_WITH(jerk_limited_scaling(grid, {0.0, 1.0}, 0.0, 1.0, 1.0), Catch::Contains("max_velocity"));
+    CHECK_THROWS_WITH(jerk_limited_scaling(grid, {0.0, 1.0}, 1.0, std::nan(""), 1.0), Catch::Contains("max_acceleration"));
+    CHECK_THROWS_WITH(jerk_limited_scaling(grid, {0.0, 1.0}, 1.0, 1.0, -2.0), Catch::Contains("max_jerk"));
+    CHECK_THROWS_WITH(jerk_limited_scaling(grid, {0.0, 0.5}, 1.0, 1.0, 1.0), Catch::Contains("junctions"));
+    CHECK_THROWS_WITH(jerk_limited_scaling(grid, {0.0, 0.6, 0.4, 1.0}, 1.0, 1.0, 1.0), Catch::Contains("junctions[2]"));
+    auto bad = grid;
+    bad[7].s = bad[6].s;
+    CHECK_THROWS_WITH(jerk_limited_scaling(bad, {0.0, 1.0}, 1.0, 1.0, 1.0), Catch::Contains("grid[7].s"));
+    bad = grid;
+    bad[3].qpp[1] = std::numeric_limits<double>::infinity();
+    CHECK_THROWS_WITH(jerk_limited_scaling(bad, {0.0, 1.0}, 1.0, 1.0, 1.0), Catch::Contains("grid[3]"));
+    CHECK_THROWS_AS(jerk_limited_scaling({grid[0]}, {0.0, 1.0}, 1.0, 1.0, 1.0), Error);
 }

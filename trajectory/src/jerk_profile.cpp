@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "vam/kinematics/error.hpp"
 
@@ -170,8 +172,28 @@ SpeedChange jerk_limited_change(double v0, double v1, double a, double j) {
 
 TimeScaling jerk_limited_scaling(const std::vector<PathGridPoint>& grid, const std::vector<double>& junctions,
                                  double v, double a, double j, double variation) {
-    if (grid.size() < 2 || junctions.size() < 2)
-        throw Error(Error::Kind::Internal, "trajectory", "a jerk-limited timing needs two grid points and a piece");
+    for (const auto& [field, value] : {std::pair<const char*, double>{"max_velocity", v}, {"max_acceleration", a},
+                                       {"max_jerk", j}}) {
+        require_finite(field, value);
+        if (!(value > 0.0)) throw_invalid(field, "must be positive");
+    }
+    require_finite("variation", variation);
+    if (grid.size() < 2) throw_invalid("grid", "needs at least two points");
+    if (junctions.size() < 2) throw_invalid("junctions", "needs at least two values (0 and the extent)");
+    for (std::size_t k = 0; k < grid.size(); ++k) {
+        const std::string at = "grid[" + std::to_string(k) + "]";
+        require_finite(at + ".s", grid[k].s);
+        if (k > 0 && !(grid[k].s > grid[k - 1].s)) throw_invalid(at + ".s", "must exceed the point before");
+        if (!grid[k].qp.allFinite() || !grid[k].qpp.allFinite() || !grid[k].qppp.allFinite())
+            throw_invalid(at, "has a q', q'' or q''' that is not finite");
+    }
+    for (std::size_t k = 0; k < junctions.size(); ++k) {
+        const std::string at = "junctions[" + std::to_string(k) + "]";
+        require_finite(at, junctions[k]);
+        if (k > 0 && !(junctions[k] > junctions[k - 1])) throw_invalid(at, "must exceed the junction before");
+    }
+    if (junctions.front() != grid.front().s || junctions.back() != grid.back().s)
+        throw_invalid("junctions", "must start and end where the grid does");
     const Limits limits{v, a, j};
     // The speed bound of the joints at one grid point, alone (what varies along a piece).
     auto local_speed = [&](const PathGridPoint& p) {

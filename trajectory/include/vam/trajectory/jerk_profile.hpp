@@ -27,7 +27,8 @@ namespace vam {
 
 /// Time and distance of a jerk-limited change of speed from v0 to v1 >= 0 with zero
 /// acceleration at both ends, |sddot| <= A, |sdddot| <= J (the distance is the mean speed
-/// times the time: the speed is point-symmetric about the change's midpoint).
+/// times the time: the speed is point-symmetric about the change's midpoint). The caller
+/// passes A, J > 0 (unchecked: the inner loop of the timing).
 struct SpeedChange {
     double time = 0.0, distance = 0.0;
 };
@@ -39,8 +40,11 @@ SpeedChange jerk_limited_change(double v0, double v1, double max_acceleration, d
 /// limits v, a, j (rad/s^k, positive). With `variation` r > 1, each piece is further cut
 /// wherever the joints' local speed bound min_i(v / |q'_i|, sqrt(a / |q''_i|),
 /// cbrt(j / |q'''_i|)) has changed by more than the factor r since the last cut (r grows
-/// by half until the chain has at most 40 pieces), each part with its own bounds. Throws vam::Error(Internal) when no
-/// motion fits (a piece on which every joint limit is met only at rest).
+/// by half until the chain has at most 40 pieces), each part with its own bounds. Throws
+/// vam::Error(InvalidInput) naming the argument for a limit that is not positive and
+/// finite, a grid or junctions that do not increase or are not finite, or junctions that
+/// do not span the grid; vam::Error(Internal) when no motion fits (a piece on which every
+/// joint limit is met only at rest).
 TimeScaling jerk_limited_scaling(const std::vector<PathGridPoint>& grid, const std::vector<double>& junctions,
                                  double max_velocity, double max_acceleration, double max_jerk, double variation = 0.0);
 
