@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "sample_torques.hpp"
@@ -173,11 +174,18 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
                 Trajectory stop_extremes;
                 std::vector<TimeScaling> pieces;
                 double stop_duration = 0.0;
-                for (std::size_t q = 0; q < spans; ++q) {
-                    const SmoothCurve& c = stopping->curves[segment + q];
-                    recheck(validator, c, stop_extremes);
-                    pieces.push_back(detail::time_curve(m, c, o));
-                    stop_duration += pieces.back().duration();
+                try {
+                    for (std::size_t q = 0; q < spans; ++q) {
+                        const SmoothCurve& c = stopping->curves[segment + q];
+                        recheck(validator, c, stop_extremes);
+                        pieces.push_back(detail::time_curve(m, c, o));
+                        stop_duration += pieces.back().duration();
+                    }
+                } catch (const Error& e) {
+                    // A segment the blends avoid may fail the curve validator (a corner of
+                    // given poses): then only the blended curve is valid.
+                    if (e.kind() != Error::Kind::InvalidInput) throw;
+                    stop_duration = std::numeric_limits<double>::infinity();
                 }
                 replaced = stop_duration < blended.duration();
                 const Trajectory& kept = replaced ? stop_extremes : blended_extremes;
