@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "input_errors.hpp"
+
 #include <string>
 
 
@@ -45,14 +47,7 @@ void require_valid(const PlanRequest& r, const PlanResult& result) {
 }
 
 std::string error_message(const PlanRequest& r) {
-    try {
-        plan(r);
-    } catch (const Error& e) {
-        CHECK(e.kind() == Error::Kind::InvalidInput);
-        return e.what();
-    }
-    FAIL("plan() accepted the request");
-    return {};
+    return test::invalid_input([&] { plan(r); }, false);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "input_errors.hpp"
+
 #include <memory>
 #include <string>
 
@@ -55,14 +57,7 @@ void require_feasible(const PlanRequest& r, const PlanResult& result) {
 }
 
 std::string error_message(const PlanRequest& r) {
-    try {
-        plan(r);
-    } catch (const Error& e) {
-        CHECK(e.kind() == Error::Kind::InvalidInput);
-        return e.what();
-    }
-    FAIL("plan() accepted the request");
-    return {};
+    return test::invalid_input([&] { plan(r); }, false);
 }
 
 }  // namespace
