@@ -68,6 +68,10 @@ if(TARGET vam_server)
     add_test(NAME server_http COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/server/test_server.py
              $<TARGET_FILE:vam>)
     set_tests_properties(server_http PROPERTIES TIMEOUT 300)
+    # The load benchmark (BENCHMARKS.md) at a small count: no failed request, a clean exit.
+    add_test(NAME server_load_smoke COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/benchmarks/serve_load.py
+             --vam $<TARGET_FILE:vam> --requests 200 --clients 8 --plan-iterations 200 --check)
+    set_tests_properties(server_load_smoke PROPERTIES TIMEOUT 300)
   endif()
   find_program(VAM_NODE node)
   find_program(VAM_NPM npm)

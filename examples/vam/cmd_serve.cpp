@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/planner/prepared_roadmap.hpp"
 #include "vam/server/server.hpp"
 
 namespace vam::cli {
@@ -20,12 +21,23 @@ namespace {
 struct ServeArgs {
     CommonOptions common;
     server::ServerSettings settings;
+    std::string roadmap;  // a prepared roadmap file (vam roadmap build)
+    CLI::App* command = nullptr;
 };
 
 int run_serve(ServeArgs& a) {
     server::ServerSettings& s = a.settings;
     s.mechanism = load_mechanism(a.common);
     s.scene = load_scene(a.common);
+    if (!a.roadmap.empty()) {
+        // As `vam plan --roadmap`: the geometry and scene not given are the file's; given
+        // ones must be the file's (docs/conventions.md section 13).
+        auto roadmap = std::make_shared<const planner::PreparedRoadmap>(planner::PreparedRoadmap::load(a.roadmap));
+        if (a.command->count("--geometry") == 0) s.mechanism = roadmap->settings().mechanism;
+        if (a.command->count("--scene") == 0) s.scene = roadmap->settings().scene;
+        s.roadmap = std::move(roadmap);
+        s.roadmap_source = a.roadmap;
+    }
     if (s.host != "127.0.0.1" && s.host != "localhost" && s.host != "::1") {
         std::cerr << "vam serve: warning: listening on " << s.host
                   << ": there is no authentication, anyone who can reach it can use it\n";
@@ -43,6 +55,8 @@ int run_serve(ServeArgs& a) {
     } catch (const Error& e) {  // name the flag the user typed, not the setting
         const std::string flag = e.field() == "max_body_bytes"    ? "--max-body"
                                  : e.field() == "max_plan_time_s" ? "--max-plan-time"
+                                 : e.field() == "roadmap"         ? "--roadmap"
+                                 : e.field() == "plan_wait_s"     ? "--plan-wait"
                                                                   : e.field();
         throw Error(e.kind(), flag, e.reason());
     }
@@ -83,6 +97,13 @@ void add_serve_command(CLI::App& app, Job& job) {
         ->capture_default_str();
     cmd->add_option("--max-plan-time", a->settings.max_plan_time_s, "Largest planning time a request may ask, seconds")
         ->capture_default_str();
+    cmd->add_option("--plan-wait", a->settings.plan_wait_s,
+                    "How long a plan waits for the running one (plans from scratch run one at a time), seconds; then 503")
+        ->capture_default_str();
+    cmd->add_option("--roadmap", a->roadmap,
+                    "Answer plans from a prepared roadmap file (vam roadmap build); its geometry and scene are used "
+                    "unless --geometry or --scene is given, which must then be the file's");
+    a->command = cmd;
     cmd->callback([a, &job] { job = [a] { return run_serve(*a); }; });
 }
 

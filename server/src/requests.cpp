@@ -64,11 +64,28 @@ double query_number(const std::string& key, const std::string& text) {
     return v;
 }
 
+/// The "scene" key of a body: a scene file's object (docs/conventions.md section 7).
+std::shared_ptr<const Scene> scene_of(const json& doc) {
+    if (!doc.contains("scene")) return nullptr;
+    if (!doc["scene"].is_object()) throw_invalid("scene", "must be a scene object");
+    return std::make_shared<const Scene>(Scene::from_json(doc["scene"].dump(), "scene"));
+}
+
+/// A grid size: a whole number from `text`, at most the server's cap (the lower bound is PositionGrid's).
+int grid_of(double g, const std::string& text, const ServerSettings& settings) {
+    if (g != std::floor(g)) throw_invalid("grid", "must be a whole number, got " + text);
+    if (g > settings.max_grid) {
+        throw_invalid("grid", "must be at most " + std::to_string(settings.max_grid) + " (the server's cap), got " + text);
+    }
+    return static_cast<int>(g);
+}
+
 }  // namespace
 
 IndicesRequest parse_indices_request(const std::string& body, const ServerSettings& settings) {
-    const json doc = read_object(body, {"poses", "mode"});
+    const json doc = read_object(body, {"poses", "mode", "scene"});
     IndicesRequest r;
+    r.scene = scene_of(doc);
     if (doc.contains("mode")) r.mode = static_cast<int>(whole_number(doc["mode"], "mode", 0, 8));
     if (!doc.contains("poses")) throw_invalid("poses", "is required: [[x, y, phi_deg], ...]");
     const json& poses = doc["poses"];
@@ -89,13 +106,7 @@ MapRequest parse_map_request(const std::multimap<std::string, std::string>& quer
         if (key == "phi_deg") {
             r.phi = deg_to_rad(query_number(key, value));
         } else if (key == "grid") {
-            const double g = query_number(key, value);
-            if (g != std::floor(g)) throw_invalid("grid", "must be a whole number, got \"" + value + "\"");
-            if (g > settings.max_grid) {
-                throw_invalid("grid", "must be at most " + std::to_string(settings.max_grid) +
-                                          " (the server's cap), got " + value);
-            }
-            r.grid = static_cast<int>(g);  // the lower bound is PositionGrid's
+            r.grid = grid_of(query_number(key, value), "\"" + value + "\"", settings);
         } else {
             throw_invalid(key, "unknown query parameter");
         }
@@ -103,11 +114,20 @@ MapRequest parse_map_request(const std::multimap<std::string, std::string>& quer
     return r;
 }
 
-planner::PlanRequest parse_plan_request(const std::string& body, const ServerSettings& settings) {
+MapRequest parse_map_body(const std::string& body, const ServerSettings& settings) {
+    const json doc = read_object(body, {"phi_deg", "grid", "scene"});
+    MapRequest r;
+    if (doc.contains("phi_deg")) r.phi = deg_to_rad(finite_number(doc["phi_deg"], "phi_deg"));
+    if (doc.contains("grid")) r.grid = grid_of(finite_number(doc["grid"], "grid"), doc["grid"].dump(), settings);
+    r.scene = scene_of(doc);
+    return r;
+}
+
+planner::PlanRequest parse_plan_request(const std::string& body, const ServerSettings& settings,
+                                        const PlanningSettings& base) {
     const json doc = read_object(body, {"start", "goal", "time", "iterations", "seed", "switch_cost", "scene"});
     planner::PlanRequest r;
-    r.settings.mechanism = settings.mechanism;
-    r.settings.scene = settings.scene;
+    r.settings = base;
     for (const char* key : {"start", "goal"}) {
         if (!doc.contains(key)) throw_invalid(key, "is required: [x, y, phi_deg]");
     }
@@ -129,10 +149,7 @@ planner::PlanRequest parse_plan_request(const std::string& body, const ServerSet
         r.settings.switch_cost = finite_number(doc["switch_cost"], "switch_cost");
         if (r.settings.switch_cost < 0.0) throw_invalid("switch_cost", "must be a finite number >= 0, got " + doc["switch_cost"].dump());
     }
-    if (doc.contains("scene")) {
-        if (!doc["scene"].is_object()) throw_invalid("scene", "must be a scene object");
-        r.settings.scene = std::make_shared<const Scene>(Scene::from_json(doc["scene"].dump(), "scene"));
-    }
+    if (doc.contains("scene")) r.settings.scene = scene_of(doc);
     r.validate();
     return r;
 }

@@ -4,6 +4,7 @@
 // checked by the validator the CLI uses.
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,20 +17,26 @@ namespace vam::server {
 struct IndicesRequest {
     std::vector<Pose> poses;  ///< phi in radians
     int mode = 0;             ///< 1-8, or 0 for all eight
+    std::shared_ptr<const Scene> scene;  ///< the body's scene; null: the served one
 };
-/// {"poses": [[x, y, phi_deg], ...], "mode": 0..8}; throws vam::Error naming the key.
+/// {"poses": [[x, y, phi_deg], ...], "mode": 0..8, "scene": {...}}; throws vam::Error
+/// naming the key.
 IndicesRequest parse_indices_request(const std::string& body, const ServerSettings& settings);
 
 struct MapRequest {
     double phi = 0.0;  ///< radians
     int grid = 101;
+    std::shared_ptr<const Scene> scene;  ///< the body's scene; null: the served one
 };
 /// ?phi_deg=F&grid=N, both optional; a grid over settings.max_grid names the cap.
 MapRequest parse_map_request(const std::multimap<std::string, std::string>& query, const ServerSettings& settings);
+/// The body of POST /api/map: {"phi_deg": F, "grid": N, "scene": {...}}, all optional.
+MapRequest parse_map_body(const std::string& body, const ServerSettings& settings);
 
 /// {"start", "goal", "time", "iterations", "seed", "switch_cost", "scene"}; the request's
-/// settings are the server's mechanism and scene (the body's scene replaces it), the
-/// CLI's defaults otherwise; a time over settings.max_plan_time_s names the cap.
-planner::PlanRequest parse_plan_request(const std::string& body, const ServerSettings& settings);
+/// settings are `base` (the server's mechanism, scene, index and thresholds) with the
+/// body's switch cost and scene; a time over settings.max_plan_time_s names the cap.
+planner::PlanRequest parse_plan_request(const std::string& body, const ServerSettings& settings,
+                                        const PlanningSettings& base);
 
 }  // namespace vam::server

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include <httplib.h>
@@ -20,7 +21,9 @@
 #include "vam/io/trajectory_document.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/indices.hpp"
+#include "vam/kinematics/jacobian.hpp"
 #include "vam/planner/planner.hpp"
+#include "vam/planner/prepared_roadmap.hpp"
 #include "vam/trajectory/trajectory.hpp"
 
 namespace vam::server {
@@ -49,6 +52,39 @@ const char* status_message(int status) {
     }
 }
 
+/// The actuated joints' rates q_dot = K t (Eq. 8, t the platform's twist) of the samples
+/// io::trajectory_samples keeps at `stride`, as "qd_deg_s", and their torques as
+/// "torque" when the trajectory has them (docs/dynamics.md).
+void add_rates_and_torques(nlohmann::json& samples, const Mechanism& mechanism, const Trajectory& trajectory,
+                           const TrajectoryOptions& timing, std::size_t stride) {
+    nlohmann::json rates = nlohmann::json::array(), torques = nlohmann::json::array();
+    auto add = [&](const TrajectorySample& s) {
+        Posture posture;
+        std::optional<Eigen::Matrix3d> k;
+        if (inverse_kinematics(mechanism, s.pose, posture)) k = actuated_rates_jacobian(mechanism, posture, s.mode);
+        // Never expected: every sample was re-checked valid in its mode.
+        if (!k) throw Error(Error::Kind::Internal, "trajectory", "a sample is unreachable or at a serial singularity");
+        const Eigen::Vector3d q_dot = *k * Eigen::Vector3d(s.velocity[0], s.velocity[1], s.velocity[2]);
+        rates.push_back({rad_to_deg(q_dot[0]), rad_to_deg(q_dot[1]), rad_to_deg(q_dot[2])});
+        torques.push_back(s.torque);
+    };
+    const std::size_t n = trajectory.samples.size();
+    for (std::size_t i = 0; i < n; i += stride) add(trajectory.samples[i]);
+    if (n > 0 && (n - 1) % stride != 0) add(trajectory.samples[n - 1]);
+    samples["qd_deg_s"] = rates;
+    if (trajectory.has_torques(timing)) samples["torque"] = torques;
+}
+
+/// The settings plans start from: the served mechanism and scene with the CLI's defaults,
+/// or a prepared roadmap's index, thresholds, margins and check step.
+PlanningSettings base_settings(const ServerSettings& s) {
+    PlanningSettings base = s.roadmap ? s.roadmap->settings() : PlanningSettings{};
+    base.mechanism = s.mechanism;
+    base.scene = s.scene;
+    base.switch_cost = PlanningSettings{}.switch_cost;
+    return base;
+}
+
 }  // namespace
 
 void ServerSettings::validate() const {
@@ -57,21 +93,31 @@ void ServerSettings::validate() const {
     if (!std::isfinite(max_plan_time_s) || !(max_plan_time_s > 0.0)) {
         throw_invalid("max_plan_time_s", "must be a positive number of seconds, got " + io::format_double(max_plan_time_s));
     }
+    if (!std::isfinite(plan_wait_s) || plan_wait_s < 0.0) {
+        throw_invalid("plan_wait_s", "must be a number of seconds >= 0, got " + io::format_double(plan_wait_s));
+    }
     if (max_grid < 10) throw_invalid("max_grid", "must be at least 10");
     if (threads < 1) throw_invalid("threads", "must be at least 1");
     if (scene) scene->validate();
+    if (roadmap) {
+        const std::string difference = roadmap->difference(base_settings(*this));
+        if (!difference.empty()) throw_invalid("roadmap", roadmap_source + ": " + difference);
+    }
 }
 
 struct Server::Impl {
     ServerSettings settings;
-    ModeEvaluator evaluator;  // the CLI's defaults: J index, thresholds 0.15 and 75 deg
+    PlanningSettings base;    // what plans start from (base_settings)
+    ModeEvaluator evaluator;  // the CLI's defaults (J index, thresholds 0.15 and 75 deg) or the roadmap's
     std::timed_mutex plan_mutex;  // plan() seeds OMPL's process-wide generator: one at a time
     httplib::Server http;
     int port = -1;
     int listen_socket = -1;  // the socket being bound (httplib keeps it private)
 
     explicit Impl(ServerSettings s)
-        : settings(std::move(s)), evaluator(settings.mechanism, IndexOptions{}, Thresholds{}, settings.scene) {
+        : settings(std::move(s)),
+          base(base_settings(settings)),
+          evaluator(base.mechanism, base.index, base.thresholds, base.scene) {
         routes();
     }
 
@@ -94,29 +140,47 @@ struct Server::Impl {
     void indices(const httplib::Request& req, httplib::Response& res) {
         guarded(res, [&] {
             const IndicesRequest r = parse_indices_request(req.body, settings);
-            send_json(res, 200, io::indices_document(evaluator, r.poses, r.mode));
+            send_json(res, 200, io::indices_document(evaluator_for(r.scene), r.poses, r.mode));
         });
+    }
+
+    /// The served evaluator, or one for a request's own scene (the page's edited scene).
+    ModeEvaluator evaluator_for(const std::shared_ptr<const Scene>& scene) const {
+        if (!scene) return evaluator;
+        return ModeEvaluator(base.mechanism, base.index, base.thresholds, scene);
     }
 
     void map(const httplib::Request& req, httplib::Response& res) {
         guarded(res, [&] {
-            const MapRequest r = parse_map_request(req.params, settings);
-            send_json(res, 200, io::valid_mode_map_document(evaluator, r.phi, r.grid));
+            const MapRequest r = req.method == "POST" ? parse_map_body(req.body, settings)
+                                                      : parse_map_request(req.params, settings);
+            send_json(res, 200, io::valid_mode_map_document(evaluator_for(r.scene), r.phi, r.grid));
         });
+    }
+
+    /// A plan on the served roadmap, as `vam plan --roadmap` plans (examples/vam/cmd_plan.cpp):
+    /// the request's scene must be the roadmap's; its time and iterations do not apply.
+    PlanResult plan_on_roadmap(const planner::PlanRequest& request) const {
+        const std::string difference = settings.roadmap->difference(request.settings);
+        if (!difference.empty()) throw_invalid("roadmap", settings.roadmap_source + ": " + difference);
+        planner::RoadmapQuery q;
+        q.start = request.start;
+        q.goal = request.goal;
+        q.switch_cost = request.settings.switch_cost;
+        q.seed = request.seed;
+        return settings.roadmap->plan(q);
     }
 
     void plan(const httplib::Request& req, httplib::Response& res) {
         guarded(res, [&] {
-            const planner::PlanRequest request = parse_plan_request(req.body, settings);
-            std::unique_lock<std::timed_mutex> lock(plan_mutex, std::defer_lock);
-            const auto wait = std::chrono::duration<double>(settings.plan_wait_s);
-            if (!lock.try_lock_for(std::chrono::duration_cast<std::chrono::milliseconds>(wait))) {
+            const planner::PlanRequest request = parse_plan_request(req.body, settings, base);
+            const std::optional<PlanResult> planned =
+                settings.roadmap ? std::optional<PlanResult>(plan_on_roadmap(request)) : plan_from_scratch(request);
+            if (!planned) {
                 send_error(res, 503, "busy: another plan is running; try again");
                 return;
             }
-            // As `vam plan --trajectory` does (examples/vam/cmd_plan.cpp).
-            const PlanResult result = planner::plan(request);
-            lock.unlock();
+            const PlanResult& result = *planned;
             nlohmann::json doc = io::plan_document(result);
             if (result.status == PlanStatus::Solved) {
                 const TrajectoryOptions timing;
@@ -124,14 +188,27 @@ struct Server::Impl {
                 doc["trajectory"] = io::trajectory_summary(trajectory, timing);
                 const std::size_t stride = trajectory.samples.size() / kMaxPlayerSamples + 1;
                 doc["trajectory"]["samples"] = io::trajectory_samples(trajectory, stride);
+                add_rates_and_torques(doc["trajectory"]["samples"], request.settings.mechanism, trajectory, timing,
+                                      stride);
             }
             send_json(res, 200, doc);
         });
     }
 
+    /// plan(), one at a time; empty when the running one does not end within
+    /// settings.plan_wait_s.
+    std::optional<PlanResult> plan_from_scratch(const planner::PlanRequest& request) {
+        std::unique_lock<std::timed_mutex> lock(plan_mutex, std::defer_lock);
+        const auto wait = std::chrono::duration<double>(settings.plan_wait_s);
+        if (!lock.try_lock_for(std::chrono::duration_cast<std::chrono::milliseconds>(wait))) return std::nullopt;
+        // As `vam plan --trajectory` does (examples/vam/cmd_plan.cpp).
+        return planner::plan(request);
+    }
+
     void routes() {
         http.Post("/api/indices", [this](const httplib::Request& q, httplib::Response& r) { indices(q, r); });
         http.Get("/api/map", [this](const httplib::Request& q, httplib::Response& r) { map(q, r); });
+        http.Post("/api/map", [this](const httplib::Request& q, httplib::Response& r) { map(q, r); });
         http.Post("/api/plan", [this](const httplib::Request& q, httplib::Response& r) { plan(q, r); });
         http.Get("/api/geometry", [this](const httplib::Request&, httplib::Response& r) {
             r.set_content(settings.mechanism.geometry().to_json(), kJson);
@@ -147,7 +224,7 @@ struct Server::Impl {
         }
         // The wrong method on a known path is 405, with the methods it takes.
         const std::pair<const char*, const char*> allowed[] = {
-            {"/api/indices", "POST"}, {"/api/map", "GET"},   {"/api/plan", "POST"},
+            {"/api/indices", "POST"}, {"/api/map", "GET, POST"},   {"/api/plan", "POST"},
             {"/api/geometry", "GET"}, {"/api/scene", "GET"}};
         for (const auto& [path, method] : allowed) {
             const std::string allow = method;
@@ -155,8 +232,8 @@ struct Server::Impl {
                 r.set_header("Allow", allow);
                 send_error(r, 405, "method not allowed; use " + allow);
             };
-            if (allow != "GET") http.Get(path, refuse);
-            if (allow != "POST") http.Post(path, refuse);
+            if (allow.find("GET") == std::string::npos) http.Get(path, refuse);
+            if (allow.find("POST") == std::string::npos) http.Post(path, refuse);
             http.Put(path, refuse);
             http.Delete(path, refuse);
             http.Patch(path, refuse);

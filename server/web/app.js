@@ -10,7 +10,7 @@ const MODE_COLOURS = ["#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e
 const state = {
   geometry: null, scene: null, box: null, p: [5, 2.9], phi: 10,
   start: null, goal: null, plan: null, samples: null, series: null,
-  t: 0, playing: false, selected: -1, drag: null,
+  t: 0, playing: false, selected: -1, drag: null, edited: false,
 };
 const $ = (id) => document.getElementById(id);
 const svg = $("scene");
@@ -115,6 +115,16 @@ function fillTable(doc) {
   $("joints").textContent = doc.reachable[0] ? "" : "unreachable pose";
 }
 
+// The edited scene goes with every indices, map and plan request once it differs from
+// the served one (the server then evaluates in it).
+const withScene = (body) => (state.edited ? { ...body, scene: state.scene } : body);
+function sceneChanged() {
+  state.edited = true;
+  drawObstacles();
+  updatePose(state.p, state.phi);
+  updateMap();
+}
+
 // One indices request in flight; the latest pose waits for it (smooth dragging).
 let pending = null, busy = false;
 async function updatePose(p, phi) {
@@ -125,7 +135,7 @@ async function updatePose(p, phi) {
     const [q, f] = pending;
     pending = null;
     try {
-      const doc = await api("/api/indices", { poses: [[q[0], q[1], f]], mode: 0 });
+      const doc = await api("/api/indices", withScene({ poses: [[q[0], q[1], f]], mode: 0 }));
       drawMechanism(doc.posture[0], q);
       fillTable(doc);
       $("p-value").textContent = `(${round(q[0])}, ${round(q[1])})`;
@@ -140,7 +150,8 @@ function updateMap() {
   clearTimeout(mapTimer);
   mapTimer = setTimeout(async () => {
     try {
-      const m = await api(`/api/map?phi_deg=${state.phi}&grid=120`);
+      const m = state.edited ? await api("/api/map", withScene({ phi_deg: state.phi, grid: 120 }))
+        : await api(`/api/map?phi_deg=${state.phi}&grid=120`);
       const c = document.createElement("canvas");
       c.width = m.x.length; c.height = m.y.length;
       const ctx = c.getContext("2d");
@@ -153,6 +164,9 @@ function updateMap() {
       const [x1, y0] = toScreen([m.x[m.x.length - 1] + step / 2, m.y[0] - step / 2]);
       Object.entries({ href: c.toDataURL(), x: x0, y: y1, width: x1 - x0, height: y0 - y1 })
         .forEach(([a, v]) => $("map").setAttribute(a, v));
+      // What the browser test reads: the map's phi and its total of valid modes.
+      $("map").dataset.phi = m.phi_deg;
+      $("map").dataset.valid = m.valid_modes.flat().reduce((a, b) => a + b, 0);
     } catch (e) { status(e.message, true); }
   }, 60);
 }
@@ -192,7 +206,7 @@ svg.addEventListener("pointerdown", (ev) => {
   } else if (tool === "obstacle") {
     state.scene.obstacles.push({ circle: { center: [round(w[0]), round(w[1])], radius: 0.4 } });
     state.selected = state.scene.obstacles.length - 1;
-    drawObstacles();
+    sceneChanged();
   } else {
     state.drag = { kind: "p" };
     state.p = w;
@@ -212,16 +226,20 @@ svg.addEventListener("pointermove", (ev) => {
     if (o.circle) o.circle.center = [o.circle.center[0] + dx, o.circle.center[1] + dy];
     else o.polygon = o.polygon.map(([x, y]) => [x + dx, y + dy]);
     state.drag.last = w;
+    state.drag.moved = true;
     drawObstacles();
   }
 });
-svg.addEventListener("pointerup", () => { state.drag = null; });
+svg.addEventListener("pointerup", () => {
+  if (state.drag && state.drag.kind === "obstacle" && state.drag.moved) sceneChanged();
+  state.drag = null;
+});
 svg.addEventListener("wheel", (ev) => { ev.preventDefault(); setPhi(state.phi + (ev.deltaY < 0 ? 1 : -1)); });
 $("phi").addEventListener("input", () => setPhi(Number($("phi").value)));
 $("delete-obstacle").addEventListener("click", () => {
   state.scene.obstacles.splice(state.selected, 1);
   state.selected = -1;
-  drawObstacles();
+  sceneChanged();
 });
 $("download-scene").addEventListener("click", () => {
   const a = document.createElement("a");
@@ -240,8 +258,9 @@ $("plan").addEventListener("click", async () => {
     state.plan = doc;
     if (doc.status !== "solved") { $("plan-result").textContent = "no path within the budget"; status(""); return; }
     const s = doc.trajectory.samples;
-    const idx = await api("/api/indices", { poses: s.t.map((_, i) => [s.x[i], s.y[i], s.phi_deg[i]]), mode: 0 });
+    const idx = await api("/api/indices", withScene({ poses: s.t.map((_, i) => [s.x[i], s.y[i], s.phi_deg[i]]), mode: 0 }));
     state.samples = s;
+    state.limits = doc.trajectory.limits;
     state.series = { kappa: s.mode.map((m, i) => idx.inv_kappa[i][m - 1]), psi: s.mode.map((m, i) => idx.psi_deg[i][m - 1]) };
     $("plan-result").innerHTML = `cost <b>${doc.cost.toFixed(3)}</b>, length ${doc.length.toFixed(3)}, ` +
       `<b>${doc.switches}</b> switch(es); modes ${doc.waypoints.map((w) => w.mode).filter((m, i, a) => m !== a[i - 1]).join(" → ")}; ` +
@@ -267,7 +286,7 @@ function drawPath(waypoints) {
 }
 
 // A small plot over time of one or more series, with a dashed threshold when given.
-function plot(id, series, lo, hi, limit, label) {
+function plot(id, series, lo, hi, limits, label) {
   const g = $(id);
   g.replaceChildren();
   const [w, h] = [g.width.baseVal.value, g.height.baseVal.value];
@@ -275,16 +294,36 @@ function plot(id, series, lo, hi, limit, label) {
   const X = (v) => 4 + (w - 8) * v / T, Y = (v) => h - 14 - (h - 20) * (v - lo) / (hi - lo || 1);
   series.forEach((values, k) => el("polyline", { points: values.map((v, i) => `${X(t[i])},${Y(v)}`).join(" "),
     fill: "none", stroke: ["#236", "#c60", "#393"][k] }, g));
-  if (limit !== null) el("line", { x1: 0, x2: w, y1: Y(limit), y2: Y(limit), stroke: "#c00", "stroke-dasharray": "3 3" }, g);
+  for (const limit of limits) {
+    el("line", { class: "limit", x1: 0, x2: w, y1: Y(limit), y2: Y(limit), stroke: "#c00", "stroke-dasharray": "3 3" }, g);
+  }
   el("text", { x: 4, y: h - 2, "font-size": 11 }, g).textContent = label;
   el("line", { id: id + "-cursor", x1: X(state.t), x2: X(state.t), y1: 0, y2: h, stroke: "#888" }, g);
 }
+// Three series of a per-sample triple, the range taking in the limits +-L.
+function triple(rows) { return [0, 1, 2].map((j) => rows.map((v) => v[j])); }
+function span(series, limit) {
+  const all = series.flat().concat(limit === null || limit === undefined ? [] : [-limit, limit]);
+  return [Math.min(...all), Math.max(...all)];
+}
 function drawPlots() {
-  plot("plot-kappa", [state.series.kappa], 0, 1, 0.15, "κF⁻¹ over t (threshold dashed)");
-  plot("plot-psi", [state.series.psi], 0, 90, 75, "ψ (°) over t (threshold dashed)");
-  const q = [0, 1, 2].map((j) => state.samples.q_deg.map((v) => v[j]));
-  const all = q.flat();
-  plot("plot-joints", q, Math.min(...all), Math.max(...all), null, "actuated joints q1, q2, q3 (°) over t");
+  plot("plot-kappa", [state.series.kappa], 0, 1, [0.15], "κF⁻¹ over t (threshold dashed)");
+  plot("plot-psi", [state.series.psi], 0, 90, [75], "ψ (°) over t (threshold dashed)");
+  const qd = triple(state.samples.qd_deg_s), vmax = state.limits.max_velocity_deg_s;
+  plot("plot-speeds", qd, ...span(qd, vmax), [-vmax, vmax], "actuated joint speeds q̇1, q̇2, q̇3 (°/s), limits dashed");
+  const box = $("plot-torques");
+  if (state.samples.torque) {
+    const tau = triple(state.samples.torque), tmax = state.limits.max_torque;
+    const limits = tmax ? [...new Set(tmax.flatMap((v) => [-v, v]))] : [];
+    plot("plot-torques", tau, ...span(tau, tmax ? Math.max(...tmax) : null), limits,
+      "actuator torques τ1, τ2, τ3 (N·m)" + (tmax ? ", limits dashed" : ""));
+    box.style.display = "";
+    $("no-torques").textContent = "";
+  } else {
+    box.replaceChildren();
+    box.style.display = "none";
+    $("no-torques").textContent = "torques: the geometry has no dynamics object (docs/dynamics.md)";
+  }
 }
 
 // The pose of the trajectory at time t: the sample at or before it.
@@ -300,8 +339,10 @@ function seek(t) {
   $("time").value = t;
   $("time-value").textContent = `${t.toFixed(2)} s, mode ${s.mode[i]}`;
   updatePose(state.p, state.phi);
-  for (const id of ["plot-kappa", "plot-psi", "plot-joints"]) {
-    const c = $(id + "-cursor"), w = $(id).width.baseVal.value;
+  for (const id of ["plot-kappa", "plot-psi", "plot-speeds", "plot-torques"]) {
+    const c = $(id + "-cursor");
+    if (!c) continue;
+    const w = $(id).width.baseVal.value;
     const x = 4 + (w - 8) * t / (s.t[s.t.length - 1] || 1);
     c.setAttribute("x1", x); c.setAttribute("x2", x);
   }

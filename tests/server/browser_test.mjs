@@ -1,7 +1,10 @@
 // The page of `vam serve` in a headless Chromium (puppeteer-core): it loads, dragging P
 // changes the per-mode table, the wheel turns phi, the demonstration query plans with a
-// switch, the player plays, obstacles are added, moved, deleted and downloaded as a scene
-// the program reads, and no console error appears. Screenshots go to $SCREENSHOT_DIR.
+// switch, the player plays and the plots (kappa, psi, joint speeds) follow, obstacles
+// are added, moved, deleted and downloaded as a scene the program reads, the edited
+// scene changes the table and the map (sent with their requests) and a re-plan goes
+// around an obstacle; with the table-top geometry (a dynamics object) the torques are
+// plotted; no console error appears. Screenshots of each view go to $SCREENSHOT_DIR.
 // Usage: node browser_test.mjs PATH_TO_VAM. Exit 77 (skipped) without Chromium or puppeteer-core.
 import { spawn, spawnSync } from "node:child_process";
 import { createRequire } from "node:module";
@@ -34,12 +37,19 @@ function check(ok, what) {
   if (!ok) { failures.push(what); console.log("FAIL:", what); }
 }
 
-const server = spawn(process.argv[2], ["serve", "--port", "0"], { stdio: ["ignore", "pipe", "inherit"] });
-const url = await new Promise((resolve, reject) => {
-  let text = "";
-  server.stdout.on("data", (d) => { text += d; if (text.includes("\n")) resolve(text.trim()); });
-  server.on("exit", (code) => reject(new Error(`vam serve exited with ${code}`)));
-});
+function serve(...extra) {
+  const proc = spawn(process.argv[2], ["serve", "--port", "0", ...extra], { stdio: ["ignore", "pipe", "inherit"] });
+  const url = new Promise((resolve, reject) => {
+    let text = "";
+    proc.stdout.on("data", (d) => { text += d; if (text.includes("\n")) resolve(text.trim()); });
+    proc.on("exit", (code) => reject(new Error(`vam serve exited with ${code}`)));
+  });
+  return [proc, url];
+}
+const exited = (proc) => new Promise((r) => (proc.exitCode !== null ? r(proc.exitCode) : proc.on("exit", r)));
+const [server, urlPromise] = serve();
+const url = await urlPromise;
+const tabletop = new URL("../../examples/geometries/tabletop.json", import.meta.url).pathname;
 
 const browser = await puppeteer.launch({
   executablePath: chromium, headless: true,
@@ -97,13 +107,24 @@ try {
   check(switches >= 1, `the demonstration plan switches: "${result}"`);
   check((await page.$$eval("#path line", (l) => l.length)) > 0, "the path is drawn");
   check((await page.$eval("#plot-kappa", (e) => e.querySelectorAll("polyline").length)) === 1, "kappa plot");
-  check((await page.$eval("#plot-joints", (e) => e.querySelectorAll("polyline").length)) === 3, "joints plot");
+  check((await page.$eval("#plot-speeds", (e) => e.querySelectorAll("polyline").length)) === 3, "joint speed plot");
+  check((await page.$eval("#plot-speeds", (e) => e.querySelectorAll("line.limit").length)) === 2,
+    "the joint speed limits are drawn");
+  check((await page.$eval("#plot-torques", (e) => e.style.display)) === "none" &&
+    /no dynamics/.test(await page.$eval("#no-torques", (e) => e.textContent)),
+    "without dynamics no torque plot, and the page says why");
+  const speedPoints = () => page.$eval("#plot-speeds polyline", (p) => p.getAttribute("points"));
+  const firstSpeeds = await speedPoints();
+  check(firstSpeeds.split(" ").length > 10, "the speed plot has its samples");
+  const cursor = () => page.$eval("#plot-speeds-cursor", (c) => Number(c.getAttribute("x1")));
+  const cursorBefore = await cursor();
 
   // Play for a second: the time advances and the pose follows.
   await page.click("#play");
   await new Promise((r) => setTimeout(r, 1200));
   const t = Number(await page.$eval("#time", (e) => e.value));
   check(t > 0.3, `the player advances (t = ${t})`);
+  check((await cursor()) > cursorBefore, "the plots' time cursor follows the player");
   await page.screenshot({ path: path.join(shots, "serve-plan.png") });
   await page.click("#play");
 
@@ -143,11 +164,84 @@ try {
       `vam indices accepts the downloaded scene: ${cli.stderr}`);
     check(JSON.parse(readFileSync(file, "utf8")).obstacles.length === 1, "the downloaded scene has the obstacle");
   }
+
+  // The edited scene is sent with the table's and the map's requests: an obstacle over
+  // the mechanism makes the current pose collide (the table changes) and takes valid
+  // nodes out of the map.
+  const sent = [];
+  page.on("request", (r) => {
+    if (/\/api\/(map|indices)/.test(r.url()) && r.method() === "POST") sent.push([r.url(), r.postData() || ""]);
+  });
+  await page.$eval("#phi", (e) => { e.value = 10; e.dispatchEvent(new Event("input")); });
+  await page.waitForFunction(() => document.getElementById("map").dataset.phi === "10");
+  const mapBefore = Number(await page.$eval("#map", (e) => e.dataset.valid));
+  const tableBefore = await table();
+  const p = await page.evaluate(() => state.p);
+  [ox, oy] = await world(p);  // on the platform
+  await page.mouse.click(ox, oy);
+  await page.waitForFunction((n) => document.getElementById("map").dataset.phi === "10" &&
+    Number(document.getElementById("map").dataset.valid) !== n, { timeout: 10000 }, mapBefore).catch(() => {});
+  const mapAfter = Number(await page.$eval("#map", (e) => e.dataset.valid));
+  check(mapAfter < mapBefore, `the edited scene takes nodes out of the map (${mapBefore} -> ${mapAfter})`);
+  await page.waitForFunction((b) => document.querySelector("#modes tbody").textContent !== b, { timeout: 10000 },
+    tableBefore).catch(() => {});
+  check((await table()) !== tableBefore, "the edited scene changes the table");
+  check(sent.some(([u, b]) => u.endsWith("/api/map") && JSON.parse(b).scene.obstacles.length === 2),
+    "the map request carries the edited scene");
+  check(sent.some(([u, b]) => u.endsWith("/api/indices") && JSON.parse(b).scene), "the indices request carries it");
+  await page.screenshot({ path: path.join(shots, "serve-scene.png") });
+
+  // Re-plan the demonstration query with an obstacle on its first path: the new path
+  // avoids it and the plots are redrawn.
+  const firstPath = await page.evaluate(() => state.plan.waypoints.map((w) => [w.x, w.y]));
+  const mid = firstPath[Math.floor(firstPath.length / 2)];
+  await page.evaluate((c) => {
+    state.scene.obstacles = [{ circle: { center: c, radius: 0.25 } }];
+    sceneChanged();
+  }, mid);
+  await page.click("#plan");
+  await page.waitForFunction((before) => document.getElementById("plan-result").textContent !== before ||
+    document.getElementById("status").className === "error", { timeout: 60000 }, result);
+  check(!(await page.$eval("#status", (e) => e.className === "error")),
+    `the re-plan succeeds: ${await page.$eval("#status", (e) => e.textContent)}`);
+  const replanned = await page.evaluate(() => state.plan.waypoints.map((w) => [w.x, w.y]));
+  check(JSON.stringify(replanned) !== JSON.stringify(firstPath), "the re-planned path differs");
+  check((await speedPoints()) !== firstSpeeds, "the speed plot is redrawn for the new plan");
+  await page.close();
+
+  // The table-top geometry has a dynamics object: the plan's torques are plotted with
+  // the actuators' limit.
+  const [dyn, dynUrl] = serve("--geometry", tabletop);
+  try {
+    const tp = await browser.newPage();
+    await tp.setViewport({ width: 1240, height: 760 });
+    tp.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
+    tp.on("pageerror", (e) => errors.push(e.message));
+    await tp.goto(await dynUrl, { waitUntil: "networkidle0" });
+    await tp.waitForSelector("body[data-ready='1']");
+    await tp.$eval("#start", (e) => { e.value = "4.2, 0.25, 10"; });
+    await tp.$eval("#goal", (e) => { e.value = "7.65, 3.6, 10"; });
+    await tp.click("#plan");
+    await tp.waitForFunction(() => /switch/.test(document.getElementById("plan-result").textContent) ||
+      document.getElementById("status").className === "error", { timeout: 60000 });
+    check((await tp.$eval("#plot-torques", (e) => e.querySelectorAll("polyline").length)) === 3,
+      `the torque plot with dynamics: ${await tp.$eval("#status", (e) => e.textContent)}`);
+    check((await tp.$eval("#plot-torques", (e) => e.querySelectorAll("line.limit").length)) >= 2,
+      "the torque limits are drawn");
+    const peak = await tp.evaluate(() => Math.max(...state.samples.torque.flat().map(Math.abs)));
+    const reported = await tp.evaluate(() => Math.max(...state.plan.trajectory.max_abs_torque));
+    check(peak > 0 && peak <= reported + 1e-12, `plotted torques within the reported peak (${peak}, ${reported})`);
+    await tp.evaluate(() => seek(state.samples.t[state.samples.t.length - 1] / 2));
+    await tp.screenshot({ path: path.join(shots, "serve-torques.png") });
+  } finally {
+    dyn.kill("SIGTERM");
+  }
+  check((await exited(dyn)) === 0, "the table-top server exits 0");
 } finally {
   await browser.close();
   server.kill("SIGTERM");
 }
-const code = await new Promise((r) => (server.exitCode !== null ? r(server.exitCode) : server.on("exit", r)));
+const code = await exited(server);
 check(code === 0, `vam serve exits 0 on SIGTERM (got ${code})`);
 check(errors.length === 0, `no console error: ${errors.join("; ")}`);
 console.log(`${checks - failures.length} of ${checks} checks passed; screenshots in ${shots}`);

@@ -58,10 +58,24 @@ def request(base, path, body=None, method=None, raw=None):
         return status, text
 
 
-def vam_indices(rows):
+HERE = os.path.dirname(os.path.abspath(__file__))
+TABLETOP = os.path.join(HERE, "..", "..", "examples", "geometries", "tabletop.json")
+# An obstacle on the platform at the first test pose, and one far from everything.
+EDITED_SCENE = {"obstacles": [{"circle": {"center": [5.0, 2.9], "radius": 0.3}},
+                              {"polygon": [[1.0, 6.5], [2.0, 6.5], [1.5, 7.2]]}]}
+
+
+def vam_indices(rows, scene=None):
     """`vam indices` on (x, y, phi_deg, mode) rows, as a list of dicts of floats."""
     text = "x,y,phi_deg,mode\n" + "".join(f"{x!r},{y!r},{p!r},{m}\n" for x, y, p, m in rows)
-    out = subprocess.run([VAM, "indices"], input=text, capture_output=True, text=True, check=True).stdout
+    with tempfile.TemporaryDirectory() as d:
+        extra = []
+        if scene is not None:
+            extra = ["--scene", os.path.join(d, "scene.json")]
+            with open(extra[1], "w") as f:
+                json.dump(scene, f)
+        out = subprocess.run([VAM, "indices", *extra], input=text, capture_output=True, text=True,
+                             check=True).stdout
     return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(io.StringIO(out))]
 
 
@@ -82,6 +96,21 @@ def test_indices(base):
     status, doc = request(base, "/api/indices", {"poses": poses[:2], "mode": 3})
     reference = vam_indices([(x, y, p, 3) for x, y, p in poses[:2]])
     check(status == 200 and doc["inv_kappa"] == [r["inv_kappa"] for r in reference], "indices mode 3")
+    # The page's edited scene: the validity and collision columns are those of `vam indices --scene`.
+    status, doc = request(base, "/api/indices", {"poses": poses, "mode": 0, "scene": EDITED_SCENE})
+    check(status == 200, f"indices with a scene: {status} {str(doc)[:200]}")
+    reference = vam_indices([(x, y, p, 0) for x, y, p in poses], EDITED_SCENE)
+    check([bool(v) for row in doc["valid"] for v in row] == [bool(r["valid"]) for r in reference],
+          "indices valid with a scene equal vam indices --scene")
+    check(doc["collision_free"] == [bool(reference[8 * i]["collision_free"]) for i in range(len(poses))],
+          "indices collision_free (per pose) with a scene equal vam indices --scene")
+    check(doc["collision_free"][0] is False and doc["collision_free"][2] is True,
+          "the obstacle collides at pose 0, not at pose 2")
+    status, plain = request(base, "/api/indices", {"poses": poses[:1], "mode": 0})
+    check(plain.get("collision_free", [True])[0] is True and any(plain["valid"][0]),
+          "the served scene is unchanged by a request's scene")
+    status, doc = request(base, "/api/indices", {"poses": poses, "scene": {"obstacles": [{"circle": {"radius": -1}}]}})
+    check(status == 400 and "scene" in doc["error"], f"indices with a bad scene: {status} {doc}")
 
 
 def test_map(base):
@@ -99,6 +128,20 @@ def test_map(base):
     check(status == 200 and max(len(doc["x"]), len(doc["y"])) == 1001, "map at the grid cap")
     status, doc = request(base, "/api/map?grid=1002")
     check(status == 400 and "1001" in doc["error"], f"map past the cap: {status} {doc}")
+    # POST with the page's edited scene: the counts of `vam indices --scene`.
+    status, doc = request(base, "/api/map", {"phi_deg": 10, "grid": 20, "scene": EDITED_SCENE})
+    check(status == 200, f"map with a scene: {status} {str(doc)[:200]}")
+    reference = vam_indices(rows, EDITED_SCENE)
+    scene_counts = [sum(int(reference[8 * k + n]["valid"]) for n in range(8)) for k in range(len(rows))]
+    scene_flat = [c for row in doc["valid_modes"] for c in row]
+    check(scene_flat == scene_counts, "map with a scene equals vam indices --scene")
+    check(scene_flat != flat, "the obstacle changes the map")
+    status, doc = request(base, "/api/map", {"phi_deg": 10, "grid": 20})
+    check(status == 200 and [c for row in doc["valid_modes"] for c in row] == flat, "POST map without a scene")
+    for body, text in (({"grid": 1002}, "1001"), ({"grid": 2.5}, "grid"), ({"phi_deg": "1"}, "phi_deg"),
+                       ({"size": 3}, "size"), ({"scene": []}, "scene")):
+        status, doc = request(base, "/api/map", body)
+        check(status == 400 and text in doc["error"], f"POST map {body}: {status} {doc}")
 
 
 def plan_reference(start, goal, iterations):
@@ -121,6 +164,8 @@ def test_plan(base):
     check(doc["switches"] >= 1, "the demonstration query switches")
     t = doc.get("trajectory", {})
     check(t.get("duration_s", 0) > 0 and len(t["samples"]["t"]) > 2, "plan has its trajectory")
+    check_rates(t["samples"], t["limits"]["max_velocity_deg_s"], "default geometry")
+    check("torque" not in t["samples"], "no torques without dynamics")
     status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "time": MAX_PLAN_TIME + 0.5})
     check(status == 400 and str(MAX_PLAN_TIME) in doc["error"], f"time past the cap: {doc}")
     status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "time": MAX_PLAN_TIME,
@@ -130,6 +175,123 @@ def test_plan(base):
     check(status == 400 and "200000" in doc["error"], f"iterations past the cap: {doc}")
     status, doc = request(base, "/api/plan", {"start": [50, 50, 0], "goal": goal})
     check(status == 400 and "reachable" in doc["error"], f"unreachable start: {doc}")
+
+
+def check_rates(samples, limit, what):
+    """The joint speeds against central differences of the joint angles (an independent
+    estimate; the samples are 0.01 s apart, the accelerations at most 90 deg/s^2), and
+    within the velocity limit."""
+    t, q, qd = samples["t"], samples["q_deg"], samples["qd_deg_s"]
+    check(len(qd) == len(t) and all(len(v) == 3 for v in qd), f"{what}: a joint speed triple per sample")
+    worst, compared = 0.0, 0
+    for i in range(1, len(t) - 1):
+        h0, h1 = t[i] - t[i - 1], t[i + 1] - t[i]
+        if samples["mode"][i - 1] != samples["mode"][i + 1] or min(h0, h1) < 1e-3 or max(h0, h1) > 0.0101:
+            continue
+        for j in range(3):
+            fd = (q[i + 1][j] - q[i - 1][j]) / (h0 + h1)
+            worst = max(worst, abs(fd - qd[i][j]))
+        compared += 1
+    check(compared > len(t) // 2, f"{what}: speeds compared at {compared} of {len(t)} samples")
+    check(worst < 1.0, f"{what}: joint speeds differ from central differences by {worst:.3f} deg/s")
+    peak = max(abs(v) for row in qd for v in row)
+    check(0.5 * limit < peak <= limit * 1.0001, f"{what}: peak joint speed {peak:.3f} deg/s against {limit}")
+
+
+def test_dynamics():
+    """With the table-top geometry (a dynamics object) the samples carry the torques of
+    `vam plan --trajectory`'s CSV at the same times."""
+    proc, base = start_server("--geometry", TABLETOP)
+    try:
+        start, goal = [4.2, 0.25, 10.0], [7.65, 3.6, 10.0]
+        status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "iterations": 3000, "seed": 3})
+        check(status == 200 and doc.get("status") == "solved", f"table-top plan: {status} {str(doc)[:200]}")
+        if status != 200 or doc.get("status") != "solved":
+            return
+        samples = doc["trajectory"]["samples"]
+        check_rates(samples, doc["trajectory"]["limits"]["max_velocity_deg_s"], "table-top")
+        check("torque" in samples and len(samples["torque"]) == len(samples["t"]), "table-top samples have torques")
+        with tempfile.TemporaryDirectory() as d:
+            csv_path = os.path.join(d, "t.csv")
+            subprocess.run([VAM, "plan", "--geometry", TABLETOP, "--start", ",".join(map(str, start)),
+                            "--goal", ",".join(map(str, goal)), "--iterations", "3000", "--seed", "3",
+                            "--out", os.path.join(d, "plan.json"), "--trajectory", csv_path],
+                           check=True, capture_output=True)
+            with open(csv_path) as f:
+                rows = list(csv.DictReader(f))
+        by_t = {round(float(r["t"]), 9): r for r in rows}
+        matched, worst = 0, 0.0
+        for i, t in enumerate(samples["t"]):
+            r = by_t.get(round(t, 9))
+            if r is None:
+                continue
+            matched += 1
+            worst = max(worst, max(abs(float(r[f"tau{j + 1}"]) - samples["torque"][i][j]) for j in range(3)))
+        check(matched > 0.9 * len(samples["t"]), f"table-top: {matched} of {len(samples['t'])} samples in the CSV")
+        check(worst < 1e-6, f"table-top torques differ from vam plan --trajectory by {worst}")
+        peak = max(abs(v) for row in samples["torque"] for v in row)
+        check(peak > 0 and doc["trajectory"]["limits"]["max_torque"] is not None, "torques and their limit")
+    finally:
+        stop(proc, signal.SIGTERM)
+
+
+def test_roadmap():
+    """`vam serve --roadmap`: plans equal `vam plan --roadmap`'s; the mismatch errors of
+    `vam plan --roadmap`; a request's scene other than the roadmap's is 400."""
+    with tempfile.TemporaryDirectory() as d:
+        rm = os.path.join(d, "rm.bin")
+        subprocess.run([VAM, "roadmap", "build", "--quiet", "--samples", "3000", "--seed", "2", "--out", rm],
+                       check=True, capture_output=True)
+        start, goal = [4.2, 0.25, 10.0], [7.65, 3.6, 10.0]
+        out = os.path.join(d, "plan.json")
+        subprocess.run([VAM, "plan", "--roadmap", rm, "--start", ",".join(map(str, start)),
+                        "--goal", ",".join(map(str, goal)), "--seed", "4", "--out", out], check=True,
+                       capture_output=True)
+        with open(out) as f:
+            reference = json.load(f)
+        proc, base = start_server("--roadmap", rm)
+        try:
+            status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "seed": 4})
+            check(status == 200 and doc.get("planner") == "roadmap", f"roadmap plan: {status} {str(doc)[:200]}")
+            for key in ("status", "cost", "length", "switches", "waypoints"):
+                check(doc.get(key) == reference.get(key), f"roadmap plan {key} equals vam plan --roadmap's")
+            check(len(doc.get("trajectory", {}).get("samples", {}).get("t", [])) > 2, "roadmap plan's trajectory")
+            # Plans on a roadmap run at once: eight together all answer 200.
+            results = []
+            threads = [threading.Thread(target=lambda k=k: results.append(
+                request(base, "/api/plan", {"start": start, "goal": goal, "seed": k + 1})[0])) for k in range(8)]
+            for th in threads:
+                th.start()
+            for th in threads:
+                th.join()
+            check(results == [200] * 8, f"concurrent roadmap plans: {results}")
+            status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "scene": EDITED_SCENE})
+            check(status == 400 and "roadmap" in doc["error"] and "scene" in doc["error"],
+                  f"a scene other than the roadmap's: {status} {doc}")
+            status, doc = request(base, "/api/plan", {"start": [50, 50, 0], "goal": goal})
+            check(status == 400 and "reachable" in doc["error"], f"roadmap: unreachable start: {doc}")
+        finally:
+            stop(proc, signal.SIGTERM)
+        # The mismatch of `vam plan --roadmap`, with its message.
+        geometry = os.path.join(d, "g.json")
+        with open(geometry, "w") as f:
+            json.dump({"proximal_lengths": [3.2, 3.0, 3.0]}, f)
+        serve = subprocess.run([VAM, "serve", "--port", "0", "--roadmap", rm, "--geometry", geometry],
+                               capture_output=True, text=True, timeout=30)
+        plan = subprocess.run([VAM, "plan", "--roadmap", rm, "--geometry", geometry, "--start", "4.2,0.25,10",
+                               "--goal", "7.65,3.6,10", "--out", out], capture_output=True, text=True, timeout=30)
+        check(serve.returncode == 3 and plan.returncode == 3, f"mismatch exit: {serve.returncode} {plan.returncode}")
+        check("--roadmap" in serve.stderr and "proximal_lengths" in serve.stderr and
+              serve.stderr.strip().splitlines()[-1].split("--roadmap", 1)[1] ==
+              plan.stderr.strip().splitlines()[-1].split("--roadmap", 1)[1],
+              f"the same message as vam plan --roadmap: {serve.stderr!r} {plan.stderr!r}")
+        with open(rm, "rb") as f:
+            data = f.read()
+        with open(rm, "wb") as f:
+            f.write(data[: len(data) // 2])
+        bad = subprocess.run([VAM, "serve", "--port", "0", "--roadmap", rm], capture_output=True, text=True,
+                             timeout=30)
+        check(bad.returncode == 3 and "truncated" in bad.stderr, f"truncated roadmap: {bad.returncode} {bad.stderr}")
 
 
 def test_documents(base):
@@ -180,7 +342,7 @@ def test_bad_input(base):
         status, doc = request(base, "/api/map?" + query)
         check(status == 400 and text in doc["error"], f"map {query}: {status} {doc}")
     check(request(base, "/api/plan")[0] == 405, "GET /api/plan is 405")
-    check(request(base, "/api/map", body={}, method="POST")[0] == 405, "POST /api/map is 405")
+    check(request(base, "/api/map", body={}, method="PUT")[0] == 405, "PUT /api/map is 405")
     check(request(base, "/api/indices", method="DELETE")[0] == 405, "DELETE /api/indices is 405")
     check(request(base, "/api/geometry", body={}, method="PUT")[0] == 405, "PUT /api/geometry is 405")
     for path in ("/../../etc/passwd", "/%2e%2e/%2e%2e/etc/passwd", "/etc/passwd", "/api/nothing", "/index.htm"):
@@ -266,7 +428,7 @@ def test_keep_alive_latency(base):
 
 
 def test_busy(base):
-    """Two plans at once: the second waits a short bound, then is 503."""
+    """Two plans at once: the second waits --plan-wait (1 s), then is 503."""
     start, goal = [4.2, 0.25, 10.0], [7.65, 3.6, 10.0]
     first = {}
     t = threading.Thread(target=lambda: first.update(r=request(base, "/api/plan",
@@ -291,7 +453,7 @@ def stop(proc, sig):
 
 
 def main():
-    proc, base = start_server("--max-body", str(MAX_BODY), "--max-plan-time", str(MAX_PLAN_TIME))
+    proc, base = start_server("--max-body", str(MAX_BODY), "--max-plan-time", str(MAX_PLAN_TIME), "--plan-wait", "1")
     try:
         for test in (test_documents, test_indices, test_map, test_plan, test_bad_input, test_mutations, test_load,
                      test_keep_alive_latency, test_busy):
@@ -299,6 +461,8 @@ def main():
             check(proc.poll() is None, f"server alive after {test.__name__}")
     finally:
         stop(proc, signal.SIGTERM)
+    test_dynamics()
+    test_roadmap()
     proc, base = start_server()
     check(request(base, "/api/geometry")[0] == 200, "second server")
     # An idle keep-alive connection does not hold the exit back for long.
@@ -315,7 +479,8 @@ def main():
     taken = subprocess.run([VAM, "serve", "--port", port], capture_output=True, text=True, timeout=10)
     check(taken.returncode == 1 and "cannot listen" in taken.stderr, f"a port in use: {taken.returncode}")
     for flags, text in ((["--max-body", "0"], "--max-body"), (["--max-plan-time", "-1"], "--max-plan-time"),
-                        (["--port", "70000"], "--port")):
+                        (["--port", "70000"], "--port"),
+                        (["--plan-wait", "-1"], "--plan-wait"), (["--plan-wait", "nan"], "--plan-wait")):
         bad = subprocess.run([VAM, "serve", *flags], capture_output=True, text=True, timeout=10)
         check(bad.returncode == 3 and text in bad.stderr, f"serve {flags}: {bad.returncode} {bad.stderr}")
     stop(proc, signal.SIGINT)

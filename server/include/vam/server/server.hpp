@@ -10,6 +10,10 @@
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/scene.hpp"
 
+namespace vam::planner {
+class PreparedRoadmap;
+}
+
 namespace vam::server {
 
 /// What the server serves and its bounds; every limit is a named setting.
@@ -21,10 +25,19 @@ struct ServerSettings {
     int max_grid = 1001;             ///< a map's "grid" above this: 400
     long long max_iterations = 200000;  ///< a plan request's "iterations" above this: 400
     std::size_t max_poses = 100000;  ///< poses of one indices request
-    double plan_wait_s = 2.0;        ///< a plan waits this long for the running one, then 503
+    /// A plan from scratch waits this long for the running ones (one at a time: plan()
+    /// seeds OMPL's process-wide generator), then is 503; the default is the default
+    /// cap on a plan's time, so a plan waits out at least one longest plan.
+    double plan_wait_s = 10.0;
     int threads = 16;                ///< requests served at once
     Mechanism mechanism;             ///< the geometry in use
     std::shared_ptr<const Scene> scene;  ///< null: no scene
+    /// A prepared roadmap (docs/planner.md): plans are its queries, and the index and
+    /// thresholds of the table, the map and the plans are those it was built for. Its
+    /// mechanism and scene must be `mechanism` and `scene` (validate() names the first
+    /// difference). Null: every plan is planned from scratch.
+    std::shared_ptr<const planner::PreparedRoadmap> roadmap;
+    std::string roadmap_source = "roadmap";  ///< its file, for messages
 
     /// Throws vam::Error naming the setting.
     void validate() const;
