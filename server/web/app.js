@@ -271,7 +271,12 @@ $("plan").addEventListener("click", async () => {
     drawPlots();
     seek(0);
     status("");
-  } catch (e) { status(e.message, true); $("plan-result").textContent = ""; }
+  } catch (e) {
+    status(e.message, true);
+    $("plan-result").textContent = "";
+  } finally {
+    document.body.dataset.plans = Number(document.body.dataset.plans || 0) + 1;  // answered plans
+  }
 });
 
 function drawPath(waypoints) {
@@ -313,10 +318,13 @@ function drawPlots() {
   plot("plot-speeds", qd, ...span(qd, vmax), [-vmax, vmax], "actuated joint speeds q̇1, q̇2, q̇3 (°/s), limits dashed");
   const box = $("plot-torques");
   if (state.samples.torque) {
+    // Scaled to the torques; the limits are drawn when they fall in that range.
     const tau = triple(state.samples.torque), tmax = state.limits.max_torque;
-    const limits = tmax ? [...new Set(tmax.flatMap((v) => [-v, v]))] : [];
-    plot("plot-torques", tau, ...span(tau, tmax ? Math.max(...tmax) : null), limits,
-      "actuator torques τ1, τ2, τ3 (N·m)" + (tmax ? ", limits dashed" : ""));
+    const [lo, hi] = span(tau, null), pad = 0.1 * (hi - lo || 1);
+    const limits = tmax ? [...new Set(tmax.flatMap((v) => [-v, v]))].filter((v) => v >= lo - pad && v <= hi + pad) : [];
+    const limitText = !tmax ? "" : limits.length ? ", limits dashed"
+      : `, limit ±${[...new Set(tmax)].join(", ")} N·m off the scale`;
+    plot("plot-torques", tau, lo - pad, hi + pad, limits, "actuator torques τ1, τ2, τ3 (N·m)" + limitText);
     box.style.display = "";
     $("no-torques").textContent = "";
   } else {

@@ -191,22 +191,33 @@ try {
   check(sent.some(([u, b]) => u.endsWith("/api/indices") && JSON.parse(b).scene), "the indices request carries it");
   await page.screenshot({ path: path.join(shots, "serve-scene.png") });
 
-  // Re-plan the demonstration query with an obstacle on its first path: the new path
-  // avoids it and the plots are redrawn.
+  // Re-plan the demonstration query among the pegs of examples/scenes/pegs.json (which
+  // block its straight motion): the first path hits them, the new one avoids them, and
+  // the plots are redrawn.
   const firstPath = await page.evaluate(() => state.plan.waypoints.map((w) => [w.x, w.y]));
-  const mid = firstPath[Math.floor(firstPath.length / 2)];
-  await page.evaluate((c) => {
-    state.scene.obstacles = [{ circle: { center: c, radius: 0.25 } }];
+  const pegs = JSON.parse(readFileSync(new URL("../../examples/scenes/pegs.json", import.meta.url), "utf8"));
+  const firstHits = await page.evaluate(async (obstacles) => {
+    const s = state.samples;
+    const doc = await api("/api/indices", { poses: s.t.map((_, i) => [s.x[i], s.y[i], s.phi_deg[i]]), mode: 1,
+      scene: { ...state.scene, obstacles } });
+    return doc.collision_free.filter((f) => !f).length;
+  }, pegs.obstacles);
+  check(firstHits > 0, `the pegs are in the first path's way (${firstHits} samples collide)`);
+  await page.evaluate((obstacles) => {
+    state.scene.obstacles = obstacles;
     sceneChanged();
-  }, mid);
+  }, pegs.obstacles);
+  await page.$eval("#plan-time", (e) => { e.value = 2; });
+  const plansBefore = await page.evaluate(() => Number(document.body.dataset.plans));
   await page.click("#plan");
-  await page.waitForFunction((before) => document.getElementById("plan-result").textContent !== before ||
-    document.getElementById("status").className === "error", { timeout: 60000 }, result);
-  check(!(await page.$eval("#status", (e) => e.className === "error")),
-    `the re-plan succeeds: ${await page.$eval("#status", (e) => e.textContent)}`);
-  const replanned = await page.evaluate(() => state.plan.waypoints.map((w) => [w.x, w.y]));
+  await page.waitForFunction((b) => Number(document.body.dataset.plans) > b, { timeout: 60000 }, plansBefore);
+  const replan = await page.evaluate(() => [state.plan.status, document.getElementById("status").textContent]);
+  check(replan[0] === "solved", `the re-plan among the pegs succeeds: ${replan}`);
+  const replanned = await page.evaluate(() => (state.plan.waypoints || []).map((w) => [w.x, w.y]));
   check(JSON.stringify(replanned) !== JSON.stringify(firstPath), "the re-planned path differs");
   check((await speedPoints()) !== firstSpeeds, "the speed plot is redrawn for the new plan");
+  await page.evaluate(() => seek(state.samples.t[state.samples.t.length - 1] * 0.4));
+  await page.screenshot({ path: path.join(shots, "serve-replan.png") });
   await page.close();
 
   // The table-top geometry has a dynamics object: the plan's torques are plotted with
@@ -226,8 +237,7 @@ try {
       document.getElementById("status").className === "error", { timeout: 60000 });
     check((await tp.$eval("#plot-torques", (e) => e.querySelectorAll("polyline").length)) === 3,
       `the torque plot with dynamics: ${await tp.$eval("#status", (e) => e.textContent)}`);
-    check((await tp.$eval("#plot-torques", (e) => e.querySelectorAll("line.limit").length)) >= 2,
-      "the torque limits are drawn");
+    check(/limit/.test(await tp.$eval("#plot-torques", (e) => e.textContent)), "the torque plot names the limit");
     const peak = await tp.evaluate(() => Math.max(...state.samples.torque.flat().map(Math.abs)));
     const reported = await tp.evaluate(() => Math.max(...state.plan.trajectory.max_abs_torque));
     check(peak > 0 && peak <= reported + 1e-12, `plotted torques within the reported peak (${peak}, ${reported})`);
