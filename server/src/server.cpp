@@ -140,21 +140,25 @@ struct Server::Impl {
     void indices(const httplib::Request& req, httplib::Response& res) {
         guarded(res, [&] {
             const IndicesRequest r = parse_indices_request(req.body, settings);
-            send_json(res, 200, io::indices_document(evaluator_for(r.scene), r.poses, r.mode));
+            std::optional<ModeEvaluator> own;
+            send_json(res, 200, io::indices_document(evaluator_for(r.scene, own), r.poses, r.mode));
         });
     }
 
-    /// The served evaluator, or one for a request's own scene (the page's edited scene).
-    ModeEvaluator evaluator_for(const std::shared_ptr<const Scene>& scene) const {
+    /// The served evaluator, or one for a request's own scene (the page's edited scene),
+    /// kept in `own`.
+    const ModeEvaluator& evaluator_for(const std::shared_ptr<const Scene>& scene,
+                                       std::optional<ModeEvaluator>& own) const {
         if (!scene) return evaluator;
-        return ModeEvaluator(base.mechanism, base.index, base.thresholds, scene);
+        return own.emplace(base.mechanism, base.index, base.thresholds, scene);
     }
 
     void map(const httplib::Request& req, httplib::Response& res) {
         guarded(res, [&] {
             const MapRequest r = req.method == "POST" ? parse_map_body(req.body, settings)
                                                       : parse_map_request(req.params, settings);
-            send_json(res, 200, io::valid_mode_map_document(evaluator_for(r.scene), r.phi, r.grid));
+            std::optional<ModeEvaluator> own;
+            send_json(res, 200, io::valid_mode_map_document(evaluator_for(r.scene, own), r.phi, r.grid));
         });
     }
 
