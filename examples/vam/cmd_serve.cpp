@@ -57,6 +57,7 @@ int run_serve(ServeArgs& a) {
                                  : e.field() == "max_plan_time_s" ? "--max-plan-time"
                                  : e.field() == "roadmap"         ? "--roadmap"
                                  : e.field() == "plan_wait_s"     ? "--plan-wait"
+                                 : e.field() == "threads"         ? "--threads"
                                                                   : e.field();
         throw Error(e.kind(), flag, e.reason());
     }
@@ -99,6 +100,9 @@ void add_serve_command(CLI::App& app, Job& job) {
         ->capture_default_str();
     cmd->add_option("--plan-wait", a->settings.plan_wait_s,
                     "How long a plan waits for the running one (plans from scratch run one at a time), seconds; then 503")
+        ->capture_default_str();
+    cmd->add_option("--threads", a->settings.threads,
+                    "Requests served at once (an open keep-alive connection or a waiting plan holds one)")
         ->capture_default_str();
     cmd->add_option("--roadmap", a->roadmap,
                     "Answer plans from a prepared roadmap file (vam roadmap build); its geometry and scene are used "

@@ -97,7 +97,9 @@ void ServerSettings::validate() const {
         throw_invalid("plan_wait_s", "must be a number of seconds >= 0, got " + io::format_double(plan_wait_s));
     }
     if (max_grid < 10) throw_invalid("max_grid", "must be at least 10");
-    if (threads < 1) throw_invalid("threads", "must be at least 1");
+    if (threads < 1 || threads > 1024) {
+        throw_invalid("threads", "must be 1 to 1024, got " + std::to_string(threads));
+    }
     if (scene) scene->validate();
     if (roadmap) {
         const std::string difference = roadmap->difference(base_settings(*this));

@@ -480,7 +480,8 @@ def main():
     check(taken.returncode == 1 and "cannot listen" in taken.stderr, f"a port in use: {taken.returncode}")
     for flags, text in ((["--max-body", "0"], "--max-body"), (["--max-plan-time", "-1"], "--max-plan-time"),
                         (["--port", "70000"], "--port"),
-                        (["--plan-wait", "-1"], "--plan-wait"), (["--plan-wait", "nan"], "--plan-wait")):
+                        (["--plan-wait", "-1"], "--plan-wait"), (["--plan-wait", "nan"], "--plan-wait"),
+                        (["--threads", "0"], "--threads"), (["--threads", "1025"], "--threads")):
         bad = subprocess.run([VAM, "serve", *flags], capture_output=True, text=True, timeout=10)
         check(bad.returncode == 3 and text in bad.stderr, f"serve {flags}: {bad.returncode} {bad.stderr}")
     stop(proc, signal.SIGINT)

@@ -29,7 +29,10 @@ struct ServerSettings {
     /// seeds OMPL's process-wide generator), then is 503; the default is the default
     /// cap on a plan's time, so a plan waits out at least one longest plan.
     double plan_wait_s = 10.0;
-    int threads = 16;                ///< requests served at once
+    /// Requests served at once. A keep-alive connection holds a thread while it is open
+    /// and a plan holds one while it waits, so this is well above the clients expected
+    /// (a browser opens up to six connections).
+    int threads = 64;
     Mechanism mechanism;             ///< the geometry in use
     std::shared_ptr<const Scene> scene;  ///< null: no scene
     /// A prepared roadmap (docs/planner.md): plans are its queries, and the index and
