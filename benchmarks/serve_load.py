@@ -3,7 +3,7 @@
 127.0.0.1, mixing what a page asks: indices of one pose in all eight modes (a drag
 update), indices of 50 poses, maps of 100 and 200 nodes at varied phi, and plans of the
 demonstration query. Each client keeps a connection alive as a browser does (the server
-closes it after five requests; the client then opens a new one).
+closes it after 100 requests or 5 s idle; the client then opens a new one).
 
 It starts the server itself (`vam serve --port 0`, plus any --serve-arg), records every
 request's latency and status, reads the server's peak resident size (VmHWM) before and

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Latency of `vam serve` (docs/serve.md): median time of an indices request of one pose in
-all eight modes, and of a 200-node map, over keep-alive connections as a page uses them
-(five requests per connection, the server's keep-alive count).
+all eight modes, and of a 200-node map, over keep-alive connections of five requests
+each (a new connection now and then, as a page's connections come and go).
 
 Usage: scripts/serve_latency.py URL   e.g. http://127.0.0.1:8080/"""
 

@@ -29,8 +29,12 @@
 namespace vam::server {
 namespace {
 
-constexpr const char* kJson = "application/json";
+// With the charset named, cpp-httplib (0.11) does not compress the answer: it would
+// answer a browser's "Accept-Encoding: br" with Brotli at its highest quality, which
+// took 0.55 s for a 200-node map that takes 15 ms to compute (docs/serve.md).
+constexpr const char* kJson = "application/json; charset=utf-8";
 constexpr std::size_t kMaxPlayerSamples = 600;  // the page's player needs no more
+constexpr std::size_t kKeepAliveRequests = 100;  // requests per keep-alive connection
 
 void send_json(httplib::Response& res, int status, const nlohmann::json& body) {
     res.status = status;
@@ -261,6 +265,9 @@ struct Server::Impl {
             listen_socket = sock;
         });
         http.set_payload_max_length(settings.max_body_bytes);
+        // httplib closes a keep-alive connection after 5 requests by default: a page
+        // dragging P would reconnect every fifth update (about 10 ms in Chromium).
+        http.set_keep_alive_max_count(kKeepAliveRequests);
         http.new_task_queue = [n = settings.threads] { return new httplib::ThreadPool(static_cast<std::size_t>(n)); };
     }
 };

@@ -82,6 +82,32 @@ try {
   check((await table()) !== before, "dragging P changes the table");
   await page.screenshot({ path: path.join(shots, "serve-drag.png") });
 
+  // Interaction speed, measured in the page (fetch and JSON parse included): a drag
+  // update (one pose, all eight modes) and a map of 200 nodes, medians of repeated
+  // requests. Printed as JSON; checked against loose bounds only (a loaded machine).
+  const speed = await page.evaluate(async () => {
+    const median = (v) => v.sort((a, b) => a - b)[Math.floor(v.length / 2)];
+    const time = async (n, f) => {
+      const out = [];
+      for (let k = 0; k < n; k++) {
+        const t0 = performance.now();
+        await f(k);
+        out.push(performance.now() - t0);
+      }
+      return median(out);
+    };
+    // Server time: from the request's start to the answer's first byte (Resource Timing).
+    const server = (part) => median(performance.getEntriesByType("resource").filter((e) => e.name.includes(part))
+      .map((e) => e.responseStart - e.requestStart));
+    performance.clearResourceTimings();
+    const drag = await time(40, (k) => api("/api/indices", { poses: [[5 + 0.01 * k, 2.9, 10]], mode: 0 }));
+    const map = await time(10, (k) => api(`/api/map?phi_deg=${k}&grid=200`));
+    return { drag_update_ms: drag, drag_update_server_ms: server("/api/indices"), map_200_ms: map,
+      map_200_server_ms: server("grid=200") };
+  });
+  console.log("interaction speed:", JSON.stringify(speed));
+  check(speed.drag_update_ms < 100 && speed.map_200_ms < 1000, `interaction speed: ${JSON.stringify(speed)}`);
+
   // The wheel turns phi.
   await page.mouse.move(x, y);
   await page.mouse.wheel({ deltaY: -100 });

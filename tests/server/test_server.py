@@ -411,6 +411,19 @@ def test_load(base):
     print(f"load: 300 requests from 16 threads in {time.time() - t0:.2f} s", flush=True)
 
 
+def test_no_compression(base):
+    """API answers are not compressed, even when the client accepts Brotli (cpp-httplib
+    compresses at Brotli's highest quality, slower than computing a map)."""
+    host, port = base[len("http://"):].split(":")
+    c = http.client.HTTPConnection(host, int(port), timeout=30)
+    c.request("GET", "/api/map?phi_deg=3&grid=100", headers={"Accept-Encoding": "gzip, deflate, br"})
+    r = c.getresponse()
+    body = r.read()
+    check(r.status == 200 and r.getheader("Content-Encoding") is None and json.loads(body)["x"],
+          f"the map is sent uncompressed: {r.getheader('Content-Encoding')}")
+    check(r.getheader("Content-Type").startswith("application/json"), "JSON content type")
+
+
 def test_keep_alive_latency(base):
     """Requests on one connection are not held back by Nagle's algorithm (a 40 ms stall
     per response); the bound is loose for a loaded machine."""
@@ -456,7 +469,7 @@ def main():
     proc, base = start_server("--max-body", str(MAX_BODY), "--max-plan-time", str(MAX_PLAN_TIME), "--plan-wait", "1")
     try:
         for test in (test_documents, test_indices, test_map, test_plan, test_bad_input, test_mutations, test_load,
-                     test_keep_alive_latency, test_busy):
+                     test_no_compression, test_keep_alive_latency, test_busy):
             test(base)
             check(proc.poll() is None, f"server alive after {test.__name__}")
     finally:
