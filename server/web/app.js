@@ -252,8 +252,8 @@ $("download-scene").addEventListener("click", () => {
 $("plan").addEventListener("click", async () => {
   try {
     status("planning…");
-    const body = { start: readPose("start"), goal: readPose("goal"), time: Number($("plan-time").value),
-      switch_cost: Number($("switch-cost").value), scene: state.scene };
+    const body = withScene({ start: readPose("start"), goal: readPose("goal"), time: Number($("plan-time").value),
+      switch_cost: Number($("switch-cost").value) });
     const doc = await api("/api/plan", body);
     state.plan = doc;
     if (doc.status !== "solved") { $("plan-result").textContent = "no path within the budget"; status(""); return; }

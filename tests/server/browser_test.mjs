@@ -273,6 +273,30 @@ try {
     dyn.kill("SIGTERM");
   }
   check((await exited(dyn)) === 0, "the table-top server exits 0");
+
+  // On a prepared roadmap (no scene): the page's plan is the roadmap's query.
+  const rmDir = mkdtempSync(path.join(tmpdir(), "vam-roadmap-"));
+  const rmFile = path.join(rmDir, "rm.bin");
+  const built = spawnSync(process.argv[2], ["roadmap", "build", "--quiet", "--samples", "3000", "--out", rmFile]);
+  check(built.status === 0, `vam roadmap build: ${built.stderr}`);
+  const [rms, rmUrl] = serve("--roadmap", rmFile);
+  try {
+    const rp = await browser.newPage();
+    rp.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
+    rp.on("pageerror", (e) => errors.push(e.message));
+    await rp.goto(await rmUrl, { waitUntil: "networkidle0" });
+    await rp.waitForSelector("body[data-ready='1']");
+    await rp.$eval("#start", (e) => { e.value = "4.2, 0.25, 10"; });
+    await rp.$eval("#goal", (e) => { e.value = "7.65, 3.6, 10"; });
+    await rp.click("#plan");
+    await rp.waitForFunction(() => Number(document.body.dataset.plans) > 0, { timeout: 60000 });
+    const planned = await rp.evaluate(() => [state.plan && state.plan.planner, state.plan && state.plan.status,
+      document.getElementById("status").textContent]);
+    check(planned[0] === "roadmap" && planned[1] === "solved", `the page plans on the roadmap: ${planned}`);
+  } finally {
+    rms.kill("SIGTERM");
+  }
+  check((await exited(rms)) === 0, "the roadmap server exits 0");
 } finally {
   await browser.close();
   server.kill("SIGTERM");
