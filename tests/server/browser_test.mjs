@@ -8,7 +8,7 @@
 // Usage: node browser_test.mjs PATH_TO_VAM. Exit 77 (skipped) without Chromium or puppeteer-core.
 import { spawn, spawnSync } from "node:child_process";
 import { createRequire } from "node:module";
-import { existsSync, mkdirSync, mkdtempSync, readFileSync } from "node:fs";
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import path from "node:path";
 
@@ -51,13 +51,15 @@ const [server, urlPromise] = serve();
 const url = await urlPromise;
 const tabletop = new URL("../../examples/geometries/tabletop.json", import.meta.url).pathname;
 
+const profile = mkdtempSync(path.join(tmpdir(), "vam-chromium-"));
 const browser = await puppeteer.launch({
   executablePath: chromium, headless: true,
   args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
     "--disable-background-networking", "--disable-component-update", "--disable-sync",
-    `--user-data-dir=${mkdtempSync(path.join(tmpdir(), "vam-chromium-"))}`],
+    `--user-data-dir=${profile}`],
 });
 const errors = [];
+const scratch = [profile];  // temporary folders, removed at the end
 try {
   const page = await browser.newPage();
   await page.setViewport({ width: 1240, height: 760 });
@@ -178,6 +180,7 @@ try {
   [ox, oy] = await world([1.5, 7]);
   await page.mouse.click(ox, oy);
   const downloads = mkdtempSync(path.join(tmpdir(), "vam-downloads-"));
+  scratch.push(downloads);
   const cdp = await page.createCDPSession();
   await cdp.send("Browser.setDownloadBehavior", { behavior: "allow", downloadPath: downloads });
   await page.click("#download-scene");
@@ -276,6 +279,7 @@ try {
 
   // On a prepared roadmap (no scene): the page's plan is the roadmap's query.
   const rmDir = mkdtempSync(path.join(tmpdir(), "vam-roadmap-"));
+  scratch.push(rmDir);
   const rmFile = path.join(rmDir, "rm.bin");
   const built = spawnSync(process.argv[2], ["roadmap", "build", "--quiet", "--samples", "3000", "--out", rmFile]);
   check(built.status === 0, `vam roadmap build: ${built.stderr}`);
@@ -300,6 +304,7 @@ try {
 } finally {
   await browser.close();
   server.kill("SIGTERM");
+  for (const d of scratch) rmSync(d, { recursive: true, force: true });
 }
 const code = await exited(server);
 check(code === 0, `vam serve exits 0 on SIGTERM (got ${code})`);
