@@ -5,7 +5,9 @@
 
 namespace vam::io {
 
-/// "%.17g": enough digits to read back the same double.
+/// The shortest decimal text that reads back to exactly `value` (std::to_chars'
+/// shortest form: 3.2 rather than 3.2000000000000002); "nan", "inf", "-inf" for the
+/// non-finite values.
 std::string format_double(double value);
 
 }  // namespace vam::io
