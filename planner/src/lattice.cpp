@@ -1,6 +1,8 @@
 #include "vam/planner/lattice.hpp"
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -86,6 +88,8 @@ struct EdgeWeight {
 struct Found {};
 struct OutOfBudget {};
 struct OutOfMemory {};
+struct OutOfTime {};
+using Clock = std::chrono::steady_clock;
 
 // Bytes per lattice vertex (its key, hash-map entry, A* distance, cost, predecessor and
 // colour, queue slot) and per cache entry (an unordered_map node and its bucket),
@@ -106,6 +110,9 @@ public:
           rho_(settings.mechanism.characteristic_length()), start_(start), goal_(goal) {
         const Box2 box = settings.mechanism.reachable_box();
         memory_budget_ = static_cast<std::size_t>(opt.max_memory_mb * 1e6);
+        if (opt.time_limit_s > 0.0)
+            deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(opt.time_limit_s));
         h_ = opt.xy_resolution;
         x0_ = box.lo.x();
         y0_ = box.lo.y();
@@ -129,6 +136,7 @@ public:
         if (keys_[v] == special_ + 17) throw Found{};
         if (++expanded_ > opt_.max_expansions) throw OutOfBudget{};
         if (memory_bytes() > memory_budget_) throw OutOfMemory{};
+        if (opt_.time_limit_s > 0.0 && expanded_ % 32 == 0 && Clock::now() > deadline_) throw OutOfTime{};
     }
     std::size_t memory_bytes() const {
         return keys_.size() * kLatticeVertexBytes +
@@ -232,6 +240,11 @@ private:
             if (o != m && valid.contains(o)) push(v, base + (o.number() - 1), settings_.switch_cost);
     }
     ModePath extract_path(Vertex sink);
+    std::string resolution_text() const {
+        char text[64];
+        std::snprintf(text, sizeof text, "spacing %g, %g deg", opt_.xy_resolution, opt_.phi_resolution_deg);
+        return text;
+    }
 
     const PlanningSettings& settings_;
     const LatticeOptions& opt_;
@@ -253,6 +266,7 @@ private:
     std::vector<LatticeEdge> buffer_;
     std::size_t expanded_ = 0, motion_checks_ = 0;
     std::size_t memory_budget_ = 0;
+    Clock::time_point deadline_{};
 
     friend LatticeResult plan_lattice(const PlanningSettings&, const Pose&, const Pose&, const LatticeOptions&);
 };
@@ -401,9 +415,19 @@ LatticeResult LatticeSearch::run() {
         char budget[32];
         std::snprintf(budget, sizeof budget, "%g", opt_.max_memory_mb);
         result.reason = "memory budget of " + std::string(budget) + " MB reached after " + std::to_string(expanded_) +
-                        " expansions (" + std::to_string(keys_.size()) +
-                        " lattice states); raise the budget (--max-memory) or coarsen the lattice";
+                        " expansions (" + std::to_string(keys_.size()) + " lattice states at " + resolution_text() +
+                        "); raise the budget (--max-memory) or coarsen the lattice (--planner-param "
+                        "xy_resolution=..., phi_resolution_deg=...)";
+    } catch (const OutOfTime&) {
+        char limit[32];
+        std::snprintf(limit, sizeof limit, "%g", opt_.time_limit_s);
+        result.reason = "time limit of " + std::string(limit) + " s reached after " + std::to_string(expanded_) +
+                        " expansions at " + resolution_text() +
+                        "; allow more time (--time) or coarsen the lattice (--planner-param xy_resolution=..., "
+                        "phi_resolution_deg=...)";
     }
+    result.xy_resolution = opt_.xy_resolution;
+    result.phi_resolution_deg = opt_.phi_resolution_deg;
     result.memory_bytes = memory_bytes();
     result.expanded = expanded_;
     result.motion_checks = motion_checks_;
@@ -423,6 +447,8 @@ void LatticeOptions::validate() const {
         throw_invalid("lattice.phi_resolution_deg", "360 must be an integer multiple of it");
     if (connect_radius < 1 || connect_radius > 4) throw_invalid("lattice.connect_radius", "must be in 1..4");
     if (max_expansions == 0) throw_invalid("lattice.max_expansions", "must be positive");
+    require_finite("lattice.time_limit_s", time_limit_s);
+    if (time_limit_s < 0.0) throw_invalid("lattice.time_limit_s", "must not be negative (0: no limit)");
     require_finite("lattice.max_memory_mb", max_memory_mb);
     if (!(max_memory_mb >= kMinMemoryBudgetMb)) {
         throw_invalid("lattice.max_memory_mb", "must be at least " + std::to_string(static_cast<int>(kMinMemoryBudgetMb)) + " MB");
@@ -444,6 +470,57 @@ LatticeResult plan_lattice(const PlanningSettings& settings, const Pose& start, 
     if (cells > 4e18) throw_invalid("lattice.xy_resolution", "makes the lattice too large to index");
     LatticeSearch search(settings, start, goal, options);
     return search.run();
+}
+
+LatticeResult plan_lattice_coarse_to_fine(const PlanningSettings& settings, const Pose& start, const Pose& goal,
+                                          const LatticeOptions& options) {
+    options.validate();
+    const Clock::time_point t0 = Clock::now();
+    const auto elapsed = [&t0] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+    LatticeResult best;
+    LatticeResult last;
+    std::size_t memory = 0, expanded = 0, checks = 0;
+    std::string stages;
+    for (const int factor : {4, 2, 1}) {
+        LatticeOptions stage = options;
+        stage.xy_resolution = options.xy_resolution * factor;
+        stage.phi_resolution_deg = options.phi_resolution_deg * factor;
+        if (factor > 1) {
+            const double n = 360.0 / stage.phi_resolution_deg;
+            if (stage.phi_resolution_deg > 90.0 || std::abs(n - std::round(n)) > 1e-9 * n) continue;
+        }
+        if (options.time_limit_s > 0.0) {
+            stage.time_limit_s = options.time_limit_s - elapsed();
+            if (!(stage.time_limit_s > 0.0)) break;
+        }
+        last = plan_lattice(settings, start, goal, stage);
+        memory = std::max(memory, last.memory_bytes);
+        expanded += last.expanded;
+        checks += last.motion_checks;
+        char line[96];
+        std::snprintf(line, sizeof line, "%g, %g deg: ", stage.xy_resolution, stage.phi_resolution_deg);
+        stages += line;
+        if (last.solved) {
+            std::snprintf(line, sizeof line, "solved, cost %.6g\n", last.cost);
+            stages += line;
+            if (!best.solved) best.time_to_first_s = elapsed();
+            if (!best.solved || last.cost < best.cost) {
+                const double first = best.time_to_first_s;
+                best = last;
+                best.time_to_first_s = first;
+            }
+            continue;
+        }
+        stages += last.reason + "\n";
+        // Only a completed search (no path on this lattice) lets a finer one try.
+        if (last.reason.rfind("no path on the lattice", 0) != 0) break;
+    }
+    LatticeResult result = best.solved ? best : last;
+    result.memory_bytes = memory;
+    result.expanded = expanded;
+    result.motion_checks = checks;
+    result.stages = stages;
+    return result;
 }
 
 }  // namespace vam::planner

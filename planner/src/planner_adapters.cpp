@@ -82,16 +82,24 @@ PlannerRun run_lattice(const PlanRequest& request, ModeSet, ModeSet) {
     // The lattice is deterministic; a work budget bounds its search instead of samples.
     if (request.iterations > 0) options.max_expansions = request.iterations;
     options.max_memory_mb = request.max_memory_mb;
+    // Within the request's time, as every planner (a work budget replaces it).
+    if (request.iterations == 0) options.time_limit_s = request.time_limit_s;
     apply_lattice_params(request.planner_params, options);
+    // The default spacing is reached coarse to fine, so that a short --time still
+    // returns a path; a spacing the caller sets is searched alone (docs/planner.md).
+    const bool spacing_given =
+        request.planner_params.count("xy_resolution") > 0 || request.planner_params.count("phi_resolution_deg") > 0;
     const ompl::time::point t0 = ompl::time::now();
-    const LatticeResult lattice = plan_lattice(request.settings, request.start, request.goal, options);
+    const LatticeResult lattice = spacing_given
+                                      ? plan_lattice(request.settings, request.start, request.goal, options)
+                                      : plan_lattice_coarse_to_fine(request.settings, request.start, request.goal, options);
     PlannerRun run;
     run.planning_time_s = ompl::time::seconds(ompl::time::now() - t0);
     run.solved = lattice.solved;
     run.memory_mb = static_cast<double>(lattice.memory_bytes) / 1e6;
     if (run.solved) {
         run.path = lattice.path;
-        run.time_to_first_s = run.planning_time_s;
+        run.time_to_first_s = lattice.time_to_first_s >= 0.0 ? lattice.time_to_first_s : run.planning_time_s;
     } else {
         run.reason = "lattice: " + lattice.reason;
     }

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -111,4 +112,55 @@ TEST_CASE("the lattice stops at its memory budget and says so") {
     CHECK(static_cast<double>(ok.memory_bytes) <= 160e6);
     o.max_memory_mb = 4.0;
     CHECK_THROWS_AS(plan_lattice(settings, start, goal, o), vam::Error);
+}
+
+TEST_CASE("the lattice stops at its time limit and says so", "[lattice][time]") {
+    const PlanningSettings settings;
+    // The demonstration query on the default (finest) lattice takes far longer than this.
+    const Pose start{4.2, 0.25, deg_to_rad(10.0)}, goal{7.65, 3.6, deg_to_rad(10.0)};
+    LatticeOptions o;
+    o.time_limit_s = 0.3;
+    const auto t0 = std::chrono::steady_clock::now();
+    const LatticeResult r = plan_lattice(settings, start, goal, o);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    INFO(r.reason << " after " << secs << " s");
+    REQUIRE_FALSE(r.solved);
+    CHECK(r.reason.find("time limit of 0.3 s reached") != std::string::npos);
+    CHECK(r.reason.find("xy_resolution") != std::string::npos);  // names the option that coarsens it
+    CHECK(secs < 0.3 + 1.0);  // loaded machine: a generous margin over the limit
+    CHECK(r.xy_resolution == o.xy_resolution);
+    o.time_limit_s = -1.0;
+    CHECK_THROWS_AS(plan_lattice(settings, start, goal, o), Error);
+}
+
+TEST_CASE("coarse to fine returns the cheapest stage's path within the time", "[lattice][time]") {
+    const PlanningSettings settings;
+    const ModeEvaluator exact(settings.mechanism, settings.index, settings.thresholds);
+    const auto [start, goal] = test::find_switch_query(settings, 1u, 0.4);
+    LatticeOptions o = coarse();  // stages at 0.4 / 8 deg, 0.2 / 4 deg, 0.1 / 2 deg
+    const LatticeResult all = plan_lattice_coarse_to_fine(settings, start, goal, o);
+    INFO(all.stages);
+    REQUIRE(all.solved);
+    const PathCheck check = verify_path(exact, all.path, 0.0, start, goal);
+    INFO(check.reason);
+    CHECK(check.ok);
+    // Its cost is the lowest of the stages, each computed on its own here.
+    double lowest = 1e300;
+    for (double factor : {4.0, 2.0, 1.0}) {
+        LatticeOptions stage = o;
+        stage.xy_resolution *= factor;
+        stage.phi_resolution_deg *= factor;
+        const LatticeResult r = plan_lattice(settings, start, goal, stage);
+        if (r.solved) lowest = std::min(lowest, r.cost);
+    }
+    CHECK(all.cost == Approx(lowest).epsilon(1e-12));
+    CHECK(all.time_to_first_s >= 0.0);
+    CHECK(std::count(all.stages.begin(), all.stages.end(), '\n') == 3);
+    // With almost no time, the coarsest stage answers (or the schedule says why not).
+    o.time_limit_s = 0.05;
+    const LatticeResult quick = plan_lattice_coarse_to_fine(settings, start, goal, o);
+    INFO(quick.stages);
+    // The stages it completed are a prefix of all of them: never cheaper than all three.
+    if (quick.solved) CHECK(quick.cost >= all.cost - 1e-9);
+    else CHECK_FALSE(quick.reason.empty());
 }

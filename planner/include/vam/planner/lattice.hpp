@@ -23,6 +23,9 @@ struct LatticeOptions {
     /// Memory budget of the search (its vertices, caches and queue, estimated from their
     /// counts), in megabytes; the search stops unsolved, saying so, when it is reached.
     double max_memory_mb = kDefaultMemoryBudgetMb;
+    /// Wall-clock limit of the search in seconds (0: none); the search stops unsolved,
+    /// saying so, when it is reached.
+    double time_limit_s = 0.0;
 
     void validate() const;  ///< throws vam::Error naming the field
 };
@@ -34,7 +37,13 @@ struct LatticeResult {
     std::string reason;  ///< why not solved
     std::size_t expanded = 0;       ///< vertices examined by A*
     std::size_t motion_checks = 0;  ///< motions checked (each for all candidate modes at once)
-    std::size_t memory_bytes = 0;   ///< the search's memory estimate when it ended
+    std::size_t memory_bytes = 0;   ///< the search's memory estimate when it ended (largest stage)
+    /// The lattice that produced the result (of the last stage tried when not solved).
+    double xy_resolution = 0.0;
+    double phi_resolution_deg = 0.0;
+    double time_to_first_s = -1.0;  ///< plan_lattice_coarse_to_fine: when the first stage solved
+    /// plan_lattice_coarse_to_fine: one line per stage tried ("0.2 / 4 deg: solved, cost 9.1").
+    std::string stages;
 };
 
 /// A* (Boost.Graph, astar_search_no_init on an implicit graph) over the lattice nodes
@@ -51,5 +60,15 @@ struct LatticeResult {
 /// Throws vam::Error for invalid settings, options or a non-finite pose.
 LatticeResult plan_lattice(const PlanningSettings& settings, const Pose& start, const Pose& goal,
                            const LatticeOptions& options = {});
+
+/// Anytime coarse to fine: plan_lattice at 4, 2 and 1 times the options' spacing (in x,
+/// y and phi together; a stage whose phi spacing does not divide 360 is skipped), all
+/// within options.time_limit_s and each within options.max_memory_mb, keeping the
+/// cheapest solution. A stage that runs out of time, memory or expansions ends the
+/// schedule (a finer one would too); one that proves its lattice has no path does not
+/// (a finer lattice may pass where a coarse one cannot). The result is optimal on the
+/// finest lattice that completed; xy_resolution and phi_resolution_deg say which.
+LatticeResult plan_lattice_coarse_to_fine(const PlanningSettings& settings, const Pose& start, const Pose& goal,
+                                          const LatticeOptions& options = {});
 
 }  // namespace vam::planner
