@@ -5,6 +5,7 @@
 
 #include <pybind11/pybind11.h>
 
+#include "vam/render/palette.hpp"
 #include "convert.hpp"
 #include "dynamics.hpp"
 #include "indices.hpp"
@@ -91,4 +92,9 @@ naming it.)doc");
     vam::python::bind_roadmap(m);
 #endif
     m.attr("__version__") = VAM_VERSION;
+    // The colour of each actuating mode (index: mode - 1) in every picture the program
+    // draws (plan.svg, the scene maps, the animation), for plots that sit beside them.
+    py::list colours;
+    for (const char* c : vam::kModeColours) colours.append(c);
+    m.attr("mode_colours") = py::tuple(colours);
 }

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <pybind11/numpy.h>
 
@@ -192,6 +193,9 @@ py::dict trajectory_dict(const vam::PlanningSettings& settings, const vam::ModeP
     d["alpha"] = joints(tr, &vam::TrajectorySample::alpha, true);
     d["delta"] = joints(tr, &vam::TrajectorySample::delta, true);
     d["theta"] = joints(tr, &vam::TrajectorySample::theta, true);
+    // As the CSV's motor1..3: the parallelogram's absolute angle, under that drive only.
+    if (settings.mechanism.geometry().drive == DriveModel::Parallelogram)
+        d["motor"] = joints(tr, &vam::TrajectorySample::theta, true);
     if (tr.has_torques(timing)) d["torque"] = joints(tr, &vam::TrajectorySample::torque, false);
     d["velocity"] = platform_rates(tr, &vam::TrajectorySample::velocity);
     d["acceleration"] = platform_rates(tr, &vam::TrajectorySample::acceleration);
@@ -202,9 +206,10 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
               double time, long long iterations, long long seed, double switch_cost, const std::string& planner_name,
               const std::string& objective, int start_mode, int goal_mode, const std::string& index, double length,
               double min_inv_kappa, double max_psi, const py::object& trajectory, const std::string& schedule,
-              const py::object& planner_params, const py::object& modes) {
+              const py::object& planner_params, const py::object& modes, double max_memory, const py::object& along) {
     if (schedule != "switches" && schedule != "time")
         throw_invalid("schedule", "must be 'switches' or 'time', got '" + schedule + "'");
+    if (!along.is_none() && !start.is_none()) throw_invalid("along", "takes the place of start and goal");
     if (start.is_none() != goal.is_none()) {
         throw_invalid(start.is_none() ? "start" : "goal", "start and goal go together (neither: the demonstration query)");
     }
@@ -230,6 +235,11 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
                                   std::to_string(seed));
     }
     r.seed = static_cast<std::uint32_t>(seed);
+    if (!std::isfinite(max_memory) || !(max_memory >= vam::kMinMemoryBudgetMb)) {
+        throw_invalid("max_memory", "must be a number of megabytes >= " + number_text(vam::kMinMemoryBudgetMb) +
+                                        ", got " + number_text(max_memory));
+    }
+    r.max_memory_mb = max_memory;
     r.planner = planner::parse_planner(planner_name);
     r.objective = planner::parse_objective(objective);
     if (!planner_params.is_none()) {
@@ -253,7 +263,17 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
     }
     r.start_mode = mode_from(start_mode, "start_mode");
     r.goal_mode = mode_from(goal_mode, "goal_mode");
-    if (start.is_none()) {
+    std::vector<Pose> along_poses;
+    if (!along.is_none()) {
+        if (py::isinstance<py::str>(along) || !py::isinstance<py::sequence>(along))
+            throw_invalid("along", "must be a sequence of (x, y, phi_deg) poses, got " + type_name(along));
+        int k = 0;
+        for (const py::handle p : along) along_poses.push_back(pose_from(p, "along[" + std::to_string(k++) + "]"));
+        if (along_poses.size() < 2)
+            throw_invalid("along", "needs at least two poses, got " + std::to_string(along_poses.size()));
+        r.start = along_poses.front();
+        r.goal = along_poses.back();
+    } else if (start.is_none()) {
         const planner::PlanRequest demo = planner::demonstration_request();
         r.start = demo.start;
         r.goal = demo.goal;
@@ -276,7 +296,7 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
         py::gil_scoped_release release;
         const std::lock_guard<std::mutex> lock(plan_mutex);
         planner::set_log_level(planner::LogLevel::Warn);  // as the CLI: OMPL's progress would bury the output
-        result = planner::plan(r);
+        result = along_poses.empty() ? planner::plan(r) : planner::plan_along(r, along_poses);
     }
     std::optional<vam::TimeSchedule> by_time;
     if (schedule == "time" && result.status == vam::PlanStatus::Solved) {
@@ -286,6 +306,15 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
                                           result);
     }
     py::dict d = to_python(vam::io::plan_document(result));
+    // What the plan was made for, so that vam.trajectory(plan) times it on the same model.
+    d["geometry"] = to_python(nlohmann::json::parse(r.settings.mechanism.geometry().to_json()));
+    d["scene"] = r.settings.scene ? to_python(nlohmann::json::parse(r.settings.scene->to_json())) : py::none();
+    py::dict model;
+    model["index"] = index;
+    model["length"] = length;
+    model["min_inv_kappa"] = min_inv_kappa;
+    model["max_psi"] = max_psi;
+    d["settings"] = model;
     if (by_time) {
         py::dict sd;
         sd["criterion"] = "time";
@@ -300,14 +329,54 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
     return d;
 }
 
+/// A plan dict's entry `key`, or None (a list of waypoints, or an older dict, has none).
+py::object plan_entry(const py::object& plan_result, const char* key) {
+    if (!py::isinstance<py::dict>(plan_result)) return py::none();
+    const py::dict d = py::reinterpret_borrow<py::dict>(plan_result);
+    return d.contains(key) ? py::reinterpret_borrow<py::object>(d[key]) : py::object(py::none());
+}
+
 py::dict trajectory(const py::object& plan_result, const py::object& geometry, const py::kwargs& options) {
     vam::PlanningSettings settings;
-    settings.mechanism = mechanism_from(geometry);
+    // The geometry, scene and thresholds the plan carries are the model it is timed on;
+    // one given here must be the same (a path planned for one mechanism is not valid
+    // for another: the error says so rather than failing a validity check later).
+    const py::object planned_geometry = plan_entry(plan_result, "geometry");
+    settings.mechanism = mechanism_from(geometry.is_none() ? planned_geometry : geometry);
+    if (!geometry.is_none() && !planned_geometry.is_none() &&
+        mechanism_from(planned_geometry).geometry().to_json() != settings.mechanism.geometry().to_json()) {
+        throw_invalid("geometry", "differs from the geometry the plan was made for (the plan's \"geometry\"); "
+                                  "leave geometry=None to time the plan on its own");
+    }
+    const py::object planned_settings = plan_entry(plan_result, "settings");
+    if (py::isinstance<py::dict>(planned_settings)) {
+        const py::dict m = py::reinterpret_borrow<py::dict>(planned_settings);
+        try {
+            settings.index = index_options_from(m["index"].cast<std::string>(), m["length"].cast<double>());
+            settings.thresholds = thresholds_from(m["min_inv_kappa"].cast<double>(), m["max_psi"].cast<double>());
+        } catch (const py::error_already_set&) {
+            throw_invalid("plan", "has a malformed \"settings\" (expected index, length, min_inv_kappa, max_psi)");
+        } catch (const py::cast_error&) {
+            throw_invalid("plan", "has a malformed \"settings\" (expected index, length, min_inv_kappa, max_psi)");
+        }
+    }
+    // A dict from vam.plan records its model; a list of waypoints (or an older dict) does not.
+    const bool records_model = !planned_geometry.is_none();
+    settings.scene = scene_from(plan_entry(plan_result, "scene"));
     py::dict timing_options;
     for (const auto item : options) {
         // The scene the plan was made in: the smoothed curve must keep clear of it too.
-        if (py::str(item.first).cast<std::string>() == "scene") settings.scene = scene_from(item.second);
-        else timing_options[item.first] = item.second;
+        if (py::str(item.first).cast<std::string>() == "scene") {
+            const std::shared_ptr<const Scene> given = scene_from(item.second);
+            const bool differs = (given != nullptr) != (settings.scene != nullptr) ||
+                                 (given && given->to_json() != settings.scene->to_json());
+            if (records_model && differs)
+                throw_invalid("scene", "differs from the scene the plan was made in (the plan's \"scene\"); "
+                                       "leave scene out to time the plan in its own");
+            settings.scene = given;
+        } else {
+            timing_options[item.first] = item.second;
+        }
     }
     const vam::TrajectoryOptions timing = timing_from(timing_options);
     if (timing.payload) settings.static_wrench = *timing.payload;
@@ -324,6 +393,7 @@ void bind_plan(py::module_& m) {
           py::arg("goal_mode") = 0, py::arg("index") = "J", py::arg("length") = 0.0,
           py::arg("min_inv_kappa") = 0.15, py::arg("max_psi") = 75.0, py::arg("trajectory") = false,
           py::arg("schedule") = "switches", py::arg("planner_params") = py::none(), py::arg("modes") = py::none(),
+          py::arg("max_memory") = vam::kDefaultMemoryBudgetMb, py::arg("along") = py::none(),
           R"doc(Plan a motion from start to goal with actuating-mode switches (docs/conventions.md sections 5, 6).
 
 start, goal: (x, y, phi_deg); both None plans the demonstration query of `vam plan`
@@ -341,6 +411,9 @@ planner_params: a dict of planner parameters (`vam plan --planner-help` lists th
     e.g. {"connection_factor": 2}. modes: the actuating modes the path may use, e.g.
     [1] for a fixed-actuation mechanism (default: all eight).
 start_mode, goal_mode: 1-8 to fix the mode at an end, 0 to leave it free.
+max_memory: the planner's memory budget in MB, as `vam plan --max-memory` (default 160).
+along: a sequence of (x, y, phi_deg) poses, as `vam plan --along`: the modes are
+    scheduled along this given path instead of planning one (start and goal stay None).
 index, length, min_inv_kappa, max_psi: the index and thresholds, as in indices().
 trajectory: True (or a dict of vam.trajectory's options) also times the path and
     adds "trajectory" (see vam.trajectory()).
@@ -353,7 +426,9 @@ Returns a dict with the fields of `vam plan`'s plan.json: status ("solved" or
 "no_path"), cost, length, switches, clutch_changes, planner, seed, switch_cost,
 timings, min_inv_kappa and max_psi_deg with where they occur, and waypoints (a list
 of {"x", "y", "phi_deg", "mode"}, start first, goal last; a switch is two waypoints
-with the same pose). No path within the budget is status "no_path" with a "reason",
+with the same pose); and what the plan was made for: "geometry" (the geometry file's
+form, defaults filled in), "scene" (None without one) and "settings" (index, length,
+min_inv_kappa, max_psi), which vam.trajectory(plan) uses. No path within the budget is status "no_path" with a "reason",
 not an exception. Every returned path passed the re-check of docs/conventions.md section 5.
 Raises ValueError for bad arguments and for a start or goal that is unreachable,
 infeasible (the joint and its angle, or the bodies / obstacle and their distance) or
@@ -366,8 +441,10 @@ smoothed by corner blends that stay valid in its mode, timed time-optimally, at 
 only at the start, the goal and through each switch (and at any fallback stop).
 
 plan: a dict returned by vam.plan (status "solved") or its list of waypoints.
-geometry: the mechanism the plan was made for (None: the paper's).
-scene: the scene the plan was made in (path or dict), so the curve keeps clear of it.
+geometry: None: the plan's own "geometry" (the paper's for a list of waypoints); one
+    given must be the plan's (ValueError otherwise).
+scene: the scene the plan was made in (path or dict), so the curve keeps clear of it;
+    left out: the plan's own "scene". The plan's "settings" (thresholds, index) apply.
 Keyword options, as `vam plan --trajectory`'s flags: max_joint_velocity (deg/s,
 default 45), max_joint_acceleration (deg/s^2, 90), max_joint_jerk (deg/s^3, 0 = no
 limit), switch_duration (s, 0.5), rate (samples per second, 100) or dt (its inverse),
@@ -377,7 +454,8 @@ each corner), payload ((fx, fy, mz) on the platform at P, or None).
 Returns a dict with the fields of plan.json's "trajectory" (duration_s, samples,
 limits, switch_events, stops, min_inv_kappa, max_psi_deg) and the samples as numpy arrays: t, x, y, phi_deg, mode,
 and (n, 3) arrays q (the active mode's actuated joints), alpha, delta, theta in
-degrees, unwrapped; torque with a payload (J^T w) or a dynamics object (the full inverse
+degrees, unwrapped; motor (the parallelogram's absolute angle, the CSV's motor1..3)
+under the parallelogram drive; torque with a payload (J^T w) or a dynamics object (the full inverse
 dynamics, N m); velocity and acceleration (n, 3) of the platform: x, y in geometry units
 per second (squared), phi in degrees.)doc");
 

@@ -62,9 +62,11 @@ def test_iterations_make_the_plan_deterministic_and_equal_to_the_cli(cli, tmp_pa
     assert p.returncode == 0, p.stderr
     theirs = json.loads((tmp_path / "plan.json").read_text())
     timings = ("planning_time_s", "time_to_first_s")
-    strip = lambda d: {k: v for k, v in d.items() if k not in timings}
+    # The dict also records the model it was planned on (test_parity.py checks those).
+    model = ("geometry", "scene", "settings")
+    strip = lambda d: {k: v for k, v in d.items() if k not in timings + model}
     assert strip(ours) == strip(again) == strip(theirs)
-    assert set(ours) == set(theirs)
+    assert set(ours) == set(theirs) | set(model)
     assert_path_valid(ours)
 
 
