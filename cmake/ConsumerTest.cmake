@@ -1,26 +1,57 @@
-# Installs the build tree to a scratch prefix and builds examples/consumer against it
-# with find_package(vam): proof that the installed package works for users.
-# Expects -DBUILD_DIR, -DSOURCE_DIR, -DWORK_DIR.
+# Builds examples/consumer against vam with find_package(vam), as a user's project
+# would: proof that the package works for users.
+# Expects -DBUILD_DIR, -DSOURCE_DIR, -DWORK_DIR; -DFROM=install (the default) installs
+# the build tree to a scratch prefix and uses that; -DFROM=build-tree uses the build
+# tree's own package config (-Dvam_DIR=BUILD_DIR), with no install.
+if(NOT FROM)
+  set(FROM install)
+endif()
 file(REMOVE_RECURSE "${WORK_DIR}")
-execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix"
-  RESULT_VARIABLE rc OUTPUT_QUIET)
-if(rc)
-  message(FATAL_ERROR "install failed: ${rc}")
+if(FROM STREQUAL "install")
+  execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix"
+    RESULT_VARIABLE rc OUTPUT_QUIET)
+  if(rc)
+    message(FATAL_ERROR "install failed: ${rc}")
+  endif()
+  set(where "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix")
+elseif(FROM STREQUAL "build-tree")
+  set(where "-Dvam_DIR=${BUILD_DIR}")
+else()
+  message(FATAL_ERROR "FROM must be install or build-tree, got ${FROM}")
 endif()
 execute_process(COMMAND "${CMAKE_COMMAND}" -S "${SOURCE_DIR}/examples/consumer" -B "${WORK_DIR}/build"
-  "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" -DCMAKE_BUILD_TYPE=Release RESULT_VARIABLE rc)
+  "${where}" -DCMAKE_BUILD_TYPE=Release RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "configuring the consumer failed: ${rc}")
+endif()
+# The package found must be the one under test.
+file(STRINGS "${WORK_DIR}/build/CMakeCache.txt" found REGEX "^vam_DIR:")
+if(FROM STREQUAL "build-tree")
+  get_filename_component(expected "${BUILD_DIR}" REALPATH)
+else()
+  get_filename_component(expected "${WORK_DIR}/prefix" REALPATH)
+endif()
+string(REGEX REPLACE "^vam_DIR:[A-Z]*=" "" found "${found}")
+get_filename_component(found "${found}" REALPATH)
+string(FIND "${found}" "${expected}" at)
+if(NOT at EQUAL 0)
+  message(FATAL_ERROR "the consumer found vam in ${found}, not in ${expected}")
 endif()
 execute_process(COMMAND "${CMAKE_COMMAND}" --build "${WORK_DIR}/build" -j2 RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "building the consumer failed: ${rc}")
 endif()
+set(ran 0)
 foreach(exe vam_consumer vam_consumer_planner)
   if(EXISTS "${WORK_DIR}/build/${exe}")
     execute_process(COMMAND "${WORK_DIR}/build/${exe}" RESULT_VARIABLE rc)
     if(rc)
       message(FATAL_ERROR "${exe} failed: ${rc}")
     endif()
+    math(EXPR ran "${ran} + 1")
   endif()
 endforeach()
+if(ran EQUAL 0)
+  message(FATAL_ERROR "no consumer program was built")
+endif()
+message(STATUS "consumer (${FROM}): ${ran} program(s) built and run against ${found}")

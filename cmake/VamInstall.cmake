@@ -30,3 +30,12 @@ write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/vamConfigVersion.c
   COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/vamConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/vamConfigVersion.cmake"
   DESTINATION ${VAM_INSTALL_CMAKEDIR})
+
+# The build tree is a package too: find_package(vam) with -Dvam_DIR=<build dir> (or the
+# build dir on CMAKE_PREFIX_PATH) finds this folder's vamConfig.cmake, which includes
+# the targets exported here and VamOmpl.cmake copied beside it; headers come from the
+# source tree, libraries from the build tree.
+export(EXPORT vamTargets NAMESPACE vam:: FILE "${CMAKE_CURRENT_BINARY_DIR}/vamTargets.cmake")
+if(TARGET vam_planner)
+  configure_file(cmake/VamOmpl.cmake "${CMAKE_CURRENT_BINARY_DIR}/VamOmpl.cmake" COPYONLY)
+endif()

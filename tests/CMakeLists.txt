@@ -43,11 +43,17 @@ if(TARGET vam_python)
   add_subdirectory(python)
 endif()
 
-# find_package(vam) from an install tree, by a separate consumer project.
+# find_package(vam) from an install tree, by a separate consumer project ...
 add_test(NAME consumer_find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer-test -P ${PROJECT_SOURCE_DIR}/cmake/ConsumerTest.cmake)
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 900)
+# ... and from the build tree itself (its exported package config), with no install.
+add_test(NAME consumer_build_tree
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer-build-tree-test -DFROM=build-tree
+          -P ${PROJECT_SOURCE_DIR}/cmake/ConsumerTest.cmake)
+set_tests_properties(consumer_build_tree PROPERTIES TIMEOUT 900)
 
 # The numbered API examples run as tests.
 file(GLOB vam_api_example_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/[0-9][0-9]_*.cpp)
