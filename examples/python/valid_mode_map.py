@@ -47,7 +47,8 @@ def main():
     image = ax.imshow(count, origin="lower", extent=(x_lo, x_hi, y_lo, y_hi), cmap=cmap, vmin=-0.5, vmax=8.5)
     fig.colorbar(image, ax=ax, ticks=range(9), label="valid actuating modes")
     w = plan["waypoints"]
-    colours = plt.get_cmap("tab10")
+    # The colours of plan.svg and every picture of the vam program: one per mode.
+    colours = lambda mode: vam.mode_colours[mode - 1]  # noqa: E731
     for a, b in zip(w, w[1:]):
         if a["mode"] == b["mode"]:
             ax.plot([a["x"], b["x"]], [a["y"], b["y"]], color=colours(a["mode"]), lw=2.5)

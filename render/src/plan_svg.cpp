@@ -6,16 +6,14 @@
 
 #include "vam/render/plan_svg.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
+#include "vam/render/palette.hpp"
 #include "vam/render/scene_svg.hpp"
 #include "vam/render/workspace_svg.hpp"
 
 namespace vam {
 namespace {
 
-// One colour per actuating mode (1..8), distinguishable on the grey map.
-const std::array<const char*, 8> kModeColours{
-    {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#17becf"}};
-const char* mode_colour(ActuatingMode m) { return kModeColours[static_cast<std::size_t>(m.number() - 1)]; }
+// The modes' colours are the palette every picture shares (vam/render/palette.hpp).
 
 std::string num(double v) {
     char buffer[32];
@@ -176,7 +174,13 @@ std::string plan_svg(const PlanResult& result, const PlanningSettings& s, const 
                           " to " + std::to_string(w[i + 1].mode.number()),
                       5.0);
     }
-    if (switch_number > 0) map.add_legend("black", "switch (at rest)");
+    if (switch_number > 0) map.add_legend_dot("black", "switch (at rest)");
+    if (!w.empty()) {
+        // The mechanism drawn at the start, the goal and each switch: which joints drive.
+        map.add_legend("#222222", "mechanism at start, goal, switches", true);
+        map.add_legend_dot(mode_colour(w.front().mode), "driven joint, in its mode's colour: A_i for α_i, B_i for δ_i");
+        map.add_legend_dot("white", "joint not driven");
+    }
     map.add_point(Vec2(start.x, start.y), "white", "start", 5.0);
     map.add_point(Vec2(goal.x, goal.y), "white", "goal", 5.0);
     return map.str();

@@ -1,8 +1,12 @@
 #include "vam/render/scene_svg.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "vam/kinematics/error.hpp"
+#include "vam/render/palette.hpp"
 
 namespace vam {
 namespace {
@@ -13,33 +17,82 @@ std::string num(double v) {
     return buffer;
 }
 
+/// The polygon clipped to the box (Sutherland-Hodgman); empty when they do not meet.
+std::vector<Vec2> clip_to_box(std::vector<Vec2> poly, const Box2& box) {
+    for (int edge = 0; edge < 4 && !poly.empty(); ++edge) {
+        const int axis = edge % 2;
+        const bool low = edge < 2;
+        const double bound = low ? box.lo[axis] : box.hi[axis];
+        const auto inside = [&](const Vec2& p) { return low ? p[axis] >= bound : p[axis] <= bound; };
+        std::vector<Vec2> out;
+        for (std::size_t i = 0; i < poly.size(); ++i) {
+            const Vec2& a = poly[i];
+            const Vec2& b = poly[(i + 1) % poly.size()];
+            if (inside(a)) out.push_back(a);
+            if (inside(a) != inside(b)) out.push_back(a + (b - a) * ((bound - a[axis]) / (b[axis] - a[axis])));
+        }
+        poly = std::move(out);
+    }
+    return poly;
+}
+
+/// What an obstacle blocks, from its layers and the scene's body layers
+/// (docs/conventions.md section 7): "the links", "the links and the platform", ...
+std::string blocked_bodies(const Obstacle& o, const BodyLayers& layers) {
+    const bool proximal = o.on_layer(layers.proximal), distal = o.on_layer(layers.distal),
+               platform = o.on_layer(layers.platform);
+    std::string links = proximal && distal ? "the links" : proximal ? "the proximal links" : distal ? "the distal links" : "";
+    if (platform) return links.empty() ? "the platform only" : links + " and the platform";
+    return links.empty() ? "no body (none is on its layers)" : links + ", not the platform";
+}
+
 }  // namespace
 
 void add_obstacles(SvgMap& map, const Scene& scene, const std::string& fill) {
     const SvgFrame& f = map.frame();
+    // Obstacles the platform passes over (link layers only) are drawn lighter.
+    std::vector<std::pair<std::string, std::vector<std::size_t>>> groups;  // what they block, which
     for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
         const Obstacle& o = scene.obstacles[k];
+        const bool platform = o.on_layer(scene.layers.platform);
+        const std::string colour = platform ? fill : kLinkObstacleColour;
         Vec2 label_at;
         if (o.shape == Obstacle::Shape::Circle) {
             const Vec2 c = f.to_pixel(o.center);
             map.add_element("<circle cx=\"" + num(c.x()) + "\" cy=\"" + num(c.y()) + "\" r=\"" +
-                            num(o.radius * f.scale) + "\" fill=\"" + fill + "\" fill-opacity=\"0.85\"/>");
-            label_at = o.center;
+                            num(o.radius * f.scale) + "\" fill=\"" + colour + "\" fill-opacity=\"0.85\" stroke=\"#5a2d0c\" stroke-width=\"1\"/>");
+            label_at = o.center.cwiseMax(f.world.lo).cwiseMin(f.world.hi);
         } else {
             std::string points;
-            label_at = Vec2::Zero();
             for (const Vec2& v : o.polygon) {
                 const Vec2 p = f.to_pixel(v);
                 points += num(p.x()) + "," + num(p.y()) + " ";
-                label_at += v / static_cast<double>(o.polygon.size());
             }
-            map.add_element("<polygon points=\"" + points + "\" fill=\"" + fill + "\" fill-opacity=\"0.85\"/>");
+            // The number goes on the part of the obstacle inside the picture.
+            const std::vector<Vec2> seen = clip_to_box(o.polygon, f.world);
+            label_at = Vec2::Zero();
+            for (const Vec2& v : seen.empty() ? o.polygon : seen) label_at += v;
+            label_at /= static_cast<double>(seen.empty() ? o.polygon.size() : seen.size());
+            map.add_element("<polygon points=\"" + points + "\" fill=\"" + colour + "\" fill-opacity=\"0.85\" stroke=\"#5a2d0c\" stroke-width=\"1\"/>");
         }
-        const Vec2 p = f.to_pixel(label_at);
-        map.add_element("<text x=\"" + num(p.x()) + "\" y=\"" + num(p.y() + 4.0) +
-                        "\" font-size=\"10\" text-anchor=\"middle\" fill=\"white\">" + std::to_string(k + 1) + "</text>");
+        // Kept 6 px inside the plot, so that the number is never clipped away.
+        const double inset = 6.0 / f.scale;
+        label_at = label_at.cwiseMax(f.world.lo + Vec2(inset, inset)).cwiseMin(f.world.hi - Vec2(inset, inset));
+        map.add_text(label_at, std::to_string(k + 1), 10.0, platform ? "white" : "black");
+        const std::string blocks = blocked_bodies(o, scene.layers);
+        auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& e) { return e.first == blocks; });
+        if (g == groups.end()) groups.push_back({blocks, {k}});
+        else g->second.push_back(k);
     }
-    if (!scene.obstacles.empty()) map.add_legend(fill, "obstacle k");
+    // One entry per kind: "obstacles 1, 2: block the links, not the platform".
+    for (const auto& [blocks, which] : groups) {
+        std::string numbers;
+        for (std::size_t i = 0; i < which.size(); ++i) numbers += (i ? ", " : "") + std::to_string(which[i] + 1);
+        const bool one = which.size() == 1;
+        const bool platform = scene.obstacles[which.front()].on_layer(scene.layers.platform);
+        map.add_legend(platform ? fill : kLinkObstacleColour,
+                       (one ? "obstacle " : "obstacles ") + numbers + (one ? ": blocks " : ": block ") + blocks);
+    }
 }
 
 std::string bodies_svg(const SvgFrame& f, const Posture& q, const Scene& scene, const std::string& colour,
@@ -88,11 +141,11 @@ FeasibilityMap feasibility_map_at(const ModeEvaluator& evaluator, double phi, in
         }
     }
     const MapPalette palette;
-    const std::string removed = "#f4a261";
+    const std::string removed = "#9ecae1";  // unlike the obstacles' browns and the greys
     out.svg.add_cells(g, shade, {palette.dark, palette.mid, removed, palette.light});
     out.svg.add_legend(palette.dark, "unreachable");
     out.svg.add_legend(palette.mid, "valid in no mode");
-    out.svg.add_legend(removed, "valid by the indices, infeasible (limits or scene)");
+    out.svg.add_legend(removed, "valid by the indices, infeasible (joint limits or scene)");
     out.svg.add_legend(palette.light, "valid in some mode, feasible");
     if (const Feasibility* f = evaluator.feasibility())
         if (f->scene()) add_obstacles(out.svg, *f->scene());

@@ -12,7 +12,45 @@
 namespace vam {
 namespace {
 
-constexpr double kMarginLeft = 56.0, kMarginRight = 250.0, kMarginTop = 44.0, kMarginBottom = 48.0;
+constexpr double kMarginLeft = 56.0, kMarginRight = 270.0, kMarginTop = 44.0, kMarginBottom = 48.0;
+// The legend column: samples at 16 px right of the plot, text 24 px further, 11 px font.
+constexpr double kLegendFont = 11.0;
+constexpr std::size_t kLegendChars =
+    static_cast<std::size_t>((kMarginRight - 16.0 - 24.0 - 4.0) / (kSvgCharWidthEm * kLegendFont));
+
+std::size_t utf8_chars(const std::string& s) {
+    std::size_t n = 0;
+    for (unsigned char c : s) n += (c & 0xC0) != 0x80;
+    return n;
+}
+
+/// `text` wrapped at spaces into lines of at most `width` characters (UTF-8 aware: a
+/// Greek letter counts once).
+std::vector<std::string> wrap(const std::string& text, std::size_t width) {
+    const auto chars = utf8_chars;
+    std::vector<std::string> lines;
+    std::string line;
+    std::size_t at = 0;
+    while (at <= text.size()) {
+        std::size_t end = text.find(' ', at);
+        if (end == std::string::npos) end = text.size();
+        const std::string word = text.substr(at, end - at);
+        if (!line.empty() && chars(line) + 1 + chars(word) > width) {
+            lines.push_back(line);
+            line = word;
+        } else {
+            line += (line.empty() ? "" : " ") + word;
+        }
+        at = end + 1;
+    }
+    if (!line.empty() || lines.empty()) lines.push_back(line);
+    return lines;
+}
+
+
+bool overlaps(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+    return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+}
 
 std::string num(double v) {
     char buffer[32];
@@ -123,26 +161,80 @@ void SvgMap::add_polyline(const std::vector<Vec2>& points, const std::string& st
 void SvgMap::add_point(const Vec2& p, const std::string& fill, const std::string& label, double radius_px) {
     const Vec2 q = frame_.to_pixel(p);
     layers_ += "<circle cx=\"" + num(q.x()) + "\" cy=\"" + num(q.y()) + "\" r=\"" + num(radius_px) + "\" fill=\"" +
-               fill + "\"/>\n";
-    if (!label.empty()) {
-        layers_ += "<text x=\"" + num(q.x() + radius_px + 3.0) + "\" y=\"" + num(q.y() - radius_px) +
-                   "\" font-size=\"12\">" + escape(label) + "</text>\n";
+               fill + "\" stroke=\"black\" stroke-width=\"1\"/>\n";
+    if (label.empty()) return;
+    constexpr double font = 12.0;
+    const double w = kSvgCharWidthEm * font * static_cast<double>(utf8_chars(label)), pad = 2.0;
+    const double gap = radius_px + 3.0;
+    // Candidate baselines (left x, baseline y): above right first, as before, then the
+    // other sides and further out.
+    std::vector<std::pair<double, double>> candidates;
+    for (double ring : {0.0, 1.0, 2.0}) {
+        const double up = q.y() - radius_px - ring * (font + 2.0), down = q.y() + radius_px + 0.8 * font + ring * (font + 2.0);
+        candidates.push_back({q.x() + gap, up});
+        candidates.push_back({q.x() + gap, down});
+        candidates.push_back({q.x() - gap - w, up});
+        candidates.push_back({q.x() - gap - w, down});
+        candidates.push_back({q.x() - w / 2, q.y() - gap - 0.25 * font - ring * (font + 2.0)});
+        candidates.push_back({q.x() - w / 2, q.y() + gap + 0.8 * font + ring * (font + 2.0)});
     }
+    const Vec2 plot_lo = frame_.to_pixel(Vec2(frame_.world.lo.x(), frame_.world.hi.y()));
+    const Vec2 plot_hi = frame_.to_pixel(Vec2(frame_.world.hi.x(), frame_.world.lo.y()));
+    std::array<double, 4> chosen{};
+    double best = -1.0;
+    for (const auto& [x, y] : candidates) {
+        const std::array<double, 4> box{x - pad, y - 0.8 * font - pad, x + w + pad, y + 0.25 * font + pad};
+        // Overlap with the texts so far, and any part outside the plot, count against it.
+        double penalty = 0.0;
+        for (const auto& other : text_boxes_) {
+            if (overlaps(box, other))
+                penalty += (std::min(box[2], other[2]) - std::max(box[0], other[0])) *
+                           (std::min(box[3], other[3]) - std::max(box[1], other[1]));
+        }
+        if (box[0] < plot_lo.x() || box[2] > plot_hi.x() || box[1] < plot_lo.y() || box[3] > plot_hi.y())
+            penalty += 1e6;
+        if (best < 0.0 || penalty < best) {
+            best = penalty;
+            chosen = box;
+        }
+        if (penalty == 0.0) break;
+    }
+    text_boxes_.push_back(chosen);
+    layers_ += "<text x=\"" + num(chosen[0] + pad) + "\" y=\"" + num(chosen[3] - pad - 0.25 * font) +
+               "\" font-size=\"12\">" + escape(label) + "</text>\n";
+}
+
+void SvgMap::add_text(const Vec2& p, const std::string& text, double font_px, const std::string& fill) {
+    const Vec2 q = frame_.to_pixel(p);
+    const double w = kSvgCharWidthEm * font_px * static_cast<double>(utf8_chars(text));
+    const double baseline = q.y() + 0.3 * font_px;  // centred vertically about p
+    text_boxes_.push_back({q.x() - w / 2 - 1.0, baseline - 0.8 * font_px - 1.0, q.x() + w / 2 + 1.0,
+                           baseline + 0.25 * font_px + 1.0});
+    layers_ += "<text x=\"" + num(q.x()) + "\" y=\"" + num(baseline) + "\" font-size=\"" + num(font_px) +
+               "\" text-anchor=\"middle\" fill=\"" + fill + "\">" + escape(text) + "</text>\n";
 }
 
 void SvgMap::add_element(const std::string& svg) { layers_ += svg + "\n"; }
 
 void SvgMap::add_legend(const std::string& colour, const std::string& label, bool line) {
-    legend_.push_back({label, {colour, line}});
+    legend_.push_back({label, colour, line ? Sample::Line : Sample::Swatch});
+}
+
+void SvgMap::add_legend_dot(const std::string& fill, const std::string& label) {
+    legend_.push_back({label, fill, Sample::Dot});
 }
 
 std::string SvgMap::str() const {
     const SvgFrame& f = frame_;
     const Vec2 lo = f.to_pixel(Vec2(f.world.lo.x(), f.world.hi.y()));  // top-left
     const Vec2 hi = f.to_pixel(Vec2(f.world.hi.x(), f.world.lo.y()));  // bottom-right
+    // The canvas grows downwards when the legend is longer than the plot is high.
+    double legend_bottom = lo.y() + 8;
+    for (const LegendEntry& e : legend_) legend_bottom += 14.0 * static_cast<double>(wrap(e.label, kLegendChars).size()) + 8;
+    const double height = std::max(f.height, legend_bottom + 8);
     std::ostringstream out;
-    out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(f.width) << "\" height=\"" << num(f.height)
-        << "\" viewBox=\"0 0 " << num(f.width) << " " << num(f.height) << "\" font-family=\"sans-serif\">\n"
+    out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(f.width) << "\" height=\"" << num(height)
+        << "\" viewBox=\"0 0 " << num(f.width) << " " << num(height) << "\" font-family=\"sans-serif\">\n"
         << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
         << "<defs><clipPath id=\"plot\"><rect x=\"" << num(lo.x()) << "\" y=\"" << num(lo.y()) << "\" width=\""
         << num(hi.x() - lo.x()) << "\" height=\"" << num(hi.y() - lo.y()) << "\"/></clipPath></defs>\n"
@@ -175,17 +267,23 @@ std::string SvgMap::str() const {
         << "\" font-size=\"13\" text-anchor=\"middle\" font-style=\"italic\">y</text>\n";
     double y = lo.y() + 8;
     const double x = hi.x() + 16;
-    for (const auto& [label, style] : legend_) {
-        if (style.second) {
+    for (const LegendEntry& e : legend_) {
+        if (e.sample == Sample::Line) {
             out << "<line x1=\"" << num(x) << "\" y1=\"" << num(y + 7) << "\" x2=\"" << num(x + 18) << "\" y2=\""
-                << num(y + 7) << "\" stroke=\"" << style.first << "\" stroke-width=\"2\"/>\n";
+                << num(y + 7) << "\" stroke=\"" << e.colour << "\" stroke-width=\"2\"/>\n";
+        } else if (e.sample == Sample::Dot) {
+            out << "<circle cx=\"" << num(x + 9) << "\" cy=\"" << num(y + 7) << "\" r=\"3\" fill=\"" << e.colour
+                << "\" stroke=\"#222222\" stroke-width=\"1\"/>\n";
         } else {
             out << "<rect x=\"" << num(x) << "\" y=\"" << num(y) << "\" width=\"18\" height=\"14\" fill=\""
-                << style.first << "\" stroke=\"black\" stroke-width=\"0.5\"/>\n";
+                << e.colour << "\" stroke=\"black\" stroke-width=\"0.5\"/>\n";
         }
-        out << "<text x=\"" << num(x + 24) << "\" y=\"" << num(y + 11) << "\" font-size=\"11\">" << escape(label)
-            << "</text>\n";
-        y += 22;
+        for (const std::string& text : wrap(e.label, kLegendChars)) {
+            out << "<text x=\"" << num(x + 24) << "\" y=\"" << num(y + 11) << "\" font-size=\"" << num(kLegendFont)
+                << "\">" << escape(text) << "</text>\n";
+            y += 14;
+        }
+        y += 8;
     }
     out << "</svg>\n";
     return out.str();

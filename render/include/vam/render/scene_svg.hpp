@@ -6,12 +6,15 @@
 
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/scene.hpp"
+#include "vam/render/palette.hpp"
 #include "vam/render/workspace_svg.hpp"
 
 namespace vam {
 
-/// Draws every obstacle, filled, numbered from 1 as in messages; adds a legend entry.
-void add_obstacles(SvgMap& map, const Scene& scene, const std::string& fill = "#a0522d");
+/// Draws every obstacle, filled, numbered from 1 as in messages: in `fill` when it
+/// blocks the platform, lighter (kLinkObstacleColour) when it is on link layers only and
+/// the platform passes over it; one legend entry per kind says what they block.
+void add_obstacles(SvgMap& map, const Scene& scene, const std::string& fill = kObstacleColour);
 
 /// Link bodies at their true width (capsules of the scene's link_radius) and the grown
 /// platform, as SVG in map pixels.

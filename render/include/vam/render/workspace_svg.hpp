@@ -2,6 +2,7 @@
 // SVG maps of the position plane: the paper's Figures 3 and 4, and the workspace at one
 // orientation as a background for other pictures (e.g. a planned path).
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -45,12 +46,18 @@ public:
                    const std::vector<std::string>& palette);
     void add_circle(const Vec2& centre, double radius, const std::string& stroke, double stroke_px = 2.0);
     void add_polyline(const std::vector<Vec2>& points, const std::string& stroke, double stroke_px = 2.0);
-    /// A dot with an optional text label beside it.
+    /// A dot with an optional text label beside it: above right of the dot, or at the
+    /// first other side of it where the label overlaps no text placed before.
     void add_point(const Vec2& p, const std::string& fill, const std::string& label = "", double radius_px = 4.0);
+    /// Text centred on `p` (world coordinates), kept clear by later point labels.
+    void add_text(const Vec2& p, const std::string& text, double font_px, const std::string& fill);
     /// Raw SVG in pixel coordinates (use frame().to_pixel), clipped to the plot.
     void add_element(const std::string& svg);
-    /// A legend entry: a swatch ("fill") or, with `line` set, a stroke sample.
+    /// A legend entry: a swatch ("fill") or, with `line` set, a stroke sample. A label
+    /// wider than the legend column is wrapped at spaces onto further lines.
     void add_legend(const std::string& colour, const std::string& label, bool line = false);
+    /// A legend entry whose sample is a dot filled with `fill` (outlined in dark grey).
+    void add_legend_dot(const std::string& fill, const std::string& label);
 
     /// The whole document.
     std::string str() const;
@@ -59,8 +66,19 @@ private:
     SvgFrame frame_;
     std::string title_;
     std::string layers_;
-    std::vector<std::pair<std::string, std::pair<std::string, bool>>> legend_;
+    enum class Sample { Swatch, Line, Dot };
+    struct LegendEntry {
+        std::string label, colour;
+        Sample sample;
+    };
+    std::vector<LegendEntry> legend_;
+    /// Pixel boxes (left, top, right, bottom) of the texts placed in the plot so far.
+    std::vector<std::array<double, 4>> text_boxes_;
 };
+
+/// Text metrics the pictures lay out with (and their tests check against): a character
+/// is at most 0.6 em wide, a line spans 0.8 em above its baseline and 0.25 em below.
+constexpr double kSvgCharWidthEm = 0.6;
 
 /// Figures 3-4: the three shades of `map` for one criterion and mode choice, the RDW
 /// circle, and a legend; `title` goes above the plot.
