@@ -1,4 +1,5 @@
 #include "cli.hpp"
+#include "cli_output.hpp"
 
 #include <cstdio>
 
@@ -49,6 +50,7 @@ Thresholds load_thresholds(const CommonOptions& options) {
         throw Error(e.kind(), e.field() == "min_inv_kappa" ? "--min-inv-kappa" : "--max-psi",
                     e.reason() + ", got " + format_double(e.field() == "min_inv_kappa" ? t.min_inv_kappa : t.max_psi_deg));
     }
+    warn_unusual_thresholds(t.min_inv_kappa, t.max_psi_deg);
     return t;
 }
 

@@ -2,7 +2,9 @@
 // (docs/conventions.md section 10). Writes the best geometry, a JSON report, the convergence and the best
 // design's RDW map as SVG (beside the report: <report>-convergence.svg, <report>-rdw.svg).
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -13,7 +15,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_output.hpp"
 #include "commands.hpp"
+#include "flag_names.hpp"
 #include "vam/design/search.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
@@ -72,7 +76,13 @@ std::string convergence_svg(const SearchResult& r) {
     const double w = 680, h = 340, left = 60, right = 20, top = 40, bottom = 70;
     double top_radius = 0.0;
     for (const Evaluation& e : r.evaluations) top_radius = std::max(top_radius, e.radius);
-    top_radius = std::max(top_radius, 1e-9) * 1.05;
+    // Round ticks: a step of 1, 2 or 5 times a power of ten, about four of them, and the
+    // axis up to the first tick above every radius.
+    const double raw_step = std::max(top_radius, 1e-9) / 4.0;
+    const double power = std::pow(10.0, std::floor(std::log10(raw_step)));
+    const double tick = raw_step <= power ? power : raw_step <= 2 * power ? 2 * power : raw_step <= 5 * power ? 5 * power : 10 * power;
+    const int ticks = std::max(1, static_cast<int>(std::ceil(top_radius / tick - 1e-9)));
+    top_radius = tick * ticks;
     const std::size_t n = std::max<std::size_t>(r.evaluations.size(), 2);
     const auto px = [&](double i) { return left + (w - left - right) * i / double(n - 1); };
     const auto py = [&](double v) { return top + (h - top - bottom) * (1.0 - v / top_radius); };
@@ -94,7 +104,11 @@ std::string convergence_svg(const SearchResult& r) {
       << segment(left, h - bottom, w - right, h - bottom) << segment(left, top, left, h - bottom)
       << text(w / 2, h - bottom + 30, "middle", "evaluation")
       << text(left, h - bottom + 15, "middle", "1") << text(w - right, h - bottom + 15, "middle", std::to_string(n));
-    for (int k = 0; k <= 4; ++k) s << text(left - 5, py(top_radius * k / 4.0) + 4, "end", brief(top_radius * k / 4.0));
+    for (int k = 0; k <= ticks; ++k) {
+        s << segment(left - 4, py(tick * k), left, py(tick * k)) << text(left - 6, py(tick * k) + 4, "end", brief(tick * k));
+    }
+    s << "<text x=\"16\" y=\"" << (top + h - bottom) / 2 << "\" text-anchor=\"middle\" transform=\"rotate(-90 16 "
+      << (top + h - bottom) / 2 << ")\">VAM RDW radius</text>\n";
     std::string line;
     double best = 0.0;
     for (std::size_t i = 0; i < r.evaluations.size(); ++i) {
@@ -154,14 +168,16 @@ int run_design(const DesignArgs& args) {
     settings.threads = args.threads;
     settings.global_grid = args.global_grid;
     settings.local_grid = args.local_grid;
-    settings.validate();
+    const bool global_bad = args.global_grid < PositionGrid::kMinGridSize || args.global_grid > PositionGrid::kMaxGridSize;
+    naming_flags({{"budget", "--budget"}, {"threads", "--threads"}, {"grid", global_bad ? "--global-grid" : "--local-grid"}},
+                 [&] { settings.validate(); });
     io::OutputFiles::require_distinct({{args.out_path, "--out"}, {args.report_path, "--report"},
                                        {svg_path(args.report_path, "-convergence.svg"), "--report's convergence plot"},
                                        {svg_path(args.report_path, "-rdw.svg"), "--report's RDW map"}});
     require_folder(args.out_path);
     require_folder(args.report_path);
     settings.progress = [&](int evaluations, double best) {
-        if (evaluations % 10 == 0 || evaluations == settings.budget) {
+        if (!quiet() && (evaluations % 10 == 0 || evaluations == settings.budget)) {
             std::cerr << "vam design: " << evaluations << "/" << settings.budget << " evaluations, best radius "
                       << brief(best) << "\n";
         }
@@ -206,7 +222,7 @@ int run_design(const DesignArgs& args) {
     files.add(svg_path(args.report_path, "-convergence.svg"), convergence_svg(r), "--report's convergence plot");
     files.add(svg_path(args.report_path, "-rdw.svg"), rdw_svg(r.best, problem), "--report's RDW map");
     files.commit();
-    std::cout << "vam design: " << r.evaluations.size() << " evaluations in " << brief(seconds) << " s; best l1 = "
+    if (!quiet()) std::cout << "vam design: " << r.evaluations.size() << " evaluations in " << brief(seconds) << " s; best l1 = "
               << format_double(r.best.point[kProximalLength]) << ", l2 = "
               << format_double(r.best.point[kLegLengthSum] - r.best.point[kProximalLength])
               << ", r_p = " << format_double(r.best.point[kPlatformRadius]) << ": VAM RDW radius "

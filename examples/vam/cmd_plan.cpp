@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -14,8 +15,10 @@
 #include <string>
 #include <vector>
 
+#include "cli_output.hpp"
 #include "commands.hpp"
 #include "plan_along.hpp"
+#include "plan_notes.hpp"
 #include "vam/trajectory/time_schedule.hpp"
 #include "vam/io/files.hpp"
 #include "vam/io/plan_document.hpp"
@@ -48,6 +51,7 @@ struct PlanArgs {
     std::vector<std::string> planner_params;  // NAME=VALUE
     std::string modes;                        // "1,4": the modes a path may use; empty: all
     bool planner_help = false;
+    bool list_planners = false;
     std::string along;
     std::string roadmap;  // a prepared roadmap file (vam roadmap build)
     const CLI::App* command = nullptr;
@@ -268,18 +272,25 @@ vam::PlanResult plan_with_roadmap(const PlanArgs& a, planner::PlanRequest& reque
 
 int run_plan(const PlanArgs& a) {
     if (a.planner_help) return print_planner_help();
+    if (a.list_planners) return print_planner_list();
     const bool has_start = !a.start.empty(), has_goal = !a.goal.empty();
     if (has_start != has_goal) throw_invalid(has_start ? "--goal" : "--start", "--start and --goal go together");
     if (!a.along.empty() && has_start) throw_invalid("--along", "takes the place of --start and --goal");
     const bool demo = !has_start && a.along.empty();
-    const std::string svg_path = !a.svg.empty() ? a.svg : demo ? std::string("plan.svg") : std::string();
+    // The demonstration draws its plan.svg beside --out (a path without a folder: here).
+    const std::string svg_path = !a.svg.empty() ? a.svg
+                                 : demo         ? (std::filesystem::path(a.out).parent_path() / "plan.svg").string()
+                                                : std::string();
     io::OutputFiles::require_distinct({{a.out, "--out"}, {svg_path, a.svg.empty() ? "the demonstration's plan.svg" : "--svg"},
                                        {a.trajectory, "--trajectory"}, {a.animate, "--animate"}});
-    // OMPL's progress messages would bury the command's own output; keep its warnings.
-    planner::set_log_level(planner::LogLevel::Warn);
+    // OMPL's progress messages and per-call warnings would bury the command's own output
+    // (the result says why a plan failed); its errors are kept.
+    planner::set_log_level(planner::LogLevel::Error);
 
     planner::PlanRequest request = make_request(a, demo);
     const vam::TrajectoryOptions timing = load_timing(a);  // bad options fail before planning
+    warn_ineffective_plan_options(*a.command, PlanRun{!a.along.empty(), !a.roadmap.empty(),
+                                                      !a.trajectory.empty() || !a.animate.empty(), a.schedule == "time"});
     vam::PlanResult result = [&] {
         try {
             return !a.roadmap.empty() ? plan_with_roadmap(a, request)
@@ -320,9 +331,18 @@ int run_plan(const PlanArgs& a) {
     }
     files.add(a.out, document.dump(2) + "\n", "--out");
     files.commit();
+    // Every file written, in the order of the options.
+    std::vector<std::string> written{a.out};
+    if (!svg_path.empty()) written.push_back(svg_path);
+    if (document.contains("trajectory")) {
+        for (const std::string* path : {&a.trajectory, &a.animate})
+            if (!path->empty()) written.push_back(*path);
+    }
 
     if (result.status != vam::PlanStatus::Solved) {
-        std::cout << "no path: " << result.reason << "; wrote " << a.out << "\n";
+        const std::string hint = a.roadmap.empty() && a.along.empty() ? no_switch_hint(result.planner) : "";
+        if (!hint.empty()) warn(hint);
+        summary("no path: " + result.reason + "; wrote " + file_list(written));
         return kExitNoPath;
     }
     char line[256];
@@ -331,8 +351,7 @@ int run_plan(const PlanArgs& a) {
                   result.planner.c_str(), result.cost, result.length, result.switches,
                   result.switches == 1 ? "" : "es", result.clutch_changes, result.clutch_changes == 1 ? "" : "s",
                   result.time_to_first_s);
-    std::cout << (demo ? "demonstration query: " : "") << line << "; wrote " << a.out
-              << (svg_path.empty() ? "" : " and " + svg_path) << "\n";
+    summary((demo ? "demonstration query: " : "") + std::string(line) + "; wrote " + file_list(written));
     return 0;
 }
 
@@ -349,7 +368,7 @@ void add_plan_command(CLI::App& app, Job& job) {
     CLI::App* cmd = app.add_subcommand(
         "plan", "Plan a motion from a start pose to a goal pose keeping the thresholds in the active actuating mode, "
                 "switching modes where needed. Without --start and --goal: a built-in demonstration that needs a "
-                "switch (also writes plan.svg)");
+                "switch (also writes plan.svg beside --out)");
     add_model_options(*cmd, a->common);
     add_index_options(*cmd, a->common);
     add_scene_option(*cmd, a->common);
@@ -373,6 +392,7 @@ void add_plan_command(CLI::App& app, Job& job) {
     cmd->add_option("--planner-param", a->planner_params,
                     "Set a planner parameter, NAME=VALUE (repeatable; --planner-help lists them)");
     cmd->add_flag("--planner-help", a->planner_help, "List the planners and their parameters, then exit");
+    cmd->add_flag("--list-planners", a->list_planners, "Print the planners' names, one a line, then exit");
     cmd->add_option("--modes", a->modes,
                     "Actuating modes the path may use, e.g. 1 or 2,3,4 (default: all eight; one mode: no switches)");
     cmd->add_option("--start-mode", a->start_mode, "Actuating mode at the start, 1-8 (default: free)");

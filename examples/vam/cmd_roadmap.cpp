@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "cli_output.hpp"
 #include "commands.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
@@ -58,16 +59,17 @@ int run_build(const RoadmapArgs& a, const CLI::App& cmd) {
         throw_invalid("--max-memory", "must be a number of megabytes >= " + format_double(vam::kMinMemoryBudgetMb) +
                                           ", got " + format_double(a.max_memory_mb));
     o.max_memory_mb = a.max_memory_mb;
-    if (!a.quiet) o.progress = [](const planner::RoadmapStats& s) { std::cerr << "roadmap: " << describe(s) << "\n"; };
+    if (a.quiet) set_quiet(true);  // this command's own --quiet: the program's
+    if (!quiet()) o.progress = [](const planner::RoadmapStats& s) { std::cerr << "roadmap: " << describe(s) << "\n"; };
 
     const planner::PreparedRoadmap roadmap = planner::PreparedRoadmap::build(settings, o);
     const std::string bytes = roadmap.to_bytes();
     io::OutputFiles files;
     files.add(a.out, bytes, "--out");
     files.commit();
-    std::cout << "built a roadmap: " << describe(roadmap.stats())
-              << (roadmap.stats().memory_limited ? " (stopped at the memory budget)" : "") << "; wrote " << a.out
-              << " (" << bytes.size() << " bytes)\n";
+    summary("built a roadmap: " + describe(roadmap.stats()) +
+            (roadmap.stats().memory_limited ? " (stopped at the memory budget)" : "") + "; wrote " + a.out + " (" +
+            std::to_string(bytes.size()) + " bytes)");
     return 0;
 }
 
@@ -93,7 +95,7 @@ void add_roadmap_command(CLI::App& app, Job& job) {
     cmd->add_option("--max-memory", a->max_memory_mb, "The build stops when the roadmap would exceed this, MB")
         ->capture_default_str();
     cmd->add_option("--out", a->out, "Roadmap file to write")->required();
-    cmd->add_flag("--quiet", a->quiet, "No progress lines on stderr");
+    cmd->add_flag("--quiet", a->quiet, "No progress lines on stderr, no summary line (as vam --quiet)");
     cmd->callback([a, cmd, &job] { job = [a, cmd] { return run_build(*a, *cmd); }; });
 }
 

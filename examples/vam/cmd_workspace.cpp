@@ -13,7 +13,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_output.hpp"
 #include "commands.hpp"
+#include "flag_names.hpp"
 #include "vam/io/workspace_document.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
@@ -60,6 +62,7 @@ struct Context {
     OrientationSweep sweep;
     IndexOptions index;  // the --index/--length choice, for the combined map at Table 2's phi
     double length[kWorkspaceCriterionCount] = {0.0, 0.0, 0.0};  // normalising length per criterion
+    bool paper = true;  // the paper's model (geometry, thresholds, lengths): its numbers compare
 };
 
 std::string criterion_text(const Context& ctx, WorkspaceCriterion c) {
@@ -73,6 +76,7 @@ std::string criterion_text(const Context& ctx, WorkspaceCriterion c) {
 std::function<void(double)> progress_printer(const std::string& label) {
     auto shown = std::make_shared<int>(-1);
     return [label, shown](double fraction) {
+        if (quiet()) return;
         const int tenth = static_cast<int>(std::floor(fraction * 10.0 + 1e-9));
         if (tenth <= *shown) return;
         if (*shown < 0) std::cerr << "vam workspace: " << label << ":";
@@ -90,14 +94,14 @@ void report_table2(const Context& ctx, const WorkspaceSlice& slice, double secon
         << " deg\n  grid " << slice.grid.nx << " x " << slice.grid.ny << " nodes over the reachable box, step "
         << fixed(slice.grid.step, 6) << "; area where the criterion holds in the AM / in at least one AM ("
         << fixed(seconds, 2) << " s)\n";
-    out << "  criterion  AM    project    paper     diff   condition\n";
+    out << "  criterion  AM    project" << (ctx.paper ? "    paper     diff" : "") << "   condition\n";
     for (WorkspaceCriterion c : kWorkspaceCriteria) {
         const auto ratios = slice.area_ratio_percent(c);
         for (int k = 0; k < 8; ++k) {
             const double paper = io::paper_value(2, c, k);
-            out << "  " << pad(to_string(c), 9, true) << pad(std::to_string(k + 1), 4) << pad(fixed(ratios[k], 3), 11)
-                << pad(fixed(paper, 2), 9) << pad(fixed(ratios[k] - paper, 3, true), 9) << "   "
-                << criterion_text(ctx, c) << "\n";
+            out << "  " << pad(to_string(c), 9, true) << pad(std::to_string(k + 1), 4) << pad(fixed(ratios[k], 3), 11);
+            if (ctx.paper) out << pad(fixed(paper, 2), 9) << pad(fixed(ratios[k] - paper, 3, true), 9);
+            out << "   " << criterion_text(ctx, c) << "\n";
         }
     }
     out << "\n";
@@ -109,15 +113,15 @@ void report_table3(const Context& ctx, const DextrousMap& map, const RdwTable& r
         << brief(ctx.sweep.step_deg) << " deg (ends included)\n  grid " << map.grid.nx << " x " << map.grid.ny
         << " nodes, step " << fixed(map.grid.step, 6) << "; largest disc of good nodes by an exact Euclidean distance"
         << " transform, centre searched over all nodes (" << fixed(seconds, 2) << " s)\n";
-    out << "  criterion  AM    project   paper     diff   centre (x, y)      condition\n";
+    out << "  criterion  AM    project" << (ctx.paper ? "   paper     diff" : "") << "   centre (x, y)      condition\n";
     for (WorkspaceCriterion c : kWorkspaceCriteria) {
         for (int k = 0; k < 9; ++k) {
             const Disc& d = rdw.at(c, io::choice_at(k));
             const double paper = io::paper_value(3, c, k);
             const std::string label = io::choice_at(k).label();
-            out << "  " << pad(to_string(c), 9, true) << pad(label, 4) << pad(fixed(d.radius, 4), 11)
-                << pad(fixed(paper, 2), 8) << pad(fixed(d.radius - paper, 4, true), 9) << "   "
-                << pad("(" + fixed(d.centre.x(), 3) + ", " + fixed(d.centre.y(), 3) + ")", 16, true) << "   "
+            out << "  " << pad(to_string(c), 9, true) << pad(label, 4) << pad(fixed(d.radius, 4), 11);
+            if (ctx.paper) out << pad(fixed(paper, 2), 8) << pad(fixed(d.radius - paper, 4, true), 9);
+            out << "   " << pad("(" + fixed(d.centre.x(), 3) + ", " + fixed(d.centre.y(), 3) + ")", 16, true) << "   "
                 << criterion_text(ctx, c) << "\n";
         }
     }
@@ -178,10 +182,11 @@ int run_workspace(const WorkspaceArgs& args) {
         ctx.index.normalizing_length;
     ctx.options.grid = args.grid;
     ctx.options.threads = args.threads;
-    ctx.options.validate();
+    naming_flags({{"grid", "--grid"}, {"threads", "--threads"}, {"normalizing length", "--length"}},
+                 [&] { ctx.options.validate(); });
     require_finite("--phi", args.phi_deg);
     ctx.sweep.step_deg = args.phi_step_deg;
-    ctx.sweep.validate();
+    naming_flags({{"phi step", "--phi-step"}}, [&] { ctx.sweep.validate(); });
     for (WorkspaceCriterion c : kWorkspaceCriteria) {
         ctx.length[static_cast<int>(c)] = ctx.options.index_options(c).length(ctx.mechanism);
     }
@@ -195,10 +200,18 @@ int run_workspace(const WorkspaceArgs& args) {
         }
     }
 
+    // The paper's numbers are shown only for the paper's model: its geometry (joint
+    // limits none), thresholds and normalising lengths.
+    ctx.paper = ctx.mechanism.geometry().to_json() == Geometry().to_json() &&
+                ctx.options.thresholds.min_inv_kappa == Thresholds{}.min_inv_kappa &&
+                ctx.options.thresholds.max_psi_deg == Thresholds{}.max_psi_deg && ctx.index.normalizing_length == 0.0;
+    const std::string limits = json::parse(ctx.mechanism.geometry().to_json()).value("joint_limits", json::object()).dump();
     std::ostringstream out;
-    out << "vam workspace: drive model " << to_string(ctx.mechanism.geometry().drive) << ", working mode "
-        << ctx.mechanism.geometry().working_mode.str() << ", thresholds kappa_F^-1 > "
-        << brief(ctx.options.thresholds.min_inv_kappa) << ", psi < "
+    out << "vam workspace: " << (args.common.geometry_path.empty() ? "the paper's geometry" : "geometry " + args.common.geometry_path)
+        << ", drive model " << to_string(ctx.mechanism.geometry().drive) << ", working mode "
+        << ctx.mechanism.geometry().working_mode.str() << ", joint limits "
+        << (ctx.mechanism.geometry().joint_limits.empty() ? std::string("none") : limits + " (degrees, applied to every pose)")
+        << ", thresholds kappa_F^-1 > " << brief(ctx.options.thresholds.min_inv_kappa) << ", psi < "
         << brief(ctx.options.thresholds.max_psi_deg) << " deg, each criterion alone plus reachability\n\n";
     std::unique_ptr<WorkspaceSlice> slice;
     if (want2) {
@@ -218,8 +231,13 @@ int run_workspace(const WorkspaceArgs& args) {
         rdw = std::make_unique<RdwTable>(regular_dextrous_workspace_table(*map, ctx.options.threads));
         report_table3(ctx, *map, *rdw, seconds_since(t0), out);
     }
-    out << "Paper values: kappa column = the paper's kappa_F^-1(J) > 0.15 (shown beside both kappa indices), psi column"
-           " = psi < 75 deg. The project's numbers are not tuned to them.\n";
+    if (ctx.paper) {
+        out << "Paper values: kappa column = the paper's kappa_F^-1(J) > 0.15 (shown beside both kappa indices), psi "
+               "column = psi < 75 deg. The project's numbers are not tuned to them.\n";
+    } else {
+        out << "The paper's values are not shown: they belong to its mechanism, thresholds and lengths, not to this "
+               "model.\n";
+    }
     // docs/conventions.md section 7: the paper ignores feasibility, so the tables do too; the map at
     // Table 2's phi shows where the scene (and the joint limits) remove poses.
     std::unique_ptr<FeasibilityMap> removed;
@@ -227,7 +245,9 @@ int run_workspace(const WorkspaceArgs& args) {
         const ModeEvaluator with_scene(ctx.mechanism, ctx.index, ctx.options.thresholds, scene);
         removed = std::make_unique<FeasibilityMap>(feasibility_map_at(
             with_scene, deg_to_rad(args.phi_deg), std::min(ctx.options.grid, 401),
-            "Where the scene " + args.common.scene_path + " removes poses, phi = " + brief(args.phi_deg) + " deg"));
+            // The file's name, not its path: a long path would not fit above the map.
+            "Where the scene " + std::filesystem::path(args.common.scene_path).filename().string() +
+                " removes poses, phi = " + brief(args.phi_deg) + " deg"));
         const long before = removed->valid + removed->removed;
         out << "\nScene " << args.common.scene_path << " at phi = " << brief(args.phi_deg) << " deg: removes "
             << removed->removed << " of the " << before << " grid positions valid in some mode ("

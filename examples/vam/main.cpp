@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli.hpp"
+#include "cli_output.hpp"
 #include "commands.hpp"
 #include "vam/kinematics/error.hpp"
 
@@ -25,6 +26,12 @@ int main(int argc, char** argv) {
     CLI::App app{"vam: kinetostatic analysis and mode-switching motion planning of the 3-RRR "
                  "variable actuated mechanism"};
     app.require_subcommand(0, 1);
+    // --version prints the project's version (CMake's project(VERSION)); --quiet may be
+    // given before or after the subcommand (fallthrough).
+    app.set_version_flag("--version", std::string("vam ") + VAM_VERSION, "Print the version and exit");
+    bool quiet = false;
+    app.add_flag("-q,--quiet", quiet, "No summary line or progress; errors and warnings are still printed");
+    app.fallthrough();
     vam::cli::Job job;
     vam::cli::register_commands(app, job);
 
@@ -41,6 +48,7 @@ int main(int argc, char** argv) {
         return kExitInvalidInput;
     }
 
+    vam::cli::set_quiet(quiet);
     if (!job) {
         std::cerr << app.help();
         return kExitInvalidInput;
