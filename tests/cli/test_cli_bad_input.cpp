@@ -261,8 +261,8 @@ TEST_CASE("vam workspace: bad values, files and output paths", "[cli][bad-input]
     const std::vector<Case> cases{
         {"--grid 1000000000", "grid"}, {"--grid 4002", "grid"},       {"--grid -1", "grid"},
         {"--grid 1e9", "--grid"},      {"--grid abc", "--grid"},      {"--phi nan", "--phi"},
-        {"--phi inf", "--phi"},        {"--phi-step 0", "phi step"},  {"--phi-step 1e-9", "phi step"},
-        {"--phi-step -inf", "phi step"}, {"--threads 0", "threads"}, {"--table 5", "--table"},
+        {"--phi inf", "--phi"},        {"--phi-step 0", "--phi-step"},  {"--phi-step 1e-9", "--phi-step"},
+        {"--phi-step -inf", "--phi-step"}, {"--threads 0", "threads"}, {"--table 5", "--table"},
     };
     for (const Case& c : cases) {
         INFO(c.args);

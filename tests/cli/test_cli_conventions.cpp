@@ -74,7 +74,7 @@ TEST_CASE("vam --version prints the project's version", "[cli][conventions]") {
     CHECK(slurp(dir / "stdout.txt") == "vam " + m[1].str() + "\n");
 }
 
-TEST_CASE("--quiet silences the summary, not errors or documents", "[cli][conventions]") {
+TEST_CASE("vam --quiet silences the summary, not errors or documents", "[cli][conventions]") {
     const fs::path dir = dir_for("quiet");
     REQUIRE(run_vam(kQuiet + "--out p.json", dir) == 0);
     CHECK(slurp(dir / "stdout.txt").find("wrote p.json") != std::string::npos);
