@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/number_text.hpp"
 #include <Eigen/LU>
 
 #include "vam/kinematics/inverse_kinematics.hpp"
@@ -14,11 +15,7 @@
 namespace vam {
 namespace {
 
-std::string describe_pose(const Pose& p) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "(%.17g, %.17g, %.17g deg)", p.x, p.y, rad_to_deg(p.phi));
-    return buf;
-}
+std::string describe_pose(const Pose& p) { return pose_text(p); }
 
 bool bit_identical(const Pose& a, const Pose& b) {
     return std::memcmp(&a.x, &b.x, sizeof(double)) == 0 && std::memcmp(&a.y, &b.y, sizeof(double)) == 0 &&
@@ -33,13 +30,10 @@ std::string why_invalid(const ModeEvaluator& ev, const Pose& p, const ModeIndice
         const FeasibilityReport fr = f->check(p);
         if (!fr.feasible()) return "infeasible: " + fr.cause;
     }
-    char buf[200];
     const Thresholds& t = ev.thresholds();
     if (!(m.inv_kappa > t.min_inv_kappa))
-        std::snprintf(buf, sizeof buf, "kappa_F^-1 = %.17g <= %.17g", m.inv_kappa, t.min_inv_kappa);
-    else
-        std::snprintf(buf, sizeof buf, "psi = %.17g deg >= %.17g deg", m.psi_deg(), t.max_psi_deg);
-    return buf;
+        return "kappa_F^-1 = " + number_text(m.inv_kappa) + " <= " + number_text(t.min_inv_kappa);
+    return "psi = " + number_text(m.psi_deg()) + " deg >= " + number_text(t.max_psi_deg) + " deg";
 }
 
 // Signs of det A and the B_ii (-1 when unreachable). Constant along any valid motion,

@@ -9,6 +9,7 @@
 
 #include "vam/path/motion_check.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/number_text.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 
 namespace vam::planner {
@@ -31,11 +32,7 @@ struct ScheduleCost {
 using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, boost::no_property,
                                     boost::property<boost::edge_weight_t, ScheduleCost>>;
 
-std::string describe(const Pose& p) {
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "(%.17g, %.17g, %.17g deg)", p.x, p.y, rad_to_deg(p.phi));
-    return buf;
-}
+std::string describe(const Pose& p) { return pose_text(p); }
 
 std::string why_no_mode(const ModeEvaluator& ev, const Pose& p) {
     const Reachability r = reachability(ev.mechanism(), p);

@@ -295,7 +295,7 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
     {
         py::gil_scoped_release release;
         const std::lock_guard<std::mutex> lock(plan_mutex);
-        planner::set_log_level(planner::LogLevel::Warn);  // as the CLI: OMPL's progress would bury the output
+        planner::set_log_level(planner::LogLevel::Error);  // as the CLI: OMPL's progress and per-call warnings would bury the output
         result = along_poses.empty() ? planner::plan(r) : planner::plan_along(r, along_poses);
     }
     std::optional<vam::TimeSchedule> by_time;

@@ -254,3 +254,16 @@ TEST_CASE("workspace: the paper's numbers only beside the paper's model; the hea
     CHECK(out.find("geometry g.json") != std::string::npos);
     CHECK(out.find("joint limits {\"elbow\":") != std::string::npos);
 }
+
+TEST_CASE("BIT* says that it cannot switch modes, and OMPL's per-call warnings stay out", "[cli][conventions]") {
+    const fs::path dir = dir_for("bitstar");
+    // The demonstration query needs a switch: BIT*, which cannot switch, never solves it.
+    CHECK(run_vam("plan --planner BITstar --time 0.3 --out p.json", dir) == 2);
+    const std::string err = slurp(dir / "stderr.txt");
+    CHECK(err.find("warning: BITstar cannot switch actuating modes") != std::string::npos);
+    CHECK(err.find("Warning:") == std::string::npos);  // OMPL's own "Warning: ..." lines
+    CHECK(slurp(dir / "stdout.txt").find("no path: ") != std::string::npos);
+    // A planner that plans switches gets no such hint when it runs out of budget.
+    CHECK(run_vam("plan --max-psi 25 --start 5,2.9,0 --goal 5,2.9,-60 --iterations 300 --out q.json", dir) == 2);
+    CHECK(slurp(dir / "stderr.txt").find("switch") == std::string::npos);
+}

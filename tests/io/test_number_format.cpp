@@ -11,6 +11,7 @@
 #include <string>
 
 #include "vam/io/number_format.hpp"
+#include "vam/kinematics/number_text.hpp"
 
 namespace {
 
@@ -57,6 +58,7 @@ TEST_CASE("format_double reads back exactly with the fewest digits", "[io][numbe
         INFO(text);
         REQUIRE(std::strtod(text.c_str(), nullptr) == v);
         REQUIRE(digits(text) == fewest(v));
+        REQUIRE(vam::number_text(v) == text);  // messages write numbers alike
     }
     // The extremes read back too.
     for (double v : {std::numeric_limits<double>::max(), std::numeric_limits<double>::denorm_min(),
@@ -64,4 +66,9 @@ TEST_CASE("format_double reads back exactly with the fewest digits", "[io][numbe
         const std::string text = vam::io::format_double(v);
         CHECK(std::strtod(text.c_str(), nullptr) == v);
     }
+}
+
+TEST_CASE("pose_text writes a pose as typed", "[io][numbers]") {
+    CHECK(vam::pose_text(vam::Pose{4.2, 0.25, 0.0}) == "(4.2, 0.25, 0 deg)");
+    CHECK(vam::pose_text(vam::Pose{-1.5, 3.2, vam::deg_to_rad(90.0)}) == "(-1.5, 3.2, 90 deg)");
 }

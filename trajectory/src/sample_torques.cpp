@@ -4,6 +4,7 @@
 #include <string>
 
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/number_text.hpp"
 
 namespace vam::detail {
 
@@ -15,9 +16,7 @@ std::array<double, 3> sample_torques(const DynamicsModel& model, const Pose& pos
     const ModeTorques& t = inverse_dynamics(model, data, pose, velocity.cwiseProduct(si),
                                             acceleration.cwiseProduct(si), wrench)[mode.number() - 1];
     if (!t.valid()) {
-        char where[160];
-        std::snprintf(where, sizeof where, "(%.17g, %.17g, %.17g deg) in mode %d", pose.x, pose.y,
-                      rad_to_deg(pose.phi), mode.number());
+        const std::string where = pose_text(pose) + " in mode " + std::to_string(mode.number());
         const char* why = t.status == DynamicsStatus::ParallelSingularity ? "a parallel singularity"
                           : t.status == DynamicsStatus::SerialSingularity ? "a serial singularity"
                                                                           : "an unreachable pose";

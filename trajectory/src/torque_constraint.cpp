@@ -5,15 +5,13 @@
 #include <string>
 
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/number_text.hpp"
 
 namespace vam {
 namespace {
 
 std::string where(const Pose& p, ActuatingMode mode) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "(%.17g, %.17g, %.17g deg) in mode %d", p.x, p.y, rad_to_deg(p.phi),
-                  mode.number());
-    return buf;
+    return pose_text(p) + " in mode " + std::to_string(mode.number());
 }
 
 Eigen::Vector3d mode_torque(const DynamicsModel& model, DynamicsData& data, const Pose& pose, ActuatingMode mode,

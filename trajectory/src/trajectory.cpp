@@ -8,6 +8,7 @@
 #include "sample_torques.hpp"
 #include "trajectory_timing.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/number_text.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/kinematics/jacobian.hpp"
 #include "vam/trajectory/curve_validator.hpp"
@@ -21,10 +22,7 @@ void require_positive(const char* field, double v) {
 }
 
 std::string describe(const Pose& p, ActuatingMode mode) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "(%.17g, %.17g, %.17g deg) in mode %d", p.x, p.y, rad_to_deg(p.phi),
-                  mode.number());
-    return buf;
+    return pose_text(p) + " in mode " + std::to_string(mode.number());
 }
 
 // One item of the timeline: a timed curve or a switch hold.
