@@ -8,9 +8,6 @@
 namespace vam::cli {
 namespace {
 bool quiet_flag = false;
-// Above this, kappa_F^-1 (Eq. (9)) holds in few poses of the default mechanism in any
-// mode (docs/conventions.md section 6).
-constexpr double kUnusualMinInvKappa = 0.6;
 }  // namespace
 
 void set_quiet(bool quiet) { quiet_flag = quiet; }
@@ -26,14 +23,16 @@ void warn_unusual_thresholds(double min_inv_kappa, double max_psi_deg) {
         warn("--max-psi is in degrees: psi < " + io::format_double(max_psi_deg) +
              " deg holds almost nowhere, so (nearly) every pose is invalid; if " + io::format_double(max_psi_deg) +
              " was meant in radians, that is --max-psi " + degrees);
-    } else if (max_psi_deg < 10.0) {
+    } else if (max_psi_deg < 5.0) {
+        // psi < 5 deg holds in some mode at 0-8 % of the reachable positions of the
+        // paper's mechanism for phi in [-60, 60] deg (psi < 20 deg: up to 99.7 %).
         warn("--max-psi " + io::format_double(max_psi_deg) +
-             " deg leaves very few valid poses (the paper's threshold is 75 deg)");
+             " deg leaves few valid poses (the paper's threshold is 75 deg)");
     }
-    if (min_inv_kappa >= kUnusualMinInvKappa) {
-        warn("--min-inv-kappa " + io::format_double(min_inv_kappa) +
-             " leaves very few valid poses (the paper's threshold is 0.15)");
-    }
+    // No such check for --min-inv-kappa: every value of its range [0, 1) is met somewhere
+    // (kappa_F^-1 > 0.6 holds in some mode at 69-94 % of the reachable positions of the
+    // paper's mechanism for phi in [-60, 60] deg), and it has no unit to confuse.
+    (void)min_inv_kappa;
 }
 
 void summary(const std::string& line) {

@@ -17,7 +17,7 @@ bool quiet();
 void warn(const std::string& message);
 
 /// Warnings for thresholds that validate but make little sense: a --max-psi that looks
-/// like radians (every pose would be invalid), a --min-inv-kappa few poses reach.
+/// like radians (every pose would be invalid) or leaves very few valid poses.
 void warn_unusual_thresholds(double min_inv_kappa, double max_psi_deg);
 
 /// `line` and a newline on stdout, unless --quiet.
