@@ -15,6 +15,7 @@
 
 #include "planner_internal.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/number_text.hpp"
 #include "vam/planner/objective.hpp"
 #include "vam/planner/roadmap.hpp"
 #include "vam/planner/state_space.hpp"
@@ -102,9 +103,7 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
     if (!planner) throw Error(Error::Kind::Internal, "planner", "\"" + to_string(request.planner) + "\" is not an OMPL planner");
     // The memory budget is vamrm's declared parameter; an explicit planner parameter wins.
     if (planner->params().hasParam("max_memory_mb")) {
-        char budget[32];
-        std::snprintf(budget, sizeof budget, "%.17g", request.max_memory_mb);
-        planner->params().setParam("max_memory_mb", budget);
+        planner->params().setParam("max_memory_mb", number_text(request.max_memory_mb));  // reads back exactly
     }
     detail::apply_planner_params(*planner, request.planner_params);
     planner->setProblemDefinition(pdef);
@@ -125,7 +124,7 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
         run.time_to_first_s = -1.0;
         run.reason = to_string(request.planner) + " found no path within " +
                      (request.iterations > 0 ? std::to_string(request.iterations) + " iterations"
-                                             : std::to_string(request.time_limit_s) + " s") +
+                                             : number_text(request.time_limit_s) + " s") +
                      " (" + status.asString() + ")";
         return run;
     }
