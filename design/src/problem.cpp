@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/number_text.hpp"
 #include "vam/kinematics/input_file.hpp"
 #include "vam/kinematics/json_document.hpp"
 
@@ -43,8 +44,9 @@ void DesignProblem::validate() const {
         const std::string field = "variables." + v.name;
         require_finite(field, v.lo);
         require_finite(field, v.hi);
-        if (!(v.lo > 0.0)) throw_invalid(field, "must be positive, got " + std::to_string(v.lo));
-        if (v.hi < v.lo) throw_invalid(field, "lower bound exceeds the upper bound");
+        if (!(v.lo > 0.0)) throw_invalid(field, "must be positive, got " + number_text(v.lo));
+        if (v.hi < v.lo)
+            throw_invalid(field, "must be [lo, hi] with lo < hi, got [" + number_text(v.lo) + ", " + number_text(v.hi) + "]");
     }
     // l2 = sum - l1 must stay positive over the whole box.
     if (!(variables[kProximalLength].hi < variables[kLegLengthSum].lo)) {
@@ -55,7 +57,8 @@ void DesignProblem::validate() const {
     sweep.validate();
     if (!(final_step > 0.0) || !std::isfinite(final_step) || final_step > 0.01) {
         throw_invalid("final_step",
-                      "must lie in (0, 0.01] (docs/conventions.md section 10), got " + std::to_string(final_step));
+                      "must lie in (0, 0.01] (the grid step of the reported radius, docs/design.md), got " +
+                          number_text(final_step));
     }
 }
 
@@ -102,7 +105,9 @@ Variable read_variable(const json& j, const std::string& name, const std::string
     }
     if (!j.is_array() || j.size() != 2) throw_invalid(field, "must be a number (fixed) or [lo, hi] (free)");
     const double lo = number(j[0], field + "[0]"), hi = number(j[1], field + "[1]");
-    if (!(lo < hi)) throw_invalid(field, "needs lo < hi");
+    if (!(lo < hi))
+        throw_invalid(field, "must be a number (fixed) or [lo, hi] (free) with lo < hi, got [" + number_text(lo) + ", " +
+                                 number_text(hi) + "]");
     return {name, lo, hi};
 }
 

@@ -15,6 +15,7 @@
 
 #include "vam/kinematics/batch.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/number_text.hpp"
 
 namespace vam::design {
 namespace {
@@ -31,7 +32,7 @@ PositionGrid grid_of(const Mechanism& mechanism, const std::vector<double>& phis
         const double extent = (box.hi - box.lo).maxCoeff();
         const double nodes = std::ceil(extent / s.step) + 1.0;
         if (!(nodes <= PositionGrid::kMaxGridSize)) {
-            throw_invalid("final_step", "a step of " + std::to_string(s.step) + " needs more than " +
+            throw_invalid("final_step", "a step of " + number_text(s.step) + " needs more than " +
                                             std::to_string(PositionGrid::kMaxGridSize) + " nodes per axis");
         }
         n = std::max(PositionGrid::kMinGridSize, static_cast<int>(nodes));

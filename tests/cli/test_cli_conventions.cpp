@@ -227,6 +227,17 @@ TEST_CASE("workspace and design errors name the flags, not the library's fields"
         CHECK(run_vam(args, dir) == 3);
         CHECK(slurp(dir / "stderr.txt").find("vam: invalid input: " + flag) != std::string::npos);
     }
+    // Design files: in docs/design.md's words ("a number (fixed) or [lo, hi] (free)"), numbers as typed.
+    {
+        std::ofstream(dir / "bounds.json") << R"({"variables": {"proximal_length": [5, 1.5]}})";
+        std::ofstream(dir / "step.json") << R"({"final_step": 0.25})";
+    }
+    CHECK(run_vam("design --design bounds.json --out a.json --report r.json", dir) == 3);
+    CHECK(slurp(dir / "stderr.txt").find("proximal_length: must be a number (fixed) or [lo, hi] (free) with lo < hi, "
+                                         "got [5, 1.5]") != std::string::npos);
+    CHECK(run_vam("design --design step.json --out a.json --report r.json", dir) == 3);
+    CHECK(slurp(dir / "stderr.txt").find("final_step: must lie in (0, 0.01]") != std::string::npos);
+    CHECK(slurp(dir / "stderr.txt").find("got 0.25") != std::string::npos);
 }
 
 TEST_CASE("workspace: the paper's numbers only beside the paper's model; the header names the joint limits",
