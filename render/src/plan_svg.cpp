@@ -165,6 +165,9 @@ std::string plan_svg(const PlanResult& result, const PlanningSettings& s, const 
         map.add_element(mechanism_at(map.frame(), mechanism, start, w.front().mode));
         map.add_element(mechanism_at(map.frame(), mechanism, goal, w.back().mode));
     }
+    // The ends first: the switches' labels are then placed clear of them.
+    map.add_point(Vec2(start.x, start.y), "white", "start", 5.0);
+    map.add_point(Vec2(goal.x, goal.y), "white", "goal", 5.0);
     int switch_number = 0;
     for (std::size_t i = 0; i + 1 < w.size(); ++i) {
         if (w[i].mode == w[i + 1].mode) continue;
@@ -181,8 +184,6 @@ std::string plan_svg(const PlanResult& result, const PlanningSettings& s, const 
         map.add_legend_dot(mode_colour(w.front().mode), "driven joint, in its mode's colour: A_i for α_i, B_i for δ_i");
         map.add_legend_dot("white", "joint not driven");
     }
-    map.add_point(Vec2(start.x, start.y), "white", "start", 5.0);
-    map.add_point(Vec2(goal.x, goal.y), "white", "goal", 5.0);
     return map.str();
 }
 

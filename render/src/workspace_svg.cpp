@@ -162,6 +162,8 @@ void SvgMap::add_point(const Vec2& p, const std::string& fill, const std::string
     const Vec2 q = frame_.to_pixel(p);
     layers_ += "<circle cx=\"" + num(q.x()) + "\" cy=\"" + num(q.y()) + "\" r=\"" + num(radius_px) + "\" fill=\"" +
                fill + "\" stroke=\"black\" stroke-width=\"1\"/>\n";
+    // Later labels keep off the dot too.
+    text_boxes_.push_back({q.x() - radius_px, q.y() - radius_px, q.x() + radius_px, q.y() + radius_px});
     if (label.empty()) return;
     constexpr double font = 12.0;
     const double w = kSvgCharWidthEm * font * static_cast<double>(utf8_chars(label)), pad = 2.0;
@@ -186,7 +188,8 @@ void SvgMap::add_point(const Vec2& p, const std::string& fill, const std::string
         const std::array<double, 4> box{x - pad, y - 0.8 * font - pad, x + w + pad, y + 0.25 * font + pad};
         // Overlap with the texts so far, and any part outside the plot, count against it.
         double penalty = 0.0;
-        for (const auto& other : text_boxes_) {
+        for (std::size_t i = 0; i + 1 < text_boxes_.size(); ++i) {  // not this point's own dot
+            const auto& other = text_boxes_[i];
             if (overlaps(box, other))
                 penalty += (std::min(box[2], other[2]) - std::max(box[0], other[0])) *
                            (std::min(box[3], other[3]) - std::max(box[1], other[1]));
