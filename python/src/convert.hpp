@@ -46,7 +46,7 @@ std::shared_ptr<const Scene> scene_from(const py::handle& scene);
 /// A JSON document as Python objects (dict, list, float, int, str, None).
 py::object to_python(const nlohmann::json& document);
 
-/// "%.17g".
+/// The shortest text that reads back to the same double (io::format_double).
 std::string number_text(double value);
 
 }  // namespace vam::python
