@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "vam/kinematics/inverse_kinematics.hpp"
+#include "vam/render/palette.hpp"
 
 namespace vam {
 
@@ -45,12 +48,14 @@ std::string animation_html(const Mechanism& mechanism, const vam::Trajectory& tr
     nlohmann::json obstacles = nlohmann::json::array();
     if (scene) {
         for (const Obstacle& o : scene->obstacles) {
+            // "platform": whether it blocks the platform (else the platform passes over it).
+            const bool platform = o.on_layer(scene->layers.platform);
             if (o.shape == Obstacle::Shape::Circle) {
-                obstacles.push_back({{"circle", {o.center.x(), o.center.y(), o.radius}}});
+                obstacles.push_back({{"circle", {o.center.x(), o.center.y(), o.radius}}, {"platform", platform}});
             } else {
                 nlohmann::json poly = nlohmann::json::array();
                 for (const Vec2& v : o.polygon) poly.push_back({v.x(), v.y()});
-                obstacles.push_back({{"polygon", poly}});
+                obstacles.push_back({{"polygon", poly}, {"platform", platform}});
             }
         }
     }
@@ -71,13 +76,17 @@ std::string animation_html(const Mechanism& mechanism, const vam::Trajectory& tr
                            {"hold", trajectory.switches.empty() ? 0.0
                                                                 : trajectory.switches[0].t_end - trajectory.switches[0].t_start},
                            {"obstacles", obstacles},
+                           {"obstacle_colours", {kObstacleColour, kLinkObstacleColour}},
                            {"link_width", scene ? 2.0 * scene->link_radius : 0.08},
-                           {"frames", frames(mechanism, trajectory)}};
+                           {"frames", frames(mechanism, trajectory)},
+                           // The colours of plan.svg and every picture: the platform and the driven
+                           // joints take the active mode's.
+                           {"mode_colours", std::vector<std::string>(kModeColours.begin(), kModeColours.end())}};
     std::ostringstream html;
     html << R"html(<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>vam trajectory</title>
 <style>body{font-family:sans-serif;margin:12px}svg{border:1px solid #ccc;background:#fafafa}
-.leg{stroke:#555;stroke-width:0.08;fill:none}.plat{fill:#9ecae1;stroke:#08519c;stroke-width:0.06}
+.leg{stroke:#555;stroke-width:0.08;fill:none}.plat{fill:#9ecae1;fill-opacity:0.45;stroke:#08519c;stroke-width:0.06}
 .base{fill:none;stroke:#999;stroke-width:0.05;stroke-dasharray:0.2 0.1}.joint{fill:#fff;stroke:#333;stroke-width:0.04}
 .active{fill:#d62728;stroke:#7f0000;stroke-width:0.04}#info{margin:6px 0}
 .trace{fill:none;stroke:#238b45;stroke-width:0.03}.switch{fill:#fd8d3c;stroke:#7f2704;stroke-width:0.02;fill-opacity:0.8}
@@ -86,7 +95,8 @@ std::string animation_html(const Mechanism& mechanism, const vam::Trajectory& tr
 <div id="info"><button id="play">pause</button> <input id="slider" type="range" min="0" max="1000" value="0" style="width:400px">
 <span id="status">loading</span></div>
 <svg id="view" width="640" height="600"></svg>
-<p>Red joints are driven: at A<sub>i</sub> when leg i drives &alpha;<sub>i</sub>, at B<sub>i</sub> when it drives &delta;<sub>i</sub>.
+<p>Filled joints are driven, in the actuating mode's colour (as in plan.svg; so is the platform): at A<sub>i</sub> when
+leg i drives &alpha;<sub>i</sub>, at B<sub>i</sub> when it drives &delta;<sub>i</sub>.
 Green: the path of P. The mechanism comes to rest only at the start, the goal, the orange squares (actuating-mode
 switches) and the purple discs (other stops: <span id="stops">none</span>).</p>
 <script>
@@ -106,8 +116,9 @@ svg.appendChild(root);
 function el(tag, attrs) { const e = document.createElementNS(NS, tag); for (const k in attrs) e.setAttribute(k, attrs[k]); root.appendChild(e); return e; }
 el("polygon", {class: "base", points: D.base.map(p => p.join(",")).join(" ")});
 for (const o of D.obstacles) {
-  if (o.circle) el("circle", {cx: o.circle[0], cy: o.circle[1], r: o.circle[2], fill: "#a0522d", "fill-opacity": 0.85});
-  else el("polygon", {points: o.polygon.map(p => p.join(",")).join(" "), fill: "#a0522d", "fill-opacity": 0.85});
+  const fill = o.platform ? D.obstacle_colours[0] : D.obstacle_colours[1];  // as in the SVGs
+  if (o.circle) el("circle", {cx: o.circle[0], cy: o.circle[1], r: o.circle[2], fill: fill, "fill-opacity": 0.85});
+  else el("polygon", {points: o.polygon.map(p => p.join(",")).join(" "), fill: fill, "fill-opacity": 0.85});
 }
 const legs = [0, 1, 2].map(() => el("polyline", {class: "leg", "stroke-width": D.link_width, "stroke-linecap": "round"}));
 const plat = el("polygon", {class: "plat"});
@@ -136,7 +147,11 @@ function show(k) {
     jC[i].setAttribute("cx", c[0]); jC[i].setAttribute("cy", c[1]);
     jA[i].setAttribute("class", delta[i] ? "joint" : "active");
     jB[i].setAttribute("class", delta[i] ? "active" : "joint");
+    jA[i].style.fill = delta[i] ? "" : D.mode_colours[mode - 1];
+    jB[i].style.fill = delta[i] ? D.mode_colours[mode - 1] : "";
   }
+  plat.style.fill = D.mode_colours[mode - 1];
+  plat.style.stroke = D.mode_colours[mode - 1];
   plat.setAttribute("points", C.map(p => p.join(",")).join(" "));
   const at = D.marks.find(m => Math.abs(m.t - f[0]) < 0.02 || (m.kind === "switch" && f[0] >= m.t && f[0] <= m.t + D.hold));
   status.textContent = `t = ${f[0].toFixed(2)} s of ${D.duration.toFixed(2)} s, actuating mode ${mode}, phi = ${f[2].toFixed(1)} deg` + (at ? `, at rest: ${at.label}` : "");
