@@ -5,7 +5,8 @@
 // Which joint each leg drives in modes 1-8 (the paper's Table 1).
 const DRIVES = ["ααα", "ααδ", "αδα", "δαα", "αδδ", "δδα", "δαδ", "δδδ"];
 const COLOURS = ["#ffffff", "#fde0dd", "#fcc5c0", "#fa9fb5", "#c9e7c2", "#a1d99b", "#74c476", "#31a354", "#006d2c"];
-const MODE_COLOURS = ["#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d", "#666666"];
+// The colours of plan.svg and every picture of the vam program (render/include/vam/render/palette.hpp).
+const MODE_COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#e377c2", "#17becf", "#bcbd22"];
 
 const state = {
   geometry: null, scene: null, box: null, p: [5, 2.9], phi: 10,

@@ -147,3 +147,17 @@ def test_scene_pictures_say_what_each_obstacle_blocks(cli, tmp_path):
 
 def vam_source():
     return pathlib.Path(os.environ["VAM_SOURCE_DIR"])
+
+
+def test_the_browser_pages_use_the_same_mode_colours(cli, tmp_path):
+    # vam serve's page keeps its own copy of the palette: it must be the same.
+    app = (vam_source() / "server" / "web" / "app.js").read_text()
+    listed = re.search(r"const MODE_COLOURS = \[([^\]]*)\]", app).group(1)
+    assert tuple(re.findall(r'"(#[0-9a-f]{6})"', listed)) == tuple(vam.mode_colours)
+    if not hasattr(vam, "plan"):
+        return
+    p = run_cli(cli, ["plan", "--iterations", "300", "--out", "p.json", "--animate", "a.html"], cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    page = (tmp_path / "a.html").read_text()
+    data = json.loads(re.search(r"const D = (\{.*?\});\n", page, re.S).group(1))
+    assert tuple(data["mode_colours"]) == tuple(vam.mode_colours)
