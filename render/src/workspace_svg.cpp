@@ -164,7 +164,10 @@ void SvgMap::add_point(const Vec2& p, const std::string& fill, const std::string
                fill + "\" stroke=\"black\" stroke-width=\"1\"/>\n";
     // Later labels keep off the dot too.
     text_boxes_.push_back({q.x() - radius_px, q.y() - radius_px, q.x() + radius_px, q.y() + radius_px});
-    if (label.empty()) return;
+    const Vec2 plot_lo = frame_.to_pixel(Vec2(frame_.world.lo.x(), frame_.world.hi.y()));
+    const Vec2 plot_hi = frame_.to_pixel(Vec2(frame_.world.hi.x(), frame_.world.lo.y()));
+    // A point outside the plot is clipped away, and so would its label be.
+    if (label.empty() || q.x() < plot_lo.x() || q.x() > plot_hi.x() || q.y() < plot_lo.y() || q.y() > plot_hi.y()) return;
     constexpr double font = 12.0;
     const double w = kSvgCharWidthEm * font * static_cast<double>(utf8_chars(label)), pad = 2.0;
     const double gap = radius_px + 3.0;
@@ -180,8 +183,6 @@ void SvgMap::add_point(const Vec2& p, const std::string& fill, const std::string
         candidates.push_back({q.x() - w / 2, q.y() - gap - 0.25 * font - ring * (font + 2.0)});
         candidates.push_back({q.x() - w / 2, q.y() + gap + 0.8 * font + ring * (font + 2.0)});
     }
-    const Vec2 plot_lo = frame_.to_pixel(Vec2(frame_.world.lo.x(), frame_.world.hi.y()));
-    const Vec2 plot_hi = frame_.to_pixel(Vec2(frame_.world.hi.x(), frame_.world.lo.y()));
     std::array<double, 4> chosen{};
     double best = -1.0;
     for (const auto& [x, y] : candidates) {

@@ -10,6 +10,7 @@ import re
 import shutil
 import xml.etree.ElementTree as ET
 
+import numpy as np
 import pytest
 
 import vam
@@ -161,3 +162,20 @@ def test_the_browser_pages_use_the_same_mode_colours(cli, tmp_path):
     page = (tmp_path / "a.html").read_text()
     data = json.loads(re.search(r"const D = (\{.*?\});\n", page, re.S).group(1))
     assert tuple(data["mode_colours"]) == tuple(vam.mode_colours)
+
+
+def test_design_pictures_fit_and_have_round_ticks(cli, tmp_path):
+    p = run_cli(cli, ["design", "--budget", "6", "--global-grid", "41", "--local-grid", "41", "--out", "best.json",
+                      "--report", "report.json"], cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    for name in ("report-convergence.svg", "report-rdw.svg"):
+        check_layout(tmp_path / name)
+    root = ET.parse(tmp_path / "report-convergence.svg").getroot()
+    # The y axis: ticks at round values (1, 2 or 5 times a power of ten, evenly spaced) and a label.
+    ticks = [float(t.text) for t in root.iter(SVG + "text") if t.get("text-anchor") == "end"]
+    assert len(ticks) >= 3 and ticks[0] == 0
+    step = ticks[1] - ticks[0]
+    mantissa = step / 10 ** np.floor(np.log10(step))
+    assert min(abs(mantissa - m) for m in (1, 2, 5, 10)) < 1e-9, ticks
+    assert all(abs((b - a) - step) < 1e-9 for a, b in zip(ticks, ticks[1:])), ticks
+    assert any("rotate" in t.get("transform", "") and "radius" in "".join(t.itertext()) for t in root.iter(SVG + "text"))
