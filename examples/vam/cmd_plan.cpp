@@ -29,6 +29,7 @@
 #include "vam/planner/prepared_roadmap.hpp"
 #include "vam/render/animation.hpp"
 #include "vam/render/plan_svg.hpp"
+#include "vam/render/torque_plot.hpp"
 
 namespace vam::cli {
 namespace {
@@ -318,6 +319,7 @@ int run_plan(const PlanArgs& a) {
                                 {"runs_timed", by_time->runs_timed}};
     }
     io::OutputFiles files;
+    std::string torques_svg;  // the torque plot beside svg_path, when written
     if (!svg_path.empty()) files.add(svg_path, plan_svg(result, request.settings, request.start, request.goal), a.svg.empty() ? "plan.svg" : "--svg");
     if (result.status == vam::PlanStatus::Solved && (!a.trajectory.empty() || !a.animate.empty())) {
         const Mechanism& mechanism = request.settings.mechanism;
@@ -328,12 +330,18 @@ int run_plan(const PlanArgs& a) {
         }
         if (!a.animate.empty())
             files.add(a.animate, animation_html(mechanism, trajectory, request.settings.scene.get()), "--animate");
+        // The torques over time beside plan.svg (docs/dynamics.md, "Torque plots").
+        if (!svg_path.empty() && has_torque_plot(trajectory) && !torque_plot_path(svg_path).empty()) {
+            torques_svg = torque_plot_path(svg_path);
+            files.add(torques_svg, torque_plot_svg(trajectory), "the torque plot beside " + svg_path);
+        }
     }
     files.add(a.out, document.dump(2) + "\n", "--out");
     files.commit();
     // Every file written, in the order of the options.
     std::vector<std::string> written{a.out};
     if (!svg_path.empty()) written.push_back(svg_path);
+    if (!torques_svg.empty()) written.push_back(torques_svg);
     if (document.contains("trajectory")) {
         for (const std::string* path : {&a.trajectory, &a.animate})
             if (!path->empty()) written.push_back(*path);
