@@ -26,7 +26,7 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 int mode_rank(std::uint8_t bits, ActuatingMode mode) {
-    return __builtin_popcount(bits & ((1u << (mode.number() - 1)) - 1u));
+    return mode_count(static_cast<std::uint8_t>(bits & ((1u << (mode.number() - 1)) - 1u)));
 }
 
 /// Directed switch arcs at a pose with `count` valid modes.
@@ -43,11 +43,11 @@ std::unique_ptr<PoseIndex> make_pose_index(double rho) {
 
 std::size_t roadmap_bytes(std::size_t poses, std::size_t nodes, std::size_t motion_arcs, std::size_t switch_arcs) {
     // Stored pose + modes + offset + GNAT entry and node; stored edge per motion; CSR:
-    // an index and a pose per vertex, a target and a GraphEdge per arc, and while it is
-    // built, the list of arcs and their properties once more.
-    const std::size_t arc = sizeof(std::uint32_t) + 2 * sizeof(GraphEdge) + 2 * sizeof(std::uint32_t);
+    // an index and a pose per vertex, a target and a length per arc, and while the arcs
+    // are placed, one cursor per vertex.
+    const std::size_t arc = sizeof(std::uint32_t) + sizeof(double);
     return poses * (sizeof(Pose) + 1 + sizeof(std::uint32_t) + sizeof(PoseEntry) + 4 * sizeof(void*)) +
-           nodes * 2 * sizeof(std::uint32_t) + (motion_arcs + switch_arcs) * arc +
+           nodes * (3 * sizeof(std::uint32_t) + 1) + (motion_arcs + switch_arcs) * arc +
            motion_arcs / 2 * sizeof(StoredEdge);
 }
 
@@ -84,43 +84,76 @@ std::uint32_t PreparedRoadmap::Data::vertex(std::uint32_t pose, ActuatingMode mo
 void PreparedRoadmap::Data::derive() {
     const std::size_t n = poses.size();
     offsets.assign(n + 1, 0);
-    vertex_pose.clear();
     std::size_t switch_count = 0, switch_arc_count = 0;
     for (std::size_t p = 0; p < n; ++p) {
-        const int count = __builtin_popcount(modes[p]);
+        const int count = mode_count(modes[p]);
         offsets[p + 1] = offsets[p] + static_cast<std::uint32_t>(count);
-        vertex_pose.insert(vertex_pose.end(), static_cast<std::size_t>(count), static_cast<std::uint32_t>(p));
         switch_count += switch_arcs(count) / 2;
         switch_arc_count += switch_arcs(count);
     }
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;
-    std::vector<GraphEdge> props;
+    const std::uint32_t nv = offsets[n];
+    vertex_pose.resize(nv);
+    vertex_bit.resize(nv);
+    for (std::uint32_t p = 0; p < n; ++p) {
+        std::uint32_t v = offsets[p];
+        for (unsigned b = modes[p]; b != 0; b &= b - 1) {
+            vertex_pose[v] = p;
+            vertex_bit[v++] = static_cast<std::uint8_t>(__builtin_ctz(b));
+        }
+    }
+
+    // The CSR arrays, filled in place: the out-degree of each vertex (its motions, then
+    // the switches to the other modes of its pose), its first arc, then each arc at its
+    // vertex's cursor. Within a vertex, motion arcs come in the order of the stored
+    // edges and switch arcs in mode order, so a roadmap and its loaded copy search alike.
+    std::vector<std::uint32_t> rowstart(static_cast<std::size_t>(nv) + 1, 0);
     std::size_t motion_arc_count = 0;
-    for (const StoredEdge& e : edges) motion_arc_count += 2 * static_cast<std::size_t>(__builtin_popcount(e.modes));
-    arcs.reserve(motion_arc_count + switch_arc_count);
-    props.reserve(motion_arc_count + switch_arc_count);
+    const auto for_each_mode = [](std::uint8_t bits, auto&& f) {
+        for (unsigned b = bits; b != 0; b &= b - 1) f(static_cast<unsigned>(__builtin_ctz(b)));
+    };
+    // The vertex of pose p in the mode of bit `bit`: offsets[p] + the modes of p below it.
+    const auto vertex_of = [this](std::uint32_t p, unsigned bit) {
+        return offsets[p] + static_cast<std::uint32_t>(mode_count(static_cast<std::uint8_t>(modes[p] & ((1u << bit) - 1u))));
+    };
+    for (const StoredEdge& e : edges) {
+        for_each_mode(e.modes, [&](unsigned bit) {
+            ++rowstart[vertex_of(e.a, bit) + 1];
+            ++rowstart[vertex_of(e.b, bit) + 1];
+            motion_arc_count += 2;
+        });
+    }
+    for (std::uint32_t p = 0; p < n; ++p)
+        for (std::uint32_t v = offsets[p]; v < offsets[p + 1]; ++v) rowstart[v + 1] += offsets[p + 1] - offsets[p] - 1;
+    for (std::uint32_t v = 0; v < nv; ++v) rowstart[v + 1] += rowstart[v];
+    const std::size_t arc_count = rowstart[nv];
+    std::vector<std::uint32_t> column(arc_count), cursor(rowstart.begin(), rowstart.end() - 1);
+    arc_length.assign(arc_count, 0.0);
     const double rho = settings.mechanism.characteristic_length();
     for (const StoredEdge& e : edges) {
         const double length = pose_distance(poses[e.a], poses[e.b], rho);
-        for (const ActuatingMode& m : all_actuating_modes()) {
-            if (!ModeSet(e.modes).contains(m)) continue;
-            arcs.emplace_back(vertex(e.a, m), vertex(e.b, m));
-            arcs.emplace_back(vertex(e.b, m), vertex(e.a, m));
-            props.push_back({length});
-            props.push_back({length});
-        }
+        for_each_mode(e.modes, [&](unsigned bit) {
+            const std::uint32_t va = vertex_of(e.a, bit), vb = vertex_of(e.b, bit);
+            column[cursor[va]] = vb;
+            arc_length[cursor[va]++] = length;
+            column[cursor[vb]] = va;
+            arc_length[cursor[vb]++] = length;
+        });
     }
     for (std::uint32_t p = 0; p < n; ++p) {
         for (std::uint32_t i = offsets[p]; i < offsets[p + 1]; ++i) {
             for (std::uint32_t j = offsets[p]; j < offsets[p + 1]; ++j) {
                 if (i == j) continue;
-                arcs.emplace_back(i, j);
-                props.push_back({kSwitchArc});
+                column[cursor[i]] = j;
+                arc_length[cursor[i]++] = kSwitchArc;
             }
         }
     }
-    graph = PreparedGraph(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), props.begin(),
-                         offsets[n]);
+    // Boost's CSR graph keeps exactly these two arrays (its row starts and targets are
+    // public members for this use); building it through its edge-list constructor would
+    // sort a copy of every arc.
+    graph = PreparedGraph();
+    graph.m_forward.m_rowstart = std::move(rowstart);
+    graph.m_forward.m_column = std::move(column);
     nearest = make_pose_index(rho);
     std::vector<PoseEntry> all(n);
     for (std::uint32_t p = 0; p < n; ++p) all[p] = {poses[p], p};

@@ -20,14 +20,16 @@ struct StoredEdge {
     std::uint8_t modes = 0;
 };
 
-/// A search-graph arc: a motion of `length`, or a switch (kSwitchArc; cost: the query's).
-struct GraphEdge {
-    double length = 0.0;
-};
+/// The cost of a search-graph arc: a motion's length, or kSwitchArc for a switch (whose
+/// cost is the query's).
 constexpr double kSwitchArc = -1.0;
 
-/// An entry of the nearest-pose index: a stored pose and its index (an end pose of a
-/// query is looked up with index kNoPose).
+/// Number of modes in a ModeSet's bits.
+inline int mode_count(std::uint8_t bits) {
+    static constexpr std::uint8_t kCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
+    return kCount[bits & 15u] + kCount[bits >> 4];
+}
+
 struct PoseEntry {
     Pose pose;
     std::uint32_t index = 0;
@@ -39,8 +41,9 @@ using PoseIndex = ompl::NearestNeighborsGNAT<PoseEntry>;
 /// An empty index with the path metric of docs/conventions.md section 5.
 std::unique_ptr<PoseIndex> make_pose_index(double rho);
 
-/// 32-bit vertex and arc indices: 12 bytes an arc. The build stops before 2^32 arcs.
-using PreparedGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, GraphEdge,
+/// 32-bit vertex and arc indices; the arcs' costs are in Data::arc_length, by arc index
+/// (boost::edge_index). The build stops before 2^32 arcs.
+using PreparedGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, boost::no_property,
                                                          boost::no_property, std::uint32_t, std::uint32_t>;
 constexpr std::size_t kMaxArcs = 0xFFFFFFF0u;
 
@@ -57,11 +60,14 @@ struct PreparedRoadmap::Data {
     /// Vertex of (pose p, mode m): offsets[p] + the number of modes of p below m.
     std::vector<std::uint32_t> offsets;
     std::vector<std::uint32_t> vertex_pose;  ///< the pose of each vertex
+    std::vector<std::uint8_t> vertex_bit;    ///< the mode of each vertex: number - 1
     PreparedGraph graph;
+    std::vector<double> arc_length;  ///< per arc: the motion's length, or kSwitchArc
     std::unique_ptr<PoseIndex> nearest;
 
     std::uint32_t vertex(std::uint32_t pose, ActuatingMode mode) const;
     /// Fills offsets, graph and nearest from poses, modes and edges; the stats' counts.
+    /// Linear in the arcs, and each array is allocated once (a load is dominated by it).
     void derive();
 };
 

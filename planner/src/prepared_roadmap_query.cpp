@@ -4,6 +4,7 @@
 #include <chrono>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include <boost/graph/dijkstra_shortest_paths.hpp>
@@ -14,63 +15,203 @@
 #include "vam/path/motion_check.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
+#include "vam/planner/simplify.hpp"
 
 namespace vam::planner {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-/// A way onto (or off) the roadmap from an end pose: the vertex, the cost between
-/// them, and the mode of the joining motion.
-struct Join {
-    std::uint32_t vertex;
+/// A way onto (or off) the roadmap from an end pose: a nearby roadmap pose and the modes
+/// valid at both. The motion between them is checked lazily, the first time a search's
+/// best path uses it, in all those modes at once (the motion check of a plan); most
+/// candidates are never checked, since a search's best path uses only one per end.
+struct Candidate {
     std::uint32_t pose;
-    double cost;
-    ActuatingMode mode;
+    double length;
+    ModeSet modes;  ///< before the check: valid at both ends; after: the modes the motion passes in
+    bool checked;
 };
 
-/// Certified motions (the motion check of a plan) between `end` and its nearest
-/// roadmap poses, in each mode valid at both; a mode outside `required` costs a switch
-/// at the end pose.
-std::vector<Join> joins(const PreparedRoadmap::Data& d, const ModeEvaluator& evaluator, const Pose& end,
-                        ModeSet required, double switch_cost) {
-    std::vector<Join> out;
-    if (d.poses.empty()) return out;
+struct End {
+    Pose pose;
+    ModeSet required;  ///< the modes the path may start (end) in; another one costs a switch here
+    std::vector<Candidate> candidates;
+
+    /// The candidate joining roadmap pose `p`.
+    Candidate& at(std::uint32_t p) {
+        return *std::find_if(candidates.begin(), candidates.end(), [p](const Candidate& c) { return c.pose == p; });
+    }
+};
+
+End end_candidates(const PreparedRoadmap::Data& d, const ModeEvaluator& evaluator, const Pose& pose,
+                   ModeSet required) {
+    End end{pose, required, {}};
+    if (d.poses.empty()) return end;
     const double rho = d.settings.mechanism.characteristic_length();
-    const ModeSet at_end = evaluator.valid_modes(end) | required;
+    const ModeSet at_end = evaluator.valid_modes(pose) | required;
     std::vector<PoseEntry> near;
     // Twice the build's neighbours: a query pose has no later samples to join it.
-    d.nearest->nearestK({end, kNoPose}, 2 * static_cast<std::size_t>(d.neighbours), near);
+    d.nearest->nearestK({pose, kNoPose}, 2 * static_cast<std::size_t>(d.neighbours), near);
     for (const PoseEntry& entry : near) {
-        const ModeSet candidates = at_end & ModeSet(d.modes[entry.index]);
-        if (candidates.empty()) continue;
-        const ModeSet ok = motion::motion_valid_modes(evaluator, end, entry.pose, candidates, rho,
-                                                      d.settings.check_step);
-        const double length = pose_distance(end, entry.pose, rho);
-        for (const ActuatingMode& m : all_actuating_modes()) {
-            if (!ok.contains(m)) continue;
-            out.push_back({d.vertex(entry.index, m), entry.index, length + (required.contains(m) ? 0.0 : switch_cost),
-                           m});
+        const ModeSet modes = at_end & ModeSet(d.modes[entry.index]);
+        if (!modes.empty()) end.candidates.push_back({entry.index, pose_distance(pose, entry.pose, rho), modes, false});
+    }
+    return end;
+}
+
+void check_candidate(const PreparedRoadmap::Data& d, const ModeEvaluator& evaluator, const Pose& end, Candidate& c) {
+    if (c.checked) return;
+    c.modes = motion::motion_valid_modes(evaluator, end, d.poses[c.pose], c.modes,
+                                         d.settings.mechanism.characteristic_length(), d.settings.check_step);
+    c.checked = true;
+}
+
+/// Per-thread search arrays, one entry per vertex (h: per pose), kept between queries so
+/// that a query neither allocates nor clears anything in proportion to the roadmap: an
+/// entry counts only when its stamp is the current search's (or query's), else it reads
+/// as unreached.
+struct Scratch {
+    std::vector<double> dist, to_goal, h;
+    std::vector<std::uint32_t> pred, stamp, h_stamp;
+    std::vector<boost::default_color_type> color;
+    std::vector<std::uint32_t> sources;
+    std::uint32_t search = 0, query = 0;
+
+    void begin_query(std::size_t vertices, std::size_t poses) {
+        if (stamp.size() != vertices) {
+            dist.resize(vertices);
+            to_goal.resize(vertices);
+            pred.resize(vertices);
+            color.resize(vertices);
+            stamp.assign(vertices, 0);
+            search = 0;
+        }
+        if (h_stamp.size() != poses) {
+            h.resize(poses);
+            h_stamp.assign(poses, 0);
+            query = 0;
+        }
+        if (++query == 0) {  // wrapped: forget every stamp
+            std::fill(h_stamp.begin(), h_stamp.end(), 0);
+            query = 1;
         }
     }
-    return out;
+    void begin_search() {
+        if (++search == 0) {
+            std::fill(stamp.begin(), stamp.end(), 0);
+            search = 1;
+        }
+        sources.clear();
+    }
+    bool reached(std::uint32_t v) const { return stamp[v] == search; }
+    void touch(std::uint32_t v) {
+        if (stamp[v] == search) return;
+        stamp[v] = search;
+        dist[v] = kInfinity;
+        to_goal[v] = kInfinity;
+        pred[v] = v;
+        color[v] = boost::white_color;
+    }
+};
+
+/// Property maps over the scratch for Boost's Dijkstra: what a search has not touched
+/// reads as infinitely far and white.
+struct DistanceMap {
+    Scratch* s;
+};
+struct ColorMap {
+    Scratch* s;
+};
+struct PredecessorMap {
+    Scratch* s;
+};
+
+}  // namespace
+}  // namespace vam::planner
+
+namespace boost {
+template <>
+struct property_traits<vam::planner::DistanceMap> {
+    using key_type = std::uint32_t;
+    using value_type = double;
+    using reference = double;
+    using category = read_write_property_map_tag;
+};
+template <>
+struct property_traits<vam::planner::ColorMap> {
+    using key_type = std::uint32_t;
+    using value_type = default_color_type;
+    using reference = default_color_type;
+    using category = read_write_property_map_tag;
+};
+template <>
+struct property_traits<vam::planner::PredecessorMap> {
+    using key_type = std::uint32_t;
+    using value_type = std::uint32_t;
+    using reference = std::uint32_t;
+    using category = read_write_property_map_tag;
+};
+}  // namespace boost
+
+namespace vam::planner {
+namespace {
+
+double get(const DistanceMap& m, std::uint32_t v) { return m.s->reached(v) ? m.s->dist[v] : kInfinity; }
+void put(const DistanceMap& m, std::uint32_t v, double x) {
+    m.s->touch(v);
+    m.s->dist[v] = x;
 }
+boost::default_color_type get(const ColorMap& m, std::uint32_t v) {
+    return m.s->reached(v) ? m.s->color[v] : boost::white_color;
+}
+void put(const ColorMap& m, std::uint32_t v, boost::default_color_type c) {
+    m.s->touch(v);
+    m.s->color[v] = c;
+}
+std::uint32_t get(const PredecessorMap& m, std::uint32_t v) { return m.s->reached(v) ? m.s->pred[v] : v; }
+void put(const PredecessorMap& m, std::uint32_t v, std::uint32_t p) {
+    m.s->touch(v);
+    m.s->pred[v] = p;
+}
+
+/// The A* heuristic h(v): the metric distance from v's pose to the goal, plus one switch
+/// cost when v's mode is not one the path may end in (some switch is then still ahead,
+/// on the roadmap or at the goal). Both terms are lower bounds of what remains, and h
+/// is consistent: along a motion the mode term is constant and the metric obeys the
+/// triangle inequality; across a switch (cost sc) the mode term changes by at most sc.
+struct Heuristic {
+    const PreparedRoadmap::Data* d;
+    Scratch* s;
+    Pose goal;
+    double rho, sc;
+    std::uint8_t goal_bits;
+
+    double pose_part(std::uint32_t p) const {
+        if (s->h_stamp[p] != s->query) {
+            s->h_stamp[p] = s->query;
+            s->h[p] = pose_distance(d->poses[p], goal, rho);
+        }
+        return s->h[p];
+    }
+    double mode_part(std::uint32_t v) const { return (goal_bits >> d->vertex_bit[v]) & 1u ? 0.0 : sc; }
+    double operator()(std::uint32_t v) const { return pose_part(d->vertex_pose[v]) + mode_part(v); }
+};
 
 struct SearchDone {};
 
 /// Ends the search once the next vertex's f = g + h is at least the best path to the
 /// goal found so far: h is a lower bound of what remains, so no later vertex does better.
-/// `dist` holds f (the reduced costs below), `to_goal` the goal joins' costs.
+/// The distances are f (the reduced costs below); to_goal holds the goal joins' costs.
 struct GoalVisitor : boost::default_dijkstra_visitor {
-    const double* dist;
-    const double* h;
-    const double* to_goal;
+    const Heuristic* h;
     double* best;
     std::size_t* best_vertex;
     template <class Graph>
     void examine_vertex(std::uint32_t u, const Graph&) const {
-        if (dist[u] >= *best) throw SearchDone{};
-        const double cost = dist[u] - h[u] + to_goal[u];
+        const Scratch& s = *h->s;
+        if (s.dist[u] >= *best) throw SearchDone{};
+        const double cost = s.dist[u] - (*h)(u) + s.to_goal[u];
         if (cost < *best) {
             *best = cost;
             *best_vertex = u;
@@ -85,16 +226,10 @@ ActuatingMode first_mode(ModeSet set) {
     return ActuatingMode::from_number(1);
 }
 
-/// The pose and mode of a vertex.
-Waypoint waypoint_of(const PreparedRoadmap::Data& d, std::uint32_t v) {
-    const auto it = std::upper_bound(d.offsets.begin(), d.offsets.end(), v);
-    const auto p = static_cast<std::uint32_t>(it - d.offsets.begin() - 1);
-    int rank = static_cast<int>(v - d.offsets[p]);
-    for (const ActuatingMode& m : all_actuating_modes()) {
-        if (!ModeSet(d.modes[p]).contains(m)) continue;
-        if (rank-- == 0) return {d.poses[p], m};
-    }
-    return {d.poses[p], ActuatingMode::from_number(1)};
+/// The pose of a vertex and its mode.
+std::uint32_t pose_of(const PreparedRoadmap::Data& d, std::uint32_t v) { return d.vertex_pose[v]; }
+ActuatingMode mode_of(const PreparedRoadmap::Data& d, std::uint32_t v) {
+    return ActuatingMode::from_number(d.vertex_bit[v] + 1);
 }
 
 /// An end of the path in `mode`, preceded (start) or followed (goal) by a switch into a
@@ -113,95 +248,145 @@ void add_end(std::vector<Waypoint>& w, const Pose& pose, ActuatingMode mode, Mod
     }
 }
 
+/// The best path through the roadmap: its vertices from the start join to the goal join
+/// (empty when there is none), and its cost. Joins not yet checked count as valid.
+struct Found {
+    std::vector<std::uint32_t> chain;
+    double cost = kInfinity;
+};
+
+Found search_once(const PreparedRoadmap::Data& d, const End& start, const End& goal, const Heuristic& h,
+                  double bound, Scratch& s) {
+    const std::size_t n = d.offsets.back();
+    const double sc = h.sc;
+    s.begin_search();
+    // A* as Dijkstra on reduced costs w + h(v) - h(u): h is consistent, so the reduced
+    // costs are >= 0, and the distances hold f = g + h.
+    for (const Candidate& c : start.candidates) {
+        for (const ActuatingMode& m : all_actuating_modes()) {
+            if (!c.modes.contains(m)) continue;
+            const std::uint32_t v = d.vertex(c.pose, m);
+            const double f = c.length + (start.required.contains(m) ? 0.0 : sc) + h(v);
+            s.touch(v);
+            if (f < s.dist[v]) {
+                if (s.dist[v] == kInfinity) s.sources.push_back(v);
+                s.dist[v] = f;
+            }
+        }
+    }
+    for (const Candidate& c : goal.candidates) {
+        for (const ActuatingMode& m : all_actuating_modes()) {
+            if (!c.modes.contains(m)) continue;
+            const std::uint32_t v = d.vertex(c.pose, m);
+            s.touch(v);
+            s.to_goal[v] = std::min(s.to_goal[v], c.length + (goal.required.contains(m) ? 0.0 : sc));
+        }
+    }
+    double best = bound;
+    std::size_t best_vertex = n;
+    if (!s.sources.empty()) {
+        const auto weight = boost::make_function_property_map<PreparedGraph::edge_descriptor, double>(
+            [&](const PreparedGraph::edge_descriptor& e) {
+                const double length = d.arc_length[e.idx];
+                const std::uint32_t u = static_cast<std::uint32_t>(e.src), v = boost::target(e, d.graph);
+                if (length == kSwitchArc) return sc + h.mode_part(v) - h.mode_part(u);  // same pose
+                // Rounding can take a reduced cost of a tight edge a hair below 0.
+                return std::max(0.0, length + h.pose_part(d.vertex_pose[v]) - h.pose_part(d.vertex_pose[u]));
+            });
+        try {
+            boost::dijkstra_shortest_paths_no_init(d.graph, s.sources.begin(), s.sources.end(), PredecessorMap{&s},
+                                                   DistanceMap{&s}, weight, boost::get(boost::vertex_index, d.graph),
+                                                   std::less<double>(), std::plus<double>(), 0.0,
+                                                   GoalVisitor{{}, &h, &best, &best_vertex}, ColorMap{&s});
+        } catch (const SearchDone&) {
+        }
+    }
+    Found found;
+    if (best_vertex == n) return found;
+    found.cost = best;
+    for (std::uint32_t v = static_cast<std::uint32_t>(best_vertex);; v = s.pred[v]) {
+        found.chain.push_back(v);
+        if (s.pred[v] == v) break;
+    }
+    std::reverse(found.chain.begin(), found.chain.end());
+    return found;
+}
+
+/// Lazy checks of the joins: search with every candidate join counted as valid, check
+/// the two the best path uses, and search again while one of them failed. After this
+/// many rounds every remaining candidate is checked at once (a scene can reject many
+/// joins; each round is a search).
+constexpr int kLazyRounds = 6;
+
+/// The simplifier's effort on a roadmap path: the greedy shortcuts in full, 10 random
+/// shortcuts a round (plan() uses 100) over at most 2 rounds, 8 candidate poses per
+/// switch. A roadmap path is already the best through a dense graph, and nearly all of
+/// a query's time is in these motion checks: on the committed queries this keeps the
+/// median cost within 0.2 % of the full effort's at a third of its time (BENCHMARKS.md).
+SimplifyOptions query_simplify_options() {
+    SimplifyOptions o;
+    o.random_shortcuts = 10;
+    o.rounds = 2;
+    o.switch_samples = 8;
+    return o;
+}
+const SimplifyOptions kQuerySimplify = query_simplify_options();
+
 detail::PlannerRun search(const PreparedRoadmap::Data& d, const ModeEvaluator& evaluator, const RoadmapQuery& q,
                           ModeSet start_modes, ModeSet goal_modes) {
     detail::PlannerRun run;
     const double rho = d.settings.mechanism.characteristic_length();
     const double sc = q.switch_cost;
-    const std::vector<Join> from = joins(d, evaluator, q.start, start_modes, sc);
-    const std::vector<Join> to = joins(d, evaluator, q.goal, goal_modes, sc);
+    End start = end_candidates(d, evaluator, q.start, start_modes);
+    End goal = end_candidates(d, evaluator, q.goal, goal_modes);
 
-    const std::size_t n = d.offsets.back();
-    std::vector<double> dist(n, kInfinity);
-    std::vector<std::uint32_t> pred(n);
-    for (std::size_t v = 0; v < n; ++v) pred[v] = static_cast<std::uint32_t>(v);
-    // A* as Dijkstra on reduced costs w + h(v) - h(u), h = the metric distance to the
-    // goal: a lower bound of any remaining cost (a metric, switches cost >= 0), so the
-    // reduced costs are >= 0 and dist holds f = g + h.
-    std::vector<double> h(n, -1.0);
-    const auto heuristic = [&](std::size_t v) {
-        if (h[v] < 0.0) h[v] = pose_distance(d.poses[d.vertex_pose[v]], q.goal, rho);
-        return h[v];
-    };
-    std::vector<ActuatingMode> start_join(n, ActuatingMode::from_number(1));
-    std::vector<std::uint32_t> sources;
-    for (const Join& j : from) {
-        const double f = j.cost + heuristic(j.vertex);
-        if (f < dist[j.vertex]) {
-            if (dist[j.vertex] == kInfinity) sources.push_back(j.vertex);
-            dist[j.vertex] = f;
-            start_join[j.vertex] = j.mode;
-        }
-    }
-    // The goal side: the cost from each joined vertex to the goal.
-    std::vector<double> to_goal(n, kInfinity);
-    for (const Join& j : to) to_goal[j.vertex] = std::min(to_goal[j.vertex], j.cost);
     // The direct motion first: its cost bounds the search.
-    double best = kInfinity;
-    std::size_t best_vertex = n;
+    double direct_cost = kInfinity;
+    std::optional<ActuatingMode> direct;
     const ModeSet direct_modes =
         motion::motion_valid_modes(evaluator, q.start, q.goal, evaluator.valid_modes(q.start) | start_modes,
                                    rho, d.settings.check_step);
-    std::optional<ActuatingMode> direct;
     for (const ActuatingMode& m : all_actuating_modes()) {
         if (!direct_modes.contains(m) || !(evaluator.valid_modes(q.goal) | goal_modes).contains(m)) continue;
         const double cost = pose_distance(q.start, q.goal, rho) + (start_modes.contains(m) ? 0.0 : sc) +
                             (goal_modes.contains(m) ? 0.0 : sc);
-        if (cost < best) {
-            best = cost;
+        if (cost < direct_cost) {
+            direct_cost = cost;
             direct = m;
         }
     }
-    if (!sources.empty()) {
-        const auto weight = boost::make_function_property_map<PreparedGraph::edge_descriptor, double>(
-            [&](const PreparedGraph::edge_descriptor& e) {
-                const GraphEdge& g = d.graph[e];
-                if (g.length == kSwitchArc) return sc;  // same pose: h does not change
-                // Rounding can take a reduced cost of a tight edge a hair below 0.
-                const std::size_t u = boost::source(e, d.graph), v = boost::target(e, d.graph);
-                return std::max(0.0, g.length + heuristic(v) - heuristic(u));
-            });
-        try {
-            boost::dijkstra_shortest_paths_no_init(
-                d.graph, sources.begin(), sources.end(), pred.data(), dist.data(), weight,
-                boost::get(boost::vertex_index, d.graph), std::less<double>(), std::plus<double>(), 0.0,
-                GoalVisitor{{}, dist.data(), h.data(), to_goal.data(), &best, &best_vertex});
-        } catch (const SearchDone&) {
-        }
-    }
-    const Join* best_to = nullptr;
-    for (const Join& j : to)
-        if (j.vertex == best_vertex && (best_to == nullptr || j.cost < best_to->cost)) best_to = &j;
-    if (best_to != nullptr) direct.reset();  // the roadmap path beat the direct motion
 
-    if (best == kInfinity) {
+    thread_local Scratch scratch;
+    scratch.begin_query(d.offsets.back(), d.poses.size());  // the goal is fixed: h holds across rounds
+    const Heuristic h{&d, &scratch, q.goal, rho, sc, goal_modes.bits()};
+    Found found;
+    for (int round = 0;; ++round) {
+        if (round == kLazyRounds) {
+            for (Candidate& c : start.candidates) check_candidate(d, evaluator, q.start, c);
+            for (Candidate& c : goal.candidates) check_candidate(d, evaluator, q.goal, c);
+        }
+        found = search_once(d, start, goal, h, direct_cost, scratch);
+        if (found.chain.empty()) break;
+        Candidate& first = start.at(pose_of(d, found.chain.front()));
+        Candidate& last = goal.at(pose_of(d, found.chain.back()));
+        if (first.checked && last.checked) break;  // both joins passed their checks
+        check_candidate(d, evaluator, q.start, first);
+        check_candidate(d, evaluator, q.goal, last);
+        if (first.modes.contains(mode_of(d, found.chain.front())) && last.modes.contains(mode_of(d, found.chain.back())))
+            break;
+    }
+    if (found.chain.empty() && !direct) {
         run.reason = "the roadmap (" + std::to_string(d.poses.size()) + " poses) joins no path from start to goal";
         return run;
     }
     std::vector<Waypoint> w;
-    if (direct) {
+    if (found.chain.empty()) {
         add_end(w, q.start, *direct, start_modes, true);
         add_end(w, q.goal, *direct, goal_modes, false);
     } else {
-        std::vector<std::uint32_t> chain;
-        for (std::uint32_t v = best_to->vertex;; v = pred[v]) {
-            chain.push_back(v);
-            if (pred[v] == v) break;
-        }
-        std::reverse(chain.begin(), chain.end());
-        add_end(w, q.start, start_join[chain.front()], start_modes, true);
-        for (const std::uint32_t v : chain) w.push_back(waypoint_of(d, v));
-        add_end(w, q.goal, best_to->mode, goal_modes, false);
+        add_end(w, q.start, mode_of(d, found.chain.front()), start_modes, true);
+        for (const std::uint32_t v : found.chain) w.push_back({d.poses[pose_of(d, v)], mode_of(d, v)});
+        add_end(w, q.goal, mode_of(d, found.chain.back()), goal_modes, false);
     }
     run.path.waypoints = std::move(w);
     run.solved = true;
@@ -229,6 +414,13 @@ PlanResult PreparedRoadmap::plan(const RoadmapQuery& query) const {
 
     const ModeEvaluator evaluator = request.settings.planning_evaluator();
     detail::PlannerRun run = search(d, evaluator, query, start_modes, goal_modes);
+    if (run.solved && query.simplify) {
+        // The simplifier with a query's effort (kQuerySimplify); finish() re-checks its
+        // path and falls back to the raw one if that fails.
+        SimplifyOptions o = kQuerySimplify;
+        o.seed = query.seed;
+        run.improvements.push_back(simplify_path(request.settings, run.path, o));
+    }
     run.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     run.time_to_first_s = run.solved ? run.planning_time_s : -1.0;
     run.memory_mb = d.stats.memory_mb;
