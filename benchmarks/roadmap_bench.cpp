@@ -110,10 +110,10 @@ int main(int argc, char** argv) {
             scene_list.emplace_back(q.scene, q.scene_path);
     }
 
-    std::printf("| scene | samples | poses | nodes | motion edges | build (s) | file (MB) | save (ms) | load (ms) | "
+    std::printf("| scene | samples | poses | nodes | motion edges | build (s) | file (MB) | save (ms) | load (ms) | load CPU (ms) | "
                 "queries solved | query median (ms) | p99 (ms) | max (ms) | CPU median (ms) | CPU max (ms) | "
                 "cost / lattice simplified (median, max) |\n"
-                "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+                "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     int failed = 0;
     nlohmann::json roadmaps = nlohmann::json::array(), runs = nlohmann::json::array();
     std::vector<double> all_times, all_cpu, all_ratios;
@@ -131,15 +131,17 @@ int main(int argc, char** argv) {
         built.save(file);
         const double save_s = since(t0);
         const auto bytes = std::filesystem::file_size(file);
-        std::vector<double> load_times;
+        std::vector<double> load_times, load_cpu;
         std::optional<planner::PreparedRoadmap> loaded;
         for (int i = 0; i < loads; ++i) {
             loaded.reset();
             t0 = Clock::now();
+            const double c0 = thread_cpu_s();
             loaded.emplace(planner::PreparedRoadmap::load(file));
+            load_cpu.push_back(thread_cpu_s() - c0);
             load_times.push_back(since(t0));
         }
-        const double load_s = quantile(load_times, 0.5);
+        const double load_s = quantile(load_times, 0.5), load_cpu_s = quantile(load_cpu, 0.5);
         if (!keep) std::filesystem::remove(file);
         const planner::PreparedRoadmap& roadmap = *loaded;
 
@@ -180,21 +182,21 @@ int main(int argc, char** argv) {
         const planner::RoadmapStats& s = roadmap.stats();
         char line[640];
         std::snprintf(line, sizeof line,
-                      "| %s | %zu | %zu | %zu | %zu | %.2f | %.2f | %.1f | %.1f | %d / %d | %.2f | %.2f | %.2f | %.2f | "
+                      "| %s | %zu | %zu | %zu | %zu | %.2f | %.2f | %.1f | %.1f | %.1f | %d / %d | %.2f | %.2f | %.2f | %.2f | "
                       "%.2f | %.3f, %.3f |\n",
                       scene.empty() ? "none" : scene.c_str(), s.samples, s.poses, s.nodes, s.motion_edges, build_s,
-                      static_cast<double>(bytes) / 1e6, save_s * 1e3, load_s * 1e3, solved, count,
+                      static_cast<double>(bytes) / 1e6, save_s * 1e3, load_s * 1e3, load_cpu_s * 1e3, solved, count,
                       quantile(times, 0.5) * 1e3, quantile(times, 0.99) * 1e3, quantile(times, 1.0) * 1e3,
                       quantile(cpu, 0.5) * 1e3, quantile(cpu, 1.0) * 1e3, quantile(ratios, 0.5), quantile(ratios, 1.0));
         std::fputs(line, stdout);
         std::fflush(stdout);
         roadmaps.push_back({{"scene", scene}, {"samples", s.samples}, {"poses", s.poses}, {"nodes", s.nodes},
                             {"motion_edges", s.motion_edges}, {"switch_edges", s.switch_edges}, {"build_s", build_s},
-                            {"file_bytes", bytes}, {"save_s", save_s}, {"load_s", load_s}, {"solved", solved},
+                            {"file_bytes", bytes}, {"save_s", save_s}, {"load_s", load_s}, {"load_cpu_s", load_cpu_s}, {"solved", solved},
                             {"queries", count}});
     }
     if (scene_list.size() > 1) {
-        std::printf("| all | | | | | | | | | | %.2f | %.2f | %.2f | %.2f | %.2f | %.3f, %.3f |\n",
+        std::printf("| all | | | | | | | | | | | %.2f | %.2f | %.2f | %.2f | %.2f | %.3f, %.3f |\n",
                     quantile(all_times, 0.5) * 1e3, quantile(all_times, 0.99) * 1e3, quantile(all_times, 1.0) * 1e3,
                     quantile(all_cpu, 0.5) * 1e3, quantile(all_cpu, 1.0) * 1e3, quantile(all_ratios, 0.5),
                     quantile(all_ratios, 1.0));

@@ -41,14 +41,15 @@ std::unique_ptr<PoseIndex> make_pose_index(double rho) {
     return index;
 }
 
-std::size_t roadmap_bytes(std::size_t poses, std::size_t nodes, std::size_t motion_arcs, std::size_t switch_arcs) {
+std::size_t roadmap_bytes(std::size_t poses, std::size_t nodes, std::size_t edges, std::size_t motion_arcs,
+                          std::size_t switch_arcs) {
     // Stored pose + modes + offset + GNAT entry and node; stored edge per motion; CSR:
-    // an index and a pose per vertex, a target and a length per arc, and while the arcs
-    // are placed, one cursor per vertex.
-    const std::size_t arc = sizeof(std::uint32_t) + sizeof(double);
+    // an index, a pose and a mode per vertex, a target and a length per arc, and while the
+    // arcs are placed, a pose-level copy of the edges (an entry per edge end).
+    const std::size_t arc = sizeof(std::uint32_t) + sizeof(float);
     return poses * (sizeof(Pose) + 1 + sizeof(std::uint32_t) + sizeof(PoseEntry) + 4 * sizeof(void*)) +
            nodes * (3 * sizeof(std::uint32_t) + 1) + (motion_arcs + switch_arcs) * arc +
-           motion_arcs / 2 * sizeof(StoredEdge);
+           edges * (sizeof(StoredEdge) + 2 * (sizeof(std::uint32_t) + 1 + sizeof(float)));
 }
 
 void RoadmapBuildOptions::validate() const {
@@ -102,52 +103,57 @@ void PreparedRoadmap::Data::derive() {
         }
     }
 
-    // The CSR arrays, filled in place: the out-degree of each vertex (its motions, then
-    // the switches to the other modes of its pose), its first arc, then each arc at its
-    // vertex's cursor. Within a vertex, motion arcs come in the order of the stored
-    // edges and switch arcs in mode order, so a roadmap and its loaded copy search alike.
-    std::vector<std::uint32_t> rowstart(static_cast<std::size_t>(nv) + 1, 0);
-    std::size_t motion_arc_count = 0;
-    const auto for_each_mode = [](std::uint8_t bits, auto&& f) {
-        for (unsigned b = bits; b != 0; b &= b - 1) f(static_cast<unsigned>(__builtin_ctz(b)));
-    };
-    // The vertex of pose p in the mode of bit `bit`: offsets[p] + the modes of p below it.
-    const auto vertex_of = [this](std::uint32_t p, unsigned bit) {
-        return offsets[p] + static_cast<std::uint32_t>(mode_count(static_cast<std::uint8_t>(modes[p] & ((1u << bit) - 1u))));
-    };
-    for (const StoredEdge& e : edges) {
-        for_each_mode(e.modes, [&](unsigned bit) {
-            ++rowstart[vertex_of(e.a, bit) + 1];
-            ++rowstart[vertex_of(e.b, bit) + 1];
-            motion_arc_count += 2;
-        });
-    }
-    for (std::uint32_t p = 0; p < n; ++p)
-        for (std::uint32_t v = offsets[p]; v < offsets[p + 1]; ++v) rowstart[v + 1] += offsets[p + 1] - offsets[p] - 1;
-    for (std::uint32_t v = 0; v < nv; ++v) rowstart[v + 1] += rowstart[v];
-    const std::size_t arc_count = rowstart[nv];
-    std::vector<std::uint32_t> column(arc_count), cursor(rowstart.begin(), rowstart.end() - 1);
-    arc_length.assign(arc_count, 0.0);
+    // The arcs of each vertex, written in vertex order (one pass, sequential writes, each
+    // array allocated once at its final size): first the motions of its pose's stored
+    // edges in its mode, in the order of the edges, then the switches to the other modes
+    // of its pose in mode order. A roadmap and its loaded copy search alike. The stored
+    // edges are first grouped by pose (a pose-level adjacency, one entry per edge end).
     const double rho = settings.mechanism.characteristic_length();
+    std::vector<std::uint32_t> pose_start(n + 1, 0);
+    std::size_t motion_arc_count = 0;
     for (const StoredEdge& e : edges) {
-        const double length = pose_distance(poses[e.a], poses[e.b], rho);
-        for_each_mode(e.modes, [&](unsigned bit) {
-            const std::uint32_t va = vertex_of(e.a, bit), vb = vertex_of(e.b, bit);
-            column[cursor[va]] = vb;
-            arc_length[cursor[va]++] = length;
-            column[cursor[vb]] = va;
-            arc_length[cursor[vb]++] = length;
-        });
+        ++pose_start[e.a + 1];
+        ++pose_start[e.b + 1];
+        motion_arc_count += 2 * static_cast<std::size_t>(mode_count(e.modes));
     }
+    for (std::size_t p = 0; p < n; ++p) pose_start[p + 1] += pose_start[p];
+    std::vector<std::uint32_t> other(2 * edges.size());
+    std::vector<std::uint8_t> other_modes(2 * edges.size());
+    std::vector<float> other_length(2 * edges.size());
+    {
+        std::vector<std::uint32_t> cursor(pose_start.begin(), pose_start.end() - 1);
+        for (const StoredEdge& e : edges) {
+            const float length = static_cast<float>(pose_distance(poses[e.a], poses[e.b], rho));
+            const std::uint32_t i = cursor[e.a]++, j = cursor[e.b]++;
+            other[i] = e.b;
+            other[j] = e.a;
+            other_modes[i] = other_modes[j] = e.modes;
+            other_length[i] = other_length[j] = length;
+        }
+    }
+    const std::size_t arc_count = motion_arc_count + switch_arc_count;
+    std::vector<std::uint32_t> rowstart(static_cast<std::size_t>(nv) + 1, 0), column(arc_count);
+    arc_length.resize(arc_count);
+    std::size_t at = 0;
     for (std::uint32_t p = 0; p < n; ++p) {
-        for (std::uint32_t i = offsets[p]; i < offsets[p + 1]; ++i) {
-            for (std::uint32_t j = offsets[p]; j < offsets[p + 1]; ++j) {
-                if (i == j) continue;
-                column[cursor[i]] = j;
-                arc_length[cursor[i]++] = kSwitchArc;
+        for (std::uint32_t v = offsets[p]; v < offsets[p + 1]; ++v) {
+            rowstart[v] = static_cast<std::uint32_t>(at);
+            const std::uint8_t bit = static_cast<std::uint8_t>(1u << vertex_bit[v]);
+            const std::uint8_t below = static_cast<std::uint8_t>(bit - 1u);
+            for (std::uint32_t i = pose_start[p]; i < pose_start[p + 1]; ++i) {
+                if ((other_modes[i] & bit) == 0) continue;
+                const std::uint32_t q = other[i];
+                column[at] = offsets[q] + static_cast<std::uint32_t>(mode_count(static_cast<std::uint8_t>(modes[q] & below)));
+                arc_length[at++] = other_length[i];
+            }
+            for (std::uint32_t u = offsets[p]; u < offsets[p + 1]; ++u) {
+                if (u == v) continue;
+                column[at] = u;
+                arc_length[at++] = static_cast<float>(kSwitchArc);
             }
         }
     }
+    rowstart[nv] = static_cast<std::uint32_t>(at);
     // Boost's CSR graph keeps exactly these two arrays (its row starts and targets are
     // public members for this use); building it through its edge-list constructor would
     // sort a copy of every arc.
@@ -163,7 +169,7 @@ void PreparedRoadmap::Data::derive() {
     stats.nodes = offsets[n];
     stats.motion_edges = motion_arc_count / 2;
     stats.switch_edges = switch_count;
-    stats.memory_mb = static_cast<double>(roadmap_bytes(n, offsets[n], motion_arc_count, switch_arc_count)) / 1e6;
+    stats.memory_mb = static_cast<double>(roadmap_bytes(n, offsets[n], edges.size(), motion_arc_count, switch_arc_count)) / 1e6;
 }
 
 PreparedRoadmap::PreparedRoadmap(std::shared_ptr<const Data> data) : data_(std::move(data)) {}
@@ -227,7 +233,7 @@ PreparedRoadmap PreparedRoadmap::build(const PlanningSettings& settings, const R
                 motion_arcs += 2 * static_cast<std::size_t>(ok.size());
             }
             nearest->add({pose, index});
-            if (roadmap_bytes(poses.size(), stats.nodes, motion_arcs, switch_arc_count) > budget ||
+            if (roadmap_bytes(poses.size(), stats.nodes, data->edges.size(), motion_arcs, switch_arc_count) > budget ||
                 motion_arcs + switch_arc_count + 8 * 7 * static_cast<std::size_t>(options.neighbours) > kMaxArcs) {
                 stats.memory_limited = true;
                 break;
@@ -237,7 +243,7 @@ PreparedRoadmap PreparedRoadmap::build(const PlanningSettings& settings, const R
             stats.poses = poses.size();
             stats.motion_edges = motion_arcs / 2;
             stats.switch_edges = switch_arc_count / 2;
-            stats.memory_mb = static_cast<double>(roadmap_bytes(poses.size(), stats.nodes, motion_arcs, switch_arc_count)) / 1e6;
+            stats.memory_mb = static_cast<double>(roadmap_bytes(poses.size(), stats.nodes, data->edges.size(), motion_arcs, switch_arc_count)) / 1e6;
             stats.build_time_s = seconds_since(t0);
             options.progress(stats);
             next_report = stats.build_time_s + options.progress_interval_s;

@@ -62,7 +62,7 @@ struct PreparedRoadmap::Data {
     std::vector<std::uint32_t> vertex_pose;  ///< the pose of each vertex
     std::vector<std::uint8_t> vertex_bit;    ///< the mode of each vertex: number - 1
     PreparedGraph graph;
-    std::vector<double> arc_length;  ///< per arc: the motion's length, or kSwitchArc
+    std::vector<float> arc_length;  ///< per arc: the motion's length, or kSwitchArc
     std::unique_ptr<PoseIndex> nearest;
 
     std::uint32_t vertex(std::uint32_t pose, ActuatingMode mode) const;
@@ -72,6 +72,7 @@ struct PreparedRoadmap::Data {
 };
 
 /// Memory estimate of a roadmap of these sizes at its peak (while the graph is built), bytes.
-std::size_t roadmap_bytes(std::size_t poses, std::size_t nodes, std::size_t motion_arcs, std::size_t switch_arcs);
+std::size_t roadmap_bytes(std::size_t poses, std::size_t nodes, std::size_t edges, std::size_t motion_arcs,
+                          std::size_t switch_arcs);
 
 }  // namespace vam::planner

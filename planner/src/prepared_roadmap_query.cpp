@@ -169,7 +169,7 @@ void put(const ColorMap& m, std::uint32_t v, boost::default_color_type c) {
     m.s->touch(v);
     m.s->color[v] = c;
 }
-std::uint32_t get(const PredecessorMap& m, std::uint32_t v) { return m.s->reached(v) ? m.s->pred[v] : v; }
+[[maybe_unused]] std::uint32_t get(const PredecessorMap& m, std::uint32_t v) { return m.s->reached(v) ? m.s->pred[v] : v; }
 void put(const PredecessorMap& m, std::uint32_t v, std::uint32_t p) {
     m.s->touch(v);
     m.s->pred[v] = p;
