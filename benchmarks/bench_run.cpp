@@ -10,9 +10,11 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <stdexcept>
 
 
 #include "vam/planner/planner.hpp"
+#include "vam/planner/prepared_roadmap.hpp"
 #include "vam/path/verify.hpp"
 
 namespace vam::bench {
@@ -44,24 +46,36 @@ RunRecord run_here(const Query& q, const PlannerConfig& config, std::uint32_t se
     const auto t0 = std::chrono::steady_clock::now();
     try {
         vam::PlanResult r;
-        planner::PlanRequest req;
-        req.start = q.start;
-        req.goal = q.goal;
-        req.planner = planner::parse_planner(config.planner);
-        req.time_limit_s = time_limit_s;
-        req.seed = seed;
-        req.settings = query_settings(q);
-        if (config.single_mode) {
-            if (!(q.start_modes & q.goal_modes).contains(*config.single_mode)) {
-                rec.status = RunStatus::NotApplicable;
-                set_message(rec, "the mode is not valid at both ends");
-                return rec;
+        if (config.planner == "roadmap") {
+            // A query on the prepared roadmap of the query's scene: join, search,
+            // simplify, re-check, as `vam plan --roadmap` does.
+            const auto it = config.roadmaps.find(q.scene);
+            if (it == config.roadmaps.end() || !it->second) throw std::runtime_error("no roadmap for scene " + q.scene);
+            planner::RoadmapQuery rq;
+            rq.start = q.start;
+            rq.goal = q.goal;
+            rq.seed = seed;
+            r = it->second->plan(rq);
+        } else {
+            planner::PlanRequest req;
+            req.start = q.start;
+            req.goal = q.goal;
+            req.planner = planner::parse_planner(config.planner);
+            req.time_limit_s = time_limit_s;
+            req.seed = seed;
+            req.settings = query_settings(q);
+            if (config.single_mode) {
+                if (!(q.start_modes & q.goal_modes).contains(*config.single_mode)) {
+                    rec.status = RunStatus::NotApplicable;
+                    set_message(rec, "the mode is not valid at both ends");
+                    return rec;
+                }
+                // plan() with the modes restricted: the same search, simplification and
+                // re-check as every other row, in one mode.
+                req.settings.modes = ModeSet(static_cast<std::uint8_t>(1u << (config.single_mode->number() - 1)));
             }
-            // plan() with the modes restricted: the same search, simplification and
-            // re-check as every other row, in one mode.
-            req.settings.modes = ModeSet(static_cast<std::uint8_t>(1u << (config.single_mode->number() - 1)));
+            r = planner::plan(req);
         }
-        r = planner::plan(req);
         rec.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         rec.status = r.status == vam::PlanStatus::Solved ? RunStatus::Solved : RunStatus::NoPath;
         if (rec.status == RunStatus::Solved) {

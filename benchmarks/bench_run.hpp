@@ -5,19 +5,29 @@
 // the child, wait4).
 
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "queries.hpp"
 #include "vam/kinematics/actuating_mode.hpp"
 
+namespace vam::planner {
+class PreparedRoadmap;
+}
+
 namespace vam::bench {
 
-/// A planner of plan() by name, or the mode-switching roadmap kept to one mode.
+/// A planner of plan() by name, the mode-switching roadmap kept to one mode, or
+/// "roadmap": queries on a prepared roadmap built before the runs.
 struct PlannerConfig {
-    std::string name;     // as reported: "vamrm", "RRTConnect", "vamrm mode 3", ...
-    std::string planner;  // a name of vam::planner::planner_names()
+    std::string name;     // as reported: "vamrm", "RRTConnect", "vamrm mode 3", "roadmap", ...
+    std::string planner;  // a name of vam::planner::planner_names(), or "roadmap"
     std::optional<ActuatingMode> single_mode;
+    /// "roadmap": the prepared roadmap of each scene of the query set, by scene name (""
+    /// for none). A run's child process inherits it: its time and memory are the query's.
+    std::map<std::string, std::shared_ptr<const planner::PreparedRoadmap>> roadmaps;
 };
 
 enum class RunStatus : int { Solved = 0, NoPath = 1, NotApplicable = 2, Error = 3, Crash = 4 };

@@ -1,7 +1,8 @@
 // vam-bench: the committed query set (benchmarks/queries/) against the mode-switching
 // planner, OMPL's stock planners on the same space, checkers and objective (through
-// vam::planner::plan()), the mode-switching roadmap kept to each single actuating mode,
-// and the committed lattice optimum. Writes one OMPL benchmark log per query (for
+// vam::planner::plan()), a prepared roadmap (built once per scene before the runs, its
+// build time reported apart), the mode-switching roadmap kept to each single actuating
+// mode, and the committed lattice optimum. Writes one OMPL benchmark log per query (for
 // ompl_benchmark_statistics), a JSON summary and a markdown table. Exit status 1 when a
 // run crashed, raised an error or emitted a path that fails the re-check; timings never
 // fail it.
@@ -24,6 +25,8 @@
 
 #include "bench_run.hpp"
 #include "ompl_log.hpp"
+#include "vam/kinematics/scene.hpp"
+#include "vam/planner/prepared_roadmap.hpp"
 #include "queries.hpp"
 #include "query_files.hpp"
 
@@ -60,7 +63,7 @@ std::vector<MemoryRow> memory_rows(const std::vector<LongRun>& runs, const std::
                                    double short_s, double long_s) {
     std::vector<MemoryRow> rows;
     for (const PlannerConfig& c : configs) {
-        if (c.single_mode) continue;
+        if (c.single_mode || c.planner == "roadmap") continue;  // a roadmap query is not anytime
         MemoryRow row{c.name, short_s, long_s};
         for (const LongRun& r : runs) {
             if (r.config != &c) continue;
@@ -197,7 +200,8 @@ int main(int argc, char** argv) {
     std::string scene_queries_path, scene_optima_path;
     bool scenes = true;
     std::string log_dir = "vam-bench-logs", json_path, markdown_path;
-    std::vector<std::string> planners{"vamrm", "RRTConnect", "PRM", "LazyPRMstar", "RRTstar", "BITstar"};
+    std::vector<std::string> planners{"vamrm", "roadmap", "RRTConnect", "PRM", "LazyPRMstar", "RRTstar", "BITstar"};
+    long long roadmap_samples = 20000;
     int seeds = 5;
     double time_limit_s = 1.0, long_time_s = 0.0;
     bool quick = false, single_modes = true;
@@ -208,7 +212,11 @@ int main(int argc, char** argv) {
     app.add_option("--scene-optima", scene_optima_path,
                    "their lattice optima (CSV; default: the committed scene_lattice_optima.csv)");
     app.add_flag("!--no-scenes", scenes, "skip the scene queries");
-    app.add_option("--planners", planners, "plan() planners to run")->delimiter(',');
+    app.add_option("--planners", planners, "plan() planners to run, and \"roadmap\" (a prepared roadmap)")
+        ->delimiter(',');
+    app.add_option("--roadmap-samples", roadmap_samples,
+                   "poses drawn to build the prepared roadmap of each scene (seed 1; --quick: 5000)")
+        ->check(CLI::PositiveNumber);
     app.add_option("--seeds", seeds, "runs per planner and query (seeds 1..N)")->check(CLI::PositiveNumber);
     app.add_option("--time", time_limit_s, "time limit per run, seconds")->check(CLI::PositiveNumber);
     app.add_option("--long-time", long_time_s,
@@ -224,6 +232,7 @@ int main(int argc, char** argv) {
     if (quick) {
         seeds = 2;
         time_limit_s = 0.5;
+        if (app.count("--roadmap-samples") == 0) roadmap_samples = 5000;
     }
 
     std::vector<Query> queries;
@@ -260,10 +269,39 @@ int main(int argc, char** argv) {
         queries = first;
     }
     std::vector<PlannerConfig> configs;
-    for (const auto& p : planners) configs.push_back({p, p, std::nullopt});
+    for (const auto& p : planners) configs.push_back({p, p, std::nullopt, {}});
+    // The prepared roadmap of each scene the queries use, built before any run (what a
+    // cell does once): its build time is reported apart from the queries'.
+    nlohmann::json roadmap_builds = nlohmann::json::array();
+    std::ostringstream roadmap_md;
+    for (PlannerConfig& c : configs) {
+        if (c.planner != "roadmap") continue;
+        for (const Query& q : queries) {
+            if (c.roadmaps.count(q.scene) > 0) continue;
+            PlanningSettings settings;
+            if (!q.scene_path.empty()) settings.scene = std::make_shared<const Scene>(Scene::load(q.scene_path));
+            planner::RoadmapBuildOptions options;
+            options.samples = static_cast<std::size_t>(roadmap_samples);
+            const auto b0 = std::chrono::steady_clock::now();
+            auto roadmap = std::make_shared<const planner::PreparedRoadmap>(planner::PreparedRoadmap::build(settings, options));
+            const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count();
+            const planner::RoadmapStats& st = roadmap->stats();
+            const std::string scene = q.scene.empty() ? "none" : q.scene;
+            std::cerr << "roadmap for scene " << scene << ": " << st.samples << " samples, " << st.poses << " poses, "
+                      << st.nodes << " nodes, built in " << build_s << " s\n";
+            roadmap_builds.push_back({{"scene", scene}, {"samples", st.samples}, {"poses", st.poses},
+                                      {"nodes", st.nodes}, {"motion_edges", st.motion_edges}, {"build_s", build_s},
+                                      {"memory_mb", st.memory_mb}});
+            char line[200];
+            std::snprintf(line, sizeof line, "| %s | %zu | %zu | %zu | %.2f | %.1f |\n", scene.c_str(), st.samples,
+                          st.poses, st.nodes, build_s, st.memory_mb);
+            roadmap_md << line;
+            c.roadmaps[q.scene] = std::move(roadmap);
+        }
+    }
     if (single_modes) {
         for (const ActuatingMode& m : all_actuating_modes()) {
-            configs.push_back({"vamrm mode " + std::to_string(m.number()), "vamrm", m});
+            configs.push_back({"vamrm mode " + std::to_string(m.number()), "vamrm", m, {}});
         }
     }
 
@@ -293,7 +331,7 @@ int main(int argc, char** argv) {
     if (long_time_s > 0.0) {
         for (const Query& q : queries) {
             for (const PlannerConfig& c : configs) {
-                if (c.single_mode) continue;
+                if (c.single_mode || c.planner == "roadmap") continue;
                 const auto same = std::find_if(runs.begin(), runs.end(), [&](const Run& r) {
                     return r.query == &q && r.config == &c && r.seed == 1;
                 });
@@ -357,6 +395,11 @@ int main(int argc, char** argv) {
                << two(r.short_peak_mb) << " | " << two(r.long_peak_mb) << " | " << r.worse << " |\n";
         }
     }
+    if (!roadmap_md.str().empty()) {
+        md << "\nPrepared roadmaps (built once before the runs; the roadmap rows above time the queries alone):\n\n"
+              "| scene | samples | poses | nodes | build (s) | memory (MB) |\n|---|---:|---:|---:|---:|---:|\n"
+           << roadmap_md.str();
+    }
     if (markdown_path.empty()) {
         std::cout << md.str();
     } else {
@@ -394,6 +437,7 @@ int main(int argc, char** argv) {
                                       {"peak_memory_mb", x.memory_mb}, {"peak_memory_short_mb", r.short_record->memory_mb}});
         }
         j["settings"]["long_time_s"] = long_time_s;
+        j["roadmap_builds"] = roadmap_builds;
         j["failures"] = failures;
         std::ofstream(json_path) << j.dump(1) << '\n';
     }

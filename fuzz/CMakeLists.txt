@@ -1,6 +1,7 @@
 # libFuzzer targets (clang only), one per reader: the CSV reader of the vam program,
-# the geometry and scene JSON readers, geometry values straight into the kinematics, and the
-# planner's path re-check. Each has a seed corpus in corpus/<target>/.
+# the geometry and scene JSON readers, geometry values straight into the kinematics, the
+# planner's path re-check, and (where the planner is built, with OMPL) the prepared
+# roadmap file. Each has a seed corpus in corpus/<target>/.
 # Run: build/fuzz/fuzz_csv -max_total_time=60 fuzz/corpus/fuzz_csv (docs/robustness.md).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "VAM_BUILD_FUZZERS needs clang (libFuzzer): configure with CXX=clang++")
@@ -9,7 +10,7 @@ endif()
 # Coverage feedback for the libraries the targets exercise, not only the targets.
 set(vam_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer)
-foreach(lib vam_kinematics vam_path vam_io)
+foreach(lib vam_kinematics vam_path vam_io vam_planner)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE ${vam_fuzz_flags})
   endif()
@@ -37,3 +38,9 @@ target_link_libraries(fuzz_scene PRIVATE vam::kinematics)
 
 vam_add_fuzzer(fuzz_verify_path)
 target_link_libraries(fuzz_verify_path PRIVATE vam::path)
+
+# The roadmap loader is in the planner, which needs OMPL: built only with the planner.
+if(TARGET vam::planner)
+  vam_add_fuzzer(fuzz_roadmap)
+  target_link_libraries(fuzz_roadmap PRIVATE vam::planner)
+endif()

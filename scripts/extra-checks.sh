@@ -60,11 +60,19 @@ if [[ "${VAM_SKIP_FUZZ:-0}" != 1 ]]; then
     clang=clang++-14
     stage "installed clang-14 and libFuzzer"
   fi
-  CXX="$clang" cmake -S . -B "$fuzz_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVAM_BUILD_FUZZERS=ON \
-    -DVAM_BUILD_PLANNER=OFF -DVAM_BUILD_TESTS=OFF -DVAM_BUILD_EXAMPLES=OFF -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF -DVAM_BUILD_SERVER=OFF >/dev/null
+  # With the planner where OMPL is found (fuzz_roadmap needs it; only the targets built
+  # below compile it), else without.
+  fuzz_config=(-S . -B "$fuzz_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVAM_BUILD_FUZZERS=ON -DVAM_BUILD_TESTS=OFF
+    -DVAM_BUILD_EXAMPLES=OFF -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF -DVAM_BUILD_SERVER=OFF)
+  CXX="$clang" cmake "${fuzz_config[@]}" -DVAM_BUILD_PLANNER=ON >/dev/null 2>&1 ||
+    CXX="$clang" cmake "${fuzz_config[@]}" -DVAM_BUILD_PLANNER=OFF >/dev/null
   targets=()
   for src in fuzz/fuzz_*.cpp; do
     name="$(basename "$src" .cpp)"
+    if [[ "$name" == fuzz_roadmap ]] && ! grep -q '^VAM_BUILD_PLANNER:BOOL=ON' "$fuzz_dir/CMakeCache.txt"; then
+      echo "extra-checks: no OMPL, so no planner: $name is not built" >&2
+      continue
+    fi
     targets+=("$name")
   done
   cmake --build "$fuzz_dir" -j "$jobs" --target "${targets[@]}"

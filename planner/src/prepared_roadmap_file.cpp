@@ -226,6 +226,8 @@ PreparedRoadmap PreparedRoadmap::from_bytes(const std::string& in, const std::st
     } catch (const Error& e) {
         fail(std::string("bad fingerprint: ") + e.what());
     }
+    const Box2 box = s.mechanism.reachable_box();
+    std::size_t switch_arc_count = 0, motion_arc_count = 0;
     data->poses.resize(pose_count);
     data->modes.resize(pose_count);
     for (std::size_t i = 0; i < pose_count; ++i) {
@@ -234,9 +236,15 @@ PreparedRoadmap PreparedRoadmap::from_bytes(const std::string& in, const std::st
         p.y = r.f64();
         p.phi = r.f64();
         data->modes[i] = r.u8();
+        // A roadmap's poses are drawn in the reachable box and phi in [-pi, pi]: anything
+        // else (an infinite or far-away pose would make the metric overflow) is damage.
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.phi))
             fail("pose " + std::to_string(i) + " is not finite");
+        if (p.x < box.lo.x() || p.x > box.hi.x() || p.y < box.lo.y() || p.y > box.hi.y() || std::abs(p.phi) > kPi)
+            fail("pose " + std::to_string(i) + " lies outside the mechanism's reachable box or phi range");
         if (data->modes[i] == 0) fail("pose " + std::to_string(i) + " is valid in no mode");
+        const std::size_t count = static_cast<std::size_t>(__builtin_popcount(data->modes[i]));
+        switch_arc_count += count * (count - 1);
     }
     data->edges.resize(edge_count);
     for (std::size_t i = 0; i < edge_count; ++i) {
@@ -249,7 +257,12 @@ PreparedRoadmap PreparedRoadmap::from_bytes(const std::string& in, const std::st
                  " (" + std::to_string(pose_count) + " poses)");
         if (e.modes == 0 || (e.modes & ~(data->modes[e.a] & data->modes[e.b])) != 0)
             fail("edge " + std::to_string(i) + " has modes not valid at both its poses");
+        motion_arc_count += 2 * static_cast<std::size_t>(__builtin_popcount(e.modes));
     }
+    // The search graph's arc indices are 32 bits (a build stops before that).
+    if (motion_arc_count + switch_arc_count > kMaxArcs)
+        fail(std::to_string(motion_arc_count + switch_arc_count) + " search arcs, more than the " +
+             std::to_string(kMaxArcs) + " a roadmap may hold");
     data->derive();
     return PreparedRoadmap(std::move(data));
 }

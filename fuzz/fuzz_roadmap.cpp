@@ -1,0 +1,67 @@
+// The prepared roadmap loader (PreparedRoadmap::from_bytes; the file of docs/planner.md,
+// "Prepared roadmaps") on arbitrary bytes. Each input is loaded twice: as it is, and with
+// its last 8 bytes replaced by the right checksum, so that the fuzzer reaches past the
+// checksum into the header, fingerprint, pose and edge checks. A load may only throw
+// vam::Error(InvalidInput) whose field is the source; an accepted roadmap's counts agree
+// with what it holds, it writes back the same bytes, and a query on it either ends
+// solved with a path that passes the exact re-check, or throws vam::Error (a forged
+// file whose checksum is right may claim motions that are not valid: the query's
+// re-check then refuses them), never a crash.
+
+#include <cstdint>
+#include <string>
+
+#include "fuzz_support.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/path/verify.hpp"
+#include "vam/planner/prepared_roadmap.hpp"
+
+namespace {
+
+/// FNV-1a 64 over the bytes, as the file's checksum (docs/planner.md).
+std::uint64_t fnv1a64(const std::string& s, std::size_t size) {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (std::size_t i = 0; i < size; ++i) {
+        h ^= static_cast<unsigned char>(s[i]);
+        h *= 0x100000001b3ull;
+    }
+    return h;
+}
+
+void load(const std::string& bytes) {
+    try {
+        const vam::planner::PreparedRoadmap r = vam::planner::PreparedRoadmap::from_bytes(bytes, "roadmap");
+        VAM_FUZZ_REQUIRE(r.to_bytes() == bytes);
+        const vam::planner::RoadmapStats& s = r.stats();
+        VAM_FUZZ_REQUIRE(s.nodes >= s.poses);
+        VAM_FUZZ_REQUIRE(r.difference(r.settings()).empty());
+        if (s.poses > 200) return;  // queries on small roadmaps only: each costs motion checks
+        vam::planner::RoadmapQuery q;
+        q.start = {4.2, 0.25, vam::deg_to_rad(10.0)};
+        q.goal = {7.65, 3.6, vam::deg_to_rad(10.0)};
+        try {
+            const vam::PlanResult p = r.plan(q);
+            if (p.status == vam::PlanStatus::Solved) {
+                const vam::ModeEvaluator exact = r.settings().exact_evaluator();
+                VAM_FUZZ_REQUIRE(vam::verify_path(exact, p.path, 0.0, q.start, q.goal).ok);
+            }
+        } catch (const vam::Error&) {
+        }
+    } catch (const vam::Error& e) {
+        VAM_FUZZ_REQUIRE(e.kind() == vam::Error::Kind::InvalidInput);
+        VAM_FUZZ_REQUIRE(e.field().rfind("roadmap", 0) == 0);
+    }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    std::string bytes(reinterpret_cast<const char*>(data), size);
+    load(bytes);
+    if (size >= 8) {
+        const std::uint64_t sum = fnv1a64(bytes, size - 8);
+        for (int i = 0; i < 8; ++i) bytes[size - 8 + i] = static_cast<char>((sum >> (8 * i)) & 0xFF);
+        load(bytes);
+    }
+    return 0;
+}
