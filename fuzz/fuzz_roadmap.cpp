@@ -3,7 +3,7 @@
 // its last 8 bytes replaced by the right checksum, so that the fuzzer reaches past the
 // checksum into the header, fingerprint, pose and edge checks. A load may only throw
 // vam::Error(InvalidInput) whose field is the source; an accepted roadmap's counts agree
-// with what it holds, it writes back the same bytes, and a query on it either ends
+// with what it holds, what it writes reads back to the same bytes, and a query on it either ends
 // solved with a path that passes the exact re-check, or throws vam::Error (a forged
 // file whose checksum is right may claim motions that are not valid: the query's
 // re-check then refuses them), never a crash.
@@ -31,7 +31,10 @@ std::uint64_t fnv1a64(const std::string& s, std::size_t size) {
 void load(const std::string& bytes) {
     try {
         const vam::planner::PreparedRoadmap r = vam::planner::PreparedRoadmap::from_bytes(bytes, "roadmap");
-        VAM_FUZZ_REQUIRE(r.to_bytes() == bytes);
+        // The fingerprint's JSON is written in canonical form, so the bytes written back
+        // may differ from the input's; written again they must not.
+        const std::string again = r.to_bytes();
+        VAM_FUZZ_REQUIRE(vam::planner::PreparedRoadmap::from_bytes(again, "roadmap").to_bytes() == again);
         const vam::planner::RoadmapStats& s = r.stats();
         VAM_FUZZ_REQUIRE(s.nodes >= s.poses);
         VAM_FUZZ_REQUIRE(r.difference(r.settings()).empty());

@@ -4,6 +4,7 @@
 // Nothing in it depends on the clock: a roadmap built from a sample count is the same
 // file, byte for byte, for the same seed and settings.
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -25,7 +26,8 @@ namespace vam::planner {
 namespace {
 
 constexpr char kMagic[8] = {'V', 'A', 'M', 'R', 'M', 'A', 'P', '\0'};
-// magic, version, 4 sizes (u64), 6 f64, 4 u32 (index, seed, neighbours, memory flag), samples (u64).
+// magic, version, 4 sizes (u64), 6 f64, 4 u32 (index, seed, neighbours, flags: bit 0 the memory
+// budget stopped the build, bits 8-31 the scene repairs since), samples (u64).
 constexpr std::size_t kHeaderBytes = 8 + 4 + 4 * 8 + 6 * 8 + 4 * 4 + 8;
 constexpr std::size_t kPoseBytes = 3 * 8 + 1;
 constexpr std::size_t kEdgeBytes = 2 * 4 + 1;
@@ -154,7 +156,7 @@ std::string PreparedRoadmap::to_bytes() const {
     w.u32(d.settings.index.index == ConditionIndex::J ? 0 : 1);
     w.u32(d.seed);
     w.u32(static_cast<std::uint32_t>(d.neighbours));
-    w.u32(d.stats.memory_limited ? 1 : 0);
+    w.u32((d.stats.memory_limited ? 1u : 0u) | std::min<std::uint32_t>(d.stats.repairs, 0xFFFFFFu) << 8);  // flags
     w.u64(d.stats.samples);
     w.out += geometry;
     w.out += scene;
@@ -216,7 +218,10 @@ PreparedRoadmap PreparedRoadmap::from_bytes(const std::string& in, const std::st
     const std::uint32_t neighbours = r.u32();
     if (neighbours < 1 || neighbours > 1000) fail("neighbour count " + std::to_string(neighbours) + " out of range 1-1000");
     data->neighbours = static_cast<int>(neighbours);
-    data->stats.memory_limited = r.u32() != 0;
+    const std::uint32_t flags = r.u32();
+    if ((flags & 0xFEu) != 0) fail("unknown flags " + std::to_string(flags & 0xFEu) + " in the header");
+    data->stats.memory_limited = (flags & 1u) != 0;
+    data->stats.repairs = flags >> 8;
     data->stats.samples = r.u64();
     try {
         s.mechanism = Mechanism(Geometry::from_json(r.bytes(geometry_size), source + " geometry"));

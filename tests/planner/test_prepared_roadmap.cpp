@@ -279,3 +279,132 @@ TEST_CASE("a sample count and a seed give the same file; a time budget reports p
     bad.max_memory_mb = 1.0;
     CHECK_THROWS_WITH(PreparedRoadmap::build(PlanningSettings{}, bad), Contains("max_memory_mb"));
 }
+
+namespace {
+
+/// `scene` with one more circle obstacle, on the platform's layer only.
+std::shared_ptr<const Scene> with_circle(const Scene& scene, double x, double y, double r) {
+    Scene s = scene;
+    Obstacle o;
+    o.shape = Obstacle::Shape::Circle;
+    o.center = Vec2(x, y);
+    o.radius = r;
+    o.layers = std::vector<int>{scene.layers.platform};
+    s.obstacles.push_back(o);
+    s.validate();
+    return std::make_shared<const Scene>(s);
+}
+
+std::shared_ptr<const Scene> committed_scene(const std::string& name) {
+    return std::make_shared<const Scene>(Scene::load(std::string(VAM_SOURCE_DIR) + "/examples/scenes/" + name));
+}
+
+}  // namespace
+
+TEST_CASE("a roadmap repaired for another scene plans only paths valid in it", "[prepared][repair]") {
+    PlanningSettings pegs;
+    pegs.scene = committed_scene("pegs.json");
+    RoadmapBuildOptions o;
+    o.samples = 8000;
+    const PreparedRoadmap built = PreparedRoadmap::build(pegs, o);
+    PlanningSettings wall;
+    wall.scene = committed_scene("wall_gap.json");
+    RoadmapRepair report;
+    const PreparedRoadmap repaired = built.repaired(wall, &report);
+    CHECK(report.obstacles_added == wall.scene->obstacles.size());
+    CHECK(report.obstacles_removed == pegs.scene->obstacles.size());
+    CHECK_FALSE(report.full);
+    CHECK(report.poses_checked > 0);
+    CHECK(report.poses_checked < built.stats().poses);  // only what the wall can touch
+    CHECK(report.edges_checked < built.stats().motion_edges);
+    CHECK(repaired.difference(wall).empty());
+    CHECK(repaired.stats().repairs == 1);
+    CHECK(repaired.stats().poses == built.stats().poses - report.poses_dropped);
+    CHECK(repaired.stats().motion_edges == built.stats().motion_edges - report.motion_edges_dropped);
+
+    // Independent of the repair: every path it plans passes the exact re-check in the new
+    // scene, raw (its own motions, unsimplified) and simplified, as a rebuilt roadmap's do.
+    const ModeEvaluator exact = wall.exact_evaluator();
+    const PreparedRoadmap rebuilt = PreparedRoadmap::build(wall, o);
+    const ModeEvaluator planning = wall.planning_evaluator();
+    int solved = 0, rebuilt_solved = 0, tried = 0;
+    for (unsigned k = 0; k < 40 && tried < 10; ++k) {
+        const auto [s, g] = test::find_switch_query(wall, 300 + k, 2.0);
+        if (planning.valid_modes(s).empty() || planning.valid_modes(g).empty()) continue;  // ends in the wall
+        ++tried;
+        for (const bool simplify : {false, true}) {
+            RoadmapQuery q;
+            q.start = s;
+            q.goal = g;
+            q.simplify = simplify;
+            const PlanResult r = repaired.plan(q);
+            if (r.status == PlanStatus::Solved) {
+                const PathCheck check = verify_path(exact, r.path, 0.0, q.start, q.goal);
+                INFO(check.reason);
+                CHECK(check.ok);
+                solved += simplify ? 1 : 0;
+            }
+            if (simplify && rebuilt.plan(q).status == PlanStatus::Solved) ++rebuilt_solved;
+        }
+    }
+    CHECK(solved >= rebuilt_solved - 2);
+    CHECK(solved >= tried / 2);
+
+    // Saved and loaded, it keeps the new scene and the repair count.
+    const PreparedRoadmap loaded = PreparedRoadmap::from_bytes(repaired.to_bytes());
+    CHECK(loaded.difference(wall).empty());
+    CHECK(loaded.stats().repairs == 1);
+    CHECK(loaded.to_bytes() == repaired.to_bytes());
+}
+
+TEST_CASE("an obstacle added on a roadmap's path makes the repaired roadmap detour", "[prepared][repair]") {
+    RoadmapQuery q;
+    q.start = demonstration_request().start;
+    q.goal = demonstration_request().goal;
+    PlanningSettings before;
+    before.scene = committed_scene("pegs.json");
+    RoadmapBuildOptions o;
+    o.samples = 8000;
+    const PreparedRoadmap built = PreparedRoadmap::build(before, o);
+    const PlanResult old_plan = built.plan(q);
+    REQUIRE(old_plan.status == PlanStatus::Solved);
+    // A small disc on the platform's way, half way along the path (on the platform's
+    // layer: the links pass over it).
+    const double rho = before.mechanism.characteristic_length();
+    const std::vector<Waypoint>& w = old_plan.path.waypoints;
+    const double half = 0.5 * old_plan.length;
+    double along = 0.0;
+    Pose mid = w.front().pose;
+    for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+        const double l = pose_distance(w[i].pose, w[i + 1].pose, rho);
+        if (along + l >= half && l > 0.0) {
+            mid = interpolate(w[i].pose, w[i + 1].pose, (half - along) / l);
+            break;
+        }
+        along += l;
+    }
+    PlanningSettings after = before;
+    after.scene = with_circle(*before.scene, mid.x, mid.y, 0.05);
+    const ModeEvaluator exact = after.exact_evaluator();
+    REQUIRE_FALSE(verify_path(exact, old_plan.path, 0.0, q.start, q.goal).ok);  // the old path hits it
+    REQUIRE_FALSE(exact.valid_modes(q.start).empty());
+    REQUIRE_FALSE(exact.valid_modes(q.goal).empty());
+
+    RoadmapRepair report;
+    const PreparedRoadmap repaired = built.repaired(after, &report);
+    CHECK(report.obstacles_added == 1);
+    CHECK(report.obstacles_removed == 0);
+    CHECK(report.poses_checked < built.stats().poses);  // not every pose: the repair is local
+    CHECK(report.motion_edges_dropped > 0);
+    const PlanResult detour = repaired.plan(q);
+    REQUIRE(PreparedRoadmap::build(after, o).plan(q).status == PlanStatus::Solved);  // a detour exists
+    REQUIRE(detour.status == PlanStatus::Solved);
+    const PathCheck check = verify_path(exact, detour.path, 0.0, q.start, q.goal);
+    INFO(check.reason);
+    CHECK(check.ok);
+    CHECK(detour.cost > old_plan.cost);  // the old path was the roadmap's best; it is gone
+
+    PlanningSettings other = after;
+    other.thresholds.min_inv_kappa = 0.2;
+    CHECK_THROWS_WITH(built.repaired(other), Contains("min_inv_kappa"));
+}

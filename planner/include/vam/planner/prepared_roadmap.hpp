@@ -34,6 +34,20 @@ struct RoadmapStats {
     double build_time_s = 0.0;   ///< 0 for a loaded roadmap (the file holds no clock reading)
     double memory_mb = 0.0;        ///< the roadmap's own estimate
     bool memory_limited = false;   ///< the build stopped at its memory budget
+    std::uint32_t repairs = 0;     ///< scene repairs since the build (PreparedRoadmap::repaired)
+};
+
+/// What a scene repair re-checked and dropped (PreparedRoadmap::repaired).
+struct RoadmapRepair {
+    std::size_t obstacles_added = 0, obstacles_removed = 0;
+    /// A scene value other than the obstacles changed (radii, clearance, layers,
+    /// self-interference) or the roadmap had no scene: every pose and motion was re-checked.
+    bool full = false;
+    std::size_t poses_checked = 0, poses_dropped = 0;  ///< poses valid in no mode any more
+    std::size_t nodes_dropped = 0;                     ///< (pose, mode) vertices no longer valid
+    std::size_t edges_checked = 0;         ///< stored motions (pose pairs) re-checked
+    std::size_t motion_edges_dropped = 0;  ///< (pose, pose, mode) motions no longer valid
+    double time_s = 0.0;
 };
 
 struct RoadmapBuildOptions {
@@ -89,6 +103,18 @@ public:
     /// thresholds, margins, check step, scene; not the switch cost); else the first
     /// difference, naming it, e.g. "min_inv_kappa: the roadmap was built for 0.15, not 0.2".
     std::string difference(const PlanningSettings& settings) const;
+
+    /// This roadmap for `settings`, which may differ from its own in the scene alone
+    /// (else vam::Error(InvalidInput) naming the difference, as difference() does).
+    /// Only what the changed obstacles can touch is re-checked, by the motion checks of
+    /// a build: the poses whose mechanism (links, platform, grown by their radii and
+    /// the clearance) overlaps the bounding box of an added obstacle, found through an
+    /// R-tree of those boxes, and the motions whose swept box does; what fails is
+    /// dropped. A removed obstacle re-checks nothing (it only frees motions; those the
+    /// build dropped are not recovered). Any other scene change re-checks everything.
+    /// The result's settings carry the new scene, its stats().repairs one more (the
+    /// file records it), and `report`, when given, the counts.
+    PreparedRoadmap repaired(const PlanningSettings& settings, RoadmapRepair* report = nullptr) const;
 
     /// The file format of docs/planner.md, as bytes.
     std::string to_bytes() const;
