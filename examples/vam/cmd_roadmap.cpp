@@ -1,5 +1,7 @@
 // vam roadmap build: the prepared roadmap of a mechanism, thresholds and scene, written
 // as one file for `vam plan --roadmap` (docs/conventions.md section 13).
+// vam roadmap repair: that roadmap made valid for another scene, re-checking only what
+// the changed obstacles can touch.
 
 #include <cmath>
 #include <cstdio>
@@ -71,6 +73,33 @@ int run_build(const RoadmapArgs& a, const CLI::App& cmd) {
     return 0;
 }
 
+struct RepairArgs {
+    CommonOptions common;
+    std::string roadmap, out;
+};
+
+int run_repair(const RepairArgs& a) {
+    const planner::PreparedRoadmap roadmap = planner::PreparedRoadmap::load(a.roadmap);
+    PlanningSettings settings = roadmap.settings();
+    settings.scene = load_scene(a.common);
+    planner::RoadmapRepair r;
+    const planner::PreparedRoadmap repaired = roadmap.repaired(settings, &r);
+    const std::string bytes = repaired.to_bytes();
+    io::OutputFiles files;
+    files.add(a.out, bytes, "--out");
+    files.commit();
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "repaired in %.2f s: %zu obstacles added, %zu removed%s; re-checked %zu of %zu poses (%zu dropped, "
+                  "%zu nodes) and %zu motions (%zu pose-mode motions dropped); ",
+                  r.time_s, r.obstacles_added, r.obstacles_removed,
+                  r.full ? " (other scene values changed: everything re-checked)" : "", r.poses_checked,
+                  roadmap.stats().poses, r.poses_dropped, r.nodes_dropped, r.edges_checked, r.motion_edges_dropped);
+    std::cout << line << "wrote " << a.out << ": " << describe(repaired.stats()) << " (" << bytes.size()
+              << " bytes)\n";
+    return 0;
+}
+
 }  // namespace
 
 void add_roadmap_command(CLI::App& app, Job& job) {
@@ -95,6 +124,15 @@ void add_roadmap_command(CLI::App& app, Job& job) {
     cmd->add_option("--out", a->out, "Roadmap file to write")->required();
     cmd->add_flag("--quiet", a->quiet, "No progress lines on stderr");
     cmd->callback([a, cmd, &job] { job = [a, cmd] { return run_build(*a, *cmd); }; });
+
+    auto r = std::make_shared<RepairArgs>();
+    CLI::App* repair = roadmap->add_subcommand(
+        "repair", "Make a roadmap valid for another scene: re-check only the poses and motions the added obstacles "
+                  "can touch, drop what fails, and write the result");
+    repair->add_option("--roadmap", r->roadmap, "Roadmap file to repair (vam roadmap build)")->required();
+    add_scene_option(*repair, r->common);
+    repair->add_option("--out", r->out, "Repaired roadmap file to write (may be the input)")->required();
+    repair->callback([r, &job] { job = [r] { return run_repair(*r); }; });
 }
 
 }  // namespace vam::cli

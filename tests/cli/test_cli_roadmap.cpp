@@ -1,4 +1,4 @@
-// `vam roadmap build` and `vam plan --roadmap` (docs/conventions.md section 13): the
+// `vam roadmap build`, `vam roadmap repair` and `vam plan --roadmap` (docs/conventions.md section 13): the
 // file is written whole, plans from it are the usual plan.json, and a damaged file or
 // other settings are exit 3 naming the cause, with nothing written.
 
@@ -126,4 +126,21 @@ TEST_CASE("a roadmap built for a scene keeps it, and another scene is exit 3", "
     CHECK(run_vam(query + "--scene " + scenes + "wall_gap.json --out c.json", dir) == 3);
     CHECK_THAT(slurp(dir / "stderr.txt"), Contains("the roadmap was built for another scene"));
     CHECK_FALSE(fs::exists(dir / "c.json"));
+}
+
+TEST_CASE("vam roadmap repair makes a roadmap plan in another scene", "[cli][roadmap][scene]") {
+    const fs::path dir = vam::test::scratch_dir("test_cli_roadmap", "repair");
+    const std::string scenes = std::string(VAM_SOURCE_DIR) + "/examples/scenes/";
+    REQUIRE(run_vam("roadmap build --quiet --samples 3000 --scene " + scenes + "pegs.json --out rm.bin", dir) == 0);
+    REQUIRE(run_vam("roadmap repair --roadmap rm.bin --scene " + scenes + "wall_gap.json --out wall.bin", dir) == 0);
+    CHECK_THAT(slurp(dir / "stdout.txt"), Contains("2 obstacles added, 3 removed") && Contains("re-checked"));
+    const std::string query = "plan --roadmap wall.bin --start 4.2,0.25,10 --goal 7.65,3.6,10 --scene " + scenes +
+                              "wall_gap.json --out w.json";
+    REQUIRE(run_vam(query, dir) == 0);
+    CHECK(nlohmann::json::parse(slurp(dir / "w.json"))["planner"] == "roadmap");
+    // A damaged input is exit 3 naming the cause, with nothing written.
+    std::ofstream(dir / "bad.bin") << "not a roadmap";
+    CHECK(run_vam("roadmap repair --roadmap bad.bin --out x.bin", dir) == 3);
+    CHECK_THAT(slurp(dir / "stderr.txt"), Contains("not a roadmap file"));
+    CHECK_FALSE(fs::exists(dir / "x.bin"));
 }
