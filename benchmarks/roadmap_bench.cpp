@@ -3,8 +3,9 @@
 // saved and loaded back (build time, file size, save and load times), then every query
 // of that scene is planned from the loaded roadmap (wall and CPU time, cost against the
 // committed lattice optimum). Writes a markdown table to stdout and, with --json, a JSON
-// summary. Exit status 1 when a query failed or a path failed the re-check; timings
-// never fail it.
+// summary. Each scene's roadmap is also repaired for one more obstacle and timed against
+// a rebuild (stderr, JSON). Exit status 1 when a query failed or a path failed the
+// re-check; timings never fail it.
 
 #include <algorithm>
 #include <chrono>
@@ -59,7 +60,9 @@ int main(int argc, char** argv) {
     long long samples = 20000;
     std::uint32_t seed = 1;
     int repeats = 5, loads = 3, neighbours = planner::RoadmapBuildOptions{}.neighbours;
-    bool scenes = true, keep = false;
+    bool scenes = true, keep = false, repair = true;
+    std::vector<double> repair_disc{3.5, 2.0, 0.1};
+    int repair_layer = -1;
     app.add_option("--queries", queries_path, "query set (CSV; default: the committed queries.csv)");
     app.add_option("--optima", optima_path, "lattice optima (CSV; default: the committed lattice_optima.csv)");
     app.add_option("--scene-queries", scene_queries_path,
@@ -75,6 +78,12 @@ int main(int argc, char** argv) {
     app.add_option("--loads", loads, "times each file is loaded (the median time is kept)")->check(CLI::PositiveNumber);
     app.add_option("--file", file, "where the roadmap is saved and loaded from (removed afterwards)");
     app.add_flag("--keep", keep, "keep the file of the last roadmap");
+    app.add_flag("!--no-repair", repair,
+                 "skip repairing each scene's roadmap for one more obstacle (timed against a rebuild, on stderr)");
+    app.add_option("--repair-disc", repair_disc, "x,y,radius of the obstacle the repair adds")
+        ->delimiter(',')
+        ->expected(3);
+    app.add_option("--repair-layer", repair_layer, "the layer of that obstacle (-1: every layer; the platform's: 2)");
     app.add_option("--json", json_path, "JSON summary file");
     CLI11_PARSE(app, argc, argv);
 
@@ -115,7 +124,8 @@ int main(int argc, char** argv) {
                 "cost / lattice simplified (median, max) |\n"
                 "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     int failed = 0;
-    nlohmann::json roadmaps = nlohmann::json::array(), runs = nlohmann::json::array();
+    nlohmann::json roadmaps = nlohmann::json::array(), runs = nlohmann::json::array(),
+                   repairs = nlohmann::json::array();
     std::vector<double> all_times, all_cpu, all_ratios;
     for (const auto& [scene, scene_path] : scene_list) {
         PlanningSettings settings;
@@ -190,6 +200,56 @@ int main(int argc, char** argv) {
                       quantile(cpu, 0.5) * 1e3, quantile(cpu, 1.0) * 1e3, quantile(ratios, 0.5), quantile(ratios, 1.0));
         std::fputs(line, stdout);
         std::fflush(stdout);
+        if (repair && !scene_path.empty() && settings.scene) {
+            // One obstacle more (a disc, --repair-disc): the roadmap repaired for it against
+            // one built for it from nothing.
+            PlanningSettings changed = settings;
+            Scene more = *settings.scene;
+            Obstacle disc;
+            disc.shape = Obstacle::Shape::Circle;
+            disc.center = Vec2(repair_disc[0], repair_disc[1]);
+            disc.radius = repair_disc[2];
+            if (repair_layer >= 0) disc.layers = std::vector<int>{repair_layer};
+            more.obstacles.push_back(disc);
+            changed.scene = std::make_shared<const Scene>(more);
+            planner::RoadmapRepair report;
+            t0 = Clock::now();
+            const planner::PreparedRoadmap fixed = roadmap.repaired(changed, &report);
+            const double repair_s = since(t0);
+            t0 = Clock::now();
+            const planner::PreparedRoadmap rebuilt = planner::PreparedRoadmap::build(changed, options);
+            const double rebuild_s = since(t0);
+            // Every plan of the repaired roadmap must pass the new scene's exact re-check.
+            const ModeEvaluator new_exact = changed.exact_evaluator(), new_planning = changed.planning_evaluator();
+            int fixed_solved = 0, rebuilt_solved = 0, usable = 0;
+            for (const bench::Query& q : queries) {
+                if (q.scene != scene || new_planning.valid_modes(q.start).empty() ||
+                    new_planning.valid_modes(q.goal).empty())
+                    continue;
+                ++usable;
+                planner::RoadmapQuery rq;
+                rq.start = q.start;
+                rq.goal = q.goal;
+                const PlanResult a = fixed.plan(rq), b = rebuilt.plan(rq);
+                if (a.status == PlanStatus::Solved) {
+                    ++fixed_solved;
+                    if (!verify_path(new_exact, a.path, 0.0, q.start, q.goal).ok) ++failed;
+                }
+                if (b.status == PlanStatus::Solved) ++rebuilt_solved;
+            }
+            std::fprintf(stderr,
+                         "repair of the %s roadmap for one more obstacle: %.3f s (re-checked %zu of %zu poses, %zu "
+                         "motions; dropped %zu poses, %zu pose-mode motions); rebuild %.2f s (%.1f %%); queries "
+                         "solved %d (repaired) and %d (rebuilt) of %d\n",
+                         scene.c_str(), repair_s, report.poses_checked, s.poses, report.edges_checked,
+                         report.poses_dropped, report.motion_edges_dropped, rebuild_s, 100.0 * repair_s / rebuild_s,
+                         fixed_solved, rebuilt_solved, usable);
+            repairs.push_back({{"scene", scene}, {"repair_s", repair_s}, {"rebuild_s", rebuild_s},
+                               {"poses_checked", report.poses_checked}, {"edges_checked", report.edges_checked},
+                               {"poses_dropped", report.poses_dropped},
+                               {"motion_edges_dropped", report.motion_edges_dropped}, {"solved_repaired", fixed_solved},
+                               {"solved_rebuilt", rebuilt_solved}, {"queries", usable}});
+        }
         roadmaps.push_back({{"scene", scene}, {"samples", s.samples}, {"poses", s.poses}, {"nodes", s.nodes},
                             {"motion_edges", s.motion_edges}, {"switch_edges", s.switch_edges}, {"build_s", build_s},
                             {"file_bytes", bytes}, {"save_s", save_s}, {"load_s", load_s}, {"load_cpu_s", load_cpu_s}, {"solved", solved},
@@ -203,7 +263,7 @@ int main(int argc, char** argv) {
     }
     if (!json_path.empty()) {
         const nlohmann::json j = {{"samples", samples}, {"seed", seed}, {"repeats", repeats}, {"roadmaps", roadmaps},
-                                  {"failed", failed}, {"runs", runs}};
+                                  {"failed", failed}, {"runs", runs}, {"repairs", repairs}};
         std::ofstream(json_path) << j.dump(2) << '\n';
     }
     return failed > 0 ? 1 : 0;
