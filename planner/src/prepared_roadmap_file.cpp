@@ -4,6 +4,7 @@
 // Nothing in it depends on the clock: a roadmap built from a sample count is the same
 // file, byte for byte, for the same seed and settings.
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -25,7 +26,8 @@ namespace vam::planner {
 namespace {
 
 constexpr char kMagic[8] = {'V', 'A', 'M', 'R', 'M', 'A', 'P', '\0'};
-// magic, version, 4 sizes (u64), 6 f64, 4 u32 (index, seed, neighbours, memory flag), samples (u64).
+// magic, version, 4 sizes (u64), 6 f64, 4 u32 (index, seed, neighbours, flags: bit 0 the memory
+// budget stopped the build, bits 8-31 the scene repairs since), samples (u64).
 constexpr std::size_t kHeaderBytes = 8 + 4 + 4 * 8 + 6 * 8 + 4 * 4 + 8;
 constexpr std::size_t kPoseBytes = 3 * 8 + 1;
 constexpr std::size_t kEdgeBytes = 2 * 4 + 1;
@@ -154,7 +156,7 @@ std::string PreparedRoadmap::to_bytes() const {
     w.u32(d.settings.index.index == ConditionIndex::J ? 0 : 1);
     w.u32(d.seed);
     w.u32(static_cast<std::uint32_t>(d.neighbours));
-    w.u32(d.stats.memory_limited ? 1 : 0);
+    w.u32((d.stats.memory_limited ? 1u : 0u) | std::min<std::uint32_t>(d.stats.repairs, 0xFFFFFFu) << 8);  // flags
     w.u64(d.stats.samples);
     w.out += geometry;
     w.out += scene;
@@ -216,7 +218,10 @@ PreparedRoadmap PreparedRoadmap::from_bytes(const std::string& in, const std::st
     const std::uint32_t neighbours = r.u32();
     if (neighbours < 1 || neighbours > 1000) fail("neighbour count " + std::to_string(neighbours) + " out of range 1-1000");
     data->neighbours = static_cast<int>(neighbours);
-    data->stats.memory_limited = r.u32() != 0;
+    const std::uint32_t flags = r.u32();
+    if ((flags & 0xFEu) != 0) fail("unknown flags " + std::to_string(flags & 0xFEu) + " in the header");
+    data->stats.memory_limited = (flags & 1u) != 0;
+    data->stats.repairs = flags >> 8;
     data->stats.samples = r.u64();
     try {
         s.mechanism = Mechanism(Geometry::from_json(r.bytes(geometry_size), source + " geometry"));
@@ -226,6 +231,8 @@ PreparedRoadmap PreparedRoadmap::from_bytes(const std::string& in, const std::st
     } catch (const Error& e) {
         fail(std::string("bad fingerprint: ") + e.what());
     }
+    const Box2 box = s.mechanism.reachable_box();
+    std::size_t switch_arc_count = 0, motion_arc_count = 0;
     data->poses.resize(pose_count);
     data->modes.resize(pose_count);
     for (std::size_t i = 0; i < pose_count; ++i) {
@@ -234,9 +241,15 @@ PreparedRoadmap PreparedRoadmap::from_bytes(const std::string& in, const std::st
         p.y = r.f64();
         p.phi = r.f64();
         data->modes[i] = r.u8();
+        // A roadmap's poses are drawn in the reachable box and phi in [-pi, pi]: anything
+        // else (an infinite or far-away pose would make the metric overflow) is damage.
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.phi))
             fail("pose " + std::to_string(i) + " is not finite");
+        if (p.x < box.lo.x() || p.x > box.hi.x() || p.y < box.lo.y() || p.y > box.hi.y() || std::abs(p.phi) > kPi)
+            fail("pose " + std::to_string(i) + " lies outside the mechanism's reachable box or phi range");
         if (data->modes[i] == 0) fail("pose " + std::to_string(i) + " is valid in no mode");
+        const std::size_t count = static_cast<std::size_t>(__builtin_popcount(data->modes[i]));
+        switch_arc_count += count * (count - 1);
     }
     data->edges.resize(edge_count);
     for (std::size_t i = 0; i < edge_count; ++i) {
@@ -249,7 +262,12 @@ PreparedRoadmap PreparedRoadmap::from_bytes(const std::string& in, const std::st
                  " (" + std::to_string(pose_count) + " poses)");
         if (e.modes == 0 || (e.modes & ~(data->modes[e.a] & data->modes[e.b])) != 0)
             fail("edge " + std::to_string(i) + " has modes not valid at both its poses");
+        motion_arc_count += 2 * static_cast<std::size_t>(__builtin_popcount(e.modes));
     }
+    // The search graph's arc indices are 32 bits (a build stops before that).
+    if (motion_arc_count + switch_arc_count > kMaxArcs)
+        fail(std::to_string(motion_arc_count + switch_arc_count) + " search arcs, more than the " +
+             std::to_string(kMaxArcs) + " a roadmap may hold");
     data->derive();
     return PreparedRoadmap(std::move(data));
 }
