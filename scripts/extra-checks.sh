@@ -69,7 +69,10 @@ if [[ "${VAM_SKIP_FUZZ:-0}" != 1 ]]; then
   fi
   # With the planner where OMPL is found (fuzz_roadmap needs it; only the targets built
   # below compile it), else without.
-  fuzz_config=(-S . -B "$fuzz_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVAM_BUILD_FUZZERS=ON -DVAM_BUILD_TESTS=OFF
+  # -O1 -g1 as in the sanitizer tree (shorter compiles than -O2 -g, with line tables for
+  # the reports).
+  fuzz_config=(-S . -B "$fuzz_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
+    -DVAM_BUILD_FUZZERS=ON -DVAM_BUILD_TESTS=OFF
     -DVAM_BUILD_EXAMPLES=OFF -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF -DVAM_BUILD_SERVER=OFF)
   CXX="$clang" cmake "${fuzz_config[@]}" -DVAM_BUILD_PLANNER=ON >/dev/null 2>&1 ||
     CXX="$clang" cmake "${fuzz_config[@]}" -DVAM_BUILD_PLANNER=OFF >/dev/null

@@ -190,7 +190,8 @@ std::uint8_t to_mode_set(unsigned mask_bits) {
 }  // namespace
 
 ModeEvaluator::ModeEvaluator(const Mechanism& mechanism, const IndexOptions& options, const Thresholds& thresholds,
-                             std::shared_ptr<const Scene> scene, const Eigen::Vector3d& static_wrench)
+                             std::shared_ptr<const Scene> scene, const Eigen::Vector3d& static_wrench,
+                             double torque_bound)
     : mechanism_(mechanism), options_(options), thresholds_(thresholds) {
     options_.validate();
     thresholds_.validate();
@@ -201,7 +202,7 @@ ModeEvaluator::ModeEvaluator(const Mechanism& mechanism, const IndexOptions& opt
     // Without limits and scene there is nothing to build: the evaluator stays as it was.
     if (scene || !mechanism_.geometry().joint_limits.empty())
         feasibility_ = std::make_shared<const Feasibility>(mechanism_, std::move(scene));
-    torque_limit_ = StaticTorqueLimit::of(mechanism_, static_wrench);
+    torque_limit_ = StaticTorqueLimit::of(mechanism_, static_wrench, torque_bound);
 }
 
 // Without a load every static torque is 0: the criterion then leaves the indices' verdict.
@@ -253,7 +254,7 @@ void ModeEvaluator::apply_torque_limit(const Pose& pose, PoseEvaluation& out) co
     for (int n = 0; n < 8; ++n) {
         ModeIndices& m = out.modes[n];
         m.static_torque_ratio = ratio[n];
-        if (torque_limit_->loaded() && !(ratio[n] < 1.0)) m.valid = false;
+        if (torque_limit_->loaded() && !torque_limit_->passes(ratio[n])) m.valid = false;
     }
     std::uint8_t bits = 0;
     for (int n = 0; n < 8; ++n) bits |= static_cast<std::uint8_t>((out.modes[n].valid ? 1u : 0u) << n);
@@ -307,7 +308,7 @@ ModeIndices ModeEvaluator::evaluate(const Pose& pose, ActuatingMode mode) const 
     ModeIndices r = indices_of(m, a1, within && ((valid_lanes(m, min_inv_kappa_sq_, min_cos_psi_sq_) >> a1) & 1u));
     if (torque_limit_) {
         r.static_torque_ratio = torque_limit_->ratios(pose)[mode.number() - 1];
-        if (torque_limit_->loaded() && !(r.static_torque_ratio < 1.0)) r.valid = false;
+        if (torque_limit_->loaded() && !torque_limit_->passes(r.static_torque_ratio)) r.valid = false;
     }
     return r;
 }

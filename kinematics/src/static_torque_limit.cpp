@@ -10,15 +10,16 @@
 namespace vam {
 
 std::shared_ptr<const StaticTorqueLimit> StaticTorqueLimit::of(const Mechanism& mechanism,
-                                                               const Eigen::Vector3d& wrench) {
+                                                               const Eigen::Vector3d& wrench, double bound) {
     for (int i = 0; i < 3; ++i) require_finite("payload[" + std::to_string(i) + "]", wrench[i]);
+    if (!(bound > 0.0 && bound <= 1.0)) throw_invalid("torque_bound", "must lie in (0, 1]");
     const auto& dynamics = mechanism.geometry().dynamics;
     if (!dynamics || !dynamics->max_torque) return nullptr;
-    return std::shared_ptr<const StaticTorqueLimit>(new StaticTorqueLimit(mechanism, wrench));
+    return std::shared_ptr<const StaticTorqueLimit>(new StaticTorqueLimit(mechanism, wrench, bound));
 }
 
-StaticTorqueLimit::StaticTorqueLimit(const Mechanism& mechanism, const Eigen::Vector3d& wrench)
-    : model_(mechanism), wrench_(wrench) {
+StaticTorqueLimit::StaticTorqueLimit(const Mechanism& mechanism, const Eigen::Vector3d& wrench, double bound)
+    : model_(mechanism), wrench_(wrench), bound_(bound) {
     const LegValues& limit = *model_.parameters().max_torque;
     for (int i = 0; i < 3; ++i) inverse_limit_[i] = 1.0 / limit[i];  // validated positive
     // grad V vanishes for every pose without gravity: the load is then the wrench alone.
@@ -45,7 +46,7 @@ std::array<double, 8> StaticTorqueLimit::ratios(const Pose& pose) const {
 unsigned StaticTorqueLimit::within_modes(const Pose& pose) const {
     const std::array<double, 8> r = ratios(pose);
     unsigned bits = 0;
-    for (int m = 0; m < 8; ++m) bits |= (r[m] < 1.0 ? 1u : 0u) << m;
+    for (int m = 0; m < 8; ++m) bits |= (passes(r[m]) ? 1u : 0u) << m;
     return bits;
 }
 

@@ -20,6 +20,8 @@ void PlanningSettings::validate() const {
     if (inv_kappa_margin < 0.0) throw_invalid("settings.inv_kappa_margin", "must not be negative");
     if (thresholds.min_inv_kappa + inv_kappa_margin >= 1.0)
         throw_invalid("settings.inv_kappa_margin", "leaves no kappa_F^-1 below 1 to plan in");
+    require_finite("settings.torque_margin", torque_margin);
+    if (!(torque_margin >= 0.0 && torque_margin < 1.0)) throw_invalid("settings.torque_margin", "must lie in [0, 1)");
     require_finite("settings.psi_margin_deg", psi_margin_deg);
     if (psi_margin_deg < 0.0) throw_invalid("settings.psi_margin_deg", "must not be negative");
     if (psi_margin_deg >= thresholds.max_psi_deg)
@@ -42,7 +44,8 @@ ModeEvaluator PlanningSettings::exact_evaluator() const {
 }
 
 ModeEvaluator PlanningSettings::planning_evaluator() const {
-    return ModeEvaluator(mechanism, index, planning_thresholds(), scene, static_wrench).restricted_to(modes);
+    return ModeEvaluator(mechanism, index, planning_thresholds(), scene, static_wrench, 1.0 - torque_margin)
+        .restricted_to(modes);
 }
 
 }  // namespace vam

@@ -113,7 +113,7 @@ TEST_CASE("vam plan --list-planners names every planner --planner-help describes
     CHECK(listed == described);
     REQUIRE(listed.size() >= 3);
     CHECK(listed.front() == "vamrm");
-    for (const std::string& name : {"lattice", "BITstar", "RRTConnect"})
+    for (const char* name : {"lattice", "BITstar", "RRTConnect"})
         CHECK(std::find(listed.begin(), listed.end(), name) != listed.end());
 }
 
@@ -123,7 +123,7 @@ TEST_CASE("the summary line names every file written; the demonstration's plan.s
     fs::create_directories(dir / "out");
     REQUIRE(run_vam("plan --iterations 400 --out out/p.json --trajectory t.csv --animate a.html", dir) == 0);
     const std::string out = slurp(dir / "stdout.txt");
-    for (const std::string& file : {"out/p.json", "out/plan.svg", "t.csv", "a.html"}) {
+    for (const char* file : {"out/p.json", "out/plan.svg", "t.csv", "a.html"}) {
         INFO(file << " in: " << out);
         CHECK(out.find(file) != std::string::npos);
         CHECK(fs::is_regular_file(dir / file));

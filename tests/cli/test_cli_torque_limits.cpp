@@ -109,24 +109,36 @@ TEST_CASE("vam plan --trajectory under gravity: every sample within the torque l
     for (const auto& peak_i : plan["trajectory"]["max_abs_torque"]) CHECK(peak_i.get<double>() <= limit);
 }
 
-TEST_CASE("vam plan --trajectory refuses a path whose static torque exceeds the limit, naming the pose",
-          "[cli][dynamics][torque]") {
+// Planned without a torque margin, this query's second motion grazed the static limit
+// between its samples (actuator 1 needed 3.0000018 N m at rest against 3 N m in mode 8)
+// and no timing could give it a trajectory; the planner's checks now hold static torques
+// 1 % inside the limit (PlanningSettings::torque_margin).
+TEST_CASE("vam plan --trajectory times a path planned within the static torque margin", "[cli][dynamics][torque]") {
     const fs::path dir = setup("static");
     REQUIRE(run_vam("plan --geometry upright.json --start 3.446,0.296,6.2 --goal 7.423,3.863,22.3 --iterations 300 "
                     "--trajectory t.csv --out p.json",
-                    dir) == 3);
-    const std::string err = slurp(dir / "stderr.txt");
-    INFO(err);
-    REQUIRE(err.find("not slow-feasible at (") != std::string::npos);
-    CHECK(err.find("in mode 8") != std::string::npos);
-    double x = 0, y = 0, phi = 0;
-    REQUIRE(std::sscanf(err.c_str() + err.find("at (") + 4, "%lf, %lf, %lf", &x, &y, &phi) == 3);
+                    dir) == 0);
+    const auto rows = read_csv(slurp(dir / "t.csv"));
+    REQUIRE(rows.size() > 10);
+    auto col = [&](const std::string& name) {
+        const auto it = std::find(rows[0].begin(), rows[0].end(), name);
+        REQUIRE(it != rows[0].end());
+        return static_cast<std::size_t>(it - rows[0].begin());
+    };
+    const std::size_t cx = col("x"), cy = col("y"), cphi = col("phi_deg"), cmode = col("mode"), ctau = col("tau1");
     const Geometry g = upright_geometry();
     const Mechanism m(g);
     const DynamicsModel model(m);
     DynamicsData data;
-    const ModeTorques st =
-        static_torques(model, data, Pose{x, y, deg_to_rad(phi)}, ActuatingMode::from_number(8), Eigen::Vector3d::Zero());
-    REQUIRE(st.valid());
-    CHECK(st.torque.cwiseAbs().maxCoeff() > (*g.dynamics->max_torque)[0]);
+    const double limit = (*g.dynamics->max_torque)[0];
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        const auto& f = rows[r];
+        const Pose p{std::stod(f[cx]), std::stod(f[cy]), deg_to_rad(std::stod(f[cphi]))};
+        const ModeTorques st = static_torques(model, data, p, ActuatingMode::from_number(std::stoi(f[cmode])),
+                                              Eigen::Vector3d::Zero());
+        REQUIRE(st.valid());
+        // At rest every sample's pose is within the limit (the CSV's digits: 1e-6 of slack).
+        REQUIRE(st.torque.cwiseAbs().maxCoeff() < limit * (1.0 + 1e-6));
+        for (int i = 0; i < 3; ++i) CHECK(std::abs(std::stod(f[ctau + static_cast<std::size_t>(i)])) <= limit);
+    }
 }

@@ -179,3 +179,29 @@ TEST_CASE("the batch evaluator applies the static torque criterion as ModeEvalua
     }
     REQUIRE(removed > 0);
 }
+
+TEST_CASE("a torque bound below 1 tightens the static torque criterion by exactly that ratio", "[dynamics][static_torque]") {
+    const Mechanism m(loaded_geometry(1.0, Eigen::Vector2d(0.0, -9.81)));
+    const ModeEvaluator exact(m, {}, {}, nullptr, Eigen::Vector3d::Zero());
+    const ModeEvaluator tight(m, {}, {}, nullptr, Eigen::Vector3d::Zero(), 0.9);
+    int between = 0;  // pose-modes valid at the limit but not within 0.9 of it
+    for (const Pose& pose : test::random_reachable_poses(m, 400, 17)) {
+        PoseEvaluation e, t;
+        exact.evaluate(pose, e);
+        tight.evaluate(pose, t);
+        REQUIRE(valid_by_every_query(tight, pose) == t.valid);
+        for (ActuatingMode mode : all_actuating_modes()) {
+            const ModeIndices& a = e.modes[mode.number() - 1];
+            const ModeIndices& b = t.modes[mode.number() - 1];
+            INFO("mode " << mode.number());
+            // The ratio reported is the same; only the bound it is held to differs.
+            REQUIRE(b.static_torque_ratio == a.static_torque_ratio);
+            REQUIRE(t.valid.contains(mode) == (e.valid.contains(mode) && a.static_torque_ratio < 0.9));
+            if (e.valid.contains(mode) && !t.valid.contains(mode)) ++between;
+        }
+    }
+    CHECK(between > 0);  // the sample reaches the band the bound removes
+    for (const double bad : {0.0, -0.5, 1.5, std::nan("")}) {
+        REQUIRE_THROWS_AS(ModeEvaluator(m, {}, {}, nullptr, Eigen::Vector3d::Zero(), bad), Error);
+    }
+}

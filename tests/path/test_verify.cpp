@@ -6,7 +6,9 @@
 #include <cmath>
 #include <random>
 
+#include "vam/kinematics/dynamics.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/static_torque_limit.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/path/verify.hpp"
 
@@ -84,4 +86,25 @@ TEST_CASE("verify_path checks start and goal, the step and its input") {
     REQUIRE_THROWS_AS(verify_path(exact, path, 0.01), vam::Error);  // coarser than the re-check step
     REQUIRE_THROWS_AS(verify_path(exact, ModePath{}), vam::Error);
     REQUIRE(verification_step(5.0 / std::sqrt(3.0)) == Approx(0.005).epsilon(1e-3));
+}
+
+TEST_CASE("the planning evaluator holds static torques a margin inside the limit; the exact one at it") {
+    PlanningSettings s;
+    CHECK(s.exact_evaluator().torque_limit() == nullptr);  // the paper's geometry has no torque limit
+    Geometry g;
+    DynamicsParameters d;
+    d.proximal.mass = {{0.25, 0.25, 0.25}};
+    d.platform.mass = 0.5;
+    d.gravity = Eigen::Vector2d(0.0, -9.81);
+    d.max_torque = LegValues{{1.0, 1.0, 1.0}};
+    g.dynamics = d;
+    s.mechanism = Mechanism(g);
+    s.torque_margin = 0.05;
+    REQUIRE(s.exact_evaluator().torque_limit() != nullptr);
+    CHECK(s.exact_evaluator().torque_limit()->bound() == 1.0);
+    CHECK(s.planning_evaluator().torque_limit()->bound() == Approx(0.95));
+    for (const double bad : {-0.01, 1.0, std::nan("")}) {
+        s.torque_margin = bad;
+        REQUIRE_THROWS_WITH(s.validate(), Catch::Contains("settings.torque_margin"));
+    }
 }

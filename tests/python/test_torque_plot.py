@@ -171,13 +171,18 @@ def test_animation_cursor_follows_the_playback(cli, tmp_path):
     run = run_cli(cli, ["plan", "--geometry", TABLETOP, *QUERY, "--out", "plan.json", "--animate", "a.html"],
                   cwd=tmp_path)
     assert run.returncode == 0, run.stderr
-    dom = subprocess.run(
-        ["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
-         "--disable-component-update", "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}",
-         "--virtual-time-budget=1500", "--dump-dom", f"file://{tmp_path / 'a.html'}"],
-        capture_output=True, text=True, timeout=120).stdout
-    shown = re.search(r"t = ([0-9.]+) s of", dom)
-    assert shown, "the script did not run"
+    # On a busy machine the page may not have played a frame within a short virtual-time
+    # budget: the budget doubles, up to three tries, until the status shows t > 0.
+    for budget in (1500, 3000, 6000):
+        dom = subprocess.run(
+            ["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
+             "--disable-component-update", "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}",
+             f"--virtual-time-budget={budget}", "--dump-dom", f"file://{tmp_path / 'a.html'}"],
+            capture_output=True, text=True, timeout=120).stdout
+        shown = re.search(r"t = ([0-9.]+) s of", dom)
+        assert shown, "the script did not run"
+        if float(shown.group(1)) > 0.0:
+            break
     plot = re.search(r'<div id="torques">\s*(<svg.*?</svg>)', dom, re.S)
     assert plot
     root = ET.fromstring(plot.group(1))

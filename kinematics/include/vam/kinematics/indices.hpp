@@ -97,13 +97,15 @@ struct PoseEvaluation {
 /// once per pose, before the modes; without limits and scene it costs one branch.
 /// With a torque limit in the geometry and a static load (gravity or `static_wrench`, the
 /// wrench the platform delivers), a mode is valid only where its static torques lie
-/// strictly within the limit (docs/conventions.md section 11); the index-only checks
-/// apply it too, since no motion check certifies it.
+/// strictly within the limit (docs/conventions.md section 11; with `torque_bound` < 1,
+/// within that fraction of it, the planner's margin); the index-only checks apply it too,
+/// since no motion check certifies it.
 class ModeEvaluator {
 public:
     explicit ModeEvaluator(const Mechanism& mechanism, const IndexOptions& options = {},
                            const Thresholds& thresholds = {}, std::shared_ptr<const Scene> scene = nullptr,
-                           const Eigen::Vector3d& static_wrench = Eigen::Vector3d::Zero());
+                           const Eigen::Vector3d& static_wrench = Eigen::Vector3d::Zero(),
+                           double torque_bound = 1.0);
 
     void evaluate(const Pose& pose, PoseEvaluation& out) const;
     /// Only the set of valid modes, with no square root or division (fastest path).

@@ -43,6 +43,11 @@ struct PlanningSettings {
     Thresholds thresholds;          ///< the exact thresholds (docs/conventions.md section 3)
     double inv_kappa_margin = 0.005;  ///< planning keeps kappa_F^-1 > min + this
     double psi_margin_deg = 0.5;      ///< planning keeps psi < max - this
+    /// With a torque limit and a static load, planning keeps every static torque below
+    /// (1 - this) of the limit, so that a motion sampled at check_step cannot reach the
+    /// limit between its samples (the static torques vary smoothly away from
+    /// singularities, which the other criteria keep away); the exact check uses the limit.
+    double torque_margin = 0.01;
     double switch_cost = 1.0;         ///< cost of one switch (docs/conventions.md section 5)
     double check_step = 0.01;         ///< motion-check step in the path metric
     /// Obstacles, body widths, clearance (docs/conventions.md section 7); null = no scene. Joint limits
