@@ -15,6 +15,7 @@
 
 #include "planner_internal.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/path/deadline.hpp"
 #include "vam/planner/objective.hpp"
 #include "vam/planner/roadmap.hpp"
 #include "vam/planner/state_space.hpp"
@@ -31,6 +32,13 @@ constexpr double kSwitchProposalRate = 0.1;
 
 /// Counts its evaluations: planners evaluate the condition once per iteration, so
 /// this bounds the work without a clock.
+/// Ends at the deadline `seconds` from now; unlike OMPL's timed condition, whose
+/// now + seconds overflows the clock beyond ~292 years, a huge budget never ends early.
+ob::PlannerTerminationCondition deadline_condition(double seconds) {
+    const Deadline deadline = Deadline::after(seconds);
+    return ob::PlannerTerminationCondition([deadline] { return deadline.expired(); });
+}
+
 ob::PlannerTerminationCondition iteration_condition(std::size_t iterations) {
     auto count = std::make_shared<std::atomic<std::size_t>>(0);
     return ob::PlannerTerminationCondition([count, iterations] { return ++*count > iterations; });
@@ -111,7 +119,7 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
     planner->setup();
     const ob::PlannerTerminationCondition ptc = request.iterations > 0
                                                     ? iteration_condition(request.iterations)
-                                                    : ob::timedPlannerTerminationCondition(request.time_limit_s);
+                                                    : deadline_condition(request.time_limit_s);
     t0 = ompl::time::now();
     const ob::PlannerStatus status = planner->solve(ptc);
     run.planning_time_s = ompl::time::seconds(ompl::time::now() - t0);

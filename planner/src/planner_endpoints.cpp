@@ -131,6 +131,8 @@ void PlanRequest::validate_values() const {
     if (!(max_memory_mb >= kMinMemoryBudgetMb)) {
         throw_invalid("max_memory_mb", "must be at least " + number(kMinMemoryBudgetMb) + " MB, got " + number(max_memory_mb));
     }
+    // The planners count their budget in bytes (std::size_t): 1e7 MB keeps that exact.
+    if (max_memory_mb > 1e7) throw_invalid("max_memory_mb", "must be at most 1e7 MB (10 TB), got " + number(max_memory_mb));
     settings.validate();
 }
 
