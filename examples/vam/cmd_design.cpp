@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "option_limits.hpp"
 #include "vam/design/search.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
@@ -235,6 +236,7 @@ void add_design_command(CLI::App& app, Job& job) {
         ->capture_default_str();
     cmd->add_option("--out", args->out_path, "Best geometry (a geometry file)")->required();
     cmd->add_option("--report", args->report_path, "Report (JSON); the SVGs are written beside it")->required();
+    apply_option_limits(*cmd);  // option_limits.cpp: the bound of every numeric option
     cmd->callback([args, &job] { job = [args] { return run_design(*args); }; });
 }
 

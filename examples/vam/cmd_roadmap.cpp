@@ -8,6 +8,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "option_limits.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
@@ -94,6 +95,7 @@ void add_roadmap_command(CLI::App& app, Job& job) {
         ->capture_default_str();
     cmd->add_option("--out", a->out, "Roadmap file to write")->required();
     cmd->add_flag("--quiet", a->quiet, "No progress lines on stderr");
+    apply_option_limits(*cmd);  // option_limits.cpp: the bound of every numeric option
     cmd->callback([a, cmd, &job] { job = [a, cmd] { return run_build(*a, *cmd); }; });
 }
 
