@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 
 #include <nlohmann/json.hpp>
@@ -33,6 +34,13 @@ double read_number(const json& j, const std::string& field) {
 
 int read_layer(const json& j, const std::string& field) {
     if (!j.is_number_integer()) throw_invalid(field, "must be an integer layer");
+    // Range-checked before the conversion: 4294967298 must not read as layer 2.
+    const bool in_range = j.is_number_unsigned() ? j.get<std::uint64_t>() <= static_cast<std::uint64_t>(Scene::kMaxLayer)
+                                                 : j.get<std::int64_t>() >= -Scene::kMaxLayer && j.get<std::int64_t>() <= Scene::kMaxLayer;
+    if (!in_range) {
+        throw_invalid(field, "layer " + j.dump() + " is outside [-" + std::to_string(Scene::kMaxLayer) + ", " +
+                                 std::to_string(Scene::kMaxLayer) + "]");
+    }
     return j.get<int>();
 }
 
@@ -120,6 +128,15 @@ bool Obstacle::on_layer(int layer) const {
 }
 
 void Scene::validate(const std::string& source) const {
+    // Every pose check visits every edge: the vertex count bounds the work of one check,
+    // so that the planners' budgets hold whatever the scene (docs/conventions.md section 7).
+    std::size_t vertices = 0;
+    for (const Obstacle& o : obstacles) vertices += o.shape == Obstacle::Shape::Polygon ? o.polygon.size() : 1;
+    if (vertices > kMaxVertices) {
+        throw_invalid(source + ".obstacles", "has " + std::to_string(vertices) + " polygon vertices, above the bound of " +
+                                                 std::to_string(kMaxVertices) +
+                                                 " (each pose check visits every edge); simplify the polygons");
+    }
     for (std::size_t i = 0; i < obstacles.size(); ++i) validate_obstacle(obstacles[i], obstacle_field(source, i));
     const std::pair<const char*, double> radii[] = {
         {"link_radius", link_radius}, {"platform_radius", platform_radius}, {"clearance", clearance}};

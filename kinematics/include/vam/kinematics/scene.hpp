@@ -40,6 +40,12 @@ struct Scene {
     BodyLayers layers;
     bool self_interference = true;  ///< non-adjacent bodies on one layer must keep apart
 
+    /// Bounds (docs/conventions.md section 7): polygon vertices over the whole scene (a
+    /// circle counts as one), so that one pose check costs a bounded time; layer numbers
+    /// in [-kMaxLayer, kMaxLayer].
+    static constexpr std::size_t kMaxVertices = 256;
+    static constexpr int kMaxLayer = 1000000;
+
     /// Throws vam::Error naming the item ("scene obstacle 3", "scene.link_radius"),
     /// obstacles numbered from 1: a polygon with fewer than 3 vertices, self-
     /// intersecting or of zero area, a circle radius <= 0, non-finite values, negative
