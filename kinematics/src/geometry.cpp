@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +17,12 @@ namespace {
 
 double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
 
+std::string format_number(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", v);
+    return text;
+}
+
 void validate_triangle(const std::array<Vec2, 3>& pts, const std::string& field) {
     double scale = 0.0;
     for (int i = 0; i < 3; ++i) {
@@ -25,6 +33,9 @@ void validate_triangle(const std::array<Vec2, 3>& pts, const std::string& field)
     const double area2 = std::abs(cross(pts[1] - pts[0], pts[2] - pts[0]));
     if (!(scale > 0.0) || area2 <= 1e-9 * scale * scale) {
         throw_invalid(field, "the three points are collinear or coincide (degenerate triangle)");
+    }
+    if (scale < 1e-9) {
+        throw_invalid(field, "the triangle is smaller than 1e-9 (the accepted range of lengths is [1e-9, 1e9])");
     }
 }
 
@@ -47,12 +58,33 @@ Geometry::Geometry() {
 void Geometry::validate() const {
     validate_triangle(base_points, "base_points");
     validate_triangle(platform_points, "platform_points");
+    // The accepted range of lengths (docs/conventions.md section 1): the indices' division-
+    // free products reach the 20th power of a length (kappa.hpp), which overflows a double
+    // beyond about 1e15 (a geometry scaled by 1e14 gave kappa_F^-1 = 1 with valid = 0).
+    // Within [1e-9, 1e9] every index is the same under a uniform scaling.
+    constexpr double kMinLength = 1e-9, kMaxLength = 1e9;
+    const auto in_range = [&](const std::string& field, double v) {
+        if (std::fabs(v) > kMaxLength) throw_invalid(field, "must lie within +-1e9 (the accepted range of lengths), got " + format_number(v));
+    };
+    for (int i = 0; i < 3; ++i) {
+        const std::string idx = "[" + std::to_string(i) + "]";
+        for (int c = 0; c < 2; ++c) {
+            in_range("base_points" + idx, base_points[i][c]);
+            in_range("platform_points" + idx, platform_points[i][c]);
+        }
+    }
     for (int i = 0; i < 3; ++i) {
         const std::string idx = "[" + std::to_string(i) + "]";
         require_finite("proximal_lengths" + idx, proximal_lengths[i]);
         require_finite("distal_lengths" + idx, distal_lengths[i]);
         if (!(proximal_lengths[i] > 0.0)) throw_invalid("proximal_lengths" + idx, "must be positive");
         if (!(distal_lengths[i] > 0.0)) throw_invalid("distal_lengths" + idx, "must be positive");
+        for (const auto& [name, v] : {std::pair<const char*, double>{"proximal_lengths", proximal_lengths[i]},
+                                      std::pair<const char*, double>{"distal_lengths", distal_lengths[i]}}) {
+            if (v < kMinLength || v > kMaxLength) {
+                throw_invalid(name + idx, "must lie in [1e-9, 1e9] (the accepted range of lengths), got " + format_number(v));
+            }
+        }
         if (platform_points[i].norm() == 0.0) {
             throw_invalid("platform_points" + idx, "coincides with the operation point P");
         }

@@ -210,7 +210,8 @@ TEST_CASE("extreme but finite geometries evaluate without NaN", "[bad-input][ind
     struct Case {
         double scale, link;
     };
-    for (const Case c : {Case{1e-150, 1e-150}, Case{1e150, 1e150}, Case{1.0, 1e-9}, Case{1.0, 1e9}}) {
+    // The ends of the accepted range of lengths, [1e-9, 1e9] (docs/conventions.md section 1).
+    for (const Case c : {Case{1e-9, 1e-9}, Case{1e8, 1e8}, Case{1.0, 1e-9}, Case{1.0, 1e9}}) {
         INFO("scale " << c.scale << ", link " << c.link);
         vam::Geometry g;
         for (auto& p : g.base_points) p *= c.scale;
