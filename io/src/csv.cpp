@@ -88,6 +88,11 @@ void for_each_csv_row(const std::string& text, const std::vector<std::string>& e
         pos = nl ? nl + 1 : end;
         if (line_end > line_begin && line_end[-1] == '\r') --line_end;
         const auto length = static_cast<std::size_t>(line_end - line_begin);
+        if (length > kMaxCsvLineBytes) {
+            throw_invalid(source + " line " + std::to_string(line_no),
+                          "is " + std::to_string(length) + " bytes long, above the bound of " +
+                              std::to_string(kMaxCsvLineBytes) + " bytes a line");
+        }
         if (std::find(line_begin, line_end, '\0') != line_end) {
             throw_invalid(source + " line " + std::to_string(line_no), "contains a NUL byte");
         }

@@ -7,7 +7,9 @@
 // header other than the expected one (extra columns included), a NUL byte.
 // Numbers are plain decimal: [+-]digits[.digits][e[+-]digits]; no hexadecimal, no
 // inf/nan, nothing beyond the largest double (1e400 is an error); a value below the
-// smallest double (1e-400) reads as its nearest double.
+// smallest double (1e-400) reads as its nearest double. A line longer than
+// kMaxCsvLineBytes is an error (a row of a few numbers is under 200 bytes; a 100 MB line
+// of commas would otherwise become 100 million fields).
 
 #include <functional>
 #include <memory>
@@ -15,6 +17,8 @@
 #include <vector>
 
 namespace vam::io {
+
+constexpr std::size_t kMaxCsvLineBytes = 4096;
 
 struct CsvRow {
     int line = 0;  // 1-based line number in the input
