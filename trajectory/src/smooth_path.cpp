@@ -185,7 +185,9 @@ SmoothRun smooth_run(const CurveValidator& validator, const std::vector<Pose>& p
     for (const Pose& p : poses) {
         const double phi = u.empty() ? p.phi : u.back()[2] / rho + shortest_angle(given.back().phi, p.phi);
         const Vec3 q(p.x, p.y, rho * phi);
-        if (!u.empty() && (q - u.back()).norm() == 0.0) continue;
+        // A pose within kTinyLine of the previous one is the same pose: no line that short
+        // is kept (add_line), so a run of such poses alone would be a curve without pieces.
+        if (!u.empty() && (q - u.back()).norm() <= kTinyLine) continue;
         u.push_back(q);
         given.push_back(p);
     }

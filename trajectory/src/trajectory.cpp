@@ -111,6 +111,12 @@ void TrajectoryOptions::validate() const {
     require_finite("switch_duration_s", switch_duration_s);
     if (switch_duration_s < 0.0) throw_invalid("switch_duration_s", "must not be negative");
     require_positive("dt", dt);
+    // Rest instants closer than 1e-9 s are merged: a shorter period would lose samples.
+    if (dt < 1e-6) {
+        char got[32];
+        std::snprintf(got, sizeof got, "%g", dt);
+        throw_invalid("dt", std::string("must be at least 1e-6 s, got ") + got);
+    }
     if (blend) {
         require_finite("blend", *blend);
         if (*blend < 0.0) throw_invalid("blend", "must not be negative (0: stop at every corner)");
@@ -221,8 +227,19 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
 
     // Sample times: the uniform grid plus every rest instant.
     std::vector<double> times;
-    const auto steps = static_cast<long long>(std::floor(t / o.dt));
-    if (steps > 50'000'000) throw_invalid("dt", "gives more than 5e7 samples for this trajectory");
+    // At most kMaxSamples samples (about 1 KB of memory each with the output's text);
+    // compared as a double first, so that no conversion overflows.
+    constexpr double kMaxSamples = 5e5;
+    const double sample_count = std::floor(t / o.dt);
+    if (!(sample_count <= kMaxSamples)) {
+        char reason[200];
+        std::snprintf(reason, sizeof reason,
+                      "gives %.4g samples over the trajectory's %.6g s, above the bound of %.0f samples (memory); "
+                      "lower the rate",
+                      sample_count, t, kMaxSamples);
+        throw_invalid("dt", reason);
+    }
+    const auto steps = static_cast<long long>(sample_count);
     for (long long j = 0; j <= steps; ++j) times.push_back(j * o.dt);
     for (const Item& it : items) {
         times.push_back(it.t0);
