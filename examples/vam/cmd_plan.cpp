@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "option_limits.hpp"
 #include "plan_along.hpp"
 #include "vam/trajectory/time_schedule.hpp"
 #include "vam/io/files.hpp"
@@ -103,6 +104,7 @@ Pose parse_pose(const std::string& flag, const std::string& text) {
 Eigen::Vector3d parse_payload(const std::string& text) {
     static const char* const names[3] = {"FX", "FY", "MZ"};
     const auto v = parse_triple("--payload", text, names, "FX,FY,MZ (three comma-separated numbers)");
+    for (double c : v) check_option_limit("plan", "--payload", c);
     return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
@@ -289,6 +291,12 @@ int run_plan(const PlanArgs& a) {
             const std::string prefix = "planner_params.";
             if (e.field().rfind(prefix, 0) == 0) throw Error(e.kind(), "--planner-param " + e.field().substr(prefix.size()), e.reason());
             if (e.field() == "settings.modes") throw Error(e.kind(), "--modes", e.reason());
+            // The planning margins (docs/conventions.md section 5) are the library's; the
+            // threshold the user typed is what leaves no room for them.
+            if (e.field() == "settings.inv_kappa_margin")
+                throw Error(e.kind(), "--min-inv-kappa", "must stay below 1 minus the planning margin 0.005: " + e.reason());
+            if (e.field() == "settings.psi_margin_deg")
+                throw Error(e.kind(), "--max-psi", "must stay above the planning margin 0.5 deg: " + e.reason());
             throw;
         }
     }();
@@ -319,10 +327,17 @@ int run_plan(const PlanArgs& a) {
             files.add(a.animate, animation_html(mechanism, trajectory, request.settings.scene.get()), "--animate");
     }
     files.add(a.out, document.dump(2) + "\n", "--out");
-    files.commit();
+    // The summary line reaches stdout before the files are renamed into place: a stdout
+    // that fails (> /dev/full) is status 1 with no file written.
+    const auto commit = [&files] {
+        std::cout.flush();
+        if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
+        files.commit();
+    };
 
     if (result.status != vam::PlanStatus::Solved) {
         std::cout << "no path: " << result.reason << "; wrote " << a.out << "\n";
+        commit();
         return kExitNoPath;
     }
     char line[256];
@@ -333,6 +348,7 @@ int run_plan(const PlanArgs& a) {
                   result.time_to_first_s);
     std::cout << (demo ? "demonstration query: " : "") << line << "; wrote " << a.out
               << (svg_path.empty() ? "" : " and " + svg_path) << "\n";
+    commit();
     return 0;
 }
 
@@ -419,6 +435,7 @@ void add_plan_command(CLI::App& app, Job& job) {
     cmd->add_option("--payload", a->payload,
                     "Wrench FX,FY,MZ on the platform at P: adds the static actuator torques tau = J^T w");
     a->command = cmd;
+    apply_option_limits(*cmd);  // option_limits.cpp: the bound of every numeric option
     cmd->callback([a, &job] { job = [a] { return run_plan(*a); }; });
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <vector>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "option_limits.hpp"
 #include "vam/io/workspace_document.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
@@ -136,8 +138,14 @@ std::string figure_title(const Context& ctx, WorkspaceCriterion c, ModeChoice ch
 }
 
 void add_svgs(const Context& ctx, const DextrousMap* map, const RdwTable* rdw, double table2_phi,
-              const std::string& dir, io::OutputFiles& files) {
+              const std::string& dir, io::OutputFiles& files, std::vector<std::filesystem::path>& created) {
     std::error_code ec;
+    // The folders this run makes, so that a failed run takes them away again.
+    for (std::filesystem::path p = std::filesystem::absolute(dir, ec); !ec && !p.empty() && !std::filesystem::exists(p, ec);
+         p = p.parent_path()) {
+        created.push_back(p);
+        if (p == p.parent_path()) break;
+    }
     std::filesystem::create_directories(dir, ec);
     if (ec || !std::filesystem::is_directory(dir)) {
         throw Error(Error::Kind::Io, dir, "cannot create the SVG folder" + (ec ? ": " + ec.message() : std::string()));
@@ -182,6 +190,8 @@ int run_workspace(const WorkspaceArgs& args) {
     require_finite("--phi", args.phi_deg);
     ctx.sweep.step_deg = args.phi_step_deg;
     ctx.sweep.validate();
+    // Table 3 sweeps the orientations at every position, Table 2 one orientation.
+    check_workspace_work(args.grid, (args.table != "2" ? ctx.sweep.samples_rad().size() : 0) + (args.table != "3" ? 1 : 0));
     for (WorkspaceCriterion c : kWorkspaceCriteria) {
         ctx.length[static_cast<int>(c)] = ctx.options.index_options(c).length(ctx.mechanism);
     }
@@ -238,8 +248,17 @@ int run_workspace(const WorkspaceArgs& args) {
     if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
 
     io::OutputFiles files;
+    // Folders made for --svg, deepest first; removed (when empty) unless the outputs commit.
+    std::vector<std::filesystem::path> created;
+    struct RemoveCreated {
+        std::vector<std::filesystem::path>* folders;
+        ~RemoveCreated() {
+            std::error_code ec;
+            if (folders) for (const auto& f : *folders) std::filesystem::remove(f, ec);  // only an empty folder goes
+        }
+    } remove_created{&created};
     if (!args.svg_dir.empty()) {
-        add_svgs(ctx, map.get(), rdw.get(), want2 ? deg_to_rad(args.phi_deg) : NAN, args.svg_dir, files);
+        add_svgs(ctx, map.get(), rdw.get(), want2 ? deg_to_rad(args.phi_deg) : NAN, args.svg_dir, files, created);
         if (removed) files.add((std::filesystem::path(args.svg_dir) / "scene_phi.svg").string(), removed->svg.str(), "--svg");
     }
     if (!args.json_path.empty()) {
@@ -257,6 +276,7 @@ int run_workspace(const WorkspaceArgs& args) {
         files.add(args.json_path, doc.dump(2) + "\n", "--json");
     }
     files.commit();
+    remove_created.folders = nullptr;
     return 0;
 }
 
@@ -282,6 +302,7 @@ void add_workspace_command(CLI::App& app, Job& job) {
     cmd->add_option("--threads", args->threads, "Worker threads")->capture_default_str();
     cmd->add_option("--svg", args->svg_dir, "Write the maps of Figures 3 and 4 into this folder (created if missing)");
     cmd->add_option("--json", args->json_path, "Write the tables as JSON to this file");
+    apply_option_limits(*cmd);  // option_limits.cpp: the bound of every numeric option
     cmd->callback([args, &job] { job = [args] { return run_workspace(*args); }; });
 }
 
