@@ -3,6 +3,7 @@
 
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -29,6 +30,23 @@ inline int run_vam(const std::string& args, const fs::path& dir) {
         "cd \"" + dir.string() + "\" && \"" + std::string(VAM_CLI) + "\" " + args + " > stdout.txt 2> stderr.txt";
     const int status = std::system(command.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// `vam <args>` as run_vam, killed after `limit_s` seconds (status 124 then, as
+/// timeout(1) gives); `seconds` is the wall time it took.
+struct TimedRun {
+    int status = -1;
+    double seconds = 0.0;
+};
+inline TimedRun run_vam_within(const std::string& args, const fs::path& dir, int limit_s) {
+    const std::string command = "cd \"" + dir.string() + "\" && timeout -k 5 " + std::to_string(limit_s) + " \"" +
+                                std::string(VAM_CLI) + "\" " + args + " > stdout.txt 2> stderr.txt";
+    const auto t0 = std::chrono::steady_clock::now();
+    const int status = std::system(command.c_str());
+    TimedRun r;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
 }
 
 inline std::string slurp(const fs::path& path) {
