@@ -74,7 +74,10 @@ if [[ "${VAM_SKIP_FUZZ:-0}" != 1 ]]; then
     # seeds are only read; a crashing input is saved under $fuzz_dir/artifacts/.
     work="$fuzz_dir/corpus-work/$t"
     mkdir -p "$work" "$fuzz_dir/artifacts"
-    if ! "$fuzz_dir/fuzz/$t" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    # A target's dictionary (fuzz/dict/): its tokens, keys and the readers' limits.
+    dict=()
+    [[ -f "fuzz/dict/$t.dict" ]] && dict=(-dict="fuzz/dict/$t.dict")
+    if ! "$fuzz_dir/fuzz/$t" "${dict[@]}" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
         -artifact_prefix="$fuzz_dir/artifacts/$t-" "$work" "fuzz/corpus/$t" >"$fuzz_dir/$t.log" 2>&1; then
       tail -n 60 "$fuzz_dir/$t.log" >&2
       echo "extra-checks: $t failed; the input is in $fuzz_dir/artifacts/ (reproduce: $fuzz_dir/fuzz/$t FILE)" >&2
