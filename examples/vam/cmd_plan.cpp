@@ -318,7 +318,14 @@ int run_plan(const PlanArgs& a) {
     if (!svg_path.empty()) files.add(svg_path, plan_svg(result, request.settings, request.start, request.goal), a.svg.empty() ? "plan.svg" : "--svg");
     if (result.status == vam::PlanStatus::Solved && (!a.trajectory.empty() || !a.animate.empty())) {
         const Mechanism& mechanism = request.settings.mechanism;
-        const vam::Trajectory trajectory = vam::time_parameterize(request.settings, result.path, timing);
+        const vam::Trajectory trajectory = [&] {
+            try {
+                return vam::time_parameterize(request.settings, result.path, timing);
+            } catch (const Error& e) {  // the sample bound: duration x rate (docs/conventions.md section 8)
+                if (e.field() != "dt") throw;
+                throw Error(e.kind(), a.dt_option && a.dt_option->count() > 0 ? "--dt" : "--rate", e.reason());
+            }
+        }();
         document["trajectory"] = io::trajectory_summary(trajectory, timing);
         if (!a.trajectory.empty()) {
             files.add(a.trajectory, io::trajectory_csv(mechanism, trajectory, trajectory.has_torques(timing)), "--trajectory");

@@ -254,3 +254,17 @@ TEST_CASE("vam plan: start and goal 1e-13 apart give a trajectory, not an intern
     // The motion is below the trajectory's smallest line: the mechanism rests at the pose.
     for (std::size_t r = 1; r < rows.size(); ++r) CHECK(std::fabs(std::stod(rows[r][1]) - 4.6) < 1e-12);
 }
+
+TEST_CASE("vam plan: bounds found while planning name the flag, not the library's field", "[cli][limits][messages]") {
+    if (!has_subcommand("plan")) return;
+    const fs::path dir = folder("messages");
+    // A slow joint at a high rate: more samples than the trajectory's bound.
+    require_refused("plan --start 4.2,0.25,10 --goal 7.65,3.6,10 --iterations 3000 --trajectory t.csv "
+                    "--max-joint-velocity 0.1 --rate 10000 --out o.json",
+                    {"--rate", "500000 samples"}, dir);
+    CHECK(slurp(dir / "stderr.txt").find("dt:") == std::string::npos);
+    // Thresholds that leave no room for the planning margins were "settings.inv_kappa_margin".
+    require_refused(kQuery + " --min-inv-kappa 0.999 --out o.json", {"--min-inv-kappa"}, dir);
+    require_refused(kQuery + " --max-psi 0.3 --out o.json", {"--max-psi"}, dir);
+    CHECK(slurp(dir / "stderr.txt").find("settings.") == std::string::npos);
+}
