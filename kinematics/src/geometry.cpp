@@ -17,6 +17,8 @@ namespace {
 
 double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
 
+constexpr double kFoldTolerance = 1e-9;
+
 std::string format_number(double v) {
     char text[32];
     std::snprintf(text, sizeof text, "%.6g", v);
@@ -244,7 +246,11 @@ Mechanism::Mechanism(const Geometry& geometry) : geometry_(geometry) {
     rho_ = 0.0;
     for (int i = 0; i < 3; ++i) {
         rho_ += geometry_.platform_points[i].norm() / 3.0;
-        reach_min_[i] = std::abs(geometry_.proximal_lengths[i] - geometry_.distal_lengths[i]);
+        // A leg folded onto itself (|A_iC_i| at most 1e-9 of l1 + l2) is unreachable: there
+        // the elbow's direction, hence every index, is 0/0 and depended on the direction
+        // of approach (docs/conventions.md section 2).
+        reach_min_[i] = std::max(std::abs(geometry_.proximal_lengths[i] - geometry_.distal_lengths[i]),
+                                 kFoldTolerance * (geometry_.proximal_lengths[i] + geometry_.distal_lengths[i]));
         reach_max_[i] = geometry_.proximal_lengths[i] + geometry_.distal_lengths[i];
     }
 }

@@ -268,3 +268,24 @@ TEST_CASE("vam plan: bounds found while planning name the flag, not the library'
     require_refused(kQuery + " --max-psi 0.3 --out o.json", {"--max-psi"}, dir);
     CHECK(slurp(dir / "stderr.txt").find("settings.") == std::string::npos);
 }
+
+TEST_CASE("vam indices: a folded leg is unreachable, whichever way it is approached", "[cli][limits][geometry]") {
+    const fs::path dir = folder("folded");
+    // C1 within 1e-12 of A1 = (0, 0) at phi = 0 (c1 = (-2.5, -1.4433756729740645)): the
+    // elbow's direction is 0/0. It was valid in modes 4 and 7 from one side, 6 and 7
+    // from the other.
+    spit(dir / "in.csv", "x,y,phi_deg,mode\n2.500000000001,1.4433756729740645,0,0\n2.5,1.443375672975064,0,0\n"
+                         "2.4999999999995,1.4433756729735,0,0\n");
+    REQUIRE(run_vam("indices --input in.csv", dir) == 0);
+    const auto rows = vam::test::read_csv(slurp(dir / "stdout.txt"));
+    REQUIRE(rows.size() == 1 + 3 * 8);
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        INFO("row " << r);
+        CHECK(rows[r][4] == "0");  // reachable
+        CHECK(rows[r][7] == "0");  // valid
+    }
+    // A leg merely close to folded (1e-6 of its length) is still reachable.
+    spit(dir / "in.csv", "x,y,phi_deg,mode\n2.500006,1.4433756729740645,0,1\n");
+    REQUIRE(run_vam("indices --input in.csv", dir) == 0);
+    CHECK(vam::test::read_csv(slurp(dir / "stdout.txt")).at(1).at(4) == "1");
+}

@@ -33,7 +33,8 @@ TEST_CASE("the default geometry is the paper's mechanism") {
     CHECK(m.characteristic_length() == Approx(5.0 / std::sqrt(3.0)));
     CHECK(g.working_mode.str() == "+++");
     CHECK(g.drive == DriveModel::Relative);
-    CHECK(m.min_reach(0) == 0.0);
+    // Equal links fold onto themselves: |A1C1| at most 1e-9 (l1 + l2) is unreachable.
+    CHECK(m.min_reach(0) == Approx(6e-9).epsilon(1e-12));
     CHECK(m.max_reach(2) == 6.0);
 }
 
