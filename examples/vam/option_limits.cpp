@@ -78,7 +78,7 @@ const std::vector<OptionLimit>& option_limits() {
     static const std::vector<OptionLimit> table{
         // vam plan: budgets.
         {"plan", "--time", false, kNone, 1e6, false, "s", "a budget of more than 11 days is no budget"},
-        {"plan", "--iterations", true, kNone, 1e9, false, "", "a work budget above 1e9 iterations runs for days"},
+        {"plan", "--iterations", true, kNone, 1e9, false, "", "vamrm runs about 1e5 iterations a second on the demonstration query: 1e9 take hours"},
         {"plan", "--max-memory", false, kNone, 1e6, false, "MB", "1 TB, beyond any machine's memory"},
         {"*", "--seed", true, kNone, 4294967295.0, false, "", "the random generators take a 32-bit seed"},
         {"plan", "--switch-cost", false, kNone, 1e6, false, "",
