@@ -17,6 +17,7 @@
 
 #include "cli_output.hpp"
 #include "commands.hpp"
+#include "option_limits.hpp"
 #include "plan_along.hpp"
 #include "plan_notes.hpp"
 #include "vam/trajectory/time_schedule.hpp"
@@ -108,6 +109,7 @@ Pose parse_pose(const std::string& flag, const std::string& text) {
 Eigen::Vector3d parse_payload(const std::string& text) {
     static const char* const names[3] = {"FX", "FY", "MZ"};
     const auto v = parse_triple("--payload", text, names, "FX,FY,MZ (three comma-separated numbers)");
+    for (double c : v) check_option_limit("plan", "--payload", c);
     return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
@@ -301,6 +303,12 @@ int run_plan(const PlanArgs& a) {
             const std::string prefix = "planner_params.";
             if (e.field().rfind(prefix, 0) == 0) throw Error(e.kind(), "--planner-param " + e.field().substr(prefix.size()), e.reason());
             if (e.field() == "settings.modes") throw Error(e.kind(), "--modes", e.reason());
+            // The planning margins (docs/conventions.md section 5) are the library's; the
+            // threshold the user typed is what leaves no room for them.
+            if (e.field() == "settings.inv_kappa_margin")
+                throw Error(e.kind(), "--min-inv-kappa", "must stay below 1 minus the planning margin 0.005: " + e.reason());
+            if (e.field() == "settings.psi_margin_deg")
+                throw Error(e.kind(), "--max-psi", "must stay above the planning margin 0.5 deg: " + e.reason());
             throw;
         }
     }();
@@ -323,7 +331,14 @@ int run_plan(const PlanArgs& a) {
     if (!svg_path.empty()) files.add(svg_path, plan_svg(result, request.settings, request.start, request.goal), a.svg.empty() ? "plan.svg" : "--svg");
     if (result.status == vam::PlanStatus::Solved && (!a.trajectory.empty() || !a.animate.empty())) {
         const Mechanism& mechanism = request.settings.mechanism;
-        const vam::Trajectory trajectory = vam::time_parameterize(request.settings, result.path, timing);
+        const vam::Trajectory trajectory = [&] {
+            try {
+                return vam::time_parameterize(request.settings, result.path, timing);
+            } catch (const Error& e) {  // the sample bound: duration x rate (docs/conventions.md section 8)
+                if (e.field() != "dt") throw;
+                throw Error(e.kind(), a.dt_option && a.dt_option->count() > 0 ? "--dt" : "--rate", e.reason());
+            }
+        }();
         document["trajectory"] = io::trajectory_summary(trajectory, timing);
         if (!a.trajectory.empty()) {
             files.add(a.trajectory, io::trajectory_csv(mechanism, trajectory, trajectory.has_torques(timing)), "--trajectory");
@@ -337,7 +352,6 @@ int run_plan(const PlanArgs& a) {
         }
     }
     files.add(a.out, document.dump(2) + "\n", "--out");
-    files.commit();
     // Every file written, in the order of the options.
     std::vector<std::string> written{a.out};
     if (!svg_path.empty()) written.push_back(svg_path);
@@ -346,11 +360,19 @@ int run_plan(const PlanArgs& a) {
         for (const std::string* path : {&a.trajectory, &a.animate})
             if (!path->empty()) written.push_back(*path);
     }
+    // The summary line reaches stdout before the files are renamed into place: a stdout
+    // that fails (> /dev/full) is status 1 with no file written.
+    const auto commit = [&files] {
+        std::cout.flush();
+        if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
+        files.commit();
+    };
 
     if (result.status != vam::PlanStatus::Solved) {
         const std::string hint = a.roadmap.empty() && a.along.empty() ? no_switch_hint(result.planner) : "";
         if (!hint.empty()) warn(hint);
         summary("no path: " + result.reason + "; wrote " + file_list(written));
+        commit();
         return kExitNoPath;
     }
     char line[256];
@@ -360,6 +382,7 @@ int run_plan(const PlanArgs& a) {
                   result.switches == 1 ? "" : "es", result.clutch_changes, result.clutch_changes == 1 ? "" : "s",
                   result.time_to_first_s);
     summary((demo ? "demonstration query: " : "") + std::string(line) + "; wrote " + file_list(written));
+    commit();
     return 0;
 }
 
@@ -447,6 +470,7 @@ void add_plan_command(CLI::App& app, Job& job) {
     cmd->add_option("--payload", a->payload,
                     "Wrench FX,FY,MZ on the platform at P: adds the static actuator torques tau = J^T w");
     a->command = cmd;
+    apply_option_limits(*cmd);  // option_limits.cpp: the bound of every numeric option
     cmd->callback([a, &job] { job = [a] { return run_plan(*a); }; });
 }
 

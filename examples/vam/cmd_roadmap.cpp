@@ -11,6 +11,7 @@
 
 #include "cli_output.hpp"
 #include "commands.hpp"
+#include "option_limits.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
@@ -125,6 +126,7 @@ void add_roadmap_command(CLI::App& app, Job& job) {
         ->capture_default_str();
     cmd->add_option("--out", a->out, "Roadmap file to write")->required();
     cmd->add_flag("--quiet", a->quiet, "No progress lines on stderr, no summary line (as vam --quiet)");
+    apply_option_limits(*cmd);  // option_limits.cpp: the bound of every numeric option
     cmd->callback([a, cmd, &job] { job = [a, cmd] { return run_build(*a, *cmd); }; });
 
     auto r = std::make_shared<RepairArgs>();

@@ -128,7 +128,6 @@ Feasibility::Model::Model(const Mechanism& m, std::shared_ptr<const Scene> s) : 
     if (scene->obstacles.size() > detail::kRtreeThreshold) {
         std::vector<Entry> entries;
         for (std::size_t k = 0; k < scene->obstacles.size(); ++k) {
-            const Obstacle& o = scene->obstacles[k];
             const Box& b = boxes[k];
             entries.emplace_back(BgBox(BgPoint(b.lo_x, b.lo_y), BgPoint(b.hi_x, b.hi_y)), static_cast<int>(k));
         }
