@@ -200,15 +200,21 @@ TEST_CASE("options with no effect are warned about, and a normal run has no warn
 
 TEST_CASE("the lattice plans the demonstration query within --time 5 at the default budget", "[cli][lattice]") {
     const fs::path dir = dir_for("lattice");
+    // Under the sanitizers the program runs several times slower: the budget scales.
+#if defined(__SANITIZE_ADDRESS__)
+    const double budget = 60.0;
+#else
+    const double budget = 5.0;
+#endif
     const auto t0 = std::chrono::steady_clock::now();
-    REQUIRE(run_vam("plan --planner lattice --time 5 --out p.json", dir) == 0);
+    REQUIRE(run_vam("plan --planner lattice --time " + std::to_string(budget) + " --out p.json", dir) == 0);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const std::string plan = slurp(dir / "p.json");
     CHECK(plan.find("\"status\": \"solved\"") != std::string::npos);
     CHECK(plan.find("\"planner\": \"lattice\"") != std::string::npos);
     CHECK(plan.find("\"max_memory_mb\": 160") != std::string::npos);
     // The limit plus the re-check, simplification and start-up, on a loaded machine.
-    CHECK(secs < 5.0 + 5.0);
+    CHECK(secs < budget + 5.0);
 }
 
 TEST_CASE("workspace and design errors name the flags, not the library's fields", "[cli][conventions]") {

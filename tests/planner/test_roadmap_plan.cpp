@@ -80,7 +80,9 @@ TEST_CASE("every planner's path passes the re-check", "[plan][planners]") {
     for (const std::string& name : planner_names()) {
         for (const auto& [start, goal] : queries) {
             PlanRequest r = request(start, goal, name);
-            r.time_limit_s = 0.3;
+            // The lattice is an anytime search too now: it gets the time its coarsest level
+            // needs on a slow (sanitized) build; it stops when its finest level is done.
+            r.time_limit_s = name == "lattice" ? 60.0 : 0.3;
             INFO(name);
             const PlanResult result = plan(r);
             // OMPL's planners need not solve the harder query in the time; when they
