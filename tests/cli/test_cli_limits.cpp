@@ -141,6 +141,12 @@ TEST_CASE("vam indices: a 100 MB CSV line is refused without reading it into fie
     require_refused("indices --input big.csv", {"line 2", "4096 bytes"}, dir, {"big.csv"});
 }
 
+TEST_CASE("vam design --design /dev/zero is refused at the input size limit, writing nothing", "[cli][limits][memory]") {
+    const fs::path dir = folder("design_zero");
+    // An endless file: read up to the bound of a JSON document, then refused.
+    require_refused("design --design /dev/zero --out d.json --report r.json", {"/dev/zero", "64 MiB"}, dir);
+}
+
 TEST_CASE("vam plan: values that gave a silently wrong trajectory are refused", "[cli][limits][wrong]") {
     if (!has_subcommand("plan")) return;
     const fs::path dir = folder("wrong");
