@@ -4,6 +4,7 @@
 #include <string>
 
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/number_text.hpp"
 
 namespace vam {
 
@@ -30,6 +31,15 @@ void PlanningSettings::validate() const {
     if (switch_cost < 0.0) throw_invalid("settings.switch_cost", "must not be negative");
     require_finite("settings.check_step", check_step);
     if (!(check_step > 0.0)) throw_invalid("settings.check_step", "must be positive");
+    // The step sets the work of every motion check (samples = length / step): below
+    // 1e-4 of the platform's characteristic length a check costs thousands of times the
+    // default's (0.01, about 0.0035 of it for the paper's platform), and above the length
+    // itself it samples nothing between the ends.
+    const double rho = mechanism.characteristic_length();
+    if (check_step < 1e-4 * rho || check_step > rho) {
+        throw_invalid("settings.check_step", "must lie in [1e-4, 1] times the platform's characteristic length " +
+                                                 number_text(rho) + ", got " + number_text(check_step));
+    }
     if (scene) scene->validate("settings.scene");
     if (modes.empty()) throw_invalid("settings.modes", "allows no actuating mode");
     for (int i = 0; i < 3; ++i) require_finite("settings.static_wrench[" + std::to_string(i) + "]", static_wrench[i]);

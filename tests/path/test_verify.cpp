@@ -108,3 +108,16 @@ TEST_CASE("the planning evaluator holds static torques a margin inside the limit
         REQUIRE_THROWS_WITH(s.validate(), Catch::Contains("settings.torque_margin"));
     }
 }
+
+TEST_CASE("the motion-check step is bounded by the platform's size, so a check's work is bounded") {
+    PlanningSettings s;
+    const double rho = s.mechanism.characteristic_length();
+    s.check_step = 1e-4 * rho;
+    CHECK_NOTHROW(s.validate());
+    s.check_step = rho;
+    CHECK_NOTHROW(s.validate());
+    for (const double bad : {0.5e-4 * rho, 1e-300, 1.01 * rho, 1e300}) {
+        s.check_step = bad;
+        REQUIRE_THROWS_WITH(s.validate(), Catch::Contains("settings.check_step"));
+    }
+}
