@@ -65,7 +65,10 @@ MotionFeasibility Feasibility::check_motion(const Pose& a, const Pose& b) const 
     for (int guard = 0; guard < 1000000; ++guard) {
         const Pose p = interpolate(a, b, t);
         ++out.checks;
-        if (!inverse_kinematics(m.mechanism, p, q)) return out;
+        if (!inverse_kinematics(m.mechanism, p, q)) {
+            out.blocked = true;
+            return out;
+        }
         Slack s{kInf, kInf, kInf};
         if (m.limited) s.joint = joint_limit_margin(g.joint_limits, joint_angles(m.mechanism, q));
         if (m.scene) {
@@ -73,7 +76,10 @@ MotionFeasibility Feasibility::check_motion(const Pose& a, const Pose& b) const 
             s.obstacle = obstacle.distance - clearance;
             s.self = 0.5 * (self.distance - clearance);
         }
-        if (!(s.joint >= 0.0) || !(s.obstacle > 0.0) || !(s.self > 0.0)) return out;
+        if (!(s.joint >= 0.0) || !(s.obstacle > 0.0) || !(s.self > 0.0)) {
+            out.blocked = true;
+            return out;
+        }
         out.certified = t;
         if (t >= 1.0) {
             out.feasible = true;
@@ -112,7 +118,17 @@ MotionFeasibility Feasibility::check_motion(const Pose& a, const Pose& b) const 
             } else {
                 h *= 0.5;
             }
-            if (h < min_step) return out;
+            if (h < min_step) {
+                // Stalled at a constraint. Blocked when the motion enters it just past
+                // here (poses 1e-7 .. 1e-3 further in t), which tells a motion into an
+                // obstacle from one grazing it.
+                for (double ahead = 1e-7; ahead < 2e-3 && !out.blocked; ahead *= 10.0) {
+                    if (t + ahead > 1.0) break;
+                    ++out.checks;
+                    out.blocked = !inverse_kinematics(m.mechanism, interpolate(a, b, t + ahead), q) || !feasible(q);
+                }
+                return out;
+            }
         }
         t = std::min(1.0, t + h);
     }

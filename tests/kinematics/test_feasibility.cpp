@@ -273,6 +273,7 @@ TEST_CASE("no tunnelling: a wall 0.01 wide across a motion is never stepped over
         const MotionFeasibility mf = f.check_motion(c.a, c.b);
         CHECK_FALSE(mf.feasible);
         CHECK(mf.certified < 0.5);
+        CHECK(mf.blocked);  // it enters the wall: not a graze
         // The same wall 0.3 beside the path lets the motion through, with few checks.
         // Beside the path, on the side away from P.
         const Vec2 away = across.normalized() * (across.dot(point - Vec2(mid.x, mid.y)) < 0.0 ? -1.0 : 1.0);
@@ -282,6 +283,7 @@ TEST_CASE("no tunnelling: a wall 0.01 wide across a motion is never stepped over
         CHECK(ok.feasible);
         CHECK(ok.certified == 1.0);
         CHECK(ok.checks < 200);
+        CHECK_FALSE(ok.blocked);
         // And a body on another layer ignores the wall.
         Obstacle other = w;
         other.layers = std::vector<int>{c.layer + 10};

@@ -58,6 +58,12 @@ struct MotionFeasibility {
     bool feasible = false;
     double certified = 0.0;  ///< every t in [0, certified] is feasible (0 when a is not)
     int checks = 0;          ///< poses evaluated
+    /// Rejected with a pose of the motion found infeasible (unreachable, a joint
+    /// outside its limit, a body within the clearance): at a check, or within 1e-3 in
+    /// t after the walk stalled. Then the motion is infeasible whatever checks it.
+    /// False when accepted, or rejected for a step that became too small without such
+    /// a pose (a motion grazing a constraint, which a finer walk might still certify).
+    bool blocked = false;
 };
 
 class Feasibility {

@@ -43,9 +43,11 @@ struct RoadmapRepair {
     /// A scene value other than the obstacles changed (radii, clearance, layers,
     /// self-interference) or the roadmap had no scene: every pose and motion was re-checked.
     bool full = false;
-    std::size_t poses_checked = 0, poses_dropped = 0;  ///< poses valid in no mode any more
+    /// Poses tested against the changed obstacles (every pose when any was added) and
+    /// those dropped: valid in no mode any more (all of a pose's modes go together).
+    std::size_t poses_checked = 0, poses_dropped = 0;
     std::size_t nodes_dropped = 0;                     ///< (pose, mode) vertices no longer valid
-    std::size_t edges_checked = 0;         ///< stored motions (pose pairs) re-checked
+    std::size_t edges_checked = 0;  ///< stored motions (pose pairs, both ends kept) re-checked
     std::size_t motion_edges_dropped = 0;  ///< (pose, pose, mode) motions no longer valid
     double time_s = 0.0;
 };
@@ -106,14 +108,15 @@ public:
 
     /// This roadmap for `settings`, which may differ from its own in the scene alone
     /// (else vam::Error(InvalidInput) naming the difference, as difference() does).
-    /// Only what the changed obstacles can touch is re-checked, by the motion checks of
-    /// a build: the poses whose mechanism (links, platform, grown by their radii and
-    /// the clearance) overlaps the bounding box of an added obstacle, found through an
-    /// R-tree of those boxes, and the motions whose swept box does; what fails is
-    /// dropped. A removed obstacle re-checks nothing (it only frees motions; those the
-    /// build dropped are not recovered). Any other scene change re-checks everything.
-    /// The result's settings carry the new scene, its stats().repairs one more (the
-    /// file records it), and `report`, when given, the counts.
+    /// Only what the changed obstacles can touch is re-checked: every pose and stored
+    /// motion against a collision model of the added obstacles alone (the motions by
+    /// Feasibility::check_motion's walk, which takes two checks far from them), and a
+    /// motion that only grazes one by the new scene's full walk; what fails is dropped.
+    /// The result equals the roadmap re-checked from scratch in the new scene
+    /// (docs/planner.md). A removed obstacle re-checks nothing (it only frees motions;
+    /// those the build dropped are not recovered). Any other scene change re-checks the
+    /// feasibility of everything. The result's settings carry the new scene, its
+    /// stats().repairs one more (the file records it), and `report`, when given, the counts.
     PreparedRoadmap repaired(const PlanningSettings& settings, RoadmapRepair* report = nullptr) const;
 
     /// The file format of docs/planner.md, as bytes.
