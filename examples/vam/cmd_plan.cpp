@@ -17,6 +17,7 @@
 
 #include "cli_output.hpp"
 #include "commands.hpp"
+#include "flag_names.hpp"
 #include "option_limits.hpp"
 #include "plan_along.hpp"
 #include "plan_notes.hpp"
@@ -121,16 +122,6 @@ std::optional<ActuatingMode> parse_mode(const std::string& flag, int number) {
     return ActuatingMode::from_number(number);
 }
 
-/// The result of `parse`, with a vam::Error's field replaced by `flag`.
-template <class F>
-auto with_flag(const char* flag, F&& parse) {
-    try {
-        return parse();
-    } catch (const Error& e) {
-        throw Error(e.kind(), flag, e.reason());
-    }
-}
-
 /// "1,4,7": the modes a path may use.
 ModeSet parse_modes(const std::string& text) {
     ModeSet modes;
@@ -172,8 +163,8 @@ planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
                                           ", got " + format_double(a.max_memory_mb));
     }
     r.max_memory_mb = a.max_memory_mb;
-    r.planner = with_flag("--planner", [&] { return planner::parse_planner(a.planner); });
-    r.objective = with_flag("--objective", [&] { return planner::parse_objective(a.objective); });
+    r.planner = naming_flags({{"planner", "--planner"}}, [&] { return planner::parse_planner(a.planner); });
+    r.objective = naming_flags({{"objective", "--objective"}}, [&] { return planner::parse_objective(a.objective); });
     for (const std::string& p : a.planner_params) {
         const std::size_t eq = p.find('=');
         if (eq == std::string::npos || eq == 0) throw_invalid("--planner-param", "must be NAME=VALUE, got \"" + p + "\"");
@@ -209,18 +200,10 @@ vam::TrajectoryOptions load_timing(const PlanArgs& a) {
     // Blends: within --blend of each given pose along --along (default 0.1); a planned
     // path's corners are blended as far as validity allows unless --blend is given.
     if (!a.along.empty() || (a.blend_option && a.blend_option->count() > 0)) timing.blend = a.blend;
-    try {
-        timing.validate();
-    } catch (const Error& e) {
-        static const std::pair<const char*, const char*> flags[] = {
-            {"max_velocity_deg_s", "--max-joint-velocity"}, {"max_acceleration_deg_s2", "--max-joint-acceleration"},
-            {"max_jerk_deg_s3", "--max-joint-jerk"}, {"blend", "--blend"},
-            {"switch_duration_s", "--switch-duration"}, {"dt", dt_given ? "--dt" : "--rate"}};
-        for (const auto& [field, flag] : flags) {
-            if (e.field() == field) throw_invalid(flag, e.reason());
-        }
-        throw;
-    }
+    naming_flags({{"max_velocity_deg_s", "--max-joint-velocity"}, {"max_acceleration_deg_s2", "--max-joint-acceleration"},
+                  {"max_jerk_deg_s3", "--max-joint-jerk"}, {"blend", "--blend"},
+                  {"switch_duration_s", "--switch-duration"}, {"dt", dt_given ? "--dt" : "--rate"}},
+                 [&] { timing.validate(); });
     return timing;
 }
 

@@ -10,12 +10,13 @@
 
 namespace vam::cli {
 
-/// Runs `check` (a validate() call); a vam::Error naming one of the fields in `flags`
-/// ({field, flag} pairs) is rethrown naming the flag, with the same kind and reason.
+/// Runs `check` (a validate() or parse call) and returns its result; a vam::Error naming
+/// one of the fields in `flags` ({field, flag} pairs) is rethrown naming the flag, with
+/// the same kind and reason.
 template <class F>
-void naming_flags(std::initializer_list<std::pair<const char*, const char*>> flags, F&& check) {
+decltype(auto) naming_flags(std::initializer_list<std::pair<const char*, const char*>> flags, F&& check) {
     try {
-        check();
+        return check();
     } catch (const Error& e) {
         for (const auto& [field, flag] : flags) {
             if (e.field() == field) throw Error(e.kind(), flag, e.reason());
