@@ -21,9 +21,11 @@
 #include "option_limits.hpp"
 #include "plan_along.hpp"
 #include "plan_notes.hpp"
+#include "plan_roadmap.hpp"
 #include "vam/trajectory/time_schedule.hpp"
 #include "vam/io/files.hpp"
 #include "vam/io/plan_document.hpp"
+#include "vam/io/roadmap_repair_document.hpp"
 #include "vam/io/trajectory_document.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/objective_kind.hpp"
@@ -224,16 +226,18 @@ int print_planner_help() {
 }
 
 /// The plan of a prepared roadmap: options not given take the file's values, given ones
-/// must be the file's (docs/conventions.md section 13).
-vam::PlanResult plan_with_roadmap(const PlanArgs& a, planner::PlanRequest& request) {
+/// must be the file's but for --scene, for which the roadmap is repaired in memory; the
+/// repair's counts go into `repair` (docs/conventions.md section 13).
+vam::PlanResult plan_with_roadmap(const PlanArgs& a, planner::PlanRequest& request,
+                                  std::optional<nlohmann::json>& repair) {
     if (!a.along.empty()) throw_invalid("--along", "does not go with --roadmap");
     if (a.objective != "length") throw_invalid("--objective", "only length goes with --roadmap");
     if (a.planner != "vamrm") throw_invalid("--planner", "does not go with --roadmap (the roadmap is the planner)");
     if (!a.planner_params.empty()) throw_invalid("--planner-param", "does not go with --roadmap");
     if (!a.modes.empty()) throw_invalid("--modes", "does not go with --roadmap (it was built over every mode)");
-    const planner::PreparedRoadmap roadmap = planner::PreparedRoadmap::load(a.roadmap);
+    const planner::PreparedRoadmap file = planner::PreparedRoadmap::load(a.roadmap);
     PlanningSettings& s = request.settings;
-    const PlanningSettings& built = roadmap.settings();
+    const PlanningSettings& built = file.settings();
     const auto given = [&a](const char* flag) { return a.command->count(flag) > 0; };
     if (!given("--geometry")) s.mechanism = built.mechanism;
     if (!given("--min-inv-kappa")) s.thresholds.min_inv_kappa = built.thresholds.min_inv_kappa;
@@ -244,8 +248,8 @@ vam::PlanResult plan_with_roadmap(const PlanArgs& a, planner::PlanRequest& reque
     s.inv_kappa_margin = built.inv_kappa_margin;
     s.psi_margin_deg = built.psi_margin_deg;
     s.check_step = built.check_step;
-    const std::string difference = roadmap.difference(s);
-    if (!difference.empty()) throw_invalid("--roadmap", a.roadmap + ": " + difference);
+    const RoadmapForScene roadmap = roadmap_for(file, s, a.roadmap);
+    if (roadmap.repair) repair = io::roadmap_repair_document(*roadmap.repair, roadmap.poses);
     planner::RoadmapQuery q;
     q.start = request.start;
     q.goal = request.goal;
@@ -253,7 +257,7 @@ vam::PlanResult plan_with_roadmap(const PlanArgs& a, planner::PlanRequest& reque
     q.goal_mode = request.goal_mode;
     q.switch_cost = s.switch_cost;
     q.seed = request.seed;
-    return roadmap.plan(q);
+    return roadmap.roadmap.plan(q);
 }
 
 int run_plan(const PlanArgs& a) {
@@ -277,9 +281,10 @@ int run_plan(const PlanArgs& a) {
     const vam::TrajectoryOptions timing = load_timing(a);  // bad options fail before planning
     warn_ineffective_plan_options(*a.command, PlanRun{!a.along.empty(), !a.roadmap.empty(),
                                                       !a.trajectory.empty() || !a.animate.empty(), a.schedule == "time"});
+    std::optional<nlohmann::json> roadmap_repair;  // --roadmap repaired for --scene
     vam::PlanResult result = [&] {
         try {
-            return !a.roadmap.empty() ? plan_with_roadmap(a, request)
+            return !a.roadmap.empty() ? plan_with_roadmap(a, request, roadmap_repair)
                    : a.along.empty()  ? planner::plan(request)
                                       : plan_along(a.along, request);
         } catch (const Error& e) {  // name the flag the user typed
@@ -303,6 +308,7 @@ int run_plan(const PlanArgs& a) {
     }
 
     nlohmann::json document = io::plan_document(result);
+    if (roadmap_repair) document["roadmap_repair"] = *roadmap_repair;
     if (by_time) {  // docs/dynamics.md: the criterion, and the default schedule's duration beside it
         document["schedule"] = {{"criterion", "time"},
                                 {"duration_s", by_time->duration},
@@ -424,7 +430,8 @@ void add_plan_command(CLI::App& app, Job& job) {
                     "planning one");
     cmd->add_option("--roadmap", a->roadmap,
                     "Plan on a prepared roadmap file (vam roadmap build) instead of planning from scratch; "
-                    "--geometry, thresholds and --scene, when given, must be the file's");
+                    "--geometry and thresholds, when given, must be the file's; another --scene repairs the roadmap "
+                    "for it (plan.json's roadmap_repair says what was re-checked and dropped)");
     cmd->add_option("--trajectory", a->trajectory,
                     "Also time the path and write the joint trajectory as CSV "
                     "(t,x,y,phi_deg,mode,q1..q3,alpha1..3,delta1..3; degrees)");

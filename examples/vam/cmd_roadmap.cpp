@@ -12,6 +12,7 @@
 #include "cli_output.hpp"
 #include "commands.hpp"
 #include "option_limits.hpp"
+#include "plan_roadmap.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
@@ -91,15 +92,8 @@ int run_repair(const RepairArgs& a) {
     io::OutputFiles files;
     files.add(a.out, bytes, "--out");
     files.commit();
-    char line[512];
-    std::snprintf(line, sizeof line,
-                  "repaired in %.2f s: %zu obstacles added, %zu removed%s; re-checked %zu of %zu poses (%zu dropped, "
-                  "%zu nodes) and %zu motions (%zu pose-mode motions dropped); ",
-                  r.time_s, r.obstacles_added, r.obstacles_removed,
-                  r.full ? " (other scene values changed: everything re-checked)" : "", r.poses_checked,
-                  roadmap.stats().poses, r.poses_dropped, r.nodes_dropped, r.edges_checked, r.motion_edges_dropped);
-    std::cout << line << "wrote " << a.out << ": " << describe(repaired.stats()) << " (" << bytes.size()
-              << " bytes)\n";
+    std::cout << describe_repair(r, roadmap.stats().poses) << "; wrote " << a.out << ": " << describe(repaired.stats())
+              << " (" << bytes.size() << " bytes)\n";
     return 0;
 }
 
