@@ -11,6 +11,7 @@
 #include <pthread.h>
 
 #include "commands.hpp"
+#include "plan_roadmap.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 #include "vam/server/server.hpp"
@@ -30,12 +31,16 @@ int run_serve(ServeArgs& a) {
     s.mechanism = load_mechanism(a.common);
     s.scene = load_scene(a.common);
     if (!a.roadmap.empty()) {
-        // As `vam plan --roadmap`: the geometry and scene not given are the file's; given
-        // ones must be the file's (docs/conventions.md section 13).
-        auto roadmap = std::make_shared<const planner::PreparedRoadmap>(planner::PreparedRoadmap::load(a.roadmap));
-        if (a.command->count("--geometry") == 0) s.mechanism = roadmap->settings().mechanism;
-        if (a.command->count("--scene") == 0) s.scene = roadmap->settings().scene;
-        s.roadmap = std::move(roadmap);
+        // As `vam plan --roadmap`: the geometry and scene not given are the file's; a given
+        // geometry must be the file's, another scene repairs the roadmap for it
+        // (docs/conventions.md section 13).
+        const planner::PreparedRoadmap file = planner::PreparedRoadmap::load(a.roadmap);
+        if (a.command->count("--geometry") == 0) s.mechanism = file.settings().mechanism;
+        if (a.command->count("--scene") == 0) s.scene = file.settings().scene;
+        PlanningSettings wanted = file.settings();
+        wanted.mechanism = s.mechanism;
+        wanted.scene = s.scene;
+        s.roadmap = std::make_shared<const planner::PreparedRoadmap>(roadmap_for(file, wanted, a.roadmap).roadmap);
         s.roadmap_source = a.roadmap;
     }
     if (s.host != "127.0.0.1" && s.host != "localhost" && s.host != "::1") {
@@ -106,7 +111,8 @@ void add_serve_command(CLI::App& app, Job& job) {
         ->capture_default_str();
     cmd->add_option("--roadmap", a->roadmap,
                     "Answer plans from a prepared roadmap file (vam roadmap build); its geometry and scene are used "
-                    "unless --geometry or --scene is given, which must then be the file's");
+                    "unless --geometry or --scene is given; a --geometry must be the file's, another --scene "
+                    "repairs the roadmap for it at start-up");
     a->command = cmd;
     cmd->callback([a, &job] { job = [a] { return run_serve(*a); }; });
 }

@@ -236,8 +236,9 @@ def test_dynamics():
 
 
 def test_roadmap():
-    """`vam serve --roadmap`: plans equal `vam plan --roadmap`'s; the mismatch errors of
-    `vam plan --roadmap`; a request's scene other than the roadmap's is 400."""
+    """`vam serve --roadmap`: plans equal `vam plan --roadmap`'s, with another --scene too
+    (the roadmap repaired for it); the mismatch errors of `vam plan --roadmap`; a
+    request's scene other than the roadmap's is 400."""
     with tempfile.TemporaryDirectory() as d:
         rm = os.path.join(d, "rm.bin")
         subprocess.run([VAM, "roadmap", "build", "--quiet", "--samples", "3000", "--seed", "2", "--out", rm],
@@ -272,6 +273,32 @@ def test_roadmap():
             check(status == 400 and "reachable" in doc["error"], f"roadmap: unreachable start: {doc}")
         finally:
             stop(proc, signal.SIGTERM)
+        # Another scene: the roadmap is repaired for it at start-up, and plans are those of
+        # `vam plan --roadmap --scene` (section 13).
+        pegs = {"obstacles": [{"circle": {"center": c, "radius": 0.25}, "layers": [0, 1]}
+                              for c in ([3.2, 0.9], [7.62, 2.32], [4.18, 5.44])],  # examples/scenes/pegs.json
+                "link_radius": 0.1, "clearance": 0.02, "layers": {"proximal": 0, "distal": 1, "platform": 2}}
+        scene = os.path.join(d, "scene.json")
+        with open(scene, "w") as f:
+            json.dump(pegs, f)
+        repaired_out = os.path.join(d, "repaired.json")
+        subprocess.run([VAM, "plan", "--roadmap", rm, "--scene", scene, "--start", ",".join(map(str, start)),
+                        "--goal", ",".join(map(str, goal)), "--seed", "4", "--out", repaired_out], check=True,
+                       capture_output=True)
+        with open(repaired_out) as f:
+            repaired = json.load(f)
+        check("roadmap_repair" in repaired, "vam plan --roadmap --scene reports its repair")
+        proc, base = start_server("--roadmap", rm, "--scene", scene)
+        try:
+            status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "seed": 4})
+            check(status == 200 and doc.get("waypoints") == repaired.get("waypoints"),
+                  f"a plan on the repaired roadmap equals vam plan --roadmap --scene's: {status} {str(doc)[:200]}")
+            status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "scene": pegs})
+            check(status == 200, f"a plan in the served scene on the repaired roadmap: {status} {str(doc)[:200]}")
+        finally:
+            stop(proc, signal.SIGTERM)
+        err = proc.stderr.read()
+        check("repaired in" in err and "obstacles added" in err, f"serve says it repaired the roadmap: {err!r}")
         # The mismatch of `vam plan --roadmap`, with its message.
         geometry = os.path.join(d, "g.json")
         with open(geometry, "w") as f:
