@@ -10,6 +10,7 @@
 #include "convert.hpp"
 #include "plan.hpp"
 #include "vam/io/plan_document.hpp"
+#include "vam/io/roadmap_repair_document.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 
@@ -17,6 +18,14 @@ namespace vam::python {
 namespace {
 
 using planner::PreparedRoadmap;
+
+/// vam.Roadmap: a prepared roadmap, and when it was loaded for another scene than its
+/// file's, what repairing it for that scene re-checked and dropped (plan.json's
+/// "roadmap_repair").
+struct Roadmap {
+    PreparedRoadmap roadmap;
+    std::optional<nlohmann::json> repair;
+};
 
 std::string path_text(const py::handle& path, const std::string& what) {
     if (!py::isinstance<py::str>(path) && !py::hasattr(path, "__fspath__"))
@@ -51,7 +60,7 @@ std::uint32_t seed_arg(long long seed) {
     return static_cast<std::uint32_t>(seed);
 }
 
-PreparedRoadmap build(const py::object& geometry, const py::object& scene, double time, long long samples,
+Roadmap build(const py::object& geometry, const py::object& scene, double time, long long samples,
                       long long seed, int neighbours, const std::string& index, double length, double min_inv_kappa,
                       double max_psi) {
     PlanningSettings s;
@@ -67,23 +76,30 @@ PreparedRoadmap build(const py::object& geometry, const py::object& scene, doubl
     o.seed = seed_arg(seed);
     o.neighbours = neighbours;
     py::gil_scoped_release release;
-    return PreparedRoadmap::build(s, o);
+    return Roadmap{PreparedRoadmap::build(s, o), std::nullopt};
 }
 
-PreparedRoadmap load(const py::object& path, const py::object& scene) {
+Roadmap load(const py::object& path, const py::object& scene) {
     std::string name;
     const std::string bytes = read_input_file(path, "path", name);
-    PreparedRoadmap roadmap = PreparedRoadmap::from_bytes(bytes, name);
-    if (!scene.is_none()) {
-        PlanningSettings s = roadmap.settings();
-        s.scene = scene_from(scene);
-        const std::string difference = roadmap.difference(s);
-        if (!difference.empty()) throw_invalid("scene", name + ": " + difference);
+    Roadmap r{PreparedRoadmap::from_bytes(bytes, name), std::nullopt};
+    if (scene.is_none()) return r;
+    PlanningSettings s = r.roadmap.settings();
+    s.scene = scene_from(scene);
+    if (r.roadmap.difference(s).empty()) return r;
+    // Only the scene differs (the rest is the file's): repaired for it, as vam plan
+    // --roadmap --scene does.
+    planner::RoadmapRepair report;
+    const std::size_t poses = r.roadmap.stats().poses;
+    {
+        py::gil_scoped_release release;
+        r.roadmap = r.roadmap.repaired(s, &report);
     }
-    return roadmap;
+    r.repair = io::roadmap_repair_document(report, poses);
+    return r;
 }
 
-py::dict plan(const PreparedRoadmap& roadmap, const py::object& start, const py::object& goal, double switch_cost,
+py::dict plan(const Roadmap& roadmap, const py::object& start, const py::object& goal, double switch_cost,
               int start_mode, int goal_mode, long long seed) {
     planner::RoadmapQuery q;
     q.start = pose_arg(start, "start");
@@ -97,12 +113,15 @@ py::dict plan(const PreparedRoadmap& roadmap, const py::object& start, const py:
     PlanResult result;
     {
         py::gil_scoped_release release;  // queries only read the roadmap
-        result = roadmap.plan(q);
+        result = roadmap.roadmap.plan(q);
     }
-    return to_python(io::plan_document(result));
+    nlohmann::json document = io::plan_document(result);
+    if (roadmap.repair) document["roadmap_repair"] = *roadmap.repair;
+    return to_python(document);
 }
 
-py::dict stats(const PreparedRoadmap& roadmap) {
+py::dict stats(const Roadmap& r) {
+    const PreparedRoadmap& roadmap = r.roadmap;
     const planner::RoadmapStats& s = roadmap.stats();
     py::dict d;
     d["samples"] = s.samples;
@@ -121,7 +140,7 @@ py::dict stats(const PreparedRoadmap& roadmap) {
 }  // namespace
 
 void bind_roadmap(py::module_& m) {
-    py::class_<PreparedRoadmap> rm(m, "Roadmap", R"doc(A prepared mode-switching roadmap of the whole workspace
+    py::class_<Roadmap> rm(m, "Roadmap", R"doc(A prepared mode-switching roadmap of the whole workspace
 (docs/conventions.md section 13): built once for a mechanism, thresholds and scene, saved
 to one file, and queried in milliseconds. Queries release the GIL and may run from
 several threads at once.)doc");
@@ -132,17 +151,26 @@ several threads at once.)doc");
                   R"doc(Build a roadmap: poses drawn for `time` seconds, or `samples` poses (then the result
 depends on the seed alone), each joined to its `neighbours` nearest in every mode where
 the motion check of a plan passes. geometry, scene, index and thresholds as vam.plan.)doc");
-    rm.def("save", [](const PreparedRoadmap& r, const py::object& path) { r.save(path_text(path, "path")); },
+    rm.def("save", [](const Roadmap& r, const py::object& path) { r.roadmap.save(path_text(path, "path")); },
            py::arg("path"), "Write the roadmap file (to a temporary name, then renamed into place).");
     rm.def_static("load", &load, py::arg("path"), py::kw_only(), py::arg("scene") = py::none(),
                   R"doc(Read a roadmap file; a damaged, truncated or other-version file is ValueError naming the
-cause. scene: None (the file's), or a scene that must be the file's (ValueError otherwise:
-a roadmap is built for one scene).)doc");
+cause. scene: None (the file's), or a scene (path or dict, as vam.plan's). A scene other
+than the file's repairs the roadmap for it in memory, as `vam plan --roadmap --scene`
+does: only the poses and motions the changed obstacles can touch are re-checked, and what
+fails is dropped; rm.repair then holds the counts, and every rm.plan dict carries them as
+"roadmap_repair".)doc");
     rm.def("plan", &plan, py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("switch_cost") = 1.0,
            py::arg("start_mode") = 0, py::arg("goal_mode") = 0, py::arg("seed") = 1,
            R"doc(Plan from start to goal, each (x, y, phi_deg), on the roadmap: the dict of vam.plan
 (plan.json's fields, planner "roadmap"); the path passed the exact re-check.)doc");
     rm.def_property_readonly("stats", &stats, "What the roadmap holds and how it was built.");
+    rm.def_property_readonly(
+        "repair", [](const Roadmap& r) -> py::object { return r.repair ? to_python(*r.repair) : py::none(); },
+        R"doc(None, or when load() repaired the roadmap for another scene, what the repair did: the
+dict of plan.json's "roadmap_repair" (obstacles_added, obstacles_removed, full, poses,
+poses_checked, poses_dropped, nodes_dropped, edges_checked, motion_edges_dropped,
+time_s).)doc");
 }
 
 }  // namespace vam::python
