@@ -132,6 +132,7 @@ py::dict stats(const Roadmap& r) {
     d["build_time_s"] = s.build_time_s;
     d["memory_mb"] = s.memory_mb;
     d["memory_limited"] = s.memory_limited;
+    d["repairs"] = s.repairs;
     d["seed"] = roadmap.seed();
     d["neighbours"] = roadmap.neighbours();
     return d;

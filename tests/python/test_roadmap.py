@@ -114,6 +114,7 @@ def test_load_for_another_scene_repairs_and_plans_in_it(roadmap, tmp_path):
     assert r["poses_dropped"] > 0
     assert repaired.stats["poses"] == r["poses"] - r["poses_dropped"]
     assert repaired.stats["nodes"] == roadmap.stats["nodes"] - r["nodes_dropped"]
+    assert repaired.stats["repairs"] == roadmap.stats["repairs"] + 1 == 1
     p = repaired.plan(START, GOAL)
     assert p["status"] == "solved"
     assert p["roadmap_repair"] == r
