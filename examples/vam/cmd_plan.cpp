@@ -17,12 +17,15 @@
 
 #include "cli_output.hpp"
 #include "commands.hpp"
+#include "flag_names.hpp"
 #include "option_limits.hpp"
 #include "plan_along.hpp"
 #include "plan_notes.hpp"
+#include "plan_roadmap.hpp"
 #include "vam/trajectory/time_schedule.hpp"
 #include "vam/io/files.hpp"
 #include "vam/io/plan_document.hpp"
+#include "vam/io/roadmap_repair_document.hpp"
 #include "vam/io/trajectory_document.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/objective_kind.hpp"
@@ -121,16 +124,6 @@ std::optional<ActuatingMode> parse_mode(const std::string& flag, int number) {
     return ActuatingMode::from_number(number);
 }
 
-/// The result of `parse`, with a vam::Error's field replaced by `flag`.
-template <class F>
-auto with_flag(const char* flag, F&& parse) {
-    try {
-        return parse();
-    } catch (const Error& e) {
-        throw Error(e.kind(), flag, e.reason());
-    }
-}
-
 /// "1,4,7": the modes a path may use.
 ModeSet parse_modes(const std::string& text) {
     ModeSet modes;
@@ -172,8 +165,8 @@ planner::PlanRequest make_request(const PlanArgs& a, bool demo) {
                                           ", got " + format_double(a.max_memory_mb));
     }
     r.max_memory_mb = a.max_memory_mb;
-    r.planner = with_flag("--planner", [&] { return planner::parse_planner(a.planner); });
-    r.objective = with_flag("--objective", [&] { return planner::parse_objective(a.objective); });
+    r.planner = naming_flags({{"planner", "--planner"}}, [&] { return planner::parse_planner(a.planner); });
+    r.objective = naming_flags({{"objective", "--objective"}}, [&] { return planner::parse_objective(a.objective); });
     for (const std::string& p : a.planner_params) {
         const std::size_t eq = p.find('=');
         if (eq == std::string::npos || eq == 0) throw_invalid("--planner-param", "must be NAME=VALUE, got \"" + p + "\"");
@@ -209,18 +202,10 @@ vam::TrajectoryOptions load_timing(const PlanArgs& a) {
     // Blends: within --blend of each given pose along --along (default 0.1); a planned
     // path's corners are blended as far as validity allows unless --blend is given.
     if (!a.along.empty() || (a.blend_option && a.blend_option->count() > 0)) timing.blend = a.blend;
-    try {
-        timing.validate();
-    } catch (const Error& e) {
-        static const std::pair<const char*, const char*> flags[] = {
-            {"max_velocity_deg_s", "--max-joint-velocity"}, {"max_acceleration_deg_s2", "--max-joint-acceleration"},
-            {"max_jerk_deg_s3", "--max-joint-jerk"}, {"blend", "--blend"},
-            {"switch_duration_s", "--switch-duration"}, {"dt", dt_given ? "--dt" : "--rate"}};
-        for (const auto& [field, flag] : flags) {
-            if (e.field() == field) throw_invalid(flag, e.reason());
-        }
-        throw;
-    }
+    naming_flags({{"max_velocity_deg_s", "--max-joint-velocity"}, {"max_acceleration_deg_s2", "--max-joint-acceleration"},
+                  {"max_jerk_deg_s3", "--max-joint-jerk"}, {"blend", "--blend"},
+                  {"switch_duration_s", "--switch-duration"}, {"dt", dt_given ? "--dt" : "--rate"}},
+                 [&] { timing.validate(); });
     return timing;
 }
 
@@ -241,16 +226,18 @@ int print_planner_help() {
 }
 
 /// The plan of a prepared roadmap: options not given take the file's values, given ones
-/// must be the file's (docs/conventions.md section 13).
-vam::PlanResult plan_with_roadmap(const PlanArgs& a, planner::PlanRequest& request) {
+/// must be the file's but for --scene, for which the roadmap is repaired in memory; the
+/// repair's counts go into `repair` (docs/conventions.md section 13).
+vam::PlanResult plan_with_roadmap(const PlanArgs& a, planner::PlanRequest& request,
+                                  std::optional<nlohmann::json>& repair) {
     if (!a.along.empty()) throw_invalid("--along", "does not go with --roadmap");
     if (a.objective != "length") throw_invalid("--objective", "only length goes with --roadmap");
     if (a.planner != "vamrm") throw_invalid("--planner", "does not go with --roadmap (the roadmap is the planner)");
     if (!a.planner_params.empty()) throw_invalid("--planner-param", "does not go with --roadmap");
     if (!a.modes.empty()) throw_invalid("--modes", "does not go with --roadmap (it was built over every mode)");
-    const planner::PreparedRoadmap roadmap = planner::PreparedRoadmap::load(a.roadmap);
+    const planner::PreparedRoadmap file = planner::PreparedRoadmap::load(a.roadmap);
     PlanningSettings& s = request.settings;
-    const PlanningSettings& built = roadmap.settings();
+    const PlanningSettings& built = file.settings();
     const auto given = [&a](const char* flag) { return a.command->count(flag) > 0; };
     if (!given("--geometry")) s.mechanism = built.mechanism;
     if (!given("--min-inv-kappa")) s.thresholds.min_inv_kappa = built.thresholds.min_inv_kappa;
@@ -261,8 +248,8 @@ vam::PlanResult plan_with_roadmap(const PlanArgs& a, planner::PlanRequest& reque
     s.inv_kappa_margin = built.inv_kappa_margin;
     s.psi_margin_deg = built.psi_margin_deg;
     s.check_step = built.check_step;
-    const std::string difference = roadmap.difference(s);
-    if (!difference.empty()) throw_invalid("--roadmap", a.roadmap + ": " + difference);
+    const RoadmapForScene roadmap = roadmap_for(file, s, a.roadmap);
+    if (roadmap.repair) repair = io::roadmap_repair_document(*roadmap.repair, roadmap.poses);
     planner::RoadmapQuery q;
     q.start = request.start;
     q.goal = request.goal;
@@ -270,7 +257,7 @@ vam::PlanResult plan_with_roadmap(const PlanArgs& a, planner::PlanRequest& reque
     q.goal_mode = request.goal_mode;
     q.switch_cost = s.switch_cost;
     q.seed = request.seed;
-    return roadmap.plan(q);
+    return roadmap.roadmap.plan(q);
 }
 
 int run_plan(const PlanArgs& a) {
@@ -294,9 +281,10 @@ int run_plan(const PlanArgs& a) {
     const vam::TrajectoryOptions timing = load_timing(a);  // bad options fail before planning
     warn_ineffective_plan_options(*a.command, PlanRun{!a.along.empty(), !a.roadmap.empty(),
                                                       !a.trajectory.empty() || !a.animate.empty(), a.schedule == "time"});
+    std::optional<nlohmann::json> roadmap_repair;  // --roadmap repaired for --scene
     vam::PlanResult result = [&] {
         try {
-            return !a.roadmap.empty() ? plan_with_roadmap(a, request)
+            return !a.roadmap.empty() ? plan_with_roadmap(a, request, roadmap_repair)
                    : a.along.empty()  ? planner::plan(request)
                                       : plan_along(a.along, request);
         } catch (const Error& e) {  // name the flag the user typed
@@ -320,6 +308,7 @@ int run_plan(const PlanArgs& a) {
     }
 
     nlohmann::json document = io::plan_document(result);
+    if (roadmap_repair) document["roadmap_repair"] = *roadmap_repair;
     if (by_time) {  // docs/dynamics.md: the criterion, and the default schedule's duration beside it
         document["schedule"] = {{"criterion", "time"},
                                 {"duration_s", by_time->duration},
@@ -441,7 +430,8 @@ void add_plan_command(CLI::App& app, Job& job) {
                     "planning one");
     cmd->add_option("--roadmap", a->roadmap,
                     "Plan on a prepared roadmap file (vam roadmap build) instead of planning from scratch; "
-                    "--geometry, thresholds and --scene, when given, must be the file's");
+                    "--geometry and thresholds, when given, must be the file's; another --scene repairs the roadmap "
+                    "for it (plan.json's roadmap_repair says what was re-checked and dropped)");
     cmd->add_option("--trajectory", a->trajectory,
                     "Also time the path and write the joint trajectory as CSV "
                     "(t,x,y,phi_deg,mode,q1..q3,alpha1..3,delta1..3; degrees)");
