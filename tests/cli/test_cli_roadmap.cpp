@@ -252,8 +252,10 @@ TEST_CASE("vam plan --roadmap --scene repairs the roadmap for another scene and 
         CHECK(r["full"] == false);
         CHECK(r["obstacles_added"] == 2);
         CHECK(r["obstacles_removed"] == 3);
-        CHECK(r["poses_checked"].get<std::size_t>() > 0);
-        CHECK(r["poses_checked"].get<std::size_t>() < r["poses"].get<std::size_t>());
+        // Every pose tested against the added walls alone; some were in their way.
+        CHECK(r["poses_checked"] == r["poses"]);
+        CHECK(r["poses_dropped"].get<std::size_t>() > 0);
+        CHECK(r["poses_dropped"].get<std::size_t>() < r["poses"].get<std::size_t>());
         check_plan_valid(plan, dir, scenes + "wall_gap.json");
         // The same counts as vam roadmap repair's, which writes the repaired roadmap.
         REQUIRE(run_vam("roadmap repair --roadmap rm.bin --scene " + scenes + "wall_gap.json --out wall.bin", dir) == 0);

@@ -131,7 +131,9 @@ def test_load_for_another_obstacle_set_rechecks_only_what_they_touch(tmp_path):
     r = walls.repair
     assert_consistent(r)
     assert not r["full"] and r["obstacles_added"] == 2 and r["obstacles_removed"] == 3
-    assert 0 < r["poses_checked"] < r["poses"]
+    # every pose tested against the added walls alone; some were in their way
+    assert r["poses_checked"] == r["poses"]
+    assert 0 < r["poses_dropped"] < r["poses"]
     p = walls.plan(START, GOAL)
     assert p["status"] == "solved"
     assert_path_valid(p, scene=WALLS)
