@@ -73,7 +73,9 @@ TEST_CASE("vam plan --scene: a feasible plan, status 3 naming the cause, nothing
     const nlohmann::json j = nlohmann::json::parse(slurp(dir / "p.json"));
     CHECK(j["status"] == "solved");
     const std::string svg = slurp(dir / "p.svg");
-    CHECK(svg.find("obstacles 1, 2: block the links,") != std::string::npos);  // what they block
+    // What they block, the legend's entry wrapped on two lines.
+    CHECK(svg.find(">obstacles 1, 2: block the links</text>") != std::string::npos);
+    CHECK(svg.find(">and the platform</text>") != std::string::npos);
     CHECK(svg.find("platform, swept") != std::string::npos);
 
     // A disc under the start's platform, on every layer.

@@ -1,7 +1,8 @@
-// Planning with physical feasibility (docs/conventions.md section 7): the committed scenes make the
-// demonstration's straight motion collide, every planner still solves it, and every
-// path re-checks with the scene; infeasible start / goal poses name their cause; the
-// motion validator cannot be fooled by a wall thinner than its sampling step.
+// Planning with physical feasibility (docs/conventions.md section 7): pegs.json makes the
+// demonstration's straight motion collide, wall_gap.json's wall blocks the platform so
+// that P crosses it in the gap, every planner still solves the demonstration query, and
+// every path re-checks with the scene; infeasible start / goal poses name their cause;
+// the motion validator cannot be fooled by a wall thinner than its sampling step.
 
 #include <catch2/catch.hpp>
 
@@ -9,9 +10,11 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/pose.hpp"
 #include "vam/planner/lattice.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/planner/schedule.hpp"
@@ -60,23 +63,63 @@ std::string error_message(const PlanRequest& r) {
     return test::invalid_input([&] { plan(r); }, false);
 }
 
+// wall_gap.json's wall: the line x = 4.7, blocked below y = -1.2 and over [5.2, 5.75].
+constexpr double kWallX = 4.7, kGapLow = -1.2, kGapHigh = 5.2;
+
+// The heights at which P crosses the wall's line along the path (every motion sampled
+// 200 times; a switch does not move P).
+std::vector<double> wall_crossings(const ModePath& path) {
+    std::vector<double> ys;
+    const auto& w = path.waypoints;
+    for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+        Pose a = w[i].pose;
+        for (int k = 1; k <= 200; ++k) {
+            const Pose b = interpolate(w[i].pose, w[i + 1].pose, k / 200.0);
+            if ((a.x - kWallX) * (b.x - kWallX) < 0.0) ys.push_back(a.y + (b.y - a.y) * (kWallX - a.x) / (b.x - a.x));
+            a = b;
+        }
+    }
+    return ys;
+}
+
+void require_through_the_gap(const ModePath& path) {
+    const std::vector<double> ys = wall_crossings(path);
+    CHECK(ys.size() % 2 == 1);  // the start is left of the wall, the goal right of it
+    for (const double y : ys) {
+        INFO("P crosses the wall's line at y = " << y);
+        CHECK(y > kGapLow);
+        CHECK(y < kGapHigh);
+    }
+}
+
 }  // namespace
 
-TEST_CASE("the committed scenes block the demonstration's straight motion, not its ends", "[plan][scene]") {
-    for (const char* name : {"pegs.json", "wall_gap.json"}) {
-        INFO(name);
-        const PlanRequest r = scene_request(name, "vamrm");
-        const Feasibility f(r.settings.mechanism, r.settings.scene);
-        CHECK(f.check(r.start).feasible());
-        CHECK(f.check(r.goal).feasible());
-        CHECK_FALSE(f.check_motion(r.start, r.goal).feasible);
-        // Without the scene the path found crosses an obstacle.
-        PlanRequest free = r;
-        free.settings.scene = nullptr;
-        const PlanResult fr = plan(free);
-        REQUIRE(fr.status == PlanStatus::Solved);
-        CHECK_FALSE(verify_path(r.settings.exact_evaluator(), fr.path, 0.0, r.start, r.goal).ok);
-    }
+TEST_CASE("pegs.json blocks the demonstration's straight motion, not its ends", "[plan][scene]") {
+    const PlanRequest r = scene_request("pegs.json", "vamrm");
+    const Feasibility f(r.settings.mechanism, r.settings.scene);
+    CHECK(f.check(r.start).feasible());
+    CHECK(f.check(r.goal).feasible());
+    CHECK_FALSE(f.check_motion(r.start, r.goal).feasible);
+    // Without the scene the path found crosses an obstacle.
+    PlanRequest free = r;
+    free.settings.scene = nullptr;
+    const PlanResult fr = plan(free);
+    REQUIRE(fr.status == PlanStatus::Solved);
+    CHECK_FALSE(verify_path(r.settings.exact_evaluator(), fr.path, 0.0, r.start, r.goal).ok);
+}
+
+TEST_CASE("wall_gap.json's wall blocks the platform as well as the links", "[plan][scene]") {
+    const PlanRequest r = scene_request("wall_gap.json", "vamrm");
+    const Feasibility f(r.settings.mechanism, r.settings.scene);
+    CHECK(f.check(r.start).feasible());
+    CHECK(f.check(r.goal).feasible());
+    // P on the wall's line just above the lower part: the platform's lower edge, not a
+    // link, meets obstacle 1 (on the link layers only, the pose would be feasible).
+    const FeasibilityReport low = f.check(Pose{kWallX, 0.0, 0.0});
+    CHECK_FALSE(low.collision_free);
+    CHECK_THAT(low.cause, Contains("platform and obstacle 1"));
+    // P on the wall itself is never feasible: P lies inside the platform.
+    for (const double y : {-1.5, 5.5}) CHECK_FALSE(f.check(Pose{kWallX, y, deg_to_rad(10.0)}).collision_free);
 }
 
 TEST_CASE("every planner solves the scene queries with feasible paths", "[plan][scene]") {
@@ -86,7 +129,9 @@ TEST_CASE("every planner solves the scene queries with feasible paths", "[plan][
         for (const char* planner : {"vamrm", "RRTConnect"}) {
             INFO(name << " " << planner);
             const PlanRequest r = scene_request(name, planner);
-            require_feasible(r, plan(r));
+            const PlanResult result = plan(r);
+            require_feasible(r, result);
+            if (std::string(name) == "wall_gap.json") require_through_the_gap(result.path);
         }
     }
 }
@@ -101,6 +146,7 @@ TEST_CASE("the lattice planner applies the scene", "[lattice][scene]") {
     const PathCheck check = verify_path(r.settings.exact_evaluator(), lr.path, 0.0, r.start, r.goal);
     INFO(check.reason);
     CHECK(check.ok);
+    require_through_the_gap(lr.path);
 }
 
 TEST_CASE("infeasible start and goal poses are invalid input naming the cause", "[plan][scene]") {

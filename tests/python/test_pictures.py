@@ -118,16 +118,20 @@ def test_plan_svg_legend_matches_the_path_and_no_label_overlaps(cli, tmp_path):
     assert any(e.startswith("joint not driven") for e in entries)
 
 
+# wall_gap's walls are on every layer, pegs' pegs on the link layers only (the platform
+# passes over them): each legend entry says which.
 @needs_planner
-def test_scene_pictures_say_what_each_obstacle_blocks(cli, tmp_path):
-    source = vam_source() / "examples" / "scenes" / "wall_gap.json"
-    shutil.copy(source, tmp_path / "wall_gap.json")
+@pytest.mark.parametrize("name,blocks", [("wall_gap.json", "block the links and the platform"),
+                                         ("pegs.json", "block the links, not the platform")])
+def test_scene_pictures_say_what_each_obstacle_blocks(cli, tmp_path, name, blocks):
+    source = vam_source() / "examples" / "scenes" / name
+    shutil.copy(source, tmp_path / name)
     scene = json.loads(source.read_text())
     n = len(scene["obstacles"])
-    p = run_cli(cli, ["plan", "--iterations", "3000", "--scene", "wall_gap.json", "--out", "s.json", "--svg", "s.svg"],
+    p = run_cli(cli, ["plan", "--iterations", "3000", "--scene", name, "--out", "s.json", "--svg", "s.svg"],
                 cwd=tmp_path)
     assert p.returncode == 0, p.stderr
-    p = run_cli(cli, ["workspace", "--table", "2", "--grid", "61", "--scene", "wall_gap.json", "--svg", "maps"],
+    p = run_cli(cli, ["workspace", "--table", "2", "--grid", "61", "--scene", name, "--svg", "maps"],
                 cwd=tmp_path)
     assert p.returncode == 0, p.stderr
     for picture in (tmp_path / "s.svg", tmp_path / "maps" / "scene_phi.svg"):
@@ -139,8 +143,7 @@ def test_scene_pictures_say_what_each_obstacle_blocks(cli, tmp_path):
         entries = [e for e in legend(root) if e.startswith("obstacle")]
         named = [int(k) for e in entries for k in re.match(r"obstacles? ([\d, ]+):", e).group(1).split(", ")]
         assert sorted(named) == list(range(1, n + 1)), entries
-        # wall_gap's walls are on the link layers: the legend says the platform passes over them.
-        assert all(e.endswith("block the links, not the platform") for e in entries), entries
+        assert all(e.endswith(blocks) for e in entries), entries
         assert not any("obstacle k" in e for e in legend(root))
     for picture in (tmp_path / "maps").glob("*.svg"):
         check_layout(picture)
