@@ -10,6 +10,7 @@
 
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/render/palette.hpp"
+#include "vam/render/scene_svg.hpp"
 #include "vam/render/torque_plot.hpp"
 
 namespace vam {
@@ -83,6 +84,15 @@ std::string animation_html(const Mechanism& mechanism, const vam::Trajectory& tr
                            // The colours of plan.svg and every picture: the platform and the driven
                            // joints take the active mode's.
                            {"mode_colours", std::vector<std::string>(kModeColours.begin(), kModeColours.end())}};
+    // What the obstacles block, in the words and colours of the SVGs' legend.
+    std::string obstacle_caption;
+    if (scene) {
+        for (const ObstacleLegendEntry& e : obstacle_legend(*scene))
+            obstacle_caption += std::string(obstacle_caption.empty() ? "" : "<br>\n") +
+                                "<span class=\"swatch\" style=\"background:" +
+                                (e.blocks_platform ? kObstacleColour : kLinkObstacleColour) + "\"></span> " + e.text;
+    }
+    if (!obstacle_caption.empty()) obstacle_caption = "<p id=\"obstacles\">" + obstacle_caption + "</p>\n";
     std::ostringstream html;
     html << R"html(<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>vam trajectory</title>
@@ -91,7 +101,8 @@ std::string animation_html(const Mechanism& mechanism, const vam::Trajectory& tr
 .base{fill:none;stroke:#999;stroke-width:0.05;stroke-dasharray:0.2 0.1}.joint{fill:#fff;stroke:#333;stroke-width:0.04}
 .active{fill:#d62728;stroke:#7f0000;stroke-width:0.04}#info{margin:6px 0}
 .trace{fill:none;stroke:#238b45;stroke-width:0.03}.switch{fill:#fd8d3c;stroke:#7f2704;stroke-width:0.02;fill-opacity:0.8}
-.stop{fill:#6a3d9a;stroke:#3f007d;stroke-width:0.02;fill-opacity:0.8}</style></head>
+.stop{fill:#6a3d9a;stroke:#3f007d;stroke-width:0.02;fill-opacity:0.8}
+.swatch{display:inline-block;width:18px;height:12px;border:1px solid #333;vertical-align:middle}</style></head>
 <body><h3>3-RRR variable actuated mechanism: planned trajectory</h3>
 <div id="info"><button id="play">pause</button> <input id="slider" type="range" min="0" max="1000" value="0" style="width:400px">
 <span id="status">loading</span></div>
@@ -105,7 +116,7 @@ std::string animation_html(const Mechanism& mechanism, const vam::Trajectory& tr
 leg i drives &alpha;<sub>i</sub>, at B<sub>i</sub> when it drives &delta;<sub>i</sub>.
 Green: the path of P. The mechanism comes to rest only at the start, the goal, the orange squares (actuating-mode
 switches) and the purple discs (other stops: <span id="stops">none</span>).</p>
-<script>
+)html" << obstacle_caption << R"html(<script>
 const D = )html"
          << data.dump() << R"html(;
 const NS = "http://www.w3.org/2000/svg";
@@ -121,11 +132,16 @@ root.setAttribute("transform", "scale(1,-1)");
 svg.appendChild(root);
 function el(tag, attrs) { const e = document.createElementNS(NS, tag); for (const k in attrs) e.setAttribute(k, attrs[k]); root.appendChild(e); return e; }
 el("polygon", {class: "base", points: D.base.map(p => p.join(",")).join(" ")});
-for (const o of D.obstacles) {
+D.obstacles.forEach((o, k) => {
   const fill = o.platform ? D.obstacle_colours[0] : D.obstacle_colours[1];  // as in the SVGs
   if (o.circle) el("circle", {cx: o.circle[0], cy: o.circle[1], r: o.circle[2], fill: fill, "fill-opacity": 0.85});
   else el("polygon", {points: o.polygon.map(p => p.join(",")).join(" "), fill: fill, "fill-opacity": 0.85});
-}
+  // Numbered as in messages and in the caption; upright in the flipped view.
+  const at = o.circle ? o.circle.slice(0, 2)
+                      : [0, 1].map(i => o.polygon.reduce((s, p) => s + p[i], 0) / o.polygon.length);
+  el("text", {x: at[0], y: -at[1], transform: "scale(1,-1)", "font-size": 0.35, "text-anchor": "middle",
+              "dominant-baseline": "middle", fill: o.platform ? "white" : "black"}).textContent = String(k + 1);
+});
 const legs = [0, 1, 2].map(() => el("polyline", {class: "leg", "stroke-width": D.link_width, "stroke-linecap": "round"}));
 const plat = el("polygon", {class: "plat"});
 const jA = D.base.map(p => el("circle", {cx: p[0], cy: p[1], r: 0.18, class: "joint"}));

@@ -48,10 +48,29 @@ std::string blocked_bodies(const Obstacle& o, const BodyLayers& layers) {
 
 }  // namespace
 
+std::vector<ObstacleLegendEntry> obstacle_legend(const Scene& scene) {
+    std::vector<std::pair<std::string, std::vector<std::size_t>>> groups;  // what they block, which
+    for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
+        const std::string blocks = blocked_bodies(scene.obstacles[k], scene.layers);
+        auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& e) { return e.first == blocks; });
+        if (g == groups.end()) groups.push_back({blocks, {k}});
+        else g->second.push_back(k);
+    }
+    // One entry per kind: "obstacles 1, 2: block the links, not the platform".
+    std::vector<ObstacleLegendEntry> out;
+    for (const auto& [blocks, which] : groups) {
+        std::string numbers;
+        for (std::size_t i = 0; i < which.size(); ++i) numbers += (i ? ", " : "") + std::to_string(which[i] + 1);
+        const bool one = which.size() == 1;
+        out.push_back({scene.obstacles[which.front()].on_layer(scene.layers.platform),
+                       (one ? "obstacle " : "obstacles ") + numbers + (one ? ": blocks " : ": block ") + blocks});
+    }
+    return out;
+}
+
 void add_obstacles(SvgMap& map, const Scene& scene, const std::string& fill) {
     const SvgFrame& f = map.frame();
     // Obstacles the platform passes over (link layers only) are drawn lighter.
-    std::vector<std::pair<std::string, std::vector<std::size_t>>> groups;  // what they block, which
     for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
         const Obstacle& o = scene.obstacles[k];
         const bool platform = o.on_layer(scene.layers.platform);
@@ -79,20 +98,9 @@ void add_obstacles(SvgMap& map, const Scene& scene, const std::string& fill) {
         const double inset = 6.0 / f.scale;
         label_at = label_at.cwiseMax(f.world.lo + Vec2(inset, inset)).cwiseMin(f.world.hi - Vec2(inset, inset));
         map.add_text(label_at, std::to_string(k + 1), 10.0, platform ? "white" : "black");
-        const std::string blocks = blocked_bodies(o, scene.layers);
-        auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& e) { return e.first == blocks; });
-        if (g == groups.end()) groups.push_back({blocks, {k}});
-        else g->second.push_back(k);
     }
-    // One entry per kind: "obstacles 1, 2: block the links, not the platform".
-    for (const auto& [blocks, which] : groups) {
-        std::string numbers;
-        for (std::size_t i = 0; i < which.size(); ++i) numbers += (i ? ", " : "") + std::to_string(which[i] + 1);
-        const bool one = which.size() == 1;
-        const bool platform = scene.obstacles[which.front()].on_layer(scene.layers.platform);
-        map.add_legend(platform ? fill : kLinkObstacleColour,
-                       (one ? "obstacle " : "obstacles ") + numbers + (one ? ": blocks " : ": block ") + blocks);
-    }
+    for (const ObstacleLegendEntry& e : obstacle_legend(scene))
+        map.add_legend(e.blocks_platform ? fill : kLinkObstacleColour, e.text);
 }
 
 std::string bodies_svg(const SvgFrame& f, const Posture& q, const Scene& scene, const std::string& colour,

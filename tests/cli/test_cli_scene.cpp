@@ -69,7 +69,8 @@ TEST_CASE("vam indices with joint limits in the geometry appends the columns too
 
 TEST_CASE("vam plan --scene: a feasible plan, status 3 naming the cause, nothing written", "[cli][scene]") {
     const fs::path dir = scratch_dir("cli_scene", "plan");
-    REQUIRE(run_vam("plan --iterations 3000 --scene " + kScenes + "wall_gap.json --out p.json --svg p.svg", dir) == 0);
+    REQUIRE(run_vam("plan --iterations 3000 --scene " + kScenes + "wall_gap.json --out p.json --svg p.svg --animate a.html",
+                    dir) == 0);
     const nlohmann::json j = nlohmann::json::parse(slurp(dir / "p.json"));
     CHECK(j["status"] == "solved");
     const std::string svg = slurp(dir / "p.svg");
@@ -77,6 +78,9 @@ TEST_CASE("vam plan --scene: a feasible plan, status 3 naming the cause, nothing
     CHECK(svg.find(">obstacles 1, 2: block the links</text>") != std::string::npos);
     CHECK(svg.find(">and the platform</text>") != std::string::npos);
     CHECK(svg.find("platform, swept") != std::string::npos);
+    // The animation page says it too, beside the obstacles' colour.
+    const std::string page = slurp(dir / "a.html");
+    CHECK(page.find("background:#a0522d\"></span> obstacles 1, 2: block the links and the platform") != std::string::npos);
 
     // A disc under the start's platform, on every layer.
     write(dir / "s.json", R"({"obstacles": [{"circle": {"center": [3.2, 0.9], "radius": 0.25}}]})");

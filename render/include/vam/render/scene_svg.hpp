@@ -3,6 +3,7 @@
 // feasibility (joint limits, scene) removes poses that the indices alone would allow.
 
 #include <string>
+#include <vector>
 
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/scene.hpp"
@@ -10,6 +11,17 @@
 #include "vam/render/workspace_svg.hpp"
 
 namespace vam {
+
+/// What a group of the scene's obstacles blocks, as the pictures say it.
+struct ObstacleLegendEntry {
+    bool blocks_platform = false;  ///< drawn in the dark colour
+    std::string text;              ///< "obstacles 1, 2: block the links, not the platform"
+};
+
+/// One entry per kind of obstacle (what it blocks, from its layers and the scene's body
+/// layers, docs/conventions.md section 7), in the order the kinds first occur; obstacles
+/// numbered from 1 as in messages.
+std::vector<ObstacleLegendEntry> obstacle_legend(const Scene& scene);
 
 /// Draws every obstacle, filled, numbered from 1 as in messages: in `fill` when it
 /// blocks the platform, lighter (kLinkObstacleColour) when it is on link layers only and
