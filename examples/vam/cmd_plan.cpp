@@ -349,12 +349,15 @@ int run_plan(const PlanArgs& a) {
         for (const std::string* path : {&a.trajectory, &a.animate})
             if (!path->empty()) written.push_back(*path);
     }
-    // The summary line reaches stdout before the files are renamed into place: a stdout
-    // that fails (> /dev/full) is status 1 with no file written.
+    // Every file is staged (written to its temporary) before the summary says "wrote",
+    // and the summary reaches stdout before the files are renamed into place: an output
+    // that cannot be written is status 1 with no summary, and a stdout that fails
+    // (> /dev/full) is status 1 with no file written.
+    files.stage();
     const auto commit = [&files] {
         std::cout.flush();
         if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
-        files.commit();
+        files.publish();
     };
 
     if (result.status != vam::PlanStatus::Solved) {

@@ -84,16 +84,25 @@ void OutputFiles::require_distinct(const std::vector<std::pair<std::string, std:
     }
 }
 
+OutputFiles::~OutputFiles() { discard(); }
+
+void OutputFiles::discard() noexcept {
+    for (const auto& [tmp, target] : staged_) {
+        std::error_code ec;
+        fs::remove(fs::path(tmp), ec);
+    }
+    staged_.clear();
+}
+
 void OutputFiles::commit() {
+    stage();
+    publish();
+}
+
+void OutputFiles::stage() {
     std::vector<Output> outputs = std::move(outputs_);
     outputs_.clear();
-    std::vector<std::pair<fs::path, fs::path>> staged;  // temporary -> target
-    const auto discard = [&staged](std::size_t from) {
-        for (std::size_t k = from; k < staged.size(); ++k) {
-            std::error_code ec;
-            fs::remove(staged[k].first, ec);
-        }
-    };
+    discard();
     try {
         for (std::size_t k = 0; k < outputs.size(); ++k) {
             const Output& o = outputs[k];
@@ -103,7 +112,7 @@ void OutputFiles::commit() {
             if (writes_in_place(target)) continue;
             fs::path tmp = target;
             tmp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(k);
-            staged.emplace_back(tmp, target);
+            staged_.emplace_back(tmp.string(), target.string());
             write_stream(tmp, o.content, o.path, true);
             // A replaced file keeps its permissions.
             const fs::file_status old = fs::status(target, ec);
@@ -113,15 +122,23 @@ void OutputFiles::commit() {
             if (writes_in_place(fs::path(o.target))) write_stream(fs::path(o.target), o.content, o.path, false);
         }
     } catch (...) {
-        discard(0);
+        discard();
         throw;
     }
+}
+
+void OutputFiles::publish() {
+    std::vector<std::pair<std::string, std::string>> staged = std::move(staged_);
+    staged_.clear();
     for (std::size_t k = 0; k < staged.size(); ++k) {
         std::error_code ec;
-        fs::rename(staged[k].first, staged[k].second, ec);
+        fs::rename(fs::path(staged[k].first), fs::path(staged[k].second), ec);
         if (ec) {
-            discard(k);
-            throw Error(Error::Kind::Io, staged[k].second.string(), "cannot be written: " + ec.message());
+            for (std::size_t j = k; j < staged.size(); ++j) {
+                std::error_code ignored;
+                fs::remove(fs::path(staged[j].first), ignored);
+            }
+            throw Error(Error::Kind::Io, staged[k].second, "cannot be written: " + ec.message());
         }
     }
 }

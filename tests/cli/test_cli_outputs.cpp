@@ -41,6 +41,19 @@ TEST_CASE("vam plan: a failed output leaves the files that existed byte-identica
     CHECK(slurp(dir / "p.json").find("\"solved\"") != std::string::npos);
 }
 
+TEST_CASE("vam plan: an output in a missing folder is status 1 and no summary says it was written", "[cli][outputs]") {
+    const fs::path dir = scratch_dir("test_cli_outputs", "missing_" + std::to_string(::getpid()));
+    CHECK(run_vam(kQuery + " --out no-such-folder/p.json", dir) == 1);
+    CHECK(slurp(dir / "stderr.txt").find("no-such-folder/p.json") != std::string::npos);
+    CHECK(slurp(dir / "stdout.txt").find("wrote") == std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "no-such-folder"));
+    // The same with the folder there: the summary names the file, which exists.
+    fs::create_directory(dir / "folder");
+    CHECK(run_vam(kQuery + " --out folder/p.json", dir) == 0);
+    CHECK(slurp(dir / "stdout.txt").find("wrote folder/p.json") != std::string::npos);
+    CHECK(fs::exists(dir / "folder" / "p.json"));
+}
+
 TEST_CASE("vam plan: a FIFO given as an output is never removed", "[cli][outputs]") {
     const fs::path dir = scratch_dir("test_cli_outputs", "fifo_" + std::to_string(::getpid()));
     REQUIRE(::mkfifo((dir / "pipe.json").c_str(), 0600) == 0);

@@ -131,3 +131,37 @@ TEST_CASE("Two outputs on one file are invalid input naming both options", "[io]
     CHECK_NOTHROW(vam::io::OutputFiles::require_distinct({{a, "--out"}, {"", "--svg"}, {"", "--json"}}));
     CHECK_THROWS_AS(files.add("", "x", "--svg"), vam::Error);
 }
+
+TEST_CASE("OutputFiles: stage() writes temporaries only, publish() renames them, an unpublished stage leaves nothing",
+          "[io][outputs]") {
+    const fs::path dir = scratch("stage");
+    spit(dir / "old.txt", "OLD");
+    {
+        vam::io::OutputFiles files;
+        files.add((dir / "old.txt").string(), "NEW", "--a");
+        files.add((dir / "fresh.txt").string(), "FRESH", "--b");
+        files.stage();
+        CHECK(slurp(dir / "old.txt") == "OLD");  // staged, not in place yet
+        CHECK_FALSE(fs::exists(dir / "fresh.txt"));
+        CHECK(entries(dir) == 3);  // old.txt and the two temporaries
+        files.publish();
+        CHECK(slurp(dir / "old.txt") == "NEW");
+        CHECK(slurp(dir / "fresh.txt") == "FRESH");
+    }
+    CHECK(entries(dir) == 2);
+    {
+        vam::io::OutputFiles files;
+        files.add((dir / "old.txt").string(), "NEWER", "--a");
+        files.stage();
+    }  // never published: the destructor removes the temporary
+    CHECK(slurp(dir / "old.txt") == "NEW");
+    CHECK(entries(dir) == 2);
+    // A stage that fails (a missing folder) throws before anything is renamed, and
+    // leaves no temporary of the outputs staged before it.
+    vam::io::OutputFiles failing;
+    failing.add((dir / "old.txt").string(), "NEWEST", "--a");
+    failing.add(unwritable(dir), "x", "--svg");
+    CHECK_THROWS_AS(failing.stage(), vam::Error);
+    CHECK(slurp(dir / "old.txt") == "NEW");
+    CHECK(entries(dir) == 2);
+}

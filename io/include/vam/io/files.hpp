@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vam::io {
@@ -33,9 +34,26 @@ public:
     /// paths are skipped): lets a command refuse its flags before doing any work.
     static void require_distinct(const std::vector<std::pair<std::string, std::string>>& paths);
 
+    OutputFiles() = default;
+    OutputFiles(const OutputFiles&) = delete;
+    OutputFiles& operator=(const OutputFiles&) = delete;
+    ~OutputFiles();  ///< removes temporaries staged and never published
+
     /// Writes every queued output or none; throws vam::Error(Io) naming the path that
-    /// failed. Outputs are committed once; the queue is empty afterwards.
+    /// failed. Outputs are committed once; the queue is empty afterwards. The same as
+    /// stage() then publish().
     void commit();
+
+    /// The first half of commit(): writes every temporary and every in-place target,
+    /// so that every failure but a rename's (a missing folder, a full disk, a target
+    /// that is a folder) is found before a command says what it wrote. Nothing is
+    /// renamed yet; on a failure the temporaries are removed and the error thrown.
+    void stage();
+    /// The second half: renames the staged temporaries into place (all but a failing
+    /// one and those after it, whose temporaries are removed; throws naming it).
+    void publish();
+    /// Removes the staged temporaries without publishing them.
+    void discard() noexcept;
 
     std::size_t size() const noexcept { return outputs_.size(); }
 
@@ -48,6 +66,7 @@ private:
         std::string what;
     };
     std::vector<Output> outputs_;
+    std::vector<std::pair<std::string, std::string>> staged_;  // temporary -> target
 };
 
 /// Writes one output as a transaction of one (see OutputFiles).
