@@ -53,8 +53,21 @@ void DesignProblem::validate() const {
         throw_invalid("variables.proximal_length", "must stay below leg_length_sum (the distal length l2 = sum - l1 > 0)");
     }
     base.validate();
-    thresholds.validate();
-    sweep.validate();
+    // Errors name the design file's keys (docs/design.md), not the library's fields.
+    try {
+        thresholds.validate();
+    } catch (const Error& e) {
+        throw_invalid("thresholds." + e.field(), e.reason());
+    }
+    try {
+        sweep.validate();
+    } catch (const Error& e) {
+        const std::string key = e.field() == "phi step"          ? "phi_step"
+                                : e.field() == "phi range start" ? "phi_range[0]"
+                                : e.field() == "phi range end"   ? "phi_range[1]"
+                                                                 : "phi_range";
+        throw_invalid(key, e.reason());
+    }
     if (!(final_step > 0.0) || !std::isfinite(final_step) || final_step > 0.01) {
         throw_invalid("final_step",
                       "must lie in (0, 0.01] (the grid step of the reported radius, docs/design.md), got " +

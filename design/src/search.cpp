@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <utility>
 
 #include <nlopt.hpp>
 
@@ -13,10 +14,10 @@ namespace vam::design {
 void SearchSettings::validate() const {
     if (budget < 1 || budget > 100000) throw_invalid("budget", "must lie in [1, 100000] evaluations, got " + std::to_string(budget));
     if (!(global_share >= 0.0 && global_share <= 1.0)) throw_invalid("global_share", "must lie in [0, 1]");
-    for (int g : {global_grid, local_grid}) {
+    for (const auto& [field, g] : {std::pair<const char*, int>{"global_grid", global_grid}, {"local_grid", local_grid}}) {
         if (g < PositionGrid::kMinGridSize || g > PositionGrid::kMaxGridSize) {
-            throw_invalid("grid", "must lie in [" + std::to_string(PositionGrid::kMinGridSize) + ", " +
-                                      std::to_string(PositionGrid::kMaxGridSize) + "], got " + std::to_string(g));
+            throw_invalid(field, "must lie in [" + std::to_string(PositionGrid::kMinGridSize) + ", " +
+                                     std::to_string(PositionGrid::kMaxGridSize) + "], got " + std::to_string(g));
         }
     }
     if (threads < 1 || threads > 256) throw_invalid("threads", "must lie in [1, 256], got " + std::to_string(threads));

@@ -161,7 +161,8 @@ void require_folder(const std::string& path) {
 int run_design(const DesignArgs& args) {
     // Validate everything before the search, and write nothing before it succeeds.
     DesignProblem problem = args.design_path.empty() ? DesignProblem{} : DesignProblem::load(args.design_path);
-    if (!args.criterion.empty()) problem.criterion = parse_criterion(args.criterion);
+    if (!args.criterion.empty())
+        naming_flags({{"criterion", "--criterion"}}, [&] { problem.criterion = parse_criterion(args.criterion); });
     problem.validate();
     SearchSettings settings;
     settings.seed = args.seed;
@@ -169,8 +170,8 @@ int run_design(const DesignArgs& args) {
     settings.threads = args.threads;
     settings.global_grid = args.global_grid;
     settings.local_grid = args.local_grid;
-    const bool global_bad = args.global_grid < PositionGrid::kMinGridSize || args.global_grid > PositionGrid::kMaxGridSize;
-    naming_flags({{"budget", "--budget"}, {"threads", "--threads"}, {"grid", global_bad ? "--global-grid" : "--local-grid"}},
+    naming_flags({{"budget", "--budget"}, {"threads", "--threads"}, {"global_grid", "--global-grid"},
+                  {"local_grid", "--local-grid"}},
                  [&] { settings.validate(); });
     io::OutputFiles::require_distinct({{args.out_path, "--out"}, {args.report_path, "--report"},
                                        {svg_path(args.report_path, "-convergence.svg"), "--report's convergence plot"},

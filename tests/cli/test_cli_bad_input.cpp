@@ -249,15 +249,22 @@ TEST_CASE("vam workspace: bad values, files and output paths", "[cli][bad-input]
         INFO(c.args);
         require_rejected(vam_run("workspace " + c.args + quick + " --json out.json", dir), c.status, c.named, dir);
     }
+    // Each message names the flag as typed ("--grid: ", not the library's "grid: ").
     const std::vector<Case> cases{
-        {"--grid 1000000000", "grid"}, {"--grid 4002", "grid"},       {"--grid -1", "grid"},
-        {"--grid 1e9", "--grid"},      {"--grid abc", "--grid"},      {"--phi nan", "--phi"},
-        {"--phi inf", "--phi"},        {"--phi-step 0", "--phi-step"},  {"--phi-step 1e-9", "--phi-step"},
-        {"--phi-step -inf", "--phi-step"}, {"--threads 0", "threads"}, {"--table 5", "--table"},
+        {"--grid 1000000000", "invalid input: --grid: "}, {"--grid 4002", "invalid input: --grid: "},
+        {"--grid -1", "invalid input: --grid: "},          {"--grid 5", "invalid input: --grid: "},
+        {"--grid 1e9", "invalid input: --grid: "},         {"--grid abc", "invalid input: --grid: "},
+        {"--phi nan", "invalid input: --phi: "},           {"--phi inf", "invalid input: --phi: "},
+        {"--phi-step 0", "invalid input: --phi-step: "},   {"--phi-step 1e-9", "invalid input: --phi-step: "},
+        {"--phi-step -inf", "invalid input: --phi-step: "}, {"--threads 0", "invalid input: --threads: "},
+        {"--threads 300", "invalid input: --threads: "},   {"--table 5", "invalid input: --table: "},
+        {"--length -1", "invalid input: --length: "},
     };
     for (const Case& c : cases) {
         INFO(c.args);
-        require_rejected(vam_run("workspace --grid 21 " + c.args + " --json out.json", dir), 3, c.named, dir);
+        // --grid once: twice would be CLI11's "At Most 1 required" whatever the value.
+        const std::string grid = c.args.rfind("--grid", 0) == 0 ? "" : " --grid 21";
+        require_rejected(vam_run("workspace " + c.args + grid + " --json out.json", dir), 3, c.named, dir);
     }
     for (const std::string& path : std::vector<std::string>{"/proc/vam-no-such/out.json", "missing/dir/out.json", "adir"}) {
         INFO(path);

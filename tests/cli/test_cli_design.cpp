@@ -64,21 +64,47 @@ TEST_CASE("vam design: bad input is status 3 naming the value, and writes nothin
     const fs::path dir = scratch("bad");
     std::ofstream(dir / "bounds.json") << R"({"variables": {"proximal_length": [5, 1]}})";
     std::ofstream(dir / "unknown.json") << R"({"grid": 3})";
+    std::ofstream(dir / "psi.json") << R"({"thresholds": {"max_psi_deg": 95}})";
+    std::ofstream(dir / "range.json") << R"({"phi_range": [25, 5]})";
+    std::ofstream(dir / "step.json") << R"({"phi_step": 0})";
+    // Each message names what the user typed: the flag, or the file and its key.
     const std::pair<std::string, std::string> cases[] = {
-        {"--budget 0", "budget"},
-        {"--criterion speed", "criterion"},
-        {"--design bounds.json", "proximal_length"},
-        {"--design unknown.json", "grid"},
-        {"--global-grid 5", "grid"},
-        {"--threads 0", "threads"},
+        {"--budget 0", "invalid input: --budget: "},
+        {"--criterion speed", "invalid input: --criterion: "},
+        {"--design bounds.json", "invalid input: bounds.json.variables.proximal_length: "},
+        {"--design unknown.json", "invalid input: unknown.json.grid: unknown key"},
+        {"--design psi.json", "invalid input: psi.json.thresholds.max_psi_deg: "},
+        {"--design range.json", "invalid input: range.json.phi_range: "},
+        {"--design step.json", "invalid input: step.json.phi_step: "},
+        {"--global-grid 5", "invalid input: --global-grid: "},
+        {"--local-grid 5", "invalid input: --local-grid: "},
+        {"--global-grid 5 --local-grid 5", "invalid input: --global-grid: "},
+        {"--threads 0", "invalid input: --threads: "},
     };
-    for (const auto& [args, field] : cases) {
+    for (const auto& [args, message] : cases) {
         INFO(args);
         CHECK(vam::test::run_vam("design " + args + " --out best.json --report report.json", dir) == 3);
-        CHECK(slurp(dir / "stderr.txt").find(field) != std::string::npos);
+        CHECK_THAT(slurp(dir / "stderr.txt"), Catch::Contains(message));
         CHECK(!fs::exists(dir / "best.json"));
         CHECK(!fs::exists(dir / "report.json"));
     }
     CHECK(vam::test::run_vam("design --design missing.json --out best.json --report report.json", dir) == 1);
     CHECK(vam::test::run_vam("design --report report.json", dir) == 3);  // --out is required
+}
+
+TEST_CASE("vam design: the messages docs/design.md quotes are the program's", "[cli][design]") {
+    const fs::path dir = scratch("doc_messages");
+    std::ofstream(dir / "d.json") << R"({"variables": {"proximal_length": [5, 1]}})";
+    const std::string doc = slurp(fs::path(VAM_SOURCE_DIR) / "docs/design.md");
+    const std::pair<std::string, std::string> quoted[] = {
+        {"--budget 0", "vam: invalid input: --budget: must lie in [1, 100000] evaluations, got 0"},
+        {"--design d.json", "vam: invalid input: d.json.variables.proximal_length: must be a number (fixed) or "
+                            "[lo, hi] (free) with lo < hi, got [5, 1]"},
+    };
+    for (const auto& [args, message] : quoted) {
+        INFO(args);
+        CHECK_THAT(doc, Catch::Contains("`" + message + "`"));
+        CHECK(vam::test::run_vam("design " + args + " --out best.json --report report.json", dir) == 3);
+        CHECK(slurp(dir / "stderr.txt") == message + "\n");
+    }
 }
