@@ -50,6 +50,11 @@ nlohmann::json plan_document(const PlanResult& result) {
         j["switches"] = nullptr;
         j["reason"] = result.reason;
     }
+    // The lattice's spacing, which bounds how close to optimal its path is.
+    if (result.lattice) {
+        j["lattice"] = {{"xy_resolution", result.lattice->xy_resolution},
+                        {"phi_resolution_deg", result.lattice->phi_resolution_deg}};
+    }
     return j;
 }
 

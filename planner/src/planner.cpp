@@ -198,6 +198,7 @@ PlanResult finish(const PlanRequest& request, const std::string& name, const det
     result.planner_memory_mb = run.memory_mb;
     result.max_memory_mb = request.max_memory_mb;
     result.pruned_poses = run.pruned_poses;
+    result.lattice = run.lattice;
     if (!run.solved) {
         result.reason = run.reason;
         return result;

@@ -97,6 +97,8 @@ PlannerRun run_lattice(const PlanRequest& request, ModeSet, ModeSet) {
     run.planning_time_s = ompl::time::seconds(ompl::time::now() - t0);
     run.solved = lattice.solved;
     run.memory_mb = static_cast<double>(lattice.memory_bytes) / 1e6;
+    if (lattice.xy_resolution > 0.0)  // 0: no level ran (the budget was gone before the first)
+        run.lattice = PlanResult::LatticeSpacing{lattice.xy_resolution, lattice.phi_resolution_deg};
     if (run.solved) {
         run.path = lattice.path;
         run.time_to_first_s = lattice.time_to_first_s >= 0.0 ? lattice.time_to_first_s : run.planning_time_s;

@@ -31,6 +31,7 @@ struct PlannerRun {
     /// vamrm: the improving solutions it simplified while planning (planner.cpp).
     std::vector<ModePath> improvements;
     std::size_t pruned_poses = 0;  ///< vamrm: poses forgotten to stay within the budget
+    std::optional<PlanResult::LatticeSpacing> lattice;  ///< the lattice: the spacing it searched
 };
 
 /// Re-checks a run's path and reports it, as every planner's result is finished:

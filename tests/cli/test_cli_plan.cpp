@@ -136,8 +136,23 @@ TEST_CASE("vam plan fixes modes and runs the other planners", "[cli][plan]") {
     for (const char* planner : {"lattice", "RRTConnect"}) {
         INFO(planner);
         REQUIRE(run_plan(std::string("--start 4.6,2.6,12 --goal 5.5,2.7,22 --time 0.5 --planner ") + planner, dir) == 0);
-        CHECK(nlohmann::json::parse(slurp(dir / "plan.json")).at("planner") == planner);
+        const auto plan = nlohmann::json::parse(slurp(dir / "plan.json"));
+        CHECK(plan.at("planner") == planner);
+        // Only the lattice has a spacing to report: one of its coarse-to-fine levels.
+        CHECK(plan.contains("lattice") == (std::string(planner) == "lattice"));
+        if (plan.contains("lattice")) {
+            const double h = plan.at("lattice").at("xy_resolution").get<double>();
+            CHECK((h == Approx(0.2) || h == Approx(0.1) || h == Approx(0.05)));
+            CHECK(plan.at("lattice").at("phi_resolution_deg").get<double>() == Approx(h * 20.0));
+        }
     }
+    REQUIRE(run_plan("--start 4.6,2.6,12 --goal 5.5,2.7,22 --time 30 --planner lattice --planner-param "
+                     "xy_resolution=0.25 --planner-param phi_resolution_deg=5",
+                     dir) == 0);
+    CHECK(nlohmann::json::parse(slurp(dir / "plan.json")).at("lattice") ==
+          nlohmann::json{{"xy_resolution", 0.25}, {"phi_resolution_deg", 5}});
+    REQUIRE(run_plan("--start 4.6,2.6,12 --goal 5.5,2.7,22 --iterations 300", dir) == 0);
+    CHECK_FALSE(nlohmann::json::parse(slurp(dir / "plan.json")).contains("lattice"));
 }
 
 TEST_CASE("vam plan --help lists the planners", "[cli][plan]") {

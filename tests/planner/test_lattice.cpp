@@ -7,10 +7,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <tuple>
 
 #include "switch_query.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/lattice.hpp"
+#include "vam/planner/planner.hpp"
 #include "vam/path/verify.hpp"
 
 using namespace vam;
@@ -163,4 +165,72 @@ TEST_CASE("coarse to fine returns the cheapest stage's path within the time", "[
     // The stages it completed are a prefix of all of them: never cheaper than all three.
     if (quick.solved) CHECK(quick.cost >= all.cost - 1e-9);
     else CHECK_FALSE(quick.reason.empty());
+}
+
+namespace {
+
+/// Whether `p` is a node of the lattice of spacing (h, h_phi_deg) over `box`.
+bool on_lattice(const Pose& p, const Box2& box, double h, double h_phi_deg) {
+    const auto whole = [](double v) { return std::abs(v - std::round(v)) < 1e-6; };
+    return whole((p.x - box.lo.x()) / h) && whole((p.y - box.lo.y()) / h) && whole(rad_to_deg(p.phi) / h_phi_deg);
+}
+
+bool same(const Pose& a, const Pose& b) { return a.x == b.x && a.y == b.y && a.phi == b.phi; }
+
+}  // namespace
+
+TEST_CASE("plan() records the lattice's spacing, and the path's nodes lie on it", "[lattice]") {
+    PlanRequest r;
+    std::tie(r.start, r.goal) = test::find_switch_query(r.settings, 1u, 0.4);
+    r.planner = PlannerKind::Lattice;
+    r.simplify = false;  // the lattice's own path: its nodes, not shortcuts between them
+    r.time_limit_s = 60.0;
+    const Box2 box = r.settings.mechanism.reachable_box();
+    const auto nodes_on = [&](const PlanResult& result, double h, double h_phi) {
+        int nodes = 0;
+        for (const Waypoint& w : result.path.waypoints) {
+            if (same(w.pose, r.start) || same(w.pose, r.goal)) continue;
+            CHECK(on_lattice(w.pose, box, h, h_phi));
+            ++nodes;
+        }
+        return nodes;
+    };
+    SECTION("a spacing given is the one searched") {
+        r.planner_params = {{"xy_resolution", "0.1"}, {"phi_resolution_deg", "2"}};
+        const PlanResult result = plan(r);
+        REQUIRE(result.status == PlanStatus::Solved);
+        REQUIRE(result.lattice);
+        CHECK(result.lattice->xy_resolution == 0.1);
+        CHECK(result.lattice->phi_resolution_deg == 2.0);
+        // No mode serves both ends, so the path switches at a node of the lattice.
+        CHECK(nodes_on(result, 0.1, 2.0) >= 1);
+        // The 0.4 / 8 deg lattice holds few of its nodes: the check can fail.
+        bool all_coarse = true;
+        for (const Waypoint& w : result.path.waypoints)
+            if (!(same(w.pose, r.start) || same(w.pose, r.goal))) all_coarse = all_coarse && on_lattice(w.pose, box, 0.4, 8.0);
+        CHECK_FALSE(all_coarse);
+    }
+    SECTION("coarse to fine records the level that produced the path") {
+        const PlanResult result = plan(r);
+        REQUIRE(result.status == PlanStatus::Solved);
+        REQUIRE(result.lattice);
+        const LatticeOptions d;
+        const double factor = result.lattice->xy_resolution / d.xy_resolution;
+        INFO("spacing " << result.lattice->xy_resolution << ", " << result.lattice->phi_resolution_deg << " deg");
+        CHECK((factor == Approx(1.0) || factor == Approx(2.0) || factor == Approx(4.0)));
+        CHECK(result.lattice->phi_resolution_deg == Approx(d.phi_resolution_deg * factor));
+        CHECK(nodes_on(result, result.lattice->xy_resolution, result.lattice->phi_resolution_deg) >= 1);
+    }
+    SECTION("no_path still says which lattice was searched") {
+        r.planner_params = {{"xy_resolution", "0.1"}, {"phi_resolution_deg", "2"}, {"max_expansions", "1"}};
+        const PlanResult result = plan(r);
+        REQUIRE(result.status == PlanStatus::NoPath);
+        REQUIRE(result.lattice);
+        CHECK(result.lattice->xy_resolution == 0.1);
+    }
+    SECTION("other planners record none") {
+        r.planner = PlannerKind::Vamrm;
+        r.iterations = 500;
+        CHECK_FALSE(plan(r).lattice);
+    }
 }

@@ -158,3 +158,18 @@ def test_schedule_by_time_is_never_slower_than_the_default():
     assert plan["trajectory"]["duration_s"] == pytest.approx(s["duration_s"])
     with pytest.raises(vam.Error if hasattr(vam, "Error") else Exception, match="schedule"):
         vam.plan(iterations=10, schedule="fastest")
+
+
+def test_a_lattice_plan_records_its_spacing_and_no_other_plan_does():
+    query = ((4.6, 2.6, 12), (5.5, 2.7, 22))
+    given = vam.plan(*query, planner="lattice", time=30,
+                     planner_params={"xy_resolution": 0.25, "phi_resolution_deg": 5})
+    assert given["status"] == "solved"
+    assert given["lattice"] == {"xy_resolution": 0.25, "phi_resolution_deg": 5}
+    # Coarse to fine from the default 0.05 / 1 deg: the level that produced the path.
+    default = vam.plan(*query, planner="lattice", time=2)
+    spacing = default["lattice"]
+    assert any(spacing["xy_resolution"] == pytest.approx(0.05 * f) for f in (1, 2, 4))
+    assert spacing["phi_resolution_deg"] == pytest.approx(20 * spacing["xy_resolution"])
+    assert "lattice" not in vam.plan(*query, iterations=300)
+    assert "lattice" not in vam.plan(along=[query[0], (5.0, 2.65, 17), query[1]])

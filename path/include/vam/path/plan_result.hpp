@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "vam/path/path.hpp"
@@ -41,6 +42,14 @@ struct PlanResult {
     /// was off or its result failed the re-check and the planner's own path was kept.
     bool simplified = false;
     std::string reason;  ///< why there is no path; empty when solved
+    /// The lattice planner's spacing (plan.json's "lattice"): of the level that produced
+    /// the path (it runs coarse to fine within the budget), or of the last level tried
+    /// when none did. Empty for every other planner.
+    struct LatticeSpacing {
+        double xy_resolution = 0.0;       ///< node spacing in x and y
+        double phi_resolution_deg = 0.0;  ///< node spacing in phi
+    };
+    std::optional<LatticeSpacing> lattice;
 };
 
 }  // namespace vam
