@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli_output.hpp"
+#include "vam/io/option_notes.hpp"
 #include "vam/planner/planner.hpp"
 
 namespace vam::cli {
@@ -16,37 +17,17 @@ int print_planner_list() {
     return 0;
 }
 
-namespace {
-
-/// The options in `flags` that were given, for one warning line.
-std::vector<std::string> given(const CLI::App& plan, std::initializer_list<const char*> flags) {
-    std::vector<std::string> out;
-    for (const char* flag : flags)
-        if (plan.count(flag) > 0) out.push_back(flag);
-    return out;
-}
-
-std::string have(const std::vector<std::string>& flags) { return flags.size() == 1 ? " has" : " have"; }
-
-}  // namespace
-
 void warn_ineffective_plan_options(const CLI::App& plan, const PlanRun& run) {
-    if (run.along) {
-        const auto f = given(plan, {"--planner", "--time", "--iterations", "--seed", "--max-memory", "--objective"});
-        if (!f.empty())
-            warn(file_list(f) + have(f) + " no effect with --along: the given pose path is scheduled, not planned");
-    } else if (!run.roadmap && plan.count("--iterations") > 0 && plan.count("--time") > 0) {
-        warn("--time has no effect with --iterations: the work budget replaces the time limit");
+    // The rule is vam::io's, shared with the Python module; here, which flags were typed.
+    std::vector<io::PlanOption> given;
+    for (int o = 0; o <= static_cast<int>(io::PlanOption::Timed); ++o) {
+        const auto option = static_cast<io::PlanOption>(o);
+        if (option == io::PlanOption::Timed) continue;  // two flags: run.timed says it
+        if (plan.count(io::option_name(option, io::Spelling::Cli)) > 0) given.push_back(option);
     }
-    if (!run.timed) {
-        // --schedule time times every run to choose the modes: the limits count there.
-        const auto f = run.by_time ? given(plan, {"--rate", "--dt"})
-                                   : given(plan, {"--rate", "--dt", "--blend", "--max-joint-jerk",
-                                                  "--max-joint-velocity", "--max-joint-acceleration",
-                                                  "--switch-duration"});
-        if (!f.empty())
-            warn(file_list(f) + have(f) + " no effect without --trajectory or --animate (no timed path is made)");
-    }
+    for (const std::string& line : io::ineffective_plan_options(
+             given, run, io::Spelling::Cli))
+        warn(line);
 }
 
 std::string no_switch_hint(const std::string& planner_name) {

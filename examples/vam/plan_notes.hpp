@@ -7,18 +7,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "vam/io/option_notes.hpp"
+
 namespace vam::cli {
 
 /// `vam plan --list-planners`: every planner's name, one a line, the default first.
 int print_planner_list();
 
-/// What decides which options take effect.
-struct PlanRun {
-    bool along = false;     ///< --along: a given pose path is scheduled, not planned
-    bool roadmap = false;   ///< --roadmap: a prepared roadmap is the planner
-    bool timed = false;     ///< --trajectory or --animate: the path is timed
-    bool by_time = false;   ///< --schedule time: modes are chosen by timed duration
-};
+/// What decides which options take effect (the rule is vam::io's, shared with Python).
+using PlanRun = io::PlanRun;
 
 /// Warns (on stderr) about every option of `plan` given in the run that has no effect
 /// in it: the planner's options with --along, the timing options without a timed path,

@@ -4,6 +4,7 @@
 
 #include "vam/kinematics/error.hpp"
 #include "vam/io/number_format.hpp"
+#include "vam/io/option_notes.hpp"
 #include "vam/kinematics/input_file.hpp"
 
 namespace vam::python {
@@ -67,7 +68,7 @@ IndexOptions index_options_from(const std::string& index, double length) {
     return o;
 }
 
-Thresholds thresholds_from(double min_inv_kappa, double max_psi) {
+Thresholds thresholds_from(double min_inv_kappa, double max_psi, bool warn_unusual) {
     Thresholds t;
     t.min_inv_kappa = min_inv_kappa;
     t.max_psi_deg = max_psi;
@@ -78,7 +79,37 @@ Thresholds thresholds_from(double min_inv_kappa, double max_psi) {
         throw Error(e.kind(), kappa ? "min_inv_kappa" : "max_psi",
                     e.reason() + ", got " + number_text(kappa ? min_inv_kappa : max_psi));
     }
+    if (warn_unusual) warn(io::unusual_thresholds(t, io::Spelling::Python), WarningKind::Option);
     return t;
+}
+
+namespace {
+PyObject* option_warning = nullptr;
+PyObject* ineffective_option_warning = nullptr;
+}  // namespace
+
+void register_warnings(py::module_& m) {
+    option_warning = PyErr_NewExceptionWithDoc(
+        "vam.OptionWarning",
+        "An option that validates but makes little sense, such as max_psi=1.3 (degrees, not radians).",
+        PyExc_UserWarning, nullptr);
+    if (option_warning == nullptr) throw py::error_already_set();
+    ineffective_option_warning = PyErr_NewExceptionWithDoc(
+        "vam.IneffectiveOptionWarning",
+        "An option that has no effect in the call, such as planner= with along= (docs/conventions.md section 6).",
+        option_warning, nullptr);
+    if (ineffective_option_warning == nullptr) throw py::error_already_set();
+    // The module keeps them (and so do these pointers, for the life of the process).
+    m.attr("OptionWarning") = py::reinterpret_borrow<py::object>(option_warning);
+    m.attr("IneffectiveOptionWarning") = py::reinterpret_borrow<py::object>(ineffective_option_warning);
+}
+
+void warn(const std::vector<std::string>& lines, WarningKind kind) {
+    PyObject* category = kind == WarningKind::Option ? option_warning : ineffective_option_warning;
+    for (const std::string& line : lines) {
+        // stacklevel 1 from C++: the warning points at the Python line that called.
+        if (PyErr_WarnEx(category, line.c_str(), 1) != 0) throw py::error_already_set();
+    }
 }
 
 std::shared_ptr<const Scene> scene_from(const py::handle& scene) {

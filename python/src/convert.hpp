@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <pybind11/pybind11.h>
@@ -37,7 +38,20 @@ Mechanism mechanism_from(const py::handle& geometry);
 /// The index options and thresholds of the keyword arguments, validated; messages name
 /// the arguments ("index", "length", "min_inv_kappa", "max_psi").
 IndexOptions index_options_from(const std::string& index, double length);
-Thresholds thresholds_from(double min_inv_kappa, double max_psi);
+/// The thresholds also warn (vam.OptionWarning) when they validate but make little
+/// sense, as the vam program does (vam::io::unusual_thresholds), unless `warn` is false.
+Thresholds thresholds_from(double min_inv_kappa, double max_psi, bool warn = true);
+
+/// The module's warning categories: vam.OptionWarning (a UserWarning: an option that
+/// makes little sense) and its subclass vam.IneffectiveOptionWarning (an option that
+/// has no effect in the call). Called once, when the module is made.
+void register_warnings(py::module_& m);
+
+enum class WarningKind { Option, IneffectiveOption };
+
+/// warnings.warn(line, category) for each line, pointing at the caller; a warnings
+/// filter that turns it into an error raises it (py::error_already_set).
+void warn(const std::vector<std::string>& lines, WarningKind kind);
 
 /// The obstacle scene (docs/conventions.md section 7): null for None, else a scene file path or a dict
 /// in that file's form, validated.

@@ -84,6 +84,7 @@ naming it.)doc");
         return "vam.Mechanism(" + py::repr(py::module_::import("json").attr("loads")(self.model().geometry().to_json())).cast<std::string>() + ")";
     });
 
+    vam::python::register_warnings(m);
     vam::python::bind_indices(m, mechanism);
     vam::python::bind_dynamics(m, mechanism);
     vam::python::bind_workspace(m, mechanism);

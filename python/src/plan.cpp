@@ -10,6 +10,7 @@
 
 #include <pybind11/numpy.h>
 
+#include "vam/io/option_notes.hpp"
 #include "vam/io/plan_document.hpp"
 #include "vam/io/trajectory_document.hpp"
 #include "convert.hpp"
@@ -23,6 +24,32 @@ namespace {
 
 // plan() seeds OMPL's process-wide generator: one plan at a time per process.
 std::mutex plan_mutex;
+
+// plan()'s defaults: an argument given another value counts as given, for the warnings
+// about options that have no effect (the vam program counts the flags typed).
+constexpr double kDefaultTime = 1.0;
+constexpr long long kDefaultIterations = 0;
+constexpr long long kDefaultSeed = 1;
+const char* const kDefaultPlanner = "vamrm";
+const char* const kDefaultObjective = "length";
+
+/// vam::io's rule, as `vam plan` applies it: the planner's options with along, time
+/// beside iterations. The timing options are trajectory's own keys here, so they are
+/// never given without a timed path.
+void warn_ineffective(const py::object& along, double time, long long iterations, long long seed,
+                      const std::string& planner_name, const std::string& objective, double max_memory,
+                      bool timed, bool by_time) {
+    using O = vam::io::PlanOption;
+    std::vector<O> given;
+    if (planner_name != kDefaultPlanner) given.push_back(O::Planner);
+    if (time != kDefaultTime) given.push_back(O::Time);
+    if (iterations != kDefaultIterations) given.push_back(O::Iterations);
+    if (seed != kDefaultSeed) given.push_back(O::Seed);
+    if (max_memory != vam::kDefaultMemoryBudgetMb) given.push_back(O::MaxMemory);
+    if (objective != kDefaultObjective) given.push_back(O::Objective);
+    const vam::io::PlanRun run{!along.is_none(), false, timed, by_time};
+    warn(vam::io::ineffective_plan_options(given, run, vam::io::Spelling::Python), WarningKind::IneffectiveOption);
+}
 
 std::string type_name(const py::handle& value) {
     return py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>();
@@ -290,6 +317,8 @@ py::dict plan(const py::object& start, const py::object& goal, const py::object&
     // The payload's wrench loads every pose: static torques count in validity (docs/dynamics.md).
     if (timing && timing->payload) r.settings.static_wrench = *timing->payload;
     r.validate();  // names the planner and objective when unknown
+    warn_ineffective(along, time, iterations, seed, planner_name, objective, max_memory, timing.has_value(),
+                     schedule == "time");
 
     vam::PlanResult result;
     {
@@ -353,7 +382,9 @@ py::dict trajectory(const py::object& plan_result, const py::object& geometry, c
         const py::dict m = py::reinterpret_borrow<py::dict>(planned_settings);
         try {
             settings.index = index_options_from(m["index"].cast<std::string>(), m["length"].cast<double>());
-            settings.thresholds = thresholds_from(m["min_inv_kappa"].cast<double>(), m["max_psi"].cast<double>());
+            // The plan's own thresholds, warned about when it was made.
+            settings.thresholds =
+                thresholds_from(m["min_inv_kappa"].cast<double>(), m["max_psi"].cast<double>(), false);
         } catch (const py::error_already_set&) {
             throw_invalid("plan", "has a malformed \"settings\" (expected index, length, min_inv_kappa, max_psi)");
         } catch (const py::cast_error&) {
@@ -387,9 +418,9 @@ py::dict trajectory(const py::object& plan_result, const py::object& geometry, c
 
 void bind_plan(py::module_& m) {
     m.def("plan", &plan, py::arg("start") = py::none(), py::arg("goal") = py::none(), py::kw_only(),
-          py::arg("geometry") = py::none(), py::arg("scene") = py::none(), py::arg("time") = 1.0,
-          py::arg("iterations") = 0, py::arg("seed") = 1, py::arg("switch_cost") = 1.0,
-          py::arg("planner") = "vamrm", py::arg("objective") = "length", py::arg("start_mode") = 0,
+          py::arg("geometry") = py::none(), py::arg("scene") = py::none(), py::arg("time") = kDefaultTime,
+          py::arg("iterations") = kDefaultIterations, py::arg("seed") = kDefaultSeed, py::arg("switch_cost") = 1.0,
+          py::arg("planner") = kDefaultPlanner, py::arg("objective") = kDefaultObjective, py::arg("start_mode") = 0,
           py::arg("goal_mode") = 0, py::arg("index") = "J", py::arg("length") = 0.0,
           py::arg("min_inv_kappa") = 0.15, py::arg("max_psi") = 75.0, py::arg("trajectory") = false,
           py::arg("schedule") = "switches", py::arg("planner_params") = py::none(), py::arg("modes") = py::none(),
@@ -430,6 +461,10 @@ with the same pose); and what the plan was made for: "geometry" (the geometry fi
 form, defaults filled in), "scene" (None without one) and "settings" (index, length,
 min_inv_kappa, max_psi), which vam.trajectory(plan) uses. No path within the budget is status "no_path" with a "reason",
 not an exception. Every returned path passed the re-check of docs/conventions.md section 5.
+Warns as `vam plan` does (docs/conventions.md section 6): vam.IneffectiveOptionWarning for
+an argument given a value other than its default where it has no effect (planner, time,
+iterations, seed, max_memory, objective with along; time beside iterations), and
+vam.OptionWarning for a max_psi that looks like radians (pi/2 or less) or is below 5.
 Raises ValueError for bad arguments and for a start or goal that is unreachable,
 infeasible (the joint and its angle, or the bodies / obstacle and their distance) or
 valid in no actuating mode (with the CLI's message), RuntimeError otherwise.
