@@ -57,7 +57,8 @@ void DesignProblem::validate() const {
     try {
         thresholds.validate();
     } catch (const Error& e) {
-        throw_invalid("thresholds." + e.field(), e.reason());
+        const double value = e.field() == "min_inv_kappa" ? thresholds.min_inv_kappa : thresholds.max_psi_deg;
+        throw_invalid("thresholds." + e.field(), e.reason() + ", got " + number_text(value));
     }
     try {
         sweep.validate();
@@ -131,6 +132,7 @@ DesignProblem DesignProblem::from_json(const std::string& text, const std::strin
     DesignProblem p;
     json geometry = json::object();
     bool limits_given = false;
+    bool limits_top_level = false;  // "joint_limits" beside "geometry": its errors name it there
     for (auto it = j.begin(); it != j.end(); ++it) {
         const std::string& key = it.key();
         const std::string field = source + "." + key;
@@ -155,6 +157,7 @@ DesignProblem DesignProblem::from_json(const std::string& text, const std::strin
         } else if (key == "joint_limits") {
             geometry["joint_limits"] = v;
             limits_given = true;
+            limits_top_level = true;
         } else if (key == "criterion") {
             if (!v.is_string()) throw_invalid(field, "must be a string");
             try {
@@ -183,7 +186,13 @@ DesignProblem DesignProblem::from_json(const std::string& text, const std::strin
         }
     }
     const JointLimits default_limits = p.base.joint_limits;
-    p.base = Geometry::from_json(geometry.dump(), source + ".geometry");
+    try {
+        p.base = Geometry::from_json(geometry.dump(), source + ".geometry");
+    } catch (const Error& e) {
+        const std::string nested = source + ".geometry.joint_limits";
+        if (!limits_top_level || e.field().rfind(nested, 0) != 0) throw;
+        throw Error(e.kind(), source + ".joint_limits" + e.field().substr(nested.size()), e.reason());
+    }
     if (!limits_given) p.base.joint_limits = default_limits;
     try {
         p.validate();

@@ -67,6 +67,9 @@ TEST_CASE("vam design: bad input is status 3 naming the value, and writes nothin
     std::ofstream(dir / "psi.json") << R"({"thresholds": {"max_psi_deg": 95}})";
     std::ofstream(dir / "range.json") << R"({"phi_range": [25, 5]})";
     std::ofstream(dir / "step.json") << R"({"phi_step": 0})";
+    std::ofstream(dir / "kappa.json") << R"({"thresholds": {"min_inv_kappa": 2}})";
+    std::ofstream(dir / "limits.json") << R"({"joint_limits": {"elbow": [10, 5, 3]}})";
+    std::ofstream(dir / "nested.json") << R"({"geometry": {"joint_limits": {"elbow": [10, 5, 3]}}})";
     // Each message names what the user typed: the flag, or the file and its key.
     const std::pair<std::string, std::string> cases[] = {
         {"--budget 0", "invalid input: --budget: "},
@@ -76,6 +79,10 @@ TEST_CASE("vam design: bad input is status 3 naming the value, and writes nothin
         {"--design psi.json", "invalid input: psi.json.thresholds.max_psi_deg: "},
         {"--design range.json", "invalid input: range.json.phi_range: "},
         {"--design step.json", "invalid input: step.json.phi_step: "},
+        {"--design kappa.json", "invalid input: kappa.json.thresholds.min_inv_kappa: must lie in [0, 1), got 2"},
+        // A limit is named where the file has it: beside "geometry" or inside it.
+        {"--design limits.json", "invalid input: limits.json.joint_limits.elbow[0]: "},
+        {"--design nested.json", "invalid input: nested.json.geometry.joint_limits.elbow[0]: "},
         {"--global-grid 5", "invalid input: --global-grid: "},
         {"--local-grid 5", "invalid input: --local-grid: "},
         {"--global-grid 5 --local-grid 5", "invalid input: --global-grid: "},
