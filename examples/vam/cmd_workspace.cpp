@@ -192,9 +192,13 @@ int run_workspace(const WorkspaceArgs& args) {
     ctx.options.threads = args.threads;
     naming_flags({{"grid", "--grid"}, {"threads", "--threads"}, {"normalizing length", "--length"}},
                  [&] { ctx.options.validate(); });
-    require_finite("--phi", args.phi_deg);
+    if (!std::isfinite(args.phi_deg)) throw_invalid("--phi", "must be a finite number, got " + format_double(args.phi_deg));
     ctx.sweep.step_deg = args.phi_step_deg;
-    naming_flags({{"phi step", "--phi-step"}}, [&] { ctx.sweep.validate(); });
+    try {
+        ctx.sweep.validate();
+    } catch (const Error& e) {  // only the step is the user's: the range is Table 3's
+        throw Error(e.kind(), "--phi-step", e.reason() + ", got " + format_double(args.phi_step_deg));
+    }
     // Table 3 sweeps the orientations at every position, Table 2 one orientation.
     check_workspace_work(args.grid, (args.table != "2" ? ctx.sweep.samples_rad().size() : 0) + (args.table != "3" ? 1 : 0));
     for (WorkspaceCriterion c : kWorkspaceCriteria) {
