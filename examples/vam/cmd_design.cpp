@@ -185,7 +185,16 @@ int run_design(const DesignArgs& args) {
         }
     };
     const auto t0 = std::chrono::steady_clock::now();
-    const SearchResult r = search(problem, settings);
+    // The final grid is sized on the best design's box, known only after the search; a
+    // final_step too fine for it is the design file's key, named as the file has it.
+    const SearchResult r = [&] {
+        try {
+            return search(problem, settings);
+        } catch (const Error& e) {
+            if (e.field() != "final_step" || args.design_path.empty()) throw;
+            throw Error(e.kind(), args.design_path + ".final_step", e.reason());
+        }
+    }();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     json report;
