@@ -457,7 +457,8 @@ Returns a dict with the fields of `vam plan`'s plan.json: status ("solved" or
 "no_path"), cost, length, switches, clutch_changes, planner, seed, switch_cost,
 timings, min_inv_kappa and max_psi_deg with where they occur, and waypoints (a list
 of {"x", "y", "phi_deg", "mode"}, start first, goal last; a switch is two waypoints
-with the same pose); and what the plan was made for: "geometry" (the geometry file's
+with the same pose); for planner="lattice", "lattice" (xy_resolution, phi_resolution_deg:
+the spacing of the coarse-to-fine level that produced the path); and what the plan was made for: "geometry" (the geometry file's
 form, defaults filled in), "scene" (None without one) and "settings" (index, length,
 min_inv_kappa, max_psi), which vam.trajectory(plan) uses. No path within the budget is status "no_path" with a "reason",
 not an exception. Every returned path passed the re-check of docs/conventions.md section 5.
