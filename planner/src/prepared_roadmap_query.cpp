@@ -12,6 +12,7 @@
 
 #include "planner_internal.hpp"
 #include "prepared_roadmap_data.hpp"
+#include "screened_motion.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
@@ -62,8 +63,8 @@ End end_candidates(const PreparedRoadmap::Data& d, const ModeEvaluator& evaluato
 
 void check_candidate(const PreparedRoadmap::Data& d, const ModeEvaluator& evaluator, const Pose& end, Candidate& c) {
     if (c.checked) return;
-    c.modes = motion::motion_valid_modes(evaluator, end, d.poses[c.pose], c.modes,
-                                         d.settings.mechanism.characteristic_length(), d.settings.check_step);
+    c.modes = detail::screened_motion_valid_modes(evaluator, end, d.poses[c.pose], c.modes,
+                                                  d.settings.mechanism.characteristic_length(), d.settings.check_step);
     c.checked = true;
 }
 
@@ -344,8 +345,8 @@ detail::PlannerRun search(const PreparedRoadmap::Data& d, const ModeEvaluator& e
     double direct_cost = kInfinity;
     std::optional<ActuatingMode> direct;
     const ModeSet direct_modes =
-        motion::motion_valid_modes(evaluator, q.start, q.goal, evaluator.valid_modes(q.start) | start_modes,
-                                   rho, d.settings.check_step);
+        detail::screened_motion_valid_modes(evaluator, q.start, q.goal, evaluator.valid_modes(q.start) | start_modes,
+                                            rho, d.settings.check_step);
     for (const ActuatingMode& m : all_actuating_modes()) {
         if (!direct_modes.contains(m) || !(evaluator.valid_modes(q.goal) | goal_modes).contains(m)) continue;
         const double cost = pose_distance(q.start, q.goal, rho) + (start_modes.contains(m) ? 0.0 : sc) +

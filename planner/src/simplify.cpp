@@ -1,12 +1,17 @@
 #include "vam/planner/simplify.hpp"
 
+#include <algorithm>
 #include <random>
 
+#include "screened_motion.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/kinematics/error.hpp"
 
 namespace vam::planner {
 namespace {
+
+/// Cuts that save less than this (path metric) are not tried: they only add waypoints.
+constexpr double kMinCut = 1e-4;
 
 class Simplifier {
 public:
@@ -21,7 +26,9 @@ public:
         return c;
     }
     bool motion_ok(const Pose& a, const Pose& b, ActuatingMode m) const {
-        return motion::motion_valid(ev_, a, b, m, rho_, step_);
+        ModeSet only;
+        only.insert(m);
+        return !detail::screened_motion_valid_modes(ev_, a, b, only, rho_, step_).empty();
     }
     bool valid(const Pose& p, ActuatingMode m) const { return ev_.is_valid(p, m); }
 
@@ -132,6 +139,53 @@ public:
         return changed;
     }
 
+    // Corner cutting: the corner at a waypoint between two motions is replaced by a point
+    // on each, a distance d from it, and one motion between them, the only motion it
+    // checks: the rest of the two motions are parts of motions already checked (the
+    // same straight line in the path metric, the same singularity signs). d is t times
+    // the shorter of the two, the largest t of 1/2, 1/4, 1/8 whose cut is valid. Where a
+    // switch sits at the corner (w[s] and w[s + 1] at one pose) the new motion is made
+    // in the mode before it, the switch moving to its end, or in the mode after it, the
+    // switch moving to its start. One pass over the path; returns the cost it saved.
+    double cut_corners(std::vector<Waypoint>& w) const {
+        double saved = 0.0;
+        for (std::size_t i = 1; i + 1 < w.size(); ++i) {
+            const bool at_switch = i + 2 < w.size() && w[i].mode != w[i + 1].mode &&
+                                   motion::same_pose(w[i].pose, w[i + 1].pose) && w[i - 1].mode == w[i].mode &&
+                                   w[i + 2].mode == w[i + 1].mode;
+            const std::size_t next = at_switch ? i + 2 : i + 1;
+            if (!at_switch && (w[i - 1].mode != w[i].mode || w[i + 1].mode != w[i].mode)) continue;
+            const Pose a = w[i - 1].pose, c = w[i].pose, b = w[next].pose;
+            const double la = pose_distance(a, c, rho_), lb = pose_distance(c, b, rho_);
+            const double shorter = std::min(la, lb);
+            if (!(shorter > kMinCut)) continue;
+            for (double t = 0.5; t >= 0.125; t *= 0.5) {
+                const Pose p = interpolate(c, a, t * shorter / la), q = interpolate(c, b, t * shorter / lb);
+                const double gain = 2.0 * t * shorter - pose_distance(p, q, rho_);
+                if (!(gain > kMinCut)) break;
+                if (!at_switch) {
+                    if (!motion_ok(p, q, w[i].mode)) continue;
+                    const ActuatingMode m = w[i].mode;
+                    w[i] = Waypoint{p, m};
+                    w.insert(w.begin() + static_cast<long>(i) + 1, Waypoint{q, m});
+                    ++i;  // on to the next corner of the input
+                } else {
+                    const ActuatingMode ma = w[i].mode, mb = w[i + 1].mode;
+                    // p (a) -> q (a) | q (b), or p (a) | p (b) -> q (b).
+                    const bool in_a = valid(q, mb) && motion_ok(p, q, ma);
+                    if (!in_a && !(valid(p, ma) && motion_ok(p, q, mb))) continue;
+                    w[i] = Waypoint{p, ma};
+                    w[i + 1] = in_a ? Waypoint{q, ma} : Waypoint{p, mb};
+                    w.insert(w.begin() + static_cast<long>(i) + 2, Waypoint{q, mb});
+                    i += 2;
+                }
+                saved += gain;
+                break;
+            }
+        }
+        return saved;
+    }
+
     // A motion shorter than min_length is a stop in a timed trajectory for no gain: fold
     // it into a neighbour. Each way out keeps the endpoints and never lengthens the path
     // (triangle inequality): merge it with the motion before or after it in its mode, or
@@ -187,6 +241,7 @@ void SimplifyOptions::validate() const {
     if (random_shortcuts < 0) throw_invalid("simplify.random_shortcuts", "must not be negative");
     if (switch_samples < 2) throw_invalid("simplify.switch_samples", "must be at least 2");
     if (rounds < 0) throw_invalid("simplify.rounds", "must not be negative");
+    if (corner_passes < 0) throw_invalid("simplify.corner_passes", "must not be negative");
     require_finite("simplify.min_motion_length", min_motion_length);
     if (min_motion_length < 0.0) throw_invalid("simplify.min_motion_length", "must not be negative");
 }
@@ -208,6 +263,11 @@ ModePath simplify_path(const PlanningSettings& settings, const ModePath& path, c
     std::mt19937 rng(options.seed);
     for (int r = 0; r < options.rounds; ++r) {
         bool changed = simplifier.greedy_shortcuts(w);
+        for (int k = 0; k < options.corner_passes; ++k) {
+            const double saved = simplifier.cut_corners(w);
+            changed |= saved > 0.0;
+            if (!(saved > kMinCut)) break;
+        }
         changed |= simplifier.random_shortcuts(w, options.random_shortcuts, rng);
         changed |= simplifier.move_switches(w, options.switch_samples);
         Simplifier::tidy(w);

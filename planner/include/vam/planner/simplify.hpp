@@ -11,6 +11,9 @@ struct SimplifyOptions {
     int random_shortcuts = 100;  ///< OMPL-style shortcut attempts between random points
     int switch_samples = 16;     ///< candidate positions per adjoining motion when moving a switch
     int rounds = 3;              ///< passes of the whole pipeline (stops early without gain)
+    /// Passes of corner cutting per round (0: none; each pass stops the round's cutting
+    /// when it saves under 1e-4).
+    int corner_passes = 0;
     unsigned seed = 1;           ///< for the random shortcuts; the result is deterministic
     /// Motions shorter than this (path metric) are folded into a neighbouring motion or
     /// switch where that is valid; each would be a stop in a timed trajectory. 0: keep.
@@ -26,6 +29,11 @@ struct SimplifyOptions {
 ///    one motion in the current mode (then a switch there if the modes differ) that
 ///    lowers the cost; within a same-mode run this is the classic shortcut, across a
 ///    switch it removes the switch when one mode serves both sides;
+///  - corner cutting (corner_passes): the corner at a waypoint between two motions, or
+///    at a switch between them, is replaced by a point on each motion a distance
+///    d = t x the shorter motion from it (t = 1/2, 1/4, 1/8, the largest that passes)
+///    and one checked motion between them, the switch moving to either end of it;
+///    the parts kept of the two motions are parts of motions already checked;
 ///  - random shortcuts between points inside two motions, as OMPL's PathSimplifier;
 ///  - moves each switch along its two adjoining motions (both modes valid at the new
 ///    switch pose, both new motions valid) where that shortens the path;
