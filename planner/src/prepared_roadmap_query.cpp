@@ -52,8 +52,10 @@ End end_candidates(const PreparedRoadmap::Data& d, const ModeEvaluator& evaluato
     const double rho = d.settings.mechanism.characteristic_length();
     const ModeSet at_end = evaluator.valid_modes(pose) | required;
     std::vector<PoseEntry> near;
-    // Twice the build's neighbours: a query pose has no later samples to join it.
-    d.nearest->nearestK({pose, kNoPose}, 2 * static_cast<std::size_t>(d.neighbours), near);
+    // Four times the build's neighbours: a query pose has no later samples to join it,
+    // and where the valid region near an end is narrow in a mode (pegs s05: mode 3 at the
+    // goal) only a farther pose joins it; unused candidates are never checked (lazy).
+    d.nearest->nearestK({pose, kNoPose}, 4 * static_cast<std::size_t>(d.neighbours), near);
     for (const PoseEntry& entry : near) {
         const ModeSet modes = at_end & ModeSet(d.modes[entry.index]);
         if (!modes.empty()) end.candidates.push_back({entry.index, pose_distance(pose, entry.pose, rho), modes, false});
@@ -319,15 +321,17 @@ Found search_once(const PreparedRoadmap::Data& d, const End& start, const End& g
 /// joins; each round is a search).
 constexpr int kLazyRounds = 6;
 
-/// The simplifier's effort on a roadmap path: the greedy shortcuts in full, 10 random
-/// shortcuts a round (plan() uses 100) over at most 2 rounds, 8 candidate poses per
-/// switch. A roadmap path is already the best through a dense graph, and nearly all of
-/// a query's time is in these motion checks: on the committed queries this keeps the
-/// median cost within 0.2 % of the full effort's at a third of its time (BENCHMARKS.md).
+/// The simplifier's effort on a roadmap path: the greedy shortcuts and corner cutting
+/// (3 passes a round) over up to 4 rounds, no random shortcuts, 8 candidate poses per
+/// switch. A roadmap path is already the best through a dense graph; what it loses is
+/// at its corners, where it bends around what a straight shortcut cannot pass, and the
+/// cuts there check only short motions. Deterministic. On the committed queries this
+/// keeps the cost at the 1 s anytime plan's (median) at a query's time (BENCHMARKS.md).
 SimplifyOptions query_simplify_options() {
     SimplifyOptions o;
-    o.random_shortcuts = 10;
-    o.rounds = 2;
+    o.random_shortcuts = 0;
+    o.rounds = 4;
+    o.corner_passes = 3;
     o.switch_samples = 8;
     return o;
 }
