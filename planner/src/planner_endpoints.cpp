@@ -104,6 +104,12 @@ std::string describe_endpoint_problem(const std::string& what, const Pose& pose,
 
 namespace detail {
 
+void require_finite_pose(const std::string& what, const Pose& pose) {
+    require_finite(what + ".x", pose.x);
+    require_finite(what + ".y", pose.y);
+    require_finite(what + ".phi", pose.phi);
+}
+
 ModeSet endpoint_modes(const std::string& what, const Pose& pose, const std::optional<ActuatingMode>& mode,
                        const PlanningSettings& settings) {
     const std::string problem = describe_endpoint_problem(what, pose, mode, settings);
@@ -117,12 +123,8 @@ ModeSet endpoint_modes(const std::string& what, const Pose& pose, const std::opt
 void PlanRequest::validate() const { validate_values(); }
 
 void PlanRequest::validate_values() const {
-    require_finite("start.x", start.x);
-    require_finite("start.y", start.y);
-    require_finite("start.phi", start.phi);
-    require_finite("goal.x", goal.x);
-    require_finite("goal.y", goal.y);
-    require_finite("goal.phi", goal.phi);
+    detail::require_finite_pose("start", start);
+    detail::require_finite_pose("goal", goal);
     // Checked even when iterations bound the work: a negative limit is a mistake.
     require_finite("time_limit_s", time_limit_s);
     if (!(time_limit_s > 0.0)) throw_invalid("time_limit_s", "must be positive, got " + number(time_limit_s));

@@ -49,6 +49,10 @@ PlannerRun run_schedule(const PlanRequest& request, const std::vector<Pose>& pos
 /// Shortcutting and switch moving under the request's planning settings.
 ModePath simplify_for_plan(const ModePath& path, const PlanningSettings& settings, unsigned seed);
 
+/// Throws vam::Error(InvalidInput) naming "<what>.x", "<what>.y" or "<what>.phi" when
+/// that coordinate of a start or goal is not finite.
+void require_finite_pose(const std::string& what, const Pose& pose);
+
 /// The modes a start or goal may take: `mode` when given, else every mode valid there
 /// under the planning thresholds. Throws vam::Error(InvalidInput) with
 /// describe_endpoint_problem()'s message when there is none.

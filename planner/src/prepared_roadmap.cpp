@@ -67,12 +67,8 @@ void RoadmapBuildOptions::validate() const {
 }
 
 void RoadmapQuery::validate() const {
-    require_finite("start.x", start.x);
-    require_finite("start.y", start.y);
-    require_finite("start.phi", start.phi);
-    require_finite("goal.x", goal.x);
-    require_finite("goal.y", goal.y);
-    require_finite("goal.phi", goal.phi);
+    detail::require_finite_pose("start", start);
+    detail::require_finite_pose("goal", goal);
     require_finite("switch_cost", switch_cost);
     if (switch_cost < 0.0) throw_invalid("switch_cost", "must be >= 0");
     if (seed == 0) throw_invalid("seed", "must be at least 1");
