@@ -361,6 +361,9 @@ TEST_CASE("an obstacle added on a roadmap's path makes the repaired roadmap deto
     RoadmapQuery q;
     q.start = demonstration_request().start;
     q.goal = demonstration_request().goal;
+    // The roadmap's own paths: the disc goes on its best path, whatever the simplifier
+    // makes of it.
+    q.simplify = false;
     PlanningSettings before;
     before.scene = committed_scene("pegs.json");
     RoadmapBuildOptions o;
