@@ -119,46 +119,21 @@ struct Scratch {
 };
 
 /// Property maps over the scratch for Boost's Dijkstra: what a search has not touched
-/// reads as infinitely far and white.
-struct DistanceMap {
+/// reads as infinitely far and white. Not iterator_property_maps over the arrays: the
+/// first write of a search to an entry stamps it and resets its other arrays (touch),
+/// which is what keeps a query from clearing anything in proportion to the roadmap.
+/// boost::property_traits reads the nested types.
+template <class Value>
+struct ScratchMap {
+    using key_type = std::uint32_t;
+    using value_type = Value;
+    using reference = Value;
+    using category = boost::read_write_property_map_tag;
     Scratch* s;
 };
-struct ColorMap {
-    Scratch* s;
-};
-struct PredecessorMap {
-    Scratch* s;
-};
-
-}  // namespace
-}  // namespace vam::planner
-
-namespace boost {
-template <>
-struct property_traits<vam::planner::DistanceMap> {
-    using key_type = std::uint32_t;
-    using value_type = double;
-    using reference = double;
-    using category = read_write_property_map_tag;
-};
-template <>
-struct property_traits<vam::planner::ColorMap> {
-    using key_type = std::uint32_t;
-    using value_type = default_color_type;
-    using reference = default_color_type;
-    using category = read_write_property_map_tag;
-};
-template <>
-struct property_traits<vam::planner::PredecessorMap> {
-    using key_type = std::uint32_t;
-    using value_type = std::uint32_t;
-    using reference = std::uint32_t;
-    using category = read_write_property_map_tag;
-};
-}  // namespace boost
-
-namespace vam::planner {
-namespace {
+struct DistanceMap : ScratchMap<double> {};
+struct ColorMap : ScratchMap<boost::default_color_type> {};
+struct PredecessorMap : ScratchMap<std::uint32_t> {};
 
 double get(const DistanceMap& m, std::uint32_t v) { return m.s->reached(v) ? m.s->dist[v] : kInfinity; }
 void put(const DistanceMap& m, std::uint32_t v, double x) {
