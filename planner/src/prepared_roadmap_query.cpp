@@ -12,6 +12,7 @@
 
 #include "planner_internal.hpp"
 #include "prepared_roadmap_data.hpp"
+#include "screened_motion.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
@@ -51,8 +52,10 @@ End end_candidates(const PreparedRoadmap::Data& d, const ModeEvaluator& evaluato
     const double rho = d.settings.mechanism.characteristic_length();
     const ModeSet at_end = evaluator.valid_modes(pose) | required;
     std::vector<PoseEntry> near;
-    // Twice the build's neighbours: a query pose has no later samples to join it.
-    d.nearest->nearestK({pose, kNoPose}, 2 * static_cast<std::size_t>(d.neighbours), near);
+    // Four times the build's neighbours: a query pose has no later samples to join it,
+    // and where the valid region near an end is narrow in a mode (pegs s05: mode 3 at the
+    // goal) only a farther pose joins it; unused candidates are never checked (lazy).
+    d.nearest->nearestK({pose, kNoPose}, 4 * static_cast<std::size_t>(d.neighbours), near);
     for (const PoseEntry& entry : near) {
         const ModeSet modes = at_end & ModeSet(d.modes[entry.index]);
         if (!modes.empty()) end.candidates.push_back({entry.index, pose_distance(pose, entry.pose, rho), modes, false});
@@ -62,8 +65,8 @@ End end_candidates(const PreparedRoadmap::Data& d, const ModeEvaluator& evaluato
 
 void check_candidate(const PreparedRoadmap::Data& d, const ModeEvaluator& evaluator, const Pose& end, Candidate& c) {
     if (c.checked) return;
-    c.modes = motion::motion_valid_modes(evaluator, end, d.poses[c.pose], c.modes,
-                                         d.settings.mechanism.characteristic_length(), d.settings.check_step);
+    c.modes = detail::screened_motion_valid_modes(evaluator, end, d.poses[c.pose], c.modes,
+                                                  d.settings.mechanism.characteristic_length(), d.settings.check_step);
     c.checked = true;
 }
 
@@ -116,46 +119,21 @@ struct Scratch {
 };
 
 /// Property maps over the scratch for Boost's Dijkstra: what a search has not touched
-/// reads as infinitely far and white.
-struct DistanceMap {
+/// reads as infinitely far and white. Not iterator_property_maps over the arrays: the
+/// first write of a search to an entry stamps it and resets its other arrays (touch),
+/// which is what keeps a query from clearing anything in proportion to the roadmap.
+/// boost::property_traits reads the nested types.
+template <class Value>
+struct ScratchMap {
+    using key_type = std::uint32_t;
+    using value_type = Value;
+    using reference = Value;
+    using category = boost::read_write_property_map_tag;
     Scratch* s;
 };
-struct ColorMap {
-    Scratch* s;
-};
-struct PredecessorMap {
-    Scratch* s;
-};
-
-}  // namespace
-}  // namespace vam::planner
-
-namespace boost {
-template <>
-struct property_traits<vam::planner::DistanceMap> {
-    using key_type = std::uint32_t;
-    using value_type = double;
-    using reference = double;
-    using category = read_write_property_map_tag;
-};
-template <>
-struct property_traits<vam::planner::ColorMap> {
-    using key_type = std::uint32_t;
-    using value_type = default_color_type;
-    using reference = default_color_type;
-    using category = read_write_property_map_tag;
-};
-template <>
-struct property_traits<vam::planner::PredecessorMap> {
-    using key_type = std::uint32_t;
-    using value_type = std::uint32_t;
-    using reference = std::uint32_t;
-    using category = read_write_property_map_tag;
-};
-}  // namespace boost
-
-namespace vam::planner {
-namespace {
+struct DistanceMap : ScratchMap<double> {};
+struct ColorMap : ScratchMap<boost::default_color_type> {};
+struct PredecessorMap : ScratchMap<std::uint32_t> {};
 
 double get(const DistanceMap& m, std::uint32_t v) { return m.s->reached(v) ? m.s->dist[v] : kInfinity; }
 void put(const DistanceMap& m, std::uint32_t v, double x) {
@@ -318,15 +296,17 @@ Found search_once(const PreparedRoadmap::Data& d, const End& start, const End& g
 /// joins; each round is a search).
 constexpr int kLazyRounds = 6;
 
-/// The simplifier's effort on a roadmap path: the greedy shortcuts in full, 10 random
-/// shortcuts a round (plan() uses 100) over at most 2 rounds, 8 candidate poses per
-/// switch. A roadmap path is already the best through a dense graph, and nearly all of
-/// a query's time is in these motion checks: on the committed queries this keeps the
-/// median cost within 0.2 % of the full effort's at a third of its time (BENCHMARKS.md).
+/// The simplifier's effort on a roadmap path: the greedy shortcuts and corner cutting
+/// (3 passes a round) over up to 4 rounds, no random shortcuts, 8 candidate poses per
+/// switch. A roadmap path is already the best through a dense graph; what it loses is
+/// at its corners, where it bends around what a straight shortcut cannot pass, and the
+/// cuts there check only short motions. Deterministic. On the committed queries this
+/// keeps the cost at the 1 s anytime plan's (median) at a query's time (BENCHMARKS.md).
 SimplifyOptions query_simplify_options() {
     SimplifyOptions o;
-    o.random_shortcuts = 10;
-    o.rounds = 2;
+    o.random_shortcuts = 0;
+    o.rounds = 4;
+    o.corner_passes = 3;
     o.switch_samples = 8;
     return o;
 }
@@ -344,8 +324,8 @@ detail::PlannerRun search(const PreparedRoadmap::Data& d, const ModeEvaluator& e
     double direct_cost = kInfinity;
     std::optional<ActuatingMode> direct;
     const ModeSet direct_modes =
-        motion::motion_valid_modes(evaluator, q.start, q.goal, evaluator.valid_modes(q.start) | start_modes,
-                                   rho, d.settings.check_step);
+        detail::screened_motion_valid_modes(evaluator, q.start, q.goal, evaluator.valid_modes(q.start) | start_modes,
+                                            rho, d.settings.check_step);
     for (const ActuatingMode& m : all_actuating_modes()) {
         if (!direct_modes.contains(m) || !(evaluator.valid_modes(q.goal) | goal_modes).contains(m)) continue;
         const double cost = pose_distance(q.start, q.goal, rho) + (start_modes.contains(m) ? 0.0 : sc) +
