@@ -4,6 +4,8 @@
 
 #include <Eigen/Geometry>  // cross products
 
+#include "distance_kernel.hpp"
+
 // Derivation (docs/dynamics.md). Leg i: r1 = B - A, r2 = C - B, alpha and theta the
 // absolute directions of r1 and r2, u = C - P, E the rotation by +90 degrees.
 //   C_dot = p_dot + phi_dot E u = alpha_dot E r1 + theta_dot E r2.
@@ -25,7 +27,7 @@ namespace {
 // Exact singularities only: near one the values are large but finite.
 constexpr double kSingularTolerance = 1e-12;
 
-double cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
+using detail::cross;
 Eigen::Vector2d perp(const Eigen::Vector2d& v) { return {-v.y(), v.x()}; }  // E v
 
 using Matrix23 = Eigen::Matrix<double, 2, 3>;

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "distance_kernel.hpp"
 #include "dynamics_json.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/input_file.hpp"
@@ -15,7 +16,7 @@
 namespace vam {
 namespace {
 
-double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
+using detail::cross;
 
 constexpr double kFoldTolerance = 1e-9;
 

@@ -4,10 +4,12 @@
 
 #include <Eigen/Dense>
 
+#include "distance_kernel.hpp"
+
 namespace vam {
 namespace {
 
-double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
+using detail::cross;
 
 }  // namespace
 
