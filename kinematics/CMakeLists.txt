@@ -20,3 +20,4 @@ target_link_libraries(vam_kinematics PRIVATE hwy::hwy)
 target_include_directories(vam_kinematics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set_source_files_properties(src/batch_kernel.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>"
   SKIP_PRECOMPILE_HEADERS ON)
+vam_unity_exclude(src/batch_kernel.cpp)
