@@ -6,6 +6,11 @@ include(Catch)
 add_library(vam_catch_main STATIC catch_main.cpp)
 target_link_libraries(vam_catch_main PUBLIC Catch2::Catch2)
 vam_target_options(vam_catch_main)
+# The test runner's own code (reporters, command line) needs no -O3: -O1 compiles it in
+# 11 s of CPU instead of 17 s (GCC 12).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(vam_catch_main PRIVATE -O1)
+endif()
 
 # The definitions every test executable gets (where the program, the sources and the
 # build tree are).
