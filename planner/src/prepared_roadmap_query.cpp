@@ -297,7 +297,7 @@ Found search_once(const PreparedRoadmap::Data& d, const End& start, const End& g
 constexpr int kLazyRounds = 6;
 
 /// The simplifier's effort on a roadmap path: the greedy shortcuts and corner cutting
-/// (2 passes a round) over up to 3 rounds, no random shortcuts, 8 candidate poses per
+/// (1 pass a round) over up to 4 rounds, no random shortcuts, 8 candidate poses per
 /// switch. A roadmap path is already the best through a dense graph; what it loses is
 /// at its corners, where it bends around what a straight shortcut cannot pass, and the
 /// cuts there check only short motions. Deterministic. On the committed queries this
@@ -305,8 +305,8 @@ constexpr int kLazyRounds = 6;
 SimplifyOptions query_simplify_options() {
     SimplifyOptions o;
     o.random_shortcuts = 0;
-    o.rounds = 3;
-    o.corner_passes = 2;
+    o.rounds = 4;
+    o.corner_passes = 1;
     o.switch_samples = 8;
     return o;
 }
