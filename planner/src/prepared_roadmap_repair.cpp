@@ -98,8 +98,8 @@ PreparedRoadmap PreparedRoadmap::repaired(const PlanningSettings& settings, Road
         }
         const Feasibility& test = gained ? *gained : exact;
         Posture q;
+        r.poses_checked = n;
         for (std::size_t p = 0; p < n; ++p) {
-            ++r.poses_checked;
             // A stored pose is reachable (the build kept it); an unreachable one would be
             // dropped all the same.
             const bool keep = inverse_kinematics(d.settings.mechanism, d.poses[p], q) && test.feasible(q);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "committed_queries.hpp"
+#include "committed_scenes.hpp"
 #include "switch_query.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/scene.hpp"
@@ -280,26 +281,7 @@ TEST_CASE("a sample count and a seed give the same file; a time budget reports p
     CHECK_THROWS_WITH(PreparedRoadmap::build(PlanningSettings{}, bad), Contains("max_memory_mb"));
 }
 
-namespace {
-
-/// `scene` with one more circle obstacle, on the platform's layer only.
-std::shared_ptr<const Scene> with_circle(const Scene& scene, double x, double y, double r) {
-    Scene s = scene;
-    Obstacle o;
-    o.shape = Obstacle::Shape::Circle;
-    o.center = Vec2(x, y);
-    o.radius = r;
-    o.layers = std::vector<int>{scene.layers.platform};
-    s.obstacles.push_back(o);
-    s.validate();
-    return std::make_shared<const Scene>(s);
-}
-
-std::shared_ptr<const Scene> committed_scene(const std::string& name) {
-    return std::make_shared<const Scene>(Scene::load(std::string(VAM_SOURCE_DIR) + "/examples/scenes/" + name));
-}
-
-}  // namespace
+using test::committed_scene;
 
 TEST_CASE("a roadmap repaired for another scene plans only paths valid in it", "[prepared][repair]") {
     PlanningSettings pegs;
@@ -387,7 +369,7 @@ TEST_CASE("an obstacle added on a roadmap's path makes the repaired roadmap deto
         along += l;
     }
     PlanningSettings after = before;
-    after.scene = with_circle(*before.scene, mid.x, mid.y, 0.05);
+    after.scene = test::with_disc(*before.scene, mid.x, mid.y, 0.05, std::vector<int>{before.scene->layers.platform});
     const ModeEvaluator exact = after.exact_evaluator();
     REQUIRE_FALSE(verify_path(exact, old_plan.path, 0.0, q.start, q.goal).ok);  // the old path hits it
     REQUIRE_FALSE(exact.valid_modes(q.start).empty());

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "committed_scenes.hpp"
 #include "vam/kinematics/scene.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
@@ -97,22 +98,8 @@ Stored filtered(const Stored& built, const PlanningSettings& settings) {
     return out;
 }
 
-std::shared_ptr<const Scene> committed_scene(const std::string& name) {
-    return std::make_shared<const Scene>(Scene::load(std::string(VAM_SOURCE_DIR) + "/examples/scenes/" + name));
-}
-
-std::shared_ptr<const Scene> with_disc(const Scene& scene, double x, double y, double r,
-                                       std::optional<std::vector<int>> layers) {
-    Scene s = scene;
-    Obstacle o;
-    o.shape = Obstacle::Shape::Circle;
-    o.center = Vec2(x, y);
-    o.radius = r;
-    o.layers = std::move(layers);
-    s.obstacles.push_back(o);
-    s.validate();
-    return std::make_shared<const Scene>(s);
-}
+using test::committed_scene;
+using test::with_disc;
 
 void check_repair(const PreparedRoadmap& built, const PlanningSettings& target, bool full) {
     RoadmapRepair report;

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "committed_scenes.hpp"
 #include "input_errors.hpp"
 
 #include <memory>
@@ -29,9 +30,7 @@ namespace ob = ompl::base;
 
 namespace {
 
-std::shared_ptr<const Scene> committed_scene(const std::string& name) {
-    return std::make_shared<const Scene>(Scene::load(std::string(VAM_SOURCE_DIR) + "/examples/scenes/" + name));
-}
+using vam::planner::test::committed_scene;
 
 PlanRequest scene_request(const std::string& scene, const std::string& planner) {
     vam::planner::set_log_level(vam::planner::LogLevel::Error);
@@ -60,7 +59,7 @@ void require_feasible(const PlanRequest& r, const PlanResult& result) {
 }
 
 std::string error_message(const PlanRequest& r) {
-    return test::invalid_input([&] { plan(r); }, false);
+    return vam::test::invalid_input([&] { plan(r); }, false);
 }
 
 // wall_gap.json's wall: the line x = 4.7, blocked below y = -1.2 and over [5.2, 5.75].
