@@ -41,7 +41,10 @@ function(vam_add_test_module name folder)
   if(PROJECT_IS_TOP_LEVEL AND VAM_PRECOMPILED_HEADERS)
     target_precompile_headers(${name} REUSE_FROM vam_test_pch)
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600)
+  # --warn NoTests: a ctest entry whose name matches no test case fails instead of passing
+  # with nothing run (a test name with an unbalanced '[' or ']' is mis-split by CMake's
+  # lists into such an entry).
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 600)
 endfunction()
 
 # Tests that define a helper of the same name as another test of their folder.

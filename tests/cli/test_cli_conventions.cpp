@@ -117,7 +117,7 @@ TEST_CASE("vam plan --list-planners names every planner --planner-help describes
         CHECK(std::find(listed.begin(), listed.end(), name) != listed.end());
 }
 
-TEST_CASE("the summary line names every file written; the demonstration's plan.svg goes beside --out",
+TEST_CASE("the summary line names every file written, and the demonstration's plan.svg goes beside --out",
           "[cli][conventions]") {
     const fs::path dir = dir_for("summary");
     fs::create_directories(dir / "out");
@@ -246,7 +246,7 @@ TEST_CASE("workspace and design errors name the flags, not the library's fields"
     CHECK(slurp(dir / "stderr.txt").find("got 0.25") != std::string::npos);
 }
 
-TEST_CASE("workspace: the paper's numbers only beside the paper's model; the header names the joint limits",
+TEST_CASE("workspace: the paper's numbers only beside the paper's model, and the header names the joint limits",
           "[cli][conventions]") {
     const fs::path dir = dir_for("paper");
     REQUIRE(run_vam("workspace --table 2 --grid 41", dir) == 0);

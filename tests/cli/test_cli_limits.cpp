@@ -88,7 +88,7 @@ TEST_CASE("vam plan --max-memory above its bound is refused, whichever planner",
     CHECK(slurp(dir / "stderr.txt").find("vamrm.") == std::string::npos);
 }
 
-TEST_CASE("vam plan: a scene beyond the vertex bound is refused; one at the bound keeps --time", "[cli][limits][scene]") {
+TEST_CASE("vam plan: a scene beyond the vertex bound is refused, and one at the bound keeps --time", "[cli][limits][scene]") {
     if (!has_subcommand("plan")) return;
     const fs::path dir = folder("scene");
     const auto circle = [](std::size_t n) {

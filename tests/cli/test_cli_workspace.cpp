@@ -54,7 +54,7 @@ TEST_CASE("vam workspace --json has every key of both tables", "[cli][workspace]
     CHECK(text.find("L = 8") != std::string::npos);  // the A index's length beside its numbers
 }
 
-TEST_CASE("vam workspace --table 2 writes only Table 2; --length applies to --index", "[cli][workspace]") {
+TEST_CASE("vam workspace --table 2 writes only Table 2, and --length applies to --index", "[cli][workspace]") {
     const fs::path dir = scratch("table2");
     const fs::path out = dir / "t2.json";
     REQUIRE(run_workspace("--table 2 --grid 61 --index A --length 6 --json \"" + out.string() + "\"", dir) == 0);

@@ -42,7 +42,7 @@ TEST_CASE("inverse kinematics satisfies the link lengths and the working mode") 
     check_postures(Mechanism{g}, 2);
 }
 
-TEST_CASE("reachability: the leg's distance must lie in (|l1 - l2|, l1 + l2]") {
+TEST_CASE("reachability: the leg's distance must exceed |l1 - l2| and be at most l1 + l2") {
     const Mechanism m;
     // P far from every base point.
     const Reachability far = reachability(m, Pose{50.0, 50.0, 0.0});

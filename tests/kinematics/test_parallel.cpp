@@ -55,14 +55,14 @@ TEST_CASE("parallel_for rethrows a body's exception after the workers return", "
     CHECK(after.load() < 4999);
 }
 
-TEST_CASE("parallel_for refuses a thread count outside [1, 256]", "[parallel]") {
+TEST_CASE("parallel_for refuses a thread count outside 1 to 256", "[parallel]") {
     for (const int threads : {0, -1, 257}) {
         REQUIRE_THROWS_AS(parallel_for(3, ParallelOptions{threads, {}}, [](std::size_t, int) {}), Error);
     }
     REQUIRE_THROWS_AS(parallel_for_ranges(3, 2, 0, [](std::size_t, std::size_t, int) {}), Error);
 }
 
-TEST_CASE("parallel_for_ranges covers [0, count) with disjoint ranges, one per thread that pays", "[parallel]") {
+TEST_CASE("parallel_for_ranges covers 0 to count - 1 with disjoint ranges, one per thread that pays", "[parallel]") {
     for (const int threads : {1, 2, 4}) {
         for (const std::size_t count : {std::size_t{0}, std::size_t{5}, std::size_t{4096}, std::size_t{10001}}) {
             std::vector<std::atomic<int>> covered(count);

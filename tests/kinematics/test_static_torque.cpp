@@ -115,7 +115,7 @@ TEST_CASE("the static torque ratio equals static_torques() over the limit", "[dy
     REQUIRE(within > 0);
 }
 
-TEST_CASE("a wrench alone loads the criterion; no load or no limit changes nothing", "[dynamics][static_torque]") {
+TEST_CASE("a wrench alone loads the criterion, and no load or no limit changes nothing", "[dynamics][static_torque]") {
     const Mechanism plain;  // no dynamics object
     const Mechanism unloaded(loaded_geometry(1e-6, Eigen::Vector2d::Zero()));  // a limit, no gravity
     const ModeEvaluator reference(plain);

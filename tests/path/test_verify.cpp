@@ -88,7 +88,7 @@ TEST_CASE("verify_path checks start and goal, the step and its input") {
     REQUIRE(verification_step(5.0 / std::sqrt(3.0)) == Approx(0.005).epsilon(1e-3));
 }
 
-TEST_CASE("the planning evaluator holds static torques a margin inside the limit; the exact one at it") {
+TEST_CASE("the planning evaluator holds static torques a margin inside the limit, and the exact one at it") {
     PlanningSettings s;
     CHECK(s.exact_evaluator().torque_limit() == nullptr);  // the paper's geometry has no torque limit
     Geometry g;

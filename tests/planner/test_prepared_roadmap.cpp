@@ -255,7 +255,7 @@ TEST_CASE("a roadmap built for a scene plans feasible paths and names another sc
     CHECK_THAT(roadmap().difference(s), Contains("built without a scene"));
 }
 
-TEST_CASE("a sample count and a seed give the same file; a time budget reports progress", "[prepared]") {
+TEST_CASE("a sample count and a seed give the same file, and a time budget reports progress", "[prepared]") {
     RoadmapBuildOptions o;
     o.samples = 1500;
     o.seed = 9;

@@ -93,7 +93,7 @@ TEST_CASE("the default sampler is uniform over the eight modes and stays in the 
     for (int c : count) REQUIRE(std::abs(c - n / 8) < 150);  // ~5 sigma
 }
 
-TEST_CASE("set() rejects a non-finite pose and wraps phi only when outside [-pi, pi]") {
+TEST_CASE("set() rejects a non-finite pose and wraps phi only when outside -pi to pi") {
     auto space = std::make_shared<ModeStateSpace>(Mechanism());
     ob::ScopedState<> s(space);
     REQUIRE_THROWS_AS(ModeStateSpace::set(s.get(), Pose{NAN, 1, 0}, ActuatingMode()), vam::Error);
