@@ -10,8 +10,6 @@ if(NOT TARGET vam::server)
   list(FILTER vam_cli_sources EXCLUDE REGEX "/cmd_serve\\.cpp$")
 endif()
 add_executable(vam ${vam_cli_sources})
-# `using namespace vam::design` and its own brief(), as cmd_workspace.cpp has.
-vam_unity_exclude(vam/cmd_design.cpp)
 target_link_libraries(vam PRIVATE vam::kinematics vam::io vam::render vam::design CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET vam::planner)
   target_link_libraries(vam PRIVATE vam::planner vam::trajectory)

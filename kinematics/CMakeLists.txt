@@ -9,11 +9,6 @@ target_link_libraries(vam_kinematics PUBLIC Eigen3::Eigen nlohmann_json::nlohman
 find_package(Threads REQUIRED)
 target_link_libraries(vam_kinematics PRIVATE Threads::Threads)
 vam_precompile_headers(vam_kinematics Eigen/Dense nlohmann/json.hpp array string vector)
-# GCC 12 reports -Wmaybe-uninitialized inside Boost.Geometry's rescale policy (a false
-# positive in the library's headers, not in this code).
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(src/scene.cpp src/feasibility.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-endif()
 target_link_libraries(vam_kinematics PRIVATE hwy::hwy)
 # The kernel re-includes itself once per SIMD target (HWY_TARGET_INCLUDE), and must
 # compute the scalar evaluator's bits: no contraction into fused multiply-adds.

@@ -60,8 +60,6 @@ endif()
 # NO_EXTRAS: no link-time optimisation (the hot loops live in the libraries, which are
 # not built for it, so it only slowed the link); symbols hidden as pybind11 advises.
 pybind11_add_module(vam_python MODULE NO_EXTRAS ${vam_python_sources})
-# Its plan() would make &plan in plan.cpp ambiguous.
-vam_unity_exclude(src/roadmap.cpp)
 set_target_properties(vam_python PROPERTIES OUTPUT_NAME vam LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(vam_python PRIVATE vam::kinematics vam::io nlohmann_json::nlohmann_json)

@@ -27,7 +27,9 @@ target_compile_definitions(vam_test_pch PRIVATE ${vam_test_definitions})
 vam_target_options(vam_test_pch)
 vam_precompile_headers(vam_test_pch catch2/catch.hpp Eigen/Dense)
 
-# One test executable per module folder; every *.cpp in it is a test source.
+# One test executable per module folder; every *.cpp in it is a test source. Each source
+# puts its contents in a namespace named after the file (docs/building.md), so that the
+# sources of a folder compile in unity batches without their helpers clashing.
 function(vam_add_test_module name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${folder}/*.cpp)
   if(NOT sources)
@@ -47,12 +49,6 @@ function(vam_add_test_module name folder)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 600)
 endfunction()
 
-# Tests that define a helper of the same name as another test of their folder.
-vam_unity_exclude(kinematics/test_scene.cpp kinematics/test_joint_limits.cpp
-  trajectory/test_torque_timing.cpp trajectory/test_trajectory_dynamics.cpp
-  cli/test_cli_bad_input.cpp cli/test_cli_plan.cpp cli/test_cli_workspace.cpp cli/test_cli_limits.cpp
-  cli/test_cli_scene.cpp)
-
 find_package(nlohmann_json 3 REQUIRED)
 vam_add_test_module(test_kinematics kinematics vam::kinematics vam::render nlohmann_json::nlohmann_json)
 vam_add_test_module(test_design design vam::design nlohmann_json::nlohmann_json)
@@ -61,9 +57,6 @@ vam_add_test_module(test_path path vam::path)
 vam_add_test_module(test_trajectory trajectory vam::trajectory vam::io)
 if(TARGET vam::planner)
   vam_add_test_module(test_planner planner vam::planner vam::trajectory nlohmann_json::nlohmann_json)
-  # Each source opens vam and vam::planner (`using namespace`), which makes a batch's
-  # test:: helpers ambiguous.
-  set_target_properties(test_planner PROPERTIES UNITY_BUILD OFF)
 endif()
 vam_add_test_module(test_cli cli vam::kinematics nlohmann_json::nlohmann_json)
 if(TARGET test_cli)

@@ -2,5 +2,3 @@
 # time-optimal timing by composable constraints). Built on vam::path; no OMPL.
 vam_add_module(trajectory)
 target_link_libraries(vam_trajectory PUBLIC vam::path)
-# kInf and kBisections, as time_optimal.cpp and smooth_path.cpp define them.
-vam_unity_exclude(src/jerk_profile.cpp src/time_schedule.cpp)

@@ -55,7 +55,8 @@ json report_json(const DesignReport& r) {
     return {{"variables", variables_json(r.point)}, {"rdw", disc_json(r.rdw.vam)}, {"table3", table3}};
 }
 
-std::string brief(double v) {
+/// Four significant digits, for the picture's labels.
+std::string four_digits(double v) {
     char b[32];
     std::snprintf(b, sizeof b, "%.4g", v);
     return b;
@@ -106,7 +107,7 @@ std::string convergence_svg(const SearchResult& r) {
       << text(w / 2, h - bottom + 30, "middle", "evaluation")
       << text(left, h - bottom + 15, "middle", "1") << text(w - right, h - bottom + 15, "middle", std::to_string(n));
     for (int k = 0; k <= ticks; ++k) {
-        s << segment(left - 4, py(tick * k), left, py(tick * k)) << text(left - 6, py(tick * k) + 4, "end", brief(tick * k));
+        s << segment(left - 4, py(tick * k), left, py(tick * k)) << text(left - 6, py(tick * k) + 4, "end", four_digits(tick * k));
     }
     s << "<text x=\"16\" y=\"" << (top + h - bottom) / 2 << "\" text-anchor=\"middle\" transform=\"rotate(-90 16 "
       << (top + h - bottom) / 2 << ")\">VAM RDW radius</text>\n";
@@ -131,10 +132,10 @@ std::string rdw_svg(const DesignReport& r, const DesignProblem& problem) {
     std::vector<std::uint8_t> shade(w.grid.size());
     for (std::size_t i = 0; i < shade.size(); ++i) shade[i] = !w.sweepable[i] ? 0 : w.good[i] ? 2 : 1;
     const MapPalette palette;
-    SvgMap map(w.grid.bounds(), "Best design: VAM RDW radius " + brief(w.vam.radius) + ", criterion " +
-                                    to_string(problem.criterion) + ", l1 = " + brief(r.point[kProximalLength]) +
-                                    ", l2 = " + brief(r.point[kLegLengthSum] - r.point[kProximalLength]) +
-                                    ", r_p = " + brief(r.point[kPlatformRadius]));
+    SvgMap map(w.grid.bounds(), "Best design: VAM RDW radius " + four_digits(w.vam.radius) + ", criterion " +
+                                    to_string(problem.criterion) + ", l1 = " + four_digits(r.point[kProximalLength]) +
+                                    ", l2 = " + four_digits(r.point[kLegLengthSum] - r.point[kProximalLength]) +
+                                    ", r_p = " + four_digits(r.point[kPlatformRadius]));
     map.add_cells(w.grid, shade, {palette.dark, palette.mid, palette.light});
     if (w.vam.found) map.add_circle(w.vam.centre, w.vam.radius, palette.circle);
     for (int i = 0; i < 3; ++i) map.add_point(r.geometry.base_points[i], "black", "A" + std::to_string(i + 1));
@@ -181,7 +182,7 @@ int run_design(const DesignArgs& args) {
     settings.progress = [&](int evaluations, double best) {
         if (!quiet() && (evaluations % 10 == 0 || evaluations == settings.budget)) {
             std::cerr << "vam design: " << evaluations << "/" << settings.budget << " evaluations, best radius "
-                      << brief(best) << "\n";
+                      << four_digits(best) << "\n";
         }
     };
     const auto t0 = std::chrono::steady_clock::now();
@@ -233,13 +234,13 @@ int run_design(const DesignArgs& args) {
     files.add(svg_path(args.report_path, "-convergence.svg"), convergence_svg(r), "--report's convergence plot");
     files.add(svg_path(args.report_path, "-rdw.svg"), rdw_svg(r.best, problem), "--report's RDW map");
     files.commit();
-    if (!quiet()) std::cout << "vam design: " << r.evaluations.size() << " evaluations in " << brief(seconds) << " s; best l1 = "
+    if (!quiet()) std::cout << "vam design: " << r.evaluations.size() << " evaluations in " << four_digits(seconds) << " s; best l1 = "
               << format_double(r.best.point[kProximalLength]) << ", l2 = "
               << format_double(r.best.point[kLegLengthSum] - r.best.point[kProximalLength])
               << ", r_p = " << format_double(r.best.point[kPlatformRadius]) << ": VAM RDW radius "
-              << brief(r.best.rdw.vam.radius) << " at (" << brief(r.best.rdw.vam.centre.x()) << ", "
-              << brief(r.best.rdw.vam.centre.y()) << "); default geometry under the same limits "
-              << brief(r.paper.rdw.vam.radius) << " (grid step " << brief(r.grid_step) << ")\n";
+              << four_digits(r.best.rdw.vam.radius) << " at (" << four_digits(r.best.rdw.vam.centre.x()) << ", "
+              << four_digits(r.best.rdw.vam.centre.y()) << "); default geometry under the same limits "
+              << four_digits(r.paper.rdw.vam.radius) << " (grid step " << four_digits(r.grid_step) << ")\n";
     return 0;
 }
 

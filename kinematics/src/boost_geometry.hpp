@@ -1,11 +1,20 @@
 #pragma once
 // Boost.Geometry types of the collision layer (private: the public headers speak Vec2).
 
+// GCC 12 reports -Wmaybe-uninitialized inside Boost.Geometry's rescale policy, a false
+// positive in the library's header; the warning is off for these headers' lines only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #include <boost/geometry/geometries/segment.hpp>
 #include <boost/geometry/index/rtree.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #include <boost/iterator/function_output_iterator.hpp>
 
 #include <vector>

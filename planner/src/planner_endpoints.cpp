@@ -14,14 +14,15 @@
 namespace vam::planner {
 namespace {
 
-std::string number(double value) {
+/// Six significant digits: enough to tell poses apart in a message.
+std::string rounded_text(double value) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.6g", value);
     return buffer;
 }
 
-std::string pose_text(const Pose& p) {
-    return "(" + number(p.x) + ", " + number(p.y) + ", " + number(rad_to_deg(p.phi)) + " deg)";
+std::string rounded_pose_text(const Pose& p) {
+    return "(" + rounded_text(p.x) + ", " + rounded_text(p.y) + ", " + rounded_text(rad_to_deg(p.phi)) + " deg)";
 }
 
 /// "mode 2: kappa_F^-1 = 0.1234 <= 0.15 (short by 0.0266), psi = 80.1 deg >= 75 deg
@@ -32,13 +33,13 @@ std::string describe_mode(const ModeEvaluator& evaluator, const Pose& pose, Actu
     std::string out = "mode " + std::to_string(mode.number()) + ": ";
     std::vector<std::string> fails;
     if (!(m.inv_kappa > t.min_inv_kappa)) {
-        fails.push_back("kappa_F^-1 = " + number(m.inv_kappa) + " <= " + number(t.min_inv_kappa) + " (short by " +
-                        number(t.min_inv_kappa - m.inv_kappa) + ")");
+        fails.push_back("kappa_F^-1 = " + rounded_text(m.inv_kappa) + " <= " + rounded_text(t.min_inv_kappa) + " (short by " +
+                        rounded_text(t.min_inv_kappa - m.inv_kappa) + ")");
     }
     const double psi = m.psi_deg();
     if (!(psi < t.max_psi_deg)) {
-        fails.push_back("psi = " + number(psi) + " deg >= " + number(t.max_psi_deg) + " deg (over by " +
-                        number(psi - t.max_psi_deg) + " deg)");
+        fails.push_back("psi = " + rounded_text(psi) + " deg >= " + rounded_text(t.max_psi_deg) + " deg (over by " +
+                        rounded_text(psi - t.max_psi_deg) + " deg)");
     }
     if (fails.empty()) return out + "valid";
     for (std::size_t i = 0; i < fails.size(); ++i) out += (i ? ", " : "") + fails[i];
@@ -62,7 +63,7 @@ std::string describe_endpoint_problem(const std::string& what, const Pose& pose,
     require_finite(what + ".x", pose.x);
     require_finite(what + ".y", pose.y);
     require_finite(what + ".phi", pose.phi);
-    const std::string at = "the pose " + pose_text(pose);
+    const std::string at = "the pose " + rounded_pose_text(pose);
     const Reachability reach = reachability(settings.mechanism, pose);
     if (!reach.reachable) return at + " is not reachable: " + reach.describe();
 
@@ -88,8 +89,8 @@ std::string describe_endpoint_problem(const std::string& what, const Pose& pose,
     }
     if (usable.empty()) {
         return at + " is valid in modes " + valid.str() +
-               " only inside the planning margins (kappa_F^-1 margin " + number(settings.inv_kappa_margin) +
-               ", psi margin " + number(settings.psi_margin_deg) + " deg): " +
+               " only inside the planning margins (kappa_F^-1 margin " + rounded_text(settings.inv_kappa_margin) +
+               ", psi margin " + rounded_text(settings.psi_margin_deg) + " deg): " +
                describe_modes(planning, pose, valid);
     }
     if (mode && !usable.contains(*mode)) {
@@ -127,14 +128,14 @@ void PlanRequest::validate_values() const {
     detail::require_finite_pose("goal", goal);
     // Checked even when iterations bound the work: a negative limit is a mistake.
     require_finite("time_limit_s", time_limit_s);
-    if (!(time_limit_s > 0.0)) throw_invalid("time_limit_s", "must be positive, got " + number(time_limit_s));
+    if (!(time_limit_s > 0.0)) throw_invalid("time_limit_s", "must be positive, got " + rounded_text(time_limit_s));
     if (seed == 0) throw_invalid("seed", "must be at least 1 (OMPL's generator cannot be seeded with 0)");
     require_finite("max_memory_mb", max_memory_mb);
     if (!(max_memory_mb >= kMinMemoryBudgetMb)) {
-        throw_invalid("max_memory_mb", "must be at least " + number(kMinMemoryBudgetMb) + " MB, got " + number(max_memory_mb));
+        throw_invalid("max_memory_mb", "must be at least " + rounded_text(kMinMemoryBudgetMb) + " MB, got " + rounded_text(max_memory_mb));
     }
     // The planners count their budget in bytes (std::size_t): 1e7 MB keeps that exact.
-    if (max_memory_mb > 1e7) throw_invalid("max_memory_mb", "must be at most 1e7 MB (10 TB), got " + number(max_memory_mb));
+    if (max_memory_mb > 1e7) throw_invalid("max_memory_mb", "must be at most 1e7 MB (10 TB), got " + rounded_text(max_memory_mb));
     settings.validate();
 }
 

@@ -20,6 +20,7 @@
 #include "prepared_roadmap_data.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/input_file.hpp"
+#include "vam/kinematics/number_text.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 
 namespace vam::planner {
@@ -83,13 +84,6 @@ struct Reader {
     }
 };
 
-/// The shortest text that reads back to v.
-std::string number(double v) {
-    char text[32];
-    const auto end = std::to_chars(text, text + sizeof text, v).ptr;
-    return std::string(text, end);
-}
-
 std::string scene_json(const PlanningSettings& s) { return s.scene ? s.scene->to_json() : std::string(); }
 
 /// The top-level keys of two JSON documents that differ, e.g. "proximal_lengths".
@@ -117,7 +111,8 @@ std::string PreparedRoadmap::difference(const PlanningSettings& s) const {
     }
     const auto value = [](const char* name, double built, double given) {
         return built == given ? std::string()
-                              : std::string(name) + ": the roadmap was built for " + number(built) + ", not " + number(given);
+                              : std::string(name) + ": the roadmap was built for " + number_text(built) + ", not " +
+                                    number_text(given);
     };
     for (const std::string& d :
          {value("min_inv_kappa", r.thresholds.min_inv_kappa, s.thresholds.min_inv_kappa),

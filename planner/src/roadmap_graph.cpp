@@ -6,6 +6,7 @@
 
 #include <boost/graph/astar_search.hpp>
 #include <boost/pending/disjoint_sets.hpp>
+#include <boost/property_map/property_map.hpp>
 
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/state_space.hpp"
@@ -51,7 +52,14 @@ private:
     double switch_bound_;
 };
 
-using DisjointSets = boost::disjoint_sets<std::size_t*, std::size_t*>;
+// Property maps over the rank and parent arrays. Bare pointers would do, but their get()
+// is found by ordinary lookup only, which the CSR graph's header hides inside
+// boost::detail when both are in one translation unit; these are found by ADL.
+using ArrayMap = boost::iterator_property_map<std::size_t*, boost::typed_identity_property_map<std::size_t>>;
+using DisjointSets = boost::disjoint_sets<ArrayMap, ArrayMap>;
+DisjointSets sets_over(std::vector<std::size_t>& rank, std::vector<std::size_t>& parent) {
+    return DisjointSets(ArrayMap(rank.data()), ArrayMap(parent.data()));
+}
 
 }  // namespace
 
@@ -99,12 +107,12 @@ void Roadmap::add_edge(Vertex a, Vertex b, double weight, EdgeStatus status) {
 }
 
 void Roadmap::unite(Vertex a, Vertex b) {
-    DisjointSets sets(rank_.data(), parent_.data());
+    DisjointSets sets = sets_over(rank_, parent_);
     sets.union_set(a, b);
 }
 
 bool Roadmap::maybe_connected() {
-    DisjointSets sets(rank_.data(), parent_.data());
+    DisjointSets sets = sets_over(rank_, parent_);
     return sets.find_set(source_) == sets.find_set(sink_);
 }
 

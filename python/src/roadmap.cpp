@@ -99,8 +99,8 @@ Roadmap load(const py::object& path, const py::object& scene) {
     return r;
 }
 
-py::dict plan(const Roadmap& roadmap, const py::object& start, const py::object& goal, double switch_cost,
-              int start_mode, int goal_mode, long long seed) {
+py::dict roadmap_plan(const Roadmap& roadmap, const py::object& start, const py::object& goal, double switch_cost,
+                      int start_mode, int goal_mode, long long seed) {
     planner::RoadmapQuery q;
     q.start = pose_arg(start, "start");
     q.goal = pose_arg(goal, "goal");
@@ -161,7 +161,7 @@ than the file's repairs the roadmap for it in memory, as `vam plan --roadmap --s
 does: only the poses and motions the changed obstacles can touch are re-checked, and what
 fails is dropped; rm.repair then holds the counts, and every rm.plan dict carries them as
 "roadmap_repair".)doc");
-    rm.def("plan", &plan, py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("switch_cost") = 1.0,
+    rm.def("plan", &roadmap_plan, py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("switch_cost") = 1.0,
            py::arg("start_mode") = 0, py::arg("goal_mode") = 0, py::arg("seed") = 1,
            R"doc(Plan from start to goal, each (x, y, phi_deg), on the roadmap: the dict of vam.plan
 (plan.json's fields, planner "roadmap"); the path passed the exact re-check.)doc");

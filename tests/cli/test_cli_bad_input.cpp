@@ -21,6 +21,8 @@
 
 #include "test_files.hpp"
 
+namespace test_cli_bad_input {
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -347,3 +349,5 @@ TEST_CASE("vam plan: an iteration budget and a seed give identical waypoints", "
         for (const char* key : {"cost", "length", "switches"}) CHECK(a.at(key) == b.at(key));
     }
 }
+
+}  // namespace test_cli_bad_input

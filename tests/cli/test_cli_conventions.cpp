@@ -18,6 +18,8 @@
 
 #include "cli_support.hpp"
 
+namespace test_cli_conventions {
+
 namespace fs = std::filesystem;
 using vam::test::run_vam;
 using vam::test::scratch_dir;
@@ -284,3 +286,5 @@ TEST_CASE("BIT* says that it cannot switch modes, and OMPL's per-call warnings s
     CHECK(run_vam("plan --max-psi 25 --start 5,2.9,0 --goal 5,2.9,-60 --iterations 300 --out q.json", dir) == 2);
     CHECK(slurp(dir / "stderr.txt").find("switch") == std::string::npos);
 }
+
+}  // namespace test_cli_conventions

@@ -11,6 +11,8 @@
 
 #include "cli_support.hpp"
 
+namespace test_cli_design {
+
 namespace fs = std::filesystem;
 using vam::test::slurp;
 
@@ -123,3 +125,5 @@ TEST_CASE("vam design: the messages docs/design.md quotes are the program's", "[
         CHECK(slurp(dir / "stderr.txt") == message + "\n");
     }
 }
+
+}  // namespace test_cli_design

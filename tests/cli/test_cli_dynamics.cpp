@@ -11,6 +11,8 @@
 #include "cli_support.hpp"
 #include "vam/kinematics/dynamics.hpp"
 
+namespace test_cli_dynamics {
+
 using namespace vam;
 using namespace vam::test;
 
@@ -88,3 +90,5 @@ TEST_CASE("vam plan --schedule time: never slower than the default, recorded in 
     CHECK(timed.at("trajectory").at("duration_s").get<double>() == Approx(s.at("duration_s").get<double>()));
     CHECK(run_vam(common + "--schedule fastest --out bad.json", dir) != 0);
 }
+
+}  // namespace test_cli_dynamics

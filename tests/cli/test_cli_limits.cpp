@@ -19,6 +19,8 @@
 
 #include "cli_support.hpp"
 
+namespace test_cli_limits {
+
 namespace fs = std::filesystem;
 using vam::test::run_vam;
 using vam::test::run_vam_within;
@@ -295,3 +297,5 @@ TEST_CASE("vam indices: a folded leg is unreachable, whichever way it is approac
     REQUIRE(run_vam("indices --input in.csv", dir) == 0);
     CHECK(vam::test::read_csv(slurp(dir / "stdout.txt")).at(1).at(4) == "1");
 }
+
+}  // namespace test_cli_limits

@@ -13,6 +13,8 @@
 
 #include "cli_support.hpp"
 
+namespace test_cli_outputs {
+
 namespace fs = std::filesystem;
 using vam::test::run_vam;
 using vam::test::scratch_dir;
@@ -94,3 +96,5 @@ TEST_CASE("A stdout that cannot be written is status 1", "[cli][outputs]") {
     CHECK(WEXITSTATUS(status) == 1);
     CHECK(slurp(dir / "stderr.txt").find("stdout") != std::string::npos);
 }
+
+}  // namespace test_cli_outputs

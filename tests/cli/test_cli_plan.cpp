@@ -19,6 +19,8 @@
 
 #include "vam/kinematics/indices.hpp"
 
+namespace test_cli_plan {
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -240,3 +242,5 @@ TEST_CASE("vam plan: --planner-param and --modes reach the planner, bad ones nam
     CHECK(doc.at("switches") == 0);
     for (const auto& w : doc.at("waypoints")) CHECK(w.at("mode") == 1);
 }
+
+}  // namespace test_cli_plan

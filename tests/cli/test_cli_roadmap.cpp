@@ -17,6 +17,8 @@
 
 #include "cli_support.hpp"
 
+namespace test_cli_roadmap {
+
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 using vam::test::run_vam;
@@ -285,3 +287,5 @@ TEST_CASE("vam plan --roadmap --scene repairs the roadmap for another scene and 
         CHECK_FALSE(fs::exists(dir / "x.json"));
     }
 }
+
+}  // namespace test_cli_roadmap

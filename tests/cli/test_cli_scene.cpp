@@ -11,6 +11,8 @@
 #include "cli_support.hpp"
 #include "vam/kinematics/feasibility.hpp"
 
+namespace test_cli_scene {
+
 using namespace vam;
 using namespace vam::test;
 
@@ -105,3 +107,5 @@ TEST_CASE("vam workspace --scene maps where the scene removes poses", "[cli][sce
     CHECK(j["scene"]["removed_positions"].get<long>() > 0);
     CHECK(fs::exists(dir / "maps" / "scene_phi.svg"));
 }
+
+}  // namespace test_cli_scene

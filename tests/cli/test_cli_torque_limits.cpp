@@ -20,6 +20,8 @@
 #include "cli_support.hpp"
 #include "vam/kinematics/dynamics.hpp"
 
+namespace test_cli_torque_limits {
+
 using namespace vam;
 using namespace vam::test;
 
@@ -142,3 +144,5 @@ TEST_CASE("vam plan --trajectory times a path planned within the static torque m
         for (int i = 0; i < 3; ++i) CHECK(std::abs(std::stod(f[ctau + static_cast<std::size_t>(i)])) <= limit);
     }
 }
+
+}  // namespace test_cli_torque_limits

@@ -14,6 +14,8 @@
 #include "cli_support.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 
+namespace test_cli_trajectory {
+
 using namespace vam;
 using vam::test::fs::path;
 
@@ -256,3 +258,5 @@ TEST_CASE("a jerk limit bounds the sampled jerk and is recorded") {
     CHECK(peak_difference(r.csv, 3) <= 500.0 * 1.01);
     CHECK(num(r.csv[2], 0) - num(r.csv[1], 0) == Approx(0.004));
 }
+
+}  // namespace test_cli_trajectory

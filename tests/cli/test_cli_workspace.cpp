@@ -15,6 +15,8 @@
 
 #include "cli_support.hpp"
 
+namespace test_cli_workspace {
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -99,3 +101,5 @@ TEST_CASE("vam workspace rejects bad input with status 3 and writes nothing", "[
         CHECK_FALSE(slurp(dir / "stderr.txt").empty());
     }
 }
+
+}  // namespace test_cli_workspace

@@ -8,6 +8,8 @@
 #include "vam/design/search.hpp"
 #include "vam/kinematics/error.hpp"
 
+namespace test_design {
+
 using namespace vam;
 using namespace vam::design;
 
@@ -173,3 +175,5 @@ TEST_CASE("design problem: the file format and bad input", "[design]") {
     s.budget = 0;
     CHECK_THROWS_AS(search(DesignProblem{}, s), Error);
 }
+
+}  // namespace test_design

@@ -13,6 +13,8 @@
 #include "vam/io/number_format.hpp"
 #include "vam/kinematics/number_text.hpp"
 
+namespace test_number_format {
+
 namespace {
 
 /// Significant digits of a %g-style text.
@@ -72,3 +74,5 @@ TEST_CASE("pose_text writes a pose as typed", "[io][numbers]") {
     CHECK(vam::pose_text(vam::Pose{4.2, 0.25, 0.0}) == "(4.2, 0.25, 0 deg)");
     CHECK(vam::pose_text(vam::Pose{-1.5, 3.2, vam::deg_to_rad(90.0)}) == "(-1.5, 3.2, 90 deg)");
 }
+
+}  // namespace test_number_format

@@ -9,6 +9,8 @@
 
 #include "vam/io/option_notes.hpp"
 
+namespace test_option_notes {
+
 using vam::io::PlanOption;
 using vam::io::PlanRun;
 using vam::io::Spelling;
@@ -85,3 +87,5 @@ TEST_CASE("thresholds that validate but make little sense") {
     CHECK(notes(5.0, Spelling::Python).empty());
     CHECK(vam::io::listed({"a", "b", "c"}) == "a, b and c");
 }
+
+}  // namespace test_option_notes

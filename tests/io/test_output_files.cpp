@@ -18,6 +18,8 @@
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
 
+namespace test_output_files {
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -165,3 +167,5 @@ TEST_CASE("OutputFiles: stage() writes temporaries only, publish() renames them,
     CHECK(slurp(dir / "old.txt") == "NEW");
     CHECK(entries(dir) == 2);
 }
+
+}  // namespace test_output_files

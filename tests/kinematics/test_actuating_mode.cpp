@@ -3,6 +3,8 @@
 #include "vam/kinematics/actuating_mode.hpp"
 #include "vam/kinematics/error.hpp"
 
+namespace test_actuating_mode {
+
 using namespace vam;
 
 TEST_CASE("actuating modes are numbered as the paper's Table 1") {
@@ -59,3 +61,5 @@ TEST_CASE("working modes parse three signs") {
     CHECK_THROWS_AS(WorkingMode::parse("++"), Error);
     CHECK_THROWS_AS(WorkingMode::parse("+x+"), Error);
 }
+
+}  // namespace test_actuating_mode

@@ -16,6 +16,8 @@
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/workspace.hpp"
 
+namespace test_bad_input_library {
+
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -267,3 +269,5 @@ TEST_CASE("workspace options, grids and sweeps outside their guards are rejected
     const vam::PositionGrid g = vam::PositionGrid::covering(m.reachable_box(), 10);
     require_error([&] { vam::largest_inscribed_disc(g, std::vector<std::uint8_t>(g.size() - 1, 1)); }, "mask");
 }
+
+}  // namespace test_bad_input_library

@@ -15,6 +15,8 @@
 #include "vam/kinematics/joint_limits.hpp"
 #include "vam/kinematics/workspace.hpp"
 
+namespace test_batch {
+
 using namespace vam;
 
 namespace {
@@ -262,3 +264,5 @@ TEST_CASE("batch evaluator: a second index in the same pass decides as its own e
     BatchEvaluation out;
     CHECK_THROWS_AS(BatchEvaluator(Mechanism{}).evaluate(PoseBatch{}, out, kBatchSecondKappa), Error);
 }
+
+}  // namespace test_batch

@@ -15,6 +15,8 @@
 #include "vam/kinematics/dynamics.hpp"
 #include "vam/kinematics/jacobian.hpp"
 
+namespace test_dynamics {
+
 using namespace vam;
 
 namespace {
@@ -182,3 +184,5 @@ TEST_CASE("dynamics: the static case without gravity is J^T w", "[dynamics]") {
         }
     });
 }
+
+}  // namespace test_dynamics

@@ -10,6 +10,8 @@
 #include "vam/kinematics/dynamics.hpp"
 #include "vam/kinematics/jacobian.hpp"
 
+namespace test_dynamics_energy {
+
 using namespace vam;
 
 namespace {
@@ -165,3 +167,5 @@ TEST_CASE("dynamics: without a dynamics object the model is massless", "[dynamic
     REQUIRE(t.valid());
     CHECK((t.torque - expected).norm() <= 1e-12 * expected.norm());
 }
+
+}  // namespace test_dynamics_energy

@@ -13,6 +13,8 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 
+namespace test_dynamics_parameters {
+
 using namespace vam;
 
 namespace {
@@ -165,3 +167,5 @@ TEST_CASE("dynamics: the table-top example geometry loads and needs torques with
         CHECK(all[mode.number() - 1].torque.cwiseAbs().maxCoeff() > 0.0);
     }
 }
+
+}  // namespace test_dynamics_parameters

@@ -4,9 +4,17 @@
 #include <memory>
 #include <random>
 
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+#include <boost/geometry/geometries/segment.hpp>
+
 #include "test_support.hpp"
 #include "vam/kinematics/feasibility.hpp"
 #include "vam/kinematics/indices.hpp"
+#include "../../kinematics/src/distance_kernel.hpp"
+
+namespace test_feasibility {
 
 using namespace vam;
 
@@ -317,13 +325,6 @@ TEST_CASE("no tunnelling through a joint limit: a joint cannot leave and re-ente
 
 // The hand-written distance kernel (kinematics/src/distance_kernel.hpp) against
 // Boost.Geometry on random segments, triangles and polygons.
-#include <boost/geometry.hpp>
-#include <boost/geometry/geometries/point_xy.hpp>
-#include <boost/geometry/geometries/polygon.hpp>
-#include <boost/geometry/geometries/segment.hpp>
-
-#include "../../kinematics/src/distance_kernel.hpp"
-
 TEST_CASE("the distance kernel agrees with Boost.Geometry on random cases") {
     namespace bg = boost::geometry;
     using Pt = bg::model::d2::point_xy<double>;
@@ -387,3 +388,5 @@ TEST_CASE("a motion the walk accepts is feasible at every point of a dense sampl
     CHECK(accepted > 0.7 * dense_feasible);
     CHECK(accepted > 50);
 }
+
+}  // namespace test_feasibility

@@ -6,6 +6,8 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 
+namespace test_geometry {
+
 using namespace vam;
 
 namespace {
@@ -86,3 +88,5 @@ TEST_CASE("the reachable box contains every reachable position") {
     CHECK(all.hi.y() >= at.hi.y());
     CHECK(at.lo.x() < at.hi.x());
 }
+
+}  // namespace test_geometry

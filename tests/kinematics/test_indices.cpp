@@ -9,6 +9,8 @@
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/jacobian.hpp"
 
+namespace test_indices {
+
 using namespace vam;
 
 namespace {
@@ -222,3 +224,5 @@ TEST_CASE("thresholds and index options are validated") {
     CHECK_THROWS_AS(parse_condition_index("K"), Error);
     CHECK(IndexOptions{}.length(Mechanism{}) == Approx(5.0 / std::sqrt(3.0)));
 }
+
+}  // namespace test_indices

@@ -5,6 +5,8 @@
 #include "test_support.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 
+namespace test_inverse_kinematics {
+
 using namespace vam;
 
 namespace {
@@ -90,3 +92,5 @@ TEST_CASE("joint angles are consistent with the posture") {
         CHECK(act[2] == rel.delta[2]);
     }
 }
+
+}  // namespace test_inverse_kinematics

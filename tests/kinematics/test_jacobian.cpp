@@ -11,6 +11,8 @@
 #include "test_support.hpp"
 #include "vam/kinematics/jacobian.hpp"
 
+namespace test_jacobian {
+
 using namespace vam;
 
 namespace {
@@ -118,3 +120,5 @@ TEST_CASE("singularity report distinguishes serial from parallel") {
     CHECK(s.parallel == Approx(0.0).margin(1e-12));
     CHECK(s.nearest() == "parallel");
 }
+
+}  // namespace test_jacobian

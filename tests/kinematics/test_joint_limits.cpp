@@ -9,6 +9,8 @@
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/joint_limits.hpp"
 
+namespace test_joint_limits {
+
 using namespace vam;
 
 namespace {
@@ -168,3 +170,5 @@ TEST_CASE("a pose outside a joint limit is named and invalid in every mode") {
     const ModeEvaluator wide_eval{Mechanism(wide)};
     CHECK(wide_eval.valid_modes(pose) == free_eval.valid_modes(pose));
 }
+
+}  // namespace test_joint_limits

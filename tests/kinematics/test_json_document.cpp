@@ -12,6 +12,8 @@
 #include "vam/kinematics/json_document.hpp"
 #include "vam/kinematics/scene.hpp"
 
+namespace test_json_document {
+
 namespace {
 
 std::string nested_arrays(int depth) { return std::string(depth, '[') + std::string(depth, ']'); }
@@ -64,3 +66,5 @@ TEST_CASE("JSON documents over the size limit are refused before parsing", "[jso
     CHECK(contains(refusal("[1, 2"), "malformed JSON"));
     CHECK_THROWS_WITH(vam::parse_json_object("[1]", "doc.json"), Catch::Contains("must be a JSON object"));
 }
+
+}  // namespace test_json_document

@@ -11,6 +11,8 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/parallel.hpp"
 
+namespace test_parallel {
+
 using namespace vam;
 
 TEST_CASE("parallel_for runs every item exactly once on at most the threads asked for", "[parallel]") {
@@ -76,3 +78,5 @@ TEST_CASE("parallel_for_ranges covers 0 to count - 1 with disjoint ranges, one p
         }
     }
 }
+
+}  // namespace test_parallel

@@ -6,6 +6,8 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/scene.hpp"
 
+namespace test_scene {
+
 using namespace vam;
 
 namespace {
@@ -100,3 +102,5 @@ TEST_CASE("scene files: a missing file is an I/O error") {
         CHECK(e.kind() == Error::Kind::Io);
     }
 }
+
+}  // namespace test_scene

@@ -16,6 +16,8 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/indices.hpp"
 
+namespace test_static_torque {
+
 using namespace vam;
 
 namespace {
@@ -205,3 +207,5 @@ TEST_CASE("a torque bound below 1 tightens the static torque criterion by exactl
         REQUIRE_THROWS_AS(ModeEvaluator(m, {}, {}, nullptr, Eigen::Vector3d::Zero(), bad), Error);
     }
 }
+
+}  // namespace test_static_torque

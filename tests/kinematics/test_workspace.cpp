@@ -10,6 +10,8 @@
 #include "vam/kinematics/workspace.hpp"
 #include "vam/render/workspace_svg.hpp"
 
+namespace test_workspace {
+
 using namespace vam;
 
 namespace {
@@ -238,3 +240,5 @@ TEST_CASE("SVG maps are well-formed and carry the RDW circle", "[workspace][svg]
     background.add_polyline({Vec2(4, 2), Vec2(5, 3)}, "blue");
     CHECK(background.str().find("<polyline") != std::string::npos);
 }
+
+}  // namespace test_workspace

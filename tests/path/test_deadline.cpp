@@ -8,6 +8,8 @@
 
 #include "vam/path/deadline.hpp"
 
+namespace test_deadline {
+
 TEST_CASE("Deadline: budgets beyond the clock's range never expire", "[path][deadline]") {
     using Clock = vam::Deadline::Clock;
     const Clock::time_point now = Clock::now();
@@ -36,3 +38,5 @@ TEST_CASE("Deadline: budgets beyond the clock's range never expire", "[path][dea
     const Clock::time_point late = Clock::time_point::max() - std::chrono::seconds(1);
     CHECK(vam::Deadline::after(10.0, late).never_expires());
 }
+
+}  // namespace test_deadline

@@ -12,6 +12,8 @@
 #include "vam/path/settings.hpp"
 #include "vam/path/verify.hpp"
 
+namespace test_verify {
+
 using namespace vam;
 
 namespace {
@@ -121,3 +123,5 @@ TEST_CASE("the motion-check step is bounded by the platform's size, so a check's
         REQUIRE_THROWS_WITH(s.validate(), Catch::Contains("settings.check_step"));
     }
 }
+
+}  // namespace test_verify

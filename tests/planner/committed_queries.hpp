@@ -9,7 +9,7 @@
 
 #include "vam/kinematics/pose.hpp"
 
-namespace vam::planner::test {
+namespace vam::test {
 
 struct CommittedQuery {
     std::string id, cls;
@@ -39,4 +39,4 @@ inline std::vector<CommittedQuery> committed_queries() {
     return out;
 }
 
-}  // namespace vam::planner::test
+}  // namespace vam::test

@@ -10,7 +10,7 @@
 
 #include "vam/kinematics/scene.hpp"
 
-namespace vam::planner::test {
+namespace vam::test {
 
 inline std::shared_ptr<const Scene> committed_scene(const std::string& name) {
     return std::make_shared<const Scene>(Scene::load(std::string(VAM_SOURCE_DIR) + "/examples/scenes/" + name));
@@ -30,4 +30,4 @@ inline std::shared_ptr<const Scene> with_disc(const Scene& scene, double x, doub
     return std::make_shared<const Scene>(s);
 }
 
-}  // namespace vam::planner::test
+}  // namespace vam::test

@@ -8,7 +8,7 @@
 #include "vam/kinematics/indices.hpp"
 #include "vam/path/settings.hpp"
 
-namespace vam::planner::test {
+namespace vam::test {
 
 inline std::pair<Pose, Pose> find_switch_query(const PlanningSettings& settings, unsigned seed, double spread) {
     const ModeEvaluator ev(settings.mechanism, settings.index, settings.planning_thresholds());
@@ -26,4 +26,4 @@ inline std::pair<Pose, Pose> find_switch_query(const PlanningSettings& settings,
     }
 }
 
-}  // namespace vam::planner::test
+}  // namespace vam::test

@@ -15,6 +15,8 @@
 #include "vam/planner/planner.hpp"
 #include "vam/path/verify.hpp"
 
+namespace test_lattice {
+
 using namespace vam;
 using namespace vam::planner;
 
@@ -234,3 +236,5 @@ TEST_CASE("plan() records the lattice's spacing, and the path's nodes lie on it"
         CHECK_FALSE(plan(r).lattice);
     }
 }
+
+}  // namespace test_lattice

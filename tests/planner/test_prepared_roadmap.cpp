@@ -23,6 +23,8 @@
 #include "vam/planner/planner.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 
+namespace test_prepared_roadmap {
+
 using namespace vam;
 using namespace vam::planner;
 using Catch::Matchers::Contains;
@@ -392,3 +394,5 @@ TEST_CASE("an obstacle added on a roadmap's path makes the repaired roadmap deto
     other.thresholds.min_inv_kappa = 0.2;
     CHECK_THROWS_WITH(built.repaired(other), Contains("min_inv_kappa"));
 }
+
+}  // namespace test_prepared_roadmap

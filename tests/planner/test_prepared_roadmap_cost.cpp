@@ -14,6 +14,8 @@
 #include "vam/planner/prepared_roadmap.hpp"
 #include "vam/planner/simplify.hpp"
 
+namespace test_prepared_roadmap_cost {
+
 using namespace vam;
 using namespace vam::planner;
 
@@ -70,3 +72,5 @@ TEST_CASE("a hard committed scene query comes within 5 % of the lattice optimum"
     CHECK(verify_path(s.exact_evaluator(), r.path, 0.0, q.start, q.goal).ok);
     CHECK(r.cost <= 1.05 * 2.9537903);
 }
+
+}  // namespace test_prepared_roadmap_cost

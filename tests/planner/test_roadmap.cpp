@@ -22,6 +22,8 @@
 #include "vam/planner/validity.hpp"
 #include "vam/path/verify.hpp"
 
+namespace test_roadmap {
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using namespace vam;
@@ -253,3 +255,5 @@ TEST_CASE("vamrm rejects a memory budget below the minimum", "[roadmap][memory]"
     request.max_memory_mb = 8.0;
     CHECK_THROWS_WITH(request.validate(), Catch::Contains("max_memory_mb"));
 }
+
+}  // namespace test_roadmap

@@ -14,6 +14,8 @@
 #include "vam/planner/planner.hpp"
 #include "vam/path/verify.hpp"
 
+namespace test_roadmap_plan {
+
 using namespace vam;
 using namespace vam::planner;
 using Catch::Matchers::Contains;
@@ -265,3 +267,5 @@ TEST_CASE("a mode restriction plans within those modes only", "[plan][modes]") {
     CHECK(result.switches == 0);
     for (const auto& w : result.path.waypoints) CHECK(w.mode.number() == 1);
 }
+
+}  // namespace test_roadmap_plan

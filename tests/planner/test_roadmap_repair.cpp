@@ -19,6 +19,8 @@
 #include "vam/path/motion_check.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 
+namespace test_roadmap_repair {
+
 using namespace vam;
 using namespace vam::planner;
 
@@ -168,3 +170,5 @@ TEST_CASE("a roadmap built without a scene, repaired for one, re-checks everythi
     pegs.scene = committed_scene("pegs.json");
     check_repair(built, pegs, true);
 }
+
+}  // namespace test_roadmap_repair

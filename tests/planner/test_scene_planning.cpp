@@ -23,6 +23,8 @@
 #include "vam/planner/validity.hpp"
 #include "vam/path/verify.hpp"
 
+namespace test_scene_planning {
+
 using namespace vam;
 using namespace vam::planner;
 using Catch::Matchers::Contains;
@@ -30,7 +32,7 @@ namespace ob = ompl::base;
 
 namespace {
 
-using vam::planner::test::committed_scene;
+using vam::test::committed_scene;
 
 PlanRequest scene_request(const std::string& scene, const std::string& planner) {
     vam::planner::set_log_level(vam::planner::LogLevel::Error);
@@ -263,3 +265,5 @@ TEST_CASE("the clearance of a state counts the distance to obstacles", "[validit
     CHECK(bounded > 0);
     si->freeState(s);
 }
+
+}  // namespace test_scene_planning

@@ -14,6 +14,8 @@
 #include "vam/planner/state_space.hpp"
 #include "vam/planner/validity.hpp"
 
+namespace test_schedule {
+
 using namespace vam;
 using namespace vam::planner;
 namespace ob = ompl::base;
@@ -93,3 +95,5 @@ TEST_CASE("schedule_modes names the pose no mode can serve") {
     REQUIRE(r.failure.reason.find("reachable") != std::string::npos);
     REQUIRE_THROWS_AS(schedule_modes(settings, {Pose{5, 3, 0}}), vam::Error);
 }
+
+}  // namespace test_schedule

@@ -9,6 +9,8 @@
 #include "vam/planner/simplify.hpp"
 #include "vam/path/verify.hpp"
 
+namespace test_short_motions {
+
 using namespace vam;
 using namespace vam::planner;
 
@@ -108,3 +110,5 @@ TEST_CASE("no plan of the committed query set has a motion shorter than 1e-3") {
     }
     CHECK(solved >= 28);
 }
+
+}  // namespace test_short_motions

@@ -7,6 +7,8 @@
 #include "vam/planner/simplify.hpp"
 #include "vam/path/verify.hpp"
 
+namespace test_simplify {
+
 using namespace vam;
 using namespace vam::planner;
 
@@ -51,3 +53,5 @@ TEST_CASE("simplify straightens a zigzag in one mode and leaves an optimal path 
     REQUIRE(again.cost(rho, 1.0) == out.cost(rho, 1.0));
     REQUIRE_THROWS(simplify_path(settings, ModePath{}));
 }
+
+}  // namespace test_simplify

@@ -13,6 +13,8 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/state_space.hpp"
 
+namespace test_state_space {
+
 using namespace vam;
 using namespace vam::planner;
 namespace ob = ompl::base;
@@ -102,3 +104,5 @@ TEST_CASE("set() rejects a non-finite pose and wraps phi only when outside -pi t
     ModeStateSpace::set(s.get(), Pose{5, 3, 3 * kPi / 2}, ActuatingMode());
     REQUIRE(ModeStateSpace::pose(s.get()).phi == Approx(-kPi / 2));
 }
+
+}  // namespace test_state_space

@@ -23,6 +23,8 @@
 #include "vam/trajectory/time_optimal.hpp"
 #include "vam/trajectory/trajectory.hpp"
 
+namespace test_trajectory_smooth {
+
 using namespace vam;
 using namespace vam::planner;
 
@@ -356,7 +358,7 @@ TEST_CASE("with a jerk limit, the smoothed trajectory is never slower than stopp
     stop.blend = 0.0;
     int queries = 0, faster = 0;
     double worst = 0.0;
-    for (const vam::planner::test::CommittedQuery& q : vam::planner::test::committed_queries()) {
+    for (const vam::test::CommittedQuery& q : vam::test::committed_queries()) {
         PlanRequest r;
         r.start = q.start;
         r.goal = q.goal;
@@ -407,3 +409,5 @@ TEST_CASE("with a jerk limit, the smoothed trajectory is never slower than stopp
     INFO("worst smoothed / rest-to-rest " << worst << ", corners where stopping was faster " << faster);
     CHECK(worst <= 1.0 + 1e-9);
 }
+
+}  // namespace test_trajectory_smooth

@@ -11,6 +11,8 @@
 #include "vam/planner/state_space.hpp"
 #include "vam/planner/validity.hpp"
 
+namespace test_validity {
+
 using namespace vam;
 using namespace vam::planner;
 namespace ob = ompl::base;
@@ -140,3 +142,5 @@ TEST_CASE("PlanningSettings::validate names the bad field") {
     s.switch_cost = NAN;
     REQUIRE_THROWS_AS(s.validate(), vam::Error);
 }
+
+}  // namespace test_validity

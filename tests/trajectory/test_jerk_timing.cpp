@@ -17,6 +17,8 @@
 #include "vam/trajectory/jerk_profile.hpp"
 #include "vam/trajectory/trajectory.hpp"
 
+namespace test_jerk_timing {
+
 using namespace vam;
 
 namespace {
@@ -200,3 +202,5 @@ TEST_CASE("jerk-limited timing: bad input is named", "[trajectory][jerk]") {
     CHECK_THROWS_WITH(jerk_limited_scaling(bad, {0.0, 1.0}, 1.0, 1.0, 1.0), Catch::Contains("grid[3]"));
     CHECK_THROWS_AS(jerk_limited_scaling({grid[0]}, {0.0, 1.0}, 1.0, 1.0, 1.0), Error);
 }
+
+}  // namespace test_jerk_timing

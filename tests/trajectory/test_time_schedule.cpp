@@ -15,6 +15,8 @@
 #include "vam/path/verify.hpp"
 #include "vam/trajectory/time_schedule.hpp"
 
+namespace test_time_schedule {
+
 using namespace vam;
 
 namespace {
@@ -193,3 +195,5 @@ TEST_CASE("a plan rescheduled by time passes the exact re-check and reports its 
     CHECK(result.min_inv_kappa == check.min_inv_kappa);
     CHECK(result.max_psi_deg == check.max_psi_deg);
 }
+
+}  // namespace test_time_schedule

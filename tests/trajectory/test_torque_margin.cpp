@@ -19,6 +19,8 @@
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/trajectory.hpp"
 
+namespace test_torque_margin {
+
 using namespace vam;
 
 namespace {
@@ -185,3 +187,5 @@ TEST_CASE("a path whose static torque exceeds the limit between the planner's ch
         CHECK(std::abs(st.torque[0]) > limit);
     }
 }
+
+}  // namespace test_torque_margin

@@ -15,6 +15,8 @@
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/trajectory.hpp"
 
+namespace test_torque_timing {
+
 using namespace vam;
 
 namespace {
@@ -198,3 +200,5 @@ TEST_CASE("with a jerk limit too, every sample stays within the torque limit", "
     CHECK(peak <= limit);
     CHECK(peak > 0.2 * limit);  // the jerk limit binds first here
 }
+
+}  // namespace test_torque_timing

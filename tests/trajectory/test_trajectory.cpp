@@ -11,6 +11,8 @@
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/trajectory.hpp"
 
+namespace test_trajectory {
+
 using namespace vam;
 
 namespace {
@@ -149,3 +151,5 @@ TEST_CASE("trajectory options and paths are validated") {
     const ModePath unreachable{{{Pose{50, 50, 0}, ActuatingMode{}}, {Pose{51, 50, 0}, ActuatingMode{}}}};
     CHECK_THROWS_AS(time_parameterize(settings_of(m), unreachable, TrajectoryOptions{}), Error);
 }
+
+}  // namespace test_trajectory

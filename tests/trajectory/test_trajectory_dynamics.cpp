@@ -13,6 +13,8 @@
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/trajectory.hpp"
 
+namespace test_trajectory_dynamics {
+
 using namespace vam;
 
 namespace {
@@ -168,3 +170,5 @@ TEST_CASE("trajectory CSV: the new columns follow the old ones", "[trajectory][d
                                              "tau1,tau2,tau3,xd,yd,phid_deg_s,xdd,ydd,phidd_deg_s2");
     CHECK(io::trajectory_summary(td, o).at("limits").at("max_torque") == nlohmann::json({3.0, 3.0, 3.0}));
 }
+
+}  // namespace test_trajectory_dynamics

@@ -8,11 +8,13 @@
 
 #include "vam/kinematics/error.hpp"
 
+#include "infinity.hpp"
+
 namespace vam {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kBisections = 50;
+using trajectory_detail::kInf;
+constexpr int kJerkBisections = 50;
 // At most this many pieces in a chain (the choice of bounds costs the square of the count).
 constexpr std::size_t kMaxPieces = 40;
 // A cut by variation leaves at least this many grid points in a piece.
@@ -80,7 +82,7 @@ double reach(double v0, double cap, double len, const Bounds& b) {
     if (cap <= v0) return cap;
     if (jerk_limited_change(v0, cap, b.a, b.j).distance <= len) return cap;
     double lo = v0, hi = cap;
-    for (int it = 0; it < kBisections; ++it) {
+    for (int it = 0; it < kJerkBisections; ++it) {
         const double mid = 0.5 * (lo + hi);
         (jerk_limited_change(v0, mid, b.a, b.j).distance <= len ? lo : hi) = mid;
     }
@@ -95,7 +97,7 @@ double peak(double w0, double w1, double len, const Bounds& b) {
     };
     if (fits(b.v)) return b.v;
     double lo = std::max(w0, w1), hi = b.v;
-    for (int it = 0; it < kBisections; ++it) {
+    for (int it = 0; it < kJerkBisections; ++it) {
         const double mid = 0.5 * (lo + hi);
         (fits(mid) ? lo : hi) = mid;
     }

@@ -24,7 +24,7 @@ constexpr double kMerge = 1e-4;
 constexpr double kTinyLine = 1e-9;
 constexpr double kMaxBlendSteps = 1e5;
 constexpr int kHalvings = 20;
-constexpr int kBisections = 4;
+constexpr int kCornerBisections = 4;
 
 SmoothCurve::Piece line_piece(const Vec3& a, const Vec3& b, double s0) {
     SmoothCurve::Piece p;
@@ -166,7 +166,7 @@ double largest_valid_blend(const CurveValidator& v, const Vec3& c, const Vec3& e
         if (!blend_valid(v, c, e_in, e_out, d, mode)) continue;
         if (i == 0) return d;
         double lo = d, hi = 2.0 * d;
-        for (int k = 0; k < kBisections; ++k) {
+        for (int k = 0; k < kCornerBisections; ++k) {
             const double mid = 0.5 * (lo + hi);
             (blend_valid(v, c, e_in, e_out, mid, mode) ? lo : hi) = mid;
         }

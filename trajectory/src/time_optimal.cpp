@@ -6,10 +6,12 @@
 
 #include "vam/kinematics/error.hpp"
 
+#include "infinity.hpp"
+
 namespace vam {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using trajectory_detail::kInf;
 // Rows whose sddot coefficient is this small bound sdot^2 alone (a joint at rest on the
 // path has q'_i = 0 there).
 constexpr double kTinyA = 1e-12;

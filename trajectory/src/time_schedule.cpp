@@ -10,10 +10,12 @@
 #include "vam/path/motion_check.hpp"
 #include "vam/path/verify.hpp"
 
+#include "infinity.hpp"
+
 namespace vam {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using trajectory_detail::kInf;
 // At most this many pieces per motion, whatever the spacing (the search times O(K^2) runs).
 constexpr int kMaxPiecesPerMotion = 16;
 
