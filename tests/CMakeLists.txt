@@ -6,11 +6,16 @@ include(Catch)
 add_library(vam_catch_main STATIC catch_main.cpp)
 target_link_libraries(vam_catch_main PUBLIC Catch2::Catch2)
 vam_target_options(vam_catch_main)
-# The test runner's own code (reporters, command line) needs no -O3: -O1 compiles it in
-# 11 s of CPU instead of 17 s (GCC 12).
+# The tests' own code (Catch2's runner, the assertions, the helpers) is compiled at -O1:
+# their time is spent in the libraries, which keep the build type's flags. -O1 compiles
+# the suite in about 0.6 of the CPU time of -O3 (docs/building.md); a Debug build keeps
+# -O0. The precompiled header below gets the same option, as GCC compiles a source that
+# uses a precompiled header at the optimisation level the header was built with.
+set(vam_test_optimisation)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(vam_catch_main PRIVATE -O1)
+  set(vam_test_optimisation "$<$<NOT:$<CONFIG:Debug>>:-O1>")
 endif()
+target_compile_options(vam_catch_main PRIVATE ${vam_test_optimisation})
 
 # The definitions every test executable gets (where the program, the sources and the
 # build tree are).
@@ -25,6 +30,7 @@ add_library(vam_test_pch OBJECT pch_anchor.cpp)
 target_link_libraries(vam_test_pch PRIVATE Catch2::Catch2 Eigen3::Eigen)
 target_compile_definitions(vam_test_pch PRIVATE ${vam_test_definitions})
 vam_target_options(vam_test_pch)
+target_compile_options(vam_test_pch PRIVATE ${vam_test_optimisation})
 vam_precompile_headers(vam_test_pch catch2/catch.hpp Eigen/Dense)
 
 # One test executable per module folder; every *.cpp in it is a test source. Each source
@@ -40,6 +46,7 @@ function(vam_add_test_module name folder)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ${vam_test_definitions})
   vam_target_options(${name})
+  target_compile_options(${name} PRIVATE ${vam_test_optimisation})
   if(PROJECT_IS_TOP_LEVEL AND VAM_PRECOMPILED_HEADERS)
     target_precompile_headers(${name} REUSE_FROM vam_test_pch)
   endif()
