@@ -8,6 +8,7 @@
 #include "vam/kinematics/number_text.hpp"
 #include "vam/kinematics/input_file.hpp"
 #include "vam/kinematics/json_document.hpp"
+#include "vam/kinematics/workspace.hpp"
 
 namespace vam::design {
 
@@ -73,6 +74,21 @@ void DesignProblem::validate() const {
         throw_invalid("final_step",
                       "must lie in (0, 0.01] (the grid step of the reported radius, docs/design.md), got " +
                           number_text(final_step));
+    }
+    // The final grid covers the best design's reachable box. That box lies inside the box
+    // over every orientation, which grows with l1 + l2 and with the platform's radius: a
+    // step too fine for that box at their upper bounds is refused here, before a search.
+    DesignPoint largest = centre();
+    largest[kLegLengthSum] = variables[kLegLengthSum].hi;
+    largest[kPlatformRadius] = variables[kPlatformRadius].hi;
+    const Box2 box = Mechanism(geometry_at(largest)).reachable_box();
+    const double nodes = std::ceil((box.hi - box.lo).maxCoeff() / final_step) + 1.0;
+    if (!(nodes <= PositionGrid::kMaxGridSize)) {
+        throw_invalid("final_step", "a step of " + number_text(final_step) + " needs more than " +
+                                        std::to_string(PositionGrid::kMaxGridSize) +
+                                        " nodes per axis over the reachable box of the largest design in the bounds "
+                                        "(leg_length_sum " + number_text(largest[kLegLengthSum]) + ", platform_radius " +
+                                        number_text(largest[kPlatformRadius]) + ")");
     }
 }
 

@@ -97,8 +97,8 @@ TEST_CASE("vam design: bad input is status 3 naming the value, and writes nothin
         CHECK(!fs::exists(dir / "best.json"));
         CHECK(!fs::exists(dir / "report.json"));
     }
-    // A final step too fine for the best design's box is found after the search, and
-    // named as the file has it.
+    // A final step too fine for the largest design's box is refused before the search,
+    // and named as the file has it.
     std::ofstream(dir / "fine.json") << R"({"final_step": 1e-9, "phi_step": 5})";
     CHECK(vam::test::run_vam("design --design fine.json --budget 2 --global-grid 21 --local-grid 21 --out best.json "
                              "--report report.json",

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "vam/design/search.hpp"
 #include "vam/kinematics/error.hpp"
@@ -130,6 +131,35 @@ TEST_CASE("design search: the same seed gives the same answer, whatever the thre
         differs = differs || a.evaluations[i].point != c.evaluations[i].point;
     }
     CHECK(differs);  // the seed does reach the global optimiser
+}
+
+TEST_CASE("design problem: a final step too fine for the largest design is refused before a search", "[design]") {
+    // The default bounds: l1 + l2 = 6 and a platform radius up to 5, so every leg reaches
+    // at most 11 from its base point; the box is the intersection of those squares.
+    const DesignProblem defaults;
+    const auto& a = defaults.base.base_points;
+    double extent = 0.0;
+    for (int axis = 0; axis < 2; ++axis) {
+        double lo = -1e300, hi = 1e300;
+        for (const Vec2& ai : a) {
+            lo = std::max(lo, ai[axis] - 11.0);
+            hi = std::min(hi, ai[axis] + 11.0);
+        }
+        extent = std::max(extent, hi - lo);
+    }
+    const auto with_step = [](double step) {
+        char text[64];
+        std::snprintf(text, sizeof text, "{\"final_step\": %.17g}", step);
+        return DesignProblem::from_json(text);
+    };
+    CHECK_NOTHROW(with_step(extent / 3999.5));  // 4001 nodes a side
+    try {
+        with_step(extent / 4000.5);  // 4002
+        FAIL("accepted a step needing 4002 nodes");
+    } catch (const Error& e) {
+        CHECK_THAT(e.field(), Catch::EndsWith("final_step"));
+        CHECK_THAT(e.what(), Catch::Contains("largest design in the bounds (leg_length_sum 6, platform_radius 5)"));
+    }
 }
 
 TEST_CASE("design problem: the file format and bad input", "[design]") {
