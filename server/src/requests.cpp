@@ -123,10 +123,13 @@ MapRequest parse_map_body(const std::string& body, const ServerSettings& setting
     return r;
 }
 
-planner::PlanRequest parse_plan_request(const std::string& body, const ServerSettings& settings,
-                                        const PlanningSettings& base) {
+PlanBody parse_plan_request(const std::string& body, const ServerSettings& settings, const PlanningSettings& base) {
     const json doc = read_object(body, {"start", "goal", "time", "iterations", "seed", "switch_cost", "scene"});
-    planner::PlanRequest r;
+    PlanBody parsed;
+    for (const io::PlanOption o : {io::PlanOption::Time, io::PlanOption::Iterations, io::PlanOption::Seed}) {
+        if (doc.contains(io::option_name(o, io::Spelling::Python))) parsed.given.push_back(o);
+    }
+    planner::PlanRequest& r = parsed.request;
     r.settings = base;
     for (const char* key : {"start", "goal"}) {
         if (!doc.contains(key)) throw_invalid(key, "is required: [x, y, phi_deg]");
@@ -151,7 +154,7 @@ planner::PlanRequest parse_plan_request(const std::string& body, const ServerSet
     }
     if (doc.contains("scene")) r.settings.scene = scene_of(doc);
     r.validate();
-    return r;
+    return parsed;
 }
 
 }  // namespace vam::server

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "vam/io/option_notes.hpp"
 #include "vam/kinematics/pose.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/server/server.hpp"
@@ -33,10 +34,13 @@ MapRequest parse_map_request(const std::multimap<std::string, std::string>& quer
 /// The body of POST /api/map: {"phi_deg": F, "grid": N, "scene": {...}}, all optional.
 MapRequest parse_map_body(const std::string& body, const ServerSettings& settings);
 
+struct PlanBody {
+    planner::PlanRequest request;
+    std::vector<io::PlanOption> given;  ///< the budget options the body set ("time", "iterations", "seed")
+};
 /// {"start", "goal", "time", "iterations", "seed", "switch_cost", "scene"}; the request's
 /// settings are `base` (the server's mechanism, scene, index and thresholds) with the
 /// body's switch cost and scene; a time over settings.max_plan_time_s names the cap.
-planner::PlanRequest parse_plan_request(const std::string& body, const ServerSettings& settings,
-                                        const PlanningSettings& base);
+PlanBody parse_plan_request(const std::string& body, const ServerSettings& settings, const PlanningSettings& base);
 
 }  // namespace vam::server

@@ -183,7 +183,8 @@ struct Server::Impl {
 
     void plan(const httplib::Request& req, httplib::Response& res) {
         guarded(res, [&] {
-            const planner::PlanRequest request = parse_plan_request(req.body, settings, base);
+            const PlanBody body = parse_plan_request(req.body, settings, base);
+            const planner::PlanRequest& request = body.request;
             const std::optional<PlanResult> planned =
                 settings.roadmap ? std::optional<PlanResult>(plan_on_roadmap(request)) : plan_from_scratch(request);
             if (!planned) {
@@ -192,6 +193,11 @@ struct Server::Impl {
             }
             const PlanResult& result = *planned;
             nlohmann::json doc = io::plan_document(result);
+            // The options with no effect, in the words `vam plan` and the Python module
+            // use (the API's keys are the module's argument names); a solved plan is timed.
+            const std::vector<std::string> warnings = io::ineffective_plan_options(
+                body.given, io::PlanRun{false, settings.roadmap != nullptr, true, false}, io::Spelling::Python);
+            if (!warnings.empty()) doc["warnings"] = warnings;
             if (result.status == PlanStatus::Solved) {
                 const TrajectoryOptions timing;
                 const Trajectory trajectory = time_parameterize(request.settings, result.path, timing);

@@ -158,6 +158,7 @@ def test_plan(base):
     start, goal = [4.2, 0.25, 10.0], [7.65, 3.6, 10.0]
     status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "iterations": 3000, "seed": 3})
     check(status == 200 and doc.get("status") == "solved", f"plan: {status} {str(doc)[:200]}")
+    check("warnings" not in doc, f"no warning for a plan whose options all count: {doc.get('warnings')}")
     reference = plan_reference(start, goal, 3000)
     for key in ("cost", "length", "switches", "waypoints"):
         check(doc.get(key) == reference[key], f"plan {key} equals vam plan's")
@@ -171,6 +172,15 @@ def test_plan(base):
     status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "time": MAX_PLAN_TIME,
                                                "iterations": 500})
     check(status == 200, f"time at the cap: {status} {str(doc)[:200]}")
+    # The option with no effect is named as vam plan names it, with the API's key.
+    with tempfile.TemporaryDirectory() as folder:
+        cli = subprocess.run([VAM, "plan", "--start", ",".join(map(str, start)), "--goal", ",".join(map(str, goal)),
+                              "--time", "1", "--iterations", "500", "--out", os.path.join(folder, "plan.json")],
+                             capture_output=True, text=True, check=True)
+    cli_warnings = [line[len("vam: warning: "):].replace("--", "") for line in cli.stderr.splitlines()
+                    if line.startswith("vam: warning: ")]
+    check(len(cli_warnings) == 1 and doc.get("warnings") == cli_warnings,
+          f"time beside iterations is warned about as vam plan does: {doc.get('warnings')} / {cli_warnings}")
     status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "iterations": 200001})
     check(status == 400 and "200000" in doc["error"], f"iterations past the cap: {doc}")
     status, doc = request(base, "/api/plan", {"start": [50, 50, 0], "goal": goal})
