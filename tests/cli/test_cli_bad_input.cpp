@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sanitizers.hpp"
 #include "test_files.hpp"
 
 namespace test_cli_bad_input {
@@ -28,17 +29,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Sanitizer builds run the suite several times slower: they get the smaller inputs.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
+using vam::test::kSanitized;
 
 using vam::test::slurp;
 using vam::test::spit;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cli_support.hpp"
+#include "sanitizers.hpp"
 
 namespace test_cli_conventions {
 
@@ -203,11 +204,7 @@ TEST_CASE("options with no effect are warned about, and a normal run has no warn
 TEST_CASE("the lattice plans the demonstration query within --time 5 at the default budget", "[cli][lattice]") {
     const fs::path dir = dir_for("lattice");
     // Under the sanitizers the program runs several times slower: the budget scales.
-#if defined(__SANITIZE_ADDRESS__)
-    const double budget = 60.0;
-#else
-    const double budget = 5.0;
-#endif
+    const double budget = vam::test::kSanitized ? 60.0 : 5.0;
     const auto t0 = std::chrono::steady_clock::now();
     REQUIRE(run_vam("plan --planner lattice --time " + std::to_string(budget) + " --out p.json", dir) == 0);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "sanitizers.hpp"
 
 namespace test_cli_limits {
 
@@ -113,7 +114,10 @@ TEST_CASE("vam plan: a scene beyond the vertex bound is refused, and one at the 
     INFO(slurp(dir / "stderr.txt"));
     CHECK(r.status == 0);
     WARN("plan --time 1 with a 256-vertex polygon: " << r.seconds << " s");
-    CHECK(r.seconds < 1.0 + 3.0);  // the budget plus 1 s on an idle machine; slack for a loaded one
+    // The budget plus 1 s on an idle machine; slack for a loaded one, twelve times that
+    // under the sanitizers (the work after the budget, the scene's map, runs there 12x
+    // slower or more: 23 s on CI).
+    CHECK(r.seconds < 1.0 + (vam::test::kSanitized ? 36.0 : 3.0));
 }
 
 TEST_CASE("vam workspace: a grid and phi step whose work takes hours are refused", "[cli][limits][workspace]") {
