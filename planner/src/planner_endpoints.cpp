@@ -132,10 +132,12 @@ void PlanRequest::validate_values() const {
     if (seed == 0) throw_invalid("seed", "must be at least 1 (OMPL's generator cannot be seeded with 0)");
     require_finite("max_memory_mb", max_memory_mb);
     if (!(max_memory_mb >= kMinMemoryBudgetMb)) {
-        throw_invalid("max_memory_mb", "must be at least " + rounded_text(kMinMemoryBudgetMb) + " MB, got " + rounded_text(max_memory_mb));
+        throw_invalid("max_memory_mb",
+                      "must be at least " + rounded_text(kMinMemoryBudgetMb) + " MB, got " + rounded_text(max_memory_mb));
     }
     // The planners count their budget in bytes (std::size_t): 1e7 MB keeps that exact.
-    if (max_memory_mb > 1e7) throw_invalid("max_memory_mb", "must be at most 1e7 MB (10 TB), got " + rounded_text(max_memory_mb));
+    if (max_memory_mb > 1e7)
+        throw_invalid("max_memory_mb", "must be at most 1e7 MB (10 TB), got " + rounded_text(max_memory_mb));
     settings.validate();
 }
 

@@ -17,17 +17,17 @@ namespace {
 
 // The modes' colours are the palette every picture shares (vam/render/palette.hpp).
 
-using render_detail::svg_number;
+using render_detail::num;
 
 std::string line(const SvgFrame& f, const Vec2& a, const Vec2& b, const std::string& stroke, double width) {
     const Vec2 p = f.to_pixel(a), q = f.to_pixel(b);
-    return "<line x1=\"" + svg_number(p.x()) + "\" y1=\"" + svg_number(p.y()) + "\" x2=\"" + svg_number(q.x()) + "\" y2=\"" + svg_number(q.y()) +
-           "\" stroke=\"" + stroke + "\" stroke-width=\"" + svg_number(width) + "\" stroke-linecap=\"round\"/>";
+    return "<line x1=\"" + num(p.x()) + "\" y1=\"" + num(p.y()) + "\" x2=\"" + num(q.x()) + "\" y2=\"" + num(q.y()) +
+           "\" stroke=\"" + stroke + "\" stroke-width=\"" + num(width) + "\" stroke-linecap=\"round\"/>";
 }
 
 std::string dot(const SvgFrame& f, const Vec2& c, double r, const std::string& fill, const std::string& stroke) {
     const Vec2 p = f.to_pixel(c);
-    return "<circle cx=\"" + svg_number(p.x()) + "\" cy=\"" + svg_number(p.y()) + "\" r=\"" + svg_number(r) + "\" fill=\"" + fill +
+    return "<circle cx=\"" + num(p.x()) + "\" cy=\"" + num(p.y()) + "\" r=\"" + num(r) + "\" fill=\"" + fill +
            "\" stroke=\"" + stroke + "\" stroke-width=\"1\"/>";
 }
 
@@ -41,7 +41,7 @@ std::string mechanism_at(const SvgFrame& f, const Mechanism& mechanism, const Po
     std::string platform = "<polygon points=\"";
     for (int i = 0; i < 3; ++i) {
         const Vec2 c = f.to_pixel(q.c[static_cast<std::size_t>(i)]);
-        platform += svg_number(c.x()) + "," + svg_number(c.y()) + " ";
+        platform += num(c.x()) + "," + num(c.y()) + " ";
     }
     out += platform + "\" fill=\"" + colour + "\" fill-opacity=\"0.25\" stroke=\"" + colour +
            "\" stroke-width=\"1.5\"/>";

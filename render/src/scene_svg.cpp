@@ -13,7 +13,7 @@
 namespace vam {
 namespace {
 
-using render_detail::svg_number;
+using render_detail::num;
 
 /// The polygon clipped to the box (Sutherland-Hodgman); empty when they do not meet.
 std::vector<Vec2> clip_to_box(std::vector<Vec2> poly, const Box2& box) {
@@ -76,14 +76,14 @@ void add_obstacles(SvgMap& map, const Scene& scene, const std::string& fill) {
         Vec2 label_at;
         if (o.shape == Obstacle::Shape::Circle) {
             const Vec2 c = f.to_pixel(o.center);
-            map.add_element("<circle cx=\"" + svg_number(c.x()) + "\" cy=\"" + svg_number(c.y()) + "\" r=\"" +
-                            svg_number(o.radius * f.scale) + "\" fill=\"" + colour + "\" fill-opacity=\"0.85\" stroke=\"#5a2d0c\" stroke-width=\"1\"/>");
+            map.add_element("<circle cx=\"" + num(c.x()) + "\" cy=\"" + num(c.y()) + "\" r=\"" +
+                            num(o.radius * f.scale) + "\" fill=\"" + colour + "\" fill-opacity=\"0.85\" stroke=\"#5a2d0c\" stroke-width=\"1\"/>");
             label_at = o.center.cwiseMax(f.world.lo).cwiseMin(f.world.hi);
         } else {
             std::string points;
             for (const Vec2& v : o.polygon) {
                 const Vec2 p = f.to_pixel(v);
-                points += svg_number(p.x()) + "," + svg_number(p.y()) + " ";
+                points += num(p.x()) + "," + num(p.y()) + " ";
             }
             // The number goes on the part of the obstacle inside the picture.
             const std::vector<Vec2> seen = clip_to_box(o.polygon, f.world);
@@ -103,23 +103,23 @@ void add_obstacles(SvgMap& map, const Scene& scene, const std::string& fill) {
 
 std::string bodies_svg(const SvgFrame& f, const Posture& q, const Scene& scene, const std::string& colour,
                        double opacity) {
-    std::string out = "<g opacity=\"" + svg_number(opacity) + "\" stroke=\"" + colour + "\" stroke-linecap=\"round\" "
+    std::string out = "<g opacity=\"" + num(opacity) + "\" stroke=\"" + colour + "\" stroke-linecap=\"round\" "
                       "stroke-linejoin=\"round\" fill=\"" + colour + "\">";
     const double link_px = 2.0 * scene.link_radius * f.scale;
     for (int i = 0; i < 3; ++i) {
         for (const auto& seg : {std::make_pair(q.a[i], q.b[i]), std::make_pair(q.b[i], q.c[i])}) {
             const Vec2 p = f.to_pixel(seg.first), r = f.to_pixel(seg.second);
-            out += "<line x1=\"" + svg_number(p.x()) + "\" y1=\"" + svg_number(p.y()) + "\" x2=\"" + svg_number(r.x()) + "\" y2=\"" +
-                   svg_number(r.y()) + "\" stroke-width=\"" + svg_number(link_px) + "\"/>";
+            out += "<line x1=\"" + num(p.x()) + "\" y1=\"" + num(p.y()) + "\" x2=\"" + num(r.x()) + "\" y2=\"" +
+                   num(r.y()) + "\" stroke-width=\"" + num(link_px) + "\"/>";
         }
     }
     std::string tri;
     for (int i = 0; i < 3; ++i) {
         const Vec2 p = f.to_pixel(q.c[i]);
-        tri += svg_number(p.x()) + "," + svg_number(p.y()) + " ";
+        tri += num(p.x()) + "," + num(p.y()) + " ";
     }
     // A stroke of twice the radius grows the triangle by the radius (half of it outside).
-    out += "<polygon points=\"" + tri + "\" stroke-width=\"" + svg_number(2.0 * scene.platform_radius * f.scale) + "\"/>";
+    out += "<polygon points=\"" + tri + "\" stroke-width=\"" + num(2.0 * scene.platform_radius * f.scale) + "\"/>";
     return out + "</g>";
 }
 

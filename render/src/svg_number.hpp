@@ -6,7 +6,7 @@
 
 namespace vam::render_detail {
 
-inline std::string svg_number(double v) {
+inline std::string num(double v) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.2f", v);
     return buffer;

@@ -18,7 +18,7 @@ constexpr double kWidth = 840, kHeight = 380;
 constexpr double kLeft = 72, kRight = 590, kTop = 36, kBottom = 318;
 constexpr const char* kLegColour[3] = {"#1f77b4", "#d62728", "#2ca02c"};
 
-std::string num(double v, int decimals = 2) {
+std::string fixed(double v, int decimals = 2) {
     char buf[48];
     std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
     std::string s = buf;
@@ -93,49 +93,49 @@ std::string body(const Trajectory& tr, bool cursor) {
     f.t.lo = 0.0;
 
     std::ostringstream o;
-    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(kWidth, 0) << "\" height=\"" << num(kHeight, 0)
-      << "\" viewBox=\"0 0 " << num(kWidth, 0) << " " << num(kHeight, 0) << "\" font-family=\"sans-serif\" font-size=\"12\""
-      << " data-x0=\"" << num(f.x(0.0), 3) << "\" data-px-per-s=\"" << num((kRight - kLeft) / (f.t.hi - f.t.lo), 6)
+    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fixed(kWidth, 0) << "\" height=\"" << fixed(kHeight, 0)
+      << "\" viewBox=\"0 0 " << fixed(kWidth, 0) << " " << fixed(kHeight, 0) << "\" font-family=\"sans-serif\" font-size=\"12\""
+      << " data-x0=\"" << fixed(f.x(0.0), 3) << "\" data-px-per-s=\"" << fixed((kRight - kLeft) / (f.t.hi - f.t.lo), 6)
       << "\">\n";
     o << "<title>Actuator torques over time</title>\n";
-    o << "<rect x=\"0\" y=\"0\" width=\"" << num(kWidth, 0) << "\" height=\"" << num(kHeight, 0) << "\" fill=\"#ffffff\"/>\n";
-    o << "<text x=\"" << num(kLeft, 0) << "\" y=\"20\" font-size=\"14\" font-weight=\"bold\">Actuator torques over time</text>\n";
+    o << "<rect x=\"0\" y=\"0\" width=\"" << fixed(kWidth, 0) << "\" height=\"" << fixed(kHeight, 0) << "\" fill=\"#ffffff\"/>\n";
+    o << "<text x=\"" << fixed(kLeft, 0) << "\" y=\"20\" font-size=\"14\" font-weight=\"bold\">Actuator torques over time</text>\n";
 
     // Switch holds: the clutches change while the pose is still.
     for (const SwitchEvent& e : tr.switches) {
         const double x0 = f.x(e.t_start), x1 = f.x(e.t_end);
-        o << "<g class=\"switch-hold\" data-t-start=\"" << num(e.t_start, 6) << "\" data-t-end=\"" << num(e.t_end, 6) << "\">"
-          << "<title>switch " << e.from.number() << " to " << e.to.number() << ", t = " << num(e.t_start, 3) << " to "
-          << num(e.t_end, 3) << " s</title>"
-          << "<rect x=\"" << num(x0) << "\" y=\"" << num(kTop) << "\" width=\"" << num(std::max(x1 - x0, 1.0))
-          << "\" height=\"" << num(kBottom - kTop) << "\" fill=\"#fd8d3c\" fill-opacity=\"0.25\"/>"
-          << "<text x=\"" << num(0.5 * (x0 + x1)) << "\" y=\"" << num(kTop + 12) << "\" text-anchor=\"middle\" "
+        o << "<g class=\"switch-hold\" data-t-start=\"" << fixed(e.t_start, 6) << "\" data-t-end=\"" << fixed(e.t_end, 6) << "\">"
+          << "<title>switch " << e.from.number() << " to " << e.to.number() << ", t = " << fixed(e.t_start, 3) << " to "
+          << fixed(e.t_end, 3) << " s</title>"
+          << "<rect x=\"" << fixed(x0) << "\" y=\"" << fixed(kTop) << "\" width=\"" << fixed(std::max(x1 - x0, 1.0))
+          << "\" height=\"" << fixed(kBottom - kTop) << "\" fill=\"#fd8d3c\" fill-opacity=\"0.25\"/>"
+          << "<text x=\"" << fixed(0.5 * (x0 + x1)) << "\" y=\"" << fixed(kTop + 12) << "\" text-anchor=\"middle\" "
           << "font-size=\"10\" fill=\"#7f2704\">mode " << e.from.number() << "\u2192" << e.to.number() << "</text></g>\n";
     }
 
     // Grid and ticks: each tick a group translated to its position, with its value as text.
     o << "<g class=\"axes\" stroke=\"#000\" fill=\"none\">"
-      << "<rect x=\"" << num(kLeft) << "\" y=\"" << num(kTop) << "\" width=\"" << num(kRight - kLeft) << "\" height=\""
-      << num(kBottom - kTop) << "\"/></g>\n";
+      << "<rect x=\"" << fixed(kLeft) << "\" y=\"" << fixed(kTop) << "\" width=\"" << fixed(kRight - kLeft) << "\" height=\""
+      << fixed(kBottom - kTop) << "\"/></g>\n";
     const int nt = static_cast<int>(std::lround((f.t.hi - f.t.lo) / f.t.step));
     for (int k = 0; k <= nt; ++k) {
         const double v = f.t.lo + k * f.t.step;
-        o << "<g class=\"xtick\" transform=\"translate(" << num(f.x(v)) << "," << num(kBottom) << ")\">"
+        o << "<g class=\"xtick\" transform=\"translate(" << fixed(f.x(v)) << "," << fixed(kBottom) << ")\">"
           << "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"5\" stroke=\"#000\"/>"
-          << "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"" << num(kTop - kBottom) << "\" stroke=\"#e0e0e0\"/>"
-          << "<text x=\"0\" y=\"18\" text-anchor=\"middle\">" << num(v, f.t.decimals) << "</text></g>\n";
+          << "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"" << fixed(kTop - kBottom) << "\" stroke=\"#e0e0e0\"/>"
+          << "<text x=\"0\" y=\"18\" text-anchor=\"middle\">" << fixed(v, f.t.decimals) << "</text></g>\n";
     }
     const int ny = static_cast<int>(std::lround((f.tau.hi - f.tau.lo) / f.tau.step));
     for (int k = 0; k <= ny; ++k) {
         const double v = f.tau.lo + k * f.tau.step;
-        o << "<g class=\"ytick\" transform=\"translate(" << num(kLeft) << "," << num(f.y(v)) << ")\">"
+        o << "<g class=\"ytick\" transform=\"translate(" << fixed(kLeft) << "," << fixed(f.y(v)) << ")\">"
           << "<line x1=\"-5\" y1=\"0\" x2=\"0\" y2=\"0\" stroke=\"#000\"/>"
-          << "<line x1=\"0\" y1=\"0\" x2=\"" << num(kRight - kLeft) << "\" y2=\"0\" stroke=\"#e0e0e0\"/>"
-          << "<text x=\"-8\" y=\"4\" text-anchor=\"end\">" << num(v, f.tau.decimals) << "</text></g>\n";
+          << "<line x1=\"0\" y1=\"0\" x2=\"" << fixed(kRight - kLeft) << "\" y2=\"0\" stroke=\"#e0e0e0\"/>"
+          << "<text x=\"-8\" y=\"4\" text-anchor=\"end\">" << fixed(v, f.tau.decimals) << "</text></g>\n";
     }
-    o << "<text class=\"xlabel\" x=\"" << num(0.5 * (kLeft + kRight)) << "\" y=\"" << num(kBottom + 38)
+    o << "<text class=\"xlabel\" x=\"" << fixed(0.5 * (kLeft + kRight)) << "\" y=\"" << fixed(kBottom + 38)
       << "\" text-anchor=\"middle\">time t (s)</text>\n";
-    o << "<text class=\"ylabel\" transform=\"translate(18," << num(0.5 * (kTop + kBottom))
+    o << "<text class=\"ylabel\" transform=\"translate(18," << fixed(0.5 * (kTop + kBottom))
       << ") rotate(-90)\" text-anchor=\"middle\">actuator torque \u03c4 (N\u00b7m)</text>\n";
 
     // The limits: one dashed pair when the three are equal, one per leg otherwise.
@@ -147,8 +147,8 @@ std::string body(const Trajectory& tr, bool cursor) {
             const double l = (*tr.max_torque)[i];
             const char* colour = same_limit ? "#444444" : kLegColour[i];
             for (const double v : {l, -l})
-                o << "<line class=\"limit\" data-leg=\"" << (same_limit ? 0 : i + 1) << "\" x1=\"" << num(kLeft)
-                  << "\" y1=\"" << num(f.y(v)) << "\" x2=\"" << num(kRight) << "\" y2=\"" << num(f.y(v)) << "\" stroke=\""
+                o << "<line class=\"limit\" data-leg=\"" << (same_limit ? 0 : i + 1) << "\" x1=\"" << fixed(kLeft)
+                  << "\" y1=\"" << fixed(f.y(v)) << "\" x2=\"" << fixed(kRight) << "\" y2=\"" << fixed(f.y(v)) << "\" stroke=\""
                   << colour << "\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"/>\n";
         }
     }
@@ -159,26 +159,26 @@ std::string body(const Trajectory& tr, bool cursor) {
           << "\" stroke-width=\"1.5\" stroke-linejoin=\"round\" points=\"";
         for (std::size_t k = 0; k < tr.samples.size(); ++k) {
             const TrajectorySample& s = tr.samples[k];
-            o << (k ? " " : "") << num(f.x(s.t)) << "," << num(f.y(s.torque[i]));
+            o << (k ? " " : "") << fixed(f.x(s.t)) << "," << fixed(f.y(s.torque[i]));
         }
         o << "\"/>\n";
     }
     if (cursor)
-        o << "<line id=\"torque-cursor\" x1=\"" << num(f.x(0.0)) << "\" y1=\"" << num(kTop) << "\" x2=\"" << num(f.x(0.0))
-          << "\" y2=\"" << num(kBottom) << "\" stroke=\"#000\" stroke-width=\"1\"/>\n";
+        o << "<line id=\"torque-cursor\" x1=\"" << fixed(f.x(0.0)) << "\" y1=\"" << fixed(kTop) << "\" x2=\"" << fixed(f.x(0.0))
+          << "\" y2=\"" << fixed(kBottom) << "\" stroke=\"#000\" stroke-width=\"1\"/>\n";
 
     // Legend: the three actuators, then the limit and the switch holds when drawn.
-    o << "<g class=\"legend\" transform=\"translate(" << num(kRight + 16) << "," << num(kTop + 6) << ")\">\n";
+    o << "<g class=\"legend\" transform=\"translate(" << fixed(kRight + 16) << "," << fixed(kTop + 6) << ")\">\n";
     double y = 0.0;
     for (int i = 0; i < 3; ++i, y += 20) {
         const double peak = tr.peak_torque[i];
-        o << "<g class=\"legend-entry actuator\" data-leg=\"" << i + 1 << "\" transform=\"translate(0," << num(y) << ")\">"
+        o << "<g class=\"legend-entry actuator\" data-leg=\"" << i + 1 << "\" transform=\"translate(0," << fixed(y) << ")\">"
           << "<line x1=\"0\" y1=\"0\" x2=\"22\" y2=\"0\" stroke=\"" << kLegColour[i] << "\" stroke-width=\"2\"/>"
-          << "<text x=\"28\" y=\"4\">\u03c4" << i + 1 << ", leg " << i + 1 << " (peak " << num(peak, 2) << " N\u00b7m)</text></g>\n";
+          << "<text x=\"28\" y=\"4\">\u03c4" << i + 1 << ", leg " << i + 1 << " (peak " << fixed(peak, 2) << " N\u00b7m)</text></g>\n";
     }
     if (tr.max_torque) {
         for (int i = 0; i < (same_limit ? 1 : 3); ++i, y += 20) {
-            o << "<g class=\"legend-entry limit\" transform=\"translate(0," << num(y) << ")\">"
+            o << "<g class=\"legend-entry limit\" transform=\"translate(0," << fixed(y) << ")\">"
               << "<line x1=\"0\" y1=\"0\" x2=\"22\" y2=\"0\" stroke=\"" << (same_limit ? "#444444" : kLegColour[i])
               << "\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"/><text x=\"28\" y=\"4\">"
               << (same_limit ? std::string("limit") : "leg " + std::to_string(i + 1) + " limit") << " \u00b1"
@@ -186,7 +186,7 @@ std::string body(const Trajectory& tr, bool cursor) {
         }
     }
     if (!tr.switches.empty())
-        o << "<g class=\"legend-entry switches\" transform=\"translate(0," << num(y) << ")\">"
+        o << "<g class=\"legend-entry switches\" transform=\"translate(0," << fixed(y) << ")\">"
           << "<rect x=\"0\" y=\"-6\" width=\"22\" height=\"12\" fill=\"#fd8d3c\" fill-opacity=\"0.25\"/>"
           << "<text x=\"28\" y=\"4\">mode switch (hold)</text></g>\n";
     o << "</g>\n</svg>\n";

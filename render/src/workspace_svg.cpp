@@ -54,7 +54,7 @@ bool overlaps(const std::array<double, 4>& a, const std::array<double, 4>& b) {
     return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
 }
 
-using render_detail::svg_number;
+using render_detail::num;
 
 std::string escape(const std::string& text) {
     std::string out;
@@ -117,8 +117,8 @@ void SvgMap::add_cells(const PositionGrid& grid, const std::vector<std::uint8_t>
     const Vec2 top_left = frame_.to_pixel(Vec2(b.lo.x(), b.hi.y())), bottom_right = frame_.to_pixel(Vec2(b.hi.x(), b.lo.y()));
     std::ostringstream out;
     const auto rect = [&](double left, double top, double right, double bottom, const std::string& fill) {
-        out << "<rect x=\"" << svg_number(left) << "\" y=\"" << svg_number(top) << "\" width=\"" << svg_number(right - left)
-            << "\" height=\"" << svg_number(bottom - top) << "\" fill=\"" << fill << "\"/>\n";
+        out << "<rect x=\"" << num(left) << "\" y=\"" << num(top) << "\" width=\"" << num(right - left)
+            << "\" height=\"" << num(bottom - top) << "\" fill=\"" << fill << "\"/>\n";
     };
     if (!colour(background).empty()) {
         rect(px(top_left.x()), px(top_left.y()), px(bottom_right.x()), px(bottom_right.y()), colour(background));
@@ -142,23 +142,23 @@ void SvgMap::add_cells(const PositionGrid& grid, const std::vector<std::uint8_t>
 
 void SvgMap::add_circle(const Vec2& centre, double radius, const std::string& stroke, double stroke_px) {
     const Vec2 c = frame_.to_pixel(centre);
-    layers_ += "<circle cx=\"" + svg_number(c.x()) + "\" cy=\"" + svg_number(c.y()) + "\" r=\"" + svg_number(radius * frame_.scale) +
-               "\" fill=\"none\" stroke=\"" + stroke + "\" stroke-width=\"" + svg_number(stroke_px) + "\"/>\n";
+    layers_ += "<circle cx=\"" + num(c.x()) + "\" cy=\"" + num(c.y()) + "\" r=\"" + num(radius * frame_.scale) +
+               "\" fill=\"none\" stroke=\"" + stroke + "\" stroke-width=\"" + num(stroke_px) + "\"/>\n";
 }
 
 void SvgMap::add_polyline(const std::vector<Vec2>& points, const std::string& stroke, double stroke_px) {
     std::string list;
     for (const Vec2& p : points) {
         const Vec2 q = frame_.to_pixel(p);
-        list += (list.empty() ? "" : " ") + svg_number(q.x()) + "," + svg_number(q.y());
+        list += (list.empty() ? "" : " ") + num(q.x()) + "," + num(q.y());
     }
     layers_ += "<polyline points=\"" + list + "\" fill=\"none\" stroke=\"" + stroke + "\" stroke-width=\"" +
-               svg_number(stroke_px) + "\" stroke-linejoin=\"round\"/>\n";
+               num(stroke_px) + "\" stroke-linejoin=\"round\"/>\n";
 }
 
 void SvgMap::add_point(const Vec2& p, const std::string& fill, const std::string& label, double radius_px) {
     const Vec2 q = frame_.to_pixel(p);
-    layers_ += "<circle cx=\"" + svg_number(q.x()) + "\" cy=\"" + svg_number(q.y()) + "\" r=\"" + svg_number(radius_px) + "\" fill=\"" +
+    layers_ += "<circle cx=\"" + num(q.x()) + "\" cy=\"" + num(q.y()) + "\" r=\"" + num(radius_px) + "\" fill=\"" +
                fill + "\" stroke=\"black\" stroke-width=\"1\"/>\n";
     // Later labels keep off the dot too.
     text_boxes_.push_back({q.x() - radius_px, q.y() - radius_px, q.x() + radius_px, q.y() + radius_px});
@@ -202,7 +202,7 @@ void SvgMap::add_point(const Vec2& p, const std::string& fill, const std::string
         if (penalty == 0.0) break;
     }
     text_boxes_.push_back(chosen);
-    layers_ += "<text x=\"" + svg_number(chosen[0] + pad) + "\" y=\"" + svg_number(chosen[3] - pad - 0.25 * font) +
+    layers_ += "<text x=\"" + num(chosen[0] + pad) + "\" y=\"" + num(chosen[3] - pad - 0.25 * font) +
                "\" font-size=\"12\">" + escape(label) + "</text>\n";
 }
 
@@ -212,7 +212,7 @@ void SvgMap::add_text(const Vec2& p, const std::string& text, double font_px, co
     const double baseline = q.y() + 0.3 * font_px;  // centred vertically about p
     text_boxes_.push_back({q.x() - w / 2 - 1.0, baseline - 0.8 * font_px - 1.0, q.x() + w / 2 + 1.0,
                            baseline + 0.25 * font_px + 1.0});
-    layers_ += "<text x=\"" + svg_number(q.x()) + "\" y=\"" + svg_number(baseline) + "\" font-size=\"" + svg_number(font_px) +
+    layers_ += "<text x=\"" + num(q.x()) + "\" y=\"" + num(baseline) + "\" font-size=\"" + num(font_px) +
                "\" text-anchor=\"middle\" fill=\"" + fill + "\">" + escape(text) + "</text>\n";
 }
 
@@ -235,15 +235,15 @@ std::string SvgMap::str() const {
     for (const LegendEntry& e : legend_) legend_bottom += 14.0 * static_cast<double>(wrap(e.label, kLegendChars).size()) + 8;
     const double height = std::max(f.height, legend_bottom + 8);
     std::ostringstream out;
-    out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << svg_number(f.width) << "\" height=\"" << svg_number(height)
-        << "\" viewBox=\"0 0 " << svg_number(f.width) << " " << svg_number(height) << "\" font-family=\"sans-serif\">\n"
+    out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(f.width) << "\" height=\"" << num(height)
+        << "\" viewBox=\"0 0 " << num(f.width) << " " << num(height) << "\" font-family=\"sans-serif\">\n"
         << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-        << "<defs><clipPath id=\"plot\"><rect x=\"" << svg_number(lo.x()) << "\" y=\"" << svg_number(lo.y()) << "\" width=\""
-        << svg_number(hi.x() - lo.x()) << "\" height=\"" << svg_number(hi.y() - lo.y()) << "\"/></clipPath></defs>\n"
-        << "<text x=\"" << svg_number(f.width / 2) << "\" y=\"24\" font-size=\"15\" text-anchor=\"middle\">" << escape(title_)
+        << "<defs><clipPath id=\"plot\"><rect x=\"" << num(lo.x()) << "\" y=\"" << num(lo.y()) << "\" width=\""
+        << num(hi.x() - lo.x()) << "\" height=\"" << num(hi.y() - lo.y()) << "\"/></clipPath></defs>\n"
+        << "<text x=\"" << num(f.width / 2) << "\" y=\"24\" font-size=\"15\" text-anchor=\"middle\">" << escape(title_)
         << "</text>\n<g clip-path=\"url(#plot)\">\n" << layers_ << "</g>\n"
-        << "<rect x=\"" << svg_number(lo.x()) << "\" y=\"" << svg_number(lo.y()) << "\" width=\"" << svg_number(hi.x() - lo.x())
-        << "\" height=\"" << svg_number(hi.y() - lo.y()) << "\" fill=\"none\" stroke=\"black\"/>\n";
+        << "<rect x=\"" << num(lo.x()) << "\" y=\"" << num(lo.y()) << "\" width=\"" << num(hi.x() - lo.x())
+        << "\" height=\"" << num(hi.y() - lo.y()) << "\" fill=\"none\" stroke=\"black\"/>\n";
     // Axes: ticks on the bottom (x) and left (y) edges of the plot.
     for (int axis = 0; axis < 2; ++axis) {
         const double a = f.world.lo[axis], b = f.world.hi[axis];
@@ -251,37 +251,37 @@ std::string SvgMap::str() const {
         for (double v = std::ceil(a / step - 1e-9) * step; v <= b + 1e-9 * step; v += step) {
             const Vec2 p = f.to_pixel(axis == 0 ? Vec2(v, f.world.lo.y()) : Vec2(f.world.lo.x(), v));
             if (axis == 0) {
-                out << "<line x1=\"" << svg_number(p.x()) << "\" y1=\"" << svg_number(p.y()) << "\" x2=\"" << svg_number(p.x())
-                    << "\" y2=\"" << svg_number(p.y() + 5) << "\" stroke=\"black\"/><text x=\"" << svg_number(p.x()) << "\" y=\""
-                    << svg_number(p.y() + 18) << "\" font-size=\"11\" text-anchor=\"middle\">" << tick_label(v, step)
+                out << "<line x1=\"" << num(p.x()) << "\" y1=\"" << num(p.y()) << "\" x2=\"" << num(p.x())
+                    << "\" y2=\"" << num(p.y() + 5) << "\" stroke=\"black\"/><text x=\"" << num(p.x()) << "\" y=\""
+                    << num(p.y() + 18) << "\" font-size=\"11\" text-anchor=\"middle\">" << tick_label(v, step)
                     << "</text>\n";
             } else {
-                out << "<line x1=\"" << svg_number(p.x() - 5) << "\" y1=\"" << svg_number(p.y()) << "\" x2=\"" << svg_number(p.x())
-                    << "\" y2=\"" << svg_number(p.y()) << "\" stroke=\"black\"/><text x=\"" << svg_number(p.x() - 8) << "\" y=\""
-                    << svg_number(p.y() + 4) << "\" font-size=\"11\" text-anchor=\"end\">" << tick_label(v, step)
+                out << "<line x1=\"" << num(p.x() - 5) << "\" y1=\"" << num(p.y()) << "\" x2=\"" << num(p.x())
+                    << "\" y2=\"" << num(p.y()) << "\" stroke=\"black\"/><text x=\"" << num(p.x() - 8) << "\" y=\""
+                    << num(p.y() + 4) << "\" font-size=\"11\" text-anchor=\"end\">" << tick_label(v, step)
                     << "</text>\n";
             }
         }
     }
-    out << "<text x=\"" << svg_number((lo.x() + hi.x()) / 2) << "\" y=\"" << svg_number(hi.y() + 38)
+    out << "<text x=\"" << num((lo.x() + hi.x()) / 2) << "\" y=\"" << num(hi.y() + 38)
         << "\" font-size=\"13\" text-anchor=\"middle\" font-style=\"italic\">x</text>\n"
-        << "<text x=\"" << svg_number(lo.x() - 40) << "\" y=\"" << svg_number((lo.y() + hi.y()) / 2)
+        << "<text x=\"" << num(lo.x() - 40) << "\" y=\"" << num((lo.y() + hi.y()) / 2)
         << "\" font-size=\"13\" text-anchor=\"middle\" font-style=\"italic\">y</text>\n";
     double y = lo.y() + 8;
     const double x = hi.x() + 16;
     for (const LegendEntry& e : legend_) {
         if (e.sample == Sample::Line) {
-            out << "<line x1=\"" << svg_number(x) << "\" y1=\"" << svg_number(y + 7) << "\" x2=\"" << svg_number(x + 18) << "\" y2=\""
-                << svg_number(y + 7) << "\" stroke=\"" << e.colour << "\" stroke-width=\"2\"/>\n";
+            out << "<line x1=\"" << num(x) << "\" y1=\"" << num(y + 7) << "\" x2=\"" << num(x + 18) << "\" y2=\""
+                << num(y + 7) << "\" stroke=\"" << e.colour << "\" stroke-width=\"2\"/>\n";
         } else if (e.sample == Sample::Dot) {
-            out << "<circle cx=\"" << svg_number(x + 9) << "\" cy=\"" << svg_number(y + 7) << "\" r=\"3\" fill=\"" << e.colour
+            out << "<circle cx=\"" << num(x + 9) << "\" cy=\"" << num(y + 7) << "\" r=\"3\" fill=\"" << e.colour
                 << "\" stroke=\"#222222\" stroke-width=\"1\"/>\n";
         } else {
-            out << "<rect x=\"" << svg_number(x) << "\" y=\"" << svg_number(y) << "\" width=\"18\" height=\"14\" fill=\""
+            out << "<rect x=\"" << num(x) << "\" y=\"" << num(y) << "\" width=\"18\" height=\"14\" fill=\""
                 << e.colour << "\" stroke=\"black\" stroke-width=\"0.5\"/>\n";
         }
         for (const std::string& text : wrap(e.label, kLegendChars)) {
-            out << "<text x=\"" << svg_number(x + 24) << "\" y=\"" << svg_number(y + 11) << "\" font-size=\"" << svg_number(kLegendFont)
+            out << "<text x=\"" << num(x + 24) << "\" y=\"" << num(y + 11) << "\" font-size=\"" << num(kLegendFont)
                 << "\">" << escape(text) << "</text>\n";
             y += 14;
         }
@@ -302,7 +302,7 @@ std::string dextrous_map_svg(const DextrousMap& map, WorkspaceCriterion criterio
     svg.add_legend(palette.dark, "φ cannot sweep the range");
     svg.add_legend(palette.mid, "criterion fails somewhere");
     svg.add_legend(palette.light, "good for every φ");
-    svg.add_legend(palette.circle, "RDW, r = " + svg_number(rdw.radius), true);
+    svg.add_legend(palette.circle, "RDW, r = " + num(rdw.radius), true);
     return svg.str();
 }
 
