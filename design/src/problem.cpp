@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grid_nodes.hpp"
+
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/number_text.hpp"
 #include "vam/kinematics/input_file.hpp"
@@ -82,7 +84,7 @@ void DesignProblem::validate() const {
     largest[kLegLengthSum] = variables[kLegLengthSum].hi;
     largest[kPlatformRadius] = variables[kPlatformRadius].hi;
     const Box2 box = Mechanism(geometry_at(largest)).reachable_box();
-    const double nodes = std::ceil((box.hi - box.lo).maxCoeff() / final_step) + 1.0;
+    const double nodes = detail::grid_nodes_per_axis(box, final_step);
     if (!(nodes <= PositionGrid::kMaxGridSize)) {
         throw_invalid("final_step", "a step of " + number_text(final_step) + " needs more than " +
                                         std::to_string(PositionGrid::kMaxGridSize) +

@@ -14,6 +14,8 @@
 #include "vam/kinematics/number_text.hpp"
 #include "vam/kinematics/parallel.hpp"
 
+#include "grid_nodes.hpp"
+
 namespace vam::design {
 namespace {
 
@@ -26,8 +28,7 @@ PositionGrid grid_of(const Mechanism& mechanism, const std::vector<double>& phis
     }
     int n = s.grid;
     if (s.step > 0.0) {
-        const double extent = (box.hi - box.lo).maxCoeff();
-        const double nodes = std::ceil(extent / s.step) + 1.0;
+        const double nodes = detail::grid_nodes_per_axis(box, s.step);
         if (!(nodes <= PositionGrid::kMaxGridSize)) {
             throw_invalid("final_step", "a step of " + number_text(s.step) + " needs more than " +
                                             std::to_string(PositionGrid::kMaxGridSize) + " nodes per axis");

@@ -5,7 +5,6 @@
 // file, byte for byte, for the same seed and settings.
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>

@@ -1,7 +1,6 @@
 #include "vam/render/scene_svg.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <utility>
 #include <vector>
 

@@ -1,7 +1,6 @@
 #include "vam/trajectory/time_schedule.hpp"
 
 #include <cmath>
-#include <limits>
 #include <map>
 #include <tuple>
 #include <vector>
