@@ -8,7 +8,7 @@ target_link_libraries(vam_catch_main PUBLIC Catch2::Catch2)
 vam_target_options(vam_catch_main)
 # The tests' own code (Catch2's runner, the assertions, the helpers) is compiled at -O1:
 # their time is spent in the libraries, which keep the build type's flags. -O1 compiles
-# the suite in about 0.6 of the CPU time of -O3 (docs/building.md); a Debug build keeps
+# the suite in about 0.75 of the CPU time of -O3 (docs/building.md); a Debug build keeps
 # -O0. The precompiled header below gets the same option, as GCC compiles a source that
 # uses a precompiled header at the optimisation level the header was built with.
 set(vam_test_optimisation)
@@ -51,8 +51,8 @@ function(vam_add_test_module name folder)
     target_precompile_headers(${name} REUSE_FROM vam_test_pch)
   endif()
   # --warn NoTests: a ctest entry whose name matches no test case fails instead of passing
-  # with nothing run (a test name with an unbalanced '[' or ']' is mis-split by CMake's
-  # lists into such an entry).
+  # with nothing run (CMake's lists split a test name with a ';', and merge one with an
+  # unbalanced '[' or ']' into the next, into such entries).
   catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 600)
 endfunction()
 
