@@ -6,13 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -264,24 +260,6 @@ PreparedRoadmap PreparedRoadmap::from_bytes(const std::string& in, const std::st
              std::to_string(kMaxArcs) + " a roadmap may hold");
     data->derive();
     return PreparedRoadmap(std::move(data));
-}
-
-void PreparedRoadmap::save(const std::string& path) const {
-    const std::string bytes = to_bytes();
-    const std::string temp = path + ".tmp." + std::to_string(::getpid());
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        out.flush();
-        if (!out) {
-            std::remove(temp.c_str());
-            throw Error(Error::Kind::Io, path, "cannot write the roadmap");
-        }
-    }
-    if (std::rename(temp.c_str(), path.c_str()) != 0) {
-        std::remove(temp.c_str());
-        throw Error(Error::Kind::Io, path, "cannot rename the roadmap into place");
-    }
 }
 
 PreparedRoadmap PreparedRoadmap::load(const std::string& path) { return from_bytes(read_input_file(path), path); }

@@ -9,6 +9,7 @@
 
 #include "convert.hpp"
 #include "plan.hpp"
+#include "vam/io/files.hpp"
 #include "vam/io/plan_document.hpp"
 #include "vam/io/roadmap_repair_document.hpp"
 #include "vam/kinematics/error.hpp"
@@ -152,8 +153,17 @@ several threads at once.)doc");
                   R"doc(Build a roadmap: poses drawn for `time` seconds, or `samples` poses (then the result
 depends on the seed alone), each joined to its `neighbours` nearest in every mode where
 the motion check of a plan passes. geometry, scene, index and thresholds as vam.plan.)doc");
-    rm.def("save", [](const Roadmap& r, const py::object& path) { r.roadmap.save(path_text(path, "path")); },
-           py::arg("path"), "Write the roadmap file (to a temporary name, then renamed into place).");
+    rm.def(
+        "save",
+        [](const Roadmap& r, const py::object& path) {
+            const std::string file = path_text(path, "path");
+            py::gil_scoped_release release;
+            io::write_file_atomically(file, r.roadmap.to_bytes());
+        },
+        py::arg("path"),
+        R"doc(Write the roadmap file through the writer every vam output uses: a regular file is
+written to a temporary name beside it and renamed into place (its permissions kept, a
+symlink written through); a device or FIFO is written in place, never replaced.)doc");
     rm.def_static("load", &load, py::arg("path"), py::kw_only(), py::arg("scene") = py::none(),
                   R"doc(Read a roadmap file; a damaged, truncated or other-version file is ValueError naming the
 cause. scene: None (the file's), or a scene (path or dict, as vam.plan's). A scene other

@@ -17,6 +17,7 @@
 #include "committed_queries.hpp"
 #include "committed_scenes.hpp"
 #include "switch_query.hpp"
+#include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/scene.hpp"
 #include "vam/path/verify.hpp"
@@ -129,9 +130,9 @@ TEST_CASE("a bad start is refused as plan() refuses it", "[prepared]") {
     CHECK_THROWS_WITH(roadmap().plan(q), Contains("switch_cost"));
 }
 
-TEST_CASE("save -> load gives the same roadmap and the same plans", "[prepared][file]") {
+TEST_CASE("to_bytes written -> load gives the same roadmap and the same plans", "[prepared][file]") {
     const std::string path = "test_prepared_roadmap.bin";
-    roadmap().save(path);
+    vam::io::write_file_atomically(path, roadmap().to_bytes());
     const PreparedRoadmap loaded = PreparedRoadmap::load(path);
     std::remove(path.c_str());
     CHECK(loaded.to_bytes() == roadmap().to_bytes());
@@ -197,24 +198,6 @@ TEST_CASE("other settings than the roadmap's are named", "[prepared]") {
     PlanningSettings other;
     other.mechanism = Mechanism(g);
     CHECK_THAT(roadmap().difference(other), Contains("geometry") && Contains("proximal_lengths"));
-}
-
-TEST_CASE("save writes atomically: a failing save leaves the target and no temporary", "[prepared][file]") {
-    namespace fs = std::filesystem;
-    const fs::path dir = "test_prepared_roadmap_dir";
-    fs::remove_all(dir);
-    fs::create_directories(dir / "r.bin");  // a folder where the file should go: the rename fails
-    std::ofstream(dir / "r.bin" / "keep") << "old";
-    CHECK_THROWS_AS(roadmap().save((dir / "r.bin").string()), Error);
-    CHECK(file_bytes((dir / "r.bin" / "keep").string()) == "old");
-    CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);  // no temporary left
-    // An existing file is replaced whole.
-    fs::remove_all(dir / "r.bin");
-    std::ofstream(dir / "r.bin") << "old";
-    roadmap().save((dir / "r.bin").string());
-    CHECK(file_bytes((dir / "r.bin").string()) == roadmap().to_bytes());
-    CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);
-    fs::remove_all(dir);
 }
 
 TEST_CASE("every committed query is solved from a roadmap, and every path re-checks", "[prepared][committed]") {

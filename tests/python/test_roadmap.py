@@ -37,6 +37,50 @@ def test_save_load_gives_the_same_plans(roadmap, tmp_path):
     assert loaded.stats["poses"] == roadmap.stats["poses"]
 
 
+def test_save_keeps_special_files_links_and_permissions(roadmap, tmp_path):
+    """save() goes through the one output writer: it never replaces what is not a
+    regular file, writes through a symlink, and keeps a file's permissions."""
+    import os
+    import stat
+
+    # A 0600 file stays 0600.
+    private = tmp_path / "private.bin"
+    private.write_bytes(b"old")
+    os.chmod(private, 0o600)
+    roadmap.save(private)
+    assert stat.S_IMODE(os.stat(private).st_mode) == 0o600
+    data = private.read_bytes()
+    assert vam.Roadmap.load(private).stats["poses"] == roadmap.stats["poses"]
+    # A symlink stays a symlink; the file it names gets the roadmap.
+    target = tmp_path / "target.bin"
+    target.write_bytes(b"old")
+    link = tmp_path / "link.bin"
+    link.symlink_to(target)
+    roadmap.save(link)
+    assert link.is_symlink() and target.read_bytes() == data
+    # A FIFO is written in place (read on another thread), never replaced by a file.
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    received = []
+    reader = threading.Thread(target=lambda: received.append(open(fifo, "rb").read()))
+    reader.start()
+    roadmap.save(fifo)
+    reader.join(timeout=30)
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode)
+    assert received == [data]
+    # A full device: the write fails, and the device is still a device.
+    if os.path.exists("/dev/full"):
+        with pytest.raises(RuntimeError, match="/dev/full"):
+            roadmap.save("/dev/full")
+        assert stat.S_ISCHR(os.stat("/dev/full").st_mode)
+    # A folder where the file should go: refused, the folder untouched, no temporary left.
+    folder = tmp_path / "dir.bin"
+    folder.mkdir()
+    with pytest.raises(RuntimeError, match="directory"):
+        roadmap.save(folder)
+    assert folder.is_dir() and not any(p.name.startswith("dir.bin.tmp") for p in tmp_path.iterdir())
+
+
 def test_plans_from_several_threads_at_once(roadmap):
     alone = roadmap.plan(START, GOAL)["cost"]
     costs = []

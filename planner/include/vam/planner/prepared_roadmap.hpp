@@ -119,15 +119,15 @@ public:
     /// stats().repairs one more (the file records it), and `report`, when given, the counts.
     PreparedRoadmap repaired(const PlanningSettings& settings, RoadmapRepair* report = nullptr) const;
 
-    /// The file format of docs/planner.md, as bytes.
+    /// The file format of docs/planner.md, as bytes. To write it to a file, use the one
+    /// output writer every front end shares, vam::io::write_file_atomically (a
+    /// temporary beside the file renamed into place; a symlink written through, a
+    /// device or FIFO written in place, the file's permissions kept).
     std::string to_bytes() const;
     /// Reads to_bytes()'s format. Every defect is vam::Error(InvalidInput) whose field
     /// is `source` and whose reason names the cause ("truncated: ...", "checksum
     /// mismatch ...", "format version 2, this program reads 1", ...).
     static PreparedRoadmap from_bytes(const std::string& bytes, const std::string& source = "roadmap");
-    /// Writes to a temporary file beside `path` and renames it into place: an existing
-    /// file keeps its bytes when writing fails. vam::Error(Io) on failure.
-    void save(const std::string& path) const;
     /// Reads and validates a file (from_bytes with the path as source).
     static PreparedRoadmap load(const std::string& path);
 
