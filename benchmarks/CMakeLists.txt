@@ -62,7 +62,7 @@ if(TARGET vam::planner)
   # A prepared roadmap on the same query set: build, file, load and query times.
   add_executable(vam_roadmap_bench roadmap_bench.cpp)
   set_target_properties(vam_roadmap_bench PROPERTIES OUTPUT_NAME vam-roadmap-bench)
-  target_link_libraries(vam_roadmap_bench PRIVATE vam::planner CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_link_libraries(vam_roadmap_bench PRIVATE vam::planner vam::io CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_definitions(vam_roadmap_bench PRIVATE VAM_SOURCE_QUERIES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/queries")
   vam_benchmark_options(vam_roadmap_bench)
 
