@@ -3,7 +3,7 @@ project(vam VERSION 0.1.0 LANGUAGES CXX
   DESCRIPTION "Kinetostatic analysis and mode-switching motion planning for the 3-RRR variable actuated mechanism")
 
 option(VAM_BUILD_PLANNER "Build the OMPL-based planner (vam::planner)" ON)
-option(VAM_BUILD_EXAMPLES "Build the vam program and the API examples" ${PROJECT_IS_TOP_LEVEL})
+option(VAM_BUILD_EXAMPLES "Build the vam program (apps/) and the API examples (examples/)" ${PROJECT_IS_TOP_LEVEL})
 option(VAM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(VAM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
@@ -51,6 +51,7 @@ add_subdirectory(io)
 add_subdirectory(render)
 if(VAM_BUILD_PLANNER)
   add_subdirectory(planner)
+  add_subdirectory(requests)
 endif()
 # The server is an optional front end, like the Python module: AUTO builds it where
 # cpp-httplib is found.
@@ -69,6 +70,7 @@ if(VAM_SERVER_ENABLED)
   add_subdirectory(server)
 endif()
 if(VAM_BUILD_EXAMPLES)
+  add_subdirectory(apps)
   add_subdirectory(examples)
 endif()
 vam_feature_wanted(VAM_BUILD_PYTHON vam_python_wanted)

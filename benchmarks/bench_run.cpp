@@ -51,7 +51,7 @@ RunRecord run_here(const Query& q, const PlannerConfig& config, std::uint32_t se
             // simplify, re-check, as `vam plan --roadmap` does.
             const auto it = config.roadmaps.find(q.scene);
             if (it == config.roadmaps.end() || !it->second) throw std::runtime_error("no roadmap for scene " + q.scene);
-            planner::RoadmapQuery rq;
+            planner::PlanQuery rq;
             rq.start = q.start;
             rq.goal = q.goal;
             rq.seed = seed;

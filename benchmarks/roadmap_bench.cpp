@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
         for (const bench::Query& q : queries) {
             if (q.scene != scene) continue;
             ++count;
-            planner::RoadmapQuery rq;
+            planner::PlanQuery rq;
             rq.start = q.start;
             rq.goal = q.goal;
             std::vector<double> t, c;
@@ -228,7 +228,7 @@ int main(int argc, char** argv) {
                     new_planning.valid_modes(q.goal).empty())
                     continue;
                 ++usable;
-                planner::RoadmapQuery rq;
+                planner::PlanQuery rq;
                 rq.start = q.start;
                 rq.goal = q.goal;
                 const PlanResult a = fixed.plan(rq), b = rebuilt.plan(rq);

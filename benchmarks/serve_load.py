@@ -13,7 +13,7 @@ but 200, or a failed connection) with a few examples, the server's exit status a
 memory. With --check the exit status is 1 on any error, a server that does not exit 0,
 or a peak resident size over --max-rss-mb.
 
-Usage: benchmarks/serve_load.py --vam build/examples/vam [--requests 2000] [--clients 32]
+Usage: benchmarks/serve_load.py --vam build/vam [--requests 2000] [--clients 32]
        [--plan-iterations 300] [--serve-arg=--roadmap --serve-arg=FILE] [--check]
 Standard library only."""
 

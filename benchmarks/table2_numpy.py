@@ -5,7 +5,7 @@ of A by the division-free formula, psi by vectors, the three criteria of each mo
 the same grid), so that the speed ratio is measured, not quoted.
 
 Runs both, checks that they agree, and prints one JSON object:
-  /usr/bin/python3 benchmarks/table2_numpy.py --vam build/examples/vam [--grid 801]
+  /usr/bin/python3 benchmarks/table2_numpy.py --vam build/vam [--grid 801]
 Needs numpy (Debian's python3-numpy; the pyenv python3 on PATH has none).
 """
 

@@ -135,7 +135,8 @@ int main(int argc, char** argv) {
         for (int k = 0; k <= corners + 1; ++k)
             poses.push_back(Pose{4.0 + step * k, k % 2 ? 3.1 : 2.7, deg_to_rad(10.0 + k)});
         planner::PlanRequest r;
-        const vam::PlanResult plan = planner::plan_along(r, poses);
+        r.set_along(poses);
+        const vam::PlanResult plan = planner::plan(r);
         vam::TrajectoryOptions o = options;
         o.blend = 0.1;  // vam plan --along's default
         along.push_back(compare("zigzag_" + std::to_string(corners) + "_blend_0.1", r.settings, plan.path, o, repeats));

@@ -1,4 +1,4 @@
-// The vam program's strict CSV reader (examples/vam/csv.cpp) on arbitrary bytes: it may
+// The vam program's strict CSV reader (apps/vam/csv.cpp) on arbitrary bytes: it may
 // reject the input only with vam::Error(InvalidInput), and what it accepts must keep the
 // reader's promises (header as expected, field counts, finite numbers).
 

@@ -39,7 +39,7 @@ void load(const std::string& bytes) {
         VAM_FUZZ_REQUIRE(s.nodes >= s.poses);
         VAM_FUZZ_REQUIRE(r.difference(r.settings()).empty());
         if (s.poses > 200) return;  // queries on small roadmaps only: each costs motion checks
-        vam::planner::RoadmapQuery q;
+        vam::planner::PlanQuery q;
         q.start = {4.2, 0.25, vam::deg_to_rad(10.0)};
         q.goal = {7.65, 3.6, vam::deg_to_rad(10.0)};
         try {

@@ -67,7 +67,7 @@ target_link_libraries(vam_python PRIVATE vam::kinematics vam::io nlohmann_json::
 target_link_libraries(vam_python PRIVATE vam::render)
 target_compile_definitions(vam_python PRIVATE VAM_VERSION="${PROJECT_VERSION}")
 if(TARGET vam::planner)
-  target_link_libraries(vam_python PRIVATE vam::planner vam::trajectory)
+  target_link_libraries(vam_python PRIVATE vam::planner vam::trajectory vam::requests)
   target_compile_definitions(vam_python PRIVATE VAM_HAVE_PLANNER=1)
 endif()
 vam_target_options(vam_python)

@@ -45,7 +45,7 @@ stage "built in $build_dir"
 case "$what" in
   demo)
     mkdir -p "$build_dir/demo"
-    (cd "$build_dir/demo" && "../examples/vam" plan)
+    (cd "$build_dir/demo" && "../vam" plan)
     echo "wrote $build_dir/demo/plan.json and $build_dir/demo/plan.svg" >&2
     stage "demo planned"
     ;;

@@ -29,7 +29,7 @@ nlohmann::json indices_document(const ModeEvaluator& evaluator, const std::vecto
     PoseEvaluation e;
     Posture p;
     for (const Pose& pose : poses) {
-        // The same evaluation as a row of `vam indices` (examples/vam/cmd_indices.cpp).
+        // The same evaluation as a row of `vam indices` (apps/vam/cmd_indices.cpp).
         evaluator.evaluate(pose, e);
         reachable.push_back(e.reachable);
         if (feasibility) {

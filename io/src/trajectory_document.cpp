@@ -9,7 +9,8 @@
 
 namespace vam::io {
 
-std::string trajectory_csv(const Mechanism& mechanism, const vam::Trajectory& trajectory, bool with_torques) {
+std::string trajectory_csv(const Mechanism& mechanism, const vam::Trajectory& trajectory) {
+    const bool with_torques = trajectory.has_torques();
     const bool motor = mechanism.geometry().drive == DriveModel::Parallelogram;
     std::ostringstream out;
     out << "t,x,y,phi_deg,mode,q1,q2,q3,alpha1,alpha2,alpha3,delta1,delta2,delta3";
@@ -81,8 +82,8 @@ nlohmann::json trajectory_summary(const vam::Trajectory& trajectory, const vam::
                           {"phi_deg", rad_to_deg(e.pose.phi)}});
     }
     j["switch_events"] = events;
-    if (options.payload) {
-        j["payload"] = {options.payload->x(), options.payload->y(), options.payload->z()};
+    if (const auto& w = trajectory.payload_wrench) {
+        j["payload"] = {w->x(), w->y(), w->z()};
         j["peak_torque"] = trajectory.peak_torque;
     }
     return j;

@@ -53,6 +53,24 @@ const std::array<ActuatingMode, 8>& all_actuating_modes() {
     return modes;
 }
 
+ModeSet ModeSet::of(const std::vector<int>& numbers, const std::string& field) {
+    if (numbers.empty()) throw_invalid(field, "names no actuating mode");
+    ModeSet set;
+    for (const int n : numbers) {
+        if (n < 1 || n > 8) throw_invalid(field, "actuating modes are 1 to 8, got " + std::to_string(n));
+        set.insert(ActuatingMode::from_number(n));
+    }
+    return set;
+}
+
+std::vector<int> ModeSet::numbers() const {
+    std::vector<int> out;
+    for (int n = 1; n <= 8; ++n) {
+        if ((bits_ >> (n - 1)) & 1u) out.push_back(n);
+    }
+    return out;
+}
+
 std::string ModeSet::str() const {
     std::string s = "{";
     bool first = true;

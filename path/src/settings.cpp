@@ -42,7 +42,10 @@ void PlanningSettings::validate() const {
     }
     if (scene) scene->validate("settings.scene");
     if (modes.empty()) throw_invalid("settings.modes", "allows no actuating mode");
-    for (int i = 0; i < 3; ++i) require_finite("settings.static_wrench[" + std::to_string(i) + "]", static_wrench[i]);
+    if (payload_wrench) {
+        for (int i = 0; i < 3; ++i)
+            require_finite("settings.payload_wrench[" + std::to_string(i) + "]", (*payload_wrench)[i]);
+    }
 }
 
 Thresholds PlanningSettings::planning_thresholds() const {
@@ -50,11 +53,11 @@ Thresholds PlanningSettings::planning_thresholds() const {
 }
 
 ModeEvaluator PlanningSettings::exact_evaluator() const {
-    return ModeEvaluator(mechanism, index, thresholds, scene, static_wrench).restricted_to(modes);
+    return ModeEvaluator(mechanism, index, thresholds, scene, wrench()).restricted_to(modes);
 }
 
 ModeEvaluator PlanningSettings::planning_evaluator() const {
-    return ModeEvaluator(mechanism, index, planning_thresholds(), scene, static_wrench, 1.0 - torque_margin)
+    return ModeEvaluator(mechanism, index, planning_thresholds(), scene, wrench(), 1.0 - torque_margin)
         .restricted_to(modes);
 }
 

@@ -235,26 +235,11 @@ PlanRequest demonstration_request() {
 }
 
 
-PlanResult plan(const PlanRequest& request) {
-    request.validate();
-    const PlanningSettings& settings = request.settings;
-    const ModeSet start_modes = detail::endpoint_modes("start", request.start, request.start_mode, settings);
-    const ModeSet goal_modes = detail::endpoint_modes("goal", request.goal, request.goal_mode, settings);
+namespace {
 
-    // Before anything that draws: the space's samplers, the planner, its structures.
-    seed_ompl(request.seed);
-    const detail::PlannerRun run = request.planner == PlannerKind::Lattice
-                                       ? detail::run_lattice(request, start_modes, goal_modes)
-                                       : run_ompl_planner(request, start_modes, goal_modes);
-    return detail::finish(request, to_string(request.planner), run, start_modes, goal_modes, simplifies(request));
-}
-
-PlanResult plan_along(const PlanRequest& request, const std::vector<Pose>& poses) {
-    if (poses.size() < 2) throw_invalid("poses", "a pose path needs at least two poses");
-    PlanRequest r = request;
-    r.start = poses.front();
-    r.goal = poses.back();
-    r.validate_values();
+/// The modes of a given pose path (request.along), scheduled rather than planned.
+PlanResult schedule_along(const PlanRequest& r) {
+    const std::vector<Pose>& poses = r.along;
     for (std::size_t i = 0; i < poses.size(); ++i) {
         const std::string what = "pose " + std::to_string(i + 1);
         const std::optional<ActuatingMode> mode =
@@ -268,6 +253,23 @@ PlanResult plan_along(const PlanRequest& request, const std::vector<Pose>& poses
                       "a pose path is scheduled, not planned: planner parameters do not apply");
     }
     return detail::finish(r, "schedule", detail::run_schedule(r, poses), start_modes, goal_modes, false);
+}
+
+}  // namespace
+
+PlanResult plan(const PlanRequest& request) {
+    request.validate();
+    if (!request.along.empty()) return schedule_along(request);
+    const PlanningSettings& settings = request.settings;
+    const ModeSet start_modes = detail::endpoint_modes("start", request.start, request.start_mode, settings);
+    const ModeSet goal_modes = detail::endpoint_modes("goal", request.goal, request.goal_mode, settings);
+
+    // Before anything that draws: the space's samplers, the planner, its structures.
+    seed_ompl(request.seed);
+    const detail::PlannerRun run = request.planner == PlannerKind::Lattice
+                                       ? detail::run_lattice(request, start_modes, goal_modes)
+                                       : run_ompl_planner(request, start_modes, goal_modes);
+    return detail::finish(request, to_string(request.planner), run, start_modes, goal_modes, simplifies(request));
 }
 
 }  // namespace vam::planner

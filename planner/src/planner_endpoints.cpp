@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "planner_internal.hpp"
 #include "vam/kinematics/error.hpp"
@@ -94,7 +96,7 @@ std::string describe_endpoint_problem(const std::string& what, const Pose& pose,
                describe_modes(planning, pose, valid);
     }
     if (mode && !usable.contains(*mode)) {
-        const ModeSet one = ModeSet(static_cast<std::uint8_t>(1u << (mode->number() - 1)));
+        const ModeSet one = ModeSet::of(*mode);
         const std::string why = valid.contains(*mode) ? "only inside the planning margins: " : "";
         return at + " is not valid in actuating mode " + std::to_string(mode->number()) + " (" + why +
                describe_modes(valid.contains(*mode) ? planning : exact, pose, one) + "); it is valid in modes " +
@@ -115,17 +117,31 @@ ModeSet endpoint_modes(const std::string& what, const Pose& pose, const std::opt
                        const PlanningSettings& settings) {
     const std::string problem = describe_endpoint_problem(what, pose, mode, settings);
     if (!problem.empty()) throw_invalid(what, problem);
-    if (mode) return ModeSet(static_cast<std::uint8_t>(1u << (mode->number() - 1)));
+    if (mode) return ModeSet::of(*mode);
     return settings.planning_evaluator().valid_modes(pose);
 }
 
 }  // namespace detail
 
-void PlanRequest::validate() const { validate_values(); }
+void PlanQuery::set_along(std::vector<Pose> poses) {
+    along = std::move(poses);
+    if (!along.empty()) {
+        start = along.front();
+        goal = along.back();
+    }
+}
 
-void PlanRequest::validate_values() const {
+void PlanRequest::validate() const {
     detail::require_finite_pose("start", start);
     detail::require_finite_pose("goal", goal);
+    if (!along.empty()) {
+        if (along.size() < 2) throw_invalid("along", "a pose path needs at least two poses");
+        for (std::size_t i = 0; i < along.size(); ++i)
+            detail::require_finite_pose("along[" + std::to_string(i) + "]", along[i]);
+        const auto same = [](const Pose& a, const Pose& b) { return a.x == b.x && a.y == b.y && a.phi == b.phi; };
+        if (!same(start, along.front()) || !same(goal, along.back()))
+            throw_invalid("along", "its first and last poses must be start and goal (PlanQuery::set_along sets all three)");
+    }
     // Checked even when iterations bound the work: a negative limit is a mistake.
     require_finite("time_limit_s", time_limit_s);
     if (!(time_limit_s > 0.0)) throw_invalid("time_limit_s", "must be positive, got " + rounded_text(time_limit_s));

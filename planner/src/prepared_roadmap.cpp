@@ -66,14 +66,6 @@ void RoadmapBuildOptions::validate() const {
     if (!(progress_interval_s > 0.0)) throw_invalid("progress_interval_s", "must be positive");
 }
 
-void RoadmapQuery::validate() const {
-    detail::require_finite_pose("start", start);
-    detail::require_finite_pose("goal", goal);
-    require_finite("switch_cost", switch_cost);
-    if (switch_cost < 0.0) throw_invalid("switch_cost", "must be >= 0");
-    if (seed == 0) throw_invalid("seed", "must be at least 1");
-}
-
 std::uint32_t PreparedRoadmap::Data::vertex(std::uint32_t pose, ActuatingMode mode) const {
     return offsets[pose] + static_cast<std::uint32_t>(mode_rank(modes[pose], mode));
 }
@@ -178,6 +170,11 @@ int PreparedRoadmap::neighbours() const { return data_->neighbours; }
 PreparedRoadmap PreparedRoadmap::build(const PlanningSettings& settings, const RoadmapBuildOptions& options) {
     settings.validate();
     options.validate();
+    // What the file does not record cannot be part of what it was built for.
+    if (!(settings.modes == ModeSet::all()))
+        throw_invalid("settings.modes", "a prepared roadmap serves every actuating mode, got " + settings.modes.str());
+    if (settings.payload_wrench)
+        throw_invalid("settings.payload_wrench", "a prepared roadmap is built without a payload wrench");
     const Clock::time_point t0 = Clock::now();
     auto data = std::make_shared<Data>();
     data->settings = settings;

@@ -13,6 +13,7 @@
 #include "planner_internal.hpp"
 #include "prepared_roadmap_data.hpp"
 #include "screened_motion.hpp"
+#include "vam/kinematics/error.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
@@ -312,11 +313,11 @@ SimplifyOptions query_simplify_options() {
 }
 const SimplifyOptions kQuerySimplify = query_simplify_options();
 
-detail::PlannerRun search(const PreparedRoadmap::Data& d, const ModeEvaluator& evaluator, const RoadmapQuery& q,
+detail::PlannerRun search(const PreparedRoadmap::Data& d, const ModeEvaluator& evaluator, const PlanRequest& q,
                           ModeSet start_modes, ModeSet goal_modes) {
     detail::PlannerRun run;
     const double rho = d.settings.mechanism.characteristic_length();
-    const double sc = q.switch_cost;
+    const double sc = q.settings.switch_cost;
     End start = end_candidates(d, evaluator, q.start, start_modes);
     End goal = end_candidates(d, evaluator, q.goal, goal_modes);
 
@@ -375,25 +376,46 @@ detail::PlannerRun search(const PreparedRoadmap::Data& d, const ModeEvaluator& e
 
 }  // namespace
 
-PlanResult PreparedRoadmap::plan(const RoadmapQuery& query) const {
+PlanRequest PreparedRoadmap::request() const {
+    PlanRequest r;
+    r.settings = data_->settings;
+    return r;
+}
+
+PlanResult PreparedRoadmap::plan(const PlanQuery& query, double switch_cost) const {
+    PlanRequest r = request();
+    static_cast<PlanQuery&>(r) = query;
+    r.settings.switch_cost = switch_cost;
+    return plan(r);
+}
+
+PlanResult PreparedRoadmap::plan(const PlanRequest& query) const {
     query.validate();
     const auto t0 = std::chrono::steady_clock::now();
     const Data& d = *data_;
-    PlanRequest request;
-    request.start = query.start;
-    request.goal = query.goal;
-    request.start_mode = query.start_mode;
-    request.goal_mode = query.goal_mode;
-    request.seed = query.seed;
+    // The roadmap is the planner: a request that asks for another, or for settings the
+    // roadmap was not built for, would get an answer to another question.
+    if (!query.along.empty()) throw_invalid("along", "a given pose path is scheduled with plan(), not on a roadmap");
+    if (query.planner != PlannerKind::Vamrm)
+        throw_invalid("planner", "does not go with a prepared roadmap (the roadmap is the planner)");
+    if (!query.planner_params.empty())
+        throw_invalid("planner_params." + query.planner_params.begin()->first, "does not go with a prepared roadmap");
+    if (query.objective != Objective::Length) throw_invalid("objective", "only length goes with a prepared roadmap");
+    if (!(query.settings.modes == ModeSet::all()))
+        throw_invalid("settings.modes", "a prepared roadmap is built over every actuating mode");
+    if (query.settings.payload_wrench)
+        throw_invalid("settings.payload_wrench", "a prepared roadmap is built without a payload wrench");
+    const std::string other = difference(query.settings);
+    if (!other.empty()) throw_invalid("settings", other);
+    PlanRequest request = query;
     request.settings = d.settings;
-    request.settings.switch_cost = query.switch_cost;
+    request.settings.switch_cost = query.settings.switch_cost;
     request.max_memory_mb = std::max(kMinMemoryBudgetMb, d.stats.memory_mb);
-    request.validate_values();
     const ModeSet start_modes = detail::endpoint_modes("start", query.start, query.start_mode, request.settings);
     const ModeSet goal_modes = detail::endpoint_modes("goal", query.goal, query.goal_mode, request.settings);
 
     const ModeEvaluator evaluator = request.settings.planning_evaluator();
-    detail::PlannerRun run = search(d, evaluator, query, start_modes, goal_modes);
+    detail::PlannerRun run = search(d, evaluator, request, start_modes, goal_modes);
     if (run.solved && query.simplify) {
         // The simplifier with a query's effort (kQuerySimplify); finish() re-checks its
         // path and falls back to the raw one if that fails.

@@ -44,6 +44,41 @@ std::string json_text(const py::handle& value, const std::string& what) {
     }
 }
 
+nlohmann::json json_value(const py::handle& value, const std::string& what) {
+    if (value.is_none()) return nullptr;
+    if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
+    if (py::isinstance<py::int_>(value)) {
+        try {
+            return value.cast<long long>();
+        } catch (const py::cast_error&) {
+            return value.cast<double>();  // beyond 64 bits: the bounds name it
+        }
+    }
+    if (py::isinstance<py::float_>(value)) return value.cast<double>();
+    if (is_path(value)) return py::str(py::module_::import("os").attr("fspath")(value)).cast<std::string>();
+    if (py::isinstance<py::dict>(value)) {
+        nlohmann::json object = nlohmann::json::object();
+        for (const auto item : py::reinterpret_borrow<py::dict>(value)) {
+            if (!py::isinstance<py::str>(item.first))
+                throw_invalid(what, "has the key " + py::repr(item.first).cast<std::string>() + ", not a str");
+            const std::string key = item.first.cast<std::string>();
+            object[key] = json_value(item.second, what + "." + key);
+        }
+        return object;
+    }
+    if (py::hasattr(value, "tolist")) {  // numpy arrays and scalars
+        const py::object plain = value.attr("tolist")();
+        if (!py::hasattr(plain, "tolist")) return json_value(plain, what);
+    }
+    if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+        nlohmann::json array = nlohmann::json::array();
+        std::size_t i = 0;
+        for (const py::handle item : value) array.push_back(json_value(item, what + "[" + std::to_string(i++) + "]"));
+        return array;
+    }
+    throw_invalid(what, "must be a number, a string, a sequence or a dict, got " + py::repr(value).cast<std::string>());
+}
+
 Mechanism mechanism_from(const py::handle& geometry) {
     if (geometry.is_none()) return Mechanism{};
     if (is_path(geometry)) {

@@ -31,6 +31,12 @@ bool is_path(const py::handle& value);
 /// through their tolist()). `what` names the argument in messages.
 std::string json_text(const py::handle& value, const std::string& what);
 
+/// A Python value as JSON, for the request layer's option values: None, bools, ints,
+/// floats (infinities and NaN kept, for the layer to name), str and os.PathLike (as
+/// text), dicts with str keys, and sequences (lists, tuples, numpy arrays and scalars).
+/// Anything else is invalid input naming `what`.
+nlohmann::json json_value(const py::handle& value, const std::string& what);
+
 /// The validated model: the paper's mechanism for None, else a geometry file path or a
 /// dict in that file's form (docs/conventions.md section 1).
 Mechanism mechanism_from(const py::handle& geometry);

@@ -44,7 +44,7 @@ struct Outputs {
     double* static_torque_ratio;  // null without a torque limit in the geometry
 };
 
-// The CLI's evaluation of a row (examples/vam/cmd_indices.cpp): one ModeEvaluator call
+// The CLI's evaluation of a row (apps/vam/cmd_indices.cpp): one ModeEvaluator call
 // gives all eight modes; an unreachable pose has the worst values (inv_kappa 0, psi 90).
 void evaluate_range(const ModeEvaluator& evaluator, const Inputs& in, int mode, const Outputs& out,
                     std::size_t begin, std::size_t end) {

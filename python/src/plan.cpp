@@ -18,38 +18,13 @@
 #include "vam/planner/planner.hpp"
 #include "vam/trajectory/time_schedule.hpp"
 #include "vam/trajectory/trajectory.hpp"
+#include "vam/requests/plan.hpp"
 
 namespace vam::python {
 namespace {
 
 // plan() seeds OMPL's process-wide generator: one plan at a time per process.
 std::mutex plan_mutex;
-
-// plan()'s defaults: an argument given another value counts as given, for the warnings
-// about options that have no effect (the vam program counts the flags typed).
-constexpr double kDefaultTime = 1.0;
-constexpr long long kDefaultIterations = 0;
-constexpr long long kDefaultSeed = 1;
-const char* const kDefaultPlanner = "vamrm";
-const char* const kDefaultObjective = "length";
-
-/// vam::io's rule, as `vam plan` applies it: the planner's options with along, time
-/// beside iterations. The timing options are trajectory's own keys here, so they are
-/// never given without a timed path.
-void warn_ineffective(const py::object& along, double time, long long iterations, long long seed,
-                      const std::string& planner_name, const std::string& objective, double max_memory,
-                      bool timed, bool by_time) {
-    using O = vam::io::PlanOption;
-    std::vector<O> given;
-    if (planner_name != kDefaultPlanner) given.push_back(O::Planner);
-    if (time != kDefaultTime) given.push_back(O::Time);
-    if (iterations != kDefaultIterations) given.push_back(O::Iterations);
-    if (seed != kDefaultSeed) given.push_back(O::Seed);
-    if (max_memory != vam::kDefaultMemoryBudgetMb) given.push_back(O::MaxMemory);
-    if (objective != kDefaultObjective) given.push_back(O::Objective);
-    const vam::io::PlanRun run{!along.is_none(), false, timed, by_time};
-    warn(vam::io::ineffective_plan_options(given, run, vam::io::Spelling::Python), WarningKind::IneffectiveOption);
-}
 
 std::string type_name(const py::handle& value) {
     return py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>();
@@ -69,68 +44,24 @@ double finite_number(const py::handle& value, const std::string& field) {
     return v;
 }
 
-/// Three finite numbers; `expected` says what they are, for messages.
-std::array<double, 3> triple_from(const py::handle& value, const std::string& field, const char* expected) {
-    if (py::isinstance<py::str>(value) || !py::isinstance<py::sequence>(value) || py::len(value) != 3) {
-        throw_invalid(field, std::string("expected ") + expected + ", got " + py::repr(value).cast<std::string>());
-    }
-    const py::sequence s = py::reinterpret_borrow<py::sequence>(value);
-    return {finite_number(s[0], field + "[0]"), finite_number(s[1], field + "[1]"), finite_number(s[2], field + "[2]")};
-}
+/// The timing options a trajectory dict or vam.trajectory's keywords may hold.
+const char* const kTimingKeys[] = {"max_joint_velocity", "max_joint_acceleration", "max_joint_jerk", "switch_duration",
+                                   "rate", "dt", "blend", "payload"};
 
-/// (x, y, phi_deg) as a Pose (phi in radians).
-Pose pose_from(const py::handle& value, const std::string& field) {
-    const auto v = triple_from(value, field, "(x, y, phi_deg), three numbers with phi in degrees");
-    return Pose{v[0], v[1], deg_to_rad(v[2])};
-}
-
-std::optional<ActuatingMode> mode_from(int number, const std::string& field) {
-    if (number == 0) return std::nullopt;
-    if (number < 1 || number > 8) {
-        throw_invalid(field, "actuating mode must be 1 to 8 (0: free), got " + std::to_string(number));
-    }
-    return ActuatingMode::from_number(number);
-}
-
-/// The timing options of the keyword arguments, validated; messages name the arguments.
-vam::TrajectoryOptions timing_from(const py::dict& options) {
-    vam::TrajectoryOptions t;
-    static const std::pair<const char*, const char*> names[] = {
-        {"max_joint_velocity", "max_velocity_deg_s"}, {"max_joint_acceleration", "max_acceleration_deg_s2"},
-        {"switch_duration", "switch_duration_s"}, {"dt", "dt"}, {"max_joint_jerk", "max_jerk_deg_s3"},
-        {"blend", "blend"}};
+/// Sets the timing options of `options` (a trajectory dict or keywords) on `values`;
+/// any other key is invalid input naming it.
+void set_timing_options(requests::OptionValues& values, const py::dict& options) {
     for (const auto item : options) {
         const std::string key = py::str(item.first).cast<std::string>();
-        if (key == "max_joint_velocity") t.max_velocity_deg_s = finite_number(item.second, key);
-        else if (key == "max_joint_acceleration") t.max_acceleration_deg_s2 = finite_number(item.second, key);
-        else if (key == "switch_duration") t.switch_duration_s = finite_number(item.second, key);
-        else if (key == "dt") t.dt = finite_number(item.second, key);
-        else if (key == "rate") {
-            const double rate = finite_number(item.second, key);
-            if (!(rate > 0.0)) throw_invalid(key, "must be a positive number of samples per second, got " + number_text(rate));
-            t.dt = 1.0 / rate;
-        } else if (key == "max_joint_jerk") t.max_jerk_deg_s3 = finite_number(item.second, key);
-        else if (key == "blend") {
-            if (!item.second.is_none()) t.blend = finite_number(item.second, key);
-        }
-        else if (key == "payload") {
-            if (item.second.is_none()) continue;
-            const auto w = triple_from(item.second, "payload", "(fx, fy, mz), three numbers");
-            t.payload = Eigen::Vector3d(w[0], w[1], w[2]);
-        } else {
+        bool known = false;
+        for (const char* k : kTimingKeys) known = known || key == k;
+        if (!known) {
             throw_invalid(key, "unknown trajectory option (expected max_joint_velocity, max_joint_acceleration, "
                                "max_joint_jerk, switch_duration, rate, dt, blend, payload)");
         }
+        if (item.second.is_none()) continue;  // None: the default
+        values.set(key, json_value(item.second, key));
     }
-    try {
-        t.validate();
-    } catch (const Error& e) {
-        for (const auto& [python_name, field] : names) {
-            if (e.field() == field) throw_invalid(python_name, e.reason());
-        }
-        throw;
-    }
-    return t;
 }
 
 /// The waypoints of a plan dict (or a list of waypoint dicts) as a ModePath.
@@ -200,14 +131,8 @@ py::array_t<double> platform_rates(const vam::Trajectory& tr, std::array<double,
 
 /// trajectory_summary's fields (plan.json's "trajectory") plus the samples as arrays,
 /// in the units and columns of `vam plan --trajectory`'s CSV.
-py::dict trajectory_dict(const vam::PlanningSettings& settings, const vam::ModePath& path,
-                         const vam::TrajectoryOptions& timing) {
-    vam::Trajectory tr;
-    {
-        py::gil_scoped_release release;
-        tr = vam::time_parameterize(settings, path, timing);
-    }
-    py::dict d = to_python(vam::io::trajectory_summary(tr, timing));
+py::dict trajectory_dict(const vam::PlanningSettings& settings, const vam::Trajectory& tr, const nlohmann::json& summary) {
+    py::dict d = to_python(summary);
     d["t"] = column(tr, [](const vam::TrajectorySample& s) { return s.t; });
     d["x"] = column(tr, [](const vam::TrajectorySample& s) { return s.pose.x; });
     d["y"] = column(tr, [](const vam::TrajectorySample& s) { return s.pose.y; });
@@ -223,138 +148,72 @@ py::dict trajectory_dict(const vam::PlanningSettings& settings, const vam::ModeP
     // As the CSV's motor1..3: the parallelogram's absolute angle, under that drive only.
     if (settings.mechanism.geometry().drive == DriveModel::Parallelogram)
         d["motor"] = joints(tr, &vam::TrajectorySample::theta, true);
-    if (tr.has_torques(timing)) d["torque"] = joints(tr, &vam::TrajectorySample::torque, false);
+    if (tr.has_torques()) d["torque"] = joints(tr, &vam::TrajectorySample::torque, false);
     d["velocity"] = platform_rates(tr, &vam::TrajectorySample::velocity);
     d["acceleration"] = platform_rates(tr, &vam::TrajectorySample::acceleration);
     return d;
 }
 
-py::dict plan(const py::object& start, const py::object& goal, const py::object& geometry, const py::object& scene,
-              double time, long long iterations, long long seed, double switch_cost, const std::string& planner_name,
-              const std::string& objective, int start_mode, int goal_mode, const std::string& index, double length,
-              double min_inv_kappa, double max_psi, const py::object& trajectory, const std::string& schedule,
-              const py::object& planner_params, const py::object& modes, double max_memory, const py::object& along) {
-    if (schedule != "switches" && schedule != "time")
-        throw_invalid("schedule", "must be 'switches' or 'time', got '" + schedule + "'");
-    if (!along.is_none() && !start.is_none()) throw_invalid("along", "takes the place of start and goal");
-    if (start.is_none() != goal.is_none()) {
-        throw_invalid(start.is_none() ? "start" : "goal", "start and goal go together (neither: the demonstration query)");
-    }
-    planner::PlanRequest r;
-    r.settings.mechanism = mechanism_from(geometry);
-    r.settings.scene = scene_from(scene);
-    r.settings.index = index_options_from(index, length);
-    r.settings.thresholds = thresholds_from(min_inv_kappa, max_psi);
-    if (!std::isfinite(switch_cost) || switch_cost < 0.0) {
-        throw_invalid("switch_cost", "must be a finite number >= 0, got " + number_text(switch_cost));
-    }
-    r.settings.switch_cost = switch_cost;
-    if (!std::isfinite(time) || !(time > 0.0)) {
-        throw_invalid("time", "must be a positive number of seconds, got " + number_text(time));
-    }
-    r.time_limit_s = time;
-    if (iterations < 0) {
-        throw_invalid("iterations", "must be a non-negative whole number, got " + std::to_string(iterations));
-    }
-    r.iterations = static_cast<std::size_t>(iterations);
-    if (seed < 1 || seed > 0xFFFFFFFFLL) {
-        throw_invalid("seed", "must be 1 to 4294967295 (OMPL's generator cannot be seeded with 0), got " +
-                                  std::to_string(seed));
-    }
-    r.seed = static_cast<std::uint32_t>(seed);
-    if (!std::isfinite(max_memory) || !(max_memory >= vam::kMinMemoryBudgetMb)) {
-        throw_invalid("max_memory", "must be a number of megabytes >= " + number_text(vam::kMinMemoryBudgetMb) +
-                                        ", got " + number_text(max_memory));
-    }
-    r.max_memory_mb = max_memory;
-    r.planner = planner::parse_planner(planner_name);
-    r.objective = planner::parse_objective(objective);
-    if (!planner_params.is_none()) {
-        if (!py::isinstance<py::dict>(planner_params))
-            throw_invalid("planner_params", "must be a dict of parameter names to values, got " + type_name(planner_params));
-        for (const auto& item : py::reinterpret_borrow<py::dict>(planner_params)) {
-            r.planner_params[py::str(item.first).cast<std::string>()] = py::str(item.second).cast<std::string>();
-        }
-    }
-    if (!modes.is_none()) {
-        ModeSet allowed;
-        if (!py::isinstance<py::sequence>(modes) || py::isinstance<py::str>(modes))
-            throw_invalid("modes", "must be a sequence of actuating modes 1-8, got " + type_name(modes));
-        for (const py::handle& m : modes) {
-            const int number = py::isinstance<py::int_>(m) ? m.cast<int>() : 0;
-            if (number < 1 || number > 8) throw_invalid("modes", "holds " + py::repr(m).cast<std::string>() + ", not an actuating mode 1-8");
-            allowed = allowed | ModeSet(static_cast<std::uint8_t>(1u << (number - 1)));
-        }
-        if (allowed.empty()) throw_invalid("modes", "names no actuating mode");
-        r.settings.modes = allowed;
-    }
-    r.start_mode = mode_from(start_mode, "start_mode");
-    r.goal_mode = mode_from(goal_mode, "goal_mode");
-    std::vector<Pose> along_poses;
-    if (!along.is_none()) {
-        if (py::isinstance<py::str>(along) || !py::isinstance<py::sequence>(along))
-            throw_invalid("along", "must be a sequence of (x, y, phi_deg) poses, got " + type_name(along));
-        int k = 0;
-        for (const py::handle p : along) along_poses.push_back(pose_from(p, "along[" + std::to_string(k++) + "]"));
-        if (along_poses.size() < 2)
-            throw_invalid("along", "needs at least two poses, got " + std::to_string(along_poses.size()));
-        r.start = along_poses.front();
-        r.goal = along_poses.back();
-    } else if (start.is_none()) {
-        const planner::PlanRequest demo = planner::demonstration_request();
-        r.start = demo.start;
-        r.goal = demo.goal;
-    } else {
-        r.start = pose_from(start, "start");
-        r.goal = pose_from(goal, "goal");
-    }
-    std::optional<vam::TrajectoryOptions> timing;
-    if (py::isinstance<py::dict>(trajectory)) timing = timing_from(py::reinterpret_borrow<py::dict>(trajectory));
-    else if (py::isinstance<py::bool_>(trajectory) && trajectory.cast<bool>()) timing = timing_from(py::dict());
-    else if (!py::isinstance<py::bool_>(trajectory) && !trajectory.is_none()) {
-        throw_invalid("trajectory", "must be False, True or a dict of timing options, got " + type_name(trajectory));
-    }
-    // The payload's wrench loads every pose: static torques count in validity (docs/dynamics.md).
-    if (timing && timing->payload) r.settings.static_wrench = *timing->payload;
-    r.validate();  // names the planner and objective when unknown
-    warn_ineffective(along, time, iterations, seed, planner_name, objective, max_memory, timing.has_value(),
-                     schedule == "time");
+/// The request layer's warnings, as Python warnings of their kind.
+void warn_all(const std::vector<requests::OptionWarning>& warnings) {
+    for (const requests::OptionWarning& w : warnings)
+        warn({w.text}, w.ineffective ? WarningKind::IneffectiveOption : WarningKind::Option);
+}
 
-    vam::PlanResult result;
+py::dict plan(const py::object& start, const py::object& goal, const py::kwargs& kwargs) {
+    requests::OptionValues values("plan", requests::Spelling::Python, false, true);
+    if (!start.is_none()) values.set("start", json_value(start, "start"));
+    if (!goal.is_none()) values.set("goal", json_value(goal, "goal"));
+    for (const auto item : kwargs) {
+        const std::string key = py::str(item.first).cast<std::string>();
+        if (key == "trajectory") {
+            // True, or a dict of timing options: the path is timed.
+            const py::handle t = item.second;
+            if (py::isinstance<py::dict>(t)) {
+                set_timing_options(values, py::reinterpret_borrow<py::dict>(t));
+                values.set("trajectory", "");
+            } else if (py::isinstance<py::bool_>(t)) {
+                if (t.cast<bool>()) values.set("trajectory", "");
+            } else if (!t.is_none()) {
+                throw_invalid("trajectory", "must be False, True or a dict of timing options, got " + type_name(t));
+            }
+            continue;
+        }
+        if (item.second.is_none()) continue;  // None: the default
+        values.set_by_name(key, json_value(item.second, key), requests::kPython);
+    }
+    requests::PlanContext context;
+    context.front_end = requests::kPython;
+    const requests::PlanJob job = [&] {
+        try {
+            return requests::read_plan_job(values, context);
+        } catch (const Error& e) {  // an input file that cannot be read is invalid input here
+            if (e.kind() == Error::Kind::Io) throw Error(Error::Kind::InvalidInput, e.field(), e.reason());
+            throw;
+        }
+    }();
+    warn_all(job.warnings);
+
+    std::optional<requests::PlanOutcome> outcome;
     {
         py::gil_scoped_release release;
         const std::lock_guard<std::mutex> lock(plan_mutex);
         planner::set_log_level(planner::LogLevel::Error);  // as the CLI: OMPL's progress and per-call warnings would bury the output
-        result = along_poses.empty() ? planner::plan(r) : planner::plan_along(r, along_poses);
+        outcome = requests::run_plan_job(job);
     }
-    std::optional<vam::TimeSchedule> by_time;
-    if (schedule == "time" && result.status == vam::PlanStatus::Solved) {
-        // The modes whose timed trajectory is shortest (docs/dynamics.md); counts and cost follow them.
-        py::gil_scoped_release release;
-        by_time = vam::reschedule_by_time(r.settings, timing.value_or(vam::TrajectoryOptions{}), r.start_mode, r.goal_mode,
-                                          result);
-    }
-    py::dict d = to_python(vam::io::plan_document(result));
+    const vam::PlanningSettings& settings = job.request.settings;
+    py::dict d = to_python(outcome->document);
+    // The trajectory's arrays beside its summary.
+    if (outcome->trajectory) d["trajectory"] = trajectory_dict(settings, *outcome->trajectory, outcome->document["trajectory"]);
     // What the plan was made for, so that vam.trajectory(plan) times it on the same model.
-    d["geometry"] = to_python(nlohmann::json::parse(r.settings.mechanism.geometry().to_json()));
-    d["scene"] = r.settings.scene ? to_python(nlohmann::json::parse(r.settings.scene->to_json())) : py::none();
+    d["geometry"] = to_python(nlohmann::json::parse(settings.mechanism.geometry().to_json()));
+    d["scene"] = settings.scene ? to_python(nlohmann::json::parse(settings.scene->to_json())) : py::none();
     py::dict model;
-    model["index"] = index;
-    model["length"] = length;
-    model["min_inv_kappa"] = min_inv_kappa;
-    model["max_psi"] = max_psi;
+    model["index"] = values.text("index");
+    model["length"] = values.real_if_given("length").value_or(0.0);
+    model["min_inv_kappa"] = values.real("min_inv_kappa");
+    model["max_psi"] = values.real("max_psi");
     d["settings"] = model;
-    if (by_time) {
-        py::dict sd;
-        sd["criterion"] = "time";
-        sd["duration_s"] = by_time->duration;
-        sd["default_duration_s"] = by_time->given_duration;
-        sd["runs_timed"] = by_time->runs_timed;
-        d["schedule"] = sd;
-    }
-    if (timing && result.status == vam::PlanStatus::Solved) {
-        d["trajectory"] = trajectory_dict(r.settings, result.path, *timing);
-    }
     return d;
 }
 
@@ -394,6 +253,7 @@ py::dict trajectory(const py::object& plan_result, const py::object& geometry, c
     // A dict from vam.plan records its model; a list of waypoints (or an older dict) does not.
     const bool records_model = !planned_geometry.is_none();
     settings.scene = scene_from(plan_entry(plan_result, "scene"));
+    requests::OptionValues values("plan", requests::Spelling::Python, false, true);
     py::dict timing_options;
     for (const auto item : options) {
         // The scene the plan was made in: the smoothed curve must keep clear of it too.
@@ -409,23 +269,35 @@ py::dict trajectory(const py::object& plan_result, const py::object& geometry, c
             timing_options[item.first] = item.second;
         }
     }
-    const vam::TrajectoryOptions timing = timing_from(timing_options);
-    if (timing.payload) settings.static_wrench = *timing.payload;
-    return trajectory_dict(settings, path_from(plan_result), timing);
+    set_timing_options(values, timing_options);
+    const vam::TrajectoryOptions timing = requests::read_timing(values, false);
+    settings.payload_wrench = values.triple("payload");
+    const vam::ModePath path = path_from(plan_result);
+    vam::Trajectory tr;
+    {
+        py::gil_scoped_release release;
+        tr = vam::time_parameterize(settings, path, timing);
+    }
+    return trajectory_dict(settings, tr, vam::io::trajectory_summary(tr, timing));
+}
+
+/// The keyword arguments of vam.plan, from the option table: name, default, bounds, help.
+std::string option_help() {
+    std::string text = "\n\nKeyword arguments (the option table; each is checked as `vam plan` checks its flag):\n";
+    for (const requests::OptionSpec* o : requests::options_of("plan", requests::kPython)) {
+        if (o->key == "start" || o->key == "goal") continue;
+        const std::string bounds = requests::bounds_text(*o);
+        text += "    " + o->key + (o->default_text.empty() ? "" : "=" + o->default_text) +
+                (bounds.empty() ? "" : " " + bounds) + ": " + o->help + "\n";
+    }
+    return text;
 }
 
 }  // namespace
 
 void bind_plan(py::module_& m) {
-    m.def("plan", &plan, py::arg("start") = py::none(), py::arg("goal") = py::none(), py::kw_only(),
-          py::arg("geometry") = py::none(), py::arg("scene") = py::none(), py::arg("time") = kDefaultTime,
-          py::arg("iterations") = kDefaultIterations, py::arg("seed") = kDefaultSeed, py::arg("switch_cost") = 1.0,
-          py::arg("planner") = kDefaultPlanner, py::arg("objective") = kDefaultObjective, py::arg("start_mode") = 0,
-          py::arg("goal_mode") = 0, py::arg("index") = "J", py::arg("length") = 0.0,
-          py::arg("min_inv_kappa") = 0.15, py::arg("max_psi") = 75.0, py::arg("trajectory") = false,
-          py::arg("schedule") = "switches", py::arg("planner_params") = py::none(), py::arg("modes") = py::none(),
-          py::arg("max_memory") = vam::kDefaultMemoryBudgetMb, py::arg("along") = py::none(),
-          R"doc(Plan a motion from start to goal with actuating-mode switches (docs/conventions.md sections 5, 6).
+    static const std::string plan_doc = std::string(
+        R"doc(Plan a motion from start to goal with actuating-mode switches (docs/conventions.md sections 5, 6).
 
 start, goal: (x, y, phi_deg); both None plans the demonstration query of `vam plan`
     (see demonstration_query()), which needs a switch.
@@ -469,7 +341,8 @@ vam.OptionWarning for a max_psi that looks like radians (pi/2 or less) or is bel
 Raises ValueError for bad arguments and for a start or goal that is unreachable,
 infeasible (the joint and its angle, or the bodies / obstacle and their distance) or
 valid in no actuating mode (with the CLI's message), RuntimeError otherwise.
-The GIL is released while planning; plans run one at a time.)doc");
+The GIL is released while planning; plans run one at a time.)doc") + option_help();
+    m.def("plan", &plan, py::arg("start") = py::none(), py::arg("goal") = py::none(), plan_doc.c_str());
 
     m.def("trajectory", &trajectory, py::arg("plan"), py::kw_only(), py::arg("geometry") = py::none(),
           R"doc(Time a planned path in the actuated joints (docs/conventions.md section 8): each same-mode run

@@ -14,6 +14,7 @@
 #include "vam/io/roadmap_repair_document.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
+#include "vam/requests/plan.hpp"
 
 namespace vam::python {
 namespace {
@@ -32,28 +33,6 @@ std::string path_text(const py::handle& path, const std::string& what) {
     if (!py::isinstance<py::str>(path) && !py::hasattr(path, "__fspath__"))
         throw_invalid(what, "must be a path (str or os.PathLike), got " + py::repr(path).cast<std::string>());
     return py::module_::import("os").attr("fspath")(path).cast<std::string>();
-}
-
-Pose pose_arg(const py::handle& value, const std::string& field) {
-    if (py::isinstance<py::str>(value) || !py::isinstance<py::sequence>(value) || py::len(value) != 3)
-        throw_invalid(field, "expected (x, y, phi_deg), got " + py::repr(value).cast<std::string>());
-    const py::sequence s = py::reinterpret_borrow<py::sequence>(value);
-    double v[3];
-    for (int i = 0; i < 3; ++i) {
-        try {
-            v[i] = py::float_(s[static_cast<std::size_t>(i)]).cast<double>();
-        } catch (py::error_already_set&) {
-            throw_invalid(field, "expected (x, y, phi_deg), three numbers, got " + py::repr(value).cast<std::string>());
-        }
-        if (!std::isfinite(v[i])) throw_invalid(field, "must be finite, got " + number_text(v[i]));
-    }
-    return Pose{v[0], v[1], deg_to_rad(v[2])};
-}
-
-std::optional<ActuatingMode> mode_arg(int number, const std::string& field) {
-    if (number == 0) return std::nullopt;
-    if (number < 1 || number > 8) throw_invalid(field, "actuating mode must be 1 to 8 (0: free), got " + std::to_string(number));
-    return ActuatingMode::from_number(number);
 }
 
 std::uint32_t seed_arg(long long seed) {
@@ -100,23 +79,29 @@ Roadmap load(const py::object& path, const py::object& scene) {
     return r;
 }
 
-py::dict roadmap_plan(const Roadmap& roadmap, const py::object& start, const py::object& goal, double switch_cost,
-                      int start_mode, int goal_mode, long long seed) {
-    planner::RoadmapQuery q;
-    q.start = pose_arg(start, "start");
-    q.goal = pose_arg(goal, "goal");
-    if (!std::isfinite(switch_cost) || switch_cost < 0.0)
-        throw_invalid("switch_cost", "must be a finite number >= 0, got " + number_text(switch_cost));
-    q.switch_cost = switch_cost;
-    q.start_mode = mode_arg(start_mode, "start_mode");
-    q.goal_mode = mode_arg(goal_mode, "goal_mode");
-    q.seed = seed_arg(seed);
-    PlanResult result;
+py::dict roadmap_plan(const Roadmap& roadmap, const py::object& start, const py::object& goal, const py::kwargs& kwargs) {
+    // The request layer reads the query as vam.plan's, on the roadmap's own settings.
+    requests::OptionValues values("plan", requests::Spelling::Python, false, false);
+    values.set("start", json_value(start, "start"));
+    values.set("goal", json_value(goal, "goal"));
+    for (const auto item : kwargs) {
+        const std::string key = py::str(item.first).cast<std::string>();
+        if (key != "switch_cost" && key != "start_mode" && key != "goal_mode" && key != "seed")
+            throw_invalid(key, "unknown keyword argument (expected switch_cost, start_mode, goal_mode, seed)");
+        if (!item.second.is_none()) values.set(key, json_value(item.second, key));
+    }
+    requests::PlanContext context;
+    context.front_end = requests::kPython;
+    context.base = roadmap.roadmap.settings();
+    context.roadmap = std::make_shared<const PreparedRoadmap>(roadmap.roadmap);  // shares the roadmap's data
+    context.roadmap_source = "roadmap";
+    context.demonstration_without_ends = false;
+    const requests::PlanJob job = requests::read_plan_job(values, context);
+    nlohmann::json document;
     {
         py::gil_scoped_release release;  // queries only read the roadmap
-        result = roadmap.roadmap.plan(q);
+        document = requests::run_plan_job(job).document;
     }
-    nlohmann::json document = io::plan_document(result);
     if (roadmap.repair) document["roadmap_repair"] = *roadmap.repair;
     return to_python(document);
 }
@@ -171,9 +156,9 @@ than the file's repairs the roadmap for it in memory, as `vam plan --roadmap --s
 does: only the poses and motions the changed obstacles can touch are re-checked, and what
 fails is dropped; rm.repair then holds the counts, and every rm.plan dict carries them as
 "roadmap_repair".)doc");
-    rm.def("plan", &roadmap_plan, py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("switch_cost") = 1.0,
-           py::arg("start_mode") = 0, py::arg("goal_mode") = 0, py::arg("seed") = 1,
-           R"doc(Plan from start to goal, each (x, y, phi_deg), on the roadmap: the dict of vam.plan
+    rm.def("plan", &roadmap_plan, py::arg("start"), py::arg("goal"),
+           R"doc(Keyword arguments: switch_cost=1, start_mode=0, goal_mode=0, seed=1, as vam.plan's.
+Plan from start to goal, each (x, y, phi_deg), on the roadmap: the dict of vam.plan
 (plan.json's fields, planner "roadmap"); the path passed the exact re-check.)doc");
     rm.def_property_readonly("stats", &stats, "What the roadmap holds and how it was built.");
     rm.def_property_readonly(

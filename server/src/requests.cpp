@@ -7,7 +7,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "vam/io/number_format.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/json_document.hpp"
 
@@ -121,40 +120,6 @@ MapRequest parse_map_body(const std::string& body, const ServerSettings& setting
     if (doc.contains("grid")) r.grid = grid_of(finite_number(doc["grid"], "grid"), doc["grid"].dump(), settings);
     r.scene = scene_of(doc);
     return r;
-}
-
-PlanBody parse_plan_request(const std::string& body, const ServerSettings& settings, const PlanningSettings& base) {
-    const json doc = read_object(body, {"start", "goal", "time", "iterations", "seed", "switch_cost", "scene"});
-    PlanBody parsed;
-    for (const io::PlanOption o : {io::PlanOption::Time, io::PlanOption::Iterations, io::PlanOption::Seed}) {
-        if (doc.contains(io::option_name(o, io::Spelling::Python))) parsed.given.push_back(o);
-    }
-    planner::PlanRequest& r = parsed.request;
-    r.settings = base;
-    for (const char* key : {"start", "goal"}) {
-        if (!doc.contains(key)) throw_invalid(key, "is required: [x, y, phi_deg]");
-    }
-    r.start = pose_of(doc["start"], "start");
-    r.goal = pose_of(doc["goal"], "goal");
-    if (doc.contains("time")) {
-        r.time_limit_s = finite_number(doc["time"], "time");
-        if (!(r.time_limit_s > 0.0)) throw_invalid("time", "must be a positive number of seconds, got " + doc["time"].dump());
-        if (r.time_limit_s > settings.max_plan_time_s) {
-            throw_invalid("time", "must be at most " + io::format_double(settings.max_plan_time_s) +
-                                      " s (the server's --max-plan-time), got " + doc["time"].dump());
-        }
-    }
-    if (doc.contains("iterations")) {
-        r.iterations = static_cast<std::size_t>(whole_number(doc["iterations"], "iterations", 0, settings.max_iterations));
-    }
-    if (doc.contains("seed")) r.seed = static_cast<std::uint32_t>(whole_number(doc["seed"], "seed", 1, 4294967295LL));
-    if (doc.contains("switch_cost")) {
-        r.settings.switch_cost = finite_number(doc["switch_cost"], "switch_cost");
-        if (r.settings.switch_cost < 0.0) throw_invalid("switch_cost", "must be a finite number >= 0, got " + doc["switch_cost"].dump());
-    }
-    if (doc.contains("scene")) r.settings.scene = scene_of(doc);
-    r.validate();
-    return parsed;
 }
 
 }  // namespace vam::server

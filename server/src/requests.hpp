@@ -8,9 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "vam/io/option_notes.hpp"
 #include "vam/kinematics/pose.hpp"
-#include "vam/planner/planner.hpp"
 #include "vam/server/server.hpp"
 
 namespace vam::server {
@@ -33,14 +31,5 @@ struct MapRequest {
 MapRequest parse_map_request(const std::multimap<std::string, std::string>& query, const ServerSettings& settings);
 /// The body of POST /api/map: {"phi_deg": F, "grid": N, "scene": {...}}, all optional.
 MapRequest parse_map_body(const std::string& body, const ServerSettings& settings);
-
-struct PlanBody {
-    planner::PlanRequest request;
-    std::vector<io::PlanOption> given;  ///< the budget options the body set ("time", "iterations", "seed")
-};
-/// {"start", "goal", "time", "iterations", "seed", "switch_cost", "scene"}; the request's
-/// settings are `base` (the server's mechanism, scene, index and thresholds) with the
-/// body's switch cost and scene; a time over settings.max_plan_time_s names the cap.
-PlanBody parse_plan_request(const std::string& body, const ServerSettings& settings, const PlanningSettings& base);
 
 }  // namespace vam::server

@@ -19,11 +19,13 @@
 #include "vam/io/plan_document.hpp"
 #include "vam/io/pose_documents.hpp"
 #include "vam/io/trajectory_document.hpp"
+#include "vam/kinematics/json_document.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/jacobian.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
+#include "vam/requests/plan.hpp"
 #include "vam/trajectory/trajectory.hpp"
 
 namespace vam::server {
@@ -60,7 +62,7 @@ const char* status_message(int status) {
 /// io::trajectory_samples keeps at `stride`, as "qd_deg_s", and their torques as
 /// "torque" when the trajectory has them (docs/dynamics.md).
 void add_rates_and_torques(nlohmann::json& samples, const Mechanism& mechanism, const Trajectory& trajectory,
-                           const TrajectoryOptions& timing, std::size_t stride) {
+                           std::size_t stride) {
     nlohmann::json rates = nlohmann::json::array(), torques = nlohmann::json::array();
     auto add = [&](const TrajectorySample& s) {
         Posture posture;
@@ -76,7 +78,7 @@ void add_rates_and_torques(nlohmann::json& samples, const Mechanism& mechanism, 
     for (std::size_t i = 0; i < n; i += stride) add(trajectory.samples[i]);
     if (n > 0 && (n - 1) % stride != 0) add(trajectory.samples[n - 1]);
     samples["qd_deg_s"] = rates;
-    if (trajectory.has_torques(timing)) samples["torque"] = torques;
+    if (trajectory.has_torques()) samples["torque"] = torques;
 }
 
 /// The settings plans start from: the served mechanism and scene with the CLI's defaults,
@@ -168,57 +170,51 @@ struct Server::Impl {
         });
     }
 
-    /// A plan on the served roadmap, as `vam plan --roadmap` plans (examples/vam/cmd_plan.cpp):
-    /// the request's scene must be the roadmap's; its time and iterations do not apply.
-    PlanResult plan_on_roadmap(const planner::PlanRequest& request) const {
-        const std::string difference = settings.roadmap->difference(request.settings);
-        if (!difference.empty()) throw_invalid("roadmap", settings.roadmap_source + ": " + difference);
-        planner::RoadmapQuery q;
-        q.start = request.start;
-        q.goal = request.goal;
-        q.switch_cost = request.settings.switch_cost;
-        q.seed = request.seed;
-        return settings.roadmap->plan(q);
-    }
-
+    /// POST /api/plan: the body's keys are the request layer's options (the Python
+    /// module's names); the layer checks, plans and writes plan.json, and a solved plan
+    /// is timed with its samples for the page's player.
     void plan(const httplib::Request& req, httplib::Response& res) {
         guarded(res, [&] {
-            const PlanBody body = parse_plan_request(req.body, settings, base);
-            const planner::PlanRequest& request = body.request;
-            const std::optional<PlanResult> planned =
-                settings.roadmap ? std::optional<PlanResult>(plan_on_roadmap(request)) : plan_from_scratch(request);
-            if (!planned) {
-                send_error(res, 503, "busy: another plan is running; try again");
-                return;
+            const nlohmann::json body = parse_json_object(req.body, "request body");
+            requests::OptionValues values("plan", requests::Spelling::Python, false, false);
+            for (auto it = body.begin(); it != body.end(); ++it) values.set_by_name(it.key(), it.value(), requests::kServer);
+            requests::PlanContext context;
+            context.front_end = requests::kServer;
+            context.base = base;
+            context.roadmap = settings.roadmap;
+            context.roadmap_source = settings.roadmap_source;
+            context.max_time_s = settings.max_plan_time_s;
+            context.max_time_flag = "--max-plan-time";
+            context.max_iterations = settings.max_iterations;
+            context.demonstration_without_ends = false;
+            context.always_timed = true;
+            const requests::PlanJob job = requests::read_plan_job(values, context);
+            std::optional<requests::PlanOutcome> outcome;
+            if (job.roadmap) {
+                outcome = requests::run_plan_job(job);  // queries on a roadmap may run at once
+            } else {
+                // plan() seeds OMPL's process-wide generator: one at a time, waiting at
+                // most settings.plan_wait_s for the running one.
+                std::unique_lock<std::timed_mutex> lock(plan_mutex, std::defer_lock);
+                const auto wait = std::chrono::duration<double>(settings.plan_wait_s);
+                if (!lock.try_lock_for(std::chrono::duration_cast<std::chrono::milliseconds>(wait))) {
+                    send_error(res, 503, "busy: another plan is running; try again");
+                    return;
+                }
+                outcome = requests::run_plan_job(job);
             }
-            const PlanResult& result = *planned;
-            nlohmann::json doc = io::plan_document(result);
-            // The options with no effect, in the words `vam plan` and the Python module
-            // use (the API's keys are the module's argument names); a solved plan is timed.
-            const std::vector<std::string> warnings = io::ineffective_plan_options(
-                body.given, io::PlanRun{false, settings.roadmap != nullptr, true, false}, io::Spelling::Python);
+            nlohmann::json doc = std::move(outcome->document);
+            std::vector<std::string> warnings;
+            for (const requests::OptionWarning& w : job.warnings) warnings.push_back(w.text);
             if (!warnings.empty()) doc["warnings"] = warnings;
-            if (result.status == PlanStatus::Solved) {
-                const TrajectoryOptions timing;
-                const Trajectory trajectory = time_parameterize(request.settings, result.path, timing);
-                doc["trajectory"] = io::trajectory_summary(trajectory, timing);
+            if (outcome->trajectory) {
+                const Trajectory& trajectory = *outcome->trajectory;
                 const std::size_t stride = trajectory.samples.size() / kMaxPlayerSamples + 1;
                 doc["trajectory"]["samples"] = io::trajectory_samples(trajectory, stride);
-                add_rates_and_torques(doc["trajectory"]["samples"], request.settings.mechanism, trajectory, timing,
-                                      stride);
+                add_rates_and_torques(doc["trajectory"]["samples"], job.request.settings.mechanism, trajectory, stride);
             }
             send_json(res, 200, doc);
         });
-    }
-
-    /// plan(), one at a time; empty when the running one does not end within
-    /// settings.plan_wait_s.
-    std::optional<PlanResult> plan_from_scratch(const planner::PlanRequest& request) {
-        std::unique_lock<std::timed_mutex> lock(plan_mutex, std::defer_lock);
-        const auto wait = std::chrono::duration<double>(settings.plan_wait_s);
-        if (!lock.try_lock_for(std::chrono::duration_cast<std::chrono::milliseconds>(wait))) return std::nullopt;
-        // As `vam plan --trajectory` does (examples/vam/cmd_plan.cpp).
-        return planner::plan(request);
     }
 
     void routes() {

@@ -5,11 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
-#include <filesystem>
-#include <iterator>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -43,28 +39,21 @@ const PreparedRoadmap& roadmap() {
     return r;
 }
 
-std::vector<RoadmapQuery> queries(int count) {
-    std::vector<RoadmapQuery> out;
+std::vector<PlanQuery> queries(int count) {
+    std::vector<PlanQuery> out;
     const PlanningSettings settings;
     for (int i = 0; i < count; ++i) {
         const auto [s, g] = test::find_switch_query(settings, 100 + static_cast<unsigned>(i), 2.0);
-        RoadmapQuery q;
+        PlanQuery q;
         q.start = s;
         q.goal = g;
         out.push_back(q);
     }
-    RoadmapQuery demo;
+    PlanQuery demo;
     demo.start = demonstration_request().start;
     demo.goal = demonstration_request().goal;
     out.push_back(demo);
     return out;
-}
-
-std::string file_bytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
 }
 
 std::string refusal(const std::string& bytes) {
@@ -94,7 +83,7 @@ TEST_CASE("every plan from a prepared roadmap passes the exact re-check", "[prep
     const PlanningSettings settings;
     const ModeEvaluator exact = settings.exact_evaluator();
     int solved = 0;
-    for (const RoadmapQuery& q : queries(12)) {
+    for (const PlanQuery& q : queries(12)) {
         const PlanResult r = roadmap().plan(q);
         CHECK(r.planner == "roadmap");
         if (r.status != PlanStatus::Solved) continue;
@@ -103,13 +92,13 @@ TEST_CASE("every plan from a prepared roadmap passes the exact re-check", "[prep
         INFO(check.reason);
         CHECK(check.ok);
         CHECK(r.switches >= 1);  // the queries need a switch
-        CHECK(r.cost == Approx(r.length + r.switches * q.switch_cost));
+        CHECK(r.cost == Approx(r.length + r.switches * PlanningSettings{}.switch_cost));
     }
     CHECK(solved >= 11);
 }
 
 TEST_CASE("a roadmap plan keeps fixed start and goal modes", "[prepared]") {
-    RoadmapQuery q;
+    PlanQuery q;
     q.start = demonstration_request().start;
     q.goal = demonstration_request().goal;
     q.start_mode = ActuatingMode::from_number(7);
@@ -121,13 +110,12 @@ TEST_CASE("a roadmap plan keeps fixed start and goal modes", "[prepared]") {
 }
 
 TEST_CASE("a bad start is refused as plan() refuses it", "[prepared]") {
-    RoadmapQuery q;
+    PlanQuery q;
     q.start = Pose{100.0, 0.0, 0.0};
     q.goal = demonstration_request().goal;
     CHECK_THROWS_AS(roadmap().plan(q), Error);
     q.start = demonstration_request().start;
-    q.switch_cost = -1.0;
-    CHECK_THROWS_WITH(roadmap().plan(q), Contains("switch_cost"));
+    CHECK_THROWS_WITH(roadmap().plan(q, -1.0), Contains("switch_cost"));
 }
 
 TEST_CASE("to_bytes written -> load gives the same roadmap and the same plans", "[prepared][file]") {
@@ -137,7 +125,7 @@ TEST_CASE("to_bytes written -> load gives the same roadmap and the same plans", 
     std::remove(path.c_str());
     CHECK(loaded.to_bytes() == roadmap().to_bytes());
     CHECK(loaded.difference(PlanningSettings{}).empty());
-    for (const RoadmapQuery& q : queries(4)) {
+    for (const PlanQuery& q : queries(4)) {
         const PlanResult a = roadmap().plan(q), b = loaded.plan(q);
         REQUIRE(a.path.waypoints.size() == b.path.waypoints.size());
         CHECK(a.cost == b.cost);
@@ -149,14 +137,14 @@ TEST_CASE("to_bytes written -> load gives the same roadmap and the same plans", 
 }
 
 TEST_CASE("queries on one roadmap run from several threads at once", "[prepared][threads]") {
-    const std::vector<RoadmapQuery> qs = queries(4);
+    const std::vector<PlanQuery> qs = queries(4);
     std::vector<double> alone;
-    for (const RoadmapQuery& q : qs) alone.push_back(roadmap().plan(q).cost);
+    for (const PlanQuery& q : qs) alone.push_back(roadmap().plan(q).cost);
     std::vector<std::vector<double>> costs(4);
     std::vector<std::thread> threads;
     for (int t = 0; t < 4; ++t) {
         threads.emplace_back([&, t] {
-            for (const RoadmapQuery& q : qs) costs[t].push_back(roadmap().plan(q).cost);
+            for (const PlanQuery& q : qs) costs[t].push_back(roadmap().plan(q).cost);
         });
     }
     for (std::thread& t : threads) t.join();
@@ -206,7 +194,7 @@ TEST_CASE("every committed query is solved from a roadmap, and every path re-che
     const PreparedRoadmap rm = PreparedRoadmap::build(PlanningSettings{}, o);
     const ModeEvaluator exact = PlanningSettings{}.exact_evaluator();
     for (const test::CommittedQuery& c : test::committed_queries()) {
-        RoadmapQuery q;
+        PlanQuery q;
         q.start = c.start;
         q.goal = c.goal;
         const PlanResult r = rm.plan(q);
@@ -224,7 +212,7 @@ TEST_CASE("a roadmap built for a scene plans feasible paths and names another sc
     RoadmapBuildOptions o;
     o.samples = 8000;
     const PreparedRoadmap rm = PreparedRoadmap::build(s, o);
-    RoadmapQuery q;
+    PlanQuery q;
     q.start = demonstration_request().start;
     q.goal = demonstration_request().goal;
     const PlanResult r = rm.plan(q);
@@ -300,7 +288,7 @@ TEST_CASE("a roadmap repaired for another scene plans only paths valid in it", "
         if (planning.valid_modes(s).empty() || planning.valid_modes(g).empty()) continue;  // ends in the wall
         ++tried;
         for (const bool simplify : {false, true}) {
-            RoadmapQuery q;
+            PlanQuery q;
             q.start = s;
             q.goal = g;
             q.simplify = simplify;
@@ -325,7 +313,7 @@ TEST_CASE("a roadmap repaired for another scene plans only paths valid in it", "
 }
 
 TEST_CASE("an obstacle added on a roadmap's path makes the repaired roadmap detour", "[prepared][repair]") {
-    RoadmapQuery q;
+    PlanQuery q;
     q.start = demonstration_request().start;
     q.goal = demonstration_request().goal;
     // The roadmap's own paths: the disc goes on its best path, whatever the simplifier

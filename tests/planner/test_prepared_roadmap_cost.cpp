@@ -30,7 +30,7 @@ TEST_CASE("corner cutting never raises the cost of a roadmap path and its output
     int cheaper = 0;
     for (unsigned seed = 100; seed < 106; ++seed) {
         const auto [start, goal] = test::find_switch_query(settings, seed, 2.0);
-        RoadmapQuery q;
+        PlanQuery q;
         q.start = start;
         q.goal = goal;
         q.simplify = false;
@@ -64,7 +64,7 @@ TEST_CASE("a hard committed scene query comes within 5 % of the lattice optimum"
     o.seed = 1;
     const PreparedRoadmap rm = PreparedRoadmap::build(s, o);
     const double deg = M_PI / 180.0;
-    RoadmapQuery q;
+    PlanQuery q;
     q.start = Pose{6.705, 2.673, 14.9 * deg};
     q.goal = Pose{5.128, 2.022, 25.2 * deg};
     const PlanResult r = rm.plan(q);

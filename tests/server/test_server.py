@@ -276,9 +276,12 @@ def test_roadmap():
             for th in threads:
                 th.join()
             check(results == [200] * 8, f"concurrent roadmap plans: {results}")
+            # A scene other than the roadmap's: the roadmap is repaired for it, as
+            # `vam plan --roadmap --scene` does, and the answer says what was re-checked.
             status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "scene": EDITED_SCENE})
-            check(status == 400 and "roadmap" in doc["error"] and "scene" in doc["error"],
-                  f"a scene other than the roadmap's: {status} {doc}")
+            repair = doc.get("roadmap_repair", {})
+            check(status == 200 and doc["status"] in ("solved", "no_path") and repair.get("obstacles_added", 0) > 0
+                  and repair.get("poses_checked", 0) > 0, f"a scene other than the roadmap's: {status} {doc}")
             status, doc = request(base, "/api/plan", {"start": [50, 50, 0], "goal": goal})
             check(status == 400 and "reachable" in doc["error"], f"roadmap: unreachable start: {doc}")
         finally:

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "vam/kinematics/dynamics.hpp"
@@ -52,9 +53,11 @@ TrajectoryOptions torque_bound_options() {
     return o;
 }
 
-Trajectory timed(const Mechanism& m, const ModePath& path, const TrajectoryOptions& o) {
+Trajectory timed(const Mechanism& m, const ModePath& path, const TrajectoryOptions& o,
+                 const std::optional<Eigen::Vector3d>& wrench = std::nullopt) {
     PlanningSettings s;
     s.mechanism = m;
+    s.payload_wrench = wrench;
     return time_parameterize(s, path, o);
 }
 
@@ -174,17 +177,17 @@ TEST_CASE("a heavier payload never gives a shorter torque-limited trajectory", "
 TEST_CASE("a path whose static load exceeds the torque limit is invalid input naming it",
           "[trajectory][dynamics][torque]") {
     const Mechanism m(massive_geometry(0.4, 0.2, Eigen::Vector2d::Zero()));
-    TrajectoryOptions o = torque_bound_options();
-    o.payload = Eigen::Vector3d(0.0, -200.0, 0.0);  // not known to the settings' evaluator
+    const TrajectoryOptions o = torque_bound_options();
     try {
-        timed(m, ModePath{{{kA, kMode1}, {kB, kMode1}}}, o);
+        timed(m, ModePath{{{kA, kMode1}, {kB, kMode1}}}, o, Eigen::Vector3d(0.0, -200.0, 0.0));
         FAIL("accepted");
     } catch (const Error& e) {
         INFO(e.what());
         CHECK(e.kind() == Error::Kind::InvalidInput);
-        CHECK(e.reason().find("not slow-feasible") != std::string::npos);
+        // The payload wrench is the settings' own, so the curve check names the static torques.
+        CHECK(e.reason().find("static torques") != std::string::npos);
         CHECK(e.reason().find("mode 1") != std::string::npos);
-        CHECK(e.reason().find("actuator") != std::string::npos);
+        CHECK(e.reason().find("actuators' limit") != std::string::npos);
     }
 }
 

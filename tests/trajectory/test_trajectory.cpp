@@ -119,10 +119,12 @@ TEST_CASE("trajectory joints agree with the pose through the inverse kinematics"
 
 TEST_CASE("trajectory is reproducible and its torques follow J^T w") {
     const Mechanism m;
-    TrajectoryOptions o;
-    o.payload = Eigen::Vector3d(0.0, -10.0, 0.5);
-    const Trajectory a = time_parameterize(settings_of(m), hand_path(m), o);
-    const Trajectory b = time_parameterize(settings_of(m), hand_path(m), o);
+    const TrajectoryOptions o;
+    const Eigen::Vector3d w(0.0, -10.0, 0.5);
+    PlanningSettings settings = settings_of(m);
+    settings.payload_wrench = w;
+    const Trajectory a = time_parameterize(settings, hand_path(m), o);
+    const Trajectory b = time_parameterize(settings, hand_path(m), o);
     CHECK(a.duration == b.duration);
     REQUIRE(a.samples.size() == b.samples.size());
     CHECK(a.peak_torque[0] > 0.0);
@@ -133,8 +135,8 @@ TEST_CASE("trajectory is reproducible and its torques follow J^T w") {
         if (p.mode != s.mode) continue;
         double work_q = 0.0;
         for (int i = 0; i < 3; ++i) work_q += 0.5 * (p.torque[i] + s.torque[i]) * (s.q[i] - p.q[i]);
-        const double work_x = o.payload->x() * (s.pose.x - p.pose.x) + o.payload->y() * (s.pose.y - p.pose.y) +
-                              o.payload->z() * (s.pose.phi - p.pose.phi);
+        const double work_x =
+            w.x() * (s.pose.x - p.pose.x) + w.y() * (s.pose.y - p.pose.y) + w.z() * (s.pose.phi - p.pose.phi);
         CHECK(work_q == Approx(work_x).epsilon(1e-4).margin(1e-9));
     }
 }

@@ -56,14 +56,16 @@ TrajectoryOptions fast_options() {
     o.max_velocity_deg_s = 200.0;
     o.max_acceleration_deg_s2 = 3000.0;
     o.switch_duration_s = 0.1;
-    o.payload = Eigen::Vector3d(0.5, -1.0, 0.02);
     return o;
 }
+
+/// The payload wrench the trajectories below deliver.
+const Eigen::Vector3d kWrench(0.5, -1.0, 0.02);
 
 Trajectory timed(const Mechanism& m, const TrajectoryOptions& o) {
     PlanningSettings s;
     s.mechanism = m;
-    if (o.payload) s.static_wrench = *o.payload;
+    s.payload_wrench = kWrench;
     return time_parameterize(s, hand_path(m), o);
 }
 
@@ -126,7 +128,7 @@ TEST_CASE("trajectory torques balance the energy of the sampled motion", "[traje
             for (int i = 0; i < 3; ++i) work += 0.5 * (p.torque[i] + s.torque[i]) * (s.q[i] - p.q[i]);
         const Eigen::Vector3d xd = vec(s.velocity).cwiseProduct(si);
         const double kinetic = 0.5 * xd.dot(*mass_matrix(model, data, s.pose, s.mode) * xd);
-        const double payload = o.payload->dot((pose_vec(s.pose) - pose_vec(tr.samples.front().pose)).cwiseProduct(si));
+        const double payload = kWrench.dot((pose_vec(s.pose) - pose_vec(tr.samples.front().pose)).cwiseProduct(si));
         worst = std::max(worst, std::abs(work - (kinetic + potential + payload)));
         peak_energy = std::max({peak_energy, kinetic, std::abs(work)});
         peak_t = std::max(peak_t, vec(s.torque).cwiseAbs().maxCoeff());
@@ -153,8 +155,8 @@ TEST_CASE("trajectory CSV: the new columns follow the old ones", "[trajectory][d
     s.mechanism = plain;
     const Trajectory tr = time_parameterize(s, hand_path(plain), o);
     REQUIRE_FALSE(tr.dynamic_torques);
-    REQUIRE_FALSE(tr.has_torques(o));
-    const std::string csv = io::trajectory_csv(plain, tr, tr.has_torques(o));
+    REQUIRE_FALSE(tr.has_torques());
+    const std::string csv = io::trajectory_csv(plain, tr);
     CHECK(csv.substr(0, csv.find('\n')) ==
           "t,x,y,phi_deg,mode,q1,q2,q3,alpha1,alpha2,alpha3,delta1,delta2,delta3,xd,yd,phid_deg_s,xdd,ydd,phidd_deg_s2");
     const nlohmann::json j = io::trajectory_summary(tr, o);
@@ -165,7 +167,7 @@ TEST_CASE("trajectory CSV: the new columns follow the old ones", "[trajectory][d
     const Mechanism massive(massive_geometry(3.0));
     s.mechanism = massive;
     const Trajectory td = time_parameterize(s, hand_path(massive), o);
-    const std::string with = io::trajectory_csv(massive, td, td.has_torques(o));
+    const std::string with = io::trajectory_csv(massive, td);
     CHECK(with.substr(0, with.find('\n')) == "t,x,y,phi_deg,mode,q1,q2,q3,alpha1,alpha2,alpha3,delta1,delta2,delta3,"
                                              "tau1,tau2,tau3,xd,yd,phid_deg_s,xdd,ydd,phidd_deg_s2");
     CHECK(io::trajectory_summary(td, o).at("limits").at("max_torque") == nlohmann::json({3.0, 3.0, 3.0}));

@@ -2,16 +2,47 @@
 
 #include <array>
 #include <cstdint>
+#include <cstdio>
+#include <string>
 
 #include "vam/path/motion_check.hpp"
 
 namespace vam {
+namespace {
+
+/// The share of the planning margins a smoothed curve keeps (see the class comment).
+constexpr double kCurveMarginFraction = 0.1;
+
+}  // namespace
 
 CurveValidator::CurveValidator(const PlanningSettings& settings, const Thresholds& curve_thresholds)
-    : evaluator_(settings.mechanism, settings.index, curve_thresholds, settings.scene),
+    // The static torques count with the payload wrench, as in the exact check (a curve
+    // checked without it could be valid here and fail there), at the full limit: the
+    // timing's own slow-feasibility check names a pose over it.
+    : evaluator_(settings.mechanism, settings.index, curve_thresholds, settings.scene, settings.wrench()),
       exact_(settings.exact_evaluator()),
       rho_(settings.mechanism.characteristic_length()),
       step_(verification_step(rho_)) {}
+
+std::string CurveValidator::why_invalid(const Pose& pose, ActuatingMode mode) const {
+    char text[160];
+    if (const StaticTorqueLimit* limit = evaluator_.torque_limit()) {
+        const double ratio = limit->ratios(pose)[static_cast<std::size_t>(mode.number() - 1)];
+        if (!limit->passes(ratio)) {
+            std::snprintf(text, sizeof text, "its static torques reach %.4g times the actuators' limit (max |tau_i| / limit)",
+                          ratio);
+            return text;
+        }
+    }
+    const ModeIndices m = evaluator_.evaluate(pose, mode);
+    const Thresholds& t = evaluator_.thresholds();
+    if (!(m.inv_kappa > t.min_inv_kappa) || !(m.psi_deg() < t.max_psi_deg)) {
+        std::snprintf(text, sizeof text, "kappa_F^-1 = %.4g, psi = %.4g deg against %.4g and %.4g deg", m.inv_kappa,
+                      m.psi_deg(), t.min_inv_kappa, t.max_psi_deg);
+        return text;
+    }
+    return {};
+}
 
 bool CurveValidator::pose_valid(const Pose& pose, ActuatingMode mode) const {
     return evaluator_.is_valid(pose, mode);
@@ -51,10 +82,8 @@ std::optional<double> CurveValidator::min_distance(const Pose& pose) const {
 
 CurveValidator make_curve_validator(const PlanningSettings& settings) {
     settings.validate();
-    const double fraction = 0.1;  // of the planning margins; see the class comment
-    return CurveValidator(settings,
-                          settings.thresholds.tightened(fraction * settings.inv_kappa_margin,
-                                                        fraction * settings.psi_margin_deg));
+    return CurveValidator(settings, settings.thresholds.tightened(kCurveMarginFraction * settings.inv_kappa_margin,
+                                                                  kCurveMarginFraction * settings.psi_margin_deg));
 }
 
 }  // namespace vam

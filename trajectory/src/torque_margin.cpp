@@ -88,12 +88,11 @@ TimeScaling within_torque_limit(const DynamicsModel& model, const SmoothCurve& c
 }
 
 TimeScaling within_torque_limit(const Mechanism& m, const SmoothCurve& curve, const TimeScaling& scaling,
-                                const TrajectoryOptions& o, double start) {
+                                const TrajectoryOptions& o, const Eigen::Vector3d& wrench, double start) {
     const auto& d = m.geometry().dynamics;
     if (!d || !d->max_torque || o.max_jerk_deg_s3 > 0.0) return scaling;
     const DynamicsModel model(m);
     const Eigen::Vector3d limit((*d->max_torque)[0], (*d->max_torque)[1], (*d->max_torque)[2]);
-    const Eigen::Vector3d wrench = o.payload.value_or(Eigen::Vector3d::Zero());
     const double h = std::min(o.dt / 3.0, 1e-3);
     TimeScaling best = within_torque_limit(model, curve, scaling, limit, wrench, h, start, o.dt);
     // Where the static torques come close to the limit, the dynamic share they leave
@@ -107,7 +106,7 @@ TimeScaling within_torque_limit(const Mechanism& m, const SmoothCurve& curve, co
         finer.grid_step = o.grid_step / refine;
         finer.grid_per_motion = static_cast<int>(std::min(1e6, o.grid_per_motion * refine));
         const TimeScaling candidate =
-            within_torque_limit(model, curve, time_curve(m, curve, finer), limit, wrench, h, start, o.dt);
+            within_torque_limit(model, curve, time_curve(m, curve, finer, wrench), limit, wrench, h, start, o.dt);
         if (candidate.duration() < best.duration()) best = candidate;
     }
     return best;

@@ -25,10 +25,10 @@ TimeScaling within_torque_limit(const DynamicsModel& model, const SmoothCurve& c
 /// The same for the timing of `curve` by time_curve() under `options`, the piece starting
 /// at `start` of the trajectory's time: with the geometry's max_torque and no jerk limit,
 /// the torques are evaluated at each output sample (options.dt) and three times between
-/// (at least every millisecond) with the options' payload; otherwise `scaling` is
+/// (at least every millisecond) with the payload `wrench`; otherwise `scaling` is
 /// returned unchanged (without a limit there is nothing to keep; with a jerk limit the
 /// averaged profile is already dilated until its sampled torques are within the limit).
 TimeScaling within_torque_limit(const Mechanism& mechanism, const SmoothCurve& curve, const TimeScaling& scaling,
-                                const TrajectoryOptions& options, double start);
+                                const TrajectoryOptions& options, const Eigen::Vector3d& wrench, double start);
 
 }  // namespace vam::detail

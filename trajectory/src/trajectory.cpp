@@ -44,10 +44,12 @@ void recheck(const CurveValidator& v, const SmoothCurve& c, Trajectory& out) {
         out.max_psi_deg = std::max(out.max_psi_deg, m.psi_deg());
         if (const auto d = v.min_distance(p)) out.min_distance = std::min(out.min_distance.value_or(*d), *d);
     });
-    if (bad)
+    if (bad) {
+        const std::string why = v.why_invalid(*bad, c.mode());
         throw Error(Error::Kind::InvalidInput, "path",
                     "the smoothed path is not valid at " + describe(*bad, c.mode()) +
-                        " (a straight piece of the given path, or a singularity crossed)");
+                        (why.empty() ? " (a straight piece of the given path, or a singularity crossed)" : ": " + why));
+    }
 }
 
 double unwrap(double value, double previous) {
@@ -69,8 +71,8 @@ PlatformMotion motion_on(const SmoothCurve& curve, const TimeScaling& scaling, d
 }
 
 TrajectorySample make_sample(const Mechanism& m, double t, const Pose& pose, ActuatingMode mode,
-                             const PlatformMotion& motion, const TrajectorySample* prev, const TrajectoryOptions& o,
-                             const DynamicsModel* dynamics) {
+                             const PlatformMotion& motion, const TrajectorySample* prev,
+                             const std::optional<Eigen::Vector3d>& wrench, const DynamicsModel* dynamics) {
     TrajectorySample s;
     s.t = t;
     s.pose = pose;
@@ -90,12 +92,12 @@ TrajectorySample make_sample(const Mechanism& m, double t, const Pose& pose, Act
     }
     if (dynamics) {
         s.torque = detail::sample_torques(*dynamics, pose, mode, motion.velocity, motion.acceleration,
-                                          o.payload.value_or(Eigen::Vector3d::Zero()));
-    } else if (o.payload) {
+                                          wrench.value_or(Eigen::Vector3d::Zero()));
+    } else if (wrench) {
         // Static balance by virtual work: tau^T qdot = w^T t with t = J qdot, so tau = J^T w.
         const auto j = kinematic_jacobian(m, q, mode);
         if (!j) throw Error(Error::Kind::InvalidInput, "path", "passes through a parallel singularity");
-        const Eigen::Vector3d tau = j->transpose() * *o.payload;
+        const Eigen::Vector3d tau = j->transpose() * *wrench;
         for (int leg = 0; leg < 3; ++leg) s.torque[leg] = tau[leg];
     }
     return s;
@@ -126,7 +128,6 @@ void TrajectoryOptions::validate() const {
     if (grid_per_motion < 10 || grid_per_motion > 1000000) throw_invalid("grid_per_motion", "must lie in [10, 1e6]");
     require_positive("grid_step", grid_step);
     if (grid_step < 1e-6) throw_invalid("grid_step", "must be at least 1e-6");
-    if (payload && !payload->allFinite()) throw_invalid("payload", "must be three finite numbers");
 }
 
 Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& path, const TrajectoryOptions& o) {
@@ -175,7 +176,7 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
             if (stopping && spans > 1) {
                 Trajectory blended_extremes;
                 recheck(validator, r.curves[k], blended_extremes);
-                TimeScaling blended = detail::time_curve(m, r.curves[k], o);
+                TimeScaling blended = detail::time_curve(m, r.curves[k], o, settings.wrench());
                 Trajectory stop_extremes;
                 std::vector<TimeScaling> pieces;
                 double stop_duration = 0.0;
@@ -183,7 +184,7 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
                     for (std::size_t q = 0; q < spans; ++q) {
                         const SmoothCurve& c = stopping->curves[segment + q];
                         recheck(validator, c, stop_extremes);
-                        pieces.push_back(detail::time_curve(m, c, o));
+                        pieces.push_back(detail::time_curve(m, c, o, settings.wrench()));
                         stop_duration += pieces.back().duration();
                     }
                 } catch (const Error& e) {
@@ -260,8 +261,8 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
         it.t0 = t;
         if (is_curve) {
             it.curve = &curves[index];
-            it.scaling = timed[index] ? *timed[index] : detail::time_curve(m, curves[index], o);
-            it.scaling = detail::within_torque_limit(m, curves[index], it.scaling, o, t);  // between grid points
+            it.scaling = timed[index] ? *timed[index] : detail::time_curve(m, curves[index], o, settings.wrench());
+            it.scaling = detail::within_torque_limit(m, curves[index], it.scaling, o, settings.wrench(), t);  // between grid points
             it.duration = it.scaling.duration();
         } else {
             SwitchEvent& e = out.switches[index];
@@ -279,6 +280,7 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
         }
     }
     out.duration = t;
+    out.payload_wrench = settings.payload_wrench;
     // With a dynamics object every sample carries the full torques (docs/dynamics.md).
     std::optional<DynamicsModel> dynamics;
     if (m.geometry().dynamics) {
@@ -335,7 +337,8 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
             }
         }
         const TrajectorySample s = make_sample(m, ti, pose, mode, motion,
-                                               out.samples.empty() ? nullptr : &out.samples.back(), o, dynamics ? &*dynamics : nullptr);
+                                               out.samples.empty() ? nullptr : &out.samples.back(), settings.payload_wrench,
+                                               dynamics ? &*dynamics : nullptr);
         const ModeIndices idx = validator.indices(pose, mode);
         if (!validator.exactly_valid(pose, mode))
             throw Error(Error::Kind::Internal, "trajectory", "the sample at t = " + std::to_string(ti) + " s, " +

@@ -39,13 +39,13 @@ struct TorqueLimit {
     Eigen::Vector3d wrench = Eigen::Vector3d::Zero();
 };
 
-std::optional<TorqueLimit> torque_limit_of(const Mechanism& m, const TrajectoryOptions& o) {
+std::optional<TorqueLimit> torque_limit_of(const Mechanism& m, const Eigen::Vector3d& wrench) {
     const auto& d = m.geometry().dynamics;
     if (!d || !d->max_torque) return std::nullopt;
     TorqueLimit t;
     t.model = std::make_shared<const DynamicsModel>(m);
     t.limit = Eigen::Vector3d((*d->max_torque)[0], (*d->max_torque)[1], (*d->max_torque)[2]);
-    t.wrench = o.payload.value_or(Eigen::Vector3d::Zero());
+    t.wrench = wrench;
     return t;
 }
 
@@ -195,14 +195,15 @@ std::optional<TimeScaling> averaged_scaling(const Mechanism& m, const SmoothCurv
 
 }  // namespace
 
-TimeScaling time_curve(const Mechanism& m, const SmoothCurve& c, const TrajectoryOptions& o) {
+TimeScaling time_curve(const Mechanism& m, const SmoothCurve& c, const TrajectoryOptions& o,
+                       const Eigen::Vector3d& wrench) {
     const double v = o.limit_fraction * deg_to_rad(o.max_velocity_deg_s);
     const double a = o.limit_fraction * deg_to_rad(o.max_acceleration_deg_s2);
     std::vector<std::shared_ptr<const PathConstraint>> constraints{
         std::make_shared<JointVelocityConstraint>(v), std::make_shared<JointAccelerationConstraint>(a)};
     // The torque limit (docs/dynamics.md): a constraint beside the joint limits, with the
     // same safety factor.
-    const std::optional<TorqueLimit> torque = torque_limit_of(m, o);
+    const std::optional<TorqueLimit> torque = torque_limit_of(m, wrench);
     if (torque)
         constraints.push_back(std::make_shared<JointTorqueConstraint>(torque->model, c, torque->limit, o.limit_fraction,
                                                                       torque->wrench));

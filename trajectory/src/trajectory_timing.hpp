@@ -39,6 +39,8 @@ SampledPeaks sampled_peaks(const Mechanism& mechanism, const SmoothCurve& curve,
 /// profiles of jerk_profile.hpp and the averaged TOPP-RA profile, each dilated within the
 /// sampled limits, as trajectory.hpp describes. A deterministic function of the curve, so
 /// the same curve always gets the same timing.
-TimeScaling time_curve(const Mechanism& mechanism, const SmoothCurve& curve, const TrajectoryOptions& options);
+/// `wrench` is the payload wrench (PlanningSettings::wrench()), part of the torques.
+TimeScaling time_curve(const Mechanism& mechanism, const SmoothCurve& curve, const TrajectoryOptions& options,
+                       const Eigen::Vector3d& wrench);
 
 }  // namespace vam::detail

@@ -13,10 +13,10 @@ namespace vam::io {
 
 /// Columns t,x,y,phi_deg,mode,q1,q2,q3,alpha1,alpha2,alpha3,delta1,delta2,delta3 (angles in
 /// degrees, unwrapped); motor1..3 (the parallelogram's absolute angle) under the
-/// parallelogram drive; tau1..3 when with_torques (a payload or a dynamics object:
-/// Trajectory::has_torques); then always the platform's velocity and acceleration
+/// parallelogram drive; tau1..3 when the trajectory has torques (a payload wrench or a
+/// dynamics object: Trajectory::has_torques()); then always the platform's velocity and acceleration
 /// xd,yd,phid_deg_s,xdd,ydd,phidd_deg_s2 (geometry units, degrees).
-std::string trajectory_csv(const Mechanism& mechanism, const vam::Trajectory& trajectory, bool with_torques);
+std::string trajectory_csv(const Mechanism& mechanism, const vam::Trajectory& trajectory);
 
 /// {"duration_s", "samples", "switch_events": [{"t_start_s", "t_end_s", "from_mode", "to_mode",
 /// "clutch_changes", "x", "y", "phi_deg"}], "stops", "stop_events": [{"t_s", "x", "y",

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace vam {
 
@@ -55,6 +56,12 @@ public:
     constexpr ModeSet() = default;
     constexpr explicit ModeSet(std::uint8_t bits) : bits_(bits) {}
     static constexpr ModeSet all() { return ModeSet(0xFF); }
+    /// The set of the modes numbered `numbers` (Table 1's 1..8), e.g. ModeSet::of({2, 3, 4}).
+    /// Throws vam::Error(InvalidInput) naming `field` for a number outside 1..8 or an empty
+    /// list; a mode named twice counts once.
+    static ModeSet of(const std::vector<int>& numbers, const std::string& field = "modes");
+    /// The set holding `mode` alone.
+    static ModeSet of(ActuatingMode mode) noexcept { return ModeSet(static_cast<std::uint8_t>(1u << (mode.number() - 1))); }
 
     bool contains(ActuatingMode m) const noexcept { return (bits_ >> (m.number() - 1)) & 1u; }
     void insert(ActuatingMode m) noexcept { bits_ |= static_cast<std::uint8_t>(1u << (m.number() - 1)); }
@@ -63,6 +70,8 @@ public:
     std::uint8_t bits() const noexcept { return bits_; }
     /// E.g. "{1, 3, 4}".
     std::string str() const;
+    /// The member modes' numbers, ascending.
+    std::vector<int> numbers() const;
 
     friend ModeSet operator&(ModeSet a, ModeSet b) { return ModeSet(a.bits_ & b.bits_); }
     friend ModeSet operator|(ModeSet a, ModeSet b) { return ModeSet(a.bits_ | b.bits_); }

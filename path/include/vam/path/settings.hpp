@@ -4,6 +4,9 @@
 // switch cost and the motion-check resolution.
 
 #include <memory>
+#include <optional>
+
+#include <Eigen/Core>
 
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/indices.hpp"
@@ -56,9 +59,16 @@ struct PlanningSettings {
     /// The actuating modes a path may use (default all eight): with one mode, the path
     /// is that of a fixed-actuation mechanism (no switches).
     ModeSet modes = ModeSet::all();
-    /// The wrench (Fx, Fy, Mz at P, N and N m) the platform delivers while it moves: with a
-    /// torque limit in the geometry, static torques count in validity (docs/conventions.md section 11).
-    Eigen::Vector3d static_wrench = Eigen::Vector3d::Zero();
+    /// The payload wrench (Fx, Fy, Mz at P, in N and N m, or the geometry's units without
+    /// a dynamics object) the platform delivers while it moves (`vam plan --payload`);
+    /// empty: none. The one copy every check and the timing read: with a torque limit in
+    /// the geometry its static torques count in validity (docs/conventions.md section
+    /// 11), the trajectory's torques include it, and the trajectory CSV carries torques
+    /// whenever it is given. Not to be confused with the payload *body* of a dynamics
+    /// object (DynamicsParameters::payload: a mass carried by the platform).
+    std::optional<Eigen::Vector3d> payload_wrench;
+    /// payload_wrench, or zero without one.
+    Eigen::Vector3d wrench() const { return payload_wrench.value_or(Eigen::Vector3d::Zero()); }
 
     /// Throws vam::Error naming the field ("settings.check_step", ...).
     void validate() const;

@@ -57,60 +57,69 @@ std::vector<PlannerParameter> planner_parameters(PlannerKind kind);
 enum class LogLevel { Debug, Info, Warn, Error, None };
 void set_log_level(LogLevel level);
 
-struct PlanRequest {
+/// What every plan answers, whoever makes it (plan() from scratch, a prepared roadmap's
+/// PreparedRoadmap::plan(), or the modes scheduled along a given pose path): from where
+/// to where, in which modes at the ends, and the seed of the random choices. Angles in
+/// radians, as everywhere in the library.
+struct PlanQuery {
     Pose start;  ///< phi in radians
     Pose goal;
     /// Mode at the start / goal; empty: any mode valid there (the planner chooses).
     std::optional<ActuatingMode> start_mode, goal_mode;
+    /// Empty: plan a path from start to goal. Otherwise a given pose path (at least two
+    /// poses, the first equal to start and the last to goal: set_along() sets all three)
+    /// whose modes are scheduled instead of planning one (`vam plan --along`): the modes
+    /// with the fewest switches (then fewest clutch changes), switching at the given
+    /// poses or between them (motions are split every 0.05 in the metric); never
+    /// simplified. A pose unreachable or valid in no mode is invalid input naming it
+    /// ("pose 3 ..."); a motion no mode serves is NoPath with the reason.
+    std::vector<Pose> along;
+    /// The seed of every random choice (OMPL's generator, the simplifier's shortcuts); >= 1.
+    std::uint32_t seed = 1;
+    bool simplify = true;  ///< shortcut the planner's path and move its switches
+
+    /// along = poses, start = its first pose, goal = its last.
+    void set_along(std::vector<Pose> poses);
+};
+
+/// A plan request: the query, the planner and its budget, and the settings every check
+/// uses (PlanningSettings: the mechanism, the index, the thresholds, the allowed modes,
+/// the payload wrench, the switch cost). Each fact has one field.
+struct PlanRequest : PlanQuery {
     PlannerKind planner = PlannerKind::Vamrm;
     Objective objective = Objective::Length;
     /// Planner parameters by name (planner_parameters()); values as text, parsed by the
     /// planner. An unknown name or a bad value is invalid input naming it.
     std::map<std::string, std::string> planner_params;
-    /// The modes the path may use (default all eight): a single mode plans without
-    /// switches, as a fixed-actuation mechanism would.
-    ModeSet modes = ModeSet::all();
     /// Wall-clock budget in seconds; used only when iterations is 0.
     double time_limit_s = 1.0;
     /// When positive, the budget is this many planner iterations (for vamrm: roadmap
     /// samples) and no clock is consulted, so the result depends on the seed alone.
     std::size_t iterations = 0;
-    std::uint32_t seed = 1;  ///< OMPL's generator, seeded before anything draws; >= 1
     /// Budget of the planner's own data in megabytes (10^6 bytes): vamrm's roadmap
     /// prunes itself to stay within it (roadmap.hpp), the lattice stops its search
     /// before its graph would exceed it. OMPL's stock planners ignore it.
     double max_memory_mb = kDefaultMemoryBudgetMb;
-    /// Mechanism, index, exact thresholds, planning margins, switch cost, check step.
+    /// Mechanism, index, exact thresholds, planning margins, allowed modes, payload
+    /// wrench, switch cost, check step.
     PlanningSettings settings;
-    bool simplify = true;  ///< shortcut the planner's path and move its switches
 
-    /// Throws vam::Error naming the field ("start.x", "planner", "time_limit_s", ...).
+    /// Throws vam::Error naming the field ("start.x", "time_limit_s", "along", ...).
     /// Checks values only; whether start and goal are valid poses is plan()'s job.
     void validate() const;
-    /// validate() without the planner name (plan_along() schedules, it does not plan).
-    void validate_values() const;
 };
 
-/// Plans `request`. Throws vam::Error(InvalidInput) for a bad request and for a start
-/// or goal that is unreachable, valid in no mode (the message lists, mode by mode, the
-/// kappa_F^-1 and psi values against the thresholds), valid only inside the planning
-/// margins, or not valid in the requested mode. Returns NoPath when the budget ran out.
+/// Plans `request`: from scratch, or along request.along when it is given. Throws
+/// vam::Error(InvalidInput) for a bad request and for a start or goal that is
+/// unreachable, valid in no mode (the message lists, mode by mode, the kappa_F^-1 and
+/// psi values against the thresholds), valid only inside the planning margins, or not
+/// valid in the requested mode. Returns NoPath when the budget ran out.
 /// If the simplified path fails the exact re-check the planner's own path is returned
 /// when it passes; when neither passes, throws vam::Error(Internal) with the re-check's
 /// reason: no unchecked path ever leaves this function.
 /// Not thread-safe: it seeds OMPL's process-wide generator (that is what makes a
 /// seed reproduce a run), so run one plan() at a time per process.
 PlanResult plan(const PlanRequest& request);
-
-/// Schedules actuating modes along a given pose path instead of planning one
-/// (`vam plan --along`): the poses' modes with the fewest switches (then fewest clutch
-/// changes), switching at the given poses or between them (motions are split every
-/// 0.05 in the metric). Uses the request's settings, switch cost and start / goal
-/// modes; the poses' start and goal replace the request's. Throws
-/// vam::Error(InvalidInput) naming the pose ("pose 3 ...") when a pose is unreachable
-/// or valid in no mode; NoPath (with the reason) when some motion no mode serves.
-/// The result is re-checked like plan()'s, and never simplified.
-PlanResult plan_along(const PlanRequest& request, const std::vector<Pose>& poses);
 
 /// The built-in demonstration query (`vam plan` without --start and --goal), default
 /// settings otherwise: start (4.2, 0.25, 10 deg), valid only in modes {4, 7}, low in

@@ -21,6 +21,7 @@
 #include "vam/kinematics/pose.hpp"
 #include "vam/path/plan_result.hpp"
 #include "vam/path/settings.hpp"
+#include "vam/planner/planner.hpp"
 
 namespace vam::planner {
 
@@ -69,31 +70,34 @@ struct RoadmapBuildOptions {
     void validate() const;  ///< throws vam::Error naming the field
 };
 
-struct RoadmapQuery {
-    Pose start;  ///< phi in radians
-    Pose goal;
-    /// Mode at the start / goal; empty: any mode valid there.
-    std::optional<ActuatingMode> start_mode, goal_mode;
-    double switch_cost = 1.0;  ///< cost of one switch (docs/conventions.md section 5)
-    std::uint32_t seed = 1;    ///< of the simplifier's random shortcuts; >= 1
-    bool simplify = true;
-
-    void validate() const;  ///< throws vam::Error naming the field
-};
-
 class PreparedRoadmap {
 public:
     /// Samples the reachable box and the full phi range with a seeded uniform
     /// sequence, keeps poses valid in some mode under the planning thresholds, joins
     /// each to its nearest kept poses in every mode where the motion check passes.
     /// Throws vam::Error(InvalidInput) for invalid settings or options. The settings'
-    /// switch cost is not part of the roadmap (each query gives its own).
+    /// switch cost is not part of the roadmap (each query gives its own). A roadmap
+    /// serves every mode without a payload wrench (its file records neither): settings
+    /// restricted to some modes, or with a payload wrench, are invalid input naming them.
     static PreparedRoadmap build(const PlanningSettings& settings, const RoadmapBuildOptions& options = {});
 
-    /// Plans a query; the result has the shape of plan()'s, with planner "roadmap".
-    /// Throws as plan() does for a bad start or goal. NoPath when the roadmap joins none.
-    /// Thread-safe: queries on one roadmap may run at once (all scratch is local).
-    PlanResult plan(const RoadmapQuery& query) const;
+    /// A request for this roadmap: its settings (switch cost: the default), to be given
+    /// the query (start, goal, modes at the ends, seed) and a switch cost.
+    PlanRequest request() const;
+
+    /// Plans `request` on the roadmap; the result has the shape of plan()'s, with
+    /// planner "roadmap". The request's settings must be the roadmap's but for the
+    /// switch cost (start from request(); for another scene, plan on repaired()):
+    /// otherwise vam::Error(InvalidInput) naming the difference, as difference() does.
+    /// The planner's own choices (planner, planner_params, an objective other than
+    /// length, along) are invalid input naming the field; the budget fields
+    /// (time_limit_s, iterations, max_memory_mb) are not used: a query's work is bounded
+    /// by the roadmap. Throws as plan() does for a bad start or goal; NoPath when the
+    /// roadmap joins none. Thread-safe: queries on one roadmap may run at once (all
+    /// scratch is local).
+    PlanResult plan(const PlanRequest& request) const;
+    /// plan() of `query` on the roadmap's own settings with `switch_cost`.
+    PlanResult plan(const PlanQuery& query, double switch_cost = PlanningSettings{}.switch_cost) const;
 
     /// The settings it was built for (switch cost: the default).
     const PlanningSettings& settings() const;

@@ -40,6 +40,10 @@ public:
     bool exactly_valid(const Pose& pose, ActuatingMode mode) const;
     /// The indices in `mode` (for the extremes plan.json reports).
     ModeIndices indices(const Pose& pose, ActuatingMode mode) const;
+    /// Why a pose that fails pose_valid() fails it in `mode`, for messages: the static
+    /// torques over the actuators' limit, or the indices against the curve thresholds;
+    /// empty when neither says (a joint limit, the scene, or a singularity between samples).
+    std::string why_invalid(const Pose& pose, ActuatingMode mode) const;
     /// Smallest distance between bodies and obstacles (or two bodies) at the pose, when a
     /// scene is configured (docs/conventions.md section 7); empty without one.
     std::optional<double> min_distance(const Pose& pose) const;

@@ -35,6 +35,10 @@
 
 namespace vam {
 
+/// How a path is timed. Units are in each name: the joint limits are in degrees (as on
+/// the command line and in files: `_deg_s`, `_deg_s2`, `_deg_s3`), times in seconds, the
+/// blend in the path metric. The payload wrench is not here: it is the settings' one
+/// (PlanningSettings::payload_wrench), read by the validity checks and the timing alike.
 struct TrajectoryOptions {
     double max_velocity_deg_s = 45.0;        ///< |qdot_i| of every actuated joint
     double max_acceleration_deg_s2 = 90.0;   ///< |qddot_i| of every actuated joint
@@ -48,7 +52,6 @@ struct TrajectoryOptions {
     double limit_fraction = 0.97;            ///< share of the limits used while timing
     int grid_per_motion = 400;               ///< time-scaling grid points per rest-to-rest piece (minimum)
     double grid_step = 0.002;                ///< time-scaling grid spacing along the curve (maximum)
-    std::optional<Eigen::Vector3d> payload;  ///< wrench (Fx, Fy, Mz) on the platform at P
 
     void validate() const;  ///< throws vam::Error naming the field
 };
@@ -67,7 +70,7 @@ struct TrajectorySample {
     std::array<double, 3> velocity{}, acceleration{};
     /// With a dynamics object in the geometry, the full inverse dynamics of the active
     /// mode, tau = J^T (M xddot + c + grad V + w) (docs/dynamics.md); otherwise J^T w for
-    /// the payload (zero without one). N m with dynamics; in the wrench's units otherwise.
+    /// the payload wrench (zero without one). N m with dynamics; in the wrench's units otherwise.
     std::array<double, 3> torque{};
 };
 
@@ -95,8 +98,10 @@ struct Trajectory {
     std::array<double, 3> peak_torque{};    ///< max |tau_i| over the samples
     bool dynamic_torques = false;           ///< torque is the full inverse dynamics (a dynamics object)
     std::optional<std::array<double, 3>> max_torque;  ///< the geometry's torque limit, N m
-    /// Whether the samples carry torques: a dynamics object or a payload.
-    bool has_torques(const TrajectoryOptions& options) const { return dynamic_torques || options.payload.has_value(); }
+    /// The payload wrench it was timed with (the settings'); empty: none.
+    std::optional<Eigen::Vector3d> payload_wrench;
+    /// Whether the samples carry torques: a dynamics object or a payload wrench.
+    bool has_torques() const { return dynamic_torques || payload_wrench.has_value(); }
     int blends = 0;                         ///< corners passed without stopping
     int shrunk_blends = 0;                  ///< of which shrunk below their geometric bound
     /// Extremes of the smoothed path over the re-check samples (at verification_step)

@@ -12,7 +12,7 @@
 #include "cli_output.hpp"
 #include "commands.hpp"
 #include "option_limits.hpp"
-#include "plan_roadmap.hpp"
+#include "vam/requests/plan.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
@@ -92,8 +92,8 @@ int run_repair(const RepairArgs& a) {
     io::OutputFiles files;
     files.add(a.out, bytes, "--out");
     files.commit();
-    std::cout << describe_repair(r, roadmap.stats().poses) << "; wrote " << a.out << ": " << describe(repaired.stats())
-              << " (" << bytes.size() << " bytes)\n";
+    summary(requests::describe_repair(r, roadmap.stats().poses) + "; wrote " + a.out + ": " + describe(repaired.stats()) +
+            " (" + std::to_string(bytes.size()) + " bytes)");
     return 0;
 }
 

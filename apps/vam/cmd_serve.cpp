@@ -10,8 +10,9 @@
 
 #include <pthread.h>
 
+#include "cli_output.hpp"
 #include "commands.hpp"
-#include "plan_roadmap.hpp"
+#include "vam/requests/plan.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 #include "vam/server/server.hpp"
@@ -34,13 +35,16 @@ int run_serve(ServeArgs& a) {
         // As `vam plan --roadmap`: the geometry and scene not given are the file's; a given
         // geometry must be the file's, another scene repairs the roadmap for it
         // (docs/conventions.md section 13).
-        const planner::PreparedRoadmap file = planner::PreparedRoadmap::load(a.roadmap);
-        if (a.command->count("--geometry") == 0) s.mechanism = file.settings().mechanism;
-        if (a.command->count("--scene") == 0) s.scene = file.settings().scene;
-        PlanningSettings wanted = file.settings();
+        const auto file = std::make_shared<const planner::PreparedRoadmap>(planner::PreparedRoadmap::load(a.roadmap));
+        if (a.command->count("--geometry") == 0) s.mechanism = file->settings().mechanism;
+        if (a.command->count("--scene") == 0) s.scene = file->settings().scene;
+        PlanningSettings wanted = file->settings();
         wanted.mechanism = s.mechanism;
         wanted.scene = s.scene;
-        s.roadmap = std::make_shared<const planner::PreparedRoadmap>(roadmap_for(file, wanted, a.roadmap).roadmap);
+        const requests::RoadmapForScene r = requests::roadmap_for_scene(file, wanted, "--roadmap", a.roadmap);
+        if (r.repair && !quiet())
+            std::cerr << "roadmap: " << a.roadmap << " " << requests::describe_repair(*r.repair, r.poses) << "\n";
+        s.roadmap = r.roadmap;
         s.roadmap_source = a.roadmap;
     }
     if (s.host != "127.0.0.1" && s.host != "localhost" && s.host != "::1") {

@@ -1,0 +1,191 @@
+// vam plan: a motion from a start pose to a goal pose with actuating-mode switches
+// (docs/conventions.md sections 5 and 6), written as plan.json and optionally plan.svg.
+// An adapter over the request layer (vam/requests/plan.hpp): the flags are the option
+// table's, read into the layer's values; the layer checks, plans and writes plan.json;
+// this file draws the pictures and writes the files.
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_output.hpp"
+#include "commands.hpp"
+#include "plan_notes.hpp"
+#include "vam/io/files.hpp"
+#include "vam/io/trajectory_document.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/planner/planner.hpp"
+#include "vam/render/animation.hpp"
+#include "vam/render/plan_svg.hpp"
+#include "vam/render/torque_plot.hpp"
+#include "vam/requests/plan.hpp"
+
+namespace vam::cli {
+namespace {
+
+constexpr int kExitNoPath = 2;
+
+/// The flags of `vam plan`, as the option table declares them: each holds its text
+/// until the layer reads it.
+struct PlanArgs {
+    std::map<std::string, std::string> text;                 // key -> the flag's text
+    std::map<std::string, std::vector<std::string>> lists;  // repeated flags
+    std::map<std::string, bool> flags;
+    std::map<std::string, const CLI::Option*> options;
+};
+
+/// `vam plan --planner-help`: every planner, and the parameters --planner-param sets.
+int print_planner_help() {
+    planner::set_log_level(planner::LogLevel::Error);
+    std::ostringstream out;
+    for (const planner::PlannerInfo& p : planner::planners()) {
+        out << p.name << (p.kind == planner::PlannerKind::Vamrm ? " (default)" : "") << ": " << p.description
+            << (p.plans_switches ? "" : "; switches modes only through the switch-proposing sampler") << "\n";
+        for (const planner::PlannerParameter& param : planner::planner_parameters(p.kind)) {
+            out << "    --planner-param " << param.name << "=" << param.value
+                << (param.range.empty() ? "" : "  (" + param.range + ")") << "\n";
+        }
+    }
+    std::cout << out.str();
+    return 0;
+}
+
+bool given(const PlanArgs& a, const std::string& key) {
+    const auto it = a.options.find(key);
+    return it != a.options.end() && it->second->count() > 0;
+}
+
+std::string text_of(const PlanArgs& a, const std::string& key) {
+    const auto it = a.text.find(key);
+    return given(a, key) && it != a.text.end() ? it->second : requests::option("plan", key).default_text;
+}
+
+int run_plan(const PlanArgs& a) {
+    if (a.flags.at("planner_help")) return print_planner_help();
+    if (a.flags.at("list_planners")) return print_planner_list();
+    const std::string out = text_of(a, "out"), svg = text_of(a, "svg"), trajectory_csv = text_of(a, "trajectory"),
+                      animate = text_of(a, "animate");
+    const bool demo = !given(a, "start") && !given(a, "goal") && !given(a, "along");
+    // The demonstration draws its plan.svg beside --out (a path without a folder: here).
+    const std::string svg_path = !svg.empty() ? svg
+                                 : demo       ? (std::filesystem::path(out).parent_path() / "plan.svg").string()
+                                              : std::string();
+    io::OutputFiles::require_distinct({{out, "--out"}, {svg_path, svg.empty() ? "the demonstration's plan.svg" : "--svg"},
+                                       {trajectory_csv, "--trajectory"}, {animate, "--animate"}});
+    // OMPL's progress messages and per-call warnings would bury the command's own output
+    // (the result says why a plan failed); its errors are kept.
+    planner::set_log_level(planner::LogLevel::Error);
+
+    requests::OptionValues values("plan", requests::Spelling::Cli, true, true);
+    for (const auto& [key, option] : a.options) {
+        if (option->count() == 0 || a.flags.count(key)) continue;
+        if (a.lists.count(key)) values.set(key, a.lists.at(key));
+        else if (key != "out" && key != "svg" && key != "animate") values.set(key, a.text.at(key));
+    }
+    requests::PlanContext context;
+    context.always_timed = !animate.empty();
+    const requests::PlanJob job = requests::read_plan_job(values, context);
+    for (const requests::OptionWarning& w : job.warnings) warn(w.text);
+    if (job.roadmap && job.roadmap->repair && !quiet())
+        std::cerr << "roadmap: " << text_of(a, "roadmap") << " " << requests::describe_repair(*job.roadmap->repair, job.roadmap->poses) << "\n";
+    const requests::PlanOutcome outcome = requests::run_plan_job(job);
+    const PlanResult& result = outcome.result;
+    const PlanningSettings& settings = job.request.settings;
+    // A given pose path's ends are the path's own.
+    Pose start = job.request.start, goal = job.request.goal;
+    if (!job.request.along.empty() && !result.path.waypoints.empty()) {
+        start = result.path.waypoints.front().pose;
+        goal = result.path.waypoints.back().pose;
+    }
+
+    io::OutputFiles files;
+    std::string torques_svg;  // the torque plot beside svg_path, when written
+    if (!svg_path.empty()) files.add(svg_path, plan_svg(result, settings, start, goal), svg.empty() ? "plan.svg" : "--svg");
+    if (outcome.trajectory) {
+        const vam::Trajectory& trajectory = *outcome.trajectory;
+        if (!trajectory_csv.empty()) files.add(trajectory_csv, io::trajectory_csv(settings.mechanism, trajectory), "--trajectory");
+        if (!animate.empty())
+            files.add(animate, animation_html(settings.mechanism, trajectory, settings.scene.get()), "--animate");
+        // The torques over time beside plan.svg (docs/dynamics.md, "Torque plots").
+        if (!svg_path.empty() && has_torque_plot(trajectory) && !torque_plot_path(svg_path).empty()) {
+            torques_svg = torque_plot_path(svg_path);
+            files.add(torques_svg, torque_plot_svg(trajectory), "the torque plot beside " + svg_path);
+        }
+    }
+    files.add(out, outcome.document.dump(2) + "\n", "--out");
+    // Every file written, in the order of the options.
+    std::vector<std::string> written{out};
+    if (!svg_path.empty()) written.push_back(svg_path);
+    if (!torques_svg.empty()) written.push_back(torques_svg);
+    if (outcome.trajectory) {
+        for (const std::string* path : {&trajectory_csv, &animate})
+            if (!path->empty()) written.push_back(*path);
+    }
+    // Every file is staged (written to its temporary) before the summary says "wrote",
+    // and the summary reaches stdout before the files are renamed into place: an output
+    // that cannot be written is status 1 with no summary, and a stdout that fails
+    // (> /dev/full) is status 1 with no file written.
+    files.stage();
+    const auto commit = [&files] {
+        std::cout.flush();
+        if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
+        files.publish();
+    };
+
+    if (result.status != vam::PlanStatus::Solved) {
+        const std::string hint = !job.roadmap && job.request.along.empty() ? no_switch_hint(result.planner) : "";
+        if (!hint.empty()) warn(hint);
+        summary("no path: " + result.reason + "; wrote " + file_list(written));
+        commit();
+        return kExitNoPath;
+    }
+    char line[256];
+    std::snprintf(line, sizeof line, "solved by %s: cost %.6g (length %.6g, %d switch%s, %d clutch change%s), "
+                  "first solution after %.3g s",
+                  result.planner.c_str(), result.cost, result.length, result.switches,
+                  result.switches == 1 ? "" : "es", result.clutch_changes, result.clutch_changes == 1 ? "" : "s",
+                  result.time_to_first_s);
+    summary((job.demonstration ? "demonstration query: " : "") + std::string(line) + "; wrote " + file_list(written));
+    commit();
+    return 0;
+}
+
+/// --planner's help: every planner with its line.
+std::string planner_help() {
+    std::string text = "Planner:";
+    for (const auto& n : planner::planner_names()) text += "\n    " + n + ": " + planner::planner_description(n);
+    return text;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, Job& job) {
+    auto a = std::make_shared<PlanArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "plan", "Plan a motion from a start pose to a goal pose keeping the thresholds in the active actuating mode, "
+                "switching modes where needed. Without --start and --goal: a built-in demonstration that needs a "
+                "switch (also writes plan.svg beside --out)");
+    for (const requests::OptionSpec* spec : requests::options_of("plan", requests::kCli)) {
+        const std::string help = spec->key == "planner" ? planner_help() : spec->help;
+        const std::string bounds = requests::bounds_text(*spec);
+        const std::string full = bounds.empty() ? help : help + " " + bounds;
+        CLI::Option* option = nullptr;
+        if (spec->type == requests::OptionType::Flag) {
+            option = cmd->add_flag(spec->flag, a->flags[spec->key], full);
+        } else if (spec->type == requests::OptionType::Params) {
+            option = cmd->add_option(spec->flag, a->lists[spec->key], full);
+        } else {
+            option = cmd->add_option(spec->flag, a->text[spec->key], full);
+            if (!spec->default_text.empty()) option->default_str(spec->default_text);
+        }
+        a->options[spec->key] = option;
+    }
+    cmd->callback([a, &job] { job = [a] { return run_plan(*a); }; });
+}
+
+}  // namespace vam::cli

@@ -1,0 +1,222 @@
+#include "vam/requests/options.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "vam/io/number_format.hpp"
+#include "vam/path/settings.hpp"
+#include "vam/planner/planner.hpp"
+
+namespace vam::requests {
+namespace {
+
+using T = OptionType;
+
+/// The planner names, the default first, for the Choice of --planner.
+std::vector<std::string> planner_choices() { return planner::planner_names(); }
+
+/// The bounds keep every accepted input within about 1 GB of memory and within its
+/// budget (docs/robustness.md, "Soak"); each reason says what a larger value would do.
+std::vector<OptionSpec> make_table() {
+    const std::vector<std::string> plan{"plan"};
+    const std::string outputs = "an output file of the program; Python returns the document, the server sends it";
+    std::vector<OptionSpec> t;
+    const auto add = [&t](OptionSpec s) { t.push_back(std::move(s)); };
+
+    // The model: geometry, scene, index and thresholds.
+    add({"geometry", "--geometry", T::Document, "", -1e308, 1e308, false, false, "",
+         "Geometry file (JSON, docs/conventions.md section 1)", "", plan, kCli | kPython,
+         "the server plans on the geometry it was started with (vam serve --geometry)", {}});
+    add({"scene", "--scene", T::Document, "", -1e308, 1e308, false, false, "",
+         "Scene file (JSON, docs/conventions.md section 7): obstacles, link and platform widths, clearance", "", plan,
+         kEveryFrontEnd, "", {}});
+    add({"min_inv_kappa", "--min-inv-kappa", T::Real, "", -1e308, 1e308, false, false, "0.15",
+         "Validity needs kappa_F^-1 above this", "", plan, kCli | kPython,
+         "the server serves one model: its thresholds are those it was started with", {}});
+    add({"max_psi", "--max-psi", T::Real, "deg", -1e308, 1e308, false, false, "75",
+         "Validity needs psi below this (degrees)", "", plan, kCli | kPython,
+         "the server serves one model: its thresholds are those it was started with", {}});
+    add({"index", "--index", T::Text, "", -1e308, 1e308, false, false, "J",
+         "Condition index: J (kinematic Jacobian, the paper's) or A (direct Jacobian)", "", plan, kCli | kPython,
+         "the server serves one model: its index is the default", {"J", "A"}});
+    add({"length", "--length", T::Real, "", -1e308, 1e308, false, false, "",
+         "Normalising length of the index (default: rho for J, 8 for A)", "", plan, kCli | kPython,
+         "the server serves one model: its index is the default", {}});
+
+    // The query.
+    add({"start", "--start", T::Pose, "", -1e308, 1e308, false, false, "", "Start pose X,Y,PHI (PHI in degrees)", "",
+         plan, kEveryFrontEnd, "", {}});
+    add({"goal", "--goal", T::Pose, "", -1e308, 1e308, false, false, "", "Goal pose X,Y,PHI (PHI in degrees)", "",
+         plan, kEveryFrontEnd, "", {}});
+    add({"start_mode", "--start-mode", T::Integer, "", 0, 8, false, false, "0",
+         "Actuating mode at the start, 1-8 (0: free)", "actuating modes are 1 to 8", plan, kEveryFrontEnd, "", {}});
+    add({"goal_mode", "--goal-mode", T::Integer, "", 0, 8, false, false, "0",
+         "Actuating mode at the goal, 1-8 (0: free)", "actuating modes are 1 to 8", plan, kEveryFrontEnd, "", {}});
+    add({"modes", "--modes", T::Modes, "", -1e308, 1e308, false, false, "",
+         "Actuating modes the path may use, e.g. 1 or 2,3,4 (default: all eight; one mode: no switches)", "", plan,
+         kEveryFrontEnd, "", {}});
+    add({"along", "--along", T::Poses, "", -1e308, 1e308, false, false, "",
+         "Schedule actuating modes along a given pose path (CSV with header x,y,phi_deg) instead of planning one", "",
+         plan, kCli | kPython, "the server plans between a start and a goal", {}});
+
+    // The planner and its budget.
+    add({"time", "--time", T::Real, "s", 0.0, 1e6, true, false, "1",
+         "Planning time limit in seconds (ignored with --iterations)", "a budget of more than 11 days is no budget",
+         plan, kEveryFrontEnd, "", {}});
+    add({"iterations", "--iterations", T::Integer, "", 0, 1e9, false, false, "0",
+         "Work budget instead of time: planner iterations (vamrm: roadmap samples); makes the result depend on the "
+         "seed alone",
+         "vamrm runs about 1e5 iterations a second on the demonstration query: 1e9 take hours", plan, kEveryFrontEnd,
+         "", {}});
+    add({"seed", "--seed", T::Integer, "", 1, 4294967295.0, false, false, "1",
+         "Seed of OMPL's random generator (>= 1)", "the random generators take a 32-bit seed", plan, kEveryFrontEnd,
+         "", {}});
+    add({"max_memory", "--max-memory", T::Real, "MB", kMinMemoryBudgetMb, 1e6, false, false,
+         io::format_double(kDefaultMemoryBudgetMb),
+         "Memory budget of the planner's own data in MB (vamrm prunes its roadmap to stay within it; the lattice "
+         "stops at it)",
+         "below 16 MB no roadmap is worth building; above, 1 TB, beyond any machine's memory", plan, kCli | kPython,
+         "the server bounds each plan's memory itself", {}});
+    add({"switch_cost", "--switch-cost", T::Real, "", 0.0, 1e6, false, false, "1",
+         "Cost of one actuating-mode switch (cost = length + C x switches)",
+         "a switch costing more than 1e6 outweighs any path in the workspace (path lengths are below 1e3); larger "
+         "values only overflow the cost sums",
+         plan, kEveryFrontEnd, "", {}});
+    add({"planner", "--planner", T::Text, "", -1e308, 1e308, false, false, "vamrm", "Planner", "", plan,
+         kEveryFrontEnd, "", planner_choices()});
+    add({"planner_params", "--planner-param", T::Params, "", -1e308, 1e308, false, false, "",
+         "Set a planner parameter, NAME=VALUE (repeatable; --planner-help lists them)", "", plan, kEveryFrontEnd, "",
+         {}});
+    add({"objective", "--objective", T::Text, "", -1e308, 1e308, false, false, "length",
+         "length: length + switch cost; clearance: also keeps away from the thresholds", "", plan, kEveryFrontEnd, "",
+         {"length", "clearance"}});
+    add({"schedule", "--schedule", T::Choice, "", -1e308, 1e308, false, false, "switches",
+         "How modes are chosen along the path: 'switches' (fewest switches, then clutch changes) or 'time' (the "
+         "shortest timed trajectory, switch holds included)",
+         "", plan, kEveryFrontEnd, "", {"switches", "time"}});
+    add({"roadmap", "--roadmap", T::Text, "", -1e308, 1e308, false, false, "",
+         "Plan on a prepared roadmap file (vam roadmap build) instead of planning from scratch; --geometry and "
+         "thresholds, when given, must be the file's; another --scene repairs the roadmap for it (plan.json's "
+         "roadmap_repair says what was re-checked and dropped)",
+         "", plan, kCli, "Python plans on a roadmap with vam.Roadmap; the server with vam serve --roadmap", {}});
+
+    // The timing.
+    add({"trajectory", "--trajectory", T::Text, "", -1e308, 1e308, false, false, "",
+         "Also time the path and write the joint trajectory as CSV (t,x,y,phi_deg,mode,q1..q3,alpha1..3,"
+         "delta1..3; degrees)",
+         "", plan, kCli | kPython, "the server times every solved plan", {}});
+    add({"rate", "--rate", T::Real, "Hz", 1e-3, 1e4, false, false, "100",
+         "Trajectory sample rate, samples per second (plus a row at every rest instant)",
+         "faster than any servo loop, a rate only multiplies the samples (and far faster, the period vanishes beside "
+         "the clock: 1e20 Hz gave 3 rows); slower, a sample is more than 1000 s from the next",
+         plan, kEveryFrontEnd, "", {}});
+    add({"dt", "--dt", T::Real, "s", 1e-4, 1e3, false, false, "",
+         "Trajectory sample period, seconds (instead of --rate)", "the bounds of --rate, 1e-3 to 1e4 Hz", plan,
+         kEveryFrontEnd, "", {}});
+    add({"blend", "--blend", T::Real, "", 0.0, 1e3, false, false, "",
+         "Corner blends pass within this distance (path metric) of each waypoint; 0: stop at every corner. Default "
+         "0.1 with --along; planned paths are blended as far as validity allows unless given",
+         "the workspace is smaller than 1e3 in the path metric", plan, kEveryFrontEnd, "", {}});
+    add({"max_joint_jerk", "--max-joint-jerk", T::Real, "deg/s^3", 1.0, 1e10, false, true, "0",
+         "Jerk limit of every actuated joint, degrees per second cubed (0: none)",
+         "the jerk-limited timing costs time in proportion to the duration, which grows as the limit falls", plan,
+         kEveryFrontEnd, "", {}});
+    add({"max_joint_velocity", "--max-joint-velocity", T::Real, "deg/s", 0.1, 1e6, false, false, "45",
+         "Velocity limit of every actuated joint, degrees per second",
+         "slower joints make trajectories of hours whose timing exhausts memory; faster is beyond any actuator", plan,
+         kEveryFrontEnd, "", {}});
+    add({"max_joint_acceleration", "--max-joint-acceleration", T::Real, "deg/s^2", 0.01, 1e8, false, false, "90",
+         "Acceleration limit of every actuated joint, degrees per second squared",
+         "the same: the duration grows as the limit falls", plan, kEveryFrontEnd, "", {}});
+    add({"switch_duration", "--switch-duration", T::Real, "s", 0.0, 3600, false, false, "0.5",
+         "Time the mechanism stands still at each switch while the clutches change, seconds",
+         "a clutch change of more than an hour; longer ones would swamp the trajectory's clock", plan, kEveryFrontEnd,
+         "", {}});
+    add({"payload", "--payload", T::Triple, "", 0.0, 1e9, false, false, "",
+         "Wrench FX,FY,MZ on the platform at P (N and N m with a dynamics object, else the geometry's units): adds "
+         "the static actuator torques tau = J^T w",
+         "each component's magnitude; the static torques J^T w must stay finite in every pose", plan, kEveryFrontEnd,
+         "", {}});
+
+    // Outputs and help of the program.
+    add({"out", "--out", T::Text, "", -1e308, 1e308, false, false, "plan.json", "Output JSON file", "", plan, kCli,
+         outputs, {}});
+    add({"svg", "--svg", T::Text, "", -1e308, 1e308, false, false, "", "Also draw the plan as SVG into this file", "",
+         plan, kCli, outputs, {}});
+    add({"animate", "--animate", T::Text, "", -1e308, 1e308, false, false, "",
+         "Also write a self-contained HTML page that plays the trajectory", "", plan, kCli, outputs, {}});
+    add({"planner_help", "--planner-help", T::Flag, "", -1e308, 1e308, false, false, "",
+         "List the planners and their parameters, then exit", "", plan, kCli,
+         "the program's own help; Python has vam.planners()", {}});
+    add({"list_planners", "--list-planners", T::Flag, "", -1e308, 1e308, false, false, "",
+         "Print the planners' names, one a line, then exit", "", plan, kCli,
+         "the program's own help; Python has vam.planners()", {}});
+
+    // The other commands' bounded options (the program reads them; docs/conventions.md section 6).
+    const std::string cli_only = "a command of the program only";
+    add({"grid", "--grid", T::Integer, "nodes a side", -1e308, 4001, false, false, "", "", "16 M positions, the maps' memory guard",
+         {"workspace"}, kCli, cli_only, {}});
+    add({"threads", "--threads", T::Integer, "", -1e308, 256, false, false, "", "", "more threads than any machine's cores",
+         {"workspace", "design"}, kCli, cli_only, {}});
+    add({"budget", "--budget", T::Integer, "evaluations", -1e308, 100000, false, false, "", "",
+         "each evaluation maps a workspace", {"design"}, kCli, cli_only, {}});
+    add({"global_grid", "--global-grid", T::Integer, "nodes a side", -1e308, 4001, false, false, "", "",
+         "the maps' memory guard", {"design"}, kCli, cli_only, {}});
+    add({"local_grid", "--local-grid", T::Integer, "nodes a side", -1e308, 4001, false, false, "", "",
+         "the maps' memory guard", {"design"}, kCli, cli_only, {}});
+    add({"time", "--time", T::Real, "s", -1e308, 1e6, false, false, "", "", "a budget of more than 11 days is no budget",
+         {"build"}, kCli, cli_only, {}});
+    add({"samples", "--samples", T::Integer, "", -1e308, 1e8, false, false, "", "",
+         "the roadmap stops at --max-memory long before", {"build"}, kCli, cli_only, {}});
+    add({"neighbours", "--neighbours", T::Integer, "", -1e308, 1000, false, false, "", "",
+         "each pose is joined to at most 1000 others", {"build"}, kCli, cli_only, {}});
+    add({"max_memory", "--max-memory", T::Real, "MB", -1e308, 1e6, false, false, "", "",
+         "1 TB, beyond any machine's memory", {"build"}, kCli, cli_only, {}});
+    add({"seed", "--seed", T::Integer, "", -1e308, 4294967295.0, false, false, "", "",
+         "the random generators take a 32-bit seed", {"build", "design", "workspace", "indices", "serve"}, kCli,
+         cli_only, {}});
+    return t;
+}
+
+}  // namespace
+
+bool OptionSpec::in(const std::string& command) const {
+    return std::find(commands.begin(), commands.end(), command) != commands.end();
+}
+
+const std::vector<OptionSpec>& option_table() {
+    static const std::vector<OptionSpec> table = make_table();
+    return table;
+}
+
+const OptionSpec& option(const std::string& command, const std::string& name, Spelling spelling) {
+    for (const OptionSpec& o : option_table()) {
+        if (o.in(command) && o.name(spelling) == name) return o;
+    }
+    throw std::logic_error("the option table has no " + name + " for " + command);
+}
+
+std::vector<const OptionSpec*> options_of(const std::string& command, FrontEnd front_end) {
+    std::vector<const OptionSpec*> out;
+    for (const OptionSpec& o : option_table()) {
+        if (o.in(command) && o.taken_by(front_end)) out.push_back(&o);
+    }
+    return out;
+}
+
+std::string bounds_text(const OptionSpec& s) {
+    const bool numeric = s.type == OptionType::Real || s.type == OptionType::Integer || s.type == OptionType::Triple;
+    if (!numeric) return "";
+    const bool low = s.min > -1e308, high = s.max < 1e308;
+    const std::string unit = s.unit.empty() ? "" : " " + s.unit;
+    if (s.type == OptionType::Triple && high) return "(each |component| <= " + io::format_double(s.max) + unit + ")";
+    if (low && high) {
+        return "(" + std::string(s.zero_ok ? "0 or " : "") + io::format_double(s.min) + (s.min_exclusive ? " < " : " to ") +
+               (s.min_exclusive ? "value <= " : "") + io::format_double(s.max) + unit + ")";
+    }
+    if (high) return "(at most " + io::format_double(s.max) + unit + ")";
+    if (low) return "(" + std::string(s.min_exclusive ? "above " : "at least ") + io::format_double(s.min) + unit + ")";
+    return "";
+}
+
+}  // namespace vam::requests

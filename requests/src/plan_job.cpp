@@ -1,0 +1,321 @@
+#include "vam/requests/plan.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include "vam/io/option_notes.hpp"
+#include "vam/io/plan_document.hpp"
+#include "vam/io/roadmap_repair_document.hpp"
+#include "vam/io/trajectory_document.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/planner/objective_kind.hpp"
+
+namespace vam::requests {
+namespace {
+
+/// The library's field names of the options a plan reads, as option keys: an error the
+/// library raises is rethrown naming the option as the caller spelled it.
+struct FieldName {
+    const char* field;
+    const char* key;
+};
+constexpr FieldName kFieldNames[] = {
+    {"settings.modes", "modes"},
+    {"settings.switch_cost", "switch_cost"},
+    {"settings.payload_wrench", "payload"},
+    {"max_velocity_deg_s", "max_joint_velocity"},
+    {"max_acceleration_deg_s2", "max_joint_acceleration"},
+    {"max_jerk_deg_s3", "max_joint_jerk"},
+    {"switch_duration_s", "switch_duration"},
+    {"blend", "blend"},
+    {"time_limit_s", "time"},
+    {"max_memory_mb", "max_memory"},
+    {"seed", "seed"},
+    {"planner", "planner"},
+    {"objective", "objective"},
+    {"index", "index"},
+};
+
+/// Runs `f`; a vam::Error naming a library field is rethrown naming its option.
+template <class F>
+decltype(auto) naming_options(const OptionValues& v, F&& f) {
+    try {
+        return f();
+    } catch (const Error& e) {
+        const std::string& field = e.field();
+        for (const FieldName& n : kFieldNames)
+            if (field == n.field) throw Error(e.kind(), v.name(n.key), e.reason());
+        const std::string params = "planner_params.";
+        if (field.rfind(params, 0) == 0) throw Error(e.kind(), v.name("planner_params") + " " + field.substr(params.size()), e.reason());
+        // The planning margins (docs/conventions.md section 5) are the library's; the
+        // threshold the caller set is what leaves no room for them.
+        if (field == "settings.inv_kappa_margin")
+            throw Error(e.kind(), v.name("min_inv_kappa"), "must stay below 1 minus the planning margin 0.005: " + e.reason());
+        if (field == "settings.psi_margin_deg")
+            throw Error(e.kind(), v.name("max_psi"), "must stay above the planning margin 0.5 deg: " + e.reason());
+        throw;
+    }
+}
+
+Thresholds thresholds_of(const OptionValues& v, std::vector<OptionWarning>& warnings) {
+    Thresholds t;
+    t.min_inv_kappa = v.real("min_inv_kappa");
+    t.max_psi_deg = v.real("max_psi");
+    try {
+        t.validate();
+    } catch (const Error& e) {
+        const bool kappa = e.field() == "min_inv_kappa";
+        throw Error(e.kind(), v.name(kappa ? "min_inv_kappa" : "max_psi"),
+                    e.reason() + ", got " + io::format_double(kappa ? t.min_inv_kappa : t.max_psi_deg));
+    }
+    for (const std::string& line : io::unusual_thresholds(t, v.spelling())) warnings.push_back({line, false});
+    return t;
+}
+
+IndexOptions index_of(const OptionValues& v) {
+    IndexOptions o;
+    o.index = naming_options(v, [&] { return parse_condition_index(v.text("index")); });
+    o.normalizing_length = v.real_if_given("length").value_or(0.0);
+    try {
+        o.validate();
+    } catch (const Error& e) {
+        throw Error(e.kind(), v.name("length"), e.reason() + ", got " + io::format_double(o.normalizing_length));
+    }
+    return o;
+}
+
+std::optional<ActuatingMode> end_mode(const OptionValues& v, const char* key) {
+    const long long n = v.integer(key);
+    if (n == 0) return std::nullopt;
+    return ActuatingMode::from_number(static_cast<int>(n));
+}
+
+}  // namespace
+
+TrajectoryOptions read_timing(const OptionValues& v, bool along) {
+    TrajectoryOptions t;
+    t.max_velocity_deg_s = v.real("max_joint_velocity");
+    t.max_acceleration_deg_s2 = v.real("max_joint_acceleration");
+    t.max_jerk_deg_s3 = v.real("max_joint_jerk");
+    t.switch_duration_s = v.real("switch_duration");
+    if (v.has("dt") && v.has("rate")) v.fail("dt", "excludes " + v.name("rate") + " (give one of them)");
+    t.dt = v.has("dt") ? v.real("dt") : 1.0 / v.real("rate");
+    // Blends: within `blend` of each given pose along a pose path (default 0.1); a
+    // planned path's corners are blended as far as validity allows unless it is given.
+    if (const std::optional<double> blend = v.real_if_given("blend")) t.blend = *blend;
+    else if (along) t.blend = 0.1;
+    naming_options(v, [&] { t.validate(); });
+    if (!v.has("dt")) {
+        try {
+            t.validate();
+        } catch (const Error& e) {
+            if (e.field() == "dt") throw Error(e.kind(), v.name("rate"), e.reason());
+            throw;
+        }
+    }
+    return t;
+}
+
+namespace {
+
+/// io's rule of options with no effect, with the given options of `v`.
+void warn_ineffective(const OptionValues& v, const PlanJob& job, std::vector<OptionWarning>& warnings) {
+    using O = io::PlanOption;
+    static const std::pair<const char*, O> kOptions[] = {
+        {"planner", O::Planner}, {"time", O::Time}, {"seed", O::Seed}, {"max_memory", O::MaxMemory},
+        {"objective", O::Objective}, {"rate", O::Rate}, {"dt", O::Dt}, {"blend", O::Blend},
+        {"max_joint_jerk", O::MaxJointJerk}, {"max_joint_velocity", O::MaxJointVelocity},
+        {"max_joint_acceleration", O::MaxJointAcceleration}, {"switch_duration", O::SwitchDuration}};
+    std::vector<O> given;
+    for (const auto& [key, o] : kOptions)
+        if (v.has(key)) given.push_back(o);
+    // 0 iterations is no work budget: only a positive one replaces the time limit.
+    if (job.request.iterations > 0) given.push_back(O::Iterations);
+    const io::PlanRun run{!job.request.along.empty(), job.roadmap.has_value(), job.timed, job.by_time};
+    for (const std::string& line : io::ineffective_plan_options(given, run, v.spelling())) warnings.push_back({line, true});
+    if (job.roadmap) {
+        std::vector<std::string> budget;
+        for (const char* key : {"time", "iterations", "max_memory"})
+            if (v.has(key)) budget.push_back(v.name(key));
+        if (!budget.empty())
+            warnings.push_back({io::listed(budget) + (budget.size() == 1 ? " has" : " have") + " no effect with " +
+                                    (v.spelling() == Spelling::Cli ? "--roadmap" : "a prepared roadmap") +
+                                    ": a query's work is bounded by the roadmap",
+                                true});
+    }
+}
+
+/// The settings of a plan on `file`: those the options give, the file's otherwise.
+void roadmap_settings(const OptionValues& v, const planner::PreparedRoadmap& file, PlanningSettings& s) {
+    const PlanningSettings& built = file.settings();
+    if (!v.has("geometry")) s.mechanism = built.mechanism;
+    if (!v.has("min_inv_kappa")) s.thresholds.min_inv_kappa = built.thresholds.min_inv_kappa;
+    if (!v.has("max_psi")) s.thresholds.max_psi_deg = built.thresholds.max_psi_deg;
+    if (!v.has("index")) s.index.index = built.index.index;
+    if (!v.has("length")) s.index.normalizing_length = built.index.normalizing_length;
+    if (!v.has("scene")) s.scene = built.scene;
+    s.inv_kappa_margin = built.inv_kappa_margin;
+    s.psi_margin_deg = built.psi_margin_deg;
+    s.check_step = built.check_step;
+}
+
+}  // namespace
+
+RoadmapForScene roadmap_for_scene(const std::shared_ptr<const planner::PreparedRoadmap>& file,
+                                  const PlanningSettings& settings, const std::string& what, const std::string& source) {
+    // Any difference but the scene's is named first, as when the scenes agree.
+    PlanningSettings same_scene = settings;
+    same_scene.scene = file->settings().scene;
+    const std::string other = file->difference(same_scene);
+    if (!other.empty()) throw_invalid(what, source + ": " + other);
+    RoadmapForScene r{file, std::nullopt, file->stats().poses};
+    if (file->difference(settings).empty()) return r;
+    planner::RoadmapRepair report;
+    r.roadmap = std::make_shared<const planner::PreparedRoadmap>(file->repaired(settings, &report));
+    r.repair = report;
+    return r;
+}
+
+std::string describe_repair(const planner::RoadmapRepair& r, std::size_t poses) {
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "repaired in %.2f s: %zu obstacles added, %zu removed%s; re-checked %zu of %zu poses (%zu dropped, "
+                  "%zu nodes) and %zu motions (%zu pose-mode motions dropped)",
+                  r.time_s, r.obstacles_added, r.obstacles_removed,
+                  r.full ? " (a scene value besides the obstacles changed, or the roadmap had none: everything re-checked)"
+                         : "",
+                  r.poses_checked, poses, r.poses_dropped, r.nodes_dropped, r.edges_checked, r.motion_edges_dropped);
+    return line;
+}
+
+PlanJob read_plan_job(const OptionValues& v, const PlanContext& context) {
+    PlanJob job;
+    job.spelling = v.spelling();
+    planner::PlanRequest& r = job.request;
+    const bool has_start = v.has("start"), has_goal = v.has("goal"), along = v.has("along");
+    if (has_start != has_goal) v.fail(has_start ? "goal" : "start", v.name("start") + " and " + v.name("goal") + " go together");
+    if (along && has_start) v.fail("along", "takes the place of " + v.name("start") + " and " + v.name("goal"));
+    if (!has_start && !along && !context.demonstration_without_ends) v.fail("start", "is required: [x, y, phi_deg]");
+
+    // The model: the base's, then the options'.
+    PlanningSettings& s = r.settings;
+    if (context.base) s = *context.base;
+    if (v.has("geometry")) s.mechanism = v.mechanism("geometry");
+    if (v.has("index") || v.has("length") || !context.base) s.index = index_of(v);
+    if (v.has("min_inv_kappa") || v.has("max_psi") || !context.base) s.thresholds = thresholds_of(v, job.warnings);
+    if (v.has("scene")) s.scene = v.scene("scene");
+    s.payload_wrench = v.triple("payload");
+    s.switch_cost = v.real("switch_cost");
+    if (const std::optional<ModeSet> modes = v.modes("modes")) s.modes = *modes;
+
+    // The planner and its budget.
+    r.time_limit_s = v.real("time");
+    if (context.max_time_s && r.time_limit_s > *context.max_time_s) {
+        v.fail("time", "must be at most " + io::format_double(*context.max_time_s) + " s (the server's " +
+                           context.max_time_flag + "), got " + io::format_double(r.time_limit_s));
+    }
+    r.iterations = static_cast<std::size_t>(v.integer("iterations"));
+    if (context.max_iterations && r.iterations > *context.max_iterations) {
+        v.fail("iterations", "must be at most " + std::to_string(*context.max_iterations) + " (the server's cap), got " +
+                                 std::to_string(r.iterations));
+    }
+    r.seed = static_cast<std::uint32_t>(v.integer("seed"));
+    r.max_memory_mb = v.real("max_memory");
+    r.planner = naming_options(v, [&] { return planner::parse_planner(v.text("planner")); });
+    r.objective = naming_options(v, [&] { return planner::parse_objective(v.text("objective")); });
+    r.planner_params = v.params("planner_params");
+    r.start_mode = end_mode(v, "start_mode");
+    r.goal_mode = end_mode(v, "goal_mode");
+
+    // The query.
+    if (along) {
+        if (v.has("roadmap") || context.roadmap) v.fail("along", "does not go with a prepared roadmap");
+        r.set_along(v.poses("along", &job.along_lines));
+        if (!job.along_lines.empty()) job.along_file = v.text("along");
+    } else if (has_start) {
+        r.start = *v.pose("start");
+        r.goal = *v.pose("goal");
+    } else {
+        job.demonstration = true;
+        const planner::PlanRequest d = planner::demonstration_request();
+        r.start = d.start;
+        r.goal = d.goal;
+    }
+
+    // The timing: always read, so that bad timing options fail before planning.
+    job.by_time = v.text("schedule") == "time";
+    job.timed = context.always_timed || v.has("trajectory");
+    job.timing = read_timing(v, along);
+
+    // A prepared roadmap: the program's file, or the server's; repaired for the scene.
+    std::shared_ptr<const planner::PreparedRoadmap> roadmap = context.roadmap;
+    std::string source = context.roadmap_source;
+    if (v.has("roadmap")) {
+        source = v.text("roadmap");
+        roadmap = std::make_shared<const planner::PreparedRoadmap>(planner::PreparedRoadmap::load(source));
+    }
+    if (roadmap) {
+        const std::string what = v.has("roadmap") ? v.name("roadmap") : "roadmap";
+        const auto refuse = [&](const char* key, const std::string& why) {
+            if (v.has(key)) v.fail(key, "does not go with " + (v.spelling() == Spelling::Cli ? std::string("--roadmap") : "a prepared roadmap") + why);
+        };
+        if (v.text("objective") != "length") v.fail("objective", "only length goes with " + std::string(v.spelling() == Spelling::Cli ? "--roadmap" : "a prepared roadmap"));
+        if (v.text("planner") != "vamrm") refuse("planner", " (the roadmap is the planner)");
+        refuse("planner_params", "");
+        refuse("modes", " (it was built over every mode)");
+        refuse("payload", " (it was built without a payload wrench)");
+        if (v.has("roadmap")) roadmap_settings(v, *roadmap, s);
+        job.roadmap = roadmap_for_scene(roadmap, s, what, source);
+        const double switch_cost = s.switch_cost;
+        s = job.roadmap->roadmap->settings();  // the repaired roadmap's scene
+        s.switch_cost = switch_cost;
+    }
+    naming_options(v, [&] { r.validate(); });
+    warn_ineffective(v, job, job.warnings);
+    return job;
+}
+
+PlanOutcome run_plan_job(const PlanJob& job) {
+    PlanOutcome out;
+    const planner::PlanRequest& r = job.request;
+    OptionValues names("plan", job.spelling, false, false);
+    out.result = naming_options(names, [&] {
+        try {
+            return job.roadmap ? job.roadmap->roadmap->plan(r) : planner::plan(r);
+        } catch (const Error& e) {
+            // "pose 3" is the third pose of the given path: say which line of which file.
+            if (e.kind() != Error::Kind::InvalidInput || e.field().rfind("pose ", 0) != 0 || r.along.empty()) throw;
+            const std::size_t index = std::stoul(e.field().substr(5)) - 1;
+            if (!job.along_file.empty())
+                throw Error(e.kind(), job.along_file + " line " + std::to_string(job.along_lines.at(index)), e.reason());
+            throw Error(e.kind(), names.name("along") + "[" + std::to_string(index) + "]", e.reason());
+        }
+    });
+    if (job.by_time && out.result.status == PlanStatus::Solved)
+        out.by_time = reschedule_by_time(r.settings, job.timing, r.start_mode, r.goal_mode, out.result);
+
+    out.document = io::plan_document(out.result);
+    if (job.roadmap && job.roadmap->repair)
+        out.document["roadmap_repair"] = io::roadmap_repair_document(*job.roadmap->repair, job.roadmap->poses);
+    if (out.by_time) {  // docs/dynamics.md: the criterion, and the default schedule's duration beside it
+        out.document["schedule"] = {{"criterion", "time"},
+                                    {"duration_s", out.by_time->duration},
+                                    {"default_duration_s", out.by_time->given_duration},
+                                    {"runs_timed", out.by_time->runs_timed}};
+    }
+    if (job.timed && out.result.status == PlanStatus::Solved) {
+        out.trajectory = naming_options(names, [&] {
+            try {
+                return time_parameterize(r.settings, out.result.path, job.timing);
+            } catch (const Error& e) {  // the sample bound: duration x rate (docs/conventions.md section 8)
+                if (e.field() != "dt") throw;
+                throw Error(e.kind(), names.name("rate"), e.reason());
+            }
+        });
+        out.document["trajectory"] = io::trajectory_summary(*out.trajectory, job.timing);
+    }
+    return out;
+}
+
+}  // namespace vam::requests

@@ -1,0 +1,348 @@
+#include "vam/requests/values.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "vam/io/csv.hpp"
+#include "vam/io/number_format.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/kinematics/input_file.hpp"
+
+namespace vam::requests {
+namespace {
+
+using nlohmann::json;
+
+/// A value as the caller wrote it, for messages: text as typed, JSON as JSON.
+std::string shown(const json& v) { return v.is_string() ? "\"" + v.get<std::string>() + "\"" : v.dump(); }
+
+/// Comma-separated fields of a command-line value ("1,2,3"); a trailing comma is an empty field.
+std::vector<std::string> fields_of(const std::string& text) {
+    std::vector<std::string> fields;
+    std::stringstream ss(text);
+    std::string field;
+    while (std::getline(ss, field, ',')) fields.push_back(field);
+    if (!text.empty() && text.back() == ',') fields.push_back("");
+    return fields;
+}
+
+/// Leading and trailing spaces off.
+std::string trimmed(const std::string& s) {
+    const std::size_t b = s.find_first_not_of(' '), e = s.find_last_not_of(' ');
+    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+}  // namespace
+
+double decimal_number(const std::string& raw, const std::string& name) {
+    const std::string text = trimmed(raw);
+    const bool decimal = !text.empty() && text.find_first_not_of("0123456789+-.eE") == std::string::npos;
+    const char* begin = text.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const double v = decimal ? std::strtod(begin, &end) : 0.0;
+    if (!decimal || end == begin || *end != '\0') throw_invalid(name, "must be a number, got \"" + raw + "\"");
+    if (errno == ERANGE && std::fabs(v) > 1.0) throw_invalid(name, "must be a finite number, got \"" + raw + "\"");
+    return v;
+}
+
+namespace {
+
+/// A bound as messages show it: bounds are round numbers ("1000000", "0.0001").
+std::string bound_text(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.10g", v);
+    return text;
+}
+
+}  // namespace
+
+void check_bounds(const OptionSpec& s, double v, const std::string& text, const std::string& name) {
+    const std::string unit = s.unit.empty() ? "" : " " + s.unit;
+    const std::string why = s.why.empty() ? "" : ": " + s.why;
+    // A triple's bound is each component's magnitude's.
+    if (s.type == OptionType::Triple) v = std::fabs(v);
+    if (v > s.max) throw_invalid(name, text + " is above the bound " + bound_text(s.max) + unit + why);
+    if (s.zero_ok && v == 0.0) return;
+    if (s.min_exclusive && !(v > s.min)) throw_invalid(name, "must be above " + bound_text(s.min) + unit + ", got " + text);
+    if (v < s.min)
+        throw_invalid(name, text + " is below the bound " + bound_text(s.min) + unit + (s.zero_ok ? " (0: none)" : ""));
+}
+
+OptionValues::OptionValues(std::string command, Spelling spelling, bool text, bool read_files)
+    : command_(std::move(command)), spelling_(spelling), text_(text), read_files_(read_files) {}
+
+const OptionSpec& OptionValues::spec(const std::string& key) const { return option(command_, key); }
+
+std::string OptionValues::name(const std::string& key) const { return spec(key).name(spelling_); }
+
+void OptionValues::set(const std::string& key, json value) {
+    spec(key);  // a key the table lacks is the front end's mistake: std::logic_error
+    values_[key] = std::move(value);
+}
+
+void OptionValues::set_by_name(const std::string& name, json value, FrontEnd front_end) {
+    for (const OptionSpec& o : option_table()) {
+        if (o.in(command_) && o.taken_by(front_end) && o.name(spelling_) == name) {
+            values_[o.key] = std::move(value);
+            return;
+        }
+    }
+    throw_invalid(name, spelling_ == Spelling::Cli ? "unknown option" : "unknown key");
+}
+
+std::vector<std::string> OptionValues::given() const {
+    std::vector<std::string> out;
+    for (const OptionSpec& o : option_table()) {
+        if (o.in(command_) && values_.count(o.key)) out.push_back(o.key);
+    }
+    return out;
+}
+
+const json* OptionValues::value(const std::string& key) const {
+    const auto it = values_.find(key);
+    return it == values_.end() ? nullptr : &it->second;
+}
+
+void OptionValues::fail(const std::string& key, const std::string& reason) const { throw_invalid(name(key), reason); }
+
+double OptionValues::number_of(const OptionSpec& s, const json& v, const std::string& n) const {
+    double d = 0.0;
+    std::string text;
+    if (text_ && v.is_string()) {
+        text = trimmed(v.get<std::string>());
+        if (s.type == OptionType::Integer) {
+            // Decimal digits only, leading zeros dropped: "010" is ten, not C's octal eight.
+            std::size_t i = (!text.empty() && (text[0] == '+' || text[0] == '-')) ? 1 : 0;
+            if (i == text.size() || text.find_first_not_of("0123456789", i) != std::string::npos)
+                throw_invalid(n, "must be a whole number in decimal digits, got \"" + v.get<std::string>() + "\"");
+            const std::size_t first = std::min(text.find_first_not_of('0', i), text.size() - 1);
+            text = (text[0] == '-' ? "-" : "") + text.substr(first);
+        }
+        d = decimal_number(text, n);
+    } else if (v.is_number() && !v.is_boolean()) {
+        d = v.get<double>();
+        text = v.is_number_float() ? io::format_double(d) : v.dump();
+        if (!std::isfinite(d)) throw_invalid(n, "must be a finite number, got " + io::format_double(d));
+    } else {
+        throw_invalid(n, "must be a number, got " + shown(v));
+    }
+    if (s.type == OptionType::Integer && d != std::floor(d)) throw_invalid(n, "must be a whole number, got " + text);
+    check_bounds(s, d, text, n);
+    return d;
+}
+
+double OptionValues::real(const std::string& key) const {
+    const std::optional<double> v = real_if_given(key);
+    if (v) return *v;
+    const OptionSpec& s = spec(key);
+    if (s.default_text.empty()) throw std::logic_error("option " + key + " has no default");
+    return std::strtod(s.default_text.c_str(), nullptr);
+}
+
+std::optional<double> OptionValues::real_if_given(const std::string& key) const {
+    const json* v = value(key);
+    if (v == nullptr || v->is_null()) return std::nullopt;
+    return number_of(spec(key), *v, name(key));
+}
+
+long long OptionValues::integer(const std::string& key) const {
+    const json* v = value(key);
+    const OptionSpec& s = spec(key);
+    if (v == nullptr || v->is_null()) {
+        if (s.default_text.empty()) throw std::logic_error("option " + key + " has no default");
+        return std::strtoll(s.default_text.c_str(), nullptr, 10);
+    }
+    return static_cast<long long>(number_of(s, *v, name(key)));
+}
+
+std::string OptionValues::text(const std::string& key) const {
+    const json* v = value(key);
+    const OptionSpec& s = spec(key);
+    if (v == nullptr || v->is_null()) return s.default_text;
+    if (!v->is_string()) throw_invalid(name(key), "must be a string, got " + shown(*v));
+    const std::string t = v->get<std::string>();
+    if (s.type == OptionType::Choice) {
+        for (const std::string& c : s.choices)
+            if (c == t) return t;
+        std::string list;
+        for (const std::string& c : s.choices) list += (list.empty() ? "" : ", ") + c;
+        throw_invalid(name(key), "must be one of " + list + ", got \"" + t + "\"");
+    }
+    return t;
+}
+
+bool OptionValues::flag(const std::string& key) const {
+    const json* v = value(key);
+    if (v == nullptr || v->is_null()) return false;
+    if (!v->is_boolean()) throw_invalid(name(key), "must be true or false, got " + shown(*v));
+    return v->get<bool>();
+}
+
+std::optional<Eigen::Vector3d> OptionValues::triple(const std::string& key) const {
+    const json* v = value(key);
+    if (v == nullptr || v->is_null()) return std::nullopt;
+    const OptionSpec& s = spec(key);
+    const std::string n = name(key);
+    const bool pose = s.type == OptionType::Pose;
+    // A component is named as the caller writes the value: "--start Y", "start[1]".
+    static const char* const pose_names[3] = {"X", "Y", "PHI"};
+    static const char* const wrench_names[3] = {"FX", "FY", "MZ"};
+    const char* const* names = pose ? pose_names : wrench_names;
+    const std::string expected = pose ? (spelling_ == Spelling::Cli ? "X,Y,PHI (three comma-separated numbers, PHI in degrees)"
+                                                                    : "(x, y, phi_deg), three numbers with phi in degrees")
+                                      : (spelling_ == Spelling::Cli ? "FX,FY,MZ (three comma-separated numbers)"
+                                                                    : "(fx, fy, mz), three numbers");
+    std::vector<json> parts;
+    if (text_ && v->is_string()) {
+        for (const std::string& f : fields_of(v->get<std::string>())) parts.emplace_back(f);
+    } else if (v->is_array()) {
+        for (const json& e : *v) parts.push_back(e);
+    } else {
+        throw_invalid(n, "expected " + expected + ", got " + shown(*v));
+    }
+    if (parts.size() != 3) throw_invalid(n, "expected " + expected + ", got " + shown(*v));
+    Eigen::Vector3d out;
+    for (int i = 0; i < 3; ++i) {
+        const json& p = parts[static_cast<std::size_t>(i)];
+        const std::string part = spelling_ == Spelling::Cli ? n + " " + names[i] : n + "[" + std::to_string(i) + "]";
+        double d = 0.0;
+        if (text_ && p.is_string()) {
+            d = decimal_number(p.get<std::string>(), part);
+        } else if (p.is_number() && !p.is_boolean()) {
+            d = p.get<double>();
+        } else {
+            throw_invalid(part, "must be a number, got " + shown(p));
+        }
+        if (!std::isfinite(d)) throw_invalid(part, "must be a finite number, got " + io::format_double(d));
+        if (!pose) check_bounds(s, d, io::format_double(d), part);
+        out[i] = d;
+    }
+    return out;
+}
+
+std::optional<Pose> OptionValues::pose(const std::string& key) const {
+    const std::optional<Eigen::Vector3d> v = triple(key);
+    if (!v) return std::nullopt;
+    return Pose{(*v)[0], (*v)[1], deg_to_rad((*v)[2])};
+}
+
+std::optional<ModeSet> OptionValues::modes(const std::string& key) const {
+    const json* v = value(key);
+    if (v == nullptr || v->is_null()) return std::nullopt;
+    const std::string n = name(key);
+    std::vector<int> numbers;
+    const auto bad = [&] {
+        throw_invalid(n, "must be actuating modes 1-8 (" + std::string(spelling_ == Spelling::Cli ? "separated by commas" : "a sequence") +
+                             "), got " + shown(*v));
+    };
+    if (text_ && v->is_string()) {
+        for (const std::string& f : fields_of(v->get<std::string>())) {
+            const std::string t = trimmed(f);
+            if (t.size() != 1 || t[0] < '1' || t[0] > '8') bad();
+            numbers.push_back(t[0] - '0');
+        }
+    } else if (v->is_array()) {
+        for (const json& e : *v) {
+            if (!e.is_number_integer() && !(e.is_number_float() && e.get<double>() == std::floor(e.get<double>()))) bad();
+            const double d = e.get<double>();
+            if (d < 1 || d > 8) bad();
+            numbers.push_back(static_cast<int>(d));
+        }
+    } else {
+        bad();
+    }
+    return ModeSet::of(numbers, n);
+}
+
+std::map<std::string, std::string> OptionValues::params(const std::string& key) const {
+    const json* v = value(key);
+    std::map<std::string, std::string> out;
+    if (v == nullptr || v->is_null()) return out;
+    const std::string n = name(key);
+    if (text_ && v->is_array()) {
+        for (const json& e : *v) {
+            const std::string p = e.get<std::string>();
+            const std::size_t eq = p.find('=');
+            if (eq == std::string::npos || eq == 0) throw_invalid(n, "must be NAME=VALUE, got \"" + p + "\"");
+            if (!out.emplace(p.substr(0, eq), p.substr(eq + 1)).second)
+                throw_invalid(n, "sets " + p.substr(0, eq) + " twice");
+        }
+    } else if (v->is_object()) {
+        for (auto it = v->begin(); it != v->end(); ++it) {
+            const json& x = it.value();
+            if (x.is_string()) out[it.key()] = x.get<std::string>();
+            else if (x.is_number_integer() || x.is_boolean()) out[it.key()] = x.dump();
+            else if (x.is_number_float()) out[it.key()] = io::format_double(x.get<double>());
+            else throw_invalid(n + "." + it.key(), "must be a number or a string, got " + shown(x));
+        }
+    } else {
+        throw_invalid(n, "must be a dict of parameter names to values, got " + shown(*v));
+    }
+    return out;
+}
+
+std::vector<Pose> OptionValues::poses(const std::string& key, std::vector<int>* lines) const {
+    const json* v = value(key);
+    std::vector<Pose> out;
+    if (v == nullptr || v->is_null()) return out;
+    const std::string n = name(key);
+    if (read_files_ && v->is_string()) {
+        // A CSV file x,y,phi_deg, bounded: the schedule's memory grows with the poses.
+        const std::string path = v->get<std::string>();
+        io::for_each_csv_row(read_input_file(path, kMaxPathPoses * io::kMaxCsvLineBytes), {"x", "y", "phi_deg"}, path,
+                             [&](const io::CsvRow& row) {
+                                 if (out.size() == kMaxPathPoses) {
+                                     throw_invalid(n, path + " holds more than " + std::to_string(kMaxPathPoses) +
+                                                          " poses, the bound of a given pose path (memory)");
+                                 }
+                                 out.push_back(Pose{io::parse_number(row, 0), io::parse_number(row, 1),
+                                                    deg_to_rad(io::parse_number(row, 2))});
+                                 if (lines) lines->push_back(row.line);
+                             });
+        if (out.size() < 2) throw_invalid(path, "needs at least two poses, got " + std::to_string(out.size()));
+        return out;
+    }
+    if (!v->is_array()) throw_invalid(n, "must be a sequence of (x, y, phi_deg) poses, got " + shown(*v));
+    if (v->size() > kMaxPathPoses)
+        throw_invalid(n, "holds more than " + std::to_string(kMaxPathPoses) + " poses, the bound of a given pose path (memory)");
+    OptionValues one(command_, spelling_, text_, false);
+    for (std::size_t i = 0; i < v->size(); ++i) {
+        one.values_["start"] = (*v)[i];
+        try {
+            out.push_back(*one.pose("start"));
+        } catch (const Error& e) {
+            throw_invalid(n + "[" + std::to_string(i) + "]", e.reason());
+        }
+    }
+    if (out.size() < 2) throw_invalid(n, "needs at least two poses, got " + std::to_string(out.size()));
+    return out;
+}
+
+Mechanism OptionValues::mechanism(const std::string& key) const {
+    const json* v = value(key);
+    if (v == nullptr || v->is_null()) return Mechanism{};
+    // read_input_file rather than Geometry::load: it tells a directory or an endless
+    // device from a malformed file (I/O, status 1, rather than invalid input).
+    if (read_files_ && v->is_string()) return Mechanism{Geometry::from_json(read_input_file(v->get<std::string>()), v->get<std::string>())};
+    if (v->is_object()) return Mechanism{Geometry::from_json(v->dump(), name(key))};
+    throw_invalid(name(key), "must be None, a geometry file path or a dict in that file's form, got " + shown(*v));
+}
+
+std::shared_ptr<const Scene> OptionValues::scene(const std::string& key) const {
+    const json* v = value(key);
+    if (v == nullptr || v->is_null()) return nullptr;
+    if (read_files_ && v->is_string())
+        return std::make_shared<const Scene>(Scene::from_json(read_input_file(v->get<std::string>()), v->get<std::string>()));
+    if (v->is_object()) return std::make_shared<const Scene>(Scene::from_json(v->dump(), name(key)));
+    throw_invalid(name(key), std::string(read_files_ ? "must be None, a scene file path or a dict in that file's form"
+                                                     : "must be a scene object") +
+                                 ", got " + shown(*v));
+}
+
+}  // namespace vam::requests
