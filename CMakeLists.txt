@@ -51,8 +51,8 @@ add_subdirectory(io)
 add_subdirectory(render)
 if(VAM_BUILD_PLANNER)
   add_subdirectory(planner)
-  add_subdirectory(requests)
 endif()
+add_subdirectory(requests)
 # The server is an optional front end, like the Python module: AUTO builds it where
 # cpp-httplib is found.
 vam_feature_wanted(VAM_BUILD_SERVER vam_server_wanted)

@@ -2,10 +2,18 @@
 # module, vam serve) and the libraries (docs/architecture.md, "The request layer"). It
 # owns the table of every user-facing option (name, type, unit, bounds, default, help,
 # commands), reads option values from any key -> value source (command-line text, Python
-# keyword arguments, a JSON body) into the libraries' requests with messages that name
-# the option as the caller spelled it, gives the warnings about options with no effect,
-# prepares a roadmap for a scene, and assembles the documents that go out.
+# keyword arguments, a JSON body) with messages that name the option as the caller
+# spelled it, and, with the planner, turns them into plan jobs: the warnings about
+# options with no effect, a roadmap prepared for a scene, the documents that go out.
+# Without the planner (-DVAM_BUILD_PLANNER=OFF) it holds the table and the values only.
 vam_add_module(requests)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(vam_requests PUBLIC vam::planner vam::trajectory vam::io nlohmann_json::nlohmann_json)
+target_link_libraries(vam_requests PUBLIC vam::path vam::io nlohmann_json::nlohmann_json)
+if(TARGET vam::planner)
+  target_link_libraries(vam_requests PUBLIC vam::planner vam::trajectory)
+else()
+  get_target_property(vam_requests_sources vam_requests SOURCES)
+  list(FILTER vam_requests_sources EXCLUDE REGEX "/plan_job\\.cpp$")
+  set_target_properties(vam_requests PROPERTIES SOURCES "${vam_requests_sources}")
+endif()
 vam_precompile_headers(vam_requests nlohmann/json.hpp Eigen/Dense)

@@ -155,6 +155,27 @@ int run_plan(const PlanArgs& a) {
     return 0;
 }
 
+/// What --help shows for an option's value.
+std::string value_name(const requests::OptionSpec& spec) {
+    using T = requests::OptionType;
+    switch (spec.type) {
+        case T::Real: return "FLOAT";
+        case T::Integer: return "INT";
+        case T::Pose: return "X,Y,PHI";
+        case T::Triple: return "FX,FY,MZ";
+        case T::Modes: return "MODES";
+        case T::Params: return "NAME=VALUE";
+        case T::Choice: {
+            std::string names;
+            for (const std::string& c : spec.choices) names += (names.empty() ? "" : "|") + c;
+            return names;
+        }
+        case T::Document:
+        case T::Poses: return "FILE";
+        default: return spec.key == "planner" || spec.key == "objective" || spec.key == "index" ? "NAME" : "FILE";
+    }
+}
+
 /// --planner's help: every planner with its line.
 std::string planner_help() {
     std::string text = "Planner:";
@@ -178,9 +199,9 @@ void add_plan_command(CLI::App& app, Job& job) {
         if (spec->type == requests::OptionType::Flag) {
             option = cmd->add_flag(spec->flag, a->flags[spec->key], full);
         } else if (spec->type == requests::OptionType::Params) {
-            option = cmd->add_option(spec->flag, a->lists[spec->key], full);
+            option = cmd->add_option(spec->flag, a->lists[spec->key], full)->type_name(value_name(*spec));
         } else {
-            option = cmd->add_option(spec->flag, a->text[spec->key], full);
+            option = cmd->add_option(spec->flag, a->text[spec->key], full)->type_name(value_name(*spec));
             if (!spec->default_text.empty()) option->default_str(spec->default_text);
         }
         a->options[spec->key] = option;

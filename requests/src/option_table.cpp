@@ -5,15 +5,11 @@
 
 #include "vam/io/number_format.hpp"
 #include "vam/path/settings.hpp"
-#include "vam/planner/planner.hpp"
 
 namespace vam::requests {
 namespace {
 
 using T = OptionType;
-
-/// The planner names, the default first, for the Choice of --planner.
-std::vector<std::string> planner_choices() { return planner::planner_names(); }
 
 /// The bounds keep every accepted input within about 1 GB of memory and within its
 /// budget (docs/robustness.md, "Soak"); each reason says what a larger value would do.
@@ -83,7 +79,7 @@ std::vector<OptionSpec> make_table() {
          "values only overflow the cost sums",
          plan, kEveryFrontEnd, "", {}});
     add({"planner", "--planner", T::Text, "", -1e308, 1e308, false, false, "vamrm", "Planner", "", plan,
-         kEveryFrontEnd, "", planner_choices()});
+         kEveryFrontEnd, "", {}});
     add({"planner_params", "--planner-param", T::Params, "", -1e308, 1e308, false, false, "",
          "Set a planner parameter, NAME=VALUE (repeatable; --planner-help lists them)", "", plan, kEveryFrontEnd, "",
          {}});

@@ -46,7 +46,7 @@ double decimal_number(const std::string& raw, const std::string& name) {
     char* end = nullptr;
     errno = 0;
     const double v = decimal ? std::strtod(begin, &end) : 0.0;
-    if (!decimal || end == begin || *end != '\0') throw_invalid(name, "must be a number, got \"" + raw + "\"");
+    if (!decimal || end == begin || *end != '\0') throw_invalid(name, "must be a decimal number, got \"" + raw + "\"");
     if (errno == ERANGE && std::fabs(v) > 1.0) throw_invalid(name, "must be a finite number, got \"" + raw + "\"");
     return v;
 }
@@ -63,15 +63,17 @@ std::string bound_text(double v) {
 }  // namespace
 
 void check_bounds(const OptionSpec& s, double v, const std::string& text, const std::string& name) {
+    // The value comes last, as the caller wrote it: what precedes it is the same in
+    // every front end.
     const std::string unit = s.unit.empty() ? "" : " " + s.unit;
-    const std::string why = s.why.empty() ? "" : ": " + s.why;
+    const std::string why = s.why.empty() ? "" : " (" + s.why + ")";
     // A triple's bound is each component's magnitude's.
     if (s.type == OptionType::Triple) v = std::fabs(v);
-    if (v > s.max) throw_invalid(name, text + " is above the bound " + bound_text(s.max) + unit + why);
+    if (v > s.max) throw_invalid(name, "above the bound " + bound_text(s.max) + unit + why + ", got " + text);
     if (s.zero_ok && v == 0.0) return;
     if (s.min_exclusive && !(v > s.min)) throw_invalid(name, "must be above " + bound_text(s.min) + unit + ", got " + text);
     if (v < s.min)
-        throw_invalid(name, text + " is below the bound " + bound_text(s.min) + unit + (s.zero_ok ? " (0: none)" : ""));
+        throw_invalid(name, "below the bound " + bound_text(s.min) + unit + (s.zero_ok ? " (0: none)" : "") + ", got " + text);
 }
 
 OptionValues::OptionValues(std::string command, Spelling spelling, bool text, bool read_files)
@@ -112,17 +114,18 @@ const json* OptionValues::value(const std::string& key) const {
 void OptionValues::fail(const std::string& key, const std::string& reason) const { throw_invalid(name(key), reason); }
 
 double OptionValues::number_of(const OptionSpec& s, const json& v, const std::string& n) const {
+    // Text is read as a decimal number ("010" is ten, not C's octal eight; "0x10" is no
+    // number); every value is then shown as the shortest text that reads back to it, so
+    // the three front ends word a refusal alike.
     double d = 0.0;
     std::string text;
     if (text_ && v.is_string()) {
         text = trimmed(v.get<std::string>());
         if (s.type == OptionType::Integer) {
-            // Decimal digits only, leading zeros dropped: "010" is ten, not C's octal eight.
-            std::size_t i = (!text.empty() && (text[0] == '+' || text[0] == '-')) ? 1 : 0;
+            // Decimal digits only: "010" is ten (not C's octal eight), "1e0" and "0x10" no whole number.
+            const std::size_t i = (!text.empty() && (text[0] == '+' || text[0] == '-')) ? 1 : 0;
             if (i == text.size() || text.find_first_not_of("0123456789", i) != std::string::npos)
-                throw_invalid(n, "must be a whole number in decimal digits, got \"" + v.get<std::string>() + "\"");
-            const std::size_t first = std::min(text.find_first_not_of('0', i), text.size() - 1);
-            text = (text[0] == '-' ? "-" : "") + text.substr(first);
+                throw_invalid(n, "must be a whole number, got \"" + v.get<std::string>() + "\" (decimal digits only)");
         }
         d = decimal_number(text, n);
     } else if (v.is_number() && !v.is_boolean()) {
@@ -194,10 +197,7 @@ std::optional<Eigen::Vector3d> OptionValues::triple(const std::string& key) cons
     static const char* const pose_names[3] = {"X", "Y", "PHI"};
     static const char* const wrench_names[3] = {"FX", "FY", "MZ"};
     const char* const* names = pose ? pose_names : wrench_names;
-    const std::string expected = pose ? (spelling_ == Spelling::Cli ? "X,Y,PHI (three comma-separated numbers, PHI in degrees)"
-                                                                    : "(x, y, phi_deg), three numbers with phi in degrees")
-                                      : (spelling_ == Spelling::Cli ? "FX,FY,MZ (three comma-separated numbers)"
-                                                                    : "(fx, fy, mz), three numbers");
+    const std::string expected = pose ? "x, y, phi_deg: three numbers, phi in degrees" : "fx, fy, mz: three numbers";
     std::vector<json> parts;
     if (text_ && v->is_string()) {
         for (const std::string& f : fields_of(v->get<std::string>())) parts.emplace_back(f);
@@ -220,7 +220,7 @@ std::optional<Eigen::Vector3d> OptionValues::triple(const std::string& key) cons
             throw_invalid(part, "must be a number, got " + shown(p));
         }
         if (!std::isfinite(d)) throw_invalid(part, "must be a finite number, got " + io::format_double(d));
-        if (!pose) check_bounds(s, d, io::format_double(d), part);
+        if (!pose) check_bounds(s, d, p.is_string() ? trimmed(p.get<std::string>()) : io::format_double(d), part);
         out[i] = d;
     }
     return out;
@@ -238,8 +238,7 @@ std::optional<ModeSet> OptionValues::modes(const std::string& key) const {
     const std::string n = name(key);
     std::vector<int> numbers;
     const auto bad = [&] {
-        throw_invalid(n, "must be actuating modes 1-8 (" + std::string(spelling_ == Spelling::Cli ? "separated by commas" : "a sequence") +
-                             "), got " + shown(*v));
+        throw_invalid(n, "must be actuating modes 1-8, got " + shown(*v));
     };
     if (text_ && v->is_string()) {
         for (const std::string& f : fields_of(v->get<std::string>())) {
