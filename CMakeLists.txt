@@ -44,6 +44,7 @@ vam_feature_resolve(VAM_BUILD_BENCHMARKS "${benchmark_FOUND}" "Google Benchmark 
   VAM_MICROBENCH_ENABLED)
 
 add_subdirectory(kinematics)
+add_subdirectory(elastostatics)
 add_subdirectory(design)
 add_subdirectory(path)
 add_subdirectory(trajectory)

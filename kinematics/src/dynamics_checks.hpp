@@ -1,6 +1,7 @@
 #pragma once
-// The value checks shared by the dynamics parser and DynamicsParameters::validate(),
-// so that a key is judged the same way however it was given.
+// The value checks shared by the parsers of the geometry file's optional objects and
+// their validate() (DynamicsParameters, ElastostaticsParameters), so that a key is
+// judged the same way however it was given.
 
 #include <string>
 

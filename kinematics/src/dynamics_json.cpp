@@ -1,46 +1,15 @@
 #include "dynamics_json.hpp"
 
-#include "dynamics_checks.hpp"
-#include "vam/kinematics/error.hpp"
+#include "json_fields.hpp"
 
 namespace vam::detail {
 namespace {
 
 using json = nlohmann::json;
 
-double read_number(const json& j, const std::string& field, Bound bound) {
-    if (!j.is_number()) throw_invalid(field, "must be a number");
-    const double v = j.get<double>();
-    check_value(field, v, bound);
-    return v;
-}
-
-// A number applies to every leg, an array of three to each.
-LegValues read_legs(const json& j, const std::string& field, Bound bound) {
-    if (j.is_number()) {
-        const double v = read_number(j, field, bound);
-        return {{v, v, v}};
-    }
-    if (!j.is_array() || j.size() != 3) throw_invalid(field, "must be a number (every leg) or an array of three numbers");
-    LegValues out{};
-    for (int i = 0; i < 3; ++i) out[i] = read_number(j[i], field + "[" + std::to_string(i) + "]", bound);
-    return out;
-}
-
 Eigen::Vector2d read_vector(const json& j, const std::string& field) {
     if (!j.is_array() || j.size() != 2) throw_invalid(field, "must be a pair of numbers [x, y]");
     return {read_number(j[0], field + "[0]", Bound::Finite), read_number(j[1], field + "[1]", Bound::Finite)};
-}
-
-// Calls read(key, value, field) for each key of the object `j`; `read` returns false
-// for a key it does not know, which is then an error listing `expected`.
-template <class F>
-void read_object(const json& j, const std::string& field, const char* expected, F&& read) {
-    if (!j.is_object()) throw_invalid(field, std::string("must be an object with keys ") + expected);
-    for (auto it = j.begin(); it != j.end(); ++it) {
-        const std::string f = field + "." + it.key();
-        if (!read(it.key(), *it, f)) throw_invalid(f, std::string("unknown key (expected ") + expected + ")");
-    }
 }
 
 LinkInertia read_link(const json& j, const std::string& field) {
@@ -89,11 +58,6 @@ ParallelogramInertia read_parallelogram(const json& j, const std::string& field)
                     return true;
                 });
     return p;
-}
-
-json legs_json(const LegValues& v) {
-    if (v[0] == v[1] && v[1] == v[2]) return v[0];
-    return json::array({v[0], v[1], v[2]});
 }
 
 json link_json(const LinkInertia& link) {

@@ -9,6 +9,7 @@
 
 #include "distance_kernel.hpp"
 #include "dynamics_json.hpp"
+#include "elastostatics_json.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/input_file.hpp"
 #include "vam/kinematics/json_document.hpp"
@@ -94,6 +95,7 @@ void Geometry::validate() const {
     }
     joint_limits.validate();
     if (dynamics) dynamics->validate(drive);
+    if (elastostatics) elastostatics->validate();
 }
 
 namespace {
@@ -199,8 +201,9 @@ Geometry Geometry::from_json(const std::string& text, const std::string& source)
         else if (key == "drive") g.drive = with_field(field, [&] { return parse_drive_model(read_string(*it, field)); });
         else if (key == "joint_limits") g.joint_limits = read_joint_limits(*it, field);
         else if (key == "dynamics") g.dynamics = detail::read_dynamics(*it, field);
+        else if (key == "elastostatics") g.elastostatics = detail::read_elastostatics(*it, field);
         else throw_invalid(field, "unknown key (expected base_points, platform_points, proximal_lengths, "
-                                  "distal_lengths, working_mode, drive, joint_limits, dynamics)");
+                                  "distal_lengths, working_mode, drive, joint_limits, dynamics, elastostatics)");
     }
     try {
         g.validate();
@@ -237,6 +240,7 @@ std::string Geometry::to_json() const {
         j["joint_limits"] = limits;
     }
     if (dynamics) j["dynamics"] = detail::dynamics_json(*dynamics);
+    if (elastostatics) j["elastostatics"] = detail::elastostatics_json(*elastostatics);
     return j.dump(2);
 }
 

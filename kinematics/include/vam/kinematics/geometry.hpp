@@ -9,6 +9,7 @@
 
 #include "vam/kinematics/actuating_mode.hpp"
 #include "vam/kinematics/dynamics_parameters.hpp"
+#include "vam/kinematics/elastostatics_parameters.hpp"
 #include "vam/kinematics/joint_limits.hpp"
 
 namespace vam {
@@ -35,12 +36,15 @@ struct Geometry {
     JointLimits joint_limits;  ///< docs/conventions.md section 7; empty (the default) = unlimited joints
     /// Masses and inertias (docs/dynamics.md); none (the default) = a kinematic model only.
     std::optional<DynamicsParameters> dynamics;
+    /// Stiffnesses (docs/elastostatics.md), used by vam::elastostatics; none (the default) =
+    /// no elastostatic model.
+    std::optional<ElastostaticsParameters> elastostatics;
 
     Geometry();  ///< the paper's mechanism
 
     /// Throws vam::Error naming the field: non-finite values, non-positive lengths,
     /// degenerate (collinear) base or platform triangles, a platform point at P, bad
-    /// joint limits, bad dynamics parameters.
+    /// joint limits, bad dynamics or elastostatics parameters.
     void validate() const;
 
     /// Parses the JSON geometry format of docs/conventions.md section 1; every key is optional,
