@@ -33,6 +33,11 @@ if(VAM_MICROBENCH_ENABLED)
   target_link_libraries(vam_dynamicsbench PRIVATE vam::kinematics benchmark::benchmark)
   target_compile_definitions(vam_dynamicsbench PRIVATE VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   vam_benchmark_options(vam_dynamicsbench)
+  # The compliance of all eight modes per pose, and 10^6 poses, on the stiff table-top example.
+  add_executable(vam_elastostaticsbench elastostatics_bench.cpp)
+  target_link_libraries(vam_elastostaticsbench PRIVATE vam::elastostatics benchmark::benchmark)
+  target_compile_definitions(vam_elastostaticsbench PRIVATE VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  vam_benchmark_options(vam_elastostaticsbench)
 endif()
 
 # The planning benchmark (vam-bench) and the generator of its committed query set.
@@ -74,6 +79,7 @@ if(TARGET vam::planner)
   target_compile_definitions(vam_dynamics_figures PRIVATE VAM_SOURCE_QUERIES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/queries"
                                                           VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   vam_benchmark_options(vam_dynamics_figures)
+
   install(TARGETS vam_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES queries/queries.csv queries/lattice_optima.csv queries/scene_queries.csv
                 queries/scene_lattice_optima.csv DESTINATION ${CMAKE_INSTALL_DATADIR}/vam/queries)
@@ -115,6 +121,19 @@ endif()
 # (python_indices.py) against this program doing the same work in C++.
 find_package(CLI11 QUIET)
 if(CLI11_FOUND)
+  # Deflection figures of the stiff table-top example along the demonstration's straight
+  # motion (docs/elastostatics.md), and its smoke test.
+  add_executable(vam_elastostatics_figures elastostatics_figures.cpp)
+  set_target_properties(vam_elastostatics_figures PROPERTIES OUTPUT_NAME vam-elastostatics-figures)
+  find_package(nlohmann_json 3 REQUIRED)
+  target_link_libraries(vam_elastostatics_figures PRIVATE vam::elastostatics CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_compile_definitions(vam_elastostatics_figures PRIVATE VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  vam_benchmark_options(vam_elastostatics_figures)
+  if(VAM_TESTS_ENABLED)
+    add_test(NAME vam_elastostatics_figures_smoke COMMAND vam_elastostatics_figures --samples 11)
+    set_tests_properties(vam_elastostatics_figures_smoke PROPERTIES TIMEOUT 120)
+  endif()
+
   add_executable(vam_indices_bench indices_bench.cpp)
   find_package(Threads REQUIRED)
   target_link_libraries(vam_indices_bench PRIVATE vam::kinematics CLI11::CLI11 Threads::Threads)
