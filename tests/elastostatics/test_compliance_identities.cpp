@@ -260,7 +260,7 @@ TEST_CASE("compliance: unbounded at parallel singularities and where the pose is
                 CHECK_FALSE(deflection(model, data, lo, mode, Eigen::Vector3d(1, 1, 0.1)).bounded());
                 // Approaching it, the largest compliance grows.
                 double previous = 0.0;
-                for (const double t : {0.1, 0.01, 1e-3, 1e-4}) {
+                for (const double t : {0.1, 0.03, 0.01, 3e-3}) {
                     const ModeCompliance near = compliance(model, data, interpolate(lo, p0, t), mode);
                     REQUIRE(near.bounded());
                     const double largest = test::scaled(near.matrix, model.characteristic_length_m()).norm();
@@ -272,6 +272,43 @@ TEST_CASE("compliance: unbounded at parallel singularities and where the pose is
             }
         }
         CHECK(found >= 4);
+    }
+}
+
+TEST_CASE("compliance: a stretched leg is a strut of two bars in series", "[elastostatics]") {
+    // At a serial singularity the leg's line passes through the driven joint: the
+    // actuator carries nothing and the leg's compliance along its line is that of its two
+    // links in tension, l1 / EA1 + l2 / EA2 (W C W^T = diag(c) reads it off). C stays bounded.
+    for (const DriveModel drive : kDrives) {
+        const ElastostaticModel model(test::elastic_mechanism(drive, Links::Flexible));
+        const ElastostaticModel rigid(test::elastic_mechanism(drive, Links::Rigid));
+        const ElastostaticsParameters& e = *model.mechanism().geometry().elastostatics;
+        const Geometry& g = model.mechanism().geometry();
+        ElastostaticData data;
+        int checked = 0;
+        for (int leg = 0; leg < 3; ++leg) {
+            const Pose pose = test::stretched_leg_pose(model.mechanism(), leg);
+            REQUIRE(compute_leg_springs(model, data, pose));
+            const double u = model.length_unit();
+            const double strut = u * g.proximal_lengths[leg] / (*e.proximal.axial)[leg] +
+                                 u * g.distal_lengths[leg] / (*e.distal.axial)[leg];
+            for (const ActuatingMode mode : all_actuating_modes()) {
+                // The poses are special: some modes are at or near a parallel singularity
+                // there, where w^T C w carries the rounding of C's much larger entries.
+                if (!test::well_conditioned(model.mechanism(), pose, mode, 1e-3, 0.0)) continue;
+                const ModeCompliance c = compliance(model, data, pose, mode);
+                REQUIRE(c.bounded());
+                const Eigen::Vector3d w = data.springs[leg][mode.drives_delta(leg)].line;
+                INFO(to_string(drive) << ", leg " << leg + 1 << ", mode " << mode.number());
+                CHECK(w.dot(c.matrix * w) == Approx(strut).epsilon(1e-6));
+                // With rigid links the strut does not give at all.
+                const ModeCompliance cr = compliance(rigid, data, pose, mode);
+                REQUIRE(cr.bounded());
+                CHECK((cr.matrix * w).norm() <= 1e-9 * cr.matrix.norm());
+                ++checked;
+            }
+        }
+        CHECK(checked >= 12);
     }
 }
 

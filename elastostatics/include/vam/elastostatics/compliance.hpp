@@ -44,9 +44,11 @@ std::string to_string(ComplianceStatus status);
 /// The scale-free distance to a parallel singularity below which C is reported
 /// unbounded: |det N| / prod_i |n_i| of the force-line rows n_i = (u_i, m_i / rho), u_i the
 /// unit direction and m_i the moment about P of a unit force along line i (the measure
-/// of SingularityReport::parallel). Above it, the rounding of C stays within about 1e-6
-/// of its largest entry.
-constexpr double kParallelTolerance = 1e-9;
+/// of SingularityReport::parallel). C grows as 1 / r^2 at a distance r; the rounding of
+/// its entries grows as 1e-16 / r relative to the largest, and that of w^T C w along its
+/// stiff directions as 1e-16 / r^2: 1e-4 at this bound, where C is already some 10^12
+/// times its value away from singularities (0.1 micrometre from one on a table-top arm).
+constexpr double kParallelTolerance = 1e-6;
 
 /// C of one mode. `matrix` holds +infinity in every entry unless status is Ok (never a
 /// finite number where the compliance is unbounded, never NaN).
