@@ -6,6 +6,8 @@ find_package(vam 0.1 REQUIRED)
 
 add_executable(vam_consumer main.cpp)
 target_link_libraries(vam_consumer PRIVATE vam::kinematics)
+add_executable(vam_consumer_elastostatics elastostatics_main.cpp)
+target_link_libraries(vam_consumer_elastostatics PRIVATE vam::elastostatics)
 if(TARGET vam::planner)
   add_executable(vam_consumer_planner planner_main.cpp)
   target_link_libraries(vam_consumer_planner PRIVATE vam::planner)
