@@ -46,8 +46,8 @@ std::string to_string(ComplianceStatus status);
 /// unit direction and m_i the moment about P of a unit force along line i (the measure
 /// of SingularityReport::parallel). C grows as 1 / r^2 at a distance r; the rounding of
 /// its entries grows as 1e-16 / r relative to the largest, and that of w^T C w along its
-/// stiff directions as 1e-16 / r^2: 1e-4 at this bound, where C is already some 10^12
-/// times its value away from singularities (0.1 micrometre from one on a table-top arm).
+/// stiff directions as 1e-16 / r^2: 1e-4 at this bound, where C is already some 10^10
+/// times its value away from singularities (about 0.1 micrometre from one on a table-top arm).
 constexpr double kParallelTolerance = 1e-6;
 
 /// C of one mode. `matrix` holds +infinity in every entry unless status is Ok (never a
@@ -79,7 +79,7 @@ struct LegSpring {
 /// A link's compliances in SI, from its length l and its EA, EI (0 when rigid).
 struct LinkCompliance {
     double axial = 0.0;    ///< l / EA, m/N
-    double bending = 0.0;  ///< l / (3 EI), 1/N: the end rotation per moment of a linearly varying moment, times l
+    double bending = 0.0;  ///< l / (3 EI), 1/(N m): times M^2 (a moment per unit force, m), the share of a link bent by M at one end and 0 at the other
 };
 
 /// The mechanism with its stiffnesses resolved (defaults applied) in SI units.
