@@ -119,6 +119,10 @@ if(CLI11_FOUND)
   find_package(Threads REQUIRED)
   target_link_libraries(vam_indices_bench PRIVATE vam::kinematics CLI11::CLI11 Threads::Threads)
   vam_benchmark_options(vam_indices_bench)
+  # Forward kinematics: all solutions of a reading, one tracking step (docs/forward-kinematics.md).
+  add_executable(vam_forward_bench forward_bench.cpp)
+  target_link_libraries(vam_forward_bench PRIVATE vam::kinematics CLI11::CLI11)
+  vam_benchmark_options(vam_forward_bench)
   if(TARGET vam_python AND VAM_TESTS_ENABLED AND NOT VAM_SANITIZE)
     # Keeps the script and the program from drifting apart; times nothing.
     add_test(NAME python:bench_smoke

@@ -10,6 +10,8 @@ constexpr std::array<unsigned, 8> kMaskOfNumber{{0b000, 0b100, 0b010, 0b001, 0b1
 
 }  // namespace
 
+const char* to_string(Actuation actuation) noexcept { return actuation == Actuation::Delta ? "delta" : "alpha"; }
+
 unsigned ActuatingMode::number_to_mask(int number) noexcept { return kMaskOfNumber[number - 1]; }
 
 int ActuatingMode::mask_to_number(unsigned mask) noexcept {
@@ -39,7 +41,7 @@ std::string ActuatingMode::active_joints() const {
     std::string s = "(";
     for (int leg = 0; leg < 3; ++leg) {
         if (leg) s += ", ";
-        s += (drives_delta(leg) ? "delta" : "alpha") + std::to_string(leg + 1);
+        s += to_string(actuation(leg)) + std::to_string(leg + 1);
     }
     return s + ")";
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "joint_angle_formulas.hpp"
+
 namespace vam {
 namespace {
 
@@ -45,6 +47,10 @@ Reachability reachability(const Mechanism& mechanism, const Pose& pose) {
 }
 
 bool inverse_kinematics(const Mechanism& mechanism, const Pose& pose, Posture& out) {
+    return inverse_kinematics(mechanism, pose, mechanism.geometry().working_mode, out);
+}
+
+bool inverse_kinematics(const Mechanism& mechanism, const Pose& pose, const WorkingMode& working_mode, Posture& out) {
     const Geometry& g = mechanism.geometry();
     out.p = Vec2(pose.x, pose.y);
     out.phi = pose.phi;
@@ -63,7 +69,7 @@ bool inverse_kinematics(const Mechanism& mechanism, const Pose& pose, Posture& o
         const double l2_sq = g.distal_lengths[i] * g.distal_lengths[i];
         const double inv_r_sq = 1.0 / r_sq;
         const double t = 0.5 * (l1_sq - l2_sq + r_sq) * inv_r_sq;
-        const double h = g.working_mode.sign[i] * std::sqrt(std::max(0.0, l1_sq * inv_r_sq - t * t));
+        const double h = working_mode.sign[i] * std::sqrt(std::max(0.0, l1_sq * inv_r_sq - t * t));
         out.a[i] = a;
         out.b[i] = Vec2(a.x() + t * v.x() - h * v.y(), a.y() + t * v.y() + h * v.x());
         out.c[i] = c;
@@ -72,9 +78,10 @@ bool inverse_kinematics(const Mechanism& mechanism, const Pose& pose, Posture& o
 }
 
 std::array<double, 3> actuated_joints(const Mechanism& mechanism, const Posture& posture, ActuatingMode mode) {
-    const JointAngles q = joint_angles(mechanism, posture);
+    const DriveModel drive = mechanism.geometry().drive;
     std::array<double, 3> out{};
-    for (int i = 0; i < 3; ++i) out[i] = mode.drives_delta(i) ? q.delta[i] : q.alpha[i];
+    for (int i = 0; i < 3; ++i)
+        out[i] = mode.drives_delta(i) ? detail::delta_angle(drive, posture, i) : detail::alpha_angle(posture, i);
     return out;
 }
 

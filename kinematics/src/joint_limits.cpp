@@ -7,6 +7,7 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
+#include "joint_angle_formulas.hpp"
 
 namespace vam {
 namespace {
@@ -88,13 +89,11 @@ void JointLimits::validate() const {
 JointAngles joint_angles(const Mechanism& mechanism, const Posture& posture) {
     JointAngles q;
     for (int i = 0; i < 3; ++i) {
-        const Vec2 u = posture.b[i] - posture.a[i];
         const Vec2 w = posture.c[i] - posture.b[i];
         const Vec2 r = posture.p - posture.c[i];
-        q.alpha[i] = std::atan2(u.y(), u.x());
-        q.absolute_distal[i] = std::atan2(w.y(), w.x());
-        // Relative angles from cross and dot products: exact in (-pi, pi] without unwrapping.
-        q.elbow[i] = std::atan2(u.x() * w.y() - u.y() * w.x(), u.dot(w));
+        q.alpha[i] = detail::alpha_angle(posture, i);
+        q.absolute_distal[i] = detail::absolute_distal_angle(posture, i);
+        q.elbow[i] = detail::elbow_angle(posture, i);
         q.platform[i] = std::atan2(w.x() * r.y() - w.y() * r.x(), w.dot(r));
         q.delta[i] = mechanism.geometry().drive == DriveModel::Relative ? q.elbow[i] : q.absolute_distal[i];
     }

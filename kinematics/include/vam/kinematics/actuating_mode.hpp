@@ -11,6 +11,9 @@ namespace vam {
 /// or, through the parallelogram, the second one (delta_i, link B_iC_i).
 enum class Actuation : std::uint8_t { Alpha = 0, Delta = 1 };
 
+/// "alpha" or "delta".
+const char* to_string(Actuation actuation) noexcept;
+
 /// One of the eight actuating modes, numbered 1-8 exactly as in the paper's Table 1:
 /// 1=(a1,a2,a3) 2=(a1,a2,d3) 3=(a1,d2,a3) 4=(d1,a2,a3) 5=(a1,d2,d3) 6=(d1,d2,a3)
 /// 7=(d1,a2,d3) 8=(d1,d2,d3). Users only ever see the number.
@@ -29,6 +32,10 @@ public:
         return ((mask_ >> leg) & 1u) ? Actuation::Delta : Actuation::Alpha;
     }
     bool drives_delta(int leg) const noexcept { return ((mask_ >> leg) & 1u) != 0; }
+    /// The driven joint of each leg: the mode's row of Table 1.
+    std::array<Actuation, 3> driven_joints() const noexcept {
+        return {{actuation(0), actuation(1), actuation(2)}};
+    }
     /// Number of legs whose clutch differs between two modes.
     int clutch_changes_to(ActuatingMode other) const noexcept;
     /// E.g. "(alpha1, delta2, alpha3)".

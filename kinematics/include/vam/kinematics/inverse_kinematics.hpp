@@ -28,9 +28,12 @@ struct Reachability {
 
 Reachability reachability(const Mechanism& mechanism, const Pose& pose);
 
-/// Computes the posture; returns false (leaving `out` unspecified) when the pose is
-/// not reachable. Allocates nothing.
+/// Computes the posture in the mechanism's working mode; returns false (leaving `out`
+/// unspecified) when the pose is not reachable. Allocates nothing.
 bool inverse_kinematics(const Mechanism& mechanism, const Pose& pose, Posture& out);
+/// The same in another working mode (each leg's elbow branch), e.g. the one of a forward
+/// kinematics solution (forward_kinematics.hpp).
+bool inverse_kinematics(const Mechanism& mechanism, const Pose& pose, const WorkingMode& working_mode, Posture& out);
 
 // joint_angles() and the joint limits: joint_limits.hpp.
 
