@@ -117,6 +117,38 @@ int positions_at(const Eliminant& e, std::array<Vec2, 2>& out) {
     return r > 0.0 ? 2 : 1;
 }
 
+// Near a critical point phi_c of p whose value is within p's error of zero, two roots
+// may lie closer than p separates them. F itself is evaluated there with the rounding
+// of its own terms only: s F is minimised over phi_c +- w by golden section (s the sign
+// of F at both ends) and, where it goes below zero, its two roots are bisected.
+// Returns how many (0 or 2) it found.
+int flat_pair(const Geometry& g, const ReadingCircles& k, double phi_c, std::array<double, 2>& out) {
+    auto f = [&](double phi) { return eliminate(g, k, std::cos(phi), std::sin(phi)).f; };
+    const double w = 1e-5;
+    double a = phi_c - w, b = phi_c + w;
+    const double fa = f(a), fb = f(b);
+    if ((fa < 0.0) != (fb < 0.0) || fa == 0.0 || fb == 0.0) return 0;  // one simple root: p found it
+    const double s = fa < 0.0 ? -1.0 : 1.0;
+    double lo = a, hi = b;
+    for (int it = 0; it < 60; ++it) {
+        const double x1 = lo + 0.381966 * (hi - lo), x2 = lo + 0.618034 * (hi - lo);
+        if (s * f(x1) < s * f(x2)) hi = x2;
+        else lo = x1;
+    }
+    const double m = 0.5 * (lo + hi);
+    if (!(s * f(m) < 0.0)) return 0;
+    auto bisect = [&](double x, double y) {  // s F(x) > 0 > s F(y)
+        for (int it = 0; it < 60; ++it) {
+            const double mid = 0.5 * (x + y);
+            (s * f(mid) > 0.0 ? x : y) = mid;
+        }
+        return 0.5 * (x + y);
+    };
+    out[0] = bisect(a, m);
+    out[1] = bisect(b, m);
+    return 2;
+}
+
 void fill_indices(const Mechanism& m, const Reading& reading, const Posture& posture, const IndexOptions& index,
                   ForwardSolution& s) {
     s.inv_kappa = inverse_condition_number(m, posture, reading.mode, index);
@@ -232,18 +264,36 @@ ForwardResult forward_kinematics(const Mechanism& mechanism, const Reading& read
     p[6] = 1.0;
     bound += 1.0;  // Cauchy's bound on the roots of a monic polynomial
 
-    std::array<double, detail::kMaxRootDegree> roots{}, flats{};
-    int flat_count = 0;
-    const int root_count = detail::real_roots(p.data(), 6, -bound, bound, roots.data(), flats.data(), &flat_count);
+    std::array<double, detail::kMaxRootDegree> roots{}, crits{}, crit_values{};
+    int crit_count = 0;
+    const int root_count =
+        detail::real_roots(p.data(), 6, -bound, bound, roots.data(), crits.data(), crit_values.data(), &crit_count);
 
-    // Candidates: every root and every flat critical point (a double root within
-    // rounding), each with its one or two positions, polished and checked.
-    std::array<ForwardSolution, 2 * 2 * detail::kMaxRootDegree> found;
+    // Candidate orientations: the roots, and the pairs found on the eliminant itself
+    // where a critical point of p lies within its coefficients' error of zero (the
+    // samples' rounding, carried through p(t) = (1 + t^2)^3 F / F_max).
+    std::array<double, detail::kMaxRootDegree * 3> candidates{};
+    std::array<bool, detail::kMaxRootDegree * 3> paired{};
+    int candidate_count = 0;
+    for (int r = 0; r < root_count; ++r) candidates[candidate_count++] = beta + 2.0 * std::atan(roots[r]);
+    const double coefficient_error = 64.0 * 2.2e-16 * scale / fmax;
+    for (int c = 0; c < crit_count; ++c) {
+        const double t2 = 1.0 + crits[c] * crits[c];
+        if (!(std::abs(crit_values[c]) <= coefficient_error * t2 * t2 * t2)) continue;
+        std::array<double, 2> pair{};
+        const int n = flat_pair(g, circles, beta + 2.0 * std::atan(crits[c]), pair);
+        for (int k = 0; k < n; ++k) {
+            paired[candidate_count] = true;
+            candidates[candidate_count++] = pair[k];
+        }
+    }
+
+    // Each candidate with its one or two positions, polished and checked.
+    std::array<ForwardSolution, 2 * 3 * detail::kMaxRootDegree> found;
     int found_count = 0;
-    for (int r = 0; r < root_count + flat_count; ++r) {
-        const bool flat = r >= root_count;
-        const double t = flat ? flats[r - root_count] : roots[r];
-        const double phi = beta + 2.0 * std::atan(t);
+    for (int r = 0; r < candidate_count; ++r) {
+        const bool flat = paired[r];
+        const double phi = candidates[r];
         const Eliminant e = eliminate(g, circles, std::cos(phi), std::sin(phi));
         std::array<Vec2, 2> positions;
         const int n = positions_at(e, positions);
@@ -269,7 +319,7 @@ ForwardResult forward_kinematics(const Mechanism& mechanism, const Reading& read
                     if (s.residual < found[m].residual) found[m] = s;
                 }
             }
-            if (merged || flat) ++result.merged_roots;  // a flat critical point is a double root
+            if (merged || flat) ++result.merged_roots;  // a pair closer than p separates: near a double root
             if (merged) continue;
             fill_indices(mechanism, reading, posture, options.index, s);
             found[found_count++] = s;

@@ -3,8 +3,9 @@
 // of p' cut the interval into pieces on which p is monotone, so each piece holds at
 // most one root, bracketed by a sign change and found by Newton's method safeguarded by
 // bisection. The roots of p' come the same way from p'', down to a linear polynomial.
-// A critical point where |p| is within rounding of zero is reported apart: a double
-// root (or two roots closer than rounding can separate), for the caller to check.
+// The critical points are reported with p there: where |p| is within the error of the
+// coefficients, a double root (or two roots closer than they can separate), for the
+// caller to check.
 
 #include <algorithm>
 #include <cmath>
@@ -79,12 +80,13 @@ inline double outer_bracket(const double* c, int n, double from, double value_fr
 }
 
 /// The real roots of c[0] + c[1] x + ... + c[n] x^n (c[n] != 0, n <= kMaxRootDegree) in
-/// (lo, hi), increasing, into `roots` (returns their count); the critical points where p
-/// is zero within its rounding error and no sign change brackets a root go into `flat`
-/// (count in `flat_count`) when `flat` is not null. Roots are found to `tolerance`
+/// (lo, hi), increasing, into `roots` (returns their count); when `flat` is not null,
+/// the critical points (the roots of p', where p is not exactly 0) and p there go into
+/// `flat` and `flat_values` (count in `flat_count`), for the caller to judge which are
+/// double roots within its coefficients' errors. Roots are found to `tolerance`
 /// relative to max(1, |x|).
-inline int real_roots(const double* c, int n, double lo, double hi, double* roots, double* flat, int* flat_count,
-                      double tolerance = 1e-14) {
+inline int real_roots(const double* c, int n, double lo, double hi, double* roots, double* flat, double* flat_values,
+                      int* flat_count, double tolerance = 1e-14) {
     if (flat_count) *flat_count = 0;
     if (n <= 0) return 0;
     if (n == 1) {
@@ -112,7 +114,7 @@ inline int real_roots(const double* c, int n, double lo, double hi, double* root
     points[0] = lo;
     // The critical points need less accuracy: p is flat there, so an error e in one
     // moves p(x) by p'' e^2 / 2 only.
-    const int crit = real_roots(d, n - 1, lo, hi, points + 1, nullptr, nullptr, 1e-9);
+    const int crit = real_roots(d, n - 1, lo, hi, points + 1, nullptr, nullptr, nullptr, 1e-9);
     points[crit + 1] = hi;
     double values[kMaxRootDegree + 1], bounds[kMaxRootDegree + 1];
     for (int k = 0; k < crit + 2; ++k) {
@@ -139,7 +141,10 @@ inline int real_roots(const double* c, int n, double lo, double hi, double* root
     }
     if (flat) {
         for (int k = 1; k <= crit; ++k) {
-            if (values[k] != 0.0 && std::abs(values[k]) <= 8.0 * 2.2e-16 * bounds[k]) flat[(*flat_count)++] = points[k];
+            if (values[k] != 0.0) {
+                flat[*flat_count] = points[k];
+                flat_values[(*flat_count)++] = values[k];
+            }
         }
     }
     return count;
