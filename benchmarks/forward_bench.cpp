@@ -7,12 +7,14 @@
 // reading has at least one solution; and a closed path of `--steps` rows (a Lissajous
 // figure about the base centre, phi swinging by 0.5 rad), each row read in a mode
 // valid there (the previous row's mode while it stays valid), as a planned trajectory
-// would switch. Each run is timed `--repeat` times; the minimum is the figure.
+// would switch. The work is timed in chunks of 1000 readings or rows, each chunk's
+// figure the fastest of `--repeat` runs (the machine is shared: see chunked_min_seconds).
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -68,27 +70,35 @@ Path tracking_path(const vam::Mechanism& m, int steps) {
     return path;
 }
 
+// The workload is cut into chunks of `chunk` items and every run times each chunk; a
+// chunk's figure is its fastest run, so that time the process spent descheduled (the
+// machine is shared) counts once at most. Returns the sum of the chunks' figures.
 template <class F>
-double min_seconds(int repeat, F&& run) {
-    double best = 1e300;
+double chunked_min_seconds(std::size_t items, std::size_t chunk, int repeat, F&& run) {
+    std::vector<double> best((items + chunk - 1) / chunk, 1e300);
     for (int r = 0; r < repeat; ++r) {
-        const auto t0 = Clock::now();
-        run();
-        best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
+        for (std::size_t c = 0; c < best.size(); ++c) {
+            const auto t0 = Clock::now();
+            run(r, c * chunk, std::min(items, (c + 1) * chunk));
+            best[c] = std::min(best[c], std::chrono::duration<double>(Clock::now() - t0).count());
+        }
     }
-    return best;
+    double total = 0.0;
+    for (double b : best) total += b;
+    return total;
 }
 
 void bench(const char* drive, const vam::Mechanism& m, std::size_t readings_count, int steps, int repeat) {
     const std::vector<vam::Reading> readings =
         readings_of_poses(m, vam::bench::seeded_reachable_poses(m, readings_count, 29));
     std::size_t solutions = 0, near = 0;
-    const double all = min_seconds(repeat, [&] {
-        solutions = near = 0;
-        for (const vam::Reading& r : readings) {
-            const vam::ForwardResult result = vam::forward_kinematics(m, r);
-            solutions += result.solutions.size();
-            near += result.near_singularity;
+    const double all = chunked_min_seconds(readings.size(), 1000, repeat, [&](int run, std::size_t b, std::size_t e) {
+        for (std::size_t k = b; k < e; ++k) {
+            const vam::ForwardResult result = vam::forward_kinematics(m, readings[k]);
+            if (run == 0) {
+                solutions += result.solutions.size();
+                near += result.near_singularity;
+            }
         }
     });
     std::printf("{\"benchmark\": \"forward_all_solutions\", \"build_type\": \"%s\", \"drive\": \"%s\", "
@@ -96,24 +106,33 @@ void bench(const char* drive, const vam::Mechanism& m, std::size_t readings_coun
                 "\"us_per_reading\": %.4f}\n",
                 VAM_BUILD_TYPE, drive, readings.size(), solutions, near, all, all / readings.size() * 1e6);
 
+    // Each run tracks the whole path from its start; chunk c is the same rows every run.
     const Path path = tracking_path(m, steps);
-    std::size_t fast = 0, tracked = 0;
+    const std::size_t rows = path.readings.size() - 1;
+    std::optional<vam::ForwardTracker> tracker;
+    std::size_t tracked = 0, fast = 0;
     double worst = 0.0;
-    const double track = min_seconds(repeat, [&] {
-        vam::ForwardTracker tracker(m, path.poses[0], path.readings[0]);
-        tracked = 1;
-        for (std::size_t k = 1; k < path.readings.size(); ++k) {
-            if (tracker.update(path.readings[k]) != vam::TrackStatus::Ok) break;
-            worst = std::max(worst, vam::pose_distance(tracker.current().pose, path.poses[k], m.characteristic_length()));
+    bool refused = false;
+    const double track = chunked_min_seconds(rows, 1000, repeat, [&](int, std::size_t b, std::size_t e) {
+        if (b == 0) {
+            tracker.emplace(m, path.poses[0], path.readings[0]);
+            tracked = 1;
+            refused = false;
+        }
+        for (std::size_t k = b + 1; k < e + 1 && !refused; ++k) {
+            if (tracker->update(path.readings[k]) != vam::TrackStatus::Ok) {
+                refused = true;
+                break;
+            }
+            worst = std::max(worst, vam::pose_distance(tracker->current().pose, path.poses[k], m.characteristic_length()));
             ++tracked;
         }
-        fast = tracker.fast_steps();
+        fast = tracker->fast_steps();
     });
     std::printf("{\"benchmark\": \"forward_tracking_step\", \"build_type\": \"%s\", \"drive\": \"%s\", "
                 "\"steps\": %zu, \"tracked\": %zu, \"mode_switches\": %d, \"newton_steps\": %zu, "
                 "\"max_pose_error\": %.3g, \"seconds\": %.6f, \"us_per_step\": %.4f}\n",
-                VAM_BUILD_TYPE, drive, path.readings.size() - 1, tracked, path.switches, fast, worst, track,
-                track / (path.readings.size() - 1) * 1e6);
+                VAM_BUILD_TYPE, drive, rows, tracked, path.switches, fast, worst, track, track / rows * 1e6);
 }
 
 }  // namespace
@@ -124,7 +143,7 @@ int main(int argc, char** argv) {
     int steps = 100000, repeat = 5;
     app.add_option("--readings", readings, "Readings solved (seeded reachable poses)")->capture_default_str()->check(CLI::PositiveNumber);
     app.add_option("--steps", steps, "Rows of the tracked path")->capture_default_str()->check(CLI::Range(2, 100000000));
-    app.add_option("--repeat", repeat, "Timed runs (the minimum is printed)")->capture_default_str()->check(CLI::PositiveNumber);
+    app.add_option("--repeat", repeat, "Timed runs (each chunk of 1000 keeps its fastest)")->capture_default_str()->check(CLI::PositiveNumber);
     CLI11_PARSE(app, argc, argv);
 
     vam::Geometry g;
