@@ -77,10 +77,10 @@ public:
     const ForwardSolution& operator[](std::size_t i) const noexcept { return items_[i]; }
     const ForwardSolution* begin() const noexcept { return items_.data(); }
     const ForwardSolution* end() const noexcept { return items_.data() + size_; }
+    /// Adds a solution; a seventh is dropped (a reading has at most six).
     void push_back(const ForwardSolution& s) noexcept {
         if (size_ < kMaxSolutions) items_[size_++] = s;
     }
-    ForwardSolution* data() noexcept { return items_.data(); }
 
 private:
     std::array<ForwardSolution, kMaxSolutions> items_{};
