@@ -2,7 +2,7 @@
 // Real roots of a real polynomial of low degree on an interval, by isolation: the roots
 // of p' cut the interval into pieces on which p is monotone, so each piece holds at
 // most one root, bracketed by a sign change and found by Newton's method safeguarded by
-// bisection. The roots of p' come the same way from p'', down to a linear polynomial.
+// bisection. The roots of p' come the same way from p'', down to a quadratic.
 // The critical points are reported with p there: where |p| is within the error of the
 // coefficients, a double root (or two roots closer than they can separate), for the
 // caller to check.
@@ -14,17 +14,11 @@ namespace vam::detail {
 
 constexpr int kMaxRootDegree = 6;
 
-/// p(x) and p'(x) by Horner's rule, with a bound on the rounding error of p(x).
-inline void horner(const double* c, int n, double x, double& p, double& dp, double& bound) {
-    p = c[n];
-    dp = 0.0;
-    bound = std::abs(c[n]);
-    const double ax = std::abs(x);
-    for (int k = n - 1; k >= 0; --k) {
-        dp = dp * x + p;
-        p = p * x + c[k];
-        bound = bound * ax + std::abs(c[k]);
-    }
+/// p(x) by Horner's rule.
+inline double horner(const double* c, int n, double x) {
+    double p = c[n];
+    for (int k = n - 1; k >= 0; --k) p = p * x + c[k];
+    return p;
 }
 
 /// The root of p in (a, b), where p(a) < 0 < p(b) or p(a) > 0 > p(b): Newton's method
@@ -34,7 +28,7 @@ inline void horner(const double* c, int n, double x, double& p, double& dp, doub
 inline double bracketed_root(const double* c, int n, double a, double b, bool a_negative, double tolerance) {
     double x = 0.5 * (a + b), dx_old = b - a, dx = dx_old;
     for (int it = 0; it < 200; ++it) {
-        double p = c[n], dp = 0.0;
+        double p = c[n], dp = 0.0;  // p(x) and p'(x) by Horner's rule
         for (int k = n - 1; k >= 0; --k) {
             dp = dp * x + p;
             p = p * x + c[k];
@@ -57,26 +51,16 @@ inline double bracketed_root(const double* c, int n, double a, double b, bool a_
 }
 
 /// Narrows an outer piece of (lo, hi) beyond the last critical point, where p is
-/// monotone: steps outward from `from` by doubling until p changes sign or `to` is
-/// reached. Returns the bracket's far end and its value.
-inline double outer_bracket(const double* c, int n, double from, double value_from, double to, double& value) {
-    double step = 1.0;
+/// monotone: steps outward from `from`, each step four times the last, until p changes
+/// sign or `to` is reached. Returns the bracket's far end.
+inline double outer_bracket(const double* c, int n, double from, double value_from, double to) {
     const double dir = to > from ? 1.0 : -1.0;
-    for (;;) {
-        double x = from + dir * step;
-        if ((dir > 0.0) ? x >= to : x <= to) break;
-        double p = c[n];
-        for (int k = n - 1; k >= 0; --k) p = p * x + c[k];
-        if ((p < 0.0) != (value_from < 0.0) || p == 0.0) {
-            value = p;
-            return x;
-        }
-        step *= 4.0;
+    for (double step = 1.0;; step *= 4.0) {
+        const double x = from + dir * step;
+        if ((dir > 0.0) ? x >= to : x <= to) return to;
+        const double p = horner(c, n, x);
+        if ((p < 0.0) != (value_from < 0.0) || p == 0.0) return x;
     }
-    double p = c[n];
-    for (int k = n - 1; k >= 0; --k) p = p * to + c[k];
-    value = p;
-    return to;
 }
 
 /// The real roots of c[0] + c[1] x + ... + c[n] x^n (c[n] != 0, n <= kMaxRootDegree) in
@@ -116,11 +100,8 @@ inline int real_roots(const double* c, int n, double lo, double hi, double* root
     // moves p(x) by p'' e^2 / 2 only.
     const int crit = real_roots(d, n - 1, lo, hi, points + 1, nullptr, nullptr, nullptr, 1e-9);
     points[crit + 1] = hi;
-    double values[kMaxRootDegree + 1], bounds[kMaxRootDegree + 1];
-    for (int k = 0; k < crit + 2; ++k) {
-        double dp;
-        horner(c, n, points[k], values[k], dp, bounds[k]);
-    }
+    double values[kMaxRootDegree + 1];
+    for (int k = 0; k < crit + 2; ++k) values[k] = horner(c, n, points[k]);
     int count = 0;
     for (int k = 0; k + 1 < crit + 2; ++k) {
         const double va = values[k], vb = values[k + 1];
@@ -129,13 +110,8 @@ inline int real_roots(const double* c, int n, double lo, double hi, double* root
         } else if ((va < 0.0 && vb > 0.0) || (va > 0.0 && vb < 0.0)) {
             double a = points[k], b = points[k + 1];
             // The outer pieces reach to the root bound: start nearer.
-            if (k == 0 && crit > 0) {
-                double v;
-                a = outer_bracket(c, n, b, vb, a, v);
-            } else if (k == crit && crit > 0) {
-                double v;
-                b = outer_bracket(c, n, a, va, b, v);
-            }
+            if (k == 0 && crit > 0) a = outer_bracket(c, n, b, vb, a);
+            else if (k == crit && crit > 0) b = outer_bracket(c, n, a, va, b);
             roots[count++] = bracketed_root(c, n, a, b, va < 0.0, tolerance);
         }
     }
