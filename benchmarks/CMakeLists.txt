@@ -123,6 +123,11 @@ if(CLI11_FOUND)
   add_executable(vam_forward_bench forward_bench.cpp)
   target_link_libraries(vam_forward_bench PRIVATE vam::kinematics CLI11::CLI11)
   vam_benchmark_options(vam_forward_bench)
+  if(VAM_TESTS_ENABLED)
+    # Keeps the program from rotting; times nothing.
+    add_test(NAME vam_forward_bench_smoke COMMAND vam_forward_bench --readings 2000 --steps 2000 --repeat 1)
+    set_tests_properties(vam_forward_bench_smoke PROPERTIES TIMEOUT 120)
+  endif()
   if(TARGET vam_python AND VAM_TESTS_ENABLED AND NOT VAM_SANITIZE)
     # Keeps the script and the program from drifting apart; times nothing.
     add_test(NAME python:bench_smoke
