@@ -3,9 +3,14 @@
 
 #include <catch2/catch.hpp>
 
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include <cerrno>
 #include <cstring>
@@ -145,7 +150,9 @@ TEST_CASE("OutputFiles: stage() writes temporaries only, publish() renames them,
         files.stage();
         CHECK(slurp(dir / "old.txt") == "OLD");  // staged, not in place yet
         CHECK_FALSE(fs::exists(dir / "fresh.txt"));
-        CHECK(entries(dir) == 3);  // old.txt and the two temporaries
+        // old.txt, and the two temporaries where they have names (no O_TMPFILE)
+        const int visible = entries(dir);
+        CHECK((visible == 1 || visible == 3));
         files.publish();
         CHECK(slurp(dir / "old.txt") == "NEW");
         CHECK(slurp(dir / "fresh.txt") == "FRESH");
@@ -166,6 +173,77 @@ TEST_CASE("OutputFiles: stage() writes temporaries only, publish() renames them,
     CHECK_THROWS_AS(failing.stage(), vam::Error);
     CHECK(slurp(dir / "old.txt") == "NEW");
     CHECK(entries(dir) == 2);
+}
+
+// A child that writes `bytes` bytes to `target` once, or again and again; it writes a
+// byte to the returned pipe when it starts writing (its content ready) and after each commit.
+struct Writer {
+    pid_t pid;
+    int ready;
+};
+Writer start_writer(const std::string& target, std::size_t bytes, bool forever) {
+    int fds[2];
+    if (::pipe(fds) != 0) return {-1, -1};
+    const pid_t child = ::fork();
+    if (child == 0) {
+        ::close(fds[0]);
+        const std::string content(bytes, 'r');
+        do {
+            if (::write(fds[1], "w", 1) != 1) ::_exit(1);
+            vam::io::write_file_atomically(target, content);
+        } while (forever);
+        ::_exit(0);
+    }
+    ::close(fds[1]);
+    return {child, fds[0]};
+}
+
+void wait_for(const Writer& w) {
+    char c;
+    while (::read(w.ready, &c, 1) < 0 && errno == EINTR) {
+    }
+}
+
+bool killed(const Writer& w) {
+    ::kill(w.pid, SIGKILL);
+    int status = 0;
+    ::waitpid(w.pid, &status, 0);
+    ::close(w.ready);
+    return WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) == 0);
+}
+
+TEST_CASE("OutputFiles killed by SIGKILL while writing leaves nothing beside the target", "[io][outputs]") {
+    const fs::path dir = scratch("killed");
+    const std::string target = (dir / "o.rm").string();
+    constexpr std::size_t kBytes = std::size_t{32} << 20;
+    // A new target: killed at the first sight of anything in the folder (a named
+    // temporary being written, or the target published). Then the folder holds nothing,
+    // or the whole target.
+    for (int round = 0; round < 2; ++round) {
+        fs::remove(target);
+        const Writer child = start_writer(target, kBytes, false);
+        REQUIRE(child.pid > 0);
+        wait_for(child);
+        const auto t0 = std::chrono::steady_clock::now();
+        while (entries(dir) == 0 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(2))
+            std::this_thread::sleep_for(std::chrono::microseconds(50));
+        CHECK(killed(child));
+        const int left = entries(dir);
+        CHECK(left <= 1);
+        if (left == 1) CHECK((fs::exists(target) && fs::file_size(target) == kBytes));
+    }
+    // An existing target replaced again and again, killed at moments after a commit:
+    // the folder holds the whole target alone.
+    for (int round = 0; round < 8; ++round) {
+        const Writer child = start_writer(target, kBytes, true);
+        REQUIRE(child.pid > 0);
+        wait_for(child);
+        wait_for(child);  // one commit done, the next one begun
+        std::this_thread::sleep_for(std::chrono::milliseconds(1 + 3 * round));
+        CHECK(killed(child));
+        CHECK(entries(dir) == 1);
+        CHECK((fs::exists(target) && fs::file_size(target) == kBytes));
+    }
 }
 
 }  // namespace test_output_files

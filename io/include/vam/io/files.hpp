@@ -14,7 +14,13 @@ namespace vam::io {
 /// The outputs of one command, written as one transaction.
 ///
 /// commit() writes each regular-file target to a temporary file beside it and, only
-/// once every one is complete, renames them into place. On a failure it removes its own
+/// once every one is complete, renames them into place. The temporary is anonymous
+/// where the system allows (Linux's O_TMPFILE: a file in the target's folder with no
+/// name, given one only when it is published, by linkat through /proc/self/fd), so that
+/// a process killed while writing, even by SIGKILL, leaves nothing beside the target.
+/// Elsewhere it is named `TARGET.tmp.PID.K`, and removed on SIGINT and SIGTERM (the
+/// signal's previous disposition then runs) and on every failure; only SIGKILL leaves
+/// one. On a failure it removes its own
 /// temporaries and nothing else: a file that existed before keeps its bytes, and a
 /// device, FIFO or symlink'd special file is never removed. A target that exists and
 /// is not a regular file (/dev/stdout, a FIFO, a character device) cannot be replaced
@@ -65,8 +71,13 @@ private:
         std::string content;
         std::string what;
     };
+    struct Staged {
+        int fd = -1;          // an anonymous temporary's descriptor, or -1
+        std::string tmp;      // a named temporary's path (when fd is -1)
+        std::string target;
+    };
     std::vector<Output> outputs_;
-    std::vector<std::pair<std::string, std::string>> staged_;  // temporary -> target
+    std::vector<Staged> staged_;
 };
 
 /// Writes one output as a transaction of one (see OutputFiles).
