@@ -65,6 +65,11 @@ if(TARGET vam::planner)
   target_link_libraries(vam_roadmap_bench PRIVATE vam::planner CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_definitions(vam_roadmap_bench PRIVATE VAM_SOURCE_QUERIES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/queries")
   vam_benchmark_options(vam_roadmap_bench)
+  # Loading a roadmap file: time and peak RSS, on files it generates (roadmap_load.sh).
+  add_executable(vam_roadmap_load_bench roadmap_load_bench.cpp)
+  set_target_properties(vam_roadmap_load_bench PROPERTIES OUTPUT_NAME vam-roadmap-load-bench)
+  target_link_libraries(vam_roadmap_load_bench PRIVATE vam::planner vam::io CLI11::CLI11 nlohmann_json::nlohmann_json)
+  vam_benchmark_options(vam_roadmap_load_bench)
 
   # Torque figures on the committed queries (docs/dynamics.md): torque-limited timing,
   # the kinematic-only timing's torques, the time schedule, single modes against the VAM.

@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
         const planner::PreparedRoadmap built = planner::PreparedRoadmap::build(settings, options);
         const double build_s = since(t0);
         t0 = Clock::now();
-        built.save(file);
+        io::write_file_atomically(file, built.to_bytes());
         const double save_s = since(t0);
         const auto bytes = std::filesystem::file_size(file);
         std::vector<double> load_times, load_cpu;

@@ -9,9 +9,6 @@
 #include <random>
 #include <utility>
 
-#include <boost/graph/dijkstra_shortest_paths.hpp>
-#include <boost/property_map/function_property_map.hpp>
-
 #include "planner_internal.hpp"
 #include "prepared_roadmap_data.hpp"
 #include "vam/kinematics/error.hpp"
@@ -41,15 +38,13 @@ std::unique_ptr<PoseIndex> make_pose_index(double rho) {
     return index;
 }
 
-std::size_t roadmap_bytes(std::size_t poses, std::size_t nodes, std::size_t edges, std::size_t motion_arcs,
-                          std::size_t switch_arcs) {
-    // Stored pose + modes + offset + GNAT entry and node; stored edge per motion; CSR:
-    // an index, a pose and a mode per vertex, a target and a length per arc, and while the
-    // arcs are placed, a pose-level copy of the edges (an entry per edge end).
-    const std::size_t arc = sizeof(std::uint32_t) + sizeof(float);
-    return poses * (sizeof(Pose) + 1 + sizeof(std::uint32_t) + sizeof(PoseEntry) + 4 * sizeof(void*)) +
-           nodes * (3 * sizeof(std::uint32_t) + 1) + (motion_arcs + switch_arcs) * arc +
-           edges * (sizeof(StoredEdge) + 2 * (sizeof(std::uint32_t) + 1 + sizeof(float)));
+std::size_t roadmap_bytes(std::size_t poses, std::size_t edges) {
+    // Per pose: the pose, its modes, its offset and adjacency start, the build's GNAT entry
+    // and node, and the k-d tree's index; per edge, the build's edge list and the
+    // adjacency's two ends (a neighbour and its modes each). The search's arcs are read
+    // off the adjacency, never stored.
+    return poses * (sizeof(Pose) + 1 + 3 * sizeof(std::uint32_t) + sizeof(PoseEntry) + 4 * sizeof(void*)) +
+           edges * (sizeof(StoredEdge) + 2 * (sizeof(std::uint32_t) + 1));
 }
 
 void RoadmapBuildOptions::validate() const {
@@ -78,94 +73,60 @@ std::uint32_t PreparedRoadmap::Data::vertex(std::uint32_t pose, ActuatingMode mo
     return offsets[pose] + static_cast<std::uint32_t>(mode_rank(modes[pose], mode));
 }
 
+PreparedRoadmap::Data::VertexAt PreparedRoadmap::Data::at(std::uint32_t v) const {
+    const std::uint32_t p =
+        static_cast<std::uint32_t>(std::upper_bound(offsets.begin(), offsets.end(), v) - offsets.begin() - 1);
+    unsigned bits = modes[p];
+    for (std::uint32_t r = v - offsets[p]; r > 0; --r) bits &= bits - 1;  // drop the modes below
+    return {p, static_cast<std::uint8_t>(__builtin_ctz(bits))};
+}
+
+float PreparedRoadmap::Data::motion_length(std::uint32_t p, std::uint32_t q) const {
+    const double rho = settings.mechanism.characteristic_length();
+    return static_cast<float>(p < q ? pose_distance(poses[p], poses[q], rho) : pose_distance(poses[q], poses[p], rho));
+}
+
+void PreparedRoadmap::Data::set_edges(const std::vector<StoredEdge>& edges) {
+    // A compressed-sparse-row adjacency in two passes: count each pose's edge ends, then
+    // place them in edge order (adjacency[p] runs ahead as p's cursor and is shifted back).
+    const std::size_t n = poses.size();
+    adjacency.assign(n + 1, 0);
+    for (const StoredEdge& e : edges) {
+        ++adjacency[e.a + 1];
+        ++adjacency[e.b + 1];
+    }
+    for (std::size_t p = 0; p < n; ++p) adjacency[p + 1] += adjacency[p];
+    neighbour.resize(2 * edges.size());
+    neighbour_modes.resize(2 * edges.size());
+    for (const StoredEdge& e : edges) {
+        const std::uint32_t i = adjacency[e.a]++, j = adjacency[e.b]++;
+        neighbour[i] = e.b;
+        neighbour[j] = e.a;
+        neighbour_modes[i] = neighbour_modes[j] = e.modes;
+    }
+    for (std::size_t p = n; p > 0; --p) adjacency[p] = adjacency[p - 1];
+    adjacency[0] = 0;
+}
+
 void PreparedRoadmap::Data::derive() {
     const std::size_t n = poses.size();
     offsets.assign(n + 1, 0);
-    std::size_t switch_count = 0, switch_arc_count = 0;
+    std::size_t switch_count = 0;
     for (std::size_t p = 0; p < n; ++p) {
         const int count = mode_count(modes[p]);
         offsets[p + 1] = offsets[p] + static_cast<std::uint32_t>(count);
         switch_count += switch_arcs(count) / 2;
-        switch_arc_count += switch_arcs(count);
     }
-    const std::uint32_t nv = offsets[n];
-    vertex_pose.resize(nv);
-    vertex_bit.resize(nv);
-    for (std::uint32_t p = 0; p < n; ++p) {
-        std::uint32_t v = offsets[p];
-        for (unsigned b = modes[p]; b != 0; b &= b - 1) {
-            vertex_pose[v] = p;
-            vertex_bit[v++] = static_cast<std::uint8_t>(__builtin_ctz(b));
-        }
-    }
-
-    // The arcs of each vertex, written in vertex order (one pass, sequential writes, each
-    // array allocated once at its final size): first the motions of its pose's stored
-    // edges in its mode, in the order of the edges, then the switches to the other modes
-    // of its pose in mode order. A roadmap and its loaded copy search alike. The stored
-    // edges are first grouped by pose (a pose-level adjacency, one entry per edge end).
-    const double rho = settings.mechanism.characteristic_length();
-    std::vector<std::uint32_t> pose_start(n + 1, 0);
+    if (adjacency.size() != n + 1) adjacency.assign(n + 1, 0);
     std::size_t motion_arc_count = 0;
-    for (const StoredEdge& e : edges) {
-        ++pose_start[e.a + 1];
-        ++pose_start[e.b + 1];
-        motion_arc_count += 2 * static_cast<std::size_t>(mode_count(e.modes));
-    }
-    for (std::size_t p = 0; p < n; ++p) pose_start[p + 1] += pose_start[p];
-    std::vector<std::uint32_t> other(2 * edges.size());
-    std::vector<std::uint8_t> other_modes(2 * edges.size());
-    std::vector<float> other_length(2 * edges.size());
-    {
-        std::vector<std::uint32_t> cursor(pose_start.begin(), pose_start.end() - 1);
-        for (const StoredEdge& e : edges) {
-            const float length = static_cast<float>(pose_distance(poses[e.a], poses[e.b], rho));
-            const std::uint32_t i = cursor[e.a]++, j = cursor[e.b]++;
-            other[i] = e.b;
-            other[j] = e.a;
-            other_modes[i] = other_modes[j] = e.modes;
-            other_length[i] = other_length[j] = length;
-        }
-    }
-    const std::size_t arc_count = motion_arc_count + switch_arc_count;
-    std::vector<std::uint32_t> rowstart(static_cast<std::size_t>(nv) + 1, 0), column(arc_count);
-    arc_length.resize(arc_count);
-    std::size_t at = 0;
-    for (std::uint32_t p = 0; p < n; ++p) {
-        for (std::uint32_t v = offsets[p]; v < offsets[p + 1]; ++v) {
-            rowstart[v] = static_cast<std::uint32_t>(at);
-            const std::uint8_t bit = static_cast<std::uint8_t>(1u << vertex_bit[v]);
-            const std::uint8_t below = static_cast<std::uint8_t>(bit - 1u);
-            for (std::uint32_t i = pose_start[p]; i < pose_start[p + 1]; ++i) {
-                if ((other_modes[i] & bit) == 0) continue;
-                const std::uint32_t q = other[i];
-                column[at] = offsets[q] + static_cast<std::uint32_t>(mode_count(static_cast<std::uint8_t>(modes[q] & below)));
-                arc_length[at++] = other_length[i];
-            }
-            for (std::uint32_t u = offsets[p]; u < offsets[p + 1]; ++u) {
-                if (u == v) continue;
-                column[at] = u;
-                arc_length[at++] = static_cast<float>(kSwitchArc);
-            }
-        }
-    }
-    rowstart[nv] = static_cast<std::uint32_t>(at);
-    // Boost's CSR graph keeps exactly these two arrays (its row starts and targets are
-    // public members for this use); building it through its edge-list constructor would
-    // sort a copy of every arc.
-    graph = PreparedGraph();
-    graph.m_forward.m_rowstart = std::move(rowstart);
-    graph.m_forward.m_column = std::move(column);
-    nearest = make_pose_index(rho);
-    std::vector<PoseEntry> all(n);
-    for (std::uint32_t p = 0; p < n; ++p) all[p] = {poses[p], p};
-    nearest->add(all);
+    for (const std::uint8_t m : neighbour_modes) motion_arc_count += static_cast<std::size_t>(mode_count(m));
+    nearest.build(poses, settings.mechanism.characteristic_length());
 
     stats.poses = n;
     stats.nodes = offsets[n];
     stats.motion_edges = motion_arc_count / 2;
     stats.switch_edges = switch_count;
-    stats.memory_mb = static_cast<double>(roadmap_bytes(n, offsets[n], edges.size(), motion_arc_count, switch_arc_count)) / 1e6;
+    stats.memory_mb = static_cast<double>(roadmap_bytes(n, edge_count())) / 1e6;
 }
 
 PreparedRoadmap::PreparedRoadmap(std::shared_ptr<const Data> data) : data_(std::move(data)) {}
@@ -199,6 +160,7 @@ PreparedRoadmap PreparedRoadmap::build(const PlanningSettings& settings, const R
     const std::size_t budget = static_cast<std::size_t>(options.max_memory_mb * 1e6);
     double next_report = options.progress_interval_s;
     std::vector<PoseEntry> near;
+    std::vector<StoredEdge> edges;  // in the order StoredEdge describes: q < index, by index
     for (;;) {
         if (options.samples > 0 ? stats.samples >= options.samples
                                 : seconds_since(t0) >= options.time_limit_s)
@@ -225,11 +187,11 @@ PreparedRoadmap PreparedRoadmap::build(const PlanningSettings& settings, const R
                 const ModeSet ok = motion::motion_valid_modes(evaluator, pose, poses[q], candidates, rho,
                                                               settings.check_step);
                 if (ok.empty()) continue;
-                data->edges.push_back({q, index, ok.bits()});
+                edges.push_back({q, index, ok.bits()});
                 motion_arcs += 2 * static_cast<std::size_t>(ok.size());
             }
             nearest->add({pose, index});
-            if (roadmap_bytes(poses.size(), stats.nodes, data->edges.size(), motion_arcs, switch_arc_count) > budget ||
+            if (roadmap_bytes(poses.size(), edges.size()) > budget ||
                 motion_arcs + switch_arc_count + 8 * 7 * static_cast<std::size_t>(options.neighbours) > kMaxArcs) {
                 stats.memory_limited = true;
                 break;
@@ -239,12 +201,14 @@ PreparedRoadmap PreparedRoadmap::build(const PlanningSettings& settings, const R
             stats.poses = poses.size();
             stats.motion_edges = motion_arcs / 2;
             stats.switch_edges = switch_arc_count / 2;
-            stats.memory_mb = static_cast<double>(roadmap_bytes(poses.size(), stats.nodes, data->edges.size(), motion_arcs, switch_arc_count)) / 1e6;
+            stats.memory_mb = static_cast<double>(roadmap_bytes(poses.size(), edges.size())) / 1e6;
             stats.build_time_s = seconds_since(t0);
             options.progress(stats);
             next_report = stats.build_time_s + options.progress_interval_s;
         }
     }
+    data->set_edges(edges);
+    edges = {};
     data->derive();
     stats.build_time_s = seconds_since(t0);
     if (options.progress) options.progress(stats);

@@ -12,6 +12,7 @@
 
 #include "planner_internal.hpp"
 #include "prepared_roadmap_data.hpp"
+#include "prepared_roadmap_graph.hpp"
 #include "screened_motion.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/planner/planner.hpp"
@@ -49,16 +50,15 @@ End end_candidates(const PreparedRoadmap::Data& d, const ModeEvaluator& evaluato
                    ModeSet required) {
     End end{pose, required, {}};
     if (d.poses.empty()) return end;
-    const double rho = d.settings.mechanism.characteristic_length();
     const ModeSet at_end = evaluator.valid_modes(pose) | required;
-    std::vector<PoseEntry> near;
+    std::vector<PoseTree::Near> near;
     // Four times the build's neighbours: a query pose has no later samples to join it,
     // and where the valid region near an end is narrow in a mode (pegs s05: mode 3 at the
     // goal) only a farther pose joins it; unused candidates are never checked (lazy).
-    d.nearest->nearestK({pose, kNoPose}, 4 * static_cast<std::size_t>(d.neighbours), near);
-    for (const PoseEntry& entry : near) {
-        const ModeSet modes = at_end & ModeSet(d.modes[entry.index]);
-        if (!modes.empty()) end.candidates.push_back({entry.index, pose_distance(pose, entry.pose, rho), modes, false});
+    d.nearest.nearest(d.poses, pose, 4 * static_cast<std::size_t>(d.neighbours), near);
+    for (const auto& [distance, p] : near) {
+        const ModeSet modes = at_end & ModeSet(d.modes[p]);
+        if (!modes.empty()) end.candidates.push_back({p, distance, modes, false});
     }
     return end;
 }
@@ -172,8 +172,11 @@ struct Heuristic {
         }
         return s->h[p];
     }
-    double mode_part(std::uint32_t v) const { return (goal_bits >> d->vertex_bit[v]) & 1u ? 0.0 : sc; }
-    double operator()(std::uint32_t v) const { return pose_part(d->vertex_pose[v]) + mode_part(v); }
+    double mode_part_of_bit(std::uint8_t bit) const { return (goal_bits >> bit) & 1u ? 0.0 : sc; }
+    double operator()(std::uint32_t v) const {
+        const PreparedRoadmap::Data::VertexAt at = d->at(v);
+        return pose_part(at.pose) + mode_part_of_bit(at.bit);
+    }
 };
 
 struct SearchDone {};
@@ -205,10 +208,8 @@ ActuatingMode first_mode(ModeSet set) {
 }
 
 /// The pose of a vertex and its mode.
-std::uint32_t pose_of(const PreparedRoadmap::Data& d, std::uint32_t v) { return d.vertex_pose[v]; }
-ActuatingMode mode_of(const PreparedRoadmap::Data& d, std::uint32_t v) {
-    return ActuatingMode::from_number(d.vertex_bit[v] + 1);
-}
+std::uint32_t pose_of(const PreparedRoadmap::Data& d, std::uint32_t v) { return d.at(v).pose; }
+ActuatingMode mode_of(const PreparedRoadmap::Data& d, std::uint32_t v) { return ActuatingMode::from_number(d.at(v).bit + 1); }
 
 /// An end of the path in `mode`, preceded (start) or followed (goal) by a switch into a
 /// required mode when `mode` is not one.
@@ -235,7 +236,7 @@ struct Found {
 
 Found search_once(const PreparedRoadmap::Data& d, const End& start, const End& goal, const Heuristic& h,
                   double bound, Scratch& s) {
-    const std::size_t n = d.offsets.back();
+    const std::size_t n = d.vertex_count();
     const double sc = h.sc;
     s.begin_search();
     // A* as Dijkstra on reduced costs w + h(v) - h(u): h is consistent, so the reduced
@@ -263,17 +264,18 @@ Found search_once(const PreparedRoadmap::Data& d, const End& start, const End& g
     double best = bound;
     std::size_t best_vertex = n;
     if (!s.sources.empty()) {
-        const auto weight = boost::make_function_property_map<PreparedGraph::edge_descriptor, double>(
-            [&](const PreparedGraph::edge_descriptor& e) {
-                const double length = d.arc_length[e.idx];
-                const std::uint32_t u = static_cast<std::uint32_t>(e.src), v = boost::target(e, d.graph);
-                if (length == kSwitchArc) return sc + h.mode_part(v) - h.mode_part(u);  // same pose
+        const auto weight =
+            boost::make_function_property_map<RoadmapArc, double>([&](const RoadmapArc& e) {
+                const double length = e.length;
+                if (length == kSwitchArc)  // same pose
+                    return sc + h.mode_part_of_bit(e.target_bit) - h.mode_part_of_bit(e.source_bit);
                 // Rounding can take a reduced cost of a tight edge a hair below 0.
-                return std::max(0.0, length + h.pose_part(d.vertex_pose[v]) - h.pose_part(d.vertex_pose[u]));
+                return std::max(0.0, length + h.pose_part(e.target_pose) - h.pose_part(e.source_pose));
             });
         try {
-            boost::dijkstra_shortest_paths_no_init(d.graph, s.sources.begin(), s.sources.end(), PredecessorMap{&s},
-                                                   DistanceMap{&s}, weight, boost::get(boost::vertex_index, d.graph),
+            boost::dijkstra_shortest_paths_no_init(RoadmapGraph{&d}, s.sources.begin(), s.sources.end(),
+                                                   PredecessorMap{&s}, DistanceMap{&s}, weight,
+                                                   boost::typed_identity_property_map<std::uint32_t>(),
                                                    std::less<double>(), std::plus<double>(), 0.0,
                                                    GoalVisitor{{}, &h, &best, &best_vertex}, ColorMap{&s});
         } catch (const SearchDone&) {
@@ -337,7 +339,7 @@ detail::PlannerRun search(const PreparedRoadmap::Data& d, const ModeEvaluator& e
     }
 
     thread_local Scratch scratch;
-    scratch.begin_query(d.offsets.back(), d.poses.size());  // the goal is fixed: h holds across rounds
+    scratch.begin_query(d.vertex_count(), d.poses.size());  // the goal is fixed: h holds across rounds
     const Heuristic h{&d, &scratch, q.goal, rho, sc, goal_modes.bits()};
     Found found;
     for (int round = 0;; ++round) {

@@ -82,7 +82,8 @@ PreparedRoadmap PreparedRoadmap::repaired(const PlanningSettings& settings, Road
     std::vector<std::uint8_t> modes = d.modes;
     std::vector<StoredEdge> edges;
     if (!r.full && added.empty()) {
-        edges = d.edges;
+        edges.reserve(d.edge_count());
+        d.for_each_edge([&edges](const StoredEdge& e) { edges.push_back(e); });
     } else {
         // The new scene's model (the build's checks) and, for a scene that only gains
         // obstacles, one of the added obstacles alone.
@@ -108,8 +109,8 @@ PreparedRoadmap PreparedRoadmap::repaired(const PlanningSettings& settings, Road
             ++r.poses_dropped;
             modes[p] = 0;
         }
-        edges.reserve(d.edges.size());
-        for (const StoredEdge& e : d.edges) {
+        edges.reserve(d.edge_count());
+        d.for_each_edge([&](const StoredEdge& e) {
             std::uint8_t m = static_cast<std::uint8_t>(e.modes & modes[e.a] & modes[e.b]);
             if (m != 0) {
                 ++r.edges_checked;
@@ -123,7 +124,7 @@ PreparedRoadmap PreparedRoadmap::repaired(const PlanningSettings& settings, Road
             }
             r.motion_edges_dropped += static_cast<std::size_t>(mode_count(e.modes) - mode_count(m));
             if (m != 0) edges.push_back({e.a, e.b, m});
-        }
+        });
     }
 
     // The kept poses in their order, the edges renumbered.
@@ -142,8 +143,9 @@ PreparedRoadmap PreparedRoadmap::repaired(const PlanningSettings& settings, Road
         data->poses.push_back(d.poses[p]);
         data->modes.push_back(modes[p]);
     }
-    data->edges.reserve(edges.size());
-    for (const StoredEdge& e : edges) data->edges.push_back({renumber[e.a], renumber[e.b], e.modes});
+    for (StoredEdge& e : edges) e = {renumber[e.a], renumber[e.b], e.modes};  // still in order: renumbering keeps it
+    data->set_edges(edges);
+    edges = {};
     data->derive();
     r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (report) *report = r;
