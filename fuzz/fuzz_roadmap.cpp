@@ -1,7 +1,9 @@
 // The prepared roadmap loader (PreparedRoadmap::from_bytes; the file of docs/planner.md,
-// "Prepared roadmaps") on arbitrary bytes. Each input is loaded twice: as it is, and with
-// its last 8 bytes replaced by the right checksum, so that the fuzzer reaches past the
-// checksum into the header, fingerprint, pose and edge checks. A load may only throw
+// "Prepared roadmaps") on arbitrary bytes. The mutator forges checksums: each mutation
+// (libFuzzer's own, LLVMFuzzerMutate) is followed by writing the right checksum into the
+// last 8 bytes, so that the corpus holds files that pass the checksum and the fuzzer
+// works on the header, fingerprint, pose and edge checks behind it. Each input is also
+// loaded twice: as it is, and with its checksum made right (inputs from elsewhere). A load may only throw
 // vam::Error(InvalidInput) whose field is the source; an accepted roadmap's counts agree
 // with what it holds, what it writes reads back to the same bytes, and a query on it either ends
 // solved with a path that passes the exact re-check, or throws vam::Error (a forged
@@ -56,15 +58,31 @@ void load(const std::string& bytes) {
     }
 }
 
+/// Writes the checksum of the bytes before the last 8 into them.
+void forge_checksum(std::uint8_t* data, std::size_t size) {
+    if (size < 8) return;
+    const std::uint64_t sum = fnv1a64(std::string(reinterpret_cast<const char*>(data), size - 8), size - 8);
+    for (int i = 0; i < 8; ++i) data[size - 8 + i] = static_cast<std::uint8_t>((sum >> (8 * i)) & 0xFF);
+}
+
 }  // namespace
+
+extern "C" std::size_t LLVMFuzzerMutate(std::uint8_t* data, std::size_t size, std::size_t max_size);
+
+extern "C" std::size_t LLVMFuzzerCustomMutator(std::uint8_t* data, std::size_t size, std::size_t max_size,
+                                               unsigned int /*seed*/) {
+    size = LLVMFuzzerMutate(data, size, max_size);
+    forge_checksum(data, size);
+    return size;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     std::string bytes(reinterpret_cast<const char*>(data), size);
     load(bytes);
     if (size >= 8) {
-        const std::uint64_t sum = fnv1a64(bytes, size - 8);
-        for (int i = 0; i < 8; ++i) bytes[size - 8 + i] = static_cast<char>((sum >> (8 * i)) & 0xFF);
-        load(bytes);
+        const std::string as_given = bytes;
+        forge_checksum(reinterpret_cast<std::uint8_t*>(bytes.data()), size);
+        if (bytes != as_given) load(bytes);
     }
     return 0;
 }
