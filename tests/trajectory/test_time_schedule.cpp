@@ -196,4 +196,36 @@ TEST_CASE("a plan rescheduled by time passes the exact re-check and reports its 
     CHECK(result.max_psi_deg == check.max_psi_deg);
 }
 
+TEST_CASE("on a long path the time schedule times a bounded number of runs per candidate pose",
+          "[trajectory][schedule]") {
+    // Candidates every 0.03 along the given path: more than the 9 poses whose every
+    // schedule the search compares, so runs span at most 8 motions and a mode may be
+    // kept across a candidate (docs/dynamics.md). The search then times at most 8 runs
+    // per mode and candidate, not one per pair of candidates.
+    PlanningSettings s;
+    TrajectoryOptions o;
+    o.switch_duration_s = 0.05;
+    const ModePath given = given_path();
+    const TimeSchedule t = schedule_by_time(s, given, o, std::nullopt, std::nullopt, 0.03);
+    const std::size_t n = static_cast<std::size_t>(t.candidate_poses);
+    INFO(n << " candidate poses, " << t.runs_timed << " runs timed");
+    REQUIRE(n >= 20);
+    CHECK(static_cast<std::size_t>(t.runs_timed) <= 8 * 8 * (n - 1));
+    CHECK(t.duration <= t.given_duration);
+    CHECK(t.duration == Approx(time_parameterize(s, t.path, o).duration).epsilon(1e-12));
+    CHECK(verify_path(s.exact_evaluator(), t.path).ok);
+    // Never slower than the schedule that may switch at the given poses only.
+    CHECK(t.duration <= schedule_by_time(s, given, o).duration * (1.0 + 1e-12));
+}
+
+TEST_CASE("a path of more candidate poses than the time schedule takes is refused, naming the bound",
+          "[trajectory][schedule]") {
+    ModePath many;
+    for (int k = 0; k <= 1000; ++k)
+        many.waypoints.push_back({Pose{5.0 + 1e-4 * (k % 2), 2.9, deg_to_rad(12.0)}, ActuatingMode::from_number(1)});
+    CHECK_THROWS_WITH(schedule_by_time(PlanningSettings{}, many, TrajectoryOptions{}),
+                      Catch::Matchers::Contains("1001 candidate switch poses") &&
+                          Catch::Matchers::Contains("at most 1000"));
+}
+
 }  // namespace test_time_schedule

@@ -1,6 +1,8 @@
 #include "vam/trajectory/time_schedule.hpp"
 
+#include <array>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <tuple>
 #include <vector>
@@ -15,8 +17,13 @@ namespace vam {
 namespace {
 
 using trajectory_detail::kInf;
-// At most this many pieces per motion, whatever the spacing (the search times O(K^2) runs).
+// At most this many pieces per motion, whatever the spacing.
 constexpr int kMaxPiecesPerMotion = 16;
+// The longest run the search times, in motions between candidate poses (docs/dynamics.md,
+// "Mode choice by time"): it times at most 8 x kRunWindow runs per candidate pose.
+constexpr std::size_t kRunWindow = 8;
+// The most candidate poses a search takes (each costs up to 8 x kRunWindow timed runs).
+constexpr std::size_t kMaxCandidatePoses = 1000;
 
 // The candidate switch poses; original[k] says whether pose k is one of the path's own.
 std::vector<Pose> switch_poses(const ModePath& path, double rho, double switch_spacing, std::vector<char>* original) {
@@ -87,11 +94,14 @@ TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& 
     if (!(switch_spacing >= 0.0))  // also NaN; +infinity: the given poses only
         throw_invalid("switch_spacing", "must be >= 0 (0: switch only at the given poses)");
     TimeSchedule out;
-    out.given_duration = time_parameterize(settings, given, timing).duration;
     std::vector<char> original;
     const std::vector<Pose> poses =
         switch_poses(given, settings.mechanism.characteristic_length(), switch_spacing, &original);
     const std::size_t n = poses.size();
+    if (n > kMaxCandidatePoses)
+        throw_invalid("path", "has " + std::to_string(n) + " candidate switch poses; the schedule by time takes at most " +
+                                  std::to_string(kMaxCandidatePoses) + " (the schedule by switches takes any number)");
+    out.given_duration = time_parameterize(settings, given, timing).duration;
     if (n < 2) {  // switches at one pose only: the first and last modes decide
         out.path = given;
         out.duration = out.given_duration;
@@ -106,6 +116,11 @@ TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& 
                                               rho, settings.check_step);
 
     RunTimer run_time(settings, poses, timing);
+    // Runs span at most kRunWindow motions, so that the search times O(n) runs of bounded
+    // length, not O(n^2) runs of any length. On a longer path a mode may also be kept
+    // across a candidate pose without a switch (a join): the run's cost then counts a stop
+    // there, which the returned path does not make (its runs are timed whole at the end).
+    const bool joins = n > kRunWindow + 1;
     // best[i][m]: the shortest schedule of poses 0..i whose last run, in mode m, ends at i.
     std::vector<std::array<double, 8>> best(n);
     std::vector<std::array<std::pair<std::size_t, int>, 8>> from(n);  // (run start j, previous mode or 0)
@@ -114,7 +129,7 @@ TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& 
         for (ActuatingMode m : all_actuating_modes()) {
             const int mi = m.number() - 1;
             // Runs j..i in m, longest valid first: j goes down while every motion is valid in m.
-            for (std::size_t j = i; j-- > 0;) {
+            for (std::size_t j = i; j-- > 0 && i - j <= kRunWindow;) {
                 if (!along[j].contains(m)) break;
                 double start = kInf;
                 int prev = 0;
@@ -122,8 +137,9 @@ TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& 
                     if (!start_mode || *start_mode == m) start = 0.0;
                 } else {
                     for (ActuatingMode p : all_actuating_modes()) {
-                        if (p == m || !(best[j][p.number() - 1] < kInf)) continue;
-                        const double c = best[j][p.number() - 1] + timing.switch_duration_s;
+                        const bool join = p == m;
+                        if ((join && !joins) || !(best[j][p.number() - 1] < kInf)) continue;
+                        const double c = best[j][p.number() - 1] + (join ? 0.0 : timing.switch_duration_s);
                         if (c < start) start = c, prev = p.number();
                     }
                 }
@@ -158,12 +174,31 @@ TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& 
     }
     for (auto it = runs.rbegin(); it != runs.rend(); ++it) {
         const auto [j, i, mode] = *it;
-        // The path's own poses, and the added candidates only where a run starts or ends.
-        for (std::size_t k = j; k <= i; ++k)
-            if (original[k] || k == j || k == i) out.path.waypoints.push_back(Waypoint{poses[k], ActuatingMode::from_number(mode)});
+        const auto next = std::next(it);
+        // A join (the next run in the same mode) is no switch: its pose is written once,
+        // and an added candidate there not at all.
+        const bool joined_before = it != runs.rbegin() && std::get<2>(*std::prev(it)) == mode;
+        const bool joined_after = next != runs.rend() && std::get<2>(*next) == mode;
+        // The path's own poses, and the added candidates only where a run starts or ends
+        // (at a switch).
+        for (std::size_t k = j; k <= i; ++k) {
+            if (k == j && joined_before) continue;
+            const bool at_switch = (k == j && !joined_before) || (k == i && !joined_after);
+            if (original[k] || at_switch) out.path.waypoints.push_back(Waypoint{poses[k], ActuatingMode::from_number(mode)});
+        }
     }
     out.duration = time_parameterize(settings, out.path, timing).duration;
     out.runs_timed = run_time.timed();
+    if (joins && switch_spacing > 0.0 && std::isfinite(switch_spacing)) {
+        // The windowed search over the added candidates costs a long single-mode stretch
+        // with a stop every kRunWindow pieces, which can make it lose to switching at
+        // the given poses alone (fewer, longer pieces): that schedule is a candidate too.
+        TimeSchedule at_given = schedule_by_time(settings, given, timing, start_mode, goal_mode, 0.0);
+        at_given.runs_timed += out.runs_timed;
+        at_given.candidate_poses = out.candidate_poses;
+        if (at_given.duration < out.duration) return at_given;
+        out.runs_timed = at_given.runs_timed;
+    }
     if (out.duration > out.given_duration) {  // the given schedule is a candidate: keep it on a tie of rounding
         out.path = given;
         out.duration = out.given_duration;

@@ -35,13 +35,22 @@ std::vector<Pose> schedule_switch_poses(const ModePath& path, double rho, double
 /// when every motion of it is valid in m (motion_valid_modes under the planning
 /// thresholds); its cost is its own timed duration, and a trajectory's duration is the
 /// sum of its runs' plus one hold per switch (each run is smoothed and timed on its own).
-/// Dynamic programming over (pose, mode): best(i, m) = min over j < i of
+/// Dynamic programming over (pose, mode): best(i, m) = min over i - 8 <= j < i of
 /// [j = 0 ? 0 : min_{m' != m} best(j, m') + hold] + T(j..i, m), with the first and last
-/// modes fixed when given. The given schedule is one candidate, so the result is never
-/// slower. Runs that cannot be timed (vam::Error InvalidInput) are not candidates. The
-/// returned path keeps the given poses and adds a candidate pose only where it switches.
-/// Throws vam::Error(InvalidInput) for a path with fewer than two waypoints or a negative
-/// or NaN spacing.
+/// modes fixed when given: a run spans at most 8 motions, so the search times at most
+/// 64 runs of at most 8 motions per candidate pose (linear in the path). With at most 9
+/// candidate poses that is every schedule, and the result is the exact optimum. On a
+/// longer path the minimum also takes best(j, m) itself (the mode kept across pose j, no
+/// hold): a single-mode stretch longer than 8 motions is costed as runs that stop where
+/// they meet, an over-estimate of its time (the returned path does not stop there, and
+/// its duration is timed whole); the result is the optimum under that costing, or, with
+/// a positive spacing, the schedule switching at the given poses alone when that is
+/// faster (the stops of a stretch cut into short pieces can cost more than a switch
+/// saves). The given schedule is one candidate, so the result is never slower. Runs that cannot be timed
+/// (vam::Error InvalidInput) are not candidates. The returned path keeps the given poses
+/// and adds a candidate pose only where it switches. Throws vam::Error(InvalidInput) for
+/// a path with fewer than two waypoints, more than 1000 candidate poses (naming the
+/// bound), or a negative or NaN spacing.
 TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& given, const TrajectoryOptions& timing,
                               std::optional<ActuatingMode> start_mode = std::nullopt,
                               std::optional<ActuatingMode> goal_mode = std::nullopt,
