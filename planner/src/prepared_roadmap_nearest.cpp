@@ -38,8 +38,11 @@ void PoseTree::split(const std::vector<Pose>& poses, std::size_t node, std::uint
         split_.resize(node + 1, 0.0);
     }
     if (hi - lo <= kTreeLeaf) return;
+    // The spread of at most 64 of the range's poses, evenly spaced: it only chooses the
+    // axis (any choice keeps the search exact), and the whole range would double the cost.
     double low[3] = {INFINITY, INFINITY, INFINITY}, high[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (std::uint32_t i = lo; i < hi; ++i) {
+    const std::uint32_t stride = std::max<std::uint32_t>(1, (hi - lo) / 64);
+    for (std::uint32_t i = lo; i < hi; i += stride) {
         for (int a = 0; a < 3; ++a) {
             const double c = tree_coordinate(poses[order_[i]], a);
             low[a] = std::min(low[a], c);
@@ -48,7 +51,23 @@ void PoseTree::split(const std::vector<Pose>& poses, std::size_t node, std::uint
     }
     const double spread[3] = {high[0] - low[0], high[1] - low[1], rho_ * (high[2] - low[2])};
     const int axis = spread[0] >= spread[1] ? (spread[0] >= spread[2] ? 0 : 2) : (spread[1] >= spread[2] ? 1 : 2);
-    if (!(spread[axis] > 0.0)) return;  // all equal: a leaf, however many
+    if (!(spread[axis] > 0.0) && stride == 1) return;  // all equal: a leaf, however many
+    if (!(spread[axis] > 0.0)) {  // the sample's poses are equal: measure them all
+        for (std::uint32_t i = lo; i < hi; ++i)
+            for (int a = 0; a < 3; ++a) {
+                const double c = tree_coordinate(poses[order_[i]], a);
+                low[a] = std::min(low[a], c);
+                high[a] = std::max(high[a], c);
+            }
+        const double full[3] = {high[0] - low[0], high[1] - low[1], rho_ * (high[2] - low[2])};
+        const int wide = full[0] >= full[1] ? (full[0] >= full[2] ? 0 : 2) : (full[1] >= full[2] ? 1 : 2);
+        if (!(full[wide] > 0.0)) return;
+        return split_on(poses, node, lo, hi, wide);
+    }
+    split_on(poses, node, lo, hi, axis);
+}
+
+void PoseTree::split_on(const std::vector<Pose>& poses, std::size_t node, std::uint32_t lo, std::uint32_t hi, int axis) {
     const std::uint32_t mid = lo + (hi - lo) / 2;
     std::nth_element(order_.begin() + lo, order_.begin() + mid, order_.begin() + hi,
                      [&](std::uint32_t a, std::uint32_t b) {

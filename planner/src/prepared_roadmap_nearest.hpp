@@ -33,6 +33,7 @@ public:
 private:
     struct Search;
     void split(const std::vector<Pose>& poses, std::size_t node, std::uint32_t lo, std::uint32_t hi);
+    void split_on(const std::vector<Pose>& poses, std::size_t node, std::uint32_t lo, std::uint32_t hi, int axis);
 
     double rho_ = 1.0;
     std::vector<std::uint32_t> order_;  ///< pose indices, each node's a contiguous range
