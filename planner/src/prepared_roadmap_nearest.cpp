@@ -14,7 +14,7 @@
 namespace vam::planner {
 namespace {
 
-constexpr std::uint32_t kTreeLeaf = 8;  ///< poses at most in a leaf
+constexpr std::uint32_t kTreeLeaf = 16;  ///< poses at most in a leaf (unless all equal)
 constexpr std::uint8_t kTreeLeafAxis = 3;
 
 double tree_coordinate(const Pose& p, int axis) { return axis == 0 ? p.x : axis == 1 ? p.y : p.phi; }
@@ -25,18 +25,16 @@ void PoseTree::build(const std::vector<Pose>& poses, double rho) {
     rho_ = rho;
     order_.resize(poses.size());
     for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
-    split_.clear();
-    axis_.clear();
+    // Ranges halve at each level, so the nodes fit in a complete binary tree whose
+    // leaves hold at most kTreeLeaf poses: allocated once, at that size.
+    std::size_t leaves = 1;
+    while (leaves * kTreeLeaf < poses.size()) leaves *= 2;
+    axis_.assign(2 * leaves, kTreeLeafAxis);
+    split_.assign(2 * leaves, 0.0);
     if (!poses.empty()) split(poses, 0, 0, static_cast<std::uint32_t>(poses.size()));
-    split_.shrink_to_fit();
-    axis_.shrink_to_fit();
 }
 
 void PoseTree::split(const std::vector<Pose>& poses, std::size_t node, std::uint32_t lo, std::uint32_t hi) {
-    if (axis_.size() <= node) {
-        axis_.resize(node + 1, kTreeLeafAxis);
-        split_.resize(node + 1, 0.0);
-    }
     if (hi - lo <= kTreeLeaf) return;
     // The spread of at most 64 of the range's poses, evenly spaced: it only chooses the
     // axis (any choice keeps the search exact), and the whole range would double the cost.
