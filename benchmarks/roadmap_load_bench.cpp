@@ -5,8 +5,9 @@
 //   load FILE [--loads K] [--query]         loads FILE K times (median time), then plans one
 //                                           query on it when asked
 // Each command prints one JSON object on stdout. A load's memory is the process's peak
-// RSS (getrusage) less its peak before the first load: run each load in a process of
-// its own (benchmarks/roadmap_load.sh does, for the committed workload).
+// RSS (getrusage) less its peak before the first load (after a small roadmap was loaded,
+// so that the code is paged in): run each load in a process of its own
+// (benchmarks/roadmap_load.sh does, for the committed workload).
 
 #include <sys/resource.h>
 
@@ -119,6 +120,9 @@ int main(int argc, char** argv) {
             io::write_file_atomically(out, forged(poses));
             j = {{"command", "forge"}, {"poses", poses}, {"file_bytes", std::filesystem::file_size(out)}};
         } else {
+            // A small roadmap loaded first, so that the code a load runs is paged in
+            // before the peak is read: what is left is the roadmap's own memory.
+            planner::PreparedRoadmap::from_bytes(forged(50), "warm-up");
             const long before = peak_rss_kb();
             std::vector<double> wall, cpu;
             std::optional<planner::PreparedRoadmap> r;

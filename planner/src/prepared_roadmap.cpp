@@ -39,12 +39,15 @@ std::unique_ptr<PoseIndex> make_pose_index(double rho) {
 }
 
 std::size_t roadmap_bytes(std::size_t poses, std::size_t edges) {
-    // Per pose: the pose, its modes, its offset and adjacency start, the build's GNAT entry
-    // and node, and the k-d tree's index; per edge, the build's edge list and the
-    // adjacency's two ends (a neighbour and its modes each). The search's arcs are read
-    // off the adjacency, never stored.
-    return poses * (sizeof(Pose) + 1 + 3 * sizeof(std::uint32_t) + sizeof(PoseEntry) + 4 * sizeof(void*)) +
-           edges * (sizeof(StoredEdge) + 2 * (sizeof(std::uint32_t) + 1));
+    // Per pose: the pose, its modes, its offset, adjacency start and k-d tree index, and
+    // the build's GNAT (an entry, with its share of the nodes: about three). Per edge:
+    // the build's edge list, counted twice (a growing vector's slack), and the
+    // adjacency's two ends (a neighbour and its modes each), which exist together at the
+    // end of a build. The search's arcs are read off the adjacency, never stored.
+    // (A build of 680 000 samples, 73 442 poses and 1.1 M edges: 47 MB estimated, a peak
+    // RSS of 58.5 MB of which about 10 MB is the program's own.)
+    return poses * (sizeof(Pose) + 1 + 3 * sizeof(std::uint32_t) + 3 * sizeof(PoseEntry)) +
+           edges * (2 * sizeof(StoredEdge) + 2 * (sizeof(std::uint32_t) + 1));
 }
 
 void RoadmapBuildOptions::validate() const {

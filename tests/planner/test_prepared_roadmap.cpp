@@ -60,13 +60,6 @@ std::vector<RoadmapQuery> queries(int count) {
     return out;
 }
 
-std::string file_bytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 std::string refusal(const std::string& bytes) {
     try {
         PreparedRoadmap::from_bytes(bytes, "roadmap.bin");
