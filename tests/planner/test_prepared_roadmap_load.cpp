@@ -73,7 +73,7 @@ TEST_CASE("a forged file of many equal poses and no edges loads and plans", "[pr
     CHECK(r.stats().poses == n);
     CHECK(r.stats().motion_edges == 0);
     CHECK(r.to_bytes() == forged);
-    RoadmapQuery q;
+    PlanQuery q;
     q.start = {4.2, 0.25, deg_to_rad(10.0)};
     q.goal = {7.65, 3.6, deg_to_rad(10.0)};
     const PlanResult p = r.plan(q);  // joined through one of the equal poses, or directly

@@ -80,7 +80,7 @@ TEST_CASE("a timed trajectory with a switch comes back as its own poses through 
         const Trajectory tr =
             time_parameterize(settings, ModePath{{{a, first}, {b, first}, {b, second}, {c, second}}}, TrajectoryOptions{});
         REQUIRE(tr.switches.size() == 1);
-        const CsvRows rows = read_rows(io::trajectory_csv(m, tr, false));
+        const CsvRows rows = read_rows(io::trajectory_csv(m, tr));
         REQUIRE(rows.poses.size() == tr.samples.size());
         REQUIRE(rows.poses.size() > 100);
 
