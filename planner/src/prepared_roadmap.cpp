@@ -15,6 +15,7 @@
 #include "planner_internal.hpp"
 #include "prepared_roadmap_data.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/number_text.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/planner/planner.hpp"
 
@@ -175,6 +176,10 @@ PreparedRoadmap PreparedRoadmap::build(const PlanningSettings& settings, const R
         throw_invalid("settings.modes", "a prepared roadmap serves every actuating mode, got " + settings.modes.str());
     if (settings.payload_wrench)
         throw_invalid("settings.payload_wrench", "a prepared roadmap is built without a payload wrench");
+    if (settings.torque_margin != PlanningSettings{}.torque_margin) {
+        throw_invalid("settings.torque_margin", "a prepared roadmap is built with the default torque margin " +
+                                                    number_text(PlanningSettings{}.torque_margin));
+    }
     const Clock::time_point t0 = Clock::now();
     auto data = std::make_shared<Data>();
     data->settings = settings;

@@ -113,7 +113,8 @@ std::string PreparedRoadmap::difference(const PlanningSettings& s) const {
          {value("min_inv_kappa", r.thresholds.min_inv_kappa, s.thresholds.min_inv_kappa),
           value("max_psi_deg", r.thresholds.max_psi_deg, s.thresholds.max_psi_deg),
           value("inv_kappa_margin", r.inv_kappa_margin, s.inv_kappa_margin),
-          value("psi_margin_deg", r.psi_margin_deg, s.psi_margin_deg), value("check_step", r.check_step, s.check_step),
+          value("psi_margin_deg", r.psi_margin_deg, s.psi_margin_deg),
+          value("torque_margin", r.torque_margin, s.torque_margin), value("check_step", r.check_step, s.check_step),
           value("index length", r.index.normalizing_length, s.index.normalizing_length)})
         if (!d.empty()) return d;
     if (r.index.index != s.index.index)

@@ -77,8 +77,9 @@ public:
     /// each to its nearest kept poses in every mode where the motion check passes.
     /// Throws vam::Error(InvalidInput) for invalid settings or options. The settings'
     /// switch cost is not part of the roadmap (each query gives its own). A roadmap
-    /// serves every mode without a payload wrench (its file records neither): settings
-    /// restricted to some modes, or with a payload wrench, are invalid input naming them.
+    /// serves every mode without a payload wrench, at the default torque margin (its
+    /// file records none of them): settings restricted to some modes, with a payload
+    /// wrench or with another torque margin, are invalid input naming them.
     static PreparedRoadmap build(const PlanningSettings& settings, const RoadmapBuildOptions& options = {});
 
     /// A request for this roadmap: its settings (switch cost: the default), to be given
@@ -106,8 +107,9 @@ public:
     int neighbours() const;
 
     /// Empty when `settings` are those the roadmap was built for (geometry, index,
-    /// thresholds, margins, check step, scene; not the switch cost); else the first
-    /// difference, naming it, e.g. "min_inv_kappa: the roadmap was built for 0.15, not 0.2".
+    /// thresholds, margins, the torque margin among them, check step, scene; not the
+    /// switch cost); else the first difference, naming it, e.g. "min_inv_kappa: the
+    /// roadmap was built for 0.15, not 0.2".
     std::string difference(const PlanningSettings& settings) const;
 
     /// This roadmap for `settings`, which may differ from its own in the scene alone
