@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
                  {"peak_rss_kb", after},
                  {"load_rss_over_file", static_cast<double>(after - before) * 1024.0 / static_cast<double>(bytes)}};
             if (query) {
-                planner::RoadmapQuery q;
+                planner::PlanQuery q;
                 q.start = {4.2, 0.25, deg_to_rad(10.0)};
                 q.goal = {7.65, 3.6, deg_to_rad(10.0)};
                 const Clock::time_point t0 = Clock::now();
