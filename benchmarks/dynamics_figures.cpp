@@ -28,6 +28,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "clock.hpp"
 #include "queries.hpp"
 #include "query_files.hpp"
 #include "vam/kinematics/dynamics.hpp"
@@ -39,17 +40,11 @@
 namespace {
 
 using namespace vam;
-using Clock = std::chrono::steady_clock;
+using bench::Clock;
 using Json = nlohmann::json;
+using bench::thread_cpu_s;
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// This thread's CPU time: less disturbed than the wall clock on a shared machine.
-double thread_cpu_s() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using bench::since;
 
 double median(std::vector<double> v) {
     if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -98,7 +93,7 @@ Timed time_it(const PlanningSettings& settings, const ModePath& path, const Traj
         const auto t0 = Clock::now();
         const double c0 = thread_cpu_s();
         Trajectory tr = time_parameterize(settings, path, options);
-        const double s = seconds_since(t0);
+        const double s = since(t0);
         best_cpu = std::min(best_cpu, thread_cpu_s() - c0);
         if (s < best.compute_s) best = Timed{std::move(tr), s, 0.0};
     }
@@ -273,7 +268,7 @@ int main(int argc, char** argv) {
                     const auto t0 = Clock::now();
                     const TimeSchedule ts =
                         schedule_by_time(settings, plan.path, options, std::nullopt, std::nullopt, switch_spacing);
-                    row["schedule_ms"] = 1e3 * seconds_since(t0);
+                    row["schedule_ms"] = 1e3 * since(t0);
                     row["default_schedule_s"] = ts.given_duration;
                     row["time_schedule_s"] = ts.duration;
                     row["time_schedule_modes"] = mode_numbers(ts.path);
@@ -366,7 +361,7 @@ int main(int argc, char** argv) {
                         {"kinematic_exceeding", exceeding},
                         {"kinematic_peak_ratio_median", median(kin_ratio)},
                         {"kinematic_peak_ratio_max", max_of(kin_ratio)},
-                        {"wall_s", seconds_since(run_start)}};
+                        {"wall_s", since(run_start)}};
         if (schedule) {
             summary["time_schedule_gain_median"] = median(gains);
             summary["time_schedule_gain_best"] = max_of(gains);

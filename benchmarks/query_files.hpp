@@ -7,8 +7,10 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 namespace vam::bench {
@@ -41,6 +43,23 @@ inline std::string default_query_file(const std::string& file, std::string& erro
     error = "no " + file + " found (tried " + (tried.empty() ? std::string("nothing") : tried) +
             "); pass --queries and --optima or set VAM_QUERIES_DIR";
     return {};
+}
+
+/// Fills each empty path of `files` ({&path, "queries.csv"}, ...) with the committed
+/// file's; the scene files only when `scenes`. False, with the message on stderr after
+/// `program`'s name, when one cannot be found.
+inline bool default_query_files(const std::vector<std::pair<std::string*, const char*>>& files, bool scenes,
+                                const char* program) {
+    for (const auto& [path, name] : files) {
+        if (!path->empty() || (!scenes && std::string(name).rfind("scene", 0) == 0)) continue;
+        std::string error;
+        *path = default_query_file(name, error);
+        if (path->empty()) {
+            std::cerr << program << ": " << error << '\n';
+            return false;
+        }
+    }
+    return true;
 }
 
 }  // namespace vam::bench

@@ -23,6 +23,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "clock.hpp"
 #include "queries.hpp"
 #include "query_files.hpp"
 #include "vam/io/files.hpp"
@@ -33,17 +34,9 @@
 namespace {
 
 using namespace vam;
-using Clock = std::chrono::steady_clock;
-
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-/// CPU time of the calling thread, s: what a query costs on a machine shared with other
-/// work, where wall times also hold the waits for a core.
-double thread_cpu_s() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+using bench::Clock;
+using bench::since;
+using bench::thread_cpu_s;
 
 /// The q-quantile of `v` (nearest rank); 0 for an empty list.
 double quantile(std::vector<double> v, double q) {
@@ -88,18 +81,11 @@ int main(int argc, char** argv) {
     app.add_option("--json", json_path, "JSON summary file");
     CLI11_PARSE(app, argc, argv);
 
-    for (auto [path, name] : {std::pair<std::string*, const char*>{&queries_path, "queries.csv"},
-                              std::pair<std::string*, const char*>{&optima_path, "lattice_optima.csv"},
-                              std::pair<std::string*, const char*>{&scene_queries_path, "scene_queries.csv"},
-                              std::pair<std::string*, const char*>{&scene_optima_path, "scene_lattice_optima.csv"}}) {
-        if (!path->empty() || (!scenes && std::string(name).rfind("scene", 0) == 0)) continue;
-        std::string error;
-        *path = bench::default_query_file(name, error);
-        if (path->empty()) {
-            std::cerr << "vam-roadmap-bench: " << error << '\n';
-            return 3;
-        }
-    }
+    if (!bench::default_query_files({{&queries_path, "queries.csv"}, {&optima_path, "lattice_optima.csv"},
+                                     {&scene_queries_path, "scene_queries.csv"},
+                                     {&scene_optima_path, "scene_lattice_optima.csv"}},
+                                    scenes, "vam-roadmap-bench"))
+        return 3;
     std::vector<bench::Query> queries;
     std::map<std::string, bench::LatticeOptimum> optima;
     try {

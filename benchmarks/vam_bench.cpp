@@ -237,18 +237,10 @@ int main(int argc, char** argv) {
 
     std::vector<Query> queries;
     std::map<std::string, LatticeOptimum> optima;
-    for (auto [path, file] : {std::pair<std::string*, const char*>{&queries_path, "queries.csv"},
-                              std::pair<std::string*, const char*>{&optima_path, "lattice_optima.csv"},
-                              std::pair<std::string*, const char*>{&scene_queries_path, "scene_queries.csv"},
-                              std::pair<std::string*, const char*>{&scene_optima_path, "scene_lattice_optima.csv"}}) {
-        if (!path->empty() || (!scenes && std::string(file).rfind("scene", 0) == 0)) continue;
-        std::string error;
-        *path = default_query_file(file, error);
-        if (path->empty()) {
-            std::cerr << "vam-bench: " << error << '\n';
-            return 3;
-        }
-    }
+    if (!default_query_files({{&queries_path, "queries.csv"}, {&optima_path, "lattice_optima.csv"},
+                              {&scene_queries_path, "scene_queries.csv"}, {&scene_optima_path, "scene_lattice_optima.csv"}},
+                             scenes, "vam-bench"))
+        return 3;
     try {
         queries = read_queries(queries_path);
         optima = read_optima(optima_path);

@@ -8,15 +8,7 @@
 #include "vam/requests/values.hpp"
 
 namespace vam::cli {
-namespace {
-
-std::string number(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.10g", v);
-    return text;
-}
-
-}  // namespace
+using requests::bound_text;
 
 void apply_option_limits(CLI::App& command) {
     for (const requests::OptionSpec& spec : requests::option_table()) {
@@ -35,7 +27,7 @@ void apply_option_limits(CLI::App& command) {
                     const double v = requests::decimal_number(typed, s->flag);
                     // The command's own check names a negative value; CLI11 reads the
                     // digits without C's octal ("010" is ten).
-                    if (s->type == requests::OptionType::Integer && v >= 0 && v <= 1.8e19) text = number(v);
+                    if (s->type == requests::OptionType::Integer && v >= 0 && v <= 1.8e19) text = bound_text(v);
                     requests::check_bounds(*s, v, typed, s->flag);
                     return "";
                 } catch (const Error& e) {
@@ -50,9 +42,9 @@ void check_workspace_work(int grid, std::size_t orientations) {
     const double poses = static_cast<double>(grid) * grid * static_cast<double>(orientations);
     if (poses > kMaxWorkspacePoses) {
         throw_invalid("--grid and --phi-step",
-                      "--grid " + std::to_string(grid) + " gives " + number(static_cast<double>(grid) * grid) +
-                          " positions, times " + std::to_string(orientations) + " orientations = " + number(poses) +
-                          " poses, above the bound " + number(kMaxWorkspacePoses) +
+                      "--grid " + std::to_string(grid) + " gives " + bound_text(static_cast<double>(grid) * grid) +
+                          " positions, times " + std::to_string(orientations) + " orientations = " + bound_text(poses) +
+                          " poses, above the bound " + bound_text(kMaxWorkspacePoses) +
                           " (about 10 minutes on two cores); coarsen the grid or the orientation step");
     }
 }

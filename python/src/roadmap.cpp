@@ -106,23 +106,7 @@ py::dict roadmap_plan(const Roadmap& roadmap, const py::object& start, const py:
     return to_python(document);
 }
 
-py::dict stats(const Roadmap& r) {
-    const PreparedRoadmap& roadmap = r.roadmap;
-    const planner::RoadmapStats& s = roadmap.stats();
-    py::dict d;
-    d["samples"] = s.samples;
-    d["poses"] = s.poses;
-    d["nodes"] = s.nodes;
-    d["motion_edges"] = s.motion_edges;
-    d["switch_edges"] = s.switch_edges;
-    d["build_time_s"] = s.build_time_s;
-    d["memory_mb"] = s.memory_mb;
-    d["memory_limited"] = s.memory_limited;
-    d["repairs"] = s.repairs;
-    d["seed"] = roadmap.seed();
-    d["neighbours"] = roadmap.neighbours();
-    return d;
-}
+py::dict stats(const Roadmap& r) { return to_python(requests::roadmap_stats_document(r.roadmap)); }
 
 }  // namespace
 

@@ -177,6 +177,16 @@ RoadmapForScene roadmap_for_scene(const std::shared_ptr<const planner::PreparedR
     return r;
 }
 
+nlohmann::json roadmap_stats_document(const planner::PreparedRoadmap& roadmap) {
+    const planner::RoadmapStats& s = roadmap.stats();
+    return {{"samples", s.samples},         {"poses", s.poses},
+            {"nodes", s.nodes},             {"motion_edges", s.motion_edges},
+            {"switch_edges", s.switch_edges}, {"build_time_s", s.build_time_s},
+            {"memory_mb", s.memory_mb},     {"memory_limited", s.memory_limited},
+            {"repairs", s.repairs},         {"seed", roadmap.seed()},
+            {"neighbours", roadmap.neighbours()}};
+}
+
 std::string describe_repair(const planner::RoadmapRepair& r, std::size_t poses) {
     char line[512];
     std::snprintf(line, sizeof line,

@@ -51,16 +51,11 @@ double decimal_number(const std::string& raw, const std::string& name) {
     return v;
 }
 
-namespace {
-
-/// A bound as messages show it: bounds are round numbers ("1000000", "0.0001").
 std::string bound_text(double v) {
     char text[32];
     std::snprintf(text, sizeof text, "%.10g", v);
     return text;
 }
-
-}  // namespace
 
 void check_bounds(const OptionSpec& s, double v, const std::string& text, const std::string& name) {
     // The value comes last, as the caller wrote it: what precedes it is the same in

@@ -62,6 +62,10 @@ struct RoadmapForScene {
 RoadmapForScene roadmap_for_scene(const std::shared_ptr<const planner::PreparedRoadmap>& roadmap,
                                   const PlanningSettings& settings, const std::string& what, const std::string& source);
 
+/// What a roadmap holds and how it was built: samples, poses, nodes, motion_edges,
+/// switch_edges, build_time_s, memory_mb, memory_limited, repairs, seed, neighbours.
+nlohmann::json roadmap_stats_document(const planner::PreparedRoadmap& roadmap);
+
 /// "repaired in 0.12 s: 2 obstacles added, 3 removed; re-checked 40 of 2900 poses (...)".
 std::string describe_repair(const planner::RoadmapRepair& repair, std::size_t poses);
 

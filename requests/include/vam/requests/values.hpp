@@ -95,6 +95,9 @@ constexpr std::size_t kMaxPathPoses = 20000;
 /// naming `name`.
 void check_bounds(const OptionSpec& spec, double value, const std::string& shown, const std::string& name);
 
+/// A bound as messages show it: "%.10g" (bounds are round numbers: "1000000", "0.0001").
+std::string bound_text(double value);
+
 /// A finite decimal number from text: digits, sign, point and exponent only (no
 /// hexadecimal, no "inf"); throws vam::Error(InvalidInput) naming `name`.
 double decimal_number(const std::string& text, const std::string& name);
