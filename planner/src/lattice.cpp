@@ -14,6 +14,7 @@
 #include <boost/graph/astar_search.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include "vam/path/deadline.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/state_space.hpp"
@@ -89,6 +90,7 @@ struct Found {};
 struct OutOfBudget {};
 struct OutOfMemory {};
 struct OutOfTime {};
+struct Cancelled {};
 using Clock = std::chrono::steady_clock;
 
 // Bytes per lattice vertex (its key, hash-map entry, A* distance, cost, predecessor and
@@ -110,9 +112,7 @@ public:
           rho_(settings.mechanism.characteristic_length()), start_(start), goal_(goal) {
         const Box2 box = settings.mechanism.reachable_box();
         memory_budget_ = static_cast<std::size_t>(opt.max_memory_mb * 1e6);
-        if (opt.time_limit_s > 0.0)
-            deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                           std::chrono::duration<double>(opt.time_limit_s));
+        if (opt.time_limit_s > 0.0) deadline_ = Deadline::after(opt.time_limit_s);
         h_ = opt.xy_resolution;
         x0_ = box.lo.x();
         y0_ = box.lo.y();
@@ -136,7 +136,8 @@ public:
         if (keys_[v] == special_ + 17) throw Found{};
         if (++expanded_ > opt_.max_expansions) throw OutOfBudget{};
         if (memory_bytes() > memory_budget_) throw OutOfMemory{};
-        if (opt_.time_limit_s > 0.0 && expanded_ % 32 == 0 && Clock::now() > deadline_) throw OutOfTime{};
+        if (opt_.time_limit_s > 0.0 && expanded_ % 32 == 0 && deadline_.expired()) throw OutOfTime{};
+        if (opt_.cancel && expanded_ % 32 == 0 && opt_.cancel->load(std::memory_order_relaxed)) throw Cancelled{};
     }
     std::size_t memory_bytes() const {
         return keys_.size() * kLatticeVertexBytes +
@@ -266,7 +267,7 @@ private:
     std::vector<LatticeEdge> buffer_;
     std::size_t expanded_ = 0, motion_checks_ = 0;
     std::size_t memory_budget_ = 0;
-    Clock::time_point deadline_{};
+    Deadline deadline_;
 
     friend LatticeResult plan_lattice(const PlanningSettings&, const Pose&, const Pose&, const LatticeOptions&);
 };
@@ -418,6 +419,8 @@ LatticeResult LatticeSearch::run() {
                         " expansions (" + std::to_string(keys_.size()) + " lattice states at " + resolution_text() +
                         "); raise the budget (--max-memory) or coarsen the lattice (--planner-param "
                         "xy_resolution=..., phi_resolution_deg=...)";
+    } catch (const Cancelled&) {
+        result.reason = "cancelled after " + std::to_string(expanded_) + " expansions at " + resolution_text();
     } catch (const OutOfTime&) {
         char limit[32];
         std::snprintf(limit, sizeof limit, "%g", opt_.time_limit_s);

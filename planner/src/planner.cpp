@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -43,6 +44,30 @@ ob::PlannerTerminationCondition deadline_condition(double seconds) {
 ob::PlannerTerminationCondition iteration_condition(std::size_t iterations) {
     auto count = std::make_shared<std::atomic<std::size_t>>(0);
     return ob::PlannerTerminationCondition([count, iterations] { return ++*count > iterations; });
+}
+
+/// What ended a run early: its wall-clock cap or its cancel flag (PlanRequest).
+enum class EarlyStop { None, WallCap, Cancelled };
+
+/// The request's budget (its iterations, or its time), ended earlier by its wall-clock
+/// cap or its cancel flag, which `stop` records. Without either it is the budget alone.
+ob::PlannerTerminationCondition budget_condition(const PlanRequest& request,
+                                                 const std::shared_ptr<std::atomic<EarlyStop>>& stop) {
+    ob::PlannerTerminationCondition budget = request.iterations > 0 ? iteration_condition(request.iterations)
+                                                                    : deadline_condition(request.time_limit_s);
+    if (!request.cancel && !(request.max_wall_time_s > 0.0)) return budget;
+    const Deadline cap = Deadline::after(request.max_wall_time_s > 0.0 ? request.max_wall_time_s : HUGE_VAL);
+    return ob::PlannerTerminationCondition([budget, cap, cancel = request.cancel, stop] {
+        if (cancel && cancel->load(std::memory_order_relaxed)) {
+            *stop = EarlyStop::Cancelled;
+            return true;
+        }
+        if (cap.expired()) {
+            *stop = EarlyStop::WallCap;
+            return true;
+        }
+        return budget.eval();
+    });
 }
 
 /// OMPL reports re-seeding after earlier draws as an error, but re-seeding is exactly
@@ -116,9 +141,8 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
     detail::apply_planner_params(*planner, request.planner_params);
     planner->setProblemDefinition(pdef);
     planner->setup();
-    const ob::PlannerTerminationCondition ptc = request.iterations > 0
-                                                    ? iteration_condition(request.iterations)
-                                                    : deadline_condition(request.time_limit_s);
+    const auto stop = std::make_shared<std::atomic<EarlyStop>>(EarlyStop::None);
+    const ob::PlannerTerminationCondition ptc = budget_condition(request, stop);
     t0 = ompl::time::now();
     const ob::PlannerStatus status = planner->solve(ptc);
     run.planning_time_s = ompl::time::seconds(ompl::time::now() - t0);
@@ -130,9 +154,13 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
     run.solved = status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution();
     if (!run.solved) {
         run.time_to_first_s = -1.0;
-        run.reason = to_string(request.planner) + " found no path within " +
-                     (request.iterations > 0 ? std::to_string(request.iterations) + " iterations"
-                                             : number_text(request.time_limit_s) + " s") +
+        const EarlyStop early = *stop;
+        run.reason = to_string(request.planner) + " found no path " +
+                     (early == EarlyStop::Cancelled ? std::string("before it was cancelled")
+                      : early == EarlyStop::WallCap ? "within the cap of " + number_text(request.max_wall_time_s) + " s"
+                                                    : "within " + (request.iterations > 0
+                                                                       ? std::to_string(request.iterations) + " iterations"
+                                                                       : number_text(request.time_limit_s) + " s")) +
                      " (" + status.asString() + ")";
         return run;
     }

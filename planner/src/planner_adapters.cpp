@@ -84,6 +84,10 @@ PlannerRun run_lattice(const PlanRequest& request, ModeSet, ModeSet) {
     options.max_memory_mb = request.max_memory_mb;
     // Within the request's time, as every planner (a work budget replaces it).
     if (request.iterations == 0) options.time_limit_s = request.time_limit_s;
+    // The wall-clock cap holds with a work budget too.
+    if (request.max_wall_time_s > 0.0 && !(options.time_limit_s > 0.0 && options.time_limit_s <= request.max_wall_time_s))
+        options.time_limit_s = request.max_wall_time_s;
+    options.cancel = request.cancel;
     apply_lattice_params(request.planner_params, options);
     // The default spacing is reached coarse to fine, so that a short --time still
     // returns a path; a spacing the caller sets is searched alone (docs/planner.md).

@@ -129,6 +129,9 @@ void PlanRequest::validate_values() const {
     // Checked even when iterations bound the work: a negative limit is a mistake.
     require_finite("time_limit_s", time_limit_s);
     if (!(time_limit_s > 0.0)) throw_invalid("time_limit_s", "must be positive, got " + rounded_text(time_limit_s));
+    require_finite("max_wall_time_s", max_wall_time_s);
+    if (max_wall_time_s < 0.0)
+        throw_invalid("max_wall_time_s", "must be a number of seconds >= 0 (0: no cap), got " + rounded_text(max_wall_time_s));
     if (seed == 0) throw_invalid("seed", "must be at least 1 (OMPL's generator cannot be seeded with 0)");
     require_finite("max_memory_mb", max_memory_mb);
     if (!(max_memory_mb >= kMinMemoryBudgetMb)) {

@@ -2,7 +2,9 @@
 // A resolution-complete lattice planner over (x, y, phi, mode): the optimality and
 // feasibility baseline of the sampling-based planners (cost as in docs/conventions.md section 5).
 
+#include <atomic>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -26,6 +28,8 @@ struct LatticeOptions {
     /// Wall-clock limit of the search in seconds (0: none); the search stops unsolved,
     /// saying so, when it is reached.
     double time_limit_s = 0.0;
+    /// Set by another thread to stop the search unsolved (PlanRequest::cancel); null: none.
+    std::shared_ptr<const std::atomic<bool>> cancel;
 
     void validate() const;  ///< throws vam::Error naming the field
 };

@@ -3,9 +3,11 @@
 // project's planners or OMPL's, simplify, re-check against the exact thresholds
 // (docs/conventions.md section 5) and report. A path that fails the re-check is never returned.
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -76,6 +78,14 @@ struct PlanRequest {
     /// samples) and no clock is consulted, so the result depends on the seed alone.
     std::size_t iterations = 0;
     std::uint32_t seed = 1;  ///< OMPL's generator, seeded before anything draws; >= 1
+    /// A wall-clock cap in seconds that holds whatever the budget, with `iterations` too
+    /// (a server's --max-plan-time); planning stops there as when its budget runs out
+    /// (the best path found so far, or NoPath). 0: no cap, the budget alone.
+    double max_wall_time_s = 0.0;
+    /// Set by another thread to stop the planning (a server shutting down): checked
+    /// where the budget is, it ends the search as a spent budget does. Null: only the
+    /// budget and the cap end it.
+    std::shared_ptr<const std::atomic<bool>> cancel;
     /// Budget of the planner's own data in megabytes (10^6 bytes): vamrm's roadmap
     /// prunes itself to stay within it (roadmap.hpp), the lattice stops its search
     /// before its graph would exceed it. OMPL's stock planners ignore it.
