@@ -106,6 +106,11 @@ if(TARGET vam_server)
     add_test(NAME server_http COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/server/test_server.py
              $<TARGET_FILE:vam>)
     set_tests_properties(server_http PROPERTIES TIMEOUT 300)
+    # Hostile and heavy use: chunked bodies, Host, Content-Type, 405, trickling clients,
+    # the plan cap, SIGTERM mid-plan, memory after 30 plans and under large requests.
+    add_test(NAME server_limits COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/server/test_server_limits.py
+             $<TARGET_FILE:vam>)
+    set_tests_properties(server_limits PROPERTIES TIMEOUT 300)
     # The load benchmark (BENCHMARKS.md) at a small count: no failed request, a clean exit.
     add_test(NAME server_load_smoke COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/benchmarks/serve_load.py
              --vam $<TARGET_FILE:vam> --requests 200 --clients 8 --plan-iterations 200 --check)

@@ -43,10 +43,6 @@ int run_serve(ServeArgs& a) {
         s.roadmap = std::make_shared<const planner::PreparedRoadmap>(roadmap_for(file, wanted, a.roadmap).roadmap);
         s.roadmap_source = a.roadmap;
     }
-    if (s.host != "127.0.0.1" && s.host != "localhost" && s.host != "::1") {
-        std::cerr << "vam serve: warning: listening on " << s.host
-                  << ": there is no authentication, anyone who can reach it can use it\n";
-    }
     // SIGINT and SIGTERM are taken by sigwait below, in this thread only: blocked
     // before the server's threads start, so they inherit the mask.
     sigset_t stop_signals;
@@ -63,8 +59,15 @@ int run_serve(ServeArgs& a) {
                                  : e.field() == "roadmap"         ? "--roadmap"
                                  : e.field() == "plan_wait_s"     ? "--plan-wait"
                                  : e.field() == "threads"         ? "--threads"
+                                 : e.field() == "host"            ? "--host"
+                                 : e.field() == "request_timeout_s" ? "--request-timeout"
+                                 : e.field() == "request_memory_mb" ? "--request-memory"
                                                                   : e.field();
         throw Error(e.kind(), flag, e.reason());
+    }
+    if (s.host != "127.0.0.1" && s.host != "localhost" && s.host != "::1") {
+        std::cerr << "vam serve: warning: listening on " << s.host
+                  << ": there is no authentication, anyone who can reach it can use it\n";
     }
     server::Server server(s);
     server.bind();
@@ -108,6 +111,14 @@ void add_serve_command(CLI::App& app, Job& job) {
         ->capture_default_str();
     cmd->add_option("--threads", a->settings.threads,
                     "Requests served at once (an open keep-alive connection or a waiting plan holds one)")
+        ->capture_default_str();
+    cmd->add_option("--request-timeout", a->settings.request_timeout_s,
+                    "A request must arrive whole within this many seconds of its first byte (else 408), and its "
+                    "answer be sent within as long")
+        ->capture_default_str();
+    cmd->add_option("--request-memory", a->settings.request_memory_mb,
+                    "Memory for the indices, maps and bodies answered at once, MB, estimated from their sizes; a "
+                    "request that does not fit waits --plan-wait, then 503")
         ->capture_default_str();
     cmd->add_option("--roadmap", a->roadmap,
                     "Answer plans from a prepared roadmap file (vam roadmap build); its geometry and scene are used "

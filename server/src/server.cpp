@@ -4,11 +4,22 @@
 
 #include "vam/server/server.hpp"
 
+#include <algorithm>
+#include <atomic>
+#include <cctype>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <cstring>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
+
+#include <arpa/inet.h>
+#include <malloc.h>
+#include <poll.h>
+#include <unistd.h>
 
 #include <httplib.h>
 #include <nlohmann/json.hpp>
@@ -22,6 +33,7 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/jacobian.hpp"
+#include "vam/path/deadline.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 #include "vam/trajectory/trajectory.hpp"
@@ -50,10 +62,293 @@ const char* status_message(int status) {
     switch (status) {
         case 404: return "not found";
         case 405: return "method not allowed";
+        case 408: return "the request did not arrive within the server's --request-timeout";
         case 413: return "request body too large";
         case 503: return "busy";
         default: return "request failed";
     }
+}
+
+// Memory estimates of the work a request starts (ServerSettings::request_memory_mb),
+// measured as the peak resident size of a fresh server over one request, rounded up:
+// indices 3.7 KB per pose at 10 000 poses, 4.9 KB at 100 000; a map 33 bytes per
+// node at 1001 nodes; a parsed body up to 14 bytes per byte (an array of poses).
+constexpr double kIndicesBytesPerPose = 5000.0;
+constexpr double kMapBytesPerNode = 40.0;
+constexpr double kParsedBytesPerBodyByte = 16.0;
+// Work estimated above this is followed by malloc_trim, which hands the freed memory
+// back to the system (glibc keeps it otherwise, one arena per thread).
+constexpr std::size_t kTrimAfterBytes = std::size_t{8} << 20;
+// Idle and blocked waits are cut into slices this long, so that stop() ends them.
+constexpr int kSliceMs = 50;
+// After a stop, an answer already being written gets this long to go out.
+constexpr double kStopGraceS = 0.5;
+
+}  // namespace
+
+// Types of Server::Impl's members (a named namespace: they are its fields).
+namespace detail {
+
+/// What one worker thread's connection carries from a handler to the loop that reads
+/// its requests (httplib runs a connection's requests, handlers included, on one
+/// thread): whether to close it after the answer (a body left unread), whether its
+/// request ran out of time, and the memory to give back once the answer is sent.
+struct Connection {
+    bool close = false;
+    bool timed_out = false;
+    std::size_t reserved_bytes = 0;
+};
+thread_local Connection* tl_connection = nullptr;
+
+void close_after_answer() {
+    if (tl_connection) tl_connection->close = true;
+}
+
+/// A counting semaphore in bytes: requests reserve the memory their work is estimated
+/// to take and wait, until a deadline, while the others hold it. One request larger
+/// than the whole budget runs when nothing else does.
+class MemoryBudget {
+public:
+    explicit MemoryBudget(std::size_t capacity) : capacity_(capacity) {}
+    bool acquire(std::size_t bytes, const Deadline& until, const std::atomic<bool>& stopping) {
+        std::unique_lock<std::mutex> lock(mutex_);
+        while (!(used_ == 0 || used_ + bytes <= capacity_)) {
+            if (stopping || until.expired()) return false;
+            cv_.wait_for(lock, std::chrono::milliseconds(kSliceMs));
+        }
+        if (stopping) return false;
+        used_ += bytes;
+        return true;
+    }
+    void release(std::size_t bytes) {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            used_ -= std::min(bytes, used_);
+        }
+        cv_.notify_all();
+    }
+    void wake() { cv_.notify_all(); }
+
+private:
+    std::mutex mutex_;
+    std::condition_variable cv_;
+    std::size_t capacity_;
+    std::size_t used_ = 0;
+};
+
+/// A socket read and written under the server's deadlines: each read waits at most the
+/// read timeout and never past the request's deadline (set when its first byte is
+/// there), each write at most the write timeout and never past the answer's deadline
+/// (set at its first write); every wait ends within kSliceMs of stop. cpp-httplib's own
+/// stream times out per read only, which a client sending a byte every few seconds
+/// never meets.
+class DeadlineStream final : public httplib::Stream {
+public:
+    DeadlineStream(socket_t sock, int read_timeout_ms, int write_timeout_ms, double request_timeout_s,
+                   const std::atomic<bool>& stopping, Connection& connection)
+        : sock_(sock), read_timeout_ms_(read_timeout_ms), write_timeout_ms_(write_timeout_ms),
+          request_timeout_s_(request_timeout_s), stopping_(stopping), connection_(connection) {}
+
+    /// A new request: its deadline starts now, the answer's at its first write.
+    void start_request() {
+        read_deadline_ = Deadline::after(request_timeout_s_);
+        writing_ = false;
+    }
+    bool buffered() const { return begin_ < end_; }
+
+    bool is_readable() const override { return buffered() || wait(POLLIN, read_timeout_ms_, read_deadline_) > 0; }
+    bool is_writable() const override { return wait(POLLOUT, write_timeout_ms_, write_deadline_) > 0; }
+
+    ssize_t read(char* ptr, std::size_t size) override {
+        if (!buffered()) {
+            if (wait(POLLIN, read_timeout_ms_, read_deadline_) <= 0) return -1;
+            const ssize_t n = ::recv(sock_, buffer_, sizeof buffer_, 0);
+            if (n <= 0) return n;
+            begin_ = 0;
+            end_ = static_cast<std::size_t>(n);
+        }
+        const std::size_t n = std::min(size, end_ - begin_);
+        std::memcpy(ptr, buffer_ + begin_, n);
+        begin_ += n;
+        return static_cast<ssize_t>(n);
+    }
+
+    ssize_t write(const char* ptr, std::size_t size) override {
+        if (!writing_) {
+            writing_ = true;
+            write_deadline_ = Deadline::after(request_timeout_s_);
+        }
+        if (wait(POLLOUT, write_timeout_ms_, write_deadline_) <= 0) return -1;
+        return ::send(sock_, ptr, size, MSG_NOSIGNAL);
+    }
+
+    void get_remote_ip_and_port(std::string& ip, int& port) const override { address(true, ip, port); }
+    void get_local_ip_and_port(std::string& ip, int& port) const override { address(false, ip, port); }
+    socket_t socket() const override { return sock_; }
+
+private:
+    /// poll() for `events` up to `timeout_ms` and `deadline`, in slices that look at
+    /// stopping_; > 0 when ready, 0 on a timeout (the connection's when the deadline passed),
+    /// < 0 on an error or a stop.
+    int wait(short events, int timeout_ms, const Deadline& deadline) const {
+        Deadline timeout = Deadline::after(timeout_ms / 1000.0);
+        for (;;) {
+            if (stopping_) {
+                // A request still being read is dropped; the answers being written (503
+                // "shutting down" to a waiting plan) get kStopGraceS in all to go out.
+                if (events == POLLIN) return -1;
+                if (!stop_grace_) stop_grace_ = Deadline::after(kStopGraceS);
+                if (stop_grace_->remaining_s() < timeout.remaining_s()) timeout = *stop_grace_;
+            }
+            if (deadline.expired()) {
+                connection_.timed_out = true;
+                return 0;
+            }
+            const double left_s = std::min(timeout.remaining_s(), deadline.remaining_s());
+            if (!(left_s > 0.0)) return 0;
+            const int slice = static_cast<int>(std::min<double>(kSliceMs, std::ceil(left_s * 1000.0)));
+            pollfd p{sock_, events, 0};
+            const int r = ::poll(&p, 1, slice);
+            if (r > 0) return (p.revents & (events | POLLHUP | POLLERR)) ? 1 : -1;
+            if (r < 0 && errno != EINTR) return -1;
+        }
+    }
+
+    void address(bool remote, std::string& ip, int& port) const {
+        sockaddr_storage a{};
+        socklen_t len = sizeof a;
+        const int r = remote ? ::getpeername(sock_, reinterpret_cast<sockaddr*>(&a), &len)
+                             : ::getsockname(sock_, reinterpret_cast<sockaddr*>(&a), &len);
+        ip.clear();
+        port = 0;
+        if (r != 0) return;
+        char text[INET6_ADDRSTRLEN] = "";
+        if (a.ss_family == AF_INET) {
+            const auto* v4 = reinterpret_cast<const sockaddr_in*>(&a);
+            ::inet_ntop(AF_INET, &v4->sin_addr, text, sizeof text);
+            port = ntohs(v4->sin_port);
+        } else if (a.ss_family == AF_INET6) {
+            const auto* v6 = reinterpret_cast<const sockaddr_in6*>(&a);
+            ::inet_ntop(AF_INET6, &v6->sin6_addr, text, sizeof text);
+            port = ntohs(v6->sin6_port);
+        }
+        ip = text;
+    }
+
+    socket_t sock_;
+    int read_timeout_ms_, write_timeout_ms_;
+    double request_timeout_s_;
+    const std::atomic<bool>& stopping_;
+    Connection& connection_;
+    Deadline read_deadline_ = Deadline::after(HUGE_VAL), write_deadline_ = Deadline::after(HUGE_VAL);
+    bool writing_ = false;
+    mutable std::optional<Deadline> stop_grace_;  // set when a write first sees the stop
+    char buffer_[4096];
+    std::size_t begin_ = 0, end_ = 0;
+};
+
+/// cpp-httplib's server with its connection loop replaced: the requests of a connection
+/// are read through a DeadlineStream, an idle keep-alive connection and a connection
+/// still queued when the server stops are closed at once, and a handler can ask for
+/// the connection to be closed after its answer (a body it did not read).
+class HttpServer final : public httplib::Server {
+public:
+    HttpServer(double request_timeout_s, std::atomic<bool>& stopping, MemoryBudget& budget)
+        : request_timeout_s_(request_timeout_s), stopping_(stopping), budget_(budget) {}
+
+private:
+    bool process_and_close_socket(socket_t sock) override {
+        const int read_ms = static_cast<int>(read_timeout_sec_ * 1000 + read_timeout_usec_ / 1000);
+        const int write_ms = static_cast<int>(write_timeout_sec_ * 1000 + write_timeout_usec_ / 1000);
+        Connection connection;
+        DeadlineStream stream(sock, read_ms, write_ms, request_timeout_s_, stopping_, connection);
+        tl_connection = &connection;
+        bool ok = false;
+        for (std::size_t left = keep_alive_max_count_; left > 0 && !stopping_; --left) {
+            if (!stream.buffered() && !wait_for_request(sock)) break;
+            stream.start_request();
+            bool closed = false;
+            ok = process_request(stream, left == 1, closed, nullptr);
+            if (connection.reserved_bytes > 0) {  // the answer is sent: its memory is free
+                budget_.release(connection.reserved_bytes);
+                if (connection.reserved_bytes > kTrimAfterBytes) malloc_trim(0);
+                connection.reserved_bytes = 0;
+            }
+            if (!ok || closed || connection.close || connection.timed_out) break;
+        }
+        tl_connection = nullptr;
+        ::shutdown(sock, SHUT_RDWR);
+        ::close(sock);
+        return ok;
+    }
+
+    /// Whether a request's first byte arrives within the keep-alive time (and before a stop).
+    bool wait_for_request(socket_t sock) const {
+        const Deadline idle = Deadline::after(static_cast<double>(keep_alive_timeout_sec_));
+        while (!stopping_ && svr_sock_ != INVALID_SOCKET) {
+            if (idle.expired()) return false;
+            pollfd p{sock, POLLIN, 0};
+            const int r = ::poll(&p, 1, kSliceMs);
+            if (r > 0) return (p.revents & POLLIN) != 0;
+            if (r < 0 && errno != EINTR) return false;
+        }
+        return false;
+    }
+
+    double request_timeout_s_;
+    std::atomic<bool>& stopping_;
+    MemoryBudget& budget_;
+};
+
+}  // namespace detail
+
+using detail::close_after_answer;
+using detail::HttpServer;
+using detail::MemoryBudget;
+using detail::tl_connection;
+
+namespace {
+
+std::string lower(std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+/// The name in a Host header ("name", "name:port", "[v6]:port"), lower case, without
+/// the port, brackets or a final dot.
+std::string host_name(const std::string& header) {
+    std::string name = header;
+    if (!name.empty() && name.front() == '[') {
+        const std::size_t close = name.find(']');
+        name = close == std::string::npos ? std::string() : name.substr(1, close - 1);
+    } else {
+        const std::size_t colon = name.find(':');
+        if (colon != std::string::npos && name.find(':', colon + 1) == std::string::npos) name.resize(colon);
+    }
+    if (!name.empty() && name.back() == '.') name.pop_back();
+    return lower(name);
+}
+
+bool is_address_literal(const std::string& name) {
+    unsigned char buffer[sizeof(in6_addr)];
+    return ::inet_pton(AF_INET, name.c_str(), buffer) == 1 || ::inet_pton(AF_INET6, name.c_str(), buffer) == 1;
+}
+
+bool is_wildcard(const std::string& host) { return host == "0.0.0.0" || host == "::" || host == "[::]"; }
+
+/// "application/json", with or without parameters (charset=utf-8), in any case.
+bool is_json_type(const std::string& value) {
+    std::string type = lower(value.substr(0, value.find(';')));
+    const auto blank = [](unsigned char c) { return std::isspace(c) != 0; };
+    type.erase(type.begin(), std::find_if_not(type.begin(), type.end(), blank));
+    type.erase(std::find_if_not(type.rbegin(), type.rend(), blank).base(), type.end());
+    return type == "application/json";
+}
+
+/// Whether a request has a body: a Content-Length other than 0, or a Transfer-Encoding.
+bool has_body(const httplib::Request& req) {
+    if (req.has_header("Transfer-Encoding")) return true;
+    return req.has_header("Content-Length") && req.get_header_value("Content-Length") != "0";
 }
 
 /// The actuated joints' rates q_dot = K t (Eq. 8, t the platform's twist) of the samples
@@ -100,6 +395,17 @@ void ServerSettings::validate() const {
     if (!std::isfinite(plan_wait_s) || plan_wait_s < 0.0) {
         throw_invalid("plan_wait_s", "must be a number of seconds >= 0, got " + io::format_double(plan_wait_s));
     }
+    if (host.empty()) {
+        throw_invalid("host", "must be an address or a name (0.0.0.0 for every IPv4 interface), got an empty string");
+    }
+    if (!std::isfinite(request_memory_mb) || !(request_memory_mb >= 1.0) || request_memory_mb > 1e7) {
+        throw_invalid("request_memory_mb",
+                      "must be a number of megabytes in [1, 1e7], got " + io::format_double(request_memory_mb));
+    }
+    if (!std::isfinite(request_timeout_s) || !(request_timeout_s >= 0.1) || request_timeout_s > 86400.0) {
+        throw_invalid("request_timeout_s",
+                      "must be a number of seconds in [0.1, 86400], got " + io::format_double(request_timeout_s));
+    }
     if (max_grid < 10) throw_invalid("max_grid", "must be at least 10");
     if (threads < 1 || threads > 1024) {
         throw_invalid("threads", "must be 1 to 1024, got " + std::to_string(threads));
@@ -111,20 +417,71 @@ void ServerSettings::validate() const {
     }
 }
 
+/// Thrown by a handler to answer with `status` and the message.
+struct Refusal {
+    int status;
+    std::string message;
+};
+
 struct Server::Impl {
     ServerSettings settings;
     PlanningSettings base;    // what plans start from (base_settings)
     ModeEvaluator evaluator;  // the CLI's defaults (J index, thresholds 0.15 and 75 deg) or the roadmap's
-    std::timed_mutex plan_mutex;  // plan() seeds OMPL's process-wide generator: one at a time
-    httplib::Server http;
+    // Set by stop(): plans are cancelled through it (PlanRequest::cancel), waits end.
+    std::shared_ptr<std::atomic<bool>> stopping = std::make_shared<std::atomic<bool>>(false);
+    // plan() seeds OMPL's process-wide generator: one at a time.
+    std::mutex plan_mutex;
+    std::condition_variable plan_done;
+    bool planning = false;
+    MemoryBudget budget;
+    HttpServer http;
     int port = -1;
     int listen_socket = -1;  // the socket being bound (httplib keeps it private)
 
     explicit Impl(ServerSettings s)
         : settings(std::move(s)),
           base(base_settings(settings)),
-          evaluator(base.mechanism, base.index, base.thresholds, base.scene) {
+          evaluator(base.mechanism, base.index, base.thresholds, base.scene),
+          budget(static_cast<std::size_t>(settings.request_memory_mb * 1e6)),
+          http(settings.request_timeout_s, *stopping, budget) {
         routes();
+    }
+
+    /// Reserves `bytes` of the memory budget for this request until its answer is sent;
+    /// 503 when it does not fit within settings.plan_wait_s.
+    void reserve(double bytes) {
+        const auto n = static_cast<std::size_t>(std::min(bytes, 1e15));
+        if (!budget.acquire(n, Deadline::after(settings.plan_wait_s), *stopping)) {
+            throw Refusal{503, *stopping ? "shutting down" : "busy: other requests hold the server's memory; try again"};
+        }
+        if (tl_connection) tl_connection->reserved_bytes += n;
+    }
+
+    /// The body of a POST, read to at most settings.max_body_bytes (with or without a
+    /// Content-Length; a chunked body is never buffered past the limit); 413 past it,
+    /// 408 when it does not arrive in time. Its parsing is reserved from the budget.
+    std::string read_body(const httplib::ContentReader& content, httplib::Response& res) {
+        std::string body;
+        bool too_large = false;
+        const bool read = content([&](const char* data, std::size_t n) {
+            if (n > settings.max_body_bytes - body.size()) {
+                too_large = true;
+                return false;
+            }
+            body.append(data, n);
+            return true;
+        });
+        if (!read) {
+            close_after_answer();  // the rest of the body is unread
+            if (too_large || res.status == 413) {
+                throw Refusal{413, "request body too large: at most " + std::to_string(settings.max_body_bytes) +
+                                       " bytes (the server's --max-body)"};
+            }
+            if (tl_connection && tl_connection->timed_out) throw Refusal{408, status_message(408)};
+            throw Refusal{400, "request body: could not be read"};
+        }
+        reserve(kParsedBytesPerBodyByte * static_cast<double>(body.size()));
+        return body;
     }
 
     /// Runs `handler`, mapping the library's errors to statuses.
@@ -132,6 +489,8 @@ struct Server::Impl {
     static void guarded(httplib::Response& res, F&& handler) {
         try {
             handler();
+        } catch (const Refusal& r) {
+            send_error(res, r.status, r.message);
         } catch (const Error& e) {
             send_error(res, e.kind() == Error::Kind::InvalidInput ? 400 : 500, e.what());
         } catch (const nlohmann::json::exception& e) {
@@ -143,9 +502,10 @@ struct Server::Impl {
         }
     }
 
-    void indices(const httplib::Request& req, httplib::Response& res) {
+    void indices(const httplib::ContentReader& content, httplib::Response& res) {
         guarded(res, [&] {
-            const IndicesRequest r = parse_indices_request(req.body, settings);
+            const IndicesRequest r = parse_indices_request(read_body(content, res), settings);
+            reserve(kIndicesBytesPerPose * static_cast<double>(r.poses.size()));
             std::optional<ModeEvaluator> own;
             send_json(res, 200, io::indices_document(evaluator_for(r.scene, own), r.poses, r.mode));
         });
@@ -159,10 +519,11 @@ struct Server::Impl {
         return own.emplace(base.mechanism, base.index, base.thresholds, scene);
     }
 
-    void map(const httplib::Request& req, httplib::Response& res) {
+    void map(const httplib::Request& req, const httplib::ContentReader* content, httplib::Response& res) {
         guarded(res, [&] {
-            const MapRequest r = req.method == "POST" ? parse_map_body(req.body, settings)
-                                                      : parse_map_request(req.params, settings);
+            const MapRequest r = content ? parse_map_body(read_body(*content, res), settings)
+                                         : parse_map_request(req.params, settings);
+            reserve(kMapBytesPerNode * static_cast<double>(r.grid) * static_cast<double>(r.grid));
             std::optional<ModeEvaluator> own;
             send_json(res, 200, io::valid_mode_map_document(evaluator_for(r.scene, own), r.phi, r.grid));
         });
@@ -181,12 +542,13 @@ struct Server::Impl {
         return settings.roadmap->plan(q);
     }
 
-    void plan(const httplib::Request& req, httplib::Response& res) {
+    void plan(const httplib::ContentReader& content, httplib::Response& res) {
         guarded(res, [&] {
-            const PlanBody body = parse_plan_request(req.body, settings, base);
+            const PlanBody body = parse_plan_request(read_body(content, res), settings, base);
             const planner::PlanRequest& request = body.request;
             const std::optional<PlanResult> planned =
                 settings.roadmap ? std::optional<PlanResult>(plan_on_roadmap(request)) : plan_from_scratch(request);
+            if (*stopping) throw Refusal{503, "shutting down"};
             if (!planned) {
                 send_error(res, 503, "busy: another plan is running; try again");
                 return;
@@ -213,19 +575,134 @@ struct Server::Impl {
 
     /// plan(), one at a time; empty when the running one does not end within
     /// settings.plan_wait_s.
+    /// Stopping the server cancels it; a plan waiting for the running one gives up.
+    /// Every plan stops at settings.max_plan_time_s, with an iteration budget too.
     std::optional<PlanResult> plan_from_scratch(const planner::PlanRequest& request) {
-        std::unique_lock<std::timed_mutex> lock(plan_mutex, std::defer_lock);
-        const auto wait = std::chrono::duration<double>(settings.plan_wait_s);
-        if (!lock.try_lock_for(std::chrono::duration_cast<std::chrono::milliseconds>(wait))) return std::nullopt;
+        {
+            const Deadline until = Deadline::after(settings.plan_wait_s);
+            std::unique_lock<std::mutex> lock(plan_mutex);
+            while (planning && !*stopping) {
+                if (until.expired()) return std::nullopt;
+                plan_done.wait_for(lock, std::chrono::milliseconds(kSliceMs));
+            }
+            if (*stopping) throw Refusal{503, "shutting down"};
+            planning = true;
+        }
+        struct Done {
+            Impl& impl;
+            ~Done() {
+                // The planner's memory is freed: hand it back to the system.
+                malloc_trim(0);
+                {
+                    std::lock_guard<std::mutex> lock(impl.plan_mutex);
+                    impl.planning = false;
+                }
+                impl.plan_done.notify_one();
+            }
+        } done{*this};
+        planner::PlanRequest capped = request;
+        capped.max_wall_time_s = settings.max_plan_time_s;
+        capped.cancel = stopping;
         // As `vam plan --trajectory` does (examples/vam/cmd_plan.cpp).
-        return planner::plan(request);
+        return planner::plan(capped);
+    }
+
+    /// Ends the waits and cancels the running plan (stop()).
+    void begin_stop() {
+        *stopping = true;
+        plan_done.notify_all();
+        budget.wake();
+    }
+
+    /// The methods a path takes ("GET, POST"); empty for a path not served.
+    static std::string allowed_methods(const std::string& path) {
+        static const std::pair<const char*, const char*> api[] = {{"/api/indices", "POST"},
+                                                                 {"/api/map", "GET, HEAD, POST"},
+                                                                 {"/api/plan", "POST"},
+                                                                 {"/api/geometry", "GET, HEAD"},
+                                                                 {"/api/scene", "GET, HEAD"}};
+        for (const auto& [p, methods] : api) {
+            if (path == p) return methods;
+        }
+        for (std::size_t i = 0; i < kAssetCount; ++i) {
+            if (path == kAssets[i].path) return "GET, HEAD";
+        }
+        return "";
+    }
+
+    /// Whether a Host header names this server (ServerSettings::host).
+    bool host_allowed(const std::string& header) const {
+        const std::string name = host_name(header);
+        if (name.empty()) return false;
+        if (name == "localhost" || name == "127.0.0.1" || name == "::1") return true;
+        if (name == host_name(settings.host.front() == '[' ? settings.host : "[" + settings.host + "]") ||
+            name == lower(settings.host))
+            return true;
+        if (!is_wildcard(settings.host)) return false;
+        if (is_address_literal(name)) return true;
+        char own[256] = "";
+        return ::gethostname(own, sizeof own - 1) == 0 && name == lower(own);
+    }
+
+    /// The checks made before a body is read: the Host, the method, a body where none
+    /// is taken, its size and its type. An answer here closes the connection when the
+    /// request has a body, which is left unread.
+    httplib::Server::HandlerResponse screen(const httplib::Request& req, httplib::Response& res) const {
+        const auto refuse = [&](int status, const std::string& message) {
+            if (has_body(req)) close_after_answer();
+            send_error(res, status, message);
+            return httplib::Server::HandlerResponse::Handled;
+        };
+        if (!req.has_header("Host")) return refuse(400, "the request has no Host header");
+        if (!host_allowed(req.get_header_value("Host"))) {
+            return refuse(403, "Host \"" + req.get_header_value("Host") +
+                                   "\" is not this server's name; use " + url_host() +
+                                   " (or start the server with --host naming the address clients use)");
+        }
+        const std::string allow = allowed_methods(req.path);
+        if (allow.empty()) return refuse(404, status_message(404));
+        const bool allowed = req.method == "GET" || req.method == "HEAD" || req.method == "POST"
+                                 ? (", " + allow + ",").find(", " + req.method + ",") != std::string::npos
+                                 : false;
+        if (!allowed) {
+            res.set_header("Allow", allow);
+            return refuse(405, "method not allowed; use " + allow);
+        }
+        if (req.method != "POST") {
+            if (has_body(req)) return refuse(400, "a " + req.method + " request takes no body");
+            return httplib::Server::HandlerResponse::Unhandled;
+        }
+        if (!is_json_type(req.get_header_value("Content-Type"))) {
+            return refuse(415, "Content-Type must be application/json, got \"" + req.get_header_value("Content-Type") +
+                                   "\"");
+        }
+        if (req.has_header("Content-Length")) {
+            const std::string length = req.get_header_value("Content-Length");
+            const bool digits = !length.empty() && length.size() <= 19 &&
+                                length.find_first_not_of("0123456789") == std::string::npos;
+            if (!digits) return refuse(400, "Content-Length must be a number of bytes, got \"" + length + "\"");
+            if (std::stoull(length) > settings.max_body_bytes) {
+                return refuse(413, "request body too large: at most " + std::to_string(settings.max_body_bytes) +
+                                       " bytes (the server's --max-body)");
+            }
+        }
+        return httplib::Server::HandlerResponse::Unhandled;
+    }
+
+    /// host:port as the URL gives it.
+    std::string url_host() const {
+        const std::string& host = settings.host;
+        const bool v6 = host.find(':') != std::string::npos && host.front() != '[';
+        return (v6 ? "[" + host + "]" : host) + ":" + std::to_string(port);
     }
 
     void routes() {
-        http.Post("/api/indices", [this](const httplib::Request& q, httplib::Response& r) { indices(q, r); });
-        http.Get("/api/map", [this](const httplib::Request& q, httplib::Response& r) { map(q, r); });
-        http.Post("/api/map", [this](const httplib::Request& q, httplib::Response& r) { map(q, r); });
-        http.Post("/api/plan", [this](const httplib::Request& q, httplib::Response& r) { plan(q, r); });
+        using Reader = httplib::ContentReader;
+        http.Post("/api/indices",
+                  [this](const httplib::Request&, httplib::Response& r, const Reader& c) { indices(c, r); });
+        http.Get("/api/map", [this](const httplib::Request& q, httplib::Response& r) { map(q, nullptr, r); });
+        http.Post("/api/map", [this](const httplib::Request& q, httplib::Response& r, const Reader& c) { map(q, &c, r); });
+        http.Post("/api/plan", [this](const httplib::Request&, httplib::Response& r, const Reader& c) { plan(c, r); });
         http.Get("/api/geometry", [this](const httplib::Request&, httplib::Response& r) {
             r.set_content(settings.mechanism.geometry().to_json(), kJson);
         });
@@ -238,24 +715,12 @@ struct Server::Impl {
                 r.set_content(reinterpret_cast<const char*>(a.data), a.size, a.content_type);
             });
         }
-        // The wrong method on a known path is 405, with the methods it takes.
-        const std::pair<const char*, const char*> allowed[] = {
-            {"/api/indices", "POST"}, {"/api/map", "GET, POST"},   {"/api/plan", "POST"},
-            {"/api/geometry", "GET"}, {"/api/scene", "GET"}};
-        for (const auto& [path, method] : allowed) {
-            const std::string allow = method;
-            auto refuse = [allow](const httplib::Request&, httplib::Response& r) {
-                r.set_header("Allow", allow);
-                send_error(r, 405, "method not allowed; use " + allow);
-            };
-            if (allow.find("GET") == std::string::npos) http.Get(path, refuse);
-            if (allow.find("POST") == std::string::npos) http.Post(path, refuse);
-            http.Put(path, refuse);
-            http.Delete(path, refuse);
-            http.Patch(path, refuse);
-        }
-        // Statuses httplib sets itself (404, 413, ...) get the same JSON body.
+        // Host, method (405 with Allow), body size and type, before any body is read.
+        http.set_pre_routing_handler([this](const httplib::Request& q, httplib::Response& r) { return screen(q, r); });
+        // Statuses httplib sets itself (400, 404, 413, ...) get the same JSON body; a
+        // request cut by its deadline is 408.
         http.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request&, httplib::Response& r) {
+            if (tl_connection && tl_connection->timed_out && r.body.empty()) r.status = 408;
             if (r.body.empty()) send_error(r, r.status, status_message(r.status));
             return httplib::Server::HandlerResponse::Handled;
         }));
@@ -281,6 +746,11 @@ struct Server::Impl {
 Server::Server(ServerSettings settings) {
     settings.validate();
     planner::set_log_level(planner::LogLevel::Warn);
+    // glibc gives each thread that allocates its own arena (up to 8 per core) and keeps
+    // what a plan freed in it: 20 plans left 1.3 GB resident. Two arenas, trimmed after
+    // each plan, keep the server near its working size (docs/serve.md). Process-wide,
+    // before the server's threads start.
+    mallopt(M_ARENA_MAX, 2);
     impl_ = std::make_unique<Impl>(std::move(settings));
 }
 
@@ -302,13 +772,11 @@ int Server::bind() {
 bool Server::run() { return impl_->http.listen_after_bind(); }
 
 void Server::stop() {
-    if (impl_) impl_->http.stop();
+    if (!impl_) return;
+    impl_->begin_stop();
+    impl_->http.stop();
 }
 
-std::string Server::url() const {
-    const std::string& host = impl_->settings.host;
-    const bool v6 = host.find(':') != std::string::npos;
-    return "http://" + (v6 ? "[" + host + "]" : host) + ":" + std::to_string(impl_->port) + "/";
-}
+std::string Server::url() const { return "http://" + impl_->url_host() + "/"; }
 
 }  // namespace vam::server

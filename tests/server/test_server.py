@@ -470,7 +470,8 @@ def test_keep_alive_latency(base):
         if k % 5 == 0:
             conn = http.client.HTTPConnection(host, int(port), timeout=30)
         t = time.perf_counter()
-        conn.request("POST", "/api/indices", body=b'{"poses": [[5, 2.9, 10]], "mode": 0}')
+        conn.request("POST", "/api/indices", body=b'{"poses": [[5, 2.9, 10]], "mode": 0}',
+                     headers={"Content-Type": "application/json"})
         conn.getresponse().read()
         times.append(time.perf_counter() - t)
     median = sorted(times)[10]

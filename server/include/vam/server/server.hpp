@@ -18,13 +18,27 @@ namespace vam::server {
 
 /// What the server serves and its bounds; every limit is a named setting.
 struct ServerSettings {
-    std::string host = "127.0.0.1";  ///< loopback unless asked otherwise: there is no authentication
+    /// Loopback unless asked otherwise: there is no authentication. Not empty. A
+    /// request's Host header must name it, or loopback (127.0.0.1, localhost, ::1);
+    /// with a wildcard (0.0.0.0, ::) also any address literal or this machine's name.
+    std::string host = "127.0.0.1";
     int port = 8080;                 ///< 0: any free port
     std::size_t max_body_bytes = std::size_t{1} << 20;  ///< larger bodies: 413
     double max_plan_time_s = 10.0;   ///< a plan request's "time" above this: 400
     int max_grid = 1001;             ///< a map's "grid" above this: 400
     long long max_iterations = 200000;  ///< a plan request's "iterations" above this: 400
-    std::size_t max_poses = 100000;  ///< poses of one indices request
+    /// Poses of one indices request; an answer takes about 5 KB of memory per pose
+    /// while it is built (docs/serve.md).
+    std::size_t max_poses = 10000;
+    /// Memory for the indices, maps and bodies being answered at once, in megabytes
+    /// (10^6 bytes), as estimated from their sizes before the work starts; a request
+    /// that does not fit waits up to plan_wait_s for the others, then is 503; one larger
+    /// than the whole budget runs alone.
+    double request_memory_mb = 128.0;
+    /// A request's line, headers and body must all arrive within this many seconds of
+    /// its first byte (else 408 and the connection is closed), and its answer must be
+    /// sent within as long: a client trickling bytes cannot hold a thread.
+    double request_timeout_s = 10.0;
     /// A plan from scratch waits this long for the running ones (one at a time: plan()
     /// seeds OMPL's process-wide generator), then is 503; the default is the default
     /// cap on a plan's time, so a plan waits out at least one longest plan.
@@ -59,6 +73,8 @@ public:
     int bind();
     /// Serves on the bound socket until stop(); returns false on a socket failure.
     bool run();
+    /// Stops serving: running plans are cancelled, waiting ones answer 503, requests
+    /// being read or queued are dropped; run() returns once the threads have ended.
     void stop();
     /// "http://host:port/" once bound.
     std::string url() const;
