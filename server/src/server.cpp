@@ -100,7 +100,9 @@ struct Connection {
 };
 thread_local Connection* tl_connection = nullptr;
 
-void close_after_answer() {
+/// Closes the connection after this answer, saying so (the client opens a new one).
+void close_after_answer(httplib::Response& res) {
+    res.set_header("Connection", "close");
     if (tl_connection) tl_connection->close = true;
 }
 
@@ -472,7 +474,7 @@ struct Server::Impl {
             return true;
         });
         if (!read) {
-            close_after_answer();  // the rest of the body is unread
+            close_after_answer(res);  // the rest of the body is unread
             if (too_large || res.status == 413) {
                 throw Refusal{413, "request body too large: at most " + std::to_string(settings.max_body_bytes) +
                                        " bytes (the server's --max-body)"};
@@ -649,7 +651,7 @@ struct Server::Impl {
     /// request has a body, which is left unread.
     httplib::Server::HandlerResponse screen(const httplib::Request& req, httplib::Response& res) const {
         const auto refuse = [&](int status, const std::string& message) {
-            if (has_body(req)) close_after_answer();
+            if (has_body(req)) close_after_answer(res);
             send_error(res, status, message);
             return httplib::Server::HandlerResponse::Handled;
         };
