@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdio>
 #include <cstring>
 #include <mutex>
 #include <optional>
@@ -76,9 +77,28 @@ const char* status_message(int status) {
 constexpr double kIndicesBytesPerPose = 5000.0;
 constexpr double kMapBytesPerNode = 40.0;
 constexpr double kParsedBytesPerBodyByte = 16.0;
-// Work estimated above this is followed by malloc_trim, which hands the freed memory
-// back to the system (glibc keeps it otherwise, one arena per thread).
+// After a plan or a request whose work is estimated above kTrimAfterBytes, freed
+// memory is handed back to the system (malloc_trim; glibc keeps it otherwise, in the
+// arena of the thread that freed it) when the resident size is over
+// kTrimAboveResidentBytes. Trimming after every plan made a plan of 300 iterations
+// about 20 ms slower (its memory faulted in again); below the threshold it stays.
 constexpr std::size_t kTrimAfterBytes = std::size_t{8} << 20;
+constexpr std::size_t kTrimAboveResidentBytes = std::size_t{64} << 20;
+
+/// The process's resident size in bytes (/proc/self/statm); 0 when unknown.
+std::size_t resident_bytes() {
+    std::FILE* f = std::fopen("/proc/self/statm", "r");
+    if (!f) return 0;
+    unsigned long size = 0, resident = 0;
+    const int n = std::fscanf(f, "%lu %lu", &size, &resident);
+    std::fclose(f);
+    return n == 2 ? static_cast<std::size_t>(resident) * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE)) : 0;
+}
+
+/// malloc_trim when the resident size is over kTrimAboveResidentBytes.
+void trim_if_large() {
+    if (resident_bytes() > kTrimAboveResidentBytes) malloc_trim(0);
+}
 // Idle and blocked waits are cut into slices this long, so that stop() ends them.
 constexpr int kSliceMs = 50;
 // After a stop, an answer already being written gets this long to go out.
@@ -273,7 +293,7 @@ private:
             ok = process_request(stream, left == 1, closed, nullptr);
             if (connection.reserved_bytes > 0) {  // the answer is sent: its memory is free
                 budget_.release(connection.reserved_bytes);
-                if (connection.reserved_bytes > kTrimAfterBytes) malloc_trim(0);
+                if (connection.reserved_bytes > kTrimAfterBytes) trim_if_large();
                 connection.reserved_bytes = 0;
             }
             if (!ok || closed || connection.close || connection.timed_out) break;
@@ -594,7 +614,7 @@ struct Server::Impl {
             Impl& impl;
             ~Done() {
                 // The planner's memory is freed: hand it back to the system.
-                malloc_trim(0);
+                trim_if_large();
                 {
                     std::lock_guard<std::mutex> lock(impl.plan_mutex);
                     impl.planning = false;
