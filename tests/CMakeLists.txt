@@ -115,6 +115,10 @@ if(TARGET vam_server)
     add_test(NAME server_load_smoke COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/benchmarks/serve_load.py
              --vam $<TARGET_FILE:vam> --requests 200 --clients 8 --plan-iterations 200 --check)
     set_tests_properties(server_load_smoke PROPERTIES TIMEOUT 300)
+    # The soak benchmark (BENCHMARKS.md) for 15 s: only the statuses each kind may get.
+    add_test(NAME server_soak_smoke COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/benchmarks/serve_soak.py
+             --vam $<TARGET_FILE:vam> --minutes 0.25 --check)
+    set_tests_properties(server_soak_smoke PROPERTIES TIMEOUT 300)
   endif()
   find_program(VAM_NODE node)
   find_program(VAM_NPM npm)
