@@ -97,14 +97,14 @@ void add_serve_command(CLI::App& app, Job& job) {
     CLI::App* cmd = app.add_subcommand(
         "serve", "Serve the mechanism and its planner in a browser: one page and a JSON API (docs/serve.md), until "
                  "SIGINT or SIGTERM");
-    cmd->add_option("--host", a->settings.host, "Address to listen on (anything but loopback: no authentication)")
+    cmd->add_option("--host", a->settings.host, "Address to listen on, not empty (anything but loopback: no authentication); a request's Host must name it or loopback")
         ->capture_default_str();
     cmd->add_option("--port", a->settings.port, "Port (0: any free port)")->capture_default_str()->check(CLI::Range(0, 65535));
     cmd->add_option("--geometry", a->common.geometry_path, "Geometry file (JSON, docs/conventions.md section 1)");
     add_scene_option(*cmd, a->common);
     cmd->add_option("--max-body", a->settings.max_body_bytes, "Largest request body in bytes (larger: 413)")
         ->capture_default_str();
-    cmd->add_option("--max-plan-time", a->settings.max_plan_time_s, "Largest planning time a request may ask, seconds")
+    cmd->add_option("--max-plan-time", a->settings.max_plan_time_s, "Largest planning time a request may ask, and the longest any plan runs (one with iterations too), seconds")
         ->capture_default_str();
     cmd->add_option("--plan-wait", a->settings.plan_wait_s,
                     "How long a plan waits for the running one (plans from scratch run one at a time), seconds; then 503")

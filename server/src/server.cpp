@@ -439,11 +439,15 @@ void ServerSettings::validate() const {
     }
 }
 
+namespace {
+
 /// Thrown by a handler to answer with `status` and the message.
 struct Refusal {
     int status;
     std::string message;
 };
+
+}  // namespace
 
 struct Server::Impl {
     ServerSettings settings;
@@ -479,9 +483,18 @@ struct Server::Impl {
         if (tl_connection) tl_connection->reserved_bytes += n;
     }
 
+    /// Gives back what this request reserved (its body is parsed): a request never
+    /// waits for memory while it holds some, so waiting requests cannot block each other.
+    void release_reserved() {
+        if (!tl_connection) return;
+        budget.release(tl_connection->reserved_bytes);
+        tl_connection->reserved_bytes = 0;
+    }
+
     /// The body of a POST, read to at most settings.max_body_bytes (with or without a
     /// Content-Length; a chunked body is never buffered past the limit); 413 past it,
-    /// 408 when it does not arrive in time. Its parsing is reserved from the budget.
+    /// 408 when it does not arrive in time. Its parsing is reserved from the budget
+    /// (release_reserved() once parsed).
     std::string read_body(const httplib::ContentReader& content, httplib::Response& res) {
         std::string body;
         bool too_large = false;
@@ -500,6 +513,7 @@ struct Server::Impl {
                                        " bytes (the server's --max-body)"};
             }
             if (tl_connection && tl_connection->timed_out) throw Refusal{408, status_message(408)};
+            if (*stopping) throw Refusal{503, "shutting down"};
             throw Refusal{400, "request body: could not be read"};
         }
         reserve(kParsedBytesPerBodyByte * static_cast<double>(body.size()));
@@ -527,6 +541,7 @@ struct Server::Impl {
     void indices(const httplib::ContentReader& content, httplib::Response& res) {
         guarded(res, [&] {
             const IndicesRequest r = parse_indices_request(read_body(content, res), settings);
+            release_reserved();
             reserve(kIndicesBytesPerPose * static_cast<double>(r.poses.size()));
             std::optional<ModeEvaluator> own;
             send_json(res, 200, io::indices_document(evaluator_for(r.scene, own), r.poses, r.mode));
@@ -545,6 +560,7 @@ struct Server::Impl {
         guarded(res, [&] {
             const MapRequest r = content ? parse_map_body(read_body(*content, res), settings)
                                          : parse_map_request(req.params, settings);
+            release_reserved();
             reserve(kMapBytesPerNode * static_cast<double>(r.grid) * static_cast<double>(r.grid));
             std::optional<ModeEvaluator> own;
             send_json(res, 200, io::valid_mode_map_document(evaluator_for(r.scene, own), r.phi, r.grid));
@@ -567,6 +583,7 @@ struct Server::Impl {
     void plan(const httplib::ContentReader& content, httplib::Response& res) {
         guarded(res, [&] {
             const PlanBody body = parse_plan_request(read_body(content, res), settings, base);
+            release_reserved();
             const planner::PlanRequest& request = body.request;
             const std::optional<PlanResult> planned =
                 settings.roadmap ? std::optional<PlanResult>(plan_on_roadmap(request)) : plan_from_scratch(request);

@@ -323,6 +323,22 @@ def test_indices_memory():
         check(hwm < 200, f"peak resident size {hwm:.1f} MB")
     finally:
         stop(proc)
+    # A budget that holds one answer and little more: the requests take turns (none
+    # waits for memory while holding some, so none times out).
+    proc, port = start_server("--request-memory", "60", "--plan-wait", "60")
+    try:
+        results = []
+        threads = [threading.Thread(target=ask) for _ in range(8)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        hwm = status_of(proc, "VmHWM")
+        print(f"the same with --request-memory 60: VmHWM {hwm:.1f} MB", flush=True)
+        check(results == [200] * 8, f"all answered in turn: {results}")
+        check(hwm < 130, f"peak resident size with --request-memory 60: {hwm:.1f} MB")
+    finally:
+        stop(proc)
 
 
 def refused(*flags):
