@@ -47,10 +47,6 @@ int run_serve(ServeArgs& a) {
         s.roadmap = r.roadmap;
         s.roadmap_source = a.roadmap;
     }
-    if (s.host != "127.0.0.1" && s.host != "localhost" && s.host != "::1") {
-        std::cerr << "vam serve: warning: listening on " << s.host
-                  << ": there is no authentication, anyone who can reach it can use it\n";
-    }
     // SIGINT and SIGTERM are taken by sigwait below, in this thread only: blocked
     // before the server's threads start, so they inherit the mask.
     sigset_t stop_signals;
@@ -67,8 +63,15 @@ int run_serve(ServeArgs& a) {
                                  : e.field() == "roadmap"         ? "--roadmap"
                                  : e.field() == "plan_wait_s"     ? "--plan-wait"
                                  : e.field() == "threads"         ? "--threads"
+                                 : e.field() == "host"            ? "--host"
+                                 : e.field() == "request_timeout_s" ? "--request-timeout"
+                                 : e.field() == "request_memory_mb" ? "--request-memory"
                                                                   : e.field();
         throw Error(e.kind(), flag, e.reason());
+    }
+    if (s.host != "127.0.0.1" && s.host != "localhost" && s.host != "::1") {
+        std::cerr << "vam serve: warning: listening on " << s.host
+                  << ": there is no authentication, anyone who can reach it can use it\n";
     }
     server::Server server(s);
     server.bind();
@@ -98,20 +101,28 @@ void add_serve_command(CLI::App& app, Job& job) {
     CLI::App* cmd = app.add_subcommand(
         "serve", "Serve the mechanism and its planner in a browser: one page and a JSON API (docs/serve.md), until "
                  "SIGINT or SIGTERM");
-    cmd->add_option("--host", a->settings.host, "Address to listen on (anything but loopback: no authentication)")
+    cmd->add_option("--host", a->settings.host, "Address to listen on, not empty (anything but loopback: no authentication); a request's Host must name it or loopback")
         ->capture_default_str();
     cmd->add_option("--port", a->settings.port, "Port (0: any free port)")->capture_default_str()->check(CLI::Range(0, 65535));
     cmd->add_option("--geometry", a->common.geometry_path, "Geometry file (JSON, docs/conventions.md section 1)");
     add_scene_option(*cmd, a->common);
     cmd->add_option("--max-body", a->settings.max_body_bytes, "Largest request body in bytes (larger: 413)")
         ->capture_default_str();
-    cmd->add_option("--max-plan-time", a->settings.max_plan_time_s, "Largest planning time a request may ask, seconds")
+    cmd->add_option("--max-plan-time", a->settings.max_plan_time_s, "Largest planning time a request may ask, and the longest any plan runs (one with iterations too), seconds")
         ->capture_default_str();
     cmd->add_option("--plan-wait", a->settings.plan_wait_s,
                     "How long a plan waits for the running one (plans from scratch run one at a time), seconds; then 503")
         ->capture_default_str();
     cmd->add_option("--threads", a->settings.threads,
                     "Requests served at once (an open keep-alive connection or a waiting plan holds one)")
+        ->capture_default_str();
+    cmd->add_option("--request-timeout", a->settings.request_timeout_s,
+                    "A request must arrive whole within this many seconds of its first byte (else 408), and its "
+                    "answer be sent within as long")
+        ->capture_default_str();
+    cmd->add_option("--request-memory", a->settings.request_memory_mb,
+                    "Memory for the indices, maps and bodies answered at once, MB, estimated from their sizes; a "
+                    "request that does not fit waits --plan-wait, then 503")
         ->capture_default_str();
     cmd->add_option("--roadmap", a->roadmap,
                     "Answer plans from a prepared roadmap file (vam roadmap build); its geometry and scene are used "
