@@ -12,6 +12,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -63,6 +64,8 @@ struct PlanRequestFields : PlanQueryFields {
     std::map<std::string, std::string> planner_params;
     double time_limit_s;
     std::size_t iterations;
+    double max_wall_time_s;
+    std::shared_ptr<const std::atomic<bool>> cancel;
     double max_memory_mb;
     PlanningSettings settings;
 };
@@ -241,6 +244,13 @@ std::vector<PlanRow> plan_rows() {
              return b.planning_time_s >= 0.9 * budget && c.planning_time_s < 0.5 * b.planning_time_s;
          }},
         {"iterations", [](PlanRequest& r, const PlanResult&) { r.iterations = 3 * kIterations; }},
+        // The wall-clock cap holds beside an iteration budget: a budget that takes longer
+        // than the cap stops at the cap.
+        {"max_wall_time_s", [](PlanRequest& r, const PlanResult&) { r.max_wall_time_s = 0.01; },
+         [](PlanRequest& r) { r.iterations = 20000; },
+         [](const PlanResult& b, const PlanResult& c) { return c.planning_time_s < 0.5 * b.planning_time_s; }},
+        // A flag already set stops the planning before it finds anything.
+        {"cancel", [](PlanRequest& r, const PlanResult&) { r.cancel = std::make_shared<const std::atomic<bool>>(true); }},
         // The memory budget binds only for a roadmap larger than its smallest value.
         {"max_memory_mb", [](PlanRequest& r, const PlanResult&) { r.max_memory_mb = kMinMemoryBudgetMb; },
          [](PlanRequest& r) { r.iterations = 20000; },

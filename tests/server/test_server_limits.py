@@ -251,8 +251,8 @@ def test_plan_cap():
 
 
 def test_sigterm_mid_plan():
-    """SIGTERM while a plan of "time": 1e300 runs (with --max-plan-time 1e300) and three
-    wait: exit 0 within 3 s, every plan answered 503 or dropped, none run."""
+    """SIGTERM while a plan of "time": 1e6 (the option's bound; with --max-plan-time 1e300)
+    runs and three wait: exit 0 within 3 s, every plan answered 503 or dropped, none run."""
     proc, port = start_server("--max-plan-time", "1e300", "--plan-wait", "1e6")
     answers, lock = [], threading.Lock()
 
@@ -265,7 +265,7 @@ def test_sigterm_mid_plan():
         with lock:
             answers.append(out)
 
-    bodies = [dict(DEMO, time=1e300)] + [dict(DEMO, iterations=300, seed=k + 1) for k in range(3)]
+    bodies = [dict(DEMO, time=1e6)] + [dict(DEMO, iterations=300, seed=k + 1) for k in range(3)]
     threads = []
     for body in bodies:
         threads.append(threading.Thread(target=plan, args=(body,)))
