@@ -105,15 +105,14 @@ TrajectoryOptions read_timing(const OptionValues& v, bool along) {
     // planned path's corners are blended as far as validity allows unless it is given.
     if (const std::optional<double> blend = v.real_if_given("blend")) t.blend = *blend;
     else if (along) t.blend = 0.1;
-    naming_options(v, [&] { t.validate(); });
-    if (!v.has("dt")) {
+    naming_options(v, [&] {
         try {
             t.validate();
-        } catch (const Error& e) {
-            if (e.field() == "dt") throw Error(e.kind(), v.name("rate"), e.reason());
+        } catch (const Error& e) {  // the period is the option given: --dt, or --rate's inverse
+            if (e.field() == "dt") throw Error(e.kind(), v.name(v.has("dt") ? "dt" : "rate"), e.reason());
             throw;
         }
-    }
+    });
     return t;
 }
 
@@ -257,6 +256,7 @@ PlanJob read_plan_job(const OptionValues& v, const PlanContext& context) {
     job.by_time = v.text("schedule") == "time";
     job.timed = context.always_timed || v.has("trajectory");
     job.timing = read_timing(v, along);
+    job.sample_option = v.has("dt") ? "dt" : "rate";
 
     // A prepared roadmap: the program's file, or the server's; repaired for the scene.
     std::shared_ptr<const planner::PreparedRoadmap> roadmap = context.roadmap;
@@ -320,7 +320,7 @@ PlanOutcome run_plan_job(const PlanJob& job) {
                 return time_parameterize(r.settings, out.result.path, job.timing);
             } catch (const Error& e) {  // the sample bound: duration x rate (docs/conventions.md section 8)
                 if (e.field() != "dt") throw;
-                throw Error(e.kind(), names.name("rate"), e.reason());
+                throw Error(e.kind(), names.name(job.sample_option), e.reason());
             }
         });
         out.document["trajectory"] = io::trajectory_summary(*out.trajectory, job.timing);

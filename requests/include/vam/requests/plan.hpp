@@ -77,6 +77,9 @@ struct PlanJob {
     TrajectoryOptions timing;
     bool timed = false;    ///< a trajectory is made for a solved plan
     bool by_time = false;  ///< the modes are rescheduled by timed duration (schedule "time")
+    /// The option that set the sample period ("dt", or "rate" by default), named when
+    /// the period is refused.
+    std::string sample_option = "rate";
     /// The roadmap planned on (repaired for the request's scene), when there is one.
     std::optional<RoadmapForScene> roadmap;
     std::vector<OptionWarning> warnings;
