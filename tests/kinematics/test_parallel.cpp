@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -46,15 +48,28 @@ TEST_CASE("parallel_for reports progress on the caller's thread, rising to 1", "
 }
 
 TEST_CASE("parallel_for rethrows a body's exception after the workers return", "[parallel]") {
+    // One thread: the hand-out stops at the failure, so no later item runs.
     std::atomic<int> after{0};
+    REQUIRE_THROWS_WITH(parallel_for(10000, ParallelOptions{1, {}},
+                                     [&](std::size_t i, int) {
+                                         if (i == 17) throw std::runtime_error("item 17 failed");
+                                         if (i > 17) after.fetch_add(1);
+                                     }),
+                        "item 17 failed");
+    CHECK(after.load() == 0);
+    // Two threads: how many items the other worker takes before it sees the failure
+    // depends on timing, but every item it started has finished when the call returns.
+    std::atomic<int> started{0}, finished{0};
     REQUIRE_THROWS_WITH(parallel_for(10000, ParallelOptions{2, {}},
                                      [&](std::size_t i, int) {
                                          if (i == 17) throw std::runtime_error("item 17 failed");
-                                         if (i > 5000) after.fetch_add(1);
+                                         if (i < 17) return;
+                                         started.fetch_add(1);
+                                         std::this_thread::sleep_for(std::chrono::microseconds(50));
+                                         finished.fetch_add(1);
                                      }),
                         "item 17 failed");
-    // The hand-out stops at the failure: far fewer than the 4999 later items ran.
-    CHECK(after.load() < 4999);
+    CHECK(started.load() == finished.load());
 }
 
 TEST_CASE("parallel_for refuses a thread count outside 1 to 256", "[parallel]") {
