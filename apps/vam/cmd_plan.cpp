@@ -45,7 +45,7 @@ int print_planner_help() {
     std::ostringstream out;
     for (const planner::PlannerInfo& p : planner::planners()) {
         out << p.name << (p.kind == planner::PlannerKind::Vamrm ? " (default)" : "") << ": " << p.description
-            << (p.plans_switches ? "" : "; switches modes only through the switch-proposing sampler") << "\n";
+            << (p.plans_switches ? "" : "; " + switch_ability(p)) << "\n";
         for (const planner::PlannerParameter& param : planner::planner_parameters(p.kind)) {
             out << "    --planner-param " << param.name << "=" << param.value
                 << (param.range.empty() ? "" : "  (" + param.range + ")") << "\n";

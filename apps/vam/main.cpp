@@ -9,6 +9,7 @@
 #include "cli.hpp"
 #include "cli_output.hpp"
 #include "commands.hpp"
+#include "suggest.hpp"
 #include "vam/kinematics/error.hpp"
 
 namespace {
@@ -43,6 +44,9 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
+    } catch (const CLI::ExtrasError&) {
+        std::cerr << "vam: invalid input: " << vam::cli::unknown_arguments_message(app) << "\n";
+        return kExitInvalidInput;
     } catch (const CLI::ParseError& e) {
         std::cerr << "vam: invalid input: " << e.what() << "\n";
         return kExitInvalidInput;

@@ -30,16 +30,18 @@ void warn_ineffective_plan_options(const CLI::App& plan, const PlanRun& run) {
         warn(line);
 }
 
+std::string switch_ability(const planner::PlannerInfo& p) {
+    if (p.plans_switches) return "plans actuating-mode switches";
+    if (p.kind == planner::PlannerKind::BITstar)  // docs/planner.md: its own sampler never repeats a pose
+        return "cannot switch actuating modes (it draws its own samples, never a pose twice)";
+    return "switches actuating modes only where its switch-proposing sampler offers a switch";
+}
+
 std::string no_switch_hint(const std::string& planner_name) {
     for (const planner::PlannerInfo& p : planner::planners()) {
         if (p.name != planner_name || p.plans_switches) continue;
-        if (p.kind == planner::PlannerKind::BITstar)  // docs/planner.md: its own sampler never repeats a pose
-            return p.name + " cannot switch actuating modes (it draws its own samples, never a pose twice), so it "
-                            "solves only queries that one mode serves; vamrm (the default) and the lattice plan "
-                            "switches";
-        return p.name + " does not plan actuating-mode switches itself (it switches only where its "
-                        "switch-proposing sampler offers a switch), so a query that needs a switch may go "
-                        "unsolved; vamrm (the default) and the lattice plan switches";
+        return p.name + " " + switch_ability(p) +
+               ", so a query that needs a switch may go unsolved; vamrm (the default) and the lattice plan switches";
     }
     return "";
 }

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "vam/io/option_notes.hpp"
+#include "vam/planner/planner.hpp"
 
 namespace vam::cli {
 
@@ -21,6 +22,9 @@ using PlanRun = io::PlanRun;
 /// in it: the planner's options with --along, the timing options without a timed path,
 /// --time beside --iterations.
 void warn_ineffective_plan_options(const CLI::App& plan, const PlanRun& run);
+
+/// How a planner switches modes, for --planner-help and the hint below.
+std::string switch_ability(const planner::PlannerInfo& p);
 
 /// For a planner that does not plan switches itself and found no path: why that may
 /// be ("" for the others).

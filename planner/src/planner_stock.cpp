@@ -48,7 +48,7 @@ ob::PlannerPtr make(const ob::SpaceInformationPtr& si) {
 const std::vector<PlannerEntry>& registry() {
     using K = PlannerKind;
     static const std::vector<PlannerEntry> entries{
-        {{K::Vamrm, "vamrm", "mode-switching lazy PRM* over (pose, mode), anytime (the default)", true},
+        {{K::Vamrm, "vamrm", "mode-switching lazy PRM* over (pose, mode), anytime", true},
          make<ModeSwitchingRoadmap>},
         {{K::Lattice, "lattice", "A* on a regular (x, y, phi) x mode lattice (resolution-optimal baseline; slow)", true},
          {}},
