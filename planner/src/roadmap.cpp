@@ -52,6 +52,8 @@ struct ModeSwitchingRoadmap::Impl {
     std::size_t poses_after_last_prune = 0;
     std::size_t prunes = 0;
     std::size_t peak_memory = 0;  ///< the largest memory estimate since the last clear()
+    std::size_t bytes_at_last_check = 0;  ///< the estimate at the last pruneDue()
+    std::size_t largest_growth = 0;       ///< the largest growth between two pruneDue() calls
 };
 
 namespace {
@@ -208,6 +210,8 @@ void ModeSwitchingRoadmap::clear() {
     I.poses_after_last_prune = 0;
     I.prunes = 0;
     I.peak_memory = 0;
+    I.bytes_at_last_check = 0;
+    I.largest_growth = 0;
 }
 
 void ModeSwitchingRoadmap::clearQuery() {
@@ -353,7 +357,11 @@ bool ModeSwitchingRoadmap::pruneDue() {
     const detail::Roadmap& R = *I.roadmap;
     const std::size_t bytes = R.memory_bytes();
     I.peak_memory = std::max(I.peak_memory, bytes);
-    if (static_cast<double>(bytes) > I.max_memory_mb * 1e6) return true;
+    // The budget is a cap on the peak, not a trigger after it: prune while the next
+    // growth, judged by the largest seen between two checks, still fits under it.
+    if (bytes > I.bytes_at_last_check) I.largest_growth = std::max(I.largest_growth, bytes - I.bytes_at_last_check);
+    I.bytes_at_last_check = bytes;
+    if (static_cast<double>(bytes + 2 * I.largest_growth) > I.max_memory_mb * 1e6) return true;
     // Informed pruning once the best cost has improved and the roadmap has grown by a
     // quarter since the last pruning (so that its O(n) pass is paid once per n / 4 poses).
     return I.best.cost < I.cost_at_last_prune &&

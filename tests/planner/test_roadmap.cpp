@@ -225,6 +225,8 @@ TEST_CASE("vamrm stays within its memory budget, keeps improving, and stays dete
     CHECK(large.planner->pruneCount() >= 1);
     CHECK(large.planner->prunedPoseCount() > 0);
     CHECK(static_cast<double>(large.planner->memoryBytes()) <= kBudgetMb * 1e6);
+    // ... and so does the peak, which plan() reports as planner_memory_mb.
+    CHECK(static_cast<double>(large.planner->peakMemoryBytes()) <= kBudgetMb * 1e6);
     // Without a tight budget the same run keeps far more poses.
     const Query free = run(20000, 2, 4096.0);
     CHECK(free.planner->poseCount() > large.planner->poseCount());
