@@ -150,7 +150,9 @@ int run_plan(const PlanArgs& a) {
                   result.planner.c_str(), result.cost, result.length, result.switches,
                   result.switches == 1 ? "" : "es", result.clutch_changes, result.clutch_changes == 1 ? "" : "s",
                   result.time_to_first_s);
-    summary((job.demonstration ? "demonstration query: " : "") + std::string(line) + "; wrote " + file_list(written));
+    summary((job.demonstration ? "demonstration query: " : "") + std::string(line) +
+            timing_summary(outcome.trajectory ? &*outcome.trajectory : nullptr, outcome.by_time ? &*outcome.by_time : nullptr) +
+            "; wrote " + file_list(written));
     commit();
     return 0;
 }

@@ -9,6 +9,8 @@
 
 #include "vam/io/option_notes.hpp"
 #include "vam/planner/planner.hpp"
+#include "vam/trajectory/time_schedule.hpp"
+#include "vam/trajectory/trajectory.hpp"
 
 namespace vam::cli {
 
@@ -22,6 +24,11 @@ using PlanRun = io::PlanRun;
 /// in it: the planner's options with --along, the timing options without a timed path,
 /// --time beside --iterations.
 void warn_ineffective_plan_options(const CLI::App& plan, const PlanRun& run);
+
+/// What the summary line says about a timed plan: the motion's duration, its stops and
+/// switch holds, the peak torque of each motor against its limit and the margin left,
+/// and what `--schedule time` gained over the default schedule ("" without a trajectory).
+std::string timing_summary(const vam::Trajectory* trajectory, const vam::TimeSchedule* by_time);
 
 /// How a planner switches modes, for --planner-help and the hint below.
 std::string switch_ability(const planner::PlannerInfo& p);
