@@ -417,7 +417,7 @@ LatticeResult LatticeSearch::run() {
         std::snprintf(budget, sizeof budget, "%g", opt_.max_memory_mb);
         result.reason = "memory budget of " + std::string(budget) + " MB reached after " + std::to_string(expanded_) +
                         " expansions (" + std::to_string(keys_.size()) + " lattice states at " + resolution_text() +
-                        "); raise the budget (--max-memory) or coarsen the lattice (--planner-param "
+                        "); raise the budget (max_memory_mb) or coarsen the lattice (planner_params "
                         "xy_resolution=..., phi_resolution_deg=...)";
     } catch (const Cancelled&) {
         result.reason = "cancelled after " + std::to_string(expanded_) + " expansions at " + resolution_text();
@@ -426,7 +426,7 @@ LatticeResult LatticeSearch::run() {
         std::snprintf(limit, sizeof limit, "%g", opt_.time_limit_s);
         result.reason = "time limit of " + std::string(limit) + " s reached after " + std::to_string(expanded_) +
                         " expansions at " + resolution_text() +
-                        "; allow more time (--time) or coarsen the lattice (--planner-param xy_resolution=..., "
+                        "; allow more time (time_limit_s) or coarsen the lattice (planner_params xy_resolution=..., "
                         "phi_resolution_deg=...)";
     }
     result.xy_resolution = opt_.xy_resolution;

@@ -121,6 +121,29 @@ std::vector<Array> broadcast(const py::object& x, const py::object& y, const py:
     return out;
 }
 
+/// True when the poses come as one (..., 3) array in x, y and phi_deg left out; one of
+/// them left out alone is invalid input saying how to call.
+bool poses_given(const py::object& y, const py::object& phi_deg) {
+    if (y.is_none() && phi_deg.is_none()) return true;
+    if (y.is_none() || phi_deg.is_none()) {
+        throw_invalid(y.is_none() ? "y" : "phi_deg",
+                      "is missing: give x, y and phi_deg, or the poses as one (..., 3) array of (x, y, phi_deg) rows "
+                      "with the mode by keyword (mech.indices(poses, mode=1))");
+    }
+    return false;
+}
+
+/// Column k of an (..., 3) array of poses.
+py::object pose_column(const py::object& poses, int k) {
+    const auto array = py::array_t<double, py::array::forcecast>::ensure(poses);
+    if (!array || array.ndim() < 1 || array.shape(array.ndim() - 1) != 3) {
+        throw_invalid("x", "with y and phi_deg left out must be an (..., 3) array of poses (x, y, phi_deg), got " +
+                               std::string(py::str(py::type::of(poses).attr("__name__"))) +
+                               (array ? " of shape " + std::string(py::str(array.attr("shape"))) : std::string()));
+    }
+    return array[py::make_tuple(py::ellipsis(), k)];
+}
+
 py::dict indices(const PyMechanism& self, const py::object& x, const py::object& y, const py::object& phi_deg,
                  int mode, const std::string& index, double length, const py::object& scene, double min_inv_kappa,
                  double max_psi, int threads) {
@@ -131,7 +154,8 @@ py::dict indices(const PyMechanism& self, const py::object& x, const py::object&
     const bool feasibility = evaluator.feasibility() != nullptr;  // joint limits or a scene
     const bool torque = evaluator.torque_limit() != nullptr;      // a torque limit in the geometry
 
-    const std::vector<Array> arrays = broadcast(x, y, phi_deg);
+    const std::vector<Array> arrays = poses_given(y, phi_deg) ? broadcast(pose_column(x, 0), pose_column(x, 1), pose_column(x, 2))
+                                                               : broadcast(x, y, phi_deg);
     const std::vector<py::ssize_t> shape(arrays[0].shape(), arrays[0].shape() + arrays[0].ndim());
     const Inputs in{arrays[0].data(), arrays[1].data(), arrays[2].data(), static_cast<std::size_t>(arrays[0].size())};
     const char* names[3] = {"x", "y", "phi_deg"};
@@ -182,12 +206,14 @@ py::dict indices(const PyMechanism& self, const py::object& x, const py::object&
 }  // namespace
 
 void bind_indices(py::module_&, py::class_<PyMechanism>& mechanism) {
-    mechanism.def("indices", &indices, py::arg("x"), py::arg("y"), py::arg("phi_deg"), py::arg("mode") = 0,
+    mechanism.def("indices", &indices, py::arg("x"), py::arg("y") = py::none(), py::arg("phi_deg") = py::none(), py::arg("mode") = 0,
                   py::arg("index") = "J", py::arg("length") = 0.0, py::arg("scene") = py::none(), py::kw_only(),
                   py::arg("min_inv_kappa") = 0.15, py::arg("max_psi") = 75.0, py::arg("threads") = 0,
                   R"doc(Kinetostatic indices of poses, vectorised (docs/conventions.md sections 3 and 9).
 
-x, y, phi_deg: numbers or arrays that broadcast to one shape (phi in degrees).
+x, y, phi_deg: numbers or arrays that broadcast to one shape (phi in degrees); or the
+    poses as one (..., 3) array of (x, y, phi_deg) rows in x, y and phi_deg left out
+    (mech.indices(poses, mode=1)).
 mode: 1-8 for one actuating mode (numbered as the paper's Table 1), or 0 for all
     eight, which adds a last axis of 8 (modes 1..8) to the per-mode arrays.
 index: "J" (the kinematic Jacobian, default) or "A" (the direct Jacobian).

@@ -419,12 +419,36 @@ blend (None: as large as validity allows; 0: stop at every corner; D: within D o
 each corner), payload ((fx, fy, mz) on the platform at P, or None).
 
 Returns a dict with the fields of plan.json's "trajectory" (duration_s, samples,
-limits, switch_events, stops, min_inv_kappa, max_psi_deg) and the samples as numpy arrays: t, x, y, phi_deg, mode,
+limits, switch_events, stops, min_inv_kappa, max_psi_deg) and the samples as numpy arrays
+(vam.to_json(result) or json.dumps(result, default=vam.json_default) writes them as lists): t, x, y, phi_deg, mode,
 and (n, 3) arrays q (the active mode's actuated joints), alpha, delta, theta in
 degrees, unwrapped; motor (the parallelogram's absolute angle, the CSV's motor1..3)
 under the parallelogram drive; torque with a payload (J^T w) or a dynamics object (the full inverse
 dynamics, N m); velocity and acceleration (n, 3) of the platform: x, y in geometry units
 per second (squared), phi in degrees.)doc");
+
+    // Results hold numpy arrays (trajectories, indices): json.dumps needs a default for them.
+    m.def(
+        "json_default",
+        [](const py::object& value) -> py::object {
+            if (py::hasattr(value, "tolist")) return value.attr("tolist")();
+            throw py::type_error("Object of type " + std::string(py::str(py::type::of(value).attr("__name__"))) +
+                                 " is not JSON serializable");
+        },
+        py::arg("value"),
+        R"doc(json.dumps's `default` for the module's results: numpy arrays and scalars as lists and
+numbers. json.dumps(vam.plan(..., trajectory=True), default=vam.json_default).)doc");
+    m.def(
+        "to_json",
+        [](const py::object& value, const py::kwargs& kwargs) -> py::object {
+            py::dict options;
+            for (const auto& item : kwargs) options[item.first] = item.second;
+            options["default"] = py::module_::import("vam").attr("json_default");
+            return py::module_::import("json").attr("dumps")(value, **options);
+        },
+        py::arg("value"),
+        R"doc(JSON text of a result of the module, numpy arrays included (as lists): json.dumps with
+default=vam.json_default; keyword arguments (indent, sort_keys, ...) go to json.dumps.)doc");
 
     m.def(
         "demonstration_query",

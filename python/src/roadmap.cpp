@@ -145,6 +145,16 @@ fails is dropped; rm.repair then holds the counts, and every rm.plan dict carrie
 Plan from start to goal, each (x, y, phi_deg), on the roadmap: the dict of vam.plan
 (plan.json's fields, planner "roadmap"); the path passed the exact re-check.)doc");
     rm.def_property_readonly("stats", &stats, "What the roadmap holds and how it was built.");
+    rm.def("__repr__", [](const Roadmap& r) {
+        const planner::RoadmapStats& s = r.roadmap.stats();
+        const vam::PlanningSettings& settings = r.roadmap.settings();
+        return "<vam.Roadmap: " + std::to_string(s.poses) + " poses, " + std::to_string(s.nodes) + " nodes, " +
+               std::to_string(s.motion_edges) + " motion edges, " + std::to_string(s.switch_edges) +
+               " switch edges; min_inv_kappa " + number_text(settings.thresholds.min_inv_kappa) + ", max_psi " +
+               number_text(settings.thresholds.max_psi_deg) +
+               (settings.scene ? ", a scene of " + std::to_string(settings.scene->obstacles.size()) + " obstacles" : "") +
+               (r.repair ? ", repaired for it" : "") + ">";
+    });
     rm.def_property_readonly(
         "repair", [](const Roadmap& r) -> py::object { return r.repair ? to_python(*r.repair) : py::none(); },
         R"doc(None, or when load() repaired the roadmap for another scene, what the repair did: the

@@ -1,5 +1,7 @@
 #include "vam/requests/plan.hpp"
 
+#include <cstring>
+
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -286,6 +288,23 @@ PlanJob read_plan_job(const OptionValues& v, const PlanContext& context) {
     return job;
 }
 
+namespace {
+
+/// A planner's reason names PlanRequest's fields ("raise the budget (max_memory_mb)"):
+/// in the caller's spelling, the options that set them ("--max-memory", "max_memory").
+std::string spelled_reason(std::string reason, const OptionValues& names) {
+    const std::pair<const char*, const char*> fields[] = {
+        {"(max_memory_mb)", "max_memory"}, {"(time_limit_s)", "time"}, {"(planner_params ", "planner_params"}};
+    for (const auto& [field, key] : fields) {
+        const std::string spelled = "(" + names.name(key) + (field[std::strlen(field) - 1] == ' ' ? " " : ")");
+        for (std::size_t at = 0; (at = reason.find(field, at)) != std::string::npos; at += spelled.size())
+            reason.replace(at, std::strlen(field), spelled);
+    }
+    return reason;
+}
+
+}  // namespace
+
 PlanOutcome run_plan_job(const PlanJob& job) {
     PlanOutcome out;
     const planner::PlanRequest& r = job.request;
@@ -302,6 +321,7 @@ PlanOutcome run_plan_job(const PlanJob& job) {
             throw Error(e.kind(), names.name("along") + "[" + std::to_string(index) + "]", e.reason());
         }
     });
+    out.result.reason = spelled_reason(out.result.reason, names);
     if (job.by_time && out.result.status == PlanStatus::Solved)
         out.by_time = reschedule_by_time(r.settings, job.timing, r.start_mode, r.goal_mode, out.result);
 
