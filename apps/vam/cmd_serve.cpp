@@ -12,6 +12,7 @@
 
 #include "cli_output.hpp"
 #include "commands.hpp"
+#include "option_limits.hpp"
 #include "vam/requests/plan.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
@@ -103,7 +104,7 @@ void add_serve_command(CLI::App& app, Job& job) {
                  "SIGINT or SIGTERM");
     cmd->add_option("--host", a->settings.host, "Address to listen on, not empty (anything but loopback: no authentication); a request's Host must name it or loopback")
         ->capture_default_str();
-    cmd->add_option("--port", a->settings.port, "Port (0: any free port)")->capture_default_str()->check(CLI::Range(0, 65535));
+    cmd->add_option("--port", a->settings.port, "Port (0: any free port)")->capture_default_str();
     cmd->add_option("--geometry", a->common.geometry_path, "Geometry file (JSON, docs/conventions.md section 1)");
     add_scene_option(*cmd, a->common);
     cmd->add_option("--max-body", a->settings.max_body_bytes, "Largest request body in bytes (larger: 413)")
@@ -128,6 +129,7 @@ void add_serve_command(CLI::App& app, Job& job) {
                     "Answer plans from a prepared roadmap file (vam roadmap build); its geometry and scene are used "
                     "unless --geometry or --scene is given; a --geometry must be the file's, another --scene "
                     "repairs the roadmap for it at start-up");
+    apply_option_limits(*cmd);  // the table's bounds, decimal digits only
     a->command = cmd;
     cmd->callback([a, &job] { job = [a] { return run_serve(*a); }; });
 }

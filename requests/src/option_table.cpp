@@ -169,6 +169,21 @@ std::vector<OptionSpec> make_table() {
          "each pose is joined to at most 1000 others", {"build"}, kCli, cli_only, {}});
     add({"max_memory", "--max-memory", T::Real, "MB", -1e308, 1e6, false, false, "", "",
          "1 TB, beyond any machine's memory", {"build"}, kCli, cli_only, {}});
+    // vam serve's own settings (the server's limits: docs/serve.md).
+    const std::vector<std::string> serve{"serve"};
+    add({"port", "--port", T::Integer, "", 0, 65535, false, false, "", "", "a TCP port number", serve, kCli, cli_only, {}});
+    add({"max_body", "--max-body", T::Integer, "bytes", 1, 1e9, false, false, "", "",
+         "a body is held in memory whole; 1 GB is beyond any request the page or the API makes", serve, kCli, cli_only, {}});
+    add({"max_plan_time", "--max-plan-time", T::Real, "s", 0.0, 1e308, true, false, "", "",
+         "any finite cap: each plan's own time is bounded by the time option", serve, kCli, cli_only, {}});
+    add({"plan_wait", "--plan-wait", T::Real, "s", 0.0, 1e6, false, false, "", "",
+         "a wait of more than 11 days is no limit", serve, kCli, cli_only, {}});
+    add({"threads", "--threads", T::Integer, "", 1, 1024, false, false, "", "",
+         "each thread holds a connection; more than 1024 passes a process's usual file limit", serve, kCli, cli_only, {}});
+    add({"request_timeout", "--request-timeout", T::Real, "s", 0.1, 86400, false, false, "", "",
+         "shorter than a round trip on a slow network, or longer than a day", serve, kCli, cli_only, {}});
+    add({"request_memory", "--request-memory", T::Real, "MB", 1, 1e7, false, false, "", "",
+         "10 TB, beyond any machine's memory", serve, kCli, cli_only, {}});
     add({"seed", "--seed", T::Integer, "", -1e308, 4294967295.0, false, false, "", "",
          "the random generators take a 32-bit seed", {"build", "design", "workspace", "indices", "serve"}, kCli,
          cli_only, {}});

@@ -341,4 +341,30 @@ TEST_CASE("vam plan: an iteration budget and a seed give identical waypoints", "
     }
 }
 
+TEST_CASE("vam serve: a bad setting is refused before it listens, naming the flag and the bound", "[cli][bad-input][serve]") {
+    if (!has_subcommand("serve")) return;  // built without the server
+    const fs::path dir = scratch("serve_flags");
+    const std::vector<Case> cases{
+        {"--max-body -5", "--max-body: below the bound 1 bytes, got -5"},
+        {"--max-body 0x10", "--max-body: \"0x10\" is not a whole number"},
+        {"--max-body 1e3", "--max-body: \"1e3\" is not a whole number"},
+        {"--max-body 99999999999999999999", "--max-body: above the bound 1000000000 bytes"},
+        {"--port 70000", "--port: above the bound 65535"},
+        {"--port -1", "--port: below the bound 0"},
+        {"--threads 0", "--threads: below the bound 1"},
+        {"--threads 2000", "--threads: above the bound 1024"},
+        {"--max-plan-time 0", "--max-plan-time: must be above 0 s"},
+        {"--max-plan-time nan", "--max-plan-time"},
+        {"--plan-wait -1", "--plan-wait: below the bound 0 s"},
+        {"--request-timeout 0.01", "--request-timeout: below the bound 0.1 s"},
+        {"--request-memory inf", "--request-memory"},
+    };
+    for (const Case& c : cases) {
+        INFO("serve " << c.args);
+        // A setting accepted by mistake would serve: the time limit ends it, and the status fails.
+        const std::string port = c.args.rfind("--port", 0) == 0 ? "" : "--port 0 ";
+        require_rejected(vam_run("serve " + port + c.args, dir, "/dev/null", 10), c.status, c.named, dir);
+    }
+}
+
 }  // namespace test_cli_bad_input
