@@ -26,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "assets.hpp"
+#include "options_document.hpp"
 #include "requests.hpp"
 #include "vam/io/number_format.hpp"
 #include "vam/io/plan_document.hpp"
@@ -656,7 +657,8 @@ struct Server::Impl {
                                                                  {"/api/map", "GET, HEAD, POST"},
                                                                  {"/api/plan", "POST"},
                                                                  {"/api/geometry", "GET, HEAD"},
-                                                                 {"/api/scene", "GET, HEAD"}};
+                                                                 {"/api/scene", "GET, HEAD"},
+                                                                 {"/api/options", "GET, HEAD"}};
         for (const auto& [p, methods] : api) {
             if (path == p) return methods;
         }
@@ -744,6 +746,10 @@ struct Server::Impl {
         });
         http.Get("/api/scene", [this](const httplib::Request&, httplib::Response& r) {
             r.set_content(settings.scene ? settings.scene->to_json() : Scene{}.to_json(), kJson);
+        });
+        http.Get("/api/options", [this](const httplib::Request&, httplib::Response& r) {
+            send_json(r, 200, options_document(evaluator.thresholds(), evaluator.torque_limit() != nullptr,
+                                               settings.roadmap != nullptr));
         });
         for (std::size_t i = 0; i < kAssetCount; ++i) {
             const Asset& a = kAssets[i];

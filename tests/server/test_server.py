@@ -10,6 +10,7 @@ import http.client
 import io
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -220,6 +221,7 @@ def test_dynamics():
             return
         samples = doc["trajectory"]["samples"]
         check_rates(samples, doc["trajectory"]["limits"]["max_velocity_deg_s"], "table-top")
+        check(request(base, "/api/options")[1]["served"]["torque_limit"] is True, "the table-top serves a torque limit")
         check("torque" in samples and len(samples["torque"]) == len(samples["t"]), "table-top samples have torques")
         with tempfile.TemporaryDirectory() as d:
             csv_path = os.path.join(d, "t.csv")
@@ -264,6 +266,7 @@ def test_roadmap():
         try:
             status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "seed": 4})
             check(status == 200 and doc.get("planner") == "roadmap", f"roadmap plan: {status} {str(doc)[:200]}")
+            check(request(base, "/api/options")[1]["served"]["roadmap"] is True, "GET /api/options says it serves a roadmap")
             for key in ("status", "cost", "length", "switches", "waypoints"):
                 check(doc.get(key) == reference.get(key), f"roadmap plan {key} equals vam plan --roadmap's")
             check(len(doc.get("trajectory", {}).get("samples", {}).get("t", [])) > 2, "roadmap plan's trajectory")
@@ -343,6 +346,36 @@ def test_documents(base):
     check(status == 200 and "<svg" in page, "the page")
     for path in ("/app.js", "/style.css", "/index.html"):
         check(request(base, path)[0] == 200, f"asset {path}")
+
+
+def test_options(base):
+    """GET /api/options: the plan options POST /api/plan takes, as `vam plan --help` lists
+    them (flag and default), each one read by the plan (a wrong value is 400 naming it),
+    and the thresholds the server serves (the CLI's defaults)."""
+    status, doc = request(base, "/api/options")
+    check(status == 200 and doc.get("command") == "plan" and len(doc.get("options", [])) >= 15,
+          f"GET /api/options: {status} {str(doc)[:200]}")
+    if status != 200:
+        return
+    help_text = subprocess.run([VAM, "plan", "--help"], capture_output=True, text=True).stdout
+    for o in doc["options"]:
+        shown = re.search(rf"{re.escape(o['flag'])} [^\s=]+(=(\S+))?", help_text)
+        check(shown is not None, f"{o['flag']} is in vam plan --help")
+        if shown is not None and o["default"] is not None:
+            check(shown.group(2) == o["default"], f"{o['flag']}: default {o['default']} as the CLI shows it ({shown.group(0)})")
+        if o["key"] in ("start", "goal"):
+            continue
+        status, answer = request(base, "/api/plan", {"start": [4.2, 0.25, 10], "goal": [7.65, 3.6, 10], o["key"]: []})
+        check(status == 400 and answer["error"].startswith(o["key"]) and "unknown" not in answer["error"],
+              f"POST /api/plan reads {o['key']}: {status} {answer}")
+    keys = {o["key"] for o in doc["options"]}
+    check("min_inv_kappa" not in keys and "trajectory" not in keys, "only the server's options")
+    served = doc["served"]
+    for flag, key in (("--min-inv-kappa", "min_inv_kappa"), ("--max-psi", "max_psi_deg")):
+        default = re.search(rf"{flag} \S+=(\S+)", help_text).group(1)
+        check(served[key] == float(default), f"served {key} {served[key]} is the CLI's default {default}")
+    check(served["roadmap"] is False and served["torque_limit"] is False, f"served: {served}")
+    check(request(base, "/api/options", body={}, method="POST")[0] == 405, "POST /api/options is 405")
 
 
 def raw_get(base, path):
@@ -509,7 +542,7 @@ def stop(proc, sig):
 def main():
     proc, base = start_server("--max-body", str(MAX_BODY), "--max-plan-time", str(MAX_PLAN_TIME), "--plan-wait", "1")
     try:
-        for test in (test_documents, test_indices, test_map, test_plan, test_bad_input, test_mutations, test_load,
+        for test in (test_documents, test_options, test_indices, test_map, test_plan, test_bad_input, test_mutations, test_load,
                      test_no_compression, test_keep_alive_latency, test_busy):
             test(base)
             check(proc.poll() is None, f"server alive after {test.__name__}")
