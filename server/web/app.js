@@ -570,7 +570,7 @@ const fmt = (v) => (Math.abs(v) >= 100 ? v.toFixed(1) : Math.abs(v) >= 1 ? v.toF
 
 // A plot over time of one or more series with axes, tick labels and the given
 // thresholds dashed; `note` is written after the title (the peak, the margin).
-const PLOT = { left: 40, right: 6, top: 14, bottom: 16 };
+const PLOT = { left: 40, right: 6, top: 26, bottom: 16 };
 function plot(id, series, lo, hi, limits, title, note) {
   const g = $(id);
   g.replaceChildren();
@@ -600,9 +600,8 @@ function plot(id, series, lo, hi, limits, title, note) {
   for (const limit of limits) {
     el("line", { class: "limit", x1: PLOT.left, x2: w - PLOT.right, y1: Y(limit), y2: Y(limit), stroke: "#c00", "stroke-dasharray": "3 3" }, g);
   }
-  const head = el("text", { class: "title", x: PLOT.left + 4, y: 11 }, g);
-  head.textContent = title;
-  const n = el("tspan", { class: "note", dx: 8, "font-weight": "bold" }, head);
+  el("text", { class: "title", x: PLOT.left, y: 11 }, g).textContent = title;
+  const n = el("text", { class: "note", x: PLOT.left, y: 23, "font-weight": "bold" }, g);
   n.textContent = note.text;
   n.dataset.value = note.value;
   el("line", { id: id + "-cursor", x1: X(state.t), x2: X(state.t), y1: PLOT.top, y2: h - PLOT.bottom, stroke: "#888" }, g);
@@ -709,7 +708,7 @@ async function init() {
     // The picture takes the box's proportions at its width.
     const b = state.box, w = svg.width.baseVal.value;
     svg.setAttribute("height", Math.round(Math.min(560, Math.max(320, w * (b.y1 - b.y0) / (b.x1 - b.x0)))));
-    if (parallelogram()) $("joints-head").textContent = "driven joints (°; θ: motor)";
+    if (parallelogram()) $("joints-head").title = "θ: the motor angle of the parallelogram, the direction of B_iC_i";
     drawLegend();
     buildOptions();
     drawObstacles();
