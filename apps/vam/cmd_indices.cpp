@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "table_flags.hpp"
 #include "vam/io/csv.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/indices.hpp"
@@ -13,16 +14,12 @@
 namespace vam::cli {
 namespace {
 
-struct IndicesOptions {
-    CommonOptions common;
-    std::string input = "-";
-};
-
-int run_indices(const IndicesOptions& options) {
-    const Mechanism mechanism = load_mechanism(options.common);
-    const std::shared_ptr<const Scene> scene = load_scene(options.common);
-    const ModeEvaluator evaluator(mechanism, load_index_options(options.common), load_thresholds(options.common),
-                                  scene);
+int run_indices(const TableFlags& flags) {
+    // The options are the table's (requests/src/option_table.cpp), read by the request layer.
+    const requests::OptionValues values = flags.values();
+    const Mechanism mechanism = values.mechanism("geometry");
+    const std::shared_ptr<const Scene> scene = values.scene("scene");
+    const ModeEvaluator evaluator(mechanism, read_index_options(values), read_thresholds(values), scene);
     // docs/conventions.md section 7: the feasibility columns appear only with a scene or joint limits,
     // so that every other output stays as it was.
     const bool feasibility_columns = evaluator.feasibility() != nullptr;
@@ -32,7 +29,7 @@ int run_indices(const IndicesOptions& options) {
     // Two passes over the text: the first validates every row, so a bad row writes
     // nothing; the second evaluates and writes in chunks. Nothing per row is kept, so
     // memory stays at the size of the input however many rows it has.
-    const std::string text = read_file(options.input);
+    const std::string text = read_file(values.text("input"));
     const std::vector<std::string> header{"x", "y", "phi_deg", "mode"};
     struct Row {
         Pose pose;
@@ -95,14 +92,12 @@ int run_indices(const IndicesOptions& options) {
 }  // namespace
 
 void add_indices_command(CLI::App& app, Job& job) {
-    auto options = std::make_shared<IndicesOptions>();
+    auto flags = std::make_shared<TableFlags>();
+    flags->command = "indices";
     CLI::App* cmd = app.add_subcommand(
         "indices", "Kinetostatic indices of poses: CSV x,y,phi_deg,mode on stdin (mode 0 = all eight), CSV out");
-    add_model_options(*cmd, options->common);
-    add_index_options(*cmd, options->common);
-    add_scene_option(*cmd, options->common);
-    cmd->add_option("--input", options->input, "Input CSV file ('-' for stdin)")->capture_default_str();
-    cmd->callback([options, &job] { job = [options] { return run_indices(*options); }; });
+    add_table_flags(*cmd, *flags);
+    cmd->callback([flags, &job] { job = [flags] { return run_indices(*flags); }; });
 }
 
 }  // namespace vam::cli

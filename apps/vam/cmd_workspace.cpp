@@ -18,6 +18,7 @@
 #include "commands.hpp"
 #include "flag_names.hpp"
 #include "option_limits.hpp"
+#include "table_flags.hpp"
 #include "vam/io/workspace_document.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
@@ -30,13 +31,14 @@ namespace {
 
 using nlohmann::json;
 
+/// The options of `vam workspace`, read from the table's flags by the request layer.
 struct WorkspaceArgs {
-    CommonOptions common;
-    std::string table = "both";
-    double phi_deg = 17.5;
-    int grid = 401;
-    double phi_step_deg = 1.0;
-    int threads = 2;
+    std::string geometry_path, scene_path;  // as given; empty: none
+    std::string table;
+    double phi_deg = 0.0;
+    int grid = 0;
+    double phi_step_deg = 0.0;
+    int threads = 0;
     std::string svg_dir;
     std::string json_path;
 };
@@ -180,11 +182,23 @@ void add_svgs(const Context& ctx, const DextrousMap* map, const RdwTable* rdw, d
     }
 }
 
-int run_workspace(const WorkspaceArgs& args) {
-    // Validate everything before computing or writing anything.
-    Context ctx{load_mechanism(args.common), {}, {}, {}, {}};
-    ctx.options.thresholds = load_thresholds(args.common);
-    ctx.index = load_index_options(args.common);
+int run_workspace(const TableFlags& flags) {
+    // Validate everything before computing or writing anything. The options are the
+    // table's (requests/src/option_table.cpp), read by the request layer.
+    const requests::OptionValues values = flags.values();
+    WorkspaceArgs args;
+    args.geometry_path = flags.given("geometry") ? flags.text_of("geometry") : std::string();
+    args.scene_path = flags.given("scene") ? flags.text_of("scene") : std::string();
+    args.table = values.text("table");
+    args.phi_deg = values.real("phi_deg");
+    args.grid = int_option(values, "grid");
+    args.phi_step_deg = values.real("phi_step_deg");
+    args.threads = int_option(values, "threads");
+    args.svg_dir = values.text("svg");
+    args.json_path = values.text("json");
+    Context ctx{values.mechanism("geometry"), {}, {}, {}, {}};
+    ctx.options.thresholds = read_thresholds(values);
+    ctx.index = read_index_options(values);
     // --index names the index whose normalising length --length sets; the other keeps its default.
     (ctx.index.index == ConditionIndex::J ? ctx.options.kappa_j_length : ctx.options.kappa_a_length) =
         ctx.index.normalizing_length;
@@ -204,7 +218,7 @@ int run_workspace(const WorkspaceArgs& args) {
     for (WorkspaceCriterion c : kWorkspaceCriteria) {
         ctx.length[static_cast<int>(c)] = ctx.options.index_options(c).length(ctx.mechanism);
     }
-    const std::shared_ptr<const Scene> scene = load_scene(args.common);
+    const std::shared_ptr<const Scene> scene = values.scene("scene");
     const bool want2 = args.table != "3", want3 = args.table != "2";
     if (!args.json_path.empty()) {
         // Fail before the long computation rather than after it.
@@ -221,7 +235,7 @@ int run_workspace(const WorkspaceArgs& args) {
                 ctx.options.thresholds.max_psi_deg == Thresholds{}.max_psi_deg && ctx.index.normalizing_length == 0.0;
     const std::string limits = json::parse(ctx.mechanism.geometry().to_json()).value("joint_limits", json::object()).dump();
     std::ostringstream out;
-    out << "vam workspace: " << (args.common.geometry_path.empty() ? "the paper's geometry" : "geometry " + args.common.geometry_path)
+    out << "vam workspace: " << (args.geometry_path.empty() ? "the paper's geometry" : "geometry " + args.geometry_path)
         << ", drive model " << to_string(ctx.mechanism.geometry().drive) << ", working mode "
         << ctx.mechanism.geometry().working_mode.str() << ", joint limits "
         << (ctx.mechanism.geometry().joint_limits.empty() ? std::string("none") : limits + " (degrees, applied to every pose)")
@@ -260,10 +274,10 @@ int run_workspace(const WorkspaceArgs& args) {
         removed = std::make_unique<FeasibilityMap>(feasibility_map_at(
             with_scene, deg_to_rad(args.phi_deg), std::min(ctx.options.grid, 401),
             // The file's name, not its path: a long path would not fit above the map.
-            "Where the scene " + std::filesystem::path(args.common.scene_path).filename().string() +
+            "Where the scene " + std::filesystem::path(args.scene_path).filename().string() +
                 " removes poses, phi = " + brief(args.phi_deg) + " deg"));
         const long before = removed->valid + removed->removed;
-        out << "\nScene " << args.common.scene_path << " at phi = " << brief(args.phi_deg) << " deg: removes "
+        out << "\nScene " << args.scene_path << " at phi = " << brief(args.phi_deg) << " deg: removes "
             << removed->removed << " of the " << before << " grid positions valid in some mode ("
             << fixed(before > 0 ? 100.0 * removed->removed / before : 0.0, 2)
             << " %); the tables above ignore the scene.\n";
@@ -294,7 +308,7 @@ int run_workspace(const WorkspaceArgs& args) {
         for (int c = 0; c < kWorkspaceCriterionCount; ++c) run.length[c] = ctx.length[c];
         json doc = io::workspace_document(run, slice.get(), rdw.get());
         if (removed) {
-            doc["scene"] = {{"file", args.common.scene_path}, {"phi_deg", args.phi_deg},
+            doc["scene"] = {{"file", args.scene_path}, {"phi_deg", args.phi_deg},
                             {"valid_positions", removed->valid}, {"removed_positions", removed->removed}};
         }
         files.add(args.json_path, doc.dump(2) + "\n", "--json");
@@ -307,27 +321,12 @@ int run_workspace(const WorkspaceArgs& args) {
 }  // namespace
 
 void add_workspace_command(CLI::App& app, Job& job) {
-    auto args = std::make_shared<WorkspaceArgs>();
+    auto flags = std::make_shared<TableFlags>();
+    flags->command = "workspace";
     CLI::App* cmd = app.add_subcommand("workspace", "The paper's Tables 2 and 3 beside the project's numbers, and the "
                                                     "maps of its Figures 3 and 4 as SVG");
-    add_model_options(*cmd, args->common);
-    add_index_options(*cmd, args->common);
-    add_scene_option(*cmd, args->common);
-    cmd->add_option("--table", args->table, "Which table: 2, 3 or both")
-        ->check(CLI::IsMember({"2", "3", "both"}))
-        ->capture_default_str();
-    cmd->add_option("--phi", args->phi_deg, "Orientation of Table 2 (degrees)")->capture_default_str();
-    cmd->add_option("--grid", args->grid,
-                    "Positions along the longer side of the box (square cells), " +
-                        std::to_string(PositionGrid::kMinGridSize) + " to " + std::to_string(PositionGrid::kMaxGridSize))
-        ->capture_default_str();
-    cmd->add_option("--phi-step", args->phi_step_deg, "Orientation step of Table 3 over [5, 25] degrees")
-        ->capture_default_str();
-    cmd->add_option("--threads", args->threads, "Worker threads")->capture_default_str();
-    cmd->add_option("--svg", args->svg_dir, "Write the maps of Figures 3 and 4 into this folder (created if missing)");
-    cmd->add_option("--json", args->json_path, "Write the tables as JSON to this file");
-    apply_option_limits(*cmd);  // option_limits.cpp: the bound of every numeric option
-    cmd->callback([args, &job] { job = [args] { return run_workspace(*args); }; });
+    add_table_flags(*cmd, *flags);  // the option table's flags, bounds and defaults
+    cmd->callback([flags, &job] { job = [flags] { return run_workspace(*flags); }; });
 }
 
 }  // namespace vam::cli

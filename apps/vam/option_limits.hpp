@@ -1,8 +1,9 @@
 #pragma once
 // The bounds of the vam program's numeric options are the option table's
 // (vam/requests/options.hpp, docs/conventions.md section 6, "Bounds of the numeric
-// options"): `vam plan` reads its options through the request layer, the other
-// subcommands attach the table's bound to their typed CLI11 options here. A value
+// options"): `vam plan`, `vam indices` and `vam workspace` read their options through
+// the request layer, the other subcommands attach the table's bound to their typed
+// CLI11 options here. A value
 // outside its bound is invalid input (status 3) whose message names the flag, the value,
 // the bound and why. Numbers are read in decimal only ("010" is ten, "0x10" is an error).
 

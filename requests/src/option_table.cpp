@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "vam/io/number_format.hpp"
+#include "vam/kinematics/workspace.hpp"
 #include "vam/path/settings.hpp"
 
 namespace vam::requests {
@@ -15,6 +16,9 @@ using T = OptionType;
 /// budget (docs/robustness.md, "Soak"); each reason says what a larger value would do.
 std::vector<OptionSpec> make_table() {
     const std::vector<std::string> plan{"plan"};
+    // vam indices and vam workspace: the analyses of poses and of the workspace.
+    const std::vector<std::string> analysis{"indices", "workspace"};
+    const std::vector<std::string> with_analysis{"plan", "indices", "workspace"};
     const std::string outputs = "an output file of the program; Python returns the document, the server sends it";
     std::vector<OptionSpec> t;
     const auto add = [&t](OptionSpec s) { t.push_back(std::move(s)); };
@@ -23,20 +27,32 @@ std::vector<OptionSpec> make_table() {
     add({"geometry", "--geometry", T::Document, "", -1e308, 1e308, false, false, "",
          "Geometry file (JSON, docs/conventions.md section 1)", "", plan, kCli | kPython,
          "the server plans on the geometry it was started with (vam serve --geometry)", {}});
+    add({"geometry", "--geometry", T::Document, "", -1e308, 1e308, false, false, "",
+         "Geometry file (JSON, docs/conventions.md section 1)", "", analysis, kCli,
+         "Python's mech.indices and mech.workspace_tables are methods of the mechanism; the server analyses the "
+         "geometry it was started with",
+         {}});
     add({"scene", "--scene", T::Document, "", -1e308, 1e308, false, false, "",
-         "Scene file (JSON, docs/conventions.md section 7): obstacles, link and platform widths, clearance", "", plan,
-         kEveryFrontEnd, "", {}});
+         "Scene file (JSON, docs/conventions.md section 7): obstacles, link and platform widths, clearance", "",
+         {"plan", "indices"}, kEveryFrontEnd, "", {}});
+    add({"scene", "--scene", T::Document, "", -1e308, 1e308, false, false, "",
+         "Scene file (JSON, docs/conventions.md section 7): obstacles, link and platform widths, clearance", "",
+         {"workspace"}, kCli | kServer,
+         "the paper's tables ignore feasibility: Python's workspace_tables takes no scene; the server's /api/map "
+         "does",
+         {}});
     add({"min_inv_kappa", "--min-inv-kappa", T::Real, "", -1e308, 1e308, false, false, "0.15",
-         "Validity needs kappa_F^-1 above this", "", plan, kCli | kPython,
+         "Validity needs kappa_F^-1 above this", "", with_analysis, kCli | kPython,
          "the server serves one model: its thresholds are those it was started with", {}});
     add({"max_psi", "--max-psi", T::Real, "deg", -1e308, 1e308, false, false, "75",
-         "Validity needs psi below this (degrees)", "", plan, kCli | kPython,
+         "Validity needs psi below this (degrees)", "", with_analysis, kCli | kPython,
          "the server serves one model: its thresholds are those it was started with", {}});
     add({"index", "--index", T::Text, "", -1e308, 1e308, false, false, "J",
-         "Condition index: J (kinematic Jacobian, the paper's) or A (direct Jacobian)", "", plan, kCli | kPython,
+         "Condition index: J (kinematic Jacobian, the paper's) or A (direct Jacobian)", "", with_analysis,
+         kCli | kPython,
          "the server serves one model: its index is the default", {"J", "A"}});
     add({"length", "--length", T::Real, "", -1e308, 1e308, false, false, "",
-         "Normalising length of the index (default: rho for J, 8 for A)", "", plan, kCli | kPython,
+         "Normalising length of the index (default: rho for J, 8 for A)", "", with_analysis, kCli | kPython,
          "the server serves one model: its index is the default", {}});
 
     // The query.
@@ -148,12 +164,34 @@ std::vector<OptionSpec> make_table() {
          "Print the planners' names, one a line, then exit", "", plan, kCli,
          "the program's own help; Python has vam.planners()", {}});
 
+    // vam indices and vam workspace (the model options above are theirs too).
+    add({"input", "--input", T::Text, "", -1e308, 1e308, false, false, "-", "Input CSV file ('-' for stdin)", "",
+         {"indices"}, kCli, "Python's mech.indices takes arrays x, y, phi_deg, mode; the server a body's poses and mode",
+         {}});
+    const std::string tables_only =
+        "the server's /api/map draws one map, not the tables (its own phi_deg and grid, defaults 0 and 101)";
+    add({"table", "--table", T::Choice, "", -1e308, 1e308, false, false, "both", "Which table: 2, 3 or both", "",
+         {"workspace"}, kCli | kPython, tables_only, {"2", "3", "both"}});
+    add({"phi_deg", "--phi", T::Real, "deg", -1e308, 1e308, false, false, "17.5", "Orientation of Table 2 (degrees)",
+         "", {"workspace"}, kCli | kPython, tables_only, {}});
+    add({"grid", "--grid", T::Integer, "nodes a side", -1e308, 4001, false, false, "401",
+         "Positions along the longer side of the box (square cells), at least " +
+             std::to_string(PositionGrid::kMinGridSize) + " (Python's workspace_tables: default 801)",
+         "16 M positions, the maps' memory guard", {"workspace"}, kCli | kPython, tables_only, {}});
+    add({"phi_step_deg", "--phi-step", T::Real, "deg", -1e308, 1e308, false, false, "1",
+         "Orientation step of Table 3 over [5, 25] degrees", "", {"workspace"}, kCli | kPython, tables_only, {}});
+    add({"threads", "--threads", T::Integer, "", -1e308, 256, false, false, "2", "Worker threads",
+         "more threads than any machine's cores", {"workspace"}, kCli | kPython, tables_only, {}});
+    add({"svg", "--svg", T::Text, "", -1e308, 1e308, false, false, "",
+         "Write the maps of Figures 3 and 4 into this folder (created if missing)", "", {"workspace"}, kCli,
+         "Python's workspace_tables returns the maps as arrays (maps=True)", {}});
+    add({"json", "--json", T::Text, "", -1e308, 1e308, false, false, "", "Write the tables as JSON to this file", "",
+         {"workspace"}, kCli, "Python's workspace_tables returns the document", {}});
+
     // The other commands' bounded options (the program reads them; docs/conventions.md section 6).
     const std::string cli_only = "a command of the program only";
-    add({"grid", "--grid", T::Integer, "nodes a side", -1e308, 4001, false, false, "", "", "16 M positions, the maps' memory guard",
-         {"workspace"}, kCli, cli_only, {}});
     add({"threads", "--threads", T::Integer, "", -1e308, 256, false, false, "", "", "more threads than any machine's cores",
-         {"workspace", "design"}, kCli, cli_only, {}});
+         {"design"}, kCli, cli_only, {}});
     add({"budget", "--budget", T::Integer, "evaluations", -1e308, 100000, false, false, "", "",
          "each evaluation maps a workspace", {"design"}, kCli, cli_only, {}});
     add({"global_grid", "--global-grid", T::Integer, "nodes a side", -1e308, 4001, false, false, "", "",
@@ -169,7 +207,7 @@ std::vector<OptionSpec> make_table() {
     add({"max_memory", "--max-memory", T::Real, "MB", -1e308, 1e6, false, false, "", "",
          "1 TB, beyond any machine's memory", {"build"}, kCli, cli_only, {}});
     add({"seed", "--seed", T::Integer, "", -1e308, 4294967295.0, false, false, "", "",
-         "the random generators take a 32-bit seed", {"build", "design", "workspace", "indices", "serve"}, kCli,
+         "the random generators take a 32-bit seed", {"build", "design", "serve"}, kCli,
          cli_only, {}});
     return t;
 }

@@ -156,7 +156,10 @@ long long OptionValues::integer(const std::string& key) const {
         if (s.default_text.empty()) throw std::logic_error("option " + key + " has no default");
         return std::strtoll(s.default_text.c_str(), nullptr, 10);
     }
-    return static_cast<long long>(number_of(s, *v, name(key)));
+    const double d = number_of(s, *v, name(key));
+    // An option bounded on one side only may be given a number beyond long long.
+    if (!(std::fabs(d) < 9.2e18)) throw_invalid(name(key), "is beyond the range of a whole number, got " + shown(*v));
+    return static_cast<long long>(d);
 }
 
 std::string OptionValues::text(const std::string& key) const {

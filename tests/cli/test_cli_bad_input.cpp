@@ -247,7 +247,7 @@ TEST_CASE("vam workspace: bad values, files and output paths", "[cli][bad-input]
         {"--grid 1000000000", "invalid input: --grid: "}, {"--grid 4002", "invalid input: --grid: "},
         {"--grid -1", "invalid input: --grid: "},          {"--grid 5", "invalid input: --grid: "},
         {"--grid 1e9", "invalid input: --grid: "},         {"--grid abc", "invalid input: --grid: "},
-        {"--phi nan", "invalid input: --phi: must be a finite number, got nan"},
+        {"--phi nan", "invalid input: --phi: must be a decimal number, got \"nan\""},
         {"--phi inf", "invalid input: --phi: "},
         {"--phi-step 0", "invalid input: --phi-step: must be positive, got 0"},
         {"--phi-step 1e-9", "invalid input: --phi-step: gives more than 10000 orientations, got 1e-09"},
