@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "deflection_columns.hpp"
 #include "table_flags.hpp"
 #include "vam/io/csv.hpp"
 #include "vam/kinematics/error.hpp"
@@ -25,6 +26,9 @@ int run_indices(const TableFlags& flags) {
     const bool feasibility_columns = evaluator.feasibility() != nullptr;
     // docs/conventions.md section 11: the static torque ratio, after them, only with a torque limit.
     const bool torque_column = evaluator.torque_limit() != nullptr;
+    // docs/elastostatics.md: P's deflection under --process-wrench, last, only when given.
+    const std::unique_ptr<ProcessDeflection> deflection =
+        ProcessDeflection::from(values, "process_wrench", mechanism, flags.given("geometry") ? flags.text_of("geometry") : "");
 
     // Two passes over the text: the first validates every row, so a bad row writes
     // nothing; the second evaluates and writes in chunks. Nothing per row is kept, so
@@ -52,7 +56,8 @@ int run_indices(const TableFlags& flags) {
 
     std::string out = "x,y,phi_deg,mode,reachable,inv_kappa,psi_deg,valid";
     if (feasibility_columns) out += ",within_limits,collision_free";
-    out += torque_column ? ",static_torque_ratio\n" : "\n";
+    if (torque_column) out += ",static_torque_ratio";
+    out += deflection ? ",dx,dy,dphi_deg\n" : "\n";
     auto flush = [&out] {
         std::cout.write(out.data(), static_cast<std::streamsize>(out.size()));
         if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
@@ -62,6 +67,7 @@ int run_indices(const TableFlags& flags) {
     io::for_each_csv_row(text, header, "input", [&](const io::CsvRow& r) {
         const Row row = parse_row(r);
         evaluator.evaluate(row.pose, e);
+        if (deflection) deflection->evaluate(row.pose, row.mode);
         const int first = row.mode == 0 ? 1 : row.mode;
         const int last = row.mode == 0 ? 8 : row.mode;
         for (int n = first; n <= last; ++n) {
@@ -79,6 +85,7 @@ int run_indices(const TableFlags& flags) {
                 out += ',';
                 if (std::isfinite(m.static_torque_ratio)) out += format_double(m.static_torque_ratio);
             }
+            if (deflection) deflection->append_csv(out, n);  // empty where C is unbounded
             out += '\n';
         }
         if (out.size() > (1u << 20)) flush();

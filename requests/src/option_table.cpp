@@ -168,6 +168,12 @@ std::vector<OptionSpec> make_table() {
     add({"input", "--input", T::Text, "", -1e308, 1e308, false, false, "-", "Input CSV file ('-' for stdin)", "",
          {"indices"}, kCli, "Python's mech.indices takes arrays x, y, phi_deg, mode; the server a body's poses and mode",
          {}});
+    add({"process_wrench", "--process-wrench", T::Triple, "", 0.0, 1e9, false, false, "",
+         "Process wrench FX,FY,MZ on the platform at P, N and N m (needs an elastostatics object in the geometry, "
+         "docs/elastostatics.md): indices adds P's deflection dx,dy,dphi_deg under it (geometry units, degrees), "
+         "workspace draws its deflection maps",
+         "each component's magnitude; the deflections C w must stay finite", analysis, kCli,
+         "Python gives mech.compliance and mech.deflection; the server does not show deflections", {}});
     const std::string tables_only =
         "the server's /api/map draws one map, not the tables (its own phi_deg and grid, defaults 0 and 101)";
     add({"table", "--table", T::Choice, "", -1e308, 1e308, false, false, "both", "Which table: 2, 3 or both", "",
