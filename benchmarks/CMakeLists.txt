@@ -159,5 +159,9 @@ if(CLI11_FOUND)
               --cpp $<TARGET_FILE:vam_indices_bench> --side 40 --repeat 1)
     set_tests_properties(python:bench_smoke PROPERTIES TIMEOUT 120
       ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:vam_python>;PYTHONDONTWRITEBYTECODE=1")
+    add_test(NAME python:elastostatics_bench_smoke
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_elastostatics.py --side 40 --repeat 1)
+    set_tests_properties(python:elastostatics_bench_smoke PROPERTIES TIMEOUT 120
+      ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:vam_python>;PYTHONDONTWRITEBYTECODE=1")
   endif()
 endif()

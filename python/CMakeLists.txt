@@ -53,7 +53,7 @@ message(STATUS "Python module vam: built for ${Python3_EXECUTABLE} (Python ${Pyt
 # The module writes its documents with vam::io, as the `vam` program does (plan.json, the trajectory summary,
 # the workspace document, reading an input file), so that both front ends write the
 # same fields with the same messages.
-set(vam_python_sources src/module.cpp src/convert.cpp src/dynamics.cpp src/indices.cpp src/workspace.cpp)
+set(vam_python_sources src/module.cpp src/convert.cpp src/dynamics.cpp src/elastostatics.cpp src/indices.cpp src/workspace.cpp)
 if(TARGET vam::planner)
   list(APPEND vam_python_sources src/plan.cpp src/roadmap.cpp)
 endif()
@@ -62,7 +62,7 @@ endif()
 pybind11_add_module(vam_python MODULE NO_EXTRAS ${vam_python_sources})
 set_target_properties(vam_python PROPERTIES OUTPUT_NAME vam LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_link_libraries(vam_python PRIVATE vam::kinematics vam::io nlohmann_json::nlohmann_json)
+target_link_libraries(vam_python PRIVATE vam::kinematics vam::elastostatics vam::io nlohmann_json::nlohmann_json)
 # vam::render for the colour palette the pictures share (vam.mode_colours).
 target_link_libraries(vam_python PRIVATE vam::render)
 target_compile_definitions(vam_python PRIVATE VAM_VERSION="${PROJECT_VERSION}")

@@ -8,6 +8,7 @@
 #include "vam/render/palette.hpp"
 #include "convert.hpp"
 #include "dynamics.hpp"
+#include "elastostatics.hpp"
 #include "indices.hpp"
 #include "mechanism.hpp"
 #include "vam/kinematics/error.hpp"
@@ -87,6 +88,7 @@ naming it.)doc");
     vam::python::register_warnings(m);
     vam::python::bind_indices(m, mechanism);
     vam::python::bind_dynamics(m, mechanism);
+    vam::python::bind_elastostatics(m, mechanism);
     vam::python::bind_workspace(m, mechanism);
 #ifdef VAM_HAVE_PLANNER
     vam::python::bind_plan(m);
