@@ -1,6 +1,7 @@
 // vam workspace: the paper's Tables 2 and 3 beside the project's numbers, and the
 // maps of its Figures 3 and 4 as SVG (docs/conventions.md sections 4 and 6).
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <vector>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -16,6 +18,7 @@
 
 #include "cli_output.hpp"
 #include "commands.hpp"
+#include "deflection_columns.hpp"
 #include "flag_names.hpp"
 #include "option_limits.hpp"
 #include "table_flags.hpp"
@@ -23,6 +26,7 @@
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/workspace.hpp"
+#include "vam/render/banded_map_svg.hpp"
 #include "vam/render/scene_svg.hpp"
 #include "vam/render/workspace_svg.hpp"
 
@@ -182,6 +186,70 @@ void add_svgs(const Context& ctx, const DextrousMap* map, const RdwTable* rdw, d
     }
 }
 
+/// The deflection maps' grid: at most this many nodes a side (a map is 9 pictures and a CSV).
+constexpr int kDeflectionGrid = 201;
+
+/// The finite values of one deflection map: how many, the smallest, the median, the largest.
+struct DeflectionStats {
+    long bounded = 0;
+    double min = 0.0, median = 0.0, max = 0.0;
+};
+
+DeflectionStats deflection_stats(const std::vector<double>& values) {
+    std::vector<double> finite;
+    for (double v : values)
+        if (std::isfinite(v)) finite.push_back(v);
+    DeflectionStats s;
+    s.bounded = static_cast<long>(finite.size());
+    if (finite.empty()) return s;
+    std::sort(finite.begin(), finite.end());
+    s.min = finite.front();
+    s.max = finite.back();
+    s.median = finite[finite.size() / 2];
+    return s;
+}
+
+std::string deflection_label(int k) { return k == 8 ? std::string("vam") : "am" + std::to_string(k + 1); }
+
+/// The deflection maps (docs/elastostatics.md): one per mode and the VAM's, in mm, with
+/// the same bands; and the CSV of their values (geometry units, empty where unbounded).
+void add_deflection_files(const DeflectionMap& map, const ProcessDeflection& deflection, const std::string& dir,
+                          io::OutputFiles& files) {
+    const double mm = 1e3 * deflection.model().length_unit();
+    // The bands span about two decades from a tenth of the VAM's median: the best mode's
+    // values sit in the middle, the others' larger ones in the top bands.
+    const DeflectionStats vam = deflection_stats(map.translation[8]);
+    const double lowest = vam.median > 0.0 ? 0.1 * vam.median * mm : 1e-3;
+    const std::vector<double> edges = one_two_five_edges(lowest, 7);
+    const Eigen::Vector3d& w = deflection.wrench();
+    const std::string load = "(" + brief(w.x()) + ", " + brief(w.y()) + ", " + brief(w.z()) + ") N, N m";
+    const std::filesystem::path base(dir);
+    for (int k = 0; k < 9; ++k) {
+        std::vector<double> values(map.translation[static_cast<std::size_t>(k)]);
+        for (double& v : values) v *= mm;
+        const std::string who = k == 8 ? std::string("VAM (best mode at each position)") : "AM " + std::to_string(k + 1);
+        const std::string title = "Deflection |(dx, dy)| of P under " + load + ", phi = " + brief(rad_to_deg(map.phi)) +
+                                  " deg, " + who;
+        files.add((base / ("deflection_" + deflection_label(k) + ".svg")).string(),
+                  banded_map_svg(map.grid, values, edges, title, "mm", "unreachable or singular (unbounded)"), "--svg");
+    }
+    std::string csv = "x,y,am1,am2,am3,am4,am5,am6,am7,am8,vam,best_mode\n";
+    for (int iy = 0; iy < map.grid.ny; ++iy) {
+        for (int ix = 0; ix < map.grid.nx; ++ix) {
+            const Vec2 p = map.grid.node(ix, iy);
+            const std::size_t i = map.grid.index(ix, iy);
+            csv += format_double(p.x()) + ',' + format_double(p.y());
+            for (int k = 0; k < 9; ++k) {
+                const double v = map.translation[static_cast<std::size_t>(k)][i];
+                csv += ',';
+                if (std::isfinite(v)) csv += format_double(v);
+            }
+            csv += ',' + std::to_string(map.best[i]) + '\n';
+        }
+    }
+    files.add((base / "deflection_phi.csv").string(), csv, "--svg");
+}
+
 int run_workspace(const TableFlags& flags) {
     // Validate everything before computing or writing anything. The options are the
     // table's (requests/src/option_table.cpp), read by the request layer.
@@ -199,6 +267,9 @@ int run_workspace(const TableFlags& flags) {
     Context ctx{values.mechanism("geometry"), {}, {}, {}, {}};
     ctx.options.thresholds = read_thresholds(values);
     ctx.index = read_index_options(values);
+    // docs/elastostatics.md: the deflection maps under --process-wrench, at Table 2's phi.
+    const std::unique_ptr<ProcessDeflection> deflection =
+        ProcessDeflection::from(values, "process_wrench", ctx.mechanism, args.geometry_path);
     // --index names the index whose normalising length --length sets; the other keeps its default.
     (ctx.index.index == ConditionIndex::J ? ctx.options.kappa_j_length : ctx.options.kappa_a_length) =
         ctx.index.normalizing_length;
@@ -282,6 +353,25 @@ int run_workspace(const TableFlags& flags) {
             << fixed(before > 0 ? 100.0 * removed->removed / before : 0.0, 2)
             << " %); the tables above ignore the scene.\n";
     }
+    std::unique_ptr<DeflectionMap> deflections;
+    if (deflection) {
+        deflections = std::make_unique<DeflectionMap>(
+            deflection_map(*deflection, deg_to_rad(args.phi_deg), std::min(ctx.options.grid, kDeflectionGrid)));
+        const Eigen::Vector3d& w = deflection->wrench();
+        const double mm = 1e3 * deflection->model().length_unit();
+        out << "\nDeflection |(dx, dy)| of P under the process wrench (" << brief(w.x()) << ", " << brief(w.y()) << ", "
+            << brief(w.z()) << ") N, N m at phi = " << brief(args.phi_deg) << " deg, grid " << deflections->grid.nx
+            << " x " << deflections->grid.ny << " (docs/elastostatics.md)\n"
+            << "  AM     bounded at     min mm    median mm       max mm\n";
+        for (int k = 0; k < 9; ++k) {
+            const DeflectionStats st = deflection_stats(deflections->translation[static_cast<std::size_t>(k)]);
+            out << "  " << pad(k == 8 ? std::string("VAM") : std::to_string(k + 1), 3, true) << pad(std::to_string(st.bounded), 13);
+            if (st.bounded > 0) {
+                out << pad(brief(st.min * mm), 11) << pad(brief(st.median * mm), 13) << pad(brief(st.max * mm), 13);
+            }
+            out << "\n";
+        }
+    }
     std::cout << out.str() << std::flush;
     if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
 
@@ -298,6 +388,7 @@ int run_workspace(const TableFlags& flags) {
     if (!args.svg_dir.empty()) {
         add_svgs(ctx, map.get(), rdw.get(), want2 ? deg_to_rad(args.phi_deg) : NAN, args.svg_dir, files, created);
         if (removed) files.add((std::filesystem::path(args.svg_dir) / "scene_phi.svg").string(), removed->svg.str(), "--svg");
+        if (deflections) add_deflection_files(*deflections, *deflection, args.svg_dir, files);
     }
     if (!args.json_path.empty()) {
         io::WorkspaceRun run;
@@ -310,6 +401,31 @@ int run_workspace(const TableFlags& flags) {
         if (removed) {
             doc["scene"] = {{"file", args.scene_path}, {"phi_deg", args.phi_deg},
                             {"valid_positions", removed->valid}, {"removed_positions", removed->removed}};
+        }
+        if (deflections) {
+            const Eigen::Vector3d& w = deflection->wrench();
+            json modes = json::object();
+            for (int k = 0; k < 9; ++k) {
+                const DeflectionStats st = deflection_stats(deflections->translation[static_cast<std::size_t>(k)]);
+                json entry = {{"bounded_positions", st.bounded}};
+                if (st.bounded > 0) {
+                    entry["min"] = st.min;
+                    entry["median"] = st.median;
+                    entry["max"] = st.max;
+                }
+                modes[k == 8 ? std::string("VAM") : std::to_string(k + 1)] = entry;
+            }
+            std::array<long, 8> best{};
+            for (int b : deflections->best)
+                if (b > 0) ++best[static_cast<std::size_t>(b - 1)];
+            modes["VAM"]["best_mode_positions"] = best;
+            doc["deflection"] = {{"wrench", {w.x(), w.y(), w.z()}},
+                                 {"phi_deg", args.phi_deg},
+                                 {"grid", {{"nx", deflections->grid.nx}, {"ny", deflections->grid.ny},
+                                           {"step", deflections->grid.step}}},
+                                 {"positions", static_cast<long>(deflections->grid.size())},
+                                 {"unit", "geometry length units: |(dx, dy)| of P"},
+                                 {"modes", modes}};
         }
         files.add(args.json_path, doc.dump(2) + "\n", "--json");
     }

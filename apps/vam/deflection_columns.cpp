@@ -1,5 +1,7 @@
 #include "deflection_columns.hpp"
 
+#include <limits>
+
 #include "vam/io/number_format.hpp"
 #include "vam/kinematics/error.hpp"
 
@@ -46,6 +48,31 @@ void ProcessDeflection::append_csv(std::string& out, int mode) const {
 
 double ProcessDeflection::translation(int mode) const {
     return last_[static_cast<std::size_t>(mode - 1)].translation() / model_.length_unit();
+}
+
+DeflectionMap deflection_map(ProcessDeflection& deflection, double phi, int grid) {
+    DeflectionMap map;
+    map.phi = phi;
+    map.grid = PositionGrid::covering(deflection.model().mechanism().reachable_box(phi), grid);
+    const std::size_t n = map.grid.size();
+    for (auto& t : map.translation) t.assign(n, std::numeric_limits<double>::infinity());
+    map.best.assign(n, 0);
+    for (int iy = 0; iy < map.grid.ny; ++iy) {
+        for (int ix = 0; ix < map.grid.nx; ++ix) {
+            const Vec2 p = map.grid.node(ix, iy);
+            const std::size_t i = map.grid.index(ix, iy);
+            deflection.evaluate(Pose{p.x(), p.y(), phi});
+            for (int mode = 1; mode <= 8; ++mode) {
+                const double t = deflection.translation(mode);
+                map.translation[static_cast<std::size_t>(mode - 1)][i] = t;
+                if (t < map.translation[8][i]) {
+                    map.translation[8][i] = t;
+                    map.best[i] = mode;
+                }
+            }
+        }
+    }
+    return map;
 }
 
 }  // namespace vam::cli

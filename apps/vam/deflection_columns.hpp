@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "vam/elastostatics/compliance.hpp"
+#include "vam/kinematics/workspace.hpp"
 #include "vam/requests/values.hpp"
 
 namespace vam::cli {
@@ -43,5 +44,20 @@ private:
     ElastostaticData data_;
     std::array<ModeDeflection, 8> last_{};
 };
+
+/// |(dx, dy)| under the process wrench at every node of a grid over the reachable box at
+/// one orientation, per mode and for the VAM (the smallest over the modes), in geometry
+/// units; +infinity where unbounded (docs/elastostatics.md).
+struct DeflectionMap {
+    PositionGrid grid;
+    double phi = 0.0;  ///< radians
+    /// translation[n - 1][node] for mode n; translation[8][node] the VAM's.
+    std::array<std::vector<double>, 9> translation;
+    /// The mode of the VAM's value at each node (the lowest-numbered of equal ones); 0 where none is bounded.
+    std::vector<int> best;
+};
+
+/// The map at `phi` (radians) on `grid` nodes along the longer side of the reachable box.
+DeflectionMap deflection_map(ProcessDeflection& deflection, double phi, int grid);
 
 }  // namespace vam::cli

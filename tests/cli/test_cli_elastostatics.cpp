@@ -6,12 +6,16 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
+
+#include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
 #include "vam/elastostatics/compliance.hpp"
@@ -148,6 +152,89 @@ TEST_CASE("vam indices --process-wrench: bad wrenches and a geometry without ela
           std::string::npos);
     CHECK(run_vam("indices --input poses.csv --geometry plain.json --process-wrench 0,-20,0", dir) == 3);
     CHECK(slurp(dir / "stderr.txt").find("plain.json has none") != std::string::npos);
+}
+
+TEST_CASE("vam workspace --process-wrench: a deflection map per mode and the VAM's, the smallest over the modes",
+          "[cli][elastostatics][workspace]") {
+    const fs::path dir = scratch_dir("cli_elastostatics", "workspace");
+    fs::remove_all(dir / "maps");
+    const std::string run = "workspace --table 2 --grid 21 --phi 12 --geometry \"" + kStiff + "\" --svg maps --json w.json";
+    REQUIRE(run_vam(run + " --process-wrench 2,-20,0.5", dir) == 0);
+    for (const std::string name : {"am1", "am2", "am3", "am4", "am5", "am6", "am7", "am8", "vam"}) {
+        INFO(name);
+        const std::string svg = slurp(dir / "maps" / ("deflection_" + name + ".svg"));
+        CHECK(svg.rfind("<svg", 0) == 0);
+        CHECK(svg.find("Deflection |(dx, dy)| of P under (2, -20, 0.5) N, N m, phi = 12 deg") != std::string::npos);
+    }
+    const auto rows = rows_of(slurp(dir / "maps" / "deflection_phi.csv"));
+    REQUIRE(rows.at(0) == std::vector<std::string>{"x", "y", "am1", "am2", "am3", "am4", "am5", "am6", "am7", "am8",
+                                                   "vam", "best_mode"});
+    const nlohmann::json doc = nlohmann::json::parse(slurp(dir / "w.json")).at("deflection");
+    REQUIRE(rows.size() == 1 + doc.at("positions").get<std::size_t>());
+
+    const Mechanism m(Geometry::load(kStiff));
+    const ElastostaticModel model(m);
+    ElastostaticData data;
+    const Eigen::Vector3d w(2.0, -20.0, 0.5);
+    const double inf = std::numeric_limits<double>::infinity();
+    std::array<long, 9> bounded{};
+    std::array<double, 9> smallest;
+    smallest.fill(inf);
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        const auto& f = rows[r];
+        INFO("row " << r);
+        REQUIRE(f.size() == 12);
+        const Pose pose{std::stod(f[0]), std::stod(f[1]), deg_to_rad(12.0)};
+        double best = inf;
+        int best_mode = 0;
+        for (int n = 1; n <= 8; ++n) {
+            // Each mode's value is the library's |(dx, dy)| in geometry units, recomputed here.
+            const ModeDeflection d = deflection(model, data, pose, ActuatingMode::from_number(n), w);
+            const std::string& cell = f[static_cast<std::size_t>(n + 1)];
+            REQUIRE(cell.empty() == !d.bounded());
+            if (cell.empty()) continue;
+            const double v = std::stod(cell);
+            REQUIRE(v == Approx(d.translation() / model.length_unit()).epsilon(1e-12));
+            ++bounded[static_cast<std::size_t>(n - 1)];
+            smallest[static_cast<std::size_t>(n - 1)] = std::min(smallest[static_cast<std::size_t>(n - 1)], v);
+            if (v < best) {
+                best = v;
+                best_mode = n;
+            }
+        }
+        // The VAM's map is the smallest over the modes, at the mode that gives it.
+        REQUIRE(f[10].empty() == (best_mode == 0));
+        if (best_mode > 0) {
+            REQUIRE(std::stod(f[10]) == best);
+            ++bounded[8];
+            smallest[8] = std::min(smallest[8], best);
+        }
+        REQUIRE(std::stoi(f[11]) == best_mode);
+    }
+    CHECK(bounded[8] > 100);
+    // The JSON's summary agrees with the CSV.
+    const double vam_min = *std::min_element(smallest.begin(), smallest.begin() + 8);
+    CHECK(smallest[8] == vam_min);
+    for (int k = 0; k < 9; ++k) {
+        const nlohmann::json& e = doc.at("modes").at(k == 8 ? std::string("VAM") : std::to_string(k + 1));
+        INFO("mode " << k + 1);
+        CHECK(e.at("bounded_positions").get<long>() == bounded[static_cast<std::size_t>(k)]);
+        CHECK(e.at("min").get<double>() == smallest[static_cast<std::size_t>(k)]);
+    }
+    CHECK(doc.at("wrench") == nlohmann::json::array({2.0, -20.0, 0.5}));
+
+    // Without the option no deflection file; without the model, refused before any work.
+    fs::remove_all(dir / "maps");
+    REQUIRE(run_vam(run, dir) == 0);
+    CHECK_FALSE(fs::exists(dir / "maps" / "deflection_vam.svg"));
+    CHECK_FALSE(nlohmann::json::parse(slurp(dir / "w.json")).contains("deflection"));
+    fs::remove_all(dir / "maps");
+    fs::remove(dir / "w.json");
+    CHECK(run_vam("workspace --table 2 --grid 21 --svg maps --json w.json --process-wrench 0,-20,0", dir) == 3);
+    CHECK(slurp(dir / "stderr.txt").find("--process-wrench: needs an elastostatics object in the geometry") !=
+          std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "maps"));
+    CHECK_FALSE(fs::exists(dir / "w.json"));
 }
 
 }  // namespace test_cli_elastostatics
