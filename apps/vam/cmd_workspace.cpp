@@ -1,6 +1,7 @@
 // vam workspace: the paper's Tables 2 and 3 beside the project's numbers, and the
 // maps of its Figures 3 and 4 as SVG (docs/conventions.md sections 4 and 6).
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <vector>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -16,12 +18,15 @@
 
 #include "cli_output.hpp"
 #include "commands.hpp"
+#include "deflection_columns.hpp"
 #include "flag_names.hpp"
 #include "option_limits.hpp"
+#include "table_flags.hpp"
 #include "vam/io/workspace_document.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/workspace.hpp"
+#include "vam/render/banded_map_svg.hpp"
 #include "vam/render/scene_svg.hpp"
 #include "vam/render/workspace_svg.hpp"
 
@@ -30,13 +35,14 @@ namespace {
 
 using nlohmann::json;
 
+/// The options of `vam workspace`, read from the table's flags by the request layer.
 struct WorkspaceArgs {
-    CommonOptions common;
-    std::string table = "both";
-    double phi_deg = 17.5;
-    int grid = 401;
-    double phi_step_deg = 1.0;
-    int threads = 2;
+    std::string geometry_path, scene_path;  // as given; empty: none
+    std::string table;
+    double phi_deg = 0.0;
+    int grid = 0;
+    double phi_step_deg = 0.0;
+    int threads = 0;
     std::string svg_dir;
     std::string json_path;
 };
@@ -180,11 +186,90 @@ void add_svgs(const Context& ctx, const DextrousMap* map, const RdwTable* rdw, d
     }
 }
 
-int run_workspace(const WorkspaceArgs& args) {
-    // Validate everything before computing or writing anything.
-    Context ctx{load_mechanism(args.common), {}, {}, {}, {}};
-    ctx.options.thresholds = load_thresholds(args.common);
-    ctx.index = load_index_options(args.common);
+/// The deflection maps' grid: at most this many nodes a side (a map is 9 pictures and a CSV).
+constexpr int kDeflectionGrid = 201;
+
+/// The finite values of one deflection map: how many, the smallest, the median, the largest.
+struct DeflectionStats {
+    long bounded = 0;
+    double min = 0.0, median = 0.0, max = 0.0;
+};
+
+DeflectionStats deflection_stats(const std::vector<double>& values) {
+    std::vector<double> finite;
+    for (double v : values)
+        if (std::isfinite(v)) finite.push_back(v);
+    DeflectionStats s;
+    s.bounded = static_cast<long>(finite.size());
+    if (finite.empty()) return s;
+    std::sort(finite.begin(), finite.end());
+    s.min = finite.front();
+    s.max = finite.back();
+    s.median = finite[finite.size() / 2];
+    return s;
+}
+
+std::string deflection_label(int k) { return k == 8 ? std::string("vam") : "am" + std::to_string(k + 1); }
+
+/// The deflection maps (docs/elastostatics.md): one per mode and the VAM's, in mm, with
+/// the same bands; and the CSV of their values (geometry units, empty where unbounded).
+void add_deflection_files(const DeflectionMap& map, const ProcessDeflection& deflection, const std::string& dir,
+                          io::OutputFiles& files) {
+    const double mm = 1e3 * deflection.model().length_unit();
+    // The bands span about two decades from a tenth of the VAM's median: the best mode's
+    // values sit in the middle, the others' larger ones in the top bands.
+    const DeflectionStats vam = deflection_stats(map.translation[8]);
+    const double lowest = vam.median > 0.0 ? 0.1 * vam.median * mm : 1e-3;
+    const std::vector<double> edges = one_two_five_edges(lowest, 7);
+    const Eigen::Vector3d& w = deflection.wrench();
+    const std::string load = "(" + brief(w.x()) + ", " + brief(w.y()) + ", " + brief(w.z()) + ") N, N m";
+    const std::filesystem::path base(dir);
+    for (int k = 0; k < 9; ++k) {
+        std::vector<double> values(map.translation[static_cast<std::size_t>(k)]);
+        for (double& v : values) v *= mm;
+        const std::string who = k == 8 ? std::string("VAM (best mode at each position)") : "AM " + std::to_string(k + 1);
+        const std::string title = "Deflection |(dx, dy)| of P under " + load + ", phi = " + brief(rad_to_deg(map.phi)) +
+                                  " deg, " + who;
+        files.add((base / ("deflection_" + deflection_label(k) + ".svg")).string(),
+                  banded_map_svg(map.grid, values, edges, title, "mm", "unreachable or singular (unbounded)"), "--svg");
+    }
+    std::string csv = "x,y,am1,am2,am3,am4,am5,am6,am7,am8,vam,best_mode\n";
+    for (int iy = 0; iy < map.grid.ny; ++iy) {
+        for (int ix = 0; ix < map.grid.nx; ++ix) {
+            const Vec2 p = map.grid.node(ix, iy);
+            const std::size_t i = map.grid.index(ix, iy);
+            csv += format_double(p.x()) + ',' + format_double(p.y());
+            for (int k = 0; k < 9; ++k) {
+                const double v = map.translation[static_cast<std::size_t>(k)][i];
+                csv += ',';
+                if (std::isfinite(v)) csv += format_double(v);
+            }
+            csv += ',' + std::to_string(map.best[i]) + '\n';
+        }
+    }
+    files.add((base / "deflection_phi.csv").string(), csv, "--svg");
+}
+
+int run_workspace(const TableFlags& flags) {
+    // Validate everything before computing or writing anything. The options are the
+    // table's (requests/src/option_table.cpp), read by the request layer.
+    const requests::OptionValues values = flags.values();
+    WorkspaceArgs args;
+    args.geometry_path = flags.given("geometry") ? flags.text_of("geometry") : std::string();
+    args.scene_path = flags.given("scene") ? flags.text_of("scene") : std::string();
+    args.table = values.text("table");
+    args.phi_deg = values.real("phi_deg");
+    args.grid = int_option(values, "grid");
+    args.phi_step_deg = values.real("phi_step_deg");
+    args.threads = int_option(values, "threads");
+    args.svg_dir = values.text("svg");
+    args.json_path = values.text("json");
+    Context ctx{values.mechanism("geometry"), {}, {}, {}, {}};
+    ctx.options.thresholds = read_thresholds(values);
+    ctx.index = read_index_options(values);
+    // docs/elastostatics.md: the deflection maps under --process-wrench, at Table 2's phi.
+    const std::unique_ptr<ProcessDeflection> deflection =
+        ProcessDeflection::from(values, "process_wrench", ctx.mechanism, args.geometry_path);
     // --index names the index whose normalising length --length sets; the other keeps its default.
     (ctx.index.index == ConditionIndex::J ? ctx.options.kappa_j_length : ctx.options.kappa_a_length) =
         ctx.index.normalizing_length;
@@ -204,7 +289,7 @@ int run_workspace(const WorkspaceArgs& args) {
     for (WorkspaceCriterion c : kWorkspaceCriteria) {
         ctx.length[static_cast<int>(c)] = ctx.options.index_options(c).length(ctx.mechanism);
     }
-    const std::shared_ptr<const Scene> scene = load_scene(args.common);
+    const std::shared_ptr<const Scene> scene = values.scene("scene");
     const bool want2 = args.table != "3", want3 = args.table != "2";
     if (!args.json_path.empty()) {
         // Fail before the long computation rather than after it.
@@ -221,7 +306,7 @@ int run_workspace(const WorkspaceArgs& args) {
                 ctx.options.thresholds.max_psi_deg == Thresholds{}.max_psi_deg && ctx.index.normalizing_length == 0.0;
     const std::string limits = json::parse(ctx.mechanism.geometry().to_json()).value("joint_limits", json::object()).dump();
     std::ostringstream out;
-    out << "vam workspace: " << (args.common.geometry_path.empty() ? "the paper's geometry" : "geometry " + args.common.geometry_path)
+    out << "vam workspace: " << (args.geometry_path.empty() ? "the paper's geometry" : "geometry " + args.geometry_path)
         << ", drive model " << to_string(ctx.mechanism.geometry().drive) << ", working mode "
         << ctx.mechanism.geometry().working_mode.str() << ", joint limits "
         << (ctx.mechanism.geometry().joint_limits.empty() ? std::string("none") : limits + " (degrees, applied to every pose)")
@@ -260,13 +345,32 @@ int run_workspace(const WorkspaceArgs& args) {
         removed = std::make_unique<FeasibilityMap>(feasibility_map_at(
             with_scene, deg_to_rad(args.phi_deg), std::min(ctx.options.grid, 401),
             // The file's name, not its path: a long path would not fit above the map.
-            "Where the scene " + std::filesystem::path(args.common.scene_path).filename().string() +
+            "Where the scene " + std::filesystem::path(args.scene_path).filename().string() +
                 " removes poses, phi = " + brief(args.phi_deg) + " deg"));
         const long before = removed->valid + removed->removed;
-        out << "\nScene " << args.common.scene_path << " at phi = " << brief(args.phi_deg) << " deg: removes "
+        out << "\nScene " << args.scene_path << " at phi = " << brief(args.phi_deg) << " deg: removes "
             << removed->removed << " of the " << before << " grid positions valid in some mode ("
             << fixed(before > 0 ? 100.0 * removed->removed / before : 0.0, 2)
             << " %); the tables above ignore the scene.\n";
+    }
+    std::unique_ptr<DeflectionMap> deflections;
+    if (deflection) {
+        deflections = std::make_unique<DeflectionMap>(
+            deflection_map(*deflection, deg_to_rad(args.phi_deg), std::min(ctx.options.grid, kDeflectionGrid)));
+        const Eigen::Vector3d& w = deflection->wrench();
+        const double mm = 1e3 * deflection->model().length_unit();
+        out << "\nDeflection |(dx, dy)| of P under the process wrench (" << brief(w.x()) << ", " << brief(w.y()) << ", "
+            << brief(w.z()) << ") N, N m at phi = " << brief(args.phi_deg) << " deg, grid " << deflections->grid.nx
+            << " x " << deflections->grid.ny << " (docs/elastostatics.md)\n"
+            << "  AM     bounded at     min mm    median mm       max mm\n";
+        for (int k = 0; k < 9; ++k) {
+            const DeflectionStats st = deflection_stats(deflections->translation[static_cast<std::size_t>(k)]);
+            out << "  " << pad(k == 8 ? std::string("VAM") : std::to_string(k + 1), 3, true) << pad(std::to_string(st.bounded), 13);
+            if (st.bounded > 0) {
+                out << pad(brief(st.min * mm), 11) << pad(brief(st.median * mm), 13) << pad(brief(st.max * mm), 13);
+            }
+            out << "\n";
+        }
     }
     std::cout << out.str() << std::flush;
     if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
@@ -284,6 +388,7 @@ int run_workspace(const WorkspaceArgs& args) {
     if (!args.svg_dir.empty()) {
         add_svgs(ctx, map.get(), rdw.get(), want2 ? deg_to_rad(args.phi_deg) : NAN, args.svg_dir, files, created);
         if (removed) files.add((std::filesystem::path(args.svg_dir) / "scene_phi.svg").string(), removed->svg.str(), "--svg");
+        if (deflections) add_deflection_files(*deflections, *deflection, args.svg_dir, files);
     }
     if (!args.json_path.empty()) {
         io::WorkspaceRun run;
@@ -294,8 +399,33 @@ int run_workspace(const WorkspaceArgs& args) {
         for (int c = 0; c < kWorkspaceCriterionCount; ++c) run.length[c] = ctx.length[c];
         json doc = io::workspace_document(run, slice.get(), rdw.get());
         if (removed) {
-            doc["scene"] = {{"file", args.common.scene_path}, {"phi_deg", args.phi_deg},
+            doc["scene"] = {{"file", args.scene_path}, {"phi_deg", args.phi_deg},
                             {"valid_positions", removed->valid}, {"removed_positions", removed->removed}};
+        }
+        if (deflections) {
+            const Eigen::Vector3d& w = deflection->wrench();
+            json modes = json::object();
+            for (int k = 0; k < 9; ++k) {
+                const DeflectionStats st = deflection_stats(deflections->translation[static_cast<std::size_t>(k)]);
+                json entry = {{"bounded_positions", st.bounded}};
+                if (st.bounded > 0) {
+                    entry["min"] = st.min;
+                    entry["median"] = st.median;
+                    entry["max"] = st.max;
+                }
+                modes[k == 8 ? std::string("VAM") : std::to_string(k + 1)] = entry;
+            }
+            std::array<long, 8> best{};
+            for (int b : deflections->best)
+                if (b > 0) ++best[static_cast<std::size_t>(b - 1)];
+            modes["VAM"]["best_mode_positions"] = best;
+            doc["deflection"] = {{"wrench", {w.x(), w.y(), w.z()}},
+                                 {"phi_deg", args.phi_deg},
+                                 {"grid", {{"nx", deflections->grid.nx}, {"ny", deflections->grid.ny},
+                                           {"step", deflections->grid.step}}},
+                                 {"positions", static_cast<long>(deflections->grid.size())},
+                                 {"unit", "geometry length units: |(dx, dy)| of P"},
+                                 {"modes", modes}};
         }
         files.add(args.json_path, doc.dump(2) + "\n", "--json");
     }
@@ -307,27 +437,12 @@ int run_workspace(const WorkspaceArgs& args) {
 }  // namespace
 
 void add_workspace_command(CLI::App& app, Job& job) {
-    auto args = std::make_shared<WorkspaceArgs>();
+    auto flags = std::make_shared<TableFlags>();
+    flags->command = "workspace";
     CLI::App* cmd = app.add_subcommand("workspace", "The paper's Tables 2 and 3 beside the project's numbers, and the "
                                                     "maps of its Figures 3 and 4 as SVG");
-    add_model_options(*cmd, args->common);
-    add_index_options(*cmd, args->common);
-    add_scene_option(*cmd, args->common);
-    cmd->add_option("--table", args->table, "Which table: 2, 3 or both")
-        ->check(CLI::IsMember({"2", "3", "both"}))
-        ->capture_default_str();
-    cmd->add_option("--phi", args->phi_deg, "Orientation of Table 2 (degrees)")->capture_default_str();
-    cmd->add_option("--grid", args->grid,
-                    "Positions along the longer side of the box (square cells), " +
-                        std::to_string(PositionGrid::kMinGridSize) + " to " + std::to_string(PositionGrid::kMaxGridSize))
-        ->capture_default_str();
-    cmd->add_option("--phi-step", args->phi_step_deg, "Orientation step of Table 3 over [5, 25] degrees")
-        ->capture_default_str();
-    cmd->add_option("--threads", args->threads, "Worker threads")->capture_default_str();
-    cmd->add_option("--svg", args->svg_dir, "Write the maps of Figures 3 and 4 into this folder (created if missing)");
-    cmd->add_option("--json", args->json_path, "Write the tables as JSON to this file");
-    apply_option_limits(*cmd);  // option_limits.cpp: the bound of every numeric option
-    cmd->callback([args, &job] { job = [args] { return run_workspace(*args); }; });
+    add_table_flags(*cmd, *flags);  // the option table's flags, bounds and defaults
+    cmd->callback([flags, &job] { job = [flags] { return run_workspace(*flags); }; });
 }
 
 }  // namespace vam::cli
