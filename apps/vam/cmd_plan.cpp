@@ -16,6 +16,7 @@
 #include "cli_output.hpp"
 #include "commands.hpp"
 #include "plan_notes.hpp"
+#include "table_flags.hpp"
 #include "vam/io/files.hpp"
 #include "vam/io/trajectory_document.hpp"
 #include "vam/kinematics/error.hpp"
@@ -29,15 +30,6 @@ namespace vam::cli {
 namespace {
 
 constexpr int kExitNoPath = 2;
-
-/// The flags of `vam plan`, as the option table declares them: each holds its text
-/// until the layer reads it.
-struct PlanArgs {
-    std::map<std::string, std::string> text;                 // key -> the flag's text
-    std::map<std::string, std::vector<std::string>> lists;  // repeated flags
-    std::map<std::string, bool> flags;
-    std::map<std::string, const CLI::Option*> options;
-};
 
 /// `vam plan --planner-help`: every planner, and the parameters --planner-param sets.
 int print_planner_help() {
@@ -55,22 +47,12 @@ int print_planner_help() {
     return 0;
 }
 
-bool given(const PlanArgs& a, const std::string& key) {
-    const auto it = a.options.find(key);
-    return it != a.options.end() && it->second->count() > 0;
-}
-
-std::string text_of(const PlanArgs& a, const std::string& key) {
-    const auto it = a.text.find(key);
-    return given(a, key) && it != a.text.end() ? it->second : requests::option("plan", key).default_text;
-}
-
-int run_plan(const PlanArgs& a) {
+int run_plan(const TableFlags& a) {
     if (a.flags.at("planner_help")) return print_planner_help();
     if (a.flags.at("list_planners")) return print_planner_list();
-    const std::string out = text_of(a, "out"), svg = text_of(a, "svg"), trajectory_csv = text_of(a, "trajectory"),
-                      animate = text_of(a, "animate");
-    const bool demo = !given(a, "start") && !given(a, "goal") && !given(a, "along");
+    const std::string out = a.text_of("out"), svg = a.text_of("svg"), trajectory_csv = a.text_of("trajectory"),
+                      animate = a.text_of("animate");
+    const bool demo = !a.given("start") && !a.given("goal") && !a.given("along");
     // The demonstration draws its plan.svg beside --out (a path without a folder: here).
     const std::string svg_path = !svg.empty() ? svg
                                  : demo       ? (std::filesystem::path(out).parent_path() / "plan.svg").string()
@@ -81,18 +63,13 @@ int run_plan(const PlanArgs& a) {
     // (the result says why a plan failed); its errors are kept.
     planner::set_log_level(planner::LogLevel::Error);
 
-    requests::OptionValues values("plan", requests::Spelling::Cli, true, true);
-    for (const auto& [key, option] : a.options) {
-        if (option->count() == 0 || a.flags.count(key)) continue;
-        if (a.lists.count(key)) values.set(key, a.lists.at(key));
-        else if (key != "out" && key != "svg" && key != "animate") values.set(key, a.text.at(key));
-    }
+    const requests::OptionValues values = a.values({"out", "svg", "animate", "planner_help", "list_planners"});
     requests::PlanContext context;
     context.always_timed = !animate.empty();
     const requests::PlanJob job = requests::read_plan_job(values, context);
     for (const requests::OptionWarning& w : job.warnings) warn(w.text);
     if (job.roadmap && job.roadmap->repair && !quiet())
-        std::cerr << "roadmap: " << text_of(a, "roadmap") << " " << requests::describe_repair(*job.roadmap->repair, job.roadmap->poses) << "\n";
+        std::cerr << "roadmap: " << a.text_of("roadmap") << " " << requests::describe_repair(*job.roadmap->repair, job.roadmap->poses) << "\n";
     const requests::PlanOutcome outcome = requests::run_plan_job(job);
     const PlanResult& result = outcome.result;
     const PlanningSettings& settings = job.request.settings;
@@ -157,27 +134,6 @@ int run_plan(const PlanArgs& a) {
     return 0;
 }
 
-/// What --help shows for an option's value.
-std::string value_name(const requests::OptionSpec& spec) {
-    using T = requests::OptionType;
-    switch (spec.type) {
-        case T::Real: return "FLOAT";
-        case T::Integer: return "INT";
-        case T::Pose: return "X,Y,PHI";
-        case T::Triple: return "FX,FY,MZ";
-        case T::Modes: return "MODES";
-        case T::Params: return "NAME=VALUE";
-        case T::Choice: {
-            std::string names;
-            for (const std::string& c : spec.choices) names += (names.empty() ? "" : "|") + c;
-            return names;
-        }
-        case T::Document:
-        case T::Poses: return "FILE";
-        default: return spec.key == "planner" || spec.key == "objective" || spec.key == "index" ? "NAME" : "FILE";
-    }
-}
-
 /// --planner's help: every planner with its line.
 std::string planner_help() {
     std::string text = "Planner:";
@@ -188,26 +144,15 @@ std::string planner_help() {
 }  // namespace
 
 void add_plan_command(CLI::App& app, Job& job) {
-    auto a = std::make_shared<PlanArgs>();
+    auto a = std::make_shared<TableFlags>();
+    a->command = "plan";
     CLI::App* cmd = app.add_subcommand(
         "plan", "Plan a motion from a start pose to a goal pose keeping the thresholds in the active actuating mode, "
                 "switching modes where needed. Without --start and --goal: a built-in demonstration that needs a "
                 "switch (also writes plan.svg beside --out)");
-    for (const requests::OptionSpec* spec : requests::options_of("plan", requests::kCli)) {
-        const std::string help = spec->key == "planner" ? planner_help() : spec->help;
-        const std::string bounds = requests::bounds_text(*spec);
-        const std::string full = bounds.empty() ? help : help + " " + bounds;
-        CLI::Option* option = nullptr;
-        if (spec->type == requests::OptionType::Flag) {
-            option = cmd->add_flag(spec->flag, a->flags[spec->key], full);
-        } else if (spec->type == requests::OptionType::Params) {
-            option = cmd->add_option(spec->flag, a->lists[spec->key], full)->type_name(value_name(*spec));
-        } else {
-            option = cmd->add_option(spec->flag, a->text[spec->key], full)->type_name(value_name(*spec));
-            if (!spec->default_text.empty()) option->default_str(spec->default_text);
-        }
-        a->options[spec->key] = option;
-    }
+    add_table_flags(*cmd, *a, [](const requests::OptionSpec& spec) {
+        return spec.key == "planner" ? planner_help() : std::string();
+    });
     cmd->callback([a, &job] { job = [a] { return run_plan(*a); }; });
 }
 

@@ -1,5 +1,6 @@
 #include "table_flags.hpp"
 
+#include <algorithm>
 #include <climits>
 
 #include "cli_output.hpp"
@@ -24,7 +25,8 @@ std::string table_value_name(const requests::OptionSpec& spec) {
             for (const std::string& c : spec.choices) names += (names.empty() ? "" : "|") + c;
             return names;
         }
-        case T::Text: return spec.key == "index" ? "NAME" : "FILE";
+        case T::Text:
+            return spec.key == "index" || spec.key == "planner" || spec.key == "objective" ? "NAME" : "FILE";
         default: return "FILE";
     }
 }
@@ -41,23 +43,29 @@ std::string TableFlags::text_of(const std::string& key) const {
     return given(key) && it != text.end() ? it->second : requests::option(command, key).default_text;
 }
 
-requests::OptionValues TableFlags::values() const {
+requests::OptionValues TableFlags::values(const std::vector<std::string>& skip) const {
     requests::OptionValues values(command, requests::Spelling::Cli, true, true);
     for (const auto& [key, option] : options) {
-        if (option->count() == 0) continue;
+        if (option->count() == 0 || std::find(skip.begin(), skip.end(), key) != skip.end()) continue;
         if (flags.count(key)) values.set(key, flags.at(key));
+        else if (lists.count(key)) values.set(key, lists.at(key));
         else values.set(key, text.at(key));
     }
     return values;
 }
 
-void add_table_flags(CLI::App& command, TableFlags& f) {
+void add_table_flags(CLI::App& command, TableFlags& f,
+                     const std::function<std::string(const requests::OptionSpec&)>& help_of) {
     for (const requests::OptionSpec* spec : requests::options_of(f.command, requests::kCli)) {
         const std::string bounds = requests::bounds_text(*spec);
-        const std::string help = bounds.empty() ? spec->help : spec->help + " " + bounds;
+        const std::string own = help_of ? help_of(*spec) : std::string();
+        const std::string text = own.empty() ? spec->help : own;
+        const std::string help = bounds.empty() ? text : text + " " + bounds;
         CLI::Option* option = nullptr;
         if (spec->type == requests::OptionType::Flag) {
             option = command.add_flag(spec->flag, f.flags[spec->key], help);
+        } else if (spec->type == requests::OptionType::Params) {
+            option = command.add_option(spec->flag, f.lists[spec->key], help)->type_name(table_value_name(*spec));
         } else {
             option = command.add_option(spec->flag, f.text[spec->key], help)->type_name(table_value_name(*spec));
             if (!spec->default_text.empty()) option->default_str(spec->default_text);
@@ -67,34 +75,10 @@ void add_table_flags(CLI::App& command, TableFlags& f) {
 }
 
 Thresholds read_thresholds(const requests::OptionValues& v) {
-    Thresholds t;
-    t.min_inv_kappa = v.real("min_inv_kappa");
-    t.max_psi_deg = v.real("max_psi");
-    try {
-        t.validate();
-    } catch (const Error& e) {  // name the flag the user typed, not the library field
-        const bool kappa = e.field() == "min_inv_kappa";
-        throw Error(e.kind(), v.name(kappa ? "min_inv_kappa" : "max_psi"),
-                    e.reason() + ", got " + io::format_double(kappa ? t.min_inv_kappa : t.max_psi_deg));
-    }
-    warn_unusual_thresholds(t.min_inv_kappa, t.max_psi_deg);
+    std::vector<std::string> unusual;
+    const Thresholds t = requests::read_thresholds(v, unusual);
+    for (const std::string& line : unusual) warn(line);
     return t;
-}
-
-IndexOptions read_index_options(const requests::OptionValues& v) {
-    IndexOptions o;
-    try {
-        o.index = parse_condition_index(v.text("index"));
-    } catch (const Error& e) {
-        throw Error(e.kind(), v.name("index"), e.reason());
-    }
-    o.normalizing_length = v.real_if_given("length").value_or(0.0);
-    try {
-        o.validate();
-    } catch (const Error& e) {
-        throw Error(e.kind(), v.name("length"), e.reason() + ", got " + io::format_double(o.normalizing_length));
-    }
-    return o;
 }
 
 int int_option(const requests::OptionValues& v, const std::string& key) {

@@ -4,8 +4,10 @@
 // holds its text until the request layer reads it, so that its type, bounds and
 // messages are the table's.
 
+#include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -18,24 +20,28 @@ namespace vam::cli {
 struct TableFlags {
     std::string command;                               ///< the table's command: "indices", "workspace"
     std::map<std::string, std::string> text;           ///< key -> the flag's text
+    std::map<std::string, std::vector<std::string>> lists;  ///< key -> a repeatable (Params) flag's texts
     std::map<std::string, bool> flags;                 ///< key -> a Flag option's state
     std::map<std::string, const CLI::Option*> options;  ///< key -> the CLI11 option
 
     bool given(const std::string& key) const;
     /// The flag's text when given, else the table's default.
     std::string text_of(const std::string& key) const;
-    /// Every given flag's text, read by the request layer as command-line text (files read).
-    requests::OptionValues values() const;
+    /// Every given flag's text, read by the request layer as command-line text (files read),
+    /// except the keys in `skip` (outputs the program writes itself).
+    requests::OptionValues values(const std::vector<std::string>& skip = {}) const;
 };
 
 /// Declares on `command` one CLI11 option per entry of the table's `flags.command` that
-/// the program takes, in table order, with its help, its bounds and its default.
-void add_table_flags(CLI::App& command, TableFlags& flags);
+/// the program takes, in table order, with its help (or `help_of(spec)` when that is not
+/// empty), its bounds and its default.
+void add_table_flags(CLI::App& command, TableFlags& flags,
+                     const std::function<std::string(const requests::OptionSpec&)>& help_of = {});
 
-/// --min-inv-kappa and --max-psi as thresholds (validated; unusual values warned about).
+/// --min-inv-kappa and --max-psi as thresholds (requests::read_thresholds), warning about
+/// unusual values; --index and --length are requests::read_index_options.
 Thresholds read_thresholds(const requests::OptionValues& values);
-/// --index and --length (validated).
-IndexOptions read_index_options(const requests::OptionValues& values);
+using requests::read_index_options;
 /// An integer option as an int: its value, or the nearest int beyond int's range (which
 /// the library's own bound on the value then refuses, naming the flag).
 int int_option(const requests::OptionValues& values, const std::string& key);

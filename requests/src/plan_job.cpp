@@ -61,30 +61,10 @@ decltype(auto) naming_options(const OptionValues& v, F&& f) {
 }
 
 Thresholds thresholds_of(const OptionValues& v, std::vector<OptionWarning>& warnings) {
-    Thresholds t;
-    t.min_inv_kappa = v.real("min_inv_kappa");
-    t.max_psi_deg = v.real("max_psi");
-    try {
-        t.validate();
-    } catch (const Error& e) {
-        const bool kappa = e.field() == "min_inv_kappa";
-        throw Error(e.kind(), v.name(kappa ? "min_inv_kappa" : "max_psi"),
-                    e.reason() + ", got " + io::format_double(kappa ? t.min_inv_kappa : t.max_psi_deg));
-    }
-    for (const std::string& line : io::unusual_thresholds(t, v.spelling())) warnings.push_back({line, false});
+    std::vector<std::string> unusual;
+    const Thresholds t = read_thresholds(v, unusual);
+    for (std::string& line : unusual) warnings.push_back({std::move(line), false});
     return t;
-}
-
-IndexOptions index_of(const OptionValues& v) {
-    IndexOptions o;
-    o.index = naming_options(v, [&] { return parse_condition_index(v.text("index")); });
-    o.normalizing_length = v.real_if_given("length").value_or(0.0);
-    try {
-        o.validate();
-    } catch (const Error& e) {
-        throw Error(e.kind(), v.name("length"), e.reason() + ", got " + io::format_double(o.normalizing_length));
-    }
-    return o;
 }
 
 std::optional<ActuatingMode> end_mode(const OptionValues& v, const char* key) {
@@ -213,7 +193,7 @@ PlanJob read_plan_job(const OptionValues& v, const PlanContext& context) {
     PlanningSettings& s = r.settings;
     if (context.base) s = *context.base;
     if (v.has("geometry")) s.mechanism = v.mechanism("geometry");
-    if (v.has("index") || v.has("length") || !context.base) s.index = index_of(v);
+    if (v.has("index") || v.has("length") || !context.base) s.index = read_index_options(v);
     if (v.has("min_inv_kappa") || v.has("max_psi") || !context.base) s.thresholds = thresholds_of(v, job.warnings);
     if (v.has("scene")) s.scene = v.scene("scene");
     s.payload_wrench = v.triple("payload");

@@ -10,6 +10,7 @@
 
 #include "vam/io/csv.hpp"
 #include "vam/io/number_format.hpp"
+#include "vam/io/option_notes.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/input_file.hpp"
 
@@ -340,6 +341,37 @@ std::shared_ptr<const Scene> OptionValues::scene(const std::string& key) const {
     throw_invalid(name(key), std::string(read_files_ ? "must be None, a scene file path or a dict in that file's form"
                                                      : "must be a scene object") +
                                  ", got " + shown(*v));
+}
+
+Thresholds read_thresholds(const OptionValues& v, std::vector<std::string>& unusual) {
+    Thresholds t;
+    t.min_inv_kappa = v.real("min_inv_kappa");
+    t.max_psi_deg = v.real("max_psi");
+    try {
+        t.validate();
+    } catch (const Error& e) {  // the option as the caller spells it, not the library's field
+        const bool kappa = e.field() == "min_inv_kappa";
+        throw Error(e.kind(), v.name(kappa ? "min_inv_kappa" : "max_psi"),
+                    e.reason() + ", got " + io::format_double(kappa ? t.min_inv_kappa : t.max_psi_deg));
+    }
+    for (std::string& line : io::unusual_thresholds(t, v.spelling())) unusual.push_back(std::move(line));
+    return t;
+}
+
+IndexOptions read_index_options(const OptionValues& v) {
+    IndexOptions o;
+    try {
+        o.index = parse_condition_index(v.text("index"));
+    } catch (const Error& e) {
+        throw Error(e.kind(), v.name("index"), e.reason());
+    }
+    o.normalizing_length = v.real_if_given("length").value_or(0.0);
+    try {
+        o.validate();
+    } catch (const Error& e) {
+        throw Error(e.kind(), v.name("length"), e.reason() + ", got " + io::format_double(o.normalizing_length));
+    }
+    return o;
 }
 
 }  // namespace vam::requests

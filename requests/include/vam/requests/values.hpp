@@ -19,6 +19,7 @@
 
 #include "vam/kinematics/actuating_mode.hpp"
 #include "vam/kinematics/geometry.hpp"
+#include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/pose.hpp"
 #include "vam/kinematics/scene.hpp"
 #include "vam/requests/options.hpp"
@@ -86,6 +87,13 @@ private:
     bool read_files_;
     std::map<std::string, nlohmann::json> values_;
 };
+
+/// The validity thresholds min_inv_kappa and max_psi, validated; a bad one is named as
+/// the caller spells it, with its value. The warnings about values that validate but
+/// make little sense (a max_psi that looks like radians, ...) are added to `unusual`.
+Thresholds read_thresholds(const OptionValues& values, std::vector<std::string>& unusual);
+/// The condition index and its normalising length (index, length), validated.
+IndexOptions read_index_options(const OptionValues& values);
 
 /// A given pose path holds at most this many poses (the schedule's memory grows with them).
 constexpr std::size_t kMaxPathPoses = 20000;
