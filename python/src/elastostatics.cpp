@@ -11,6 +11,7 @@
 #include <pybind11/numpy.h>
 
 #include "convert.hpp"
+#include "pose_arrays.hpp"
 #include "vam/elastostatics/compliance.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/parallel.hpp"
@@ -20,73 +21,10 @@ namespace py = pybind11;
 namespace vam::python {
 namespace {
 
-using PoseArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
 // Below this many poses a second thread costs more than it saves (starting one is
 // about 50 us, a pose about 0.3 us in all eight modes).
 constexpr std::size_t kElasticPosesPerThread = 20000;
 constexpr std::size_t kMaxElasticThreads = 64;
-
-// "x[2, 1]" for the element at flat index `flat` of an array of `shape`.
-std::string elastic_element_name(const char* name, std::size_t flat, const std::vector<py::ssize_t>& shape) {
-    if (shape.empty()) return name;
-    std::vector<std::size_t> index(shape.size());
-    for (std::size_t d = shape.size(); d-- > 0;) {
-        const auto extent = static_cast<std::size_t>(shape[d]);
-        index[d] = flat % extent;
-        flat /= extent;
-    }
-    std::string text = std::string(name) + "[";
-    for (std::size_t d = 0; d < index.size(); ++d) text += (d ? ", " : "") + std::to_string(index[d]);
-    return text + "]";
-}
-
-/// The poses of a call: x, y and phi_deg broadcast to one shape, every value finite.
-struct ElasticPoses {
-    std::vector<PoseArray> arrays;
-    std::vector<py::ssize_t> shape;
-    std::size_t n = 0;
-    Pose at(std::size_t i) const { return Pose{arrays[0].data()[i], arrays[1].data()[i], deg_to_rad(arrays[2].data()[i])}; }
-};
-
-ElasticPoses elastic_poses(const py::object& x, const py::object& y, const py::object& phi_deg) {
-    const py::module_ np = py::module_::import("numpy");
-    const char* names[3] = {"x", "y", "phi_deg"};
-    const py::object values[3] = {x, y, phi_deg};
-    py::list arrays;
-    for (int k = 0; k < 3; ++k) {
-        try {
-            arrays.append(np.attr("asarray")(values[k], py::arg("dtype") = np.attr("float64")));
-        } catch (py::error_already_set& e) {
-            if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError)) throw;
-            throw_invalid(names[k], "must be a number or an array of numbers (" + py::str(e.value()).cast<std::string>() + ")");
-        }
-    }
-    py::object shaped;
-    try {
-        shaped = np.attr("broadcast_arrays")(*arrays);
-    } catch (py::error_already_set& e) {
-        if (!e.matches(PyExc_ValueError)) throw;
-        std::string shapes;
-        for (int k = 0; k < 3; ++k)
-            shapes += std::string(k ? ", " : "") + names[k] + " " + py::str(arrays[k].attr("shape")).cast<std::string>();
-        throw_invalid("x, y, phi_deg", "shapes do not broadcast to one shape: " + shapes);
-    }
-    ElasticPoses p;
-    // asarray keeps a 0-d array 0-d: a scalar pose gives a (3, 3) or (3,) result.
-    for (const py::handle a : shaped) p.arrays.push_back(PoseArray::ensure(np.attr("asarray")(a, py::arg("order") = "C")));
-    p.shape.assign(p.arrays[0].shape(), p.arrays[0].shape() + p.arrays[0].ndim());
-    p.n = static_cast<std::size_t>(p.arrays[0].size());
-    for (int k = 0; k < 3; ++k) {
-        const double* v = p.arrays[static_cast<std::size_t>(k)].data();
-        const double* bad = std::find_if(v, v + p.n, [](double value) { return !std::isfinite(value); });
-        if (bad != v + p.n) {
-            throw_invalid(elastic_element_name(names[k], static_cast<std::size_t>(bad - v), p.shape),
-                          "must be a finite number, got " + number_text(*bad));
-        }
-    }
-    return p;
-}
 
 /// The mechanism's elastostatic model; invalid input when its geometry has none.
 ElastostaticModel elastic_model(const PyMechanism& self, const char* function) {
@@ -126,7 +64,7 @@ Eigen::Vector3d wrench_of(const py::object& wrench) {
 
 /// Runs `body(model, data, pose, i)` over the poses on the threads asked for, the GIL released.
 template <class F>
-void for_each_elastic_pose(const ElastostaticModel& model, const ElasticPoses& poses, int threads, F&& body) {
+void for_each_elastic_pose(const ElastostaticModel& model, const PoseArrays& poses, int threads, F&& body) {
     py::gil_scoped_release release;
     std::size_t workers = threads > 0 ? static_cast<std::size_t>(threads)
                                       : std::min<std::size_t>(2, std::max(1u, std::thread::hardware_concurrency()));
@@ -147,7 +85,7 @@ py::array_t<double> compliance_of(const PyMechanism& self, const py::object& x, 
     check_elastic_mode(mode);
     check_threads(threads);
     const ElastostaticModel model = elastic_model(self, "compliance");
-    const ElasticPoses poses = elastic_poses(x, y, phi_deg);
+    const PoseArrays poses = pose_arrays(x, y, phi_deg, "mech.compliance(poses, mode=1)");
     std::vector<py::ssize_t> shape = poses.shape;
     if (mode == 0) shape.push_back(8);
     shape.push_back(3);
@@ -177,7 +115,7 @@ py::array_t<double> deflection_of(const PyMechanism& self, const py::object& x, 
     check_threads(threads);
     const Eigen::Vector3d w = wrench_of(wrench);
     const ElastostaticModel model = elastic_model(self, "deflection");
-    const ElasticPoses poses = elastic_poses(x, y, phi_deg);
+    const PoseArrays poses = pose_arrays(x, y, phi_deg, "mech.deflection(poses, mode=1, wrench=w)");
     std::vector<py::ssize_t> shape = poses.shape;
     if (mode == 0) shape.push_back(8);
     shape.push_back(3);
@@ -201,11 +139,12 @@ py::array_t<double> deflection_of(const PyMechanism& self, const py::object& x, 
 }  // namespace
 
 void bind_elastostatics(py::module_&, py::class_<PyMechanism>& mechanism) {
-    mechanism.def("compliance", &compliance_of, py::arg("x"), py::arg("y"), py::arg("phi_deg"), py::arg("mode") = 0,
+    mechanism.def("compliance", &compliance_of, py::arg("x"), py::arg("y") = py::none(), py::arg("phi_deg") = py::none(), py::arg("mode") = 0,
                   py::kw_only(), py::arg("threads") = 0,
                   R"doc(The compliance matrix C of the platform, vectorised (docs/elastostatics.md).
 
-x, y, phi_deg: numbers or arrays that broadcast to one shape (geometry units, degrees).
+x, y, phi_deg: numbers or arrays that broadcast to one shape (geometry units, degrees);
+    or the poses as one (..., 3) array in x, y and phi_deg left out.
 mode: 1-8 for one actuating mode, or 0 (default) for all eight, which adds an axis of
     8 (modes 1..8) before the matrix.
 Returns C in SI, shape (..., 3, 3) or (..., 8, 3, 3): d = C w for a wrench

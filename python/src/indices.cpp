@@ -13,6 +13,7 @@
 
 #include "convert.hpp"
 #include "mechanism.hpp"
+#include "pose_arrays.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/parallel.hpp"
@@ -75,75 +76,6 @@ void evaluate_range(const ModeEvaluator& evaluator, const Inputs& in, int mode, 
     }
 }
 
-// "x[2, 1]" for the element at flat index `flat` of an array of `shape`.
-std::string element_name(const char* name, std::size_t flat, const std::vector<py::ssize_t>& shape) {
-    if (shape.empty()) return name;
-    std::vector<std::size_t> index(shape.size());
-    for (std::size_t d = shape.size(); d-- > 0;) {
-        const auto extent = static_cast<std::size_t>(shape[d]);
-        index[d] = flat % extent;
-        flat /= extent;
-    }
-    std::string text = std::string(name) + "[";
-    for (std::size_t d = 0; d < index.size(); ++d) text += (d ? ", " : "") + std::to_string(index[d]);
-    return text + "]";
-}
-
-// x, y and phi_deg broadcast to one shape, as C-contiguous float64 arrays.
-std::vector<Array> broadcast(const py::object& x, const py::object& y, const py::object& phi_deg) {
-    const py::module_ np = py::module_::import("numpy");
-    const char* names[3] = {"x", "y", "phi_deg"};
-    const py::object values[3] = {x, y, phi_deg};
-    py::list arrays;
-    for (int k = 0; k < 3; ++k) {
-        try {
-            arrays.append(np.attr("asarray")(values[k], py::arg("dtype") = np.attr("float64")));
-        } catch (py::error_already_set& e) {
-            if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError)) throw;
-            throw_invalid(names[k], "must be a number or an array of numbers (" + py::str(e.value()).cast<std::string>() + ")");
-        }
-    }
-    py::object shaped;
-    try {
-        shaped = np.attr("broadcast_arrays")(*arrays);
-    } catch (py::error_already_set& e) {
-        if (!e.matches(PyExc_ValueError)) throw;
-        std::string shapes;
-        for (int k = 0; k < 3; ++k) {
-            shapes += std::string(k ? ", " : "") + names[k] + " " + py::str(arrays[k].attr("shape")).cast<std::string>();
-        }
-        throw_invalid("x, y, phi_deg", "shapes do not broadcast to one shape: " + shapes);
-    }
-    std::vector<Array> out;
-    // asarray keeps a 0-d array 0-d (ascontiguousarray would make it 1-d): a scalar pose
-    // gives scalar results.
-    for (const py::handle a : shaped) out.push_back(Array::ensure(np.attr("asarray")(a, py::arg("order") = "C")));
-    return out;
-}
-
-/// True when the poses come as one (..., 3) array in x, y and phi_deg left out; one of
-/// them left out alone is invalid input saying how to call.
-bool poses_given(const py::object& y, const py::object& phi_deg) {
-    if (y.is_none() && phi_deg.is_none()) return true;
-    if (y.is_none() || phi_deg.is_none()) {
-        throw_invalid(y.is_none() ? "y" : "phi_deg",
-                      "is missing: give x, y and phi_deg, or the poses as one (..., 3) array of (x, y, phi_deg) rows "
-                      "with the mode by keyword (mech.indices(poses, mode=1))");
-    }
-    return false;
-}
-
-/// Column k of an (..., 3) array of poses.
-py::object pose_column(const py::object& poses, int k) {
-    const auto array = py::array_t<double, py::array::forcecast>::ensure(poses);
-    if (!array || array.ndim() < 1 || array.shape(array.ndim() - 1) != 3) {
-        throw_invalid("x", "with y and phi_deg left out must be an (..., 3) array of poses (x, y, phi_deg), got " +
-                               std::string(py::str(py::type::of(poses).attr("__name__"))) +
-                               (array ? " of shape " + std::string(py::str(array.attr("shape"))) : std::string()));
-    }
-    return array[py::make_tuple(py::ellipsis(), k)];
-}
-
 py::dict indices(const PyMechanism& self, const py::object& x, const py::object& y, const py::object& phi_deg,
                  int mode, const std::string& index, double length, const py::object& scene, double min_inv_kappa,
                  double max_psi, int threads) {
@@ -154,19 +86,9 @@ py::dict indices(const PyMechanism& self, const py::object& x, const py::object&
     const bool feasibility = evaluator.feasibility() != nullptr;  // joint limits or a scene
     const bool torque = evaluator.torque_limit() != nullptr;      // a torque limit in the geometry
 
-    const std::vector<Array> arrays = poses_given(y, phi_deg) ? broadcast(pose_column(x, 0), pose_column(x, 1), pose_column(x, 2))
-                                                               : broadcast(x, y, phi_deg);
-    const std::vector<py::ssize_t> shape(arrays[0].shape(), arrays[0].shape() + arrays[0].ndim());
-    const Inputs in{arrays[0].data(), arrays[1].data(), arrays[2].data(), static_cast<std::size_t>(arrays[0].size())};
-    const char* names[3] = {"x", "y", "phi_deg"};
-    for (int k = 0; k < 3; ++k) {
-        const double* v = arrays[static_cast<std::size_t>(k)].data();
-        const double* bad = std::find_if(v, v + in.n, [](double value) { return !std::isfinite(value); });
-        if (bad != v + in.n) {
-            throw_invalid(element_name(names[k], static_cast<std::size_t>(bad - v), shape),
-                          "must be a finite number, got " + number_text(*bad));
-        }
-    }
+    const PoseArrays poses = pose_arrays(x, y, phi_deg, "mech.indices(poses, mode=1)");
+    const std::vector<py::ssize_t>& shape = poses.shape;
+    const Inputs in{poses.x(), poses.y(), poses.phi_deg(), poses.n};
 
     std::vector<py::ssize_t> mode_shape = shape;
     if (mode == 0) mode_shape.push_back(8);

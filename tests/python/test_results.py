@@ -75,3 +75,15 @@ def test_the_lattice_reason_names_python_arguments_not_flags(cli, tmp_path):
     assert "(--max-memory)" in cli_reason and "(--planner-param xy_resolution=" in cli_reason
     # The same words otherwise.
     assert cli_reason.replace("--max-memory", "max_memory").replace("--planner-param", "planner_params") == reason
+
+
+def test_compliance_takes_poses_as_one_array_too():
+    from pathlib import Path
+    geometry = Path(__file__).resolve().parents[2] / "examples" / "geometries" / "tabletop_stiff.json"
+    mech = vam.Mechanism(str(geometry))
+    x0, y0, x1, y1 = mech.reachable_box()  # (x_min, y_min, x_max, y_max)
+    poses = np.array([[(x0 + x1) / 2, (y0 + y1) / 2, 0.0], [(x0 + x1) / 2 + 0.1, (y0 + y1) / 2 - 0.1, 5.0]])
+    a = mech.compliance(poses, mode=2)
+    b = mech.compliance(poses[:, 0], poses[:, 1], poses[:, 2], 2)
+    np.testing.assert_array_equal(a, b)
+    assert a.shape == (2, 3, 3) and np.isfinite(a).all()
