@@ -293,53 +293,12 @@ std::string option_help() {
     return text;
 }
 
-const char* option_type_name(requests::OptionType t) {
-    using T = requests::OptionType;
-    switch (t) {
-        case T::Real: return "real";
-        case T::Integer: return "integer";
-        case T::Choice: return "choice";
-        case T::Text: return "text";
-        case T::Triple: return "triple";
-        case T::Pose: return "pose";
-        case T::Modes: return "modes";
-        case T::Params: return "params";
-        case T::Poses: return "poses";
-        case T::Document: return "document";
-        case T::Flag: return "flag";
-    }
-    return "?";
-}
-
 /// vam.options(): the option table, one dict an option.
 py::list option_table(const std::string& command) {
     py::list out;
     for (const requests::OptionSpec& o : requests::option_table()) {
         if (!command.empty() && !o.in(command)) continue;
-        py::dict d;
-        d["key"] = o.key;
-        d["flag"] = o.flag;
-        d["type"] = option_type_name(o.type);
-        d["unit"] = o.unit;
-        d["min"] = o.min > -1e308 ? py::object(py::float_(o.min)) : py::object(py::none());
-        d["max"] = o.max < 1e308 ? py::object(py::float_(o.max)) : py::object(py::none());
-        d["min_exclusive"] = o.min_exclusive;
-        d["zero_ok"] = o.zero_ok;
-        d["default"] = o.default_text.empty() ? py::object(py::none()) : py::object(py::str(o.default_text));
-        d["help"] = o.help;
-        d["why"] = o.why;
-        py::list commands, choices;
-        for (const std::string& c : o.commands) commands.append(c);
-        for (const std::string& c : o.choices) choices.append(c);
-        d["commands"] = commands;
-        py::list front_ends;
-        if (o.taken_by(requests::kCli)) front_ends.append("cli");
-        if (o.taken_by(requests::kPython)) front_ends.append("python");
-        if (o.taken_by(requests::kServer)) front_ends.append("server");
-        d["front_ends"] = front_ends;
-        d["only_some"] = o.only_some;
-        d["choices"] = choices;
-        out.append(d);
+        out.append(to_python(requests::option_document(o)));
     }
     return out;
 }

@@ -275,4 +275,50 @@ std::string bounds_text(const OptionSpec& s) {
     return "";
 }
 
+namespace {
+
+const char* type_text(OptionType type) {
+    using T = OptionType;
+    switch (type) {
+        case T::Real: return "real";
+        case T::Integer: return "integer";
+        case T::Choice: return "choice";
+        case T::Text: return "text";
+        case T::Triple: return "triple";
+        case T::Pose: return "pose";
+        case T::Modes: return "modes";
+        case T::Params: return "params";
+        case T::Poses: return "poses";
+        case T::Document: return "document";
+        case T::Flag: return "flag";
+    }
+    return "text";
+}
+
+}  // namespace
+
+nlohmann::json option_document(const OptionSpec& o) {
+    using nlohmann::json;
+    json front_ends = json::array();
+    if (o.taken_by(kCli)) front_ends.push_back("cli");
+    if (o.taken_by(kPython)) front_ends.push_back("python");
+    if (o.taken_by(kServer)) front_ends.push_back("server");
+    return {{"key", o.key},
+            {"flag", o.flag},
+            {"type", type_text(o.type)},
+            {"unit", o.unit},
+            {"min", o.min > -1e308 ? json(o.min) : json(nullptr)},
+            {"max", o.max < 1e308 ? json(o.max) : json(nullptr)},
+            {"min_exclusive", o.min_exclusive},
+            {"zero_ok", o.zero_ok},
+            {"default", o.default_text.empty() ? json(nullptr) : json(o.default_text)},
+            {"help", o.help},
+            {"bounds", bounds_text(o)},
+            {"why", o.why},
+            {"commands", o.commands},
+            {"front_ends", front_ends},
+            {"only_some", o.only_some},
+            {"choices", o.choices}};
+}
+
 }  // namespace vam::requests

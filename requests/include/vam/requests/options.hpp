@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "vam/io/option_notes.hpp"
 
 namespace vam::requests {
@@ -69,5 +71,11 @@ std::vector<const OptionSpec*> options_of(const std::string& command, FrontEnd f
 
 /// The bound part of help text: "(0.1 to 1e6 deg/s)", "" when unbounded.
 std::string bounds_text(const OptionSpec& spec);
+
+/// An option's entry as JSON, for the front ends that list the table (vam.options(),
+/// GET /api/options): key, flag, type ("real", "integer", ...), unit, min and max (null
+/// when unbounded), min_exclusive, zero_ok, default (null: none), help, bounds
+/// (bounds_text), why, commands, front_ends ("cli", "python", "server"), only_some, choices.
+nlohmann::json option_document(const OptionSpec& option);
 
 }  // namespace vam::requests
