@@ -19,17 +19,10 @@ import time
 import numpy as np
 
 import vam
+from python_indices import grid  # the same poses as the indices benchmark
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 STIFF = os.path.join(HERE, "..", "examples", "geometries", "tabletop_stiff.json")
-
-
-def grid(mech, side, phi_deg):
-    lo_x, lo_y, hi_x, hi_y = mech.reachable_box(phi_deg)
-    i = np.arange(side, dtype=np.float64)
-    xs = lo_x + (hi_x - lo_x) * i / (side - 1)
-    ys = lo_y + (hi_y - lo_y) * i / (side - 1)
-    return np.repeat(xs, side), np.tile(ys, side)
 
 
 def main():

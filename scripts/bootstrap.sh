@@ -14,12 +14,8 @@ what="${1:-demo}"
 build_dir="${BUILD_DIR:-build}"
 jobs="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
 
-stage_start=$SECONDS
-stage() {
-  local now=$SECONDS
-  echo "==> [$((now - stage_start)) s] $*" >&2
-  stage_start=$now
-}
+# shellcheck source=scripts/stage-timer.sh
+source "$here/scripts/stage-timer.sh"
 
 case "$what" in
   demo) scripts/install-deps.sh ;;

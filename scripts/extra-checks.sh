@@ -20,12 +20,9 @@ fuzz_dir="${FUZZ_BUILD_DIR:-${main_build}-fuzz}"
 fuzz_seconds="${FUZZ_SECONDS:-15}"
 
 total_start=$SECONDS
-stage_start=$SECONDS
-stage() {
-  local now=$SECONDS
-  echo "==> [extra-checks] [$((now - stage_start)) s] $*" >&2
-  stage_start=$now
-}
+STAGE_PREFIX="[extra-checks] "
+# shellcheck source=scripts/stage-timer.sh
+source "$here/scripts/stage-timer.sh"
 
 # A sanitizer report must never pass for one of vam's own exit statuses (1 is "I/O
 # failure"), so reports exit with 86. Leak checking stays on, with one suppression for
