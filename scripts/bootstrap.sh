@@ -8,14 +8,10 @@
 # test path requires every optional part (VAM_BUILD_*=ON: a missing package is an error).
 set -euo pipefail
 
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$here"
+# shellcheck source=scripts/common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 what="${1:-demo}"
 build_dir="${BUILD_DIR:-build}"
-jobs="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
-
-# shellcheck source=scripts/stage-timer.sh
-source "$here/scripts/stage-timer.sh"
 
 case "$what" in
   demo) scripts/install-deps.sh ;;

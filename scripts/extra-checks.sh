@@ -11,18 +11,15 @@
 #   VAM_SKIP_SANITIZE=1 / VAM_SKIP_FUZZ=1 to leave a stage out.
 set -euo pipefail
 
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$here"
+STAGE_PREFIX="[extra-checks] "
+# shellcheck source=scripts/common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 main_build="${1:?usage: $0 BUILD_DIR}"
-jobs="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
 asan_dir="${ASAN_BUILD_DIR:-${main_build}-asan}"
 fuzz_dir="${FUZZ_BUILD_DIR:-${main_build}-fuzz}"
 fuzz_seconds="${FUZZ_SECONDS:-15}"
 
 total_start=$SECONDS
-STAGE_PREFIX="[extra-checks] "
-# shellcheck source=scripts/stage-timer.sh
-source "$here/scripts/stage-timer.sh"
 
 # A sanitizer report must never pass for one of vam's own exit statuses (1 is "I/O
 # failure"), so reports exit with 86. Leak checking stays on, with one suppression for
