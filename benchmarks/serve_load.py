@@ -20,13 +20,12 @@ Standard library only."""
 import argparse
 import http.client
 import json
-import math
 import os
-import signal
-import subprocess
 import sys
 import threading
 import time
+
+from serve_common import latency_summary, start_server, status_mb, stop_server
 
 DEMO_START, DEMO_GOAL = [4.2, 0.25, 10.0], [7.65, 3.6, 10.0]
 
@@ -53,30 +52,6 @@ def request_mix(n, plan_iterations):
                 body["iterations"] = plan_iterations
             out.append(("plan", "POST", "/api/plan", json.dumps(body)))
     return out
-
-
-def percentile(sorted_values, q):
-    """Nearest-rank percentile of a sorted list (q in [0, 100])."""
-    if not sorted_values:
-        return None
-    rank = max(1, math.ceil(q / 100.0 * len(sorted_values)))
-    return sorted_values[rank - 1]
-
-
-def summary(latencies_s):
-    v = sorted(t * 1000.0 for t in latencies_s)
-    if not v:
-        return {"count": 0}
-    return {"count": len(v), "p50_ms": round(percentile(v, 50), 3), "p90_ms": round(percentile(v, 90), 3),
-            "p99_ms": round(percentile(v, 99), 3), "max_ms": round(v[-1], 3)}
-
-
-def peak_rss_mb(pid):
-    with open(f"/proc/{pid}/status") as f:
-        for line in f:
-            if line.startswith("VmHWM:"):
-                return int(line.split()[1]) / 1024.0
-    return None
 
 
 def run_client(host, port, items, results, timeout_s):
@@ -124,32 +99,22 @@ def main():
         if getattr(a, name) < 1:
             ap.error(f"--{name} must be at least 1")
 
-    server = subprocess.Popen([a.vam, "serve", "--port", "0", *a.serve_arg], stdout=subprocess.PIPE, text=True)
-    url = server.stdout.readline().strip()
-    if not url.startswith("http://"):
-        server.kill()
-        sys.exit(f"vam serve printed no URL (got {url!r})")
-    host, port = url[len("http://"):].rstrip("/").rsplit(":", 1)
-    rss_idle = peak_rss_mb(server.pid)
+    server, host, port = start_server(a.vam, a.serve_arg)
+    rss_idle = status_mb(server.pid, "VmHWM")
 
     items = request_mix(a.requests, a.plan_iterations)
     results, threads = [], []
     t0 = time.perf_counter()
     for c in range(a.clients):
         threads.append(threading.Thread(target=run_client,
-                                        args=(host, int(port), items[c::a.clients], results, a.timeout)))
+                                        args=(host, port, items[c::a.clients], results, a.timeout)))
         threads[-1].start()
     for t in threads:
         t.join()
     wall = time.perf_counter() - t0
     alive = server.poll() is None
-    rss_peak = peak_rss_mb(server.pid) if alive else None
-    server.send_signal(signal.SIGTERM)
-    try:
-        exit_code = server.wait(timeout=20)
-    except subprocess.TimeoutExpired:
-        server.kill()
-        exit_code = "hung"
+    rss_peak = status_mb(server.pid, "VmHWM") if alive else None
+    exit_code = stop_server(server, 20)
 
     errors = [(kind, status, detail) for kind, _, status, detail in results if status != 200 or detail]
     kinds = sorted({r[0] for r in results})
@@ -159,8 +124,8 @@ def main():
         "errors": len(errors), "error_examples": errors[:5], "server_alive_after_load": alive,
         "server_exit": exit_code, "server_peak_rss_mb_idle": rss_idle, "server_peak_rss_mb": rss_peak,
         "load_1min": os.getloadavg()[0],
-        "all": summary([r[1] for r in results]),
-        "by_kind": {k: summary([r[1] for r in results if r[0] == k]) for k in kinds},
+        "all": latency_summary([r[1] for r in results]),
+        "by_kind": {k: latency_summary([r[1] for r in results if r[0] == k]) for k in kinds},
     }
     print(json.dumps(doc, indent=1))
     if a.check:

@@ -24,16 +24,15 @@ Standard library only."""
 import argparse
 import http.client
 import json
-import math
 import os
 import random
 import select
-import signal
 import socket
-import subprocess
 import sys
 import threading
 import time
+
+from serve_common import latency_summary, start_server, status_mb, stop_server
 
 DEMO_START, DEMO_GOAL = [4.2, 0.25, 10.0], [7.65, 3.6, 10.0]
 SCENE = {"obstacles": [{"circle": {"center": [2.0, 6.0], "radius": 0.3}},
@@ -186,27 +185,10 @@ def run_trickler(port, until, results):
         results.append(("trickle", time.perf_counter() - t0, status, detail))
 
 
-def rss_mb(pid, key="VmRSS"):
-    try:
-        with open(f"/proc/{pid}/status") as f:
-            for line in f:
-                if line.startswith(key + ":"):
-                    return int(line.split()[1]) / 1024.0
-    except OSError:
-        pass
-    return None
-
-
-def percentile(sorted_values, q):
-    rank = max(1, math.ceil(q / 100.0 * len(sorted_values)))
-    return sorted_values[rank - 1]
-
-
 def latency(values):
-    v = sorted(t * 1000.0 for t in values)
-    if not v:
-        return {}
-    return {"p50_ms": round(percentile(v, 50), 2), "p99_ms": round(percentile(v, 99), 2), "max_ms": round(v[-1], 2)}
+    summary = latency_summary(values, quantiles=(50, 99), digits=2)
+    summary.pop("count")
+    return summary if summary else {}
 
 
 def main():
@@ -223,19 +205,13 @@ def main():
     if not (a.minutes > 0) or a.clients < 1 or a.tricklers < 0:
         ap.error("--minutes must be positive, --clients at least 1, --tricklers at least 0")
 
-    server = subprocess.Popen([a.vam, "serve", "--port", "0", "--request-timeout", "3", *a.serve_arg],
-                              stdout=subprocess.PIPE, text=True)
-    url = server.stdout.readline().strip()
-    if not url.startswith("http://"):
-        server.kill()
-        sys.exit(f"vam serve printed no URL (got {url!r})")
-    port = int(url.rstrip("/").rsplit(":", 1)[1])
-    rss_idle = rss_mb(server.pid)
+    server, _, port = start_server(a.vam, ["--request-timeout", "3", *a.serve_arg])
+    rss_idle = status_mb(server.pid)
     samples, sampling = [], threading.Event()
 
     def sample():
         while not sampling.wait(0.5):
-            v = rss_mb(server.pid)
+            v = status_mb(server.pid)
             if v is not None:
                 samples.append(v)
 
@@ -254,16 +230,11 @@ def main():
         t.join()
     wall = time.perf_counter() - t0
     alive = server.poll() is None
-    rss_end, hwm = rss_mb(server.pid), rss_mb(server.pid, "VmHWM")
+    rss_end, hwm = status_mb(server.pid), status_mb(server.pid, "VmHWM")
     sampling.set()
     sampler.join()
     t_stop = time.perf_counter()
-    server.send_signal(signal.SIGTERM)
-    try:
-        exit_code = server.wait(timeout=30)
-    except subprocess.TimeoutExpired:
-        server.kill()
-        exit_code = "hung"
+    exit_code = stop_server(server, 30)
     stop_s = time.perf_counter() - t_stop
 
     statuses, by_kind = {}, {}
