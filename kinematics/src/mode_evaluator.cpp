@@ -129,6 +129,14 @@ void pair_rows(PoseTerms& t, int a2, int a3, double length_sq) {
     t.pair[2][a2] = pair_terms(l[2], both(l[0]), fixed(l[1], a2), length_sq);
 }
 
+// Every mode's terms at once: the legs, then the pair rows of (a2, a3) = (0, 0) and
+// (1, 1), which between them cover all four combinations mode_lanes() reads.
+void all_mode_terms(const Posture& q, const Settings& s, PoseTerms& t) {
+    all_leg_terms(q, s, t);
+    pair_rows(t, 0, 0, s.length_sq);
+    pair_rows(t, 1, 1, s.length_sq);
+}
+
 ModeLanes mode_lanes(const PoseTerms& t, int a2, int a3) {
     const LegTerms &l0 = t.leg[0], &l1 = t.leg[1], &l2 = t.leg[2];
     const PairTerms &p0 = t.pair[0][a2], &p1 = t.pair[1][a3], &p2 = t.pair[2][a2];
@@ -230,9 +238,7 @@ void ModeEvaluator::evaluate(const Pose& pose, PoseEvaluation& out) const {
     const bool feasible = out.within_limits && out.collision_free;
     const Settings s = settings_of(*this);
     PoseTerms t;
-    all_leg_terms(q, s, t);
-    pair_rows(t, 0, 0, s.length_sq);
-    pair_rows(t, 1, 1, s.length_sq);
+    all_mode_terms(q, s, t);
     unsigned mask_bits = 0;
     for (int a3 = 0; a3 < 2; ++a3) {
         for (int a2 = 0; a2 < 2; ++a2) {
@@ -282,9 +288,7 @@ ModeSet ModeEvaluator::valid_modes(const Pose& pose, bool feasibility) const {
     if (feasibility && feasibility_ && !feasibility_->feasible(q)) return ModeSet{};  // once, before the eight modes
     const Settings s = settings_of(*this);
     PoseTerms t;
-    all_leg_terms(q, s, t);
-    pair_rows(t, 0, 0, s.length_sq);
-    pair_rows(t, 1, 1, s.length_sq);
+    all_mode_terms(q, s, t);
     unsigned mask_bits = 0;
     for (int a3 = 0; a3 < 2; ++a3) {
         for (int a2 = 0; a2 < 2; ++a2) {
