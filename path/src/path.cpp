@@ -2,6 +2,7 @@
 #include "vam/path/plan_result.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "vam/kinematics/error.hpp"
 
@@ -14,6 +15,17 @@ void require_positive(const char* field, double value) {
 }
 
 }  // namespace
+
+void ModePath::require_finite_waypoints() const {
+    if (waypoints.empty()) throw_invalid("path.waypoints", "is empty");
+    for (std::size_t i = 0; i < waypoints.size(); ++i) {
+        const Pose& p = waypoints[i].pose;
+        const std::string f = "path.waypoints[" + std::to_string(i) + "]";
+        require_finite(f + ".x", p.x);
+        require_finite(f + ".y", p.y);
+        require_finite(f + ".phi", p.phi);
+    }
+}
 
 double ModePath::length(double rho) const {
     require_positive("rho", rho);

@@ -92,14 +92,7 @@ PathCheck verify_path(const ModeEvaluator& exact_evaluator, const ModePath& path
     if (!(step > 0.0) || step > spec_step)
         throw_invalid("step", "must be in (0, " + std::to_string(spec_step) +
                                   "] (the re-check step, docs/conventions.md section 5)");
-    if (path.waypoints.empty()) throw_invalid("path.waypoints", "is empty");
-    for (std::size_t i = 0; i < path.waypoints.size(); ++i) {
-        const Pose& p = path.waypoints[i].pose;
-        const std::string f = "path.waypoints[" + std::to_string(i) + "]";
-        require_finite(f + ".x", p.x);
-        require_finite(f + ".y", p.y);
-        require_finite(f + ".phi", p.phi);
-    }
+    path.require_finite_waypoints();
 
     PathCheck out;
     Checker check(exact_evaluator, out);

@@ -249,14 +249,7 @@ void SimplifyOptions::validate() const {
 ModePath simplify_path(const PlanningSettings& settings, const ModePath& path, const SimplifyOptions& options) {
     settings.validate();
     options.validate();
-    if (path.waypoints.empty()) throw_invalid("path.waypoints", "is empty");
-    for (std::size_t i = 0; i < path.waypoints.size(); ++i) {
-        const Pose& p = path.waypoints[i].pose;
-        const std::string f = "path.waypoints[" + std::to_string(i) + "]";
-        require_finite(f + ".x", p.x);
-        require_finite(f + ".y", p.y);
-        require_finite(f + ".phi", p.phi);
-    }
+    path.require_finite_waypoints();
     const Simplifier simplifier(settings);
     std::vector<Waypoint> w = path.waypoints;
     Simplifier::tidy(w);

@@ -28,6 +28,9 @@ struct ModePath {
     int clutch_changes() const;
     /// length + switch_cost * switches.
     double cost(double rho, double switch_cost) const;
+    /// Throws vam::Error(InvalidInput) for a path without waypoints ("path.waypoints: is
+    /// empty") or a waypoint with a non-finite coordinate ("path.waypoints[3].phi").
+    void require_finite_waypoints() const;
 };
 
 }  // namespace vam
