@@ -1,6 +1,7 @@
 """What the server benchmarks share: starting `vam serve` on a free port, stopping it with
 SIGTERM, reading its memory from /proc, and latency percentiles."""
 
+import json
 import math
 import signal
 import subprocess
@@ -58,3 +59,13 @@ def latency_summary(latencies_s, quantiles=(50, 90, 99), digits=3):
         out[f"p{q}_ms"] = round(percentile(v, q), digits)
     out["max_ms"] = round(v[-1], digits)
     return out
+
+
+def report(doc, check, failure):
+    """Prints the JSON document; with --check and a failure (a message, or "" for none)
+    says it on stderr and returns 1, else 0: the benchmark's exit status."""
+    print(json.dumps(doc, indent=1))
+    if check and failure:
+        print(f"FAIL: {failure}", file=sys.stderr)
+        return 1
+    return 0

@@ -25,7 +25,7 @@ import sys
 import threading
 import time
 
-from serve_common import latency_summary, start_server, status_mb, stop_server
+from serve_common import latency_summary, report, start_server, status_mb, stop_server
 
 DEMO_START, DEMO_GOAL = [4.2, 0.25, 10.0], [7.65, 3.6, 10.0]
 
@@ -127,14 +127,9 @@ def main():
         "all": latency_summary([r[1] for r in results]),
         "by_kind": {k: latency_summary([r[1] for r in results if r[0] == k]) for k in kinds},
     }
-    print(json.dumps(doc, indent=1))
-    if a.check:
-        bad = errors or not alive or exit_code != 0 or rss_peak is None or rss_peak > a.max_rss_mb
-        if bad:
-            print(f"FAIL: {len(errors)} errors, server alive {alive}, exit {exit_code}, peak RSS {rss_peak} MB",
-                  file=sys.stderr)
-            return 1
-    return 0
+    bad = errors or not alive or exit_code != 0 or rss_peak is None or rss_peak > a.max_rss_mb
+    return report(doc, a.check,
+                  bad and f"{len(errors)} errors, server alive {alive}, exit {exit_code}, peak RSS {rss_peak} MB")
 
 
 if __name__ == "__main__":

@@ -32,7 +32,7 @@ import sys
 import threading
 import time
 
-from serve_common import latency_summary, start_server, status_mb, stop_server
+from serve_common import latency_summary, report, start_server, status_mb, stop_server
 
 DEMO_START, DEMO_GOAL = [4.2, 0.25, 10.0], [7.65, 3.6, 10.0]
 SCENE = {"obstacles": [{"circle": {"center": [2.0, 6.0], "radius": 0.3}},
@@ -255,14 +255,10 @@ def main():
         "server_alive_after_soak": alive, "server_exit": exit_code, "stop_s": round(stop_s, 2),
         "load_1min": os.getloadavg()[0],
     }
-    print(json.dumps(doc, indent=1))
-    if a.check:
-        peak = hwm if hwm is not None else float("inf")
-        if unexpected or not alive or exit_code != 0 or peak > a.max_rss_mb:
-            print(f"FAIL: {len(unexpected)} unexpected, server alive {alive}, exit {exit_code}, peak {peak} MB",
-                  file=sys.stderr)
-            return 1
-    return 0
+    peak = hwm if hwm is not None else float("inf")
+    bad = unexpected or not alive or exit_code != 0 or peak > a.max_rss_mb
+    return report(doc, a.check,
+                  bad and f"{len(unexpected)} unexpected, server alive {alive}, exit {exit_code}, peak {peak} MB")
 
 
 if __name__ == "__main__":
