@@ -10,11 +10,13 @@
 #include <vector>
 
 #include "vam/kinematics/dynamics.hpp"
+#include "item_loop.hpp"
 #include "workload.hpp"
 
 namespace {
 
 using namespace vam;
+using bench::each_item;
 
 constexpr std::uint64_t kSeed = 20240917;
 
@@ -47,24 +49,18 @@ void inverse_dynamics_all_modes(benchmark::State& st) {
     const Workload& w = workload();
     DynamicsData data;
     const Eigen::Vector3d wrench(1.0, -2.0, 0.1);
-    std::size_t i = 0;
-    for (auto _ : st) {
-        const State& s = w.states[i++ % w.states.size()];
+    each_item(st, w.states, [&](const State& s, std::size_t) {
         benchmark::DoNotOptimize(inverse_dynamics(w.model, data, s.pose, s.twist, s.accel, wrench).data());
-    }
-    st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()));
+    });
 }
 BENCHMARK(inverse_dynamics_all_modes);
 
 void mass_matrix_one_mode(benchmark::State& st) {
     const Workload& w = workload();
     DynamicsData data;
-    std::size_t i = 0;
-    for (auto _ : st) {
-        const State& s = w.states[i++ % w.states.size()];
-        benchmark::DoNotOptimize(mass_matrix(w.model, data, s.pose, ActuatingMode::from_number(1 + int(i % 8))));
-    }
-    st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()));
+    each_item(st, w.states, [&](const State& s, std::size_t i) {
+        benchmark::DoNotOptimize(mass_matrix(w.model, data, s.pose, ActuatingMode::from_number(1 + int((i + 1) % 8))));
+    });
 }
 BENCHMARK(mass_matrix_one_mode);
 

@@ -12,11 +12,13 @@
 
 #include "vam/elastostatics/compliance.hpp"
 #include "vam/kinematics/parallel.hpp"
+#include "item_loop.hpp"
 #include "workload.hpp"
 
 namespace {
 
 using namespace vam;
+using bench::each_item;
 
 constexpr std::uint64_t kSeed = 20241223;
 constexpr std::size_t kMillion = 1000000;
@@ -40,22 +42,16 @@ const std::vector<Pose>& million_poses() {
 void compliance_all_modes(benchmark::State& st) {
     const Workload& w = workload();
     ElastostaticData data;
-    std::size_t i = 0;
-    for (auto _ : st) benchmark::DoNotOptimize(compliances(w.model, data, w.poses[i++ % w.poses.size()]).data());
-    st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()));
+    each_item(st, w.poses, [&](const Pose& p, std::size_t) { benchmark::DoNotOptimize(compliances(w.model, data, p).data()); });
 }
 BENCHMARK(compliance_all_modes);
 
 void compliance_one_mode(benchmark::State& st) {
     const Workload& w = workload();
     ElastostaticData data;
-    std::size_t i = 0;
-    for (auto _ : st) {
-        const Pose& p = w.poses[i % w.poses.size()];
+    each_item(st, w.poses, [&](const Pose& p, std::size_t i) {
         benchmark::DoNotOptimize(compliance(w.model, data, p, ActuatingMode::from_number(1 + int(i % 8))).matrix);
-        ++i;
-    }
-    st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()));
+    });
 }
 BENCHMARK(compliance_one_mode);
 
@@ -63,9 +59,9 @@ void deflection_all_modes(benchmark::State& st) {
     const Workload& w = workload();
     ElastostaticData data;
     const Eigen::Vector3d wrench(20.0, -5.0, 0.3);
-    std::size_t i = 0;
-    for (auto _ : st) benchmark::DoNotOptimize(deflections(w.model, data, w.poses[i++ % w.poses.size()], wrench).data());
-    st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()));
+    each_item(st, w.poses, [&](const Pose& p, std::size_t) {
+        benchmark::DoNotOptimize(deflections(w.model, data, p, wrench).data());
+    });
 }
 BENCHMARK(deflection_all_modes);
 
