@@ -13,11 +13,13 @@ void add_plan_command(CLI::App& app, Job& job);       // cmd_plan.cpp
 void add_design_command(CLI::App& app, Job& job);     // cmd_design.cpp
 void add_roadmap_command(CLI::App& app, Job& job);    // cmd_roadmap.cpp
 void add_serve_command(CLI::App& app, Job& job);      // cmd_serve.cpp
+void add_forward_command(CLI::App& app, Job& job);    // cmd_forward.cpp
 
 inline void register_commands(CLI::App& app, Job& job) {
     add_indices_command(app, job);
     add_workspace_command(app, job);
     add_design_command(app, job);
+    add_forward_command(app, job);
 #ifdef VAM_HAVE_PLANNER
     add_plan_command(app, job);
     add_roadmap_command(app, job);

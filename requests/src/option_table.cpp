@@ -148,6 +148,24 @@ std::vector<OptionSpec> make_table() {
          "Print the planners' names, one a line, then exit", "", plan, kCli,
          "the program's own help; Python has vam.planners()", {}});
 
+    // Forward kinematics: readings of the actuated joints to poses (docs/forward-kinematics.md).
+    const std::vector<std::string> forward{"forward"};
+    add({"geometry", "--geometry", T::Document, "", -1e308, 1e308, false, false, "",
+         "Geometry file (JSON, docs/conventions.md section 1)", "", forward, kCli | kPython,
+         "the server answers on the geometry it was started with (vam serve --geometry)", {}});
+    add({"input", "--input", T::Text, "", -1e308, 1e308, false, false, "-",
+         "Input CSV file with the columns mode,q1,q2,q3 (degrees; other columns ignored), '-' for stdin", "", forward,
+         kCli, "Python and the server take the readings as arrays and JSON", {}});
+    add({"working_mode", "--working-mode", T::Choice, "", -1e308, 1e308, false, false, "",
+         "Keep only the solutions in this working mode, e.g. +++ (default: every working mode)", "", forward,
+         kEveryFrontEnd, "", {"+++", "++-", "+-+", "+--", "-++", "-+-", "--+", "---"}});
+    add({"track", "--track", T::Flag, "", -1e308, 1e308, false, false, "",
+         "Follow one assembly mode from --start: one pose per row, continuous with the row before", "", forward,
+         kCli, "Python tracks with Mechanism.track_forward; the server solves readings one by one", {}});
+    add({"start", "--start", T::Pose, "", -1e308, 1e308, false, false, "",
+         "Start pose X,Y,PHI of --track (PHI in degrees): a solution of the first row", "", forward, kCli | kPython,
+         "the server does not track", {}});
+
     // The other commands' bounded options (the program reads them; docs/conventions.md section 6).
     const std::string cli_only = "a command of the program only";
     add({"grid", "--grid", T::Integer, "nodes a side", -1e308, 4001, false, false, "", "", "16 M positions, the maps' memory guard",
