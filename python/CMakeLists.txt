@@ -53,7 +53,7 @@ message(STATUS "Python module vam: built for ${Python3_EXECUTABLE} (Python ${Pyt
 # The module writes its documents with vam::io, as the `vam` program does (plan.json, the trajectory summary,
 # the workspace document, reading an input file), so that both front ends write the
 # same fields with the same messages.
-set(vam_python_sources src/module.cpp src/convert.cpp src/dynamics.cpp src/indices.cpp src/workspace.cpp)
+set(vam_python_sources src/module.cpp src/convert.cpp src/dynamics.cpp src/forward.cpp src/indices.cpp src/workspace.cpp)
 if(TARGET vam::planner)
   list(APPEND vam_python_sources src/plan.cpp src/roadmap.cpp)
 endif()

@@ -52,8 +52,13 @@ int mode_number(const py::handle& value, const std::string& what) {
     if (PyBool_Check(value.ptr()) || !PyIndex_Check(value.ptr())) {
         throw_invalid(what, "must be an actuating mode 1 to 8 (an integer), got " + py::repr(value).cast<std::string>());
     }
-    const long long n = py::int_(value).cast<long long>();
-    if (n < 1 || n > 8) throw_invalid(what, "must be an actuating mode 1 to 8 (Table 1), got " + std::to_string(n));
+    const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()));
+    if (!index) throw py::error_already_set();
+    int overflow = 0;
+    const long long n = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+    if (overflow != 0 || n < 1 || n > 8) {
+        throw_invalid(what, "must be an actuating mode 1 to 8 (Table 1), got " + py::str(index).cast<std::string>());
+    }
     return static_cast<int>(n);
 }
 
@@ -126,6 +131,16 @@ std::vector<Reading> readings_of(const py::object& modes, const py::object& q) {
             if (v < 1 || v > 8) {
                 throw_invalid("modes[" + std::to_string(k) + "]",
                               "must be an actuating mode 1 to 8 (Table 1), got " + std::to_string(v));
+            }
+            numbers[k] = static_cast<int>(v);
+        }
+    } else if (py::str(m.dtype().attr("kind")).cast<std::string>() == "f") {  // whole numbers only
+        const ForwardArray mf = float_array(m, "modes");
+        for (std::size_t k = 0; k < n; ++k) {
+            const double v = mf.data()[k];
+            if (!(v >= 1 && v <= 8 && v == std::floor(v))) {
+                throw_invalid("modes[" + std::to_string(k) + "]",
+                              "must be an actuating mode 1 to 8 (Table 1), got " + number_text(v));
             }
             numbers[k] = static_cast<int>(v);
         }

@@ -8,6 +8,7 @@
 #include "vam/render/palette.hpp"
 #include "convert.hpp"
 #include "dynamics.hpp"
+#include "forward.hpp"
 #include "indices.hpp"
 #include "mechanism.hpp"
 #include "vam/kinematics/error.hpp"
@@ -88,6 +89,7 @@ naming it.)doc");
     vam::python::bind_indices(m, mechanism);
     vam::python::bind_dynamics(m, mechanism);
     vam::python::bind_workspace(m, mechanism);
+    vam::python::bind_forward(m, mechanism);
 #ifdef VAM_HAVE_PLANNER
     vam::python::bind_plan(m);
     vam::python::bind_roadmap(m);
