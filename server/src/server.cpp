@@ -26,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "assets.hpp"
+#include "forward.hpp"
 #include "requests.hpp"
 #include "vam/io/number_format.hpp"
 #include "vam/io/plan_document.hpp"
@@ -550,6 +551,17 @@ struct Server::Impl {
         });
     }
 
+    /// POST /api/forward: the poses of readings on the served mechanism (forward.cpp).
+    void forward(const httplib::ContentReader& content, httplib::Response& res) {
+        guarded(res, [&] {
+            ForwardRequest r = parse_forward_request(read_body(content, res), settings);
+            release_reserved();
+            reserve(kIndicesBytesPerPose * static_cast<double>(r.readings.size()));
+            r.options.index = base.index;  // the served index, as /api/indices
+            send_json(res, 200, forward_document(settings.mechanism, r));
+        });
+    }
+
     /// The served evaluator, or one for a request's own scene (the page's edited scene),
     /// kept in `own`.
     const ModeEvaluator& evaluator_for(const std::shared_ptr<const Scene>& scene,
@@ -655,6 +667,7 @@ struct Server::Impl {
         static const std::pair<const char*, const char*> api[] = {{"/api/indices", "POST"},
                                                                  {"/api/map", "GET, HEAD, POST"},
                                                                  {"/api/plan", "POST"},
+                                                                 {"/api/forward", "POST"},
                                                                  {"/api/geometry", "GET, HEAD"},
                                                                  {"/api/scene", "GET, HEAD"}};
         for (const auto& [p, methods] : api) {
@@ -739,6 +752,7 @@ struct Server::Impl {
         http.Get("/api/map", [this](const httplib::Request& q, httplib::Response& r) { map(q, nullptr, r); });
         http.Post("/api/map", [this](const httplib::Request& q, httplib::Response& r, const Reader& c) { map(q, &c, r); });
         http.Post("/api/plan", [this](const httplib::Request&, httplib::Response& r, const Reader& c) { plan(c, r); });
+        http.Post("/api/forward", [this](const httplib::Request&, httplib::Response& r, const Reader& c) { forward(c, r); });
         http.Get("/api/geometry", [this](const httplib::Request&, httplib::Response& r) {
             r.set_content(settings.mechanism.geometry().to_json(), kJson);
         });
