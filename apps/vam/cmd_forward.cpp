@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <map>
@@ -86,10 +87,9 @@ std::vector<InputRow> read_readings(const std::string& text) {
         }
     }
     std::vector<InputRow> rows;
-    // An input with no header is the reader's "input: is empty" (header empty).
-    io::for_each_csv_row(text, header.empty() ? std::vector<std::string>{"mode", "q1", "q2", "q3"} : header,
-                         kForwardSource, [&](const io::CsvRow& r) {
-        const std::size_t row = rows.size() + 1;
+    const auto visit = [&](const io::CsvRow& r) {
+        const std::string where = std::string(kForwardSource) + " row " + std::to_string(rows.size() + 1) + " (line " +
+                                  std::to_string(r.line) + "), column ";
         std::size_t at = 0;  // which of the four columns is being read
         try {
             const int mode = io::parse_integer(r, column[0]);
@@ -98,18 +98,35 @@ std::vector<InputRow> read_readings(const std::string& text) {
             at = 0;
             rows.push_back({Reading::from(mode, q), r.line});
         } catch (const Error& e) {
-            const std::string& f = e.field();
             // Reading::from names "mode" or "q1".."q3"; the CSV reader "input line N, column q2".
-            std::string name = names[at];
-            for (const char* n : names)
-                if (f == n || (f.size() > std::strlen(n) && f.compare(f.size() - std::strlen(n), std::string::npos, n) == 0))
-                    name = n;
-            throw Error(e.kind(),
-                        std::string(kForwardSource) + " row " + std::to_string(row) + " (line " + std::to_string(r.line) +
-                            "), column " + name,
-                        e.reason());
+            const bool q = e.field() == "q1" || e.field() == "q2" || e.field() == "q3";
+            throw Error(e.kind(), where + (q ? e.field() : std::string(names[at])), e.reason());
         }
-    });
+    };
+    try {
+        // An input with no header is the reader's "input: is empty: expected the header ...".
+        io::for_each_csv_row(text, header.empty() ? std::vector<std::string>{"mode", "q1", "q2", "q3"} : header,
+                             kForwardSource, visit);
+    } catch (const Error& e) {
+        // A row with fewer fields than the header ("input line 7: expected 4 fields, got
+        // 3") is a missing value: named by its row and the first column it lacks.
+        const std::string line_prefix = std::string(kForwardSource) + " line ";
+        const std::size_t got = e.reason().rfind("got ");
+        if (e.field().compare(0, line_prefix.size(), line_prefix) != 0 || e.reason().compare(0, 9, "expected ") != 0 ||
+            got == std::string::npos)
+            throw;
+        const std::size_t fields = std::strtoul(e.reason().c_str() + got + 4, nullptr, 10);
+        const std::string where = std::string(kForwardSource) + " row " + std::to_string(rows.size() + 1) + " (" +
+                                  e.field().substr(std::strlen(kForwardSource) + 1) + ")";
+        for (std::size_t k = 0; k < names.size(); ++k) {
+            if (column[k] >= fields) {
+                throw Error(e.kind(), where + ", column " + names[k],
+                            "is missing: the row has " + std::to_string(fields) + " fields, the header " +
+                                std::to_string(header.size()));
+            }
+        }
+        throw Error(e.kind(), where, e.reason());
+    }
     return rows;
 }
 

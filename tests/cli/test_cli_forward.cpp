@@ -185,6 +185,8 @@ TEST_CASE("vam forward: bad rows are status 3 naming the row and the column with
         {"mode,q1,q2,q3\none,10,20,30\n", "row 1", "column mode"},
         {"mode,q1,q2,q3\n1,1e400,20,30\n", "row 1", "column q1"},
         {"t,q3,mode,q1\n0,1,2,3\n", "header", "column q2"},
+        {"mode,q1,q2,q3\n" + good + "1,10,20\n", "row 2", "column q3"},
+        {"q3,t,mode,q1,q2\n" + std::string("30,0,1,10,20\n") + "30,0\n", "row 2", "column mode"},
     };
     for (const Case& c : cases) {
         INFO(c.text);
