@@ -8,6 +8,19 @@
 #include "vam/kinematics/inverse_kinematics.hpp"
 
 namespace vam::io {
+namespace {
+
+/// The clutches a switch from `from` to `to` releases (with the arguments swapped: the
+/// ones it engages): the joints `from` drives that `to` does not, e.g. ["alpha1", "delta3"].
+nlohmann::json switch_clutches(ActuatingMode from, ActuatingMode to) {
+    nlohmann::json joints = nlohmann::json::array();
+    for (int leg = 0; leg < 3; ++leg) {
+        if (from.actuation(leg) != to.actuation(leg)) joints.push_back(to_string(from.actuation(leg)) + std::to_string(leg + 1));
+    }
+    return joints;
+}
+
+}  // namespace
 
 std::string trajectory_csv(const Mechanism& mechanism, const vam::Trajectory& trajectory) {
     const bool with_torques = trajectory.has_torques();
@@ -16,7 +29,9 @@ std::string trajectory_csv(const Mechanism& mechanism, const vam::Trajectory& tr
     out << "t,x,y,phi_deg,mode,q1,q2,q3,alpha1,alpha2,alpha3,delta1,delta2,delta3";
     if (motor) out << ",motor1,motor2,motor3";
     if (with_torques) out << ",tau1,tau2,tau3";
-    out << ",xd,yd,phid_deg_s,xdd,ydd,phidd_deg_s2\n";  // after the older columns, which stay in place
+    // After the older columns, which stay in place: the platform's rates, then the joint
+    // each leg drives in the sample's mode (Table 1: "alpha" or "delta").
+    out << ",xd,yd,phid_deg_s,xdd,ydd,phidd_deg_s2,drive1,drive2,drive3\n";
     auto deg3 = [&](const std::array<double, 3>& v) {
         for (double a : v) out << ',' << format_double(rad_to_deg(a));
     };
@@ -33,6 +48,7 @@ std::string trajectory_csv(const Mechanism& mechanism, const vam::Trajectory& tr
         out << ',' << format_double(s.velocity[0]) << ',' << format_double(s.velocity[1]) << ','
             << format_double(rad_to_deg(s.velocity[2])) << ',' << format_double(s.acceleration[0]) << ','
             << format_double(s.acceleration[1]) << ',' << format_double(rad_to_deg(s.acceleration[2]));
+        for (const Actuation a : s.mode.driven_joints()) out << ',' << to_string(a);
         out << '\n';
     }
     return out.str();
@@ -77,6 +93,8 @@ nlohmann::json trajectory_summary(const vam::Trajectory& trajectory, const vam::
                           {"from_mode", e.from.number()},
                           {"to_mode", e.to.number()},
                           {"clutch_changes", e.from.clutch_changes_to(e.to)},
+                          {"release", switch_clutches(e.from, e.to)},
+                          {"engage", switch_clutches(e.to, e.from)},
                           {"x", e.pose.x},
                           {"y", e.pose.y},
                           {"phi_deg", rad_to_deg(e.pose.phi)}});

@@ -99,7 +99,7 @@ std::vector<OptionSpec> make_table() {
     // The timing.
     add({"trajectory", "--trajectory", T::Text, "", -1e308, 1e308, false, false, "",
          "Also time the path and write the joint trajectory as CSV (t,x,y,phi_deg,mode,q1..q3,alpha1..3,"
-         "delta1..3; degrees)",
+         "delta1..3, ..., drive1..3 = alpha/delta: the joint each leg drives; degrees)",
          "", plan, kCli | kPython, "the server times every solved plan", {}});
     add({"rate", "--rate", T::Real, "Hz", 1e-3, 1e4, false, false, "100",
          "Trajectory sample rate, samples per second (plus a row at every rest instant)",

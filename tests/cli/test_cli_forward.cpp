@@ -236,4 +236,40 @@ TEST_CASE("vam forward --track: a start off the first row is status 3 and a jump
     CHECK(test::slurp(dir / "stdout.txt").empty());
 }
 
+TEST_CASE("the trajectory CSV says which joint each leg drives and the switch events which clutches change") {
+    // The paper's Table 1, written out: the joint legs 1, 2, 3 drive in modes 1..8.
+    const std::map<int, std::array<std::string, 3>> table1{
+        {1, {"alpha", "alpha", "alpha"}}, {2, {"alpha", "alpha", "delta"}}, {3, {"alpha", "delta", "alpha"}},
+        {4, {"delta", "alpha", "alpha"}}, {5, {"alpha", "delta", "delta"}}, {6, {"delta", "delta", "alpha"}},
+        {7, {"delta", "alpha", "delta"}}, {8, {"delta", "delta", "delta"}}};
+    const path dir = test::scratch_dir("test_cli_forward", "clutches");
+    const Csv trajectory = planned_trajectory(dir, "");
+    // The new columns come last, after every older one.
+    REQUIRE(trajectory.header.size() > 3);
+    CHECK(std::vector<std::string>(trajectory.header.end() - 3, trajectory.header.end()) ==
+          std::vector<std::string>{"drive1", "drive2", "drive3"});
+    CHECK(trajectory.header.at(trajectory.header.size() - 4) == "phidd_deg_s2");
+    for (std::size_t k = 0; k < trajectory.rows.size(); ++k) {
+        const int mode = static_cast<int>(trajectory.num(k, "mode"));
+        for (int leg = 0; leg < 3; ++leg)
+            CHECK(trajectory.rows[k].at(trajectory.column("drive" + std::to_string(leg + 1))) == table1.at(mode)[leg]);
+    }
+    const nlohmann::json plan = nlohmann::json::parse(test::slurp(dir / "plan.json"));
+    const nlohmann::json& events = plan.at("trajectory").at("switch_events");
+    REQUIRE(events.size() >= 1);
+    for (const nlohmann::json& e : events) {
+        const auto& from = table1.at(e.at("from_mode").get<int>());
+        const auto& to = table1.at(e.at("to_mode").get<int>());
+        std::vector<std::string> release, engage;
+        for (int leg = 0; leg < 3; ++leg) {
+            if (from[leg] == to[leg]) continue;
+            release.push_back(from[leg] + std::to_string(leg + 1));
+            engage.push_back(to[leg] + std::to_string(leg + 1));
+        }
+        CHECK(e.at("release").get<std::vector<std::string>>() == release);
+        CHECK(e.at("engage").get<std::vector<std::string>>() == engage);
+        CHECK(release.size() == e.at("clutch_changes").get<std::size_t>());
+    }
+}
+
 }  // namespace test_cli_forward

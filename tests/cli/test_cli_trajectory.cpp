@@ -54,7 +54,9 @@ TEST_CASE("trajectory CSV: columns, limits, rest at switches and ends") {
     const std::vector<std::string> header = {"t", "x", "y", "phi_deg", "mode", "q1", "q2", "q3", "alpha1", "alpha2",
                                              "alpha3", "delta1", "delta2", "delta3", "tau1", "tau2", "tau3",
                                              // the platform's rates, after the older columns
-                                             "xd", "yd", "phid_deg_s", "xdd", "ydd", "phidd_deg_s2"};
+                                             "xd", "yd", "phid_deg_s", "xdd", "ydd", "phidd_deg_s2",
+                                             // the joint each leg drives, after those
+                                             "drive1", "drive2", "drive3"};
     CHECK(r.csv[0] == header);
     const auto& traj = r.plan.at("trajectory");
     const auto& events = traj.at("switch_events");

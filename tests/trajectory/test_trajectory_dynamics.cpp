@@ -158,7 +158,8 @@ TEST_CASE("trajectory CSV: the new columns follow the old ones", "[trajectory][d
     REQUIRE_FALSE(tr.has_torques());
     const std::string csv = io::trajectory_csv(plain, tr);
     CHECK(csv.substr(0, csv.find('\n')) ==
-          "t,x,y,phi_deg,mode,q1,q2,q3,alpha1,alpha2,alpha3,delta1,delta2,delta3,xd,yd,phid_deg_s,xdd,ydd,phidd_deg_s2");
+          "t,x,y,phi_deg,mode,q1,q2,q3,alpha1,alpha2,alpha3,delta1,delta2,delta3,xd,yd,phid_deg_s,xdd,ydd,phidd_deg_s2,"
+          "drive1,drive2,drive3");
     const nlohmann::json j = io::trajectory_summary(tr, o);
     CHECK_FALSE(j.contains("max_abs_torque"));
     CHECK_FALSE(j.at("limits").contains("max_torque"));
@@ -169,7 +170,7 @@ TEST_CASE("trajectory CSV: the new columns follow the old ones", "[trajectory][d
     const Trajectory td = time_parameterize(s, hand_path(massive), o);
     const std::string with = io::trajectory_csv(massive, td);
     CHECK(with.substr(0, with.find('\n')) == "t,x,y,phi_deg,mode,q1,q2,q3,alpha1,alpha2,alpha3,delta1,delta2,delta3,"
-                                             "tau1,tau2,tau3,xd,yd,phid_deg_s,xdd,ydd,phidd_deg_s2");
+                                             "tau1,tau2,tau3,xd,yd,phid_deg_s,xdd,ydd,phidd_deg_s2,drive1,drive2,drive3");
     CHECK(io::trajectory_summary(td, o).at("limits").at("max_torque") == nlohmann::json({3.0, 3.0, 3.0}));
 }
 
