@@ -39,7 +39,7 @@ def readings(geometry, n, seed):
     cos_g = (l1 ** 2 + d ** 2 - l2 ** 2) / (2 * l1 * d)
     keep = np.flatnonzero(np.all(np.abs(cos_g) < 1, axis=1))[:n]
     assert len(keep) == n, "too few reachable poses drawn"
-    alpha = np.arctan2(dy, dx) + s * np.arccos(cos_g)
+    alpha = np.arctan2(dy, dx) + s * np.arccos(np.clip(cos_g, -1, 1))
     theta = np.arctan2(cy - a[:, 1] - l1 * np.sin(alpha), cx - a[:, 0] - l1 * np.cos(alpha))
     second = theta if geometry["drive"] == "parallelogram" else theta - alpha
     modes = np.arange(n) % 8 + 1
@@ -60,15 +60,19 @@ def main():
     report = {"benchmark": "forward_python", "readings": args.readings, "drive": args.drive, "repeat": args.repeat,
               "target_s": 2.0, "runs": []}
     for threads in (1, 2):
-        times = []
+        times, cpu = [], []
         for _ in range(args.repeat):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             r = mech.forward_kinematics(modes, q, threads=threads)
             times.append(time.perf_counter() - t0)
+            cpu.append(time.process_time() - c0)
         solutions = len(r["x"])
         # Every reading was drawn from a pose: each has at least that solution.
         assert np.all(np.diff(r["offsets"]) >= 1), "a reading drawn from a pose has no solution"
+        # The CPU time of all threads: on a machine shared with other work the wall time
+        # of two threads is near half of it only when both cores are free.
         report["runs"].append({"threads": threads, "seconds": min(times), "seconds_all": times,
+                               "cpu_seconds": min(cpu),
                                "us_per_reading": min(times) / args.readings * 1e6, "solutions": solutions,
                                "solutions_per_reading": solutions / args.readings,
                                "near_singular_readings": int(np.count_nonzero(

@@ -20,6 +20,7 @@
 #include "mechanism.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/forward_kinematics.hpp"
+#include "vam/kinematics/parallel.hpp"
 #include "vam/requests/values.hpp"
 
 namespace vam::python {
@@ -194,35 +195,101 @@ py::dict forward_one(const py::object& mode, const py::object& q_deg, const py::
     return d;
 }
 
+/// One worker's solutions of a contiguous range of readings, column by column. Each
+/// column is reserved for six solutions a reading, the most there are: that is address
+/// space only (a page is touched when written), so the columns never move as they grow
+/// and their memory is written once here and once into the arrays returned.
+struct ForwardColumns {
+    std::size_t begin = 0;
+    std::vector<double> x, y, phi_deg, inv_kappa, psi_deg, parallel;
+    std::vector<std::uint8_t> minus;  ///< bit i set: leg i in the '-' branch
+    std::vector<std::uint8_t> near;   ///< the reading's flag, per solution
+    std::vector<std::uint32_t> counts;  ///< solutions per reading
+
+    void solve(const Mechanism& mechanism, const std::vector<Reading>& readings, const ForwardOptions& options,
+               std::size_t from, std::size_t to) {
+        begin = from;
+        const std::size_t most = ForwardSolutions::kMaxSolutions * (to - from);
+        for (auto* c : {&x, &y, &phi_deg, &inv_kappa, &psi_deg, &parallel}) c->reserve(most);
+        minus.reserve(most);
+        near.reserve(most);
+        counts.reserve(to - from);
+        for (std::size_t k = from; k < to; ++k) {
+            const ForwardResult r = forward_kinematics(mechanism, readings[k], options);
+            for (const ForwardSolution& s : r.solutions) {
+                x.push_back(s.pose.x);
+                y.push_back(s.pose.y);
+                phi_deg.push_back(rad_to_deg(s.pose.phi));
+                inv_kappa.push_back(s.inv_kappa);
+                psi_deg.push_back(s.psi_deg);
+                parallel.push_back(s.parallel_singularity);
+                std::uint8_t bits = 0;
+                for (int i = 0; i < 3; ++i) bits |= static_cast<std::uint8_t>(s.working_mode.sign[i] < 0 ? 1u << i : 0u);
+                minus.push_back(bits);
+                near.push_back(r.near_singularity ? 1 : 0);
+            }
+            counts.push_back(static_cast<std::uint32_t>(r.solutions.size()));
+        }
+    }
+};
+
 py::dict forward_many(const PyMechanism& self, const py::object& modes, const py::object& q,
                       const py::object& working_mode, int threads) {
     if (threads < 0) throw_invalid("threads", "must be 0 (automatic) or a positive number, got " + std::to_string(threads));
     const ForwardOptions options = forward_options(forward_values(working_mode, py::none()));
+    options.validate();
     const std::vector<Reading> readings = readings_of(modes, q);
-    ForwardBatch batch;
+    int workers = threads > 0 ? threads : static_cast<int>(std::min(2u, std::max(1u, std::thread::hardware_concurrency())));
+    workers = std::max(1, std::min(workers, 256));
+    std::vector<ForwardColumns> parts(static_cast<std::size_t>(workers));
     {
         py::gil_scoped_release release;
-        int workers = threads > 0 ? threads : static_cast<int>(std::min(2u, std::max(1u, std::thread::hardware_concurrency())));
-        workers = std::max(1, std::min<int>(workers, static_cast<int>(readings.size() / kReadingsPerThread) + 1));
-        batch = forward_kinematics(self.model(), readings, options, std::min(workers, 256));
+        parallel_for_ranges(readings.size(), workers, kReadingsPerThread, [&](std::size_t begin, std::size_t end, int w) {
+            parts[static_cast<std::size_t>(w)].solve(self.model(), readings, options, begin, end);
+        });
     }
-    std::vector<const ForwardSolution*> solutions;
-    solutions.reserve(batch.solutions.size());
-    for (const ForwardSolution& s : batch.solutions) solutions.push_back(&s);
-    py::dict d = solution_dict(solutions);
-    const auto n = static_cast<py::ssize_t>(solutions.size());
-    py::array_t<std::int64_t> row(n);
+    std::sort(parts.begin(), parts.end(), [](const ForwardColumns& a, const ForwardColumns& b) {
+        return a.counts.empty() != b.counts.empty() ? !a.counts.empty() : a.begin < b.begin;
+    });
+    std::size_t total = 0;
+    for (const ForwardColumns& p : parts) total += p.x.size();
+    const auto n = static_cast<py::ssize_t>(total);
+    py::array_t<double> x(n), y(n), phi(n), inv_kappa(n), psi(n), parallel(n);
+    py::array_t<std::int64_t> row(n), offsets(static_cast<py::ssize_t>(readings.size() + 1));
     py::array_t<bool> near(n);
-    py::array_t<std::int64_t> offsets(static_cast<py::ssize_t>(batch.offsets.size()));
-    std::int64_t* prow = row.mutable_data();
-    bool* pnear = near.mutable_data();
-    for (std::size_t k = 0; k + 1 < batch.offsets.size(); ++k) {
-        for (std::size_t j = batch.offsets[k]; j < batch.offsets[k + 1]; ++j) {
-            prow[j] = static_cast<std::int64_t>(k);
-            pnear[j] = batch.near_singularity[k] != 0;
+    py::array wm(py::dtype("<U3"), std::vector<py::ssize_t>{n});
+    {
+        py::gil_scoped_release release;
+        double* columns[6] = {x.mutable_data(), y.mutable_data(), phi.mutable_data(), inv_kappa.mutable_data(),
+                              psi.mutable_data(), parallel.mutable_data()};
+        auto* chars = static_cast<std::uint32_t*>(wm.mutable_data());
+        std::int64_t* prow = row.mutable_data();
+        std::int64_t* poff = offsets.mutable_data();
+        bool* pnear = near.mutable_data();
+        std::size_t at = 0, reading = 0;
+        poff[0] = 0;
+        for (const ForwardColumns& p : parts) {
+            const std::vector<double>* from[6] = {&p.x, &p.y, &p.phi_deg, &p.inv_kappa, &p.psi_deg, &p.parallel};
+            for (int c = 0; c < 6; ++c) std::copy(from[c]->begin(), from[c]->end(), columns[c] + at);
+            for (std::size_t j = 0; j < p.minus.size(); ++j) {
+                for (int i = 0; i < 3; ++i) chars[3 * (at + j) + i] = ((p.minus[j] >> i) & 1u) ? '-' : '+';
+                pnear[at + j] = p.near[j] != 0;
+            }
+            for (const std::uint32_t count : p.counts) {
+                for (std::uint32_t j = 0; j < count; ++j) prow[at++] = static_cast<std::int64_t>(reading);
+                ++reading;
+                poff[reading] = static_cast<std::int64_t>(at);
+            }
         }
     }
-    for (std::size_t k = 0; k < batch.offsets.size(); ++k) offsets.mutable_data()[k] = static_cast<std::int64_t>(batch.offsets[k]);
+    py::dict d;
+    d["x"] = x;
+    d["y"] = y;
+    d["phi_deg"] = phi;
+    d["working_mode"] = wm;
+    d["inv_kappa"] = inv_kappa;
+    d["psi_deg"] = psi;
+    d["parallel_singularity"] = parallel;
     d["row"] = row;
     d["near_singularity"] = near;
     d["offsets"] = offsets;
