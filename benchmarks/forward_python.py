@@ -6,7 +6,7 @@ The workload is fixed: seeded random poses of P in [3, 7] x [1, 5] and phi in
 readings (degrees) by an inverse kinematics in numpy (docs/conventions.md sections 1-2);
 the paper's mechanism, or --drive parallelogram. Each thread count is timed --repeat
 times around the one call (arrays in, the dict of arrays out) and the fastest run is
-reported, as one JSON object.
+reported, with the CPU time of all its threads, as one JSON object.
 
     PYTHONPATH=build/python python3 benchmarks/forward_python.py --repeat 5
 """
