@@ -112,7 +112,12 @@ def test_one_reading_is_the_vectorised_call_and_the_working_mode_filter_keeps_a_
         for key in ("x", "y", "phi_deg", "working_mode", "inv_kappa", "psi_deg", "parallel_singularity"):
             assert np.array_equal(one[key], many[key][s]), key
         assert one["near_singularity"] == bool(many["near_singularity"][s].any()) or s.start == s.stop
-    assert mech.forward_kinematics(modes, q, threads=1)["x"].tolist() == mech.forward_kinematics(modes, q, threads=3)["x"].tolist()
+    # Split over threads (5000 readings a thread at least) the answer is the same.
+    _, _, _, modes, q = random_readings(mech, 16000, seed=4)
+    one, three = mech.forward_kinematics(modes, q, threads=1), mech.forward_kinematics(modes, q, threads=3)
+    assert one.keys() == three.keys()
+    for key in one:
+        assert np.array_equal(one[key], three[key]), key
     # A reading with no solution is no error.
     none = vam.forward_kinematics(1, [10, 20, 30])
     assert len(none["x"]) == 0 and none["working_mode"].shape == (0,)
