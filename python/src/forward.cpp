@@ -241,16 +241,21 @@ py::dict forward_many(const PyMechanism& self, const py::object& modes, const py
     const std::vector<Reading> readings = readings_of(modes, q);
     int workers = threads > 0 ? threads : static_cast<int>(std::min(2u, std::max(1u, std::thread::hardware_concurrency())));
     workers = std::max(1, std::min(workers, 256));
-    std::vector<ForwardColumns> parts(static_cast<std::size_t>(workers));
+    // Each worker's ranges (one each, unless a thread could not be started), joined in
+    // the order of the readings.
+    std::vector<std::vector<ForwardColumns>> by_worker(static_cast<std::size_t>(workers));
     {
         py::gil_scoped_release release;
         parallel_for_ranges(readings.size(), workers, kReadingsPerThread, [&](std::size_t begin, std::size_t end, int w) {
-            parts[static_cast<std::size_t>(w)].solve(self.model(), readings, options, begin, end);
+            std::vector<ForwardColumns>& mine = by_worker[static_cast<std::size_t>(w)];
+            mine.emplace_back();
+            mine.back().solve(self.model(), readings, options, begin, end);
         });
     }
-    std::sort(parts.begin(), parts.end(), [](const ForwardColumns& a, const ForwardColumns& b) {
-        return a.counts.empty() != b.counts.empty() ? !a.counts.empty() : a.begin < b.begin;
-    });
+    std::vector<ForwardColumns> parts;
+    for (std::vector<ForwardColumns>& w : by_worker)
+        for (ForwardColumns& p : w) parts.push_back(std::move(p));
+    std::sort(parts.begin(), parts.end(), [](const ForwardColumns& a, const ForwardColumns& b) { return a.begin < b.begin; });
     std::size_t total = 0;
     for (const ForwardColumns& p : parts) total += p.x.size();
     const auto n = static_cast<py::ssize_t>(total);
