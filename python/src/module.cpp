@@ -9,6 +9,7 @@
 #include "convert.hpp"
 #include "dynamics.hpp"
 #include "elastostatics.hpp"
+#include "forward.hpp"
 #include "indices.hpp"
 #include "mechanism.hpp"
 #include "vam/kinematics/error.hpp"
@@ -90,6 +91,7 @@ naming it.)doc");
     vam::python::bind_dynamics(m, mechanism);
     vam::python::bind_elastostatics(m, mechanism);
     vam::python::bind_workspace(m, mechanism);
+    vam::python::bind_forward(m, mechanism);
 #ifdef VAM_HAVE_PLANNER
     vam::python::bind_plan(m);
     vam::python::bind_roadmap(m);

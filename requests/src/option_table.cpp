@@ -116,7 +116,8 @@ std::vector<OptionSpec> make_table() {
     add({"trajectory", "--trajectory", T::Text, "", -1e308, 1e308, false, false, "",
          "Also time the path and write the joint trajectory as CSV, columns t,x,y,phi_deg,mode,q1..3,alpha1..3,"
          "delta1..3, then motor1..3 under the parallelogram drive, tau1..3 with a payload or a dynamics object, "
-         "then xd,yd,phid_deg_s,xdd,ydd,phidd_deg_s2 (geometry units, s, degrees)",
+         "then xd,yd,phid_deg_s,xdd,ydd,phidd_deg_s2 and drive1..3, the joint each leg drives (1: its first, "
+         "alpha_i; 2: its second) (geometry units, s, degrees)",
          "", plan, kCli | kPython, "the server times every solved plan", {}});
     add({"rate", "--rate", T::Real, "Hz", 1e-3, 1e4, false, false, "100",
          "Trajectory sample rate, samples per second (plus a row at every rest instant)",
@@ -194,6 +195,23 @@ std::vector<OptionSpec> make_table() {
          "Python's workspace_tables returns the maps as arrays (maps=True)", {}});
     add({"json", "--json", T::Text, "", -1e308, 1e308, false, false, "", "Write the tables as JSON to this file", "",
          {"workspace"}, kCli, "Python's workspace_tables returns the document", {}});
+    // Forward kinematics: readings of the actuated joints to poses (docs/forward-kinematics.md).
+    const std::vector<std::string> forward{"forward"};
+    add({"geometry", "--geometry", T::Document, "", -1e308, 1e308, false, false, "",
+         "Geometry file (JSON, docs/conventions.md section 1)", "", forward, kCli | kPython,
+         "the server answers on the geometry it was started with (vam serve --geometry)", {}});
+    add({"input", "--input", T::Text, "", -1e308, 1e308, false, false, "-",
+         "Input CSV file with the columns mode,q1,q2,q3 (degrees; other columns ignored), '-' for stdin", "", forward,
+         kCli, "Python and the server take the readings as arrays and JSON", {}});
+    add({"working_mode", "--working-mode", T::Choice, "", -1e308, 1e308, false, false, "",
+         "Keep only the solutions in this working mode, e.g. +++ (default: every working mode)", "", forward,
+         kEveryFrontEnd, "", {"+++", "++-", "+-+", "+--", "-++", "-+-", "--+", "---"}});
+    add({"track", "--track", T::Flag, "", -1e308, 1e308, false, false, "",
+         "Follow one assembly mode from --start: one pose per row, continuous with the row before", "", forward,
+         kCli, "Python tracks with Mechanism.track_forward; the server solves readings one by one", {}});
+    add({"start", "--start", T::Pose, "", -1e308, 1e308, false, false, "",
+         "Start pose X,Y,PHI of --track (PHI in degrees): a solution of the first row", "", forward, kCli | kPython,
+         "the server does not track", {}});
 
     // The other commands' bounded options (the program reads them; docs/conventions.md section 6).
     const std::string cli_only = "a command of the program only";
