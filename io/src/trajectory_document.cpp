@@ -30,7 +30,9 @@ std::string trajectory_csv(const Mechanism& mechanism, const vam::Trajectory& tr
     if (motor) out << ",motor1,motor2,motor3";
     if (with_torques) out << ",tau1,tau2,tau3";
     // After the older columns, which stay in place: the platform's rates, then the joint
-    // each leg drives in the sample's mode (Table 1: "alpha" or "delta").
+    // each leg drives in the sample's mode (Table 1): 1 its first joint (alpha_i), 2 its
+    // second (delta_i; theta_i under the parallelogram drive). Numbers, so that every
+    // field of the file stays numeric for readers that load it as a matrix.
     out << ",xd,yd,phid_deg_s,xdd,ydd,phidd_deg_s2,drive1,drive2,drive3\n";
     auto deg3 = [&](const std::array<double, 3>& v) {
         for (double a : v) out << ',' << format_double(rad_to_deg(a));
@@ -48,7 +50,7 @@ std::string trajectory_csv(const Mechanism& mechanism, const vam::Trajectory& tr
         out << ',' << format_double(s.velocity[0]) << ',' << format_double(s.velocity[1]) << ','
             << format_double(rad_to_deg(s.velocity[2])) << ',' << format_double(s.acceleration[0]) << ','
             << format_double(s.acceleration[1]) << ',' << format_double(rad_to_deg(s.acceleration[2]));
-        for (const Actuation a : s.mode.driven_joints()) out << ',' << to_string(a);
+        for (const Actuation a : s.mode.driven_joints()) out << ',' << (a == Actuation::Alpha ? '1' : '2');
         out << '\n';
     }
     return out.str();

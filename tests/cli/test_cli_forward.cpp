@@ -237,11 +237,11 @@ TEST_CASE("vam forward --track: a start off the first row is status 3 and a jump
 }
 
 TEST_CASE("the trajectory CSV says which joint each leg drives and the switch events which clutches change") {
-    // The paper's Table 1, written out: the joint legs 1, 2, 3 drive in modes 1..8.
+    // The paper's Table 1, written out: the joint legs 1, 2, 3 drive in modes 1..8, as
+    // the CSV numbers them (1: the first joint, alpha_i; 2: the second).
     const std::map<int, std::array<std::string, 3>> table1{
-        {1, {"alpha", "alpha", "alpha"}}, {2, {"alpha", "alpha", "delta"}}, {3, {"alpha", "delta", "alpha"}},
-        {4, {"delta", "alpha", "alpha"}}, {5, {"alpha", "delta", "delta"}}, {6, {"delta", "delta", "alpha"}},
-        {7, {"delta", "alpha", "delta"}}, {8, {"delta", "delta", "delta"}}};
+        {1, {"1", "1", "1"}}, {2, {"1", "1", "2"}}, {3, {"1", "2", "1"}}, {4, {"2", "1", "1"}},
+        {5, {"1", "2", "2"}}, {6, {"2", "2", "1"}}, {7, {"2", "1", "2"}}, {8, {"2", "2", "2"}}};
     const path dir = test::scratch_dir("test_cli_forward", "clutches");
     const Csv trajectory = planned_trajectory(dir, "");
     // The new columns come last, after every older one.
@@ -263,8 +263,9 @@ TEST_CASE("the trajectory CSV says which joint each leg drives and the switch ev
         std::vector<std::string> release, engage;
         for (int leg = 0; leg < 3; ++leg) {
             if (from[leg] == to[leg]) continue;
-            release.push_back(from[leg] + std::to_string(leg + 1));
-            engage.push_back(to[leg] + std::to_string(leg + 1));
+            const auto joint = [](const std::string& number) { return number == "1" ? "alpha" : "delta"; };
+            release.push_back(joint(from[leg]) + std::to_string(leg + 1));
+            engage.push_back(joint(to[leg]) + std::to_string(leg + 1));
         }
         CHECK(e.at("release").get<std::vector<std::string>>() == release);
         CHECK(e.at("engage").get<std::vector<std::string>>() == engage);

@@ -60,8 +60,7 @@ def test_motor_angles_under_the_parallelogram_drive_match_the_cli(cli, tmp_path)
     assert p.returncode == 0, p.stderr
     lines = (tmp_path / "t.csv").read_text().splitlines()
     header = lines[0].split(",")
-    numeric = header.index("drive1")  # drive1..3, last, are "alpha" or "delta"
-    rows = np.array([[float(v) for v in line.split(",")[:numeric]] for line in lines[1:]])
+    rows = np.array([[float(v) for v in line.split(",")] for line in lines[1:]])  # every field a number
     motor = rows[:, [header.index(f"motor{i}") for i in (1, 2, 3)]]
     np.testing.assert_allclose(tr["motor"], motor, rtol=0, atol=1e-9)
     # The relative drive has no motor columns, in the CSV nor here.

@@ -115,8 +115,8 @@ def test_the_trajectory_stops_only_at_switches_and_matches_the_cli(cli, tmp_path
     p = run_cli(cli, ["plan", "--iterations", "500", "--seed", "3", "--dt", "0.02", "--switch-duration", "0.25",
                       "--trajectory", "t.csv", "--out", "plan.json", "--svg", "plan.svg"], cwd=tmp_path)
     assert p.returncode == 0, p.stderr
-    # The numeric columns: the last three (drive1..3) say "alpha" or "delta".
-    csv = np.loadtxt(tmp_path / "t.csv", delimiter=",", skiprows=1, usecols=range(20))
+    # Every field is a number (drive1..3 too: 1 or 2), so the file loads as a matrix.
+    csv = np.loadtxt(tmp_path / "t.csv", delimiter=",", skiprows=1)
     np.testing.assert_array_equal(csv[:, 0], tr["t"])
     np.testing.assert_array_equal(csv[:, 4], tr["mode"])
     np.testing.assert_array_equal(csv[:, 5:8], tr["q"])
