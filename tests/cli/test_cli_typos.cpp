@@ -54,7 +54,7 @@ TEST_CASE("a mistyped subcommand is named with the subcommand meant", "[cli][typ
     CHECK(err.find("unexpected argument stray") != std::string::npos);
 }
 
-TEST_CASE("--planner-help says each planner's switching once and as the run does", "[cli][typos]") {
+TEST_CASE("the planner help says each planner's switching once and as the run does", "[cli][typos]") {
     const fs::path dir = dir_for("planner_help");
     REQUIRE(run_vam("plan --planner-help", dir) == 0);
     const std::string out = slurp(dir / "stdout.txt");
