@@ -50,6 +50,15 @@ nlohmann::json plan_document(const PlanResult& result) {
         j["switches"] = nullptr;
         j["reason"] = result.reason;
     }
+    // The duration objective: cost is the trajectory's duration in s (docs/planner.md,
+    // "Plans chosen by duration"); the other objectives' documents have neither key.
+    if (result.duration) {
+        j["objective"] = "duration";
+        j["duration"] = {{"candidate", result.duration->candidate},
+                         {"candidates", result.duration->candidates},
+                         {"timed", result.duration->timed},
+                         {"skipped", result.duration->skipped}};
+    }
     // The lattice's spacing, which bounds how close to optimal its path is.
     if (result.lattice) {
         j["lattice"] = {{"xy_resolution", result.lattice->xy_resolution},

@@ -66,17 +66,20 @@ ob::Cost ClearanceCostObjective::motionCostHeuristic(const ob::State* s1, const 
 }
 
 const std::vector<std::string>& objective_names() {
-    static const std::vector<std::string> names{"length", "clearance"};
+    static const std::vector<std::string> names{"length", "clearance", "duration"};
     return names;
 }
 
 Objective parse_objective(const std::string& name) {
     if (name == "length") return Objective::Length;
     if (name == "clearance") return Objective::Clearance;
-    throw_invalid("objective", "unknown objective \"" + name + "\"; known: length, clearance");
+    if (name == "duration") return Objective::Duration;
+    throw_invalid("objective", "unknown objective \"" + name + "\"; known: length, clearance, duration");
 }
 
-const std::string& to_string(Objective objective) { return objective_names()[objective == Objective::Length ? 0 : 1]; }
+const std::string& to_string(Objective objective) {
+    return objective_names()[objective == Objective::Length ? 0 : objective == Objective::Clearance ? 1 : 2];
+}
 
 ob::OptimizationObjectivePtr make_objective(Objective objective, const ob::SpaceInformationPtr& si,
                                             double switch_cost) {

@@ -18,6 +18,7 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/number_text.hpp"
 #include "vam/path/deadline.hpp"
+#include "vam/planner/duration.hpp"
 #include "vam/planner/objective.hpp"
 #include "vam/planner/roadmap.hpp"
 #include "vam/planner/state_space.hpp"
@@ -108,7 +109,11 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
     }
     si->freeState(s);
     pdef->setGoal(detail::make_mode_goal(si, request.goal, goal_modes));
-    pdef->setOptimizationObjective(make_objective(request.objective, si, settings.switch_cost));
+    if (request.objective == Objective::Duration) {
+        pdef->setOptimizationObjective(std::make_shared<DurationBoundObjective>(si, settings.mechanism, *request.timing));
+    } else {
+        pdef->setOptimizationObjective(make_objective(request.objective, si, settings.switch_cost));
+    }
 
     detail::PlannerRun run;
     ompl::time::point t0 = ompl::time::now();
@@ -291,6 +296,28 @@ PlanResult plan(const PlanRequest& request) {
     const PlanningSettings& settings = request.settings;
     const ModeSet start_modes = detail::endpoint_modes("start", request.start, request.start_mode, settings);
     const ModeSet goal_modes = detail::endpoint_modes("goal", request.goal, request.goal_mode, settings);
+    if (request.objective == Objective::Duration) {
+        // OMPL's planners (vamrm among them) also search by the duration estimate; the
+        // lattice only contributes its length plans.
+        detail::BoundPlanner bound;
+        if (request.planner != PlannerKind::Lattice) {
+            bound = [&](const PlanRequest& r) {
+                seed_ompl(r.seed);
+                const detail::PlannerRun run = run_ompl_planner(r, start_modes, goal_modes);
+                const std::string name = to_string(r.planner);
+                std::vector<std::pair<PlanResult, std::string>> out;
+                out.emplace_back(detail::finish(r, name, run, start_modes, goal_modes, false), "duration estimate");
+                if (r.simplify && run.solved) {  // shortcut by length, then timed like the rest
+                    PlanRequest by_length = r;
+                    by_length.objective = Objective::Length;
+                    out.emplace_back(detail::finish(by_length, name, run, start_modes, goal_modes, true),
+                                     "duration estimate, simplified");
+                }
+                return out;
+            };
+        }
+        return detail::plan_by_duration(request, [](const PlanRequest& r) { return plan(r); }, bound);
+    }
 
     // Before anything that draws: the space's samplers, the planner, its structures.
     seed_ompl(request.seed);

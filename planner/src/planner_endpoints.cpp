@@ -158,6 +158,15 @@ void PlanRequest::validate() const {
     if (max_memory_mb > 1e7)
         throw_invalid("max_memory_mb", "must be at most 1e7 MB (10 TB), got " + rounded_text(max_memory_mb));
     settings.validate();
+    if (objective == Objective::Duration) {
+        if (!timing)
+            throw_invalid("timing", "the duration objective times every candidate path: it needs the timing options "
+                                    "(velocity, acceleration and jerk limits, switch duration)");
+        if (!along.empty())
+            throw_invalid("objective", "duration plans a path; along a given pose path the modes are chosen by "
+                                       "duration with the schedule by time");
+    }
+    if (timing) timing->validate();
 }
 
 }  // namespace vam::planner

@@ -1,9 +1,11 @@
 #pragma once
 // Pieces of plan() shared by its source files. Internal.
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <ompl/base/Goal.h>
@@ -40,6 +42,22 @@ struct PlannerRun {
 /// `name` is the planner the result reports ("vamrm", "schedule", "roadmap", ...).
 PlanResult finish(const PlanRequest& request, const std::string& name, const PlannerRun& run, ModeSet start_modes,
                   ModeSet goal_modes, bool simplify);
+
+/// A plan of a request under the length objective (plan(), or a prepared roadmap's).
+using LengthPlanner = std::function<PlanResult(const PlanRequest&)>;
+/// Re-checked plans of a request searched by the duration objective's estimate
+/// (DurationBoundObjective), each with what it is ("duration estimate, simplified").
+using BoundPlanner = std::function<std::vector<std::pair<PlanResult, std::string>>(const PlanRequest&)>;
+
+/// The duration objective (docs/planner.md, "Plans chosen by duration"): the candidates
+/// of `bound_plan` (when given) and of `length_plan` at each switch cost of
+/// duration_sweep_switch_costs(), each also rescheduled by time, timed exactly with
+/// request.timing; the fastest is returned, its cost the duration in seconds. Each run
+/// gets the request's iterations, or an equal share of its time; the wall-clock cap and
+/// the cancel flag hold over them all. Candidates whose duration_lower_bound is no
+/// shorter than the best duration so far are not timed.
+PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& length_plan,
+                            const BoundPlanner& bound_plan);
 
 /// The lattice baseline on the request (planner "lattice").
 PlannerRun run_lattice(const PlanRequest& request, ModeSet start_modes, ModeSet goal_modes);

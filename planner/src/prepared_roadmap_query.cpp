@@ -402,7 +402,8 @@ PlanResult PreparedRoadmap::plan(const PlanRequest& query) const {
         throw_invalid("planner", "does not go with a prepared roadmap (the roadmap is the planner)");
     if (!query.planner_params.empty())
         throw_invalid("planner_params." + query.planner_params.begin()->first, "does not go with a prepared roadmap");
-    if (query.objective != Objective::Length) throw_invalid("objective", "only length goes with a prepared roadmap");
+    if (query.objective == Objective::Clearance)
+        throw_invalid("objective", "only length and duration go with a prepared roadmap");
     if (!(query.settings.modes == ModeSet::all()))
         throw_invalid("settings.modes", "a prepared roadmap is built over every actuating mode");
     if (query.settings.payload_wrench)
@@ -415,6 +416,11 @@ PlanResult PreparedRoadmap::plan(const PlanRequest& query) const {
     request.max_memory_mb = std::max(kMinMemoryBudgetMb, d.stats.memory_mb);
     const ModeSet start_modes = detail::endpoint_modes("start", query.start, query.start_mode, request.settings);
     const ModeSet goal_modes = detail::endpoint_modes("goal", query.goal, query.goal_mode, request.settings);
+    if (query.objective == Objective::Duration) {
+        // The roadmap's own search is by length: its candidates are the length plans of
+        // the sweep (docs/planner.md, "Plans chosen by duration").
+        return detail::plan_by_duration(request, [this](const PlanRequest& r) { return plan(r); }, nullptr);
+    }
 
     const ModeEvaluator evaluator = request.settings.planning_evaluator();
     detail::PlannerRun run = search(d, evaluator, request, start_modes, goal_modes);

@@ -84,8 +84,9 @@ std::vector<OptionSpec> make_table() {
          "Set a planner parameter, NAME=VALUE (repeatable; --planner-help lists them)", "", plan, kEveryFrontEnd, "",
          {}});
     add({"objective", "--objective", T::Text, "", -1e308, 1e308, false, false, "length",
-         "length: length + switch cost; clearance: also keeps away from the thresholds", "", plan, kEveryFrontEnd, "",
-         {"length", "clearance"}});
+         "length: length + switch cost; clearance: also keeps away from the thresholds; duration: the shortest timed "
+         "trajectory (cost in s)",
+         "", plan, kEveryFrontEnd, "", {"length", "clearance", "duration"}});
     add({"schedule", "--schedule", T::Choice, "", -1e308, 1e308, false, false, "switches",
          "How modes are chosen along the path: 'switches' (fewest switches, then clutch changes) or 'time' (the "
          "shortest timed trajectory, switch holds included)",

@@ -257,6 +257,8 @@ PlanJob read_plan_job(const OptionValues& v, const PlanContext& context) {
     job.timed = context.always_timed || v.has("trajectory");
     job.timing = read_timing(v, along);
     job.sample_option = v.has("dt") ? "dt" : "rate";
+    // The duration objective times its candidates as the trajectory is timed.
+    if (r.objective == planner::Objective::Duration) r.timing = job.timing;
 
     // A prepared roadmap: the program's file, or the server's; repaired for the scene.
     std::shared_ptr<const planner::PreparedRoadmap> roadmap = context.roadmap;
@@ -270,7 +272,7 @@ PlanJob read_plan_job(const OptionValues& v, const PlanContext& context) {
         const auto refuse = [&](const char* key, const std::string& why) {
             if (v.has(key)) v.fail(key, "does not go with " + (v.spelling() == Spelling::Cli ? std::string("--roadmap") : "a prepared roadmap") + why);
         };
-        if (v.text("objective") != "length") v.fail("objective", "only length goes with " + std::string(v.spelling() == Spelling::Cli ? "--roadmap" : "a prepared roadmap"));
+        if (r.objective == planner::Objective::Clearance) v.fail("objective", "only length and duration go with " + std::string(v.spelling() == Spelling::Cli ? "--roadmap" : "a prepared roadmap"));
         if (v.text("planner") != "vamrm") refuse("planner", " (the roadmap is the planner)");
         refuse("planner_params", "");
         refuse("modes", " (it was built over every mode)");
@@ -302,7 +304,8 @@ PlanOutcome run_plan_job(const PlanJob& job) {
             throw Error(e.kind(), names.name("along") + "[" + std::to_string(index) + "]", e.reason());
         }
     });
-    if (job.by_time && out.result.status == PlanStatus::Solved)
+    // The duration objective has already timed each candidate under both schedules.
+    if (job.by_time && out.result.status == PlanStatus::Solved && r.objective != planner::Objective::Duration)
         out.by_time = reschedule_by_time(r.settings, job.timing, r.start_mode, r.goal_mode, out.result);
 
     out.document = io::plan_document(out.result);

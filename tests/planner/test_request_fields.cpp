@@ -68,6 +68,7 @@ struct PlanRequestFields : PlanQueryFields {
     std::shared_ptr<const std::atomic<bool>> cancel;
     double max_memory_mb;
     PlanningSettings settings;
+    std::optional<TrajectoryOptions> timing;
 };
 struct PlanningSettingsFields {
     Mechanism mechanism;
@@ -244,6 +245,14 @@ std::vector<PlanRow> plan_rows() {
              return b.planning_time_s >= 0.9 * budget && c.planning_time_s < 0.5 * b.planning_time_s;
          }},
         {"iterations", [](PlanRequest& r, const PlanResult&) { r.iterations = 3 * kIterations; }},
+        // The duration objective times its candidates with the timing options: slower
+        // joints make every candidate, and so the cost (its duration), longer.
+        {"timing", [](PlanRequest& r, const PlanResult&) { r.timing->max_velocity_deg_s = 20.0; },
+         [](PlanRequest& r) {
+             r.objective = Objective::Duration;
+             r.timing = TrajectoryOptions{};
+         },
+         [](const PlanResult& b, const PlanResult& c) { return c.cost > b.cost; }},
         // The wall-clock cap holds beside an iteration budget: a budget that takes longer
         // than the cap stops at the cap.
         {"max_wall_time_s", [](PlanRequest& r, const PlanResult&) { r.max_wall_time_s = 0.01; },

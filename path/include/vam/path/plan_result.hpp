@@ -19,7 +19,9 @@ std::string to_string(PlanStatus status);  ///< "solved" / "no_path"
 struct PlanResult {
     PlanStatus status = PlanStatus::NoPath;
     ModePath path;  ///< empty unless solved; start first, goal last
-    double cost = 0.0;    ///< length + switch_cost x switches (docs/conventions.md section 5)
+    /// length + switch_cost x switches (docs/conventions.md section 5); under the
+    /// duration objective, the timed trajectory's duration in seconds.
+    double cost = 0.0;
     double length = 0.0;  ///< in the path metric (docs/conventions.md section 5)
     int switches = 0;
     int clutch_changes = 0;
@@ -50,6 +52,17 @@ struct PlanResult {
         double phi_resolution_deg = 0.0;  ///< node spacing in phi
     };
     std::optional<LatticeSpacing> lattice;
+    /// The duration objective's choice (plan.json's "duration"): which candidate won,
+    /// how many candidates were found, timed, and skipped (a path already timed, or one
+    /// whose lower bound is no shorter than the best duration so far). Empty
+    /// under every other objective; with it, `cost` is the trajectory's duration in s.
+    struct DurationChoice {
+        std::string candidate;  ///< e.g. "length, switch cost 3, schedule time"
+        int candidates = 0;
+        int timed = 0;
+        int skipped = 0;
+    };
+    std::optional<DurationChoice> duration;
 };
 
 }  // namespace vam

@@ -7,10 +7,12 @@
 namespace vam::planner {
 
 /// Length: length + switch_cost x switches (the path metric). Clearance: each motion
-/// weighted by how close it runs to the thresholds (objective.hpp).
-enum class Objective { Length, Clearance };
+/// weighted by how close it runs to the thresholds (objective.hpp). Duration: the
+/// duration of the timed trajectory (PlanRequest::timing; docs/planner.md, "Plans
+/// chosen by duration").
+enum class Objective { Length, Clearance, Duration };
 
-/// "length" or "clearance"; throws vam::Error(InvalidInput) naming "objective" otherwise.
+/// "length", "clearance" or "duration"; throws vam::Error(InvalidInput) naming "objective" otherwise.
 Objective parse_objective(const std::string& name);
 const std::string& to_string(Objective objective);
 const std::vector<std::string>& objective_names();

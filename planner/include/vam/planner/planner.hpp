@@ -18,6 +18,7 @@
 #include "vam/path/plan_result.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/path/verify.hpp"
+#include "vam/trajectory/trajectory.hpp"
 
 namespace vam::planner {
 
@@ -113,9 +114,13 @@ struct PlanRequest : PlanQuery {
     /// Mechanism, index, exact thresholds, planning margins, allowed modes, payload
     /// wrench, switch cost, check step.
     PlanningSettings settings;
+    /// How a path is timed (time_parameterize): required by Objective::Duration, which
+    /// returns the candidate whose trajectory under these options is shortest; ignored
+    /// by the other objectives.
+    std::optional<TrajectoryOptions> timing;
 
-    /// Throws vam::Error naming the field ("start.x", "time_limit_s", "along", ...).
-    /// Checks values only; whether start and goal are valid poses is plan()'s job.
+    /// Throws vam::Error naming the field ("start.x", "time_limit_s", "along", "timing",
+    /// a timing option's own name, ...). Checks values only; whether start and goal are valid poses is plan()'s job.
     void validate() const;
 };
 

@@ -1,0 +1,276 @@
+// The duration objective (docs/planner.md, "Plans chosen by duration"): candidate plans
+// from a search by a cheap time estimate and from the length objective at several switch
+// costs under both schedules, each re-checked, timed exactly; the fastest is returned.
+
+#include "vam/planner/duration.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <set>
+#include <string>
+
+#include "planner_internal.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/kinematics/inverse_kinematics.hpp"
+#include "vam/kinematics/number_text.hpp"
+#include "vam/path/deadline.hpp"
+#include "vam/planner/state_space.hpp"
+#include "vam/trajectory/time_schedule.hpp"
+
+namespace ob = ompl::base;
+
+namespace vam::planner {
+namespace {
+
+/// The actuated joints of `mode` at `pose`; false when the pose is not reachable.
+bool mode_joints(const Mechanism& m, const Pose& pose, ActuatingMode mode, std::array<double, 3>& q) {
+    Posture posture;
+    if (!inverse_kinematics(m, pose, posture)) return false;
+    q = actuated_joints(m, posture, mode);
+    return true;
+}
+
+/// The joint change from a to b, each wrapped into (-pi, pi].
+std::array<double, 3> joint_change(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    std::array<double, 3> d{};
+    for (int i = 0; i < 3; ++i) d[i] = std::remainder(b[i] - a[i], 2.0 * M_PI);
+    return d;
+}
+
+/// The bits of a path's poses and its modes: two paths with the same key time alike.
+std::string path_key(const ModePath& path) {
+    std::string key;
+    for (const Waypoint& w : path.waypoints) {
+        const double v[3] = {w.pose.x, w.pose.y, w.pose.phi};
+        key.append(reinterpret_cast<const char*>(v), sizeof v);
+        key.push_back(static_cast<char>(w.mode.number()));
+    }
+    return key;
+}
+
+}  // namespace
+
+const std::vector<double>& duration_sweep_switch_costs() {
+    static const std::vector<double> costs{0.1, 1.0, 3.0, 10.0};
+    return costs;
+}
+
+double rest_to_rest_time(double distance, double v, double a) {
+    if (!(distance > 0.0)) return 0.0;
+    if (distance >= v * v / a) return distance / v + v / a;
+    return 2.0 * std::sqrt(distance / a);
+}
+
+double duration_lower_bound(const PlanningSettings& settings, const ModePath& path, const TrajectoryOptions& timing) {
+    if (path.waypoints.empty()) throw_invalid("path", "is empty");
+    const Mechanism& m = settings.mechanism;
+    const double v = deg_to_rad(timing.max_velocity_deg_s), a = deg_to_rad(timing.max_acceleration_deg_s2);
+    double total = 0.0;
+    std::array<double, 3> travel{};  // net travel of each joint along the current run
+    std::array<double, 3> q_prev{};
+    const auto joints = [&](const Waypoint& w) {
+        std::array<double, 3> q{};
+        if (!mode_joints(m, w.pose, w.mode, q)) throw_invalid("path", reachability(m, w.pose).describe());
+        return q;
+    };
+    const auto close_run = [&] {
+        double run = 0.0;
+        for (double d : travel) run = std::max(run, rest_to_rest_time(std::abs(d), v, a));
+        total += run;
+        travel = {};
+    };
+    q_prev = joints(path.waypoints.front());
+    for (std::size_t k = 1; k < path.waypoints.size(); ++k) {
+        const Waypoint& w = path.waypoints[k];
+        if (w.mode != path.waypoints[k - 1].mode) {  // a switch: the run ends, the pose holds still
+            close_run();
+            total += timing.switch_duration_s;
+            q_prev = joints(w);
+            continue;
+        }
+        const std::array<double, 3> q = joints(w);
+        const std::array<double, 3> d = joint_change(q_prev, q);
+        for (int i = 0; i < 3; ++i) travel[i] += d[i];
+        q_prev = q;
+    }
+    close_run();
+    return total;
+}
+
+DurationBoundObjective::DurationBoundObjective(const ob::SpaceInformationPtr& si, const Mechanism& mechanism,
+                                               const TrajectoryOptions& timing)
+    : ob::OptimizationObjective(si), mechanism_(mechanism) {
+    if (!si || !dynamic_cast<const ModeStateSpace*>(si->getStateSpace().get()))
+        throw_invalid("si", "needs a SpaceInformation on a ModeStateSpace");
+    timing.validate();
+    v_ = deg_to_rad(timing.max_velocity_deg_s);
+    hold_ = timing.switch_duration_s + v_ / deg_to_rad(timing.max_acceleration_deg_s2);
+    description_ = "estimated duration: joint travel / velocity limit, + hold and stops per switch";
+}
+
+ob::Cost DurationBoundObjective::stateCost(const ob::State*) const { return identityCost(); }
+
+ob::Cost DurationBoundObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
+    const ActuatingMode m1 = ModeStateSpace::mode(s1), m2 = ModeStateSpace::mode(s2);
+    if (m1 != m2) return ob::Cost(hold_);
+    std::array<double, 3> a{}, b{};
+    // Sampled states are valid, hence reachable; an unreachable one costs as much as
+    // nothing else can.
+    if (!mode_joints(mechanism_, ModeStateSpace::pose(s1), m1, a) ||
+        !mode_joints(mechanism_, ModeStateSpace::pose(s2), m1, b))
+        return infiniteCost();
+    double t = 0.0;
+    for (double d : joint_change(a, b)) t = std::max(t, std::abs(d) / v_);
+    return ob::Cost(t);
+}
+
+ob::Cost DurationBoundObjective::motionCostHeuristic(const ob::State* s1, const ob::State* s2) const {
+    if (ModeStateSpace::mode(s1) != ModeStateSpace::mode(s2)) return ob::Cost(hold_);
+    Posture p1, p2;
+    if (!inverse_kinematics(mechanism_, ModeStateSpace::pose(s1), p1) ||
+        !inverse_kinematics(mechanism_, ModeStateSpace::pose(s2), p2))
+        return ob::Cost(0.0);
+    double best = std::numeric_limits<double>::infinity();
+    for (const ActuatingMode& m : all_actuating_modes()) {
+        double t = 0.0;
+        for (double d : joint_change(actuated_joints(mechanism_, p1, m), actuated_joints(mechanism_, p2, m)))
+            t = std::max(t, std::abs(d) / v_);
+        best = std::min(best, t);
+    }
+    return ob::Cost(best);
+}
+
+namespace detail {
+
+PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& length_plan,
+                            const BoundPlanner& bound_plan) {
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+    const TrajectoryOptions& timing = *request.timing;
+    const PlanningSettings& settings = request.settings;
+    const std::vector<double>& costs = duration_sweep_switch_costs();
+    const std::size_t runs = costs.size() + (bound_plan ? 1 : 0);
+
+    // Each run has the request's budget: the same iterations (so each sweep run is the
+    // length objective's own run at that switch cost), or an equal share of the time.
+    PlanRequest sub = request;
+    sub.objective = Objective::Length;
+    sub.timing.reset();
+    if (request.iterations == 0) sub.time_limit_s = request.time_limit_s / static_cast<double>(runs);
+    const Deadline cap = Deadline::after(request.max_wall_time_s > 0.0 ? request.max_wall_time_s : HUGE_VAL);
+    // Whether the wall-clock cap or the cancel flag ends the search before the next run;
+    // the next run gets the cap's remainder.
+    const auto stopped = [&] {
+        if (request.cancel && request.cancel->load(std::memory_order_relaxed)) return true;
+        if (request.max_wall_time_s > 0.0) {
+            const double left = request.max_wall_time_s - elapsed();
+            if (!(left > 0.0) || cap.expired()) return true;
+            sub.max_wall_time_s = left;
+        }
+        return false;
+    };
+
+    PlanResult best, last;
+    double best_duration = std::numeric_limits<double>::infinity();
+    PlanResult::DurationChoice choice;
+    double first_s = -1.0, memory_mb = 0.0;
+    std::size_t pruned = 0;
+    std::string timing_failure;
+    // Paths already timed (switch costs often agree on a path) and already rescheduled.
+    std::set<std::string> seen, rescheduled;
+    const auto consider = [&](const PlanResult& r, const std::string& what) {
+        if (r.status != PlanStatus::Solved) return;
+        ++choice.candidates;
+        if (!seen.insert(path_key(r.path)).second) {
+            ++choice.skipped;
+            return;
+        }
+        if (!(duration_lower_bound(settings, r.path, timing) < best_duration)) {
+            ++choice.skipped;
+            return;
+        }
+        double d = 0.0;
+        try {
+            d = time_parameterize(settings, r.path, timing).duration;
+        } catch (const Error& e) {
+            if (e.kind() != Error::Kind::InvalidInput) throw;
+            timing_failure = what + ": " + e.reason();
+            return;
+        }
+        ++choice.timed;
+        if (d < best_duration) {
+            best_duration = d;
+            best = r;
+            choice.candidate = what;
+        }
+    };
+    const auto ran = [&](const PlanResult& r, double started) {
+        last = r;
+        memory_mb = std::max(memory_mb, r.planner_memory_mb);
+        pruned = std::max(pruned, r.pruned_poses);
+        if (r.status == PlanStatus::Solved && first_s < 0.0) first_s = started + r.time_to_first_s;
+    };
+
+    if (bound_plan && !stopped()) {
+        const double started = elapsed();
+        PlanRequest b = sub;
+        b.objective = Objective::Duration;
+        b.timing = timing;
+        for (const auto& [r, what] : bound_plan(b)) {
+            ran(r, started);
+            consider(r, what);
+        }
+    }
+    for (const double c : costs) {
+        if (stopped()) break;
+        PlanRequest l = sub;
+        l.settings.switch_cost = c;
+        const double started = elapsed();
+        const PlanResult r = length_plan(l);
+        ran(r, started);
+        if (r.status != PlanStatus::Solved) continue;
+        const std::string what = "length, switch cost " + number_text(c);
+        consider(r, what + ", schedule switches");
+        if (!rescheduled.insert(path_key(r.path)).second) continue;
+        PlanResult by_time = r;
+        try {
+            reschedule_by_time(l.settings, timing, request.start_mode, request.goal_mode, by_time);
+        } catch (const Error& e) {
+            if (e.kind() != Error::Kind::InvalidInput) throw;
+            continue;  // e.g. a path with more candidate poses than the schedule by time takes
+        }
+        consider(by_time, what + ", schedule time");
+    }
+
+    if (!std::isfinite(best_duration)) {
+        PlanResult out = last;
+        out.status = PlanStatus::NoPath;
+        out.path = ModePath{};
+        out.time_to_first_s = -1.0;
+        if (out.reason.empty())
+            out.reason = timing_failure.empty() ? "no candidate path was found"
+                                                : "no candidate path could be timed (" + timing_failure + ")";
+        out.planning_time_s = elapsed();
+        out.planner_memory_mb = memory_mb;
+        out.pruned_poses = pruned;
+        out.switch_cost = request.settings.switch_cost;
+        out.duration = choice;
+        return out;
+    }
+    best.cost = best_duration;
+    best.switch_cost = request.settings.switch_cost;
+    best.planning_time_s = elapsed();
+    best.time_to_first_s = first_s;
+    best.planner_memory_mb = memory_mb;
+    best.pruned_poses = pruned;
+    best.duration = choice;
+    return best;
+}
+
+}  // namespace detail
+}  // namespace vam::planner
