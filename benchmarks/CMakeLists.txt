@@ -85,6 +85,14 @@ if(TARGET vam::planner)
                                                           VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   vam_benchmark_options(vam_dynamics_figures)
 
+  # The duration objective against the length objective's switch-cost sweep.
+  add_executable(vam_duration_bench duration_bench.cpp)
+  set_target_properties(vam_duration_bench PROPERTIES OUTPUT_NAME vam-duration-bench)
+  target_link_libraries(vam_duration_bench PRIVATE vam::planner vam::trajectory CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_compile_definitions(vam_duration_bench PRIVATE VAM_SOURCE_QUERIES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/queries"
+                                                        VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  vam_benchmark_options(vam_duration_bench)
+
   install(TARGETS vam_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES queries/queries.csv queries/lattice_optima.csv queries/scene_queries.csv
                 queries/scene_lattice_optima.csv DESTINATION ${CMAKE_INSTALL_DATADIR}/vam/queries)

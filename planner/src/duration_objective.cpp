@@ -209,6 +209,20 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
             choice.candidate = what;
         }
     };
+    // A path as planned, and with its modes rescheduled by time.
+    const auto consider_both = [&](const PlanResult& r, const std::string& what) {
+        if (r.status != PlanStatus::Solved) return;
+        consider(r, what + ", schedule switches");
+        if (!rescheduled.insert(path_key(r.path)).second) return;
+        PlanResult by_time = r;
+        try {
+            reschedule_by_time(settings, timing, request.start_mode, request.goal_mode, by_time);
+        } catch (const Error& e) {
+            if (e.kind() != Error::Kind::InvalidInput) throw;
+            return;  // e.g. a path with more candidate poses than the schedule by time takes
+        }
+        consider(by_time, what + ", schedule time");
+    };
     const auto ran = [&](const PlanResult& r, double started) {
         last = r;
         memory_mb = std::max(memory_mb, r.planner_memory_mb);
@@ -223,7 +237,7 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         b.timing = timing;
         for (const auto& [r, what] : bound_plan(b)) {
             ran(r, started);
-            consider(r, what);
+            consider_both(r, what);
         }
     }
     for (const double c : costs) {
@@ -233,18 +247,7 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         const double started = elapsed();
         const PlanResult r = length_plan(l);
         ran(r, started);
-        if (r.status != PlanStatus::Solved) continue;
-        const std::string what = "length, switch cost " + number_text(c);
-        consider(r, what + ", schedule switches");
-        if (!rescheduled.insert(path_key(r.path)).second) continue;
-        PlanResult by_time = r;
-        try {
-            reschedule_by_time(l.settings, timing, request.start_mode, request.goal_mode, by_time);
-        } catch (const Error& e) {
-            if (e.kind() != Error::Kind::InvalidInput) throw;
-            continue;  // e.g. a path with more candidate poses than the schedule by time takes
-        }
-        consider(by_time, what + ", schedule time");
+        consider_both(r, "length, switch cost " + number_text(c));
     }
 
     if (!std::isfinite(best_duration)) {

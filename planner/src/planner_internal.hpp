@@ -51,7 +51,7 @@ using BoundPlanner = std::function<std::vector<std::pair<PlanResult, std::string
 
 /// The duration objective (docs/planner.md, "Plans chosen by duration"): the candidates
 /// of `bound_plan` (when given) and of `length_plan` at each switch cost of
-/// duration_sweep_switch_costs(), each also rescheduled by time, timed exactly with
+/// duration_sweep_switch_costs(), each as planned and rescheduled by time, timed exactly with
 /// request.timing; the fastest is returned, its cost the duration in seconds. Each run
 /// gets the request's iterations, or an equal share of its time; the wall-clock cap and
 /// the cancel flag hold over them all. Candidates whose duration_lower_bound is no

@@ -1,0 +1,251 @@
+// vam-duration-bench: the duration objective (docs/planner.md, "Plans chosen by duration")
+// against the best of the length objective swept over switch costs 0.1, 1, 3 and 10 under
+// both schedules, each timed here with time_parameterize, on a committed dynamic query set
+// (benchmarks/queries/dynamic_queries.csv: table-top geometries with torque limits that
+// bind) and on the committed kinematic queries (the paper's mechanism, no dynamics).
+// Writes JSON: one record per query and a summary per set.
+//
+//   vam-duration-bench [--count N] [--iterations N] [--json FILE]
+//   vam-duration-bench --write-dynamic-set FILE   (derives the dynamic set: see below)
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "queries.hpp"
+#include "vam/kinematics/error.hpp"
+#include "vam/planner/planner.hpp"
+#include "vam/trajectory/time_schedule.hpp"
+#include "vam/trajectory/trajectory.hpp"
+
+namespace {
+
+using namespace vam;
+using Clock = std::chrono::steady_clock;
+using planner::PlanRequest;
+
+// The dynamic set's geometries (examples/geometries/) and the timing that makes their
+// torque limits bind.
+const std::vector<std::string> kDynamicGeometries{"tabletop_upright.json", "tabletop_wall.json"};
+
+TrajectoryOptions dynamic_timing() {
+    TrajectoryOptions t;
+    t.max_velocity_deg_s = 360.0;
+    t.max_acceleration_deg_s2 = 3600.0;
+    return t;
+}
+
+struct DynamicQuery {
+    std::string id, geometry;
+    Pose start, goal;
+};
+
+std::string geometry_path(const std::string& name) { return std::string(VAM_SOURCE_DIR) + "/examples/geometries/" + name; }
+
+std::vector<DynamicQuery> read_dynamic(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(path + ": cannot be read");
+    std::string line;
+    std::getline(in, line);
+    if (line != "id,geometry,start_x,start_y,start_phi_deg,goal_x,goal_y,goal_phi_deg")
+        throw std::runtime_error(path + ": unexpected header");
+    std::vector<DynamicQuery> out;
+    while (std::getline(in, line)) {
+        if (line.empty()) continue;
+        const auto f = bench::split_csv(line);
+        if (f.size() != 8) throw std::runtime_error(path + ": malformed row: " + line);
+        out.push_back({f[0], f[1], {std::stod(f[2]), std::stod(f[3]), deg_to_rad(std::stod(f[4]))},
+                       {std::stod(f[5]), std::stod(f[6]), deg_to_rad(std::stod(f[7]))}});
+    }
+    return out;
+}
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// One query: the duration plan, the sweep, each timed.
+nlohmann::json run_query(const std::string& id, const PlanningSettings& settings, const Pose& start,
+                         const Pose& goal, const TrajectoryOptions& timing, std::size_t iterations,
+                         std::uint32_t seed) {
+    PlanRequest r;
+    r.start = start;
+    r.goal = goal;
+    r.settings = settings;
+    r.iterations = iterations;
+    r.seed = seed;
+    nlohmann::json rec{{"id", id}};
+    PlanRequest d = r;
+    d.objective = planner::Objective::Duration;
+    d.timing = timing;
+    const auto t0 = Clock::now();
+    PlanResult by_duration;
+    try {
+        by_duration = planner::plan(d);
+    } catch (const Error& e) {
+        if (e.kind() != Error::Kind::InvalidInput) throw;
+        rec["skipped"] = e.what();
+        return rec;
+    }
+    rec["duration_wall_s"] = seconds_since(t0);
+    if (by_duration.status != PlanStatus::Solved) {
+        rec["skipped"] = "no path: " + by_duration.reason;
+        return rec;
+    }
+    rec["duration_s"] = by_duration.cost;
+    rec["switches"] = by_duration.switches;
+    rec["length"] = by_duration.length;
+    rec["candidate"] = by_duration.duration->candidate;
+    rec["time_to_first_s"] = by_duration.time_to_first_s;
+    double best = 1e300;
+    nlohmann::json sweep = nlohmann::json::array();
+    const auto t1 = Clock::now();
+    for (const double c : {0.1, 1.0, 3.0, 10.0}) {
+        PlanRequest l = r;
+        l.settings.switch_cost = c;
+        PlanResult p = planner::plan(l);
+        if (p.status != PlanStatus::Solved) continue;
+        const double by_switches = time_parameterize(settings, p.path, timing).duration;
+        double by_time = by_switches;
+        try {
+            reschedule_by_time(l.settings, timing, std::nullopt, std::nullopt, p);
+            by_time = time_parameterize(settings, p.path, timing).duration;
+        } catch (const Error& e) {
+            if (e.kind() != Error::Kind::InvalidInput) throw;
+        }
+        sweep.push_back({{"switch_cost", c}, {"schedule_switches_s", by_switches}, {"schedule_time_s", by_time}});
+        best = std::min({best, by_switches, by_time});
+    }
+    rec["sweep_wall_s"] = seconds_since(t1);
+    rec["sweep"] = sweep;
+    rec["sweep_best_s"] = best;
+    rec["ratio"] = by_duration.cost / best;
+    return rec;
+}
+
+nlohmann::json summarize(const nlohmann::json& records) {
+    std::vector<double> ratio, first, wall;
+    int estimate_wins = 0, skipped = 0, longer = 0;
+    for (const auto& r : records) {
+        if (!r.contains("ratio")) {
+            ++skipped;
+            continue;
+        }
+        ratio.push_back(r["ratio"].get<double>());
+        first.push_back(r["time_to_first_s"].get<double>());
+        wall.push_back(r["duration_wall_s"].get<double>());
+        if (r["ratio"].get<double>() > 1.0) ++longer;
+        if (r["candidate"].get<std::string>().rfind("duration estimate", 0) == 0) ++estimate_wins;
+    }
+    return {{"queries", ratio.size()},
+            {"skipped", skipped},
+            {"longer_than_sweep", longer},
+            {"median_ratio", median(ratio)},
+            {"min_ratio", ratio.empty() ? 0.0 : *std::min_element(ratio.begin(), ratio.end())},
+            {"max_ratio", ratio.empty() ? 0.0 : *std::max_element(ratio.begin(), ratio.end())},
+            {"estimate_search_wins", estimate_wins},
+            {"median_time_to_first_s", median(first)},
+            {"max_time_to_first_s", first.empty() ? 0.0 : *std::max_element(first.begin(), first.end())},
+            {"median_wall_s", median(wall)}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"The duration objective against the length objective's switch-cost sweep"};
+    std::string queries = std::string(VAM_SOURCE_QUERIES_DIR) + "/queries.csv";
+    std::string dynamic = std::string(VAM_SOURCE_QUERIES_DIR) + "/dynamic_queries.csv";
+    std::string json_out, write_dynamic;
+    std::size_t iterations = 1000;
+    int count = 12;
+    std::uint32_t seed = 1;
+    std::string sets = "dynamic,kinematic";
+    app.add_option("--queries", queries, "Kinematic query set (queries.csv)")->capture_default_str();
+    app.add_option("--dynamic-queries", dynamic, "Dynamic query set")->capture_default_str();
+    app.add_option("--count", count, "Queries per set and geometry (0: all)")->capture_default_str();
+    app.add_option("--iterations", iterations, "Planner iterations of every run")->capture_default_str();
+    app.add_option("--seed", seed, "Seed of every run")->capture_default_str();
+    app.add_option("--sets", sets, "dynamic, kinematic or both")->capture_default_str();
+    app.add_option("--json", json_out, "Write the JSON here (default: stdout)");
+    app.add_option("--write-dynamic-set", write_dynamic,
+                   "Derive the dynamic set and write it: for each dynamic geometry, the demonstration query and "
+                   "the committed queries whose ends are valid under its torque limit");
+    CLI11_PARSE(app, argc, argv);
+    try {
+        planner::set_log_level(planner::LogLevel::None);
+        const std::vector<bench::Query> kinematic = bench::read_queries(queries);
+        if (!write_dynamic.empty()) {
+            std::ofstream out(write_dynamic);
+            out << "id,geometry,start_x,start_y,start_phi_deg,goal_x,goal_y,goal_phi_deg\n";
+            for (const std::string& g : kDynamicGeometries) {
+                PlanningSettings s;
+                s.mechanism = Mechanism(Geometry::load(geometry_path(g)));
+                const ModeEvaluator ev = s.planning_evaluator();
+                std::vector<std::pair<std::string, std::pair<Pose, Pose>>> list;
+                const PlanRequest demo = planner::demonstration_request();
+                list.push_back({"demo", {demo.start, demo.goal}});
+                for (const bench::Query& q : kinematic) list.push_back({q.id, {q.start, q.goal}});
+                for (const auto& [id, ends] : list) {
+                    if (ev.valid_modes(ends.first).empty() || ev.valid_modes(ends.second).empty()) continue;
+                    out << id << "," << g << "," << bench::fmt(ends.first.x) << "," << bench::fmt(ends.first.y) << ","
+                        << bench::fmt(rad_to_deg(ends.first.phi)) << "," << bench::fmt(ends.second.x) << ","
+                        << bench::fmt(ends.second.y) << "," << bench::fmt(rad_to_deg(ends.second.phi)) << "\n";
+                }
+            }
+            return 0;
+        }
+        nlohmann::json doc{{"iterations", iterations}, {"seed", seed}, {"count", count}, {"sets", nlohmann::json::object()}};
+        if (sets.find("dynamic") != std::string::npos) {
+            nlohmann::json records = nlohmann::json::array();
+            const std::vector<DynamicQuery> list = read_dynamic(dynamic);
+            for (const std::string& g : kDynamicGeometries) {
+                PlanningSettings s;
+                s.mechanism = Mechanism(Geometry::load(geometry_path(g)));
+                int n = 0;
+                for (const DynamicQuery& q : list) {
+                    if (q.geometry != g || (count > 0 && n >= count)) continue;
+                    ++n;
+                    nlohmann::json rec = run_query(q.id, s, q.start, q.goal, dynamic_timing(), iterations, seed);
+                    rec["geometry"] = g;
+                    std::cerr << g << " " << rec.dump() << "\n";
+                    records.push_back(rec);
+                }
+            }
+            doc["sets"]["dynamic"] = {{"timing", {{"max_joint_velocity", 360}, {"max_joint_acceleration", 3600}}},
+                                      {"summary", summarize(records)},
+                                      {"records", records}};
+        }
+        if (sets.find("kinematic") != std::string::npos) {
+            nlohmann::json records = nlohmann::json::array();
+            int n = 0;
+            for (const bench::Query& q : kinematic) {
+                if (count > 0 && n >= count) break;
+                ++n;
+                nlohmann::json rec = run_query(q.id, PlanningSettings{}, q.start, q.goal, TrajectoryOptions{},
+                                               iterations, seed);
+                std::cerr << "kinematic " << rec.dump() << "\n";
+                records.push_back(rec);
+            }
+            doc["sets"]["kinematic"] = {{"timing", "defaults"}, {"summary", summarize(records)}, {"records", records}};
+        }
+        if (json_out.empty()) std::cout << doc.dump(2) << "\n";
+        else std::ofstream(json_out) << doc.dump(2) << "\n";
+    } catch (const std::exception& e) {
+        std::cerr << "vam-duration-bench: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}
