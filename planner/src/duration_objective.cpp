@@ -255,9 +255,11 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         out.status = PlanStatus::NoPath;
         out.path = ModePath{};
         out.time_to_first_s = -1.0;
-        if (out.reason.empty())
-            out.reason = timing_failure.empty() ? "no candidate path was found"
-                                                : "no candidate path could be timed (" + timing_failure + ")";
+        if (!timing_failure.empty()) out.reason = "no candidate path could be timed (" + timing_failure + ")";
+        else if (out.reason.empty())  // no run made: stopped before the first
+            out.reason = request.cancel && request.cancel->load() ? "the duration search was cancelled"
+                                                                  : "the duration search reached its wall-clock cap";
+        if (out.planner.empty()) out.planner = to_string(request.planner);
         out.planning_time_s = elapsed();
         out.planner_memory_mb = memory_mb;
         out.pruned_poses = pruned;

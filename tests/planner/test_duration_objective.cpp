@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -266,6 +267,24 @@ TEST_CASE("the duration objective refuses a request without timing or with a pos
     CHECK(parse_objective("duration") == Objective::Duration);
     CHECK(to_string(Objective::Duration) == "duration");
     CHECK(to_string(parse_objective(to_string(Objective::Clearance))) == "clearance");
+}
+
+TEST_CASE("a cancelled or capped duration search returns no path and says why", "[duration][cancel]") {
+    PlanRequest r = demonstration_request();
+    r.iterations = 50;
+    r.objective = Objective::Duration;
+    r.timing = TrajectoryOptions{};
+    r.cancel = std::make_shared<const std::atomic<bool>>(true);
+    const PlanResult cancelled = plan(r);
+    CHECK(cancelled.status == PlanStatus::NoPath);
+    CHECK_THAT(cancelled.reason, Catch::Contains("cancelled"));
+    CHECK(cancelled.duration.has_value());
+    // A cap far below one run's time: planning stops there, whatever the iterations.
+    r.cancel = nullptr;
+    r.iterations = 200000;
+    r.max_wall_time_s = 0.02;
+    const PlanResult capped = plan(r);
+    CHECK(capped.planning_time_s < 5.0);
 }
 
 }  // namespace test_duration_objective
