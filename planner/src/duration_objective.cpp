@@ -102,7 +102,7 @@ double duration_lower_bound(const PlanningSettings& settings, const ModePath& pa
 }
 
 DurationBoundObjective::DurationBoundObjective(const ob::SpaceInformationPtr& si, const Mechanism& mechanism,
-                                               const TrajectoryOptions& timing)
+                                               const TrajectoryOptions& timing, bool torque_share)
     : ob::OptimizationObjective(si), mechanism_(mechanism) {
     if (!si || !dynamic_cast<const ModeStateSpace*>(si->getStateSpace().get()))
         throw_invalid("si", "needs a SpaceInformation on a ModeStateSpace");
@@ -110,6 +110,20 @@ DurationBoundObjective::DurationBoundObjective(const ob::SpaceInformationPtr& si
     v_ = deg_to_rad(timing.max_velocity_deg_s);
     hold_ = timing.switch_duration_s + v_ / deg_to_rad(timing.max_acceleration_deg_s2);
     description_ = "estimated duration: joint travel / velocity limit, + hold and stops per switch";
+    const std::optional<DynamicsParameters>& d = mechanism.geometry().dynamics;
+    if (torque_share && d && d->max_torque) {
+        dynamics_ = std::make_shared<const DynamicsModel>(mechanism_);
+        max_torque_ = *d->max_torque;
+    }
+}
+
+double DurationBoundObjective::torque_factor(const Pose& pose, ActuatingMode mode) const {
+    if (!dynamics_) return 1.0;
+    const ModeTorques t = static_torques(*dynamics_, data_, pose, mode, Eigen::Vector3d::Zero());
+    if (!t.valid()) return 1.0;
+    double share = 0.0;
+    for (int i = 0; i < 3; ++i) share = std::max(share, std::abs(t.torque[i]) / max_torque_[i]);
+    return 1.0 / std::sqrt(std::max(0.05, 1.0 - share));
 }
 
 ob::Cost DurationBoundObjective::stateCost(const ob::State*) const { return identityCost(); }
@@ -125,6 +139,8 @@ ob::Cost DurationBoundObjective::motionCost(const ob::State* s1, const ob::State
         return infiniteCost();
     double t = 0.0;
     for (double d : joint_change(a, b)) t = std::max(t, std::abs(d) / v_);
+    if (dynamics_ && t > 0.0)
+        t *= std::max(torque_factor(ModeStateSpace::pose(s1), m1), torque_factor(ModeStateSpace::pose(s2), m1));
     return ob::Cost(t);
 }
 
@@ -147,14 +163,14 @@ ob::Cost DurationBoundObjective::motionCostHeuristic(const ob::State* s1, const 
 namespace detail {
 
 PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& length_plan,
-                            const BoundPlanner& bound_plan) {
+                            const BoundPlanner& bound_plan, int bound_searches) {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
     const TrajectoryOptions& timing = *request.timing;
     const PlanningSettings& settings = request.settings;
     const std::vector<double>& costs = duration_sweep_switch_costs();
-    const std::size_t runs = costs.size() + (bound_plan ? 1 : 0);
+    const std::size_t runs = costs.size() + (bound_plan ? static_cast<std::size_t>(bound_searches) : 0);
 
     // Each run has the request's budget: the same iterations (so each sweep run is the
     // length objective's own run at that switch cost), or an equal share of the time.
@@ -230,12 +246,12 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         if (r.status == PlanStatus::Solved && first_s < 0.0) first_s = started + r.time_to_first_s;
     };
 
-    if (bound_plan && !stopped()) {
+    for (int search = 0; bound_plan && search < bound_searches && !stopped(); ++search) {
         const double started = elapsed();
         PlanRequest b = sub;
         b.objective = Objective::Duration;
         b.timing = timing;
-        for (const auto& [r, what] : bound_plan(b)) {
+        for (const auto& [r, what] : bound_plan(b, search)) {
             ran(r, started);
             consider_both(r, what);
         }

@@ -92,7 +92,10 @@ constexpr double kSimplifyWindow = 1.02;
 /// would undo what the clearance objective bought.
 bool simplifies(const PlanRequest& request) { return request.simplify && request.objective == Objective::Length; }
 
-detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_modes, ModeSet goal_modes) {
+/// `torque_share`: under the duration objective, the search cost that also weighs each
+/// mode's static torque share (DurationBoundObjective).
+detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_modes, ModeSet goal_modes,
+                                    bool torque_share = false) {
     const PlanningSettings& settings = request.settings;
     const ob::SpaceInformationPtr si = make_space_information(settings);
     if (!planner_info(request.planner).plans_switches) {
@@ -110,7 +113,8 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
     si->freeState(s);
     pdef->setGoal(detail::make_mode_goal(si, request.goal, goal_modes));
     if (request.objective == Objective::Duration) {
-        pdef->setOptimizationObjective(std::make_shared<DurationBoundObjective>(si, settings.mechanism, *request.timing));
+        pdef->setOptimizationObjective(
+            std::make_shared<DurationBoundObjective>(si, settings.mechanism, *request.timing, torque_share));
     } else {
         pdef->setOptimizationObjective(make_objective(request.objective, si, settings.switch_cost));
     }
@@ -297,26 +301,32 @@ PlanResult plan(const PlanRequest& request) {
     const ModeSet start_modes = detail::endpoint_modes("start", request.start, request.start_mode, settings);
     const ModeSet goal_modes = detail::endpoint_modes("goal", request.goal, request.goal_mode, settings);
     if (request.objective == Objective::Duration) {
-        // OMPL's planners (vamrm among them) also search by the duration estimate; the
+        // OMPL's planners (vamrm among them) also search by the duration estimate, and
+        // with a torque limit by the estimate that weighs the static torques too; the
         // lattice only contributes its length plans.
         detail::BoundPlanner bound;
+        const auto& dynamics = settings.mechanism.geometry().dynamics;
+        const bool torque_limit = dynamics && dynamics->max_torque;
         if (request.planner != PlannerKind::Lattice) {
-            bound = [&](const PlanRequest& r) {
+            bound = [&](const PlanRequest& r, int search) {
+                const bool torque_share = search == 1;
                 seed_ompl(r.seed);
-                const detail::PlannerRun run = run_ompl_planner(r, start_modes, goal_modes);
+                const detail::PlannerRun run = run_ompl_planner(r, start_modes, goal_modes, torque_share);
                 const std::string name = to_string(r.planner);
+                const std::string what = torque_share ? "duration estimate with torques" : "duration estimate";
                 std::vector<std::pair<PlanResult, std::string>> out;
-                out.emplace_back(detail::finish(r, name, run, start_modes, goal_modes, false), "duration estimate");
+                out.emplace_back(detail::finish(r, name, run, start_modes, goal_modes, false), what);
                 if (r.simplify && run.solved) {  // shortcut by length, then timed like the rest
                     PlanRequest by_length = r;
                     by_length.objective = Objective::Length;
                     out.emplace_back(detail::finish(by_length, name, run, start_modes, goal_modes, true),
-                                     "duration estimate, simplified");
+                                     what + ", simplified");
                 }
                 return out;
             };
         }
-        return detail::plan_by_duration(request, [](const PlanRequest& r) { return plan(r); }, bound);
+        return detail::plan_by_duration(request, [](const PlanRequest& r) { return plan(r); }, bound,
+                                        torque_limit ? 2 : 1);
     }
 
     // Before anything that draws: the space's samplers, the planner, its structures.

@@ -45,19 +45,20 @@ PlanResult finish(const PlanRequest& request, const std::string& name, const Pla
 
 /// A plan of a request under the length objective (plan(), or a prepared roadmap's).
 using LengthPlanner = std::function<PlanResult(const PlanRequest&)>;
-/// Re-checked plans of a request searched by the duration objective's estimate
-/// (DurationBoundObjective), each with what it is ("duration estimate, simplified").
-using BoundPlanner = std::function<std::vector<std::pair<PlanResult, std::string>>(const PlanRequest&)>;
+/// Re-checked plans of a request searched by the duration objective's estimate number
+/// `search` (0: DurationBoundObjective; 1: the same weighing static torques), each with
+/// what it is ("duration estimate, simplified").
+using BoundPlanner = std::function<std::vector<std::pair<PlanResult, std::string>>(const PlanRequest&, int search)>;
 
 /// The duration objective (docs/planner.md, "Plans chosen by duration"): the candidates
-/// of `bound_plan` (when given) and of `length_plan` at each switch cost of
+/// of `bound_plan` (when given, for searches 0 .. bound_searches - 1) and of `length_plan` at each switch cost of
 /// duration_sweep_switch_costs(), each as planned and rescheduled by time, timed exactly with
 /// request.timing; the fastest is returned, its cost the duration in seconds. Each run
 /// gets the request's iterations, or an equal share of its time; the wall-clock cap and
 /// the cancel flag hold over them all. Candidates whose duration_lower_bound is no
 /// shorter than the best duration so far are not timed.
 PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& length_plan,
-                            const BoundPlanner& bound_plan);
+                            const BoundPlanner& bound_plan, int bound_searches = 1);
 
 /// The lattice baseline on the request (planner "lattice").
 PlannerRun run_lattice(const PlanRequest& request, ModeSet start_modes, ModeSet goal_modes);

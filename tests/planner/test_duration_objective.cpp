@@ -212,36 +212,49 @@ TEST_CASE("the duration lower bound is below the timed duration of every path", 
 }
 
 TEST_CASE("the duration search cost's heuristic is never above its cost", "[duration][objective]") {
-    const PlanningSettings s;
-    const auto si = make_space_information(s);
-    const DurationBoundObjective objective(si, s.mechanism, TrajectoryOptions{});
-    const ModeEvaluator ev = s.planning_evaluator();
-    const Box2 box = s.mechanism.reachable_box();
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> ux(box.lo.x(), box.hi.x()), uy(box.lo.y(), box.hi.y()), uphi(-0.6, 0.6);
-    ompl::base::State* a = si->allocState();
-    ompl::base::State* b = si->allocState();
-    int compared = 0;
-    while (compared < 300) {
-        const Pose p{ux(rng), uy(rng), uphi(rng)};
-        const Pose q = interpolate(p, Pose{ux(rng), uy(rng), uphi(rng)}, 0.1);
-        const ModeSet both = ev.valid_modes(p) & ev.valid_modes(q);
-        for (const ActuatingMode& m : all_actuating_modes()) {
-            if (!both.contains(m)) continue;
-            ModeStateSpace::set(a, p, m);
-            ModeStateSpace::set(b, q, m);
-            const double cost = objective.motionCost(a, b).value();
-            CHECK(cost > 0.0);
-            CHECK(objective.motionCostHeuristic(a, b).value() <= cost);
-            ++compared;
+    // The paper's mechanism, and the upright table-top whose static torques weigh the cost.
+    for (const bool torques : {false, true}) {
+        INFO("torque share " << torques);
+        PlanningSettings s;
+        if (torques) s.mechanism = upright();
+        const auto si = make_space_information(s);
+        const TrajectoryOptions t = torques ? fast_timing() : TrajectoryOptions{};
+        const DurationBoundObjective objective(si, s.mechanism, t, torques);
+        const DurationBoundObjective plain(si, s.mechanism, t, false);
+        const ModeEvaluator ev = s.planning_evaluator();
+        const Box2 box = s.mechanism.reachable_box();
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<double> ux(box.lo.x(), box.hi.x()), uy(box.lo.y(), box.hi.y()),
+            uphi(-0.6, 0.6);
+        ompl::base::State* a = si->allocState();
+        ompl::base::State* b = si->allocState();
+        int compared = 0, weighed = 0;
+        while (compared < 300) {
+            const Pose p{ux(rng), uy(rng), uphi(rng)};
+            const Pose q = interpolate(p, Pose{ux(rng), uy(rng), uphi(rng)}, 0.1);
+            const ModeSet both = ev.valid_modes(p) & ev.valid_modes(q);
+            for (const ActuatingMode& m : all_actuating_modes()) {
+                if (!both.contains(m)) continue;
+                ModeStateSpace::set(a, p, m);
+                ModeStateSpace::set(b, q, m);
+                const double cost = objective.motionCost(a, b).value();
+                CHECK(cost > 0.0);
+                CHECK(objective.motionCostHeuristic(a, b).value() <= cost);
+                // The static torques only ever slow the estimate.
+                CHECK(cost >= plain.motionCost(a, b).value());
+                weighed += cost > plain.motionCost(a, b).value() ? 1 : 0;
+                ++compared;
+            }
         }
+        CHECK((weighed > 0) == torques);
+        // A switch costs its hold and the stops around it.
+        ModeStateSpace::set(b, ModeStateSpace::pose(a),
+                            ActuatingMode::from_number(ModeStateSpace::mode(a).number() % 8 + 1));
+        CHECK(objective.motionCost(a, b).value() ==
+              Approx(t.switch_duration_s + t.max_velocity_deg_s / t.max_acceleration_deg_s2));
+        si->freeState(a);
+        si->freeState(b);
     }
-    // A switch costs its hold and the stops around it.
-    ModeStateSpace::set(b, ModeStateSpace::pose(a), ActuatingMode::from_number(ModeStateSpace::mode(a).number() % 8 + 1));
-    const TrajectoryOptions t;
-    CHECK(objective.motionCost(a, b).value() == Approx(t.switch_duration_s + t.max_velocity_deg_s / t.max_acceleration_deg_s2));
-    si->freeState(a);
-    si->freeState(b);
 }
 
 TEST_CASE("the duration objective refuses a request without timing or with a pose path naming the field",

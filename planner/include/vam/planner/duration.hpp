@@ -3,11 +3,14 @@
 // lower bound of a path's timed duration, the search cost OMPL's planners use for it,
 // and the switch costs of the length-objective candidates it always times.
 
+#include <array>
+#include <memory>
 #include <vector>
 
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include "vam/kinematics/dynamics.hpp"
 #include "vam/path/path.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/trajectory.hpp"
@@ -36,7 +39,11 @@ double duration_lower_bound(const PlanningSettings& settings, const ModePath& pa
 /// The search cost of the duration objective for OMPL's planners (and vamrm): a
 /// same-mode motion costs the largest |dq_i| / v_max over its mode's actuated joints,
 /// a switch its hold plus v_max / a_max (the stop before it and the start after it,
-/// each half of a full-speed ramp). A path's cost estimates its timed duration without
+/// each half of a full-speed ramp). With `torque_share` and a torque limit (a dynamics
+/// object with max_torque) a motion's cost is also divided by sqrt(1 - u), u the
+/// larger, over its two ends, of the mode's static torque share max_i |tau_i| / limit_i
+/// (1 - u floored at 0.05): what is left for accelerating shrinks as gravity takes the
+/// motors' torque. A path's cost estimates its timed duration without
 /// timing it; the planner then times its candidates exactly (docs/planner.md).
 /// motionCostHeuristic: for a motion, the smallest such cost over every mode (a lower
 /// bound of the motion's cost in any mode); for a switch, its cost. The cost-to-go
@@ -46,16 +53,22 @@ class DurationBoundObjective : public ompl::base::OptimizationObjective {
 public:
     /// Throws vam::Error unless si's space is a ModeStateSpace and `timing` is valid.
     DurationBoundObjective(const ompl::base::SpaceInformationPtr& si, const Mechanism& mechanism,
-                           const TrajectoryOptions& timing);
+                           const TrajectoryOptions& timing, bool torque_share = false);
 
     ompl::base::Cost stateCost(const ompl::base::State* s) const override;
     ompl::base::Cost motionCost(const ompl::base::State* s1, const ompl::base::State* s2) const override;
     ompl::base::Cost motionCostHeuristic(const ompl::base::State* s1, const ompl::base::State* s2) const override;
 
 private:
+    /// 1 / sqrt(1 - u) of the static torque share u in `mode` at `pose` (1 without a limit).
+    double torque_factor(const Pose& pose, ActuatingMode mode) const;
+
     Mechanism mechanism_;
     double v_;     ///< rad/s
     double hold_;  ///< s, with the stops around a switch
+    std::shared_ptr<const DynamicsModel> dynamics_;  ///< with a torque limit only
+    std::array<double, 3> max_torque_{};
+    mutable DynamicsData data_;  ///< scratch of the static torques (one planner thread)
 };
 
 }  // namespace vam::planner
