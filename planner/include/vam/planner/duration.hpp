@@ -45,8 +45,9 @@ double duration_lower_bound(const PlanningSettings& settings, const ModePath& pa
 /// (1 - u floored at 0.05): what is left for accelerating shrinks as gravity takes the
 /// motors' torque. A path's cost estimates its timed duration without
 /// timing it; the planner then times its candidates exactly (docs/planner.md).
-/// motionCostHeuristic: for a motion, the smallest such cost over every mode (a lower
-/// bound of the motion's cost in any mode); for a switch, its cost. The cost-to-go
+/// motionCostHeuristic: for a motion, the smallest joint-travel cost over every mode,
+/// without the torque weighing (a lower bound of the motion's cost in any mode); for a
+/// switch, its cost. The cost-to-go
 /// heuristic is none (0), as there is no cheap bound from a pose to the goal that holds
 /// in every mode.
 class DurationBoundObjective : public ompl::base::OptimizationObjective {
