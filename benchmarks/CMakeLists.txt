@@ -119,6 +119,9 @@ if(TARGET vam::planner)
     add_test(NAME vam_dynamics_figures_smoke
       COMMAND vam_dynamics_figures --count 2 --iterations 100 --repeats 1)
     set_tests_properties(vam_dynamics_figures_smoke PROPERTIES TIMEOUT 300)
+    # And the duration benchmark: one query per set and geometry, a small budget.
+    add_test(NAME vam_duration_bench_smoke COMMAND vam_duration_bench --count 1 --iterations 100 --json smoke.json)
+    set_tests_properties(vam_duration_bench_smoke PROPERTIES TIMEOUT 300 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     find_program(OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
     find_package(Python3 COMPONENTS Interpreter)
     if(OMPL_BENCHMARK_STATISTICS AND Python3_FOUND)
