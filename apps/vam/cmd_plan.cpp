@@ -122,9 +122,12 @@ int run_plan(const TableFlags& a) {
         return kExitNoPath;
     }
     char line[256];
-    std::snprintf(line, sizeof line, "solved by %s: cost %.6g (length %.6g, %d switch%s, %d clutch change%s), "
+    // Under the duration objective the cost is the timed duration, in seconds.
+    const bool by_duration = job.request.objective == planner::Objective::Duration;
+    std::snprintf(line, sizeof line, "solved by %s: %s %.6g%s (length %.6g, %d switch%s, %d clutch change%s), "
                   "first solution after %.3g s",
-                  result.planner.c_str(), result.cost, result.length, result.switches,
+                  result.planner.c_str(), by_duration ? "duration" : "cost", result.cost, by_duration ? " s" : "",
+                  result.length, result.switches,
                   result.switches == 1 ? "" : "es", result.clutch_changes, result.clutch_changes == 1 ? "" : "s",
                   result.time_to_first_s);
     summary((job.demonstration ? "demonstration query: " : "") + std::string(line) +

@@ -20,19 +20,6 @@ int print_planner_list() {
     return 0;
 }
 
-void warn_ineffective_plan_options(const CLI::App& plan, const PlanRun& run) {
-    // The rule is vam::io's, shared with the Python module; here, which flags were typed.
-    std::vector<io::PlanOption> given;
-    for (int o = 0; o <= static_cast<int>(io::PlanOption::Timed); ++o) {
-        const auto option = static_cast<io::PlanOption>(o);
-        if (option == io::PlanOption::Timed) continue;  // two flags: run.timed says it
-        if (plan.count(io::option_name(option, io::Spelling::Cli)) > 0) given.push_back(option);
-    }
-    for (const std::string& line : io::ineffective_plan_options(
-             given, run, io::Spelling::Cli))
-        warn(line);
-}
-
 std::string timing_summary(const vam::Trajectory* trajectory, const vam::TimeSchedule* by_time) {
     std::string text;
     char buffer[160];

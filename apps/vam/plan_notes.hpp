@@ -20,10 +20,6 @@ int print_planner_list();
 /// What decides which options take effect (the rule is vam::io's, shared with Python).
 using PlanRun = io::PlanRun;
 
-/// Warns (on stderr) about every option of `plan` given in the run that has no effect
-/// in it: the planner's options with --along, the timing options without a timed path,
-/// --time beside --iterations.
-void warn_ineffective_plan_options(const CLI::App& plan, const PlanRun& run);
 
 /// What the summary line says about a timed plan: the motion's duration, its stops and
 /// switch holds, the peak torque of each motor against its limit and the margin left,

@@ -51,6 +51,8 @@ std::string option_name(PlanOption option, Spelling spelling) {
         case PlanOption::SwitchDuration: return cli ? "--switch-duration" : "switch_duration";
         case PlanOption::Along: return cli ? "--along" : "along";
         case PlanOption::Timed: return cli ? "--trajectory or --animate" : "trajectory";
+        case PlanOption::SwitchCost: return cli ? "--switch-cost" : "switch_cost";
+        case PlanOption::Schedule: return cli ? "--schedule" : "schedule";
     }
     return "?";
 }
@@ -78,9 +80,15 @@ std::vector<std::string> ineffective_plan_options(const std::vector<PlanOption>&
         out.push_back(name(O::Time) + " has no effect with " + name(O::Iterations) +
                       ": the work budget replaces the time limit");
     }
+    if (run.duration && !run.along) {
+        const auto f = named(given, {O::SwitchCost, O::Schedule}, spelling);
+        if (!f.empty())
+            out.push_back(listed(f) + have(f) + " no effect with " + name(O::Objective) +
+                          " duration: the cost is the timed duration in seconds, and both schedules are tried");
+    }
     if (!run.timed) {
-        // --schedule time times every run to choose the modes: the limits count there.
-        const auto f = run.by_time ? named(given, {O::Rate, O::Dt}, spelling)
+        // --schedule time and the duration objective time every candidate: the limits count there.
+        const auto f = run.by_time || run.duration ? named(given, {O::Rate, O::Dt}, spelling)
                                    : named(given, {O::Rate, O::Dt, O::Blend, O::MaxJointJerk, O::MaxJointVelocity,
                                                    O::MaxJointAcceleration, O::SwitchDuration},
                                            spelling);

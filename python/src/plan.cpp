@@ -326,7 +326,9 @@ iterations: > 0 replaces the time budget (for vamrm: roadmap samples), so the
     result depends on the seed alone.
 seed: OMPL's random seed (>= 1). switch_cost: cost of one switch (cost = length +
     switch_cost x switches). planner: "vamrm" (default) or an OMPL planner, as
-    `vam plan --planner`. objective: "length" or "clearance".
+    `vam plan --planner`. objective: "length" (default), "clearance" or "duration"
+    (the plan whose timed trajectory, under the trajectory options, is fastest; its
+    cost is that duration in seconds).
 planner_params: a dict of planner parameters (`vam plan --planner-help` lists them),
     e.g. {"connection_factor": 2}. modes: the actuating modes the path may use, e.g.
     [1] for a fixed-actuation mechanism (default: all eight).

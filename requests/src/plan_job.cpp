@@ -107,13 +107,15 @@ void warn_ineffective(const OptionValues& v, const PlanJob& job, std::vector<Opt
         {"planner", O::Planner}, {"time", O::Time}, {"seed", O::Seed}, {"max_memory", O::MaxMemory},
         {"objective", O::Objective}, {"rate", O::Rate}, {"dt", O::Dt}, {"blend", O::Blend},
         {"max_joint_jerk", O::MaxJointJerk}, {"max_joint_velocity", O::MaxJointVelocity},
-        {"max_joint_acceleration", O::MaxJointAcceleration}, {"switch_duration", O::SwitchDuration}};
+        {"max_joint_acceleration", O::MaxJointAcceleration}, {"switch_duration", O::SwitchDuration},
+        {"switch_cost", O::SwitchCost}, {"schedule", O::Schedule}};
     std::vector<O> given;
     for (const auto& [key, o] : kOptions)
         if (v.has(key)) given.push_back(o);
     // 0 iterations is no work budget: only a positive one replaces the time limit.
     if (job.request.iterations > 0) given.push_back(O::Iterations);
-    const io::PlanRun run{!job.request.along.empty(), job.roadmap.has_value(), job.timed, job.by_time};
+    const io::PlanRun run{!job.request.along.empty(), job.roadmap.has_value(), job.timed, job.by_time,
+                          job.request.objective == planner::Objective::Duration};
     for (const std::string& line : io::ineffective_plan_options(given, run, v.spelling())) warnings.push_back({line, true});
     if (job.roadmap) {
         std::vector<std::string> budget;

@@ -95,4 +95,24 @@ TEST_CASE("the summary of a kinematic plan gives its duration and switch holds w
     CHECK(number_after(line, " s against ") == three_digits(schedule.at("default_duration_s").get<double>()));
 }
 
+TEST_CASE("under the duration objective the summary gives the duration in seconds and names the options it ignores", "[cli][summary]") {
+    const fs::path dir = dir_for("duration");
+    REQUIRE(run_vam("plan --objective duration --iterations 300 --switch-cost 3 --max-joint-velocity 90 --out p.json", dir) == 0);
+    const std::string line = slurp(dir / "stdout.txt");
+    const std::string err = slurp(dir / "stderr.txt");
+    INFO(line << err);
+    const nlohmann::json plan = nlohmann::json::parse(slurp(dir / "p.json"));
+    CHECK(plan.at("objective") == "duration");
+    char expected[64];
+    std::snprintf(expected, sizeof expected, ": duration %.6g s (length ", plan.at("cost").get<double>());
+    CHECK(line.find(expected) != std::string::npos);
+    // The switch cost weighs nothing here; the timing limits do, though no trajectory is written.
+    CHECK(err.find("--switch-cost has no effect with --objective duration") != std::string::npos);
+    CHECK(err.find("--max-joint-velocity") == std::string::npos);
+    // The length objective's summary is unchanged, and its timing options without a trajectory are named.
+    REQUIRE(run_vam("plan --iterations 300 --max-joint-velocity 90 --out q.json", dir) == 0);
+    CHECK(slurp(dir / "stdout.txt").find(": cost ") != std::string::npos);
+    CHECK(slurp(dir / "stderr.txt").find("--max-joint-velocity has no effect without") != std::string::npos);
+}
+
 }  // namespace test_cli_summary

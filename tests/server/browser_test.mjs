@@ -505,6 +505,7 @@ try {
     check(top <= 2 * scaleOf && top >= peak * 0.5, `the torque axis (to ${top}) is the data's (peak ${peak})`);
     await tp.evaluate(() => seek(state.samples.t[state.samples.t.length - 1] / 2));
     await tp.screenshot({ path: path.join(shots, "serve-torques.png") });
+    await tp.close();  // before its server stops: a request still on its way would be refused
   } finally {
     dyn.kill("SIGTERM");
   }
@@ -540,6 +541,7 @@ try {
     await rp.click("#plan");
     await rp.waitForFunction((n) => Number(document.body.dataset.plans) > n, { timeout: 60000 }, again);
     check(await rp.evaluate(() => state.plan && state.plan.status === "solved"), "after the reset the roadmap plans again");
+    await rp.close();
   } finally {
     rms.kill("SIGTERM");
   }

@@ -21,6 +21,7 @@ enum class PlanOption {
     Rate, Dt, Blend, MaxJointJerk, MaxJointVelocity, MaxJointAcceleration, SwitchDuration,  // the timing
     Along,  // a given pose path: scheduled, not planned
     Timed,  // what times the path: --trajectory or --animate; trajectory=
+    SwitchCost, Schedule,  // what the length objective weighs, and the mode choice
 };
 
 /// `option` as `spelling` names it ("--max-memory" / "max_memory").
@@ -32,11 +33,14 @@ struct PlanRun {
     bool roadmap = false;  ///< a prepared roadmap is the planner (its budget is its own)
     bool timed = false;    ///< the path is timed (a trajectory is made)
     bool by_time = false;  ///< modes are chosen by timed duration (--schedule time)
+    bool duration = false; ///< the objective is the timed duration (--objective duration)
 };
 
 /// One warning per kind for the options in `given` that have no effect in `run`: the
 /// planner's options with a given pose path, the timing options without a timed path
-/// (but for --schedule time, which times every run), the time limit beside a work budget.
+/// (but for --schedule time and the duration objective, which time every candidate), the
+/// time limit beside a work budget, the switch cost and the schedule under the duration
+/// objective (its cost is seconds, and it tries both schedules).
 std::vector<std::string> ineffective_plan_options(const std::vector<PlanOption>& given, const PlanRun& run,
                                                   Spelling spelling);
 
