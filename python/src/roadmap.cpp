@@ -35,28 +35,25 @@ std::string path_text(const py::handle& path, const std::string& what) {
     return py::module_::import("os").attr("fspath")(path).cast<std::string>();
 }
 
-std::uint32_t seed_arg(long long seed) {
-    if (seed < 1 || seed > 0xFFFFFFFFLL) throw_invalid("seed", "must be 1 to 4294967295, got " + std::to_string(seed));
-    return static_cast<std::uint32_t>(seed);
-}
-
-Roadmap build(const py::object& geometry, const py::object& scene, double time, long long samples,
-                      long long seed, int neighbours, const std::string& index, double length, double min_inv_kappa,
-                      double max_psi) {
-    PlanningSettings s;
-    s.mechanism = mechanism_from(geometry);
-    s.scene = scene_from(scene);
-    s.index = index_options_from(index, length);
-    s.thresholds = thresholds_from(min_inv_kappa, max_psi);
-    planner::RoadmapBuildOptions o;
-    if (samples < 0) throw_invalid("samples", "must be >= 0 (0: build for `time` seconds), got " + std::to_string(samples));
-    o.samples = static_cast<std::size_t>(samples);
-    if (!std::isfinite(time) || !(time > 0.0)) throw_invalid("time", "must be a positive number of seconds");
-    o.time_limit_s = time;
-    o.seed = seed_arg(seed);
-    o.neighbours = neighbours;
+Roadmap build(const py::kwargs& kwargs) {
+    requests::OptionValues values("build", requests::Spelling::Python, false, true);
+    for (const auto item : kwargs) {
+        const std::string key = py::str(item.first).cast<std::string>();
+        if (item.second.is_none()) continue;  // None: the default
+        values.set_by_name(key, json_value(item.second, key), requests::kPython);
+    }
+    std::vector<requests::OptionWarning> warnings;
+    const requests::RoadmapBuildJob job = [&] {
+        try {
+            return requests::read_roadmap_build(values, warnings);
+        } catch (const Error& e) {  // an input file that cannot be read is invalid input here
+            if (e.kind() == Error::Kind::Io) throw Error(Error::Kind::InvalidInput, e.field(), e.reason());
+            throw;
+        }
+    }();
+    for (const requests::OptionWarning& w : warnings) warn({w.text}, WarningKind::Option);
     py::gil_scoped_release release;
-    return Roadmap{PreparedRoadmap::build(s, o), std::nullopt};
+    return Roadmap{PreparedRoadmap::build(job.settings, job.options), std::nullopt};
 }
 
 Roadmap load(const py::object& path, const py::object& scene) {
@@ -115,11 +112,11 @@ void bind_roadmap(py::module_& m) {
 (docs/conventions.md section 13): built once for a mechanism, thresholds and scene, saved
 to one file, and queried in milliseconds. Queries release the GIL and may run from
 several threads at once.)doc");
-    rm.def_static("build", &build, py::kw_only(), py::arg("geometry") = py::none(), py::arg("scene") = py::none(),
-                  py::arg("time") = 10.0, py::arg("samples") = 0, py::arg("seed") = 1, py::arg("neighbours") = 15,
-                  py::arg("index") = "J", py::arg("length") = 0.0, py::arg("min_inv_kappa") = 0.15,
-                  py::arg("max_psi") = 75.0,
-                  R"doc(Build a roadmap: poses drawn for `time` seconds, or `samples` poses (then the result
+    rm.def_static("build", &build,
+                  R"doc(Keyword arguments: geometry=None, scene=None, time=10, samples=None, seed=1, neighbours=15,
+max_memory=160, index="J", length=0, min_inv_kappa=0.15, max_psi=75, as `vam roadmap build`'s
+flags (vam.options("build") lists them with their bounds).
+Build a roadmap: poses drawn for `time` seconds, or `samples` poses (then the result
 depends on the seed alone), each joined to its `neighbours` nearest in every mode where
 the motion check of a plan passes. geometry, scene, index and thresholds as vam.plan.)doc");
     rm.def(

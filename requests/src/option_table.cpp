@@ -18,14 +18,14 @@ std::vector<OptionSpec> make_table() {
     const std::vector<std::string> plan{"plan"};
     // vam indices and vam workspace: the analyses of poses and of the workspace.
     const std::vector<std::string> analysis{"indices", "workspace"};
-    const std::vector<std::string> with_analysis{"plan", "indices", "workspace"};
+    const std::vector<std::string> with_analysis{"plan", "indices", "workspace", "build"};
     const std::string outputs = "an output file of the program; Python returns the document, the server sends it";
     std::vector<OptionSpec> t;
     const auto add = [&t](OptionSpec s) { t.push_back(std::move(s)); };
 
     // The model: geometry, scene, index and thresholds.
     add({"geometry", "--geometry", T::Document, "", -1e308, 1e308, false, false, "",
-         "Geometry file (JSON, docs/conventions.md section 1)", "", plan, kCli | kPython,
+         "Geometry file (JSON, docs/conventions.md section 1)", "", {"plan", "build"}, kCli | kPython,
          "the server plans on the geometry it was started with (vam serve --geometry)", {}});
     add({"geometry", "--geometry", T::Document, "", -1e308, 1e308, false, false, "",
          "Geometry file (JSON, docs/conventions.md section 1)", "", analysis, kCli,
@@ -41,6 +41,9 @@ std::vector<OptionSpec> make_table() {
          "the paper's tables ignore feasibility: Python's workspace_tables takes no scene; the server's /api/map "
          "does",
          {}});
+    add({"scene", "--scene", T::Document, "", -1e308, 1e308, false, false, "",
+         "Scene file (JSON, docs/conventions.md section 7): obstacles, link and platform widths, clearance", "",
+         {"build"}, kCli | kPython, "the server loads a built roadmap (vam serve --roadmap)", {}});
     add({"min_inv_kappa", "--min-inv-kappa", T::Real, "", -1e308, 1e308, false, false, "0.15",
          "Validity needs kappa_F^-1 above this", "", with_analysis, kCli | kPython,
          "the server serves one model: its thresholds are those it was started with", {}});
@@ -224,14 +227,27 @@ std::vector<OptionSpec> make_table() {
          "the maps' memory guard", {"design"}, kCli, cli_only, {}});
     add({"local_grid", "--local-grid", T::Integer, "nodes a side", -1e308, 4001, false, false, "", "",
          "the maps' memory guard", {"design"}, kCli, cli_only, {}});
-    add({"time", "--time", T::Real, "s", -1e308, 1e6, false, false, "", "", "a budget of more than 11 days is no budget",
-         {"build"}, kCli, cli_only, {}});
-    add({"samples", "--samples", T::Integer, "", -1e308, 1e8, false, false, "", "",
-         "the roadmap stops at --max-memory long before", {"build"}, kCli, cli_only, {}});
-    add({"neighbours", "--neighbours", T::Integer, "", -1e308, 1000, false, false, "", "",
-         "each pose is joined to at most 1000 others", {"build"}, kCli, cli_only, {}});
-    add({"max_memory", "--max-memory", T::Real, "MB", -1e308, 1e6, false, false, "", "",
-         "1 TB, beyond any machine's memory", {"build"}, kCli, cli_only, {}});
+    // vam roadmap build and Python's vam.Roadmap.build (docs/planner.md, "Prepared roadmaps").
+    const std::vector<std::string> build{"build"};
+    const std::string built_once = "the server loads a built roadmap (vam serve --roadmap)";
+    add({"time", "--time", T::Real, "s", 0.0, 1e6, true, false, "10", "Build time in seconds (ignored with --samples)",
+         "a budget of more than 11 days is no budget", build, kCli | kPython, built_once, {}});
+    add({"samples", "--samples", T::Integer, "", 1, 1e8, false, false, "",
+         "Poses to draw instead of a time budget; makes the roadmap depend on the seed alone",
+         "the roadmap stops at --max-memory long before", build, kCli | kPython, built_once, {}});
+    add({"seed", "--seed", T::Integer, "", 1, 4294967295.0, false, false, "1", "Seed of the pose sequence",
+         "the random generators take a 32-bit seed", build, kCli | kPython, built_once, {}});
+    add({"neighbours", "--neighbours", T::Integer, "", 1, 1000, false, false, "15",
+         "Nearest poses each pose is joined to", "each pose is joined to at most 1000 others", build, kCli | kPython,
+         built_once, {}});
+    add({"max_memory", "--max-memory", T::Real, "MB", kMinMemoryBudgetMb, 1e6, false, false, "160",
+         "The build stops when the roadmap would exceed this, MB", "1 TB, beyond any machine's memory", build,
+         kCli | kPython, built_once, {}});
+    add({"out", "--out", T::Text, "", -1e308, 1e308, false, false, "", "Roadmap file to write (required)", "", build,
+         kCli, "Python's Roadmap.build returns the roadmap (rm.save writes it)", {}});
+    add({"quiet", "--quiet", T::Flag, "", -1e308, 1e308, false, false, "",
+         "No progress lines on stderr, no summary line (as vam --quiet)", "", build, kCli,
+         "Python prints no progress", {}});
     // vam serve's own settings (the server's limits: docs/serve.md).
     const std::vector<std::string> serve{"serve"};
     add({"port", "--port", T::Integer, "", 0, 65535, false, false, "", "", "a TCP port number", serve, kCli, cli_only, {}});
@@ -248,7 +264,7 @@ std::vector<OptionSpec> make_table() {
     add({"request_memory", "--request-memory", T::Real, "MB", 1, 1e7, false, false, "", "",
          "10 TB, beyond any machine's memory", serve, kCli, cli_only, {}});
     add({"seed", "--seed", T::Integer, "", -1e308, 4294967295.0, false, false, "", "",
-         "the random generators take a 32-bit seed", {"build", "design", "serve"}, kCli,
+         "the random generators take a 32-bit seed", {"design", "serve"}, kCli,
          cli_only, {}});
     return t;
 }

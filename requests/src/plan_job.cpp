@@ -333,4 +333,24 @@ PlanOutcome run_plan_job(const PlanJob& job) {
     return out;
 }
 
+RoadmapBuildJob read_roadmap_build(const OptionValues& v, std::vector<OptionWarning>& warnings) {
+    RoadmapBuildJob job;
+    PlanningSettings& s = job.settings;
+    if (v.has("geometry")) s.mechanism = v.mechanism("geometry");
+    if (v.has("scene")) s.scene = v.scene("scene");
+    s.index = read_index_options(v);
+    s.thresholds = thresholds_of(v, warnings);
+    planner::RoadmapBuildOptions& o = job.options;
+    if (v.has("time") && v.has("samples"))
+        throw_invalid(v.name("samples"), "replaces the time budget: give " + v.name("time") + " or " + v.name("samples") +
+                                             ", not both");
+    o.time_limit_s = v.real("time");
+    o.samples = v.has("samples") ? static_cast<std::size_t>(v.integer("samples")) : 0;  // 0: the time budget
+    o.seed = static_cast<std::uint32_t>(v.integer("seed"));
+    o.neighbours = static_cast<int>(v.integer("neighbours"));
+    o.max_memory_mb = v.real("max_memory");
+    naming_options(v, [&] { s.validate(); });
+    return job;
+}
+
 }  // namespace vam::requests

@@ -87,3 +87,28 @@ def test_compliance_takes_poses_as_one_array_too():
     b = mech.compliance(poses[:, 0], poses[:, 1], poses[:, 2], 2)
     np.testing.assert_array_equal(a, b)
     assert a.shape == (2, 3, 3) and np.isfinite(a).all()
+
+
+@needs_planner
+def test_roadmap_build_reads_the_same_options_as_the_program(cli, tmp_path):
+    # The table's bounds and words, in Python's spelling and in the program's.
+    for kwargs, flags, named, words in (
+            ({"neighbours": 0}, ["--neighbours", "0"], "neighbours", "below the bound 1"),
+            ({"samples": 0}, ["--samples", "0"], "samples", "below the bound 1"),
+            ({"max_memory": 1}, ["--max-memory", "1"], "max_memory", "below the bound 16"),
+            ({"seed": 2 ** 33}, ["--seed", str(2 ** 33)], "seed", "above the bound 4294967295"),
+            ({"time": 1, "samples": 10}, ["--time", "1", "--samples", "10"], "samples", "not both")):
+        with pytest.raises(ValueError, match=words) as e:
+            vam.Roadmap.build(**kwargs)
+        assert str(e.value).startswith(named + ":"), str(e.value)
+        p = run_cli(cli, ["roadmap", "build", *flags, "--out", "r.bin"], cwd=tmp_path)
+        assert p.returncode == 3 and f"--{named.replace('_', '-')}: " in p.stderr and words in p.stderr, p.stderr
+    with pytest.raises(ValueError, match="unknown key"):
+        vam.Roadmap.build(out="r.bin")  # the program's output flag, not Python's
+    rm = vam.Roadmap.build(samples=200, seed=2, max_memory=32)
+    p = run_cli(cli, ["roadmap", "build", "--samples", "200", "--seed", "2", "--max-memory", "32", "--out", "r.bin"],
+                cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    def counts(stats):
+        return {k: v for k, v in stats.items() if k != "build_time_s"}
+    assert counts(vam.Roadmap.load(tmp_path / "r.bin").stats) == counts(rm.stats)

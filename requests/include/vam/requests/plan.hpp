@@ -112,4 +112,17 @@ struct PlanOutcome {
 /// once. Errors name the options as read_plan_job's do.
 PlanOutcome run_plan_job(const PlanJob& job);
 
+/// A prepared roadmap to build (`vam roadmap build`, vam.Roadmap.build): the model and the
+/// build's budget, read from the option table's "build" entries.
+struct RoadmapBuildJob {
+    PlanningSettings settings;
+    planner::RoadmapBuildOptions options;
+};
+
+/// Reads a roadmap build: geometry, scene, index, length and thresholds as a plan's,
+/// then time (or samples, which replaces it), seed, neighbours and max_memory, each
+/// within the table's bounds and named as the caller spells it. Unusual thresholds are
+/// added to `warnings`. Giving both time and samples is invalid input.
+RoadmapBuildJob read_roadmap_build(const OptionValues& values, std::vector<OptionWarning>& warnings);
+
 }  // namespace vam::requests
