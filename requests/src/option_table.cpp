@@ -184,8 +184,9 @@ std::vector<OptionSpec> make_table() {
         "the server's /api/map draws one map, not the tables (its own phi_deg and grid, defaults 0 and 101)";
     add({"table", "--table", T::Choice, "", -1e308, 1e308, false, false, "both", "Which table: 2, 3 or both", "",
          {"workspace"}, kCli | kPython, tables_only, {"2", "3", "both"}});
-    add({"phi_deg", "--phi", T::Real, "deg", -1e308, 1e308, false, false, "17.5", "Orientation of Table 2 (degrees)",
-         "", {"workspace"}, kCli | kPython, tables_only, {}});
+    add({"phi_deg", "--phi", T::Real, "deg", -1e6, 1e6, false, false, "17.5", "Orientation of Table 2 (degrees)",
+         "an orientation is taken modulo 360 deg; beyond a million degrees its digits are lost", {"workspace"},
+         kCli | kPython, tables_only, {}});
     add({"grid", "--grid", T::Integer, "nodes a side", -1e308, 4001, false, false, "401",
          "Positions along the longer side of the box (square cells), at least " +
              std::to_string(PositionGrid::kMinGridSize) + " (Python's workspace_tables: default 801)",

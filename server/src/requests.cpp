@@ -9,6 +9,8 @@
 
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/json_document.hpp"
+#include "vam/requests/options.hpp"
+#include "vam/requests/values.hpp"
 
 namespace vam::server {
 namespace {
@@ -63,6 +65,13 @@ double query_number(const std::string& key, const std::string& text) {
     return v;
 }
 
+/// The map's orientation in degrees, within the bound of the program's --phi (the
+/// option table's): a larger one would lose its digits, and the map would say null.
+double map_phi(double phi_deg, const std::string& text) {
+    requests::check_bounds(requests::option("workspace", "phi_deg"), phi_deg, text, "phi_deg");
+    return deg_to_rad(phi_deg);
+}
+
 /// The "scene" key of a body: a scene file's object (docs/conventions.md section 7).
 std::shared_ptr<const Scene> scene_of(const json& doc) {
     if (!doc.contains("scene")) return nullptr;
@@ -103,7 +112,7 @@ MapRequest parse_map_request(const std::multimap<std::string, std::string>& quer
     for (const auto& [key, value] : query) {
         if (query.count(key) > 1) throw_invalid(key, "given more than once");
         if (key == "phi_deg") {
-            r.phi = deg_to_rad(query_number(key, value));
+            r.phi = map_phi(query_number(key, value), value);
         } else if (key == "grid") {
             r.grid = grid_of(query_number(key, value), "\"" + value + "\"", settings);
         } else {
@@ -116,7 +125,7 @@ MapRequest parse_map_request(const std::multimap<std::string, std::string>& quer
 MapRequest parse_map_body(const std::string& body, const ServerSettings& settings) {
     const json doc = read_object(body, {"phi_deg", "grid", "scene"});
     MapRequest r;
-    if (doc.contains("phi_deg")) r.phi = deg_to_rad(finite_number(doc["phi_deg"], "phi_deg"));
+    if (doc.contains("phi_deg")) r.phi = map_phi(finite_number(doc["phi_deg"], "phi_deg"), doc["phi_deg"].dump());
     if (doc.contains("grid")) r.grid = grid_of(finite_number(doc["grid"], "grid"), doc["grid"].dump(), settings);
     r.scene = scene_of(doc);
     return r;

@@ -411,9 +411,15 @@ def test_bad_input(base):
         check(status == want and isinstance(doc, dict) and text in doc.get("error", ""),
               f"{raw[:60]!r}: {status} {doc}")
     for query, text in (("phi_deg=abc", "phi_deg"), ("phi_deg=nan", "phi_deg"), ("grid=5", "grid"),
-                        ("grid=2.5", "grid"), ("size=3", "size")):
+                        ("grid=2.5", "grid"), ("size=3", "size"),
+                        ("phi_deg=1e308", "phi_deg: above the bound 1000000 deg"),
+                        ("phi_deg=-2e6", "phi_deg: below the bound -1000000 deg")):
         status, doc = request(base, "/api/map?" + query)
         check(status == 400 and text in doc["error"], f"map {query}: {status} {doc}")
+    status, doc = request(base, "/api/map", body={"phi_deg": 1e300, "grid": 20})
+    check(status == 400 and "phi_deg: above the bound" in doc.get("error", ""), f"POST map phi_deg 1e300: {status} {doc}")
+    status, doc = request(base, "/api/map?phi_deg=720.5&grid=20")
+    check(status == 200 and abs(doc["phi_deg"] - 720.5) < 1e-9, f"map at 720.5 deg is answered and says its phi: {status} {doc.get('phi_deg')}")
     check(request(base, "/api/plan")[0] == 405, "GET /api/plan is 405")
     check(request(base, "/api/map", body={}, method="PUT")[0] == 405, "PUT /api/map is 405")
     check(request(base, "/api/indices", method="DELETE")[0] == 405, "DELETE /api/indices is 405")
