@@ -12,6 +12,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -159,6 +160,38 @@ void require_folder(const std::string& path) {
     }
 }
 
+// The summary line: how the search ended, the best design and its radius at the final
+// resolution (and why it differs from the progress's, which are on coarser grids), the
+// default geometry's, and every file written.
+std::string design_summary(const SearchResult& r, double seconds, const std::vector<std::string>& written) {
+    std::ostringstream s;
+    const std::string early = r.early_stop();
+    s << "vam design: " << r.evaluations.size() << " of " << r.budget << " evaluations in " << four_digits(seconds) << " s";
+    if (!early.empty()) s << " (stopped early: " << early << ")";
+    s << "; best l1 = " << format_double(r.best.point[kProximalLength])
+      << ", l2 = " << format_double(r.best.point[kLegLengthSum] - r.best.point[kProximalLength])
+      << ", r_p = " << format_double(r.best.point[kPlatformRadius]) << ": VAM RDW radius "
+      << four_digits(r.best.rdw.vam.radius) << " at (" << four_digits(r.best.rdw.vam.centre.x()) << ", "
+      << four_digits(r.best.rdw.vam.centre.y()) << ") on the final grid (step " << four_digits(r.grid_step) << ")";
+    if (!r.stages.empty()) {
+        const StageReport* found = nullptr;
+        for (const StageReport& st : r.stages) {
+            if (st.evaluations > 0) found = &st;
+        }
+        const double best_seen = r.evaluations.empty() ? 0.0 : r.evaluations.back().best_overall;
+        if (found != nullptr && four_digits(r.search_radius) != four_digits(r.best.rdw.vam.radius)) {
+            s << ", re-evaluated from " << four_digits(r.search_radius) << " on the " << found->name << " stage's grid "
+              << found->grid;
+        }
+        if (four_digits(best_seen) != four_digits(r.search_radius)) {
+            s << " (the progress's best, " << four_digits(best_seen) << ", is the largest radius on any stage's grid)";
+        }
+    }
+    s << "; default geometry under the same limits " << four_digits(r.paper.rdw.vam.radius) << "; wrote "
+      << file_list(written);
+    return s.str();
+}
+
 int run_design(const DesignArgs& args) {
     // Validate everything before the search, and write nothing before it succeeds.
     DesignProblem problem = args.design_path.empty() ? DesignProblem{} : DesignProblem::load(args.design_path);
@@ -179,10 +212,22 @@ int run_design(const DesignArgs& args) {
                                        {svg_path(args.report_path, "-rdw.svg"), "--report's RDW map"}});
     require_folder(args.out_path);
     require_folder(args.report_path);
-    settings.progress = [&](int evaluations, double best) {
+    // Progress: the best radius of every evaluation so far (never decreasing; each stage's
+    // radii are on its own grid), and a line as each stage ends, saying why.
+    settings.progress = [&](int evaluations, const Evaluation& e) {
         if (!quiet() && (evaluations % 10 == 0 || evaluations == settings.budget)) {
-            std::cerr << "vam design: " << evaluations << "/" << settings.budget << " evaluations, best radius "
-                      << four_digits(best) << "\n";
+            std::cerr << "vam design: " << evaluations << "/" << settings.budget << " evaluations (" << e.stage
+                      << " stage, grid " << e.grid << "), best radius so far " << four_digits(e.best_overall) << "\n";
+        }
+    };
+    settings.stage_end = [&](const StageReport& stage) {
+        if (quiet()) return;
+        std::cerr << "vam design: " << stage.name << " stage (grid " << stage.grid << ") ";
+        if (stage.evaluations == 0) {
+            std::cerr << vam::design::describe(stage.stop) << "\n";
+        } else {
+            std::cerr << stage.evaluations << " of " << stage.allotted << " evaluations, " << vam::design::describe(stage.stop)
+                      << "; its best radius " << four_digits(stage.best_radius) << "\n";
         }
     };
     const auto t0 = std::chrono::steady_clock::now();
@@ -225,22 +270,25 @@ int run_design(const DesignArgs& args) {
         best_after.push_back(best);
         log.push_back({{"stage", e.stage}, {"grid", e.grid}, {"variables", variables_json(e.point)}, {"radius", e.radius}});
     }
-    report["evaluations"] = {{"count", r.evaluations.size()}, {"best_radius", best_after}, {"log", log}};
+    json stages = json::array();
+    for (const StageReport& st : r.stages) {
+        stages.push_back({{"stage", st.name}, {"grid", st.grid}, {"allotted", st.allotted}, {"evaluations", st.evaluations},
+                          {"best_radius", st.best_radius}, {"stop", to_string(st.stop)}});
+    }
+    report["evaluations"] = {{"count", r.evaluations.size()}, {"best_radius", best_after}, {"log", log},
+                             {"stages", stages}, {"early_stop", r.early_stop()},
+                             {"search_radius", r.search_radius}};
     report["seconds"] = seconds;
 
+    const std::vector<std::string> written{args.out_path, args.report_path, svg_path(args.report_path, "-convergence.svg"),
+                                           svg_path(args.report_path, "-rdw.svg")};
     io::OutputFiles files;
-    files.add(args.out_path, r.best.geometry.to_json() + "\n", "--out");
-    files.add(args.report_path, report.dump(2) + "\n", "--report");
-    files.add(svg_path(args.report_path, "-convergence.svg"), convergence_svg(r), "--report's convergence plot");
-    files.add(svg_path(args.report_path, "-rdw.svg"), rdw_svg(r.best, problem), "--report's RDW map");
+    files.add(written[0], r.best.geometry.to_json() + "\n", "--out");
+    files.add(written[1], report.dump(2) + "\n", "--report");
+    files.add(written[2], convergence_svg(r), "--report's convergence plot");
+    files.add(written[3], rdw_svg(r.best, problem), "--report's RDW map");
     files.commit();
-    if (!quiet()) std::cout << "vam design: " << r.evaluations.size() << " evaluations in " << four_digits(seconds) << " s; best l1 = "
-              << format_double(r.best.point[kProximalLength]) << ", l2 = "
-              << format_double(r.best.point[kLegLengthSum] - r.best.point[kProximalLength])
-              << ", r_p = " << format_double(r.best.point[kPlatformRadius]) << ": VAM RDW radius "
-              << four_digits(r.best.rdw.vam.radius) << " at (" << four_digits(r.best.rdw.vam.centre.x()) << ", "
-              << four_digits(r.best.rdw.vam.centre.y()) << "); default geometry under the same limits "
-              << four_digits(r.paper.rdw.vam.radius) << " (grid step " << four_digits(r.grid_step) << ")\n";
+    summary(design_summary(r, seconds, written));
     return 0;
 }
 

@@ -23,6 +23,39 @@ void SearchSettings::validate() const {
     if (threads < 1 || threads > 256) throw_invalid("threads", "must lie in [1, 256], got " + std::to_string(threads));
 }
 
+const char* describe(StageStop stop) noexcept {
+    switch (stop) {
+        case StageStop::Budget: return "used its share of the budget";
+        case StageStop::Converged: return "converged, its steps below NLopt's tolerance of a thousandth of each variable's range";
+        case StageStop::RoundOff: return "stopped on round-off, NLopt making no progress";
+        case StageStop::Skipped: return "did not run, the stages before it having used its share";
+    }
+    return "";
+}
+
+const char* to_string(StageStop stop) noexcept {
+    switch (stop) {
+        case StageStop::Budget: return "budget";
+        case StageStop::Converged: return "converged";
+        case StageStop::RoundOff: return "round-off";
+        case StageStop::Skipped: return "skipped";
+    }
+    return "";
+}
+
+std::string SearchResult::early_stop() const {
+    const int used = static_cast<int>(evaluations.size());
+    if (used >= budget) return "";
+    if (stages.empty()) return "no free variable: nothing to search";
+    const StageReport* last = nullptr;
+    for (const StageReport& s : stages) {
+        if (s.evaluations > 0) last = &s;
+    }
+    if (last == nullptr) return "no stage ran";
+    return "the " + last->name + " stage " + describe(last->stop) + "; " + std::to_string(budget - used) +
+           " of the budget unused";
+}
+
 namespace {
 
 RdwSettings rdw_settings(const DesignProblem& problem, int threads) {
@@ -46,6 +79,7 @@ struct Stage {
     std::vector<Evaluation>& log;
     double best = -1.0;
     DesignPoint best_point{};
+    int calls = 0;
 
     DesignPoint point_of(const std::vector<double>& x) const {
         DesignPoint p = problem.centre();
@@ -70,8 +104,10 @@ struct Stage {
             best = radius;
             best_point = p;
         }
-        log.push_back(Evaluation{name, grid, p, radius, best});
-        if (settings.progress) settings.progress(static_cast<int>(log.size()), best);
+        ++calls;
+        const double overall = std::max(radius, log.empty() ? 0.0 : log.back().best_overall);
+        log.push_back(Evaluation{name, grid, p, radius, best, overall});
+        if (settings.progress) settings.progress(static_cast<int>(log.size()), log.back());
         return radius;
     }
 };
@@ -82,7 +118,8 @@ double call_stage(const std::vector<double>& x, std::vector<double>& /*grad*/, v
 
 // Runs `algorithm` on the stage from x for at most `evaluations` calls. NLopt's own
 // stopping (tolerances, round-off) ends the stage early; the stage keeps the best.
-void optimise(Stage& stage, nlopt::algorithm algorithm, std::vector<double> x, int evaluations, double initial_step) {
+// Returns why it ended.
+StageStop optimise(Stage& stage, nlopt::algorithm algorithm, std::vector<double> x, int evaluations, double initial_step) {
     const std::size_t n = stage.free.size();
     nlopt::opt opt(algorithm, static_cast<unsigned>(n));
     std::vector<double> lo(n), hi(n), step(n);
@@ -100,11 +137,18 @@ void optimise(Stage& stage, nlopt::algorithm algorithm, std::vector<double> x, i
     opt.set_xtol_abs(xtol);
     if (algorithm != nlopt::GN_CRS2_LM) opt.set_initial_step(step);
     double value = 0.0;
+    nlopt::result result = nlopt::MAXEVAL_REACHED;
     try {
-        opt.optimize(x, value);
+        result = opt.optimize(x, value);
     } catch (const nlopt::roundoff_limited&) {
+        return StageStop::RoundOff;
     } catch (const nlopt::forced_stop&) {
+        return StageStop::RoundOff;
     }
+    // NLopt counts its calls as the stage does; a stage that used its share ran to the budget
+    // whatever NLopt reports.
+    if (result == nlopt::MAXEVAL_REACHED || stage.calls >= evaluations) return StageStop::Budget;
+    return StageStop::Converged;
 }
 
 }  // namespace
@@ -125,6 +169,7 @@ SearchResult search(const DesignProblem& problem, const SearchSettings& settings
     problem.validate();
     settings.validate();
     SearchResult result;
+    result.budget = settings.budget;
     const std::vector<int> free = problem.free_variables();
     DesignPoint best = problem.centre();
     result.global_algorithm = "GN_CRS2_LM";
@@ -153,12 +198,24 @@ SearchResult search(const DesignProblem& problem, const SearchSettings& settings
         for (const Plan& plan : plans) {
             const int end = plan.end >= 1.0 ? settings.budget : static_cast<int>(std::lround(plan.end * settings.budget));
             const int evaluations = end - static_cast<int>(result.evaluations.size());
-            if (evaluations <= 0) continue;
-            std::vector<double> x;
-            for (int i : free) x.push_back(best[i]);
-            Stage stage{problem, settings, free, plan.name, plan.grid, result.evaluations};
-            optimise(stage, plan.algorithm, x, evaluations, plan.step);
-            if (stage.best >= 0.0) best = stage.best_point;
+            StageReport report;
+            report.name = plan.name;
+            report.grid = plan.grid;
+            report.allotted = std::max(0, evaluations);
+            if (evaluations > 0) {
+                std::vector<double> x;
+                for (int i : free) x.push_back(best[i]);
+                Stage stage{problem, settings, free, plan.name, plan.grid, result.evaluations};
+                report.stop = optimise(stage, plan.algorithm, x, evaluations, plan.step);
+                report.evaluations = stage.calls;
+                if (stage.best >= 0.0) {
+                    best = stage.best_point;
+                    report.best_radius = stage.best;
+                    result.search_radius = stage.best;
+                }
+            }
+            result.stages.push_back(report);
+            if (settings.stage_end) settings.stage_end(result.stages.back());
         }
     }
     if (!settings.final_evaluations) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "vam/design/search.hpp"
 #include "vam/kinematics/error.hpp"
@@ -131,6 +132,56 @@ TEST_CASE("design search: the same seed gives the same answer, whatever the thre
         differs = differs || a.evaluations[i].point != c.evaluations[i].point;
     }
     CHECK(differs);  // the seed does reach the global optimiser
+}
+
+TEST_CASE("design search: each stage says why it ended and the best so far never goes down", "[design]") {
+    DesignProblem p;
+    p.sweep = OrientationSweep{5.0, 25.0, 10.0};
+    SearchSettings s;
+    s.seed = 2;
+    s.budget = 30;
+    s.global_grid = 21;
+    s.local_grid = 21;
+    s.final_evaluations = false;
+    std::vector<StageReport> seen;
+    std::vector<double> progress;
+    s.stage_end = [&](const StageReport& stage) { seen.push_back(stage); };
+    s.progress = [&](int n, const Evaluation& e) {
+        CHECK(n == static_cast<int>(progress.size()) + 1);
+        progress.push_back(e.best_overall);
+    };
+    const SearchResult r = search(p, s);
+    REQUIRE(r.stages.size() == 4);
+    REQUIRE(seen.size() == r.stages.size());
+    double best = 0.0;
+    for (std::size_t i = 0; i < r.evaluations.size(); ++i) {
+        best = std::max(best, r.evaluations[i].radius);
+        CHECK(r.evaluations[i].best_overall == best);
+        CHECK(progress[i] == best);
+    }
+    int sum = 0, left = s.budget;
+    for (std::size_t k = 0; k < r.stages.size(); ++k) {
+        const StageReport& st = r.stages[k];
+        INFO(st.name << ": " << to_string(st.stop));
+        CHECK(st.name == seen[k].name);
+        CHECK(st.evaluations <= st.allotted);
+        CHECK(st.allotted <= left);
+        if (st.stop == StageStop::Budget) CHECK(st.evaluations == st.allotted);
+        if (st.stop == StageStop::Skipped) CHECK(st.evaluations == 0);
+        // The stage's best is the largest radius it logged.
+        double stage_best = 0.0;
+        for (int i = sum; i < sum + st.evaluations; ++i) {
+            CHECK(r.evaluations[i].stage == st.name);
+            CHECK(r.evaluations[i].grid == st.grid);
+            stage_best = std::max(stage_best, r.evaluations[i].radius);
+        }
+        CHECK(st.best_radius == stage_best);
+        sum += st.evaluations;
+        left -= st.evaluations;
+    }
+    CHECK(sum == static_cast<int>(r.evaluations.size()));
+    CHECK(r.search_radius == r.stages.back().best_radius);
+    CHECK(r.early_stop().empty() == (sum == s.budget));
 }
 
 TEST_CASE("design problem: a final step too fine for the largest design is refused before a search", "[design]") {

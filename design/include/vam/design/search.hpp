@@ -15,6 +15,9 @@
 
 namespace vam::design {
 
+struct Evaluation;
+struct StageReport;
+
 struct SearchSettings {
     std::uint32_t seed = 1;
     int budget = 300;          ///< evaluations in all, the final ones excluded
@@ -26,8 +29,11 @@ struct SearchSettings {
     /// Evaluate the best point and the paper's geometry at the final resolution; off,
     /// SearchResult::best and paper carry only their points (a quick search).
     bool final_evaluations = true;
-    /// Called after every evaluation (stderr progress); may be empty.
-    std::function<void(int evaluations, double best_radius)> progress;
+    /// Called after every evaluation (stderr progress) with the evaluation count so far
+    /// and the latest evaluation; may be empty.
+    std::function<void(int evaluations, const Evaluation& latest)> progress;
+    /// Called when a stage ends, with why it ended; may be empty.
+    std::function<void(const StageReport& stage)> stage_end;
 
     void validate() const;  ///< throws vam::Error naming the field
 };
@@ -38,7 +44,32 @@ struct Evaluation {
     int grid = 0;       ///< position grid nodes along the longer side
     DesignPoint point{};
     double radius = 0.0;
-    double best_radius = 0.0;  ///< the best of this stage so far
+    double best_radius = 0.0;  ///< the best of this stage so far, on this stage's grid
+    /// The best radius of every evaluation so far, every stage and grid: never decreases.
+    double best_overall = 0.0;
+};
+
+/// Why a stage of the search ended.
+enum class StageStop {
+    Budget,     ///< it used its share of the budget
+    Converged,  ///< NLopt's step tolerance: steps below a thousandth of each range
+    RoundOff,   ///< NLopt could make no progress for round-off
+    Skipped,    ///< the stages before it used its share: it did not run
+};
+
+/// "its share of the budget was used", "converged: ...", ...: for the user.
+const char* describe(StageStop stop) noexcept;
+/// "budget", "converged", "round-off", "skipped": for the report.
+const char* to_string(StageStop stop) noexcept;
+
+/// One stage of the search, as it ran.
+struct StageReport {
+    std::string name;      ///< "global", "local", "refine", "polish"
+    int grid = 0;          ///< position grid nodes along the longer side
+    int allotted = 0;      ///< evaluations it could use (its share and what earlier stages left)
+    int evaluations = 0;   ///< evaluations it used
+    double best_radius = 0.0;  ///< its best, on its grid (0 when it did not run)
+    StageStop stop = StageStop::Skipped;
 };
 
 /// A design evaluated at the final resolution: the VAM's disc and Table 3's row.
@@ -51,6 +82,13 @@ struct DesignReport {
 struct SearchResult {
     DesignReport best, paper;  ///< the best design, and the paper's geometry under the same limits
     std::vector<Evaluation> evaluations;
+    std::vector<StageReport> stages;  ///< in the order they ran (none without a free variable)
+    int budget = 0;                   ///< SearchSettings::budget
+    /// The radius of `best` on the grid of the stage that found it, before the final
+    /// evaluation (0 without a free variable).
+    double search_radius = 0.0;
+    /// Why the search ended before the budget, or "" when it used all of it.
+    std::string early_stop() const;
     double grid_step = 0.0;  ///< of the final evaluations
     std::string global_algorithm, local_algorithm;
 };
