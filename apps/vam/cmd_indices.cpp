@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "deflection_columns.hpp"
+#include "help_tables.hpp"
 #include "table_flags.hpp"
 #include "vam/io/csv.hpp"
 #include "vam/kinematics/error.hpp"
@@ -54,10 +55,8 @@ int run_indices(const TableFlags& flags) {
     };
     io::for_each_csv_row(text, header, "input", [&](const io::CsvRow& r) { parse_row(r); });
 
-    std::string out = "x,y,phi_deg,mode,reachable,inv_kappa,psi_deg,valid";
-    if (feasibility_columns) out += ",within_limits,collision_free";
-    if (torque_column) out += ",static_torque_ratio";
-    out += deflection ? ",dx,dy,dphi_deg\n" : "\n";
+    // help_tables.cpp: the header and `vam indices --help` come from one list of columns.
+    std::string out = indices_header({feasibility_columns, torque_column, deflection != nullptr}) + "\n";
     auto flush = [&out] {
         std::cout.write(out.data(), static_cast<std::streamsize>(out.size()));
         if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
@@ -104,6 +103,7 @@ void add_indices_command(CLI::App& app, Job& job) {
     CLI::App* cmd = app.add_subcommand(
         "indices", "Kinetostatic indices of poses: CSV x,y,phi_deg,mode on stdin (mode 0 = all eight), CSV out");
     add_table_flags(*cmd, *flags);
+    cmd->footer("\n" + indices_columns_help() + "\n\n" + actuating_modes_help());
     cmd->callback([flags, &job] { job = [flags] { return run_indices(*flags); }; });
 }
 

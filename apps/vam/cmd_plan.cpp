@@ -15,6 +15,7 @@
 
 #include "cli_output.hpp"
 #include "commands.hpp"
+#include "help_tables.hpp"
 #include "plan_notes.hpp"
 #include "table_flags.hpp"
 #include "vam/io/files.hpp"
@@ -153,6 +154,7 @@ void add_plan_command(CLI::App& app, Job& job) {
     add_table_flags(*cmd, *a, [](const requests::OptionSpec& spec) {
         return spec.key == "planner" ? planner_help() : std::string();
     });
+    cmd->footer("\n" + actuating_modes_help());  // help_tables.cpp: the paper's Table 1
     cmd->callback([a, &job] { job = [a] { return run_plan(*a); }; });
 }
 
