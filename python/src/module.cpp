@@ -102,4 +102,24 @@ naming it.)doc");
     py::list colours;
     for (const char* c : vam::kModeColours) colours.append(c);
     m.attr("mode_colours") = py::tuple(colours);
+    m.def(
+        "actuating_modes",
+        [] {
+            py::list modes;
+            for (const vam::ActuatingMode& mode : vam::all_actuating_modes()) {
+                py::list drives;
+                for (const vam::Actuation a : mode.driven_joints()) drives.append(vam::to_string(a));
+                py::dict d;
+                d["mode"] = mode.number();
+                d["drives"] = drives;
+                d["active_joints"] = mode.active_joints();
+                d["colour"] = vam::mode_colour(mode);
+                modes.append(d);
+            }
+            return modes;
+        },
+        R"doc(The paper's Table 1: one dict per actuating mode 1-8, in order, with
+"mode" (its number), "drives" (the joint each leg drives, legs 1-3: "alpha" the first
+joint, "delta" the second through the parallelogram), "active_joints" (e.g.
+"(alpha1, alpha2, delta3)") and "colour" (its colour in every picture, vam.mode_colours).)doc");
 }
