@@ -46,7 +46,7 @@ const char* to_string(StageStop stop) noexcept {
 std::string SearchResult::early_stop() const {
     const int used = static_cast<int>(evaluations.size());
     if (used >= budget) return "";
-    if (stages.empty()) return "no free variable: nothing to search";
+    if (stages.empty()) return "every variable is fixed: nothing to search";
     const StageReport* last = nullptr;
     for (const StageReport& s : stages) {
         if (s.evaluations > 0) last = &s;
