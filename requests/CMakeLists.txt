@@ -8,7 +8,7 @@
 # Without the planner (-DVAM_BUILD_PLANNER=OFF) it holds the table and the values only.
 vam_add_module(requests)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(vam_requests PUBLIC vam::path vam::io nlohmann_json::nlohmann_json)
+target_link_libraries(vam_requests PUBLIC vam::path vam::io nlohmann_json::nlohmann_json PRIVATE vam::design)
 if(TARGET vam::planner)
   target_link_libraries(vam_requests PUBLIC vam::planner vam::trajectory)
 else()

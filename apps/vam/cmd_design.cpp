@@ -19,7 +19,7 @@
 #include "cli_output.hpp"
 #include "commands.hpp"
 #include "flag_names.hpp"
-#include "option_limits.hpp"
+#include "table_flags.hpp"
 #include "vam/design/search.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
@@ -39,6 +39,24 @@ struct DesignArgs {
     int global_grid = SearchSettings{}.global_grid;
     int local_grid = SearchSettings{}.local_grid;
 };
+
+/// The flags, read through the request layer (the table's bounds, decimal digits only).
+DesignArgs design_args(const TableFlags& f) {
+    const requests::OptionValues v = f.values({"design", "out", "report"});
+    DesignArgs a;
+    a.design_path = f.text_of("design");
+    a.criterion = v.text("criterion");
+    a.out_path = f.text_of("out");
+    a.report_path = f.text_of("report");
+    if (a.out_path.empty()) throw_invalid("--out", "is required: the best geometry's file");
+    if (a.report_path.empty()) throw_invalid("--report", "is required: the report's file");
+    a.seed = static_cast<std::uint32_t>(v.integer("seed"));
+    a.budget = int_option(v, "budget");
+    a.threads = int_option(v, "threads");
+    a.global_grid = int_option(v, "global_grid");
+    a.local_grid = int_option(v, "local_grid");
+    return a;
+}
 
 json variables_json(const DesignPoint& p) {
     return {{"proximal_length", p[kProximalLength]},
@@ -295,24 +313,12 @@ int run_design(const DesignArgs& args) {
 }  // namespace
 
 void add_design_command(CLI::App& app, Job& job) {
-    auto args = std::make_shared<DesignArgs>();
+    auto flags = std::make_shared<TableFlags>();
+    flags->command = "design";
     CLI::App* cmd = app.add_subcommand("design", "Search the geometry whose VAM has the largest regular dextrous "
                                                  "workspace (docs/design.md)");
-    cmd->add_option("--design", args->design_path, "Design file (JSON): variables, bounds, limits, thresholds, phi range");
-    cmd->add_option("--criterion", args->criterion, "both (kappa and psi in the same mode), psi or kappa; "
-                                                    "overrides the design file (default both)");
-    cmd->add_option("--seed", args->seed, "Seed of the global optimiser")->capture_default_str();
-    cmd->add_option("--budget", args->budget, "Objective evaluations of the search")->capture_default_str();
-    cmd->add_option("--threads", args->threads, "Worker threads")->capture_default_str();
-    cmd->add_option("--global-grid", args->global_grid, "Position grid (nodes along the longer side) of the global stage")
-        ->capture_default_str();
-    cmd->add_option("--local-grid", args->local_grid,
-                    "Position grid of the local stage (the refining stages: two and four times as fine)")
-        ->capture_default_str();
-    cmd->add_option("--out", args->out_path, "Best geometry (a geometry file)")->required();
-    cmd->add_option("--report", args->report_path, "Report (JSON); the SVGs are written beside it")->required();
-    apply_option_limits(*cmd);  // option_limits.cpp: the bound of every numeric option
-    cmd->callback([args, &job] { job = [args] { return run_design(*args); }; });
+    add_table_flags(*cmd, *flags);  // the option table's "design" entries: help, defaults, bounds
+    cmd->callback([flags, &job] { job = [flags] { return run_design(design_args(*flags)); }; });
 }
 
 }  // namespace vam::cli

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "vam/design/search.hpp"
 #include "vam/io/number_format.hpp"
 #include "vam/kinematics/workspace.hpp"
 #include "vam/path/settings.hpp"
@@ -218,16 +219,32 @@ std::vector<OptionSpec> make_table() {
          "Start pose X,Y,PHI of --track (PHI in degrees): a solution of the first row", "", forward, kCli | kPython,
          "the server does not track", {}});
 
-    // The other commands' bounded options (the program reads them; docs/conventions.md section 6).
+    // vam design (docs/design.md); the lower bounds are the search's own, which names them.
     const std::string cli_only = "a command of the program only";
-    add({"threads", "--threads", T::Integer, "", -1e308, 256, false, false, "", "", "more threads than any machine's cores",
-         {"design"}, kCli, cli_only, {}});
-    add({"budget", "--budget", T::Integer, "evaluations", -1e308, 100000, false, false, "", "",
-         "each evaluation maps a workspace", {"design"}, kCli, cli_only, {}});
-    add({"global_grid", "--global-grid", T::Integer, "nodes a side", -1e308, 4001, false, false, "", "",
-         "the maps' memory guard", {"design"}, kCli, cli_only, {}});
-    add({"local_grid", "--local-grid", T::Integer, "nodes a side", -1e308, 4001, false, false, "", "",
-         "the maps' memory guard", {"design"}, kCli, cli_only, {}});
+    const std::vector<std::string> design{"design"};
+    const design::SearchSettings search;
+    add({"design", "--design", T::Text, "", -1e308, 1e308, false, false, "",
+         "Design file (JSON): variables, bounds, limits, thresholds, phi range", "", design, kCli, cli_only, {}});
+    add({"criterion", "--criterion", T::Choice, "", -1e308, 1e308, false, false, "",
+         "both (kappa and psi in the same mode), psi or kappa; overrides the design file (default both)", "", design,
+         kCli, cli_only, {"both", "psi", "kappa"}});
+    add({"seed", "--seed", T::Integer, "", -1e308, 4294967295.0, false, false, "1", "Seed of the global optimiser",
+         "the random generators take a 32-bit seed", design, kCli, cli_only, {}});
+    add({"budget", "--budget", T::Integer, "evaluations", -1e308, 100000, false, false, std::to_string(search.budget),
+         "Objective evaluations of the search", "each evaluation maps a workspace", design, kCli, cli_only, {}});
+    add({"threads", "--threads", T::Integer, "", -1e308, 256, false, false, "2", "Worker threads",
+         "more threads than any machine's cores", design, kCli, cli_only, {}});
+    add({"global_grid", "--global-grid", T::Integer, "nodes a side", -1e308, 4001, false, false,
+         std::to_string(search.global_grid), "Position grid (nodes along the longer side) of the global stage",
+         "the maps' memory guard", design, kCli, cli_only, {}});
+    add({"local_grid", "--local-grid", T::Integer, "nodes a side", -1e308, 4001, false, false,
+         std::to_string(search.local_grid),
+         "Position grid of the local stage (the refining stages: two and four times as fine)", "the maps' memory guard",
+         design, kCli, cli_only, {}});
+    add({"out", "--out", T::Text, "", -1e308, 1e308, false, false, "", "Best geometry (a geometry file; required)", "",
+         design, kCli, cli_only, {}});
+    add({"report", "--report", T::Text, "", -1e308, 1e308, false, false, "",
+         "Report (JSON; required); the SVGs are written beside it", "", design, kCli, cli_only, {}});
     // vam roadmap build and Python's vam.Roadmap.build (docs/planner.md, "Prepared roadmaps").
     const std::vector<std::string> build{"build"};
     const std::string built_once = "the server loads a built roadmap (vam serve --roadmap)";
@@ -265,7 +282,7 @@ std::vector<OptionSpec> make_table() {
     add({"request_memory", "--request-memory", T::Real, "MB", 1, 1e7, false, false, "", "",
          "10 TB, beyond any machine's memory", serve, kCli, cli_only, {}});
     add({"seed", "--seed", T::Integer, "", -1e308, 4294967295.0, false, false, "", "",
-         "the random generators take a 32-bit seed", {"design", "serve"}, kCli,
+         "the random generators take a 32-bit seed", {"serve"}, kCli,
          cli_only, {}});
     return t;
 }
