@@ -36,18 +36,22 @@ TEST_CASE("the lattice planner solves queries that need a switch, and its paths 
     const ModeEvaluator exact(settings.mechanism, settings.index, settings.thresholds);
     const ModeEvaluator planning(settings.mechanism, settings.index, settings.planning_thresholds());
     const double rho = settings.mechanism.characteristic_length();
+    // A work budget, no clock: the search is deterministic, so each query is solved or
+    // not whatever the machine. These three take between a few hundred and ten thousand
+    // expansions at the coarse spacing; the budget leaves a wide margin.
+    LatticeOptions o = coarse();
+    o.max_expansions = 200'000;
+    o.time_limit_s = 0.0;
+    int solved = 0;
     for (unsigned seed : {1u, 2u, 3u}) {
         const auto [start, goal] = test::find_switch_query(settings, seed, 0.4);
         REQUIRE((planning.valid_modes(start) & planning.valid_modes(goal)).empty());
-        const auto t0 = std::chrono::steady_clock::now();
-        const LatticeResult r = plan_lattice(settings, start, goal, coarse());
-        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        INFO("seed " << seed << ": " << r.reason << ", expanded " << r.expanded << ", " << secs << " s");
-        if (!r.solved) {
-            // Possible in principle (the two regions need not be connected); it must say why.
-            REQUIRE(!r.reason.empty());
-            continue;
-        }
+        const LatticeResult r = plan_lattice(settings, start, goal, o);
+        INFO("seed " << seed << ": " << r.reason << ", expanded " << r.expanded);
+        REQUIRE(r.solved);
+        CHECK(r.reason.empty());
+        CHECK(r.expanded <= o.max_expansions);
+        ++solved;
         REQUIRE(r.path.switches() >= 1);
         REQUIRE(r.cost == Approx(r.path.cost(rho, settings.switch_cost)));
         REQUIRE(r.cost >= pose_distance(start, goal, rho) + settings.switch_cost - 1e-9);
@@ -60,6 +64,7 @@ TEST_CASE("the lattice planner solves queries that need a switch, and its paths 
             if (r.path.waypoints[i].mode != r.path.waypoints[i - 1].mode)
                 REQUIRE(std::memcmp(&r.path.waypoints[i].pose, &r.path.waypoints[i - 1].pose, sizeof(Pose)) == 0);
     }
+    CHECK(solved == 3);
 }
 
 TEST_CASE("the lattice planner honours fixed start and goal modes") {
