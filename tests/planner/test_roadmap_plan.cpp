@@ -82,15 +82,29 @@ TEST_CASE("every planner's path passes the re-check", "[plan][planners]") {
     for (const std::string& name : planner_names()) {
         for (const auto& [start, goal] : queries) {
             PlanRequest r = request(start, goal, name);
-            // The lattice is an anytime search too now: it gets the time its coarsest level
-            // needs on a slow (sanitized) build; it stops when its finest level is done.
-            r.time_limit_s = name == "lattice" ? 60.0 : 0.3;
+            // Work budgets, no clock, so that what solves does not depend on the machine:
+            // the lattice's in expansions (each of its coarse-to-fine levels), the others'
+            // in iterations.
+            r.iterations = name == "lattice" ? 1'000'000 : 3000;
             INFO(name);
             const PlanResult result = plan(r);
-            // OMPL's planners need not solve the harder query in the time; when they
-            // answer, the path must be right.
-            if (result.status == PlanStatus::Solved || name == "vamrm" || name == "lattice") require_valid(r, result);
             CHECK(result.planner == name);
+            // The planners that plan switches solve both queries.
+            const bool switches = name == "vamrm" || name == "lattice";
+            if (result.status == PlanStatus::Solved || switches) {
+                require_valid(r, result);
+                CHECK(result.reason.empty());
+                continue;
+            }
+            // OMPL's stock planners need not solve the harder query within the budget; when
+            // they do not, the reason says so: the budget that ran out, or that the planner
+            // cannot switch.
+            INFO(result.reason);
+            REQUIRE_FALSE(result.reason.empty());
+            CHECK_THAT(result.reason, Contains(name));
+            const bool names_budget = result.reason.find("within 3000 iterations") != std::string::npos;
+            const bool names_switch = result.reason.find("switch") != std::string::npos;
+            CHECK((names_budget || names_switch));
         }
     }
 }
