@@ -135,9 +135,11 @@ TEST_CASE("vam plan fixes modes and runs the other planners", "[cli][plan]") {
     check_plan_json(doc);
     CHECK(doc.at("waypoints").front().at("mode") == 1);
     CHECK(doc.at("waypoints").back().at("mode") == 8);
+    // Work budgets (the lattice's in expansions), no clock: the runs must solve.
     for (const char* planner : {"lattice", "RRTConnect"}) {
         INFO(planner);
-        REQUIRE(run_plan(std::string("--start 4.6,2.6,12 --goal 5.5,2.7,22 --time 0.5 --planner ") + planner, dir) == 0);
+        REQUIRE(run_plan(std::string("--start 4.6,2.6,12 --goal 5.5,2.7,22 --iterations 20000 --planner ") + planner,
+                         dir) == 0);
         const auto plan = nlohmann::json::parse(slurp(dir / "plan.json"));
         CHECK(plan.at("planner") == planner);
         // Only the lattice has a spacing to report: one of its coarse-to-fine levels.
@@ -148,7 +150,7 @@ TEST_CASE("vam plan fixes modes and runs the other planners", "[cli][plan]") {
             CHECK(plan.at("lattice").at("phi_resolution_deg").get<double>() == Approx(h * 20.0));
         }
     }
-    REQUIRE(run_plan("--start 4.6,2.6,12 --goal 5.5,2.7,22 --time 30 --planner lattice --planner-param "
+    REQUIRE(run_plan("--start 4.6,2.6,12 --goal 5.5,2.7,22 --iterations 1000000 --planner lattice --planner-param "
                      "xy_resolution=0.25 --planner-param phi_resolution_deg=5",
                      dir) == 0);
     CHECK(nlohmann::json::parse(slurp(dir / "plan.json")).at("lattice") ==

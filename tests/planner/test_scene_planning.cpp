@@ -38,8 +38,10 @@ PlanRequest scene_request(const std::string& scene, const std::string& planner) 
     vam::planner::set_log_level(vam::planner::LogLevel::Error);
     PlanRequest r = demonstration_request();
     r.planner = parse_planner(planner);
-    r.iterations = planner == "vamrm" ? 3000 : 0;
-    r.time_limit_s = 1.0;
+    // A work budget for every planner (roadmap samples for vamrm, iterations for OMPL's,
+    // expansions for the lattice), no clock: whether a query is solved does not depend
+    // on the machine, and the tests below may require it.
+    r.iterations = planner == "vamrm" ? 3000 : planner == "lattice" ? 1'000'000 : 20000;
     r.settings.scene = committed_scene(scene);
     return r;
 }

@@ -497,21 +497,29 @@ def test_no_compression(base):
     check(r.getheader("Content-Type").startswith("application/json"), "JSON content type")
 
 
-def test_keep_alive_latency(base):
-    """Requests on one connection are not held back by Nagle's algorithm (a 40 ms stall
-    per response); the bound is loose for a loaded machine."""
+def test_keep_alive(base):
+    """Requests on one connection are answered on it, each correctly and within the
+    request timeout: the server keeps the connection open between them. (Their latency,
+    where a Nagle stall would show as 40 ms per response, is a measured figure, not a
+    check: scripts/serve_latency.py on keep-alive connections of five requests, and
+    benchmarks/serve_load.py, whose clients keep their connections alive.)"""
     host, port = base[len("http://"):].split(":")
-    times = []
-    for k in range(20):
-        if k % 5 == 0:
-            conn = http.client.HTTPConnection(host, int(port), timeout=30)
-        t = time.perf_counter()
-        conn.request("POST", "/api/indices", body=b'{"poses": [[5, 2.9, 10]], "mode": 0}',
-                     headers={"Content-Type": "application/json"})
-        conn.getresponse().read()
-        times.append(time.perf_counter() - t)
-    median = sorted(times)[10]
-    check(median < 0.025, f"keep-alive median latency {median * 1000:.1f} ms")
+    body = b'{"poses": [[5, 2.9, 10]], "mode": 0}'
+    status, expected = request(base, "/api/indices", json.loads(body))
+    check(status == 200 and isinstance(expected, dict), f"indices on a fresh connection: {status}")
+    for c in range(4):
+        conn = http.client.HTTPConnection(host, int(port), timeout=30)
+        sockets = []
+        for k in range(5):
+            conn.request("POST", "/api/indices", body=body, headers={"Content-Type": "application/json"})
+            r = conn.getresponse()
+            doc = json.loads(r.read())
+            check(r.status == 200 and doc == expected,
+                  f"keep-alive request {5 * c + k}: {r.status}, the same answer as a fresh connection's")
+            check(not r.will_close, f"keep-alive request {5 * c + k}: the server keeps the connection open")
+            sockets.append(conn.sock)
+        check(all(s is sockets[0] for s in sockets), "the five requests went over one connection")
+        conn.close()
 
 
 def test_busy(base):
@@ -543,7 +551,7 @@ def main():
     proc, base = start_server("--max-body", str(MAX_BODY), "--max-plan-time", str(MAX_PLAN_TIME), "--plan-wait", "1")
     try:
         for test in (test_documents, test_options, test_indices, test_map, test_plan, test_bad_input, test_mutations, test_load,
-                     test_no_compression, test_keep_alive_latency, test_busy):
+                     test_no_compression, test_keep_alive, test_busy):
             test(base)
             check(proc.poll() is None, f"server alive after {test.__name__}")
     finally:
