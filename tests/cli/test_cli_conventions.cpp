@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -197,8 +198,29 @@ TEST_CASE("options with no effect are warned about, and a normal run has no warn
     err = slurp(dir / "stderr.txt");
     CHECK(err.find("warning: --max-psi is in degrees") != std::string::npos);
     CHECK(err.find("--max-psi 74.48") != std::string::npos);
-    CHECK(run_vam("indices --max-psi 1.3 --input poses.csv", dir) != -1);
-    CHECK(slurp(dir / "stderr.txt").find("--max-psi is in degrees") != std::string::npos);
+    // On indices it is a warning, not an error: the run succeeds, the hint is given, and
+    // the threshold applies as written (the pose, psi above 1.3 deg, is reported invalid;
+    // it is valid at the default threshold).
+    REQUIRE(run_vam("indices --max-psi 1.3 --input poses.csv", dir) == 0);
+    err = slurp(dir / "stderr.txt");
+    CHECK(err.find("warning: --max-psi is in degrees") != std::string::npos);
+    CHECK(err.find("--max-psi 74.48") != std::string::npos);
+    const auto strict = vam::test::read_csv(slurp(dir / "stdout.txt"));
+    REQUIRE(run_vam("indices --input poses.csv", dir) == 0);
+    CHECK(slurp(dir / "stderr.txt").empty());
+    const auto plain = vam::test::read_csv(slurp(dir / "stdout.txt"));
+    REQUIRE(strict.size() == 2);
+    REQUIRE(plain.size() == 2);
+    const auto column = [&](const std::string& name) {
+        const auto at = std::find(strict[0].begin(), strict[0].end(), name);
+        REQUIRE(at != strict[0].end());
+        return static_cast<std::size_t>(at - strict[0].begin());
+    };
+    const std::size_t psi = column("psi_deg"), valid = column("valid");
+    CHECK(std::stod(strict[1][psi]) > 1.3);
+    CHECK(strict[1][psi] == plain[1][psi]);  // the same pose, the same index
+    CHECK(strict[1][valid] == "0");
+    CHECK(plain[1][valid] == "1");
 }
 
 TEST_CASE("the lattice plans the demonstration query within --time 5 at the default budget", "[cli][lattice]") {
