@@ -62,6 +62,9 @@ if(TARGET vam::planner)
   # Its default query set: the source tree's when run from the build, the data folder's
   # when installed (query_files.hpp).
   target_compile_definitions(vam_bench PRIVATE VAM_SOURCE_QUERIES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/queries")
+  # Its OMPL logs go into the build folder unless --log-dir says where (never into the
+  # folder it was started in, which is often the source tree).
+  target_compile_definitions(vam_bench PRIVATE VAM_BENCH_LOG_DIR="${CMAKE_CURRENT_BINARY_DIR}/vam-bench-logs")
   vam_benchmark_options(vam_bench)
 
   # A prepared roadmap on the same query set: build, file, load and query times.

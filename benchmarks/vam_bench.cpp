@@ -199,7 +199,7 @@ int main(int argc, char** argv) {
     std::string queries_path, optima_path;  // default: the committed set (query_files.hpp)
     std::string scene_queries_path, scene_optima_path;
     bool scenes = true;
-    std::string log_dir = "vam-bench-logs", json_path, markdown_path;
+    std::string log_dir = VAM_BENCH_LOG_DIR, json_path, markdown_path;
     std::vector<std::string> planners{"vamrm", "roadmap", "RRTConnect", "PRM", "LazyPRMstar", "RRTstar", "BITstar"};
     long long roadmap_samples = 20000;
     int seeds = 5;
@@ -225,7 +225,8 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     app.add_flag("--quick", quick, "one query per class, 2 seeds, 0.5 s (for CI)");
     app.add_flag("!--no-single-modes", single_modes, "skip the single-mode runs");
-    app.add_option("--log-dir", log_dir, "directory for the OMPL benchmark logs (one per query)");
+    app.add_option("--log-dir", log_dir,
+                   "directory for the OMPL benchmark logs (one per query; default: vam-bench-logs in the build folder)");
     app.add_option("--json", json_path, "JSON summary file");
     app.add_option("--markdown", markdown_path, "markdown table file (default: standard output)");
     CLI11_PARSE(app, argc, argv);
