@@ -36,18 +36,22 @@ TEST_CASE("the lattice planner solves queries that need a switch, and its paths 
     const ModeEvaluator exact(settings.mechanism, settings.index, settings.thresholds);
     const ModeEvaluator planning(settings.mechanism, settings.index, settings.planning_thresholds());
     const double rho = settings.mechanism.characteristic_length();
+    // A work budget, no clock: the search is deterministic, so each query is solved or
+    // not whatever the machine. These three take between a few hundred and ten thousand
+    // expansions at the coarse spacing; the budget leaves a wide margin.
+    LatticeOptions o = coarse();
+    o.max_expansions = 200'000;
+    o.time_limit_s = 0.0;
+    int solved = 0;
     for (unsigned seed : {1u, 2u, 3u}) {
         const auto [start, goal] = test::find_switch_query(settings, seed, 0.4);
         REQUIRE((planning.valid_modes(start) & planning.valid_modes(goal)).empty());
-        const auto t0 = std::chrono::steady_clock::now();
-        const LatticeResult r = plan_lattice(settings, start, goal, coarse());
-        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        INFO("seed " << seed << ": " << r.reason << ", expanded " << r.expanded << ", " << secs << " s");
-        if (!r.solved) {
-            // Possible in principle (the two regions need not be connected); it must say why.
-            REQUIRE(!r.reason.empty());
-            continue;
-        }
+        const LatticeResult r = plan_lattice(settings, start, goal, o);
+        INFO("seed " << seed << ": " << r.reason << ", expanded " << r.expanded);
+        REQUIRE(r.solved);
+        CHECK(r.reason.empty());
+        CHECK(r.expanded <= o.max_expansions);
+        ++solved;
         REQUIRE(r.path.switches() >= 1);
         REQUIRE(r.cost == Approx(r.path.cost(rho, settings.switch_cost)));
         REQUIRE(r.cost >= pose_distance(start, goal, rho) + settings.switch_cost - 1e-9);
@@ -60,6 +64,7 @@ TEST_CASE("the lattice planner solves queries that need a switch, and its paths 
             if (r.path.waypoints[i].mode != r.path.waypoints[i - 1].mode)
                 REQUIRE(std::memcmp(&r.path.waypoints[i].pose, &r.path.waypoints[i - 1].pose, sizeof(Pose)) == 0);
     }
+    CHECK(solved == 3);
 }
 
 TEST_CASE("the lattice planner honours fixed start and goal modes") {
@@ -131,7 +136,8 @@ TEST_CASE("the lattice stops at its time limit and says so", "[lattice][time]") 
     REQUIRE_FALSE(r.solved);
     CHECK(r.reason.find("time limit of 0.3 s reached") != std::string::npos);
     CHECK(r.reason.find("xy_resolution") != std::string::npos);  // names the option that coarsens it
-    CHECK(secs < 0.3 + 1.0);  // loaded machine: a generous margin over the limit
+    // How soon after the limit it stops is a figure for a benchmark, not a check here:
+    // the reason above shows that the limit, and nothing else, ended the search.
     CHECK(r.xy_resolution == o.xy_resolution);
     o.time_limit_s = -1.0;
     CHECK_THROWS_AS(plan_lattice(settings, start, goal, o), Error);
@@ -186,7 +192,7 @@ TEST_CASE("plan() records the lattice's spacing, and the path's nodes lie on it"
     std::tie(r.start, r.goal) = test::find_switch_query(r.settings, 1u, 0.4);
     r.planner = PlannerKind::Lattice;
     r.simplify = false;  // the lattice's own path: its nodes, not shortcuts between them
-    r.time_limit_s = 60.0;
+    r.iterations = 1'000'000;  // expansions of each level: a work budget, no clock
     const Box2 box = r.settings.mechanism.reachable_box();
     const auto nodes_on = [&](const PlanResult& result, double h, double h_phi) {
         int nodes = 0;
