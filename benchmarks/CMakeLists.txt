@@ -50,6 +50,19 @@ if(TARGET vam::planner)
   vam_benchmark_options(vam_make_queries)
 endif()
 
+# A planning benchmark program on the committed queries: vam_query_benchmark(target
+# OUTPUT name SOURCES files... LIBS libraries...), linked with CLI11 and nlohmann-json, with
+# the query folder and the source tree as VAM_SOURCE_QUERIES_DIR and VAM_SOURCE_DIR.
+function(vam_query_benchmark target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "OUTPUT" "SOURCES;LIBS")
+  add_executable(${target} ${arg_SOURCES})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${arg_OUTPUT})
+  target_link_libraries(${target} PRIVATE ${arg_LIBS} CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_compile_definitions(${target} PRIVATE VAM_SOURCE_QUERIES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/queries"
+                                               VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  vam_benchmark_options(${target})
+endfunction()
+
 if(TARGET vam::planner)
   add_executable(vam_trajectory_bench trajectory_bench.cpp)
   set_target_properties(vam_trajectory_bench PROPERTIES OUTPUT_NAME vam-trajectory-bench)
@@ -68,11 +81,7 @@ if(TARGET vam::planner)
   vam_benchmark_options(vam_bench)
 
   # A prepared roadmap on the same query set: build, file, load and query times.
-  add_executable(vam_roadmap_bench roadmap_bench.cpp)
-  set_target_properties(vam_roadmap_bench PROPERTIES OUTPUT_NAME vam-roadmap-bench)
-  target_link_libraries(vam_roadmap_bench PRIVATE vam::planner vam::io CLI11::CLI11 nlohmann_json::nlohmann_json)
-  target_compile_definitions(vam_roadmap_bench PRIVATE VAM_SOURCE_QUERIES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/queries")
-  vam_benchmark_options(vam_roadmap_bench)
+  vam_query_benchmark(vam_roadmap_bench OUTPUT vam-roadmap-bench SOURCES roadmap_bench.cpp LIBS vam::planner vam::io)
   # Loading a roadmap file: time and peak RSS, on files it generates (roadmap_load.sh).
   add_executable(vam_roadmap_load_bench roadmap_load_bench.cpp)
   set_target_properties(vam_roadmap_load_bench PROPERTIES OUTPUT_NAME vam-roadmap-load-bench)
@@ -81,20 +90,12 @@ if(TARGET vam::planner)
 
   # Torque figures on the committed queries (docs/dynamics.md): torque-limited timing,
   # the kinematic-only timing's torques, the time schedule, single modes against the VAM.
-  add_executable(vam_dynamics_figures dynamics_figures.cpp)
-  set_target_properties(vam_dynamics_figures PROPERTIES OUTPUT_NAME vam-dynamics-figures)
-  target_link_libraries(vam_dynamics_figures PRIVATE vam::planner vam::trajectory CLI11::CLI11 nlohmann_json::nlohmann_json)
-  target_compile_definitions(vam_dynamics_figures PRIVATE VAM_SOURCE_QUERIES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/queries"
-                                                          VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  vam_benchmark_options(vam_dynamics_figures)
+  vam_query_benchmark(vam_dynamics_figures OUTPUT vam-dynamics-figures SOURCES dynamics_figures.cpp
+                      LIBS vam::planner vam::trajectory)
 
   # The duration objective against the length objective's switch-cost sweep.
-  add_executable(vam_duration_bench duration_bench.cpp)
-  set_target_properties(vam_duration_bench PROPERTIES OUTPUT_NAME vam-duration-bench)
-  target_link_libraries(vam_duration_bench PRIVATE vam::planner vam::trajectory CLI11::CLI11 nlohmann_json::nlohmann_json)
-  target_compile_definitions(vam_duration_bench PRIVATE VAM_SOURCE_QUERIES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/queries"
-                                                        VAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  vam_benchmark_options(vam_duration_bench)
+  vam_query_benchmark(vam_duration_bench OUTPUT vam-duration-bench SOURCES duration_bench.cpp
+                      LIBS vam::planner vam::trajectory)
 
   install(TARGETS vam_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES queries/queries.csv queries/lattice_optima.csv queries/scene_queries.csv

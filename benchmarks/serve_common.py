@@ -1,6 +1,7 @@
 """What the server benchmarks share: starting `vam serve` on a free port, stopping it with
 SIGTERM, reading its memory from /proc, and latency percentiles."""
 
+import http.client
 import json
 import math
 import signal
@@ -69,3 +70,23 @@ def report(doc, check, failure):
         print(f"FAIL: {failure}", file=sys.stderr)
         return 1
     return 0
+
+
+def exchange(conn, host, port, timeout_s, method, path, body, headers):
+    """One request on a kept-alive connection (opened when conn is None). Returns
+    (conn, status, data, error): conn is None once the server closed it or it failed;
+    error is the failure's repr, or None."""
+    try:
+        if conn is None:
+            conn = http.client.HTTPConnection(host, port, timeout=timeout_s)
+        conn.request(method, path, body=body, headers=headers)
+        response = conn.getresponse()
+        data = response.read()
+        if response.will_close:
+            conn.close()
+            conn = None
+        return conn, response.status, data, None
+    except (OSError, http.client.HTTPException) as e:
+        if conn is not None:
+            conn.close()
+        return None, None, b"", repr(e)

@@ -18,14 +18,13 @@ Usage: benchmarks/serve_load.py --vam build/vam [--requests 2000] [--clients 32]
 Standard library only."""
 
 import argparse
-import http.client
 import json
 import os
 import sys
 import threading
 import time
 
-from serve_common import latency_summary, report, start_server, status_mb, stop_server
+from serve_common import exchange, latency_summary, report, start_server, status_mb, stop_server
 
 DEMO_START, DEMO_GOAL = [4.2, 0.25, 10.0], [7.65, 3.6, 10.0]
 
@@ -58,27 +57,16 @@ def run_client(host, port, items, results, timeout_s):
     conn = None
     for kind, method, path, body in items:
         t0 = time.perf_counter()
-        status, detail = None, ""
+        conn, status, data, detail = exchange(conn, host, port, timeout_s, method, path, body,
+                                              {"Content-Type": "application/json"})
         try:
-            if conn is None:
-                conn = http.client.HTTPConnection(host, port, timeout=timeout_s)
-            conn.request(method, path, body=body, headers={"Content-Type": "application/json"})
-            response = conn.getresponse()
-            data = response.read()
-            status = response.status
-            if status != 200:
+            if detail is None and status != 200:
                 detail = data[:200].decode(errors="replace")
-            elif kind == "plan" and json.loads(data).get("status") != "solved":
+            elif detail is None and kind == "plan" and json.loads(data).get("status") != "solved":
                 detail = "plan not solved"
-            if response.will_close:
-                conn.close()
-                conn = None
-        except (OSError, http.client.HTTPException, ValueError) as e:
+        except ValueError as e:
             detail = repr(e)
-            if conn is not None:
-                conn.close()
-            conn = None
-        results.append((kind, time.perf_counter() - t0, status, detail))
+        results.append((kind, time.perf_counter() - t0, status, detail or ""))
     if conn is not None:
         conn.close()
 

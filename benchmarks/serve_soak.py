@@ -32,7 +32,7 @@ import sys
 import threading
 import time
 
-from serve_common import latency_summary, report, start_server, status_mb, stop_server
+from serve_common import exchange, latency_summary, report, start_server, status_mb, stop_server
 
 DEMO_START, DEMO_GOAL = [4.2, 0.25, 10.0], [7.65, 3.6, 10.0]
 SCENE = {"obstacles": [{"circle": {"center": [2.0, 6.0], "radius": 0.3}},
@@ -130,29 +130,17 @@ def run_client(port, seed, until, results, timeout_s):
         kind, method, path, body, extra = draw(rng, seed * 1000003 + k)
         k += 1
         t0 = time.perf_counter()
-        status, detail = None, ""
-        try:
-            if kind == "chunked_too_large":
-                status = chunked_too_large(port, timeout_s)
-            else:
-                if conn is None:
-                    conn = http.client.HTTPConnection("127.0.0.1", port, timeout=timeout_s)
-                headers = {"Content-Type": "application/json"} if body is not None else {}
-                headers.update(extra)
-                conn.request(method, path, body=body, headers=headers)
-                response = conn.getresponse()
-                data = response.read()
-                status = response.status
-                if status not in KINDS[kind][1]:
-                    detail = data[:200].decode(errors="replace")
-                if response.will_close:
-                    conn.close()
-                    conn = None
-        except (OSError, http.client.HTTPException) as e:
-            detail = repr(e)
-            if conn is not None:
-                conn.close()
-            conn = None
+        if kind == "chunked_too_large":
+            try:
+                status, detail = chunked_too_large(port, timeout_s), ""
+            except (OSError, http.client.HTTPException) as e:
+                status, detail = None, repr(e)
+        else:
+            headers = {"Content-Type": "application/json"} if body is not None else {}
+            headers.update(extra)
+            conn, status, data, detail = exchange(conn, "127.0.0.1", port, timeout_s, method, path, body, headers)
+            if detail is None:
+                detail = data[:200].decode(errors="replace") if status not in KINDS[kind][1] else ""
         results.append((kind, time.perf_counter() - t0, status, detail))
     if conn is not None:
         conn.close()

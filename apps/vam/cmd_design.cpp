@@ -313,12 +313,9 @@ int run_design(const DesignArgs& args) {
 }  // namespace
 
 void add_design_command(CLI::App& app, Job& job) {
-    auto flags = std::make_shared<TableFlags>();
-    flags->command = "design";
-    CLI::App* cmd = app.add_subcommand("design", "Search the geometry whose VAM has the largest regular dextrous "
-                                                 "workspace (docs/design.md)");
-    add_table_flags(*cmd, *flags);  // the option table's "design" entries: help, defaults, bounds
-    cmd->callback([flags, &job] { job = [flags] { return run_design(design_args(*flags)); }; });
+    add_table_command(app, "design", "design",
+                      "Search the geometry whose VAM has the largest regular dextrous workspace (docs/design.md)", job,
+                      [](const TableFlags& flags) { return run_design(design_args(flags)); });
 }
 
 }  // namespace vam::cli

@@ -98,13 +98,10 @@ int run_indices(const TableFlags& flags) {
 }  // namespace
 
 void add_indices_command(CLI::App& app, Job& job) {
-    auto flags = std::make_shared<TableFlags>();
-    flags->command = "indices";
-    CLI::App* cmd = app.add_subcommand(
-        "indices", "Kinetostatic indices of poses: CSV x,y,phi_deg,mode on stdin (mode 0 = all eight), CSV out");
-    add_table_flags(*cmd, *flags);
+    CLI::App* cmd = add_table_command(
+        app, "indices", "indices",
+        "Kinetostatic indices of poses: CSV x,y,phi_deg,mode on stdin (mode 0 = all eight), CSV out", job, run_indices);
     cmd->footer("\n" + indices_columns_help() + "\n\n" + actuating_modes_help());
-    cmd->callback([flags, &job] { job = [flags] { return run_indices(*flags); }; });
 }
 
 }  // namespace vam::cli

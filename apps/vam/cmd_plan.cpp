@@ -148,17 +148,13 @@ std::string planner_help() {
 }  // namespace
 
 void add_plan_command(CLI::App& app, Job& job) {
-    auto a = std::make_shared<TableFlags>();
-    a->command = "plan";
-    CLI::App* cmd = app.add_subcommand(
-        "plan", "Plan a motion from a start pose to a goal pose keeping the thresholds in the active actuating mode, "
-                "switching modes where needed. Without --start and --goal: a built-in demonstration that needs a "
-                "switch (also writes plan.svg beside --out)");
-    add_table_flags(*cmd, *a, [](const requests::OptionSpec& spec) {
-        return spec.key == "planner" ? planner_help() : std::string();
-    });
+    CLI::App* cmd = add_table_command(
+        app, "plan", "plan",
+        "Plan a motion from a start pose to a goal pose keeping the thresholds in the active actuating mode, "
+        "switching modes where needed. Without --start and --goal: a built-in demonstration that needs a "
+        "switch (also writes plan.svg beside --out)",
+        job, run_plan, [](const requests::OptionSpec& spec) { return spec.key == "planner" ? planner_help() : std::string(); });
     cmd->footer("\n" + actuating_modes_help());  // help_tables.cpp: the paper's Table 1
-    cmd->callback([a, &job] { job = [a] { return run_plan(*a); }; });
 }
 
 }  // namespace vam::cli

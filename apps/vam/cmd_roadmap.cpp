@@ -76,13 +76,11 @@ void add_roadmap_command(CLI::App& app, Job& job) {
     CLI::App* roadmap = app.add_subcommand("roadmap", "Prepared roadmaps: build once, plan many queries in milliseconds "
                                                       "with vam plan --roadmap");
     roadmap->require_subcommand(1);
-    auto a = std::make_shared<TableFlags>();
-    a->command = "build";
-    CLI::App* cmd = roadmap->add_subcommand(
-        "build", "Build the mode-switching roadmap over the whole workspace (every mode, switches as edges, every "
-                 "motion certified by a plan's checks) and write it as one file");
-    add_table_flags(*cmd, *a);  // the option table's "build" entries, shared with vam.Roadmap.build
-    cmd->callback([a, &job] { job = [a] { return run_build(*a); }; });
+    // The option table's "build" entries, shared with vam.Roadmap.build.
+    add_table_command(*roadmap, "build", "build",
+                      "Build the mode-switching roadmap over the whole workspace (every mode, switches as edges, every "
+                      "motion certified by a plan's checks) and write it as one file",
+                      job, run_build);
 
     auto r = std::make_shared<RepairArgs>();
     CLI::App* repair = roadmap->add_subcommand(

@@ -437,12 +437,10 @@ int run_workspace(const TableFlags& flags) {
 }  // namespace
 
 void add_workspace_command(CLI::App& app, Job& job) {
-    auto flags = std::make_shared<TableFlags>();
-    flags->command = "workspace";
-    CLI::App* cmd = app.add_subcommand("workspace", "The paper's Tables 2 and 3 beside the project's numbers, and the "
-                                                    "maps of its Figures 3 and 4 as SVG");
-    add_table_flags(*cmd, *flags);  // the option table's flags, bounds and defaults
-    cmd->callback([flags, &job] { job = [flags] { return run_workspace(*flags); }; });
+    add_table_command(app, "workspace", "workspace",
+                      "The paper's Tables 2 and 3 beside the project's numbers, and the maps of its Figures 3 and 4 "
+                      "as SVG",
+                      job, run_workspace);
 }
 
 }  // namespace vam::cli

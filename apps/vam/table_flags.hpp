@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -45,5 +46,20 @@ using requests::read_index_options;
 /// An integer option as an int: its value, or the nearest int beyond int's range (which
 /// the library's own bound on the value then refuses, naming the flag).
 int int_option(const requests::OptionValues& values, const std::string& key);
+
+/// A subcommand `name` of `parent` whose flags are the option table's entries of
+/// `table_command` (add_table_flags, with `help_of`); when parsed, it sets `job` to
+/// run(flags). Returns the subcommand, for a footer.
+template <class Job, class Run>
+CLI::App* add_table_command(CLI::App& parent, const std::string& name, const std::string& table_command,
+                            const std::string& description, Job& job, Run run,
+                            const std::function<std::string(const requests::OptionSpec&)>& help_of = {}) {
+    auto flags = std::make_shared<TableFlags>();
+    flags->command = table_command;
+    CLI::App* command = parent.add_subcommand(name, description);
+    add_table_flags(*command, *flags, help_of);
+    command->callback([flags, run, &job] { job = [flags, run] { return run(*flags); }; });
+    return command;
+}
 
 }  // namespace vam::cli
