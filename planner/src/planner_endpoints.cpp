@@ -28,7 +28,8 @@ std::string rounded_pose_text(const Pose& p) {
 }
 
 /// "mode 2: kappa_F^-1 = 0.1234 <= 0.15 (short by 0.0266), psi = 80.1 deg >= 75 deg
-/// (over by 5.1 deg)", or "mode 2: valid" when both hold.
+/// (over by 5.1 deg)", the static torque when the load exceeds the motors' limit, or
+/// "mode 2: valid" when every condition holds.
 std::string describe_mode(const ModeEvaluator& evaluator, const Pose& pose, ActuatingMode mode) {
     const ModeIndices m = evaluator.evaluate(pose, mode);
     const Thresholds& t = evaluator.thresholds();
@@ -42,6 +43,15 @@ std::string describe_mode(const ModeEvaluator& evaluator, const Pose& pose, Actu
     if (!(psi < t.max_psi_deg)) {
         fails.push_back("psi = " + rounded_text(psi) + " deg >= " + rounded_text(t.max_psi_deg) + " deg (over by " +
                         rounded_text(psi - t.max_psi_deg) + " deg)");
+    }
+    // The static load (gravity, the payload wrench) against the motors' limit.
+    if (const StaticTorqueLimit* limit = evaluator.torque_limit(); limit && limit->loaded()) {
+        const double ratio = limit->ratios(pose)[static_cast<std::size_t>(mode.number() - 1)];
+        if (!limit->passes(ratio)) {
+            fails.push_back(std::isfinite(ratio)
+                                ? "the static load needs " + rounded_text(100.0 * ratio) + " % of the most loaded motor's torque limit"
+                                : "the static load cannot be held (a singularity of the mode)");
+        }
     }
     if (fails.empty()) return out + "valid";
     for (std::size_t i = 0; i < fails.size(); ++i) out += (i ? ", " : "") + fails[i];

@@ -145,4 +145,37 @@ TEST_CASE("vam plan --trajectory times a path planned within the static torque m
     }
 }
 
+TEST_CASE("a pose the motors cannot hold is said to be so, mode by mode, with the load's share of the limit", "[cli][dynamics][torque]") {
+    const fs::path dir = scratch_dir("cli_torque_limits", "unheld");
+    // Twenty times the payload: at the demonstration's start no mode holds it.
+    nlohmann::json j = nlohmann::json::parse(slurp(fs::path(VAM_SOURCE_DIR) / "examples/geometries/tabletop.json"));
+    j["dynamics"]["gravity"] = {0.0, -9.81};
+    j["dynamics"]["payload"]["mass"] = 10.0;
+    std::ofstream(dir / "heavy.json") << j.dump(2);
+    REQUIRE(run_vam("plan --geometry heavy.json --iterations 100 --out p.json", dir) == 3);
+    const std::string err = slurp(dir / "stderr.txt");
+    INFO(err);
+    REQUIRE(err.find("valid in no actuating mode") != std::string::npos);
+    CHECK(err.find(": valid") == std::string::npos);  // no mode reads "valid" when none is
+    // Each mode's share is vam indices' static_torque_ratio at that pose, in per cent.
+    std::ofstream(dir / "start.csv") << "x,y,phi_deg,mode\n4.2,0.25,10,0\n";
+    REQUIRE(run_vam("indices --geometry heavy.json --input start.csv", dir) == 0);
+    const auto rows = read_csv(slurp(dir / "stdout.txt"));
+    REQUIRE(rows.size() == 9);
+    const auto column = std::find(rows[0].begin(), rows[0].end(), "static_torque_ratio") - rows[0].begin();
+    REQUIRE(static_cast<std::size_t>(column) < rows[0].size());
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        const double ratio = std::stod(rows[r].at(static_cast<std::size_t>(column)));
+        REQUIRE(ratio >= 1.0);
+        char expected[96];
+        std::snprintf(expected, sizeof expected, "mode %zu: ", r);
+        const auto at = err.find(expected);
+        REQUIRE(at != std::string::npos);
+        const std::string part = err.substr(at, err.find(';', at) - at);
+        char share[64];
+        std::snprintf(share, sizeof share, "the static load needs %.6g %%", 100.0 * ratio);
+        CHECK_THAT(part, Catch::Contains(share));
+    }
+}
+
 }  // namespace test_cli_torque_limits
