@@ -47,6 +47,8 @@ int run_serve(ServeArgs& a) {
             std::cerr << "roadmap: " << a.roadmap << " " << requests::describe_repair(*r.repair, r.poses) << "\n";
         s.roadmap = r.roadmap;
         s.roadmap_source = a.roadmap;
+        if (r.repair) s.roadmap_repair = std::make_shared<const planner::RoadmapRepair>(*r.repair);
+        s.roadmap_file_poses = r.poses;
     }
     // SIGINT and SIGTERM are taken by sigwait below, in this thread only: blocked
     // before the server's threads start, so they inherit the mask.

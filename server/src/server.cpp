@@ -32,6 +32,7 @@
 #include "vam/io/number_format.hpp"
 #include "vam/io/plan_document.hpp"
 #include "vam/io/pose_documents.hpp"
+#include "vam/io/roadmap_repair_document.hpp"
 #include "vam/io/trajectory_document.hpp"
 #include "vam/kinematics/json_document.hpp"
 #include "vam/kinematics/error.hpp"
@@ -611,6 +612,8 @@ struct Server::Impl {
                 return;
             }
             nlohmann::json doc = std::move(outcome->document);
+            if (job.roadmap && settings.roadmap_repair && !doc.contains("roadmap_repair"))
+                doc["roadmap_repair"] = io::roadmap_repair_document(*settings.roadmap_repair, settings.roadmap_file_poses);
             std::vector<std::string> warnings;
             for (const requests::OptionWarning& w : job.warnings) warnings.push_back(w.text);
             if (!warnings.empty()) doc["warnings"] = warnings;

@@ -309,6 +309,10 @@ def test_roadmap():
             status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "seed": 4})
             check(status == 200 and doc.get("waypoints") == repaired.get("waypoints"),
                   f"a plan on the repaired roadmap equals vam plan --roadmap --scene's: {status} {str(doc)[:200]}")
+            # ... and says what the start-up repair did, as vam plan's plan.json does.
+            served_repair = {k: v for k, v in doc.get("roadmap_repair", {}).items() if k != "time_s"}
+            file_repair = {k: v for k, v in repaired["roadmap_repair"].items() if k != "time_s"}
+            check(served_repair == file_repair, f"the answer's roadmap_repair is vam plan's: {served_repair} {file_repair}")
             status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "scene": pegs})
             check(status == 200, f"a plan in the served scene on the repaired roadmap: {status} {str(doc)[:200]}")
         finally:

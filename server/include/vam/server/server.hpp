@@ -12,6 +12,7 @@
 
 namespace vam::planner {
 class PreparedRoadmap;
+struct RoadmapRepair;
 }
 
 namespace vam::server {
@@ -55,6 +56,11 @@ struct ServerSettings {
     /// difference). Null: every plan is planned from scratch.
     std::shared_ptr<const planner::PreparedRoadmap> roadmap;
     std::string roadmap_source = "roadmap";  ///< its file, for messages
+    /// When `roadmap` was repaired at start-up for the served scene (vam serve --roadmap
+    /// --scene): what the repair did, out of `roadmap_file_poses`, which every plan's
+    /// answer carries as "roadmap_repair", as `vam plan --roadmap --scene`'s plan.json does.
+    std::shared_ptr<const planner::RoadmapRepair> roadmap_repair;
+    std::size_t roadmap_file_poses = 0;
 
     /// Throws vam::Error naming the setting.
     void validate() const;
