@@ -18,6 +18,10 @@ namespace {
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
+// The largest rate (velocity or acceleration, geometry units or degrees per second) and
+// payload component taken, as the program's --payload bound.
+constexpr double kMaxRate = 1e9;
+
 constexpr const char* kNames[9] = {"x", "y", "phi_deg", "xd", "yd", "phid_deg_s", "xdd", "ydd", "phidd_deg_s2"};
 
 // The nine inputs broadcast to one shape, as C-contiguous float64 arrays, every value finite.
@@ -43,8 +47,14 @@ std::vector<Array> broadcast_states(const std::array<py::object, 9>& values) {
     for (const py::handle a : shaped) out.push_back(Array::ensure(np.attr("asarray")(a, py::arg("order") = "C")));
     for (int k = 0; k < 9; ++k) {
         const double* v = out[k].data();
-        for (py::ssize_t i = 0; i < out[k].size(); ++i)
+        for (py::ssize_t i = 0; i < out[k].size(); ++i) {
             if (!std::isfinite(v[i])) throw_invalid(kNames[k], "must be finite, got " + number_text(v[i]));
+            // A rate's square enters the torques: beyond the bound they would overflow.
+            if (k >= 3 && std::fabs(v[i]) > kMaxRate) {
+                throw_invalid(kNames[k], "magnitude above the bound 1e+09 (its square must stay finite in the torques), got " +
+                                             number_text(v[i]));
+            }
+        }
     }
     return out;
 }
@@ -74,7 +84,11 @@ py::dict inverse_dynamics(const PyMechanism& self, const py::object& x, const py
             w.clear();
         }
         if (w.size() != 3) throw_invalid("payload", "must be (fx, fy, mz), three numbers");
-        for (int k = 0; k < 3; ++k) require_finite("payload[" + std::to_string(k) + "]", w[k]);
+        for (int k = 0; k < 3; ++k) {
+            require_finite("payload[" + std::to_string(k) + "]", w[k]);
+            if (std::fabs(w[k]) > kMaxRate)
+                throw_invalid("payload[" + std::to_string(k) + "]", "magnitude above the bound 1e+09, got " + number_text(w[k]));
+        }
         wrench = Eigen::Vector3d(w[0], w[1], w[2]);
     }
     const std::vector<Array> a = broadcast_states({x, y, phi_deg, xd, yd, phid, xdd, ydd, phidd});

@@ -258,6 +258,21 @@ std::optional<ModeSet> OptionValues::modes(const std::string& key) const {
     return ModeSet::of(numbers, n);
 }
 
+namespace {
+
+/// A planner parameter's value is a decimal number (or true/false): the planner's own
+/// reader would take "1=2" as 1 and "0x10" as 0.
+void require_param_number(const std::string& field, const std::string& value) {
+    if (value == "true" || value == "false") return;
+    try {
+        decimal_number(value, field);
+    } catch (const Error&) {
+        throw_invalid(field, "must be a decimal number (or true, false), got \"" + value + "\"");
+    }
+}
+
+}  // namespace
+
 std::map<std::string, std::string> OptionValues::params(const std::string& key) const {
     const json* v = value(key);
     std::map<std::string, std::string> out;
@@ -268,13 +283,17 @@ std::map<std::string, std::string> OptionValues::params(const std::string& key) 
             const std::string p = e.get<std::string>();
             const std::size_t eq = p.find('=');
             if (eq == std::string::npos || eq == 0) throw_invalid(n, "must be NAME=VALUE, got \"" + p + "\"");
+            require_param_number(n + " " + p.substr(0, eq), p.substr(eq + 1));
             if (!out.emplace(p.substr(0, eq), p.substr(eq + 1)).second)
                 throw_invalid(n, "sets " + p.substr(0, eq) + " twice");
         }
     } else if (v->is_object()) {
         for (auto it = v->begin(); it != v->end(); ++it) {
             const json& x = it.value();
-            if (x.is_string()) out[it.key()] = x.get<std::string>();
+            if (x.is_string()) {
+                require_param_number(n + "." + it.key(), x.get<std::string>());
+                out[it.key()] = x.get<std::string>();
+            }
             else if (x.is_number_integer() || x.is_boolean()) out[it.key()] = x.dump();
             else if (x.is_number_float()) out[it.key()] = io::format_double(x.get<double>());
             else throw_invalid(n + "." + it.key(), "must be a number or a string, got " + shown(x));

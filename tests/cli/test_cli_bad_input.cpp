@@ -367,4 +367,15 @@ TEST_CASE("vam serve: a bad setting is refused before it listens, naming the fla
     }
 }
 
+TEST_CASE("vam plan: a planner parameter's value is a decimal number", "[cli][bad-input][plan]") {
+    const fs::path dir = scratch("planner_params");
+    // OMPL's own reader takes "1=2" as 1 and "0x10" as 0: both used to pass silently.
+    for (const char* value : {"1=2", "0x10", "inf", "two"}) {
+        INFO(value);
+        require_rejected(vam_run(std::string("plan --iterations 50 --planner-param edge_probes=") + value, dir), 3,
+                         "--planner-param edge_probes: must be a decimal number", dir);
+    }
+    CHECK(vam_run("plan --iterations 50 --planner-param edge_probes=2 --out p.json", dir).status == 0);
+}
+
 }  // namespace test_cli_bad_input

@@ -159,3 +159,21 @@ def test_bad_plans_to_time_raise_value_error(plan, message):
 def test_a_pose_the_timing_cannot_reach_is_a_clear_error():
     with pytest.raises(ValueError):
         vam.trajectory([{"x": 0.0, "y": 0.0, "phi_deg": 0.0, "mode": 1}, {"x": 0.1, "y": 0.0, "phi_deg": 0.0, "mode": 1}])
+
+
+def test_rates_and_planner_parameters_beyond_what_the_model_can_take_are_named():
+    from pathlib import Path
+    mech = vam.Mechanism(str(Path(__file__).resolve().parents[2] / "examples" / "geometries" / "tabletop.json"))
+    x0, y0, x1, y1 = mech.reachable_box()
+    pose = ((x0 + x1) / 2, (y0 + y1) / 2, 0.0)
+    # A rate whose square overflows used to give NaN torques with status "ok".
+    with pytest.raises(ValueError, match=r"xd: magnitude above the bound 1e\+09"):
+        mech.inverse_dynamics(*pose, 1e200, 0, 0, 0, 0, 0, mode=1)
+    with pytest.raises(ValueError, match=r"payload\[1\]: magnitude above the bound"):
+        mech.inverse_dynamics(*pose, 0, 0, 0, 0, 0, 0, mode=1, payload=(0, 1e300, 0))
+    r = mech.inverse_dynamics(*pose, 1e9, 0, 0, 0, 0, 0, mode=1)  # at the bound: finite
+    assert np.isfinite(r["torque"]).all() or (r["status"] != "ok").all()
+    if hasattr(vam, "plan"):
+        for value in ("1=2", "0x10", "inf"):
+            with pytest.raises(ValueError, match="planner_params.edge_probes: must be a decimal number"):
+                vam.plan(iterations=50, planner_params={"edge_probes": value})
