@@ -11,6 +11,7 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/input_file.hpp"
 #include "vam/kinematics/json_document.hpp"
+#include "vam/kinematics/number_text.hpp"
 
 namespace vam {
 namespace {
@@ -88,7 +89,7 @@ constexpr double kMaxCoordinate = 1e6;
 
 void require_coordinate(const std::string& field, double v) {
     require_finite(field, v);
-    if (!(std::abs(v) <= kMaxCoordinate)) throw_invalid(field, "must lie within +-1e6, got " + std::to_string(v));
+    if (!(std::abs(v) <= kMaxCoordinate)) throw_invalid(field, "must lie within +-1e6, got " + number_text(v));
 }
 
 void validate_obstacle(const Obstacle& o, const std::string& field) {
@@ -96,7 +97,7 @@ void validate_obstacle(const Obstacle& o, const std::string& field) {
         require_coordinate(field + " center", o.center.x());
         require_coordinate(field + " center", o.center.y());
         require_coordinate(field + " radius", o.radius);
-        if (!(o.radius > 0.0)) throw_invalid(field, "circle radius must be positive, got " + std::to_string(o.radius));
+        if (!(o.radius > 0.0)) throw_invalid(field, "circle radius must be positive, got " + number_text(o.radius));
         return;
     }
     if (o.polygon.size() < 3)
@@ -142,7 +143,7 @@ void Scene::validate(const std::string& source) const {
         {"link_radius", link_radius}, {"platform_radius", platform_radius}, {"clearance", clearance}};
     for (const auto& r : radii) {
         require_coordinate(source + "." + r.first, r.second);
-        if (r.second < 0.0) throw_invalid(source + "." + r.first, "must not be negative, got " + std::to_string(r.second));
+        if (r.second < 0.0) throw_invalid(source + "." + r.first, "must not be negative, got " + number_text(r.second));
     }
 }
 

@@ -14,6 +14,7 @@
 
 #include "roadmap_graph.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/number_text.hpp"
 #include "vam/planner/state_space.hpp"
 #include "vam/planner/validity.hpp"
 
@@ -67,8 +68,8 @@ constexpr double kMemoryTarget = 0.6;
 void require_range(const std::string& field, double value, double lo, double hi, bool lo_open) {
     require_finite(field, value);
     if (value < lo || (lo_open && value == lo) || value > hi) {
-        throw_invalid(field, "must be in " + std::string(lo_open ? "(" : "[") + std::to_string(lo) + ", " +
-                                 std::to_string(hi) + "]");
+        throw_invalid(field, "must be in " + std::string(lo_open ? "(" : "[") + number_text(lo) + ", " +
+                                 number_text(hi) + "], got " + number_text(value));
     }
 }
 

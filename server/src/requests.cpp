@@ -9,6 +9,7 @@
 
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/json_document.hpp"
+#include "vam/kinematics/workspace.hpp"
 #include "vam/requests/options.hpp"
 #include "vam/requests/values.hpp"
 
@@ -82,6 +83,9 @@ std::shared_ptr<const Scene> scene_of(const json& doc) {
 /// A grid size: a whole number from `text`, at most the server's cap (the lower bound is PositionGrid's).
 int grid_of(double g, const std::string& text, const ServerSettings& settings) {
     if (g != std::floor(g)) throw_invalid("grid", "must be a whole number, got " + text);
+    if (g < PositionGrid::kMinGridSize) {  // before the conversion: -1e300 is no int
+        throw_invalid("grid", "must be at least " + std::to_string(PositionGrid::kMinGridSize) + ", got " + text);
+    }
     if (g > settings.max_grid) {
         throw_invalid("grid", "must be at most " + std::to_string(settings.max_grid) + " (the server's cap), got " + text);
     }

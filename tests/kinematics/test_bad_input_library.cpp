@@ -14,6 +14,7 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/indices.hpp"
+#include "vam/kinematics/scene.hpp"
 #include "vam/kinematics/workspace.hpp"
 
 namespace test_bad_input_library {
@@ -268,6 +269,23 @@ TEST_CASE("workspace options, grids and sweeps outside their guards are rejected
     }
     const vam::PositionGrid g = vam::PositionGrid::covering(m.reachable_box(), 10);
     require_error([&] { vam::largest_inscribed_disc(g, std::vector<std::uint8_t>(g.size() - 1, 1)); }, "mask");
+}
+
+TEST_CASE("scene messages print the shortest numbers that read back, not six decimals", "[bad-input][scene]") {
+    const auto message = [](const std::string& json) {
+        try {
+            vam::Scene::from_json(json, "s.json");
+        } catch (const vam::Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("(accepted)");
+    };
+    // std::to_string wrote -0.000000 for both.
+    CHECK_THAT(message(R"({"obstacles": [{"circle": {"center": [1, 2], "radius": -0.0}}]})"),
+               Catch::EndsWith("circle radius must be positive, got -0"));
+    CHECK_THAT(message(R"({"link_radius": -1e-07})"), Catch::EndsWith("must not be negative, got -1e-07"));
+    CHECK_THAT(message(R"({"obstacles": [{"circle": {"center": [5000000.5, 2], "radius": 1}}]})"),
+               Catch::Contains("got 5000000.5"));
 }
 
 }  // namespace test_bad_input_library

@@ -417,6 +417,7 @@ def test_bad_input(base):
     for query, text in (("phi_deg=abc", "phi_deg"), ("phi_deg=nan", "phi_deg"), ("grid=5", "grid"),
                         ("grid=2.5", "grid"), ("size=3", "size"),
                         ("phi_deg=1e308", "phi_deg: above the bound 1000000 deg"),
+                        ("grid=-1e300", "grid: must be at least 10, got \"-1e300\""),
                         ("phi_deg=-2e6", "phi_deg: below the bound -1000000 deg")):
         status, doc = request(base, "/api/map?" + query)
         check(status == 400 and text in doc["error"], f"map {query}: {status} {doc}")
