@@ -5,14 +5,26 @@
 #include "dynamics_checks.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/geometry.hpp"
+#include "vam/kinematics/number_text.hpp"
 
 namespace vam {
 namespace detail {
+
+constexpr double kMaxDynamicsValue = 1e9;
+constexpr double kMinPositiveDynamicsValue = 1e-9;
 
 void check_value(const std::string& field, double value, Bound bound) {
     require_finite(field, value);
     if (bound == Bound::NonNegative && !(value >= 0.0)) throw_invalid(field, "must be >= 0");
     if (bound == Bound::Positive && !(value > 0.0)) throw_invalid(field, "must be > 0");
+    // Masses, inertias, lengths, gravity and torques enter products of up to four
+    // factors with the rates: beyond these bounds the torques overflow or lose their digits.
+    if (std::fabs(value) > kMaxDynamicsValue) {
+        throw_invalid(field, "magnitude above the bound 1e+09 (the torques would overflow), got " + number_text(value));
+    }
+    if (bound == Bound::Positive && value < kMinPositiveDynamicsValue) {
+        throw_invalid(field, "below the bound 1e-09 (the model's sums would lose their digits), got " + number_text(value));
+    }
 }
 
 void check_legs(const std::string& field, const LegValues& values, Bound bound) {

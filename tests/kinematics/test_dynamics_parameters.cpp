@@ -113,6 +113,12 @@ TEST_CASE("dynamics JSON: bad inputs name their key", "[dynamics][geometry][bad-
          "g.dynamics.parallelogram.crank_length: must be > 0"},
         {R"({"drive": "parallelogram", "dynamics": {"parallelogram": {"crank": 1}}})",
          "g.dynamics.parallelogram.crank: unknown key"},
+        // Accepted before, they gave "time scaling stalls" or a torque of -nan N m.
+        {R"({"dynamics": {"platform": {"mass": 1e300}}})",
+         "g.dynamics.platform.mass: magnitude above the bound 1e+09 (the torques would overflow), got 1e+300"},
+        {R"({"dynamics": {"gravity": [0, -1e10]}})", "g.dynamics.gravity[1]: magnitude above the bound 1e+09"},
+        {R"({"dynamics": {"max_torque": 1e-300}})", "g.dynamics.max_torque: below the bound 1e-09"},
+        {R"({"dynamics": {"length_unit_m": 1e-12}})", "g.dynamics.length_unit_m: below the bound 1e-09"},
     };
     for (const auto& [text, message] : cases) {
         INFO(text);
