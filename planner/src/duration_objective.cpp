@@ -202,6 +202,11 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
     const auto consider = [&](const PlanResult& r, const std::string& what) {
         if (r.status != PlanStatus::Solved) return;
         ++choice.candidates;
+        // Past the wall-clock cap or the cancel flag, only a first solution is still timed.
+        if (std::isfinite(best_duration) && stopped()) {
+            ++choice.skipped;
+            return;
+        }
         if (!seen.insert(path_key(r.path)).second) {
             ++choice.skipped;
             return;
@@ -229,6 +234,7 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
     const auto consider_both = [&](const PlanResult& r, const std::string& what) {
         if (r.status != PlanStatus::Solved) return;
         consider(r, what + ", schedule switches");
+        if (stopped()) return;  // rescheduling times many runs: not past the cap
         if (!rescheduled.insert(path_key(r.path)).second) return;
         PlanResult by_time = r;
         try {

@@ -63,7 +63,10 @@ Run indices(const std::string& csv, const fs::path& dir, const std::string& args
 bool has_subcommand(const std::string& name) {
     // One folder per process: ctest runs the test cases in parallel processes.
     const fs::path dir = scratch("probe_" + name + "_" + std::to_string(::getpid()));
-    return vam_run(name + " --help", dir).status == 0;
+    // `vam NAME --help` prints the program's own help, status 0, when NAME is unknown:
+    // the subcommand's usage line says it exists.
+    const Run r = vam_run(name + " --help", dir);
+    return r.status == 0 && r.out.find(" " + name + " [OPTIONS]") != std::string::npos;
 }
 
 // Files in `dir` other than the ones the test itself made.

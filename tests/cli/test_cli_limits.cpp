@@ -37,7 +37,9 @@ fs::path folder(const std::string& name) { return scratch_dir("test_cli_limits",
 void spit(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 bool has_subcommand(const std::string& name) {
-    return run_vam(name + " --help", folder("probe_" + name)) == 0;
+    // An unknown NAME still prints the program's help with status 0: its usage line says.
+    const fs::path dir = folder("probe_" + name);
+    return run_vam(name + " --help", dir) == 0 && slurp(dir / "stdout.txt").find(" " + name + " [OPTIONS]") != std::string::npos;
 }
 
 /// Files in `dir` other than the test's own.

@@ -297,7 +297,11 @@ TEST_CASE("a cancelled or capped duration search returns no path and says why", 
     r.iterations = 200000;
     r.max_wall_time_s = 0.02;
     const PlanResult capped = plan(r);
-    CHECK(capped.planning_time_s < 5.0);
+    // Past the cap no further run starts, no candidate is rescheduled, and only a first
+    // solution is timed (no wall-clock assertion: the sanitizers slow everything).
+    REQUIRE(capped.duration.has_value());
+    CHECK(capped.duration->timed <= 1);
+    if (capped.status == PlanStatus::Solved) CHECK(capped.duration->candidate.find("schedule time") == std::string::npos);
 }
 
 }  // namespace test_duration_objective
