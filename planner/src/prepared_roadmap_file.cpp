@@ -126,16 +126,17 @@ std::string PreparedRoadmap::difference(const PlanningSettings& s) const {
                               : std::string(name) + ": the roadmap was built for " + number_text(built) + ", not " +
                                     number_text(given);
     };
+    if (r.index.index != s.index.index)
+        return "index: the roadmap was built for " + to_string(r.index.index) + ", not " + to_string(s.index.index);
     for (const std::string& d :
          {value("min_inv_kappa", r.thresholds.min_inv_kappa, s.thresholds.min_inv_kappa),
           value("max_psi_deg", r.thresholds.max_psi_deg, s.thresholds.max_psi_deg),
           value("inv_kappa_margin", r.inv_kappa_margin, s.inv_kappa_margin),
           value("psi_margin_deg", r.psi_margin_deg, s.psi_margin_deg),
           value("torque_margin", r.torque_margin, s.torque_margin), value("check_step", r.check_step, s.check_step),
-          value("index length", r.index.normalizing_length, s.index.normalizing_length)})
+          // The length in use: 0 means the index's default (rho for J), so 0 and rho agree.
+          value("index length", r.index.length(r.mechanism), s.index.length(s.mechanism))})
         if (!d.empty()) return d;
-    if (r.index.index != s.index.index)
-        return "index: the roadmap was built for " + to_string(r.index.index) + ", not " + to_string(s.index.index);
     const std::string sc = scene_json(s), rsc = scene_json(r);
     if (sc != rsc) {
         if (rsc.empty()) return "scene: the roadmap was built without a scene";

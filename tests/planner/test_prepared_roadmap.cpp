@@ -97,6 +97,18 @@ TEST_CASE("every plan from a prepared roadmap passes the exact re-check", "[prep
     CHECK(solved >= 11);
 }
 
+TEST_CASE("a roadmap compares the index length in use: the default and rho are one length", "[prepared]") {
+    PlanningSettings s;  // the roadmap's: normalizing_length 0, rho for J
+    CHECK(roadmap().difference(s).empty());
+    s.index.normalizing_length = s.mechanism.characteristic_length();
+    CHECK(roadmap().difference(s).empty());  // used to be "built for 0, not 2.88..."
+    s.index.normalizing_length = 3.0;
+    CHECK_THAT(roadmap().difference(s), Contains("index length: the roadmap was built for 2.88675"));
+    s.index = IndexOptions{};
+    s.index.index = ConditionIndex::A;  // another index is named as such, not by its length
+    CHECK_THAT(roadmap().difference(s), Contains("index: the roadmap was built for J, not A"));
+}
+
 TEST_CASE("a roadmap plan keeps fixed start and goal modes", "[prepared]") {
     PlanQuery q;
     q.start = demonstration_request().start;
