@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_support.hpp"
 #include "sanitizers.hpp"
 #include "test_files.hpp"
 
@@ -31,6 +32,7 @@ namespace {
 // Sanitizer builds run the suite several times slower: they get the smaller inputs.
 using vam::test::kSanitized;
 
+using vam::test::has_subcommand;
 using vam::test::slurp;
 using vam::test::spit;
 
@@ -58,15 +60,6 @@ Run vam_run(const std::string& args, const fs::path& dir, const std::string& in 
 Run indices(const std::string& csv, const fs::path& dir, const std::string& args = "") {
     spit(dir / "input.csv", csv);
     return vam_run("indices " + args, dir, (dir / "input.csv").string());
-}
-
-bool has_subcommand(const std::string& name) {
-    // One folder per process: ctest runs the test cases in parallel processes.
-    const fs::path dir = scratch("probe_" + name + "_" + std::to_string(::getpid()));
-    // `vam NAME --help` prints the program's own help, status 0, when NAME is unknown:
-    // the subcommand's usage line says it exists.
-    const Run r = vam_run(name + " --help", dir);
-    return r.status == 0 && r.out.find(" " + name + " [OPTIONS]") != std::string::npos;
 }
 
 // Files in `dir` other than the ones the test itself made.

@@ -29,9 +29,7 @@ using vam::test::slurp;
 
 namespace {
 
-fs::path dir_for(const std::string& name) {
-    return scratch_dir("test_cli_conventions", name + "_" + std::to_string(::getpid()));
-}
+fs::path dir_for(const std::string& name) { return vam::test::process_scratch_dir("test_cli_conventions", name); }
 
 std::vector<std::string> lines(const std::string& text) {
     std::vector<std::string> out;

@@ -26,29 +26,6 @@ double value(const std::vector<std::string>& row, std::size_t i) { return std::s
 
 /// The largest |k-th derivative| of the actuated joints (columns q1..q3, degrees) by
 /// divided differences over k + 1 consecutive samples of one mode, times k!.
-double peak_derivative(const std::vector<std::vector<std::string>>& csv, int k) {
-    double peak = 0.0;
-    for (std::size_t j = static_cast<std::size_t>(k) + 1; j < csv.size(); ++j) {
-        bool same = true;
-        for (int i = 1; i <= k; ++i)
-            same = same && csv[j - i][4] == csv[j][4] && value(csv[j - i + 1], 0) - value(csv[j - i], 0) > 1e-4;
-        if (!same) continue;
-        for (std::size_t c = 5; c < 8; ++c) {
-            std::vector<double> d, t;
-            for (int i = k; i >= 0; --i) {
-                d.push_back(value(csv[j - static_cast<std::size_t>(i)], c));
-                t.push_back(value(csv[j - static_cast<std::size_t>(i)], 0));
-            }
-            for (int order = 1; order <= k; ++order)
-                for (int i = k; i >= order; --i) d[i] = (d[i] - d[i - 1]) / (t[i] - t[i - order]);
-            double factorial = 1.0;
-            for (int i = 2; i <= k; ++i) factorial *= i;
-            peak = std::max(peak, std::abs(d[static_cast<std::size_t>(k)]) * factorial);
-        }
-    }
-    return peak;
-}
-
 const std::string kUpright = "--geometry \"" + std::string(VAM_SOURCE_DIR) +
                              "/examples/geometries/tabletop_upright.json\" --max-joint-velocity 360 "
                              "--max-joint-acceleration 3600";
@@ -73,8 +50,8 @@ TEST_CASE("vam plan --objective duration: cost is the CSV's duration and the CSV
           plan.at("duration").at("timed").get<int>() + plan.at("duration").at("skipped").get<int>());
     // The limits, from the samples: velocity, acceleration (the tolerance of the other
     // trajectory tests), and the torques the CSV records within the geometry's 3 N m.
-    CHECK(peak_derivative(csv, 1) <= 360.0 * 1.01);
-    CHECK(peak_derivative(csv, 2) <= 3600.0 * 1.01);
+    CHECK(test::peak_csv_difference(csv, 1) <= 360.0 * 1.01);
+    CHECK(test::peak_csv_difference(csv, 2) <= 3600.0 * 1.01);
     const auto& header = csv.front();
     const std::size_t tau = static_cast<std::size_t>(std::find(header.begin(), header.end(), "tau1") - header.begin());
     REQUIRE(tau + 2 < header.size());

@@ -23,6 +23,7 @@
 namespace test_cli_limits {
 
 namespace fs = std::filesystem;
+using vam::test::has_subcommand;
 using vam::test::run_vam;
 using vam::test::run_vam_within;
 using vam::test::scratch_dir;
@@ -32,15 +33,9 @@ namespace {
 
 const std::string kQuery = "plan --start 4.6,2.6,12 --goal 5.5,2.7,22 --iterations 300";
 
-fs::path folder(const std::string& name) { return scratch_dir("test_cli_limits", name + "_" + std::to_string(::getpid())); }
+fs::path folder(const std::string& name) { return vam::test::process_scratch_dir("test_cli_limits", name); }
 
 void spit(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-
-bool has_subcommand(const std::string& name) {
-    // An unknown NAME still prints the program's help with status 0: its usage line says.
-    const fs::path dir = folder("probe_" + name);
-    return run_vam(name + " --help", dir) == 0 && slurp(dir / "stdout.txt").find(" " + name + " [OPTIONS]") != std::string::npos;
-}
 
 /// Files in `dir` other than the test's own.
 std::vector<std::string> outputs_in(const fs::path& dir, const std::vector<std::string>& inputs = {}) {

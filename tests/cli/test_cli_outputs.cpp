@@ -29,7 +29,7 @@ using vam::test::spit;
 }  // namespace
 
 TEST_CASE("vam plan: a failed output leaves the files that existed byte-identical", "[cli][outputs]") {
-    const fs::path dir = scratch_dir("test_cli_outputs", "existing_" + std::to_string(::getpid()));
+    const fs::path dir = vam::test::process_scratch_dir("test_cli_outputs", "existing");
     spit(dir / "p.json", "ORIGINAL\n");
     CHECK(run_vam(kQuery + " --out p.json --svg /proc/x.svg", dir) == 1);
     CHECK(slurp(dir / "stderr.txt").find("/proc/x.svg") != std::string::npos);
@@ -44,7 +44,7 @@ TEST_CASE("vam plan: a failed output leaves the files that existed byte-identica
 }
 
 TEST_CASE("vam plan: an output in a missing folder is status 1 and no summary says it was written", "[cli][outputs]") {
-    const fs::path dir = scratch_dir("test_cli_outputs", "missing_" + std::to_string(::getpid()));
+    const fs::path dir = vam::test::process_scratch_dir("test_cli_outputs", "missing");
     CHECK(run_vam(kQuery + " --out no-such-folder/p.json", dir) == 1);
     CHECK(slurp(dir / "stderr.txt").find("no-such-folder/p.json") != std::string::npos);
     CHECK(slurp(dir / "stdout.txt").find("wrote") == std::string::npos);
@@ -57,14 +57,14 @@ TEST_CASE("vam plan: an output in a missing folder is status 1 and no summary sa
 }
 
 TEST_CASE("vam plan: a FIFO given as an output is never removed", "[cli][outputs]") {
-    const fs::path dir = scratch_dir("test_cli_outputs", "fifo_" + std::to_string(::getpid()));
+    const fs::path dir = vam::test::process_scratch_dir("test_cli_outputs", "fifo");
     REQUIRE(::mkfifo((dir / "pipe.json").c_str(), 0600) == 0);
     CHECK(run_vam(kQuery + " --out pipe.json --svg /proc/x.svg", dir) == 1);
     CHECK(fs::is_fifo(dir / "pipe.json"));
 }
 
 TEST_CASE("Two outputs on one path are status 3 before any work", "[cli][outputs][bad-input]") {
-    const fs::path dir = scratch_dir("test_cli_outputs", "same_" + std::to_string(::getpid()));
+    const fs::path dir = vam::test::process_scratch_dir("test_cli_outputs", "same");
     CHECK(run_vam(kQuery + " --out x.json --svg x.json", dir) == 3);
     CHECK(slurp(dir / "stderr.txt").find("--svg") != std::string::npos);
     CHECK(run_vam(kQuery + " --out x.json --trajectory ./x.json", dir) == 3);
@@ -74,7 +74,7 @@ TEST_CASE("Two outputs on one path are status 3 before any work", "[cli][outputs
 }
 
 TEST_CASE("vam design: a design file nested 100 000 deep is invalid input, not a crash", "[cli][outputs][bad-input]") {
-    const fs::path dir = scratch_dir("test_cli_outputs", "deep_" + std::to_string(::getpid()));
+    const fs::path dir = vam::test::process_scratch_dir("test_cli_outputs", "deep");
     spit(dir / "deep.json", "{\"geometry\": " + std::string(100000, '[') + std::string(100000, ']') + "}");
     CHECK(run_vam("design --design deep.json --out best.json --report report.json", dir) == 3);
     CHECK(slurp(dir / "stderr.txt").find("depth limit") != std::string::npos);
@@ -88,7 +88,7 @@ TEST_CASE("A stdout that cannot be written is status 1", "[cli][outputs]") {
         WARN("no /dev/full on this machine: skipped");
         return;
     }
-    const fs::path dir = scratch_dir("test_cli_outputs", "full_" + std::to_string(::getpid()));
+    const fs::path dir = vam::test::process_scratch_dir("test_cli_outputs", "full");
     const std::string command = "cd \"" + dir.string() + "\" && printf 'x,y,phi_deg,mode\\n5,2.9,0,0\\n' | \"" +
                                 std::string(VAM_CLI) + "\" indices > /dev/full 2> stderr.txt";
     const int status = std::system(command.c_str());

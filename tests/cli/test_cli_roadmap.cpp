@@ -30,7 +30,7 @@ namespace {
 const fs::path& roadmap_file() {
     static const fs::path file = [] {
         // One folder per process: ctest runs the test cases in parallel processes.
-        const fs::path dir = vam::test::scratch_dir("test_cli_roadmap", "built_" + std::to_string(::getpid()));
+        const fs::path dir = vam::test::process_scratch_dir("test_cli_roadmap", "built");
         const int status = run_vam("roadmap build --samples 4000 --seed 2 --out rm.bin", dir);
         INFO(slurp(dir / "stderr.txt"));
         REQUIRE(status == 0);

@@ -21,9 +21,7 @@ using namespace vam::test;
 
 namespace {
 
-fs::path dir_for(const std::string& name) {
-    return scratch_dir("test_cli_summary", name + "_" + std::to_string(::getpid()));
-}
+fs::path dir_for(const std::string& name) { return vam::test::process_scratch_dir("test_cli_summary", name); }
 
 /// The examples' table-top geometry stood upright (gravity along -y).
 void write_upright(const fs::path& path) {

@@ -192,29 +192,6 @@ Run along_run(const std::string& folder, const std::string& options) {
     return r;
 }
 
-// Largest |k-th divided difference| x k! of q1..q3 over windows of k + 1 rows in one mode.
-double peak_difference(const std::vector<std::vector<std::string>>& csv, int k) {
-    double peak = 0.0;
-    for (std::size_t j = static_cast<std::size_t>(k) + 1; j < csv.size(); ++j) {
-        bool same = true;
-        for (int i = 1; i <= k; ++i) same = same && csv[j - i][4] == csv[j][4] && num(csv[j - i + 1], 0) - num(csv[j - i], 0) > 1e-4;
-        if (!same) continue;
-        for (std::size_t c = 5; c < 8; ++c) {
-            std::vector<double> d, t;
-            for (int i = k; i >= 0; --i) {
-                d.push_back(num(csv[j - static_cast<std::size_t>(i)], c));
-                t.push_back(num(csv[j - static_cast<std::size_t>(i)], 0));
-            }
-            for (int order = 1; order <= k; ++order)
-                for (int i = k; i >= order; --i) d[i] = (d[i] - d[i - 1]) / (t[i] - t[i - order]);
-            double factorial = 1.0;
-            for (int i = 2; i <= k; ++i) factorial *= i;
-            peak = std::max(peak, std::abs(d[static_cast<std::size_t>(k)]) * factorial);
-        }
-    }
-    return peak;
-}
-
 }  // namespace
 
 TEST_CASE("along a zig-zag: blended within --blend of every pose, no stop, faster than stopping at each") {
@@ -247,17 +224,17 @@ TEST_CASE("along a zig-zag: blended within --blend of every pose, no stop, faste
         }
         CHECK(nearest <= 0.1 + step / 2);
     }
-    CHECK(peak_difference(blended.csv, 1) <= 45.0 * 1.01);
-    CHECK(peak_difference(blended.csv, 2) <= 90.0 * 1.01);
-    CHECK(peak_difference(stopping.csv, 2) <= 90.0 * 1.01);
+    CHECK(test::peak_csv_difference(blended.csv, 1) <= 45.0 * 1.01);
+    CHECK(test::peak_csv_difference(blended.csv, 2) <= 90.0 * 1.01);
+    CHECK(test::peak_csv_difference(stopping.csv, 2) <= 90.0 * 1.01);
 }
 
 TEST_CASE("a jerk limit bounds the sampled jerk and is recorded") {
     const Run r = along_run("jerk", "--max-joint-jerk 500 --rate 250");
     CHECK(r.plan.at("trajectory").at("limits").at("max_jerk_deg_s3").get<double>() == 500.0);
-    CHECK(peak_difference(r.csv, 1) <= 45.0 * 1.01);
-    CHECK(peak_difference(r.csv, 2) <= 90.0 * 1.01);
-    CHECK(peak_difference(r.csv, 3) <= 500.0 * 1.01);
+    CHECK(test::peak_csv_difference(r.csv, 1) <= 45.0 * 1.01);
+    CHECK(test::peak_csv_difference(r.csv, 2) <= 90.0 * 1.01);
+    CHECK(test::peak_csv_difference(r.csv, 3) <= 500.0 * 1.01);
     CHECK(num(r.csv[2], 0) - num(r.csv[1], 0) == Approx(0.004));
 }
 

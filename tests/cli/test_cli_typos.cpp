@@ -18,9 +18,7 @@ using vam::test::slurp;
 
 namespace {
 
-fs::path dir_for(const std::string& name) {
-    return scratch_dir("test_cli_typos", name + "_" + std::to_string(::getpid()));
-}
+fs::path dir_for(const std::string& name) { return vam::test::process_scratch_dir("test_cli_typos", name); }
 
 std::string stderr_of(const std::string& args, const fs::path& dir, int expected_status) {
     CHECK(run_vam(args, dir) == expected_status);

@@ -20,43 +20,19 @@ import time
 import urllib.error
 import urllib.request
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import server_support  # noqa: E402
+
 VAM = sys.argv[1]
 MAX_BODY = 200000
 MAX_PLAN_TIME = 5
-checks = 0
-failures = []
-
-
-def check(condition, what):
-    global checks
-    checks += 1
-    if not condition:
-        failures.append(what)
-        print("FAIL:", what, flush=True)
+TALLY = server_support.Tally()
+check = TALLY.check
+request = server_support.request
 
 
 def start_server(*extra):
-    proc = subprocess.Popen([VAM, "serve", "--port", "0", *extra], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
-    url = proc.stdout.readline().strip()
-    assert url.startswith("http://127.0.0.1:"), url
-    return proc, url.rstrip("/")
-
-
-def request(base, path, body=None, method=None, raw=None):
-    """(status, parsed JSON or text) of one request."""
-    data = raw if raw is not None else (json.dumps(body).encode() if body is not None else None)
-    req = urllib.request.Request(base + path, data=data, method=method,
-                                 headers={"Content-Type": "application/json"})
-    try:
-        with urllib.request.urlopen(req, timeout=60) as r:
-            status, text = r.status, r.read().decode()
-    except urllib.error.HTTPError as e:
-        status, text = e.code, e.read().decode()
-    try:
-        return status, json.loads(text)
-    except ValueError:
-        return status, text
+    return server_support.start_server(VAM, *extra)
 
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -596,8 +572,7 @@ def main():
     warn.stdout.readline()
     stop(warn, signal.SIGTERM)
     check("no authentication" in warn.stderr.read(), "warning for a non-loopback host")
-    print(f"{checks - len(failures)} of {checks} checks passed", flush=True)
-    return 1 if failures else 0
+    return TALLY.summary()
 
 
 if __name__ == "__main__":

@@ -8,52 +8,26 @@ Usage: test_server_forward.py PATH_TO_VAM. Standard library only."""
 import csv
 import io
 import json
-import math
 import os
 import signal
 import subprocess
 import sys
 import tempfile
-import urllib.error
-import urllib.request
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import server_support  # noqa: E402
 
 VAM = sys.argv[1]
-checks = 0
-failures = []
+TALLY = server_support.Tally()
+check = TALLY.check
+request = server_support.request
 
 # Readings (mode, q in degrees) of a planned trajectory, some with several solutions.
 PLANNED = None
 
 
-def check(condition, what):
-    global checks
-    checks += 1
-    if not condition:
-        failures.append(what)
-        print("FAIL:", what, flush=True)
-
-
 def start_server(*extra):
-    proc = subprocess.Popen([VAM, "serve", "--port", "0", *extra], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
-    url = proc.stdout.readline().strip()
-    assert url.startswith("http://127.0.0.1:"), url
-    return proc, url.rstrip("/")
-
-
-def request(base, path, body=None, method=None, raw=None):
-    data = raw if raw is not None else (json.dumps(body).encode() if body is not None else None)
-    req = urllib.request.Request(base + path, data=data, method=method,
-                                 headers={"Content-Type": "application/json"})
-    try:
-        with urllib.request.urlopen(req, timeout=60) as r:
-            status, text = r.status, r.read().decode()
-    except urllib.error.HTTPError as e:
-        status, text = e.code, e.read().decode()
-    try:
-        return status, json.loads(text)
-    except ValueError:
-        return status, text
+    return server_support.start_server(VAM, *extra)
 
 
 def planned_readings(geometry_args):
@@ -158,8 +132,7 @@ def main():
         finally:
             proc.send_signal(signal.SIGTERM)
             proc.wait(timeout=20)
-    print(f"{checks - len(failures)} of {checks} checks passed", flush=True)
-    return 1 if failures else 0
+    return TALLY.summary()
 
 
 if __name__ == "__main__":

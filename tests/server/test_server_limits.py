@@ -18,9 +18,12 @@ import sys
 import threading
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import server_support  # noqa: E402
+
 VAM = sys.argv[1]
-checks = 0
-failures = []
+TALLY = server_support.Tally()
+check = TALLY.check
 DEMO = {"start": [4.2, 0.25, 10.0], "goal": [7.65, 3.6, 10.0]}
 # A 256-vertex polygon near the top of the workspace: every motion check tests it, so a
 # plan of 200 000 iterations takes about 27 s.
@@ -28,21 +31,10 @@ POLYGON = {"obstacles": [{"polygon": [[2.5 + 0.4 * math.cos(2 * math.pi * k / 25
                                        5.5 + 0.4 * math.sin(2 * math.pi * k / 256)] for k in range(256)]}]}
 
 
-def check(condition, what):
-    global checks
-    checks += 1
-    if not condition:
-        failures.append(what)
-        print("FAIL:", what, flush=True)
-    return condition
-
-
 def start_server(*extra):
-    proc = subprocess.Popen([VAM, "serve", "--port", "0", *extra], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
-    url = proc.stdout.readline().strip()
-    assert url.startswith("http://127.0.0.1:"), (url, proc.stderr.read())
-    return proc, int(url.rstrip("/").rsplit(":", 1)[1])
+    """(process, port) of a server with `extra` flags."""
+    proc, base = server_support.start_server(VAM, *extra)
+    return proc, int(base.rsplit(":", 1)[1])
 
 
 def stop(proc, within=20):
@@ -386,8 +378,7 @@ def main():
         t0 = time.time()
         test()
         print(f"{test.__name__}: {time.time() - t0:.1f} s", flush=True)
-    print(f"{checks - len(failures)} of {checks} checks passed", flush=True)
-    return 1 if failures else 0
+    return TALLY.summary()
 
 
 if __name__ == "__main__":
