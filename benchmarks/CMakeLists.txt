@@ -128,6 +128,13 @@ if(TARGET vam::planner)
     set_tests_properties(vam_duration_bench_smoke PROPERTIES TIMEOUT 300 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     find_program(OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
     find_package(Python3 COMPONENTS Interpreter)
+    # The figures the docs quote equal what the programs print (scripts/doc-figures.py:
+    # `write` regenerates them). It runs vam-dynamics-figures once, about 10 s.
+    if(Python3_FOUND)
+      add_test(NAME docs_figures
+        COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/doc-figures.py check ${PROJECT_BINARY_DIR})
+      set_tests_properties(docs_figures PROPERTIES TIMEOUT 600)
+    endif()
     if(OMPL_BENCHMARK_STATISTICS AND Python3_FOUND)
       add_test(NAME vam_bench_ompl_database
         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ompl_database.py
