@@ -46,7 +46,7 @@ void put_u64(std::string& s, std::size_t at, std::uint64_t v) {
 }
 
 /// The file of docs/planner.md with `poses` copies of a built roadmap's first pose and
-/// no edges (header: sizes at bytes 12, 20, 28, 36; 116 bytes; FNV-1a-64 last).
+/// no edges (header: sizes at bytes 12, 20, 28, 36; 116 bytes; the checksum last).
 std::string forged(std::size_t poses) {
     planner::RoadmapBuildOptions o;
     o.samples = 400;
@@ -58,11 +58,7 @@ std::string forged(std::size_t poses) {
     const std::string pose = bytes.substr(header + fingerprint, pose_bytes);
     out.reserve(out.size() + poses * pose_bytes + 8);
     for (std::size_t i = 0; i < poses; ++i) out += pose;
-    std::uint64_t h = 0xcbf29ce484222325ull;
-    for (const char c : out) {
-        h ^= static_cast<unsigned char>(c);
-        h *= 0x100000001b3ull;
-    }
+    const std::uint64_t h = planner::roadmap_checksum(out.data(), out.size());
     out.append(8, '\0');
     put_u64(out, out.size() - 8, h);
     return out;

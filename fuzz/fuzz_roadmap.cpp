@@ -20,16 +20,6 @@
 
 namespace {
 
-/// FNV-1a 64 over the bytes, as the file's checksum (docs/planner.md).
-std::uint64_t fnv1a64(const std::string& s, std::size_t size) {
-    std::uint64_t h = 0xcbf29ce484222325ull;
-    for (std::size_t i = 0; i < size; ++i) {
-        h ^= static_cast<unsigned char>(s[i]);
-        h *= 0x100000001b3ull;
-    }
-    return h;
-}
-
 void load(const std::string& bytes) {
     try {
         const vam::planner::PreparedRoadmap r = vam::planner::PreparedRoadmap::from_bytes(bytes, "roadmap");
@@ -61,7 +51,7 @@ void load(const std::string& bytes) {
 /// Writes the checksum of the bytes before the last 8 into them.
 void forge_checksum(std::uint8_t* data, std::size_t size) {
     if (size < 8) return;
-    const std::uint64_t sum = fnv1a64(std::string(reinterpret_cast<const char*>(data), size - 8), size - 8);
+    const std::uint64_t sum = vam::planner::roadmap_checksum(reinterpret_cast<const char*>(data), size - 8);
     for (int i = 0; i < 8; ++i) data[size - 8 + i] = static_cast<std::uint8_t>((sum >> (8 * i)) & 0xFF);
 }
 

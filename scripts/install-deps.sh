@@ -9,7 +9,7 @@ packages=(
   libboost-filesystem-dev libboost-system-dev libboost-serialization-dev
   libboost-program-options-dev
   libcli11-dev nlohmann-json3-dev
-  libnlopt-cxx-dev libhwy-dev
+  libnlopt-cxx-dev libhwy-dev libxxhash-dev
   ccache   # not a dependency: the build compiles through it when present (docs/building.md)
 )
 if [[ "${1:-}" == "--tests" ]]; then

@@ -1,6 +1,7 @@
 // The prepared roadmap file (docs/planner.md, "Prepared roadmaps: the file"): little
 // endian, magic and version first, sizes in the header checked against the file's
-// length before anything is allocated, an FNV-1a-64 checksum over everything before it.
+// length before anything is allocated, an XXH3-64 checksum over everything before it
+// (version 1 had FNV-1a-64, which one byte at a time took a third of a load).
 // Nothing in it depends on the clock: a roadmap built from a sample count is the same
 // file, byte for byte, for the same seed and settings.
 //
@@ -14,14 +15,20 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <new>
 #include <string>
 #include <vector>
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
+
+// xxHash compiled into this file (Debian: libxxhash-dev), so that nothing links it.
+#define XXH_INLINE_ALL
+#include <xxhash.h>
 
 #include "prepared_roadmap_data.hpp"
 #include "vam/kinematics/error.hpp"
@@ -40,14 +47,36 @@ constexpr std::size_t kPoseBytes = 3 * 8 + 1;
 constexpr std::size_t kEdgeBytes = 2 * 4 + 1;
 constexpr std::size_t kChecksumBytes = 8;
 
-constexpr std::uint64_t kFnvBasis = 0xcbf29ce484222325ull;
-
-std::uint64_t fnv1a64(const char* data, std::size_t size, std::uint64_t h = kFnvBasis) {
-    for (std::size_t i = 0; i < size; ++i) {
-        h ^= static_cast<unsigned char>(data[i]);
-        h *= 0x100000001b3ull;
+/// The file's checksum, fed in pieces (XXH3-64 with seed 0).
+class Checksum {
+public:
+    Checksum() : state_(XXH3_createState()) {
+        if (state_ == nullptr || XXH3_64bits_reset(state_) != XXH_OK) throw std::bad_alloc();
     }
-    return h;
+    ~Checksum() { XXH3_freeState(state_); }
+    Checksum(const Checksum&) = delete;
+    Checksum& operator=(const Checksum&) = delete;
+    void add(const char* data, std::size_t size) { XXH3_64bits_update(state_, data, size); }
+    std::uint64_t value() const { return XXH3_64bits_digest(state_); }
+
+private:
+    XXH3_state_t* state_;
+};
+
+/// Sizes `v` to `n` elements, first asking the kernel for huge pages where its buffer
+/// spans them (a hint; ignored where transparent huge pages are off). A fresh process
+/// otherwise takes a page fault per 4 KiB of the roadmap's arrays, which on the default
+/// file cost about a fifth of a load (docs/planner.md, "Loading").
+template <class T>
+void resize_on_huge_pages(std::vector<T>& v, std::size_t n) {
+    constexpr std::size_t kHuge = std::size_t{2} << 20;
+    v.reserve(n);
+#ifdef MADV_HUGEPAGE
+    const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+    const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = (begin + n * sizeof(T)) & ~(kHuge - 1);
+    if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#endif
+    v.resize(n);
 }
 
 /// A quick hash of a block (8 bytes a step), to tell that a file's edges read the same
@@ -113,6 +142,8 @@ std::string differing_keys(const std::string& a, const std::string& b) {
 }
 
 }  // namespace
+
+std::uint64_t roadmap_checksum(const char* data, std::size_t size) { return XXH3_64bits(data, size); }
 
 std::string PreparedRoadmap::difference(const PlanningSettings& s) const {
     const PlanningSettings& r = data_->settings;
@@ -180,7 +211,7 @@ std::string PreparedRoadmap::to_bytes() const {
         w.u32(e.b);
         w.u8(e.modes);
     });
-    w.u64(fnv1a64(w.out.data(), w.out.size()));
+    w.u64(roadmap_checksum(w.out.data(), w.out.size()));
     return w.out;
 }
 
@@ -224,7 +255,8 @@ std::shared_ptr<PreparedRoadmap::Data> read_roadmap(std::uint64_t size, const Ro
     const auto defer = [&defect](const std::string& why) {
         if (defect.empty()) defect = why;
     };
-    std::uint64_t hash = fnv1a64(head, kHeaderBytes);
+    Checksum hash;
+    hash.add(head, kHeaderBytes);
     auto data = std::make_shared<PreparedRoadmap::Data>();
     PlanningSettings& s = data->settings;
     s.thresholds.min_inv_kappa = read_le_f64(head + 44);
@@ -249,7 +281,7 @@ std::shared_ptr<PreparedRoadmap::Data> read_roadmap(std::uint64_t size, const Ro
 
     std::string fingerprint(static_cast<std::size_t>(geometry_size + scene_size), '\0');
     fetch(fingerprint.data(), fingerprint.size(), kHeaderBytes);
-    hash = fnv1a64(fingerprint.data(), fingerprint.size(), hash);
+    hash.add(fingerprint.data(), fingerprint.size());
     if (defect.empty()) {
         try {
             s.mechanism = Mechanism(Geometry::from_json(fingerprint.substr(0, geometry_size), source + " geometry"));
@@ -267,12 +299,12 @@ std::shared_ptr<PreparedRoadmap::Data> read_roadmap(std::uint64_t size, const Ro
     std::vector<char> block(kBlockRecords * std::max(kPoseBytes, kEdgeBytes));
     const Box2 box = defect.empty() ? s.mechanism.reachable_box() : Box2{};
     std::size_t switch_arc_count = 0, motion_arc_count = 0;
-    data->poses.resize(pose_count);  // both bounded by the file's size (checked above)
+    resize_on_huge_pages(data->poses, pose_count);  // both bounded by the file's size (checked above)
     data->modes.resize(pose_count);
     for (std::uint64_t first = 0; first < pose_count; first += kBlockRecords) {
         const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(kBlockRecords, pose_count - first));
         fetch(block.data(), n * kPoseBytes, pose_at + first * kPoseBytes);
-        hash = fnv1a64(block.data(), n * kPoseBytes, hash);
+        hash.add(block.data(), n * kPoseBytes);
         for (std::size_t k = 0; k < n && defect.empty(); ++k) {
             const char* r = block.data() + k * kPoseBytes;
             const std::size_t i = static_cast<std::size_t>(first) + k;
@@ -304,7 +336,7 @@ std::shared_ptr<PreparedRoadmap::Data> read_roadmap(std::uint64_t size, const Ro
     for (std::uint64_t first = 0; first < edge_count; first += kBlockRecords) {
         const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(kBlockRecords, edge_count - first));
         fetch(block.data(), n * kEdgeBytes, edge_at + first * kEdgeBytes);
-        hash = fnv1a64(block.data(), n * kEdgeBytes, hash);
+        hash.add(block.data(), n * kEdgeBytes);
         first_read = reread_hash(block.data(), n * kEdgeBytes, first_read);
         for (std::size_t k = 0; k < n && defect.empty(); ++k) {
             const char* r = block.data() + k * kEdgeBytes;
@@ -327,7 +359,7 @@ std::shared_ptr<PreparedRoadmap::Data> read_roadmap(std::uint64_t size, const Ro
             }
         }
     }
-    if (hash != stored) fail("checksum mismatch: the file is corrupt");
+    if (hash.value() != stored) fail("checksum mismatch: the file is corrupt");
     if (!defect.empty()) fail(defect);
     // The search's arc and vertex indices are 32 bits (a build stops before that).
     if (motion_arc_count + switch_arc_count > kMaxArcs)
@@ -336,8 +368,8 @@ std::shared_ptr<PreparedRoadmap::Data> read_roadmap(std::uint64_t size, const Ro
 
     for (std::size_t p = 0; p < pose_count; ++p) adjacency[p + 1] += adjacency[p];
     const std::size_t ends = static_cast<std::size_t>(2 * edge_count);
-    data->neighbour.resize(ends);
-    data->neighbour_modes.resize(ends);
+    resize_on_huge_pages(data->neighbour, ends);
+    resize_on_huge_pages(data->neighbour_modes, ends);
     std::uint64_t second_read = 0;
     for (std::uint64_t first = 0; first < edge_count; first += kBlockRecords) {
         const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(kBlockRecords, edge_count - first));

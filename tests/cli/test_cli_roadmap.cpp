@@ -101,9 +101,9 @@ TEST_CASE("vam plan --roadmap refuses a damaged file with exit 3 and writes noth
         CHECK_THAT(slurp(dir / "stderr.txt"), Contains("checksum mismatch"));
     }
     SECTION("another version") {
-        write_copy(dir, [](std::string& b) { b[8] = 2; });
+        write_copy(dir, [](std::string& b) { b[8] = 1; });
         CHECK(run_vam(args, dir) == 3);
-        CHECK_THAT(slurp(dir / "stderr.txt"), Contains("format version 2, this program reads 1"));
+        CHECK_THAT(slurp(dir / "stderr.txt"), Contains("format version 1, this program reads 2"));
     }
     CHECK(only_logs(dir));
 }

@@ -177,8 +177,8 @@ TEST_CASE("damaged roadmap files are refused, naming the cause", "[prepared][fil
     }
     SECTION("another version") {
         std::string bad = good;
-        bad[8] = 2;
-        CHECK_THAT(refusal(bad), Contains("format version 2, this program reads 1"));
+        bad[8] = 1;  // the FNV-1a format
+        CHECK_THAT(refusal(bad), Contains("format version 1, this program reads 2"));
     }
     SECTION("not a roadmap") { CHECK_THAT(refusal(std::string(200, 'x')), Contains("not a roadmap file")); }
     SECTION("a count larger than the file") {

@@ -18,7 +18,7 @@ using Catch::Matchers::Contains;
 namespace {
 
 // The file layout of docs/planner.md: a 116-byte header (sizes at bytes 12, 20, 28, 36),
-// the fingerprint, 25 bytes a pose, 9 an edge, and the FNV-1a-64 of all before it.
+// the fingerprint, 25 bytes a pose, 9 an edge, and the checksum of all before it.
 constexpr std::size_t kHeader = 116, kPose = 25, kEdge = 9;
 
 std::uint64_t get_u64(const std::string& s, std::size_t at) {
@@ -29,14 +29,7 @@ std::uint64_t get_u64(const std::string& s, std::size_t at) {
 void put_u64(std::string& s, std::size_t at, std::uint64_t v) {
     for (int i = 0; i < 8; ++i) s[at + i] = static_cast<char>((v >> (8 * i)) & 0xFF);
 }
-void forge_checksum(std::string& s) {
-    std::uint64_t h = 0xcbf29ce484222325ull;
-    for (std::size_t i = 0; i + 8 < s.size(); ++i) {
-        h ^= static_cast<unsigned char>(s[i]);
-        h *= 0x100000001b3ull;
-    }
-    put_u64(s, s.size() - 8, h);
-}
+void forge_checksum(std::string& s) { put_u64(s, s.size() - 8, roadmap_checksum(s.data(), s.size() - 8)); }
 
 std::string small_roadmap() {
     RoadmapBuildOptions o;

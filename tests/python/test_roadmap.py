@@ -104,8 +104,8 @@ def test_damaged_files_and_bad_arguments_are_value_errors(roadmap, tmp_path):
     path.write_bytes(data[: len(data) // 2])
     with pytest.raises(ValueError, match="truncated"):
         vam.Roadmap.load(path)
-    path.write_bytes(data[:8] + b"\x02" + data[9:])
-    with pytest.raises(ValueError, match="format version 2, this program reads 1"):
+    path.write_bytes(data[:8] + b"\x01" + data[9:])
+    with pytest.raises(ValueError, match="format version 1, this program reads 2"):
         vam.Roadmap.load(path)
     flipped = bytearray(data)
     flipped[-100] ^= 1

@@ -132,7 +132,7 @@ public:
     std::string to_bytes() const;
     /// Reads to_bytes()'s format. Every defect is vam::Error(InvalidInput) whose field
     /// is `source` and whose reason names the cause ("truncated: ...", "checksum
-    /// mismatch ...", "format version 2, this program reads 1", ...).
+    /// mismatch ...", "format version 1, this program reads 2", ...).
     static PreparedRoadmap from_bytes(const std::string& bytes, const std::string& source = "roadmap");
     /// Reads and validates a file (from_bytes with the path as source).
     static PreparedRoadmap load(const std::string& path);
@@ -144,7 +144,12 @@ private:
     std::shared_ptr<const Data> data_;
 };
 
-/// The format version this program reads and writes.
-constexpr std::uint32_t kRoadmapFormatVersion = 1;
+/// The format version this program reads and writes (2: the XXH3-64 checksum; 1 had
+/// FNV-1a-64, and is refused naming both versions).
+constexpr std::uint32_t kRoadmapFormatVersion = 2;
+
+/// The checksum a roadmap file ends with, of the `size` bytes before it (XXH3-64, seed 0;
+/// docs/planner.md, "Prepared roadmaps: the file"): for tools that write or mend files.
+std::uint64_t roadmap_checksum(const char* data, std::size_t size);
 
 }  // namespace vam::planner
