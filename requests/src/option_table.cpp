@@ -180,7 +180,7 @@ std::vector<OptionSpec> make_table() {
          "docs/elastostatics.md): indices adds P's deflection dx,dy,dphi_deg under it (geometry units, degrees), "
          "workspace draws its deflection maps",
          "each component's magnitude; the deflections C w must stay finite", analysis, kCli,
-         "Python gives mech.compliance and mech.deflection; the server does not show deflections", {}});
+         "Python gives mech.compliance and mech.deflection; the server's POST /api/indices takes process_wrench", {}});
     const std::string tables_only =
         "the server's /api/map draws one map, not the tables (its own phi_deg and grid, defaults 0 and 101)";
     add({"table", "--table", T::Choice, "", -1e308, 1e308, false, false, "both", "Which table: 2, 3 or both", "",

@@ -95,9 +95,22 @@ int grid_of(double g, const std::string& text, const ServerSettings& settings) {
 }  // namespace
 
 IndicesRequest parse_indices_request(const std::string& body, const ServerSettings& settings) {
-    const json doc = read_object(body, {"poses", "mode", "scene"});
+    const json doc = read_object(body, {"poses", "mode", "scene", "process_wrench"});
     IndicesRequest r;
     r.scene = scene_of(doc);
+    if (doc.contains("process_wrench")) {
+        const json& w = doc["process_wrench"];
+        if (!w.is_array() || w.size() != 3) throw_invalid("process_wrench", "must be [Fx, Fy, Mz], three numbers");
+        Eigen::Vector3d wrench;
+        for (int i = 0; i < 3; ++i) {
+            const std::string key = "process_wrench[" + std::to_string(i) + "]";
+            wrench[i] = finite_number(w[static_cast<std::size_t>(i)], key);
+            // The bound of `vam indices --process-wrench` (the option table's).
+            requests::check_bounds(requests::option("indices", "process_wrench"), wrench[i],
+                                   w[static_cast<std::size_t>(i)].dump(), key);
+        }
+        r.process_wrench = wrench;
+    }
     if (doc.contains("mode")) r.mode = static_cast<int>(whole_number(doc["mode"], "mode", 0, 8));
     if (!doc.contains("poses")) throw_invalid("poses", "is required: [[x, y, phi_deg], ...]");
     const json& poses = doc["poses"];

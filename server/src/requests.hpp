@@ -5,8 +5,11 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "vam/kinematics/pose.hpp"
 #include "vam/server/server.hpp"
@@ -17,9 +20,11 @@ struct IndicesRequest {
     std::vector<Pose> poses;  ///< phi in radians
     int mode = 0;             ///< 1-8, or 0 for all eight
     std::shared_ptr<const Scene> scene;  ///< the body's scene; null: the served one
+    /// The process wrench [Fx, Fy, Mz] at P (N, N m) whose deflections the answer adds; none: no deflections.
+    std::optional<Eigen::Vector3d> process_wrench;
 };
-/// {"poses": [[x, y, phi_deg], ...], "mode": 0..8, "scene": {...}}; throws vam::Error
-/// naming the key.
+/// {"poses": [[x, y, phi_deg], ...], "mode": 0..8, "scene": {...}, "process_wrench":
+/// [Fx, Fy, Mz]}; throws vam::Error naming the key.
 IndicesRequest parse_indices_request(const std::string& body, const ServerSettings& settings);
 
 struct MapRequest {

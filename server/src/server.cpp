@@ -26,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "assets.hpp"
+#include "deflection.hpp"
 #include "options_document.hpp"
 #include "forward.hpp"
 #include "requests.hpp"
@@ -549,7 +550,10 @@ struct Server::Impl {
             release_reserved();
             reserve(kIndicesBytesPerPose * static_cast<double>(r.poses.size()));
             std::optional<ModeEvaluator> own;
-            send_json(res, 200, io::indices_document(evaluator_for(r.scene, own), r.poses, r.mode));
+            nlohmann::json doc = io::indices_document(evaluator_for(r.scene, own), r.poses, r.mode);
+            if (r.process_wrench)
+                doc["deflection"] = deflection_document(base.mechanism, r.poses, r.mode, *r.process_wrench);
+            send_json(res, 200, doc);
         });
     }
 
