@@ -68,7 +68,8 @@ double rest_to_rest_time(double distance, double v, double a) {
 double duration_lower_bound(const PlanningSettings& settings, const ModePath& path, const TrajectoryOptions& timing) {
     if (path.waypoints.empty()) throw_invalid("path", "is empty");
     const Mechanism& m = settings.mechanism;
-    const double v = deg_to_rad(timing.max_velocity_deg_s), a = deg_to_rad(timing.max_acceleration_deg_s2);
+    // Each joint under its own limits.
+    const std::array<double, 3> v_deg = timing.velocity_limits_deg_s(), a_deg = timing.acceleration_limits_deg_s2();
     double total = 0.0;
     std::array<double, 3> travel{};  // net travel of each joint along the current run
     std::array<double, 3> q_prev{};
@@ -79,7 +80,8 @@ double duration_lower_bound(const PlanningSettings& settings, const ModePath& pa
     };
     const auto close_run = [&] {
         double run = 0.0;
-        for (double d : travel) run = std::max(run, rest_to_rest_time(std::abs(d), v, a));
+        for (int i = 0; i < 3; ++i)
+            run = std::max(run, rest_to_rest_time(std::abs(travel[i]), deg_to_rad(v_deg[i]), deg_to_rad(a_deg[i])));
         total += run;
         travel = {};
     };
@@ -107,8 +109,13 @@ DurationBoundObjective::DurationBoundObjective(const ob::SpaceInformationPtr& si
     if (!si || !dynamic_cast<const ModeStateSpace*>(si->getStateSpace().get()))
         throw_invalid("si", "needs a SpaceInformation on a ModeStateSpace");
     timing.validate();
-    v_ = deg_to_rad(timing.max_velocity_deg_s);
-    hold_ = timing.switch_duration_s + v_ / deg_to_rad(timing.max_acceleration_deg_s2);
+    const std::array<double, 3> v = timing.velocity_limits_deg_s(), a = timing.acceleration_limits_deg_s2();
+    double ramp = 0.0;  // the longest of the joints' stops from full speed
+    for (int i = 0; i < 3; ++i) {
+        v_[i] = deg_to_rad(v[i]);
+        ramp = std::max(ramp, v_[i] / deg_to_rad(a[i]));
+    }
+    hold_ = timing.switch_duration_s + ramp;
     description_ = "estimated duration: joint travel / velocity limit, + hold and stops per switch";
     const std::optional<DynamicsParameters>& d = mechanism.geometry().dynamics;
     if (torque_share && d && d->max_torque) {
@@ -138,7 +145,8 @@ ob::Cost DurationBoundObjective::motionCost(const ob::State* s1, const ob::State
         !mode_joints(mechanism_, ModeStateSpace::pose(s2), m1, b))
         return infiniteCost();
     double t = 0.0;
-    for (double d : joint_change(a, b)) t = std::max(t, std::abs(d) / v_);
+    const std::array<double, 3> d = joint_change(a, b);
+    for (int i = 0; i < 3; ++i) t = std::max(t, std::abs(d[i]) / v_[i]);
     if (dynamics_ && t > 0.0)
         t *= std::max(torque_factor(ModeStateSpace::pose(s1), m1), torque_factor(ModeStateSpace::pose(s2), m1));
     return ob::Cost(t);
@@ -153,8 +161,8 @@ ob::Cost DurationBoundObjective::motionCostHeuristic(const ob::State* s1, const 
     double best = std::numeric_limits<double>::infinity();
     for (const ActuatingMode& m : all_actuating_modes()) {
         double t = 0.0;
-        for (double d : joint_change(actuated_joints(mechanism_, p1, m), actuated_joints(mechanism_, p2, m)))
-            t = std::max(t, std::abs(d) / v_);
+        const std::array<double, 3> d = joint_change(actuated_joints(mechanism_, p1, m), actuated_joints(mechanism_, p2, m));
+        for (int i = 0; i < 3; ++i) t = std::max(t, std::abs(d[i]) / v_[i]);
         best = std::min(best, t);
     }
     return ob::Cost(best);

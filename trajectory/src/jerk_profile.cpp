@@ -37,8 +37,9 @@ struct Bounds {
     double v = 0.0, a = 0.0, j = 0.0;
 };
 
+// Per joint.
 struct Limits {
-    double v, a, j;
+    Eigen::Vector3d v, a, j;
 };
 
 // The candidate bounds of a piece: every (fV, gA) share that leaves positive A and J.
@@ -46,9 +47,9 @@ std::vector<Bounds> candidates(const PieceBounds& p, const Limits& l) {
     double vmax = kInf;
     for (int i = 0; i < 3; ++i) {
         if (p.p1[i] < kStill) continue;
-        vmax = std::min(vmax, l.v / p.p1[i]);
-        if (p.p2[i] > 0.0) vmax = std::min(vmax, std::sqrt(l.a / p.p2[i]));
-        if (p.p3[i] > 0.0) vmax = std::min(vmax, std::cbrt(l.j / p.p3[i]));
+        vmax = std::min(vmax, l.v[i] / p.p1[i]);
+        if (p.p2[i] > 0.0) vmax = std::min(vmax, std::sqrt(l.a[i] / p.p2[i]));
+        if (p.p3[i] > 0.0) vmax = std::min(vmax, std::cbrt(l.j[i] / p.p3[i]));
     }
     std::vector<Bounds> out;
     if (!(vmax < kInf)) return out;  // no joint moves: handled by the caller
@@ -59,8 +60,8 @@ std::vector<Bounds> candidates(const PieceBounds& p, const Limits& l) {
         double amax = kInf;
         for (int i = 0; i < 3; ++i) {
             if (p.p1[i] < kStill) continue;
-            amax = std::min(amax, (l.a - p.p2[i] * v * v) / p.p1[i]);
-            if (p.p2[i] > 0.0) amax = std::min(amax, (l.j - p.p3[i] * v * v * v) / (3.0 * p.p2[i] * v));
+            amax = std::min(amax, (l.a[i] - p.p2[i] * v * v) / p.p1[i]);
+            if (p.p2[i] > 0.0) amax = std::min(amax, (l.j[i] - p.p3[i] * v * v * v) / (3.0 * p.p2[i] * v));
         }
         if (!(amax > 0.0)) continue;
         for (const double g : kAccelerationShares) {
@@ -68,7 +69,7 @@ std::vector<Bounds> candidates(const PieceBounds& p, const Limits& l) {
             double jmax = kInf;
             for (int i = 0; i < 3; ++i)
                 if (p.p1[i] >= kStill)
-                    jmax = std::min(jmax, (l.j - 3.0 * p.p2[i] * v * a - p.p3[i] * v * v * v) / p.p1[i]);
+                    jmax = std::min(jmax, (l.j[i] - 3.0 * p.p2[i] * v * a - p.p3[i] * v * v * v) / p.p1[i]);
             if (jmax > 0.0) out.push_back({v, a, jmax});
         }
     }
@@ -178,6 +179,21 @@ TimeScaling jerk_limited_scaling(const std::vector<PathGridPoint>& grid, const s
         require_finite(field, value);
         if (!(value > 0.0)) throw_invalid(field, "must be positive");
     }
+    return jerk_limited_scaling(grid, junctions, Eigen::Vector3d::Constant(v), Eigen::Vector3d::Constant(a),
+                                Eigen::Vector3d::Constant(j), variation);
+}
+
+TimeScaling jerk_limited_scaling(const std::vector<PathGridPoint>& grid, const std::vector<double>& junctions,
+                                 const Eigen::Vector3d& v, const Eigen::Vector3d& a, const Eigen::Vector3d& j,
+                                 double variation) {
+    for (const auto& [field, value] : {std::pair<const char*, const Eigen::Vector3d*>{"max_velocity", &v},
+                                       {"max_acceleration", &a}, {"max_jerk", &j}}) {
+        for (int i = 0; i < 3; ++i) {
+            const std::string f = std::string(field) + "[" + std::to_string(i) + "]";
+            require_finite(f, (*value)[i]);
+            if (!((*value)[i] > 0.0)) throw_invalid(f, "must be positive");
+        }
+    }
     require_finite("variation", variation);
     if (grid.size() < 2) throw_invalid("grid", "needs at least two points");
     if (junctions.size() < 2) throw_invalid("junctions", "needs at least two values (0 and the extent)");
@@ -200,9 +216,9 @@ TimeScaling jerk_limited_scaling(const std::vector<PathGridPoint>& grid, const s
     auto local_speed = [&](const PathGridPoint& p) {
         double out = kInf;
         for (int i = 0; i < 3; ++i) {
-            if (std::abs(p.qp[i]) >= kStill) out = std::min(out, v / std::abs(p.qp[i]));
-            if (p.qpp[i] != 0.0) out = std::min(out, std::sqrt(a / std::abs(p.qpp[i])));
-            if (p.qppp[i] != 0.0) out = std::min(out, std::cbrt(j / std::abs(p.qppp[i])));
+            if (std::abs(p.qp[i]) >= kStill) out = std::min(out, v[i] / std::abs(p.qp[i]));
+            if (p.qpp[i] != 0.0) out = std::min(out, std::sqrt(a[i] / std::abs(p.qpp[i])));
+            if (p.qppp[i] != 0.0) out = std::min(out, std::cbrt(j[i] / std::abs(p.qppp[i])));
         }
         return out;
     };

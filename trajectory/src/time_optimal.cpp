@@ -70,17 +70,17 @@ std::vector<ConstraintRow> interval_rows(const std::vector<ConstraintRow>& here,
 }  // namespace
 
 void JointVelocityConstraint::rows(const PathGridPoint& p, std::vector<ConstraintRow>& out) const {
-    for (int i = 0; i < 3; ++i) out.push_back({0.0, p.qp[i] * p.qp[i], -kInf, limit_ * limit_});
+    for (int i = 0; i < 3; ++i) out.push_back({0.0, p.qp[i] * p.qp[i], -kInf, limit_[i] * limit_[i]});
 }
 
 void JointAccelerationConstraint::rows(const PathGridPoint& p, std::vector<ConstraintRow>& out) const {
-    for (int i = 0; i < 3; ++i) out.push_back({p.qp[i], p.qpp[i], -limit_, limit_});
+    for (int i = 0; i < 3; ++i) out.push_back({p.qp[i], p.qpp[i], -limit_[i], limit_[i]});
 }
 
 void JointJerkSpeedConstraint::rows(const PathGridPoint& p, std::vector<ConstraintRow>& out) const {
     for (int i = 0; i < 3; ++i) {
         const double d3 = std::abs(p.qppp[i]);
-        if (d3 > 0.0) out.push_back({0.0, 1.0, -kInf, std::pow(share_ * limit_ / d3, 2.0 / 3.0)});
+        if (d3 > 0.0) out.push_back({0.0, 1.0, -kInf, std::pow(share_ * limit_[i] / d3, 2.0 / 3.0)});
     }
 }
 

@@ -90,7 +90,7 @@ TimeScaling within_torque_limit(const DynamicsModel& model, const SmoothCurve& c
 TimeScaling within_torque_limit(const Mechanism& m, const SmoothCurve& curve, const TimeScaling& scaling,
                                 const TrajectoryOptions& o, const Eigen::Vector3d& wrench, double start) {
     const auto& d = m.geometry().dynamics;
-    if (!d || !d->max_torque || o.max_jerk_deg_s3 > 0.0) return scaling;
+    if (!d || !d->max_torque || o.has_jerk_limit()) return scaling;
     const DynamicsModel model(m);
     const Eigen::Vector3d limit((*d->max_torque)[0], (*d->max_torque)[1], (*d->max_torque)[2]);
     const double h = std::min(o.dt / 3.0, 1e-3);

@@ -18,7 +18,7 @@
 namespace vam {
 namespace {
 
-void require_positive(const char* field, double v) {
+void require_positive(const std::string& field, double v) {
     require_finite(field, v);
     if (!(v > 0.0)) throw_invalid(field, "must be positive");
 }
@@ -105,11 +105,67 @@ TrajectorySample make_sample(const Mechanism& m, double t, const Pose& pose, Act
 
 }  // namespace
 
+std::array<double, 3> TrajectoryOptions::velocity_limits_deg_s() const {
+    return max_joint_velocity_deg_s.value_or(std::array<double, 3>{max_velocity_deg_s, max_velocity_deg_s, max_velocity_deg_s});
+}
+
+std::array<double, 3> TrajectoryOptions::acceleration_limits_deg_s2() const {
+    const double a = max_acceleration_deg_s2;
+    return max_joint_acceleration_deg_s2.value_or(std::array<double, 3>{a, a, a});
+}
+
+std::array<double, 3> TrajectoryOptions::jerk_limits_deg_s3() const {
+    return max_joint_jerk_deg_s3.value_or(std::array<double, 3>{max_jerk_deg_s3, max_jerk_deg_s3, max_jerk_deg_s3});
+}
+
+bool TrajectoryOptions::has_jerk_limit() const {
+    const std::array<double, 3> j = jerk_limits_deg_s3();
+    return j[0] > 0.0 && j[1] > 0.0 && j[2] > 0.0;
+}
+
+void TrajectoryOptions::set_velocity_limit(double deg_s) {
+    max_velocity_deg_s = deg_s;
+    max_joint_velocity_deg_s.reset();
+}
+
+void TrajectoryOptions::set_acceleration_limit(double deg_s2) {
+    max_acceleration_deg_s2 = deg_s2;
+    max_joint_acceleration_deg_s2.reset();
+}
+
+void TrajectoryOptions::set_jerk_limit(double deg_s3) {
+    max_jerk_deg_s3 = deg_s3;
+    max_joint_jerk_deg_s3.reset();
+}
+
 void TrajectoryOptions::validate() const {
-    require_positive("max_velocity_deg_s", max_velocity_deg_s);
-    require_positive("max_acceleration_deg_s2", max_acceleration_deg_s2);
-    require_finite("max_jerk_deg_s3", max_jerk_deg_s3);
-    if (max_jerk_deg_s3 < 0.0) throw_invalid("max_jerk_deg_s3", "must not be negative (0: no jerk limit)");
+    // A per-joint limit replaces its scalar, which is then not checked (it is unused).
+    const auto joints = [](const char* field, const std::array<double, 3>& v, bool jerk) {
+        for (int i = 0; i < 3; ++i) {
+            const std::string f = std::string(field) + "[" + std::to_string(i) + "]";
+            require_finite(f, v[i]);
+            if (!jerk) require_positive(f, v[i]);
+            else if (v[i] < 0.0) throw_invalid(f, "must not be negative (0: no jerk limit)");
+        }
+        // One jerk-limited timing serves the three joints: no limit on one joint beside
+        // limits on the others (0 for all three: none).
+        if (jerk && (v[0] > 0.0 || v[1] > 0.0 || v[2] > 0.0)) {
+            for (int i = 0; i < 3; ++i)
+                if (v[i] == 0.0)
+                    throw_invalid(std::string(field) + "[" + std::to_string(i) + "]",
+                                  "must be positive when another joint has a jerk limit (0 for all three: none)");
+        }
+    };
+    if (max_joint_velocity_deg_s) joints("max_joint_velocity_deg_s", *max_joint_velocity_deg_s, false);
+    else require_positive("max_velocity_deg_s", max_velocity_deg_s);
+    if (max_joint_acceleration_deg_s2) joints("max_joint_acceleration_deg_s2", *max_joint_acceleration_deg_s2, false);
+    else require_positive("max_acceleration_deg_s2", max_acceleration_deg_s2);
+    if (max_joint_jerk_deg_s3) {
+        joints("max_joint_jerk_deg_s3", *max_joint_jerk_deg_s3, true);
+    } else {
+        require_finite("max_jerk_deg_s3", max_jerk_deg_s3);
+        if (max_jerk_deg_s3 < 0.0) throw_invalid("max_jerk_deg_s3", "must not be negative (0: no jerk limit)");
+    }
     require_finite("switch_duration_s", switch_duration_s);
     if (switch_duration_s < 0.0) throw_invalid("switch_duration_s", "must not be negative");
     require_positive("dt", dt);
@@ -158,7 +214,7 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
     // along the segments of the polyline it replaces (exactly as blend = 0 times them),
     // and the faster of the two is kept: smoothing never loses to stopping
     // (docs/planner.md, "Jerk").
-    const bool compare_stops = o.max_jerk_deg_s3 > 0.0 && !(o.blend && *o.blend == 0.0);
+    const bool compare_stops = o.has_jerk_limit() && !(o.blend && *o.blend == 0.0);
     std::vector<std::optional<TimeScaling>> timed;  // per curve, when timed while smoothing
     auto close_run = [&](ActuatingMode mode) {
         SmoothRun r = smooth_run(validator, run, mode, o.blend);

@@ -96,8 +96,19 @@ std::vector<PathGridPoint> joint_path_grid(const Mechanism& m, const SmoothCurve
     return grid;
 }
 
+JointRateLimits joint_rate_limits(const TrajectoryOptions& o, double factor) {
+    JointRateLimits l;
+    const std::array<double, 3> v = o.velocity_limits_deg_s(), a = o.acceleration_limits_deg_s2(), j = o.jerk_limits_deg_s3();
+    for (int i = 0; i < 3; ++i) {
+        l.velocity[i] = factor * deg_to_rad(v[i]);
+        l.acceleration[i] = factor * deg_to_rad(a[i]);
+        l.jerk[i] = factor * deg_to_rad(j[i]);
+    }
+    return l;
+}
+
 SampledPeaks sampled_peaks(const Mechanism& m, const SmoothCurve& c, const TimeScaling& scaling, double h,
-                           const Eigen::Vector3d& limits) {
+                           const JointRateLimits* limits, bool where) {
     const double duration = scaling.duration();
     const long n = static_cast<long>(std::ceil(duration / h));
     std::vector<std::array<double, 3>> q;
@@ -120,10 +131,12 @@ SampledPeaks sampled_peaks(const Mechanism& m, const SmoothCurve& c, const TimeS
             p.velocity = std::max(p.velocity, std::abs(d1) / h);
             p.acceleration = std::max(p.acceleration, std::abs(d2) / (h * h));
             p.jerk = std::max(p.jerk, std::abs(d3) / (h * h * h));
-            if (limits[0] > 0.0) {
-                const double r = std::max({std::abs(d1) / h / limits[0], std::sqrt(std::abs(d2) / (h * h) / limits[1]),
-                                           std::cbrt(std::abs(d3) / (h * h * h) / limits[2])});
-                if (r > 1.0) p.over.emplace_back(at[j - 1], r);
+            if (limits) {
+                const double r = std::max({std::abs(d1) / h / limits->velocity[i],
+                                           std::sqrt(std::abs(d2) / (h * h) / limits->acceleration[i]),
+                                           std::cbrt(std::abs(d3) / (h * h * h) / limits->jerk[i])});
+                p.ratio = std::max(p.ratio, r);
+                if (where && r > 1.0) p.over.emplace_back(at[j - 1], r);
             }
         }
     }
@@ -137,13 +150,14 @@ namespace {
 // limit): velocity / lambda, acceleration / lambda^2, jerk / lambda^3, and the dynamic part
 // of the torques / lambda^2. Returns the dilated scaling, or nothing after 12 rounds.
 std::optional<TimeScaling> within_limits(const Mechanism& m, const SmoothCurve& c, const TimeScaling& base,
-                                         double window, const Eigen::Vector3d& limits,
+                                         double window, const JointRateLimits& limits,
                                          const std::optional<TorqueLimit>& torque, double h) {
     double lambda = 1.0;
     for (int it = 0; it < 12; ++it) {
         TimeScaling candidate = base.with_smoothing(window, lambda);
-        const SampledPeaks p = sampled_peaks(m, c, candidate, h);
-        double over = std::max({p.velocity / limits[0], std::sqrt(p.acceleration / limits[1]), std::cbrt(p.jerk / limits[2])});
+        // Each joint against its own limits.
+        const SampledPeaks p = sampled_peaks(m, c, candidate, h, &limits, false);
+        double over = p.ratio;
         if (torque) over = std::max(over, std::sqrt(torque_dilation_sq(*torque, c, candidate, h) / 0.995));
         if (over <= 1.0) return candidate;
         lambda *= over * 1.002;
@@ -158,22 +172,23 @@ std::optional<TimeScaling> within_limits(const Mechanism& m, const SmoothCurve& 
 std::optional<TimeScaling> averaged_scaling(const Mechanism& m, const SmoothCurve& c, const TrajectoryOptions& o,
                                             const std::vector<PathGridPoint>& grid,
                                             std::vector<std::shared_ptr<const PathConstraint>> constraints,
-                                            const Eigen::Vector3d& limits, const std::optional<TorqueLimit>& torque,
+                                            const JointRateLimits& limits, const std::optional<TorqueLimit>& torque,
                                             double h) {
-    const double a = o.limit_fraction * deg_to_rad(o.max_acceleration_deg_s2);
-    const double j = o.limit_fraction * deg_to_rad(o.max_jerk_deg_s3);
-    constraints.push_back(std::make_shared<JointJerkSpeedConstraint>(deg_to_rad(o.max_jerk_deg_s3), 0.5));
+    // The smoothing window: the shortest joint ramp a / j at these limits (each joint's own).
+    const JointRateLimits fraction = joint_rate_limits(o, o.limit_fraction);
+    const double a_over_j = (fraction.acceleration.array() / fraction.jerk.array()).minCoeff();
+    constraints.push_back(std::make_shared<JointJerkSpeedConstraint>(joint_rate_limits(o, 1.0).jerk, 0.5));
     const TimeScaling optimal = time_optimal_scaling(grid, constraints);
     std::optional<TimeScaling> best;
     auto keep = [&](const std::optional<TimeScaling>& t) {
         if (t && (!best || t->duration() < best->duration())) best = t;
     };
     for (const double factor : {0.5, 1.0, 2.0, 4.0}) {
-        const double window = factor * a / j;
+        const double window = factor * a_over_j;
         std::vector<double> caps(grid.size(), std::numeric_limits<double>::infinity());
         TimeScaling base = optimal;
         for (int it = 0; it < 6; ++it) {
-            const SampledPeaks p = sampled_peaks(m, c, base.with_smoothing(window, 1.0), h, limits);
+            const SampledPeaks p = sampled_peaks(m, c, base.with_smoothing(window, 1.0), h, &limits);
             if (p.over.empty()) break;
             const auto& gs = base.grid_s();
             const auto& gx = base.grid_x();
@@ -197,10 +212,11 @@ std::optional<TimeScaling> averaged_scaling(const Mechanism& m, const SmoothCurv
 
 TimeScaling time_curve(const Mechanism& m, const SmoothCurve& c, const TrajectoryOptions& o,
                        const Eigen::Vector3d& wrench) {
-    const double v = o.limit_fraction * deg_to_rad(o.max_velocity_deg_s);
-    const double a = o.limit_fraction * deg_to_rad(o.max_acceleration_deg_s2);
+    // Each joint within its own limits (TrajectoryOptions: the limits in force).
+    const JointRateLimits fraction = joint_rate_limits(o, o.limit_fraction);
     std::vector<std::shared_ptr<const PathConstraint>> constraints{
-        std::make_shared<JointVelocityConstraint>(v), std::make_shared<JointAccelerationConstraint>(a)};
+        std::make_shared<JointVelocityConstraint>(fraction.velocity),
+        std::make_shared<JointAccelerationConstraint>(fraction.acceleration)};
     // The torque limit (docs/dynamics.md): a constraint beside the joint limits, with the
     // same safety factor.
     const std::optional<TorqueLimit> torque = torque_limit_of(m, wrench);
@@ -208,7 +224,7 @@ TimeScaling time_curve(const Mechanism& m, const SmoothCurve& c, const Trajector
         constraints.push_back(std::make_shared<JointTorqueConstraint>(torque->model, c, torque->limit, o.limit_fraction,
                                                                       torque->wrench));
     std::vector<PathGridPoint> grid = joint_path_grid(m, c, o);
-    if (!(o.max_jerk_deg_s3 > 0.0)) return time_optimal_scaling(grid, constraints);
+    if (!o.has_jerk_limit()) return time_optimal_scaling(grid, constraints);
 
     // q''' by differences of q'' along the grid (the jerk's path term).
     for (std::size_t i = 0; i < grid.size(); ++i) {
@@ -222,9 +238,7 @@ TimeScaling time_curve(const Mechanism& m, const SmoothCurve& c, const Trajector
     // speed bound varies by more than 2 and 1.25 (tighter bounds, more junctions at zero
     // acceleration); and the averaged TOPP-RA profile, which follows the path's varying
     // bounds (and the torque limit) where a long piece's conservative bound is slow.
-    const double j = o.limit_fraction * deg_to_rad(o.max_jerk_deg_s3);
-    const Eigen::Vector3d limits(deg_to_rad(o.max_velocity_deg_s) * 0.995, deg_to_rad(o.max_acceleration_deg_s2) * 0.995,
-                                 deg_to_rad(o.max_jerk_deg_s3) * 0.995);
+    const JointRateLimits limits = joint_rate_limits(o, 0.995);
     const double h = std::min(o.dt, 0.002);  // finer than the output, so any output rate passes
     std::optional<TimeScaling> best;
     auto keep = [&](const std::optional<TimeScaling>& t) {
@@ -232,7 +246,8 @@ TimeScaling time_curve(const Mechanism& m, const SmoothCurve& c, const Trajector
     };
     for (const double variation : {0.0, 2.0, 1.25}) {
         try {
-            keep(within_limits(m, c, jerk_limited_scaling(grid, c.junctions(), v, a, j, variation), 0.0, limits, torque, h));
+            keep(within_limits(m, c, jerk_limited_scaling(grid, c.junctions(), fraction.velocity, fraction.acceleration,
+                                                              fraction.jerk, variation), 0.0, limits, torque, h));
         } catch (const Error& e) {
             if (e.kind() != Error::Kind::Internal) throw;  // no such profile: the other candidates remain
         }

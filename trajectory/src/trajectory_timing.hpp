@@ -23,16 +23,26 @@ std::array<double, 3> actuated_at(const Mechanism& mechanism, const Pose& pose, 
 std::vector<PathGridPoint> joint_path_grid(const Mechanism& mechanism, const SmoothCurve& curve,
                                            const TrajectoryOptions& options);
 
+/// The rate limits of each actuated joint (index 0-2), rad/s, rad/s^2, rad/s^3.
+struct JointRateLimits {
+    Eigen::Vector3d velocity, acceleration, jerk;
+};
+/// The limits in force of `options` (TrajectoryOptions::velocity_limits_deg_s(), ...) times
+/// `factor`, in radians.
+JointRateLimits joint_rate_limits(const TrajectoryOptions& options, double factor);
+
 /// Largest finite differences of the actuated joints at step h over the whole timed curve
-/// (rest before and after included): velocity, acceleration and jerk, rad/s^k.
-/// With limits given, also where (the path parameter s) and by how much the samples
-/// exceed them: max(v / vmax, sqrt(a / amax), cbrt(j / jmax)) > 1.
+/// (rest before and after included): velocity, acceleration and jerk, rad/s^k, the
+/// largest over the joints. With limits given, also the largest ratio over the samples and
+/// joints, max(v_i / vmax_i, sqrt(a_i / amax_i), cbrt(j_i / jmax_i)), and, with `where`,
+/// where (the path parameter s) and by how much the samples exceed them (ratio > 1).
 struct SampledPeaks {
     double velocity = 0.0, acceleration = 0.0, jerk = 0.0;
+    double ratio = 0.0;                           ///< with limits: the largest ratio to them
     std::vector<std::pair<double, double>> over;  ///< (s, ratio)
 };
 SampledPeaks sampled_peaks(const Mechanism& mechanism, const SmoothCurve& curve, const TimeScaling& scaling,
-                           double h, const Eigen::Vector3d& limits = Eigen::Vector3d::Zero());
+                           double h, const JointRateLimits* limits = nullptr, bool where = true);
 
 /// The curve's time scaling: TOPP-RA under limit_fraction of the velocity and acceleration
 /// limits (and the torque limit); with a jerk limit, the shortest of the jerk-limited

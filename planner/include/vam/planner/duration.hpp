@@ -65,7 +65,7 @@ private:
     double torque_factor(const Pose& pose, ActuatingMode mode) const;
 
     Mechanism mechanism_;
-    double v_;     ///< rad/s
+    std::array<double, 3> v_{};  ///< rad/s, each joint's velocity limit
     double hold_;  ///< s, with the stops around a switch
     std::shared_ptr<const DynamicsModel> dynamics_;  ///< with a torque limit only
     std::array<double, 3> max_torque_{};

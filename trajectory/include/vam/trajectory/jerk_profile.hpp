@@ -47,5 +47,10 @@ SpeedChange jerk_limited_change(double v0, double v1, double max_acceleration, d
 /// joint limit is met only at rest).
 TimeScaling jerk_limited_scaling(const std::vector<PathGridPoint>& grid, const std::vector<double>& junctions,
                                  double max_velocity, double max_acceleration, double max_jerk, double variation = 0.0);
+/// The same with a limit per joint (index 0-2): joint i within max_velocity[i],
+/// max_acceleration[i], max_jerk[i]; a bad limit is named with its joint ("max_velocity[1]").
+TimeScaling jerk_limited_scaling(const std::vector<PathGridPoint>& grid, const std::vector<double>& junctions,
+                                 const Eigen::Vector3d& max_velocity, const Eigen::Vector3d& max_acceleration,
+                                 const Eigen::Vector3d& max_jerk, double variation = 0.0);
 
 }  // namespace vam

@@ -40,39 +40,45 @@ public:
     virtual void rows(const PathGridPoint& point, std::vector<ConstraintRow>& out) const = 0;
 };
 
-/// |qdot_i| = |q'_i| sdot <= limit for each joint: q'_i^2 sdot^2 <= limit^2.
+/// |qdot_i| = |q'_i| sdot <= limit_i for each joint i: q'_i^2 sdot^2 <= limit_i^2. One
+/// number is the limit of all three joints.
 class JointVelocityConstraint : public PathConstraint {
 public:
-    explicit JointVelocityConstraint(double limit) : limit_(limit) {}
+    explicit JointVelocityConstraint(double limit) : limit_(Eigen::Vector3d::Constant(limit)) {}
+    explicit JointVelocityConstraint(const Eigen::Vector3d& limit) : limit_(limit) {}
     void rows(const PathGridPoint& point, std::vector<ConstraintRow>& out) const override;
 
 private:
-    double limit_;
+    Eigen::Vector3d limit_;
 };
 
-/// |qddot_i| = |q'_i sddot + q''_i sdot^2| <= limit for each joint.
+/// |qddot_i| = |q'_i sddot + q''_i sdot^2| <= limit_i for each joint i (one number: all three).
 class JointAccelerationConstraint : public PathConstraint {
 public:
-    explicit JointAccelerationConstraint(double limit) : limit_(limit) {}
+    explicit JointAccelerationConstraint(double limit) : limit_(Eigen::Vector3d::Constant(limit)) {}
+    explicit JointAccelerationConstraint(const Eigen::Vector3d& limit) : limit_(limit) {}
     void rows(const PathGridPoint& point, std::vector<ConstraintRow>& out) const override;
 
 private:
-    double limit_;
+    Eigen::Vector3d limit_;
 };
 
 /// The part of the joint jerk that the path's own third derivative causes, |q'''_i| sdot^3,
-/// kept within `share` x limit: sdot^2 <= (share limit / |q'''_i|)^(2/3). The jerk
+/// kept within `share` x limit_i: sdot^2 <= (share limit_i / |q'''_i|)^(2/3) (one limit
+/// number: all three joints). The jerk
 /// q''' sdot^3 + 3 q'' sdot sddot + q' sdddot is not linear in (sddot, sdot^2); this
 /// term is the one that neither a smoother sddot nor slowing down elsewhere removes, and it
 /// is large only where the path bends tightly (a small corner blend), so bounding it there
 /// keeps the rest of the path fast (trajectory.hpp handles the other terms).
 class JointJerkSpeedConstraint : public PathConstraint {
 public:
-    JointJerkSpeedConstraint(double limit, double share) : limit_(limit), share_(share) {}
+    JointJerkSpeedConstraint(double limit, double share) : limit_(Eigen::Vector3d::Constant(limit)), share_(share) {}
+    JointJerkSpeedConstraint(const Eigen::Vector3d& limit, double share) : limit_(limit), share_(share) {}
     void rows(const PathGridPoint& point, std::vector<ConstraintRow>& out) const override;
 
 private:
-    double limit_, share_;
+    Eigen::Vector3d limit_;
+    double share_;
 };
 
 /// sdot^2 <= cap_k at the grid point s_k (exact matches of the grid's s; +inf: no cap). A

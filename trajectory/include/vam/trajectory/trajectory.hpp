@@ -40,9 +40,16 @@ namespace vam {
 /// blend in the path metric. The payload wrench is not here: it is the settings' one
 /// (PlanningSettings::payload_wrench), read by the validity checks and the timing alike.
 struct TrajectoryOptions {
-    double max_velocity_deg_s = 45.0;        ///< |qdot_i| of every actuated joint
-    double max_acceleration_deg_s2 = 90.0;   ///< |qddot_i| of every actuated joint
-    double max_jerk_deg_s3 = 0.0;            ///< |qdddot_i| of every actuated joint; 0: no limit
+    double max_velocity_deg_s = 45.0;        ///< |qdot_i| of every actuated joint (unless per joint below)
+    double max_acceleration_deg_s2 = 90.0;   ///< |qddot_i| of every actuated joint (unless per joint below)
+    double max_jerk_deg_s3 = 0.0;            ///< |qdddot_i| of every actuated joint; 0: no limit (unless per joint below)
+    /// Limits per actuated joint (index 0-2: the joint leg 1-3 drives in the piece's mode).
+    /// When given, each replaces its scalar above, which is then unused; the timing uses
+    /// the limits in force (velocity_limits(), ...). Jerk: all three 0 (no limit) or all
+    /// three positive (a joint without a jerk limit beside others with one is refused).
+    std::optional<std::array<double, 3>> max_joint_velocity_deg_s;
+    std::optional<std::array<double, 3>> max_joint_acceleration_deg_s2;
+    std::optional<std::array<double, 3>> max_joint_jerk_deg_s3;
     double switch_duration_s = 0.5;          ///< the mechanism stands still while clutches change
     double dt = 0.01;                        ///< output sample period, seconds (1 / rate)
     /// Corner blends: empty: as large as validity allows; 0: none (a stop at every corner,
@@ -53,7 +60,22 @@ struct TrajectoryOptions {
     int grid_per_motion = 400;               ///< time-scaling grid points per rest-to-rest piece (minimum)
     double grid_step = 0.002;                ///< time-scaling grid spacing along the curve (maximum)
 
-    void validate() const;  ///< throws vam::Error naming the field
+    /// The limits in force per joint, in degrees: the per-joint value when given, the
+    /// scalar for all three otherwise.
+    std::array<double, 3> velocity_limits_deg_s() const;
+    std::array<double, 3> acceleration_limits_deg_s2() const;
+    std::array<double, 3> jerk_limits_deg_s3() const;
+    /// Whether a jerk limit is in force (every joint's is positive).
+    bool has_jerk_limit() const;
+    /// Sets one limit for all three joints (the scalar, and clears the per-joint value).
+    void set_velocity_limit(double deg_s);
+    void set_acceleration_limit(double deg_s2);
+    void set_jerk_limit(double deg_s3);
+
+    /// Throws vam::Error naming the field: "max_velocity_deg_s", or a joint of a per-joint
+    /// limit, "max_joint_velocity_deg_s[1]" (index 0-2). Each limit finite and > 0; each
+    /// jerk finite and >= 0, all 0 or all positive.
+    void validate() const;
 };
 
 /// One output sample. Angles in radians, unwrapped along the trajectory.
