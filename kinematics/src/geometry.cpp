@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "distance_kernel.hpp"
+#include "actuator_limits_json.hpp"
 #include "dynamics_json.hpp"
 #include "elastostatics_json.hpp"
 #include "vam/kinematics/error.hpp"
@@ -95,6 +96,7 @@ void Geometry::validate() const {
     }
     joint_limits.validate();
     if (dynamics) dynamics->validate(drive);
+    actuator_limits.validate();
     if (elastostatics) elastostatics->validate();
 }
 
@@ -202,8 +204,10 @@ Geometry Geometry::from_json(const std::string& text, const std::string& source)
         else if (key == "joint_limits") g.joint_limits = read_joint_limits(*it, field);
         else if (key == "dynamics") g.dynamics = detail::read_dynamics(*it, field);
         else if (key == "elastostatics") g.elastostatics = detail::read_elastostatics(*it, field);
+        else if (key == "actuator_limits") g.actuator_limits = detail::read_actuator_limits(*it, field);
         else throw_invalid(field, "unknown key (expected base_points, platform_points, proximal_lengths, "
-                                  "distal_lengths, working_mode, drive, joint_limits, dynamics, elastostatics)");
+                                  "distal_lengths, working_mode, drive, joint_limits, dynamics, elastostatics, "
+                                  "actuator_limits)");
     }
     try {
         g.validate();
@@ -241,6 +245,7 @@ std::string Geometry::to_json() const {
     }
     if (dynamics) j["dynamics"] = detail::dynamics_json(*dynamics);
     if (elastostatics) j["elastostatics"] = detail::elastostatics_json(*elastostatics);
+    if (!actuator_limits.empty()) j["actuator_limits"] = detail::actuator_limits_json(actuator_limits);
     return j.dump(2);
 }
 

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "vam/kinematics/actuating_mode.hpp"
+#include "vam/kinematics/actuator_limits.hpp"
 #include "vam/kinematics/dynamics_parameters.hpp"
 #include "vam/kinematics/elastostatics_parameters.hpp"
 #include "vam/kinematics/joint_limits.hpp"
@@ -36,6 +37,9 @@ struct Geometry {
     JointLimits joint_limits;  ///< docs/conventions.md section 7; empty (the default) = unlimited joints
     /// Masses and inertias (docs/dynamics.md); none (the default) = a kinematic model only.
     std::optional<DynamicsParameters> dynamics;
+    /// Velocity, acceleration and jerk limits per actuator (docs/dynamics.md, "Actuator
+    /// limits"): the timing's defaults; empty (the default) = the timing options' own.
+    ActuatorLimits actuator_limits;
     /// Stiffnesses (docs/elastostatics.md), used by vam::elastostatics; none (the default) =
     /// no elastostatic model.
     std::optional<ElastostaticsParameters> elastostatics;
@@ -44,7 +48,7 @@ struct Geometry {
 
     /// Throws vam::Error naming the field: non-finite values, non-positive lengths,
     /// degenerate (collinear) base or platform triangles, a platform point at P, bad
-    /// joint limits, bad dynamics or elastostatics parameters.
+    /// joint limits, bad dynamics, actuator limits or elastostatics parameters.
     void validate() const;
 
     /// Parses the JSON geometry format of docs/conventions.md section 1; every key is optional,
