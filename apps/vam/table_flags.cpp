@@ -18,6 +18,7 @@ std::string table_value_name(const requests::OptionSpec& spec) {
         case T::Integer: return "INT";
         case T::Pose: return "X,Y,PHI";
         case T::Triple: return "FX,FY,MZ";
+        case T::Joints: return "FLOAT[,FLOAT,FLOAT]";
         case T::Modes: return "MODES";
         case T::Params: return "NAME=VALUE";
         case T::Choice: {

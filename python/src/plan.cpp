@@ -270,7 +270,7 @@ py::dict trajectory(const py::object& plan_result, const py::object& geometry, c
         }
     }
     set_timing_options(values, timing_options);
-    const vam::TrajectoryOptions timing = requests::read_timing(values, false);
+    const vam::TrajectoryOptions timing = requests::read_timing(values, false, &settings.mechanism.geometry());
     settings.payload_wrench = values.triple("payload");
     const vam::ModePath path = path_from(plan_result);
     vam::Trajectory tr;

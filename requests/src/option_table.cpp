@@ -136,16 +136,19 @@ std::vector<OptionSpec> make_table() {
          "Corner blends pass within this distance (path metric) of each waypoint; 0: stop at every corner. Default "
          "0.1 with --along; planned paths are blended as far as validity allows unless given",
          "the workspace is smaller than 1e3 in the path metric", plan, kEveryFrontEnd, "", {}});
-    add({"max_joint_jerk", "--max-joint-jerk", T::Real, "deg/s^3", 1.0, 1e10, false, true, "0",
-         "Jerk limit of every actuated joint, degrees per second cubed (0: none)",
+    add({"max_joint_jerk", "--max-joint-jerk", T::Joints, "deg/s^3", 1.0, 1e10, false, true, "0",
+         "Jerk limit of the actuated joints, degrees per second cubed: one number for all three, or one per joint "
+         "(legs 1-3; 0: none, for all three or none; default: the geometry's actuator_limits, else 0)",
          "the jerk-limited timing costs time in proportion to the duration, which grows as the limit falls", plan,
          kEveryFrontEnd, "", {}});
-    add({"max_joint_velocity", "--max-joint-velocity", T::Real, "deg/s", 0.1, 1e6, false, false, "45",
-         "Velocity limit of every actuated joint, degrees per second",
+    add({"max_joint_velocity", "--max-joint-velocity", T::Joints, "deg/s", 0.1, 1e6, false, false, "45",
+         "Velocity limit of the actuated joints, degrees per second: one number for all three, or one per joint "
+         "(legs 1-3; default: the geometry's actuator_limits, else 45)",
          "slower joints make trajectories of hours whose timing exhausts memory; faster is beyond any actuator", plan,
          kEveryFrontEnd, "", {}});
-    add({"max_joint_acceleration", "--max-joint-acceleration", T::Real, "deg/s^2", 0.01, 1e8, false, false, "90",
-         "Acceleration limit of every actuated joint, degrees per second squared",
+    add({"max_joint_acceleration", "--max-joint-acceleration", T::Joints, "deg/s^2", 0.01, 1e8, false, false, "90",
+         "Acceleration limit of the actuated joints, degrees per second squared: one number for all three, or one "
+         "per joint (legs 1-3; default: the geometry's actuator_limits, else 90)",
          "the same: the duration grows as the limit falls", plan, kEveryFrontEnd, "", {}});
     add({"switch_duration", "--switch-duration", T::Real, "s", 0.0, 3600, false, false, "0.5",
          "Time the mechanism stands still at each switch while the clutches change, seconds",
@@ -314,7 +317,8 @@ std::vector<const OptionSpec*> options_of(const std::string& command, FrontEnd f
 }
 
 std::string bounds_text(const OptionSpec& s) {
-    const bool numeric = s.type == OptionType::Real || s.type == OptionType::Integer || s.type == OptionType::Triple;
+    const bool numeric = s.type == OptionType::Real || s.type == OptionType::Integer || s.type == OptionType::Triple ||
+                         s.type == OptionType::Joints;
     if (!numeric) return "";
     const bool low = s.min > -1e308, high = s.max < 1e308;
     const std::string unit = s.unit.empty() ? "" : " " + s.unit;
@@ -338,6 +342,7 @@ const char* type_text(OptionType type) {
         case T::Choice: return "choice";
         case T::Text: return "text";
         case T::Triple: return "triple";
+        case T::Joints: return "joints";
         case T::Pose: return "pose";
         case T::Modes: return "modes";
         case T::Params: return "params";

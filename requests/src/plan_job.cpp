@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <utility>
 
+#include "vam/io/number_format.hpp"
 #include "vam/io/option_notes.hpp"
 #include "vam/io/plan_document.hpp"
 #include "vam/io/roadmap_repair_document.hpp"
@@ -38,6 +39,11 @@ constexpr FieldName kFieldNames[] = {
     {"objective", "objective"},
     {"index", "index"},
 };
+constexpr FieldName kJointFieldNames[] = {
+    {"max_joint_velocity_deg_s", "max_joint_velocity"},
+    {"max_joint_acceleration_deg_s2", "max_joint_acceleration"},
+    {"max_joint_jerk_deg_s3", "max_joint_jerk"},
+};
 
 /// Runs `f`; a vam::Error naming a library field is rethrown naming its option.
 template <class F>
@@ -48,6 +54,13 @@ decltype(auto) naming_options(const OptionValues& v, F&& f) {
         const std::string& field = e.field();
         for (const FieldName& n : kFieldNames)
             if (field == n.field) throw Error(e.kind(), v.name(n.key), e.reason());
+        // A joint of a per-joint limit: "max_joint_velocity_deg_s[1]".
+        for (const FieldName& n : kJointFieldNames) {
+            const std::string prefix = std::string(n.field) + "[";
+            if (field.size() == prefix.size() + 2 && field.rfind(prefix, 0) == 0 && field.back() == ']' &&
+                field[prefix.size()] >= '0' && field[prefix.size()] <= '2')
+                throw Error(e.kind(), v.joint_name(n.key, field[prefix.size()] - '0'), e.reason());
+        }
         const std::string params = "planner_params.";
         if (field.rfind(params, 0) == 0) throw Error(e.kind(), v.name("planner_params") + " " + field.substr(params.size()), e.reason());
         // The planning margins (docs/conventions.md section 5) are the library's; the
@@ -75,11 +88,46 @@ std::optional<ActuatingMode> end_mode(const OptionValues& v, const char* key) {
 
 }  // namespace
 
-TrajectoryOptions read_timing(const OptionValues& v, bool along) {
+namespace {
+
+/// One joint limit: the option's value when given (one number or three), else the
+/// geometry's actuator limit (checked against the option's bounds, named by its key in the
+/// geometry), else the option's default. Three equal values are the scalar, so that one
+/// number times exactly as it always did.
+void read_joint_limit(const OptionValues& v, const char* key, const std::optional<LegValues>& file,
+                      const char* file_key, double& scalar, std::optional<std::array<double, 3>>& per_joint) {
+    std::optional<std::array<double, 3>> limits = v.joints(key);
+    if (!limits && file) {
+        const OptionSpec& spec = option(v.command(), key);
+        for (int i = 0; i < 3; ++i) {
+            const double x = (*file)[static_cast<std::size_t>(i)];
+            check_bounds(spec, x, io::format_double(x),
+                         v.name("geometry") + " actuator_limits." + file_key + "[" + std::to_string(i) + "]");
+        }
+        limits = *file;
+    }
+    per_joint.reset();
+    if (!limits) {
+        scalar = v.real(key);
+    } else if ((*limits)[0] == (*limits)[1] && (*limits)[1] == (*limits)[2]) {
+        scalar = (*limits)[0];
+    } else {
+        per_joint = limits;
+    }
+}
+
+}  // namespace
+
+TrajectoryOptions read_timing(const OptionValues& v, bool along, const Geometry* geometry) {
     TrajectoryOptions t;
-    t.max_velocity_deg_s = v.real("max_joint_velocity");
-    t.max_acceleration_deg_s2 = v.real("max_joint_acceleration");
-    t.max_jerk_deg_s3 = v.real("max_joint_jerk");
+    const ActuatorLimits none;
+    const ActuatorLimits& file = geometry ? geometry->actuator_limits : none;
+    read_joint_limit(v, "max_joint_velocity", file.max_velocity_deg_s, "max_velocity_deg_s", t.max_velocity_deg_s,
+                     t.max_joint_velocity_deg_s);
+    read_joint_limit(v, "max_joint_acceleration", file.max_acceleration_deg_s2, "max_acceleration_deg_s2",
+                     t.max_acceleration_deg_s2, t.max_joint_acceleration_deg_s2);
+    read_joint_limit(v, "max_joint_jerk", file.max_jerk_deg_s3, "max_jerk_deg_s3", t.max_jerk_deg_s3,
+                     t.max_joint_jerk_deg_s3);
     t.switch_duration_s = v.real("switch_duration");
     if (v.has("dt") && v.has("rate")) v.fail("dt", "excludes " + v.name("rate") + " (give one of them)");
     t.dt = v.has("dt") ? v.real("dt") : 1.0 / v.real("rate");
@@ -239,7 +287,7 @@ PlanJob read_plan_job(const OptionValues& v, const PlanContext& context) {
     // The timing: always read, so that bad timing options fail before planning.
     job.by_time = v.text("schedule") == "time";
     job.timed = context.always_timed || v.has("trajectory");
-    job.timing = read_timing(v, along);
+    job.timing = read_timing(v, along, &s.mechanism.geometry());
     job.sample_option = v.has("dt") ? "dt" : "rate";
     // The duration objective times its candidates as the trajectory is timed.
     if (r.objective == planner::Objective::Duration) r.timing = job.timing;
@@ -266,6 +314,9 @@ PlanJob read_plan_job(const OptionValues& v, const PlanContext& context) {
         const double switch_cost = s.switch_cost;
         s = job.roadmap->roadmap->settings();  // the repaired roadmap's scene
         s.switch_cost = switch_cost;
+        // The roadmap's geometry gives the actuator limits the options leave.
+        job.timing = read_timing(v, along, &s.mechanism.geometry());
+        if (r.objective == planner::Objective::Duration) r.timing = job.timing;
     }
     naming_options(v, [&] { r.validate(); });
     warn_ineffective(v, job, job.warnings);

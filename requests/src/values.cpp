@@ -225,6 +225,45 @@ std::optional<Eigen::Vector3d> OptionValues::triple(const std::string& key) cons
     return out;
 }
 
+std::string OptionValues::joint_name(const std::string& key, int index) const {
+    const std::string n = name(key);
+    return spelling_ == Spelling::Cli ? n + " Q" + std::to_string(index + 1) : n + "[" + std::to_string(index) + "]";
+}
+
+std::optional<std::array<double, 3>> OptionValues::joints(const std::string& key) const {
+    const json* v = value(key);
+    if (v == nullptr || v->is_null()) return std::nullopt;
+    const OptionSpec& s = spec(key);
+    const std::string n = name(key);
+    const std::string expected = "expected one number (every joint) or three (joints 1-3)";
+    std::vector<json> parts;
+    if (text_ && v->is_string()) {
+        // One number reads as a Real option does, with the same messages.
+        const std::vector<std::string> fields = fields_of(v->get<std::string>());
+        if (fields.size() <= 1) {
+            const double d = number_of(s, *v, n);
+            return std::array<double, 3>{d, d, d};
+        }
+        for (const std::string& f : fields) parts.emplace_back(f);
+    } else if (v->is_array()) {
+        for (const json& e : *v) parts.push_back(e);
+    } else {
+        const double d = number_of(s, *v, n);
+        return std::array<double, 3>{d, d, d};
+    }
+    if (parts.size() != 3) throw_invalid(n, expected + ", got " + shown(*v));
+    std::array<double, 3> out{};
+    for (int i = 0; i < 3; ++i) out[static_cast<std::size_t>(i)] = number_of(s, parts[static_cast<std::size_t>(i)], joint_name(key, i));
+    // 0 means "no limit" for the three joints at once (the zero_ok options): one joint
+    // without it beside the others with one is refused.
+    if (s.zero_ok && (out[0] > 0.0 || out[1] > 0.0 || out[2] > 0.0)) {
+        for (int i = 0; i < 3; ++i)
+            if (out[static_cast<std::size_t>(i)] == 0.0)
+                throw_invalid(joint_name(key, i), "must be positive when another joint has a limit (0 for all three: none)");
+    }
+    return out;
+}
+
 std::optional<Pose> OptionValues::pose(const std::string& key) const {
     const std::optional<Eigen::Vector3d> v = triple(key);
     if (!v) return std::nullopt;

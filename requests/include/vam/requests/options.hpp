@@ -24,6 +24,7 @@ enum class OptionType {
     Choice,   ///< one of `choices`
     Text,     ///< free text (a file name, a planner name)
     Triple,   ///< three numbers: "FX,FY,MZ" on the command line, a sequence of three elsewhere
+    Joints,   ///< one number per actuated joint, or one for all three: "V" or "V1,V2,V3" on the command line, a number or a sequence of three elsewhere
     Pose,     ///< x, y, phi_deg
     Modes,    ///< actuating modes 1-8: "1,4" on the command line, a sequence elsewhere
     Params,   ///< NAME=VALUE pairs: repeated on the command line, a dict / object elsewhere
@@ -40,7 +41,7 @@ struct OptionSpec {
     std::string flag;  ///< the command-line flag: "--switch-cost"
     OptionType type = OptionType::Real;
     std::string unit;  ///< "s", "deg/s", "" ...
-    double min = -1e308;     ///< smallest accepted value (numbers; for a triple, each magnitude's bound is max)
+    double min = -1e308;     ///< smallest accepted value (numbers; for a triple, each magnitude's bound is max; for joints, each joint's)
     double max = 1e308;      ///< largest accepted value
     bool min_exclusive = false;  ///< min itself is refused
     bool zero_ok = false;        ///< 0 is accepted below min (it means "none")

@@ -91,8 +91,10 @@ struct PlanJob {
 
 /// The timing options of `values` (command "plan"): the joint limits, the switch
 /// duration, the sample rate or period and the blend (0.1 by default along a given pose
-/// path); checked, errors naming the options.
-TrajectoryOptions read_timing(const OptionValues& values, bool along);
+/// path); checked, errors naming the options. A joint limit not given is the `geometry`'s
+/// actuator limit when it has one (docs/dynamics.md, "Actuator limits"), else the
+/// option's default.
+TrajectoryOptions read_timing(const OptionValues& values, bool along, const Geometry* geometry = nullptr);
 
 /// Reads and checks `values` (command "plan") for `context`. Throws vam::Error naming
 /// the option as the caller spelled it.

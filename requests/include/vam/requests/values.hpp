@@ -7,6 +7,7 @@
 // Every front end reads numbers by the same rules: decimal only ("0x10" and "1e" are not
 // numbers, "010" is ten), finite, within the bounds.
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -60,6 +61,12 @@ public:
     std::string text(const std::string& key) const;    ///< Text and Choice (a choice is checked)
     std::optional<Pose> pose(const std::string& key) const;           ///< phi in radians
     std::optional<Eigen::Vector3d> triple(const std::string& key) const;
+    /// A Joints option: one number (all three joints) or three, each checked against the
+    /// option's bounds; empty when not given (the caller takes its default). A joint is
+    /// named "--max-joint-velocity Q2" on the command line, "max_joint_velocity[1]" elsewhere.
+    std::optional<std::array<double, 3>> joints(const std::string& key) const;
+    /// The name of joint `index` (0-2) of the option `key`, as joints() names it.
+    std::string joint_name(const std::string& key, int index) const;
     std::optional<ModeSet> modes(const std::string& key) const;
     std::map<std::string, std::string> params(const std::string& key) const;
     /// A pose path: a CSV file (x,y,phi_deg) named by text, or a sequence of poses;
