@@ -60,10 +60,19 @@ nlohmann::json trajectory_summary(const vam::Trajectory& trajectory, const vam::
     nlohmann::json j;
     j["duration_s"] = trajectory.duration;
     j["samples"] = trajectory.samples.size();
-    j["limits"] = {{"max_velocity_deg_s", options.max_velocity_deg_s},
-                   {"max_acceleration_deg_s2", options.max_acceleration_deg_s2},
-                   {"max_jerk_deg_s3", options.max_jerk_deg_s3 > 0.0 ? nlohmann::json(options.max_jerk_deg_s3)
-                                                                      : nlohmann::json(nullptr)},
+    // The limits in force per joint (legs 1-3), and each scalar as the largest of the three
+    // (every joint's when they agree, as one number gives them), so that every joint stays
+    // within the scalar.
+    const std::array<double, 3> v = options.velocity_limits_deg_s(), a = options.acceleration_limits_deg_s2(),
+                                jerk = options.jerk_limits_deg_s3();
+    const auto largest = [](const std::array<double, 3>& x) { return std::max({x[0], x[1], x[2]}); };
+    const bool jerk_limited = options.has_jerk_limit();
+    j["limits"] = {{"max_velocity_deg_s", largest(v)},
+                   {"max_acceleration_deg_s2", largest(a)},
+                   {"max_jerk_deg_s3", jerk_limited ? nlohmann::json(largest(jerk)) : nlohmann::json(nullptr)},
+                   {"max_joint_velocity_deg_s", v},
+                   {"max_joint_acceleration_deg_s2", a},
+                   {"max_joint_jerk_deg_s3", jerk_limited ? nlohmann::json(jerk) : nlohmann::json(nullptr)},
                    {"switch_duration_s", options.switch_duration_s},
                    {"dt_s", options.dt},
                    {"rate_hz", 1.0 / options.dt},

@@ -23,6 +23,10 @@ std::string trajectory_csv(const Mechanism& mechanism, const vam::Trajectory& tr
 /// "phi_deg", "mode", "reason"}], "blends", "min_inv_kappa", "max_psi_deg", "min_distance"
 /// (with a scene), "peak_torque" (with a payload), "limits"}; with a dynamics object also
 /// "max_abs_torque" (per actuator, N m) and "limits": {"max_torque"} (null without a limit).
+/// "limits" holds the joint limits in force: per joint (legs 1-3) "max_joint_velocity_deg_s",
+/// "max_joint_acceleration_deg_s2", "max_joint_jerk_deg_s3" (null: no jerk limit), and
+/// "max_velocity_deg_s", "max_acceleration_deg_s2", "max_jerk_deg_s3", the largest of the
+/// three (each joint's when they agree).
 nlohmann::json trajectory_summary(const vam::Trajectory& trajectory, const vam::TrajectoryOptions& options);
 
 /// The samples for a player: {"t", "x", "y", "phi_deg", "mode", "q_deg": [[q1, q2, q3], ...]}
