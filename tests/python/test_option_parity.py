@@ -41,6 +41,14 @@ def bad_values(option):
             out.append((v, repr(v)))
         if t == "integer":
             out.append((2.5, "2.5"))
+    elif t == "joints":
+        # One number (every joint), as a real option; or three, each with the bounds.
+        if hi is not None:
+            out.append((hi * 10, repr(hi * 10)))
+            out.append(([lo if lo is not None else 1.0, hi * 10, hi], f"{lo!r},{hi * 10!r},{hi!r}"))
+        if lo is not None and not option["zero_ok"]:
+            out.append((lo - abs(lo) * 0.5 - 0.5, repr(lo - abs(lo) * 0.5 - 0.5)))
+        out.append(([1.0, 2.0], "1.0,2.0"))
     elif t in ("pose", "triple"):
         out.append(([1.0, 2.0], "1.0,2.0"))
         if t == "triple" and hi is not None:
@@ -95,9 +103,9 @@ def as_cli(message, option):
     key, flag = option["key"], option["flag"]
     assert message.startswith(key), message
     rest = message[len(key):]
-    if rest.startswith("["):  # a component: start[1] -> --start Y
+    if rest.startswith("["):  # a component: start[1] -> --start Y, max_joint_velocity[1] -> ... Q2
         index = int(rest[1])
-        names = ("X", "Y", "PHI") if option["type"] == "pose" else ("FX", "FY", "MZ")
+        names = {"pose": ("X", "Y", "PHI"), "joints": ("Q1", "Q2", "Q3")}.get(option["type"], ("FX", "FY", "MZ"))
         return f"{flag} {names[index]}" + rest[3:]
     return flag + rest
 
