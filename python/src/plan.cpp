@@ -375,7 +375,9 @@ scene: the scene the plan was made in (path or dict), so the curve keeps clear o
     left out: the plan's own "scene". The plan's "settings" (thresholds, index) apply.
 Keyword options, as `vam plan --trajectory`'s flags: max_joint_velocity (deg/s,
 default 45), max_joint_acceleration (deg/s^2, 90), max_joint_jerk (deg/s^3, 0 = no
-limit), switch_duration (s, 0.5), rate (samples per second, 100) or dt (its inverse),
+limit), each one number for the three joints or three (a tuple, list or numpy array, one
+per joint; the geometry's actuator_limits are the defaults), switch_duration (s, 0.5),
+rate (samples per second, 100) or dt (its inverse),
 blend (None: as large as validity allows; 0: stop at every corner; D: within D of
 each corner), payload ((fx, fy, mz) on the platform at P, or None).
 

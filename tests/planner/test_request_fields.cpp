@@ -12,6 +12,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstddef>
@@ -80,7 +81,9 @@ struct PlanningSettingsFields {
     std::optional<Eigen::Vector3d> payload_wrench;
 };
 struct TrajectoryOptionsFields {
-    double max_velocity_deg_s, max_acceleration_deg_s2, max_jerk_deg_s3, switch_duration_s, dt;
+    double max_velocity_deg_s, max_acceleration_deg_s2, max_jerk_deg_s3;
+    std::optional<std::array<double, 3>> max_joint_velocity_deg_s, max_joint_acceleration_deg_s2, max_joint_jerk_deg_s3;
+    double switch_duration_s, dt;
     std::optional<double> blend;
     double limit_fraction;
     int grid_per_motion;
@@ -492,6 +495,12 @@ std::vector<TimingRow> timing_rows() {
         {"max_velocity_deg_s", [](TrajectoryOptions& o, PlanningSettings&) { o.max_velocity_deg_s = 20.0; }},
         {"max_acceleration_deg_s2", [](TrajectoryOptions& o, PlanningSettings&) { o.max_acceleration_deg_s2 = 30.0; }},
         {"max_jerk_deg_s3", [](TrajectoryOptions& o, PlanningSettings&) { o.max_jerk_deg_s3 = 2000.0; }},
+        {"max_joint_velocity_deg_s",
+         [](TrajectoryOptions& o, PlanningSettings&) { o.max_joint_velocity_deg_s = std::array<double, 3>{45.0, 45.0, 20.0}; }},
+        {"max_joint_acceleration_deg_s2",
+         [](TrajectoryOptions& o, PlanningSettings&) { o.max_joint_acceleration_deg_s2 = std::array<double, 3>{30.0, 90.0, 90.0}; }},
+        {"max_joint_jerk_deg_s3",
+         [](TrajectoryOptions& o, PlanningSettings&) { o.max_joint_jerk_deg_s3 = std::array<double, 3>{2000.0, 1500.0, 2000.0}; }},
         {"switch_duration_s", [](TrajectoryOptions& o, PlanningSettings&) { o.switch_duration_s = 1.0; }},
         {"dt", [](TrajectoryOptions& o, PlanningSettings&) { o.dt = 0.02; }},
         {"blend", [](TrajectoryOptions& o, PlanningSettings&) { o.blend = 0.0; }},

@@ -186,6 +186,19 @@ def test_plan(base):
     check(status == 400 and "200000" in doc["error"], f"iterations past the cap: {doc}")
     status, doc = request(base, "/api/plan", {"start": [50, 50, 0], "goal": goal})
     check(status == 400 and "reachable" in doc["error"], f"unreachable start: {doc}")
+    # Limits per joint: a number or an array of three, each joint within its own.
+    status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "iterations": 3000, "seed": 3,
+                                              "max_joint_velocity": [45, 30, 45]})
+    check(status == 200 and doc.get("status") == "solved", f"plan with per-joint limits: {status} {str(doc)[:200]}")
+    t = doc.get("trajectory", {})
+    check(t.get("limits", {}).get("max_joint_velocity_deg_s") == [45, 30, 45], f"per-joint limits shown: {t.get('limits')}")
+    peaks = [max(abs(row[j]) for row in t["samples"]["qd_deg_s"]) for j in range(3)]
+    check(peaks[1] <= 30 * 1.0001 and max(peaks) <= 45 * 1.0001 and peaks[1] > 0.9 * 30,
+          f"each joint within its own limit, joint 2 binding: {peaks}")
+    status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "max_joint_velocity": [45, 30]})
+    check(status == 400 and doc["error"].startswith("max_joint_velocity: expected one number"), f"two numbers: {doc}")
+    status, doc = request(base, "/api/plan", {"start": start, "goal": goal, "max_joint_velocity": [45, "fast", 45]})
+    check(status == 400 and doc["error"].startswith("max_joint_velocity[1]: must be a number"), f"a text joint: {doc}")
 
 
 def check_rates(samples, limit, what):
