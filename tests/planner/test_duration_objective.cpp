@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <functional>
@@ -168,12 +169,15 @@ TEST_CASE("a prepared roadmap's duration plan is never longer than its length pl
 
 TEST_CASE("the duration lower bound is below the timed duration of every path", "[duration][bound]") {
     // Paths of many shapes (the committed queries' length plans, planned and raw) under
-    // timings that stop at every corner or blend, with and without jerk, torque limits and holds.
-    std::vector<TrajectoryOptions> timings(4);
+    // timings that stop at every corner or blend, with and without jerk, torque limits and
+    // holds, and with limits per joint (each joint's own in the bound).
+    std::vector<TrajectoryOptions> timings(5);
     timings[1].blend = 0.0;
     timings[2].max_jerk_deg_s3 = 900.0;
     timings[3] = fast_timing();
     timings[3].switch_duration_s = 0.1;
+    timings[4].max_joint_velocity_deg_s = std::array<double, 3>{60.0, 20.0, 45.0};
+    timings[4].max_joint_acceleration_deg_s2 = std::array<double, 3>{150.0, 90.0, 40.0};
     const Mechanism table = upright();
     const std::vector<test::CommittedQuery> qs = test::committed_queries();
     int compared = 0;
@@ -203,7 +207,7 @@ TEST_CASE("the duration lower bound is below the timed duration of every path", 
             }
         }
     }
-    CHECK(compared >= 30);
+    CHECK(compared >= 38);
     // The rest-to-rest time: the triangle below full speed, the trapezoid above, joined.
     CHECK(rest_to_rest_time(0.0, 1.0, 2.0) == 0.0);
     CHECK(rest_to_rest_time(0.5, 1.0, 2.0) == Approx(2.0 * std::sqrt(0.25)));
