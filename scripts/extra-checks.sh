@@ -2,8 +2,9 @@
 # Checks run after the main tests (scripts/bootstrap.sh test passes its build folder):
 #   1. a second tree built with -DVAM_SANITIZE=ON (ASan + UBSan, no recovery), whose
 #      whole test suite must pass with no sanitizer report;
-#   2. a third tree with clang's libFuzzer targets, each run for a bounded time on its
-#      committed seed corpus (fuzz/corpus/<target>/).
+#   2. a third tree with clang's libFuzzer targets, built without unity batches or
+#      precompiled headers (so a missing include fails there), each run for a bounded
+#      time on its committed seed corpus (fuzz/corpus/<target>/).
 # Every stage prints its time. docs/robustness.md explains the choices.
 # Usage: scripts/extra-checks.sh BUILD_DIR
 # Environment: JOBS (default: number of cores), FUZZ_SECONDS per target (default 15),
@@ -67,8 +68,12 @@ if [[ "${VAM_SKIP_FUZZ:-0}" != 1 ]]; then
   # With the planner where OMPL is found (fuzz_roadmap needs it; only the targets built
   # below compile it), else without.
   # -O1 -g1 as in the sanitizer tree (shorter compiles than -O2 -g, with line tables for
-  # the reports).
+  # the reports). One translation unit per source and no precompiled headers: the other
+  # trees batch sources and precompile headers, which can hide a missing include; this
+  # one compiles every library the fuzzers link (kinematics, io, path, trajectory,
+  # planner) on its own includes, at about 250 s of CPU instead of 95 s of wall time.
   fuzz_config=(-S . -B "$fuzz_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
+    -DVAM_UNITY_BUILD=OFF -DVAM_PRECOMPILED_HEADERS=OFF
     -DVAM_BUILD_FUZZERS=ON -DVAM_BUILD_TESTS=OFF
     -DVAM_BUILD_EXAMPLES=OFF -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF -DVAM_BUILD_SERVER=OFF)
   CXX="$clang" cmake "${fuzz_config[@]}" -DVAM_BUILD_PLANNER=ON >/dev/null 2>&1 ||

@@ -482,8 +482,9 @@ function optionValues() {
     if (o.type === "flag") { if (c.checked) out[o.key] = true; continue; }
     const text = c.value.trim();
     if (text === "") continue;
-    if (o.type === "real" || o.type === "integer") out[o.key] = jsonNumber(text);
-    else if (o.type === "triple") out[o.key] = text.split(",").map((s) => jsonNumber(s.trim()));
+    // "joints": one number for all three joints, or three.
+    if (o.type === "real" || o.type === "integer" || (o.type === "joints" && !text.includes(","))) out[o.key] = jsonNumber(text);
+    else if (o.type === "triple" || o.type === "joints") out[o.key] = text.split(",").map((s) => jsonNumber(s.trim()));
     else if (o.type === "params") {
       out[o.key] = Object.fromEntries(text.split(",").map((p) => p.trim()).filter(Boolean)
         .map((p) => [p.slice(0, p.indexOf("=") < 0 ? p.length : p.indexOf("=")), p.indexOf("=") < 0 ? "" : p.slice(p.indexOf("=") + 1)]));
