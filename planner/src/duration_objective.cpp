@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -18,6 +19,7 @@
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/kinematics/number_text.hpp"
 #include "vam/path/deadline.hpp"
+#include "vam/planner/duration_cache.hpp"
 #include "vam/planner/state_space.hpp"
 #include "vam/trajectory/time_schedule.hpp"
 
@@ -39,17 +41,6 @@ std::array<double, 3> joint_change(const std::array<double, 3>& a, const std::ar
     std::array<double, 3> d{};
     for (int i = 0; i < 3; ++i) d[i] = std::remainder(b[i] - a[i], 2.0 * M_PI);
     return d;
-}
-
-/// The bits of a path's poses and its modes: two paths with the same key time alike.
-std::string path_key(const ModePath& path) {
-    std::string key;
-    for (const Waypoint& w : path.waypoints) {
-        const double v[3] = {w.pose.x, w.pose.y, w.pose.phi};
-        key.append(reinterpret_cast<const char*>(v), sizeof v);
-        key.push_back(static_cast<char>(w.mode.number()));
-    }
-    return key;
 }
 
 }  // namespace
@@ -197,8 +188,20 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
     double first_s = -1.0, memory_mb = 0.0;
     std::size_t pruned = 0;
     std::string timing_failure;
-    // Paths already timed (switch costs often agree on a path) and already rescheduled.
+    // Every candidate path is timed once: switch costs often agree on a path, and the
+    // schedule by time times the path it is given and the one it returns.
+    TimedPathCache durations(settings, timing);
+    // Paths already compared, and already rescheduled.
     std::set<std::string> seen, rescheduled;
+    const auto key = [](const ModePath& path) {
+        std::string k;
+        for (const Waypoint& w : path.waypoints) {
+            const double v[3] = {w.pose.x, w.pose.y, w.pose.phi};
+            k.append(reinterpret_cast<const char*>(v), sizeof v);
+            k.push_back(static_cast<char>(w.mode.number()));
+        }
+        return k;
+    };
     const auto consider = [&](const PlanResult& r, const std::string& what) {
         if (r.status != PlanStatus::Solved) return;
         ++choice.candidates;
@@ -207,43 +210,47 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
             ++choice.skipped;
             return;
         }
-        if (!seen.insert(path_key(r.path)).second) {
+        if (!seen.insert(key(r.path)).second) {
             ++choice.skipped;
             return;
         }
-        if (!(duration_lower_bound(settings, r.path, timing) < best_duration)) {
+        std::optional<double> d = durations.find(r.path);  // timed by the schedule by time
+        if (!d && !(duration_lower_bound(settings, r.path, timing) < best_duration)) {
             ++choice.skipped;
             return;
         }
-        double d = 0.0;
-        try {
-            d = time_parameterize(settings, r.path, timing).duration;
-        } catch (const Error& e) {
-            if (e.kind() != Error::Kind::InvalidInput) throw;
-            timing_failure = what + ": " + e.reason();
-            return;
+        if (!d) {
+            try {
+                d = durations.duration(r.path);
+            } catch (const Error& e) {
+                if (e.kind() != Error::Kind::InvalidInput) throw;
+                timing_failure = what + ": " + e.reason();
+                return;
+            }
         }
         ++choice.timed;
-        if (d < best_duration) {
-            best_duration = d;
+        if (*d < best_duration) {
+            best_duration = *d;
             best = r;
             choice.candidate = what;
         }
     };
-    // A path as planned, and with its modes rescheduled by time.
+    // A path as planned, and with its modes rescheduled by time (which times both).
     const auto consider_both = [&](const PlanResult& r, const std::string& what) {
         if (r.status != PlanStatus::Solved) return;
-        consider(r, what + ", schedule switches");
-        if (stopped()) return;  // rescheduling times many runs: not past the cap
-        if (!rescheduled.insert(path_key(r.path)).second) return;
-        PlanResult by_time = r;
-        try {
-            reschedule_by_time(settings, timing, request.start_mode, request.goal_mode, by_time);
-        } catch (const Error& e) {
-            if (e.kind() != Error::Kind::InvalidInput) throw;
-            return;  // e.g. a path with more candidate poses than the schedule by time takes
+        // Rescheduling times many runs: not past the cap.
+        std::optional<PlanResult> by_time;
+        if (!stopped() && rescheduled.insert(key(r.path)).second) {
+            by_time = r;
+            try {
+                durations.reschedule(request.start_mode, request.goal_mode, *by_time);
+            } catch (const Error& e) {
+                if (e.kind() != Error::Kind::InvalidInput) throw;
+                by_time.reset();  // e.g. a path with more candidate poses than the schedule by time takes
+            }
         }
-        consider(by_time, what + ", schedule time");
+        consider(r, what + ", schedule switches");
+        if (by_time) consider(*by_time, what + ", schedule time");
     };
     const auto ran = [&](const PlanResult& r, double started) {
         last = r;
