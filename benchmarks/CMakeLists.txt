@@ -94,7 +94,7 @@ if(TARGET vam::planner)
                       LIBS vam::planner vam::trajectory)
 
   # The duration objective against the length objective's switch-cost sweep.
-  vam_query_benchmark(vam_duration_bench OUTPUT vam-duration-bench SOURCES duration_bench.cpp
+  vam_query_benchmark(vam_duration_bench OUTPUT vam-duration-bench SOURCES duration_bench.cpp duration_reference.cpp
                       LIBS vam::planner vam::trajectory)
 
   install(TARGETS vam_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -123,8 +123,10 @@ if(TARGET vam::planner)
     add_test(NAME vam_dynamics_figures_smoke
       COMMAND vam_dynamics_figures --count 2 --iterations 100 --repeats 1)
     set_tests_properties(vam_dynamics_figures_smoke PROPERTIES TIMEOUT 300)
-    # And the duration benchmark: one query per set and geometry, a small budget.
-    add_test(NAME vam_duration_bench_smoke COMMAND vam_duration_bench --count 1 --iterations 100 --json smoke.json)
+    # And the duration benchmark: one query per set and geometry, a small budget, and the
+    # time-optimal reference on a small lattice.
+    add_test(NAME vam_duration_bench_smoke COMMAND vam_duration_bench --count 1 --iterations 100 --reference-count 1
+             --reference-grid 3 --reference-via 1 --json smoke.json)
     set_tests_properties(vam_duration_bench_smoke PROPERTIES TIMEOUT 300 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     find_program(OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
     find_package(Python3 COMPONENTS Interpreter)

@@ -6,10 +6,17 @@
 // Writes JSON: one record per query and a summary per set.
 //
 //   vam-duration-bench [--count N] [--iterations N] [--json FILE]
+//                      [--reference-count N] [--anytime-count N]
+// With --reference-count, the first N dynamic queries of each geometry are also compared
+// with an independent time-optimal reference over lattice paths (duration_reference.hpp);
+// with --anytime-count, the first N are also planned under time budgets of 1 s and 10 s
+// (the first solution's time, and the duration reached after each).
 //   vam-duration-bench --write-dynamic-set FILE   (derives the dynamic set: see below)
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -20,6 +27,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "duration_reference.hpp"
 #include "queries.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/planner.hpp"
@@ -70,6 +78,20 @@ std::vector<DynamicQuery> read_dynamic(const std::string& path) {
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+/// This thread's CPU time, s: less sensitive than the wall time to other work on the machine.
+double thread_cpu_s() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// What else a query is measured for (the options of the same names).
+struct Extras {
+    bool reference = false;
+    bool anytime = false;
+    bench::DurationReferenceOptions reference_options;
+};
+
 double median(std::vector<double> v) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
@@ -80,7 +102,7 @@ double median(std::vector<double> v) {
 /// One query: the duration plan, the sweep, each timed.
 nlohmann::json run_query(const std::string& id, const PlanningSettings& settings, const Pose& start,
                          const Pose& goal, const TrajectoryOptions& timing, std::size_t iterations,
-                         std::uint32_t seed) {
+                         std::uint32_t seed, const Extras& extras = {}) {
     PlanRequest r;
     r.start = start;
     r.goal = goal;
@@ -92,6 +114,7 @@ nlohmann::json run_query(const std::string& id, const PlanningSettings& settings
     d.objective = planner::Objective::Duration;
     d.timing = timing;
     const auto t0 = Clock::now();
+    const double cpu0 = thread_cpu_s();
     PlanResult by_duration;
     try {
         by_duration = planner::plan(d);
@@ -101,6 +124,7 @@ nlohmann::json run_query(const std::string& id, const PlanningSettings& settings
         return rec;
     }
     rec["duration_wall_s"] = seconds_since(t0);
+    rec["duration_cpu_s"] = thread_cpu_s() - cpu0;
     if (by_duration.status != PlanStatus::Solved) {
         rec["skipped"] = "no path: " + by_duration.reason;
         return rec;
@@ -110,6 +134,8 @@ nlohmann::json run_query(const std::string& id, const PlanningSettings& settings
     rec["length"] = by_duration.length;
     rec["candidate"] = by_duration.duration->candidate;
     rec["time_to_first_s"] = by_duration.time_to_first_s;
+    rec["candidates"] = by_duration.duration->candidates;
+    rec["timed"] = by_duration.duration->timed;
     double best = 1e300;
     nlohmann::json sweep = nlohmann::json::array();
     const auto t1 = Clock::now();
@@ -133,11 +159,46 @@ nlohmann::json run_query(const std::string& id, const PlanningSettings& settings
     rec["sweep"] = sweep;
     rec["sweep_best_s"] = best;
     rec["ratio"] = by_duration.cost / best;
+    if (extras.reference) {
+        const bench::DurationReference ref =
+            bench::duration_reference(settings, start, goal, timing, extras.reference_options);
+        nlohmann::json j{{"nodes", ref.nodes},           {"sequences", ref.sequences}, {"pruned", ref.pruned},
+                         {"runs_timed", ref.runs_timed}, {"complete", ref.complete},   {"seconds", ref.seconds}};
+        if (std::isfinite(ref.duration)) {
+            j["duration_s"] = ref.duration;
+            j["switches"] = ref.path.switches();
+            j["ratio"] = by_duration.cost / ref.duration;
+        }
+        rec["reference"] = j;
+    }
+    if (extras.anytime) {
+        // A time budget instead of iterations (not reproducible: a figure, not a test).
+        nlohmann::json j = nlohmann::json::object();
+        for (const double budget : {1.0, 10.0}) {
+            PlanRequest a = d;
+            a.iterations = 0;
+            a.time_limit_s = budget;
+            a.max_wall_time_s = budget;  // the whole plan, the candidates' timing and rescheduling included
+            const PlanResult p = planner::plan(a);
+            const std::string k = budget < 5.0 ? "1s" : "10s";
+            if (p.status != PlanStatus::Solved) {
+                j["unsolved_" + k] = p.reason;
+                continue;
+            }
+            j["duration_" + k] = p.cost;
+            j["wall_" + k] = p.planning_time_s;
+            j["time_to_first_" + k] = p.time_to_first_s;
+        }
+        if (j.contains("duration_1s") && j.contains("duration_10s"))
+            j["ratio_1s_10s"] = j["duration_1s"].get<double>() / j["duration_10s"].get<double>();
+        rec["anytime"] = j;
+    }
     return rec;
 }
 
 nlohmann::json summarize(const nlohmann::json& records) {
-    std::vector<double> ratio, first, wall;
+    std::vector<double> ratio, first, wall, cpu, ref_ratio, any_ratio, any_first;
+    int ref_incomplete = 0;
     int estimate_wins = 0, skipped = 0, longer = 0;
     for (const auto& r : records) {
         if (!r.contains("ratio")) {
@@ -147,10 +208,23 @@ nlohmann::json summarize(const nlohmann::json& records) {
         ratio.push_back(r["ratio"].get<double>());
         first.push_back(r["time_to_first_s"].get<double>());
         wall.push_back(r["duration_wall_s"].get<double>());
+        cpu.push_back(r["duration_cpu_s"].get<double>());
+        if (r.contains("reference") && r["reference"].contains("ratio")) {
+            ref_ratio.push_back(r["reference"]["ratio"].get<double>());
+            ref_incomplete += r["reference"]["complete"].get<bool>() ? 0 : 1;
+        }
+        if (r.contains("anytime")) {
+            const auto& a = r["anytime"];
+            if (a.contains("ratio_1s_10s")) any_ratio.push_back(a["ratio_1s_10s"].get<double>());
+            for (const char* k : {"time_to_first_1s", "time_to_first_10s"})
+                if (a.contains(k)) any_first.push_back(a[k].get<double>());
+        }
         if (r["ratio"].get<double>() > 1.0) ++longer;
         if (r["candidate"].get<std::string>().rfind("duration estimate", 0) == 0) ++estimate_wins;
     }
-    return {{"queries", ratio.size()},
+    const auto max_of = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); };
+    const auto min_of = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); };
+    nlohmann::json out = {{"queries", ratio.size()},
             {"skipped", skipped},
             {"longer_than_sweep", longer},
             {"median_ratio", median(ratio)},
@@ -159,7 +233,18 @@ nlohmann::json summarize(const nlohmann::json& records) {
             {"estimate_search_wins", estimate_wins},
             {"median_time_to_first_s", median(first)},
             {"max_time_to_first_s", first.empty() ? 0.0 : *std::max_element(first.begin(), first.end())},
-            {"median_wall_s", median(wall)}};
+            {"median_wall_s", median(wall)},
+            {"median_cpu_s", median(cpu)},
+            {"total_cpu_s", [&] { double t = 0.0; for (double c : cpu) t += c; return t; }()}};
+    if (!ref_ratio.empty())
+        out["reference"] = {{"queries", ref_ratio.size()}, {"incomplete", ref_incomplete},
+                            {"median_ratio", median(ref_ratio)}, {"min_ratio", min_of(ref_ratio)},
+                            {"max_ratio", max_of(ref_ratio)}};
+    if (!any_first.empty())
+        out["anytime"] = {{"queries", any_ratio.size()}, {"median_ratio_1s_10s", median(any_ratio)},
+                          {"min_ratio_1s_10s", min_of(any_ratio)}, {"max_ratio_1s_10s", max_of(any_ratio)},
+                          {"median_time_to_first_s", median(any_first)}, {"max_time_to_first_s", max_of(any_first)}};
+    return out;
 }
 
 }  // namespace
@@ -173,12 +258,28 @@ int main(int argc, char** argv) {
     int count = 12;
     std::uint32_t seed = 1;
     std::string sets = "dynamic,kinematic";
+    int reference_count = 0, anytime_count = 0;
+    bench::DurationReferenceOptions reference_options;
     app.add_option("--queries", queries, "Kinematic query set (queries.csv)")->capture_default_str();
     app.add_option("--dynamic-queries", dynamic, "Dynamic query set")->capture_default_str();
     app.add_option("--count", count, "Queries per set and geometry (0: all)")->capture_default_str();
     app.add_option("--iterations", iterations, "Planner iterations of every run")->capture_default_str();
     app.add_option("--seed", seed, "Seed of every run")->capture_default_str();
     app.add_option("--sets", sets, "dynamic, kinematic or both")->capture_default_str();
+    app.add_option("--reference-count", reference_count,
+                   "Dynamic queries per geometry also compared with the lattice reference")
+        ->capture_default_str();
+    app.add_option("--reference-grid", reference_options.grid_xy, "The reference lattice's x-y nodes per side")
+        ->capture_default_str();
+    app.add_option("--reference-phi", reference_options.grid_phi, "The reference lattice's orientations")
+        ->capture_default_str();
+    app.add_option("--reference-via", reference_options.max_via, "The reference paths' intermediate nodes, at most")
+        ->capture_default_str();
+    app.add_option("--reference-time", reference_options.time_limit_s, "The reference search's time limit per query, s")
+        ->capture_default_str();
+    app.add_option("--anytime-count", anytime_count,
+                   "Dynamic queries per geometry also planned with 1 s and 10 s budgets")
+        ->capture_default_str();
     app.add_option("--json", json_out, "Write the JSON here (default: stdout)");
     app.add_option("--write-dynamic-set", write_dynamic,
                    "Derive the dynamic set and write it: for each dynamic geometry, the demonstration query and "
@@ -217,8 +318,13 @@ int main(int argc, char** argv) {
                 int n = 0;
                 for (const DynamicQuery& q : list) {
                     if (q.geometry != g || (count > 0 && n >= count)) continue;
+                    Extras extras;
+                    extras.reference = n < reference_count;
+                    extras.anytime = n < anytime_count;
+                    extras.reference_options = reference_options;
                     ++n;
-                    nlohmann::json rec = run_query(q.id, s, q.start, q.goal, dynamic_timing(), iterations, seed);
+                    nlohmann::json rec =
+                        run_query(q.id, s, q.start, q.goal, dynamic_timing(), iterations, seed, extras);
                     rec["geometry"] = g;
                     std::cerr << g << " " << rec.dump() << "\n";
                     records.push_back(rec);
