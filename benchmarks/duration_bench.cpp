@@ -9,8 +9,9 @@
 //                      [--reference-count N] [--anytime-count N]
 // With --reference-count, the first N dynamic queries of each geometry are also compared
 // with an independent time-optimal reference over lattice paths (duration_reference.hpp);
-// with --anytime-count, the first N are also planned under time budgets of 1 s and 10 s
-// (the first solution's time, and the duration reached after each).
+// with --anytime-count, the first N are also planned under wall-clock budgets of 1 s and
+// 10 s (half of each the planners' time, the cap the whole): the first solution's time,
+// and the duration reached within each.
 //   vam-duration-bench --write-dynamic-set FILE   (derives the dynamic set: see below)
 
 #include <algorithm>
@@ -176,9 +177,11 @@ nlohmann::json run_query(const std::string& id, const PlanningSettings& settings
         nlohmann::json j = nlohmann::json::object();
         for (const double budget : {1.0, 10.0}) {
             PlanRequest a = d;
+            // `budget` of wall clock for the whole plan (a cap on the runs, the candidates'
+            // timing and their rescheduling together), half of it the runs' planning time.
             a.iterations = 0;
-            a.time_limit_s = budget;
-            a.max_wall_time_s = budget;  // the whole plan, the candidates' timing and rescheduling included
+            a.time_limit_s = 0.5 * budget;
+            a.max_wall_time_s = budget;
             const PlanResult p = planner::plan(a);
             const std::string k = budget < 5.0 ? "1s" : "10s";
             if (p.status != PlanStatus::Solved) {

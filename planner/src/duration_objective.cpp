@@ -43,6 +43,62 @@ std::array<double, 3> joint_change(const std::array<double, 3>& a, const std::ar
     return d;
 }
 
+/// A lower bound of the duration of every schedule the schedule by time may return for
+/// `path` (switch spacing 0: its runs start and end at the path's distinct poses, the
+/// given schedule among them): the least, over every mode sequence of runs between those
+/// poses (validity not checked: a relaxation), of what duration_lower_bound gives such a
+/// path, each run's rest-to-rest time over its joints' net travel plus one hold per
+/// switch. The rest-to-rest time is concave and 0 at 0, so one run never costs more
+/// than the pieces it may be cut into. 0 when a pose is not reachable (no pruning).
+double reschedule_lower_bound(const PlanningSettings& settings, const ModePath& path, const TrajectoryOptions& timing,
+                              std::optional<ActuatingMode> start_mode, std::optional<ActuatingMode> goal_mode) {
+    std::vector<Pose> poses;
+    for (const Waypoint& w : path.waypoints) {
+        const Pose& p = w.pose;
+        if (!poses.empty() && poses.back().x == p.x && poses.back().y == p.y && poses.back().phi == p.phi) continue;
+        poses.push_back(p);
+    }
+    const std::size_t n = poses.size();
+    if (n < 2) return 0.0;
+    const double v = deg_to_rad(timing.max_velocity_deg_s), a = deg_to_rad(timing.max_acceleration_deg_s2);
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    // net[k][m][i]: joint i's travel in mode m from pose 0 to pose k (sums of wrapped steps).
+    std::vector<std::array<std::array<double, 3>, 8>> net(n);
+    std::array<std::array<double, 3>, 8> prev{};
+    for (std::size_t k = 0; k < n; ++k) {
+        Posture posture;
+        if (!inverse_kinematics(settings.mechanism, poses[k], posture)) return 0.0;
+        for (const ActuatingMode& m : all_actuating_modes()) {
+            const std::size_t mi = static_cast<std::size_t>(m.number() - 1);
+            const std::array<double, 3> q = actuated_joints(settings.mechanism, posture, m);
+            for (int i = 0; i < 3; ++i)
+                net[k][mi][i] = k == 0 ? 0.0 : net[k - 1][mi][i] + std::remainder(q[i] - prev[mi][i], 2.0 * M_PI);
+            prev[mi] = q;
+        }
+    }
+    // best[k][m]: the least bound of poses 0..k whose last run, in mode m, ends at k.
+    std::vector<std::array<double, 8>> best(n);
+    for (auto& b : best) b.fill(inf);
+    for (std::size_t k = 1; k < n; ++k)
+        for (std::size_t m = 0; m < 8; ++m)
+            for (std::size_t j = 0; j < k; ++j) {
+                double start = inf;
+                if (j == 0) start = !start_mode || static_cast<std::size_t>(start_mode->number() - 1) == m ? 0.0 : inf;
+                else
+                    for (std::size_t p = 0; p < 8; ++p)
+                        if (p != m) start = std::min(start, best[j][p] + timing.switch_duration_s);
+                if (!(start < best[k][m])) continue;
+                double run = 0.0;
+                for (int i = 0; i < 3; ++i)
+                    run = std::max(run, rest_to_rest_time(std::abs(net[k][m][i] - net[j][m][i]), v, a));
+                best[k][m] = std::min(best[k][m], start + run);
+            }
+    double out = inf;
+    for (std::size_t m = 0; m < 8; ++m)
+        if (!goal_mode || static_cast<std::size_t>(goal_mode->number() - 1) == m) out = std::min(out, best[n - 1][m]);
+    return out;
+}
+
 }  // namespace
 
 const std::vector<double>& duration_sweep_switch_costs() {
@@ -240,7 +296,10 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         if (r.status != PlanStatus::Solved) return;
         // Rescheduling times many runs: not past the cap.
         std::optional<PlanResult> by_time;
-        if (!stopped() && rescheduled.insert(key(r.path)).second) {
+        // Nor when no schedule of the path's poses can beat the best so far.
+        if (!stopped() && rescheduled.insert(key(r.path)).second &&
+            (!std::isfinite(best_duration) ||
+             reschedule_lower_bound(settings, r.path, timing, request.start_mode, request.goal_mode) < best_duration)) {
             by_time = r;
             try {
                 durations.reschedule(request.start_mode, request.goal_mode, *by_time);
@@ -259,14 +318,19 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         if (r.status == PlanStatus::Solved && first_s < 0.0) first_s = started + r.time_to_first_s;
     };
 
+    // Every run first, then the candidates by their schedules' lower bound, most promising
+    // first: the best so far then skips most of the rest, and a wall-clock cap cuts the
+    // least promising (the order changes nothing else: only a strictly shorter duration
+    // replaces the best).
+    std::vector<std::pair<PlanResult, std::string>> found;
     for (int search = 0; bound_plan && search < bound_searches && !stopped(); ++search) {
         const double started = elapsed();
         PlanRequest b = sub;
         b.objective = Objective::Duration;
         b.timing = timing;
-        for (const auto& [r, what] : bound_plan(b, search)) {
+        for (auto& [r, what] : bound_plan(b, search)) {
             ran(r, started);
-            consider_both(r, what);
+            if (r.status == PlanStatus::Solved) found.emplace_back(std::move(r), what);
         }
     }
     for (const double c : costs) {
@@ -274,10 +338,18 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         PlanRequest l = sub;
         l.settings.switch_cost = c;
         const double started = elapsed();
-        const PlanResult r = length_plan(l);
+        PlanResult r = length_plan(l);
         ran(r, started);
-        consider_both(r, "length, switch cost " + number_text(c));
+        if (r.status == PlanStatus::Solved) found.emplace_back(std::move(r), "length, switch cost " + number_text(c));
     }
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t k = 0; k < found.size(); ++k)
+        order.emplace_back(reschedule_lower_bound(settings, found[k].first.path, timing, request.start_mode,
+                                                  request.goal_mode),
+                           k);
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [bound, k] : order) consider_both(found[k].first, found[k].second);
 
     if (!std::isfinite(best_duration)) {
         PlanResult out = last;

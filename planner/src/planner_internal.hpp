@@ -55,8 +55,10 @@ using BoundPlanner = std::function<std::vector<std::pair<PlanResult, std::string
 /// duration_sweep_switch_costs(), each as planned and rescheduled by time, timed exactly with
 /// request.timing; the fastest is returned, its cost the duration in seconds. Each run
 /// gets the request's iterations, or an equal share of its time; the wall-clock cap and
-/// the cancel flag hold over them all. Candidates whose duration_lower_bound is no
-/// shorter than the best duration so far are not timed.
+/// the cancel flag hold over them all. The candidates are compared after every run, most
+/// promising first (by a lower bound over every mode schedule of their poses); each path
+/// is timed once (TimedPathCache); one whose duration_lower_bound is no shorter than the
+/// best duration so far is not timed, and one whose schedules' bound is not rescheduled.
 PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& length_plan,
                             const BoundPlanner& bound_plan, int bound_searches = 1);
 
