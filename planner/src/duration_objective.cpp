@@ -19,6 +19,7 @@
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/kinematics/number_text.hpp"
 #include "vam/path/deadline.hpp"
+#include "vam/path/verify.hpp"
 #include "vam/planner/duration_cache.hpp"
 #include "vam/planner/state_space.hpp"
 #include "vam/trajectory/time_schedule.hpp"
@@ -27,6 +28,9 @@ namespace ob = ompl::base;
 
 namespace vam::planner {
 namespace {
+
+/// The most exact timings the refinement of the fastest candidate makes.
+constexpr int kRefineTimings = 64;
 
 /// The actuated joints of `mode` at `pose`; false when the pose is not reachable.
 bool mode_joints(const Mechanism& m, const Pose& pose, ActuatingMode mode, std::array<double, 3>& q) {
@@ -350,6 +354,30 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
     std::stable_sort(order.begin(), order.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [bound, k] : order) consider_both(found[k].first, found[k].second);
+
+    // The fastest candidate, its poses moved where the exact duration falls; kept only
+    // when the exact re-check passes.
+    if (std::isfinite(best_duration) && !stopped()) {
+        ModePath path = best.path;
+        double d = best_duration;
+        if (refine_by_time(settings, durations, path, d, kRefineTimings, stopped)) {
+            const PathCheck check = verify_path(settings.exact_evaluator(), path, 0.0, path.waypoints.front().pose,
+                                                path.waypoints.back().pose);
+            if (check.ok) {
+                const double rho = settings.mechanism.characteristic_length();
+                best.path = std::move(path);
+                best.switches = best.path.switches();
+                best.clutch_changes = best.path.clutch_changes();
+                best.length = best.path.length(rho);
+                best.min_inv_kappa = check.min_inv_kappa;
+                best.min_inv_kappa_at = check.min_inv_kappa_at;
+                best.max_psi_deg = check.max_psi_deg;
+                best.max_psi_at = check.max_psi_at;
+                best_duration = d;
+                choice.candidate += ", refined by time";
+            }
+        }
+    }
 
     if (!std::isfinite(best_duration)) {
         PlanResult out = last;

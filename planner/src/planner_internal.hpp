@@ -18,6 +18,7 @@
 #include "vam/path/plan_result.hpp"
 #include "vam/path/settings.hpp"
 
+#include "vam/planner/duration_cache.hpp"
 #include "vam/planner/planner.hpp"
 
 namespace vam::planner::detail {
@@ -61,6 +62,19 @@ using BoundPlanner = std::function<std::vector<std::pair<PlanResult, std::string
 /// best duration so far is not timed, and one whose schedules' bound is not rescheduled.
 PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& length_plan,
                             const BoundPlanner& bound_plan, int bound_searches = 1);
+
+/// The duration objective's refinement of its fastest candidate `path` (timed
+/// `duration`): a pattern search moving each interior pose that is no switch pose by a
+/// step along +-x, +-y and +-phi, keeping a move whose two motions stay valid in the
+/// pose's mode under the planning thresholds and whose exact timed duration (through
+/// `durations`) is shorter, the step halved after a pass without one (three times):
+/// first on the path's own poses (a tenth of its mean motion in the path metric), then
+/// with the midpoint of each same-mode motion added (a path of at most 12 motions; a
+/// quarter), so that a straight motion may bend. At most `max_timings` timings, half
+/// each; stops when `stopped()` says so. Returns whether the path changed (`path` and
+/// `duration` then hold the faster one; not yet re-checked).
+bool refine_by_time(const PlanningSettings& settings, TimedPathCache& durations, ModePath& path, double& duration,
+                    int max_timings, const std::function<bool()>& stopped);
 
 /// The lattice baseline on the request (planner "lattice").
 PlannerRun run_lattice(const PlanRequest& request, ModeSet start_modes, ModeSet goal_modes);
