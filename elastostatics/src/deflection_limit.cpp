@@ -1,6 +1,7 @@
 #include "vam/elastostatics/deflection_limit.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include "vam/kinematics/error.hpp"
 #include "wrench_check.hpp"
 
@@ -28,6 +29,22 @@ unsigned DeflectionLimit::within_modes(const Pose& pose) const {
     for (int n = 0; n < 8; ++n)
         if (passes(t[n])) bits |= 1u << n;
     return bits;
+}
+
+std::string DeflectionLimit::why_fails(const Pose& pose, ActuatingMode mode) const {
+    const double t = translations(pose)[static_cast<std::size_t>(mode.number() - 1)];
+    if (passes(t)) return {};
+    char text[160];
+    if (!std::isfinite(t)) {
+        std::snprintf(text, sizeof text,
+                      "P's deflection under the process wrench is unbounded (unreachable, or a parallel singularity "
+                      "of the mode), against the bound %.6g mm",
+                      1e3 * max_translation_);
+    } else {
+        std::snprintf(text, sizeof text, "P's deflection under the process wrench is %.6g mm, over the bound %.6g mm",
+                      1e3 * t, 1e3 * max_translation_);
+    }
+    return text;
 }
 
 }  // namespace vam

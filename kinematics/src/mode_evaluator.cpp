@@ -211,12 +211,23 @@ ModeEvaluator::ModeEvaluator(const Mechanism& mechanism, const IndexOptions& opt
     if (scene || !mechanism_.geometry().joint_limits.empty())
         feasibility_ = std::make_shared<const Feasibility>(mechanism_, std::move(scene));
     torque_limit_ = StaticTorqueLimit::of(mechanism_, static_wrench, torque_bound);
+    // Without a load every static torque is 0: the criterion then leaves the indices' verdict.
+    if (torque_limit_ && torque_limit_->loaded()) criteria_.push_back(torque_limit_);
 }
 
-// Without a load every static torque is 0: the criterion then leaves the indices' verdict.
-std::uint8_t ModeEvaluator::torque_filter(const Pose& pose, std::uint8_t bits) const {
-    if (!torque_limit_ || !torque_limit_->loaded() || bits == 0) return bits;
-    return static_cast<std::uint8_t>(bits & torque_limit_->within_modes(pose));
+ModeEvaluator ModeEvaluator::with_criterion(std::shared_ptr<const ModeCriterion> criterion) const {
+    if (!criterion) throw_invalid("criterion", "must not be null");
+    ModeEvaluator copy = *this;
+    copy.criteria_.push_back(std::move(criterion));
+    return copy;
+}
+
+std::uint8_t ModeEvaluator::criteria_filter(const Pose& pose, std::uint8_t bits) const {
+    for (const auto& c : criteria_) {
+        if (bits == 0) break;
+        bits = static_cast<std::uint8_t>(bits & c->within_modes(pose));
+    }
+    return bits;
 }
 
 void ModeEvaluator::evaluate(const Pose& pose, PoseEvaluation& out) const {
@@ -252,18 +263,28 @@ void ModeEvaluator::evaluate(const Pose& pose, PoseEvaluation& out) const {
         }
     }
     out.valid = feasible ? ModeSet(to_mode_set(mask_bits)) : ModeSet{};
-    if (torque_limit_) apply_torque_limit(pose, out);
+    if (torque_limit_ || !criteria_.empty()) apply_criteria(pose, out);
 }
 
-void ModeEvaluator::apply_torque_limit(const Pose& pose, PoseEvaluation& out) const {
-    const std::array<double, 8> ratio = torque_limit_->ratios(pose);
-    for (int n = 0; n < 8; ++n) {
-        ModeIndices& m = out.modes[n];
-        m.static_torque_ratio = ratio[n];
-        if (torque_limit_->loaded() && !torque_limit_->passes(ratio[n])) m.valid = false;
+// The torque ratios are reported whether or not the mechanism is loaded; the criteria
+// (the torque limit among them when loaded) then decide validity, the torque limit from
+// the ratios already computed.
+void ModeEvaluator::apply_criteria(const Pose& pose, PoseEvaluation& out) const {
+    if (torque_limit_) {
+        const std::array<double, 8> ratio = torque_limit_->ratios(pose);
+        for (int n = 0; n < 8; ++n) {
+            ModeIndices& m = out.modes[n];
+            m.static_torque_ratio = ratio[n];
+            if (torque_limit_->loaded() && !torque_limit_->passes(ratio[n])) m.valid = false;
+        }
     }
     std::uint8_t bits = 0;
     for (int n = 0; n < 8; ++n) bits |= static_cast<std::uint8_t>((out.modes[n].valid ? 1u : 0u) << n);
+    for (const auto& c : criteria_) {
+        if (bits == 0) break;
+        if (c.get() != torque_limit_.get()) bits = static_cast<std::uint8_t>(bits & c->within_modes(pose));
+    }
+    for (int n = 0; n < 8; ++n) out.modes[n].valid = ((bits >> n) & 1u) != 0;
     out.valid = ModeSet(bits);
 }
 
@@ -295,7 +316,8 @@ ModeSet ModeEvaluator::valid_modes(const Pose& pose, bool feasibility) const {
             mask_bits |= valid_lanes(mode_lanes(t, a2, a3), min_inv_kappa_sq_, min_cos_psi_sq_) << mode_mask(0, a2, a3);
         }
     }
-    return ModeSet(torque_filter(pose, to_mode_set(mask_bits)));
+    const std::uint8_t bits = to_mode_set(mask_bits);
+    return ModeSet(criteria_.empty() ? bits : criteria_filter(pose, bits));
 }
 
 // One mode costs one of the four two-lane evaluations: the other lane comes for free.
@@ -314,6 +336,11 @@ ModeIndices ModeEvaluator::evaluate(const Pose& pose, ActuatingMode mode) const 
         r.static_torque_ratio = torque_limit_->ratios(pose)[mode.number() - 1];
         if (torque_limit_->loaded() && !torque_limit_->passes(r.static_torque_ratio)) r.valid = false;
     }
+    const auto bit = static_cast<std::uint8_t>(1u << (mode.number() - 1));
+    for (const auto& c : criteria_) {
+        if (!r.valid) break;
+        if (c.get() != torque_limit_.get() && !(c->within_modes(pose) & bit)) r.valid = false;
+    }
     return r;
 }
 
@@ -327,8 +354,9 @@ bool ModeEvaluator::is_valid(const Pose& pose, ActuatingMode mode, bool feasibil
     all_leg_terms(q, s, t);
     pair_rows(t, a2, a3, s.length_sq);
     if (!((valid_lanes(mode_lanes(t, a2, a3), min_inv_kappa_sq_, min_cos_psi_sq_) >> a1) & 1u)) return false;
+    if (criteria_.empty()) return true;
     const auto bit = static_cast<std::uint8_t>(1u << (mode.number() - 1));
-    return torque_filter(pose, bit) != 0;
+    return criteria_filter(pose, bit) != 0;
 }
 
 }  // namespace vam

@@ -3,6 +3,7 @@
 #include "vam/kinematics/static_torque_limit.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "vam/kinematics/error.hpp"
@@ -48,6 +49,15 @@ unsigned StaticTorqueLimit::within_modes(const Pose& pose) const {
     unsigned bits = 0;
     for (int m = 0; m < 8; ++m) bits |= (passes(r[m]) ? 1u : 0u) << m;
     return bits;
+}
+
+std::string StaticTorqueLimit::why_fails(const Pose& pose, ActuatingMode mode) const {
+    const double ratio = ratios(pose)[static_cast<std::size_t>(mode.number() - 1)];
+    if (passes(ratio)) return {};
+    if (!std::isfinite(ratio)) return "the static load cannot be held (a singularity of the mode)";
+    char text[96];
+    std::snprintf(text, sizeof text, "%.6g", 100.0 * ratio);
+    return "the static load needs " + std::string(text) + " % of the most loaded motor's torque limit";
 }
 
 }  // namespace vam

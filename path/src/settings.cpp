@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "vam/elastostatics/deflection_limit.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/number_text.hpp"
 
@@ -42,6 +43,20 @@ void PlanningSettings::validate() const {
     }
     if (scene) scene->validate("settings.scene");
     if (modes.empty()) throw_invalid("settings.modes", "allows no actuating mode");
+    require_finite("settings.deflection_margin", deflection_margin);
+    if (!(deflection_margin >= 0.0 && deflection_margin < 1.0))
+        throw_invalid("settings.deflection_margin", "must lie in [0, 1)");
+    if (process_wrench) {
+        for (int i = 0; i < 3; ++i)
+            require_finite("settings.process_wrench[" + std::to_string(i) + "]", (*process_wrench)[i]);
+        if (!mechanism.geometry().elastostatics)
+            throw_invalid("settings.process_wrench", "needs an elastostatics object in the geometry (docs/elastostatics.md)");
+    }
+    if (max_deflection) {
+        require_finite("settings.max_deflection", *max_deflection);
+        if (!(*max_deflection > 0.0)) throw_invalid("settings.max_deflection", "must be > 0");
+        if (!process_wrench) throw_invalid("settings.max_deflection", "needs settings.process_wrench, the load it bounds");
+    }
     if (payload_wrench) {
         for (int i = 0; i < 3; ++i)
             require_finite("settings.payload_wrench[" + std::to_string(i) + "]", (*payload_wrench)[i]);
@@ -52,13 +67,30 @@ Thresholds PlanningSettings::planning_thresholds() const {
     return thresholds.tightened(inv_kappa_margin, psi_margin_deg);
 }
 
+std::shared_ptr<const DeflectionLimit> PlanningSettings::deflection_limit(double fraction) const {
+    if (!max_deflection) return nullptr;
+    if (!process_wrench) throw_invalid("settings.max_deflection", "needs settings.process_wrench, the load it bounds");
+    if (!mechanism.geometry().elastostatics)
+        throw_invalid("settings.process_wrench", "needs an elastostatics object in the geometry (docs/elastostatics.md)");
+    const ElastostaticModel model(mechanism);
+    return std::make_shared<const DeflectionLimit>(model, *process_wrench,
+                                                   *max_deflection * model.length_unit() * fraction);
+}
+
+ModeEvaluator PlanningSettings::with_criteria(ModeEvaluator evaluator, bool planning) const {
+    if (auto limit = deflection_limit(planning ? 1.0 - deflection_margin : 1.0))
+        return evaluator.with_criterion(std::move(limit));
+    return evaluator;
+}
+
 ModeEvaluator PlanningSettings::exact_evaluator() const {
-    return ModeEvaluator(mechanism, index, thresholds, scene, wrench()).restricted_to(modes);
+    return with_criteria(ModeEvaluator(mechanism, index, thresholds, scene, wrench()).restricted_to(modes), false);
 }
 
 ModeEvaluator PlanningSettings::planning_evaluator() const {
-    return ModeEvaluator(mechanism, index, planning_thresholds(), scene, wrench(), 1.0 - torque_margin)
-        .restricted_to(modes);
+    return with_criteria(ModeEvaluator(mechanism, index, planning_thresholds(), scene, wrench(), 1.0 - torque_margin)
+                             .restricted_to(modes),
+                         true);
 }
 
 }  // namespace vam

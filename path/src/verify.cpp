@@ -23,7 +23,7 @@ bool bit_identical(const Pose& a, const Pose& b) {
 }
 
 // Why a pose is invalid in a mode, naming the index and its value (docs/conventions.md section 3).
-std::string why_invalid(const ModeEvaluator& ev, const Pose& p, const ModeIndices& m) {
+std::string why_invalid(const ModeEvaluator& ev, const Pose& p, ActuatingMode mode, const ModeIndices& m) {
     const Reachability r = reachability(ev.mechanism(), p);
     if (!r.reachable) return "not reachable: " + r.describe();
     if (const Feasibility* f = ev.feasibility()) {
@@ -31,6 +31,13 @@ std::string why_invalid(const ModeEvaluator& ev, const Pose& p, const ModeIndice
         if (!fr.feasible()) return "infeasible: " + fr.cause;
     }
     const Thresholds& t = ev.thresholds();
+    const bool indices_hold = m.inv_kappa > t.min_inv_kappa && m.psi_deg() < t.max_psi_deg;
+    if (indices_hold) {  // a per-mode criterion: the static torques, the deflection bound
+        for (const auto& criterion : ev.criteria()) {
+            std::string why = criterion->why_fails(p, mode);
+            if (!why.empty()) return why;
+        }
+    }
     if (!(m.inv_kappa > t.min_inv_kappa))
         return "kappa_F^-1 = " + number_text(m.inv_kappa) + " <= " + number_text(t.min_inv_kappa);
     return "psi = " + number_text(m.psi_deg()) + " deg >= " + number_text(t.max_psi_deg) + " deg";
@@ -68,7 +75,7 @@ public:
             out_.max_psi_deg = m.psi_deg();
             out_.max_psi_at = at;
         }
-        if (!m.valid && out_.reason.empty()) fail(at, where() + " at " + describe_pose(p) + ": " + why_invalid(ev_, p, m));
+        if (!m.valid && out_.reason.empty()) fail(at, where() + " at " + describe_pose(p) + ": " + why_invalid(ev_, p, mode, m));
     }
     void fail(const PathLocation& at, const std::string& reason) {
         if (!out_.reason.empty()) return;

@@ -44,14 +44,11 @@ std::string describe_mode(const ModeEvaluator& evaluator, const Pose& pose, Actu
         fails.push_back("psi = " + rounded_text(psi) + " deg >= " + rounded_text(t.max_psi_deg) + " deg (over by " +
                         rounded_text(psi - t.max_psi_deg) + " deg)");
     }
-    // The static load (gravity, the payload wrench) against the motors' limit.
-    if (const StaticTorqueLimit* limit = evaluator.torque_limit(); limit && limit->loaded()) {
-        const double ratio = limit->ratios(pose)[static_cast<std::size_t>(mode.number() - 1)];
-        if (!limit->passes(ratio)) {
-            fails.push_back(std::isfinite(ratio)
-                                ? "the static load needs " + rounded_text(100.0 * ratio) + " % of the most loaded motor's torque limit"
-                                : "the static load cannot be held (a singularity of the mode)");
-        }
+    // The per-mode criteria: the static load (gravity, the payload wrench) against the
+    // motors' limit, the deflection under a process wrench against its bound.
+    for (const auto& criterion : evaluator.criteria()) {
+        std::string why = criterion->why_fails(pose, mode);
+        if (!why.empty()) fails.push_back(std::move(why));
     }
     if (fails.empty()) return out + "valid";
     for (std::size_t i = 0; i < fails.size(); ++i) out += (i ? ", " : "") + fails[i];

@@ -18,8 +18,10 @@ constexpr double kCurveMarginFraction = 0.1;
 CurveValidator::CurveValidator(const PlanningSettings& settings, const Thresholds& curve_thresholds)
     // The static torques count with the payload wrench, as in the exact check (a curve
     // checked without it could be valid here and fail there), at the full limit: the
-    // timing's own slow-feasibility check names a pose over it.
-    : evaluator_(settings.mechanism, settings.index, curve_thresholds, settings.scene, settings.wrench()),
+    // timing's own slow-feasibility check names a pose over it. The deflection bound
+    // likewise, at the bound itself.
+    : evaluator_(settings.with_criteria(
+          ModeEvaluator(settings.mechanism, settings.index, curve_thresholds, settings.scene, settings.wrench()), false)),
       exact_(settings.exact_evaluator()),
       rho_(settings.mechanism.characteristic_length()),
       step_(verification_step(rho_)) {}
@@ -33,6 +35,11 @@ std::string CurveValidator::why_invalid(const Pose& pose, ActuatingMode mode) co
                           ratio);
             return text;
         }
+    }
+    for (const auto& criterion : evaluator_.criteria()) {  // the others: the deflection bound
+        if (criterion.get() == evaluator_.torque_limit()) continue;
+        std::string why = criterion->why_fails(pose, mode);
+        if (!why.empty()) return why;
     }
     const ModeIndices m = evaluator_.evaluate(pose, mode);
     const Thresholds& t = evaluator_.thresholds();

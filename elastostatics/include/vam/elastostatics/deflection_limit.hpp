@@ -2,17 +2,20 @@
 // The deflection criterion of validity (docs/elastostatics.md): under a process wrench w,
 // a pose is valid in mode m only where the translation |(dx, dy)| of P under w in m is
 // at most a bound. Shaped as StaticTorqueLimit (vam/kinematics/static_torque_limit.hpp),
-// so that a validity rule can apply either.
+// so that a validity rule can apply either: both are a ModeCriterion
+// (vam/kinematics/mode_criterion.hpp) that ModeEvaluator::with_criterion adds.
 
 #include <array>
+#include <string>
 
 #include <Eigen/Core>
 
 #include "vam/elastostatics/compliance.hpp"
+#include "vam/kinematics/mode_criterion.hpp"
 
 namespace vam {
 
-class DeflectionLimit {
+class DeflectionLimit final : public ModeCriterion {
 public:
     /// `max_translation_m` > 0 (metres); the wrench (N, N m at P) must be finite. Throws
     /// vam::Error naming the bad value.
@@ -23,7 +26,10 @@ public:
     /// Allocates nothing; thread-safe.
     std::array<double, 8> translations(const Pose& pose) const;
     /// The bits of the modes whose translation is at most the bound (bit n - 1 for mode n).
-    unsigned within_modes(const Pose& pose) const;
+    unsigned within_modes(const Pose& pose) const override;
+    /// "P's deflection under the process wrench is 0.61 mm, over the bound 0.5 mm" (|(dx,
+    /// dy)|; "unbounded (a parallel singularity of the mode)" where C is); empty when it passes.
+    std::string why_fails(const Pose& pose, ActuatingMode mode) const override;
     bool passes(double translation_m) const noexcept { return translation_m <= max_translation_; }
 
     const ElastostaticModel& model() const noexcept { return model_; }

@@ -5,11 +5,13 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "vam/kinematics/feasibility.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
+#include "vam/kinematics/mode_criterion.hpp"
 #include "vam/kinematics/static_torque_limit.hpp"
 
 namespace vam {
@@ -99,7 +101,10 @@ struct PoseEvaluation {
 /// wrench the platform delivers), a mode is valid only where its static torques lie
 /// strictly within the limit (docs/conventions.md section 11; with `torque_bound` < 1,
 /// within that fraction of it, the planner's margin); the index-only checks apply it too,
-/// since no motion check certifies it.
+/// since no motion check certifies it. Further per-mode criteria (ModeCriterion, e.g. the
+/// deflection bound of vam/elastostatics/deflection_limit.hpp) are added by
+/// with_criterion() and apply in every method as the torque limit does; without any, no
+/// check pays for them beyond one branch.
 class ModeEvaluator {
 public:
     explicit ModeEvaluator(const Mechanism& mechanism, const IndexOptions& options = {},
@@ -128,6 +133,11 @@ public:
     const std::shared_ptr<const Feasibility>& feasibility_ptr() const noexcept { return feasibility_; }
     /// The static torque criterion; null without a torque limit in the geometry.
     const StaticTorqueLimit* torque_limit() const noexcept { return torque_limit_.get(); }
+    /// Every per-mode criterion the evaluator applies: the static torque limit when the
+    /// mechanism is loaded, then those of with_criterion() in the order added.
+    const std::vector<std::shared_ptr<const ModeCriterion>>& criteria() const noexcept { return criteria_; }
+    /// A copy that also applies `criterion` (not null: throws vam::Error) in every method.
+    ModeEvaluator with_criterion(std::shared_ptr<const ModeCriterion> criterion) const;
 
     /// A copy for which only the modes in `modes` can be valid (valid_modes, is_valid
     /// and their index_ variants); evaluate() still reports every mode. Used to plan
@@ -138,9 +148,9 @@ public:
 private:
     ModeSet valid_modes(const Pose& pose, bool feasibility) const;
     bool is_valid(const Pose& pose, ActuatingMode mode, bool feasibility) const;
-    /// The modes of `bits` (ModeSet bits) whose static torques are within the limit.
-    std::uint8_t torque_filter(const Pose& pose, std::uint8_t bits) const;
-    void apply_torque_limit(const Pose& pose, PoseEvaluation& out) const;
+    /// The modes of `bits` (ModeSet bits) that pass every criterion.
+    std::uint8_t criteria_filter(const Pose& pose, std::uint8_t bits) const;
+    void apply_criteria(const Pose& pose, PoseEvaluation& out) const;
 
     Mechanism mechanism_;
     IndexOptions options_;
@@ -152,6 +162,7 @@ private:
     std::shared_ptr<const Feasibility> feasibility_;
     ModeSet allowed_ = ModeSet::all();
     std::shared_ptr<const StaticTorqueLimit> torque_limit_;
+    std::vector<std::shared_ptr<const ModeCriterion>> criteria_;
 };
 
 }  // namespace vam

@@ -5,16 +5,18 @@
 
 #include <array>
 #include <memory>
+#include <string>
 
 #include <Eigen/Core>
 
 #include "vam/kinematics/actuating_mode.hpp"
 #include "vam/kinematics/dynamics.hpp"
+#include "vam/kinematics/mode_criterion.hpp"
 #include "vam/kinematics/pose.hpp"
 
 namespace vam {
 
-class StaticTorqueLimit {
+class StaticTorqueLimit final : public ModeCriterion {
 public:
     /// The criterion of the mechanism's dynamics object with the wrench w (Fx, Fy, Mz at P,
     /// N and N m) the platform delivers; null when the geometry has no `max_torque`. A mode
@@ -29,7 +31,10 @@ public:
     /// Allocates nothing; thread-safe.
     std::array<double, 8> ratios(const Pose& pose) const;
     /// The bits of the modes whose ratio is below bound() (bit n - 1 for mode n).
-    unsigned within_modes(const Pose& pose) const;
+    unsigned within_modes(const Pose& pose) const override;
+    /// "the static load needs 104 % of the most loaded motor's torque limit", or that it
+    /// cannot be held (a singularity of the mode); empty when the mode passes.
+    std::string why_fails(const Pose& pose, ActuatingMode mode) const override;
     /// Whether a ratio passes: ratio < bound().
     bool passes(double ratio) const noexcept { return ratio < bound_; }
     double bound() const noexcept { return bound_; }

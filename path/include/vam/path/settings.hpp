@@ -14,6 +14,8 @@
 
 namespace vam {
 
+class DeflectionLimit;  // vam/elastostatics/deflection_limit.hpp
+
 /// Default and smallest memory budget of a planner's own data (vamrm's roadmap, the
 /// lattice's search), in megabytes (10^6 bytes). The default keeps the peak resident
 /// memory of `vam plan` under 256 MB however long it runs (BENCHMARKS.md).
@@ -69,6 +71,30 @@ struct PlanningSettings {
     std::optional<Eigen::Vector3d> payload_wrench;
     /// payload_wrench, or zero without one.
     Eigen::Vector3d wrench() const { return payload_wrench.value_or(Eigen::Vector3d::Zero()); }
+    /// The process wrench (Fx, Fy, Mz at P, N and N m, `vam plan --process-wrench`): the
+    /// load of a tool under which P's deflection is bounded, scheduled for and reported
+    /// (docs/elastostatics.md); empty: none. Needs an elastostatics object in the geometry.
+    /// Independent of payload_wrench, which loads the motors.
+    std::optional<Eigen::Vector3d> process_wrench;
+    /// Bound on P's deflection |(dx, dy)| under process_wrench, in the geometry's length
+    /// units (as `vam indices --process-wrench` reports dx and dy); empty: none. With it a
+    /// pose is valid in a mode only where the deflection is at most the bound, in every
+    /// check (the criterion of vam/elastostatics/deflection_limit.hpp on the evaluators).
+    std::optional<double> max_deflection;
+    /// Planning keeps the deflection within (1 - this) of max_deflection, so that a motion
+    /// sampled at check_step does not exceed the bound between its samples (away from the
+    /// singularities, which the indices keep away, the deflection varies smoothly); the
+    /// exact check uses the bound itself.
+    double deflection_margin = 0.01;
+
+    /// The deflection criterion at `fraction` of max_deflection (1: the bound; planning
+    /// uses 1 - deflection_margin); null without a bound. Validates the two fields.
+    std::shared_ptr<const DeflectionLimit> deflection_limit(double fraction = 1.0) const;
+    /// `evaluator` with the settings' criteria beyond the indices, feasibility and static
+    /// torques (the deflection bound): exact, or tightened by the margin for planning. Every
+    /// evaluator a check uses goes through here (exact_evaluator, planning_evaluator, the
+    /// curve validator's).
+    ModeEvaluator with_criteria(ModeEvaluator evaluator, bool planning) const;
 
     /// Throws vam::Error naming the field ("settings.check_step", ...).
     void validate() const;
