@@ -18,6 +18,7 @@
 #include "help_tables.hpp"
 #include "plan_notes.hpp"
 #include "table_flags.hpp"
+#include "vam/io/deflection_document.hpp"
 #include "vam/io/files.hpp"
 #include "vam/io/trajectory_document.hpp"
 #include "vam/kinematics/error.hpp"
@@ -86,7 +87,12 @@ int run_plan(const TableFlags& a) {
     if (!svg_path.empty()) files.add(svg_path, plan_svg(result, settings, start, goal), svg.empty() ? "plan.svg" : "--svg");
     if (outcome.trajectory) {
         const vam::Trajectory& trajectory = *outcome.trajectory;
-        if (!trajectory_csv.empty()) files.add(trajectory_csv, io::trajectory_csv(settings.mechanism, trajectory), "--trajectory");
+        if (!trajectory_csv.empty()) {
+            std::string csv = io::trajectory_csv(settings.mechanism, trajectory);
+            if (settings.process_wrench)  // docs/elastostatics.md: dx,dy,dphi_deg at the end
+                csv = io::with_deflection_columns(csv, settings.mechanism, trajectory, *settings.process_wrench);
+            files.add(trajectory_csv, csv, "--trajectory");
+        }
         if (!animate.empty())
             files.add(animate, animation_html(settings.mechanism, trajectory, settings.scene.get()), "--animate");
         // The torques over time beside plan.svg (docs/dynamics.md, "Torque plots").

@@ -140,6 +140,10 @@ PreparedRoadmap PreparedRoadmap::build(const PlanningSettings& settings, const R
         throw_invalid("settings.modes", "a prepared roadmap serves every actuating mode, got " + settings.modes.str());
     if (settings.payload_wrench)
         throw_invalid("settings.payload_wrench", "a prepared roadmap is built without a payload wrench");
+    if (settings.max_deflection)
+        throw_invalid("settings.max_deflection", "a prepared roadmap is built without a deflection bound");
+    if (settings.process_wrench)
+        throw_invalid("settings.process_wrench", "a prepared roadmap is built without a process wrench");
     if (settings.torque_margin != PlanningSettings{}.torque_margin) {
         throw_invalid("settings.torque_margin", "a prepared roadmap is built with the default torque margin " +
                                                     number_text(PlanningSettings{}.torque_margin));

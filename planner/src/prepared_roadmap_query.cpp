@@ -408,11 +408,17 @@ PlanResult PreparedRoadmap::plan(const PlanRequest& query) const {
         throw_invalid("settings.modes", "a prepared roadmap is built over every actuating mode");
     if (query.settings.payload_wrench)
         throw_invalid("settings.payload_wrench", "a prepared roadmap is built without a payload wrench");
+    // Its motions were checked without a deflection bound, and the final re-check would
+    // only refuse the paths that break it: a bound would turn solvable queries into
+    // failures rather than find the paths within it.
+    if (query.settings.max_deflection)
+        throw_invalid("settings.max_deflection", "a prepared roadmap is built without a deflection bound");
     const std::string other = difference(query.settings);
     if (!other.empty()) throw_invalid("settings", other);
     PlanRequest request = query;
     request.settings = d.settings;
     request.settings.switch_cost = query.settings.switch_cost;
+    request.settings.process_wrench = query.settings.process_wrench;  // reported only, without a bound
     request.max_memory_mb = std::max(kMinMemoryBudgetMb, d.stats.memory_mb);
     const ModeSet start_modes = detail::endpoint_modes("start", query.start, query.start_mode, request.settings);
     const ModeSet goal_modes = detail::endpoint_modes("goal", query.goal, query.goal_mode, request.settings);

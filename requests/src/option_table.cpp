@@ -108,9 +108,10 @@ std::vector<OptionSpec> make_table() {
          "trajectory (cost in s)",
          "", plan, kEveryFrontEnd, "", {"length", "clearance", "duration"}});
     add({"schedule", "--schedule", T::Choice, "", -1e308, 1e308, false, false, "switches",
-         "How modes are chosen along the path: 'switches' (fewest switches, then clutch changes) or 'time' (the "
-         "shortest timed trajectory, switch holds included)",
-         "", plan, kEveryFrontEnd, "", {"switches", "time"}});
+         "How modes are chosen along the path: 'switches' (fewest switches, then clutch changes), 'time' (the "
+         "shortest timed trajectory, switch holds included) or 'stiffness' (the smallest peak deflection under "
+         "--process-wrench, then the fewest switches)",
+         "", plan, kEveryFrontEnd, "", {"switches", "time", "stiffness"}});
     add({"roadmap", "--roadmap", T::Text, "", -1e308, 1e308, false, false, "",
          "Plan on a prepared roadmap file (vam roadmap build) instead of planning from scratch; --geometry and "
          "thresholds, when given, must be the file's; another --scene repairs the roadmap for it (plan.json's "
@@ -156,6 +157,16 @@ std::vector<OptionSpec> make_table() {
          "the static actuator torques tau = J^T w",
          "each component's magnitude; the static torques J^T w must stay finite in every pose", plan, kEveryFrontEnd,
          "", {}});
+    // Stiffness (docs/elastostatics.md, "Planning with stiffness").
+    add({"process_wrench", "--process-wrench", T::Triple, "", 0.0, 1e9, false, false, "",
+         "Process wrench FX,FY,MZ on the platform at P, N and N m (needs an elastostatics object in the geometry): "
+         "plan.json and the trajectory CSV give P's deflection under it (dx,dy,dphi_deg); --max-deflection bounds it",
+         "each component's magnitude; the deflections C w must stay finite", plan, kEveryFrontEnd, "", {}});
+    add({"max_deflection", "--max-deflection", T::Real, "geometry units", 0.0, 1e6, true, false, "",
+         "Bound on P's deflection |(dx, dy)| under --process-wrench, in the geometry's length units as vam indices "
+         "--process-wrench reports dx,dy (planning keeps within 99 % of it; the re-check applies it exactly)",
+         "a bound a million times the unit of length bounds nothing a mechanism can reach", plan, kEveryFrontEnd, "",
+         {}});
 
     // Outputs and help of the program.
     add({"out", "--out", T::Text, "", -1e308, 1e308, false, false, "plan.json", "Output JSON file", "", plan, kCli,

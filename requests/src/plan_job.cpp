@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <utility>
 
+#include "vam/io/deflection_document.hpp"
 #include "vam/io/option_notes.hpp"
 #include "vam/io/plan_document.hpp"
 #include "vam/io/roadmap_repair_document.hpp"
@@ -182,6 +183,26 @@ std::string describe_repair(const planner::RoadmapRepair& r, std::size_t poses) 
     return line;
 }
 
+namespace {
+
+/// The process wrench, the deflection bound and the stiffness schedule go together, and
+/// need an elastostatics object in the geometry (docs/elastostatics.md).
+void stiffness_options(const OptionValues& v, const PlanningSettings& s, bool by_stiffness, bool given_model) {
+    const std::string wrench = v.name("process_wrench");
+    if (s.max_deflection && !s.process_wrench)
+        v.fail("max_deflection", "needs " + wrench + " FX,FY,MZ, the load whose deflection it bounds");
+    if (by_stiffness && !s.process_wrench)
+        v.fail("schedule", "stiffness needs " + wrench + " FX,FY,MZ, the load whose deflection it weighs");
+    if (s.process_wrench && !s.mechanism.geometry().elastostatics) {
+        const std::string which = v.has("geometry") ? "the geometry given has none"
+                                  : given_model     ? "the geometry planned on has none"
+                                                    : "the paper's geometry (no " + v.name("geometry") + ") has none";
+        v.fail("process_wrench", "needs an elastostatics object in the geometry (docs/elastostatics.md); " + which);
+    }
+}
+
+}  // namespace
+
 PlanJob read_plan_job(const OptionValues& v, const PlanContext& context) {
     PlanJob job;
     job.spelling = v.spelling();
@@ -199,6 +220,8 @@ PlanJob read_plan_job(const OptionValues& v, const PlanContext& context) {
     if (v.has("min_inv_kappa") || v.has("max_psi") || !context.base) s.thresholds = thresholds_of(v, job.warnings);
     if (v.has("scene")) s.scene = v.scene("scene");
     s.payload_wrench = v.triple("payload");
+    s.process_wrench = v.triple("process_wrench");
+    s.max_deflection = v.real_if_given("max_deflection");
     s.switch_cost = v.real("switch_cost");
     if (const std::optional<ModeSet> modes = v.modes("modes")) s.modes = *modes;
 
@@ -238,6 +261,7 @@ PlanJob read_plan_job(const OptionValues& v, const PlanContext& context) {
 
     // The timing: always read, so that bad timing options fail before planning.
     job.by_time = v.text("schedule") == "time";
+    job.by_stiffness = v.text("schedule") == "stiffness";
     job.timed = context.always_timed || v.has("trajectory");
     job.timing = read_timing(v, along);
     job.sample_option = v.has("dt") ? "dt" : "rate";
@@ -261,12 +285,18 @@ PlanJob read_plan_job(const OptionValues& v, const PlanContext& context) {
         refuse("planner_params", "");
         refuse("modes", " (it was built over every mode)");
         refuse("payload", " (it was built without a payload wrench)");
+        refuse("max_deflection", " (it was built without a deflection bound: plan without " +
+                                     std::string(v.spelling() == Spelling::Cli ? "--roadmap" : "a prepared roadmap") +
+                                     " to bound the deflection)");
         if (v.has("roadmap")) roadmap_settings(v, *roadmap, s);
         job.roadmap = roadmap_for_scene(roadmap, s, what, source);
         const double switch_cost = s.switch_cost;
+        const std::optional<Eigen::Vector3d> process_wrench = s.process_wrench;
         s = job.roadmap->roadmap->settings();  // the repaired roadmap's scene
         s.switch_cost = switch_cost;
+        s.process_wrench = process_wrench;  // reported and scheduled for, not planned with
     }
+    stiffness_options(v, s, job.by_stiffness, context.base.has_value() || job.roadmap.has_value());
     naming_options(v, [&] { r.validate(); });
     warn_ineffective(v, job, job.warnings);
     return job;
@@ -310,9 +340,22 @@ PlanOutcome run_plan_job(const PlanJob& job) {
     if (job.by_time && out.result.status == PlanStatus::Solved && r.objective != planner::Objective::Duration)
         out.by_time = reschedule_by_time(r.settings, job.timing, r.start_mode, r.goal_mode, out.result);
 
+    if (job.by_stiffness && out.result.status == PlanStatus::Solved && r.objective != planner::Objective::Duration)
+        out.by_stiffness = planner::reschedule_by_stiffness(r.settings, r.start_mode, r.goal_mode, out.result);
+
     out.document = io::plan_document(out.result);
     if (job.roadmap && job.roadmap->repair)
         out.document["roadmap_repair"] = io::roadmap_repair_document(*job.roadmap->repair, job.roadmap->poses);
+    if (out.by_stiffness) {  // docs/elastostatics.md: the peak, and the default schedule's beside it
+        nlohmann::json& j = out.document["schedule"];
+        j = {{"criterion", "stiffness"},
+             {"peak_deflection", out.by_stiffness->peak_deflection},
+             {"default_peak_deflection", out.by_stiffness->given_peak_deflection},
+             {"rescheduled", out.by_stiffness->ok}};
+        if (!out.by_stiffness->ok) j["note"] = out.by_stiffness->reason;
+    }
+    if (r.settings.process_wrench && out.result.status == PlanStatus::Solved)
+        out.document["deflection"] = io::path_deflection_document(r.settings, out.result.path);
     if (out.by_time) {  // docs/dynamics.md: the criterion, and the default schedule's duration beside it
         out.document["schedule"] = {{"criterion", "time"},
                                     {"duration_s", out.by_time->duration},

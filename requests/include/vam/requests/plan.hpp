@@ -15,6 +15,7 @@
 
 #include "vam/planner/planner.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
+#include "vam/planner/schedule.hpp"
 #include "vam/requests/values.hpp"
 #include "vam/trajectory/time_schedule.hpp"
 #include "vam/trajectory/trajectory.hpp"
@@ -77,6 +78,9 @@ struct PlanJob {
     TrajectoryOptions timing;
     bool timed = false;    ///< a trajectory is made for a solved plan
     bool by_time = false;  ///< the modes are rescheduled by timed duration (schedule "time")
+    /// The modes are rescheduled by the smallest peak deflection (schedule "stiffness",
+    /// docs/elastostatics.md); needs the process wrench.
+    bool by_stiffness = false;
     /// The option that set the sample period ("dt", or "rate" by default), named when
     /// the period is refused.
     std::string sample_option = "rate";
@@ -101,9 +105,11 @@ PlanJob read_plan_job(const OptionValues& values, const PlanContext& context);
 struct PlanOutcome {
     PlanResult result;
     std::optional<TimeSchedule> by_time;
+    std::optional<planner::StiffnessSchedule> by_stiffness;
     std::optional<Trajectory> trajectory;  ///< with job.timed and a solved plan
-    /// plan.json: io::plan_document, with "roadmap_repair", "schedule" and the
-    /// trajectory's summary as "trajectory".
+    /// plan.json: io::plan_document, with "roadmap_repair", "schedule", "deflection" (with a
+    /// process wrench, io::path_deflection_document) and the trajectory's summary as
+    /// "trajectory".
     nlohmann::json document;
 };
 
