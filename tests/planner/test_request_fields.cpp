@@ -78,6 +78,9 @@ struct PlanningSettingsFields {
     std::shared_ptr<const Scene> scene;
     ModeSet modes;
     std::optional<Eigen::Vector3d> payload_wrench;
+    std::optional<Eigen::Vector3d> process_wrench;
+    std::optional<double> max_deflection;
+    double deflection_margin;
 };
 struct TrajectoryOptionsFields {
     double max_velocity_deg_s, max_acceleration_deg_s2, max_jerk_deg_s3, switch_duration_s, dt;
@@ -439,7 +442,13 @@ struct EvaluatorRow {
     const char* field;
     std::function<Mechanism()> mechanism;  ///< the situation in which the field is read
     std::function<void(PlanningSettings&)> change;
+    std::function<void(PlanningSettings&)> situation = {};  ///< the rest of it, before and after the change
 };
+
+/// The stiff table-top arm (an elastostatics object, docs/elastostatics.md).
+Mechanism tabletop_stiff() {
+    return Mechanism(Geometry::load(std::string(VAM_SOURCE_DIR) + "/examples/geometries/tabletop_stiff.json"));
+}
 
 std::vector<EvaluatorRow> evaluator_rows() {
     return {
@@ -449,6 +458,21 @@ std::vector<EvaluatorRow> evaluator_rows() {
         // With a torque limit, the payload wrench's static torques count in validity.
         {"settings.payload_wrench", [] { return tabletop(false); },
          [](PlanningSettings& s) { s.payload_wrench = Eigen::Vector3d(0.0, -30.0, 0.5); }},
+        // A deflection bound under the process wrench narrows validity; so does a wider
+        // margin below it, and another wrench moves it.
+        {"settings.max_deflection", tabletop_stiff, [](PlanningSettings& s) { s.max_deflection = 0.006; },
+         [](PlanningSettings& s) { s.process_wrench = Eigen::Vector3d(0.0, -20.0, 0.0); }},
+        {"settings.deflection_margin", tabletop_stiff, [](PlanningSettings& s) { s.deflection_margin = 0.3; },
+         [](PlanningSettings& s) {
+             s.process_wrench = Eigen::Vector3d(0.0, -20.0, 0.0);
+             s.max_deflection = 0.006;
+         }},
+        {"settings.process_wrench", tabletop_stiff,
+         [](PlanningSettings& s) { s.process_wrench = Eigen::Vector3d(15.0, 0.0, 0.0); },
+         [](PlanningSettings& s) {
+             s.process_wrench = Eigen::Vector3d(0.0, -20.0, 0.0);
+             s.max_deflection = 0.006;
+         }},
     };
 }
 
@@ -540,12 +564,13 @@ TEST_CASE("every query field changes a prepared roadmap's plan", "[fields][prepa
     }
 }
 
-TEST_CASE("torque margin and payload wrench change the planning verdict under a torque limit",
+TEST_CASE("torque margin and payload wrench change the planning verdict under a torque limit and the deflection fields under a process wrench",
           "[fields][torque]") {
     for (const EvaluatorRow& row : evaluator_rows()) {
         INFO("field " << row.field);
         PlanningSettings before;
         before.mechanism = row.mechanism();
+        if (row.situation) row.situation(before);
         PlanningSettings after = before;
         row.change(after);
         const ModeEvaluator a = before.planning_evaluator(), b = after.planning_evaluator();
@@ -640,6 +665,33 @@ TEST_CASE("a prepared roadmap refuses a request for another planner or other set
     CHECK(build_refusal([](PlanningSettings& s) { s.payload_wrench = Eigen::Vector3d(1.0, 0.0, 0.0); }) ==
           "settings.payload_wrench");
     CHECK(build_refusal([](PlanningSettings& s) { s.torque_margin = 0.05; }) == "settings.torque_margin");
+    CHECK(build_refusal([](PlanningSettings& s) {
+              s.mechanism = tabletop_stiff();
+              s.process_wrench = Eigen::Vector3d(0.0, -20.0, 0.0);
+              s.max_deflection = 1.0;
+          }) == "settings.max_deflection");
+    CHECK(build_refusal([](PlanningSettings& s) {
+              s.mechanism = tabletop_stiff();
+              s.process_wrench = Eigen::Vector3d(0.0, -20.0, 0.0);
+          }) == "settings.process_wrench");
+    // A roadmap's motions were checked without a deflection bound: a query with one is
+    // refused; a process wrench alone (reported, scheduled for) is not.
+    PlanningSettings stiff;
+    stiff.mechanism = tabletop_stiff();
+    RoadmapBuildOptions small;
+    small.samples = 300;
+    const PreparedRoadmap stiff_map = PreparedRoadmap::build(stiff, small);
+    const auto stiff_refusal = [&](const std::function<void(PlanRequest&)>& change) {
+        PlanRequest r;
+        r.settings = stiff;
+        r.start = Pose{4.2, 0.25, deg_to_rad(10.0)};
+        r.goal = Pose{7.65, 3.6, deg_to_rad(10.0)};
+        r.settings.process_wrench = Eigen::Vector3d(0.0, -20.0, 0.0);
+        change(r);
+        return refused_field([&] { stiff_map.plan(r); });
+    };
+    CHECK(stiff_refusal([](PlanRequest&) {}) == "(accepted)");
+    CHECK(stiff_refusal([](PlanRequest& r) { r.settings.max_deflection = 1.0; }) == "settings.max_deflection");
 }
 
 TEST_CASE("ModeSet::of builds the set of the numbered modes and refuses others naming the field", "[fields][modes]") {
