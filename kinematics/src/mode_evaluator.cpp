@@ -316,8 +316,9 @@ ModeSet ModeEvaluator::valid_modes(const Pose& pose, bool feasibility) const {
             mask_bits |= valid_lanes(mode_lanes(t, a2, a3), min_inv_kappa_sq_, min_cos_psi_sq_) << mode_mask(0, a2, a3);
         }
     }
-    const std::uint8_t bits = to_mode_set(mask_bits);
-    return ModeSet(criteria_.empty() ? bits : criteria_filter(pose, bits));
+    if (criteria_.empty()) return ModeSet(to_mode_set(mask_bits));
+    // The criteria are asked only about the modes the indices and the allowed set leave.
+    return ModeSet(criteria_filter(pose, static_cast<std::uint8_t>(to_mode_set(mask_bits) & allowed_.bits())));
 }
 
 // One mode costs one of the four two-lane evaluations: the other lane comes for free.
