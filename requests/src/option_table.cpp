@@ -123,7 +123,7 @@ std::vector<OptionSpec> make_table() {
          "Also time the path and write the joint trajectory as CSV, columns t,x,y,phi_deg,mode,q1..3,alpha1..3,"
          "delta1..3, then motor1..3 under the parallelogram drive, tau1..3 with a payload or a dynamics object, "
          "then xd,yd,phid_deg_s,xdd,ydd,phidd_deg_s2 and drive1..3, the joint each leg drives (1: its first, "
-         "alpha_i; 2: its second) (geometry units, s, degrees)",
+         "alpha_i; 2: its second), then dx,dy,dphi_deg with --process-wrench (geometry units, s, degrees)",
          "", plan, kCli | kPython, "the server times every solved plan", {}});
     add({"rate", "--rate", T::Real, "Hz", 1e-3, 1e4, false, false, "100",
          "Trajectory sample rate, samples per second (plus a row at every rest instant)",
