@@ -14,7 +14,7 @@ namespace vam {
 namespace {
 
 // Page layout, in pixels: the plot area and the legend to its right.
-constexpr double kWidth = 840, kHeight = 380;
+constexpr double kWidth = 900, kHeight = 380;
 constexpr double kLeft = 72, kRight = 590, kTop = 36, kBottom = 318;
 constexpr const char* kLegColour[3] = {"#1f77b4", "#d62728", "#2ca02c"};
 
@@ -70,26 +70,49 @@ struct Frame {
     double y(double torque) const { return kBottom - (torque - tau.lo) / (tau.hi - tau.lo) * (kBottom - kTop); }
 };
 
+// Three significant digits, for peaks and margins (0.0612, 2.94, 118).
+std::string sig3(double v) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+}
+
 std::string body(const Trajectory& tr, bool cursor) {
     if (!has_torque_plot(tr))
         throw_invalid("trajectory", tr.samples.empty() ? "has no samples to plot"
                                                        : "carries no inverse-dynamics torques (the geometry has no "
                                                          "dynamics object)");
+    // The curves come from the finer evaluation when the trajectory has one.
+    const std::vector<TrajectorySample>& points = tr.plot_points();
+    // The axis is scaled to the data and zero (docs/dynamics.md, "Torque plots").
     double lo = 0.0, hi = 0.0;
-    for (const TrajectorySample& s : tr.samples)
+    std::array<double, 3> peak{};
+    for (const TrajectorySample& s : points)
         for (int i = 0; i < 3; ++i) {
             lo = std::min(lo, s.torque[i]);
             hi = std::max(hi, s.torque[i]);
+            peak[i] = std::max(peak[i], std::abs(s.torque[i]));
         }
+    const double data_lo = lo, data_hi = hi;
+    // The limits: one set when the three are equal, one per leg otherwise. A side of a
+    // limit is marked (and the axis widened to it) when it lies within three times the
+    // data's extent on that side of zero; otherwise the legend says it is off the scale.
+    bool same_limit = true;
     if (tr.max_torque)
-        for (int i = 0; i < 3; ++i) {
-            lo = std::min(lo, -(*tr.max_torque)[i]);
-            hi = std::max(hi, (*tr.max_torque)[i]);
-        }
+        for (int i = 1; i < 3; ++i) same_limit = same_limit && (*tr.max_torque)[i] == (*tr.max_torque)[0];
+    const int limit_count = tr.max_torque ? (same_limit ? 1 : 3) : 0;
+    std::array<std::array<bool, 2>, 3> marked{};  // [limit][0: +L, 1: -L]
+    for (int i = 0; i < limit_count; ++i) {
+        const double l = (*tr.max_torque)[i];
+        marked[i][0] = data_hi > 0.0 && l <= 3.0 * data_hi;
+        marked[i][1] = data_lo < 0.0 && l <= 3.0 * -data_lo;
+        if (marked[i][0]) hi = std::max(hi, l);
+        if (marked[i][1]) lo = std::min(lo, -l);
+    }
     const double pad = 0.04 * (hi - lo);
     Frame f;
     f.tau = round_axis(lo - pad, hi + pad, 6);
-    f.t = round_axis(0.0, std::max(tr.duration, tr.samples.back().t), 8);
+    f.t = round_axis(0.0, std::max(tr.duration, points.back().t), 8);
     f.t.lo = 0.0;
 
     std::ostringstream o;
@@ -138,27 +161,25 @@ std::string body(const Trajectory& tr, bool cursor) {
     o << "<text class=\"ylabel\" transform=\"translate(18," << fixed(0.5 * (kTop + kBottom))
       << ") rotate(-90)\" text-anchor=\"middle\">actuator torque \u03c4 (N\u00b7m)</text>\n";
 
-    // The limits: one dashed pair when the three are equal, one per leg otherwise.
-    bool same_limit = true;
-    if (tr.max_torque)
-        for (int i = 1; i < 3; ++i) same_limit = same_limit && (*tr.max_torque)[i] == (*tr.max_torque)[0];
-    if (tr.max_torque) {
-        for (int i = 0; i < (same_limit ? 1 : 3); ++i) {
-            const double l = (*tr.max_torque)[i];
-            const char* colour = same_limit ? "#444444" : kLegColour[i];
-            for (const double v : {l, -l})
-                o << "<line class=\"limit\" data-leg=\"" << (same_limit ? 0 : i + 1) << "\" x1=\"" << fixed(kLeft)
-                  << "\" y1=\"" << fixed(f.y(v)) << "\" x2=\"" << fixed(kRight) << "\" y2=\"" << fixed(f.y(v)) << "\" stroke=\""
-                  << colour << "\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"/>\n";
+    // The marked sides of the limits, dashed.
+    for (int i = 0; i < limit_count; ++i) {
+        const double l = (*tr.max_torque)[i];
+        const char* colour = same_limit ? "#444444" : kLegColour[i];
+        for (int side = 0; side < 2; ++side) {
+            if (!marked[i][side]) continue;
+            const double v = side == 0 ? l : -l;
+            o << "<line class=\"limit\" data-leg=\"" << (same_limit ? 0 : i + 1) << "\" x1=\"" << fixed(kLeft)
+              << "\" y1=\"" << fixed(f.y(v)) << "\" x2=\"" << fixed(kRight) << "\" y2=\"" << fixed(f.y(v)) << "\" stroke=\""
+              << colour << "\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"/>\n";
         }
     }
 
-    // One polyline per actuator, every sample.
+    // One polyline per actuator through every plotted point.
     for (int i = 0; i < 3; ++i) {
         o << "<polyline class=\"torque\" data-leg=\"" << i + 1 << "\" fill=\"none\" stroke=\"" << kLegColour[i]
           << "\" stroke-width=\"1.5\" stroke-linejoin=\"round\" points=\"";
-        for (std::size_t k = 0; k < tr.samples.size(); ++k) {
-            const TrajectorySample& s = tr.samples[k];
+        for (std::size_t k = 0; k < points.size(); ++k) {
+            const TrajectorySample& s = points[k];
             o << (k ? " " : "") << fixed(f.x(s.t)) << "," << fixed(f.y(s.torque[i]));
         }
         o << "\"/>\n";
@@ -167,23 +188,42 @@ std::string body(const Trajectory& tr, bool cursor) {
         o << "<line id=\"torque-cursor\" x1=\"" << fixed(f.x(0.0)) << "\" y1=\"" << fixed(kTop) << "\" x2=\"" << fixed(f.x(0.0))
           << "\" y2=\"" << fixed(kBottom) << "\" stroke=\"#000\" stroke-width=\"1\"/>\n";
 
-    // Legend: the three actuators, then the limit and the switch holds when drawn.
+    // Legend: the three actuators with their peaks and margins, then the limits and the
+    // switch holds.
     o << "<g class=\"legend\" transform=\"translate(" << fixed(kRight + 16) << "," << fixed(kTop + 6) << ")\">\n";
     double y = 0.0;
-    for (int i = 0; i < 3; ++i, y += 20) {
-        const double peak = tr.peak_torque[i];
-        o << "<g class=\"legend-entry actuator\" data-leg=\"" << i + 1 << "\" transform=\"translate(0," << fixed(y) << ")\">"
+    for (int i = 0; i < 3; ++i, y += 34) {
+        o << "<g class=\"legend-entry actuator\" data-leg=\"" << i + 1 << "\" data-peak=\"" << sig3(peak[i]) << "\"";
+        if (tr.max_torque) o << " data-margin=\"" << sig3((*tr.max_torque)[i] - peak[i]) << "\"";
+        o << " transform=\"translate(0," << fixed(y) << ")\">"
           << "<line x1=\"0\" y1=\"0\" x2=\"22\" y2=\"0\" stroke=\"" << kLegColour[i] << "\" stroke-width=\"2\"/>"
-          << "<text x=\"28\" y=\"4\">\u03c4" << i + 1 << ", leg " << i + 1 << " (peak " << fixed(peak, 2) << " N\u00b7m)</text></g>\n";
-    }
-    if (tr.max_torque) {
-        for (int i = 0; i < (same_limit ? 1 : 3); ++i, y += 20) {
-            o << "<g class=\"legend-entry limit\" transform=\"translate(0," << fixed(y) << ")\">"
-              << "<line x1=\"0\" y1=\"0\" x2=\"22\" y2=\"0\" stroke=\"" << (same_limit ? "#444444" : kLegColour[i])
-              << "\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"/><text x=\"28\" y=\"4\">"
-              << (same_limit ? std::string("limit") : "leg " + std::to_string(i + 1) + " limit") << " \u00b1"
-              << short_num((*tr.max_torque)[i]) << " N\u00b7m</text></g>\n";
+          << "<text x=\"28\" y=\"4\">\u03c4" << i + 1 << ", leg " << i + 1 << "</text>"
+          << "<text class=\"peak\" x=\"28\" y=\"18\" font-size=\"11\">peak " << sig3(peak[i]) << " N\u00b7m";
+        if (tr.max_torque) {
+            const double l = (*tr.max_torque)[i];
+            o << ", margin " << sig3(l - peak[i]) << " N\u00b7m (" << fixed(100.0 * (l - peak[i]) / l, 0) << " %)";
         }
+        o << "</text></g>\n";
+    }
+    for (int i = 0; i < limit_count; ++i) {
+        const bool any = marked[i][0] || marked[i][1];
+        o << "<g class=\"legend-entry limit\" data-marked=\"" << (any ? "true" : "false") << "\" transform=\"translate(0,"
+          << fixed(y) << ")\">";
+        if (any)
+            o << "<line x1=\"0\" y1=\"0\" x2=\"22\" y2=\"0\" stroke=\"" << (same_limit ? "#444444" : kLegColour[i])
+              << "\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"/>";
+        o << "<text x=\"28\" y=\"4\">" << (same_limit ? std::string("limit") : "leg " + std::to_string(i + 1) + " limit")
+          << " \u00b1" << short_num((*tr.max_torque)[i]) << " N\u00b7m</text>";
+        if (!any) {
+            // Where the limit lies: beyond the axis, the largest peak it bounds a share of it.
+            double worst = 0.0;
+            for (int k = 0; k < 3; ++k)
+                if (same_limit || k == i) worst = std::max(worst, peak[k] / (*tr.max_torque)[i]);
+            o << "<text class=\"off-scale\" x=\"28\" y=\"18\" font-size=\"11\">off the scale: peak "
+              << fixed(100.0 * worst, worst < 0.1 ? 1 : 0) << " % of it</text>";
+        }
+        o << "</g>\n";
+        y += any ? 20 : 34;
     }
     if (!tr.switches.empty())
         o << "<g class=\"legend-entry switches\" transform=\"translate(0," << fixed(y) << ")\">"

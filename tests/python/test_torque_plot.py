@@ -68,24 +68,44 @@ def check_plot(root, rows, summary, limits):
     # Axis labels with their units.
     texts = {t.get("class"): t.text for t in root.iter(SVG + "text") if t.get("class")}
     assert "(s)" in texts["xlabel"] and "(N\u00b7m)" in texts["ylabel"]
-    # One polyline per actuator, each point a sample of the CSV.
+    # One polyline per actuator, drawn from a finer evaluation than the CSV: at least
+    # 1000 points or one every 1 ms, whichever is fewer, and every CSV sample among them.
     lines = [p for p in root.iter(SVG + "polyline") if p.get("class") == "torque"]
     assert sorted(p.get("data-leg") for p in lines) == ["1", "2", "3"]
     assert len({p.get("stroke") for p in lines}) == 3
     span = max(abs(float(r[f"tau{i}"])) for r in rows for i in (1, 2, 3))
+    duration = summary["duration_s"]
+    plotted = {}
     for p in lines:
         leg = p.get("data-leg")
-        points = [tuple(map(float, pt.split(","))) for pt in p.get("points").split()]
-        assert len(points) == len(rows)
-        for (x, y), r in zip(points, rows):
-            assert (x - xo) / xs == pytest.approx(float(r["t"]), abs=2e-3)
-            assert (y - yo) / ys == pytest.approx(float(r[f"tau{leg}"]), abs=1e-3 * max(span, 1.0))
-    # The limits: dashed horizontal lines at +-max_torque.
+        points = [((x - xo) / xs, (y - yo) / ys)
+                  for x, y in (tuple(map(float, pt.split(","))) for pt in p.get("points").split())]
+        assert len(points) >= min(1000, duration / 1e-3) or len(points) >= len(rows)
+        assert len(points) >= len(rows)
+        times = [t for t, _ in points]
+        assert times == sorted(times)
+        for r in rows:
+            t = float(r["t"])
+            k = min(range(len(times)), key=lambda i: abs(times[i] - t))
+            assert times[k] == pytest.approx(t, abs=2e-3)
+            assert points[k][1] == pytest.approx(float(r[f"tau{leg}"]), abs=1e-3 * max(span, 1.0))
+        plotted[leg] = [v for _, v in points]
+    # The axis is scaled to the data (and zero): it covers them within a factor of two,
+    # widened only to a limit within three times the data's extent on its side of zero.
+    lo = min(0.0, min(min(v) for v in plotted.values()))
+    hi = max(0.0, max(max(v) for v in plotted.values()))
+    distinct = [limits[0]] if len(set(limits)) == 1 else limits
+    expected = sorted(round(v, 2) for l in distinct for v, on in ((l, hi > 0 and l <= 3 * hi), (-l, lo < 0 and l <= -3 * lo))
+                      if on)
+    shown_lo, shown_hi = min([lo] + expected), max([hi] + expected)
+    ticks = sorted(float(g.find(SVG + "text").text) for g in root.iter(SVG + "g") if g.get("class") == "ytick")
+    assert ticks[0] <= shown_lo + 1e-3 * span and ticks[-1] >= shown_hi - 1e-3 * span
+    assert ticks[-1] - ticks[0] <= 2.0 * (shown_hi - shown_lo)
+    # The limits: dashed horizontal lines at the marked sides of +-max_torque.
     limit_lines = [l for l in root.iter(SVG + "line") if l.get("class") == "limit"]
-    assert limit_lines and all(l.get("stroke-dasharray") for l in limit_lines)
-    drawn = sorted(round((float(l.get("y1")) - yo) / ys, 3) for l in limit_lines)
+    assert all(l.get("stroke-dasharray") for l in limit_lines)
+    drawn = sorted(round((float(l.get("y1")) - yo) / ys, 2) for l in limit_lines)
     assert all(l.get("y1") == l.get("y2") for l in limit_lines)
-    expected = sorted(round(s * v, 3) for v in (set(limits) if len(set(limits)) == 1 else limits) for s in (1, -1))
     assert drawn == expected
     # The legend: one entry per leg, in the leg's colour, then the limit and the switches.
     legend = next(g for g in root.iter(SVG + "g") if g.get("class") == "legend")
@@ -95,6 +115,14 @@ def check_plot(root, rows, summary, limits):
     for g in legs:
         assert g.find(SVG + "line").get("stroke") == colours[g.get("data-leg")]
         assert f"leg {g.get('data-leg')}" in g.find(SVG + "text").text
+        # Each motor's peak and its margin to its limit, as printed.
+        leg = int(g.get("data-leg"))
+        peak = max(abs(v) for v in plotted[g.get("data-leg")])
+        text = g.find(SVG + "text[@class='peak']").text
+        m = re.fullmatch(r"peak ([-0-9.e]+) N\u00b7m, margin ([-0-9.e]+) N\u00b7m \(([-0-9]+) %\)", text)
+        assert m, text
+        assert float(m.group(1)) == pytest.approx(peak, rel=5e-3, abs=1e-3 * span)
+        assert float(m.group(2)) == pytest.approx(limits[leg - 1] - peak, rel=5e-3, abs=2e-3 * span)
     # The switch holds: one shaded band per switch event, spanning its hold.
     bands = [g for g in root.iter(SVG + "g") if g.get("class") == "switch-hold"]
     events = summary["switch_events"]

@@ -105,12 +105,22 @@ TEST_CASE("the torque plot's axes cover the data within a factor of two and its 
         const auto svg = vam::test::parse_svg(torque_plot_svg(tr));
         REQUIRE(svg->name == "svg");
 
-        // What the plot must show: every torque, every limit, and zero.
+        // What the plot must show: every torque and zero, and each side of a limit that
+        // lies within three times the data's extent on that side of zero.
         double lo = 0.0, hi = 0.0;
         for (const TrajectorySample& s : tr.samples)
             for (double v : s.torque) lo = std::min(lo, v), hi = std::max(hi, v);
-        if (tr.max_torque)
-            for (double l : *tr.max_torque) lo = std::min(lo, -l), hi = std::max(hi, l);
+        std::vector<double> marked;  // the limit values drawn, sorted
+        if (tr.max_torque) {
+            const bool same = (*tr.max_torque)[0] == (*tr.max_torque)[1] && (*tr.max_torque)[1] == (*tr.max_torque)[2];
+            for (int i = 0; i < (same ? 1 : 3); ++i) {
+                const double l = (*tr.max_torque)[i];
+                if (hi > 0.0 && l <= 3.0 * hi) marked.push_back(l);
+                if (lo < 0.0 && l <= -3.0 * lo) marked.push_back(-l);
+            }
+        }
+        for (double v : marked) lo = std::min(lo, v), hi = std::max(hi, v);
+        std::sort(marked.begin(), marked.end());
         const ReadAxis y = read_axis(*svg, "ytick", true);
         const ReadAxis x = read_axis(*svg, "xtick", false);
         CHECK(y.slope < 0.0);  // torque grows up the page
@@ -159,22 +169,49 @@ TEST_CASE("the torque plot's axes cover the data within a factor of two and its 
         }
         CHECK(with_class(*svg, "g", "actuator").size() == 3);
 
-        // The limits: a dashed pair at +-max_torque per distinct limit, none without one.
+        // The limits: a dashed line at each marked side; the others named off the scale.
         const auto limits = with_class(*svg, "line", "limit");
-        if (!tr.max_torque) {
-            CHECK(limits.empty());
-        } else {
-            const bool same = (*tr.max_torque)[0] == (*tr.max_torque)[1] && (*tr.max_torque)[1] == (*tr.max_torque)[2];
-            REQUIRE(limits.size() == (same ? 2u : 6u));
-            for (const SvgNode* l : limits) {
-                const int leg = std::stoi(l->attr("data-leg"));
-                const double limit = (*tr.max_torque)[same ? 0 : leg - 1];
-                const double v = y.value_at(l->number("y1"));
-                CHECK(l->number("y1") == l->number("y2"));
-                CHECK(std::abs(v) == Approx(limit).margin(0.01 / -y.slope * 3));
+        std::vector<double> drawn;
+        for (const SvgNode* l : limits) {
+            CHECK(l->number("y1") == l->number("y2"));
+            drawn.push_back(y.value_at(l->number("y1")));
+        }
+        std::sort(drawn.begin(), drawn.end());
+        REQUIRE(drawn.size() == marked.size());
+        for (std::size_t k = 0; k < drawn.size(); ++k) CHECK(drawn[k] == Approx(marked[k]).margin(0.01 / -y.slope * 3));
+        for (const SvgNode* e : with_class(*svg, "g", "limit")) {
+            const bool off = e->attr("data-marked") == "false";
+            CHECK(with_class(*e, "text", "off-scale").size() == (off ? 1u : 0u));
+        }
+        // Each motor's peak (and margin to its limit) is the data's.
+        for (const SvgNode* e : with_class(*svg, "g", "actuator")) {
+            const int leg = std::stoi(e->attr("data-leg"));
+            double peak = 0.0;
+            for (const TrajectorySample& s : tr.samples) peak = std::max(peak, std::abs(s.torque[leg - 1]));
+            CHECK(e->number("data-peak") == Approx(peak).epsilon(5e-3));
+            if (tr.max_torque) {
+                const double l = (*tr.max_torque)[leg - 1];
+                CHECK(e->number("data-margin") == Approx(l - peak).epsilon(5e-3).margin(5e-3 * l));
             }
         }
     }
+}
+
+TEST_CASE("the torque plot scales to small torques under a far limit and says where the limit lies", "[render][torque]") {
+    std::mt19937 rng(11);
+    Trajectory tr = random_trajectory(rng, 41, 0.4, 0.02, 0.06);  // about 0.06 N m against 4 N m
+    tr.max_torque = std::array<double, 3>{4.0, 4.0, 4.0};
+    const auto svg = vam::test::parse_svg(torque_plot_svg(tr));
+    const ReadAxis y = read_axis(*svg, "ytick", true);
+    double hi = 0.0;
+    for (const TrajectorySample& s : tr.samples)
+        for (double v : s.torque) hi = std::max(hi, std::abs(v));
+    CHECK(y.hi >= hi);
+    CHECK(y.hi - y.lo <= 2.0 * hi);
+    CHECK(with_class(*svg, "line", "limit").empty());
+    const auto note = with_class(*svg, "text", "off-scale");
+    REQUIRE(note.size() == 1);
+    CHECK_THAT(note[0]->all_text(), Catch::Contains("off the scale") && Catch::Contains("%"));
 }
 
 TEST_CASE("the torque plot shades each switch hold over its time span", "[render][torque]") {

@@ -316,7 +316,7 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
 
     // At a shared boundary the later item speaks, so a hold's end shows the new mode and
     // a curve's start its own mode.
-    for (double ti : times) {
+    const auto sample_at = [&](double ti, const TrajectorySample* prev) {
         Pose pose = w.back().pose;
         ActuatingMode mode = w.back().mode;
         PlatformMotion motion;
@@ -336,9 +336,12 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
                 mode = ti < p.hold->t_end - 1e-12 ? p.hold->from : p.hold->to;
             }
         }
-        const TrajectorySample s = make_sample(m, ti, pose, mode, motion,
-                                               out.samples.empty() ? nullptr : &out.samples.back(), settings.payload_wrench,
-                                               dynamics ? &*dynamics : nullptr);
+        return make_sample(m, ti, pose, mode, motion, prev, settings.payload_wrench, dynamics ? &*dynamics : nullptr);
+    };
+    for (double ti : times) {
+        const TrajectorySample s = sample_at(ti, out.samples.empty() ? nullptr : &out.samples.back());
+        const Pose& pose = s.pose;
+        const ActuatingMode mode = s.mode;
         const ModeIndices idx = validator.indices(pose, mode);
         if (!validator.exactly_valid(pose, mode))
             throw Error(Error::Kind::Internal, "trajectory", "the sample at t = " + std::to_string(ti) + " s, " +
@@ -353,6 +356,28 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
                                 ", exceeds the torque limit on actuator " + std::to_string(leg + 1));
         }
         out.samples.push_back(s);
+    }
+    // The same evaluation on a finer grid for plots (the torque plot): the output grid
+    // divided by the smallest whole k that gives at least kPlotSamples points or one
+    // every kPlotStep, whichever is fewer, so that every output sample is also a plot
+    // point; plus every rest instant. None when the output is already as fine.
+    constexpr double kPlotSamples = 1000.0, kPlotStep = 1e-3;
+    const double target = std::max(t / kPlotSamples, kPlotStep);
+    const double split = std::ceil(o.dt / target - 1e-9);
+    if (split >= 2.0 && t > 0.0) {
+        const double fine_dt = o.dt / split;
+        std::vector<double> fine;
+        const auto n = static_cast<long long>(std::floor(t / fine_dt + 1e-9));
+        for (long long j = 0; j <= n; ++j) fine.push_back(static_cast<double>(j) * fine_dt);
+        for (const Item& it : items) {
+            fine.push_back(it.t0);
+            fine.push_back(it.t0 + it.duration);
+        }
+        fine.push_back(t);
+        std::sort(fine.begin(), fine.end());
+        fine.erase(std::unique(fine.begin(), fine.end(), [](double x, double y) { return y - x < 1e-9; }), fine.end());
+        out.plot_samples.reserve(fine.size());
+        for (double ti : fine) out.plot_samples.push_back(sample_at(ti, out.plot_samples.empty() ? nullptr : &out.plot_samples.back()));
     }
     return out;
 }

@@ -12,11 +12,14 @@ namespace vam {
 /// dynamics object in the geometry) and there is at least one.
 bool has_torque_plot(const Trajectory& trajectory);
 
-/// A standalone SVG document: tau_1..tau_3 (N m) of every sample against t (s), one
-/// colour per leg; the torque limit as dashed lines at +-max_torque (one pair when the
-/// three limits are equal, one per leg otherwise; none without a limit); the switch holds
-/// shaded and labelled with their modes; round ticks, axis labels with units and a
-/// legend. Throws vam::Error(InvalidInput) when has_torque_plot() is false.
+/// A standalone SVG document: tau_1..tau_3 (N m) against t (s), one colour per leg,
+/// drawn from Trajectory::plot_points() (a finer evaluation than the output rate); the
+/// torque axis scaled to the data and zero; each side of the torque limit dashed when it
+/// lies within three times the data's extent on that side of zero (one set when the
+/// three limits are equal, one per leg otherwise), else named "off the scale" in the
+/// legend with the peak's share of it; each motor's peak and margin to its limit in the
+/// legend; the switch holds shaded and labelled with their modes; round ticks and axis
+/// labels with units. Throws vam::Error(InvalidInput) when has_torque_plot() is false.
 std::string torque_plot_svg(const Trajectory& trajectory);
 
 /// Where `vam plan` writes the plot beside a plan picture: "dir/plan.svg" gives

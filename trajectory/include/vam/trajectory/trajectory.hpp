@@ -94,6 +94,12 @@ struct Trajectory {
     std::vector<TrajectorySample> samples;  ///< uniform in t, plus every rest instant
     std::vector<SwitchEvent> switches;
     std::vector<StopEvent> stops;
+    /// The same evaluation as `samples` on a finer grid, for plots: the output period
+    /// divided by the smallest whole number that gives at least 1000 points or one every
+    /// 1 ms, whichever is fewer (so every output sample is among them), plus every rest
+    /// instant. Empty when `samples` are already as fine (plot_points() then gives them).
+    std::vector<TrajectorySample> plot_samples;
+    const std::vector<TrajectorySample>& plot_points() const { return plot_samples.empty() ? samples : plot_samples; }
     double duration = 0.0;
     std::array<double, 3> peak_torque{};    ///< max |tau_i| over the samples
     bool dynamic_torques = false;           ///< torque is the full inverse dynamics (a dynamics object)
