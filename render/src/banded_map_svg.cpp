@@ -2,6 +2,7 @@
 
 #include "vam/render/banded_map_svg.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -50,7 +51,7 @@ std::vector<double> one_two_five_edges(double smallest, int count) {
 
 std::string banded_map_svg(const PositionGrid& grid, const std::vector<double>& values,
                            const std::vector<double>& edges, const std::string& title, const std::string& unit,
-                           const std::string& unbounded_label) {
+                           const std::string& unbounded_label, bool larger_is_better, const AxisUnit& axes) {
     const std::vector<std::string>& colours = band_colours();
     if (values.size() != grid.size()) throw_invalid("banded map", "value count does not match the grid");
     if (edges.empty() || edges.size() + 1 > colours.size())
@@ -69,8 +70,10 @@ std::string banded_map_svg(const PositionGrid& grid, const std::vector<double>& 
         shade[i] = band;
     }
     std::vector<std::string> palette(colours.begin(), colours.begin() + static_cast<std::ptrdiff_t>(edges.size() + 1));
+    if (larger_is_better) std::reverse(palette.begin(), palette.end());
     palette.push_back(kUnboundedGrey);
     SvgMap svg(grid.bounds(), title);
+    svg.set_axis_unit(axes);
     svg.add_cells(grid, shade, palette);
     const std::string u = unit.empty() ? "" : " " + unit;
     svg.add_legend(palette[0], "below " + band_number(edges[0]) + u);

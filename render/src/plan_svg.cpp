@@ -46,6 +46,9 @@ std::string mechanism_at(const SvgFrame& f, const Mechanism& mechanism, const Po
     out += platform + "\" fill=\"" + colour + "\" fill-opacity=\"0.25\" stroke=\"" + colour +
            "\" stroke-width=\"1.5\"/>";
     for (std::size_t i = 0; i < 3; ++i) {
+        // A white outline under each link, so that it stands out on the dark "unreachable" shade.
+        out += line(f, q.a[i], q.b[i], "#ffffff", 4.0);
+        out += line(f, q.b[i], q.c[i], "#ffffff", 4.0);
         out += line(f, q.a[i], q.b[i], "#222222", 1.5);
         out += line(f, q.b[i], q.c[i], "#222222", 1.5);
         const bool delta = mode.drives_delta(static_cast<int>(i));
@@ -91,7 +94,7 @@ std::string plan_svg(const PlanResult& result, const PlanningSettings& s, const 
     const ModeEvaluator exact = s.exact_evaluator();  // the background applies feasibility too
     const double phi = query_start.phi;
     char title[160];
-    std::snprintf(title, sizeof title, "vam plan (%s): %s; map at phi = %.4g deg", result.planner.c_str(),
+    std::snprintf(title, sizeof title, "vam plan (%s): %s; map at \u03c6 = %.4g\u00b0", result.planner.c_str(),
                   vam::to_string(result.status).c_str(), rad_to_deg(phi));
     const auto& w = result.path.waypoints;
     std::vector<vam::Waypoint> drawn;  // start, goal and every switch
@@ -100,6 +103,7 @@ std::string plan_svg(const PlanResult& result, const PlanningSettings& s, const 
     }
     const Box2 world = picture_box(mechanism, phi, drawn);
     SvgMap map(world, title, 560.0);
+    map.set_axis_unit(axis_unit(mechanism.geometry()));
 
     // Background: 0 unreachable, 1 reachable but valid in no mode, 2 valid in some mode.
     const PositionGrid grid = PositionGrid::covering(world, 181);
@@ -121,18 +125,23 @@ std::string plan_svg(const PlanResult& result, const PlanningSettings& s, const 
     const auto& base = mechanism.geometry().base_points;
     map.add_polyline({base[0], base[1], base[2], base[0]}, "#555555", 1.0);
     if (s.scene) {
-        // The platform swept along the path (outlines every 0.2 in the metric), so that a
-        // reader sees it pass the obstacles.
+        // The platform swept along the path (outlines every 0.5 in the metric, faint), so
+        // that a reader sees it pass the obstacles without the outlines hiding them.
         const double rho = mechanism.characteristic_length();
         for (std::size_t i = 0; i + 1 < w.size(); ++i) {
             if (w[i].mode != w[i + 1].mode) continue;
-            const int n = std::max(1, static_cast<int>(pose_distance(w[i].pose, w[i + 1].pose, rho) / 0.2));
+            const int n = std::max(1, static_cast<int>(pose_distance(w[i].pose, w[i + 1].pose, rho) / 0.5));
             for (int k = 0; k <= n; ++k) {
                 Posture q;
                 if (!inverse_kinematics(mechanism, interpolate(w[i].pose, w[i + 1].pose, double(k) / n), q)) continue;
-                map.add_element("<g opacity=\"0.35\">");
-                map.add_polyline({q.c[0], q.c[1], q.c[2], q.c[0]}, mode_colour(w[i].mode), 0.5);
-                map.add_element("</g>");
+                // Raw elements: the outlines do not push the labels away.
+                std::string tri;
+                for (int c = 0; c < 3; ++c) {
+                    const Vec2 px = map.frame().to_pixel(q.c[c]);
+                    tri += num(px.x()) + "," + num(px.y()) + " ";
+                }
+                map.add_element("<polygon points=\"" + tri + "\" fill=\"none\" stroke=\"" + mode_colour(w[i].mode) +
+                                "\" stroke-width=\"0.6\" stroke-opacity=\"0.3\"/>");
             }
         }
         map.add_legend("#888888", "platform, swept", true);
@@ -153,11 +162,11 @@ std::string plan_svg(const PlanResult& result, const PlanningSettings& s, const 
     const Pose& start = w.empty() ? query_start : w.front().pose;
     const Pose& goal = w.empty() ? query_goal : w.back().pose;
     if (!w.empty()) {
-        if (s.scene) {  // the links and platform at their true widths
-            for (const vam::Waypoint& d : drawn) {
+        if (s.scene) {  // the links and platform at their true widths, at the start and the goal only
+            for (const vam::Waypoint* d : {&w.front(), &w.back()}) {
                 Posture q;
-                if (inverse_kinematics(mechanism, d.pose, q))
-                    map.add_element(bodies_svg(map.frame(), q, *s.scene, mode_colour(d.mode), 0.3));
+                if (inverse_kinematics(mechanism, d->pose, q))
+                    map.add_element(bodies_svg(map.frame(), q, *s.scene, mode_colour(d->mode), 0.2));
             }
         }
         map.add_element(mechanism_at(map.frame(), mechanism, start, w.front().mode));

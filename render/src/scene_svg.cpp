@@ -94,7 +94,8 @@ void add_obstacles(SvgMap& map, const Scene& scene, const std::string& fill) {
         // Kept 6 px inside the plot, so that the number is never clipped away.
         const double inset = 6.0 / f.scale;
         label_at = label_at.cwiseMax(f.world.lo + Vec2(inset, inset)).cwiseMin(f.world.hi - Vec2(inset, inset));
-        map.add_text(label_at, std::to_string(k + 1), 10.0, platform ? "white" : "black");
+        // Dark on a light halo: readable on the obstacle's colour, a thin wall and the maps.
+        map.add_text(label_at, std::to_string(k + 1), 11.0, "#1a1a1a", "#ffffff");
     }
     for (const ObstacleLegendEntry& e : obstacle_legend(scene))
         map.add_legend(e.blocks_platform ? fill : kLinkObstacleColour, e.text);
@@ -129,6 +130,7 @@ FeasibilityMap feasibility_map_at(const ModeEvaluator& evaluator, double phi, in
     const PositionGrid g = PositionGrid::covering(mechanism.reachable_box(phi), grid);
     std::vector<std::uint8_t> shade(g.size());
     FeasibilityMap out{SvgMap(g.bounds(), title), 0, 0};
+    out.svg.set_axis_unit(axis_unit(mechanism.geometry()));
     Posture posture;
     for (int iy = 0; iy < g.ny; ++iy) {
         for (int ix = 0; ix < g.nx; ++ix) {

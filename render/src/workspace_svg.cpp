@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "vam/kinematics/error.hpp"
@@ -87,7 +88,47 @@ std::string tick_label(double v, double step) {
     return buffer;
 }
 
+// The length of the segment (x0, y0)-(x1, y1) inside the box (Liang-Barsky clipping).
+double length_inside(const std::array<double, 4>& seg, const std::array<double, 4>& box) {
+    const double dx = seg[2] - seg[0], dy = seg[3] - seg[1];
+    double t0 = 0.0, t1 = 1.0;
+    const double p[4] = {-dx, dx, -dy, dy};
+    const double q[4] = {seg[0] - box[0], box[2] - seg[0], seg[1] - box[1], box[3] - seg[1]};
+    for (int k = 0; k < 4; ++k) {
+        if (p[k] == 0.0) {
+            if (q[k] < 0.0) return 0.0;
+            continue;
+        }
+        const double r = q[k] / p[k];
+        if (p[k] < 0.0) t0 = std::max(t0, r);
+        else t1 = std::min(t1, r);
+        if (t0 > t1) return 0.0;
+    }
+    return (t1 - t0) * std::hypot(dx, dy);
+}
+
+// The title with "κ_F⁻¹" typeset: F as a subscript.
+std::string typeset_title(const std::string& escaped) {
+    const std::string plain = "\u03ba_F\u207b\u00b9";
+    const std::string set = "\u03ba<tspan baseline-shift=\"sub\" font-size=\"11\">F</tspan>\u207b\u00b9";
+    std::string out = escaped;
+    for (auto at = out.find(plain); at != std::string::npos; at = out.find(plain, at + set.size())) out.replace(at, plain.size(), set);
+    return out;
+}
+
 }  // namespace
+
+AxisUnit axis_unit(const Geometry& geometry) {
+    AxisUnit u;
+    std::optional<double> metres;
+    if (geometry.elastostatics && geometry.elastostatics->length_unit_m) metres = geometry.elastostatics->length_unit_m;
+    else if (geometry.dynamics) metres = geometry.dynamics->length_unit_m;
+    if (metres) {
+        u.name = "m";
+        u.scale = *metres;
+    }
+    return u;
+}
 
 SvgMap::SvgMap(const Box2& world, std::string title, double plot_width_px) : title_(std::move(title)) {
     const Vec2 extent = world.hi - world.lo;
@@ -154,6 +195,10 @@ void SvgMap::add_polyline(const std::vector<Vec2>& points, const std::string& st
     }
     layers_ += "<polyline points=\"" + list + "\" fill=\"none\" stroke=\"" + stroke + "\" stroke-width=\"" +
                num(stroke_px) + "\" stroke-linejoin=\"round\"/>\n";
+    for (std::size_t k = 1; k < points.size(); ++k) {
+        const Vec2 a = frame_.to_pixel(points[k - 1]), b = frame_.to_pixel(points[k]);
+        segments_.push_back({a.x(), a.y(), b.x(), b.y()});
+    }
 }
 
 void SvgMap::add_point(const Vec2& p, const std::string& fill, const std::string& label, double radius_px) {
@@ -193,6 +238,8 @@ void SvgMap::add_point(const Vec2& p, const std::string& fill, const std::string
                 penalty += (std::min(box[2], other[2]) - std::max(box[0], other[0])) *
                            (std::min(box[3], other[3]) - std::max(box[1], other[1]));
         }
+        // A line through the label: its length inside, weighted as a strip of 4 px.
+        for (const auto& seg : segments_) penalty += 4.0 * length_inside(seg, box);
         if (box[0] < plot_lo.x() || box[2] > plot_hi.x() || box[1] < plot_lo.y() || box[3] > plot_hi.y())
             penalty += 1e6;
         if (best < 0.0 || penalty < best) {
@@ -206,14 +253,17 @@ void SvgMap::add_point(const Vec2& p, const std::string& fill, const std::string
                "\" font-size=\"12\">" + escape(label) + "</text>\n";
 }
 
-void SvgMap::add_text(const Vec2& p, const std::string& text, double font_px, const std::string& fill) {
+void SvgMap::add_text(const Vec2& p, const std::string& text, double font_px, const std::string& fill,
+                      const std::string& halo) {
     const Vec2 q = frame_.to_pixel(p);
     const double w = kSvgCharWidthEm * font_px * static_cast<double>(utf8_chars(text));
     const double baseline = q.y() + 0.3 * font_px;  // centred vertically about p
     text_boxes_.push_back({q.x() - w / 2 - 1.0, baseline - 0.8 * font_px - 1.0, q.x() + w / 2 + 1.0,
                            baseline + 0.25 * font_px + 1.0});
     layers_ += "<text x=\"" + num(q.x()) + "\" y=\"" + num(baseline) + "\" font-size=\"" + num(font_px) +
-               "\" text-anchor=\"middle\" fill=\"" + fill + "\">" + escape(text) + "</text>\n";
+               "\" text-anchor=\"middle\" fill=\"" + fill + "\"" +
+               (halo.empty() ? std::string() : " stroke=\"" + halo + "\" stroke-width=\"3\" paint-order=\"stroke\"") + ">" +
+               escape(text) + "</text>\n";
 }
 
 void SvgMap::add_element(const std::string& svg) { layers_ += svg + "\n"; }
@@ -240,33 +290,38 @@ std::string SvgMap::str() const {
         << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
         << "<defs><clipPath id=\"plot\"><rect x=\"" << num(lo.x()) << "\" y=\"" << num(lo.y()) << "\" width=\""
         << num(hi.x() - lo.x()) << "\" height=\"" << num(hi.y() - lo.y()) << "\"/></clipPath></defs>\n"
-        << "<text x=\"" << num(f.width / 2) << "\" y=\"24\" font-size=\"15\" text-anchor=\"middle\">" << escape(title_)
+        << "<text class=\"title\" x=\"" << num(f.width / 2) << "\" y=\"24\" font-size=\"15\" text-anchor=\"middle\">"
+        << typeset_title(escape(title_))
         << "</text>\n<g clip-path=\"url(#plot)\">\n" << layers_ << "</g>\n"
         << "<rect x=\"" << num(lo.x()) << "\" y=\"" << num(lo.y()) << "\" width=\"" << num(hi.x() - lo.x())
         << "\" height=\"" << num(hi.y() - lo.y()) << "\" fill=\"none\" stroke=\"black\"/>\n";
-    // Axes: ticks on the bottom (x) and left (y) edges of the plot.
+    // Axes: ticks on the bottom (x) and left (y) edges of the plot, in the axis unit.
+    const double scale = unit_.scale;
     for (int axis = 0; axis < 2; ++axis) {
-        const double a = f.world.lo[axis], b = f.world.hi[axis];
+        const double a = f.world.lo[axis] * scale, b = f.world.hi[axis] * scale;
         const double step = tick_step(b - a, 8);
         for (double v = std::ceil(a / step - 1e-9) * step; v <= b + 1e-9 * step; v += step) {
-            const Vec2 p = f.to_pixel(axis == 0 ? Vec2(v, f.world.lo.y()) : Vec2(f.world.lo.x(), v));
+            const double w = v / scale;  // the tick in geometry units
+            const Vec2 p = f.to_pixel(axis == 0 ? Vec2(w, f.world.lo.y()) : Vec2(f.world.lo.x(), w));
             if (axis == 0) {
-                out << "<line x1=\"" << num(p.x()) << "\" y1=\"" << num(p.y()) << "\" x2=\"" << num(p.x())
+                out << "<g class=\"xtick\"><line x1=\"" << num(p.x()) << "\" y1=\"" << num(p.y()) << "\" x2=\"" << num(p.x())
                     << "\" y2=\"" << num(p.y() + 5) << "\" stroke=\"black\"/><text x=\"" << num(p.x()) << "\" y=\""
                     << num(p.y() + 18) << "\" font-size=\"11\" text-anchor=\"middle\">" << tick_label(v, step)
-                    << "</text>\n";
+                    << "</text></g>\n";
             } else {
-                out << "<line x1=\"" << num(p.x() - 5) << "\" y1=\"" << num(p.y()) << "\" x2=\"" << num(p.x())
+                out << "<g class=\"ytick\"><line x1=\"" << num(p.x() - 5) << "\" y1=\"" << num(p.y()) << "\" x2=\"" << num(p.x())
                     << "\" y2=\"" << num(p.y()) << "\" stroke=\"black\"/><text x=\"" << num(p.x() - 8) << "\" y=\""
                     << num(p.y() + 4) << "\" font-size=\"11\" text-anchor=\"end\">" << tick_label(v, step)
-                    << "</text>\n";
+                    << "</text></g>\n";
             }
         }
     }
     out << "<text x=\"" << num((lo.x() + hi.x()) / 2) << "\" y=\"" << num(hi.y() + 38)
-        << "\" font-size=\"13\" text-anchor=\"middle\" font-style=\"italic\">x</text>\n"
-        << "<text x=\"" << num(lo.x() - 40) << "\" y=\"" << num((lo.y() + hi.y()) / 2)
-        << "\" font-size=\"13\" text-anchor=\"middle\" font-style=\"italic\">y</text>\n";
+        << "\" font-size=\"13\" text-anchor=\"middle\" class=\"xlabel\">x ("
+        << escape(unit_.name) << ")</text>\n"
+        << "<text class=\"ylabel\" transform=\"translate(" << num(lo.x() - 40) << "," << num((lo.y() + hi.y()) / 2)
+        << ") rotate(-90)\" font-size=\"13\" text-anchor=\"middle\">y ("
+        << escape(unit_.name) << ")</text>\n";
     double y = lo.y() + 8;
     const double x = hi.x() + 16;
     for (const LegendEntry& e : legend_) {
@@ -292,17 +347,19 @@ std::string SvgMap::str() const {
 }
 
 std::string dextrous_map_svg(const DextrousMap& map, WorkspaceCriterion criterion, ModeChoice choice,
-                             const Disc& rdw, const std::string& title, const MapPalette& palette) {
+                             const Disc& rdw, const std::string& title, const MapPalette& palette,
+                             const AxisUnit& unit) {
     // Shades of Figures 3-4, in the order of DextrousMap::Shade.
     std::vector<std::uint8_t> shade(map.grid.size());
     for (std::size_t i = 0; i < shade.size(); ++i) shade[i] = static_cast<std::uint8_t>(map.shade(i, criterion, choice));
     SvgMap svg(map.grid.bounds(), title);
+    svg.set_axis_unit(unit);
     svg.add_cells(map.grid, shade, {palette.dark, palette.mid, palette.light});
     if (rdw.found) svg.add_circle(rdw.centre, rdw.radius, palette.circle);
     svg.add_legend(palette.dark, "φ cannot sweep the range");
     svg.add_legend(palette.mid, "criterion fails somewhere");
     svg.add_legend(palette.light, "good for every φ");
-    svg.add_legend(palette.circle, "RDW, r = " + num(rdw.radius), true);
+    svg.add_legend(palette.circle, "RDW, r = " + num(rdw.radius * unit.scale) + " " + unit.name, true);
     return svg.str();
 }
 
@@ -323,6 +380,7 @@ SvgMap workspace_map_at(const ModeEvaluator& evaluator, double phi, ModeSet mode
         }
     }
     SvgMap svg(g.bounds(), title);
+    svg.set_axis_unit(vam::axis_unit(mechanism.geometry()));
     svg.add_cells(g, shade, {palette.dark, palette.mid, palette.light});
     svg.add_legend(palette.dark, "unreachable");
     svg.add_legend(palette.mid, "valid in no mode of " + modes.str());

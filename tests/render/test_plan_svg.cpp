@@ -143,16 +143,17 @@ TEST_CASE("plan_svg's axes are labelled and its ticks are on one scale", "[rende
     const ActuatingMode m2 = ActuatingMode::from_number(2);
     const std::vector<Waypoint> w = {{deg(4.6, 2.6, 12), m2}, {deg(5.5, 2.7, 22), m2}};
     const auto svg = vam::test::parse_svg(plan_svg(result_along(w), settings, w.front().pose, w.back().pose));
-    // The axis names: "x" under the plot, "y" beside it.
-    std::vector<std::string> italic;
+    // The axis names with their unit: "x" under the plot, "y" beside it, in the
+    // geometry's units (the default geometry gives no length_unit_m).
+    std::vector<std::string> names;
     for (const SvgNode* t : svg->find_all("text"))
-        if (t->has("font-style") && t->attr("font-style") == "italic") italic.push_back(t->all_text());
-    std::sort(italic.begin(), italic.end());
-    CHECK(italic == std::vector<std::string>{"x", "y"});
-    // The title says what is shown and at which orientation.
+        if (t->has_class("xlabel") || t->has_class("ylabel")) names.push_back(t->all_text());
+    std::sort(names.begin(), names.end());
+    CHECK(names == std::vector<std::string>{"x (geometry units)", "y (geometry units)"});
+    // The title says what is shown and at which orientation, typeset.
     const auto texts = svg->find_all("text");
     REQUIRE_FALSE(texts.empty());
-    CHECK_THAT(texts.front()->all_text(), Catch::Contains("vamrm") && Catch::Contains("phi = 12 deg"));
+    CHECK_THAT(texts.front()->all_text(), Catch::Contains("vamrm") && Catch::Contains("\u03c6 = 12\u00b0"));
     CHECK(path_lines(*svg).size() == 1);
     CHECK(path_lines(*svg).front()->attr("stroke") == mode_colour(m2));
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "vam/kinematics/workspace.hpp"
+#include "vam/render/workspace_svg.hpp"
 
 namespace vam {
 
@@ -26,8 +27,11 @@ std::vector<double> one_two_five_edges(double smallest, int count);
 /// most band_colours().size() bands), and dark grey where values[i] is not finite
 /// (`unbounded_label` in the legend). `unit` follows each band's numbers in the legend.
 /// Throws vam::Error when the sizes do not match or the edges do not increase.
+/// `larger_is_better` reverses the colours (large values light); `axes` is the x and y
+/// axes' unit.
 std::string banded_map_svg(const PositionGrid& grid, const std::vector<double>& values,
                            const std::vector<double>& edges, const std::string& title, const std::string& unit,
-                           const std::string& unbounded_label);
+                           const std::string& unbounded_label, bool larger_is_better = false,
+                           const AxisUnit& axes = {});
 
 }  // namespace vam
