@@ -25,6 +25,7 @@
 #include "vam/io/workspace_document.hpp"
 #include "vam/io/files.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/payload_capacity.hpp"
 #include "vam/kinematics/workspace.hpp"
 #include "vam/render/banded_map_svg.hpp"
 #include "vam/render/scene_svg.hpp"
@@ -77,6 +78,14 @@ std::string criterion_text(const Context& ctx, WorkspaceCriterion c) {
     const Thresholds& t = ctx.options.thresholds;
     if (c == WorkspaceCriterion::Psi) return "psi < " + brief(t.max_psi_deg) + " deg";
     return std::string("kappa_F^-1(") + (c == WorkspaceCriterion::KappaJ ? "J" : "A") + ", L = " +
+           brief(ctx.length[static_cast<int>(c)]) + ") > " + brief(t.min_inv_kappa);
+}
+
+// The same, typeset for a picture's title (κ_F⁻¹, ψ, degrees).
+std::string criterion_title(const Context& ctx, WorkspaceCriterion c) {
+    const Thresholds& t = ctx.options.thresholds;
+    if (c == WorkspaceCriterion::Psi) return "\u03c8 < " + brief(t.max_psi_deg) + "\u00b0";
+    return std::string("\u03ba_F\u207b\u00b9(") + (c == WorkspaceCriterion::KappaJ ? "J" : "A") + ", L = " +
            brief(ctx.length[static_cast<int>(c)]) + ") > " + brief(t.min_inv_kappa);
 }
 
@@ -144,7 +153,7 @@ std::string figure_title(const Context& ctx, WorkspaceCriterion c, ModeChoice ch
                             : choice.mode().number() == 5 ? std::string("AM 5 (as AMs 6, 7)")
                                                           : "AM " + choice.label();
     const std::string figure = c == WorkspaceCriterion::Psi ? "Fig. 4" : c == WorkspaceCriterion::KappaJ ? "Fig. 3" : "Fig. 3 (A index)";
-    return figure + ": RDW, " + criterion_text(ctx, c) + ", " + who;
+    return figure + ": RDW, " + criterion_title(ctx, c) + ", " + who;
 }
 
 void add_svgs(const Context& ctx, const DextrousMap* map, const RdwTable* rdw, double table2_phi,
@@ -168,7 +177,9 @@ void add_svgs(const Context& ctx, const DextrousMap* map, const RdwTable* rdw, d
                 const ModeChoice choice = io::choice_at(k);
                 const std::string name = "rdw_" + to_string(c) + "_" + (choice.is_vam() ? "vam" : "am" + choice.label());
                 files.add((base / (name + ".svg")).string(),
-                          dextrous_map_svg(*map, c, choice, rdw->at(c, choice), figure_title(ctx, c, choice)), "--svg");
+                          dextrous_map_svg(*map, c, choice, rdw->at(c, choice), figure_title(ctx, c, choice), {},
+                                           axis_unit(ctx.mechanism.geometry())),
+                          "--svg");
             }
         }
     }
@@ -176,11 +187,11 @@ void add_svgs(const Context& ctx, const DextrousMap* map, const RdwTable* rdw, d
         // The valid workspace at Table 2's orientation under both thresholds, as the
         // planner draws it under a path.
         const ModeEvaluator evaluator(ctx.mechanism, ctx.index, ctx.options.thresholds);
-        const std::string title = "Valid in at least one AM, phi = " + brief(rad_to_deg(table2_phi)) +
-                                  " deg, kappa_F^-1(" + to_string(ctx.index.index) + ", L = " +
+        const std::string title = "Valid in at least one AM, \u03c6 = " + brief(rad_to_deg(table2_phi)) +
+                                  "\u00b0, \u03ba_F\u207b\u00b9(" + to_string(ctx.index.index) + ", L = " +
                                   brief(evaluator.normalizing_length()) + ") > " +
-                                  brief(ctx.options.thresholds.min_inv_kappa) + ", psi < " +
-                                  brief(ctx.options.thresholds.max_psi_deg) + " deg";
+                                  brief(ctx.options.thresholds.min_inv_kappa) + ", \u03c8 < " +
+                                  brief(ctx.options.thresholds.max_psi_deg) + "\u00b0";
         const SvgMap svg = workspace_map_at(evaluator, table2_phi, ModeSet::all(), std::min(ctx.options.grid, 401), title);
         files.add((base / "workspace_phi.svg").string(), svg.str(), "--svg");
     }
@@ -214,7 +225,7 @@ std::string deflection_label(int k) { return k == 8 ? std::string("vam") : "am" 
 /// The deflection maps (docs/elastostatics.md): one per mode and the VAM's, in mm, with
 /// the same bands; and the CSV of their values (geometry units, empty where unbounded).
 void add_deflection_files(const DeflectionMap& map, const ProcessDeflection& deflection, const std::string& dir,
-                          io::OutputFiles& files) {
+                          const AxisUnit& axes, io::OutputFiles& files) {
     const double mm = 1e3 * deflection.model().length_unit();
     // The bands span about two decades from a tenth of the VAM's median: the best mode's
     // values sit in the middle, the others' larger ones in the top bands.
@@ -228,10 +239,12 @@ void add_deflection_files(const DeflectionMap& map, const ProcessDeflection& def
         std::vector<double> values(map.translation[static_cast<std::size_t>(k)]);
         for (double& v : values) v *= mm;
         const std::string who = k == 8 ? std::string("VAM (best mode at each position)") : "AM " + std::to_string(k + 1);
-        const std::string title = "Deflection |(dx, dy)| of P under " + load + ", phi = " + brief(rad_to_deg(map.phi)) +
-                                  " deg, " + who;
+        const std::string title = "Deflection |(\u03b4x, \u03b4y)| of P under " + load + ", \u03c6 = " +
+                                  brief(rad_to_deg(map.phi)) + "\u00b0, " + who;
         files.add((base / ("deflection_" + deflection_label(k) + ".svg")).string(),
-                  banded_map_svg(map.grid, values, edges, title, "mm", "unreachable or singular (unbounded)"), "--svg");
+                  banded_map_svg(map.grid, values, edges, title, "mm", "unreachable or singular (unbounded)", false,
+                                 axes),
+                  "--svg");
     }
     std::string csv = "x,y,am1,am2,am3,am4,am5,am6,am7,am8,vam,best_mode\n";
     for (int iy = 0; iy < map.grid.ny; ++iy) {
@@ -248,6 +261,45 @@ void add_deflection_files(const DeflectionMap& map, const ProcessDeflection& def
         }
     }
     files.add((base / "deflection_phi.csv").string(), csv, "--svg");
+}
+
+/// The payload maps' grid: at most this many nodes a side.
+constexpr int kPayloadGrid = 201;
+
+/// The payload capacity maps (docs/dynamics.md, "Payload capacity"): one per mode and the
+/// VAM's, in kg, with the same bands; and the CSV of their values (empty where the mode
+/// is not valid, "inf" where the weight loads no actuator).
+void add_payload_files(const PayloadMap& map, const std::string& dir, const AxisUnit& axes, io::OutputFiles& files) {
+    // Bands: seven 1-2-5 edges from about a fiftieth of the VAM's largest capacity.
+    double top = 0.0;
+    for (double v : map.kg[8])
+        if (std::isfinite(v) && v < std::numeric_limits<double>::max()) top = std::max(top, v);
+    const std::vector<double> edges = one_two_five_edges(top > 0.0 ? top / 50.0 : 1e-3, 7);
+    const std::filesystem::path base(dir);
+    for (int k = 0; k < 9; ++k) {
+        const std::string who = k == 8 ? std::string("VAM (best mode at each position)") : "AM " + std::to_string(k + 1);
+        const std::string title = "Payload the motors hold at P, \u03c6 = " + brief(rad_to_deg(map.phi)) + "\u00b0, " + who;
+        files.add((base / ("payload_" + deflection_label(k) + ".svg")).string(),
+                  banded_map_svg(map.grid, map.kg[static_cast<std::size_t>(k)], edges, title, "kg",
+                                 k == 8 ? "valid in no mode" : "not valid in this mode", true, axes),
+                  "--svg");
+    }
+    std::string csv = "x,y,am1,am2,am3,am4,am5,am6,am7,am8,vam,best_mode\n";
+    for (int iy = 0; iy < map.grid.ny; ++iy) {
+        for (int ix = 0; ix < map.grid.nx; ++ix) {
+            const Vec2 p = map.grid.node(ix, iy);
+            const std::size_t i = map.grid.index(ix, iy);
+            csv += format_double(p.x()) + ',' + format_double(p.y());
+            for (int k = 0; k < 9; ++k) {
+                const double v = map.kg[static_cast<std::size_t>(k)][i];
+                csv += ',';
+                if (v == std::numeric_limits<double>::max()) csv += "inf";
+                else if (std::isfinite(v)) csv += format_double(v);
+            }
+            csv += ',' + std::to_string(map.best[i]) + '\n';
+        }
+    }
+    files.add((base / "payload_phi.csv").string(), csv, "--svg");
 }
 
 int run_workspace(const TableFlags& flags) {
@@ -346,7 +398,7 @@ int run_workspace(const TableFlags& flags) {
             with_scene, deg_to_rad(args.phi_deg), std::min(ctx.options.grid, 401),
             // The file's name, not its path: a long path would not fit above the map.
             "Where the scene " + std::filesystem::path(args.scene_path).filename().string() +
-                " removes poses, phi = " + brief(args.phi_deg) + " deg"));
+                " removes poses, \u03c6 = " + brief(args.phi_deg) + "\u00b0"));
         const long before = removed->valid + removed->removed;
         out << "\nScene " << args.scene_path << " at phi = " << brief(args.phi_deg) << " deg: removes "
             << removed->removed << " of the " << before << " grid positions valid in some mode ("
@@ -372,6 +424,31 @@ int run_workspace(const TableFlags& flags) {
             out << "\n";
         }
     }
+    // docs/dynamics.md, "Payload capacity": with a torque limit and gravity, what the
+    // motors can hold at Table 2's phi.
+    std::unique_ptr<PayloadMap> payload;
+    if (const auto capacity = PayloadCapacity::of(ctx.mechanism)) {
+        const ModeEvaluator kinematic(without_torque_limit(ctx.mechanism), ctx.index, ctx.options.thresholds, scene);
+        payload = std::make_unique<PayloadMap>(
+            payload_map(*capacity, kinematic, deg_to_rad(args.phi_deg), std::min(ctx.options.grid, kPayloadGrid)));
+        out << "\nPayload capacity at P (kg the motors hold statically within max_torque, besides the geometry's own "
+               "masses and payload) at phi = "
+            << brief(args.phi_deg) << " deg, grid " << payload->grid.nx << " x " << payload->grid.ny
+            << " (docs/dynamics.md)\n  AM     valid at     min kg    median kg       max kg\n";
+        for (int k = 0; k < 9; ++k) {
+            std::vector<double> finite;
+            for (double v : payload->kg[static_cast<std::size_t>(k)])
+                if (std::isfinite(v)) finite.push_back(v);
+            out << "  " << pad(k == 8 ? std::string("VAM") : std::to_string(k + 1), 3, true)
+                << pad(std::to_string(finite.size()), 12);
+            if (!finite.empty()) {
+                std::sort(finite.begin(), finite.end());
+                const auto show = [](double v) { return v == std::numeric_limits<double>::max() ? std::string("inf") : brief(v); };
+                out << pad(show(finite.front()), 11) << pad(show(finite[finite.size() / 2]), 13) << pad(show(finite.back()), 13);
+            }
+            out << "\n";
+        }
+    }
     std::cout << out.str() << std::flush;
     if (!std::cout) throw Error(Error::Kind::Io, "stdout", "write failed");
 
@@ -388,7 +465,9 @@ int run_workspace(const TableFlags& flags) {
     if (!args.svg_dir.empty()) {
         add_svgs(ctx, map.get(), rdw.get(), want2 ? deg_to_rad(args.phi_deg) : NAN, args.svg_dir, files, created);
         if (removed) files.add((std::filesystem::path(args.svg_dir) / "scene_phi.svg").string(), removed->svg.str(), "--svg");
-        if (deflections) add_deflection_files(*deflections, *deflection, args.svg_dir, files);
+        if (deflections)
+            add_deflection_files(*deflections, *deflection, args.svg_dir, axis_unit(ctx.mechanism.geometry()), files);
+        if (payload) add_payload_files(*payload, args.svg_dir, axis_unit(ctx.mechanism.geometry()), files);
     }
     if (!args.json_path.empty()) {
         io::WorkspaceRun run;
@@ -426,6 +505,28 @@ int run_workspace(const TableFlags& flags) {
                                  {"positions", static_cast<long>(deflections->grid.size())},
                                  {"unit", "geometry length units: |(dx, dy)| of P"},
                                  {"modes", modes}};
+        }
+        if (payload) {
+            // docs/dynamics.md, "Payload capacity": kg per mode over the positions where it is valid.
+            json modes = json::object();
+            for (int k = 0; k < 9; ++k) {
+                std::vector<double> finite;
+                for (double v : payload->kg[static_cast<std::size_t>(k)])
+                    if (std::isfinite(v) && v < std::numeric_limits<double>::max()) finite.push_back(v);
+                json entry = {{"valid_positions", static_cast<long>(finite.size())}};
+                if (!finite.empty()) {
+                    std::sort(finite.begin(), finite.end());
+                    entry["min"] = finite.front();
+                    entry["median"] = finite[finite.size() / 2];
+                    entry["max"] = finite.back();
+                }
+                modes[k == 8 ? std::string("VAM") : std::to_string(k + 1)] = entry;
+            }
+            doc["payload_capacity"] = {{"phi_deg", args.phi_deg},
+                                       {"grid", {{"nx", payload->grid.nx}, {"ny", payload->grid.ny},
+                                                 {"step", payload->grid.step}}},
+                                       {"unit", "kg at P, held statically within max_torque"},
+                                       {"modes", modes}};
         }
         files.add(args.json_path, doc.dump(2) + "\n", "--json");
     }

@@ -31,6 +31,7 @@
 #include "requests.hpp"
 #include "vam/io/number_format.hpp"
 #include "vam/io/plan_document.hpp"
+#include "vam/io/payload_map_document.hpp"
 #include "vam/io/pose_documents.hpp"
 #include "vam/io/roadmap_repair_document.hpp"
 #include "vam/io/trajectory_document.hpp"
@@ -579,7 +580,11 @@ struct Server::Impl {
             release_reserved();
             reserve(kMapBytesPerNode * static_cast<double>(r.grid) * static_cast<double>(r.grid));
             std::optional<ModeEvaluator> own;
-            send_json(res, 200, io::valid_mode_map_document(evaluator_for(r.scene, own), r.phi, r.grid));
+            const ModeEvaluator& e = evaluator_for(r.scene, own);
+            nlohmann::json doc = io::valid_mode_map_document(e, r.phi, r.grid);
+            // With a torque limit and gravity: the payload layer (docs/dynamics.md, "Payload capacity").
+            io::add_payload_layer(doc, e, r.scene ? r.scene : base.scene, r.phi, r.grid);
+            send_json(res, 200, doc);
         });
     }
 

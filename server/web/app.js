@@ -264,10 +264,14 @@ const fetchMap = latest(async (phi) => {
   const c = document.createElement("canvas");
   c.width = m.x.length; c.height = m.y.length;
   const ctx = c.getContext("2d");
+  // The payload layer (docs/dynamics.md, "Payload capacity"), when the server has one.
+  $("payload-row").hidden = !m.payload_kg;
+  const payload = m.payload_kg && $("payload-layer").checked ? payloadShades(m.payload_kg) : null;
   m.valid_modes.forEach((row, j) => row.forEach((n, i) => {
-    ctx.fillStyle = COLOURS[n];
+    ctx.fillStyle = payload ? payload(j, i) : COLOURS[n];
     ctx.fillRect(i, m.y.length - 1 - j, 1, 1);
   }));
+  $("map").dataset.layer = payload ? "payload" : "modes";
   const step = m.x[1] - m.x[0];
   const [x0, y1] = toScreen([m.x[0] - step / 2, m.y[m.y.length - 1] + step / 2]);
   const [x1, y0] = toScreen([m.x[m.x.length - 1] + step / 2, m.y[0] - step / 2]);
@@ -278,6 +282,19 @@ const fetchMap = latest(async (phi) => {
   $("map").dataset.valid = m.valid_modes.flat().reduce((a, b) => a + b, 0);
 });
 const updateMap = () => fetchMap(state.phi);
+// Five bands of the payload capacity, dark red (little) to pale yellow (most), grey where
+// no mode is valid; the legend names each band's range in kg.
+const PAYLOAD_COLOURS = ["#b10026", "#fc4e2a", "#feb24c", "#fed976", "#ffffcc"];
+function payloadShades(rows) {
+  const top = Math.max(...rows.flat().filter((v) => v !== null), 1e-9);
+  const edges = [0.1, 0.2, 0.4, 0.7].map((f) => f * top);
+  const band = (v) => edges.filter((e) => v >= e).length;
+  $("payload-legend").innerHTML = PAYLOAD_COLOURS.map((c, k) => `<span class="swatch" style="background:${c}"></span> ` +
+    (k === 0 ? `< ${round(edges[0], 2)}` : k === 4 ? `≥ ${round(edges[3], 2)}` : `${round(edges[k - 1], 2)}–${round(edges[k], 2)}`))
+    .join(" ") + ' <span class="swatch" style="background:#3c3c3c"></span> no valid mode';
+  return (j, i) => rows[j][i] === null ? "#3c3c3c" : PAYLOAD_COLOURS[band(rows[j][i])];
+}
+$("payload-layer").addEventListener("change", () => updateMap());
 
 function showPhi() {
   $("phi").value = state.phi;

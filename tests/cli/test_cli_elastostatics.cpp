@@ -164,7 +164,7 @@ TEST_CASE("vam workspace --process-wrench: a deflection map per mode and the VAM
         INFO(name);
         const std::string svg = slurp(dir / "maps" / ("deflection_" + name + ".svg"));
         CHECK(svg.rfind("<svg", 0) == 0);
-        CHECK(svg.find("Deflection |(dx, dy)| of P under (2, -20, 0.5) N, N m, phi = 12 deg") != std::string::npos);
+        CHECK(svg.find("Deflection |(\u03b4x, \u03b4y)| of P under (2, -20, 0.5) N, N m, \u03c6 = 12\u00b0") != std::string::npos);
     }
     const auto rows = rows_of(slurp(dir / "maps" / "deflection_phi.csv"));
     REQUIRE(rows.at(0) == std::vector<std::string>{"x", "y", "am1", "am2", "am3", "am4", "am5", "am6", "am7", "am8",
