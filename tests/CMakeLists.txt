@@ -144,4 +144,12 @@ if(TARGET vam_server)
              COMMAND sh -c "echo 'SKIPPED: node not found'; if [ -n \"$VAM_REQUIRE_BROWSER\" ]; then exit 1; fi; exit 77")
   endif()
   set_tests_properties(server_browser PROPERTIES FIXTURES_REQUIRED vam_browser SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # The --animate page: its mode key, speed control, marker of P and steady view.
+  if(VAM_NODE)
+    add_test(NAME render_animate_browser
+             COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${vam_node_dir}/node_modules CHROMIUM=${VAM_CHROMIUM}
+                     SCREENSHOT_DIR=${PROJECT_BINARY_DIR}/screenshots
+                     ${VAM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/render/animate_browser_test.mjs $<TARGET_FILE:vam>)
+    set_tests_properties(render_animate_browser PROPERTIES FIXTURES_REQUIRED vam_browser SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endif()
 endif()

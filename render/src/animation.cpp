@@ -1,6 +1,8 @@
 #include "vam/render/animation.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -12,6 +14,7 @@
 #include "vam/render/palette.hpp"
 #include "vam/render/scene_svg.hpp"
 #include "vam/render/torque_plot.hpp"
+#include "vam/render/workspace_svg.hpp"
 
 namespace vam {
 
@@ -46,6 +49,22 @@ nlohmann::json frames(const Mechanism& m, const vam::Trajectory& tr) {
 
 std::string animation_html(const Mechanism& mechanism, const vam::Trajectory& trajectory, const Scene* scene) {
     const Box2 box = mechanism.reachable_box();
+    const AxisUnit unit = axis_unit(mechanism.geometry());
+    // The mode key: each mode's colour and driven joints; the one playing is marked.
+    std::string key = "<div id=\"mode-key\">actuating modes: ";
+    for (const ActuatingMode& m : all_actuating_modes()) {
+        std::string joints = m.active_joints();
+        for (const auto& [from, to] : {std::pair<std::string, std::string>{"alpha", "&alpha;"}, {"delta", "&delta;"}})
+            for (auto at = joints.find(from); at != std::string::npos; at = joints.find(from, at + to.size()))
+                joints.replace(at, from.size(), to);
+        key += "<span class=\"mode\" data-mode=\"" + std::to_string(m.number()) + "\"><span class=\"swatch\" style=\"background:" +
+               mode_colour(m) + "\"></span> " + std::to_string(m.number()) + " " + joints + "</span> ";
+    }
+    key += "</div>\n";
+    // A short motion plays slowly at first: about four seconds on screen, 0.1x to 1x.
+    const double speed = std::clamp(std::round(10.0 * trajectory.duration / 4.0) / 10.0, 0.1, 1.0);
+    char speed_text[16];
+    std::snprintf(speed_text, sizeof speed_text, "%.1f", speed);
     // docs/conventions.md section 7: the obstacles (numbered from 1 as in messages) and the links' width.
     nlohmann::json obstacles = nlohmann::json::array();
     if (scene) {
@@ -83,7 +102,9 @@ std::string animation_html(const Mechanism& mechanism, const vam::Trajectory& tr
                            {"frames", frames(mechanism, trajectory)},
                            // The colours of plan.svg and every picture: the platform and the driven
                            // joints take the active mode's.
-                           {"mode_colours", std::vector<std::string>(kModeColours.begin(), kModeColours.end())}};
+                           {"mode_colours", std::vector<std::string>(kModeColours.begin(), kModeColours.end())},
+                           {"unit", unit.name},
+                           {"unit_scale", unit.scale}};
     // What the obstacles block, in the words and colours of the SVGs' legend.
     std::string obstacle_caption;
     if (scene) {
@@ -102,11 +123,17 @@ std::string animation_html(const Mechanism& mechanism, const vam::Trajectory& tr
 .active{fill:#d62728;stroke:#7f0000;stroke-width:0.04}#info{margin:6px 0}
 .trace{fill:none;stroke:#238b45;stroke-width:0.03}.switch{fill:#fd8d3c;stroke:#7f2704;stroke-width:0.02;fill-opacity:0.8}
 .stop{fill:#6a3d9a;stroke:#3f007d;stroke-width:0.02;fill-opacity:0.8}
-.swatch{display:inline-block;width:18px;height:12px;border:1px solid #333;vertical-align:middle}</style></head>
+.swatch{display:inline-block;width:18px;height:12px;border:1px solid #333;vertical-align:middle}
+#status{display:inline-block;width:72ch;white-space:nowrap;overflow:hidden;font-family:monospace;font-size:13px;vertical-align:middle}
+#mode-key{margin:4px 0;font-size:13px}#mode-key .mode{margin-right:10px;padding:1px 3px;white-space:nowrap}
+#mode-key .mode.on{outline:2px solid #000}.pmark{fill:#fff;stroke:#000;stroke-width:0.03}
+.obstacle-number{fill:#1a1a1a;stroke:#fff;stroke-width:0.06;paint-order:stroke}.tick{fill:#333}</style></head>
 <body><h3>3-RRR variable actuated mechanism: planned trajectory</h3>
 <div id="info"><button id="play">pause</button> <input id="slider" type="range" min="0" max="1000" value="0" style="width:400px">
+<label>speed <input id="speed" type="range" min="0.1" max="2" step="0.1" value=")html" << speed_text << R"html(" style="width:120px">
+<output id="speed-value">)html" << speed_text << R"html(&times;</output></label><br>
 <span id="status">loading</span></div>
-<svg id="view" width="640" height="600"></svg>
+)html" << key << R"html(<svg id="view" width="640" height="600"></svg>
 )html" << (has_torque_plot(trajectory) ? "<div id=\"torques\">\n" + torque_plot_element(trajectory) +
                                                      "<p>Each actuator's torque over time against its limit (dashed); "
                                                      "shaded: the mode-switch holds. The black line follows the "
@@ -114,7 +141,7 @@ std::string animation_html(const Mechanism& mechanism, const vam::Trajectory& tr
                                                    : std::string()) << R"html(
 <p>Filled joints are driven, in the actuating mode's colour (as in plan.svg; so is the platform): at A<sub>i</sub> when
 leg i drives &alpha;<sub>i</sub>, at B<sub>i</sub> when it drives &delta;<sub>i</sub>.
-Green: the path of P. The mechanism comes to rest only at the start, the goal, the orange squares (actuating-mode
+Green: the path of P; the white dot marks P. Axes in )html" << (unit.name == "m" ? "metres" : "the geometry's units") << R"html(. The mechanism comes to rest only at the start, the goal, the orange squares (actuating-mode
 switches) and the purple discs (other stops: <span id="stops">none</span>).</p>
 )html" << obstacle_caption << R"html(<script>
 const D = )html"
@@ -139,8 +166,9 @@ D.obstacles.forEach((o, k) => {
   // Numbered as in messages and in the caption; upright in the flipped view.
   const at = o.circle ? o.circle.slice(0, 2)
                       : [0, 1].map(i => o.polygon.reduce((s, p) => s + p[i], 0) / o.polygon.length);
+  // Dark on a light halo, readable on either obstacle colour.
   el("text", {x: at[0], y: -at[1], transform: "scale(1,-1)", "font-size": 0.35, "text-anchor": "middle",
-              "dominant-baseline": "middle", fill: o.platform ? "white" : "black"}).textContent = String(k + 1);
+              "dominant-baseline": "middle", class: "obstacle-number"}).textContent = String(k + 1);
 });
 const legs = [0, 1, 2].map(() => el("polyline", {class: "leg", "stroke-width": D.link_width, "stroke-linecap": "round"}));
 const plat = el("polygon", {class: "plat"});
@@ -154,6 +182,30 @@ for (const m of D.marks) {
                                 : el("circle", {class: "stop", cx: m.x, cy: m.y, r: 0.09});
   const title = document.createElementNS(NS, "title"); title.textContent = `${m.label} at t = ${m.t.toFixed(2)} s`; e.appendChild(title);
 }
+// The platform point P, over everything.
+const pmark = el("circle", {class: "pmark", r: 0.09});
+const plabel = el("text", {transform: "scale(1,-1)", "font-size": 0.3, "font-style": "italic"});
+plabel.textContent = "P";
+// Axes along the view's bottom and left edges: round ticks in the unit named below the view.
+(function axes() {
+  const s = D.unit_scale, span = Math.max(x1 - x0, y1 - y0), fs = span / 45;  // text about 1/45 of the view
+  const raw = span * s / 8, p = Math.pow(10, Math.floor(Math.log10(raw)));
+  const step = [1, 2, 5, 10].map(m => m * p).find(m => m >= raw);
+  const dec = Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
+  const text = (cls, x, y, anchor, value) =>
+    el("text", {class: cls, x: x, y: -y, transform: "scale(1,-1)", "text-anchor": anchor, "font-size": fs}).textContent = value;
+  for (let v = Math.ceil(x0 * s / step) * step; v <= x1 * s; v += step) {
+    el("line", {x1: v / s, y1: y0, x2: v / s, y2: y0 + 0.5 * fs, stroke: "#333", "stroke-width": 0.08 * fs});
+    text("tick xtick", v / s, y0 + 0.7 * fs, "middle", v.toFixed(dec));
+  }
+  for (let v = Math.ceil(y0 * s / step) * step; v <= y1 * s; v += step) {
+    el("line", {x1: x0, y1: v / s, x2: x0 + 0.5 * fs, y2: v / s, stroke: "#333", "stroke-width": 0.08 * fs});
+    text("tick ytick", x0 + 0.7 * fs, v / s - 0.3 * fs, "start", v.toFixed(dec));
+  }
+  text("tick axis-label", x1 - 0.3 * fs, y0 + 1.9 * fs, "end", `x (${D.unit})`);
+  text("tick axis-label", x0 + 0.7 * fs, y1 - 1.2 * fs, "start", `y (${D.unit})`);
+})();
+const keys = [...document.querySelectorAll("#mode-key .mode")];
 const nstops = D.marks.filter(m => m.kind === "stop").length;
 document.getElementById("stops").textContent = nstops ? String(nstops) : "none";
 const DELTA = {1: [0,0,0], 2: [0,0,1], 3: [0,1,0], 4: [1,0,0], 5: [0,1,1], 6: [1,1,0], 7: [1,0,1], 8: [1,1,1]};
@@ -178,22 +230,29 @@ function show(k) {
   plat.style.fill = D.mode_colours[mode - 1];
   plat.style.stroke = D.mode_colours[mode - 1];
   plat.setAttribute("points", C.map(p => p.join(",")).join(" "));
+  pmark.setAttribute("cx", f[15]); pmark.setAttribute("cy", f[16]);
+  plabel.setAttribute("x", f[15] + 0.12); plabel.setAttribute("y", -(f[16] + 0.12));
+  keys.forEach(e => e.classList.toggle("on", Number(e.dataset.mode) === mode));
   if (cursor) { const cx = cx0 + f[0] * pxps; cursor.setAttribute("x1", cx); cursor.setAttribute("x2", cx); }
   const at = D.marks.find(m => Math.abs(m.t - f[0]) < 0.02 || (m.kind === "switch" && f[0] >= m.t && f[0] <= m.t + D.hold));
-  status.textContent = `t = ${f[0].toFixed(2)} s of ${D.duration.toFixed(2)} s, actuating mode ${mode}, phi = ${f[2].toFixed(1)} deg` + (at ? `, at rest: ${at.label}` : "");
+  // Fixed width (the box does not grow or wrap), so the view never shifts while playing.
+  status.textContent = `t = ${f[0].toFixed(2)} s of ${D.duration.toFixed(2)} s, mode ${mode}, \u03c6 = ${f[2].toFixed(1)}\u00b0` + (at ? `, at rest: ${at.label}` : "");
 }
-let playing = true, start = null, offset = 0;
+let playing = true, last = null, offset = 0;
+const speed = document.getElementById("speed"), speedValue = document.getElementById("speed-value");
+speed.oninput = () => { speedValue.textContent = `${Number(speed.value).toFixed(1)}\u00d7`; };
 function frameAt(t) { let lo = 0, hi = D.frames.length - 1; while (lo < hi) { const m = (lo + hi + 1) >> 1; if (D.frames[m][0] <= t) lo = m; else hi = m - 1; } return lo; }
 function tick(now) {
   if (playing) {
-    if (start === null) start = now - offset * 1000;
-    offset = ((now - start) / 1000) % Math.max(D.duration, 1e-3);
+    // Time advances at the chosen speed (0.1x to 2x of real time).
+    if (last !== null) offset = (offset + (now - last) / 1000 * Number(speed.value)) % Math.max(D.duration, 1e-3);
+    last = now;
     slider.value = Math.round(1000 * offset / Math.max(D.duration, 1e-3));
     show(frameAt(offset));
   }
   requestAnimationFrame(tick);
 }
-document.getElementById("play").onclick = e => { playing = !playing; start = null; e.target.textContent = playing ? "pause" : "play"; };
+document.getElementById("play").onclick = e => { playing = !playing; last = null; e.target.textContent = playing ? "pause" : "play"; };
 slider.oninput = () => { playing = false; document.getElementById("play").textContent = "play"; offset = slider.value / 1000 * D.duration; show(frameAt(offset)); };
 if (D.frames.length) { show(0); requestAnimationFrame(tick); } else status.textContent = "no frames";
 </script></body></html>
