@@ -117,6 +117,10 @@ if(TARGET vam_server)
     add_test(NAME server_forward COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/server/test_server_forward.py
              $<TARGET_FILE:vam>)
     set_tests_properties(server_forward PROPERTIES TIMEOUT 300)
+    # /api/map's payload layer against vam workspace's payload_phi.csv.
+    add_test(NAME server_payload COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/server/test_server_payload.py
+             $<TARGET_FILE:vam>)
+    set_tests_properties(server_payload PROPERTIES TIMEOUT 300)
     # The load benchmark (BENCHMARKS.md) at a small count: no failed request, a clean exit.
     add_test(NAME server_load_smoke COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/benchmarks/serve_load.py
              --vam $<TARGET_FILE:vam> --requests 200 --clients 8 --plan-iterations 200 --check)
