@@ -155,5 +155,11 @@ if(TARGET vam_server)
                      SCREENSHOT_DIR=${PROJECT_BINARY_DIR}/screenshots
                      ${VAM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/render/animate_browser_test.mjs $<TARGET_FILE:vam>)
     set_tests_properties(render_animate_browser PROPERTIES FIXTURES_REQUIRED vam_browser SKIP_RETURN_CODE 77 TIMEOUT 300)
+    # The page's payload layer (a geometry with a torque limit and gravity).
+    add_test(NAME server_payload_browser
+             COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${vam_node_dir}/node_modules CHROMIUM=${VAM_CHROMIUM}
+                     SCREENSHOT_DIR=${PROJECT_BINARY_DIR}/screenshots
+                     ${VAM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/server/payload_layer_browser_test.mjs $<TARGET_FILE:vam>)
+    set_tests_properties(server_payload_browser PROPERTIES FIXTURES_REQUIRED vam_browser SKIP_RETURN_CODE 77 TIMEOUT 300)
   endif()
 endif()

@@ -289,9 +289,9 @@ function payloadShades(rows) {
   const top = Math.max(...rows.flat().filter((v) => v !== null), 1e-9);
   const edges = [0.1, 0.2, 0.4, 0.7].map((f) => f * top);
   const band = (v) => edges.filter((e) => v >= e).length;
-  $("payload-legend").innerHTML = PAYLOAD_COLOURS.map((c, k) => `<span class="swatch" style="background:${c}"></span> ` +
+  $("payload-legend").innerHTML = PAYLOAD_COLOURS.map((c, k) => `<span class="swatch" style="background:${c}">&nbsp;</span> ` +
     (k === 0 ? `< ${round(edges[0], 2)}` : k === 4 ? `≥ ${round(edges[3], 2)}` : `${round(edges[k - 1], 2)}–${round(edges[k], 2)}`))
-    .join(" ") + ' <span class="swatch" style="background:#3c3c3c"></span> no valid mode';
+    .join(" ") + ' <span class="swatch" style="background:#3c3c3c">&nbsp;</span> no valid mode';
   return (j, i) => rows[j][i] === null ? "#3c3c3c" : PAYLOAD_COLOURS[band(rows[j][i])];
 }
 $("payload-layer").addEventListener("change", () => updateMap());
