@@ -234,8 +234,8 @@ void SvgMap::add_point(const Vec2& p, const std::string& fill, const std::string
         double penalty = 0.0;
         for (std::size_t i = 0; i + 1 < text_boxes_.size(); ++i) {  // not this point's own dot
             const auto& other = text_boxes_[i];
-            if (overlaps(box, other))
-                penalty += (std::min(box[2], other[2]) - std::max(box[0], other[0])) *
+            if (overlaps(box, other))  // overlapping text weighs far more than a crossing line
+                penalty += 100.0 * (std::min(box[2], other[2]) - std::max(box[0], other[0])) *
                            (std::min(box[3], other[3]) - std::max(box[1], other[1]));
         }
         // A line through the label: its length inside, weighted as a strip of 4 px.

@@ -138,7 +138,8 @@ def test_scene_pictures_say_what_each_obstacle_blocks(cli, tmp_path, name, block
         root = check_layout(picture)
         # The obstacles' numbers: the 10 px texts in the plot.
         numbers = sorted(int(t.text) for t in root.iter(SVG + "text")
-                         if t.text and t.text.isdigit() and float(t.get("font-size", 0)) == 10)
+                         if t.text and t.text.isdigit() and float(t.get("font-size", 0)) == 11
+                         and t.get("paint-order") == "stroke")
         assert numbers == list(range(1, n + 1)), picture
         entries = [e for e in legend(root) if e.startswith("obstacle")]
         named = [int(k) for e in entries for k in re.match(r"obstacles? ([\d, ]+):", e).group(1).split(", ")]
