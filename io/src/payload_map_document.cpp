@@ -9,6 +9,9 @@ namespace vam::io {
 
 void add_payload_layer(nlohmann::json& doc, const ModeEvaluator& evaluator, std::shared_ptr<const Scene> scene,
                        double phi, int grid) {
+    // Up to kPayloadLayerGrid nodes a side: the layer doubles the map's time and
+    // quintuples its size (measured at the 1001-node cap: 8.4 s and 10 MB against 3.6 s and 2 MB).
+    if (grid > kPayloadLayerGrid) return;
     const auto capacity = PayloadCapacity::of(evaluator.mechanism());
     if (!capacity) return;
     const ModeEvaluator kinematic(without_torque_limit(evaluator.mechanism()), evaluator.options(),

@@ -64,6 +64,9 @@ for r in rows:
     compared += 1
 check(valid > 500, f"only {valid} positions hold a payload")
 
+big = serve_map(UPRIGHT, "phi_deg=12&grid=202")
+check("payload_kg" not in big and "valid_modes" in big, "no payload layer above 201 nodes")
+
 plain = serve_map(None, "phi_deg=12&grid=40")
 check("payload_kg" not in plain, "no payload layer without a torque limit and gravity")
 

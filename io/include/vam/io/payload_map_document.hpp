@@ -11,7 +11,11 @@
 
 namespace vam::io {
 
-/// When the evaluator's mechanism has a torque limit and gravity, adds to `doc` (a
+/// The largest grid (nodes along the longer side) that gets the payload layer.
+constexpr int kPayloadLayerGrid = 201;
+
+/// When the evaluator's mechanism has a torque limit and gravity and `grid` is at most
+/// kPayloadLayerGrid, adds to `doc` (a
 /// valid_mode_map_document of the same phi and grid) "payload_kg": per node of the grid,
 /// the VAM's payload capacity in kg (the best mode valid there by the indices, joint
 /// limits and `scene`), null where no mode is valid or the weight loads no actuator; and
