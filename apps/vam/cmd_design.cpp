@@ -129,7 +129,7 @@ std::string convergence_svg(const SearchResult& r) {
         s << segment(left - 4, py(tick * k), left, py(tick * k)) << text(left - 6, py(tick * k) + 4, "end", four_digits(tick * k));
     }
     s << "<text x=\"16\" y=\"" << (top + h - bottom) / 2 << "\" text-anchor=\"middle\" transform=\"rotate(-90 16 "
-      << (top + h - bottom) / 2 << ")\">VAM RDW radius</text>\n";
+      << (top + h - bottom) / 2 << ")\">VAM RDW radius (" << axis_unit(r.best.geometry).name << ")</text>\n";
     std::string line;
     double best = 0.0;
     for (std::size_t i = 0; i < r.evaluations.size(); ++i) {
@@ -155,10 +155,11 @@ std::string rdw_svg(const DesignReport& r, const DesignProblem& problem) {
                                     to_string(problem.criterion) + ", l1 = " + four_digits(r.point[kProximalLength]) +
                                     ", l2 = " + four_digits(r.point[kLegLengthSum] - r.point[kProximalLength]) +
                                     ", r_p = " + four_digits(r.point[kPlatformRadius]));
+    map.set_axis_unit(axis_unit(r.geometry));
     map.add_cells(w.grid, shade, {palette.dark, palette.mid, palette.light});
     if (w.vam.found) map.add_circle(w.vam.centre, w.vam.radius, palette.circle);
     for (int i = 0; i < 3; ++i) map.add_point(r.geometry.base_points[i], "black", "A" + std::to_string(i + 1));
-    map.add_legend(palette.dark, "phi cannot sweep the range");
+    map.add_legend(palette.dark, "\u03c6 cannot sweep the range");
     map.add_legend(palette.mid, "criterion fails at some phi in every mode");
     map.add_legend(palette.light, "good (VAM)");
     map.add_legend(palette.circle, "RDW", true);
