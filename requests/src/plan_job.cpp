@@ -322,7 +322,9 @@ PlanOutcome run_plan_job(const PlanJob& job) {
     if (job.timed && out.result.status == PlanStatus::Solved) {
         out.trajectory = naming_options(names, [&] {
             try {
-                return time_parameterize(r.settings, out.result.path, job.timing);
+                TrajectoryOptions timing = job.timing;
+                timing.plot_samples = true;  // the plan's own trajectory feeds the torque plot
+                return time_parameterize(r.settings, out.result.path, timing);
             } catch (const Error& e) {  // the sample bound: duration x rate (docs/conventions.md section 8)
                 if (e.field() != "dt") throw;
                 throw Error(e.kind(), names.name(job.sample_option), e.reason());

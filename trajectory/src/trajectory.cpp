@@ -364,7 +364,7 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
     constexpr double kPlotSamples = 1000.0, kPlotStep = 1e-3;
     const double target = std::max(t / kPlotSamples, kPlotStep);
     const double split = std::ceil(o.dt / target - 1e-9);
-    if (split >= 2.0 && t > 0.0) {
+    if (o.plot_samples && split >= 2.0 && t > 0.0) {
         const double fine_dt = o.dt / split;
         std::vector<double> fine;
         const auto n = static_cast<long long>(std::floor(t / fine_dt + 1e-9));

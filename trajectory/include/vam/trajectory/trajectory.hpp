@@ -52,6 +52,9 @@ struct TrajectoryOptions {
     double limit_fraction = 0.97;            ///< share of the limits used while timing
     int grid_per_motion = 400;               ///< time-scaling grid points per rest-to-rest piece (minimum)
     double grid_step = 0.002;                ///< time-scaling grid spacing along the curve (maximum)
+    /// Also evaluate Trajectory::plot_samples (for the torque plot); off where only the
+    /// duration is wanted (the schedules and objectives time many candidates).
+    bool plot_samples = false;
 
     void validate() const;  ///< throws vam::Error naming the field
 };
@@ -97,7 +100,8 @@ struct Trajectory {
     /// The same evaluation as `samples` on a finer grid, for plots: the output period
     /// divided by the smallest whole number that gives at least 1000 points or one every
     /// 1 ms, whichever is fewer (so every output sample is among them), plus every rest
-    /// instant. Empty when `samples` are already as fine (plot_points() then gives them).
+    /// instant. Empty when `samples` are already as fine (plot_points() then gives them)
+    /// or TrajectoryOptions::plot_samples is off.
     std::vector<TrajectorySample> plot_samples;
     const std::vector<TrajectorySample>& plot_points() const { return plot_samples.empty() ? samples : plot_samples; }
     double duration = 0.0;
