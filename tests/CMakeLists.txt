@@ -121,6 +121,10 @@ if(TARGET vam_server)
     add_test(NAME server_deflection COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/server/test_server_deflection.py
              $<TARGET_FILE:vam>)
     set_tests_properties(server_deflection PROPERTIES TIMEOUT 300)
+    # /api/map's payload layer against vam workspace's payload_phi.csv.
+    add_test(NAME server_payload COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/server/test_server_payload.py
+             $<TARGET_FILE:vam>)
+    set_tests_properties(server_payload PROPERTIES TIMEOUT 300)
     # The load benchmark (BENCHMARKS.md) at a small count: no failed request, a clean exit.
     add_test(NAME server_load_smoke COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/benchmarks/serve_load.py
              --vam $<TARGET_FILE:vam> --requests 200 --clients 8 --plan-iterations 200 --check)
@@ -148,4 +152,18 @@ if(TARGET vam_server)
              COMMAND sh -c "echo 'SKIPPED: node not found'; if [ -n \"$VAM_REQUIRE_BROWSER\" ]; then exit 1; fi; exit 77")
   endif()
   set_tests_properties(server_browser PROPERTIES FIXTURES_REQUIRED vam_browser SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # The --animate page: its mode key, speed control, marker of P and steady view.
+  if(VAM_NODE)
+    add_test(NAME render_animate_browser
+             COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${vam_node_dir}/node_modules CHROMIUM=${VAM_CHROMIUM}
+                     SCREENSHOT_DIR=${PROJECT_BINARY_DIR}/screenshots
+                     ${VAM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/render/animate_browser_test.mjs $<TARGET_FILE:vam>)
+    set_tests_properties(render_animate_browser PROPERTIES FIXTURES_REQUIRED vam_browser SKIP_RETURN_CODE 77 TIMEOUT 300)
+    # The page's payload layer (a geometry with a torque limit and gravity).
+    add_test(NAME server_payload_browser
+             COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${vam_node_dir}/node_modules CHROMIUM=${VAM_CHROMIUM}
+                     SCREENSHOT_DIR=${PROJECT_BINARY_DIR}/screenshots
+                     ${VAM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/server/payload_layer_browser_test.mjs $<TARGET_FILE:vam>)
+    set_tests_properties(server_payload_browser PROPERTIES FIXTURES_REQUIRED vam_browser SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endif()
 endif()

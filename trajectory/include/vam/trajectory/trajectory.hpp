@@ -59,6 +59,9 @@ struct TrajectoryOptions {
     double limit_fraction = 0.97;            ///< share of the limits used while timing
     int grid_per_motion = 400;               ///< time-scaling grid points per rest-to-rest piece (minimum)
     double grid_step = 0.002;                ///< time-scaling grid spacing along the curve (maximum)
+    /// Also evaluate Trajectory::plot_samples (for the torque plot); off where only the
+    /// duration is wanted (the schedules and objectives time many candidates).
+    bool plot_samples = false;
 
     /// The limits in force per joint, in degrees: the per-joint value when given, the
     /// scalar for all three otherwise.
@@ -116,6 +119,13 @@ struct Trajectory {
     std::vector<TrajectorySample> samples;  ///< uniform in t, plus every rest instant
     std::vector<SwitchEvent> switches;
     std::vector<StopEvent> stops;
+    /// The same evaluation as `samples` on a finer grid, for plots: the output period
+    /// divided by the smallest whole number that gives at least 1000 points or one every
+    /// 1 ms, whichever is fewer (so every output sample is among them), plus every rest
+    /// instant. Empty when `samples` are already as fine (plot_points() then gives them)
+    /// or TrajectoryOptions::plot_samples is off.
+    std::vector<TrajectorySample> plot_samples;
+    const std::vector<TrajectorySample>& plot_points() const { return plot_samples.empty() ? samples : plot_samples; }
     double duration = 0.0;
     std::array<double, 3> peak_torque{};    ///< max |tau_i| over the samples
     bool dynamic_torques = false;           ///< torque is the full inverse dynamics (a dynamics object)
