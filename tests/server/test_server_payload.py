@@ -5,33 +5,28 @@ without a torque limit and gravity.
 Usage: test_server_payload.py PATH_TO_VAM. Standard library only."""
 
 import csv
-import json
 import math
 import os
 import subprocess
 import sys
 import tempfile
-import urllib.request
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import server_support  # noqa: E402
 
 VAM = sys.argv[1]
 SOURCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 UPRIGHT = os.path.join(SOURCE, "examples", "geometries", "tabletop_upright.json")
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAIL:", what, flush=True)
+TALLY = server_support.Tally()
+check = TALLY.check
 
 
 def serve_map(geometry, query):
-    args = [VAM, "serve", "--port", "0"] + (["--geometry", geometry] if geometry else [])
-    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc, base = server_support.start_server(VAM, *(["--geometry", geometry] if geometry else []))
     try:
-        base = proc.stdout.readline().strip().rstrip("/")
-        with urllib.request.urlopen(base + "/api/map?" + query, timeout=60) as r:
-            return json.loads(r.read())
+        status, doc = server_support.request(base, "/api/map?" + query)
+        check(status == 200, f"/api/map?{query}: {status}")
+        return doc
     finally:
         proc.terminate()
         proc.wait(timeout=30)
@@ -70,5 +65,5 @@ check("payload_kg" not in big and "valid_modes" in big, "no payload layer above 
 plain = serve_map(None, "phi_deg=12&grid=40")
 check("payload_kg" not in plain, "no payload layer without a torque limit and gravity")
 
-print(f"{compared} nodes compared, {valid} with a payload; {len(failures)} failures")
-sys.exit(1 if failures else 0)
+print(f"{compared} nodes compared, {valid} with a payload", flush=True)
+sys.exit(TALLY.summary())
