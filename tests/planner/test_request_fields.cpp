@@ -91,6 +91,7 @@ struct TrajectoryOptionsFields {
     double limit_fraction;
     int grid_per_motion;
     double grid_step;
+    bool plot_samples;
 };
 static_assert(sizeof(PlanQuery) == sizeof(PlanQueryFields),
               "PlanQuery has a member this test does not know: add it to PlanQueryFields and a line to "
@@ -498,6 +499,7 @@ std::vector<std::string> trajectory_differences(const Trajectory& a, const Traje
     };
     add(a.duration != b.duration, "duration");
     add(a.samples.size() != b.samples.size(), "samples");
+    add(a.plot_samples.size() != b.plot_samples.size(), "plot_samples");
     add(a.stops.size() != b.stops.size(), "stops");
     add(a.blends != b.blends, "blends");
     add(a.peak_torque != b.peak_torque, "peak_torque");
@@ -532,6 +534,7 @@ std::vector<TimingRow> timing_rows() {
         // The grid's size moves the timing's discretisation error, hence the duration.
         {"grid_per_motion", [](TrajectoryOptions& o, PlanningSettings&) { o.grid_per_motion = 1000; }},
         {"grid_step", [](TrajectoryOptions& o, PlanningSettings&) { o.grid_step = 0.001; }},
+        {"plot_samples", [](TrajectoryOptions& o, PlanningSettings&) { o.plot_samples = true; }},
         // The settings' payload wrench is part of the trajectory's torques.
         {"settings.payload_wrench",
          [](TrajectoryOptions&, PlanningSettings& s) { s.payload_wrench = Eigen::Vector3d(1.0, -2.0, 0.1); }},
