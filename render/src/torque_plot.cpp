@@ -4,11 +4,14 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "vam/elastostatics/compliance.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/render/deflection_plot.hpp"
 
 namespace vam {
 namespace {
@@ -16,6 +19,8 @@ namespace {
 // Page layout, in pixels: the plot area and the legend to its right.
 constexpr double kWidth = 900, kHeight = 380;
 constexpr double kLeft = 72, kRight = 590, kTop = 36, kBottom = 318;
+// The deflection panel below the torques (on the same time axis), or in their place.
+constexpr double kDeflectionTop = 400, kDeflectionBottom = 600, kHeightWithDeflection = 660;
 constexpr const char* kLegColour[3] = {"#1f77b4", "#d62728", "#2ca02c"};
 
 std::string fixed(double v, int decimals = 2) {
@@ -77,12 +82,47 @@ std::string sig3(double v) {
     return buf;
 }
 
-std::string body(const Trajectory& tr, bool cursor) {
-    if (!has_torque_plot(tr))
+void torque_panel(std::ostringstream& o, const Trajectory& tr, Frame& f);
+void deflection_panel(std::ostringstream& o, const Trajectory& tr, const DeflectionCurve& d, const Axis& time, double top,
+                      double bottom);
+
+std::string body(const Trajectory& tr, const DeflectionCurve* deflection, bool cursor) {
+    const bool torques = has_torque_plot(tr);
+    if (!torques && !(deflection && has_deflection_plot(tr)))
         throw_invalid("trajectory", tr.samples.empty() ? "has no samples to plot"
                                                        : "carries no inverse-dynamics torques (the geometry has no "
                                                          "dynamics object)");
     // The curves come from the finer evaluation when the trajectory has one.
+    const std::vector<TrajectorySample>& points = tr.plot_points();
+    Frame f;
+    f.t = round_axis(0.0, std::max(tr.duration, points.back().t), 8);
+    f.t.lo = 0.0;
+    // With torques the deflection panel sits below them; without, in their place.
+    const double d_top = torques ? kDeflectionTop : kTop, d_bottom = torques ? kDeflectionBottom : kBottom;
+    const double height = !deflection ? kHeight : torques ? kHeightWithDeflection : kHeight;
+    const std::string title = !deflection ? "Actuator torques over time"
+                              : torques   ? "Actuator torques and deflection over time"
+                                          : "Deflection over time";
+
+    std::ostringstream o;
+    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fixed(kWidth, 0) << "\" height=\"" << fixed(height, 0)
+      << "\" viewBox=\"0 0 " << fixed(kWidth, 0) << " " << fixed(height, 0) << "\" font-family=\"sans-serif\" font-size=\"12\""
+      << " data-x0=\"" << fixed(f.x(0.0), 3) << "\" data-px-per-s=\"" << fixed((kRight - kLeft) / (f.t.hi - f.t.lo), 6)
+      << "\">\n";
+    o << "<title>" << title << "</title>\n";
+    o << "<rect x=\"0\" y=\"0\" width=\"" << fixed(kWidth, 0) << "\" height=\"" << fixed(height, 0) << "\" fill=\"#ffffff\"/>\n";
+    o << "<text x=\"" << fixed(kLeft, 0) << "\" y=\"20\" font-size=\"14\" font-weight=\"bold\">" << title << "</text>\n";
+    if (torques) torque_panel(o, tr, f);
+    if (deflection) deflection_panel(o, tr, *deflection, f.t, d_top, d_bottom);
+    if (cursor)
+        o << "<line id=\"torque-cursor\" x1=\"" << fixed(f.x(0.0)) << "\" y1=\"" << fixed(kTop) << "\" x2=\"" << fixed(f.x(0.0))
+          << "\" y2=\"" << fixed(deflection ? d_bottom : kBottom) << "\" stroke=\"#000\" stroke-width=\"1\"/>\n";
+    o << "</svg>\n";
+    return o.str();
+}
+
+// The torques, their limits, the switch holds and their legend, in f's frame.
+void torque_panel(std::ostringstream& o, const Trajectory& tr, Frame& f) {
     const std::vector<TrajectorySample>& points = tr.plot_points();
     // The axis is scaled to the data and zero (docs/dynamics.md, "Torque plots").
     double lo = 0.0, hi = 0.0;
@@ -110,19 +150,7 @@ std::string body(const Trajectory& tr, bool cursor) {
         if (marked[i][1]) lo = std::min(lo, -l);
     }
     const double pad = 0.04 * (hi - lo);
-    Frame f;
     f.tau = round_axis(lo - pad, hi + pad, 6);
-    f.t = round_axis(0.0, std::max(tr.duration, points.back().t), 8);
-    f.t.lo = 0.0;
-
-    std::ostringstream o;
-    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fixed(kWidth, 0) << "\" height=\"" << fixed(kHeight, 0)
-      << "\" viewBox=\"0 0 " << fixed(kWidth, 0) << " " << fixed(kHeight, 0) << "\" font-family=\"sans-serif\" font-size=\"12\""
-      << " data-x0=\"" << fixed(f.x(0.0), 3) << "\" data-px-per-s=\"" << fixed((kRight - kLeft) / (f.t.hi - f.t.lo), 6)
-      << "\">\n";
-    o << "<title>Actuator torques over time</title>\n";
-    o << "<rect x=\"0\" y=\"0\" width=\"" << fixed(kWidth, 0) << "\" height=\"" << fixed(kHeight, 0) << "\" fill=\"#ffffff\"/>\n";
-    o << "<text x=\"" << fixed(kLeft, 0) << "\" y=\"20\" font-size=\"14\" font-weight=\"bold\">Actuator torques over time</text>\n";
 
     // Switch holds: the clutches change while the pose is still.
     for (const SwitchEvent& e : tr.switches) {
@@ -184,10 +212,6 @@ std::string body(const Trajectory& tr, bool cursor) {
         }
         o << "\"/>\n";
     }
-    if (cursor)
-        o << "<line id=\"torque-cursor\" x1=\"" << fixed(f.x(0.0)) << "\" y1=\"" << fixed(kTop) << "\" x2=\"" << fixed(f.x(0.0))
-          << "\" y2=\"" << fixed(kBottom) << "\" stroke=\"#000\" stroke-width=\"1\"/>\n";
-
     // Legend: the three actuators with their peaks and margins, then the limits and the
     // switch holds.
     o << "<g class=\"legend\" transform=\"translate(" << fixed(kRight + 16) << "," << fixed(kTop + 6) << ")\">\n";
@@ -229,8 +253,110 @@ std::string body(const Trajectory& tr, bool cursor) {
         o << "<g class=\"legend-entry switches\" transform=\"translate(0," << fixed(y) << ")\">"
           << "<rect x=\"0\" y=\"-6\" width=\"22\" height=\"12\" fill=\"#fd8d3c\" fill-opacity=\"0.25\"/>"
           << "<text x=\"28\" y=\"4\">mode switch (hold)</text></g>\n";
-    o << "</g>\n</svg>\n";
-    return o.str();
+    o << "</g>\n";
+}
+
+// P's deflection |(dx, dy)| over the time axis `time`, between the heights top and bottom:
+// the axis from zero to the data, the peak and the bound; the switch holds shaded.
+void deflection_panel(std::ostringstream& o, const Trajectory& tr, const DeflectionCurve& d, const Axis& time, double top,
+                      double bottom) {
+    double hi = 0.0;
+    bool unbounded = !std::isfinite(d.peak);
+    for (const auto& p : d.points) {
+        if (std::isfinite(p.second))
+            hi = std::max(hi, p.second);
+        else
+            unbounded = true;
+    }
+    if (std::isfinite(d.peak)) hi = std::max(hi, d.peak);
+    if (d.bound) hi = std::max(hi, *d.bound);
+    Axis ax = hi > 0.0 ? round_axis(0.0, 1.04 * hi, 5) : round_axis(0.0, 1.0, 5);
+    ax.lo = 0.0;
+    const auto x = [&](double t) { return kLeft + (t - time.lo) / (time.hi - time.lo) * (kRight - kLeft); };
+    const auto y = [&](double v) { return bottom - (v - ax.lo) / (ax.hi - ax.lo) * (bottom - top); };
+    const std::string unit = d.unit == "mm" ? " mm" : " (geometry units)";
+    char full[48];
+    std::snprintf(full, sizeof full, "%.17g", d.peak);
+    o << "<g class=\"deflection-panel\" data-unit=\"" << d.unit << "\" data-peak=\""
+      << (std::isfinite(d.peak) ? std::string(full) : std::string("unbounded")) << "\">\n";
+    for (const SwitchEvent& e : tr.switches) {
+        const double x0 = x(e.t_start), x1 = x(e.t_end);
+        o << "<g class=\"switch-hold\" data-t-start=\"" << fixed(e.t_start, 6) << "\" data-t-end=\"" << fixed(e.t_end, 6) << "\">"
+          << "<title>switch " << e.from.number() << " to " << e.to.number() << "</title>"
+          << "<rect x=\"" << fixed(x0) << "\" y=\"" << fixed(top) << "\" width=\"" << fixed(std::max(x1 - x0, 1.0))
+          << "\" height=\"" << fixed(bottom - top) << "\" fill=\"#fd8d3c\" fill-opacity=\"0.25\"/>"
+          << "<text x=\"" << fixed(0.5 * (x0 + x1)) << "\" y=\"" << fixed(top + 12) << "\" text-anchor=\"middle\" "
+          << "font-size=\"10\" fill=\"#7f2704\">mode " << e.from.number() << "\u2192" << e.to.number() << "</text></g>\n";
+    }
+    o << "<g class=\"axes\" stroke=\"#000\" fill=\"none\"><rect x=\"" << fixed(kLeft) << "\" y=\"" << fixed(top)
+      << "\" width=\"" << fixed(kRight - kLeft) << "\" height=\"" << fixed(bottom - top) << "\"/></g>\n";
+    const int nt = static_cast<int>(std::lround((time.hi - time.lo) / time.step));
+    for (int k = 0; k <= nt; ++k) {
+        const double v = time.lo + k * time.step;
+        o << "<g class=\"deflection-xtick\" transform=\"translate(" << fixed(x(v)) << "," << fixed(bottom) << ")\">"
+          << "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"5\" stroke=\"#000\"/>"
+          << "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"" << fixed(top - bottom) << "\" stroke=\"#e0e0e0\"/>"
+          << "<text x=\"0\" y=\"18\" text-anchor=\"middle\">" << fixed(v, time.decimals) << "</text></g>\n";
+    }
+    const int ny = static_cast<int>(std::lround((ax.hi - ax.lo) / ax.step));
+    for (int k = 0; k <= ny; ++k) {
+        const double v = ax.lo + k * ax.step;
+        o << "<g class=\"deflection-ytick\" transform=\"translate(" << fixed(kLeft) << "," << fixed(y(v)) << ")\">"
+          << "<line x1=\"-5\" y1=\"0\" x2=\"0\" y2=\"0\" stroke=\"#000\"/>"
+          << "<line x1=\"0\" y1=\"0\" x2=\"" << fixed(kRight - kLeft) << "\" y2=\"0\" stroke=\"#e0e0e0\"/>"
+          << "<text x=\"-8\" y=\"4\" text-anchor=\"end\">" << fixed(v, ax.decimals) << "</text></g>\n";
+    }
+    o << "<text class=\"xlabel\" x=\"" << fixed(0.5 * (kLeft + kRight)) << "\" y=\"" << fixed(bottom + 38)
+      << "\" text-anchor=\"middle\">time t (s)</text>\n";
+    o << "<text class=\"ylabel\" transform=\"translate(18," << fixed(0.5 * (top + bottom))
+      << ") rotate(-90)\" text-anchor=\"middle\">deflection |(\u03b4x, \u03b4y)|" << (d.unit == "mm" ? " (mm)" : " (geometry units)")
+      << "</text>\n";
+    if (d.bound)
+        o << "<line class=\"deflection-bound\" data-value=\"" << short_num(*d.bound) << "\" x1=\"" << fixed(kLeft) << "\" y1=\""
+          << fixed(y(*d.bound)) << "\" x2=\"" << fixed(kRight) << "\" y2=\"" << fixed(y(*d.bound))
+          << "\" stroke=\"#444444\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"/>\n";
+    // The curve, broken where C is unbounded.
+    bool open = false;
+    for (const auto& p : d.points) {
+        if (!std::isfinite(p.second)) {
+            if (open) o << "\"/>\n";
+            open = false;
+            continue;
+        }
+        if (!open)
+            o << "<polyline class=\"deflection\" fill=\"none\" stroke=\"#6a3d9a\" stroke-width=\"1.5\" "
+                 "stroke-linejoin=\"round\" points=\"";
+        else
+            o << " ";
+        o << fixed(x(p.first)) << "," << fixed(y(p.second));
+        open = true;
+    }
+    if (open) o << "\"/>\n";
+    // Legend: the curve with the plan's peak, the bound, and where C is unbounded.
+    o << "<g class=\"legend\" transform=\"translate(" << fixed(kRight + 16) << "," << fixed(top + 6) << ")\">\n"
+      << "<g class=\"legend-entry deflection\"><line x1=\"0\" y1=\"0\" x2=\"22\" y2=\"0\" stroke=\"#6a3d9a\" "
+         "stroke-width=\"2\"/><text x=\"28\" y=\"4\">|(\u03b4x, \u03b4y)| under the process wrench</text>"
+      << "<text class=\"peak\" x=\"28\" y=\"18\" font-size=\"11\">peak "
+      << (std::isfinite(d.peak) ? sig3(d.peak) + unit : std::string("unbounded (near a singularity)")) << "</text></g>\n";
+    double ly = 34;
+    if (d.bound) {
+        o << "<g class=\"legend-entry deflection-bound\" transform=\"translate(0," << fixed(ly) << ")\">"
+          << "<line x1=\"0\" y1=\"0\" x2=\"22\" y2=\"0\" stroke=\"#444444\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"/>"
+          << "<text x=\"28\" y=\"4\">bound " << short_num(*d.bound) << unit << "</text>";
+        if (std::isfinite(d.peak))
+            o << "<text class=\"margin\" x=\"28\" y=\"18\" font-size=\"11\">margin " << sig3(*d.bound - d.peak) << unit << " ("
+              << fixed(100.0 * (*d.bound - d.peak) / *d.bound, 0) << " %)</text>";
+        o << "</g>\n";
+        ly += 34;
+    }
+    if (unbounded)
+        o << "<g class=\"legend-entry unbounded\" transform=\"translate(0," << fixed(ly) << ")\"><text x=\"0\" y=\"4\">"
+          << "gaps: C unbounded (a singularity)</text></g>\n";
+    if (!tr.switches.empty())
+        o << "<g class=\"legend-entry switches\" transform=\"translate(0," << fixed(ly + (unbounded ? 20 : 0)) << ")\">"
+          << "<rect x=\"0\" y=\"-6\" width=\"22\" height=\"12\" fill=\"#fd8d3c\" fill-opacity=\"0.25\"/>"
+          << "<text x=\"28\" y=\"4\">mode switch (hold)</text></g>\n";
+    o << "</g>\n</g>\n";
 }
 
 }  // namespace
@@ -238,7 +364,7 @@ std::string body(const Trajectory& tr, bool cursor) {
 bool has_torque_plot(const Trajectory& trajectory) { return trajectory.dynamic_torques && !trajectory.samples.empty(); }
 
 std::string torque_plot_svg(const Trajectory& trajectory) {
-    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + body(trajectory, false);
+    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + body(trajectory, nullptr, false);
 }
 
 std::string torque_plot_path(const std::string& svg_path) {
@@ -249,6 +375,43 @@ std::string torque_plot_path(const std::string& svg_path) {
     return stem + "-torques.svg";
 }
 
-std::string torque_plot_element(const Trajectory& trajectory) { return body(trajectory, true); }
+std::string torque_plot_element(const Trajectory& trajectory) { return body(trajectory, nullptr, true); }
+
+DeflectionUnit deflection_unit(const Mechanism& mechanism) {
+    const Geometry& g = mechanism.geometry();
+    if (!g.elastostatics) throw_invalid("geometry.elastostatics", "is needed to show the deflection (docs/elastostatics.md)");
+    // mm when the geometry says how long its unit is, else its own units.
+    if (!g.elastostatics->length_unit_m && !g.dynamics) return {"geometry units", 1.0};
+    return {"mm", 1e3 * ElastostaticModel(mechanism).length_unit()};
+}
+
+DeflectionCurve deflection_curve(const Mechanism& mechanism, const Trajectory& trajectory, const Eigen::Vector3d& wrench,
+                                 double peak, std::optional<double> bound) {
+    const DeflectionUnit unit = deflection_unit(mechanism);
+    const ElastostaticModel model(mechanism);
+    ElastostaticData data;
+    DeflectionCurve c;
+    c.unit = unit.name;
+    c.per_geometry_unit = unit.per_geometry_unit;
+    const double per_metre = c.per_geometry_unit / model.length_unit();
+    const double inf = std::numeric_limits<double>::infinity();
+    for (const TrajectorySample& s : trajectory.plot_points()) {
+        const ModeDeflection d = deflection(model, data, s.pose, s.mode, wrench);
+        c.points.emplace_back(s.t, d.bounded() ? d.translation() * per_metre : inf);
+    }
+    c.peak = std::isfinite(peak) ? peak * c.per_geometry_unit : inf;
+    if (bound) c.bound = *bound * c.per_geometry_unit;
+    return c;
+}
+
+bool has_deflection_plot(const Trajectory& trajectory) { return !trajectory.samples.empty(); }
+
+std::string torque_plot_svg(const Trajectory& trajectory, const DeflectionCurve& deflection) {
+    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + body(trajectory, &deflection, false);
+}
+
+std::string torque_plot_element(const Trajectory& trajectory, const DeflectionCurve& deflection) {
+    return body(trajectory, &deflection, true);
+}
 
 }  // namespace vam
