@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -16,6 +17,7 @@
 #include "cli_output.hpp"
 #include "commands.hpp"
 #include "help_tables.hpp"
+#include "plan_deflection.hpp"
 #include "plan_notes.hpp"
 #include "table_flags.hpp"
 #include "vam/io/deflection_document.hpp"
@@ -24,6 +26,7 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/render/animation.hpp"
+#include "vam/render/deflection_plot.hpp"
 #include "vam/render/plan_svg.hpp"
 #include "vam/render/torque_plot.hpp"
 #include "vam/requests/plan.hpp"
@@ -96,9 +99,13 @@ int run_plan(const TableFlags& a) {
         if (!animate.empty())
             files.add(animate, animation_html(settings.mechanism, trajectory, settings.scene.get()), "--animate");
         // The torques over time beside plan.svg (docs/dynamics.md, "Torque plots").
-        if (!svg_path.empty() && has_torque_plot(trajectory) && !torque_plot_path(svg_path).empty()) {
+        // With a process wrench, P's deflection in a panel below them on the same time axis
+        // (docs/elastostatics.md, "The outputs"), even without a dynamics object.
+        const std::optional<DeflectionCurve> deflection = plan_deflection_curve(settings, trajectory, outcome.document);
+        if (!svg_path.empty() && (has_torque_plot(trajectory) || deflection) && !torque_plot_path(svg_path).empty()) {
             torques_svg = torque_plot_path(svg_path);
-            files.add(torques_svg, torque_plot_svg(trajectory), "the torque plot beside " + svg_path);
+            files.add(torques_svg, deflection ? torque_plot_svg(trajectory, *deflection) : torque_plot_svg(trajectory),
+                      "the torque plot beside " + svg_path);
         }
     }
     files.add(out, outcome.document.dump(2) + "\n", "--out");
@@ -139,6 +146,7 @@ int run_plan(const TableFlags& a) {
                   result.time_to_first_s);
     summary((job.demonstration ? "demonstration query: " : "") + std::string(line) +
             timing_summary(outcome.trajectory ? &*outcome.trajectory : nullptr, outcome.by_time ? &*outcome.by_time : nullptr) +
+            deflection_summary(settings, outcome.document) +
             "; wrote " + file_list(written));
     commit();
     return 0;
