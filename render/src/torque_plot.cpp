@@ -82,7 +82,7 @@ std::string sig3(double v) {
     return buf;
 }
 
-void torque_panel(std::ostringstream& o, const Trajectory& tr, Frame& f);
+void torque_panel(std::ostringstream& o, const Trajectory& tr, Frame& f, bool cursor);
 void deflection_panel(std::ostringstream& o, const Trajectory& tr, const DeflectionCurve& d, const Axis& time, double top,
                       double bottom);
 
@@ -112,17 +112,21 @@ std::string body(const Trajectory& tr, const DeflectionCurve* deflection, bool c
     o << "<title>" << title << "</title>\n";
     o << "<rect x=\"0\" y=\"0\" width=\"" << fixed(kWidth, 0) << "\" height=\"" << fixed(height, 0) << "\" fill=\"#ffffff\"/>\n";
     o << "<text x=\"" << fixed(kLeft, 0) << "\" y=\"20\" font-size=\"14\" font-weight=\"bold\">" << title << "</text>\n";
-    if (torques) torque_panel(o, tr, f);
-    if (deflection) deflection_panel(o, tr, *deflection, f.t, d_top, d_bottom);
-    if (cursor)
-        o << "<line id=\"torque-cursor\" x1=\"" << fixed(f.x(0.0)) << "\" y1=\"" << fixed(kTop) << "\" x2=\"" << fixed(f.x(0.0))
-          << "\" y2=\"" << fixed(deflection ? d_bottom : kBottom) << "\" stroke=\"#000\" stroke-width=\"1\"/>\n";
+    // The cursor spans both panels when there are two.
+    if (torques) torque_panel(o, tr, f, cursor && !deflection);
+    if (deflection) {
+        deflection_panel(o, tr, *deflection, f.t, d_top, d_bottom);
+        if (cursor)
+            o << "<line id=\"torque-cursor\" x1=\"" << fixed(f.x(0.0)) << "\" y1=\"" << fixed(kTop) << "\" x2=\""
+              << fixed(f.x(0.0)) << "\" y2=\"" << fixed(d_bottom) << "\" stroke=\"#000\" stroke-width=\"1\"/>\n";
+    }
     o << "</svg>\n";
     return o.str();
 }
 
-// The torques, their limits, the switch holds and their legend, in f's frame.
-void torque_panel(std::ostringstream& o, const Trajectory& tr, Frame& f) {
+// The torques, their limits, the switch holds and their legend, in f's frame; the time
+// cursor over them when `cursor`.
+void torque_panel(std::ostringstream& o, const Trajectory& tr, Frame& f, bool cursor) {
     const std::vector<TrajectorySample>& points = tr.plot_points();
     // The axis is scaled to the data and zero (docs/dynamics.md, "Torque plots").
     double lo = 0.0, hi = 0.0;
@@ -212,6 +216,10 @@ void torque_panel(std::ostringstream& o, const Trajectory& tr, Frame& f) {
         }
         o << "\"/>\n";
     }
+    if (cursor)
+        o << "<line id=\"torque-cursor\" x1=\"" << fixed(f.x(0.0)) << "\" y1=\"" << fixed(kTop) << "\" x2=\"" << fixed(f.x(0.0))
+          << "\" y2=\"" << fixed(kBottom) << "\" stroke=\"#000\" stroke-width=\"1\"/>\n";
+
     // Legend: the three actuators with their peaks and margins, then the limits and the
     // switch holds.
     o << "<g class=\"legend\" transform=\"translate(" << fixed(kRight + 16) << "," << fixed(kTop + 6) << ")\">\n";

@@ -169,4 +169,26 @@ TEST_CASE("the deflection panel breaks its curve where the compliance is unbound
     CHECK(x.value_at(rects[0]->number("x") + rects[0]->number("width")) == Approx(1.5).margin(0.03 / x.slope));
 }
 
+TEST_CASE("the page's torque plot with a deflection panel has one time cursor over both panels", "[render][deflection]") {
+    std::mt19937 rng(9);
+    for (const bool dynamics : {true, false}) {
+        Trajectory tr = random_trajectory(rng, 40, 2.5, dynamics);
+        const DeflectionCurve c = random_curve(rng, tr, 0.2);
+        const auto svg = vam::test::parse_svg(torque_plot_element(tr, c));
+        std::vector<const SvgNode*> cursors;
+        for (const SvgNode* l : svg->find_all("line"))
+            if (l->has("id") && l->attr("id") == "torque-cursor") cursors.push_back(l);
+        REQUIRE(cursors.size() == 1);
+        // From the top of the first panel to the bottom of the deflection panel's frame.
+        const auto frames = the_panel(*svg).find_all("rect");
+        double bottom = 0.0;
+        for (const SvgNode* r : frames)
+            if (r->parent && r->parent->has_class("axes")) bottom = r->number("y") + r->number("height");
+        CHECK(cursors[0]->number("y2") == Approx(bottom).margin(0.01));
+        const PanelAxis x = read_panel_axis(the_panel(*svg), "deflection-xtick", false);
+        CHECK(x.value_at(cursors[0]->number("x1")) == Approx(0.0).margin(0.03 / x.slope));
+        CHECK(svg->number("data-x0") == Approx(x.intercept).margin(0.01));
+    }
+}
+
 }  // namespace test_deflection_plot_svg
