@@ -165,5 +165,11 @@ if(TARGET vam_server)
                      SCREENSHOT_DIR=${PROJECT_BINARY_DIR}/screenshots
                      ${VAM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/server/payload_layer_browser_test.mjs $<TARGET_FILE:vam>)
     set_tests_properties(server_payload_browser PROPERTIES FIXTURES_REQUIRED vam_browser SKIP_RETURN_CODE 77 TIMEOUT 300)
+    # The page's deflection column and assembly-mode panel (a geometry with elastostatics).
+    add_test(NAME server_panels_browser
+             COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${vam_node_dir}/node_modules CHROMIUM=${VAM_CHROMIUM}
+                     SCREENSHOT_DIR=${PROJECT_BINARY_DIR}/screenshots
+                     ${VAM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/server/page_panels_browser_test.mjs $<TARGET_FILE:vam>)
+    set_tests_properties(server_panels_browser PROPERTIES FIXTURES_REQUIRED vam_browser SKIP_RETURN_CODE 77 TIMEOUT 300)
   endif()
 endif()

@@ -210,11 +210,43 @@ function fillTable(doc) {
     const cls = [valid ? "valid" : "", n + 1 === shownMode() ? "shown" : ""].join(" ");
     rows.push(`<tr class="${cls}" data-mode="${n + 1}" style="--mode-colour:${MODE_COLOURS[n]}"><td>${n + 1}</td><td>${drives(n)}</td>` +
       `<td>${doc.inv_kappa[0][n].toFixed(4)}</td><td>${doc.psi_deg[0][n].toFixed(2)}</td>` +
-      `<td class="reason" title="${why.join("; ")}">${valid ? "yes" : "no: " + why.join(", ")}</td><td>${actuated(doc, 0, n)}</td></tr>`);
+      `<td class="reason" title="${why.join("; ")}">${valid ? "yes" : "no: " + why.join(", ")}</td><td>${actuated(doc, 0, n)}</td>` +
+      (elastic() ? deflectionCell(doc, n) : "") + "</tr>");
   }
   $("modes").tBodies[0].innerHTML = rows.join("");
   $("joints").textContent = doc.reachable[0] ? "" : "unreachable pose";
+  if ($("reading-q1").value === "" && doc.reachable[0]) { $("reading-mode").value = shownMode(); fillReadings(); }
+  if (state.solutions) drawSolutions();  // the current one's mark follows P
 }
+// The deflection column (docs/elastostatics.md), when the served geometry has an
+// elastostatics object: |(dx, dy)| of P under the typed process wrench, as the server
+// answers it (POST /api/indices, "deflection"), in mm when the geometry says how long its
+// length unit is (length_unit_m of elastostatics, else of dynamics), else in its units.
+const elastic = () => !!state.geometry.elastostatics;
+function lengthUnitM() {
+  const g = state.geometry;
+  return (g.elastostatics && g.elastostatics.length_unit_m) || (g.dynamics && g.dynamics.length_unit_m) || null;
+}
+const deflectionUnit = () => (lengthUnitM() ? "mm" : "geometry units");
+// The typed wrench [Fx, Fy, Mz]; null (not sent) while a field is blank. A field that is
+// not a number goes as typed: the server refuses it, naming process_wrench.
+function processWrench() {
+  if (!elastic()) return null;
+  const text = ["wrench-fx", "wrench-fy", "wrench-mz"].map((id) => $(id).value.trim());
+  return text.some((t) => t === "") ? null : text.map(jsonNumber);
+}
+function deflectionCell(doc, n) {
+  if (!doc.deflection) return "<td class=\"deflection\" title=\"type the process wrench Fx, Fy, Mz\">–</td>";
+  const d = doc.deflection[0][n];
+  if (d === null) {
+    return "<td class=\"deflection unbounded\" title=\"unbounded: the compliance has no bound here (an unreachable pose or a " +
+      "parallel singularity), so the linear model gives no finite deflection\">∞</td>";
+  }
+  const unit = lengthUnitM(), v = Math.hypot(d[0], d[1]) * (unit ? unit * 1000 : 1);
+  return `<td class="deflection" data-value="${v}" title="dx ${fmt(d[0])}, dy ${fmt(d[1])} geometry units, dφ ${fmt(d[2])}°">${fmt(v)}</td>`;
+}
+for (const id of ["wrench-fx", "wrench-fy", "wrench-mz"]) $(id).addEventListener("input", () => updatePose(state.p, state.phi));
+
 $("modes").tBodies[0].addEventListener("click", (ev) => {
   const tr = ev.target.closest("tr");
   if (!tr) return;
@@ -250,7 +282,8 @@ function latest(run) {
   };
 }
 const updatePose = latest(async (q, f) => {
-  const doc = await api("/api/indices", withScene({ poses: [[q[0], q[1], f]], mode: 0 }));
+  const wrench = processWrench();
+  const doc = await api("/api/indices", withScene({ poses: [[q[0], q[1], f]], mode: 0, ...(wrench ? { process_wrench: wrench } : {}) }));
   drawMechanism(doc.posture[0], q, f);
   fillTable(doc);
   $("p-value").textContent = `(${round(q[0])}, ${round(q[1])})`;
@@ -352,6 +385,10 @@ svg.addEventListener("pointerdown", (ev) => {
   const w = pointer(ev);
   const t = tool();
   const hit = t === "polygon" ? -1 : obstacleAt(w);
+  if (ev.target.dataset && ev.target.dataset.solution !== undefined) {
+    chooseSolution(Number(ev.target.dataset.solution));
+    return;
+  }
   if (t === "move" && ev.target.id === "handle") {
     state.drag = { kind: "p" };
   } else if (hit >= 0) {
@@ -716,6 +753,78 @@ $("play").addEventListener("click", () => {
 });
 $("time").addEventListener("input", () => seek(Number($("time").value)));
 
+// The assembly modes of readings (POST /api/forward): the typed mode and q1..q3 (degrees,
+// prefilled from the current pose's driven joints in that mode) give every pose the
+// mechanism can take with them. Each is listed with κF⁻¹, ψ and its distance to a
+// forward singularity (|det A| / ∏|A_i|, docs/forward-kinematics.md) and drawn as a ghost (its
+// platform C_1C_2C_3 and P); the one at the current pose is marked; a click on a row or
+// a ghost moves P there.
+function fillReadings() {
+  const doc = state.indices, n = Number($("reading-mode").value) - 1;
+  if (!doc || !doc.alpha_deg[0]) return;
+  [0, 1, 2].forEach((j) => { $("reading-q" + (j + 1)).value = round(DRIVES[n][j] === "α" ? doc.alpha_deg[0][j] : doc.delta_deg[0][j], 9); });
+}
+// The platform points C_i of a pose: P + R(φ) c_i, c_i the geometry's platform points.
+function platformPoints(x, y, phiDeg) {
+  const f = phiDeg * Math.PI / 180, [c, s] = [Math.cos(f), Math.sin(f)];
+  return state.geometry.platform_points.map(([u, v]) => [x + c * u - s * v, y + s * u + c * v]);
+}
+const atCurrent = (doc, k) => Math.hypot(doc.x[k] - state.p[0], doc.y[k] - state.p[1]) < 1e-6 &&
+  Math.abs(doc.phi_deg[k] - state.phi) < 1e-6;
+function drawSolutions() {
+  const doc = state.solutions, g = $("ghosts");
+  g.replaceChildren();
+  if (!doc) return;
+  const rows = [];
+  doc.x.forEach((x, k) => {
+    const current = atCurrent(doc, k), c = platformPoints(x, doc.y[k], doc.phi_deg[k]);
+    const ghost = el("polygon", { class: "ghost" + (current ? " current" : ""), "data-solution": k,
+      points: c.map((q) => toScreen(q).join(",")).join(" ") }, g);
+    ghost.dataset.pose = `${x},${doc.y[k]},${doc.phi_deg[k]}`;
+    el("title", {}, ghost).textContent = `assembly mode ${k + 1}: click to move P there`;
+    const [px, py] = toScreen([x, doc.y[k]]);
+    el("circle", { cx: px, cy: py, r: 2.5, fill: "#333", "pointer-events": "none" }, g);
+    el("text", { class: "ghost-label", x: px + 4, y: py - 4 }, g).textContent = k + 1;
+    rows.push(`<tr class="${current ? "current" : ""}" data-solution="${k}"><td>${k + 1}</td><td>${x.toFixed(4)}</td>` +
+      `<td>${doc.y[k].toFixed(4)}</td><td>${doc.phi_deg[k].toFixed(3)}</td><td>${doc.working_mode[k]}</td>` +
+      `<td>${doc.inv_kappa[k].toFixed(4)}</td><td>${doc.psi_deg[k].toFixed(2)}</td>` +
+      `<td>${doc.parallel_singularity[k].toPrecision(3)}</td><td>${current ? "current" : ""}</td></tr>`);
+  });
+  $("solutions").tBodies[0].innerHTML = rows.join("");
+  $("solutions-note").textContent = (doc.x.length ? `${doc.x.length} assembly mode(s)` : "no pose gives these readings") +
+    (doc.near_singularity ? "; the readings are at or near a forward singularity (two assembly modes close together)" : "");
+}
+const solveReadings = latest(async () => {
+  const q = [1, 2, 3].map((j) => jsonNumber($("reading-q" + j).value.trim()));
+  try {
+    state.solutions = await api("/api/forward", { mode: Number($("reading-mode").value), q });
+    status("");
+  } catch (e) {
+    state.solutions = null;
+    $("solutions").tBodies[0].replaceChildren();
+    $("solutions-note").textContent = "";
+    throw e;
+  } finally {
+    drawSolutions();
+    document.body.dataset.solves = Number(document.body.dataset.solves || 0) + 1;  // answered requests
+  }
+});
+function chooseSolution(k) {
+  const doc = state.solutions;
+  state.p = [doc.x[k], doc.y[k]];
+  state.sampleMode = 0;
+  setPhi(doc.phi_deg[k]);
+  if (state.phi !== doc.phi_deg[k]) status(`φ ${round(doc.phi_deg[k], 2)}° lies outside the slider's ±60°: P is shown at φ ${state.phi}°`, true);
+  drawSolutions();
+}
+$("solutions").tBodies[0].addEventListener("click", (ev) => {
+  const tr = ev.target.closest("tr");
+  if (tr) chooseSolution(Number(tr.dataset.solution));
+});
+$("reading-mode").addEventListener("change", fillReadings);
+$("reading-fill").addEventListener("click", fillReadings);
+$("reading-solve").addEventListener("click", () => solveReadings());
+
 async function init() {
   try {
     let options;
@@ -726,6 +835,9 @@ async function init() {
     // The picture takes the box's proportions at its width.
     const b = state.box, w = svg.width.baseVal.value;
     svg.setAttribute("height", Math.round(Math.min(560, Math.max(320, w * (b.y1 - b.y0) / (b.x1 - b.x0)))));
+    $("wrench-row").hidden = $("deflection-head").hidden = !elastic();
+    if (elastic()) $("deflection-head").insertAdjacentText("beforeend", ` (${deflectionUnit()})`);
+    $("reading-mode").innerHTML = DRIVES.map((_, n) => `<option value="${n + 1}">${n + 1} (${drives(n)})</option>`).join("");
     if (parallelogram()) $("joints-head").title = "θ: the motor angle of the parallelogram, the direction of B_iC_i";
     drawLegend();
     buildOptions();
