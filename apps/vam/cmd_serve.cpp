@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "option_limits.hpp"
 #include "vam/requests/plan.hpp"
+#include "vam/requests/values.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 #include "vam/server/server.hpp"
@@ -50,6 +51,10 @@ int run_serve(ServeArgs& a) {
         if (r.repair) s.roadmap_repair = std::make_shared<const planner::RoadmapRepair>(*r.repair);
         s.roadmap_file_poses = r.poses;
     }
+    // Every plan request reads the geometry's actuator limits against the options' bounds
+    // (requests::read_timing): a geometry each plan would refuse is refused at start-up.
+    requests::read_timing(requests::OptionValues("plan", requests::Spelling::Cli, true, false), false,
+                          &s.mechanism.geometry());
     // SIGINT and SIGTERM are taken by sigwait below, in this thread only: blocked
     // before the server's threads start, so they inherit the mask.
     sigset_t stop_signals;
