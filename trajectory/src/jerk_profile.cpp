@@ -18,6 +18,11 @@ constexpr int kJerkBisections = 50;
 constexpr std::size_t kMaxPieces = 40;
 // A cut by variation leaves at least this many grid points in a piece.
 constexpr int kMinPoints = 4;
+// The variation of the cuts grows by this factor while the chain has too many pieces.
+constexpr double kVariationGrowth = 1.5;
+// Rounds of the coordinate descent on the pieces' bounds: the second settles what the
+// first's later picks change in the earlier pieces' junction speeds.
+constexpr int kDescentRounds = 2;
 // A joint whose q' stays below this on a piece does not move there (its P2, P3 are then
 // as small: q' = K du/ds with |du/ds| = 1 and K invertible away from singularities).
 constexpr double kStill = 1e-12;
@@ -183,9 +188,12 @@ TimeScaling jerk_limited_scaling(const std::vector<PathGridPoint>& grid, const s
                                 Eigen::Vector3d::Constant(j), variation);
 }
 
-TimeScaling jerk_limited_scaling(const std::vector<PathGridPoint>& grid, const std::vector<double>& junctions,
-                                 const Eigen::Vector3d& v, const Eigen::Vector3d& a, const Eigen::Vector3d& j,
-                                 double variation) {
+namespace {
+
+// The arguments of jerk_limited_scaling(), each named where it is bad.
+void require_jerk_inputs(const std::vector<PathGridPoint>& grid, const std::vector<double>& junctions,
+                         const Eigen::Vector3d& v, const Eigen::Vector3d& a, const Eigen::Vector3d& j,
+                         double variation) {
     for (const auto& [field, value] : {std::pair<const char*, const Eigen::Vector3d*>{"max_velocity", &v},
                                        {"max_acceleration", &a}, {"max_jerk", &j}}) {
         for (int i = 0; i < 3; ++i) {
@@ -211,31 +219,36 @@ TimeScaling jerk_limited_scaling(const std::vector<PathGridPoint>& grid, const s
     }
     if (junctions.front() != grid.front().s || junctions.back() != grid.back().s)
         throw_invalid("junctions", "must start and end where the grid does");
-    const Limits limits{v, a, j};
-    // The speed bound of the joints at one grid point, alone (what varies along a piece).
-    auto local_speed = [&](const PathGridPoint& p) {
-        double out = kInf;
-        for (int i = 0; i < 3; ++i) {
-            if (std::abs(p.qp[i]) >= kStill) out = std::min(out, v[i] / std::abs(p.qp[i]));
-            if (p.qpp[i] != 0.0) out = std::min(out, std::sqrt(a[i] / std::abs(p.qpp[i])));
-            if (p.qppp[i] != 0.0) out = std::min(out, std::cbrt(j[i] / std::abs(p.qppp[i])));
-        }
-        return out;
-    };
+}
+
+// The speed bound of the joints at one grid point, alone (what varies along a piece).
+double local_speed_bound(const PathGridPoint& p, const Limits& l) {
+    double out = kInf;
+    for (int i = 0; i < 3; ++i) {
+        if (std::abs(p.qp[i]) >= kStill) out = std::min(out, l.v[i] / std::abs(p.qp[i]));
+        if (p.qpp[i] != 0.0) out = std::min(out, std::sqrt(l.a[i] / std::abs(p.qpp[i])));
+        if (p.qppp[i] != 0.0) out = std::min(out, std::cbrt(l.j[i] / std::abs(p.qppp[i])));
+    }
+    return out;
+}
+
+// The cuts of the chain: the junctions, and with variation r > 1 also wherever the local
+// speed bound has changed by more than r since the last cut (after at least kMinPoints
+// grid points), r growing by kVariationGrowth until the chain has at most kMaxPieces.
+std::vector<double> chain_cuts(const std::vector<PathGridPoint>& grid, const std::vector<double>& junctions,
+                               const Limits& limits, double variation) {
     std::vector<double> cuts;
-    for (double r = variation; cuts.empty() || cuts.size() > kMaxPieces + 1; r *= 1.5) {
+    for (double r = variation; cuts.empty() || cuts.size() > kMaxPieces + 1; r *= kVariationGrowth) {
         cuts.assign(1, junctions.front());
         std::size_t g = 0;
         for (std::size_t k = 0; k + 1 < junctions.size(); ++k) {
             const double s1 = junctions[k + 1];
             if (r > 1.0) {
-                // Cut where the local speed bound has changed by more than r since the
-                // last cut (after at least kMinPoints grid points).
                 double lo = kInf, hi = 0.0;
                 int count = 0;
                 for (; g < grid.size() && grid[g].s < s1; ++g) {
                     if (grid[g].s <= cuts.back()) continue;
-                    const double ls = local_speed(grid[g]);
+                    const double ls = local_speed_bound(grid[g], limits);
                     const double nlo = std::min(lo, ls), nhi = std::max(hi, ls);
                     if (count >= kMinPoints && nhi > r * nlo) {
                         cuts.push_back(grid[g - 1].s);
@@ -252,6 +265,11 @@ TimeScaling jerk_limited_scaling(const std::vector<PathGridPoint>& grid, const s
         }
         if (!(r > 1.0)) break;
     }
+    return cuts;
+}
+
+// The pieces between the cuts, each with the largest |q'|, |q''|, |q'''| of its joints.
+std::vector<PieceBounds> chain_pieces(const std::vector<PathGridPoint>& grid, const std::vector<double>& cuts) {
     std::vector<PieceBounds> pieces;
     std::size_t g = 0;
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
@@ -271,20 +289,24 @@ TimeScaling jerk_limited_scaling(const std::vector<PathGridPoint>& grid, const s
         }
         pieces.push_back(p);
     }
-    const double extent = cuts.back();
+    return pieces;
+}
+
+// Each piece's (V, A, J) among its candidates: coordinate descent from the fastest speeds,
+// each piece in turn taking the candidate that minimises the whole chain's time, for at
+// most kDescentRounds rounds.
+std::vector<Bounds> chain_bounds(const std::vector<PieceBounds>& pieces, const Limits& limits) {
     std::vector<std::vector<Bounds>> options(pieces.size());
     for (std::size_t k = 0; k < pieces.size(); ++k) {
         options[k] = candidates(pieces[k], limits);
         if (options[k].empty())
             throw Error(Error::Kind::Internal, "trajectory", "no jerk-limited motion fits a piece of the curve");
     }
-    // Coordinate descent from the fastest speeds: each piece in turn takes the candidate
-    // that minimises the whole chain's time, twice over.
     std::vector<std::size_t> pick(pieces.size(), 0);
     std::vector<Bounds> b(pieces.size());
     for (std::size_t k = 0; k < pieces.size(); ++k) b[k] = options[k][0];
     double best = chain_time(pieces, b);
-    for (int round = 0; round < 2; ++round) {
+    for (int round = 0; round < kDescentRounds; ++round) {
         bool changed = false;
         for (std::size_t k = 0; k < pieces.size(); ++k) {
             for (std::size_t c = 0; c < options[k].size(); ++c) {
@@ -304,8 +326,11 @@ TimeScaling jerk_limited_scaling(const std::vector<PathGridPoint>& grid, const s
         if (!changed) break;
     }
     if (!(best < kInf)) throw Error(Error::Kind::Internal, "trajectory", "no jerk-limited motion fits the curve");
+    return b;
+}
 
-    // The profile: on each piece, a change up to its peak, a cruise, a change down.
+// The profile: on each piece, a change up to its peak, a cruise, a change down.
+TimeScaling chain_profile(const std::vector<PieceBounds>& pieces, const std::vector<Bounds>& b, double extent) {
     const std::vector<double> w = junction_speeds(pieces, b);
     Builder out;
     for (std::size_t k = 0; k < pieces.size(); ++k) {
@@ -318,6 +343,19 @@ TimeScaling jerk_limited_scaling(const std::vector<PathGridPoint>& grid, const s
         out.s = pieces[k].s0 + pieces[k].len;  // the junction, bit for bit (the drift is rounding)
     }
     return TimeScaling::from_jerk_segments(std::move(out.out), extent, out.t);
+}
+
+}  // namespace
+
+TimeScaling jerk_limited_scaling(const std::vector<PathGridPoint>& grid, const std::vector<double>& junctions,
+                                 const Eigen::Vector3d& v, const Eigen::Vector3d& a, const Eigen::Vector3d& j,
+                                 double variation) {
+    // The phases: the inputs, the chain's pieces, their bounds, the profile.
+    require_jerk_inputs(grid, junctions, v, a, j, variation);
+    const Limits limits{v, a, j};
+    const std::vector<double> cuts = chain_cuts(grid, junctions, limits, variation);
+    const std::vector<PieceBounds> pieces = chain_pieces(grid, cuts);
+    return chain_profile(pieces, chain_bounds(pieces, limits), cuts.back());
 }
 
 }  // namespace vam

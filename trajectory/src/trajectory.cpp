@@ -7,7 +7,7 @@
 #include <string>
 
 #include "sample_torques.hpp"
-#include "torque_margin.hpp"
+#include "curve_timing.hpp"
 #include "trajectory_timing.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/number_text.hpp"
@@ -191,6 +191,7 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
     if (path.waypoints.empty()) throw_invalid("path", "has no waypoints");
     const CurveValidator validator = make_curve_validator(settings);
     const Mechanism& m = settings.mechanism;
+    const detail::CurveTiming timing(m, o, settings.wrench());  // the dynamics model built once
     const auto& w = path.waypoints;
     for (std::size_t i = 0; i < w.size(); ++i) {
         const std::string field = "path.waypoints[" + std::to_string(i) + "]";
@@ -232,7 +233,7 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
             if (stopping && spans > 1) {
                 Trajectory blended_extremes;
                 recheck(validator, r.curves[k], blended_extremes);
-                TimeScaling blended = detail::time_curve(m, r.curves[k], o, settings.wrench());
+                TimeScaling blended = timing.time(r.curves[k]);
                 Trajectory stop_extremes;
                 std::vector<TimeScaling> pieces;
                 double stop_duration = 0.0;
@@ -240,7 +241,7 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
                     for (std::size_t q = 0; q < spans; ++q) {
                         const SmoothCurve& c = stopping->curves[segment + q];
                         recheck(validator, c, stop_extremes);
-                        pieces.push_back(detail::time_curve(m, c, o, settings.wrench()));
+                        pieces.push_back(timing.time(c));
                         stop_duration += pieces.back().duration();
                     }
                 } catch (const Error& e) {
@@ -317,8 +318,8 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
         it.t0 = t;
         if (is_curve) {
             it.curve = &curves[index];
-            it.scaling = timed[index] ? *timed[index] : detail::time_curve(m, curves[index], o, settings.wrench());
-            it.scaling = detail::within_torque_limit(m, curves[index], it.scaling, o, settings.wrench(), t);  // between grid points
+            it.scaling = timed[index] ? *timed[index] : timing.time(curves[index]);
+            it.scaling = timing.between_grid_points(curves[index], it.scaling, t);  // between grid points
             it.duration = it.scaling.duration();
         } else {
             SwitchEvent& e = out.switches[index];

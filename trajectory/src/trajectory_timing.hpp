@@ -1,5 +1,6 @@
 #pragma once
-// Timing of one rest-to-rest piece of a smoothed path (trajectory.hpp describes the scheme).
+// The joint path of a smoothed curve and its sampled joint rates (trajectory.hpp describes
+// the timing scheme; curve_timing.hpp times a curve).
 
 #include <array>
 #include <vector>
@@ -43,14 +44,5 @@ struct SampledPeaks {
 };
 SampledPeaks sampled_peaks(const Mechanism& mechanism, const SmoothCurve& curve, const TimeScaling& scaling,
                            double h, const JointRateLimits* limits = nullptr, bool where = true);
-
-/// The curve's time scaling: TOPP-RA under limit_fraction of the velocity and acceleration
-/// limits (and the torque limit); with a jerk limit, the shortest of the jerk-limited
-/// profiles of jerk_profile.hpp and the averaged TOPP-RA profile, each dilated within the
-/// sampled limits, as trajectory.hpp describes. A deterministic function of the curve, so
-/// the same curve always gets the same timing.
-/// `wrench` is the payload wrench (PlanningSettings::wrench()), part of the torques.
-TimeScaling time_curve(const Mechanism& mechanism, const SmoothCurve& curve, const TrajectoryOptions& options,
-                       const Eigen::Vector3d& wrench);
 
 }  // namespace vam::detail
