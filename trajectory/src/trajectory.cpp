@@ -186,12 +186,10 @@ void TrajectoryOptions::validate() const {
     if (grid_step < 1e-6) throw_invalid("grid_step", "must be at least 1e-6");
 }
 
-Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& path, const TrajectoryOptions& o) {
-    o.validate();
-    if (path.waypoints.empty()) throw_invalid("path", "has no waypoints");
-    const CurveValidator validator = make_curve_validator(settings);
-    const Mechanism& m = settings.mechanism;
-    const detail::CurveTiming timing(m, o, settings.wrench());  // the dynamics model built once
+namespace {
+
+// The waypoints of a path to time: finite and reachable.
+void require_waypoints(const Mechanism& m, const ModePath& path) {
     const auto& w = path.waypoints;
     for (std::size_t i = 0; i < w.size(); ++i) {
         const std::string field = "path.waypoints[" + std::to_string(i) + "]";
@@ -203,20 +201,33 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
         const Reachability r = reachability(m, w[i].pose);
         if (!r.reachable) throw_invalid(field, "is not reachable: " + r.describe());
     }
+}
 
-    // Runs between switches, smoothed; the timeline of curves and holds, back to back.
-    Trajectory out;
+// The timeline of curves and switch holds, back to back, before it is timed.
+struct Timeline {
     std::vector<SmoothCurve> curves;
+    std::vector<std::optional<TimeScaling>> timed;               // per curve, when timed while smoothing
     std::vector<std::pair<std::size_t, StopReason>> stop_after;  // curve index, reason
+    std::vector<std::pair<bool, std::size_t>> order;             // (is curve, index)
+};
+
+// The runs between switches, smoothed; the switches, the blends and the extremes of the
+// curves checked while smoothing go to `out`.
+Timeline smoothed_timeline(const CurveValidator& validator, const detail::CurveTiming& timing, const ModePath& path,
+                           const TrajectoryOptions& o, Trajectory& out) {
+    const auto& w = path.waypoints;
+    Timeline timeline;
+    auto& curves = timeline.curves;
+    auto& timed = timeline.timed;
+    auto& stop_after = timeline.stop_after;
+    auto& order = timeline.order;
     out.switches.reserve(w.size());
-    std::vector<std::pair<bool, std::size_t>> order;  // (is curve, index)
     std::vector<Pose> run{w[0].pose};
     // Under a jerk limit each curve with blends is also timed as the rest-to-rest motions
     // along the segments of the polyline it replaces (exactly as blend = 0 times them),
     // and the faster of the two is kept: smoothing never loses to stopping
     // (docs/planner.md, "Jerk").
     const bool compare_stops = o.has_jerk_limit() && !(o.blend && *o.blend == 0.0);
-    std::vector<std::optional<TimeScaling>> timed;  // per curve, when timed while smoothing
     auto close_run = [&](ActuatingMode mode) {
         SmoothRun r = smooth_run(validator, run, mode, o.blend);
         std::optional<SmoothRun> stopping;
@@ -292,7 +303,16 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
         run.assign(1, w[i].pose);
     }
     close_run(w.back().mode);
+    return timeline;
+}
 
+// The re-check of the curves not checked while smoothing, and the extremes of the indices
+// at the switch poses (or at the one pose of a path that does not move), into `out`.
+void record_extremes(const CurveValidator& validator, const Timeline& timeline, const ModePath& path,
+                     Trajectory& out) {
+    const auto& w = path.waypoints;
+    const auto& curves = timeline.curves;
+    const auto& timed = timeline.timed;
     for (std::size_t k = 0; k < curves.size(); ++k)
         if (!timed[k]) recheck(validator, curves[k], out);  // the others were checked while smoothing
     for (const SwitchEvent& e : out.switches) {
@@ -309,11 +329,20 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
         out.min_inv_kappa = idx.inv_kappa;
         out.max_psi_deg = idx.psi_deg();
     }
+}
 
+// The timed timeline: each curve timed (or its timing while smoothing kept) and kept
+// within the torque limit between its grid points, each hold switch_duration_s long; the
+// switch and stop times go to `out`, the total to out.duration.
+std::vector<Item> lay_out(const detail::CurveTiming& timing, const Timeline& timeline, const TrajectoryOptions& o,
+                          Trajectory& out) {
+    const auto& curves = timeline.curves;
+    const auto& timed = timeline.timed;
+    const auto& stop_after = timeline.stop_after;
     std::vector<Item> items;
     double t = 0.0;
     std::size_t next_stop = 0;
-    for (const auto& [is_curve, index] : order) {
+    for (const auto& [is_curve, index] : timeline.order) {
         Item it;
         it.t0 = t;
         if (is_curve) {
@@ -337,6 +366,40 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
         }
     }
     out.duration = t;
+    return items;
+}
+
+// `times` with every rest instant of the timeline (each item's start and end, and the
+// end t), sorted, instants closer than a nanosecond merged.
+std::vector<double> with_rest_instants(std::vector<double> times, const std::vector<Item>& items, double t) {
+    for (const Item& it : items) {
+        times.push_back(it.t0);
+        times.push_back(it.t0 + it.duration);
+    }
+    times.push_back(t);
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end(), [](double x, double y) { return y - x < 1e-9; }),
+                times.end());
+    return times;
+}
+
+}  // namespace
+
+Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& path, const TrajectoryOptions& o) {
+    o.validate();
+    if (path.waypoints.empty()) throw_invalid("path", "has no waypoints");
+    const CurveValidator validator = make_curve_validator(settings);
+    const Mechanism& m = settings.mechanism;
+    require_waypoints(m, path);
+    const detail::CurveTiming timing(m, o, settings.wrench());  // the dynamics model built once
+    const auto& w = path.waypoints;
+
+    // The phases: the smoothed timeline, its checks, its timing, its samples.
+    Trajectory out;
+    const Timeline timeline = smoothed_timeline(validator, timing, path, o, out);
+    record_extremes(validator, timeline, path, out);
+    const std::vector<Item> items = lay_out(timing, timeline, o, out);
+    const double t = out.duration;
     out.payload_wrench = settings.payload_wrench;
     // With a dynamics object every sample carries the full torques (docs/dynamics.md).
     std::optional<DynamicsModel> dynamics;
@@ -362,14 +425,7 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
     }
     const auto steps = static_cast<long long>(sample_count);
     for (long long j = 0; j <= steps; ++j) times.push_back(j * o.dt);
-    for (const Item& it : items) {
-        times.push_back(it.t0);
-        times.push_back(it.t0 + it.duration);
-    }
-    times.push_back(t);
-    std::sort(times.begin(), times.end());
-    times.erase(std::unique(times.begin(), times.end(), [](double x, double y) { return y - x < 1e-9; }),
-                times.end());
+    times = with_rest_instants(std::move(times), items, t);
 
     // At a shared boundary the later item speaks, so a hold's end shows the new mode and
     // a curve's start its own mode.
@@ -426,13 +482,7 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
         std::vector<double> fine;
         const auto n = static_cast<long long>(std::floor(t / fine_dt + 1e-9));
         for (long long j = 0; j <= n; ++j) fine.push_back(static_cast<double>(j) * fine_dt);
-        for (const Item& it : items) {
-            fine.push_back(it.t0);
-            fine.push_back(it.t0 + it.duration);
-        }
-        fine.push_back(t);
-        std::sort(fine.begin(), fine.end());
-        fine.erase(std::unique(fine.begin(), fine.end(), [](double x, double y) { return y - x < 1e-9; }), fine.end());
+        fine = with_rest_instants(std::move(fine), items, t);
         out.plot_samples.reserve(fine.size());
         for (double ti : fine) out.plot_samples.push_back(sample_at(ti, out.plot_samples.empty() ? nullptr : &out.plot_samples.back()));
     }
