@@ -42,7 +42,8 @@ constexpr double kCapShare = 0.9;
 constexpr double kCapReachWindows = 2.0;
 constexpr double kCapSlack = 1e-6;
 // The torque limit's checks between TOPP-RA's grid points: kTorqueChecksPerSample per
-// output sample, at least every kTorqueSampleStep seconds.
+// output sample period, at least every kTorqueSampleStep seconds (and inside every
+// interval of the profile).
 constexpr double kTorqueChecksPerSample = 3.0;
 constexpr double kTorqueSampleStep = 1e-3;
 // Where the static torques come close to the limit, the dynamic share they leave changes
@@ -171,11 +172,11 @@ TimeScaling CurveTiming::time_with(const SmoothCurve& c, const TrajectoryOptions
     return *best.best();
 }
 
-TimeScaling CurveTiming::between_grid_points(const SmoothCurve& c, const TimeScaling& scaling, double start) const {
+TimeScaling CurveTiming::between_grid_points(const SmoothCurve& c, const TimeScaling& scaling) const {
     const TrajectoryOptions& o = options_;
     if (!torque_ || o.has_jerk_limit()) return scaling;
     const double h = std::min(o.dt / kTorqueChecksPerSample, kTorqueSampleStep);
-    const SampledTorque torque(*torque_, 1.0, h, OutputClock{start, o.dt});
+    const SampledTorque torque(*torque_, 1.0, h, true);
     auto within = [&](const TimeScaling& t) {
         const std::optional<TimeScaling> out = dilate_within(c, t, 0.0, {&torque});
         if (!out)

@@ -29,16 +29,17 @@ public:
     /// dilated within the sampled limits.
     TimeScaling time(const SmoothCurve& curve) const;
 
-    /// `scaling` (time() of `curve`, the piece starting at `start` of the trajectory's
-    /// time) kept within the torque limit between TOPP-RA's grid points (docs/dynamics.md,
-    /// "Torque-limited timing"): with the geometry's max_torque and no jerk limit, the
-    /// torques are evaluated at each output sample (options.dt) and three times between (at
-    /// least every millisecond), the time dilated just enough, and the piece timed again on
-    /// finer grids where that dilation is long; otherwise `scaling` is returned unchanged
-    /// (without a limit there is nothing to keep; with a jerk limit every candidate is
-    /// already dilated until its sampled torques are within the limit). Throws
-    /// vam::Error(Internal) if a bounded number of dilations does not suffice.
-    TimeScaling between_grid_points(const SmoothCurve& curve, const TimeScaling& scaling, double start) const;
+    /// `scaling` (time() of `curve`) kept within the torque limit between TOPP-RA's grid
+    /// points (docs/dynamics.md, "Torque-limited timing"): with the geometry's max_torque
+    /// and no jerk limit, the torques are evaluated three times per output sample period (at
+    /// least every millisecond) and inside every interval of the profile, the time dilated
+    /// just enough, and the piece timed again on finer grids where that dilation is long;
+    /// otherwise `scaling` is returned unchanged (without a limit there is nothing to keep;
+    /// with a jerk limit every candidate is already dilated until its sampled torques are
+    /// within the limit). A function of the curve and the options alone, not of where the
+    /// piece starts. Throws vam::Error(Internal) if a bounded number of dilations does not
+    /// suffice.
+    TimeScaling between_grid_points(const SmoothCurve& curve, const TimeScaling& scaling) const;
 
 private:
     TimeScaling time_with(const SmoothCurve& curve, const TrajectoryOptions& options) const;

@@ -15,6 +15,10 @@ constexpr double kDilationMargin = 2e-3;
 // profile dilated so far, so a few rounds settle (more than this means a limit that no
 // dilation meets, such as a static torque).
 constexpr int kDilationRounds = 12;
+// Where a torque check probes each interval of a grid profile, as shares of the interval:
+// near both ends (sddot jumps at the knots, so each side is probed on its own) and at the
+// middle.
+constexpr double kKnotProbes[] = {1e-3, 1.0 - 1e-3};
 
 }  // namespace
 
@@ -58,12 +62,15 @@ double SampledTorque::dilation(const SmoothCurve& curve, const TimeScaling& scal
     };
     const long n = static_cast<long>(std::ceil(duration / h_));
     for (long j = 0; j <= n; ++j) probe(std::min(static_cast<double>(j) * h_, duration));
-    if (clock_.period > 0.0)
-        for (auto k = static_cast<long long>(std::ceil(clock_.start / clock_.period));; ++k) {
-            const double t = static_cast<double>(k) * clock_.period - clock_.start;
-            if (t > duration) break;
-            probe(t);
+    const std::vector<double>& knots = scaling.grid_t();
+    if (at_knots_ && !scaling.piecewise_cubic() && knots.size() >= 2 && knots.back() > 0.0) {
+        const double lambda = duration / knots.back();  // the dilation (no averaging window)
+        for (std::size_t k = 0; k + 1 < knots.size(); ++k) {
+            const double t0 = lambda * knots[k], dt = lambda * (knots[k + 1] - knots[k]);
+            if (!(dt > 0.0)) continue;
+            for (const double share : kKnotProbes) probe(std::min(t0 + share * dt, duration));
         }
+    }
     return mu >= 1.0 ? 1.0 : 1.0 / std::sqrt(mu);
 }
 

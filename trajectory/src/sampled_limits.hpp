@@ -60,30 +60,27 @@ private:
     double h_;
 };
 
-/// Where the output's samples fall on a piece: at t = k period - start of the piece's own
-/// time (none for a period of 0).
-struct OutputClock {
-    double start = 0.0, period = 0.0;
-};
-
-/// The torques of the curve's mode, evaluated every h seconds and at the clock's instants
-/// as the output evaluates them. With c the static torques at a sample's pose and d the
-/// rest (which scales as 1 / lambda^2), each d_i is kept within [-f (limit_i + c_i),
-/// f (limit_i - c_i)] with f = `share`: the largest mu = 1 / lambda^2 (at most 1) that
-/// does so is that of the sample nearest its bound, and lambda = 1 / sqrt(mu). A sample
-/// whose static torque is not within the limit (a curve that touches the static limit
-/// between the checks of its validity) is no matter of timing: the output's own validity
-/// check judges it.
+/// The torques of the curve's mode, evaluated every h seconds as the output evaluates
+/// them and, with `at_knots`, also inside every interval of a grid profile (TOPP-RA's,
+/// undilated or dilated, not averaged: piecewise-constant sddot) near both its ends and at
+/// its middle, so that no interval shorter than h goes unseen and the check depends on the
+/// profile alone, not on where the output's samples fall. With c the static torques at a
+/// sample's pose and d the rest (which scales as 1 / lambda^2), each d_i is kept within
+/// [-f (limit_i + c_i), f (limit_i - c_i)] with f = `share`: the largest mu = 1 / lambda^2
+/// (at most 1) that does so is that of the sample nearest its bound, and lambda =
+/// 1 / sqrt(mu). A sample whose static torque is not within the limit (a curve that
+/// touches the static limit between the checks of its validity) is no matter of timing:
+/// the output's own validity check judges it.
 class SampledTorque final : public SampledConstraint {
 public:
-    SampledTorque(const TorqueLimit& limit, double share, double h, OutputClock clock = {})
-        : limit_(limit), share_(share), h_(h), clock_(clock) {}
+    SampledTorque(const TorqueLimit& limit, double share, double h, bool at_knots = false)
+        : limit_(limit), share_(share), h_(h), at_knots_(at_knots) {}
     double dilation(const SmoothCurve& curve, const TimeScaling& scaling) const override;
 
 private:
     TorqueLimit limit_;
     double share_, h_;
-    OutputClock clock_;
+    bool at_knots_;
 };
 
 /// The one dilation loop: base.with_smoothing(window, lambda), lambda growing each round

@@ -348,7 +348,7 @@ std::vector<Item> lay_out(const detail::CurveTiming& timing, const Timeline& tim
         if (is_curve) {
             it.curve = &curves[index];
             it.scaling = timed[index] ? *timed[index] : timing.time(curves[index]);
-            it.scaling = timing.between_grid_points(curves[index], it.scaling, t);  // between grid points
+            it.scaling = timing.between_grid_points(curves[index], it.scaling);  // between grid points
             it.duration = it.scaling.duration();
         } else {
             SwitchEvent& e = out.switches[index];
