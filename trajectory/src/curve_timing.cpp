@@ -97,7 +97,7 @@ TimeScaling capped_profile(const Mechanism& m, const SmoothCurve& c, const std::
 }  // namespace
 
 CurveTiming::CurveTiming(const Mechanism& m, const TrajectoryOptions& o, const Eigen::Vector3d& wrench)
-    : mechanism_(m), options_(o), torque_(torque_limit_of(m, wrench)) {}
+    : mechanism_(m), options_(o), model_(dynamics_model_of(m)), torque_(torque_limit_of(m, model_, wrench)) {}
 
 TimeScaling CurveTiming::time(const SmoothCurve& c) const { return time_with(c, options_); }
 

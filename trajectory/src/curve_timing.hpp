@@ -3,6 +3,7 @@
 // candidate profiles above the TOPP-RA core, each brought within the sampled limits of
 // sampled_limits.hpp, the shortest that fits winning.
 
+#include <memory>
 #include <optional>
 
 #include <Eigen/Core>
@@ -41,11 +42,16 @@ public:
     /// suffice.
     TimeScaling between_grid_points(const SmoothCurve& curve, const TimeScaling& scaling) const;
 
+    /// The mechanism's dynamics model (nothing without a dynamics object), for the
+    /// output's torques.
+    const DynamicsModel* dynamics_model() const noexcept { return model_.get(); }
+
 private:
     TimeScaling time_with(const SmoothCurve& curve, const TrajectoryOptions& options) const;
 
     const Mechanism& mechanism_;
     TrajectoryOptions options_;
+    std::shared_ptr<const DynamicsModel> model_;
     std::optional<TorqueLimit> torque_;
 };
 

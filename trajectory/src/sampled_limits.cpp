@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "sample_torques.hpp"
 
@@ -22,11 +23,17 @@ constexpr double kKnotProbes[] = {1e-3, 1.0 - 1e-3};
 
 }  // namespace
 
-std::optional<TorqueLimit> torque_limit_of(const Mechanism& m, const Eigen::Vector3d& wrench) {
+std::shared_ptr<const DynamicsModel> dynamics_model_of(const Mechanism& m) {
+    if (!m.geometry().dynamics) return nullptr;
+    return std::make_shared<const DynamicsModel>(m);
+}
+
+std::optional<TorqueLimit> torque_limit_of(const Mechanism& m, std::shared_ptr<const DynamicsModel> model,
+                                           const Eigen::Vector3d& wrench) {
     const auto& d = m.geometry().dynamics;
-    if (!d || !d->max_torque) return std::nullopt;
+    if (!d || !d->max_torque || !model) return std::nullopt;
     TorqueLimit t;
-    t.model = std::make_shared<const DynamicsModel>(m);
+    t.model = std::move(model);
     t.limit = Eigen::Vector3d((*d->max_torque)[0], (*d->max_torque)[1], (*d->max_torque)[2]);
     t.wrench = wrench;
     return t;

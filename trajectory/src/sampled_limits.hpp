@@ -33,8 +33,12 @@ struct TorqueLimit {
     Eigen::Vector3d limit = Eigen::Vector3d::Zero();   ///< N m, per actuator of the curve's mode
     Eigen::Vector3d wrench = Eigen::Vector3d::Zero();  ///< the payload wrench
 };
-/// Nothing without a dynamics object or without its max_torque.
-std::optional<TorqueLimit> torque_limit_of(const Mechanism& mechanism, const Eigen::Vector3d& wrench);
+/// The dynamics model of a mechanism with a dynamics object (nothing without one).
+std::shared_ptr<const DynamicsModel> dynamics_model_of(const Mechanism& mechanism);
+/// With `model` (dynamics_model_of(mechanism)) and the dynamics object's max_torque;
+/// nothing without either.
+std::optional<TorqueLimit> torque_limit_of(const Mechanism& mechanism, std::shared_ptr<const DynamicsModel> model,
+                                           const Eigen::Vector3d& wrench);
 
 /// A limit checked on the samples of a timed curve.
 class SampledConstraint {

@@ -402,9 +402,8 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
     const double t = out.duration;
     out.payload_wrench = settings.payload_wrench;
     // With a dynamics object every sample carries the full torques (docs/dynamics.md).
-    std::optional<DynamicsModel> dynamics;
+    const DynamicsModel* dynamics = timing.dynamics_model();  // the timing's own
     if (m.geometry().dynamics) {
-        dynamics.emplace(m);
         out.dynamic_torques = true;
         if (const auto& limit = m.geometry().dynamics->max_torque) out.max_torque = *limit;
     }
@@ -449,7 +448,7 @@ Trajectory time_parameterize(const PlanningSettings& settings, const ModePath& p
                 mode = ti < p.hold->t_end - 1e-12 ? p.hold->from : p.hold->to;
             }
         }
-        return make_sample(m, ti, pose, mode, motion, prev, settings.payload_wrench, dynamics ? &*dynamics : nullptr);
+        return make_sample(m, ti, pose, mode, motion, prev, settings.payload_wrench, dynamics);
     };
     for (double ti : times) {
         const TrajectorySample s = sample_at(ti, out.samples.empty() ? nullptr : &out.samples.back());
