@@ -35,7 +35,7 @@
 #include "vam/kinematics/parallel.hpp"
 #include "vam/planner/lattice.hpp"
 #include "vam/planner/planner.hpp"
-#include "vam/planner/simplify.hpp"
+#include "vam/path/simplify.hpp"
 #include "vam/path/verify.hpp"
 #include "workload.hpp"
 

@@ -18,6 +18,7 @@
 #include "vam/path/motion_check.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/state_space.hpp"
+#include "vam/path/angle.hpp"
 
 namespace vam::planner {
 namespace {

@@ -13,12 +13,12 @@
 #include "planner_internal.hpp"
 #include "prepared_roadmap_data.hpp"
 #include "prepared_roadmap_graph.hpp"
-#include "screened_motion.hpp"
+#include "vam/path/screened_motion.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
-#include "vam/planner/simplify.hpp"
+#include "vam/path/simplify.hpp"
 
 namespace vam::planner {
 namespace {
@@ -66,7 +66,7 @@ End end_candidates(const PreparedRoadmap::Data& d, const ModeEvaluator& evaluato
 
 void check_candidate(const PreparedRoadmap::Data& d, const ModeEvaluator& evaluator, const Pose& end, Candidate& c) {
     if (c.checked) return;
-    c.modes = detail::screened_motion_valid_modes(evaluator, end, d.poses[c.pose], c.modes,
+    c.modes = motion::screened_motion_valid_modes(evaluator, end, d.poses[c.pose], c.modes,
                                                   d.settings.mechanism.characteristic_length(), d.settings.check_step);
     c.checked = true;
 }
@@ -327,7 +327,7 @@ detail::PlannerRun search(const PreparedRoadmap::Data& d, const ModeEvaluator& e
     double direct_cost = kInfinity;
     std::optional<ActuatingMode> direct;
     const ModeSet direct_modes =
-        detail::screened_motion_valid_modes(evaluator, q.start, q.goal, evaluator.valid_modes(q.start) | start_modes,
+        motion::screened_motion_valid_modes(evaluator, q.start, q.goal, evaluator.valid_modes(q.start) | start_modes,
                                             rho, d.settings.check_step);
     for (const ActuatingMode& m : all_actuating_modes()) {
         if (!direct_modes.contains(m) || !(evaluator.valid_modes(q.goal) | goal_modes).contains(m)) continue;

@@ -9,6 +9,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "vam/kinematics/error.hpp"
+#include "vam/path/angle.hpp"
 
 namespace ob = ompl::base;
 
@@ -117,13 +118,6 @@ private:
 };
 
 }  // namespace
-
-double wrap_angle(double phi) {
-    if (phi >= -kPi && phi <= kPi) return phi;
-    double r = std::fmod(phi + kPi, 2.0 * kPi);
-    if (r < 0.0) r += 2.0 * kPi;
-    return r - kPi;
-}
 
 ModeStateSpace::ModeStateSpace(const Mechanism& mechanism)
     : rho_(mechanism.characteristic_length()), box_(mechanism.reachable_box()) {

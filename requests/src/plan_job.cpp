@@ -392,7 +392,7 @@ PlanOutcome run_plan_job(const PlanJob& job) {
         out.by_time = reschedule_by_time(r.settings, job.timing, r.start_mode, r.goal_mode, out.result);
 
     if (job.by_stiffness && out.result.status == PlanStatus::Solved && r.objective != planner::Objective::Duration)
-        out.by_stiffness = planner::reschedule_by_stiffness(r.settings, r.start_mode, r.goal_mode, out.result);
+        out.by_stiffness = reschedule_by_stiffness(r.settings, r.start_mode, r.goal_mode, out.result);
 
     out.document = io::plan_document(out.result);
     if (job.roadmap && job.roadmap->repair)

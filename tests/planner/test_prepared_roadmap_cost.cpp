@@ -12,7 +12,7 @@
 #include "vam/kinematics/scene.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
-#include "vam/planner/simplify.hpp"
+#include "vam/path/simplify.hpp"
 
 namespace test_prepared_roadmap_cost {
 

@@ -18,7 +18,7 @@
 #include "vam/kinematics/pose.hpp"
 #include "vam/planner/lattice.hpp"
 #include "vam/planner/planner.hpp"
-#include "vam/planner/schedule.hpp"
+#include "vam/path/schedule.hpp"
 #include "vam/planner/state_space.hpp"
 #include "vam/planner/validity.hpp"
 #include "vam/path/verify.hpp"

@@ -10,7 +10,7 @@
 #include <ompl/base/ScopedState.h>
 
 #include "vam/kinematics/error.hpp"
-#include "vam/planner/schedule.hpp"
+#include "vam/path/schedule.hpp"
 #include "vam/planner/state_space.hpp"
 #include "vam/planner/validity.hpp"
 

@@ -6,7 +6,7 @@
 
 #include "committed_queries.hpp"
 #include "vam/planner/planner.hpp"
-#include "vam/planner/simplify.hpp"
+#include "vam/path/simplify.hpp"
 #include "vam/path/verify.hpp"
 
 namespace test_short_motions {

@@ -4,7 +4,7 @@
 
 #include "switch_query.hpp"
 #include "vam/planner/lattice.hpp"
-#include "vam/planner/simplify.hpp"
+#include "vam/path/simplify.hpp"
 #include "vam/path/verify.hpp"
 
 namespace test_simplify {

@@ -23,7 +23,7 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/planner/planner.hpp"
-#include "vam/planner/schedule.hpp"
+#include "vam/path/schedule.hpp"
 #include "vam/planner/state_space.hpp"
 #include "vam/planner/validity.hpp"
 

@@ -52,8 +52,4 @@ private:
     Box2 box_;
 };
 
-/// phi wrapped into [-pi, pi); values already in [-pi, pi] are returned unchanged (bit
-/// for bit), so a wrapped pose and its source compare equal when no wrap was needed.
-double wrap_angle(double phi);
-
 }  // namespace vam::planner

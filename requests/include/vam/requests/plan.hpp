@@ -15,7 +15,7 @@
 
 #include "vam/planner/planner.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
-#include "vam/planner/schedule.hpp"
+#include "vam/path/schedule.hpp"
 #include "vam/requests/values.hpp"
 #include "vam/trajectory/time_schedule.hpp"
 #include "vam/trajectory/trajectory.hpp"
@@ -107,7 +107,7 @@ PlanJob read_plan_job(const OptionValues& values, const PlanContext& context);
 struct PlanOutcome {
     PlanResult result;
     std::optional<TimeSchedule> by_time;
-    std::optional<planner::StiffnessSchedule> by_stiffness;
+    std::optional<StiffnessSchedule> by_stiffness;
     std::optional<Trajectory> trajectory;  ///< with job.timed and a solved plan
     /// plan.json: io::plan_document, with "roadmap_repair", "schedule", "deflection" (with a
     /// process wrench, io::path_deflection_document) and the trajectory's summary as

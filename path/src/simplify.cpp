@@ -1,13 +1,13 @@
-#include "vam/planner/simplify.hpp"
+#include "vam/path/simplify.hpp"
 
 #include <algorithm>
 #include <random>
 
-#include "screened_motion.hpp"
+#include "vam/path/screened_motion.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/kinematics/error.hpp"
 
-namespace vam::planner {
+namespace vam {
 namespace {
 
 /// Cuts that save less than this (path metric) are not tried: they only add waypoints.
@@ -28,7 +28,7 @@ public:
     bool motion_ok(const Pose& a, const Pose& b, ActuatingMode m) const {
         ModeSet only;
         only.insert(m);
-        return !detail::screened_motion_valid_modes(ev_, a, b, only, rho_, step_).empty();
+        return !motion::screened_motion_valid_modes(ev_, a, b, only, rho_, step_).empty();
     }
     bool valid(const Pose& p, ActuatingMode m) const { return ev_.is_valid(p, m); }
 
@@ -276,4 +276,4 @@ ModePath simplify_path(const PlanningSettings& settings, const ModePath& path, c
     return out;
 }
 
-}  // namespace vam::planner
+}  // namespace vam

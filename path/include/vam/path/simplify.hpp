@@ -5,7 +5,7 @@
 #include "vam/path/path.hpp"
 #include "vam/path/settings.hpp"
 
-namespace vam::planner {
+namespace vam {
 
 struct SimplifyOptions {
     int random_shortcuts = 100;  ///< OMPL-style shortcut attempts between random points
@@ -45,4 +45,4 @@ struct SimplifyOptions {
 /// when nothing improves). Throws vam::Error for an empty path or invalid settings.
 ModePath simplify_path(const PlanningSettings& settings, const ModePath& path, const SimplifyOptions& options = {});
 
-}  // namespace vam::planner
+}  // namespace vam

@@ -1,4 +1,4 @@
-#include "vam/planner/schedule.hpp"
+#include "vam/path/schedule.hpp"
 
 #include <algorithm>
 #include <array>
@@ -17,7 +17,7 @@
 #include "vam/kinematics/number_text.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 
-namespace vam::planner {
+namespace vam {
 namespace {
 
 /// Lexicographic schedule cost: switches, then clutch changes.
@@ -351,7 +351,7 @@ double schedule_peak_deflection(const PlanningSettings& settings, const ModePath
 }
 
 /// The stiffness schedule may switch every 0.05 in the path metric between a planned
-/// path's waypoints (as a given pose path is scheduled, planner_adapters.cpp): a planned
+/// path's waypoints (as a given pose path is scheduled, planner_bridges.cpp): a planned
 /// motion is often one long straight segment, and the stiffest mode changes along it.
 constexpr double kStiffnessSegment = 0.05;
 
@@ -406,4 +406,4 @@ StiffnessSchedule reschedule_by_stiffness(const PlanningSettings& settings, std:
     return out;
 }
 
-}  // namespace vam::planner
+}  // namespace vam

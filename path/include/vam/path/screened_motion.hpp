@@ -1,10 +1,11 @@
 #pragma once
-// The motion check of a plan with a cheap screen in front of it. Internal.
+// The motion check of a plan with a cheap screen in front of it (the simplifier and the
+// prepared roadmap's queries use it).
 
 #include "vam/kinematics/indices.hpp"
 #include "vam/path/motion_check.hpp"
 
-namespace vam::planner::detail {
+namespace vam::motion {
 
 /// motion::motion_valid_modes, same answer, faster where it fails: with a scene or joint
 /// limits it runs the feasibility walk (docs/conventions.md section 7) before its
@@ -25,4 +26,4 @@ inline ModeSet screened_motion_valid_modes(const ModeEvaluator& evaluator, const
     return motion::motion_valid_modes(evaluator, a, b, modes, rho, step);
 }
 
-}  // namespace vam::planner::detail
+}  // namespace vam::motion

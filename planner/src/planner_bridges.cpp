@@ -1,4 +1,5 @@
-// plan()'s bridges to the lattice baseline, the mode scheduler and the simplifier.
+// plan()'s bridges to the lattice baseline, the mode scheduler (vam/path/schedule.hpp) and the
+// simplifier (vam/path/simplify.hpp).
 
 #include <charconv>
 #include <cstdio>
@@ -14,8 +15,8 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/lattice.hpp"
 #include "vam/planner/planner.hpp"
-#include "vam/planner/schedule.hpp"
-#include "vam/planner/simplify.hpp"
+#include "vam/path/schedule.hpp"
+#include "vam/path/simplify.hpp"
 
 namespace vam::planner::detail {
 

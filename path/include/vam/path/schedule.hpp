@@ -10,7 +10,7 @@
 #include "vam/path/plan_result.hpp"
 #include "vam/path/settings.hpp"
 
-namespace vam::planner {
+namespace vam {
 
 /// What a schedule minimises. Switches: the fewest switches, then the fewest clutch
 /// changes. Stiffness (`--schedule stiffness`, docs/elastostatics.md): the smallest peak
@@ -84,4 +84,4 @@ StiffnessSchedule reschedule_by_stiffness(const PlanningSettings& settings, std:
 /// settings.check_step, both ends): geometry length units, +infinity where C is unbounded.
 double schedule_peak_deflection(const PlanningSettings& settings, const ModePath& path);
 
-}  // namespace vam::planner
+}  // namespace vam
