@@ -89,4 +89,5 @@ if(VAM_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
 
+include(VamHeaderCheck)
 include(VamInstall)
