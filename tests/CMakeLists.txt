@@ -53,7 +53,13 @@ function(vam_add_test_module name folder)
   # --warn NoTests: a ctest entry whose name matches no test case fails instead of passing
   # with nothing run (CMake's lists split a test name with a ';', and merge one with an
   # unbalanced '[' or ']' into the next, into such entries).
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 600)
+  # Without the planner, the test cases tagged [planner] (they run `vam plan`, `vam roadmap`
+  # or `vam serve`) are not registered: they are left out, not failed.
+  set(spec)
+  if(NOT TARGET vam::planner)
+    set(spec TEST_SPEC "~[planner]")
+  endif()
+  catch_discover_tests(${name} ${spec} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 600)
 endfunction()
 
 find_package(nlohmann_json 3 REQUIRED)

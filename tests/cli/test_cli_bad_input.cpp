@@ -363,7 +363,7 @@ TEST_CASE("vam serve: a bad setting is refused before it listens, naming the fla
     }
 }
 
-TEST_CASE("vam plan: a planner parameter's value is a decimal number", "[cli][bad-input][plan]") {
+TEST_CASE("vam plan: a planner parameter's value is a decimal number", "[cli][bad-input][plan][planner]") {
     const fs::path dir = scratch("planner_params");
     // OMPL's own reader takes "1=2" as 1 and "0x10" as 0: both used to pass silently.
     for (const char* value : {"1=2", "0x10", "inf", "two"}) {

@@ -76,7 +76,7 @@ TEST_CASE("vam --version prints the project's version", "[cli][conventions]") {
     CHECK(slurp(dir / "stdout.txt") == "vam " + m[1].str() + "\n");
 }
 
-TEST_CASE("vam --quiet silences the summary, not errors or documents", "[cli][conventions]") {
+TEST_CASE("vam --quiet silences the summary, not errors or documents", "[cli][conventions][planner]") {
     const fs::path dir = dir_for("quiet");
     REQUIRE(run_vam(kQuiet + "--out p.json", dir) == 0);
     CHECK(slurp(dir / "stdout.txt").find("wrote p.json") != std::string::npos);
@@ -100,7 +100,7 @@ TEST_CASE("vam --quiet silences the summary, not errors or documents", "[cli][co
     CHECK(slurp(dir / "stdout.txt").find("Table 3") != std::string::npos);  // the table is the document
 }
 
-TEST_CASE("vam plan --list-planners names every planner --planner-help describes", "[cli][conventions]") {
+TEST_CASE("vam plan --list-planners names every planner --planner-help describes", "[cli][conventions][planner]") {
     const fs::path dir = dir_for("list");
     REQUIRE(run_vam("plan --planner-help", dir) == 0);
     std::vector<std::string> described;
@@ -120,7 +120,7 @@ TEST_CASE("vam plan --list-planners names every planner --planner-help describes
 }
 
 TEST_CASE("the summary line names every file written, and the demonstration's plan.svg goes beside --out",
-          "[cli][conventions]") {
+          "[cli][conventions][planner]") {
     const fs::path dir = dir_for("summary");
     fs::create_directories(dir / "out");
     REQUIRE(run_vam("plan --iterations 400 --out out/p.json --trajectory t.csv --animate a.html", dir) == 0);
@@ -137,7 +137,7 @@ TEST_CASE("the summary line names every file written, and the demonstration's pl
     CHECK(slurp(dir / "stdout.txt").find("out/r.json and pic.svg") != std::string::npos);
 }
 
-TEST_CASE("numbers are the shortest text that reads back", "[cli][conventions]") {
+TEST_CASE("numbers are the shortest text that reads back", "[cli][conventions][planner]") {
     const fs::path dir = dir_for("numbers");
     {
         std::ofstream(dir / "poses.csv") << "x,y,phi_deg,mode\n5,2.5,3.2,1\n4.9,2.7,0.1,2\n";
@@ -165,7 +165,7 @@ TEST_CASE("numbers are the shortest text that reads back", "[cli][conventions]")
     CHECK(traj[4][0] == "0.03");  // t = 3 / 100 s
 }
 
-TEST_CASE("options with no effect are warned about, and a normal run has no warning", "[cli][conventions]") {
+TEST_CASE("options with no effect are warned about, and a normal run has no warning", "[cli][conventions][planner]") {
     const fs::path dir = dir_for("warnings");
     {
         std::ofstream(dir / "poses.csv") << "x,y,phi_deg,mode\n5,2.5,3.2,1\n";
@@ -221,7 +221,8 @@ TEST_CASE("options with no effect are warned about, and a normal run has no warn
     CHECK(plain[1][valid] == "1");
 }
 
-TEST_CASE("the lattice plans the demonstration query within --time 5 at the default budget", "[cli][lattice]") {
+TEST_CASE("the lattice plans the demonstration query within --time 5 at the default budget",
+          "[cli][lattice][planner]") {
     const fs::path dir = dir_for("lattice");
     // Under the sanitizers the program runs several times slower: the budget scales.
     const double budget = vam::test::kSanitized ? 60.0 : 5.0;
@@ -291,7 +292,8 @@ TEST_CASE("workspace: the paper's numbers only beside the paper's model, and the
     CHECK(out.find("joint limits {\"elbow\":") != std::string::npos);
 }
 
-TEST_CASE("BIT* says that it cannot switch modes, and OMPL's per-call warnings stay out", "[cli][conventions]") {
+TEST_CASE("BIT* says that it cannot switch modes, and OMPL's per-call warnings stay out",
+          "[cli][conventions][planner]") {
     const fs::path dir = dir_for("bitstar");
     // The demonstration query needs a switch: BIT*, which cannot switch, never solves it.
     CHECK(run_vam("plan --planner BITstar --time 0.3 --out p.json", dir) == 2);

@@ -33,7 +33,7 @@ const std::string kUpright = "--geometry \"" + std::string(VAM_SOURCE_DIR) +
 }  // namespace
 
 TEST_CASE("vam plan --objective duration: cost is the CSV's duration and the CSV keeps every limit",
-          "[cli][duration]") {
+          "[cli][duration][planner]") {
     const fs::path dir = scratch_dir("cli_duration", "limits");
     REQUIRE(run_vam("plan " + kUpright + " --objective duration --iterations 300 --seed 2 --rate 200 "
                     "--out p.json --trajectory t.csv",
@@ -63,7 +63,7 @@ TEST_CASE("vam plan --objective duration: cost is the CSV's duration and the CSV
 }
 
 TEST_CASE("vam plan: a length plan's document has no objective, a duration plan's is no slower",
-          "[cli][duration]") {
+          "[cli][duration][planner]") {
     const fs::path dir = scratch_dir("cli_duration", "length");
     REQUIRE(run_vam("plan --iterations 300 --out l.json --trajectory l.csv", dir) == 0);
     REQUIRE(run_vam("plan --iterations 300 --objective duration --out d.json --trajectory d.csv", dir) == 0);
@@ -76,7 +76,8 @@ TEST_CASE("vam plan: a length plan's document has no objective, a duration plan'
     CHECK(value(read_csv(slurp(dir / "d.csv")).back(), 0) == Approx(d.at("cost").get<double>()).epsilon(1e-9));
 }
 
-TEST_CASE("vam plan --roadmap --objective duration plans by duration, clearance is refused", "[cli][duration]") {
+TEST_CASE("vam plan --roadmap --objective duration plans by duration, clearance is refused",
+          "[cli][duration][planner]") {
     const fs::path dir = scratch_dir("cli_duration", "roadmap");
     REQUIRE(run_vam("roadmap build --samples 800 --seed 3 --out r.vamrm", dir) == 0);
     REQUIRE(run_vam("plan --roadmap r.vamrm --objective duration --out d.json --trajectory d.csv", dir) == 0);
@@ -88,7 +89,7 @@ TEST_CASE("vam plan --roadmap --objective duration plans by duration, clearance 
 }
 
 TEST_CASE("vam plan --objective: an unknown name lists duration, a pose path is refused naming --objective",
-          "[cli][duration]") {
+          "[cli][duration][planner]") {
     const fs::path dir = scratch_dir("cli_duration", "bad");
     CHECK(run_vam("plan --objective fastest", dir) != 0);
     CHECK_THAT(slurp(dir / "stderr.txt"), Catch::Contains("--objective") && Catch::Contains("duration"));

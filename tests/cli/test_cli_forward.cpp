@@ -100,7 +100,7 @@ std::string start_of(const Csv& trajectory) {
 
 }  // namespace
 
-TEST_CASE("vam forward --track gives a planned trajectory back as its own poses through its switches") {
+TEST_CASE("vam forward --track gives a planned trajectory back as its own poses through its switches", "[planner]") {
     struct Case {
         std::string name, geometry, query;
     };
@@ -138,7 +138,7 @@ TEST_CASE("vam forward --track gives a planned trajectory back as its own poses 
     }
 }
 
-TEST_CASE("vam forward: every solution gives its readings back and the planned pose is among them") {
+TEST_CASE("vam forward: every solution gives its readings back and the planned pose is among them", "[planner]") {
     const path dir = test::scratch_dir("test_cli_forward", "solutions");
     const Csv trajectory = planned_trajectory(dir, R"({"distal_lengths": [3.3, 2.9, 3.1]})");
     const Mechanism m{Geometry::from_json(R"({"distal_lengths": [3.3, 2.9, 3.1]})", "geometry")};
@@ -236,7 +236,8 @@ TEST_CASE("vam forward --track: a start off the first row is status 3 and a jump
     CHECK(test::slurp(dir / "stdout.txt").empty());
 }
 
-TEST_CASE("the trajectory CSV says which joint each leg drives and the switch events which clutches change") {
+TEST_CASE("the trajectory CSV says which joint each leg drives and the switch events which clutches change",
+          "[planner]") {
     // The paper's Table 1, written out: the joint legs 1, 2, 3 drive in modes 1..8, as
     // the CSV numbers them (1: the first joint, alpha_i; 2: the second).
     const std::map<int, std::array<std::string, 3>> table1{

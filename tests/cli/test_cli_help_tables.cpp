@@ -76,7 +76,7 @@ std::vector<std::string> listed_columns(const std::string& help) {
 
 }  // namespace
 
-TEST_CASE("vam plan --help and vam indices --help print the paper's Table 1", "[cli][help]") {
+TEST_CASE("vam plan --help and vam indices --help print the paper's Table 1", "[cli][help][planner]") {
     const fs::path dir = scratch_dir("test_cli_help_tables", "table1");
     for (const char* command : {"plan", "indices"}) {
         INFO(command);

@@ -54,7 +54,8 @@ nlohmann::json limits_of(const fs::path& plan) {
 
 }  // namespace
 
-TEST_CASE("vam plan --max-joint-velocity with three numbers keeps each joint within its own", "[cli][trajectory]") {
+TEST_CASE("vam plan --max-joint-velocity with three numbers keeps each joint within its own",
+          "[cli][trajectory][planner]") {
     const fs::path dir = scratch_dir("cli_joint_rates", "velocity");
     REQUIRE(run_vam(kQuery + "--trajectory equal.csv --out equal.json", dir) == 0);
     REQUIRE(run_vam(kQuery + "--max-joint-velocity 45,45,45 --trajectory three.csv --out three.json", dir) == 0);
@@ -81,7 +82,8 @@ TEST_CASE("vam plan --max-joint-velocity with three numbers keeps each joint wit
     }
 }
 
-TEST_CASE("the geometry's actuator_limits are the timing's defaults and the options replace them", "[cli][trajectory]") {
+TEST_CASE("the geometry's actuator_limits are the timing's defaults and the options replace them",
+          "[cli][trajectory][planner]") {
     const fs::path dir = scratch_dir("cli_joint_rates", "geometry");
     std::ofstream(dir / "limited.json")
         << R"({"actuator_limits": {"max_velocity_deg_s": [45, 30, 45], "max_acceleration_deg_s2": 80, "max_jerk_deg_s3": [3000, 2500, 3000]}})";
@@ -122,7 +124,7 @@ TEST_CASE("the geometry's actuator_limits are the timing's defaults and the opti
     }
 }
 
-TEST_CASE("bad per-joint limits exit 3 naming the option", "[cli][trajectory]") {
+TEST_CASE("bad per-joint limits exit 3 naming the option", "[cli][trajectory][planner]") {
     const fs::path dir = scratch_dir("cli_joint_rates", "bad");
     const std::vector<std::pair<std::string, std::string>> cases = {
         {"--max-joint-velocity 45,45", "--max-joint-velocity: expected one number (every joint) or three"},

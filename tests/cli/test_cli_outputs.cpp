@@ -28,7 +28,7 @@ using vam::test::spit;
 
 }  // namespace
 
-TEST_CASE("vam plan: a failed output leaves the files that existed byte-identical", "[cli][outputs]") {
+TEST_CASE("vam plan: a failed output leaves the files that existed byte-identical", "[cli][outputs][planner]") {
     const fs::path dir = vam::test::process_scratch_dir("test_cli_outputs", "existing");
     spit(dir / "p.json", "ORIGINAL\n");
     CHECK(run_vam(kQuery + " --out p.json --svg /proc/x.svg", dir) == 1);
@@ -43,7 +43,8 @@ TEST_CASE("vam plan: a failed output leaves the files that existed byte-identica
     CHECK(slurp(dir / "p.json").find("\"solved\"") != std::string::npos);
 }
 
-TEST_CASE("vam plan: an output in a missing folder is status 1 and no summary says it was written", "[cli][outputs]") {
+TEST_CASE("vam plan: an output in a missing folder is status 1 and no summary says it was written",
+          "[cli][outputs][planner]") {
     const fs::path dir = vam::test::process_scratch_dir("test_cli_outputs", "missing");
     CHECK(run_vam(kQuery + " --out no-such-folder/p.json", dir) == 1);
     CHECK(slurp(dir / "stderr.txt").find("no-such-folder/p.json") != std::string::npos);
@@ -56,7 +57,7 @@ TEST_CASE("vam plan: an output in a missing folder is status 1 and no summary sa
     CHECK(fs::exists(dir / "folder" / "p.json"));
 }
 
-TEST_CASE("vam plan: a FIFO given as an output is never removed", "[cli][outputs]") {
+TEST_CASE("vam plan: a FIFO given as an output is never removed", "[cli][outputs][planner]") {
     const fs::path dir = vam::test::process_scratch_dir("test_cli_outputs", "fifo");
     REQUIRE(::mkfifo((dir / "pipe.json").c_str(), 0600) == 0);
     CHECK(run_vam(kQuery + " --out pipe.json --svg /proc/x.svg", dir) == 1);

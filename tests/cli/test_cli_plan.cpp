@@ -90,7 +90,7 @@ void check_plan_json(const nlohmann::json& doc) {
 
 }  // namespace
 
-TEST_CASE("vam plan without a query plans the demonstration with a switch and draws it", "[cli][plan]") {
+TEST_CASE("vam plan without a query plans the demonstration with a switch and draws it", "[cli][plan][planner]") {
     const fs::path dir = scratch("demo");
     REQUIRE(run_plan("--iterations 3000", dir) == 0);
     const auto doc = nlohmann::json::parse(slurp(dir / "plan.json"));
@@ -103,7 +103,7 @@ TEST_CASE("vam plan without a query plans the demonstration with a switch and dr
     CHECK(svg.find("mode ") != std::string::npos);
 }
 
-TEST_CASE("vam plan writes the start first and the goal last", "[cli][plan]") {
+TEST_CASE("vam plan writes the start first and the goal last", "[cli][plan][planner]") {
     const fs::path dir = scratch("query");
     REQUIRE(run_plan("--start 4.6,2.6,12 --goal 5.5,2.7,22 --iterations 1500 --out q.json --svg q.svg", dir) == 0);
     const auto doc = nlohmann::json::parse(slurp(dir / "q.json"));
@@ -117,7 +117,7 @@ TEST_CASE("vam plan writes the start first and the goal last", "[cli][plan]") {
     CHECK_FALSE(fs::exists(dir / "plan.svg"));  // only the demonstration draws by default
 }
 
-TEST_CASE("vam plan with a seed and an iteration budget is reproducible", "[cli][plan][determinism]") {
+TEST_CASE("vam plan with a seed and an iteration budget is reproducible", "[cli][plan][determinism][planner]") {
     const fs::path dir = scratch("seed");
     const std::string query = "--start 4.2,0.25,10 --goal 7.65,3.6,10 --iterations 2000 --seed 7 ";
     REQUIRE(run_plan(query + "--out a.json", dir) == 0);
@@ -128,7 +128,7 @@ TEST_CASE("vam plan with a seed and an iteration budget is reproducible", "[cli]
     CHECK(a.at("cost") == b.at("cost"));
 }
 
-TEST_CASE("vam plan fixes modes and runs the other planners", "[cli][plan]") {
+TEST_CASE("vam plan fixes modes and runs the other planners", "[cli][plan][planner]") {
     const fs::path dir = scratch("modes");
     REQUIRE(run_plan("--start 4.6,2.6,12 --goal 5.5,2.7,22 --start-mode 1 --goal-mode 8 --iterations 1500", dir) == 0);
     const auto doc = nlohmann::json::parse(slurp(dir / "plan.json"));
@@ -159,7 +159,7 @@ TEST_CASE("vam plan fixes modes and runs the other planners", "[cli][plan]") {
     CHECK_FALSE(nlohmann::json::parse(slurp(dir / "plan.json")).contains("lattice"));
 }
 
-TEST_CASE("vam plan --help lists the planners", "[cli][plan]") {
+TEST_CASE("vam plan --help lists the planners", "[cli][plan][planner]") {
     const fs::path dir = scratch("help");
     REQUIRE(run_plan("--help", dir) == 0);
     const std::string help = slurp(dir / "stdout.txt");
@@ -169,7 +169,7 @@ TEST_CASE("vam plan --help lists the planners", "[cli][plan]") {
     }
 }
 
-TEST_CASE("vam plan rejects bad input with status 3, names it, and writes nothing", "[cli][plan][input]") {
+TEST_CASE("vam plan rejects bad input with status 3, names it, and writes nothing", "[cli][plan][input][planner]") {
     struct Case {
         const char* args;
         const char* named;  // what stderr must mention
@@ -199,7 +199,7 @@ TEST_CASE("vam plan rejects bad input with status 3, names it, and writes nothin
     }
 }
 
-TEST_CASE("vam plan reports no path with status 2 and no waypoints", "[cli][plan]") {
+TEST_CASE("vam plan reports no path with status 2 and no waypoints", "[cli][plan][planner]") {
     const fs::path dir = scratch("nopath");
     // With psi < 25 deg these two orientations lie in separate valid regions.
     REQUIRE(run_plan("--start 5,2.9,0 --goal 5,2.9,-60 --max-psi 25 --iterations 5000", dir) == 2);
@@ -208,13 +208,13 @@ TEST_CASE("vam plan reports no path with status 2 and no waypoints", "[cli][plan
     CHECK_FALSE(doc.contains("waypoints"));
 }
 
-TEST_CASE("vam plan fails with status 1 and no file when it cannot write", "[cli][plan]") {
+TEST_CASE("vam plan fails with status 1 and no file when it cannot write", "[cli][plan][planner]") {
     const fs::path dir = scratch("io");
     CHECK(run_plan("--iterations 500 --out missing/dir/plan.json", dir) == 1);
     CHECK(dir_has_only_logs(dir));
 }
 
-TEST_CASE("vam plan: --planner-help lists every planner and its parameters", "[cli][plan][params]") {
+TEST_CASE("vam plan: --planner-help lists every planner and its parameters", "[cli][plan][params][planner]") {
     const fs::path dir = scratch("planner_help");
     REQUIRE(run_plan("--planner-help", dir) == 0);
     const std::string out = slurp(dir / "stdout.txt");
@@ -224,7 +224,8 @@ TEST_CASE("vam plan: --planner-help lists every planner and its parameters", "[c
     CHECK(dir_has_only_logs(dir));
 }
 
-TEST_CASE("vam plan: --planner-param and --modes reach the planner, bad ones name the flag", "[cli][plan][params]") {
+TEST_CASE("vam plan: --planner-param and --modes reach the planner, bad ones name the flag",
+          "[cli][plan][params][planner]") {
     const fs::path dir = scratch("planner_params");
     const std::string query = "--start 5,2.9,0 --goal 5.6,2.9,0 --iterations 300";
     CHECK(run_plan(query + " --planner-param no_such=1", dir) == 3);

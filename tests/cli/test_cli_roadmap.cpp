@@ -56,13 +56,13 @@ void write_copy(const fs::path& dir, void (*edit)(std::string&)) {
 
 }  // namespace
 
-TEST_CASE("vam roadmap build writes a roadmap and says what it holds", "[cli][roadmap]") {
+TEST_CASE("vam roadmap build writes a roadmap and says what it holds", "[cli][roadmap][planner]") {
     const std::string bytes = slurp(roadmap_file());
     CHECK(bytes.substr(0, 8) == std::string("VAMRMAP\0", 8));
     CHECK_THAT(slurp(roadmap_file().parent_path() / "stdout.txt"), Contains("poses") && Contains("wrote rm.bin"));
 }
 
-TEST_CASE("vam plan --roadmap writes the usual plan.json", "[cli][roadmap]") {
+TEST_CASE("vam plan --roadmap writes the usual plan.json", "[cli][roadmap][planner]") {
     const fs::path dir = vam::test::scratch_dir("test_cli_roadmap", "plan");
     const std::string rm = "--roadmap " + roadmap_file().string();
     REQUIRE(run_vam("plan " + rm + " --start 4.2,0.25,10 --goal 7.65,3.6,10 --svg p.svg", dir) == 0);
@@ -75,7 +75,7 @@ TEST_CASE("vam plan --roadmap writes the usual plan.json", "[cli][roadmap]") {
     CHECK(fs::exists(dir / "p.svg"));
 }
 
-TEST_CASE("vam plan --roadmap refuses other settings than the file's", "[cli][roadmap]") {
+TEST_CASE("vam plan --roadmap refuses other settings than the file's", "[cli][roadmap][planner]") {
     const fs::path dir = vam::test::scratch_dir("test_cli_roadmap", "mismatch");
     const std::string rm = "plan --roadmap " + roadmap_file().string() + " --start 4.2,0.25,10 --goal 7.65,3.6,10 ";
     CHECK(run_vam(rm + "--min-inv-kappa 0.2", dir) == 3);
@@ -87,7 +87,7 @@ TEST_CASE("vam plan --roadmap refuses other settings than the file's", "[cli][ro
     CHECK(only_logs(dir));
 }
 
-TEST_CASE("vam plan --roadmap refuses a damaged file with exit 3 and writes nothing", "[cli][roadmap]") {
+TEST_CASE("vam plan --roadmap refuses a damaged file with exit 3 and writes nothing", "[cli][roadmap][planner]") {
     const fs::path dir = vam::test::scratch_dir("test_cli_roadmap", "damaged");
     const std::string args = "plan --roadmap rm.bin --start 4.2,0.25,10 --goal 7.65,3.6,10";
     SECTION("truncated") {
@@ -108,7 +108,7 @@ TEST_CASE("vam plan --roadmap refuses a damaged file with exit 3 and writes noth
     CHECK(only_logs(dir));
 }
 
-TEST_CASE("vam roadmap build refuses bad options and writes nothing", "[cli][roadmap]") {
+TEST_CASE("vam roadmap build refuses bad options and writes nothing", "[cli][roadmap][planner]") {
     const fs::path dir = vam::test::scratch_dir("test_cli_roadmap", "bad");
     CHECK(run_vam("roadmap build --samples 0 --out r.bin", dir) == 3);
     CHECK_THAT(slurp(dir / "stderr.txt"), Contains("--samples"));
@@ -119,7 +119,8 @@ TEST_CASE("vam roadmap build refuses bad options and writes nothing", "[cli][roa
     CHECK(only_logs(dir));
 }
 
-TEST_CASE("a roadmap built for a scene keeps it, and the same scene repairs nothing", "[cli][roadmap][scene]") {
+TEST_CASE("a roadmap built for a scene keeps it, and the same scene repairs nothing",
+          "[cli][roadmap][scene][planner]") {
     const fs::path dir = vam::test::scratch_dir("test_cli_roadmap", "scene");
     const std::string scenes = std::string(VAM_SOURCE_DIR) + "/examples/scenes/";
     REQUIRE(run_vam("roadmap build --quiet --samples 3000 --scene " + scenes + "pegs.json --out rm.bin", dir) == 0);
@@ -134,7 +135,7 @@ TEST_CASE("a roadmap built for a scene keeps it, and the same scene repairs noth
     CHECK(slurp(dir / "stderr.txt").find("repaired") == std::string::npos);
 }
 
-TEST_CASE("vam roadmap repair makes a roadmap plan in another scene", "[cli][roadmap][scene]") {
+TEST_CASE("vam roadmap repair makes a roadmap plan in another scene", "[cli][roadmap][scene][planner]") {
     const fs::path dir = vam::test::scratch_dir("test_cli_roadmap", "repair");
     const std::string scenes = std::string(VAM_SOURCE_DIR) + "/examples/scenes/";
     REQUIRE(run_vam("roadmap build --quiet --samples 3000 --scene " + scenes + "pegs.json --out rm.bin", dir) == 0);
@@ -221,7 +222,7 @@ nlohmann::json checked_repair(const nlohmann::json& plan) {
 }  // namespace
 
 TEST_CASE("vam plan --roadmap --scene repairs the roadmap for another scene and plans in it",
-          "[cli][roadmap][scene]") {
+          "[cli][roadmap][scene][planner]") {
     const fs::path dir = vam::test::scratch_dir("test_cli_roadmap", "plan_repair");
     const std::string scenes = std::string(VAM_SOURCE_DIR) + "/examples/scenes/";
     const std::string ends = " --start 4.2,0.25,10 --goal 7.65,3.6,10 ";

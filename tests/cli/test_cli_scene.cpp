@@ -69,7 +69,7 @@ TEST_CASE("vam indices with joint limits in the geometry appends the columns too
     CHECK(rows[1][7] == "0");
 }
 
-TEST_CASE("vam plan --scene: a feasible plan, status 3 naming the cause, nothing written", "[cli][scene]") {
+TEST_CASE("vam plan --scene: a feasible plan, status 3 naming the cause, nothing written", "[cli][scene][planner]") {
     const fs::path dir = scratch_dir("cli_scene", "plan");
     REQUIRE(run_vam("plan --iterations 3000 --scene " + kScenes + "wall_gap.json --out p.json --svg p.svg --animate a.html",
                     dir) == 0);

@@ -68,7 +68,7 @@ double check_rows(const std::vector<std::vector<std::string>>& rows, const Eigen
 }  // namespace
 
 TEST_CASE("vam plan --process-wrench gives the deflection in plan.json and the trajectory CSV",
-          "[cli][stiffness]") {
+          "[cli][stiffness][planner]") {
     const fs::path dir = scratch_dir("cli_stiffness", "columns");
     const Eigen::Vector3d wrench(3.0, -20.0, 0.5);
     REQUIRE(run_vam(stiff_plan(kStraight + " --iterations 500 --process-wrench 3,-20,0.5 --out p.json "
@@ -100,7 +100,7 @@ TEST_CASE("vam plan --process-wrench gives the deflection in plan.json and the t
     CHECK_FALSE(nlohmann::json::parse(slurp(dir / "q.json")).contains("deflection"));
 }
 
-TEST_CASE("vam plan --max-deflection: every trajectory sample within the bound", "[cli][stiffness]") {
+TEST_CASE("vam plan --max-deflection: every trajectory sample within the bound", "[cli][stiffness][planner]") {
     const fs::path dir = scratch_dir("cli_stiffness", "bound");
     for (const char* bound : {"0.008", "0.005"}) {
         INFO("--max-deflection " << bound);
@@ -115,7 +115,7 @@ TEST_CASE("vam plan --max-deflection: every trajectory sample within the bound",
     }
 }
 
-TEST_CASE("vam plan: a pose path the deflection bound makes impossible is no path", "[cli][stiffness]") {
+TEST_CASE("vam plan: a pose path the deflection bound makes impossible is no path", "[cli][stiffness][planner]") {
     const fs::path dir = scratch_dir("cli_stiffness", "no_path");
     spit(dir / "line.csv", "x,y,phi_deg\n4.2,0.25,10\n5.925,1.925,10\n7.65,3.6,10\n");
     REQUIRE(run_vam(stiff_plan("--along line.csv --process-wrench 0,-20,0 --out p.json"), dir) == 0);
@@ -125,7 +125,8 @@ TEST_CASE("vam plan: a pose path the deflection bound makes impossible is no pat
     CHECK(nlohmann::json::parse(slurp(dir / "p.json"))["status"] != "solved");
 }
 
-TEST_CASE("vam plan --schedule stiffness lowers the peak deflection of the default schedule", "[cli][stiffness]") {
+TEST_CASE("vam plan --schedule stiffness lowers the peak deflection of the default schedule",
+          "[cli][stiffness][planner]") {
     const fs::path dir = scratch_dir("cli_stiffness", "schedule");
     const std::string run = kStraight + " --iterations 500 --process-wrench 0,-20,0 --seed 3";
     REQUIRE(run_vam(stiff_plan(run + " --out a.json"), dir) == 0);
@@ -137,7 +138,7 @@ TEST_CASE("vam plan --schedule stiffness lowers the peak deflection of the defau
     CHECK(b["deflection"]["peak"]["value"].get<double>() <= a["deflection"]["peak"]["value"].get<double>() * (1 + 1e-3));
 }
 
-TEST_CASE("vam plan: bad deflection options are status 3 naming the option", "[cli][stiffness][bad_input]") {
+TEST_CASE("vam plan: bad deflection options are status 3 naming the option", "[cli][stiffness][bad_input][planner]") {
     const fs::path dir = scratch_dir("cli_stiffness", "bad");
     const auto refused = [&](const std::string& args, const std::string& named) {
         INFO(args);

@@ -46,7 +46,8 @@ double three_digits(double value) {
 
 }  // namespace
 
-TEST_CASE("the summary of a torque-limited plan gives its duration and each motor's peak against the limit", "[cli][summary]") {
+TEST_CASE("the summary of a torque-limited plan gives its duration and each motor's peak against the limit",
+          "[cli][summary][planner]") {
     const fs::path dir = dir_for("torques");
     write_upright(dir / "up.json");
     REQUIRE(run_vam("plan --geometry up.json --payload 0,-4.905,0 --max-joint-velocity 360 --max-joint-acceleration 3600 "
@@ -77,7 +78,8 @@ TEST_CASE("the summary of a torque-limited plan gives its duration and each moto
     CHECK((line.find("the torque limit binds") != std::string::npos) == (margin < 0.05));
 }
 
-TEST_CASE("the summary of a kinematic plan gives its duration and switch holds without torques", "[cli][summary]") {
+TEST_CASE("the summary of a kinematic plan gives its duration and switch holds without torques",
+          "[cli][summary][planner]") {
     const fs::path dir = dir_for("kinematic");
     REQUIRE(run_vam("plan --iterations 300 --trajectory t.csv --schedule time --out p.json", dir) == 0);
     const std::string line = slurp(dir / "stdout.txt");
@@ -93,7 +95,8 @@ TEST_CASE("the summary of a kinematic plan gives its duration and switch holds w
     CHECK(number_after(line, " s against ") == three_digits(schedule.at("default_duration_s").get<double>()));
 }
 
-TEST_CASE("under the duration objective the summary gives the duration in seconds and names the options it ignores", "[cli][summary]") {
+TEST_CASE("under the duration objective the summary gives the duration in seconds and names the options it ignores",
+          "[cli][summary][planner]") {
     const fs::path dir = dir_for("duration");
     REQUIRE(run_vam("plan --objective duration --iterations 300 --switch-cost 3 --max-joint-velocity 90 --out p.json", dir) == 0);
     const std::string line = slurp(dir / "stdout.txt");

@@ -47,7 +47,8 @@ fs::path setup(const char* name) {
 
 }  // namespace
 
-TEST_CASE("vam plan --trajectory under gravity: every sample within the torque limit", "[cli][dynamics][torque]") {
+TEST_CASE("vam plan --trajectory under gravity: every sample within the torque limit",
+          "[cli][dynamics][torque][planner]") {
     const fs::path dir = setup("within");
     REQUIRE(run_vam("plan --geometry upright.json --start 8.143,2.009,0.2 --goal 5.045,5.897,9.5 --iterations 300 "
                     "--trajectory t.csv --out p.json",
@@ -115,7 +116,8 @@ TEST_CASE("vam plan --trajectory under gravity: every sample within the torque l
 // between its samples (actuator 1 needed 3.0000018 N m at rest against 3 N m in mode 8)
 // and no timing could give it a trajectory; the planner's checks now hold static torques
 // 1 % inside the limit (PlanningSettings::torque_margin).
-TEST_CASE("vam plan --trajectory times a path planned within the static torque margin", "[cli][dynamics][torque]") {
+TEST_CASE("vam plan --trajectory times a path planned within the static torque margin",
+          "[cli][dynamics][torque][planner]") {
     const fs::path dir = setup("static");
     REQUIRE(run_vam("plan --geometry upright.json --start 3.446,0.296,6.2 --goal 7.423,3.863,22.3 --iterations 300 "
                     "--trajectory t.csv --out p.json",
@@ -145,7 +147,8 @@ TEST_CASE("vam plan --trajectory times a path planned within the static torque m
     }
 }
 
-TEST_CASE("a pose the motors cannot hold is said to be so, mode by mode, with the load's share of the limit", "[cli][dynamics][torque]") {
+TEST_CASE("a pose the motors cannot hold is said to be so, mode by mode, with the load's share of the limit",
+          "[cli][dynamics][torque][planner]") {
     const fs::path dir = scratch_dir("cli_torque_limits", "unheld");
     // Twenty times the payload: at the demonstration's start no mode holds it.
     nlohmann::json j = nlohmann::json::parse(slurp(fs::path(VAM_SOURCE_DIR) / "examples/geometries/tabletop.json"));

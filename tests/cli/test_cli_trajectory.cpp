@@ -48,7 +48,7 @@ double num(const std::vector<std::string>& row, std::size_t i) { return std::sto
 
 }  // namespace
 
-TEST_CASE("trajectory CSV: columns, limits, rest at switches and ends") {
+TEST_CASE("trajectory CSV: columns, limits, rest at switches and ends", "[planner]") {
     const Run r = demo_run("limits");
     REQUIRE(r.csv.size() > 10);
     const std::vector<std::string> header = {"t", "x", "y", "phi_deg", "mode", "q1", "q2", "q3", "alpha1", "alpha2",
@@ -106,7 +106,7 @@ TEST_CASE("trajectory CSV: columns, limits, rest at switches and ends") {
     CHECK(std::stoi(r.csv.back()[4]) == r.plan.at("waypoints").back().at("mode").get<int>());
 }
 
-TEST_CASE("trajectory joints agree with the pose through the IK") {
+TEST_CASE("trajectory joints agree with the pose through the IK", "[planner]") {
     const Run r = demo_run("ik");
     const Mechanism m;
     for (std::size_t j = 1; j < r.csv.size(); j += 7) {
@@ -138,7 +138,7 @@ TEST_CASE("bad trajectory options are invalid input and write nothing") {
     }
 }
 
-TEST_CASE("the animation page plays in headless Chromium") {
+TEST_CASE("the animation page plays in headless Chromium", "[planner]") {
     const Run r = demo_run("browser");
     const std::string html = test::slurp(r.dir / "anim.html");
     CHECK(html.find("http://www.w3.org/2000/svg") != std::string::npos);  // the SVG namespace, not a fetch
@@ -194,7 +194,7 @@ Run along_run(const std::string& folder, const std::string& options) {
 
 }  // namespace
 
-TEST_CASE("along a zig-zag: blended within --blend of every pose, no stop, faster than stopping at each") {
+TEST_CASE("along a zig-zag: blended within --blend of every pose, no stop, faster than stopping at each", "[planner]") {
     const Run blended = along_run("along_blend", "--blend 0.1");
     const Run stopping = along_run("along_stop", "--blend 0");
     const auto& tb = blended.plan.at("trajectory");
@@ -229,7 +229,7 @@ TEST_CASE("along a zig-zag: blended within --blend of every pose, no stop, faste
     CHECK(test::peak_csv_difference(stopping.csv, 2) <= 90.0 * 1.01);
 }
 
-TEST_CASE("a jerk limit bounds the sampled jerk and is recorded") {
+TEST_CASE("a jerk limit bounds the sampled jerk and is recorded", "[planner]") {
     const Run r = along_run("jerk", "--max-joint-jerk 500 --rate 250");
     CHECK(r.plan.at("trajectory").at("limits").at("max_jerk_deg_s3").get<double>() == 500.0);
     CHECK(test::peak_csv_difference(r.csv, 1) <= 45.0 * 1.01);

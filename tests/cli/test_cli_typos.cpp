@@ -27,7 +27,7 @@ std::string stderr_of(const std::string& args, const fs::path& dir, int expected
 
 }  // namespace
 
-TEST_CASE("a mistyped option is named with the option meant", "[cli][typos]") {
+TEST_CASE("a mistyped option is named with the option meant", "[cli][typos][planner]") {
     const fs::path dir = dir_for("options");
     std::string err = stderr_of("plan --strat 1,2,3", dir, 3);
     CHECK(err.find("unknown option --strat (did you mean --start?)") != std::string::npos);
@@ -42,7 +42,7 @@ TEST_CASE("a mistyped option is named with the option meant", "[cli][typos]") {
     CHECK(err.find("did you mean") == std::string::npos);
 }
 
-TEST_CASE("a mistyped subcommand is named with the subcommand meant", "[cli][typos]") {
+TEST_CASE("a mistyped subcommand is named with the subcommand meant", "[cli][typos][planner]") {
     const fs::path dir = dir_for("subcommands");
     std::string err = stderr_of("plna", dir, 3);
     CHECK(err.find("unknown subcommand plna (did you mean plan?)") != std::string::npos);
@@ -52,7 +52,7 @@ TEST_CASE("a mistyped subcommand is named with the subcommand meant", "[cli][typ
     CHECK(err.find("unexpected argument stray") != std::string::npos);
 }
 
-TEST_CASE("the planner help says each planner's switching once and as the run does", "[cli][typos]") {
+TEST_CASE("the planner help says each planner's switching once and as the run does", "[cli][typos][planner]") {
     const fs::path dir = dir_for("planner_help");
     REQUIRE(run_vam("plan --planner-help", dir) == 0);
     const std::string out = slurp(dir / "stdout.txt");
