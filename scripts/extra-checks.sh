@@ -4,12 +4,15 @@
 #      whole test suite must pass with no sanitizer report;
 #   2. a third tree with clang's libFuzzer targets, built without unity batches or
 #      precompiled headers (so a missing include fails there), each run for a bounded
-#      time on its committed seed corpus (fuzz/corpus/<target>/).
+#      time on its committed seed corpus (fuzz/corpus/<target>/);
+#   3. a tree without the planner (-DVAM_BUILD_PLANNER=OFF, so no OMPL), built at -O1
+#      with its tests, plus vam_header_check (every public header compiled on its own).
 # Every stage prints its time. docs/robustness.md explains the choices.
 # Usage: scripts/extra-checks.sh BUILD_DIR
 # Environment: JOBS (default: number of cores), FUZZ_SECONDS per target (default 15),
-#   ASAN_BUILD_DIR / FUZZ_BUILD_DIR (default BUILD_DIR-asan / BUILD_DIR-fuzz),
-#   VAM_SKIP_SANITIZE=1 / VAM_SKIP_FUZZ=1 to leave a stage out.
+#   ASAN_BUILD_DIR / FUZZ_BUILD_DIR / NOPLANNER_BUILD_DIR (default BUILD_DIR-asan /
+#   BUILD_DIR-fuzz / BUILD_DIR-noplanner),
+#   VAM_SKIP_SANITIZE=1 / VAM_SKIP_FUZZ=1 / VAM_SKIP_NOPLANNER=1 to leave a stage out.
 set -euo pipefail
 
 STAGE_PREFIX="[extra-checks] "
@@ -18,6 +21,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 main_build="${1:?usage: $0 BUILD_DIR}"
 asan_dir="${ASAN_BUILD_DIR:-${main_build}-asan}"
 fuzz_dir="${FUZZ_BUILD_DIR:-${main_build}-fuzz}"
+noplanner_dir="${NOPLANNER_BUILD_DIR:-${main_build}-noplanner}"
 fuzz_seconds="${FUZZ_SECONDS:-15}"
 
 total_start=$SECONDS
@@ -106,6 +110,20 @@ if [[ "${VAM_SKIP_FUZZ:-0}" != 1 ]]; then
     runs="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$fuzz_dir/$t.log" | grep -o '[0-9]*$' || echo '?')"
     stage "fuzzed $t for ${fuzz_seconds} s: $runs inputs, no failure"
   done
+fi
+
+if [[ "${VAM_SKIP_NOPLANNER:-0}" != 1 ]]; then
+  # The libraries, the vam program and the tests without OMPL (docs/building.md, "Without
+  # the planner"): what needs the planner is left out by CMake, so nothing may fail for
+  # its absence. -O1 without debug information: the cheapest compile that still runs the
+  # tests at a usable speed. vam_header_check compiles each public header of this tree
+  # alone, without unity batches or precompiled headers.
+  cmake -S . -B "$noplanner_dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 -DVAM_BUILD_PLANNER=OFF \
+    -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF -DVAM_BUILD_SERVER=OFF >/dev/null
+  cmake --build "$noplanner_dir" -j "$jobs" --target all vam_header_check
+  stage "planner-off tree and vam_header_check built in $noplanner_dir"
+  ctest --test-dir "$noplanner_dir" --output-on-failure -j "$jobs"
+  stage "planner-off test suite passed"
 fi
 
 echo "==> [extra-checks] total $((SECONDS - total_start)) s" >&2
