@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <vector>
 #include <iostream>
 #include <limits>
@@ -222,6 +223,26 @@ DeflectionStats deflection_stats(const std::vector<double>& values) {
 
 std::string deflection_label(int k) { return k == 8 ? std::string("vam") : "am" + std::to_string(k + 1); }
 
+/// The CSV of nine per-node maps (modes 1-8, then the VAM's) and the best mode at each
+/// node, a row a grid node; `cell` writes a value (nothing where it does not exist).
+std::string mode_maps_csv(const PositionGrid& grid, const std::array<std::vector<double>, 9>& maps,
+                          const std::vector<int>& best, const std::function<void(std::string&, double)>& cell) {
+    std::string csv = "x,y,am1,am2,am3,am4,am5,am6,am7,am8,vam,best_mode\n";
+    for (int iy = 0; iy < grid.ny; ++iy) {
+        for (int ix = 0; ix < grid.nx; ++ix) {
+            const Vec2 p = grid.node(ix, iy);
+            const std::size_t i = grid.index(ix, iy);
+            csv += format_double(p.x()) + ',' + format_double(p.y());
+            for (const std::vector<double>& m : maps) {
+                csv += ',';
+                cell(csv, m[i]);
+            }
+            csv += ',' + std::to_string(best[i]) + '\n';
+        }
+    }
+    return csv;
+}
+
 /// The deflection maps (docs/elastostatics.md): one per mode and the VAM's, in mm, with
 /// the same bands; and the CSV of their values (geometry units, empty where unbounded).
 void add_deflection_files(const DeflectionMap& map, const ProcessDeflection& deflection, const std::string& dir,
@@ -246,20 +267,9 @@ void add_deflection_files(const DeflectionMap& map, const ProcessDeflection& def
                                  axes),
                   "--svg");
     }
-    std::string csv = "x,y,am1,am2,am3,am4,am5,am6,am7,am8,vam,best_mode\n";
-    for (int iy = 0; iy < map.grid.ny; ++iy) {
-        for (int ix = 0; ix < map.grid.nx; ++ix) {
-            const Vec2 p = map.grid.node(ix, iy);
-            const std::size_t i = map.grid.index(ix, iy);
-            csv += format_double(p.x()) + ',' + format_double(p.y());
-            for (int k = 0; k < 9; ++k) {
-                const double v = map.translation[static_cast<std::size_t>(k)][i];
-                csv += ',';
-                if (std::isfinite(v)) csv += format_double(v);
-            }
-            csv += ',' + std::to_string(map.best[i]) + '\n';
-        }
-    }
+    const std::string csv = mode_maps_csv(map.grid, map.translation, map.best, [](std::string& out, double v) {
+        if (std::isfinite(v)) out += format_double(v);
+    });
     files.add((base / "deflection_phi.csv").string(), csv, "--svg");
 }
 
@@ -284,21 +294,10 @@ void add_payload_files(const PayloadMap& map, const std::string& dir, const Axis
                                  k == 8 ? "valid in no mode" : "not valid in this mode", true, axes),
                   "--svg");
     }
-    std::string csv = "x,y,am1,am2,am3,am4,am5,am6,am7,am8,vam,best_mode\n";
-    for (int iy = 0; iy < map.grid.ny; ++iy) {
-        for (int ix = 0; ix < map.grid.nx; ++ix) {
-            const Vec2 p = map.grid.node(ix, iy);
-            const std::size_t i = map.grid.index(ix, iy);
-            csv += format_double(p.x()) + ',' + format_double(p.y());
-            for (int k = 0; k < 9; ++k) {
-                const double v = map.kg[static_cast<std::size_t>(k)][i];
-                csv += ',';
-                if (v == std::numeric_limits<double>::max()) csv += "inf";
-                else if (std::isfinite(v)) csv += format_double(v);
-            }
-            csv += ',' + std::to_string(map.best[i]) + '\n';
-        }
-    }
+    const std::string csv = mode_maps_csv(map.grid, map.kg, map.best, [](std::string& out, double v) {
+        if (v == std::numeric_limits<double>::max()) out += "inf";
+        else if (std::isfinite(v)) out += format_double(v);
+    });
     files.add((base / "payload_phi.csv").string(), csv, "--svg");
 }
 

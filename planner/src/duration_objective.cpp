@@ -372,15 +372,7 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
             const PathCheck check = verify_path(settings.exact_evaluator(), path, 0.0, path.waypoints.front().pose,
                                                 path.waypoints.back().pose);
             if (check.ok) {
-                const double rho = settings.mechanism.characteristic_length();
-                best.path = std::move(path);
-                best.switches = best.path.switches();
-                best.clutch_changes = best.path.clutch_changes();
-                best.length = best.path.length(rho);
-                best.min_inv_kappa = check.min_inv_kappa;
-                best.min_inv_kappa_at = check.min_inv_kappa_at;
-                best.max_psi_deg = check.max_psi_deg;
-                best.max_psi_at = check.max_psi_at;
+                best.take_checked_path(std::move(path), check, settings.mechanism.characteristic_length());
                 best_duration = d;
                 choice.candidate += ", refined by time";
             }

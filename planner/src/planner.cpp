@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <utility>
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/util/Console.h>
@@ -242,23 +243,16 @@ PlanResult finish(const PlanRequest& request, const std::string& name, const det
     }
     const ModeEvaluator exact = settings.exact_evaluator();
     PathCheck check;
-    result.path = checked_path(request, name, run, exact, simplify, check, result.simplified);
-    const ModePath& path = result.path;
+    ModePath path = checked_path(request, name, run, exact, simplify, check, result.simplified);
     if (!start_modes.contains(path.waypoints.front().mode) || !goal_modes.contains(path.waypoints.back().mode)) {
         throw Error(Error::Kind::Internal, "plan",
                     "the " + name + " path starts or ends in a mode not asked for");
     }
     const double rho = settings.mechanism.characteristic_length();
     result.status = PlanStatus::Solved;
-    result.length = path.length(rho);
-    result.switches = path.switches();
-    result.clutch_changes = path.clutch_changes();
     result.cost = path.cost(rho, settings.switch_cost);
     result.time_to_first_s = run.time_to_first_s;
-    result.min_inv_kappa = check.min_inv_kappa;
-    result.min_inv_kappa_at = check.min_inv_kappa_at;
-    result.max_psi_deg = check.max_psi_deg;
-    result.max_psi_at = check.max_psi_at;
+    result.take_checked_path(std::move(path), check, rho);
     return result;
 }
 

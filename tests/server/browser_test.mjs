@@ -7,37 +7,14 @@
 // plotted; no console error appears. Screenshots of each view go to $SCREENSHOT_DIR.
 // Usage: node browser_test.mjs PATH_TO_VAM. Exit 77 (skipped) without Chromium or puppeteer-core.
 import { spawn, spawnSync } from "node:child_process";
-import { createRequire } from "node:module";
-import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
+import { existsSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import path from "node:path";
+import { browserTools, sleep, Tally } from "../browser_support.mjs";
 
-// Where a browser is required (VAM_REQUIRE_BROWSER, as the test command sets), a missing
-// one is a failure, not a skip.
-const SKIP = process.env.VAM_REQUIRE_BROWSER ? 1 : 77;
-const chromium = process.env.CHROMIUM;
-if (!chromium || !existsSync(chromium)) {
-  console.log("SKIPPED: Chromium not found (set CHROMIUM)");
-  process.exit(SKIP);
-}
-let puppeteer;
-try {
-  puppeteer = createRequire(path.join(process.env.NODE_PATH || ".", "x.js"))("puppeteer-core");
-} catch (e) {
-  console.log("SKIPPED: puppeteer-core not installed:", e.message);
-  process.exit(SKIP);
-}
-
-const shots = process.env.SCREENSHOT_DIR || ".";
-mkdirSync(shots, { recursive: true });
-const failures = [];
-let checks = 0;
-function check(ok, what) {
-  checks++;
-  if (!ok) { failures.push(what); console.log("FAIL:", what); }
-}
-
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const { puppeteer, chromium, shots } = browserTools();
+const tally = new Tally();
+const check = (ok, what) => tally.check(ok, what);
 
 // What the page must show, by sources other than the page: the driven joints of each
 // mode (the paper's Table 1, docs/conventions.md) and the modes' colours of every
@@ -637,5 +614,4 @@ try {
 const code = await exited(server);
 check(code === 0, `vam serve exits 0 on SIGTERM (got ${code})`);
 check(errors.length === 0, `no console error: ${errors.join("; ")}`);
-console.log(`${checks - failures.length} of ${checks} checks passed; screenshots in ${shots}`);
-process.exit(failures.length ? 1 : 0);
+process.exit(tally.finish(`; screenshots in ${shots}`));

@@ -10,33 +10,14 @@
 // the column are hidden. A screenshot goes to $SCREENSHOT_DIR (serve-assembly.png).
 // Usage: node page_panels_browser_test.mjs PATH_TO_VAM. Exit 77 (skipped) without Chromium or puppeteer-core.
 import { spawn } from "node:child_process";
-import { createRequire } from "node:module";
-import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
+import { mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import path from "node:path";
+import { browserTools, sleep, Tally } from "../browser_support.mjs";
 
-const SKIP = process.env.VAM_REQUIRE_BROWSER ? 1 : 77;
-const chromium = process.env.CHROMIUM;
-if (!chromium || !existsSync(chromium)) {
-  console.log("SKIPPED: Chromium not found (set CHROMIUM)");
-  process.exit(SKIP);
-}
-let puppeteer;
-try {
-  puppeteer = createRequire(path.join(process.env.NODE_PATH || ".", "x.js"))("puppeteer-core");
-} catch (e) {
-  console.log("SKIPPED: puppeteer-core not installed:", e.message);
-  process.exit(SKIP);
-}
-const shots = process.env.SCREENSHOT_DIR || ".";
-mkdirSync(shots, { recursive: true });
-const failures = [];
-let checks = 0;
-function check(ok, what) {
-  checks++;
-  if (!ok) { failures.push(what); console.log("FAIL:", what); }
-}
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const { puppeteer, chromium, shots } = browserTools();
+const tally = new Tally();
+const check = (ok, what) => tally.check(ok, what);
 // Whether an element takes room on the page (a hidden one is not laid out).
 const laidOut = (pg, sel) => pg.$eval(sel, (e) => e.getClientRects().length > 0 && getComputedStyle(e).display !== "none");
 async function until(pg, fn, arg, ms = 10000) {
@@ -257,5 +238,4 @@ try {
   plain.kill("SIGTERM");
   rmSync(profile, { recursive: true, force: true });
 }
-console.log(`${checks - failures.length} of ${checks} checks passed`);
-process.exit(failures.length ? 1 : 0);
+process.exit(tally.finish(``));

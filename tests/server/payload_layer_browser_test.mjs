@@ -5,33 +5,14 @@
 // A screenshot goes to $SCREENSHOT_DIR.
 // Usage: node payload_layer_browser_test.mjs PATH_TO_VAM. Exit 77 (skipped) without Chromium or puppeteer-core.
 import { spawn } from "node:child_process";
-import { createRequire } from "node:module";
-import { existsSync, mkdirSync, mkdtempSync, rmSync } from "node:fs";
+import { mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import path from "node:path";
+import { browserTools, sleep, Tally } from "../browser_support.mjs";
 
-const SKIP = process.env.VAM_REQUIRE_BROWSER ? 1 : 77;
-const chromium = process.env.CHROMIUM;
-if (!chromium || !existsSync(chromium)) {
-  console.log("SKIPPED: Chromium not found (set CHROMIUM)");
-  process.exit(SKIP);
-}
-let puppeteer;
-try {
-  puppeteer = createRequire(path.join(process.env.NODE_PATH || ".", "x.js"))("puppeteer-core");
-} catch (e) {
-  console.log("SKIPPED: puppeteer-core not installed:", e.message);
-  process.exit(SKIP);
-}
-const shots = process.env.SCREENSHOT_DIR || ".";
-mkdirSync(shots, { recursive: true });
-const failures = [];
-let checks = 0;
-function check(ok, what) {
-  checks++;
-  if (!ok) { failures.push(what); console.log("FAIL:", what); }
-}
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const { puppeteer, chromium, shots } = browserTools();
+const tally = new Tally();
+const check = (ok, what) => tally.check(ok, what);
 async function until(pg, fn, arg, ms = 10000) {
   for (const end = Date.now() + ms; Date.now() < end; await sleep(100)) if (await pg.evaluate(fn, arg)) return true;
   return false;
@@ -85,5 +66,4 @@ try {
   plain.kill("SIGTERM");
   rmSync(profile, { recursive: true, force: true });
 }
-console.log(`${checks - failures.length} of ${checks} checks passed`);
-process.exit(failures.length ? 1 : 0);
+process.exit(tally.finish(``));

@@ -215,15 +215,8 @@ TimeSchedule reschedule_by_time(const PlanningSettings& settings, const Trajecto
                                         path.waypoints.back().pose);
     if (!check.ok) throw Error(Error::Kind::Internal, "schedule", "the time schedule failed the re-check: " + check.reason);
     const double rho = settings.mechanism.characteristic_length();
-    result.path = path;
-    result.switches = path.switches();
-    result.clutch_changes = path.clutch_changes();
     result.cost = path.cost(rho, settings.switch_cost);
-    result.length = path.length(rho);
-    result.min_inv_kappa = check.min_inv_kappa;
-    result.min_inv_kappa_at = check.min_inv_kappa_at;
-    result.max_psi_deg = check.max_psi_deg;
-    result.max_psi_at = check.max_psi_at;
+    result.take_checked_path(path, check, rho);
     return t;
 }
 

@@ -63,6 +63,11 @@ struct PlanResult {
         int skipped = 0;
     };
     std::optional<DurationChoice> duration;
+
+    /// Takes `checked` as the path, with what describes it: its length in the metric of
+    /// `rho`, switches, clutch changes, and the extremes of its exact re-check `check`.
+    /// The cost (which depends on the objective) and the status are the caller's.
+    void take_checked_path(ModePath checked, const PathCheck& check, double rho);
 };
 
 }  // namespace vam
