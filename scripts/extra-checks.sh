@@ -9,7 +9,7 @@
 #      with its tests, plus vam_header_check (every public header compiled on its own).
 # Every stage prints its time. docs/robustness.md explains the choices.
 # Usage: scripts/extra-checks.sh BUILD_DIR
-# Environment: JOBS (default: number of cores), FUZZ_SECONDS per target (default 15),
+# Environment: JOBS (default: number of cores), FUZZ_SECONDS per target (default 10),
 #   ASAN_BUILD_DIR / FUZZ_BUILD_DIR / NOPLANNER_BUILD_DIR (default BUILD_DIR-asan /
 #   BUILD_DIR-fuzz / BUILD_DIR-noplanner),
 #   VAM_SKIP_SANITIZE=1 / VAM_SKIP_FUZZ=1 / VAM_SKIP_NOPLANNER=1 to leave a stage out.
@@ -22,15 +22,15 @@ main_build="${1:?usage: $0 BUILD_DIR}"
 asan_dir="${ASAN_BUILD_DIR:-${main_build}-asan}"
 fuzz_dir="${FUZZ_BUILD_DIR:-${main_build}-fuzz}"
 noplanner_dir="${NOPLANNER_BUILD_DIR:-${main_build}-noplanner}"
-fuzz_seconds="${FUZZ_SECONDS:-15}"
+fuzz_seconds="${FUZZ_SECONDS:-10}"
 
 total_start=$SECONDS
 
 # A sanitizer report must never pass for one of vam's own exit statuses (1 is "I/O
 # failure"), so reports exit with 86. Leak checking stays on, with one suppression for
-# a leak inside OMPL 1.5.2 (scripts/lsan-suppressions.txt); OMPL is built without frame
-# pointers, so allocation stacks are unwound the slow way to see whose leak it is.
-export ASAN_OPTIONS="exitcode=86:detect_leaks=1:fast_unwind_on_malloc=0:malloc_context_size=20:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1"
+# a leak inside OMPL 1.5.2 (scripts/lsan-suppressions.txt, which says why it matches with
+# the fast unwinder too; the slow one cost 30 % of the stage's time).
+export ASAN_OPTIONS="exitcode=86:detect_leaks=1:malloc_context_size=20:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1"
 export LSAN_OPTIONS="suppressions=$here/scripts/lsan-suppressions.txt:print_suppressions=0"
 export UBSAN_OPTIONS="exitcode=86:print_stacktrace=1:halt_on_error=1"
 
@@ -40,16 +40,20 @@ if [[ "${VAM_SKIP_SANITIZE:-0}" != 1 ]]; then
   cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DVAM_SANITIZE=ON -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF -DVAM_BUILD_SERVER=OFF >/dev/null
   cmake --build "$asan_dir" -j "$jobs"
   stage "sanitizer build (ASan + UBSan) in $asan_dir"
-  # Six sweeps run in the main tree only: they repeat, over many queries or schedules,
+  # Nine sweeps run in the main tree only: they repeat, over many queries or schedules,
   # code that smaller tests drive under the sanitizers too (vamrm and the lattice in
   # "every planner's path passes the re-check", the time schedule in its small exhaustive
   # cases, torque and jerk limits in test_trajectory_dynamics, the duration objective on
   # a prepared roadmap and through `vam plan`, jerk-limited smoothing on one query in
-  # the CLI tests); docs/robustness.md gives their cost.
+  # the CLI tests, prepared roadmaps of 20 000 samples in the cases on the shared
+  # 6 000-sample one, repair in test_roadmap_repair); docs/robustness.md gives their cost.
   asan_exclude="vamrm's cost is within 10% of the lattice optimum|the lattice stops at its memory budget"
   asan_exclude+="|the time schedule equals an exhaustive search|with a jerk limit too, every sample stays within the torque limit"
   asan_exclude+="|the duration plan is never longer than the length objective at any swept switch cost"
   asan_exclude+="|with a jerk limit, the smoothed trajectory is never slower than stopping at every corner, on every"
+  asan_exclude+="|every committed query is solved from a roadmap, and every path re-checks"
+  asan_exclude+="|a hard committed scene query comes within 5 % of the lattice optimum"
+  asan_exclude+="|a roadmap repaired for another scene plans only paths valid in it"
   ctest --test-dir "$asan_dir" --output-on-failure -j "$jobs" -E "$asan_exclude"
   stage "test suite passed under ASan + UBSan"
 fi

@@ -55,9 +55,28 @@ function(vam_add_test_module name folder)
   # unbalanced '[' or ']' into the next, into such entries).
   # Without the planner, the test cases tagged [planner] (they run `vam plan`, `vam roadmap`
   # or `vam serve`) are not registered: they are left out, not failed.
-  set(spec)
+  set(planner_spec)
   if(NOT TARGET vam::planner)
-    set(spec TEST_SPEC "~[planner]")
+    set(planner_spec "~[planner]")
+  endif()
+  # The cases that share an expensive fixture built once per process (a function-local
+  # static, such as a prepared roadmap) are tagged [shared_fixture] and run as one ctest
+  # entry per executable, which builds the fixture once instead of once per case.
+  set(shared FALSE)
+  foreach(source IN LISTS sources)
+    file(STRINGS ${source} hits REGEX "\\[shared_fixture\\]")
+    if(hits)
+      set(shared TRUE)
+    endif()
+  endforeach()
+  set(spec "${planner_spec}")
+  if(shared)
+    set(spec "${planner_spec}~[shared_fixture]")
+    add_test(NAME "${name}:the cases that share one fixture" COMMAND ${name} "${planner_spec}[shared_fixture]" --warn NoTests)
+    set_tests_properties("${name}:the cases that share one fixture" PROPERTIES TIMEOUT 900)
+  endif()
+  if(spec)
+    set(spec TEST_SPEC "${spec}")
   endif()
   catch_discover_tests(${name} ${spec} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 600)
 endfunction()

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "committed_queries.hpp"
+#include "sanitizers.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/planner/duration_cache.hpp"
@@ -78,10 +79,13 @@ TEST_CASE("a cached duration is the uncached timing of the same path", "[duratio
     setups[1].timing = fast();
     setups[1].timing.switch_duration_s = 0.2;
     const std::vector<test::CommittedQuery> qs = test::committed_queries();
+    // Under the sanitizers each torque-limited timing costs 30-40 times its time here:
+    // two queries instead of six.
+    const std::size_t queries = test::kSanitized ? 2 : 6;
     int compared = 0, rescheduled = 0;
     for (const Setup& setup : setups) {
         TimedPathCache cache(setup.settings, setup.timing);
-        for (std::size_t k = 0; k < qs.size() && k < 6; ++k) {
+        for (std::size_t k = 0; k < qs.size() && k < queries; ++k) {
             for (const double switch_cost : {0.1, 3.0}) {
                 PlanRequest r;
                 r.start = qs[k].start;
@@ -151,7 +155,7 @@ TEST_CASE("a cached duration is the uncached timing of the same path", "[duratio
             }
         }
     }
-    CHECK(compared >= 12);
+    CHECK(compared >= static_cast<int>(2 * queries));
     INFO("rescheduled to other switches: " << rescheduled);
 }
 
@@ -162,9 +166,13 @@ TEST_CASE("the duration plan is never longer than the length plans of committed 
         s.mechanism = table("tabletop_wall.json");
         return s;
     }();
+    // One query, and the extreme switch costs of the sweep, under the sanitizers.
+    const int queries = test::kSanitized ? 1 : 2;
+    const std::vector<double> switch_costs =
+        test::kSanitized ? std::vector<double>{0.1, 10.0} : std::vector<double>{0.1, 1.0, 3.0, 10.0};
     int planned = 0;
     for (const DynamicQuery& q : dynamic_queries()) {
-        if (q.geometry != "tabletop_wall.json" || planned >= 2) continue;
+        if (q.geometry != "tabletop_wall.json" || planned >= queries) continue;
         INFO("query " << q.id);
         PlanRequest r;
         r.start = q.start;
@@ -180,7 +188,7 @@ TEST_CASE("the duration plan is never longer than the length plans of committed 
         // Its cost is its own path's timing, re-timed here.
         CHECK(best.cost == uncached(base, best.path, *d.timing));
         CHECK(verify_path(base.exact_evaluator(), best.path, 0.0, q.start, q.goal).ok);
-        for (const double switch_cost : {0.1, 1.0, 3.0, 10.0}) {
+        for (const double switch_cost : switch_costs) {
             PlanRequest l = r;
             l.settings.switch_cost = switch_cost;
             PlanResult length = plan(l);
@@ -192,7 +200,7 @@ TEST_CASE("the duration plan is never longer than the length plans of committed 
         }
         ++planned;
     }
-    CHECK(planned == 2);
+    CHECK(planned == queries);
 }
 
 }  // namespace test_duration_cache

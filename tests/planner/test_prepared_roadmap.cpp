@@ -28,7 +28,8 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-/// One roadmap for the whole file: building is the slow part.
+/// One roadmap for the whole file: building is the slow part. The cases that use it are
+/// tagged [shared_fixture], so that ctest runs them in one process (tests/CMakeLists.txt).
 const PreparedRoadmap& roadmap() {
     static const PreparedRoadmap r = [] {
         RoadmapBuildOptions o;
@@ -69,7 +70,7 @@ std::string refusal(const std::string& bytes) {
 
 }  // namespace
 
-TEST_CASE("a roadmap holds switch and motion edges over the workspace", "[prepared]") {
+TEST_CASE("a roadmap holds switch and motion edges over the workspace", "[prepared][shared_fixture]") {
     const RoadmapStats& s = roadmap().stats();
     CHECK(s.samples == 6000);
     CHECK(s.poses > 500);
@@ -79,7 +80,7 @@ TEST_CASE("a roadmap holds switch and motion edges over the workspace", "[prepar
     CHECK_FALSE(s.memory_limited);
 }
 
-TEST_CASE("every plan from a prepared roadmap passes the exact re-check", "[prepared]") {
+TEST_CASE("every plan from a prepared roadmap passes the exact re-check", "[prepared][shared_fixture]") {
     const PlanningSettings settings;
     const ModeEvaluator exact = settings.exact_evaluator();
     int solved = 0;
@@ -97,7 +98,7 @@ TEST_CASE("every plan from a prepared roadmap passes the exact re-check", "[prep
     CHECK(solved >= 11);
 }
 
-TEST_CASE("a roadmap compares the index length in use: the default and rho are one length", "[prepared]") {
+TEST_CASE("a roadmap compares the index length in use: the default and rho are one length", "[prepared][shared_fixture]") {
     PlanningSettings s;  // the roadmap's: normalizing_length 0, rho for J
     CHECK(roadmap().difference(s).empty());
     s.index.normalizing_length = s.mechanism.characteristic_length();
@@ -109,7 +110,7 @@ TEST_CASE("a roadmap compares the index length in use: the default and rho are o
     CHECK_THAT(roadmap().difference(s), Contains("index: the roadmap was built for J, not A"));
 }
 
-TEST_CASE("a roadmap plan keeps fixed start and goal modes", "[prepared]") {
+TEST_CASE("a roadmap plan keeps fixed start and goal modes", "[prepared][shared_fixture]") {
     PlanQuery q;
     q.start = demonstration_request().start;
     q.goal = demonstration_request().goal;
@@ -121,7 +122,7 @@ TEST_CASE("a roadmap plan keeps fixed start and goal modes", "[prepared]") {
     CHECK(r.path.waypoints.back().mode.number() == 3);
 }
 
-TEST_CASE("a bad start is refused as plan() refuses it", "[prepared]") {
+TEST_CASE("a bad start is refused as plan() refuses it", "[prepared][shared_fixture]") {
     PlanQuery q;
     q.start = Pose{100.0, 0.0, 0.0};
     q.goal = demonstration_request().goal;
@@ -130,7 +131,7 @@ TEST_CASE("a bad start is refused as plan() refuses it", "[prepared]") {
     CHECK_THROWS_WITH(roadmap().plan(q, -1.0), Contains("switch_cost"));
 }
 
-TEST_CASE("to_bytes written -> load gives the same roadmap and the same plans", "[prepared][file]") {
+TEST_CASE("to_bytes written -> load gives the same roadmap and the same plans", "[prepared][file][shared_fixture]") {
     const std::string path = "test_prepared_roadmap.bin";
     vam::io::write_file_atomically(path, roadmap().to_bytes());
     const PreparedRoadmap loaded = PreparedRoadmap::load(path);
@@ -148,7 +149,7 @@ TEST_CASE("to_bytes written -> load gives the same roadmap and the same plans", 
     }
 }
 
-TEST_CASE("queries on one roadmap run from several threads at once", "[prepared][threads]") {
+TEST_CASE("queries on one roadmap run from several threads at once", "[prepared][threads][shared_fixture]") {
     const std::vector<PlanQuery> qs = queries(4);
     std::vector<double> alone;
     for (const PlanQuery& q : qs) alone.push_back(roadmap().plan(q).cost);
@@ -163,7 +164,7 @@ TEST_CASE("queries on one roadmap run from several threads at once", "[prepared]
     for (const auto& c : costs) CHECK(c == alone);
 }
 
-TEST_CASE("damaged roadmap files are refused, naming the cause", "[prepared][file]") {
+TEST_CASE("damaged roadmap files are refused, naming the cause", "[prepared][file][shared_fixture]") {
     const std::string good = roadmap().to_bytes();
     SECTION("truncated") {
         CHECK_THAT(refusal(good.substr(0, good.size() - 100)), Contains("roadmap.bin: truncated"));
@@ -189,7 +190,7 @@ TEST_CASE("damaged roadmap files are refused, naming the cause", "[prepared][fil
     SECTION("trailing bytes") { CHECK_THAT(refusal(good + "zz"), Contains("after the checksum")); }
 }
 
-TEST_CASE("other settings than the roadmap's are named", "[prepared]") {
+TEST_CASE("other settings than the roadmap's are named", "[prepared][shared_fixture]") {
     PlanningSettings s;
     s.thresholds.min_inv_kappa = 0.2;
     CHECK_THAT(roadmap().difference(s), Contains("min_inv_kappa: the roadmap was built for 0.15"));
@@ -218,7 +219,7 @@ TEST_CASE("every committed query is solved from a roadmap, and every path re-che
     }
 }
 
-TEST_CASE("a roadmap built for a scene plans feasible paths and names another scene", "[prepared][scene]") {
+TEST_CASE("a roadmap built for a scene plans feasible paths and names another scene", "[prepared][scene][shared_fixture]") {
     PlanningSettings s;
     s.scene = std::make_shared<const Scene>(Scene::load(std::string(VAM_SOURCE_DIR) + "/examples/scenes/pegs.json"));
     RoadmapBuildOptions o;

@@ -9,6 +9,7 @@
 #include <tuple>
 #include <vector>
 
+#include "sanitizers.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/path/motion_check.hpp"
@@ -206,10 +207,12 @@ TEST_CASE("on a long path the time schedule times a bounded number of runs per c
     TrajectoryOptions o;
     o.switch_duration_s = 0.05;
     const ModePath given = given_path();
-    const TimeSchedule t = schedule_by_time(s, given, o, std::nullopt, std::nullopt, 0.03);
+    // Under the sanitizers every 0.07: still more candidates than the 9 of a window.
+    const double spacing = test::kSanitized ? 0.07 : 0.03;
+    const TimeSchedule t = schedule_by_time(s, given, o, std::nullopt, std::nullopt, spacing);
     const std::size_t n = static_cast<std::size_t>(t.candidate_poses);
     INFO(n << " candidate poses, " << t.runs_timed << " runs timed");
-    REQUIRE(n >= 20);
+    REQUIRE(n >= (test::kSanitized ? 10u : 20u));
     CHECK(static_cast<std::size_t>(t.runs_timed) <= 8 * 8 * (n - 1));
     CHECK(t.duration <= t.given_duration);
     CHECK(t.duration == Approx(time_parameterize(s, t.path, o).duration).epsilon(1e-12));
