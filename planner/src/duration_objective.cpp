@@ -306,7 +306,7 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
     // A path as planned, and with its modes rescheduled by time (which times both).
     const auto consider_both = [&](const PlanResult& r, const std::string& what) {
         if (r.status != PlanStatus::Solved) return;
-        // Rescheduling times many runs: not past the cap.
+        // Rescheduling times many runs: not past the cap, and stopped by it between two.
         std::optional<PlanResult> by_time;
         // Nor when no schedule of the path's poses can beat the best so far.
         if (!stopped() && rescheduled.insert(key(r.path)).second &&
@@ -314,7 +314,7 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
              reschedule_lower_bound(settings, r.path, timing, request.start_mode, request.goal_mode) < best_duration)) {
             by_time = r;
             try {
-                durations.reschedule(request.start_mode, request.goal_mode, *by_time);
+                if (!durations.reschedule(request.start_mode, request.goal_mode, *by_time, stopped)) by_time.reset();
             } catch (const Error& e) {
                 if (e.kind() != Error::Kind::InvalidInput) throw;
                 by_time.reset();  // e.g. a path with more candidate poses than the schedule by time takes

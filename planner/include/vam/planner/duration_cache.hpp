@@ -4,6 +4,7 @@
 // costs, or met again after its modes were rescheduled by time, is not timed again.
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -36,6 +37,17 @@ public:
     /// is that path's time_parameterize duration). Throws what reschedule_by_time throws.
     TimeSchedule reschedule(std::optional<ActuatingMode> start_mode, std::optional<ActuatingMode> goal_mode,
                             PlanResult& result);
+
+    /// The same schedule as reschedule() (switches at the path's own poses: the dynamic
+    /// programming of schedule_by_time over single-mode runs of at most 8 motions), each
+    /// run timed through this cache (a run is a path: kept, and not timed again by a later
+    /// schedule), with `stopped()` asked before each timing. Returns the schedule, with
+    /// `result` taking the re-checked path as reschedule() does; empty, `result`
+    /// unchanged, when `stopped()` said so first (the durations timed until then stay
+    /// kept). Throws what reschedule() throws.
+    std::optional<TimeSchedule> reschedule(std::optional<ActuatingMode> start_mode,
+                                           std::optional<ActuatingMode> goal_mode, PlanResult& result,
+                                           const std::function<bool()>& stopped);
 
     /// Paths timed by duration() (each once), and durations returned from the cache.
     std::size_t timings() const { return timings_; }
