@@ -137,6 +137,8 @@ nlohmann::json run_query(const std::string& id, const PlanningSettings& settings
     rec["time_to_first_s"] = by_duration.time_to_first_s;
     rec["candidates"] = by_duration.duration->candidates;
     rec["timed"] = by_duration.duration->timed;
+    rec["first_timed_s"] = by_duration.duration->first_timed_s;
+    rec["first_timed_cpu_s"] = by_duration.duration->first_timed_cpu_s;
     double best = 1e300;
     nlohmann::json sweep = nlohmann::json::array();
     const auto t1 = Clock::now();
@@ -182,7 +184,9 @@ nlohmann::json run_query(const std::string& id, const PlanningSettings& settings
             a.iterations = 0;
             a.time_limit_s = 0.5 * budget;
             a.max_wall_time_s = budget;
+            const double a_cpu0 = thread_cpu_s();
             const PlanResult p = planner::plan(a);
+            const double a_cpu = thread_cpu_s() - a_cpu0;
             const std::string k = budget < 5.0 ? "1s" : "10s";
             if (p.status != PlanStatus::Solved) {
                 j["unsolved_" + k] = p.reason;
@@ -191,6 +195,10 @@ nlohmann::json run_query(const std::string& id, const PlanningSettings& settings
             j["duration_" + k] = p.cost;
             j["wall_" + k] = p.planning_time_s;
             j["time_to_first_" + k] = p.time_to_first_s;
+            j["cpu_" + k] = a_cpu;
+            j["candidate_" + k] = p.duration->candidate;
+            j["first_timed_" + k] = p.duration->first_timed_s;
+            j["first_timed_cpu_" + k] = p.duration->first_timed_cpu_s;
         }
         if (j.contains("duration_1s") && j.contains("duration_10s"))
             j["ratio_1s_10s"] = j["duration_1s"].get<double>() / j["duration_10s"].get<double>();
@@ -200,7 +208,7 @@ nlohmann::json run_query(const std::string& id, const PlanningSettings& settings
 }
 
 nlohmann::json summarize(const nlohmann::json& records) {
-    std::vector<double> ratio, first, wall, cpu, ref_ratio, any_ratio, any_first;
+    std::vector<double> ratio, first, wall, cpu, ref_ratio, any_ratio, any_first, first_timed, first_timed_cpu, any_wall1;
     int ref_incomplete = 0;
     int estimate_wins = 0, skipped = 0, longer = 0;
     for (const auto& r : records) {
@@ -212,6 +220,8 @@ nlohmann::json summarize(const nlohmann::json& records) {
         first.push_back(r["time_to_first_s"].get<double>());
         wall.push_back(r["duration_wall_s"].get<double>());
         cpu.push_back(r["duration_cpu_s"].get<double>());
+        if (r.contains("first_timed_s")) first_timed.push_back(r["first_timed_s"].get<double>());
+        if (r.contains("first_timed_cpu_s")) first_timed_cpu.push_back(r["first_timed_cpu_s"].get<double>());
         if (r.contains("reference") && r["reference"].contains("ratio")) {
             ref_ratio.push_back(r["reference"]["ratio"].get<double>());
             ref_incomplete += r["reference"]["complete"].get<bool>() ? 0 : 1;
@@ -219,6 +229,7 @@ nlohmann::json summarize(const nlohmann::json& records) {
         if (r.contains("anytime")) {
             const auto& a = r["anytime"];
             if (a.contains("ratio_1s_10s")) any_ratio.push_back(a["ratio_1s_10s"].get<double>());
+            if (a.contains("wall_1s")) any_wall1.push_back(a["wall_1s"].get<double>());
             for (const char* k : {"time_to_first_1s", "time_to_first_10s"})
                 if (a.contains(k)) any_first.push_back(a[k].get<double>());
         }
@@ -236,6 +247,10 @@ nlohmann::json summarize(const nlohmann::json& records) {
             {"estimate_search_wins", estimate_wins},
             {"median_time_to_first_s", median(first)},
             {"max_time_to_first_s", first.empty() ? 0.0 : *std::max_element(first.begin(), first.end())},
+            {"median_first_timed_s", median(first_timed)},
+            {"max_first_timed_s", first_timed.empty() ? 0.0 : *std::max_element(first_timed.begin(), first_timed.end())},
+            {"median_first_timed_cpu_s", median(first_timed_cpu)},
+            {"max_first_timed_cpu_s", first_timed_cpu.empty() ? 0.0 : *std::max_element(first_timed_cpu.begin(), first_timed_cpu.end())},
             {"median_wall_s", median(wall)},
             {"median_cpu_s", median(cpu)},
             {"total_cpu_s", [&] { double t = 0.0; for (double c : cpu) t += c; return t; }()}};
@@ -246,7 +261,8 @@ nlohmann::json summarize(const nlohmann::json& records) {
     if (!any_first.empty())
         out["anytime"] = {{"queries", any_ratio.size()}, {"median_ratio_1s_10s", median(any_ratio)},
                           {"min_ratio_1s_10s", min_of(any_ratio)}, {"max_ratio_1s_10s", max_of(any_ratio)},
-                          {"median_time_to_first_s", median(any_first)}, {"max_time_to_first_s", max_of(any_first)}};
+                          {"median_time_to_first_s", median(any_first)}, {"max_time_to_first_s", max_of(any_first)},
+                          {"max_wall_1s", max_of(any_wall1)}};
     return out;
 }
 

@@ -13,6 +13,8 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
+#include <ctime>
 
 #include "planner_internal.hpp"
 #include "vam/kinematics/error.hpp"
@@ -29,8 +31,22 @@ namespace ob = ompl::base;
 namespace vam::planner {
 namespace {
 
-/// The most exact timings the refinement of the fastest candidate makes.
-constexpr int kRefineTimings = 64;
+/// The most rough timings a refinement of the fastest candidate makes.
+constexpr int kRefineTimings = 160;
+/// The rough timing's grid spacing, in the request's: several times cheaper than the
+/// exact timing, and within a few per cent of it.
+constexpr double kRoughGridFactor = 2.0;
+/// Under a wall-clock cap, the most of it the planner runs take together.
+constexpr double kRunShareOfCap = 0.5;
+/// Under a time budget, a search by the estimate's share of it against a sweep run's.
+constexpr double kBoundRunWeight = 4.0;
+
+/// This thread's CPU time, s.
+double thread_cpu_s() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 /// The actuated joints of `mode` at `pose`; false when the pose is not reachable.
 bool mode_joints(const Mechanism& m, const Pose& pose, ActuatingMode mode, std::array<double, 3>& q) {
@@ -229,14 +245,21 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
     const TrajectoryOptions& timing = *request.timing;
     const PlanningSettings& settings = request.settings;
     const std::vector<double>& costs = duration_sweep_switch_costs();
-    const std::size_t runs = costs.size() + (bound_plan ? static_cast<std::size_t>(bound_searches) : 0);
 
     // Each run has the request's budget: the same iterations (so each sweep run is the
-    // length objective's own run at that switch cost), or an equal share of the time.
+    // length objective's own run at that switch cost), or a share of the time: the
+    // searches by the estimate four times a sweep run's, as their paths win most often; under
+    // a wall-clock cap the runs together take at most kRunShareOfCap of it, the rest
+    // left to timing, rescheduling and refining the candidates.
     PlanRequest sub = request;
     sub.objective = Objective::Length;
     sub.timing.reset();
-    if (request.iterations == 0) sub.time_limit_s = request.time_limit_s / static_cast<double>(runs);
+    const double bound_weight = kBoundRunWeight;
+    const double weights = static_cast<double>(costs.size()) +
+                           (bound_plan ? bound_weight * static_cast<double>(bound_searches) : 0.0);
+    double run_time = request.time_limit_s;
+    if (request.max_wall_time_s > 0.0) run_time = std::min(run_time, kRunShareOfCap * request.max_wall_time_s);
+    if (request.iterations == 0) sub.time_limit_s = run_time / weights;
     const Deadline cap = Deadline::after(request.max_wall_time_s > 0.0 ? request.max_wall_time_s : HUGE_VAL);
     // Whether the wall-clock cap or the cancel flag ends the search before the next run;
     // the next run gets the cap's remainder.
@@ -254,11 +277,24 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
     double best_duration = std::numeric_limits<double>::infinity();
     PlanResult::DurationChoice choice;
     double first_s = -1.0, memory_mb = 0.0;
+    const double cpu0 = thread_cpu_s();
     std::size_t pruned = 0;
     std::string timing_failure;
     // Every candidate path is timed once: switch costs often agree on a path, and the
     // schedule by time times the path it is given and the one it returns.
     TimedPathCache durations(settings, timing);
+    // The rough timing that guides the refinement and orders the candidates.
+    TrajectoryOptions rough_timing = timing;
+    rough_timing.grid_step = kRoughGridFactor * timing.grid_step;
+    TimedPathCache rough(settings, rough_timing);
+    const auto rough_duration = [&](const ModePath& path) {
+        try {
+            return rough.duration(path);
+        } catch (const Error& e) {
+            if (e.kind() != Error::Kind::InvalidInput) throw;
+            return std::numeric_limits<double>::infinity();
+        }
+    };
     // Paths already compared, and already rescheduled.
     std::set<std::string> seen, rescheduled;
     const auto key = [](const ModePath& path) {
@@ -297,31 +333,49 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
             }
         }
         ++choice.timed;
+        if (choice.first_timed_s < 0.0) {
+            choice.first_timed_s = elapsed();
+            choice.first_timed_cpu_s = thread_cpu_s() - cpu0;
+        }
         if (*d < best_duration) {
             best_duration = *d;
             best = r;
             choice.candidate = what;
         }
     };
-    // A path as planned, and with its modes rescheduled by time (which times both).
-    const auto consider_both = [&](const PlanResult& r, const std::string& what) {
-        if (r.status != PlanStatus::Solved) return;
-        // Rescheduling times many runs: not past the cap, and stopped by it between two.
-        std::optional<PlanResult> by_time;
-        // Nor when no schedule of the path's poses can beat the best so far.
-        if (!stopped() && rescheduled.insert(key(r.path)).second &&
-            (!std::isfinite(best_duration) ||
-             reschedule_lower_bound(settings, r.path, timing, request.start_mode, request.goal_mode) < best_duration)) {
-            by_time = r;
-            try {
-                if (!durations.reschedule(request.start_mode, request.goal_mode, *by_time, stopped)) by_time.reset();
-            } catch (const Error& e) {
-                if (e.kind() != Error::Kind::InvalidInput) throw;
-                by_time.reset();  // e.g. a path with more candidate poses than the schedule by time takes
-            }
+    // A path with its modes rescheduled by time (which times it), compared.
+    const auto consider_rescheduled = [&](const PlanResult& r, const std::string& what) {
+        if (r.status != PlanStatus::Solved || stopped() || !rescheduled.insert(key(r.path)).second) return;
+        // Not when no schedule of the path's poses can beat the best so far.
+        if (std::isfinite(best_duration) &&
+            !(reschedule_lower_bound(settings, r.path, timing, request.start_mode, request.goal_mode) < best_duration))
+            return;
+        PlanResult by_time = r;
+        try {
+            // Stopped between two timings by the cap.
+            if (!durations.reschedule(request.start_mode, request.goal_mode, by_time, stopped)) return;
+        } catch (const Error& e) {
+            if (e.kind() != Error::Kind::InvalidInput) throw;
+            return;  // e.g. a path with more candidate poses than the schedule by time takes
         }
-        consider(r, what + ", schedule switches");
-        if (by_time) consider(*by_time, what + ", schedule time");
+        consider(by_time, what + ", schedule time");
+    };
+    // The best candidate, its poses moved where the exact duration falls; kept only
+    // when the exact re-check passes. Once per candidate that became the best.
+    std::string refined_candidate;
+    const auto refine_best = [&] {
+        if (!std::isfinite(best_duration) || stopped() || refined_candidate == choice.candidate) return;
+        refined_candidate = choice.candidate;
+        ModePath path = best.path;
+        double d = best_duration;
+        if (!refine_by_time(settings, durations, rough, path, d, kRefineTimings, stopped)) return;
+        const PathCheck check = verify_path(settings.exact_evaluator(), path, 0.0, path.waypoints.front().pose,
+                                            path.waypoints.back().pose);
+        if (!check.ok) return;
+        best.take_checked_path(std::move(path), check, settings.mechanism.characteristic_length());
+        best_duration = d;
+        choice.candidate += ", refined by time";
+        refined_candidate = choice.candidate;
     };
     const auto ran = [&](const PlanResult& r, double started) {
         last = r;
@@ -330,20 +384,54 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         if (r.status == PlanStatus::Solved && first_s < 0.0) first_s = started + r.time_to_first_s;
     };
 
-    // Every run first, then the candidates by their schedules' lower bound, most promising
-    // first: the best so far then skips most of the rest, and a wall-clock cap cuts the
-    // least promising (the order changes nothing else: only a strictly shorter duration
-    // replaces the best).
+    // The searches by the estimate first (the first solved path timed at once: the first
+    // solution); the fastest of their paths by the rough timing is timed and refined
+    // before the sweep runs, as it wins most often and the refinement makes the most
+    // difference. Then every candidate by its rough duration, most promising first (the
+    // best so far then skips most of the rest, and a wall-clock cap cuts the least
+    // promising), as planned and rescheduled by time; a new fastest is refined too. Only
+    // a strictly shorter duration replaces the best. Without a cap or a cancel, every
+    // step is made: the plan depends on the seed and the budget alone.
     std::vector<std::pair<PlanResult, std::string>> found;
+    const auto first_timed = [&] {
+        if (found.size() == 1 && !std::isfinite(best_duration))
+            consider(found.front().first, found.front().second + ", schedule switches");
+    };
+    // The candidates from `from` on, by their rough durations (ties by the schedules'
+    // lower bound).
+    const auto by_rough = [&](std::size_t from) {
+        std::vector<std::tuple<double, double, std::size_t>> order;
+        for (std::size_t k = from; k < found.size(); ++k) {
+            const double d = stopped() ? std::numeric_limits<double>::infinity() : rough_duration(found[k].first.path);
+            order.emplace_back(d,
+                               reschedule_lower_bound(settings, found[k].first.path, timing, request.start_mode,
+                                                      request.goal_mode),
+                               k);
+        }
+        std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
+            return std::get<0>(x) < std::get<0>(y) ||
+                   (std::get<0>(x) == std::get<0>(y) && std::get<1>(x) < std::get<1>(y));
+        });
+        std::vector<std::size_t> out;
+        for (const auto& entry : order) out.push_back(std::get<2>(entry));
+        return out;
+    };
     for (int search = 0; bound_plan && search < bound_searches && !stopped(); ++search) {
         const double started = elapsed();
         PlanRequest b = sub;
         b.objective = Objective::Duration;
         b.timing = timing;
+        b.time_limit_s = bound_weight * sub.time_limit_s;
         for (auto& [r, what] : bound_plan(b, search)) {
             ran(r, started);
             if (r.status == PlanStatus::Solved) found.emplace_back(std::move(r), what);
+            first_timed();
         }
+    }
+    if (!found.empty()) {
+        const std::vector<std::size_t> early = by_rough(0);
+        consider(found[early.front()].first, found[early.front()].second + ", schedule switches");
+        refine_best();
     }
     for (const double c : costs) {
         if (stopped()) break;
@@ -353,31 +441,13 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         PlanResult r = length_plan(l);
         ran(r, started);
         if (r.status == PlanStatus::Solved) found.emplace_back(std::move(r), "length, switch cost " + number_text(c));
+        first_timed();
     }
-    std::vector<std::pair<double, std::size_t>> order;
-    for (std::size_t k = 0; k < found.size(); ++k)
-        order.emplace_back(reschedule_lower_bound(settings, found[k].first.path, timing, request.start_mode,
-                                                  request.goal_mode),
-                           k);
-    std::stable_sort(order.begin(), order.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (const auto& [bound, k] : order) consider_both(found[k].first, found[k].second);
-
-    // The fastest candidate, its poses moved where the exact duration falls; kept only
-    // when the exact re-check passes.
-    if (std::isfinite(best_duration) && !stopped()) {
-        ModePath path = best.path;
-        double d = best_duration;
-        if (refine_by_time(settings, durations, path, d, kRefineTimings, stopped)) {
-            const PathCheck check = verify_path(settings.exact_evaluator(), path, 0.0, path.waypoints.front().pose,
-                                                path.waypoints.back().pose);
-            if (check.ok) {
-                best.take_checked_path(std::move(path), check, settings.mechanism.characteristic_length());
-                best_duration = d;
-                choice.candidate += ", refined by time";
-            }
-        }
-    }
+    const std::vector<std::size_t> order = by_rough(0);
+    for (const std::size_t k : order) consider(found[k].first, found[k].second + ", schedule switches");
+    refine_best();
+    for (const std::size_t k : order) consider_rescheduled(found[k].first, found[k].second);
+    refine_best();
 
     if (!std::isfinite(best_duration)) {
         PlanResult out = last;

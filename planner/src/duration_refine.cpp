@@ -14,33 +14,58 @@
 namespace vam::planner::detail {
 namespace {
 
-/// The pattern search of refine_by_time on `path` (timed `duration`).
-bool search_by_time(const PlanningSettings& settings, const ModeEvaluator& ev, TimedPathCache& durations,
-                    ModePath& path, double& duration, int max_timings, double step_share,
-                    const std::function<bool()>& stopped);
+/// The pattern search of refine_by_time on `path` (`duration` by the cache's timing),
+/// `confirm` called on the path after each pass that moved a pose; returns the timings made.
+int search_by_time(const PlanningSettings& settings, const ModeEvaluator& ev, TimedPathCache& durations,
+                   ModePath& path, double& duration, int max_timings, double step_share,
+                   const std::function<bool()>& stopped, const std::function<void(const ModePath&)>& confirm);
 
 }  // namespace
 
-bool refine_by_time(const PlanningSettings& settings, TimedPathCache& durations, ModePath& path, double& duration,
-                    int max_timings, const std::function<bool()>& stopped) {
-    if (path.waypoints.size() < 2 || max_timings <= 0) return false;
+bool refine_by_time(const PlanningSettings& settings, TimedPathCache& durations, TimedPathCache& rough,
+                    ModePath& path, double& duration, int max_timings, const std::function<bool()>& stopped) {
+    if (path.waypoints.size() < 2 || max_timings <= 0 || stopped()) return false;
     const double rho = settings.mechanism.characteristic_length();
     const ModeEvaluator ev = settings.planning_evaluator();
+    // The pattern search moves by the rough timing; the path after each pass that moved
+    // a pose is timed exactly and kept as the best only when it is faster (so a stop
+    // keeps the last such path).
+    ModePath best = path;
+    double best_duration = duration;
+    const auto confirm = [&](const ModePath& p) {
+        if (stopped() && !durations.find(p)) return;
+        double d = 0.0;
+        try {
+            d = durations.duration(p);
+        } catch (const Error& e) {
+            if (e.kind() != Error::Kind::InvalidInput) throw;
+            return;
+        }
+        if (d < best_duration) best = p, best_duration = d;
+    };
+    const auto rough_duration = [&](const ModePath& p) {
+        try {
+            return rough.duration(p);
+        } catch (const Error& e) {
+            if (e.kind() != Error::Kind::InvalidInput) throw;
+            return std::numeric_limits<double>::infinity();
+        }
+    };
     // First the path's own interior poses, by a tenth of its mean motion; then the
     // result with the midpoint of each same-mode motion added (where both halves are
     // valid in the mode, on a path of at most kMaxMotions motions), by a quarter, so that
     // a straight motion may bend too. Each phase has half the timings.
     constexpr std::size_t kMaxMotions = 12;
-    ModePath own = path;
-    double own_duration = duration;
     const int half = max_timings / 2;
-    search_by_time(settings, ev, durations, own, own_duration, half, 0.1, stopped);
+    ModePath own = path;
+    double own_rough = rough_duration(own);
+    int used = search_by_time(settings, ev, rough, own, own_rough, half, 0.1, stopped, confirm);
     ModePath work;
-    work.waypoints.push_back(own.waypoints.front());
-    for (std::size_t k = 1; k < own.waypoints.size(); ++k) {
-        const Waypoint& a = own.waypoints[k - 1];
-        const Waypoint& b = own.waypoints[k];
-        if (own.waypoints.size() <= kMaxMotions + 1 && a.mode == b.mode && !motion::same_pose(a.pose, b.pose)) {
+    work.waypoints.push_back(best.waypoints.front());
+    for (std::size_t k = 1; k < best.waypoints.size(); ++k) {
+        const Waypoint& a = best.waypoints[k - 1];
+        const Waypoint& b = best.waypoints[k];
+        if (best.waypoints.size() <= kMaxMotions + 1 && a.mode == b.mode && !motion::same_pose(a.pose, b.pose)) {
             const Pose mid = interpolate(a.pose, b.pose, 0.5);
             if (motion::motion_valid(ev, a.pose, mid, a.mode, rho, settings.check_step) &&
                 motion::motion_valid(ev, mid, b.pose, a.mode, rho, settings.check_step))
@@ -48,30 +73,24 @@ bool refine_by_time(const PlanningSettings& settings, TimedPathCache& durations,
         }
         work.waypoints.push_back(b);
     }
-    double work_duration = own_duration;
-    if (work.waypoints.size() != own.waypoints.size() && !stopped()) {
-        try {
-            work_duration = durations.duration(work);
-            search_by_time(settings, ev, durations, work, work_duration, max_timings - half - 1, 0.25, stopped);
-        } catch (const Error& e) {
-            if (e.kind() != Error::Kind::InvalidInput) throw;
-            work_duration = std::numeric_limits<double>::infinity();
-        }
+    if (work.waypoints.size() != best.waypoints.size() && !stopped()) {
+        double work_rough = rough_duration(work);
+        if (std::isfinite(work_rough))
+            search_by_time(settings, ev, rough, work, work_rough, max_timings - used - 1, 0.25, stopped, confirm);
     }
-    if (work_duration < own_duration) own = std::move(work), own_duration = work_duration;
-    if (!(own_duration < duration)) return false;
-    path = std::move(own);
-    duration = own_duration;
+    if (!(best_duration < duration)) return false;
+    path = std::move(best);
+    duration = best_duration;
     return true;
 }
 
 namespace {
 
-bool search_by_time(const PlanningSettings& settings, const ModeEvaluator& ev, TimedPathCache& durations,
-                    ModePath& path, double& duration, int max_timings, double step_share,
-                    const std::function<bool()>& stopped) {
+int search_by_time(const PlanningSettings& settings, const ModeEvaluator& ev, TimedPathCache& durations,
+                   ModePath& path, double& duration, int max_timings, double step_share,
+                   const std::function<bool()>& stopped, const std::function<void(const ModePath&)>& confirm) {
     const std::size_t n = path.waypoints.size();
-    if (n < 3 || max_timings <= 0) return false;
+    if (n < 3 || max_timings <= 0) return 0;
     const double rho = settings.mechanism.characteristic_length();
     // Movable: an interior waypoint whose neighbours are in its mode and at other poses
     // (not a switch pose, which is written twice).
@@ -85,12 +104,13 @@ bool search_by_time(const PlanningSettings& settings, const ModeEvaluator& ev, T
     double step = 0.0;  // step_share of the mean motion in the path metric
     for (std::size_t k = 1; k < n; ++k) step += pose_distance(path.waypoints[k - 1].pose, path.waypoints[k].pose, rho);
     step *= step_share / static_cast<double>(n - 1);
-    if (!(step > 0.0)) return false;
+    if (!(step > 0.0)) return 0;
     int timings = 0;
-    bool improved = false;
     // A pattern search: each movable pose tries a step along +-x, +-y, +-phi (phi by
-    // step / rho, the metric's scale); a valid move that shortens the timed duration is
-    // kept; a pass without one halves the step, three times at most.
+    // step / rho, the metric's scale); a valid move that shortens the duration is kept
+    // and tried again along the same direction (the opposite one is then not tried);
+    // the path is confirmed after each pass that moved a pose; a pass without one
+    // halves the step, three times at most.
     for (int level = 0; level < 3 && timings < max_timings; ++level, step *= 0.5) {
         bool moved = true;
         while (moved && timings < max_timings) {
@@ -98,36 +118,46 @@ bool search_by_time(const PlanningSettings& settings, const ModeEvaluator& ev, T
             for (std::size_t k = 1; k + 1 < n && timings < max_timings; ++k) {
                 if (!movable(k)) continue;
                 for (int d = 0; d < 6 && timings < max_timings; ++d) {
-                    if (stopped()) return improved;
-                    Pose p = path.waypoints[k].pose;
-                    const double s = d % 2 ? -step : step;
-                    if (d < 2) p.x += s;
-                    else if (d < 4) p.y += s;
-                    else p.phi += s / rho;
-                    const ActuatingMode m = path.waypoints[k].mode;
-                    if (!motion::motion_valid(ev, path.waypoints[k - 1].pose, p, m, rho, settings.check_step) ||
-                        !motion::motion_valid(ev, p, path.waypoints[k + 1].pose, m, rho, settings.check_step))
-                        continue;
-                    ModePath trial = path;
-                    trial.waypoints[k].pose = p;
-                    double t = 0.0;
-                    try {
-                        ++timings;
-                        t = durations.duration(trial);
-                    } catch (const Error& e) {
-                        if (e.kind() != Error::Kind::InvalidInput) throw;
-                        continue;
+                    bool kept = true, dir_moved = false;
+                    for (int repeat = 0; kept && repeat < 4 && timings < max_timings; ++repeat) {
+                        kept = false;
+                        if (stopped()) {
+                            if (moved) confirm(path);
+                            return timings;
+                        }
+                        Pose p = path.waypoints[k].pose;
+                        const double s = d % 2 ? -step : step;
+                        if (d < 2) p.x += s;
+                        else if (d < 4) p.y += s;
+                        else p.phi += s / rho;
+                        const ActuatingMode m = path.waypoints[k].mode;
+                        if (!motion::motion_valid(ev, path.waypoints[k - 1].pose, p, m, rho, settings.check_step) ||
+                            !motion::motion_valid(ev, p, path.waypoints[k + 1].pose, m, rho, settings.check_step))
+                            break;
+                        ModePath trial = path;
+                        trial.waypoints[k].pose = p;
+                        double t = 0.0;
+                        try {
+                            ++timings;
+                            t = durations.duration(trial);
+                        } catch (const Error& e) {
+                            if (e.kind() != Error::Kind::InvalidInput) throw;
+                            break;
+                        }
+                        if (t < duration) {
+                            path = std::move(trial);
+                            duration = t;
+                            moved = kept = dir_moved = true;
+                        }
                     }
-                    if (t < duration) {
-                        path = std::move(trial);
-                        duration = t;
-                        moved = improved = true;
-                    }
+                    // A kept step along +x, +y or +phi: its opposite would undo it.
+                    if (d % 2 == 0 && dir_moved) ++d;
                 }
             }
+            if (moved) confirm(path);
         }
     }
-    return improved;
+    return timings;
 }
 
 }  // namespace

@@ -54,27 +54,34 @@ using BoundPlanner = std::function<std::vector<std::pair<PlanResult, std::string
 /// The duration objective (docs/planner.md, "Plans chosen by duration"): the candidates
 /// of `bound_plan` (when given, for searches 0 .. bound_searches - 1) and of `length_plan` at each switch cost of
 /// duration_sweep_switch_costs(), each as planned and rescheduled by time, timed exactly with
-/// request.timing; the fastest is returned, its cost the duration in seconds. Each run
-/// gets the request's iterations, or an equal share of its time; the wall-clock cap and
-/// the cancel flag hold over them all. The candidates are compared after every run, most
-/// promising first (by a lower bound over every mode schedule of their poses); each path
-/// is timed once (TimedPathCache); one whose duration_lower_bound is no shorter than the
+/// request.timing; the fastest is refined (refine_by_time) and returned, its cost the
+/// duration in seconds. Each run gets the request's iterations, or a share of its time
+/// (a search by the estimate four sweep runs' share; under a wall-clock cap at most half
+/// of it for all runs); the wall-clock cap and the cancel flag hold over every step,
+/// checked between two timings. The fastest estimate-search path (by the rough timing)
+/// is timed and refined before the sweep runs; then every candidate is compared, most
+/// promising first by its rough duration, as planned and then rescheduled; each path is
+/// timed once (TimedPathCache); one whose duration_lower_bound is no shorter than the
 /// best duration so far is not timed, and one whose schedules' bound is not rescheduled.
 PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& length_plan,
                             const BoundPlanner& bound_plan, int bound_searches = 1);
 
-/// The duration objective's refinement of its fastest candidate `path` (timed
-/// `duration`): a pattern search moving each interior pose that is no switch pose by a
+/// The duration objective's refinement of a candidate `path` (timed `duration`
+/// exactly): a pattern search moving each interior pose that is no switch pose by a
 /// step along +-x, +-y and +-phi, keeping a move whose two motions stay valid in the
-/// pose's mode under the planning thresholds and whose exact timed duration (through
-/// `durations`) is shorter, the step halved after a pass without one (three times):
-/// first on the path's own poses (a tenth of its mean motion in the path metric), then
-/// with the midpoint of each same-mode motion added (a path of at most 12 motions; a
-/// quarter), so that a straight motion may bend. At most `max_timings` timings, half
-/// each; stops when `stopped()` says so. Returns whether the path changed (`path` and
-/// `duration` then hold the faster one; not yet re-checked).
-bool refine_by_time(const PlanningSettings& settings, TimedPathCache& durations, ModePath& path, double& duration,
-                    int max_timings, const std::function<bool()>& stopped);
+/// pose's mode under the planning thresholds and whose duration by the rough timing
+/// (`rough`: the same timing on a coarser grid, several times cheaper) is shorter, the
+/// step halved after a pass without one (three times): first on the path's own poses (a
+/// tenth of its mean motion in the path metric), then with the midpoint of each
+/// same-mode motion added (a path of at most 12 motions; a quarter), so that a straight
+/// motion may bend; a kept step is tried again along its direction (four times at most)
+/// and its opposite is then not tried. After each pass that moved a pose the path is
+/// timed exactly (`durations`) and kept only when that is shorter than the best so far. At most
+/// `max_timings` rough timings, half each phase; stops when `stopped()` says so (with the
+/// last exactly faster path). Returns whether the path changed (`path` and `duration`
+/// then hold the faster one and its exact duration; not yet re-checked).
+bool refine_by_time(const PlanningSettings& settings, TimedPathCache& durations, TimedPathCache& rough,
+                    ModePath& path, double& duration, int max_timings, const std::function<bool()>& stopped);
 
 /// The lattice baseline on the request (planner "lattice").
 PlannerRun run_lattice(const PlanRequest& request, ModeSet start_modes, ModeSet goal_modes);

@@ -146,6 +146,11 @@ TEST_CASE("a short wall-clock cap returns a re-checked plan soon after it", "[du
     INFO("wall " << wall << " s, one timing " << one_timing << " s");
     CHECK(wall < r.max_wall_time_s + 10.0 * one_timing + 1.0);
     CHECK(p.planning_time_s <= wall);
+    // The first candidate was timed after the first solution, within the plan.
+    CHECK(p.duration->timed >= 1);
+    CHECK(p.duration->first_timed_s >= p.time_to_first_s);
+    CHECK(p.duration->first_timed_s <= p.planning_time_s);
+    CHECK(p.duration->first_timed_cpu_s >= 0.0);
 }
 
 TEST_CASE("under an iteration budget a cap that does not bite changes nothing", "[duration][anytime]") {
@@ -166,6 +171,7 @@ TEST_CASE("under an iteration budget a cap that does not bite changes nothing", 
     CHECK(a.duration->candidate == b.duration->candidate);
     CHECK(a.duration->timed == b.duration->timed);
     CHECK(a.cost == time_parameterize(r.settings, a.path, *r.timing).duration);
+    CHECK(verify_path(r.settings.exact_evaluator(), a.path, 0.0, r.start, r.goal).ok);
 }
 
 }  // namespace test_duration_anytime

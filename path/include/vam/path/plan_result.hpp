@@ -61,6 +61,10 @@ struct PlanResult {
         int candidates = 0;
         int timed = 0;
         int skipped = 0;
+        /// Since the plan began, when the first candidate had been timed: the wall-clock
+        /// time and this thread's CPU time, s (negative: none was).
+        double first_timed_s = -1.0;
+        double first_timed_cpu_s = -1.0;
     };
     std::optional<DurationChoice> duration;
 
