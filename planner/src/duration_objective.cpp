@@ -397,11 +397,10 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         if (found.size() == 1 && !std::isfinite(best_duration))
             consider(found.front().first, found.front().second + ", schedule switches");
     };
-    // The candidates from `from` on, by their rough durations (ties by the schedules'
-    // lower bound).
-    const auto by_rough = [&](std::size_t from) {
+    // The candidates' indices by their rough durations (ties by the schedules' lower bound).
+    const auto by_rough = [&] {
         std::vector<std::tuple<double, double, std::size_t>> order;
-        for (std::size_t k = from; k < found.size(); ++k) {
+        for (std::size_t k = 0; k < found.size(); ++k) {
             const double d = stopped() ? std::numeric_limits<double>::infinity() : rough_duration(found[k].first.path);
             order.emplace_back(d,
                                reschedule_lower_bound(settings, found[k].first.path, timing, request.start_mode,
@@ -429,7 +428,7 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         }
     }
     if (!found.empty()) {
-        const std::vector<std::size_t> early = by_rough(0);
+        const std::vector<std::size_t> early = by_rough();
         consider(found[early.front()].first, found[early.front()].second + ", schedule switches");
         refine_best();
     }
@@ -443,7 +442,7 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         if (r.status == PlanStatus::Solved) found.emplace_back(std::move(r), "length, switch cost " + number_text(c));
         first_timed();
     }
-    const std::vector<std::size_t> order = by_rough(0);
+    const std::vector<std::size_t> order = by_rough();
     for (const std::size_t k : order) consider(found[k].first, found[k].second + ", schedule switches");
     refine_best();
     for (const std::size_t k : order) consider_rescheduled(found[k].first, found[k].second);
