@@ -97,6 +97,17 @@ if(TARGET vam::planner)
   vam_query_benchmark(vam_duration_bench OUTPUT vam-duration-bench SOURCES duration_bench.cpp duration_reference.cpp
                       LIBS vam::planner vam::trajectory)
 
+  # The jerk-limited timing of smoothed curves against an independent reference (a direct
+  # transcription of the time-optimal problem, solved by NLopt's SLSQP).
+  find_package(NLopt REQUIRED)
+  if(TARGET NLopt::nlopt_cxx)
+    set(vam_bench_nlopt NLopt::nlopt_cxx)
+  else()
+    set(vam_bench_nlopt NLopt::nlopt)
+  endif()
+  vam_query_benchmark(vam_jerk_reference OUTPUT vam-jerk-reference SOURCES jerk_reference_bench.cpp jerk_reference.cpp
+                      LIBS vam::planner vam::trajectory ${vam_bench_nlopt})
+
   install(TARGETS vam_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES queries/queries.csv queries/lattice_optima.csv queries/scene_queries.csv
                 queries/scene_lattice_optima.csv DESTINATION ${CMAKE_INSTALL_DATADIR}/vam/queries)

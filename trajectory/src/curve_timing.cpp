@@ -33,10 +33,12 @@ constexpr double kWindowFactors[] = {0.5, 1.0, 2.0, 4.0};
 constexpr double kJerkSpeedShare = 0.5;
 // Rounds of speed caps of the averaged candidate (each caps sdot^2 where the sampled peaks
 // exceed a limit and recomputes the profile).
-constexpr int kCapRounds = 6;
-// A cap takes sdot^2 this far below what the excess calls for, so that one round usually
-// suffices.
-constexpr double kCapShare = 0.9;
+constexpr int kCapRounds = 12;
+// A cap takes sdot^2 this far below what the excess calls for: close to 1, so that the
+// caps slow the curve little more than its excesses need (on the demonstration query's
+// long blended curve among pegs.json, a share of 0.9 cost 1.3 % more than 0.97), with
+// more rounds to settle.
+constexpr double kCapShare = 0.97;
 // A cap reaches this many windows of motion either side of the excess (the averaging
 // spreads a grid point's speed over one window each way), plus kCapSlack in s.
 constexpr double kCapReachWindows = 2.0;
