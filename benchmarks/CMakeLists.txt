@@ -139,6 +139,11 @@ if(TARGET vam::planner)
     add_test(NAME vam_duration_bench_smoke COMMAND vam_duration_bench --count 1 --iterations 100 --reference-count 1
              --reference-grid 3 --reference-via 1 --json smoke.json)
     set_tests_properties(vam_duration_bench_smoke PROPERTIES TIMEOUT 300 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    # And the jerk reference: one straight curve of the demonstration query, two coarse
+    # levels (the program checks nothing here; its figures are in BENCHMARKS.md).
+    add_test(NAME vam_jerk_reference_smoke COMMAND vam_jerk_reference --quick --only demo_smoothed/1
+             --max-joint-jerk 500 --segments 20 40 --json jerk_reference_smoke.json)
+    set_tests_properties(vam_jerk_reference_smoke PROPERTIES TIMEOUT 300 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     find_program(OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
     find_package(Python3 COMPONENTS Interpreter)
     # The figures the docs quote equal what the programs print (scripts/doc-figures.py:
