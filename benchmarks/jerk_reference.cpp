@@ -243,9 +243,23 @@ double JerkReference::feasible_duration() const {
     return levels.back().duration * std::max(1.0, levels.back().worst_ratio);
 }
 
-JerkReference jerk_reference(const JointDerivatives& path, const JerkReferenceLimits& limits,
-                             const std::vector<int>& segments) {
-    JerkReference out;
+namespace {
+
+// The first level's variables from a start motion sampled at the segments' ends (s / L
+// at unit duration): its sddot by second differences, each jerk by the differences of
+// sddot (the first variable: T / T0 = 1; then the jerks at unit duration).
+std::vector<double> start_variables(const std::vector<double>& at) {
+    const int n0 = static_cast<int>(at.size()) - 1;
+    std::vector<double> sdd(n0 + 1, 0.0);
+    for (int k = 1; k < n0; ++k) sdd[k] = (at[k + 1] - 2.0 * at[k] + at[k - 1]) * n0 * n0;
+    std::vector<double> full(1 + n0);
+    full[0] = 1.0;
+    for (int k = 0; k < n0; ++k) full[1 + k] = n0 * (sdd[k + 1] - sdd[k]);
+    return full;
+}
+
+// The speed-profile start with n0 segments; returns its duration.
+double profile_start(const JointDerivatives& path, const JerkReferenceLimits& limits, int n0, std::vector<double>& full) {
     const double length = path.length();
     // The start motion: sdot^2 along s from a forward and a backward pass under a share of
     // each point's own speed bound min_i(v_i / |q'_i|, sqrt(a_i / |q''_i|), cbrt(j_i / |q'''_i|))
@@ -275,13 +289,6 @@ JerkReference jerk_reference(const JointDerivatives& path, const JerkReferenceLi
     for (int k = m; k-- > 0;) x2[k] = std::min(x2[k], x2[k + 1] + 2.0 * acc[k] * ds);
     for (int k = 0; k < m; ++k) ts[k + 1] = ts[k] + 2.0 * ds / (std::sqrt(x2[k]) + std::sqrt(x2[k + 1]));
     const double t0 = ts[m];
-    out.start_duration = t0;
-    if (segments.empty()) return out;
-
-    // The first level's jerks: the start motion's s at the segments' ends, its sddot by
-    // second differences, the jerk by the differences of sddot (the first variable:
-    // T / T0; then the jerks at unit duration, the last three implied by the end).
-    const int n0 = segments.front();
     std::vector<double> at(n0 + 1);
     for (int k = 0; k <= n0; ++k) {
         const double t = t0 * k / n0;
@@ -290,11 +297,40 @@ JerkReference jerk_reference(const JointDerivatives& path, const JerkReferenceLi
         const double w = (t - ts[hi - 1]) / (ts[hi] - ts[hi - 1]);
         at[k] = std::clamp((static_cast<double>(hi - 1) + w) * ds, 0.0, length) / length;  // s / L
     }
-    std::vector<double> sdd(n0 + 1, 0.0);  // at unit duration
-    for (int k = 1; k < n0; ++k) sdd[k] = (at[k + 1] - 2.0 * at[k] + at[k - 1]) * n0 * n0;
-    std::vector<double> full(1 + n0);
-    full[0] = 1.0;
-    for (int k = 0; k < n0; ++k) full[1 + k] = n0 * (sdd[k + 1] - sdd[k]);
+    full = start_variables(at);
+    return t0;
+}
+
+// The septic start, s = L sigma(t / T) with sigma(x) = 35 x^4 - 84 x^5 + 70 x^6 - 20 x^7
+// (zero speed, acceleration and jerk at both ends), T the shortest within the limits:
+// each ratio to the limits scales as 1 / T, so T is the largest ratio at T = 1.
+double septic_start(const JointDerivatives& path, const JerkReferenceLimits& limits, int n0, std::vector<double>& full) {
+    const double length = path.length();
+    double t0 = 0.0;
+    for (int k = 0; k <= kStartSamples; ++k) {
+        const double x = static_cast<double>(k) / kStartSamples, y = 1.0 - x;
+        const double g1 = 140.0 * x * x * x * y * y * y, g2 = 420.0 * x * x * y * y * (1.0 - 2.0 * x),
+                     g3 = 840.0 * x * y * (1.0 - 5.0 * x + 5.0 * x * x);
+        Eigen::Vector3d d1, d2, d3;
+        path.at(length * x, d1, d2, d3);
+        const double v = length * g1, a = length * g2, u = length * g3;
+        t0 = std::max(t0, ratio_to(limits, d1 * v, d1 * a + d2 * (v * v), d1 * u + 3.0 * d2 * (v * a) + d3 * (v * v * v)));
+    }
+    std::vector<double> at(n0 + 1);
+    for (int k = 0; k <= n0; ++k) {
+        const double x = static_cast<double>(k) / n0;
+        at[k] = x * x * x * x * (35.0 + x * (-84.0 + x * (70.0 - 20.0 * x)));
+    }
+    full = start_variables(at);
+    return t0;
+}
+
+// The levels from one start (t0 its duration, `full` its first level's variables).
+JerkReference solve_levels(const JointDerivatives& path, const JerkReferenceLimits& limits,
+                           const std::vector<int>& segments, double t0, std::vector<double> full) {
+    JerkReference out;
+    out.start_duration = t0;
+    const int n0 = segments.front();
     int current = n0;
     for (const int n : segments) {
         if (n != current) {  // every segment cut into n / current equal ones, the same jerk
@@ -336,6 +372,25 @@ JerkReference jerk_reference(const JointDerivatives& path, const JerkReferenceLi
         full.insert(full.end(), w.begin(), w.end());
     }
     return out;
+}
+
+}  // namespace
+
+JerkReference jerk_reference(const JointDerivatives& path, const JerkReferenceLimits& limits,
+                             const std::vector<int>& segments) {
+    // Both starts; the answer within the limits at the smaller duration wins.
+    std::vector<double> full;
+    if (segments.empty()) {
+        JerkReference out;
+        out.start_duration = profile_start(path, limits, 4, full);
+        return out;
+    }
+    const double tp = profile_start(path, limits, segments.front(), full);
+    JerkReference best = solve_levels(path, limits, segments, tp, full);
+    const double ts = septic_start(path, limits, segments.front(), full);
+    JerkReference other = solve_levels(path, limits, segments, ts, full);
+    other.septic_start = true;
+    return other.feasible_duration() < best.feasible_duration() ? other : best;
 }
 
 }  // namespace bench

@@ -11,10 +11,14 @@
 // The transcription: N segments of equal duration T / N, each of constant path jerk
 // sdddot (the variables: T and the N jerks; s(t) is then piecewise cubic, exactly
 // integrated), the limits imposed at both ends and the middle of every segment, sdot >= 0
-// there, and s, sdot, sddot at T equal to L, 0, 0. It starts from a slow, feasible motion
-// (s = L sigma(t / T) with the septic sigma that has zero speed, acceleration and jerk at
-// both ends, T the shortest that keeps the limits), solved for N = 40 and then for each
-// finer level, each level starting from the last one's answer with every segment halved.
+// there, and s, sdot, sddot at T equal to L, 0, 0 (linear in the jerks once they are
+// scaled by T^3 / L: the last three jerks are solved for). It is solved from two start
+// motions, the better answer winning: a speed profile along s (forward and backward
+// passes under 0.8 of each point's own speed bound and of the path acceleration the
+// velocity limit allows), and s = L sigma(t / T) with the septic sigma that has zero
+// speed, acceleration and jerk at both ends (T the shortest that keeps the limits); each
+// for N = 40 and then for each finer level, started from the last one's answer with
+// every segment halved.
 // A local method on a non-convex problem: its answer is a feasible motion (between the
 // points where the limits are imposed the excess is measured and reported, `worst_ratio`),
 // so it bounds the optimum from above up to that excess, and the finer levels show how
@@ -59,7 +63,8 @@ struct JerkReferenceLevel {
 };
 
 struct JerkReference {
-    double start_duration = 0.0;  ///< the septic start motion's duration
+    double start_duration = 0.0;  ///< the start motion's duration
+    bool septic_start = false;    ///< which start won (false: the speed profile)
     std::vector<JerkReferenceLevel> levels;
     /// The finest level's duration dilated by its worst ratio: a motion within every limit
     /// at every sample (velocity / lambda, acceleration / lambda^2, jerk / lambda^3).

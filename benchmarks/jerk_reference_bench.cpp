@@ -164,6 +164,7 @@ int main(int argc, char** argv) {
                             {"reference_s", reference},
                             {"reference_feasible_s", ref.feasible_duration()},
                             {"start_s", ref.start_duration},
+                            {"septic_start", ref.septic_start},
                             {"ratio", ratio},
                             {"levels", levels},
                             {"compute_library_ms", 1e3 * library_s},
