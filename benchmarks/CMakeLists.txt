@@ -97,6 +97,17 @@ if(TARGET vam::planner)
   vam_query_benchmark(vam_duration_bench OUTPUT vam-duration-bench SOURCES duration_bench.cpp duration_reference.cpp
                       LIBS vam::planner vam::trajectory)
 
+  # The jerk-limited timing of smoothed curves against an independent reference (a direct
+  # transcription of the time-optimal problem, solved by NLopt's SLSQP).
+  find_package(NLopt REQUIRED)
+  if(TARGET NLopt::nlopt_cxx)
+    set(vam_bench_nlopt NLopt::nlopt_cxx)
+  else()
+    set(vam_bench_nlopt NLopt::nlopt)
+  endif()
+  vam_query_benchmark(vam_jerk_reference OUTPUT vam-jerk-reference SOURCES jerk_reference_bench.cpp jerk_reference.cpp
+                      LIBS vam::planner vam::trajectory ${vam_bench_nlopt})
+
   install(TARGETS vam_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES queries/queries.csv queries/lattice_optima.csv queries/scene_queries.csv
                 queries/scene_lattice_optima.csv DESTINATION ${CMAKE_INSTALL_DATADIR}/vam/queries)
@@ -128,6 +139,11 @@ if(TARGET vam::planner)
     add_test(NAME vam_duration_bench_smoke COMMAND vam_duration_bench --count 1 --iterations 100 --reference-count 1
              --reference-grid 3 --reference-via 1 --json smoke.json)
     set_tests_properties(vam_duration_bench_smoke PROPERTIES TIMEOUT 300 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    # And the jerk reference: one straight curve of the demonstration query, two coarse
+    # levels (the program checks nothing here; its figures are in BENCHMARKS.md).
+    add_test(NAME vam_jerk_reference_smoke COMMAND vam_jerk_reference --quick --only demo_smoothed/1
+             --max-joint-jerk 500 --segments 20 40 --json jerk_reference_smoke.json)
+    set_tests_properties(vam_jerk_reference_smoke PROPERTIES TIMEOUT 300 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     find_program(OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
     find_package(Python3 COMPONENTS Interpreter)
     # The figures the docs quote equal what the programs print (scripts/doc-figures.py:
