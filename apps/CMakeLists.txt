@@ -7,18 +7,19 @@ find_package(nlohmann_json 3 REQUIRED)
 
 file(GLOB vam_cli_sources CONFIGURE_DEPENDS vam/*.cpp)
 if(NOT TARGET vam::planner)
-  # cmd_plan.cpp, cmd_roadmap.cpp and plan_*.cpp need the planner library.
-  list(FILTER vam_cli_sources EXCLUDE REGEX "/(cmd_plan|cmd_roadmap|plan_[^/]*)\\.cpp$")
+  # cmd_roadmap.cpp and planner_list.cpp need the planner library; cmd_plan.cpp without
+  # it plans only along a given pose path (--along, vam/requests/along.hpp).
+  list(FILTER vam_cli_sources EXCLUDE REGEX "/(cmd_roadmap|planner_list)\\.cpp$")
 endif()
 if(NOT TARGET vam::server)
   list(FILTER vam_cli_sources EXCLUDE REGEX "/cmd_serve\\.cpp$")
 endif()
 add_executable(vam ${vam_cli_sources})
 set_target_properties(vam PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
-target_link_libraries(vam PRIVATE vam::kinematics vam::elastostatics vam::io vam::requests vam::render vam::design CLI11::CLI11
-  nlohmann_json::nlohmann_json)
+target_link_libraries(vam PRIVATE vam::kinematics vam::elastostatics vam::io vam::requests vam::render vam::design
+  vam::trajectory CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET vam::planner)
-  target_link_libraries(vam PRIVATE vam::planner vam::trajectory)
+  target_link_libraries(vam PRIVATE vam::planner)
   target_compile_definitions(vam PRIVATE VAM_HAVE_PLANNER=1)
 endif()
 if(TARGET vam::server)

@@ -3,14 +3,15 @@
 # owns the table of every user-facing option (name, type, unit, bounds, default, help,
 # commands), reads option values from any key -> value source (command-line text, Python
 # keyword arguments, a JSON body) with messages that name the option as the caller
-# spelled it, and, with the planner, turns them into plan jobs: the warnings about
-# options with no effect, a roadmap prepared for a scene, the documents that go out.
-# Without the planner (-DVAM_BUILD_PLANNER=OFF) it holds the table and the values only.
+# spelled it, and turns them into plan jobs: the warnings about options with no effect,
+# a roadmap prepared for a scene, the documents that go out. Without the planner
+# (-DVAM_BUILD_PLANNER=OFF) it holds the table, the values and the plan along a given
+# pose path (along.hpp, along_job.cpp), but not the planning job (plan_job.cpp).
 vam_add_module(requests)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(vam_requests PUBLIC vam::path vam::io nlohmann_json::nlohmann_json PRIVATE vam::design)
+target_link_libraries(vam_requests PUBLIC vam::path vam::trajectory vam::io nlohmann_json::nlohmann_json PRIVATE vam::design)
 if(TARGET vam::planner)
-  target_link_libraries(vam_requests PUBLIC vam::planner vam::trajectory)
+  target_link_libraries(vam_requests PUBLIC vam::planner)
 else()
   get_target_property(vam_requests_sources vam_requests SOURCES)
   list(FILTER vam_requests_sources EXCLUDE REGEX "/plan_job\\.cpp$")

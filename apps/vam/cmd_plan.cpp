@@ -12,6 +12,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli_output.hpp"
@@ -24,18 +25,24 @@
 #include "vam/io/files.hpp"
 #include "vam/io/trajectory_document.hpp"
 #include "vam/kinematics/error.hpp"
-#include "vam/planner/planner.hpp"
 #include "vam/render/animation.hpp"
 #include "vam/render/deflection_plot.hpp"
 #include "vam/render/plan_svg.hpp"
 #include "vam/render/torque_plot.hpp"
+#ifdef VAM_HAVE_PLANNER
+#include "planner_list.hpp"
+#include "vam/planner/planner.hpp"
 #include "vam/requests/plan.hpp"
+#else
+#include "vam/requests/along.hpp"
+#endif
 
 namespace vam::cli {
 namespace {
 
 constexpr int kExitNoPath = 2;
 
+#ifdef VAM_HAVE_PLANNER
 /// `vam plan --planner-help`: every planner, and the parameters --planner-param sets.
 int print_planner_help() {
     planner::set_log_level(planner::LogLevel::Error);
@@ -51,10 +58,17 @@ int print_planner_help() {
     std::cout << out.str();
     return 0;
 }
+#endif
 
 int run_plan(const TableFlags& a) {
+#ifdef VAM_HAVE_PLANNER
     if (a.flags.at("planner_help")) return print_planner_help();
     if (a.flags.at("list_planners")) return print_planner_list();
+#else
+    for (const auto& [key, flag] : {std::pair<const char*, const char*>{"planner_help", "--planner-help"},
+                                    std::pair<const char*, const char*>{"list_planners", "--list-planners"}})
+        if (a.flags.at(key)) throw Error(Error::Kind::InvalidInput, flag, "this build has no planner (-DVAM_BUILD_PLANNER=OFF)");
+#endif
     const std::string out = a.text_of("out"), svg = a.text_of("svg"), trajectory_csv = a.text_of("trajectory"),
                       animate = a.text_of("animate");
     const bool demo = !a.given("start") && !a.given("goal") && !a.given("along");
@@ -64,23 +78,36 @@ int run_plan(const TableFlags& a) {
                                               : std::string();
     io::OutputFiles::require_distinct({{out, "--out"}, {svg_path, svg.empty() ? "the demonstration's plan.svg" : "--svg"},
                                        {trajectory_csv, "--trajectory"}, {animate, "--animate"}});
-    // OMPL's progress messages and per-call warnings would bury the command's own output
-    // (the result says why a plan failed); its errors are kept.
-    planner::set_log_level(planner::LogLevel::Error);
-
     const requests::OptionValues values = a.values({"out", "svg", "animate", "planner_help", "list_planners"});
     requests::PlanContext context;
     context.always_timed = !animate.empty();
+#ifdef VAM_HAVE_PLANNER
+    // OMPL's progress messages and per-call warnings would bury the command's own output
+    // (the result says why a plan failed); its errors are kept.
+    planner::set_log_level(planner::LogLevel::Error);
     const requests::PlanJob job = requests::read_plan_job(values, context);
     for (const requests::OptionWarning& w : job.warnings) warn(w.text);
     if (job.roadmap && job.roadmap->repair && !quiet())
         std::cerr << "roadmap: " << a.text_of("roadmap") << " " << requests::describe_repair(*job.roadmap->repair, job.roadmap->poses) << "\n";
     const requests::PlanOutcome outcome = requests::run_plan_job(job);
-    const PlanResult& result = outcome.result;
     const PlanningSettings& settings = job.request.settings;
+    const PlanQuery& query = job.request;
+    const bool demonstration = job.demonstration;
+    // Under the duration objective the cost is the timed duration, in seconds.
+    const bool by_duration = job.request.objective == planner::Objective::Duration;
+#else
+    // Without the planner: the modes along a given pose path (requests/along.hpp).
+    const requests::AlongJob job = requests::read_along_job(values, context);
+    for (const requests::OptionWarning& w : job.warnings) warn(w.text);
+    const requests::PlanOutcome outcome = requests::run_along_job(job);
+    const PlanningSettings& settings = job.settings;
+    const PlanQuery& query = job.query;
+    const bool demonstration = false, by_duration = false;
+#endif
+    const PlanResult& result = outcome.result;
     // A given pose path's ends are the path's own.
-    Pose start = job.request.start, goal = job.request.goal;
-    if (!job.request.along.empty() && !result.path.waypoints.empty()) {
+    Pose start = query.start, goal = query.goal;
+    if (!query.along.empty() && !result.path.waypoints.empty()) {
         start = result.path.waypoints.front().pose;
         goal = result.path.waypoints.back().pose;
     }
@@ -129,22 +156,22 @@ int run_plan(const TableFlags& a) {
     };
 
     if (result.status != vam::PlanStatus::Solved) {
-        const std::string hint = !job.roadmap && job.request.along.empty() ? no_switch_hint(result.planner) : "";
+#ifdef VAM_HAVE_PLANNER
+        const std::string hint = !job.roadmap && query.along.empty() ? no_switch_hint(result.planner) : "";
         if (!hint.empty()) warn(hint);
+#endif
         summary("no path: " + result.reason + "; wrote " + file_list(written));
         commit();
         return kExitNoPath;
     }
     char line[256];
-    // Under the duration objective the cost is the timed duration, in seconds.
-    const bool by_duration = job.request.objective == planner::Objective::Duration;
     std::snprintf(line, sizeof line, "solved by %s: %s %.6g%s (length %.6g, %d switch%s, %d clutch change%s), "
                   "first solution after %.3g s",
                   result.planner.c_str(), by_duration ? "duration" : "cost", result.cost, by_duration ? " s" : "",
                   result.length, result.switches,
                   result.switches == 1 ? "" : "es", result.clutch_changes, result.clutch_changes == 1 ? "" : "s",
                   result.time_to_first_s);
-    summary((job.demonstration ? "demonstration query: " : "") + std::string(line) +
+    summary((demonstration ? "demonstration query: " : "") + std::string(line) +
             timing_summary(outcome.trajectory ? &*outcome.trajectory : nullptr, outcome.by_time ? &*outcome.by_time : nullptr) +
             deflection_summary(settings, outcome.document) +
             "; wrote " + file_list(written));
@@ -154,9 +181,13 @@ int run_plan(const TableFlags& a) {
 
 /// --planner's help: every planner with its line.
 std::string planner_help() {
+#ifdef VAM_HAVE_PLANNER
     std::string text = "Planner:";
     for (const auto& n : planner::planner_names()) text += "\n    " + n + ": " + planner::planner_description(n);
     return text;
+#else
+    return "Planner: none in this build (-DVAM_BUILD_PLANNER=OFF); only --along plans";
+#endif
 }
 
 }  // namespace

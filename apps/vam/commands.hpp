@@ -20,8 +20,8 @@ inline void register_commands(CLI::App& app, Job& job) {
     add_workspace_command(app, job);
     add_design_command(app, job);
     add_forward_command(app, job);
+    add_plan_command(app, job);  // without the planner: only along a given pose path
 #ifdef VAM_HAVE_PLANNER
-    add_plan_command(app, job);
     add_roadmap_command(app, job);
 #endif
 #ifdef VAM_HAVE_SERVER

@@ -1,24 +1,12 @@
+// `vam plan`'s words about a timed plan in its summary line.
+
 #include "plan_notes.hpp"
 
 #include <algorithm>
 #include <cstdio>
-
-#include <iostream>
-#include <sstream>
 #include <vector>
 
-#include "cli_output.hpp"
-#include "vam/io/option_notes.hpp"
-#include "vam/planner/planner.hpp"
-
 namespace vam::cli {
-
-int print_planner_list() {
-    std::ostringstream out;
-    for (const planner::PlannerInfo& p : planner::planners()) out << p.name << "\n";
-    std::cout << out.str();
-    return 0;
-}
 
 std::string timing_summary(const vam::Trajectory* trajectory, const vam::TimeSchedule* by_time) {
     std::string text;
@@ -66,22 +54,6 @@ std::string timing_summary(const vam::Trajectory* trajectory, const vam::TimeSch
         text += buffer;
     }
     return text;
-}
-
-std::string switch_ability(const planner::PlannerInfo& p) {
-    if (p.plans_switches) return "plans actuating-mode switches";
-    if (p.kind == planner::PlannerKind::BITstar)  // docs/planner.md: its own sampler never repeats a pose
-        return "cannot switch actuating modes (it draws its own samples, never a pose twice)";
-    return "switches actuating modes only where its switch-proposing sampler offers a switch";
-}
-
-std::string no_switch_hint(const std::string& planner_name) {
-    for (const planner::PlannerInfo& p : planner::planners()) {
-        if (p.name != planner_name || p.plans_switches) continue;
-        return p.name + " " + switch_ability(p) +
-               ", so a query that needs a switch may go unsolved; vamrm (the default) and the lattice plan switches";
-    }
-    return "";
 }
 
 }  // namespace vam::cli

@@ -18,6 +18,7 @@
 #include "planner_internal.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/number_text.hpp"
+#include "vam/path/along.hpp"
 #include "vam/path/deadline.hpp"
 #include "vam/planner/duration.hpp"
 #include "vam/planner/objective.hpp"
@@ -268,22 +269,17 @@ PlanRequest demonstration_request() {
 
 namespace {
 
-/// The modes of a given pose path (request.along), scheduled rather than planned.
+/// The modes of a given pose path (request.along), scheduled rather than planned: the
+/// path layer's plan_along(), which needs no planner; the request's memory budget is
+/// reported as every plan's.
 PlanResult schedule_along(const PlanRequest& r) {
-    const std::vector<Pose>& poses = r.along;
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-        const std::string what = "pose " + std::to_string(i + 1);
-        const std::optional<ActuatingMode> mode =
-            i == 0 ? r.start_mode : i + 1 == poses.size() ? r.goal_mode : std::nullopt;
-        detail::endpoint_modes(what, poses[i], mode, r.settings);
-    }
-    const ModeSet start_modes = detail::endpoint_modes("start", r.start, r.start_mode, r.settings);
-    const ModeSet goal_modes = detail::endpoint_modes("goal", r.goal, r.goal_mode, r.settings);
     if (!r.planner_params.empty()) {
         throw_invalid("planner_params." + r.planner_params.begin()->first,
                       "a pose path is scheduled, not planned: planner parameters do not apply");
     }
-    return detail::finish(r, "schedule", detail::run_schedule(r, poses), start_modes, goal_modes, false);
+    PlanResult result = plan_along(r, r.settings);
+    result.max_memory_mb = r.max_memory_mb;
+    return result;
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// plan()'s bridges to the lattice baseline, the mode scheduler (vam/path/schedule.hpp) and the
-// simplifier (vam/path/simplify.hpp).
+// plan()'s bridges to the lattice baseline and to the simplifier of the path layer
+// (vam/path/simplify.hpp).
 
 #include <charconv>
 #include <cstdio>
@@ -15,15 +15,11 @@
 #include "vam/kinematics/error.hpp"
 #include "vam/planner/lattice.hpp"
 #include "vam/planner/planner.hpp"
-#include "vam/path/schedule.hpp"
 #include "vam/path/simplify.hpp"
 
 namespace vam::planner::detail {
 
 namespace {
-// plan_along() switches between the given poses too, at this spacing (path metric).
-constexpr double kScheduleSegment = 0.05;
-
 /// The whole text as a number of type T, or nothing.
 template <class T>
 std::optional<T> parse_whole(const std::string& text) {
@@ -109,25 +105,6 @@ PlannerRun run_lattice(const PlanRequest& request, ModeSet, ModeSet) {
         run.time_to_first_s = lattice.time_to_first_s >= 0.0 ? lattice.time_to_first_s : run.planning_time_s;
     } else {
         run.reason = "lattice: " + lattice.reason;
-    }
-    return run;
-}
-
-PlannerRun run_schedule(const PlanRequest& request, const std::vector<Pose>& poses) {
-    ScheduleOptions options;
-    options.max_segment = kScheduleSegment;
-    options.start_mode = request.start_mode;
-    options.goal_mode = request.goal_mode;
-    const ompl::time::point t0 = ompl::time::now();
-    const ScheduleResult schedule = schedule_modes(request.settings, poses, options);
-    PlannerRun run;
-    run.planning_time_s = ompl::time::seconds(ompl::time::now() - t0);
-    run.solved = schedule.ok;
-    if (run.solved) {
-        run.path = schedule.path;
-        run.time_to_first_s = run.planning_time_s;
-    } else {
-        run.reason = schedule.failure.reason;
     }
     return run;
 }

@@ -79,21 +79,11 @@ bool refine_by_time(const PlanningSettings& settings, TimedPathCache& durations,
 /// The lattice baseline on the request (planner "lattice").
 PlannerRun run_lattice(const PlanRequest& request, ModeSet start_modes, ModeSet goal_modes);
 
-/// Mode scheduling along a given pose path (plan_along).
-PlannerRun run_schedule(const PlanRequest& request, const std::vector<Pose>& poses);
-
 /// Shortcutting and switch moving under the request's planning settings.
 ModePath simplify_for_plan(const ModePath& path, const PlanningSettings& settings, unsigned seed);
 
-/// Throws vam::Error(InvalidInput) naming "<what>.x", "<what>.y" or "<what>.phi" when
-/// that coordinate of a start or goal is not finite.
-void require_finite_pose(const std::string& what, const Pose& pose);
-
-/// The modes a start or goal may take: `mode` when given, else every mode valid there
-/// under the planning thresholds. Throws vam::Error(InvalidInput) with
-/// describe_endpoint_problem()'s message when there is none.
-ModeSet endpoint_modes(const std::string& what, const Pose& pose, const std::optional<ActuatingMode>& mode,
-                       const PlanningSettings& settings);
+/// The modes a start or goal may take (the path layer's, vam/path/plan_query.hpp).
+using vam::endpoint_modes;
 
 /// The OMPL planner of `kind`; null for the lattice.
 ompl::base::PlannerPtr make_ompl_planner(PlannerKind kind, const ompl::base::SpaceInformationPtr& si);

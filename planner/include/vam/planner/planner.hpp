@@ -15,6 +15,7 @@
 #include "vam/kinematics/indices.hpp"
 #include "vam/path/path.hpp"
 #include "vam/planner/objective_kind.hpp"
+#include "vam/path/plan_query.hpp"
 #include "vam/path/plan_result.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/path/verify.hpp"
@@ -61,29 +62,10 @@ enum class LogLevel { Debug, Info, Warn, Error, None };
 void set_log_level(LogLevel level);
 
 /// What every plan answers, whoever makes it (plan() from scratch, a prepared roadmap's
-/// PreparedRoadmap::plan(), or the modes scheduled along a given pose path): from where
-/// to where, in which modes at the ends, and the seed of the random choices. Angles in
-/// radians, as everywhere in the library.
-struct PlanQuery {
-    Pose start;  ///< phi in radians
-    Pose goal;
-    /// Mode at the start / goal; empty: any mode valid there (the planner chooses).
-    std::optional<ActuatingMode> start_mode, goal_mode;
-    /// Empty: plan a path from start to goal. Otherwise a given pose path (at least two
-    /// poses, the first equal to start and the last to goal: set_along() sets all three)
-    /// whose modes are scheduled instead of planning one (`vam plan --along`): the modes
-    /// with the fewest switches (then fewest clutch changes), switching at the given
-    /// poses or between them (motions are split every 0.05 in the metric); never
-    /// simplified. A pose unreachable or valid in no mode is invalid input naming it
-    /// ("pose 3 ..."); a motion no mode serves is NoPath with the reason.
-    std::vector<Pose> along;
-    /// The seed of every random choice (OMPL's generator, the simplifier's shortcuts); >= 1.
-    std::uint32_t seed = 1;
-    bool simplify = true;  ///< shortcut the planner's path and move its switches
-
-    /// along = poses, start = its first pose, goal = its last.
-    void set_along(std::vector<Pose> poses);
-};
+/// PreparedRoadmap::plan(), or the modes scheduled along a given pose path): the query
+/// of the path layer (vam/path/plan_query.hpp), which plans along a given pose path
+/// without a planner too (vam::plan_along, vam/path/along.hpp).
+using vam::PlanQuery;
 
 /// A plan request: the query, the planner and its budget, and the settings every check
 /// uses (PlanningSettings: the mechanism, the index, the thresholds, the allowed modes,
@@ -143,13 +125,8 @@ PlanResult plan(const PlanRequest& request);
 /// path switches at least once; the VAM joins them across the middle of the workspace.
 PlanRequest demonstration_request();
 
-/// Why `pose` cannot be a start or goal in `mode` (or in any mode when empty), in the
-/// words of plan()'s errors (whose field is `what`, e.g. "goal"): "the pose (x, y,
-/// phi deg) is reachable but valid in no actuating mode: mode 1: kappa_F^-1 = ... <=
-/// 0.15 (short by ...), psi = ... deg >= 75 deg (over by ... deg); mode 2: ...".
-/// Empty when it can. Throws vam::Error for non-finite values or invalid settings.
-std::string describe_endpoint_problem(const std::string& what, const Pose& pose,
-                                      const std::optional<ActuatingMode>& mode,
-                                      const PlanningSettings& settings);
+/// Why a pose cannot be a start or goal, in the words of plan()'s errors: the path
+/// layer's (vam/path/plan_query.hpp), which every planner and plan_along() share.
+using vam::describe_endpoint_problem;
 
 }  // namespace vam::planner

@@ -3,7 +3,8 @@
 // PlanRequest and TrajectoryOptions, checked, with the warnings about options that have
 // no effect; then planned (from scratch, along a given pose path, or on a prepared
 // roadmap repaired for the scene), rescheduled by time when asked, timed, and written
-// as the plan.json document (docs/conventions.md sections 5, 6, 8 and 13).
+// as the plan.json document (docs/conventions.md sections 5, 6, 8 and 13). Built with the
+// planner; what a plan along a given pose path needs alone is along.hpp, which is not.
 
 #include <cstddef>
 #include <memory>
@@ -15,41 +16,10 @@
 
 #include "vam/planner/planner.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
-#include "vam/path/schedule.hpp"
+#include "vam/requests/along.hpp"
 #include "vam/requests/values.hpp"
-#include "vam/trajectory/time_schedule.hpp"
-#include "vam/trajectory/trajectory.hpp"
 
 namespace vam::requests {
-
-/// What a front end knows beyond the options.
-struct PlanContext {
-    FrontEnd front_end = kCli;
-    /// The settings a plan starts from before the options (the server's: the served
-    /// mechanism and scene); empty: the defaults.
-    std::optional<PlanningSettings> base;
-    /// A prepared roadmap to plan on (the server's --roadmap), named `roadmap_source`
-    /// in messages. The vam program's --roadmap option names a file instead.
-    std::shared_ptr<const planner::PreparedRoadmap> roadmap;
-    std::string roadmap_source;
-    /// Caps of a server: a time over max_time_s (named by max_time_flag) or iterations
-    /// over max_iterations are refused naming the cap.
-    std::optional<double> max_time_s;
-    std::string max_time_flag;
-    std::optional<std::size_t> max_iterations;
-    /// Without start and goal: the demonstration query (the program and Python), or an
-    /// error (the server).
-    bool demonstration_without_ends = true;
-    /// Whether a solved plan is timed whatever the options say (the server's page plays it).
-    bool always_timed = false;
-};
-
-/// A warning about the options; `ineffective` for an option with no effect in the
-/// run, else one that makes little sense (Python's IneffectiveOptionWarning / OptionWarning).
-struct OptionWarning {
-    std::string text;
-    bool ineffective = true;
-};
 
 /// A prepared roadmap for the settings of a request: the given one when they are its
 /// settings, or repaired for their scene when they differ in the scene alone (any
@@ -93,27 +63,9 @@ struct PlanJob {
     Spelling spelling = Spelling::Cli;
 };
 
-/// The timing options of `values` (command "plan"): the joint limits, the switch
-/// duration, the sample rate or period and the blend (0.1 by default along a given pose
-/// path); checked, errors naming the options. A joint limit not given is the `geometry`'s
-/// actuator limit when it has one (docs/dynamics.md, "Actuator limits"), else the
-/// option's default.
-TrajectoryOptions read_timing(const OptionValues& values, bool along, const Geometry* geometry = nullptr);
-
 /// Reads and checks `values` (command "plan") for `context`. Throws vam::Error naming
 /// the option as the caller spelled it.
 PlanJob read_plan_job(const OptionValues& values, const PlanContext& context);
-
-struct PlanOutcome {
-    PlanResult result;
-    std::optional<TimeSchedule> by_time;
-    std::optional<StiffnessSchedule> by_stiffness;
-    std::optional<Trajectory> trajectory;  ///< with job.timed and a solved plan
-    /// plan.json: io::plan_document, with "roadmap_repair", "schedule", "deflection" (with a
-    /// process wrench, io::path_deflection_document) and the trajectory's summary as
-    /// "trajectory".
-    nlohmann::json document;
-};
 
 /// Plans `job` and assembles its document. Not thread-safe from scratch (planner::plan
 /// seeds OMPL's generator): a front end runs one at a time; roadmap queries may run at
