@@ -12,11 +12,12 @@ function(vam_target_options target)
 endfunction()
 
 # vam_add_module(<module> [<source>...]): the library vam_<module>, alias vam::<module>,
-# from <module>/src/*.cpp (and any extra sources), with its public headers under
+# from <module>/src/**.cpp (the sources of src/ and of its subfolders, which a module may
+# sort by role, as planner/src/ does; and any extra sources), with its public headers under
 # <module>/include/vam/<module>/, exported as vam::<module>. Call it from the module's
 # folder; link it with target_link_libraries(vam_<module> ...).
 function(vam_add_module module)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
   add_library(vam_${module} ${sources} ${ARGN})
   add_library(vam::${module} ALIAS vam_${module})
   set_target_properties(vam_${module} PROPERTIES EXPORT_NAME ${module} OUTPUT_NAME vam_${module}

@@ -1,4 +1,6 @@
-// PreparedRoadmap: building over the whole workspace, and queries.
+// PreparedRoadmap: the layout of its data and its accessors, and building over the whole
+// workspace (the file, queries and repairs are prepared_roadmap_file.cpp, _query.cpp and
+// _repair.cpp).
 
 #include "vam/planner/prepared_roadmap.hpp"
 

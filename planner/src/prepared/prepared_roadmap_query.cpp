@@ -266,7 +266,7 @@ Found search_once(const PreparedRoadmap::Data& d, const End& start, const End& g
     std::size_t best_vertex = n;
     if (!s.sources.empty()) {
         const auto weight =
-            boost::make_function_property_map<RoadmapArc, double>([&](const RoadmapArc& e) {
+            boost::make_function_property_map<PreparedArc, double>([&](const PreparedArc& e) {
                 const double length = e.length;
                 if (length == kSwitchArc)  // same pose
                     return sc + h.mode_part_of_bit(e.target_bit) - h.mode_part_of_bit(e.source_bit);
@@ -274,7 +274,7 @@ Found search_once(const PreparedRoadmap::Data& d, const End& start, const End& g
                 return std::max(0.0, length + h.pose_part(e.target_pose) - h.pose_part(e.source_pose));
             });
         try {
-            boost::dijkstra_shortest_paths_no_init(RoadmapGraph{&d}, s.sources.begin(), s.sources.end(),
+            boost::dijkstra_shortest_paths_no_init(PreparedGraph{&d}, s.sources.begin(), s.sources.end(),
                                                    PredecessorMap{&s}, DistanceMap{&s}, weight,
                                                    boost::typed_identity_property_map<std::uint32_t>(),
                                                    std::less<double>(), std::plus<double>(), 0.0,

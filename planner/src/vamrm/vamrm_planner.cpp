@@ -12,7 +12,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Time.h>
 
-#include "roadmap_graph.hpp"
+#include "vamrm_graph.hpp"
 #include "vam/kinematics/error.hpp"
 #include "vam/kinematics/number_text.hpp"
 #include "vam/planner/state_space.hpp"
@@ -31,7 +31,7 @@ struct ModeSwitchingRoadmap::Impl {
     int edge_probes = 3;
     double max_memory_mb = kDefaultMemoryBudgetMb;
 
-    std::unique_ptr<detail::Roadmap> roadmap;
+    std::unique_ptr<detail::VamrmGraph> roadmap;
     ob::OptimizationObjectivePtr objective;
     ob::StateSamplerPtr sampler;
     ob::State* sample = nullptr;
@@ -40,7 +40,7 @@ struct ModeSwitchingRoadmap::Impl {
     std::function<ModeSet(const Pose&)> valid_modes;
     bool fast_modes = false;  ///< valid_modes is one shared evaluation, not eight checks
 
-    detail::RoadmapPath best;
+    detail::VamrmPath best;
     std::vector<Pose> terminal_poses;
     double time_to_first = -1.0;
     std::size_t samples = 0;
@@ -289,7 +289,7 @@ void ModeSwitchingRoadmap::search(const ompl::time::point& start) {
     Impl& I = *impl_;
     I.dirty = false;
     I.poses_at_last_search = I.roadmap->pose_count();
-    detail::RoadmapPath path = I.roadmap->search();
+    detail::VamrmPath path = I.roadmap->search();
     if (path.empty() || !(path.cost < I.best.cost)) return;
     if (I.best.empty()) I.time_to_first = ompl::time::seconds(ompl::time::now() - start);
     I.best = std::move(path);
@@ -313,7 +313,7 @@ ob::PlannerStatus ModeSwitchingRoadmap::solve(const ob::PlannerTerminationCondit
     Impl& I = *impl_;
     const ompl::time::point start = ompl::time::now();
     if (!I.roadmap) {
-        I.roadmap = std::make_unique<detail::Roadmap>(si_, I.objective, I.rho);
+        I.roadmap = std::make_unique<detail::VamrmGraph>(si_, I.objective, I.rho);
         I.roadmap->set_edge_probes(I.valid_modes, I.fast_modes ? I.edge_probes : 0);
     }
     const ob::Goal* goal = pdef_->getGoal().get();
@@ -355,7 +355,7 @@ ob::PlannerStatus ModeSwitchingRoadmap::solve(const ob::PlannerTerminationCondit
 
 bool ModeSwitchingRoadmap::pruneDue() {
     Impl& I = *impl_;
-    const detail::Roadmap& R = *I.roadmap;
+    const detail::VamrmGraph& R = *I.roadmap;
     const std::size_t bytes = R.memory_bytes();
     I.peak_memory = std::max(I.peak_memory, bytes);
     // The budget is a cap on the peak, not a trigger after it: prune while the next
@@ -371,7 +371,7 @@ bool ModeSwitchingRoadmap::pruneDue() {
 
 void ModeSwitchingRoadmap::prune() {
     Impl& I = *impl_;
-    detail::Roadmap& R = *I.roadmap;
+    detail::VamrmGraph& R = *I.roadmap;
     const std::size_t n = R.pose_count();
     std::vector<double> bound(n);
     double lowest = std::numeric_limits<double>::infinity();
@@ -429,7 +429,7 @@ void ModeSwitchingRoadmap::prune() {
 void ModeSwitchingRoadmap::getPlannerData(ob::PlannerData& data) const {
     Planner::getPlannerData(data);
     if (!impl_->roadmap) return;
-    const detail::Roadmap& R = *impl_->roadmap;
+    const detail::VamrmGraph& R = *impl_->roadmap;
     const auto& g = R.graph();
     // Tag: the actuating mode of the vertex.
     for (auto v : boost::make_iterator_range(boost::adjacent_vertices(R.source(), g))) {

@@ -1,4 +1,4 @@
-#include "roadmap_graph.hpp"
+#include "vamrm_graph.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +20,7 @@ struct SinkReached {};
 class SinkVisitor : public boost::default_astar_visitor {
 public:
     explicit SinkVisitor(Vertex sink) : sink_(sink) {}
-    void examine_vertex(Vertex v, const RoadmapGraph&) const {
+    void examine_vertex(Vertex v, const VamrmAdjacency&) const {
         if (v == sink_) throw SinkReached{};
     }
 
@@ -32,21 +32,21 @@ private:
 /// plus one switch for a vertex whose mode is not a goal mode (it must switch at least
 /// once). Consistent: a switch edge lowers it by at most one switch bound, a motion
 /// edge by at most the motion heuristic of its ends (triangle inequality of the metric).
-class GoalHeuristic : public boost::astar_heuristic<RoadmapGraph, double> {
+class GoalHeuristic : public boost::astar_heuristic<VamrmAdjacency, double> {
 public:
-    GoalHeuristic(const RoadmapGraph& graph, const std::vector<PoseNode>& poses, ModeSet goal_modes,
+    GoalHeuristic(const VamrmAdjacency& graph, const std::vector<PoseNode>& poses, ModeSet goal_modes,
                   double switch_bound)
         : graph_(&graph), poses_(&poses), goal_bits_(goal_modes.bits()), switch_bound_(switch_bound) {}
 
     double operator()(Vertex v) const {
-        const RoadmapVertex& d = (*graph_)[v];
+        const VamrmVertex& d = (*graph_)[v];
         if (d.mode == 0) return 0.0;
         const double h = (*poses_)[d.pose].heuristic;
         return ((goal_bits_ >> (d.mode - 1)) & 1u) ? h : h + switch_bound_;
     }
 
 private:
-    const RoadmapGraph* graph_;
+    const VamrmAdjacency* graph_;
     const std::vector<PoseNode>* poses_;
     unsigned goal_bits_;
     double switch_bound_;
@@ -63,7 +63,7 @@ DisjointSets sets_over(std::vector<std::size_t>& rank, std::vector<std::size_t>&
 
 }  // namespace
 
-Roadmap::Roadmap(ompl::base::SpaceInformationPtr si, ompl::base::OptimizationObjectivePtr objective, double rho)
+VamrmGraph::VamrmGraph(ompl::base::SpaceInformationPtr si, ompl::base::OptimizationObjectivePtr objective, double rho)
     : si_(std::move(si)), objective_(std::move(objective)), rho_(rho) {
     if (!si_) throw_invalid("roadmap.space_information", "is null");
     if (!objective_) throw_invalid("roadmap.objective", "is null");
@@ -79,7 +79,7 @@ Roadmap::Roadmap(ompl::base::SpaceInformationPtr si, ompl::base::OptimizationObj
     scratch_b_ = si_->allocState();
 }
 
-Roadmap::~Roadmap() {
+VamrmGraph::~VamrmGraph() {
     for (Vertex v : boost::make_iterator_range(boost::vertices(graph_))) {
         if (graph_[v].state != nullptr) si_->freeState(graph_[v].state);
     }
@@ -87,7 +87,7 @@ Roadmap::~Roadmap() {
     si_->freeState(scratch_b_);
 }
 
-Vertex Roadmap::add_vertex(std::size_t pose_id, ActuatingMode mode) {
+Vertex VamrmGraph::add_vertex(std::size_t pose_id, ActuatingMode mode) {
     const Vertex v = boost::add_vertex(graph_);
     graph_[v].pose = pose_id;
     graph_[v].mode = mode.number();
@@ -101,22 +101,22 @@ Vertex Roadmap::add_vertex(std::size_t pose_id, ActuatingMode mode) {
     return v;
 }
 
-void Roadmap::add_edge(Vertex a, Vertex b, double weight, EdgeStatus status) {
-    boost::add_edge(a, b, RoadmapEdge{weight, status}, graph_);
+void VamrmGraph::add_edge(Vertex a, Vertex b, double weight, EdgeStatus status) {
+    boost::add_edge(a, b, VamrmEdge{weight, status}, graph_);
     unite(a, b);
 }
 
-void Roadmap::unite(Vertex a, Vertex b) {
+void VamrmGraph::unite(Vertex a, Vertex b) {
     DisjointSets sets = sets_over(rank_, parent_);
     sets.union_set(a, b);
 }
 
-bool Roadmap::maybe_connected() {
+bool VamrmGraph::maybe_connected() {
     DisjointSets sets = sets_over(rank_, parent_);
     return sets.find_set(source_) == sets.find_set(sink_);
 }
 
-void Roadmap::rebuild_components() {
+void VamrmGraph::rebuild_components() {
     for (std::size_t v = 0; v < parent_.size(); ++v) {
         parent_[v] = v;
         rank_[v] = 0;
@@ -126,20 +126,20 @@ void Roadmap::rebuild_components() {
     }
 }
 
-double Roadmap::heuristic_between(const Pose& a, const Pose& b) const {
+double VamrmGraph::heuristic_between(const Pose& a, const Pose& b) const {
     // Same mode at both ends: the heuristic of a motion, without a switch.
     ModeStateSpace::set(scratch_a_, a, ActuatingMode{});
     ModeStateSpace::set(scratch_b_, b, ActuatingMode{});
     return std::max(objective_->motionCostHeuristic(scratch_a_, scratch_b_).value(), 0.0);
 }
 
-double Roadmap::pose_heuristic(const Pose& pose) const {
+double VamrmGraph::pose_heuristic(const Pose& pose) const {
     double best = goal_poses_.empty() ? 0.0 : std::numeric_limits<double>::infinity();
     for (std::size_t g : goal_poses_) best = std::min(best, heuristic_between(pose, poses_[g].pose));
     return best;
 }
 
-double Roadmap::cost_bound_through(const Pose& pose) const {
+double VamrmGraph::cost_bound_through(const Pose& pose) const {
     if (start_poses_.empty() || goal_poses_.empty()) return 0.0;
     double from_start = std::numeric_limits<double>::infinity();
     for (std::size_t s : start_poses_) from_start = std::min(from_start, heuristic_between(poses_[s].pose, pose));
@@ -147,7 +147,7 @@ double Roadmap::cost_bound_through(const Pose& pose) const {
     return from_start + pose_heuristic(pose) + (must_switch ? switch_bound_ : 0.0);
 }
 
-void Roadmap::update_heuristics() {
+void VamrmGraph::update_heuristics() {
     switch_bound_ = 0.0;
     if (!goal_poses_.empty()) {
         // A switch costs the same wherever it happens; bound it once at a goal pose.
@@ -173,12 +173,12 @@ constexpr std::size_t kVertexBytes = 400;
 constexpr std::size_t kEdgeBytes = 160;
 }  // namespace
 
-std::size_t Roadmap::memory_bytes() const {
+std::size_t VamrmGraph::memory_bytes() const {
     return poses_.size() * kPoseBytes + boost::num_vertices(graph_) * kVertexBytes +
            boost::num_edges(graph_) * kEdgeBytes;
 }
 
-std::vector<Vertex> Roadmap::prune(std::vector<bool> keep) {
+std::vector<Vertex> VamrmGraph::prune(std::vector<bool> keep) {
     keep.resize(poses_.size(), false);
     for (std::size_t id : start_poses_) keep[id] = true;
     for (std::size_t id : goal_poses_) keep[id] = true;
@@ -186,7 +186,7 @@ std::vector<Vertex> Roadmap::prune(std::vector<bool> keep) {
     // New descriptors: the virtual source and sink first (as in the constructor), then
     // the kept poses' vertices in order. States of kept vertices move; the others' are freed.
     std::vector<Vertex> renumber(boost::num_vertices(graph_), kNoVertex);
-    std::vector<RoadmapVertex> vertices;
+    std::vector<VamrmVertex> vertices;
     for (Vertex v : {source_, sink_}) {
         renumber[v] = vertices.size();
         vertices.push_back(graph_[v]);
@@ -201,7 +201,7 @@ std::vector<Vertex> Roadmap::prune(std::vector<bool> keep) {
                 si_->freeState(graph_[v].state);
                 continue;
             }
-            RoadmapVertex data = graph_[v];
+            VamrmVertex data = graph_[v];
             data.pose = poses.size();
             renumber[v] = vertices.size();
             v = vertices.size();
@@ -218,14 +218,14 @@ std::vector<Vertex> Roadmap::prune(std::vector<bool> keep) {
     // old graph is released before the new one is built: the peak stays near the old size.
     struct FlatEdge {
         Vertex a, b;
-        RoadmapEdge data;
+        VamrmEdge data;
     };
     std::vector<FlatEdge> edges;
     for (auto e : boost::make_iterator_range(boost::edges(graph_))) {
         const Vertex a = renumber[boost::source(e, graph_)], b = renumber[boost::target(e, graph_)];
         if (a != kNoVertex && b != kNoVertex) edges.push_back({a, b, graph_[e]});
     }
-    graph_ = RoadmapGraph(vertices.size());
+    graph_ = VamrmAdjacency(vertices.size());
     for (std::size_t v = 0; v < vertices.size(); ++v) graph_[v] = vertices[v];
     vertices = {};
     // Edges keep their insertion order, so searches stay deterministic.
@@ -245,14 +245,14 @@ std::vector<Vertex> Roadmap::prune(std::vector<bool> keep) {
     return renumber;
 }
 
-void Roadmap::set_edge_probes(std::function<ModeSet(const Pose&)> valid_modes, int probes) {
+void VamrmGraph::set_edge_probes(std::function<ModeSet(const Pose&)> valid_modes, int probes) {
     if (probes < 0) throw_invalid("roadmap.edge_probes", "must be >= 0");
     if (probes > 0 && !valid_modes) throw_invalid("roadmap.edge_probes", "need a mode evaluation");
     probe_modes_ = std::move(valid_modes);
     probes_ = probes;
 }
 
-std::size_t Roadmap::add_pose(const Pose& pose, ModeSet modes, std::size_t k, double max_edge) {
+std::size_t VamrmGraph::add_pose(const Pose& pose, ModeSet modes, std::size_t k, double max_edge) {
     if (modes.empty()) throw_invalid("roadmap.modes", "a pose needs at least one valid mode");
     const std::size_t id = poses_.size();
     PoseNode node;
@@ -305,7 +305,7 @@ std::size_t Roadmap::add_pose(const Pose& pose, ModeSet modes, std::size_t k, do
     return id;
 }
 
-std::size_t Roadmap::find_pose(const Pose& pose) const {
+std::size_t VamrmGraph::find_pose(const Pose& pose) const {
     // Once per start or goal: a scan is cheap next to a query's sampling.
     for (std::size_t id = 0; id < poses_.size(); ++id) {
         const Pose& p = poses_[id].pose;
@@ -314,7 +314,7 @@ std::size_t Roadmap::find_pose(const Pose& pose) const {
     return poses_.size();
 }
 
-void Roadmap::connect_source(std::size_t pose_id, ActuatingMode mode) {
+void VamrmGraph::connect_source(std::size_t pose_id, ActuatingMode mode) {
     const Vertex v = poses_.at(pose_id).vertex[mode.number() - 1];
     if (v == kNoVertex) throw_invalid("roadmap.start", "the start is not valid in mode " + std::to_string(mode.number()));
     if (!boost::edge(source_, v, graph_).second) add_edge(source_, v, 0.0, EdgeStatus::Valid);
@@ -324,7 +324,7 @@ void Roadmap::connect_source(std::size_t pose_id, ActuatingMode mode) {
     }
 }
 
-void Roadmap::connect_sink(std::size_t pose_id, ActuatingMode mode) {
+void VamrmGraph::connect_sink(std::size_t pose_id, ActuatingMode mode) {
     const Vertex v = poses_.at(pose_id).vertex[mode.number() - 1];
     if (v == kNoVertex) throw_invalid("roadmap.goal", "the goal is not valid in mode " + std::to_string(mode.number()));
     if (!boost::edge(sink_, v, graph_).second) add_edge(sink_, v, 0.0, EdgeStatus::Valid);
@@ -335,7 +335,7 @@ void Roadmap::connect_sink(std::size_t pose_id, ActuatingMode mode) {
     update_heuristics();
 }
 
-void Roadmap::disconnect_terminals() {
+void VamrmGraph::disconnect_terminals() {
     boost::clear_vertex(source_, graph_);
     boost::clear_vertex(sink_, graph_);
     start_poses_.clear();
@@ -346,7 +346,7 @@ void Roadmap::disconnect_terminals() {
     rebuild_components();
 }
 
-std::vector<Vertex> Roadmap::shortest_path(double& cost) {
+std::vector<Vertex> VamrmGraph::shortest_path(double& cost) {
     ++searches_;
     const std::size_t n = boost::num_vertices(graph_);
     std::vector<Vertex> predecessor(n);
@@ -356,7 +356,7 @@ std::vector<Vertex> Roadmap::shortest_path(double& cost) {
         boost::astar_search(graph_, source_, GoalHeuristic(graph_, poses_, goal_modes_, switch_bound_),
                             boost::predecessor_map(boost::make_iterator_property_map(predecessor.begin(), index))
                                 .distance_map(boost::make_iterator_property_map(distance.begin(), index))
-                                .weight_map(boost::get(&RoadmapEdge::weight, graph_))
+                                .weight_map(boost::get(&VamrmEdge::weight, graph_))
                                 .visitor(SinkVisitor(sink_)));
     } catch (const SinkReached&) {
         std::vector<Vertex> path;
@@ -368,13 +368,13 @@ std::vector<Vertex> Roadmap::shortest_path(double& cost) {
     return {};
 }
 
-bool Roadmap::check_edge(Vertex a, Vertex b) {
+bool VamrmGraph::check_edge(Vertex a, Vertex b) {
     ++checked_edges_;
     if (!si_->checkMotion(graph_[a].state, graph_[b].state)) {
         boost::remove_edge(a, b, graph_);
         return true;
     }
-    RoadmapEdge& edge = graph_[boost::edge(a, b, graph_).first];
+    VamrmEdge& edge = graph_[boost::edge(a, b, graph_).first];
     const double exact = objective_->motionCost(graph_[a].state, graph_[b].state).value();
     const bool raised = exact > edge.weight;
     edge.weight = exact;
@@ -382,10 +382,10 @@ bool Roadmap::check_edge(Vertex a, Vertex b) {
     return raised;
 }
 
-RoadmapPath Roadmap::search() {
+VamrmPath VamrmGraph::search() {
     // Every round either returns or checks at least one unchecked edge, so it ends.
     for (;;) {
-        RoadmapPath path;
+        VamrmPath path;
         path.vertices = shortest_path(path.cost);
         if (path.empty()) {
             // The union-find only ever merges; resynchronise it with the removals so

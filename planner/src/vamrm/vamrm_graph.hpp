@@ -20,7 +20,7 @@
 
 namespace vam::planner::detail {
 
-struct RoadmapVertex {
+struct VamrmVertex {
     std::size_t pose = 0;
     int mode = 0;  ///< 1..8; 0 for the virtual source and sink
     ompl::base::State* state = nullptr;
@@ -31,14 +31,14 @@ struct RoadmapVertex {
 /// Switch edges are Valid from the start: both ends are valid poses of their modes.
 enum class EdgeStatus : std::uint8_t { Unchecked, Valid };
 
-struct RoadmapEdge {
+struct VamrmEdge {
     double weight = 0.0;
     EdgeStatus status = EdgeStatus::Unchecked;
 };
 
-using RoadmapGraph =
-    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, RoadmapVertex, RoadmapEdge>;
-using Vertex = boost::graph_traits<RoadmapGraph>::vertex_descriptor;
+using VamrmAdjacency =
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, VamrmVertex, VamrmEdge>;
+using Vertex = boost::graph_traits<VamrmAdjacency>::vertex_descriptor;
 constexpr Vertex kNoVertex = std::numeric_limits<Vertex>::max();
 
 struct PoseNode {
@@ -49,18 +49,18 @@ struct PoseNode {
 };
 
 /// A best path found by search(): the vertices between source and sink, in order.
-struct RoadmapPath {
+struct VamrmPath {
     std::vector<Vertex> vertices;
     double cost = std::numeric_limits<double>::infinity();
     bool empty() const { return vertices.empty(); }
 };
 
-class Roadmap {
+class VamrmGraph {
 public:
-    Roadmap(ompl::base::SpaceInformationPtr si, ompl::base::OptimizationObjectivePtr objective, double rho);
-    ~Roadmap();
-    Roadmap(const Roadmap&) = delete;
-    Roadmap& operator=(const Roadmap&) = delete;
+    VamrmGraph(ompl::base::SpaceInformationPtr si, ompl::base::OptimizationObjectivePtr objective, double rho);
+    ~VamrmGraph();
+    VamrmGraph(const VamrmGraph&) = delete;
+    VamrmGraph& operator=(const VamrmGraph&) = delete;
 
     /// Before a motion edge is added, its mode must be valid at `probes` interior points
     /// (1/2, 1/4, 3/4, ...), all modes of a neighbour at once through `valid_modes`.
@@ -102,11 +102,11 @@ public:
     bool maybe_connected();
     /// LazyPRM search: the cheapest source-sink path whose edges are all checked valid,
     /// checking and removing edges until one is found; empty when none exists.
-    RoadmapPath search();
+    VamrmPath search();
 
     const PoseNode& pose(std::size_t id) const { return poses_[id]; }
     std::size_t pose_count() const { return poses_.size(); }
-    const RoadmapGraph& graph() const { return graph_; }
+    const VamrmAdjacency& graph() const { return graph_; }
     Vertex source() const { return source_; }
     Vertex sink() const { return sink_; }
     bool has_source_edges() const { return boost::degree(source_, graph_) > 0; }
@@ -131,7 +131,7 @@ private:
     ompl::base::SpaceInformationPtr si_;
     ompl::base::OptimizationObjectivePtr objective_;
     double rho_;
-    RoadmapGraph graph_;
+    VamrmAdjacency graph_;
     Vertex source_, sink_;
     std::vector<PoseNode> poses_;
     std::vector<std::size_t> start_poses_, goal_poses_;

@@ -18,27 +18,27 @@
 namespace vam::planner {
 
 /// An arc: its ends as vertices, poses and mode bits, and its length (kSwitchArc for a switch).
-struct RoadmapArc {
+struct PreparedArc {
     std::uint32_t source = 0, target = 0;
     std::uint32_t source_pose = 0, target_pose = 0;
     std::uint8_t source_bit = 0, target_bit = 0;
     float length = 0.0f;
-    friend bool operator==(const RoadmapArc& a, const RoadmapArc& b) {
+    friend bool operator==(const PreparedArc& a, const PreparedArc& b) {
         return a.source == b.source && a.target == b.target && a.length == b.length;
     }
-    friend bool operator!=(const RoadmapArc& a, const RoadmapArc& b) { return !(a == b); }
+    friend bool operator!=(const PreparedArc& a, const PreparedArc& b) { return !(a == b); }
 };
 
-struct RoadmapGraph {
+struct PreparedGraph {
     const PreparedRoadmap::Data* d;
 };
 
-class RoadmapArcIterator
-    : public boost::iterator_facade<RoadmapArcIterator, RoadmapArc, boost::forward_traversal_tag, RoadmapArc> {
+class PreparedArcIterator
+    : public boost::iterator_facade<PreparedArcIterator, PreparedArc, boost::forward_traversal_tag, PreparedArc> {
 public:
-    RoadmapArcIterator() = default;
+    PreparedArcIterator() = default;
     /// The first arc of `u` (end: false) or the end of its arcs (end: true).
-    RoadmapArcIterator(const PreparedRoadmap::Data* d, std::uint32_t u, bool end) : d_(d) {
+    PreparedArcIterator(const PreparedRoadmap::Data* d, std::uint32_t u, bool end) : d_(d) {
         const PreparedRoadmap::Data::VertexAt at = d->at(u);
         arc_.source = u;
         arc_.source_pose = at.pose;
@@ -58,8 +58,8 @@ public:
 
 private:
     friend class boost::iterator_core_access;
-    RoadmapArc dereference() const {
-        RoadmapArc a = arc_;
+    PreparedArc dereference() const {
+        PreparedArc a = arc_;
         if (entry_ < entries_end_) {
             const std::uint32_t q = d_->neighbour[entry_];
             a.target_pose = q;
@@ -75,7 +75,7 @@ private:
         }
         return a;
     }
-    bool equal(const RoadmapArcIterator& o) const { return entry_ == o.entry_ && other_ == o.other_; }
+    bool equal(const PreparedArcIterator& o) const { return entry_ == o.entry_ && other_ == o.other_; }
     void increment() {
         if (entry_ < entries_end_)
             ++entry_;
@@ -97,24 +97,24 @@ private:
     }
 
     const PreparedRoadmap::Data* d_ = nullptr;
-    RoadmapArc arc_;
+    PreparedArc arc_;
     std::uint8_t bit_ = 0;
     std::uint32_t entry_ = 0, entries_end_ = 0, other_ = 0, others_end_ = 0;
 };
 
-struct RoadmapGraphTraversal : boost::incidence_graph_tag, boost::vertex_list_graph_tag {};
+struct PreparedGraphTraversal : boost::incidence_graph_tag, boost::vertex_list_graph_tag {};
 
 }  // namespace vam::planner
 
 namespace boost {
 template <>
-struct graph_traits<vam::planner::RoadmapGraph> {
+struct graph_traits<vam::planner::PreparedGraph> {
     using vertex_descriptor = std::uint32_t;
-    using edge_descriptor = vam::planner::RoadmapArc;
-    using out_edge_iterator = vam::planner::RoadmapArcIterator;
+    using edge_descriptor = vam::planner::PreparedArc;
+    using out_edge_iterator = vam::planner::PreparedArcIterator;
     using directed_category = directed_tag;
     using edge_parallel_category = allow_parallel_edge_tag;
-    using traversal_category = vam::planner::RoadmapGraphTraversal;
+    using traversal_category = vam::planner::PreparedGraphTraversal;
     using vertices_size_type = std::uint32_t;
     using edges_size_type = std::size_t;
     using degree_size_type = std::uint32_t;
@@ -128,16 +128,16 @@ struct graph_traits<vam::planner::RoadmapGraph> {
 
 namespace vam::planner {
 
-inline std::pair<RoadmapArcIterator, RoadmapArcIterator> out_edges(std::uint32_t u, const RoadmapGraph& g) {
-    return {RoadmapArcIterator(g.d, u, false), RoadmapArcIterator(g.d, u, true)};
+inline std::pair<PreparedArcIterator, PreparedArcIterator> out_edges(std::uint32_t u, const PreparedGraph& g) {
+    return {PreparedArcIterator(g.d, u, false), PreparedArcIterator(g.d, u, true)};
 }
-inline std::uint32_t out_degree(std::uint32_t u, const RoadmapGraph& g) {
+inline std::uint32_t out_degree(std::uint32_t u, const PreparedGraph& g) {
     std::uint32_t n = 0;
     for (auto [i, end] = out_edges(u, g); i != end; ++i) ++n;
     return n;
 }
-inline std::uint32_t source(const RoadmapArc& a, const RoadmapGraph&) { return a.source; }
-inline std::uint32_t target(const RoadmapArc& a, const RoadmapGraph&) { return a.target; }
-inline std::uint32_t num_vertices(const RoadmapGraph& g) { return g.d->vertex_count(); }
+inline std::uint32_t source(const PreparedArc& a, const PreparedGraph&) { return a.source; }
+inline std::uint32_t target(const PreparedArc& a, const PreparedGraph&) { return a.target; }
+inline std::uint32_t num_vertices(const PreparedGraph& g) { return g.d->vertex_count(); }
 
 }  // namespace vam::planner
