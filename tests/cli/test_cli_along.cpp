@@ -43,7 +43,7 @@ bool at(const nlohmann::json& w, const std::array<double, 3>& p) {
 
 }  // namespace
 
-TEST_CASE("vam plan --along schedules the file's poses and times them", "[cli][along]") {
+TEST_CASE("vam plan --along schedules the poses of its file and times them", "[cli][along]") {
     const fs::path dir = process_scratch_dir("cli_along", "schedules");
     spit(dir / "poses.csv", poses_csv(kLine));
     REQUIRE(run_vam("plan --along poses.csv --out plan.json --trajectory motion.csv --svg plan.svg", dir) == 0);

@@ -30,7 +30,7 @@ bool same_path(const ModePath& a, const ModePath& b) {
 
 }  // namespace
 
-TEST_CASE("plan along a pose path is plan_along's path with the request's memory budget", "[planner]") {
+TEST_CASE("plan along a pose path is the plan_along path with the memory budget of the request", "[planner]") {
     planner::PlanRequest r;
     r.set_along({deg_pose(4.2, 0.25, 10.0), deg_pose(5.925, 1.925, 10.0), deg_pose(6.8, 2.9, 0.0),
                  deg_pose(7.65, 3.6, 10.0)});
