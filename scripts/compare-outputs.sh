@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Checks that two builds of the vam program write the same outputs: every committed
 # planning query (benchmarks/queries/, 32 + 16 with scenes) planned under an iteration
-# budget with a fixed seed, with its trajectory CSV and plan.svg; the workspace tables
+# budget with a fixed seed, with its trajectory CSV and plan.svg; a given pose path's plan
+# (vam plan --along) with its trajectory, pictures and page; the workspace tables
 # (JSON and text) and their SVG maps; vam indices over a grid of poses in all modes.
 # Files are compared byte for byte, except the wall-clock figures (plan.json's
 # time_to_first_s and planning_time_s, "first solution after X s" and "(X s)" in messages, progress percentages), which
@@ -39,6 +40,13 @@ while IFS=, read -r id _class scene sx sy sphi gx gy gphi _rest; do
     --iterations 300 --seed 7 --out "$id.json" --svg "$id.svg"
 done < "$here/benchmarks/queries/scene_queries.csv"
 run_both demo plan --iterations 300 --seed 3 --out demo.json
+# A given pose path (no search: it runs in a planner-off tree too), timed, rescheduled by
+# time, with its pictures.
+for side in old new; do
+  printf 'x,y,phi_deg\n4.2,0.25,10\n5.925,1.925,10\n6.8,2.9,0\n7.65,3.6,10\n' > "$work/$side/along_poses.csv"
+done
+run_both along plan --along along_poses.csv --schedule time --out along.json --svg along.svg --trajectory along.csv \
+  --animate along.html
 
 # The workspace tables and maps (a coarser grid than the default, the same code).
 for side in old new; do mkdir -p "$work/$side/maps"; done
