@@ -61,6 +61,11 @@ inline bool has_subcommand(const std::string& name) {
            slurp(dir / "stdout.txt").find(" " + name + " [OPTIONS]") != std::string::npos;
 }
 
+/// Whether this build's `vam` has the planner: `vam roadmap` exists exactly then, while
+/// `vam plan` exists in every build (without the planner it plans only along a given
+/// pose path, --along).
+inline bool has_planner() { return has_subcommand("roadmap"); }
+
 /// Splits CSV text into rows of fields (no quoting: the project's CSV has none).
 inline std::vector<std::vector<std::string>> read_csv(const std::string& text) {
     std::vector<std::vector<std::string>> rows;

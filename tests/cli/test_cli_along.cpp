@@ -107,8 +107,7 @@ TEST_CASE("vam plan --along refuses what does not go with a given path naming th
 }
 
 TEST_CASE("vam plan without the planner plans only along a given path", "[cli][along]") {
-    // `vam roadmap` exists exactly when the planner is built.
-    if (has_subcommand("roadmap")) return;
+    if (has_planner()) return;
     const fs::path dir = process_scratch_dir("cli_along", "no_planner");
     CHECK(run_vam("plan --start 4.2,0.25,10 --goal 7.65,3.6,10 --out plan.json", dir) == kInvalidInput);
     const std::string err = slurp(dir / "stderr.txt");

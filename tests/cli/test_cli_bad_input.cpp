@@ -32,6 +32,7 @@ namespace {
 // Sanitizer builds run the suite several times slower: they get the smaller inputs.
 using vam::test::kSanitized;
 
+using vam::test::has_planner;
 using vam::test::has_subcommand;
 using vam::test::slurp;
 using vam::test::spit;
@@ -265,8 +266,8 @@ TEST_CASE("vam workspace: bad values, files and output paths", "[cli][bad-input]
 }
 
 TEST_CASE("vam plan: bad values, files and output paths", "[cli][bad-input][plan]") {
-    if (!has_subcommand("plan")) {
-        WARN("vam plan is not built; its bad-input matrix is skipped");
+    if (!has_planner()) {
+        WARN("built without the planner; the bad-input matrix of vam plan is skipped");
         return;
     }
     const fs::path dir = scratch("plan");
@@ -312,8 +313,8 @@ TEST_CASE("vam plan: bad values, files and output paths", "[cli][bad-input][plan
 }
 
 TEST_CASE("vam plan: an iteration budget and a seed give identical waypoints", "[cli][plan][determinism]") {
-    if (!has_subcommand("plan")) {
-        WARN("vam plan is not built; the determinism test is skipped");
+    if (!has_planner()) {
+        WARN("built without the planner; the determinism test of vam plan is skipped");
         return;
     }
     const fs::path dir = scratch("determinism");

@@ -142,7 +142,7 @@ TEST_CASE("vam plan --process-wrench draws the deflection alone without a dynami
     CHECK(number_after(line, "peak deflection ") == Approx(peak).epsilon(5e-3));
 }
 
-TEST_CASE("vam plan --schedule stiffness says in its summary what the schedule gained", "[cli][deflection][planner]") {
+TEST_CASE("vam plan --schedule stiffness says in its summary what the schedule gained", "[cli][deflection]") {
     const fs::path dir = process_scratch_dir("cli_deflection_plot", "schedule");
     spit(dir / "line.csv", "x,y,phi_deg\n4.6,1.2,-10\n5.5,4.5,-10\n");
     REQUIRE(run_vam("plan --geometry \"" + kStiffGeometry + "\" --along line.csv --process-wrench 0,-20,0 "

@@ -75,7 +75,7 @@ TEST_CASE("vam indices: no dynamics object, no new column", "[cli][dynamics][ind
 }
 
 TEST_CASE("vam plan --schedule time: never slower than the default, recorded in plan.json",
-          "[cli][dynamics][schedule][planner]") {
+          "[cli][dynamics][schedule]") {
     const fs::path dir = scratch_dir("cli_dynamics", "schedule_time");
     write(dir / "along.csv", "x,y,phi_deg\n4.6,2.6,12\n5.2,3.0,18\n5.5,2.7,22\n5.0,2.4,5\n");
     const std::string common = "plan --along along.csv --switch-duration 0.1 --trajectory t.csv ";

@@ -23,6 +23,7 @@
 namespace test_cli_limits {
 
 namespace fs = std::filesystem;
+using vam::test::has_planner;
 using vam::test::has_subcommand;
 using vam::test::run_vam;
 using vam::test::run_vam_within;
@@ -66,7 +67,7 @@ void require_refused(const std::string& args, const std::vector<std::string>& na
 }  // namespace
 
 TEST_CASE("vam plan --time beyond the clock: a bound, and a huge budget is not over at once", "[cli][limits][budget]") {
-    if (!has_subcommand("plan")) return;
+    if (!has_planner()) return;
     const fs::path dir = folder("time");
     // The clock counts nanoseconds in 64 bits: now + 1e10 s wrapped, and the demonstration
     // query reported "no path" at once.
@@ -79,7 +80,7 @@ TEST_CASE("vam plan --time beyond the clock: a bound, and a huge budget is not o
 }
 
 TEST_CASE("vam plan --max-memory above its bound is refused, whichever planner", "[cli][limits][budget]") {
-    if (!has_subcommand("plan")) return;
+    if (!has_planner()) return;
     const fs::path dir = folder("memory");
     for (const std::string planner : {"vamrm", "lattice"}) {
         require_refused(kQuery + " --planner " + planner + " --max-memory 2e13 --out o.json", {"--max-memory", "bound"}, dir);
@@ -89,7 +90,7 @@ TEST_CASE("vam plan --max-memory above its bound is refused, whichever planner",
 }
 
 TEST_CASE("vam plan: a scene beyond the vertex bound is refused, and one at the bound keeps --time", "[cli][limits][scene]") {
-    if (!has_subcommand("plan")) return;
+    if (!has_planner()) return;
     const fs::path dir = folder("scene");
     const auto circle = [](std::size_t n) {
         nlohmann::json pts = nlohmann::json::array();
@@ -123,7 +124,7 @@ TEST_CASE("vam workspace: a grid and phi step whose work takes hours are refused
 }
 
 TEST_CASE("vam plan: inputs that exhausted memory are refused up front, naming the bound", "[cli][limits][memory]") {
-    if (!has_subcommand("plan")) return;
+    if (!has_planner()) return;
     const fs::path dir = folder("memory_inputs");
     require_refused(kQuery + " --switch-cost 1.79e308 --out o.json", {"--switch-cost", "1.79e308", "bound 1000000"}, dir);
     require_refused(kQuery + " --trajectory t.csv --rate 1e6 --out o.json", {"--rate", "1e6", "bound 10000 Hz"}, dir);
@@ -151,7 +152,7 @@ TEST_CASE("vam design --design /dev/zero is refused at the input size limit, wri
 }
 
 TEST_CASE("vam plan: values that gave a silently wrong trajectory are refused", "[cli][limits][wrong]") {
-    if (!has_subcommand("plan")) return;
+    if (!has_planner()) return;
     const fs::path dir = folder("wrong");
     // Each gave a trajectory of 3 rows, or inf torques, with status 0.
     require_refused(kQuery + " --trajectory t.csv --rate 1e20 --out o.json", {"--rate", "bound"}, dir);
@@ -169,7 +170,7 @@ TEST_CASE("vam plan: values that gave a silently wrong trajectory are refused", 
 }
 
 TEST_CASE("vam: integer options are decimal and range-checked", "[cli][limits][parsing]") {
-    if (!has_subcommand("plan")) return;
+    if (!has_planner()) return;
     const fs::path dir = folder("integers");
     // "010" is ten (C would read eight), "0x10" is not a decimal number.
     REQUIRE(run_vam(kQuery + " --seed 010 --out o.json", dir) == 0);
@@ -183,7 +184,7 @@ TEST_CASE("vam: integer options are decimal and range-checked", "[cli][limits][p
 }
 
 TEST_CASE("vam plan: a layer number beyond int is refused, not truncated", "[cli][limits][scene]") {
-    if (!has_subcommand("plan")) return;
+    if (!has_planner()) return;
     const fs::path dir = folder("layers");
     // 4294967298 truncated to int is 2: the platform's layer.
     spit(dir / "s.json", R"({"obstacles": [{"circle": {"center": [9, 9], "radius": 0.1}, "layers": [4294967298]}]})");
@@ -205,7 +206,7 @@ TEST_CASE("vam workspace: a failed run takes away the SVG folder it made", "[cli
 }
 
 TEST_CASE("vam plan > /dev/full writes no plan.json", "[cli][limits][outputs]") {
-    if (!has_subcommand("plan")) return;
+    if (!has_planner()) return;
     const fs::path dir = folder("dev_full");
     const std::string command = "cd \"" + dir.string() + "\" && \"" VAM_CLI "\" " + kQuery + " --out p.json > /dev/full 2> stderr.txt";
     const int raw = std::system(command.c_str());
@@ -253,7 +254,7 @@ TEST_CASE("vam indices: the indices are invariant under a uniform scaling within
 }
 
 TEST_CASE("vam plan: start and goal 1e-13 apart give a trajectory, not an internal error", "[cli][limits][wrong]") {
-    if (!has_subcommand("plan")) return;
+    if (!has_planner()) return;
     const fs::path dir = folder("near_ends");
     // Was status 1, "a smoothed curve without pieces".
     REQUIRE(run_vam("plan --start 4.6,2.6,12 --goal 4.6000000000001,2.6,12 --iterations 300 --trajectory t.csv --out o.json",
@@ -265,7 +266,7 @@ TEST_CASE("vam plan: start and goal 1e-13 apart give a trajectory, not an intern
 }
 
 TEST_CASE("vam plan: bounds found while planning name the flag, not the library's field", "[cli][limits][messages]") {
-    if (!has_subcommand("plan")) return;
+    if (!has_planner()) return;
     const fs::path dir = folder("messages");
     // A slow joint at a high rate: more samples than the trajectory's bound.
     require_refused("plan --start 4.2,0.25,10 --goal 7.65,3.6,10 --iterations 3000 --trajectory t.csv "

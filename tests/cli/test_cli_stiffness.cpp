@@ -115,7 +115,7 @@ TEST_CASE("vam plan --max-deflection: every trajectory sample within the bound",
     }
 }
 
-TEST_CASE("vam plan: a pose path the deflection bound makes impossible is no path", "[cli][stiffness][planner]") {
+TEST_CASE("vam plan: a pose path the deflection bound makes impossible is no path", "[cli][stiffness]") {
     const fs::path dir = scratch_dir("cli_stiffness", "no_path");
     spit(dir / "line.csv", "x,y,phi_deg\n4.2,0.25,10\n5.925,1.925,10\n7.65,3.6,10\n");
     REQUIRE(run_vam(stiff_plan("--along line.csv --process-wrench 0,-20,0 --out p.json"), dir) == 0);
