@@ -1,19 +1,18 @@
-// Validation of plan requests and of their start and goal poses.
+// The query every plan answers (PlanQuery) and the checks of its start and goal.
 
-#include <algorithm>
-#include <cmath>
+#include "vam/path/plan_query.hpp"
+
+#include <cstddef>
 #include <cstdio>
-#include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
-#include "planner_internal.hpp"
 #include "vam/kinematics/error.hpp"
+#include "vam/kinematics/feasibility.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
-#include "vam/planner/objective.hpp"
-#include "vam/planner/planner.hpp"
 
-namespace vam::planner {
+namespace vam {
 namespace {
 
 /// Six significant digits: enough to tell poses apart in a message.
@@ -64,6 +63,13 @@ std::string describe_modes(const ModeEvaluator& evaluator, const Pose& pose, Mod
     return out;
 }
 
+
+void require_finite_pose(const std::string& what, const Pose& pose) {
+    require_finite(what + ".x", pose.x);
+    require_finite(what + ".y", pose.y);
+    require_finite(what + ".phi", pose.phi);
+}
+
 }  // namespace
 
 std::string describe_endpoint_problem(const std::string& what, const Pose& pose,
@@ -112,14 +118,6 @@ std::string describe_endpoint_problem(const std::string& what, const Pose& pose,
     return {};
 }
 
-namespace detail {
-
-void require_finite_pose(const std::string& what, const Pose& pose) {
-    require_finite(what + ".x", pose.x);
-    require_finite(what + ".y", pose.y);
-    require_finite(what + ".phi", pose.phi);
-}
-
 ModeSet endpoint_modes(const std::string& what, const Pose& pose, const std::optional<ActuatingMode>& mode,
                        const PlanningSettings& settings) {
     const std::string problem = describe_endpoint_problem(what, pose, mode, settings);
@@ -127,8 +125,6 @@ ModeSet endpoint_modes(const std::string& what, const Pose& pose, const std::opt
     if (mode) return ModeSet::of(*mode);
     return settings.planning_evaluator().valid_modes(pose);
 }
-
-}  // namespace detail
 
 void PlanQuery::set_along(std::vector<Pose> poses) {
     along = std::move(poses);
@@ -138,42 +134,16 @@ void PlanQuery::set_along(std::vector<Pose> poses) {
     }
 }
 
-void PlanRequest::validate() const {
-    detail::require_finite_pose("start", start);
-    detail::require_finite_pose("goal", goal);
+void PlanQuery::validate() const {
+    require_finite_pose("start", start);
+    require_finite_pose("goal", goal);
     if (!along.empty()) {
         if (along.size() < 2) throw_invalid("along", "a pose path needs at least two poses");
-        for (std::size_t i = 0; i < along.size(); ++i)
-            detail::require_finite_pose("along[" + std::to_string(i) + "]", along[i]);
+        for (std::size_t i = 0; i < along.size(); ++i) require_finite_pose("along[" + std::to_string(i) + "]", along[i]);
         const auto same = [](const Pose& a, const Pose& b) { return a.x == b.x && a.y == b.y && a.phi == b.phi; };
         if (!same(start, along.front()) || !same(goal, along.back()))
             throw_invalid("along", "its first and last poses must be start and goal (PlanQuery::set_along sets all three)");
     }
-    // Checked even when iterations bound the work: a negative limit is a mistake.
-    require_finite("time_limit_s", time_limit_s);
-    if (!(time_limit_s > 0.0)) throw_invalid("time_limit_s", "must be positive, got " + rounded_text(time_limit_s));
-    require_finite("max_wall_time_s", max_wall_time_s);
-    if (max_wall_time_s < 0.0)
-        throw_invalid("max_wall_time_s", "must be a number of seconds >= 0 (0: no cap), got " + rounded_text(max_wall_time_s));
-    if (seed == 0) throw_invalid("seed", "must be at least 1 (OMPL's generator cannot be seeded with 0)");
-    require_finite("max_memory_mb", max_memory_mb);
-    if (!(max_memory_mb >= kMinMemoryBudgetMb)) {
-        throw_invalid("max_memory_mb",
-                      "must be at least " + rounded_text(kMinMemoryBudgetMb) + " MB, got " + rounded_text(max_memory_mb));
-    }
-    // The planners count their budget in bytes (std::size_t): 1e7 MB keeps that exact.
-    if (max_memory_mb > 1e7)
-        throw_invalid("max_memory_mb", "must be at most 1e7 MB (10 TB), got " + rounded_text(max_memory_mb));
-    settings.validate();
-    if (objective == Objective::Duration) {
-        if (!timing)
-            throw_invalid("timing", "the duration objective times every candidate path: it needs the timing options "
-                                    "(velocity, acceleration and jerk limits, switch duration)");
-        if (!along.empty())
-            throw_invalid("objective", "duration plans a path; along a given pose path the modes are chosen by "
-                                       "duration with the schedule by time");
-    }
-    if (timing) timing->validate();
 }
 
-}  // namespace vam::planner
+}  // namespace vam
