@@ -43,6 +43,7 @@ endif()
 vam_feature_resolve(VAM_BUILD_BENCHMARKS "${benchmark_FOUND}" "Google Benchmark (Debian: libbenchmark-dev)"
   VAM_MICROBENCH_ENABLED)
 
+add_subdirectory(base)
 add_subdirectory(kinematics)
 add_subdirectory(elastostatics)
 add_subdirectory(design)

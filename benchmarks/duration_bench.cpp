@@ -30,7 +30,7 @@
 
 #include "duration_reference.hpp"
 #include "queries.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/trajectory/time_schedule.hpp"
 #include "vam/trajectory/trajectory.hpp"

@@ -11,7 +11,7 @@
 #include <tuple>
 #include <vector>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/path/verify.hpp"

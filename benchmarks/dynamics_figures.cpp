@@ -32,7 +32,7 @@
 #include "queries.hpp"
 #include "query_files.hpp"
 #include "vam/kinematics/dynamics.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/trajectory/time_schedule.hpp"
 #include "vam/trajectory/trajectory.hpp"

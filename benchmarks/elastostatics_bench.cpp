@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "vam/elastostatics/compliance.hpp"
-#include "vam/kinematics/parallel.hpp"
+#include "vam/base/parallel.hpp"
 #include "item_loop.hpp"
 #include "workload.hpp"
 

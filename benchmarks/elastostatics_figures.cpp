@@ -28,7 +28,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vam/elastostatics/compliance.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/indices.hpp"
 
 namespace {

@@ -32,7 +32,7 @@
 
 #include "queries.hpp"
 #include "vam/kinematics/feasibility.hpp"
-#include "vam/kinematics/parallel.hpp"
+#include "vam/base/parallel.hpp"
 #include "vam/planner/lattice.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/path/simplify.hpp"

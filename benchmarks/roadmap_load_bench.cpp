@@ -25,7 +25,7 @@
 
 #include "clock.hpp"
 #include "vam/io/files.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 
 namespace {

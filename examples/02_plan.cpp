@@ -5,7 +5,7 @@
 #include <exception>
 
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/planner.hpp"
 
 int main() {

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <exception>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/trajectory/trajectory.hpp"
 

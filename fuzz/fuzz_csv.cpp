@@ -8,7 +8,7 @@
 
 #include "vam/io/csv.hpp"
 #include "fuzz_support.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "fuzz_support.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/indices.hpp"
 
 namespace {

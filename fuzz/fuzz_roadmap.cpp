@@ -14,7 +14,7 @@
 #include <string>
 
 #include "fuzz_support.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 

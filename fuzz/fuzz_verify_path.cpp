@@ -11,7 +11,7 @@
 #include <cmath>
 
 #include "fuzz_support.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/path/verify.hpp"
 
 namespace {

@@ -5,7 +5,7 @@ find_package(Boost 1.71 REQUIRED)  # header-only Boost.Geometry for the scene's 
 find_package(hwy REQUIRED)
 
 vam_add_module(kinematics)
-target_link_libraries(vam_kinematics PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE Boost::headers)
+target_link_libraries(vam_kinematics PUBLIC vam::base Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE Boost::headers)
 find_package(Threads REQUIRED)
 target_link_libraries(vam_kinematics PRIVATE Threads::Threads)
 vam_precompile_headers(vam_kinematics Eigen/Dense nlohmann/json.hpp array string vector)

@@ -6,7 +6,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/scene.hpp"
 

@@ -3,7 +3,7 @@
 
 #include <cstdio>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam::cli {
 

@@ -11,7 +11,7 @@
 #include "vam/io/number_format.hpp"
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/indices.hpp"
-#include "vam/kinematics/input_file.hpp"
+#include "vam/base/input_file.hpp"
 #include "vam/kinematics/scene.hpp"
 
 namespace vam::cli {

@@ -22,7 +22,7 @@
 #include "table_flags.hpp"
 #include "vam/design/search.hpp"
 #include "vam/io/files.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/render/workspace_svg.hpp"
 
 namespace vam::cli {

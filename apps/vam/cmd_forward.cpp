@@ -18,7 +18,7 @@
 #include "cli_output.hpp"
 #include "commands.hpp"
 #include "vam/io/csv.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/forward_kinematics.hpp"
 #include "vam/requests/values.hpp"
 

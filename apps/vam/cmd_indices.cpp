@@ -10,7 +10,7 @@
 #include "help_tables.hpp"
 #include "table_flags.hpp"
 #include "vam/io/csv.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/indices.hpp"
 
 namespace vam::cli {

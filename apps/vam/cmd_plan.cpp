@@ -23,7 +23,7 @@
 #include "vam/io/deflection_document.hpp"
 #include "vam/io/files.hpp"
 #include "vam/io/trajectory_document.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/render/animation.hpp"
 #include "vam/render/deflection_plot.hpp"

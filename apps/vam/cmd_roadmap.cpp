@@ -14,7 +14,7 @@
 #include "table_flags.hpp"
 #include "vam/requests/plan.hpp"
 #include "vam/io/files.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 
 namespace vam::cli {

@@ -15,7 +15,7 @@
 #include "option_limits.hpp"
 #include "vam/requests/plan.hpp"
 #include "vam/requests/values.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 #include "vam/server/server.hpp"
 

@@ -25,7 +25,7 @@
 #include "table_flags.hpp"
 #include "vam/io/workspace_document.hpp"
 #include "vam/io/files.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/payload_capacity.hpp"
 #include "vam/kinematics/workspace.hpp"
 #include "vam/render/banded_map_svg.hpp"

@@ -3,7 +3,7 @@
 #include <limits>
 
 #include "vam/io/number_format.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam::cli {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <utility>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam::cli {
 

@@ -10,7 +10,7 @@
 #include "cli_output.hpp"
 #include "commands.hpp"
 #include "suggest.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/requests/values.hpp"
 
 namespace vam::cli {

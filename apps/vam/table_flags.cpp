@@ -5,7 +5,7 @@
 
 #include "cli_output.hpp"
 #include "vam/io/number_format.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam::cli {
 namespace {

@@ -6,10 +6,10 @@
 
 #include "grid_nodes.hpp"
 
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/number_text.hpp"
-#include "vam/kinematics/input_file.hpp"
-#include "vam/kinematics/json_document.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/number_text.hpp"
+#include "vam/base/input_file.hpp"
+#include "vam/base/json_document.hpp"
 #include "vam/kinematics/workspace.hpp"
 
 namespace vam::design {

@@ -10,9 +10,9 @@
 #include <cmath>
 
 #include "vam/kinematics/batch.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/number_text.hpp"
-#include "vam/kinematics/parallel.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/number_text.hpp"
+#include "vam/base/parallel.hpp"
 
 #include "grid_nodes.hpp"
 

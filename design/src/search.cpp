@@ -7,7 +7,7 @@
 
 #include <nlopt.hpp>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam::design {
 

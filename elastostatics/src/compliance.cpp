@@ -5,7 +5,7 @@
 
 #include <Eigen/Geometry>  // cross products
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "wrench_check.hpp"
 
 // Derivation (docs/elastostatics.md). In every mode each leg has two free hinges

@@ -2,7 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "wrench_check.hpp"
 
 namespace vam {

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam::io {
 namespace {

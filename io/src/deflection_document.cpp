@@ -4,7 +4,7 @@
 
 #include "vam/elastostatics/compliance.hpp"
 #include "vam/io/number_format.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/path/motion_check.hpp"
 
 namespace vam::io {

@@ -1,6 +1,6 @@
 #include "vam/io/pose_documents.hpp"
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/kinematics/joint_limits.hpp"
 #include "vam/kinematics/workspace.hpp"

@@ -1,6 +1,6 @@
 #include "vam/kinematics/actuating_mode.hpp"
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "actuator_limits_json.hpp"
 #include "json_fields.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam {
 

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "batch_kernel.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/parallel.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/parallel.hpp"
 
 namespace vam {
 

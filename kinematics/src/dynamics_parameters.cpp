@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "dynamics_checks.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
-#include "vam/kinematics/number_text.hpp"
+#include "vam/base/number_text.hpp"
 
 namespace vam {
 namespace detail {

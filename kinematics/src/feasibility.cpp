@@ -6,7 +6,7 @@
 
 #include "collision_model.hpp"
 #include "distance_kernel.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam {
 namespace {

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <complex>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/kinematics/jacobian.hpp"
-#include "vam/kinematics/parallel.hpp"
+#include "vam/base/parallel.hpp"
 #include "forward_circles.hpp"
 #include "real_roots.hpp"
 

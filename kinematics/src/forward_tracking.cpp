@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/forward_kinematics.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "forward_circles.hpp"

@@ -11,9 +11,9 @@
 #include "actuator_limits_json.hpp"
 #include "dynamics_json.hpp"
 #include "elastostatics_json.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/input_file.hpp"
-#include "vam/kinematics/json_document.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/input_file.hpp"
+#include "vam/base/json_document.hpp"
 
 namespace vam {
 namespace {

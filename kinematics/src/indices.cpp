@@ -5,7 +5,7 @@
 
 #include <Eigen/Dense>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/jacobian.hpp"
 #include "kappa.hpp"
 

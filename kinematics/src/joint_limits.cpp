@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "joint_angle_formulas.hpp"

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dynamics_checks.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam::detail {
 

@@ -25,7 +25,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "kappa.hpp"
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam {
 

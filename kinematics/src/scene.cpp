@@ -8,10 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "boost_geometry.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/input_file.hpp"
-#include "vam/kinematics/json_document.hpp"
-#include "vam/kinematics/number_text.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/input_file.hpp"
+#include "vam/base/json_document.hpp"
+#include "vam/base/number_text.hpp"
 
 namespace vam {
 namespace {

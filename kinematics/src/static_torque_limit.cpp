@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam {
 

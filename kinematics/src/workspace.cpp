@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "vam/kinematics/batch.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/parallel.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/parallel.hpp"
 
 namespace vam {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam {
 namespace {

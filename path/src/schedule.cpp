@@ -13,8 +13,8 @@
 #include "vam/elastostatics/compliance.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/path/verify.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/number_text.hpp"
+#include "vam/base/error.hpp"
+#include "vam/kinematics/pose_text.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 
 namespace vam {

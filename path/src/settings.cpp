@@ -4,8 +4,8 @@
 #include <string>
 
 #include "vam/elastostatics/deflection_limit.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/number_text.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/number_text.hpp"
 
 namespace vam {
 

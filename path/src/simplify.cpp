@@ -5,7 +5,7 @@
 
 #include "vam/path/screened_motion.hpp"
 #include "vam/path/motion_check.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam {
 namespace {

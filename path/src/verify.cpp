@@ -4,8 +4,9 @@
 #include <cstdio>
 #include <cstring>
 
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/number_text.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/number_text.hpp"
+#include "vam/kinematics/pose_text.hpp"
 #include <Eigen/LU>
 
 #include "vam/kinematics/inverse_kinematics.hpp"

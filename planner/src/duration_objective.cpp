@@ -15,10 +15,10 @@
 #include <string>
 
 #include "planner_internal.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
-#include "vam/kinematics/number_text.hpp"
-#include "vam/path/deadline.hpp"
+#include "vam/base/number_text.hpp"
+#include "vam/base/deadline.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/planner/duration_cache.hpp"
 #include "vam/planner/state_space.hpp"

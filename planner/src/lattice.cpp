@@ -14,9 +14,9 @@
 #include <boost/graph/astar_search.hpp>
 #include <boost/property_map/property_map.hpp>
 
-#include "vam/path/deadline.hpp"
+#include "vam/base/deadline.hpp"
 #include "vam/path/motion_check.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/state_space.hpp"
 #include "vam/path/angle.hpp"
 

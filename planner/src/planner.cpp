@@ -16,9 +16,9 @@
 #include <ompl/util/Time.h>
 
 #include "planner_internal.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/number_text.hpp"
-#include "vam/path/deadline.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/number_text.hpp"
+#include "vam/base/deadline.hpp"
 #include "vam/planner/duration.hpp"
 #include "vam/planner/objective.hpp"
 #include "vam/planner/roadmap.hpp"

@@ -12,7 +12,7 @@
 #include <ompl/util/Time.h>
 
 #include "planner_internal.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/lattice.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/path/schedule.hpp"

@@ -8,8 +8,9 @@
 #include <vector>
 
 #include "planner_internal.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
+#include "vam/kinematics/pose_text.hpp"
 #include "vam/planner/objective.hpp"
 #include "vam/planner/planner.hpp"
 

@@ -23,7 +23,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include "planner_internal.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/planner/roadmap.hpp"
 #include "vam/planner/state_space.hpp"

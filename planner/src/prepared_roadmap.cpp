@@ -11,8 +11,8 @@
 
 #include "planner_internal.hpp"
 #include "prepared_roadmap_data.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/number_text.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/number_text.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/planner/planner.hpp"
 

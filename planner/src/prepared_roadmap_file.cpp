@@ -31,9 +31,9 @@
 #include <xxhash.h>
 
 #include "prepared_roadmap_data.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/input_file.hpp"
-#include "vam/kinematics/number_text.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/input_file.hpp"
+#include "vam/base/number_text.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 
 namespace vam::planner {

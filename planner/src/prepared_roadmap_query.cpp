@@ -14,7 +14,7 @@
 #include "prepared_roadmap_data.hpp"
 #include "prepared_roadmap_graph.hpp"
 #include "vam/path/screened_motion.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/planner/prepared_roadmap.hpp"

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "prepared_roadmap_data.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/feasibility.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/kinematics/scene.hpp"

@@ -13,8 +13,8 @@
 #include <ompl/util/Time.h>
 
 #include "roadmap_graph.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/number_text.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/number_text.hpp"
 #include "vam/planner/state_space.hpp"
 #include "vam/planner/validity.hpp"
 

@@ -8,7 +8,7 @@
 #include <ompl/base/spaces/DiscreteStateSpace.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/path/angle.hpp"
 
 namespace ob = ompl::base;

@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "vam/path/motion_check.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/state_space.hpp"
 
 namespace ob = ompl::base;

@@ -2,10 +2,10 @@
 
 #include <cstdio>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/io/number_format.hpp"
 #include "vam/io/option_notes.hpp"
-#include "vam/kinematics/input_file.hpp"
+#include "vam/base/input_file.hpp"
 
 namespace vam::python {
 

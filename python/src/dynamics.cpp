@@ -9,7 +9,7 @@
 
 #include "convert.hpp"
 #include "vam/kinematics/dynamics.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace py = pybind11;
 

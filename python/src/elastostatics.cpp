@@ -13,8 +13,8 @@
 #include "convert.hpp"
 #include "pose_arrays.hpp"
 #include "vam/elastostatics/compliance.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/parallel.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/parallel.hpp"
 
 namespace py = pybind11;
 

@@ -18,9 +18,9 @@
 
 #include "convert.hpp"
 #include "mechanism.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/forward_kinematics.hpp"
-#include "vam/kinematics/parallel.hpp"
+#include "vam/base/parallel.hpp"
 #include "vam/requests/values.hpp"
 
 namespace vam::python {

@@ -14,9 +14,9 @@
 #include "convert.hpp"
 #include "mechanism.hpp"
 #include "pose_arrays.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/indices.hpp"
-#include "vam/kinematics/parallel.hpp"
+#include "vam/base/parallel.hpp"
 
 namespace vam::python {
 namespace {

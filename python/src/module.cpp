@@ -12,7 +12,7 @@
 #include "forward.hpp"
 #include "indices.hpp"
 #include "mechanism.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "workspace.hpp"
 #ifdef VAM_HAVE_PLANNER
 #include "plan.hpp"

@@ -14,7 +14,7 @@
 #include "vam/io/plan_document.hpp"
 #include "vam/io/trajectory_document.hpp"
 #include "convert.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/trajectory/time_schedule.hpp"
 #include "vam/trajectory/trajectory.hpp"

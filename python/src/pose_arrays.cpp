@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "convert.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam::python {
 namespace {

@@ -12,7 +12,7 @@
 #include "vam/io/files.hpp"
 #include "vam/io/plan_document.hpp"
 #include "vam/io/roadmap_repair_document.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 #include "vam/requests/plan.hpp"
 

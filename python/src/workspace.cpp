@@ -9,7 +9,7 @@
 #include "vam/io/workspace_document.hpp"
 #include "convert.hpp"
 #include "mechanism.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/workspace.hpp"
 
 namespace vam::python {

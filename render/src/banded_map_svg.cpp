@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/render/workspace_svg.hpp"
 
 namespace vam {

@@ -4,7 +4,7 @@
 #include <utility>
 #include <vector>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/render/palette.hpp"
 
 #include "svg_number.hpp"

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "vam/elastostatics/compliance.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/render/deflection_plot.hpp"
 
 namespace vam {

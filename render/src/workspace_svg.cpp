@@ -8,7 +8,7 @@
 #include <optional>
 #include <sstream>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 #include "svg_number.hpp"
 

@@ -12,7 +12,7 @@
 #include "vam/io/plan_document.hpp"
 #include "vam/io/roadmap_repair_document.hpp"
 #include "vam/io/trajectory_document.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/objective_kind.hpp"
 
 namespace vam::requests {

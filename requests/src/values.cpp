@@ -11,8 +11,8 @@
 #include "vam/io/csv.hpp"
 #include "vam/io/number_format.hpp"
 #include "vam/io/option_notes.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/input_file.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/input_file.hpp"
 
 namespace vam::requests {
 namespace {

@@ -1,7 +1,7 @@
 #include "deflection.hpp"
 
 #include "vam/elastostatics/compliance.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam::server {
 

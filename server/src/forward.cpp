@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/json_document.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/json_document.hpp"
 #include "vam/requests/values.hpp"
 
 namespace vam::server {

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/json_document.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/json_document.hpp"
 #include "vam/kinematics/workspace.hpp"
 #include "vam/requests/options.hpp"
 #include "vam/requests/values.hpp"

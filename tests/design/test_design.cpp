@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "vam/design/search.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace test_design {
 

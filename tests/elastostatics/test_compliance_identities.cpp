@@ -16,7 +16,7 @@
 #include "test_support.hpp"
 #include "vam/elastostatics/compliance.hpp"
 #include "vam/elastostatics/deflection_limit.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/jacobian.hpp"
 
 namespace test_compliance_identities {

@@ -11,7 +11,7 @@
 
 #include "input_errors.hpp"
 #include "vam/elastostatics/compliance.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 
 namespace test_elastostatics_parameters {

@@ -11,7 +11,8 @@
 #include <string>
 
 #include "vam/io/number_format.hpp"
-#include "vam/kinematics/number_text.hpp"
+#include "vam/base/number_text.hpp"
+#include "vam/kinematics/pose_text.hpp"
 
 namespace test_number_format {
 

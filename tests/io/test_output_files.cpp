@@ -21,7 +21,7 @@
 
 #include "test_files.hpp"
 #include "vam/io/files.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace test_output_files {
 

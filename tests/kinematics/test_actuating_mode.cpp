@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "vam/kinematics/actuating_mode.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace test_actuating_mode {
 

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 
 namespace test_actuator_limits {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/scene.hpp"

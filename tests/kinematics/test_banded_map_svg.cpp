@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/render/banded_map_svg.hpp"
 
 namespace test_banded_map_svg {

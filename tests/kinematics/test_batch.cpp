@@ -11,7 +11,7 @@
 
 #include "test_support.hpp"
 #include "vam/kinematics/batch.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/joint_limits.hpp"
 #include "vam/kinematics/workspace.hpp"
 

@@ -10,7 +10,7 @@
 
 #include "input_errors.hpp"
 #include "vam/kinematics/dynamics.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 
 namespace test_dynamics_parameters {

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "test_support.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/forward_kinematics.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "input_errors.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 
 namespace test_geometry {

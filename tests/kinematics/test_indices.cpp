@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 
 #include "test_support.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/jacobian.hpp"
 

@@ -5,7 +5,7 @@
 
 #include "input_errors.hpp"
 #include "test_support.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/joint_limits.hpp"
 

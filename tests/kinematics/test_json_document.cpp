@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
-#include "vam/kinematics/json_document.hpp"
+#include "vam/base/json_document.hpp"
 #include "vam/kinematics/scene.hpp"
 
 namespace test_json_document {

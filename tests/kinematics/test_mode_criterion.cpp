@@ -10,7 +10,7 @@
 #include <random>
 #include <string>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/indices.hpp"
 
 namespace test_mode_criterion {

@@ -10,8 +10,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/parallel.hpp"
+#include "vam/base/error.hpp"
+#include "vam/base/parallel.hpp"
 
 namespace test_parallel {
 

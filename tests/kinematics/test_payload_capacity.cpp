@@ -9,7 +9,7 @@
 #include <random>
 
 #include "vam/kinematics/dynamics.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/payload_capacity.hpp"
 

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "input_errors.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/scene.hpp"
 
 namespace test_scene {

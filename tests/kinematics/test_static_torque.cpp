@@ -13,7 +13,7 @@
 #include "test_support.hpp"
 #include "vam/kinematics/batch.hpp"
 #include "vam/kinematics/dynamics.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/indices.hpp"
 
 namespace test_static_torque {

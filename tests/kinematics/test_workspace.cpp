@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/workspace.hpp"
 #include "vam/render/workspace_svg.hpp"
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "vam/path/deadline.hpp"
+#include "vam/base/deadline.hpp"
 
 namespace test_deadline {
 

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "vam/kinematics/dynamics.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/static_torque_limit.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/path/verify.hpp"

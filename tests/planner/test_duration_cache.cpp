@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "committed_queries.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/planner/duration_cache.hpp"
 #include "vam/planner/planner.hpp"

@@ -19,7 +19,7 @@
 #include <Eigen/Core>
 
 #include "committed_queries.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/planner/duration.hpp"
 #include "vam/planner/planner.hpp"

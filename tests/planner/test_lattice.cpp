@@ -10,7 +10,7 @@
 #include <tuple>
 
 #include "switch_query.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/lattice.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/path/verify.hpp"

@@ -12,7 +12,7 @@
 #include <string>
 #include <thread>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/planner.hpp"
 
 namespace test_plan_cancel {

@@ -14,7 +14,7 @@
 #include "committed_scenes.hpp"
 #include "switch_query.hpp"
 #include "vam/io/files.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/scene.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/planner/planner.hpp"

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 
 namespace test_prepared_roadmap_load {

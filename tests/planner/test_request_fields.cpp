@@ -29,7 +29,7 @@
 #include <Eigen/Core>
 
 #include "committed_scenes.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/scene.hpp"
 #include "vam/path/settings.hpp"

@@ -14,7 +14,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/objective.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/planner/roadmap.hpp"

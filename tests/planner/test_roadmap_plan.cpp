@@ -9,7 +9,7 @@
 #include <string>
 
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/lattice.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/path/verify.hpp"

@@ -14,7 +14,7 @@
 #include <vector>
 
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/pose.hpp"
 #include "vam/planner/lattice.hpp"
 #include "vam/planner/planner.hpp"

@@ -10,7 +10,7 @@
 
 #include <ompl/base/ScopedState.h>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/state_space.hpp"
 
 namespace test_state_space {

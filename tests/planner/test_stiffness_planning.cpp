@@ -20,7 +20,7 @@
 #include <ompl/base/ScopedState.h>
 
 #include "vam/elastostatics/deflection_limit.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/path/schedule.hpp"

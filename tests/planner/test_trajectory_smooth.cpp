@@ -15,7 +15,7 @@
 
 #include "committed_queries.hpp"
 #include "trajectory_checks.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/trajectory/curve_validator.hpp"
 #include "vam/planner/planner.hpp"

@@ -7,7 +7,7 @@
 
 #include <ompl/base/ScopedState.h>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/state_space.hpp"
 #include "vam/planner/validity.hpp"
 

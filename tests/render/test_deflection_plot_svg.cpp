@@ -14,7 +14,7 @@
 
 #include "deflection_panel_read.hpp"
 #include "svg_parse.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/render/deflection_plot.hpp"
 #include "vam/render/torque_plot.hpp"
 

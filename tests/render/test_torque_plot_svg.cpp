@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "svg_parse.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/render/torque_plot.hpp"
 
 namespace test_torque_plot_svg {

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/path/settings.hpp"

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/trajectory/jerk_profile.hpp"
 #include "vam/trajectory/torque_constraint.hpp"
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <utility>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 #include "infinity.hpp"
 

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <string>
 
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/number_text.hpp"
+#include "vam/base/error.hpp"
+#include "vam/kinematics/pose_text.hpp"
 
 namespace vam::detail {
 

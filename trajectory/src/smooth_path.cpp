@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam {
 namespace {

@@ -7,7 +7,7 @@
 #include <tuple>
 #include <vector>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/path/verify.hpp"
 

@@ -2,7 +2,7 @@
 // Writing output files with the guarantee every front end (the vam program, the Python
 // module, the benchmarks) gives its users: a command's outputs are written all together
 // or not at all (docs/conventions.md section 6). Inputs are read by
-// vam/kinematics/input_file.hpp.
+// vam/base/input_file.hpp.
 
 #include <cstddef>
 #include <string>

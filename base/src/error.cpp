@@ -1,4 +1,4 @@
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 #include <cmath>
 

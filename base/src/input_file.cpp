@@ -1,4 +1,4 @@
-#include "vam/kinematics/input_file.hpp"
+#include "vam/base/input_file.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam {
 

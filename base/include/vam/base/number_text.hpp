@@ -1,12 +1,11 @@
 #pragma once
 // Numbers in messages: the shortest text that reads back to the same double
-// (std::to_chars), as vam::io::format_double writes them in files.
+// (std::to_chars), as vam::io::format_double writes them in files. A pose's text is
+// vam/kinematics/pose_text.hpp.
 
 #include <charconv>
 #include <string>
 #include <system_error>
-
-#include "vam/kinematics/pose.hpp"
 
 namespace vam {
 
@@ -16,11 +15,6 @@ inline std::string number_text(double value) {
     char buffer[32];
     const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof buffer, value);
     return r.ec == std::errc{} ? std::string(buffer, r.ptr) : std::string("nan");
-}
-
-/// "(x, y, phi deg)" with phi in degrees.
-inline std::string pose_text(const Pose& p) {
-    return "(" + number_text(p.x) + ", " + number_text(p.y) + ", " + number_text(rad_to_deg(p.phi)) + " deg)";
 }
 
 }  // namespace vam

@@ -1,11 +1,11 @@
-#include "vam/kinematics/json_document.hpp"
+#include "vam/base/json_document.hpp"
 
 #include <set>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 
 namespace vam {
 
