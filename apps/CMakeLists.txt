@@ -15,7 +15,7 @@ if(NOT TARGET vam::server)
 endif()
 add_executable(vam ${vam_cli_sources})
 set_target_properties(vam PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
-target_link_libraries(vam PRIVATE vam::kinematics vam::elastostatics vam::io vam::requests vam::render vam::design CLI11::CLI11
+target_link_libraries(vam PRIVATE vam::validity vam::elastostatics vam::io vam::requests vam::render vam::design CLI11::CLI11
   nlohmann_json::nlohmann_json)
 if(TARGET vam::planner)
   target_link_libraries(vam PRIVATE vam::planner vam::trajectory)

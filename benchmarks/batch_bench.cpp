@@ -1,4 +1,4 @@
-// The batch evaluator (vam/kinematics/batch.hpp) beside the scalar ModeEvaluator, per
+// The batch evaluator (vam/validity/batch.hpp) beside the scalar ModeEvaluator, per
 // pose, with the flops each pose costs and the machine's measured multiply-add
 // throughput, so that the distance from the machine's limit is a measured ratio; and
 // one VAM RDW evaluation of the design search (grid 201^2, phi every 1 deg over
@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "vam/design/rdw.hpp"
-#include "vam/kinematics/batch.hpp"
+#include "vam/validity/batch.hpp"
 #include "workload.hpp"
 
 namespace {

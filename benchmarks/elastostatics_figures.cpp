@@ -29,7 +29,7 @@
 
 #include "vam/elastostatics/compliance.hpp"
 #include "vam/base/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 
 namespace {
 

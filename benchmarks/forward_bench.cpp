@@ -20,7 +20,7 @@
 #include <CLI/CLI.hpp>
 
 #include "vam/kinematics/forward_kinematics.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "workload.hpp"
 
 namespace {

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "reference.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "workload.hpp"
 
 #ifdef VAM_HAVE_PLANNER

@@ -11,5 +11,5 @@ if(TARGET NLopt::nlopt_cxx)
 else()
   set(vam_nlopt_target NLopt::nlopt)
 endif()
-target_link_libraries(vam_design PUBLIC vam::kinematics
+target_link_libraries(vam_design PUBLIC vam::validity
   PRIVATE ${vam_nlopt_target} nlohmann_json::nlohmann_json Threads::Threads)

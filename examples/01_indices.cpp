@@ -2,7 +2,7 @@
 // actuating mode, and which modes are valid (kappa_F^-1 > 0.15 and psi < 75 degrees).
 #include <cstdio>
 
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/kinematics/jacobian.hpp"
 
 int main() {

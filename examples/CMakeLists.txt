@@ -6,7 +6,7 @@ foreach(src IN LISTS vam_api_examples)
     continue()  # the planning examples need the planner library
   endif()
   add_executable(example_${name} ${src})
-  target_link_libraries(example_${name} PRIVATE vam::kinematics)
+  target_link_libraries(example_${name} PRIVATE vam::validity)
   if(name MATCHES "plan")
     target_link_libraries(example_${name} PRIVATE vam::planner vam::trajectory)
   endif()

@@ -31,7 +31,7 @@ vam_add_fuzzer(fuzz_json)
 target_link_libraries(fuzz_json PRIVATE vam::kinematics)
 
 vam_add_fuzzer(fuzz_geometry)
-target_link_libraries(fuzz_geometry PRIVATE vam::kinematics)
+target_link_libraries(fuzz_geometry PRIVATE vam::validity)
 
 vam_add_fuzzer(fuzz_scene)
 target_link_libraries(fuzz_scene PRIVATE vam::kinematics)

@@ -6,7 +6,7 @@
 
 #include "fuzz_support.hpp"
 #include "vam/base/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 
 namespace {
 

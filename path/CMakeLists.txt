@@ -4,4 +4,4 @@
 # (Boost's Dijkstra, header-only), the simplifier and the angle helper.
 find_package(Boost 1.71 REQUIRED)
 vam_add_module(path)
-target_link_libraries(vam_path PUBLIC vam::kinematics vam::elastostatics PRIVATE Boost::headers)
+target_link_libraries(vam_path PUBLIC vam::validity vam::elastostatics PRIVATE Boost::headers)

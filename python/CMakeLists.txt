@@ -63,7 +63,7 @@ endif()
 pybind11_add_module(vam_python MODULE NO_EXTRAS ${vam_python_sources})
 set_target_properties(vam_python PROPERTIES OUTPUT_NAME vam LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_link_libraries(vam_python PRIVATE vam::kinematics vam::elastostatics vam::io nlohmann_json::nlohmann_json)
+target_link_libraries(vam_python PRIVATE vam::validity vam::elastostatics vam::io nlohmann_json::nlohmann_json)
 # vam::render for the colour palette the pictures share (vam.mode_colours).
 target_link_libraries(vam_python PRIVATE vam::render)
 target_compile_definitions(vam_python PRIVATE VAM_VERSION="${PROJECT_VERSION}")

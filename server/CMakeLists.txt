@@ -34,5 +34,5 @@ set_target_properties(vam_server PROPERTIES EXPORT_NAME server OUTPUT_NAME vam_s
 target_include_directories(vam_server
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(vam_server PUBLIC vam::kinematics PRIVATE vam::planner vam::trajectory vam::elastostatics vam::io vam::requests vam_httplib)
+target_link_libraries(vam_server PUBLIC vam::validity PRIVATE vam::planner vam::trajectory vam::elastostatics vam::io vam::requests vam_httplib)
 vam_target_options(vam_server)

@@ -11,7 +11,7 @@
 #include "table_flags.hpp"
 #include "vam/io/csv.hpp"
 #include "vam/base/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 
 namespace vam::cli {
 namespace {

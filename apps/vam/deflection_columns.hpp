@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 
 #include "vam/elastostatics/compliance.hpp"
-#include "vam/kinematics/workspace.hpp"
+#include "vam/validity/workspace.hpp"
 #include "vam/requests/values.hpp"
 
 namespace vam::cli {

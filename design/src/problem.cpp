@@ -10,7 +10,7 @@
 #include "vam/base/number_text.hpp"
 #include "vam/base/input_file.hpp"
 #include "vam/base/json_document.hpp"
-#include "vam/kinematics/workspace.hpp"
+#include "vam/validity/workspace.hpp"
 
 namespace vam::design {
 

@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "vam/kinematics/batch.hpp"
+#include "vam/validity/batch.hpp"
 #include "vam/base/error.hpp"
 #include "vam/base/number_text.hpp"
 #include "vam/base/parallel.hpp"

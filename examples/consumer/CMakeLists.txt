@@ -5,7 +5,7 @@ project(vam_consumer LANGUAGES CXX)
 find_package(vam 0.1 REQUIRED)
 
 add_executable(vam_consumer main.cpp)
-target_link_libraries(vam_consumer PRIVATE vam::kinematics)
+target_link_libraries(vam_consumer PRIVATE vam::validity)
 add_executable(vam_consumer_elastostatics elastostatics_main.cpp)
 target_link_libraries(vam_consumer_elastostatics PRIVATE vam::elastostatics)
 if(TARGET vam::planner)

@@ -1,7 +1,7 @@
 // Evaluates the paper's mechanism at its centre through the installed library.
 #include <cstdio>
 
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 
 int main() {
     const vam::Mechanism mechanism;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "vam/kinematics/payload_capacity.hpp"
+#include "vam/validity/payload_map.hpp"
 
 namespace vam::io {
 

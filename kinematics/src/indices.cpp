@@ -7,7 +7,7 @@
 
 #include "vam/base/error.hpp"
 #include "vam/kinematics/jacobian.hpp"
-#include "kappa.hpp"
+#include "vam/kinematics/kappa_terms.hpp"
 
 namespace vam {
 

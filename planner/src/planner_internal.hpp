@@ -13,7 +13,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/path/path.hpp"
 #include "vam/path/plan_result.hpp"
 #include "vam/path/settings.hpp"

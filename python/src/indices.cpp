@@ -15,7 +15,7 @@
 #include "mechanism.hpp"
 #include "pose_arrays.hpp"
 #include "vam/base/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/base/parallel.hpp"
 
 namespace vam::python {

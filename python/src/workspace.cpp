@@ -10,7 +10,7 @@
 #include "convert.hpp"
 #include "mechanism.hpp"
 #include "vam/base/error.hpp"
-#include "vam/kinematics/workspace.hpp"
+#include "vam/validity/workspace.hpp"
 
 namespace vam::python {
 namespace {

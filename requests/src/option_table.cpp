@@ -5,7 +5,7 @@
 
 #include "vam/design/search.hpp"
 #include "vam/io/number_format.hpp"
-#include "vam/kinematics/workspace.hpp"
+#include "vam/validity/workspace.hpp"
 #include "vam/path/settings.hpp"
 
 namespace vam::requests {

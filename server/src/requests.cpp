@@ -9,7 +9,7 @@
 
 #include "vam/base/error.hpp"
 #include "vam/base/json_document.hpp"
-#include "vam/kinematics/workspace.hpp"
+#include "vam/validity/workspace.hpp"
 #include "vam/requests/options.hpp"
 #include "vam/requests/values.hpp"
 

@@ -38,7 +38,7 @@
 #include "vam/io/trajectory_document.hpp"
 #include "vam/base/json_document.hpp"
 #include "vam/base/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/kinematics/jacobian.hpp"
 #include "vam/base/deadline.hpp"
 #include "vam/planner/planner.hpp"

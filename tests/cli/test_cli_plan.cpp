@@ -17,7 +17,7 @@
 
 #include "cli_support.hpp"
 
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 
 namespace test_cli_plan {
 

@@ -13,9 +13,9 @@
 
 #include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/kinematics/scene.hpp"
-#include "vam/kinematics/workspace.hpp"
+#include "vam/validity/workspace.hpp"
 
 namespace test_bad_input_library {
 

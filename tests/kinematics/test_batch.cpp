@@ -10,10 +10,10 @@
 #include <random>
 
 #include "test_support.hpp"
-#include "vam/kinematics/batch.hpp"
+#include "vam/validity/batch.hpp"
 #include "vam/base/error.hpp"
 #include "vam/kinematics/joint_limits.hpp"
-#include "vam/kinematics/workspace.hpp"
+#include "vam/validity/workspace.hpp"
 
 namespace test_batch {
 

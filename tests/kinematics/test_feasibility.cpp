@@ -11,7 +11,7 @@
 
 #include "test_support.hpp"
 #include "vam/kinematics/feasibility.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "../../kinematics/src/distance_kernel.hpp"
 
 namespace test_feasibility {

@@ -17,7 +17,7 @@
 #include "test_support.hpp"
 #include "vam/base/error.hpp"
 #include "vam/kinematics/forward_kinematics.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/kinematics/jacobian.hpp"
 

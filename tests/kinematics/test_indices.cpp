@@ -6,7 +6,7 @@
 
 #include "test_support.hpp"
 #include "vam/base/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/kinematics/jacobian.hpp"
 
 namespace test_indices {

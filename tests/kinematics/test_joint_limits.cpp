@@ -6,7 +6,7 @@
 #include "input_errors.hpp"
 #include "test_support.hpp"
 #include "vam/base/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/kinematics/joint_limits.hpp"
 
 namespace test_joint_limits {

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "vam/base/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 
 namespace test_mode_criterion {
 

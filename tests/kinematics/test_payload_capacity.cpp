@@ -10,8 +10,8 @@
 
 #include "vam/kinematics/dynamics.hpp"
 #include "vam/base/error.hpp"
-#include "vam/kinematics/indices.hpp"
-#include "vam/kinematics/payload_capacity.hpp"
+#include "vam/validity/mode_evaluator.hpp"
+#include "vam/validity/payload_map.hpp"
 
 namespace test_payload_capacity {
 

@@ -11,10 +11,10 @@
 
 #include "dynamics_reference.hpp"
 #include "test_support.hpp"
-#include "vam/kinematics/batch.hpp"
+#include "vam/validity/batch.hpp"
 #include "vam/kinematics/dynamics.hpp"
 #include "vam/base/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 
 namespace test_static_torque {
 

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "vam/base/error.hpp"
-#include "vam/kinematics/workspace.hpp"
+#include "vam/validity/workspace.hpp"
 #include "vam/render/workspace_svg.hpp"
 
 namespace test_workspace {

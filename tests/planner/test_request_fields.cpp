@@ -30,7 +30,7 @@
 
 #include "committed_scenes.hpp"
 #include "vam/base/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/kinematics/scene.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/planner/planner.hpp"

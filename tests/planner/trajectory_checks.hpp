@@ -11,7 +11,7 @@
 #include <sstream>
 #include <vector>
 
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/trajectory/trajectory.hpp"
 
 namespace vam::test {

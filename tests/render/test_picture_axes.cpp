@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "svg_parse.hpp"
-#include "vam/kinematics/payload_capacity.hpp"
+#include "vam/validity/payload_map.hpp"
 #include "vam/render/banded_map_svg.hpp"
 #include "vam/render/plan_svg.hpp"
 #include "vam/render/scene_svg.hpp"

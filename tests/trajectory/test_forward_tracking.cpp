@@ -12,7 +12,7 @@
 
 #include "vam/io/trajectory_document.hpp"
 #include "vam/kinematics/forward_kinematics.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/trajectory.hpp"
 

@@ -12,7 +12,7 @@
 #include <random>
 
 #include "vam/base/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/jerk_profile.hpp"
 #include "vam/trajectory/trajectory.hpp"

@@ -11,7 +11,7 @@
 #include <limits>
 
 #include "vam/base/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/trajectory.hpp"
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "vam/base/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/trajectory/time_schedule.hpp"

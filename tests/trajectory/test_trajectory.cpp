@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "vam/base/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/trajectory.hpp"

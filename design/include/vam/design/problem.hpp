@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "vam/kinematics/geometry.hpp"
-#include "vam/kinematics/indices.hpp"
-#include "vam/kinematics/workspace.hpp"
+#include "vam/validity/mode_evaluator.hpp"
+#include "vam/validity/workspace.hpp"
 
 namespace vam::design {
 

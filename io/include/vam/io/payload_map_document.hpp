@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/kinematics/scene.hpp"
 
 namespace vam::io {

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 
 namespace vam::io {
 

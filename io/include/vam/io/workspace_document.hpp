@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "vam/kinematics/workspace.hpp"
+#include "vam/validity/workspace.hpp"
 
 namespace vam::io {
 

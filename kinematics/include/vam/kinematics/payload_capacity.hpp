@@ -1,19 +1,18 @@
 #pragma once
 // What the motors can hold: the largest payload mass at P whose weight the actuators
-// hold statically within their torque limit, per mode, and its map over the position
-// plane (docs/dynamics.md, "Payload capacity").
+// hold statically within their torque limit, per mode (docs/dynamics.md, "Payload capacity"); its
+// map over the position plane is vam/validity/payload_map.hpp.
 
 #include <array>
-#include <cstdint>
 #include <memory>
 #include <optional>
-#include <vector>
 
 #include <Eigen/Core>
 
 #include "vam/kinematics/dynamics.hpp"
-#include "vam/kinematics/indices.hpp"
-#include "vam/kinematics/workspace.hpp"
+#include "vam/kinematics/actuating_mode.hpp"
+#include "vam/kinematics/geometry.hpp"
+#include "vam/kinematics/pose.hpp"
 
 namespace vam {
 
@@ -47,22 +46,6 @@ private:
 /// The largest M >= 0 with |a_i + M b_i| <= limit_i for i = 0..2 (0 when none, +infinity
 /// when unbounded): the capacity from tau_0 = a and the torque per kg b.
 double largest_payload(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const std::array<double, 3>& limit);
-
-/// The capacity over a grid at one orientation, where each mode is valid by the
-/// evaluator (its indices, joint limits and scene; not the torque criterion, which the
-/// capacity replaces: build the evaluator from a geometry without `max_torque`).
-struct PayloadMap {
-    PositionGrid grid;
-    double phi = 0.0;
-    /// kg per node: [0..7] the modes, [8] the VAM (best mode where any is valid);
-    /// +infinity where the mode (any mode, for the VAM) is not valid or has no static
-    /// torques; unbounded capacities are std::numeric_limits<double>::max().
-    std::array<std::vector<double>, 9> kg;
-    std::vector<int> best;  ///< the mode of the VAM's value, 0 where none
-};
-
-/// Throws vam::Error for a bad grid or phi.
-PayloadMap payload_map(const PayloadCapacity& capacity, const ModeEvaluator& kinematic, double phi, int grid);
 
 /// The mechanism without its torque limit (so that an evaluator built on it applies the
 /// indices, joint limits and scene alone).

@@ -5,7 +5,7 @@
 #include <array>
 #include <cstdint>
 
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/kinematics/pose.hpp"
 
 namespace vam::motion {

@@ -2,7 +2,7 @@
 // The motion check of a plan with a cheap screen in front of it (the simplifier and the
 // prepared roadmap's queries use it).
 
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/path/motion_check.hpp"
 
 namespace vam::motion {

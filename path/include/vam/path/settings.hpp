@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 
 #include "vam/kinematics/geometry.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/kinematics/scene.hpp"
 
 namespace vam {

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/path/path.hpp"
 
 namespace vam {

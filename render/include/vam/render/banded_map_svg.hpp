@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "vam/kinematics/workspace.hpp"
+#include "vam/validity/workspace.hpp"
 #include "vam/render/workspace_svg.hpp"
 
 namespace vam {

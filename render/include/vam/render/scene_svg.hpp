@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/kinematics/scene.hpp"
 #include "vam/render/palette.hpp"
 #include "vam/render/workspace_svg.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "vam/kinematics/workspace.hpp"
+#include "vam/validity/workspace.hpp"
 
 namespace vam {
 

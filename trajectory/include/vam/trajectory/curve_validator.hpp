@@ -5,7 +5,7 @@
 
 #include <optional>
 
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/path/settings.hpp"
 
 namespace vam {

@@ -15,7 +15,7 @@
 #include <cstdint>
 
 #include "batch_kernel.hpp"
-#include "kappa.hpp"
+#include "vam/kinematics/kappa_terms.hpp"
 
 #ifndef HWY_DISABLED_TARGETS
 #define HWY_DISABLED_TARGETS (HWY_SVE | HWY_SVE2 | HWY_SVE_256 | HWY_SVE2_128 | HWY_RVV)

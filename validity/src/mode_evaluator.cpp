@@ -26,8 +26,8 @@
 #include <limits>
 
 #include "vam/base/error.hpp"
-#include "vam/kinematics/indices.hpp"
-#include "kappa.hpp"
+#include "vam/validity/mode_evaluator.hpp"
+#include "vam/kinematics/kappa_terms.hpp"
 
 namespace vam {
 namespace {

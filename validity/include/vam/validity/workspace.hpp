@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 
 namespace vam {
 

@@ -1,7 +1,7 @@
 // BatchEvaluator: the constants of the SIMD kernel (batch_kernel.cpp), the cosines of
 // the orientations, and the split of a batch over threads.
 
-#include "vam/kinematics/batch.hpp"
+#include "vam/validity/batch.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -12,7 +12,7 @@
 #include <memory>
 #include <vector>
 
-#include "vam/kinematics/indices.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 
 namespace vam {
 

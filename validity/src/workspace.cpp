@@ -1,11 +1,11 @@
 // Workspace analysis (paper section 3, Tables 2 and 3, Figures 3 and 4).
 
-#include "vam/kinematics/workspace.hpp"
+#include "vam/validity/workspace.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "vam/kinematics/batch.hpp"
+#include "vam/validity/batch.hpp"
 #include "vam/base/error.hpp"
 #include "vam/base/parallel.hpp"
 
