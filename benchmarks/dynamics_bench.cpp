@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 #include "item_loop.hpp"
 #include "workload.hpp"
 

@@ -31,7 +31,7 @@
 #include "clock.hpp"
 #include "queries.hpp"
 #include "query_files.hpp"
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 #include "vam/base/error.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/trajectory/time_schedule.hpp"

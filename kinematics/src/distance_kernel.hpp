@@ -14,8 +14,6 @@
 
 namespace vam::detail {
 
-inline double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
-
 inline double point_segment_sq(const Vec2& p, const Vec2& a, const Vec2& b) {
     const Vec2 d = b - a, w = p - a;
     const double len_sq = d.squaredNorm();

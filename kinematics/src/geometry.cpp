@@ -7,7 +7,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "distance_kernel.hpp"
 #include "actuator_limits_json.hpp"
 #include "dynamics_json.hpp"
 #include "elastostatics_json.hpp"

@@ -4,7 +4,6 @@
 
 #include <Eigen/Dense>
 
-#include "distance_kernel.hpp"
 
 namespace vam {
 namespace {

@@ -8,7 +8,7 @@
 #include <pybind11/numpy.h>
 
 #include "convert.hpp"
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 #include "vam/base/error.hpp"
 
 namespace py = pybind11;

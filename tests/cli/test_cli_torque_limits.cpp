@@ -18,7 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 
 namespace test_cli_torque_limits {
 

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "dynamics_reference.hpp"
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 #include "vam/kinematics/jacobian.hpp"
 
 namespace test_dynamics_energy {

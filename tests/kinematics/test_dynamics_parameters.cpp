@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "input_errors.hpp"
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 #include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 

@@ -1,4 +1,4 @@
-// The payload capacity (vam/kinematics/payload_capacity.hpp) against an independent
+// The payload capacity (vam/dynamics/payload_capacity.hpp) against an independent
 // model: the same geometry with the capacity added to the platform's own mass (at P).
 // At the capacity the worst actuator sits on its limit; a little more exceeds it.
 
@@ -8,7 +8,7 @@
 #include <limits>
 #include <random>
 
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 #include "vam/base/error.hpp"
 #include "vam/validity/mode_evaluator.hpp"
 #include "vam/validity/payload_map.hpp"

@@ -12,7 +12,7 @@
 #include "dynamics_reference.hpp"
 #include "test_support.hpp"
 #include "vam/validity/batch.hpp"
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 #include "vam/base/error.hpp"
 #include "vam/validity/mode_evaluator.hpp"
 

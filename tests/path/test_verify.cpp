@@ -6,9 +6,9 @@
 #include <cmath>
 #include <random>
 
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 #include "vam/base/error.hpp"
-#include "vam/kinematics/static_torque_limit.hpp"
+#include "vam/dynamics/static_torque_limit.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/path/verify.hpp"
 

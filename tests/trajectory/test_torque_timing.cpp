@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 #include "vam/base/error.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/path/settings.hpp"

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "vam/io/trajectory_document.hpp"
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 #include "vam/validity/mode_evaluator.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/trajectory.hpp"

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 
 namespace vam::detail {
 

@@ -20,7 +20,7 @@
 #include <Eigen/Core>
 
 #include "trajectory_timing.hpp"
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 #include "vam/trajectory/smooth_path.hpp"
 #include "vam/trajectory/time_optimal.hpp"
 

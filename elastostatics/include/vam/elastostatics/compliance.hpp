@@ -1,7 +1,7 @@
 #pragma once
 // Elastostatics of the VAM (docs/elastostatics.md): how far the platform gives under a
 // static wrench in each actuating mode. An immutable ElastostaticModel, an
-// ElastostaticData scratch, and free functions, as the dynamics (vam/kinematics/dynamics.hpp).
+// ElastostaticData scratch, and free functions, as the dynamics (vam/dynamics/dynamics.hpp).
 //
 // Units: the pose is a vam::Pose as everywhere in the library (geometry units, radians);
 // everything else is SI. The wrench w = (f_x, f_y, m_z) acts on the platform at P (N, N m,

@@ -1,7 +1,7 @@
 #pragma once
 // The deflection criterion of validity (docs/elastostatics.md): under a process wrench w,
 // a pose is valid in mode m only where the translation |(dx, dy)| of P under w in m is
-// at most a bound. Shaped as StaticTorqueLimit (vam/kinematics/static_torque_limit.hpp),
+// at most a bound. Shaped as StaticTorqueLimit (vam/dynamics/static_torque_limit.hpp),
 // so that a validity rule can apply either: both are a ModeCriterion
 // (vam/kinematics/mode_criterion.hpp) that ModeEvaluator::with_criterion adds.
 

@@ -17,6 +17,11 @@ namespace vam {
 
 using Vec2 = Eigen::Vector2d;
 
+namespace detail {
+/// The z component of u x v for plane vectors.
+inline double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
+}  // namespace detail
+
 /// How delta_i is measured. Relative: angle of B_iC_i relative to A_iB_i, as in the
 /// paper's Eqs. (1)-(3) (the default; the paper's tables use it). Parallelogram: the
 /// absolute direction of B_iC_i, as the hardware's base-mounted parallelogram drives it.

@@ -10,7 +10,7 @@
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/SpaceInformation.h>
 
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 #include "vam/path/path.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/trajectory.hpp"

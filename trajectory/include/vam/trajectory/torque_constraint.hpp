@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 #include "vam/trajectory/smooth_path.hpp"
 #include "vam/trajectory/time_optimal.hpp"
 

@@ -2,7 +2,7 @@
 // The validity rule (docs/conventions.md section 3): a pose is valid in a mode when it is
 // reachable and feasible (joint limits, the scene: vam/kinematics/feasibility.hpp), its
 // indices pass the thresholds (vam/kinematics/indices.hpp) and every per-mode criterion
-// passes (the static torque limit, vam/kinematics/static_torque_limit.hpp, and those of
+// passes (the static torque limit, vam/dynamics/static_torque_limit.hpp, and those of
 // with_criterion(): vam/kinematics/mode_criterion.hpp).
 
 #include <array>
@@ -18,7 +18,7 @@
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/kinematics/mode_criterion.hpp"
 #include "vam/kinematics/pose.hpp"
-#include "vam/kinematics/static_torque_limit.hpp"
+#include "vam/dynamics/static_torque_limit.hpp"
 
 namespace vam {
 

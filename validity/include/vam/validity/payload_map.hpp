@@ -1,11 +1,11 @@
 #pragma once
-// The payload capacity (vam/kinematics/payload_capacity.hpp) mapped over the position
+// The payload capacity (vam/dynamics/payload_capacity.hpp) mapped over the position
 // plane where an evaluator finds each mode valid (docs/dynamics.md, "Payload capacity").
 
 #include <array>
 #include <vector>
 
-#include "vam/kinematics/payload_capacity.hpp"
+#include "vam/dynamics/payload_capacity.hpp"
 #include "vam/validity/mode_evaluator.hpp"
 #include "vam/validity/workspace.hpp"
 

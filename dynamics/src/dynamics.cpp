@@ -1,10 +1,9 @@
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 
 #include <cmath>
 
 #include <Eigen/Geometry>  // cross products
 
-#include "distance_kernel.hpp"
 
 // Derivation (docs/dynamics.md). Leg i: r1 = B - A, r2 = C - B, alpha and theta the
 // absolute directions of r1 and r2, u = C - P, E the rotation by +90 degrees.

@@ -1,6 +1,6 @@
 // The payload capacity of docs/dynamics.md, "Payload capacity".
 
-#include "vam/kinematics/payload_capacity.hpp"
+#include "vam/dynamics/payload_capacity.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 #include "vam/kinematics/actuating_mode.hpp"
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/pose.hpp"

@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 
 #include "vam/kinematics/actuating_mode.hpp"
-#include "vam/kinematics/dynamics.hpp"
+#include "vam/dynamics/dynamics.hpp"
 #include "vam/kinematics/mode_criterion.hpp"
 #include "vam/kinematics/pose.hpp"
 

@@ -1,6 +1,6 @@
 // Static torques against the actuators' limit (docs/conventions.md section 11).
 
-#include "vam/kinematics/static_torque_limit.hpp"
+#include "vam/dynamics/static_torque_limit.hpp"
 
 #include <cmath>
 #include <cstdio>
