@@ -46,6 +46,7 @@ vam_feature_resolve(VAM_BUILD_BENCHMARKS "${benchmark_FOUND}" "Google Benchmark 
 add_subdirectory(base)
 add_subdirectory(kinematics)
 add_subdirectory(dynamics)
+add_subdirectory(collision)
 add_subdirectory(validity)
 add_subdirectory(elastostatics)
 add_subdirectory(design)

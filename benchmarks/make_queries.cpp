@@ -31,7 +31,7 @@
 #include <CLI/CLI.hpp>
 
 #include "queries.hpp"
-#include "vam/kinematics/feasibility.hpp"
+#include "vam/collision/feasibility.hpp"
 #include "vam/base/parallel.hpp"
 #include "vam/planner/lattice.hpp"
 #include "vam/planner/planner.hpp"

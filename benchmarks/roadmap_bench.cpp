@@ -27,7 +27,7 @@
 #include "queries.hpp"
 #include "query_files.hpp"
 #include "vam/io/files.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 

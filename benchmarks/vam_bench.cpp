@@ -25,7 +25,7 @@
 
 #include "bench_run.hpp"
 #include "ompl_log.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 #include "queries.hpp"
 #include "query_files.hpp"

@@ -8,7 +8,7 @@
 # module's library (its include paths and dependencies); a header that includes a module
 # this tree does not build (the planner's, with -DVAM_BUILD_PLANNER=OFF) is skipped.
 
-set(vam_header_check_modules base kinematics dynamics validity elastostatics design path trajectory io render planner requests server)
+set(vam_header_check_modules base kinematics dynamics collision validity elastostatics design path trajectory io render planner requests server)
 set(vam_header_check_sources)
 set(vam_header_check_links)
 foreach(module IN LISTS vam_header_check_modules)

@@ -1,7 +1,7 @@
 include(CMakePackageConfigHelpers)
 
 set(VAM_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/vam")
-set(vam_export_targets vam_base vam_kinematics vam_dynamics vam_validity vam_elastostatics vam_design vam_path vam_trajectory vam_io vam_render
+set(vam_export_targets vam_base vam_kinematics vam_dynamics vam_collision vam_validity vam_elastostatics vam_design vam_path vam_trajectory vam_io vam_render
   vam_requests)
 if(TARGET vam_planner)
   list(APPEND vam_export_targets vam_planner)
@@ -12,7 +12,7 @@ install(TARGETS ${vam_export_targets} EXPORT vamTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY base/include/vam kinematics/include/vam dynamics/include/vam validity/include/vam elastostatics/include/vam io/include/vam design/include/vam path/include/vam
+install(DIRECTORY base/include/vam kinematics/include/vam dynamics/include/vam collision/include/vam validity/include/vam elastostatics/include/vam io/include/vam design/include/vam path/include/vam
   trajectory/include/vam render/include/vam requests/include/vam DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(TARGET vam_planner)
   install(DIRECTORY planner/include/vam DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

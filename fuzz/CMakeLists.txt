@@ -34,7 +34,7 @@ vam_add_fuzzer(fuzz_geometry)
 target_link_libraries(fuzz_geometry PRIVATE vam::validity)
 
 vam_add_fuzzer(fuzz_scene)
-target_link_libraries(fuzz_scene PRIVATE vam::kinematics)
+target_link_libraries(fuzz_scene PRIVATE vam::collision)
 
 vam_add_fuzzer(fuzz_verify_path)
 target_link_libraries(fuzz_verify_path PRIVATE vam::path)

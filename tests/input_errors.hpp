@@ -8,7 +8,7 @@
 
 #include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 
 namespace vam::test {
 

@@ -5,7 +5,7 @@
 find_package(hwy REQUIRED)  # Google Highway: SIMD with run-time dispatch (batch_kernel.cpp)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 vam_add_module(validity)
-target_link_libraries(vam_validity PUBLIC vam::dynamics Eigen3::Eigen PRIVATE hwy::hwy)
+target_link_libraries(vam_validity PUBLIC vam::dynamics vam::collision Eigen3::Eigen PRIVATE hwy::hwy)
 vam_precompile_headers(vam_validity Eigen/Dense array string vector)
 # The kernel re-includes itself once per SIMD target (HWY_TARGET_INCLUDE), and must
 # compute the scalar evaluator's bits: no contraction into fused multiply-adds.

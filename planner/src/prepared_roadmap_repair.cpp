@@ -23,9 +23,9 @@
 
 #include "prepared_roadmap_data.hpp"
 #include "vam/base/error.hpp"
-#include "vam/kinematics/feasibility.hpp"
+#include "vam/collision/feasibility.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 
 namespace vam::planner {

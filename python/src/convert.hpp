@@ -12,7 +12,7 @@
 
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/indices.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 
 namespace vam::python {
 

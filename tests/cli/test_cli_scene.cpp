@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
-#include "vam/kinematics/feasibility.hpp"
+#include "vam/collision/feasibility.hpp"
 
 namespace test_cli_scene {
 

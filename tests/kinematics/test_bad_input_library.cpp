@@ -14,7 +14,7 @@
 #include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 #include "vam/validity/mode_evaluator.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 #include "vam/validity/workspace.hpp"
 
 namespace test_bad_input_library {

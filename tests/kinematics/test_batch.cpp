@@ -12,7 +12,7 @@
 #include "test_support.hpp"
 #include "vam/validity/batch.hpp"
 #include "vam/base/error.hpp"
-#include "vam/kinematics/joint_limits.hpp"
+#include "vam/collision/joint_limit_checks.hpp"
 #include "vam/validity/workspace.hpp"
 
 namespace test_batch {

@@ -10,9 +10,9 @@
 #include <boost/geometry/geometries/segment.hpp>
 
 #include "test_support.hpp"
-#include "vam/kinematics/feasibility.hpp"
+#include "vam/collision/feasibility.hpp"
 #include "vam/validity/mode_evaluator.hpp"
-#include "../../kinematics/src/distance_kernel.hpp"
+#include "../../collision/src/distance_kernel.hpp"
 
 namespace test_feasibility {
 
@@ -323,7 +323,7 @@ TEST_CASE("no tunnelling through a joint limit: a joint cannot leave and re-ente
     CHECK(Feasibility(Mechanism(g), nullptr).check_motion(a, b).feasible);
 }
 
-// The hand-written distance kernel (kinematics/src/distance_kernel.hpp) against
+// The hand-written distance kernel (collision/src/distance_kernel.hpp) against
 // Boost.Geometry on random segments, triangles and polygons.
 TEST_CASE("the distance kernel agrees with Boost.Geometry on random cases") {
     namespace bg = boost::geometry;

@@ -7,7 +7,7 @@
 #include "test_support.hpp"
 #include "vam/base/error.hpp"
 #include "vam/validity/mode_evaluator.hpp"
-#include "vam/kinematics/joint_limits.hpp"
+#include "vam/collision/joint_limit_checks.hpp"
 
 namespace test_joint_limits {
 

@@ -10,7 +10,7 @@
 #include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 #include "vam/base/json_document.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 
 namespace test_json_document {
 

@@ -4,7 +4,7 @@
 
 #include "input_errors.hpp"
 #include "vam/base/error.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 
 namespace test_scene {
 

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 
 namespace vam::test {
 

@@ -15,7 +15,7 @@
 #include "switch_query.hpp"
 #include "vam/io/files.hpp"
 #include "vam/base/error.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/planner/prepared_roadmap.hpp"

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "switch_query.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 #include "vam/path/simplify.hpp"

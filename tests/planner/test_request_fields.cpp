@@ -31,7 +31,7 @@
 #include "committed_scenes.hpp"
 #include "vam/base/error.hpp"
 #include "vam/validity/mode_evaluator.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/planner/prepared_roadmap.hpp"

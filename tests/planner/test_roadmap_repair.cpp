@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "committed_scenes.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/planner/prepared_roadmap.hpp"
 

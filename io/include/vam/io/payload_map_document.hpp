@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vam/validity/mode_evaluator.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 
 namespace vam::io {
 

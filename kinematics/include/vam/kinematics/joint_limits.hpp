@@ -2,7 +2,8 @@
 // Joint angles and joint limits (docs/conventions.md section 7). The paper's mechanism has none; a
 // real one has a limited parallelogram range, elbows that must not fold onto their
 // link and platform joints that turn only so far. A pose outside a limit is
-// infeasible in every actuating mode.
+// infeasible in every actuating mode. The geometry carries the limits; the checks
+// of a posture against them are vam/collision/joint_limit_checks.hpp.
 
 #include <array>
 #include <optional>
@@ -48,25 +49,5 @@ struct JointAngles {
     std::array<double, 3> delta{};
 };
 JointAngles joint_angles(const Mechanism& mechanism, const Posture& posture);
-
-/// One joint outside its limit.
-struct LimitViolation {
-    std::string joint;   ///< "alpha", "elbow", "absolute_distal" or "platform"
-    int leg = 0;         ///< 0-based; messages number legs from 1
-    double angle_deg = 0.0;  ///< in (-180, 180]
-    AngleInterval limit;
-    /// e.g. "elbow of leg 1 at 171.2° is outside [-170, 170]".
-    std::string describe() const;
-};
-
-/// The first joint (alpha, elbow, absolute_distal, platform; legs in order) outside
-/// its limit, or nothing.
-std::optional<LimitViolation> first_limit_violation(const JointLimits& limits, const JointAngles& angles);
-std::optional<LimitViolation> first_limit_violation(const Mechanism& mechanism, const Posture& posture);
-bool within_joint_limits(const Mechanism& mechanism, const Posture& posture);
-
-/// The smallest margin_deg() over every limited joint, in radians (+infinity without
-/// limits): how far the nearest joint can turn before it leaves its interval.
-double joint_limit_margin(const JointLimits& limits, const JointAngles& angles);
 
 }  // namespace vam

@@ -10,7 +10,7 @@
 
 #include "vam/kinematics/geometry.hpp"
 #include "vam/validity/mode_evaluator.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 
 namespace vam {
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "vam/kinematics/geometry.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 #include "vam/trajectory/trajectory.hpp"
 
 namespace vam {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "vam/validity/mode_evaluator.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 #include "vam/render/palette.hpp"
 #include "vam/render/workspace_svg.hpp"
 

@@ -22,7 +22,7 @@
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/pose.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 #include "vam/requests/options.hpp"
 
 namespace vam::requests {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "vam/kinematics/geometry.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 
 namespace vam::planner {
 class PreparedRoadmap;

@@ -1,6 +1,6 @@
 #pragma once
 // The validity rule (docs/conventions.md section 3): a pose is valid in a mode when it is
-// reachable and feasible (joint limits, the scene: vam/kinematics/feasibility.hpp), its
+// reachable and feasible (joint limits, the scene: vam/collision/feasibility.hpp), its
 // indices pass the thresholds (vam/kinematics/indices.hpp) and every per-mode criterion
 // passes (the static torque limit, vam/dynamics/static_torque_limit.hpp, and those of
 // with_criterion(): vam/kinematics/mode_criterion.hpp).
@@ -13,7 +13,7 @@
 #include <Eigen/Core>
 
 #include "vam/kinematics/actuating_mode.hpp"
-#include "vam/kinematics/feasibility.hpp"
+#include "vam/collision/feasibility.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/kinematics/mode_criterion.hpp"

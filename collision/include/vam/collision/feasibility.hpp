@@ -11,8 +11,8 @@
 #include <string>
 
 #include "vam/kinematics/inverse_kinematics.hpp"
-#include "vam/kinematics/joint_limits.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/joint_limit_checks.hpp"
+#include "vam/collision/scene.hpp"
 
 namespace vam {
 

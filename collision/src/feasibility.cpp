@@ -1,4 +1,4 @@
-#include "vam/kinematics/feasibility.hpp"
+#include "vam/collision/feasibility.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "boost_geometry.hpp"
-#include "vam/kinematics/feasibility.hpp"
+#include "vam/collision/feasibility.hpp"
 
 namespace vam {
 
