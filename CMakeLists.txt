@@ -43,7 +43,11 @@ endif()
 vam_feature_resolve(VAM_BUILD_BENCHMARKS "${benchmark_FOUND}" "Google Benchmark (Debian: libbenchmark-dev)"
   VAM_MICROBENCH_ENABLED)
 
+add_subdirectory(base)
 add_subdirectory(kinematics)
+add_subdirectory(dynamics)
+add_subdirectory(collision)
+add_subdirectory(validity)
 add_subdirectory(elastostatics)
 add_subdirectory(design)
 add_subdirectory(path)

@@ -28,8 +28,8 @@
 #include <nlohmann/json.hpp>
 
 #include "vam/elastostatics/compliance.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/base/error.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 
 namespace {
 

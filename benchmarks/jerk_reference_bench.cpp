@@ -21,7 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "jerk_reference.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/collision/scene.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/trajectory/curve_validator.hpp"
 #include "vam/trajectory/time_curve.hpp"

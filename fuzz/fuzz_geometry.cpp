@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "fuzz_support.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/base/error.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 
 namespace {
 

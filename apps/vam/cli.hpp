@@ -11,8 +11,8 @@
 #include "vam/io/number_format.hpp"
 #include "vam/kinematics/geometry.hpp"
 #include "vam/kinematics/indices.hpp"
-#include "vam/kinematics/input_file.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/base/input_file.hpp"
+#include "vam/collision/scene.hpp"
 
 namespace vam::cli {
 

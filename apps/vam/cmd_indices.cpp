@@ -10,8 +10,8 @@
 #include "help_tables.hpp"
 #include "table_flags.hpp"
 #include "vam/io/csv.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/base/error.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 
 namespace vam::cli {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <Eigen/Dense>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/jacobian.hpp"
-#include "kappa.hpp"
+#include "vam/kinematics/kappa_terms.hpp"
 
 namespace vam {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <utility>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/path/schedule.hpp"
 #include "vam/path/verify.hpp"
 

@@ -8,9 +8,10 @@
 #include <utility>
 #include <vector>
 
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/feasibility.hpp"
+#include "vam/base/error.hpp"
+#include "vam/collision/feasibility.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
+#include "vam/kinematics/pose_text.hpp"
 
 namespace vam {
 namespace {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "planner_internal.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/objective.hpp"
 #include "vam/planner/planner.hpp"
 

@@ -9,8 +9,8 @@
 #include "vam/io/workspace_document.hpp"
 #include "convert.hpp"
 #include "mechanism.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/workspace.hpp"
+#include "vam/base/error.hpp"
+#include "vam/validity/workspace.hpp"
 
 namespace vam::python {
 namespace {

@@ -17,7 +17,7 @@
 #include "vam/io/option_notes.hpp"
 #include "vam/io/plan_document.hpp"
 #include "vam/io/trajectory_document.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/path/along.hpp"
 
 namespace vam::requests {

@@ -10,7 +10,7 @@
 #include "vam/io/number_format.hpp"
 #include "vam/io/option_notes.hpp"
 #include "vam/io/roadmap_repair_document.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/objective_kind.hpp"
 
 namespace vam::requests {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "vam/io/option_notes.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/requests/along.hpp"
 #include "vam/requests/values.hpp"
 

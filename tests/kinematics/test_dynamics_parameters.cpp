@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "input_errors.hpp"
-#include "vam/kinematics/dynamics.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/dynamics/dynamics.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
 
 namespace test_dynamics_parameters {

@@ -5,8 +5,8 @@
 #include <Eigen/Dense>
 
 #include "test_support.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/base/error.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/kinematics/jacobian.hpp"
 
 namespace test_indices {

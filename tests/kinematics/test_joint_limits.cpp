@@ -5,9 +5,9 @@
 
 #include "input_errors.hpp"
 #include "test_support.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/indices.hpp"
-#include "vam/kinematics/joint_limits.hpp"
+#include "vam/base/error.hpp"
+#include "vam/validity/mode_evaluator.hpp"
+#include "vam/collision/joint_limit_checks.hpp"
 
 namespace test_joint_limits {
 

@@ -7,10 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
-#include "vam/kinematics/json_document.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/base/json_document.hpp"
+#include "vam/collision/scene.hpp"
 
 namespace test_json_document {
 

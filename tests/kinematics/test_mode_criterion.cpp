@@ -10,8 +10,8 @@
 #include <random>
 #include <string>
 
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/base/error.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 
 namespace test_mode_criterion {
 

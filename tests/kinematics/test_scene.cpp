@@ -3,8 +3,8 @@
 #include <string>
 
 #include "input_errors.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/base/error.hpp"
+#include "vam/collision/scene.hpp"
 
 namespace test_scene {
 

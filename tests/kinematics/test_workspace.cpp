@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/workspace.hpp"
+#include "vam/base/error.hpp"
+#include "vam/validity/workspace.hpp"
 #include "vam/render/workspace_svg.hpp"
 
 namespace test_workspace {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/path/along.hpp"
 #include "vam/path/verify.hpp"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/path/along.hpp"
 #include "vam/planner/planner.hpp"
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "committed_queries.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/planner/duration.hpp"
 #include "vam/planner/duration_cache.hpp"

@@ -15,7 +15,7 @@
 
 #include "committed_queries.hpp"
 #include "sanitizers.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/planner/duration_cache.hpp"
 #include "vam/planner/planner.hpp"

@@ -14,7 +14,7 @@
 
 #include "committed_queries.hpp"
 #include "trajectory_checks.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/trajectory/trajectory.hpp"
 

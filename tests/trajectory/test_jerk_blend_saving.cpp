@@ -12,8 +12,8 @@
 #include <memory>
 #include <string>
 
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/base/error.hpp"
+#include "vam/collision/scene.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/curve_validator.hpp"
 #include "vam/trajectory/time_curve.hpp"

@@ -11,8 +11,8 @@
 #include <limits>
 #include <random>
 
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/base/error.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/jerk_profile.hpp"
 #include "vam/trajectory/trajectory.hpp"

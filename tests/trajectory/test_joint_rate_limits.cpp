@@ -10,8 +10,8 @@
 #include <cmath>
 #include <limits>
 
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/base/error.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/trajectory.hpp"
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "trajectory_checks.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/trajectory/curve_validator.hpp"
 #include "vam/trajectory/smooth_path.hpp"

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "sanitizers.hpp"
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/base/error.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/path/motion_check.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/trajectory/time_schedule.hpp"

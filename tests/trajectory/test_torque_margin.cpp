@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "vam/kinematics/dynamics.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/dynamics/dynamics.hpp"
+#include "vam/base/error.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/trajectory.hpp"
 

@@ -10,8 +10,8 @@
 #include <optional>
 #include <string>
 
-#include "vam/kinematics/dynamics.hpp"
-#include "vam/kinematics/error.hpp"
+#include "vam/dynamics/dynamics.hpp"
+#include "vam/base/error.hpp"
 #include "vam/kinematics/indices.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/trajectory.hpp"

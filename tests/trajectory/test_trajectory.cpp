@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "vam/kinematics/error.hpp"
-#include "vam/kinematics/indices.hpp"
+#include "vam/base/error.hpp"
+#include "vam/validity/mode_evaluator.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/trajectory/trajectory.hpp"

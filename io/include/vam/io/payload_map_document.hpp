@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "vam/kinematics/indices.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/validity/mode_evaluator.hpp"
+#include "vam/collision/scene.hpp"
 
 namespace vam::io {
 

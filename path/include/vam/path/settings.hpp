@@ -9,8 +9,8 @@
 #include <Eigen/Core>
 
 #include "vam/kinematics/geometry.hpp"
-#include "vam/kinematics/indices.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/validity/mode_evaluator.hpp"
+#include "vam/collision/scene.hpp"
 
 namespace vam {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "vam/kinematics/indices.hpp"
-#include "vam/kinematics/scene.hpp"
+#include "vam/validity/mode_evaluator.hpp"
+#include "vam/collision/scene.hpp"
 #include "vam/render/palette.hpp"
 #include "vam/render/workspace_svg.hpp"
 
