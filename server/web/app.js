@@ -286,6 +286,9 @@ const updatePose = latest(async (q, f) => {
   const doc = await api("/api/indices", withScene({ poses: [[q[0], q[1], f]], mode: 0, ...(wrench ? { process_wrench: wrench } : {}) }));
   drawMechanism(doc.posture[0], q, f);
   fillTable(doc);
+  // The wrench this table was asked with (the browser test waits for the one typed last:
+  // while a request is under way the fields may already say another).
+  $("modes").dataset.wrench = JSON.stringify(wrench);
   $("p-value").textContent = `(${round(q[0])}, ${round(q[1])})`;
 });
 

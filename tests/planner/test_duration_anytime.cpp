@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "committed_queries.hpp"
+#include "duration_fixtures.hpp"
 #include "vam/base/error.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/planner/duration.hpp"
@@ -26,16 +27,9 @@ using namespace vam::planner;
 
 namespace {
 
-Mechanism table(const std::string& name) {
-    return Mechanism(Geometry::load(std::string(VAM_SOURCE_DIR) + "/examples/geometries/" + name));
-}
+Mechanism table(const std::string& name) { return test::example_table(name); }
 
-TrajectoryOptions fast() {
-    TrajectoryOptions t;
-    t.max_velocity_deg_s = 360.0;
-    t.max_acceleration_deg_s2 = 3600.0;
-    return t;
-}
+TrajectoryOptions fast() { return test::fast_timing(); }
 
 bool same_path(const ModePath& a, const ModePath& b) {
     if (a.waypoints.size() != b.waypoints.size()) return false;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "committed_queries.hpp"
+#include "duration_fixtures.hpp"
 #include "sanitizers.hpp"
 #include "vam/base/error.hpp"
 #include "vam/path/verify.hpp"
@@ -29,16 +30,9 @@ using namespace vam::planner;
 
 namespace {
 
-Mechanism table(const std::string& name) {
-    return Mechanism(Geometry::load(std::string(VAM_SOURCE_DIR) + "/examples/geometries/" + name));
-}
+Mechanism table(const std::string& name) { return test::example_table(name); }
 
-TrajectoryOptions fast() {
-    TrajectoryOptions t;
-    t.max_velocity_deg_s = 360.0;
-    t.max_acceleration_deg_s2 = 3600.0;
-    return t;
-}
+TrajectoryOptions fast() { return test::fast_timing(); }
 
 double uncached(const PlanningSettings& s, const ModePath& path, const TrajectoryOptions& timing) {
     return time_parameterize(s, path, timing).duration;

@@ -58,6 +58,7 @@ async function deflectionCells(pg, want, wrench) {
   await until(pg, ([w, f]) => {
     const d = document.getElementById("mechanism").dataset.pose;
     return d === w.join(",") && state.indices && JSON.stringify(processWrench()) === JSON.stringify(f) &&
+      document.getElementById("modes").dataset.wrench === JSON.stringify(f) &&
       document.querySelectorAll("#modes tbody td.deflection").length === 8;
   }, [want, wrench]);
   return pg.$$eval("#modes tbody td.deflection", (cells) => cells.map((c) => ({ text: c.textContent, title: c.title,
