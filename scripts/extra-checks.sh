@@ -40,21 +40,9 @@ if [[ "${VAM_SKIP_SANITIZE:-0}" != 1 ]]; then
   cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DVAM_SANITIZE=ON -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF -DVAM_BUILD_SERVER=OFF >/dev/null
   cmake --build "$asan_dir" -j "$jobs"
   stage "sanitizer build (ASan + UBSan) in $asan_dir"
-  # Nine sweeps run in the main tree only: they repeat, over many queries or schedules,
-  # code that smaller tests drive under the sanitizers too (vamrm and the lattice in
-  # "every planner's path passes the re-check", the time schedule in its small exhaustive
-  # cases, torque and jerk limits in test_trajectory_dynamics, the duration objective on
-  # a prepared roadmap and through `vam plan`, jerk-limited smoothing on one query in
-  # the CLI tests, prepared roadmaps of 20 000 samples in the cases on the shared
-  # 6 000-sample one, repair in test_roadmap_repair); docs/robustness.md gives their cost.
-  asan_exclude="vamrm's cost is within 10% of the lattice optimum|the lattice stops at its memory budget"
-  asan_exclude+="|the time schedule equals an exhaustive search|with a jerk limit too, every sample stays within the torque limit"
-  asan_exclude+="|the duration plan is never longer than the length objective at any swept switch cost"
-  asan_exclude+="|with a jerk limit, the smoothed trajectory is never slower than stopping at every corner, on every"
-  asan_exclude+="|every committed query is solved from a roadmap, and every path re-checks"
-  asan_exclude+="|a hard committed scene query comes within 5 % of the lattice optimum"
-  asan_exclude+="|a roadmap repaired for another scene plans only paths valid in it"
-  ctest --test-dir "$asan_dir" --output-on-failure -j "$jobs" -E "$asan_exclude"
+  # The sweeps (test cases tagged [sweep]) run in the main tree only: tests/CMakeLists.txt
+  # leaves them out of this tree; docs/robustness.md says which and why.
+  ctest --test-dir "$asan_dir" --output-on-failure -j "$jobs"
   stage "test suite passed under ASan + UBSan"
 fi
 

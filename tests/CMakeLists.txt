@@ -54,10 +54,16 @@ function(vam_add_test_module name folder)
   # with nothing run (CMake's lists split a test name with a ';', and merge one with an
   # unbalanced '[' or ']' into the next, into such entries).
   # Without the planner, the test cases tagged [planner] (they run `vam plan`, `vam roadmap`
-  # or `vam serve`) are not registered: they are left out, not failed.
+  # or `vam serve`) are not registered: they are left out, not failed. The same for the
+  # [sweep] cases in the sanitizer tree.
   set(planner_spec)
   if(NOT TARGET vam::planner)
     set(planner_spec "~[planner]")
+  endif()
+  # Under the sanitizers the sweeps, tagged [sweep], are left out: each repeats over many
+  # queries or schedules code that smaller cases drive there too (docs/robustness.md).
+  if(VAM_SANITIZE)
+    string(APPEND planner_spec "~[sweep]")
   endif()
   # The cases that share an expensive fixture built once per process (a function-local
   # static, such as a prepared roadmap) are tagged [shared_fixture] and run as one ctest

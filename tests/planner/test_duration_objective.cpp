@@ -106,7 +106,7 @@ std::string refused_field(const std::function<void()>& run) {
 }  // namespace
 
 TEST_CASE("the duration plan is never longer than the length objective at any swept switch cost or schedule",
-          "[duration]") {
+          "[duration][sweep]") {
     for (const Case& c : cases()) {
         INFO("query " << c.name);
         const PlanResult d = plan(by_duration(c));

@@ -98,7 +98,7 @@ TEST_CASE("the lattice planner validates its options") {
     REQUIRE_THROWS_AS(plan_lattice(settings, Pose{NAN, 3, 0}, Pose{5, 3, 0}), vam::Error);
 }
 
-TEST_CASE("the lattice stops at its memory budget and says so") {
+TEST_CASE("the lattice stops at its memory budget and says so", "[sweep]") {
     const PlanningSettings settings;
     // The demonstration query at a fine lattice: its search holds far more than 16 MB.
     const Pose start{4.2, 0.25, deg_to_rad(10.0)}, goal{7.65, 3.6, deg_to_rad(10.0)};

@@ -201,7 +201,7 @@ TEST_CASE("other settings than the roadmap's are named", "[prepared][shared_fixt
     CHECK_THAT(roadmap().difference(other), Contains("geometry") && Contains("proximal_lengths"));
 }
 
-TEST_CASE("every committed query is solved from a roadmap, and every path re-checks", "[prepared][committed]") {
+TEST_CASE("every committed query is solved from a roadmap, and every path re-checks", "[prepared][committed][sweep]") {
     RoadmapBuildOptions o;
     o.samples = 20000;
     const PreparedRoadmap rm = PreparedRoadmap::build(PlanningSettings{}, o);
@@ -269,7 +269,7 @@ TEST_CASE("a sample count and a seed give the same file, and a time budget repor
 
 using test::committed_scene;
 
-TEST_CASE("a roadmap repaired for another scene plans only paths valid in it", "[prepared][repair]") {
+TEST_CASE("a roadmap repaired for another scene plans only paths valid in it", "[prepared][repair][sweep]") {
     PlanningSettings pegs;
     pegs.scene = committed_scene("pegs.json");
     RoadmapBuildOptions o;

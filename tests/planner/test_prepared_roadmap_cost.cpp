@@ -53,7 +53,7 @@ TEST_CASE("corner cutting never raises the cost of a roadmap path and its output
     CHECK(cheaper >= 1);  // the cuts lower what shortcuts alone leave (1 of these 6)
 }
 
-TEST_CASE("a hard committed scene query comes within 5 % of the lattice optimum", "[prepared][cost][scene]") {
+TEST_CASE("a hard committed scene query comes within 5 % of the lattice optimum", "[prepared][cost][scene][sweep]") {
     // Query s05 of benchmarks/queries/scene_queries.csv (pegs); its lattice optimum after
     // simplification is 2.9538 (scene_lattice_optima.csv). Before corner cutting and the
     // wider joins the roadmap's plan cost 3.50 (1.185x).

@@ -109,7 +109,7 @@ TEST_CASE("every planner's path passes the re-check", "[plan][planners]") {
     }
 }
 
-TEST_CASE("vamrm's cost is within 10% of the lattice optimum", "[plan][optimality]") {
+TEST_CASE("vamrm's cost is within 10% of the lattice optimum", "[plan][optimality][sweep]") {
     for (const auto& [start, goal] : kSmallQueries) {
         PlanRequest lattice = request(start, goal, "lattice");
         const PlanResult best = plan(lattice);

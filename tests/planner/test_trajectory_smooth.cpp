@@ -59,7 +59,7 @@ TEST_CASE("committed queries: samples valid, limits kept, rest only at the ends,
 
 TEST_CASE("with a jerk limit, the smoothed trajectory is never slower than stopping at every corner, "
           "on every committed query, and every sample stays within the limits",
-          "[trajectory][jerk]") {
+          "[trajectory][jerk][sweep]") {
     TrajectoryOptions o;
     o.max_jerk_deg_s3 = 500.0;
     o.dt = 0.005;

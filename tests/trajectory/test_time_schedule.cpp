@@ -91,7 +91,7 @@ double exhaustive_best(const PlanningSettings& s, const std::vector<Pose>& poses
 }  // namespace
 
 TEST_CASE("the time schedule equals an exhaustive search and is never slower than the given one",
-          "[trajectory][schedule]") {
+          "[trajectory][schedule][sweep]") {
     for (const bool dynamics : {false, true}) {
         INFO("dynamics " << dynamics);
         PlanningSettings s;

@@ -191,7 +191,7 @@ TEST_CASE("a path whose static load exceeds the torque limit is invalid input na
     }
 }
 
-TEST_CASE("with a jerk limit too, every sample stays within the torque limit", "[trajectory][dynamics][torque]") {
+TEST_CASE("with a jerk limit too, every sample stays within the torque limit", "[trajectory][dynamics][torque][sweep]") {
     const double limit = 2.5;
     const Mechanism m(massive_geometry(limit, 0.2, Eigen::Vector2d(0.0, -9.81)));
     TrajectoryOptions o = torque_bound_options();
