@@ -40,6 +40,7 @@ namespace {
 using namespace vam;
 using Clock = std::chrono::steady_clock;
 using planner::PlanRequest;
+using planner::duration_choice;
 
 // The dynamic set's geometries (examples/geometries/) and the timing that makes their
 // torque limits bind.
@@ -133,12 +134,12 @@ nlohmann::json run_query(const std::string& id, const PlanningSettings& settings
     rec["duration_s"] = by_duration.cost;
     rec["switches"] = by_duration.switches;
     rec["length"] = by_duration.length;
-    rec["candidate"] = by_duration.duration->candidate;
+    rec["candidate"] = duration_choice(by_duration)->candidate;
     rec["time_to_first_s"] = by_duration.time_to_first_s;
-    rec["candidates"] = by_duration.duration->candidates;
-    rec["timed"] = by_duration.duration->timed;
-    rec["first_timed_s"] = by_duration.duration->first_timed_s;
-    rec["first_timed_cpu_s"] = by_duration.duration->first_timed_cpu_s;
+    rec["candidates"] = duration_choice(by_duration)->candidates;
+    rec["timed"] = duration_choice(by_duration)->timed;
+    rec["first_timed_s"] = duration_choice(by_duration)->first_timed_s;
+    rec["first_timed_cpu_s"] = duration_choice(by_duration)->first_timed_cpu_s;
     double best = 1e300;
     nlohmann::json sweep = nlohmann::json::array();
     const auto t1 = Clock::now();
@@ -196,9 +197,9 @@ nlohmann::json run_query(const std::string& id, const PlanningSettings& settings
             j["wall_" + k] = p.planning_time_s;
             j["time_to_first_" + k] = p.time_to_first_s;
             j["cpu_" + k] = a_cpu;
-            j["candidate_" + k] = p.duration->candidate;
-            j["first_timed_" + k] = p.duration->first_timed_s;
-            j["first_timed_cpu_" + k] = p.duration->first_timed_cpu_s;
+            j["candidate_" + k] = duration_choice(p)->candidate;
+            j["first_timed_" + k] = duration_choice(p)->first_timed_s;
+            j["first_timed_cpu_" + k] = duration_choice(p)->first_timed_cpu_s;
         }
         if (j.contains("duration_1s") && j.contains("duration_10s"))
             j["ratio_1s_10s"] = j["duration_1s"].get<double>() / j["duration_10s"].get<double>();

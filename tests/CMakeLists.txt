@@ -88,7 +88,13 @@ function(vam_add_test_module name folder)
 endfunction()
 
 find_package(nlohmann_json 3 REQUIRED)
-vam_add_test_module(test_kinematics kinematics vam::validity vam::render nlohmann_json::nlohmann_json)
+# Each module's tests link that module alone (and what it builds on), so a test that
+# reaches past its module's dependencies does not link.
+vam_add_test_module(test_base base vam::base)
+vam_add_test_module(test_kinematics kinematics vam::validity)
+vam_add_test_module(test_dynamics dynamics vam::dynamics)
+vam_add_test_module(test_collision collision vam::collision nlohmann_json::nlohmann_json)
+vam_add_test_module(test_validity validity vam::validity vam::render nlohmann_json::nlohmann_json)
 vam_add_test_module(test_design design vam::design nlohmann_json::nlohmann_json)
 vam_add_test_module(test_elastostatics elastostatics vam::elastostatics vam::collision)
 vam_add_test_module(test_io io vam::io)

@@ -8,7 +8,6 @@
 
 #include "vam/base/error.hpp"
 #include "vam/kinematics/geometry.hpp"
-#include "vam/collision/scene.hpp"
 
 namespace vam::test {
 
@@ -35,10 +34,6 @@ inline std::string geometry_error(const std::string& json) {
     return invalid_input([&] { Geometry::from_json(json, "g"); }, false);
 }
 
-/// The message of a scene file's error.
-inline std::string scene_error(const std::string& json) {
-    return invalid_input([&] { Scene::from_json(json, "s"); }, false);
-}
 
 inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Distances between the bodies' cores (segments, a triangle) and filled obstacles, on
 // the hot path of every feasibility check. Boost.Geometry computes the same numbers
-// (tests/kinematics/test_feasibility.cpp compares them on random cases) but spends
+// (tests/validity/test_feasibility.cpp compares them on random cases) but spends
 // ~0.4 us on one segment-polygon distance, where these few orientation tests and
 // point-segment distances take a few tens of ns (microbenchmark in BENCHMARKS.md).
 

@@ -1,3 +1,4 @@
+#include "vam/base/number_text.hpp"
 #include "vam/collision/joint_limit_checks.hpp"
 
 #include <algorithm>
@@ -17,13 +18,6 @@ namespace {
 double wrap_deg(double angle_deg) {
     double a = std::remainder(angle_deg, 360.0);
     return a == -180.0 ? 180.0 : a;
-}
-
-// The limit's ends in messages, as JointLimits' own messages write them.
-std::string limit_number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
 }
 
 using LegLimits = std::array<std::optional<AngleInterval>, 3>;
@@ -50,7 +44,7 @@ std::string LimitViolation::describe() const {
     char angle[32];
     std::snprintf(angle, sizeof angle, "%.1f", angle_deg);
     return joint + " of leg " + std::to_string(leg + 1) + " at " + angle + "\xC2\xB0 is outside [" +
-           limit_number(limit.lo_deg) + ", " + limit_number(limit.hi_deg) + "]";
+           short_number_text(limit.lo_deg) + ", " + short_number_text(limit.hi_deg) + "]";
 }
 
 std::optional<LimitViolation> first_limit_violation(const JointLimits& limits, const JointAngles& angles) {

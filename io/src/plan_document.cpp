@@ -13,6 +13,25 @@ nlohmann::json location(double value, const vam::PathLocation& at) {
             {"mode", at.mode.number()}};
 }
 
+/// Writes the report's figures meant for the document into `j`, a group as an object.
+void add_entries(nlohmann::json& j, const std::vector<PlannerReport::Entry>& entries) {
+    using Kind = PlannerReport::Entry::Kind;
+    for (const PlannerReport::Entry& e : entries) {
+        if (!e.in_document) continue;
+        switch (e.kind) {
+            case Kind::Number: j[e.key] = e.number; break;
+            case Kind::Integer: j[e.key] = e.integer; break;
+            case Kind::Text: j[e.key] = e.text; break;
+            case Kind::Group: {
+                nlohmann::json g = nlohmann::json::object();
+                add_entries(g, e.group);
+                j[e.key] = std::move(g);
+                break;
+            }
+        }
+    }
+}
+
 }  // namespace
 
 std::string plan_json(const PlanResult& result) { return plan_document(result).dump(2) + "\n"; }
@@ -25,7 +44,7 @@ nlohmann::json plan_document(const PlanResult& result) {
     j["seed"] = result.seed;
     j["switch_cost"] = result.switch_cost;
     j["planning_time_s"] = result.planning_time_s;
-    j["planner_memory_mb"] = result.planner_memory_mb;
+    j["planner_memory_mb"] = 0.0;  // present either way; a planner's report sets it
     j["max_memory_mb"] = result.max_memory_mb;
     if (result.status == vam::PlanStatus::Solved) {
         j["cost"] = result.cost;
@@ -50,20 +69,11 @@ nlohmann::json plan_document(const PlanResult& result) {
         j["switches"] = nullptr;
         j["reason"] = result.reason;
     }
-    // The duration objective: cost is the trajectory's duration in s (docs/planner.md,
-    // "Plans chosen by duration"); the other objectives' documents have neither key.
-    if (result.duration) {
-        j["objective"] = "duration";
-        j["duration"] = {{"candidate", result.duration->candidate},
-                         {"candidates", result.duration->candidates},
-                         {"timed", result.duration->timed},
-                         {"skipped", result.duration->skipped}};
-    }
-    // The lattice's spacing, which bounds how close to optimal its path is.
-    if (result.lattice) {
-        j["lattice"] = {{"xy_resolution", result.lattice->xy_resolution},
-                        {"phi_resolution_deg", result.lattice->phi_resolution_deg}};
-    }
+    // What the planner reports of its own run (vam/planner/plan_report.hpp says what
+    // each key means): under the duration objective "objective" and "duration" (cost is
+    // then the trajectory's duration in s, docs/planner.md "Plans chosen by duration"),
+    // the lattice's spacing, the planner's memory estimate.
+    add_entries(j, result.report.entries());
     return j;
 }
 

@@ -1,3 +1,4 @@
+#include "vam/base/number_text.hpp"
 #include "vam/kinematics/joint_limits.hpp"
 
 #include <cmath>
@@ -17,12 +18,6 @@ double offset_from_lo(double lo_deg, double angle_deg) {
     double a = std::fmod(angle_deg - lo_deg, 360.0);
     if (a < 0.0) a += 360.0;
     return a >= 360.0 ? 0.0 : a;
-}
-
-std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
 }
 
 using LegLimits = std::array<std::optional<AngleInterval>, 3>;
@@ -45,8 +40,8 @@ double AngleInterval::margin_deg(double angle_deg) const {
 void AngleInterval::validate(const std::string& field) const {
     require_finite(field + "[0]", lo_deg);
     require_finite(field + "[1]", hi_deg);
-    if (!(lo_deg < hi_deg)) throw_invalid(field, "lower end " + number(lo_deg) + " must be below the upper end " + number(hi_deg));
-    if (hi_deg - lo_deg > 360.0) throw_invalid(field, "spans " + number(hi_deg - lo_deg) + " degrees, more than 360");
+    if (!(lo_deg < hi_deg)) throw_invalid(field, "lower end " + short_number_text(lo_deg) + " must be below the upper end " + short_number_text(hi_deg));
+    if (hi_deg - lo_deg > 360.0) throw_invalid(field, "spans " + short_number_text(hi_deg - lo_deg) + " degrees, more than 360");
 }
 
 bool JointLimits::empty() const {

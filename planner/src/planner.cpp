@@ -234,10 +234,10 @@ PlanResult finish(const PlanRequest& request, const std::string& name, const det
     result.seed = request.seed;
     result.switch_cost = settings.switch_cost;
     result.planning_time_s = run.planning_time_s;
-    result.planner_memory_mb = run.memory_mb;
+    set_planner_memory_mb(result, run.memory_mb);
     result.max_memory_mb = request.max_memory_mb;
-    result.pruned_poses = run.pruned_poses;
-    result.lattice = run.lattice;
+    set_pruned_poses(result, run.pruned_poses);
+    if (run.lattice) set_lattice_spacing(result, *run.lattice);
     if (!run.solved) {
         result.reason = run.reason;
         return result;

@@ -12,6 +12,7 @@
 #include <ompl/util/Time.h>
 
 #include "planner_internal.hpp"
+#include "vam/base/number_text.hpp"
 #include "vam/base/error.hpp"
 #include "vam/planner/lattice.hpp"
 #include "vam/planner/planner.hpp"
@@ -61,11 +62,7 @@ void apply_lattice_params(const std::map<std::string, std::string>& params, Latt
 
 std::vector<PlannerParameter> lattice_parameters() {
     const LatticeOptions d;
-    const auto text = [](double v) {
-        char buffer[32];
-        std::snprintf(buffer, sizeof buffer, "%g", v);
-        return std::string(buffer);
-    };
+    const auto text = [](double v) { return short_number_text(v); };
     return {{"connect_radius", std::to_string(d.connect_radius), "1:1:4"},
             {"max_expansions", std::to_string(d.max_expansions), ""},
             {"phi_resolution_deg", text(d.phi_resolution_deg), "360 / it an integer"},
@@ -99,7 +96,7 @@ PlannerRun run_lattice(const PlanRequest& request, ModeSet, ModeSet) {
     run.solved = lattice.solved;
     run.memory_mb = static_cast<double>(lattice.memory_bytes) / 1e6;
     if (lattice.xy_resolution > 0.0)  // 0: no level ran (the budget was gone before the first)
-        run.lattice = PlanResult::LatticeSpacing{lattice.xy_resolution, lattice.phi_resolution_deg};
+        run.lattice = LatticeSpacing{lattice.xy_resolution, lattice.phi_resolution_deg};
     if (run.solved) {
         run.path = lattice.path;
         run.time_to_first_s = lattice.time_to_first_s >= 0.0 ? lattice.time_to_first_s : run.planning_time_s;

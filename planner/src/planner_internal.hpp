@@ -19,6 +19,7 @@
 #include "vam/path/settings.hpp"
 
 #include "vam/planner/duration_cache.hpp"
+#include "vam/planner/plan_report.hpp"
 #include "vam/planner/planner.hpp"
 
 namespace vam::planner::detail {
@@ -34,7 +35,7 @@ struct PlannerRun {
     /// vamrm: the improving solutions it simplified while planning (planner.cpp).
     std::vector<ModePath> improvements;
     std::size_t pruned_poses = 0;  ///< vamrm: poses forgotten to stay within the budget
-    std::optional<PlanResult::LatticeSpacing> lattice;  ///< the lattice: the spacing it searched
+    std::optional<LatticeSpacing> lattice;  ///< the lattice: the spacing it searched
 };
 
 /// Re-checks a run's path and reports it, as every planner's result is finished:

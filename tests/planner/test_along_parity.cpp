@@ -53,7 +53,7 @@ TEST_CASE("plan along a pose path is the plan_along path with the memory budget 
     CHECK(alone.seed == 9);
     CHECK(by_planner.switch_cost == 2.5);
     CHECK(by_planner.max_memory_mb == 50.0);
-    CHECK(by_planner.planner_memory_mb == 0.0);
+    CHECK(planner::planner_memory_mb(by_planner) == 0.0);
 }
 
 TEST_CASE("plan and plan_along name the same pose of a path that cannot be carried", "[planner]") {

@@ -126,7 +126,7 @@ TEST_CASE("a short wall-clock cap returns a re-checked plan soon after it", "[du
     const PlanResult p = plan(r);
     const double wall = seconds_since(t0);
     REQUIRE(p.status == PlanStatus::Solved);
-    REQUIRE(p.duration.has_value());
+    REQUIRE(duration_choice(p).has_value());
     const PathCheck check = verify_path(r.settings.exact_evaluator(), p.path, 0.0, r.start, r.goal);
     CHECK(check.ok);
     // The cost is the returned path's own timed duration, and the bound holds below it.
@@ -141,10 +141,10 @@ TEST_CASE("a short wall-clock cap returns a re-checked plan soon after it", "[du
     CHECK(wall < r.max_wall_time_s + 10.0 * one_timing + 1.0);
     CHECK(p.planning_time_s <= wall);
     // The first candidate was timed after the first solution, within the plan.
-    CHECK(p.duration->timed >= 1);
-    CHECK(p.duration->first_timed_s >= p.time_to_first_s);
-    CHECK(p.duration->first_timed_s <= p.planning_time_s);
-    CHECK(p.duration->first_timed_cpu_s >= 0.0);
+    CHECK(duration_choice(p)->timed >= 1);
+    CHECK(duration_choice(p)->first_timed_s >= p.time_to_first_s);
+    CHECK(duration_choice(p)->first_timed_s <= p.planning_time_s);
+    CHECK(duration_choice(p)->first_timed_cpu_s >= 0.0);
 }
 
 TEST_CASE("under an iteration budget a cap that does not bite changes nothing", "[duration][anytime]") {
@@ -162,8 +162,8 @@ TEST_CASE("under an iteration budget a cap that does not bite changes nothing", 
     REQUIRE(b.status == PlanStatus::Solved);
     CHECK(same_path(a.path, b.path));
     CHECK(a.cost == b.cost);
-    CHECK(a.duration->candidate == b.duration->candidate);
-    CHECK(a.duration->timed == b.duration->timed);
+    CHECK(duration_choice(a)->candidate == duration_choice(b)->candidate);
+    CHECK(duration_choice(a)->timed == duration_choice(b)->timed);
     CHECK(a.cost == time_parameterize(r.settings, a.path, *r.timing).duration);
     CHECK(verify_path(r.settings.exact_evaluator(), a.path, 0.0, r.start, r.goal).ok);
 }

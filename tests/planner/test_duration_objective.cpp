@@ -114,8 +114,8 @@ TEST_CASE("the duration plan is never longer than the length objective at any sw
         const PlanningSettings& s = c.request.settings;
         // The cost is the duration of the trajectory the path gets, timed here again.
         CHECK(d.cost == timed(s, d.path, c.timing));
-        REQUIRE(d.duration.has_value());
-        INFO("chosen: " << d.duration->candidate << ", " << d.cost << " s");
+        REQUIRE(duration_choice(d).has_value());
+        INFO("chosen: " << duration_choice(d)->candidate << ", " << d.cost << " s");
         // The exact re-check, independently of the planner's.
         const PathCheck check = verify_path(s.exact_evaluator(), d.path,
                                             verification_step(s.mechanism.characteristic_length()),
@@ -280,7 +280,7 @@ TEST_CASE("the duration objective refuses a request without timing or with a pos
     with_timing.timing = TrajectoryOptions{};
     const PlanResult a = plan(length), b = plan(with_timing);
     CHECK(a.cost == b.cost);
-    CHECK_FALSE(b.duration.has_value());
+    CHECK_FALSE(duration_choice(b).has_value());
     CHECK(parse_objective("duration") == Objective::Duration);
     CHECK(to_string(Objective::Duration) == "duration");
     CHECK(to_string(parse_objective(to_string(Objective::Clearance))) == "clearance");
@@ -295,7 +295,7 @@ TEST_CASE("a cancelled or capped duration search returns no path and says why", 
     const PlanResult cancelled = plan(r);
     CHECK(cancelled.status == PlanStatus::NoPath);
     CHECK_THAT(cancelled.reason, Catch::Contains("cancelled"));
-    CHECK(cancelled.duration.has_value());
+    CHECK(duration_choice(cancelled).has_value());
     // A cap far below one run's time: planning stops there, whatever the iterations.
     r.cancel = nullptr;
     r.iterations = 200000;
@@ -303,9 +303,9 @@ TEST_CASE("a cancelled or capped duration search returns no path and says why", 
     const PlanResult capped = plan(r);
     // Past the cap no further run starts, no candidate is rescheduled, and only a first
     // solution is timed (no wall-clock assertion: the sanitizers slow everything).
-    REQUIRE(capped.duration.has_value());
-    CHECK(capped.duration->timed <= 1);
-    if (capped.status == PlanStatus::Solved) CHECK(capped.duration->candidate.find("schedule time") == std::string::npos);
+    REQUIRE(duration_choice(capped).has_value());
+    CHECK(duration_choice(capped)->timed <= 1);
+    if (capped.status == PlanStatus::Solved) CHECK(duration_choice(capped)->candidate.find("schedule time") == std::string::npos);
 }
 
 }  // namespace test_duration_objective

@@ -207,9 +207,9 @@ TEST_CASE("plan() records the lattice's spacing, and the path's nodes lie on it"
         r.planner_params = {{"xy_resolution", "0.1"}, {"phi_resolution_deg", "2"}};
         const PlanResult result = plan(r);
         REQUIRE(result.status == PlanStatus::Solved);
-        REQUIRE(result.lattice);
-        CHECK(result.lattice->xy_resolution == 0.1);
-        CHECK(result.lattice->phi_resolution_deg == 2.0);
+        REQUIRE(lattice_spacing(result));
+        CHECK(lattice_spacing(result)->xy_resolution == 0.1);
+        CHECK(lattice_spacing(result)->phi_resolution_deg == 2.0);
         // No mode serves both ends, so the path switches at a node of the lattice.
         CHECK(nodes_on(result, 0.1, 2.0) >= 1);
         // The 0.4 / 8 deg lattice holds few of its nodes: the check can fail.
@@ -221,25 +221,25 @@ TEST_CASE("plan() records the lattice's spacing, and the path's nodes lie on it"
     SECTION("coarse to fine records the level that produced the path") {
         const PlanResult result = plan(r);
         REQUIRE(result.status == PlanStatus::Solved);
-        REQUIRE(result.lattice);
+        REQUIRE(lattice_spacing(result));
         const LatticeOptions d;
-        const double factor = result.lattice->xy_resolution / d.xy_resolution;
-        INFO("spacing " << result.lattice->xy_resolution << ", " << result.lattice->phi_resolution_deg << " deg");
+        const double factor = lattice_spacing(result)->xy_resolution / d.xy_resolution;
+        INFO("spacing " << lattice_spacing(result)->xy_resolution << ", " << lattice_spacing(result)->phi_resolution_deg << " deg");
         CHECK((factor == Approx(1.0) || factor == Approx(2.0) || factor == Approx(4.0)));
-        CHECK(result.lattice->phi_resolution_deg == Approx(d.phi_resolution_deg * factor));
-        CHECK(nodes_on(result, result.lattice->xy_resolution, result.lattice->phi_resolution_deg) >= 1);
+        CHECK(lattice_spacing(result)->phi_resolution_deg == Approx(d.phi_resolution_deg * factor));
+        CHECK(nodes_on(result, lattice_spacing(result)->xy_resolution, lattice_spacing(result)->phi_resolution_deg) >= 1);
     }
     SECTION("no_path still says which lattice was searched") {
         r.planner_params = {{"xy_resolution", "0.1"}, {"phi_resolution_deg", "2"}, {"max_expansions", "1"}};
         const PlanResult result = plan(r);
         REQUIRE(result.status == PlanStatus::NoPath);
-        REQUIRE(result.lattice);
-        CHECK(result.lattice->xy_resolution == 0.1);
+        REQUIRE(lattice_spacing(result));
+        CHECK(lattice_spacing(result)->xy_resolution == 0.1);
     }
     SECTION("other planners record none") {
         r.planner = PlannerKind::Vamrm;
         r.iterations = 500;
-        CHECK_FALSE(plan(r).lattice);
+        CHECK_FALSE(lattice_spacing(plan(r)));
     }
 }
 

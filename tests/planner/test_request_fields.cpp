@@ -139,8 +139,8 @@ std::vector<std::string> plan_differences(const PlanResult& a, const PlanResult&
     add(a.min_inv_kappa != b.min_inv_kappa, "min_inv_kappa");
     add(a.max_psi_deg != b.max_psi_deg, "max_psi_deg");
     add(a.simplified != b.simplified, "simplified");
-    add(a.planner_memory_mb != b.planner_memory_mb, "planner_memory_mb");
-    add(a.pruned_poses != b.pruned_poses, "pruned_poses");
+    add(planner_memory_mb(a) != planner_memory_mb(b), "planner_memory_mb");
+    add(pruned_poses(a) != pruned_poses(b), "pruned_poses");
     add(a.reason != b.reason, "reason");
     return out;
 }
@@ -148,7 +148,7 @@ std::vector<std::string> plan_differences(const PlanResult& a, const PlanResult&
 std::string summary(const PlanResult& r) {
     std::ostringstream s;
     s << r.planner << " " << to_string(r.status) << " cost " << r.cost << " switches " << r.switches << " memory "
-      << r.planner_memory_mb << " MB pruned " << r.pruned_poses << " time " << r.planning_time_s << " s "
+      << planner_memory_mb(r) << " MB pruned " << pruned_poses(r) << " time " << r.planning_time_s << " s "
       << r.reason << "\n  " << path_text(r.path);
     return s.str();
 }
@@ -270,7 +270,7 @@ std::vector<PlanRow> plan_rows() {
         // The memory budget binds only for a roadmap larger than its smallest value.
         {"max_memory_mb", [](PlanRequest& r, const PlanResult&) { r.max_memory_mb = kMinMemoryBudgetMb; },
          [](PlanRequest& r) { r.iterations = 20000; },
-         [](const PlanResult& b, const PlanResult& c) { return b.pruned_poses == 0 && c.pruned_poses > 0; }},
+         [](const PlanResult& b, const PlanResult& c) { return pruned_poses(b) == 0 && pruned_poses(c) > 0; }},
         // PlanRequest::settings: each of its fields (torque_margin and payload_wrench, read
         // only with a torque limit, are in evaluator_rows()).
         {"settings.mechanism",

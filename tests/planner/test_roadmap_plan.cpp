@@ -263,7 +263,7 @@ TEST_CASE("planners by kind: the registry, their parameters, and parameters set 
     const PlanResult coarse = plan(r);
     REQUIRE(fine.status == vam::PlanStatus::Solved);
     REQUIRE(coarse.status == vam::PlanStatus::Solved);
-    CHECK(coarse.planner_memory_mb < fine.planner_memory_mb);
+    CHECK(planner_memory_mb(coarse) < planner_memory_mb(fine));
 }
 
 TEST_CASE("a mode restriction plans within those modes only", "[plan][modes]") {

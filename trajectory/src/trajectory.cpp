@@ -1,3 +1,4 @@
+#include "vam/base/number_text.hpp"
 #include "vam/trajectory/trajectory.hpp"
 
 #include <algorithm>
@@ -171,9 +172,7 @@ void TrajectoryOptions::validate() const {
     require_positive("dt", dt);
     // Rest instants closer than 1e-9 s are merged: a shorter period would lose samples.
     if (dt < 1e-6) {
-        char got[32];
-        std::snprintf(got, sizeof got, "%g", dt);
-        throw_invalid("dt", std::string("must be at least 1e-6 s, got ") + got);
+        throw_invalid("dt", "must be at least 1e-6 s, got " + short_number_text(dt));
     }
     if (blend) {
         require_finite("blend", *blend);

@@ -23,6 +23,7 @@
 #include "vam/base/deadline.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/planner/duration_cache.hpp"
+#include "vam/planner/plan_report.hpp"
 #include "vam/planner/state_space.hpp"
 #include "vam/trajectory/time_schedule.hpp"
 
@@ -275,7 +276,7 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
 
     PlanResult best, last;
     double best_duration = std::numeric_limits<double>::infinity();
-    PlanResult::DurationChoice choice;
+    DurationChoice choice;
     double first_s = -1.0, memory_mb = 0.0;
     const double cpu0 = thread_cpu_s();
     std::size_t pruned = 0;
@@ -379,8 +380,8 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
     };
     const auto ran = [&](const PlanResult& r, double started) {
         last = r;
-        memory_mb = std::max(memory_mb, r.planner_memory_mb);
-        pruned = std::max(pruned, r.pruned_poses);
+        memory_mb = std::max(memory_mb, planner_memory_mb(r));
+        pruned = std::max(pruned, pruned_poses(r));
         if (r.status == PlanStatus::Solved && first_s < 0.0) first_s = started + r.time_to_first_s;
     };
 
@@ -459,19 +460,19 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
                                                                   : "the duration search reached its wall-clock cap";
         if (out.planner.empty()) out.planner = to_string(request.planner);
         out.planning_time_s = elapsed();
-        out.planner_memory_mb = memory_mb;
-        out.pruned_poses = pruned;
+        set_planner_memory_mb(out, memory_mb);
+        set_pruned_poses(out, pruned);
         out.switch_cost = request.settings.switch_cost;
-        out.duration = choice;
+        set_duration_choice(out, choice);
         return out;
     }
     best.cost = best_duration;
     best.switch_cost = request.settings.switch_cost;
     best.planning_time_s = elapsed();
     best.time_to_first_s = first_s;
-    best.planner_memory_mb = memory_mb;
-    best.pruned_poses = pruned;
-    best.duration = choice;
+    set_planner_memory_mb(best, memory_mb);
+    set_pruned_poses(best, pruned);
+    set_duration_choice(best, choice);
     return best;
 }
 

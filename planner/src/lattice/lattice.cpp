@@ -1,3 +1,4 @@
+#include "vam/base/number_text.hpp"
 #include "vam/planner/lattice.hpp"
 
 #include <algorithm>
@@ -414,18 +415,14 @@ LatticeResult LatticeSearch::run() {
     } catch (const OutOfBudget&) {
         result.reason = "search budget of " + std::to_string(opt_.max_expansions) + " expansions exhausted";
     } catch (const OutOfMemory&) {
-        char budget[32];
-        std::snprintf(budget, sizeof budget, "%g", opt_.max_memory_mb);
-        result.reason = "memory budget of " + std::string(budget) + " MB reached after " + std::to_string(expanded_) +
+        result.reason = "memory budget of " + short_number_text(opt_.max_memory_mb) + " MB reached after " + std::to_string(expanded_) +
                         " expansions (" + std::to_string(keys_.size()) + " lattice states at " + resolution_text() +
                         "); raise the budget (max_memory_mb) or coarsen the lattice (planner_params "
                         "xy_resolution=..., phi_resolution_deg=...)";
     } catch (const Cancelled&) {
         result.reason = "cancelled after " + std::to_string(expanded_) + " expansions at " + resolution_text();
     } catch (const OutOfTime&) {
-        char limit[32];
-        std::snprintf(limit, sizeof limit, "%g", opt_.time_limit_s);
-        result.reason = "time limit of " + std::string(limit) + " s reached after " + std::to_string(expanded_) +
+        result.reason = "time limit of " + short_number_text(opt_.time_limit_s) + " s reached after " + std::to_string(expanded_) +
                         " expansions at " + resolution_text() +
                         "; allow more time (time_limit_s) or coarsen the lattice (planner_params xy_resolution=..., "
                         "phi_resolution_deg=...)";

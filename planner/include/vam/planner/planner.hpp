@@ -17,6 +17,7 @@
 #include "vam/planner/objective_kind.hpp"
 #include "vam/path/plan_query.hpp"
 #include "vam/path/plan_result.hpp"
+#include "vam/planner/plan_report.hpp"
 #include "vam/path/settings.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/trajectory/trajectory.hpp"

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <random>
 
-#include "dynamics_reference.hpp"
+#include "dynamics/dynamics_reference.hpp"
 #include "test_support.hpp"
 #include "vam/validity/batch.hpp"
 #include "vam/dynamics/dynamics.hpp"

@@ -12,7 +12,10 @@ using namespace vam;
 
 namespace {
 
-const auto error_of = test::scene_error;
+/// The message of a scene file's error.
+std::string error_of(const std::string& json) {
+    return test::invalid_input([&] { Scene::from_json(json, "s"); }, false);
+}
 using test::contains;
 
 }  // namespace
