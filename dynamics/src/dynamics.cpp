@@ -89,6 +89,20 @@ std::array<Eigen::RowVector3d, 3> mode_rows(const DynamicsModel& model, const Dy
     return rows;
 }
 
+// One mode's torques for the generalised force f (inverse_dynamics and mode_inverse_dynamics).
+void torques_in_mode(const DynamicsModel& model, const DynamicsData& data, ActuatingMode mode, double rho,
+                     const Eigen::Vector3d& f, const Eigen::Vector3d& accel, ModeTorques& out) {
+    std::array<double, 3> bias{};
+    const auto rows = mode_rows(model, data, mode, &bias);
+    out.status = solve_transposed(rows, rho, f, out.torque);
+    if (!out.valid()) {
+        out.torque.setZero();
+        return;
+    }
+    // The rotor on coordinate q_i adds J^T k_i^T I_r q_i_ddot = I_r q_i_ddot e_i, since K J = 1.
+    for (int i = 0; i < 3; ++i) out.torque[i] += model.rotor_inertia(i) * (rows[i].dot(accel.transpose()) + bias[i]);
+}
+
 void fill_status(DynamicsData& data, DynamicsStatus status) {
     for (ModeTorques& t : data.torques) t = ModeTorques{Eigen::Vector3d::Zero(), status};
 }
@@ -194,9 +208,24 @@ ModeTorques static_torques(const DynamicsModel& model, DynamicsData& data, const
     ModeTorques out;
     out.status = compute_dynamics_state(model, data, pose, Eigen::Vector3d::Zero());
     if (out.status != DynamicsStatus::Ok) return out;
+    return mode_static_torques(model, data, mode, wrench);
+}
+
+ModeTorques mode_static_torques(const DynamicsModel& model, const DynamicsData& data, ActuatingMode mode,
+                                const Eigen::Vector3d& wrench) {
+    ModeTorques out;
     const double rho = model.length_unit() * model.mechanism().characteristic_length();
     out.status = solve_transposed(mode_rows(model, data, mode), rho, data.potential_gradient + wrench, out.torque);
     if (!out.valid()) out.torque.setZero();
+    return out;
+}
+
+ModeTorques mode_inverse_dynamics(const DynamicsModel& model, const DynamicsData& data, ActuatingMode mode,
+                                  const Eigen::Vector3d& accel, const Eigen::Vector3d& wrench) {
+    const Eigen::Vector3d f = data.body_mass * accel + data.body_bias + data.potential_gradient + wrench;
+    const double rho = model.length_unit() * model.mechanism().characteristic_length();
+    ModeTorques out;
+    torques_in_mode(model, data, mode, rho, f, accel, out);
     return out;
 }
 
@@ -210,18 +239,7 @@ const std::array<ModeTorques, 8>& inverse_dynamics(const DynamicsModel& model, D
     }
     const Eigen::Vector3d f = data.body_mass * accel + data.body_bias + data.potential_gradient + wrench;
     const double rho = model.length_unit() * model.mechanism().characteristic_length();
-    for (ActuatingMode mode : all_actuating_modes()) {
-        std::array<double, 3> bias{};
-        const auto rows = mode_rows(model, data, mode, &bias);
-        ModeTorques& out = data.torques[mode.number() - 1];
-        out.status = solve_transposed(rows, rho, f, out.torque);
-        if (!out.valid()) {
-            out.torque.setZero();
-            continue;
-        }
-        // The rotor on coordinate q_i adds J^T k_i^T I_r q_i_ddot = I_r q_i_ddot e_i, since K J = 1.
-        for (int i = 0; i < 3; ++i) out.torque[i] += model.rotor_inertia(i) * (rows[i].dot(accel.transpose()) + bias[i]);
-    }
+    for (ActuatingMode mode : all_actuating_modes()) torques_in_mode(model, data, mode, rho, f, accel, data.torques[mode.number() - 1]);
     return data.torques;
 }
 

@@ -16,5 +16,10 @@ namespace vam::detail {
 std::array<double, 3> sample_torques(const DynamicsModel& model, const Pose& pose, ActuatingMode mode,
                                      const Eigen::Vector3d& velocity, const Eigen::Vector3d& acceleration,
                                      const Eigen::Vector3d& wrench);
+/// The same, with `data` as the scratch: it keeps the sample's state, from which
+/// mode_static_torques gives the static torques at the pose.
+std::array<double, 3> sample_torques(const DynamicsModel& model, DynamicsData& data, const Pose& pose,
+                                     ActuatingMode mode, const Eigen::Vector3d& velocity,
+                                     const Eigen::Vector3d& acceleration, const Eigen::Vector3d& wrench);
 
 }  // namespace vam::detail

@@ -55,9 +55,9 @@ double SampledTorque::dilation(const SmoothCurve& curve, const TimeScaling& scal
         const Pose pose = curve.pose(s);
         Eigen::Vector3d d1, d2;
         curve.derivatives(s, d1, d2);
-        const std::array<double, 3> tau = sample_torques(*limit_.model, pose, curve.mode(), d1 * sdot,
+        const std::array<double, 3> tau = sample_torques(*limit_.model, data, pose, curve.mode(), d1 * sdot,
                                                          d2 * (sdot * sdot) + d1 * sddot, limit_.wrench);
-        const ModeTorques stat = static_torques(*limit_.model, data, pose, curve.mode(), limit_.wrench);
+        const ModeTorques stat = mode_static_torques(*limit_.model, data, curve.mode(), limit_.wrench);
         if (!stat.valid()) return;  // not where sample_torques found torques
         for (int i = 0; i < 3; ++i) {
             const double c = stat.torque[i], d = tau[i] - c, l = limit_.limit[i];

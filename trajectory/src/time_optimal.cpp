@@ -40,14 +40,51 @@ Interval controls(const std::vector<ConstraintRow>& rows, double x) {
 
 // The largest sdot^2 in [0, cap] for which some sddot satisfies every row. x = 0 is
 // feasible for every row set built here (sddot = 0 at rest breaks no limit), and the
-// feasible set is an interval (a projection of a convex polygon), so bisection finds its top.
+// feasible set is an interval (a projection of a convex polygon). In closed form: a row
+// with an sddot coefficient bounds sddot between two lines in x of one slope, and some
+// sddot exists while every row's lower line stays below every other row's upper line: a
+// linear condition in x per pair of rows, each an upper bound of x when the lines
+// converge; a row without one bounds b x itself. The least of those bounds is checked
+// against the rows (rounding may put it a few ulps outside), and bisection below it
+// finds the top in the rare case it is still not feasible.
 double largest_feasible_x(const std::vector<ConstraintRow>& rows, double cap) {
     auto ok = [&](double x) {
         const Interval u = controls(rows, x);
         return u.lo <= u.hi;
     };
-    if (ok(cap)) return cap;
-    double lo = 0.0, hi = cap;
+    // Each row with an sddot coefficient: sddot in [lo_r + slope_r x, hi_r + slope_r x].
+    struct Lines {
+        double lo, hi, slope;
+    };
+    thread_local std::vector<Lines> lines;
+    lines.clear();
+    double top = cap;
+    for (const ConstraintRow& r : rows) {
+        if (std::abs(r.a) <= kTinyA) {
+            // lo <= b x <= hi.
+            if (r.b > 0.0 && r.hi < kInf) top = std::min(top, r.hi / r.b);
+            else if (r.b < 0.0 && r.lo > -kInf) top = std::min(top, r.lo / r.b);
+            continue;
+        }
+        double lo = r.lo / r.a, hi = r.hi / r.a;
+        if (lo > hi) std::swap(lo, hi);
+        lines.push_back({lo, hi, -r.b / r.a});
+    }
+    // Row j's lower line below row k's upper line: (lo_j - hi_k) + (slope_j - slope_k) x <= 0.
+    for (const Lines& j : lines) {
+        if (!(j.lo > -kInf)) continue;
+        for (const Lines& k : lines) {
+            if (!(k.hi < kInf)) continue;
+            const double slope = j.slope - k.slope;
+            if (slope > 0.0) top = std::min(top, (k.hi - j.lo) / slope);
+        }
+    }
+    top = std::clamp(top, 0.0, cap);
+    // At the top two lines meet, and rounding may part them by an ulp: a step down of
+    // at most the bisection's own tolerance.
+    for (const double share : {0.0, 1e-15, 1e-14})
+        if (ok(top * (1.0 - share))) return top * (1.0 - share);
+    double lo = 0.0, hi = top;
     for (int it = 0; it < 100 && hi - lo > 1e-14 * hi; ++it) (ok(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
     return lo;
 }
@@ -59,7 +96,9 @@ double largest_feasible_x(const std::vector<ConstraintRow>& rows, double cap) {
 // as on a small corner blend.
 std::vector<ConstraintRow> interval_rows(const std::vector<ConstraintRow>& here, const std::vector<ConstraintRow>& next,
                                          double ds) {
-    std::vector<ConstraintRow> r = here;
+    std::vector<ConstraintRow> r;
+    r.reserve(here.size() + next.size() + 1);  // and the controllable set's row
+    r.insert(r.end(), here.begin(), here.end());
     for (ConstraintRow row : next) {
         row.a += 2.0 * ds * row.b;
         r.push_back(row);
@@ -224,9 +263,10 @@ TimeScaling time_optimal_scaling(const std::vector<PathGridPoint>& grid,
     std::vector<double> reach(n, 0.0);
     std::vector<std::vector<ConstraintRow>> interval(n - 1);
     for (std::size_t i = 0; i + 1 < n; ++i) interval[i] = interval_rows(rows[i], rows[i + 1], grid[i + 1].s - grid[i].s);
+    std::vector<ConstraintRow> r;  // one buffer for every interval
     for (std::size_t i = n - 1; i-- > 0;) {
         const double ds = grid[i + 1].s - grid[i].s;
-        std::vector<ConstraintRow> r = interval[i];
+        r.assign(interval[i].begin(), interval[i].end());
         r.push_back({2.0 * ds, 1.0, 0.0, reach[i + 1]});  // x_(i+1) in the next controllable set
         reach[i] = largest_feasible_x(r, cap[i]);
     }

@@ -14,12 +14,16 @@ std::string where(const Pose& p, ActuatingMode mode) {
     return pose_text(p) + " in mode " + std::to_string(mode.number());
 }
 
-Eigen::Vector3d mode_torque(const DynamicsModel& model, DynamicsData& data, const Pose& pose, ActuatingMode mode,
-                            const Eigen::Vector3d& twist, const Eigen::Vector3d& accel, const Eigen::Vector3d& wrench) {
-    const ModeTorques& t = inverse_dynamics(model, data, pose, twist, accel, wrench)[mode.number() - 1];
-    if (!t.valid())
-        throw Error(Error::Kind::InvalidInput, "path",
-                    "its torques do not exist at " + where(pose, mode) + " (a singularity or an unreachable pose)");
+[[noreturn]] void throw_no_torques(const Pose& pose, ActuatingMode mode) {
+    throw Error(Error::Kind::InvalidInput, "path",
+                "its torques do not exist at " + where(pose, mode) + " (a singularity or an unreachable pose)");
+}
+
+// The torques of the curve's mode at the state `data` holds, as inverse_dynamics gives them.
+Eigen::Vector3d mode_torque(const DynamicsModel& model, const DynamicsData& data, const Pose& pose, ActuatingMode mode,
+                            const Eigen::Vector3d& accel, const Eigen::Vector3d& wrench) {
+    const ModeTorques t = mode_inverse_dynamics(model, data, mode, accel, wrench);
+    if (!t.valid()) throw_no_torques(pose, mode);
     return t.torque;
 }
 
@@ -35,11 +39,16 @@ TorqueCoefficients torque_coefficients(const DynamicsModel& model, const SmoothC
     d2 = d2.cwiseProduct(si);
     DynamicsData data;
     const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+    const ActuatingMode mode = curve.mode();
     TorqueCoefficients k;
-    // c: at rest; a: unit sddot (xddot = x'); b: unit sdot (xdot = x', xddot = x'').
-    k.c = mode_torque(model, data, pose, curve.mode(), zero, zero, wrench);
-    k.a = mode_torque(model, data, pose, curve.mode(), zero, d1, wrench) - k.c;
-    k.b = mode_torque(model, data, pose, curve.mode(), d1, d2, wrench) - k.c;
+    // c: at rest; a: unit sddot (xddot = x'); b: unit sdot (xdot = x', xddot = x''). The
+    // state at rest serves c and a, the state at xdot = x' serves b; only the curve's mode
+    // is solved for.
+    if (compute_dynamics_state(model, data, pose, zero) != DynamicsStatus::Ok) throw_no_torques(pose, mode);
+    k.c = mode_torque(model, data, pose, mode, zero, wrench);
+    k.a = mode_torque(model, data, pose, mode, d1, wrench) - k.c;
+    if (compute_dynamics_state(model, data, pose, d1) != DynamicsStatus::Ok) throw_no_torques(pose, mode);
+    k.b = mode_torque(model, data, pose, mode, d2, wrench) - k.c;
     return k;
 }
 

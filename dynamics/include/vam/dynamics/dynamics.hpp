@@ -122,4 +122,15 @@ const std::array<ModeTorques, 8>& inverse_dynamics(const DynamicsModel& model, D
                                                    const Pose& pose, const Eigen::Vector3d& twist,
                                                    const Eigen::Vector3d& accel, const Eigen::Vector3d& wrench);
 
+/// What inverse_dynamics gives for one mode, at the state `data` already holds (filled by
+/// compute_dynamics_state for the pose and twist, which returned Ok), at task acceleration
+/// `accel`: the same numbers, without recomputing the state or the seven other modes.
+ModeTorques mode_inverse_dynamics(const DynamicsModel& model, const DynamicsData& data, ActuatingMode mode,
+                                  const Eigen::Vector3d& accel, const Eigen::Vector3d& wrench);
+/// What static_torques gives, at the state `data` already holds (filled by
+/// compute_dynamics_state for the pose and any twist, which returned Ok): grad V and the
+/// mode's rows depend on the pose alone.
+ModeTorques mode_static_torques(const DynamicsModel& model, const DynamicsData& data, ActuatingMode mode,
+                                const Eigen::Vector3d& wrench);
+
 }  // namespace vam
