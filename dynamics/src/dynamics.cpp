@@ -4,6 +4,8 @@
 
 #include <Eigen/Geometry>  // cross products
 
+#include "dynamics_state.hpp"
+
 
 // Derivation (docs/dynamics.md). Leg i: r1 = B - A, r2 = C - B, alpha and theta the
 // absolute directions of r1 and r2, u = C - P, E the rotation by +90 degrees.
@@ -31,37 +33,47 @@ Eigen::Vector2d perp(const Eigen::Vector2d& v) { return {-v.y(), v.x()}; }  // E
 
 using Matrix23 = Eigen::Matrix<double, 2, 3>;
 
+// `inertial`: M and c too; otherwise grad V alone (each sum accumulates in the same order either way).
 void add_body(DynamicsData& data, const Eigen::Vector2d& gravity, double mass, double inertia, const Matrix23& v,
-              const Eigen::Vector2d& kappa, const Eigen::RowVector3d& w, double kappa_w) {
-    data.body_mass.noalias() += mass * v.transpose() * v + inertia * w.transpose() * w;
-    data.body_bias.noalias() += mass * v.transpose() * kappa + inertia * w.transpose() * kappa_w;
+              const Eigen::Vector2d& kappa, const Eigen::RowVector3d& w, double kappa_w, bool inertial) {
+    if (inertial) {
+        data.body_mass.noalias() += mass * v.transpose() * v + inertia * w.transpose() * w;
+        data.body_bias.noalias() += mass * v.transpose() * kappa + inertia * w.transpose() * kappa_w;
+    }
     data.potential_gradient.noalias() -= mass * v.transpose() * gravity;
 }
 
-void add_leg_body(DynamicsData& data, const Eigen::Vector2d& gravity, const LegBody& body, int i) {
+void add_leg_body(DynamicsData& data, const Eigen::Vector2d& gravity, const LegBody& body, int i, bool inertial) {
     if (body.mass == 0.0 && body.inertia == 0.0) return;
     const Eigen::Vector2d er1 = perp(data.r1[i]), er2 = perp(data.r2[i]);
     const Matrix23 v = body.beta * er1 * data.a_row[i] + body.gamma * er2 * data.t_row[i];
+    if (!inertial) {
+        add_body(data, gravity, body.mass, body.inertia, v, Eigen::Vector2d::Zero(), Eigen::RowVector3d::Zero(), 0.0,
+                 false);
+        return;
+    }
     const double ad = data.alpha_rate[i], td = data.theta_rate[i];
     const Eigen::Vector2d kappa = body.beta * (data.alpha_bias[i] * er1 - ad * ad * data.r1[i]) +
                                   body.gamma * (data.theta_bias[i] * er2 - td * td * data.r2[i]);
     const Eigen::RowVector3d w = body.mu * data.a_row[i] + body.nu * data.t_row[i];
-    add_body(data, gravity, body.mass, body.inertia, v, kappa, w, body.mu * data.alpha_bias[i] + body.nu * data.theta_bias[i]);
+    add_body(data, gravity, body.mass, body.inertia, v, kappa, w, body.mu * data.alpha_bias[i] + body.nu * data.theta_bias[i],
+             true);
 }
 
 // The platform at P and the payload at P + R(phi) offset, both turning with phi.
-void add_platform_bodies(const DynamicsModel& model, DynamicsData& data, const Eigen::Vector3d& twist) {
+void add_platform_bodies(const DynamicsModel& model, DynamicsData& data, const Eigen::Vector3d& twist, bool inertial) {
     const Eigen::RowVector3d w(0.0, 0.0, 1.0);
     Matrix23 v = Matrix23::Zero();
     v.leftCols<2>().setIdentity();
-    add_body(data, model.gravity(), model.platform_mass(), model.platform_inertia(), v, Eigen::Vector2d::Zero(), w, 0.0);
+    add_body(data, model.gravity(), model.platform_mass(), model.platform_inertia(), v, Eigen::Vector2d::Zero(), w, 0.0,
+             inertial);
     const PayloadInertia& payload = model.payload();
     if (payload.mass == 0.0 && payload.inertia == 0.0) return;
     const double c = std::cos(data.posture.phi), s = std::sin(data.posture.phi);
     const Eigen::Vector2d uo = model.length_unit() * Eigen::Vector2d(c * payload.offset.x() - s * payload.offset.y(),
                                                                      s * payload.offset.x() + c * payload.offset.y());
     v.col(2) = perp(uo);
-    add_body(data, model.gravity(), payload.mass, payload.inertia, v, -twist[2] * twist[2] * uo, w, 0.0);
+    add_body(data, model.gravity(), payload.mass, payload.inertia, v, -twist[2] * twist[2] * uo, w, 0.0, inertial);
 }
 
 // tau = J^T f = K^-T f: with k_i the rows of K, K^-1 = [k1 x k2, k2 x k0, k0 x k1] / det K.
@@ -147,6 +159,11 @@ ActuatedRow actuated_row(const DynamicsModel& model, const DynamicsData& data, i
 
 DynamicsStatus compute_dynamics_state(const DynamicsModel& model, DynamicsData& data, const Pose& pose,
                                       const Eigen::Vector3d& twist) {
+    return detail::fill_dynamics_state(model, data, pose, twist, true);
+}
+
+DynamicsStatus detail::fill_dynamics_state(const DynamicsModel& model, DynamicsData& data, const Pose& pose,
+                                           const Eigen::Vector3d& twist, bool inertial) {
     const Mechanism& mech = model.mechanism();
     if (!inverse_kinematics(mech, pose, data.posture)) return DynamicsStatus::Unreachable;
     const double unit = model.length_unit();
@@ -174,8 +191,8 @@ DynamicsStatus compute_dynamics_state(const DynamicsModel& model, DynamicsData& 
     data.body_bias.setZero();
     data.potential_gradient.setZero();
     for (int i = 0; i < 3; ++i)
-        for (const LegBody& body : model.leg_bodies(i)) add_leg_body(data, model.gravity(), body, i);
-    add_platform_bodies(model, data, twist);
+        for (const LegBody& body : model.leg_bodies(i)) add_leg_body(data, model.gravity(), body, i, inertial);
+    add_platform_bodies(model, data, twist, inertial);
     return DynamicsStatus::Ok;
 }
 
@@ -206,7 +223,7 @@ std::optional<Eigen::Vector3d> potential_gradient(const DynamicsModel& model, Dy
 ModeTorques static_torques(const DynamicsModel& model, DynamicsData& data, const Pose& pose, ActuatingMode mode,
                            const Eigen::Vector3d& wrench) {
     ModeTorques out;
-    out.status = compute_dynamics_state(model, data, pose, Eigen::Vector3d::Zero());
+    out.status = detail::fill_dynamics_state(model, data, pose, Eigen::Vector3d::Zero(), false);  // grad V alone
     if (out.status != DynamicsStatus::Ok) return out;
     return mode_static_torques(model, data, mode, wrench);
 }

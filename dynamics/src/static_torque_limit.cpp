@@ -8,6 +8,8 @@
 
 #include "vam/base/error.hpp"
 
+#include "dynamics_state.hpp"
+
 namespace vam {
 
 std::shared_ptr<const StaticTorqueLimit> StaticTorqueLimit::of(const Mechanism& mechanism,
@@ -28,12 +30,16 @@ StaticTorqueLimit::StaticTorqueLimit(const Mechanism& mechanism, const Eigen::Ve
 }
 
 std::array<double, 8> StaticTorqueLimit::ratios(const Pose& pose) const {
-    // tau = J^T (grad V + w): inverse dynamics at rest (docs/dynamics.md), all modes from one state.
+    // tau = J^T (grad V + w): the torques at rest (docs/dynamics.md), all modes from one
+    // state without its inertial terms.
     DynamicsData data;
-    const auto& torques = inverse_dynamics(model_, data, pose, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), wrench_);
+    const DynamicsStatus state = detail::fill_dynamics_state(model_, data, pose, Eigen::Vector3d::Zero(), false);
+    std::array<ModeTorques, 8> torques;
+    for (ActuatingMode mode : all_actuating_modes())
+        if (state == DynamicsStatus::Ok) torques[mode.number() - 1] = mode_static_torques(model_, data, mode, wrench_);
     std::array<double, 8> out{};
     for (int m = 0; m < 8; ++m) {
-        if (!torques[m].valid()) {
+        if (state != DynamicsStatus::Ok || !torques[m].valid()) {
             out[m] = std::numeric_limits<double>::infinity();
             continue;
         }
