@@ -40,6 +40,13 @@ constexpr double kRoughGridFactor = 2.0;
 constexpr double kRunShareOfCap = 0.5;
 /// Under a time budget, a search by the estimate's share of it against a sweep run's.
 constexpr double kBoundRunWeight = 4.0;
+/// With a torque limit, under a time budget: the shares of the search weighing the static
+/// torques, of the plain search by the estimate and of each sweep run (together as many
+/// as the four-to-one shares of two searches and four sweep runs). The search with
+/// torques gives the fastest paths on the dynamic queries, and only after some hundred
+/// milliseconds of search on the upright table-top (with a tenth of that it gives a path
+/// twice as slow): it takes most of a short budget.
+constexpr double kTorqueRunWeight = 8.0, kPlainRunWeight = 2.0, kSweepRunWeight = 0.5;
 
 /// This thread's CPU time, s.
 double thread_cpu_s() {
@@ -247,16 +254,22 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
     const std::vector<double>& costs = duration_sweep_switch_costs();
 
     // Each run has the request's budget: the same iterations (so each sweep run is the
-    // length objective's own run at that switch cost), or a share of the time: the
-    // searches by the estimate four times a sweep run's, as their paths win most often; under
-    // a wall-clock cap the runs together take at most kRunShareOfCap of it, the rest
-    // left to timing, rescheduling and refining the candidates.
+    // length objective's own run at that switch cost), or a share of the time: a search
+    // by the estimate four times a sweep run's, as their paths win most often, and with a
+    // torque limit the search with torques most of it (kTorqueRunWeight); under a
+    // wall-clock cap the runs together take at most kRunShareOfCap of it, the rest left
+    // to timing, rescheduling and refining the candidates.
     PlanRequest sub = request;
     sub.objective = Objective::Length;
     sub.timing.reset();
-    const double bound_weight = kBoundRunWeight;
-    const double weights = static_cast<double>(costs.size()) +
-                           (bound_plan ? bound_weight * static_cast<double>(bound_searches) : 0.0);
+    const bool torque_search = bound_plan && bound_searches > 1;
+    const auto search_weight = [&](int search) {
+        if (!torque_search) return kBoundRunWeight;
+        return search == bound_searches - 1 ? kTorqueRunWeight : kPlainRunWeight;
+    };
+    const double sweep_weight = torque_search ? kSweepRunWeight : 1.0;
+    double weights = sweep_weight * static_cast<double>(costs.size());
+    for (int search = 0; bound_plan && search < bound_searches; ++search) weights += search_weight(search);
     double run_time = request.time_limit_s;
     if (request.max_wall_time_s > 0.0) run_time = std::min(run_time, kRunShareOfCap * request.max_wall_time_s);
     if (request.iterations == 0) sub.time_limit_s = run_time / weights;
@@ -384,10 +397,12 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         if (r.status == PlanStatus::Solved && first_s < 0.0) first_s = started + r.time_to_first_s;
     };
 
-    // The searches by the estimate first (the first solved path timed at once: the first
-    // solution); the fastest of their paths by the rough timing is timed and refined
-    // before the sweep runs, as it wins most often and the refinement makes the most
-    // difference. Then every candidate by its rough duration, most promising first (the
+    // The searches by the estimate first, the one with torques first of all (the path of
+    // the first that solved, shortcut when the request simplifies, timed at once: the
+    // first solution); the fastest of their paths by the rough timing (under a wall-clock
+    // cap: of their shortcut paths, each timed exactly, so that no rough timing of a long
+    // path as planned comes before the refinement) is timed and refined before the sweep
+    // runs, as it wins most often and the refinement makes the most difference. Then every candidate by its rough duration, most promising first (the
     // best so far then skips most of the rest, and a wall-clock cap cuts the least
     // promising), as planned and rescheduled by time; a new fastest is refined too. Only
     // a strictly shorter duration replaces the best. Without a cap or a cancel, every
@@ -415,26 +430,39 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         for (const auto& entry : order) out.push_back(std::get<2>(entry));
         return out;
     };
-    for (int search = 0; bound_plan && search < bound_searches && !stopped(); ++search) {
+    std::vector<std::size_t> shortcut;  // the found paths shortcut by the length simplifier
+    for (int order = 0; bound_plan && order < bound_searches && !stopped(); ++order) {
+        const int search = bound_searches - 1 - order;
         const double started = elapsed();
         PlanRequest b = sub;
         b.objective = Objective::Duration;
         b.timing = timing;
-        b.time_limit_s = bound_weight * sub.time_limit_s;
+        b.time_limit_s = search_weight(search) * sub.time_limit_s;
+        bool solved = false;
         for (auto& [r, what] : bound_plan(b, search)) {
             ran(r, started);
-            if (r.status == PlanStatus::Solved) found.emplace_back(std::move(r), what);
-            first_timed();
+            if (r.status != PlanStatus::Solved) continue;
+            if (solved) shortcut.push_back(found.size());  // the first of a search's paths is as planned
+            solved = true;
+            found.emplace_back(std::move(r), what);
         }
+        // The first solution: the last path of the first search that solved.
+        if (solved && !std::isfinite(best_duration) && choice.timed == 0)
+            consider(found.back().first, found.back().second + ", schedule switches");
     }
     if (!found.empty()) {
-        const std::vector<std::size_t> early = by_rough();
-        consider(found[early.front()].first, found[early.front()].second + ", schedule switches");
+        if (request.max_wall_time_s > 0.0 && !shortcut.empty()) {
+            for (const std::size_t k : shortcut) consider(found[k].first, found[k].second + ", schedule switches");
+        } else {
+            const std::vector<std::size_t> early = by_rough();
+            consider(found[early.front()].first, found[early.front()].second + ", schedule switches");
+        }
         refine_best();
     }
     for (const double c : costs) {
         if (stopped()) break;
         PlanRequest l = sub;
+        l.time_limit_s = sweep_weight * sub.time_limit_s;
         l.settings.switch_cost = c;
         const double started = elapsed();
         PlanResult r = length_plan(l);
