@@ -56,19 +56,22 @@ std::vector<Pose> schedule_switch_poses(const ModePath& path, double rho, double
 
 namespace {
 
-// The duration of the single-mode run poses[j..i] in `mode`, memoised; +inf if it cannot be timed.
+// The duration of the single-mode run poses[j..i] in `mode`, memoised; +inf if it cannot
+// be timed; empty (and halted()) once `duration_of` stopped.
 class RunTimer {
 public:
-    RunTimer(const PlanningSettings& s, const std::vector<Pose>& poses, const TrajectoryOptions& o)
-        : settings_(s), poses_(poses), timing_(o) {}
-    double operator()(std::size_t j, std::size_t i, ActuatingMode mode) {
+    RunTimer(const std::vector<Pose>& poses, const ScheduleDuration& duration_of)
+        : poses_(poses), duration_of_(duration_of) {}
+    std::optional<double> operator()(std::size_t j, std::size_t i, ActuatingMode mode) {
         const auto key = std::make_tuple(j, i, mode.number());
         if (const auto it = cache_.find(key); it != cache_.end()) return it->second;
         ModePath run;
         for (std::size_t k = j; k <= i; ++k) run.waypoints.push_back(Waypoint{poses_[k], mode});
         double d = kInf;
         try {
-            d = time_parameterize(settings_, run, timing_).duration;
+            const std::optional<double> t = duration_of_(run);
+            if (!t) return std::nullopt;
+            d = *t;
         } catch (const Error& e) {
             if (e.kind() != Error::Kind::InvalidInput) throw;
         }
@@ -77,9 +80,8 @@ public:
     int timed() const { return static_cast<int>(cache_.size()); }
 
 private:
-    const PlanningSettings& settings_;
     const std::vector<Pose>& poses_;
-    const TrajectoryOptions& timing_;
+    const ScheduleDuration& duration_of_;
     std::map<std::tuple<std::size_t, std::size_t, int>, double> cache_;
 };
 
@@ -88,6 +90,16 @@ private:
 TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& given, const TrajectoryOptions& timing,
                               std::optional<ActuatingMode> start_mode, std::optional<ActuatingMode> goal_mode,
                               double switch_spacing) {
+    const ScheduleDuration timed = [&](const ModePath& path) -> std::optional<double> {
+        return time_parameterize(settings, path, timing).duration;
+    };
+    return *schedule_by_time(settings, given, timing, start_mode, goal_mode, switch_spacing, timed);
+}
+
+std::optional<TimeSchedule> schedule_by_time(const PlanningSettings& settings, const ModePath& given,
+                                             const TrajectoryOptions& timing, std::optional<ActuatingMode> start_mode,
+                                             std::optional<ActuatingMode> goal_mode, double switch_spacing,
+                                             const ScheduleDuration& duration_of) {
     settings.validate();
     timing.validate();
     if (given.waypoints.size() < 2) throw_invalid("path", "needs at least two waypoints to schedule");
@@ -101,7 +113,9 @@ TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& 
     if (n > kMaxCandidatePoses)
         throw_invalid("path", "has " + std::to_string(n) + " candidate switch poses; the schedule by time takes at most " +
                                   std::to_string(kMaxCandidatePoses) + " (the schedule by switches takes any number)");
-    out.given_duration = time_parameterize(settings, given, timing).duration;
+    const std::optional<double> given_duration = duration_of(given);
+    if (!given_duration) return std::nullopt;
+    out.given_duration = *given_duration;
     if (n < 2) {  // switches at one pose only: the first and last modes decide
         out.path = given;
         out.duration = out.given_duration;
@@ -115,7 +129,7 @@ TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& 
         along[k] = motion::motion_valid_modes(ev, poses[k], poses[k + 1], ev.valid_modes(poses[k]) & ev.valid_modes(poses[k + 1]),
                                               rho, settings.check_step);
 
-    RunTimer run_time(settings, poses, timing);
+    RunTimer run_time(poses, duration_of);
     // Runs span at most kRunWindow motions, so that the search times O(n) runs of bounded
     // length, not O(n^2) runs of any length. On a longer path a mode may also be kept
     // across a candidate pose without a switch (a join): the run's cost then counts a stop
@@ -144,7 +158,9 @@ TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& 
                     }
                 }
                 if (!(start < kInf)) continue;
-                const double total = start + run_time(j, i, m);
+                const std::optional<double> run = run_time(j, i, m);
+                if (!run) return std::nullopt;
+                const double total = start + *run;
                 if (total < best[i][mi]) {
                     best[i][mi] = total;
                     from[i][mi] = {j, prev};
@@ -187,13 +203,18 @@ TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& 
             if (original[k] || at_switch) out.path.waypoints.push_back(Waypoint{poses[k], ActuatingMode::from_number(mode)});
         }
     }
-    out.duration = time_parameterize(settings, out.path, timing).duration;
+    const std::optional<double> duration = duration_of(out.path);
+    if (!duration) return std::nullopt;
+    out.duration = *duration;
     out.runs_timed = run_time.timed();
     if (joins && switch_spacing > 0.0 && std::isfinite(switch_spacing)) {
         // The windowed search over the added candidates costs a long single-mode stretch
         // with a stop every kRunWindow pieces, which can make it lose to switching at
         // the given poses alone (fewer, longer pieces): that schedule is a candidate too.
-        TimeSchedule at_given = schedule_by_time(settings, given, timing, start_mode, goal_mode, 0.0);
+        std::optional<TimeSchedule> at_given_or =
+            schedule_by_time(settings, given, timing, start_mode, goal_mode, 0.0, duration_of);
+        if (!at_given_or) return std::nullopt;
+        TimeSchedule& at_given = *at_given_or;
         at_given.runs_timed += out.runs_timed;
         at_given.candidate_poses = out.candidate_poses;
         if (at_given.duration < out.duration) return at_given;

@@ -38,13 +38,12 @@ public:
     TimeSchedule reschedule(std::optional<ActuatingMode> start_mode, std::optional<ActuatingMode> goal_mode,
                             PlanResult& result);
 
-    /// The same schedule as reschedule() (switches at the path's own poses: the dynamic
-    /// programming of schedule_by_time over single-mode runs of at most 8 motions), each
-    /// run timed through this cache (a run is a path: kept, and not timed again by a later
-    /// schedule), with `stopped()` asked before each timing. Returns the schedule, with
-    /// `result` taking the re-checked path as reschedule() does; empty, `result`
-    /// unchanged, when `stopped()` said so first (the durations timed until then stay
-    /// kept). Throws what reschedule() throws.
+    /// The same schedule as reschedule() (switches at the path's own poses): schedule_by_time
+    /// with every path it times timed through this cache (a run is a path: kept, and not
+    /// timed again by a later schedule), with `stopped()` asked before each timing the
+    /// cache cannot answer. Returns the schedule, with `result` taking the re-checked path
+    /// as reschedule() does; empty, `result` unchanged, when `stopped()` said so first (the
+    /// durations timed until then stay kept). Throws what reschedule() throws.
     std::optional<TimeSchedule> reschedule(std::optional<ActuatingMode> start_mode,
                                            std::optional<ActuatingMode> goal_mode, PlanResult& result,
                                            const std::function<bool()>& stopped);

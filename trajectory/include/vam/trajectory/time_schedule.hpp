@@ -3,6 +3,7 @@
 // valid mode path, the mode sequence whose timed trajectory, switch holds included, is
 // shortest.
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -55,6 +56,19 @@ TimeSchedule schedule_by_time(const PlanningSettings& settings, const ModePath& 
                               std::optional<ActuatingMode> start_mode = std::nullopt,
                               std::optional<ActuatingMode> goal_mode = std::nullopt,
                               double switch_spacing = 0.0);
+
+/// The duration schedule_by_time() needs of a path (the given one, each run, the result):
+/// time_parameterize(settings, path, timing).duration, or what a cache kept of it; it
+/// throws what time_parameterize throws, and returns empty to stop the search.
+using ScheduleDuration = std::function<std::optional<double>(const ModePath& path)>;
+
+/// schedule_by_time() with every duration from `duration_of` (so that a cache may answer
+/// and a deadline stop it between two timings): the same schedule when `duration_of`
+/// gives time_parameterize's durations, or empty as soon as it returns empty.
+std::optional<TimeSchedule> schedule_by_time(const PlanningSettings& settings, const ModePath& given,
+                                             const TrajectoryOptions& timing, std::optional<ActuatingMode> start_mode,
+                                             std::optional<ActuatingMode> goal_mode, double switch_spacing,
+                                             const ScheduleDuration& duration_of);
 
 /// schedule_by_time() applied to a solved plan: `result` takes the scheduled path after
 /// the exact re-check every emitted path passes (verify_path at the re-check step), and
