@@ -398,9 +398,9 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         if (r.status == PlanStatus::Solved && first_s < 0.0) first_s = started + r.time_to_first_s;
     };
 
-    // The searches by the estimate first, the one with torques first of all (the path of
-    // the first that solved, shortcut when the request simplifies, timed at once: the
-    // first solution); the fastest of their paths by the rough timing (under a wall-clock
+    // The searches by the estimate first, the plain one (the quicker) first of all (the
+    // last path of the first that solved, shortcut when the request simplifies, timed at
+    // once: the first solution); the fastest of their paths by the rough timing (under a wall-clock
     // cap: of their shortcut paths, each timed exactly, so that no rough timing of a long
     // path as planned comes before the refinement) is timed and refined before the sweep
     // runs, as it wins most often and the refinement makes the most difference. Then every candidate by its rough duration, most promising first (the
@@ -432,8 +432,7 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         return out;
     };
     std::vector<std::size_t> shortcut;  // the found paths shortcut by the length simplifier
-    for (int order = 0; bound_plan && order < bound_searches && !stopped(); ++order) {
-        const int search = bound_searches - 1 - order;
+    for (int search = 0; bound_plan && search < bound_searches && !stopped(); ++search) {
         const double started = elapsed();
         PlanRequest b = sub;
         b.objective = Objective::Duration;
