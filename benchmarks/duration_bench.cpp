@@ -139,6 +139,22 @@ nlohmann::json run_query(const std::string& id, const PlanningSettings& settings
     rec["timed"] = by_duration.duration->timed;
     rec["first_timed_s"] = by_duration.duration->first_timed_s;
     rec["first_timed_cpu_s"] = by_duration.duration->first_timed_cpu_s;
+    {
+        // What one exact timing of the returned path costs, and one on the refinement's
+        // grid twice as coarse (the least CPU time of three: the machine is shared).
+        TrajectoryOptions rough = timing;
+        rough.grid_step = 2.0 * timing.grid_step;
+        for (const auto& [key, options] : {std::make_pair("exact_timing_cpu_s", timing), std::make_pair("rough_timing_cpu_s", rough)}) {
+            double least = 1e300;
+            for (int k = 0; k < 3; ++k) {
+                const double c0 = thread_cpu_s();
+                (void)time_parameterize(settings, by_duration.path, options);
+                least = std::min(least, thread_cpu_s() - c0);
+            }
+            rec[key] = least;
+        }
+        rec["poses"] = by_duration.path.waypoints.size();
+    }
     double best = 1e300;
     nlohmann::json sweep = nlohmann::json::array();
     const auto t1 = Clock::now();
