@@ -36,8 +36,8 @@ constexpr int kRefineTimings = 160;
 /// The rough timing's grid spacing, in the request's: several times cheaper than the
 /// exact timing, and within a few per cent of it.
 constexpr double kRoughGridFactor = 2.0;
-/// Under a wall-clock cap, the most of it the planner runs take together (the timings
-/// being cheaper now than they were, when half of it was left to them).
+/// Under a wall-clock cap, the most of it the planner runs take together: the rest is
+/// left to the timings and the refinement.
 constexpr double kRunShareOfCap = 0.6;
 /// Under a time budget, a search by the estimate's share of it against a sweep run's.
 constexpr double kBoundRunWeight = 4.0;
