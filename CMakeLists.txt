@@ -92,6 +92,10 @@ endif()
 if(VAM_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+if(VAM_TESTS_ENABLED)
+  # Last: the long tests' ctest COST (tests/test_costs.cmake), read after every test.
+  add_subdirectory(cmake/TestCosts)
+endif()
 
 include(VamHeaderCheck)
 include(VamInstall)

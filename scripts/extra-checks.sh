@@ -6,7 +6,8 @@
 #      precompiled headers (so a missing include fails there), each run for a bounded
 #      time on its committed seed corpus (fuzz/corpus/<target>/);
 #   3. a tree without the planner (-DVAM_BUILD_PLANNER=OFF, so no OMPL), built at -O1
-#      with its tests, plus vam_header_check (every public header compiled on its own).
+#      with its tests, plus vam_header_check (every public header compiled on its own);
+#      with NOPLANNER_BUILD_DIR=BUILD_DIR the main tree is reconfigured so instead.
 # Every stage prints its time. docs/robustness.md explains the choices.
 # Usage: scripts/extra-checks.sh BUILD_DIR
 # Environment: JOBS (default: number of cores), FUZZ_SECONDS per target (default 10),
@@ -107,13 +108,26 @@ fi
 if [[ "${VAM_SKIP_NOPLANNER:-0}" != 1 ]]; then
   # The libraries, the vam program and the tests without OMPL (docs/building.md, "Without
   # the planner"): what needs the planner is left out by CMake, so nothing may fail for
-  # its absence. -O1 without debug information: the cheapest compile that still runs the
-  # tests at a usable speed. vam_header_check compiles each public header of this tree
-  # alone, without unity batches or precompiled headers.
-  cmake -S . -B "$noplanner_dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 -DVAM_BUILD_PLANNER=OFF \
-    -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF -DVAM_BUILD_SERVER=OFF >/dev/null
-  cmake --build "$noplanner_dir" -j "$jobs" --target all vam_header_check
-  stage "planner-off tree and vam_header_check built in $noplanner_dir"
+  # its absence. vam_header_check compiles each public header alone, without unity
+  # batches or precompiled headers.
+  noplanner_off=(-DVAM_BUILD_PLANNER=OFF -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF
+    -DVAM_BUILD_SERVER=OFF)
+  if [[ "$(cd "$noplanner_dir" 2>/dev/null && pwd)" == "$(cd "$main_build" && pwd)" ]]; then
+    # NOPLANNER_BUILD_DIR=BUILD_DIR (.ci/run): the main tree, its tests done, is
+    # reconfigured without the planner. The libraries keep their flags, so make rebuilds
+    # only what the planner changes (the request layer, the program, the test
+    # registrations) and relinks; a tree of its own compiled everything again (about
+    # 420 s of CPU time). The tree is left without the planner.
+    cmake -S . -B "$main_build" "${noplanner_off[@]}" >/dev/null
+    cmake --build "$main_build" -j "$jobs" --target all vam_header_check
+    stage "$main_build reconfigured without the planner, built with vam_header_check"
+  else
+    # A tree of its own at -O1 without debug information: the cheapest compile that
+    # still runs the tests at a usable speed.
+    cmake -S . -B "$noplanner_dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 "${noplanner_off[@]}" >/dev/null
+    cmake --build "$noplanner_dir" -j "$jobs" --target all vam_header_check
+    stage "planner-off tree and vam_header_check built in $noplanner_dir"
+  fi
   ctest --test-dir "$noplanner_dir" --output-on-failure -j "$jobs"
   stage "planner-off test suite passed"
 fi
