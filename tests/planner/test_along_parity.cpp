@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "path_compare.hpp"
 #include "vam/base/error.hpp"
 #include "vam/path/along.hpp"
 #include "vam/planner/planner.hpp"
@@ -19,14 +20,7 @@ namespace {
 
 Pose deg_pose(double x, double y, double phi_deg) { return Pose{x, y, deg_to_rad(phi_deg)}; }
 
-bool same_path(const ModePath& a, const ModePath& b) {
-    if (a.waypoints.size() != b.waypoints.size()) return false;
-    for (std::size_t i = 0; i < a.waypoints.size(); ++i) {
-        const Waypoint &u = a.waypoints[i], &v = b.waypoints[i];
-        if (!(u.pose.x == v.pose.x && u.pose.y == v.pose.y && u.pose.phi == v.pose.phi && u.mode == v.mode)) return false;
-    }
-    return true;
-}
+using test::same_path;
 
 }  // namespace
 

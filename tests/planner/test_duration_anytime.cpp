@@ -12,6 +12,7 @@
 
 #include "committed_queries.hpp"
 #include "duration_fixtures.hpp"
+#include "path_compare.hpp"
 #include "vam/base/error.hpp"
 #include "vam/path/verify.hpp"
 #include "vam/planner/duration.hpp"
@@ -27,20 +28,7 @@ using namespace vam::planner;
 
 namespace {
 
-Mechanism table(const std::string& name) { return test::example_table(name); }
-
-TrajectoryOptions fast() { return test::fast_timing(); }
-
-bool same_path(const ModePath& a, const ModePath& b) {
-    if (a.waypoints.size() != b.waypoints.size()) return false;
-    for (std::size_t k = 0; k < a.waypoints.size(); ++k) {
-        const Waypoint& u = a.waypoints[k];
-        const Waypoint& v = b.waypoints[k];
-        if (!(u.mode == v.mode && u.pose.x == v.pose.x && u.pose.y == v.pose.y && u.pose.phi == v.pose.phi))
-            return false;
-    }
-    return true;
-}
+using test::same_path;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -54,8 +42,8 @@ TEST_CASE("the stoppable schedule by time is the schedule by time", "[duration][
         TrajectoryOptions timing;
     };
     std::vector<Setup> setups(2);
-    setups[1].settings.mechanism = table("tabletop_upright.json");
-    setups[1].timing = fast();
+    setups[1].settings.mechanism = test::example_table("tabletop_upright.json");
+    setups[1].timing = test::fast_timing();
     const std::vector<test::CommittedQuery> qs = test::committed_queries();
     int compared = 0, stopped_early = 0;
     for (const Setup& setup : setups) {
@@ -117,9 +105,9 @@ TEST_CASE("the stoppable schedule by time is the schedule by time", "[duration][
 
 TEST_CASE("a short wall-clock cap returns a re-checked plan soon after it", "[duration][anytime]") {
     PlanRequest r = demonstration_request();
-    r.settings.mechanism = table("tabletop_upright.json");
+    r.settings.mechanism = test::example_table("tabletop_upright.json");
     r.objective = Objective::Duration;
-    r.timing = fast();
+    r.timing = test::fast_timing();
     r.time_limit_s = 0.2;
     r.max_wall_time_s = 0.4;
     const auto t0 = std::chrono::steady_clock::now();
@@ -149,9 +137,9 @@ TEST_CASE("a short wall-clock cap returns a re-checked plan soon after it", "[du
 
 TEST_CASE("under an iteration budget a cap that does not bite changes nothing", "[duration][anytime]") {
     PlanRequest r = demonstration_request();
-    r.settings.mechanism = table("tabletop_wall.json");
+    r.settings.mechanism = test::example_table("tabletop_wall.json");
     r.objective = Objective::Duration;
-    r.timing = fast();
+    r.timing = test::fast_timing();
     r.iterations = 150;
     r.seed = 5;
     const PlanResult a = plan(r);

@@ -30,10 +30,6 @@ using namespace vam::planner;
 
 namespace {
 
-Mechanism table(const std::string& name) { return test::example_table(name); }
-
-TrajectoryOptions fast() { return test::fast_timing(); }
-
 double uncached(const PlanningSettings& s, const ModePath& path, const TrajectoryOptions& timing) {
     return time_parameterize(s, path, timing).duration;
 }
@@ -69,8 +65,8 @@ TEST_CASE("a cached duration is the uncached timing of the same path", "[duratio
         TrajectoryOptions timing;
     };
     std::vector<Setup> setups(2);
-    setups[1].settings.mechanism = table("tabletop_upright.json");
-    setups[1].timing = fast();
+    setups[1].settings.mechanism = test::example_table("tabletop_upright.json");
+    setups[1].timing = test::fast_timing();
     setups[1].timing.switch_duration_s = 0.2;
     const std::vector<test::CommittedQuery> qs = test::committed_queries();
     // Under the sanitizers each torque-limited timing costs 30-40 times its time here:
@@ -157,7 +153,7 @@ TEST_CASE("the duration plan is never longer than the length plans of committed 
           "[duration][cache][dynamic]") {
     const PlanningSettings base = [] {
         PlanningSettings s;
-        s.mechanism = table("tabletop_wall.json");
+        s.mechanism = test::example_table("tabletop_wall.json");
         return s;
     }();
     // One query, and the extreme switch costs of the sweep, under the sanitizers.
@@ -176,7 +172,7 @@ TEST_CASE("the duration plan is never longer than the length plans of committed 
         r.seed = 5;
         PlanRequest d = r;
         d.objective = Objective::Duration;
-        d.timing = fast();
+        d.timing = test::fast_timing();
         const PlanResult best = plan(d);
         REQUIRE(best.status == PlanStatus::Solved);
         // Its cost is its own path's timing, re-timed here.

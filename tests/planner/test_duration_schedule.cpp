@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "committed_queries.hpp"
+#include "path_compare.hpp"
 #include "vam/base/error.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/trajectory/time_schedule.hpp"
@@ -24,16 +25,7 @@ using namespace vam::planner;
 
 namespace {
 
-bool same_path(const ModePath& a, const ModePath& b) {
-    if (a.waypoints.size() != b.waypoints.size()) return false;
-    for (std::size_t k = 0; k < a.waypoints.size(); ++k) {
-        const Waypoint& u = a.waypoints[k];
-        const Waypoint& v = b.waypoints[k];
-        if (!(u.mode == v.mode && u.pose.x == v.pose.x && u.pose.y == v.pose.y && u.pose.phi == v.pose.phi))
-            return false;
-    }
-    return true;
-}
+using test::same_path;
 
 }  // namespace
 
