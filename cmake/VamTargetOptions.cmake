@@ -1,4 +1,9 @@
 # Per-target settings: C++17 through compile features, warnings, optional sanitizers.
+
+# Modules compiled at -O2 whatever the build type's flags, e.g. the sanitizer tree's
+# numerical core (scripts/extra-checks.sh): at -O1 Eigen's fixed-size expressions are
+# not inlined, and the dynamics, kinematics and timing run 19 % slower there.
+set(VAM_OPTIMISED_MODULES "" CACHE STRING "Modules (e.g. dynamics;kinematics) compiled at -O2 whatever the build type")
 function(vam_target_options target)
   target_compile_features(${target} PUBLIC cxx_std_17)
   set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
@@ -26,4 +31,7 @@ function(vam_add_module module)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   vam_target_options(vam_${module})
+  if(module IN_LIST VAM_OPTIMISED_MODULES)
+    target_compile_options(vam_${module} PRIVATE -O2)
+  endif()
 endfunction()

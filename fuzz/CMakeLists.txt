@@ -7,10 +7,12 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "VAM_BUILD_FUZZERS needs clang (libFuzzer): configure with CXX=clang++")
 endif()
 
-# Coverage feedback for the libraries the targets exercise, not only the targets.
+# Coverage feedback for the libraries the targets exercise (each target's own and those
+# below it), not only the targets.
 set(vam_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer)
-foreach(lib vam_kinematics vam_path vam_io vam_planner)
+foreach(lib vam_base vam_kinematics vam_dynamics vam_collision vam_validity vam_elastostatics vam_path
+            vam_trajectory vam_io vam_planner)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE ${vam_fuzz_flags})
   endif()

@@ -37,8 +37,12 @@ export UBSAN_OPTIONS="exitcode=86:print_stacktrace=1:halt_on_error=1"
 
 if [[ "${VAM_SKIP_SANITIZE:-0}" != 1 ]]; then
   # -O1 -g1: the sanitizers' usual optimisation with line tables for their reports,
-  # about half the compile time of -O2 -g.
-  cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DVAM_SANITIZE=ON -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF -DVAM_BUILD_SERVER=OFF >/dev/null
+  # about half the compile time of -O2 -g; the numerical core (dynamics, kinematics,
+  # timing) at -O2 (VAM_OPTIMISED_MODULES, cmake/VamTargetOptions.cmake), where the
+  # duration objective spends most of its time: `vam plan --objective duration` on
+  # tabletop_upright.json took 63 s of CPU time there, 78 s with everything at -O1.
+  cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
+    "-DVAM_OPTIMISED_MODULES=dynamics;kinematics;trajectory" -DVAM_SANITIZE=ON -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF -DVAM_BUILD_SERVER=OFF >/dev/null
   cmake --build "$asan_dir" -j "$jobs"
   stage "sanitizer build (ASan + UBSan) in $asan_dir"
   # The sweeps (test cases tagged [sweep]) run in the main tree only: tests/CMakeLists.txt
@@ -86,23 +90,38 @@ if [[ "${VAM_SKIP_FUZZ:-0}" != 1 ]]; then
   done
   cmake --build "$fuzz_dir" -j "$jobs" --target "${targets[@]}"
   stage "fuzzers built with $clang in $fuzz_dir: ${targets[*]}"
-  for t in "${targets[@]}"; do
-    # New inputs go to a scratch folder first on the command line, so the committed
-    # seeds are only read; a crashing input is saved under $fuzz_dir/artifacts/.
-    work="$fuzz_dir/corpus-work/$t"
-    mkdir -p "$work" "$fuzz_dir/artifacts"
+  mkdir -p "$fuzz_dir/artifacts"
+  # fuzz_one TARGET: runs TARGET for $fuzz_seconds on its committed seed corpus, its status
+  # to $fuzz_dir/TARGET.status. New inputs go to a scratch folder first on the command
+  # line, so the committed seeds are only read; a crashing input is saved under
+  # $fuzz_dir/artifacts/.
+  fuzz_one() {
+    local t="$1" work="$fuzz_dir/corpus-work/$1" dict=() status=0
+    mkdir -p "$work"
     # A target's dictionary (fuzz/dict/): its tokens, keys and the readers' limits.
-    dict=()
     [[ -f "fuzz/dict/$t.dict" ]] && dict=(-dict="fuzz/dict/$t.dict")
-    if ! "$fuzz_dir/fuzz/$t" "${dict[@]}" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-        -artifact_prefix="$fuzz_dir/artifacts/$t-" "$work" "fuzz/corpus/$t" >"$fuzz_dir/$t.log" 2>&1; then
+    "$fuzz_dir/fuzz/$t" "${dict[@]}" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+      -artifact_prefix="$fuzz_dir/artifacts/$t-" "$work" "fuzz/corpus/$t" >"$fuzz_dir/$t.log" 2>&1 || status=$?
+    echo "$status" >"$fuzz_dir/$t.status"
+  }
+  # A fuzzer is one process on one core: $jobs of them run at a time.
+  running=0
+  for t in "${targets[@]}"; do
+    if (( running >= jobs )); then wait -n || true; running=$((running - 1)); fi
+    fuzz_one "$t" &
+    running=$((running + 1))
+  done
+  wait
+  for t in "${targets[@]}"; do
+    if [[ "$(cat "$fuzz_dir/$t.status")" != 0 ]]; then
       tail -n 60 "$fuzz_dir/$t.log" >&2
       echo "extra-checks: $t failed; the input is in $fuzz_dir/artifacts/ (reproduce: $fuzz_dir/fuzz/$t FILE)" >&2
       exit 1
     fi
     runs="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$fuzz_dir/$t.log" | grep -o '[0-9]*$' || echo '?')"
-    stage "fuzzed $t for ${fuzz_seconds} s: $runs inputs, no failure"
+    echo "extra-checks: fuzzed $t for ${fuzz_seconds} s: $runs inputs, no failure" >&2
   done
+  stage "fuzzed ${#targets[@]} targets for ${fuzz_seconds} s each, $jobs at a time: no failure"
 fi
 
 if [[ "${VAM_SKIP_NOPLANNER:-0}" != 1 ]]; then

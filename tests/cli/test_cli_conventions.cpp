@@ -224,8 +224,9 @@ TEST_CASE("options with no effect are warned about, and a normal run has no warn
 TEST_CASE("the lattice plans the demonstration query within --time 5 at the default budget",
           "[cli][lattice][planner]") {
     const fs::path dir = dir_for("lattice");
-    // Under the sanitizers the program runs several times slower: the budget scales.
-    const double budget = vam::test::kSanitized ? 60.0 : 5.0;
+    // Under the sanitizers the program runs several times slower: the budget scales (the
+    // lattice solves there after about 6 s; it plans until the budget ends).
+    const double budget = vam::test::kSanitized ? 25.0 : 5.0;
     const auto t0 = std::chrono::steady_clock::now();
     REQUIRE(run_vam("plan --planner lattice --time " + std::to_string(budget) + " --out p.json", dir) == 0);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -36,7 +36,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-TEST_CASE("the stoppable schedule by time is the schedule by time", "[duration][anytime]") {
+TEST_CASE("the stoppable schedule by time is the schedule by time", "[duration][anytime][sweep]") {
     struct Setup {
         PlanningSettings settings;
         TrajectoryOptions timing;

@@ -167,7 +167,7 @@ TEST_CASE("a prepared roadmap's duration plan is never longer than its length pl
     CHECK(refused_field([&] { map.plan(c); }) == "objective");
 }
 
-TEST_CASE("the duration lower bound is below the timed duration of every path", "[duration][bound]") {
+TEST_CASE("the duration lower bound is below the timed duration of every path", "[duration][bound][sweep]") {
     // Paths of many shapes (the committed queries' length plans, planned and raw) under
     // timings that stop at every corner or blend, with and without jerk, torque limits and
     // holds, and with limits per joint (each joint's own in the bound).

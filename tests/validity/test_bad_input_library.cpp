@@ -105,7 +105,8 @@ TEST_CASE("wrong geometry values name their key", "[bad-input][geometry]") {
     };
     for (const auto& [text, field] : cases) {
         INFO(text);
-        require_error([&] { vam::Geometry::from_json(text, "geom"); }, "geom." + field);
+        const std::string& json = text;  // a structured binding cannot be captured in C++17
+        require_error([&] { vam::Geometry::from_json(json, "geom"); }, "geom." + field);
     }
 }
 
