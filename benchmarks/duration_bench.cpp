@@ -91,6 +91,8 @@ double thread_cpu_s() {
 struct Extras {
     bool reference = false;
     bool anytime = false;
+    std::vector<double> budgets{1.0, 10.0};  ///< the wall-clock budgets, s (a key "1s" below 5 s, "10s" above)
+    bool anytime_only = false;  ///< only the wall-clock budgets (no iteration-budget plan, no sweep)
     bench::DurationReferenceOptions reference_options;
 };
 
@@ -99,6 +101,40 @@ double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// The duration plan of `d` under wall-clock budgets (1 s and 10 s unless told).
+nlohmann::json anytime_record(const PlanRequest& d, const std::vector<double>& budgets) {
+    // A time budget instead of iterations (not reproducible: a figure, not a test).
+    nlohmann::json j = nlohmann::json::object();
+    for (const double budget : budgets) {
+        PlanRequest a = d;
+        // `budget` of wall clock for the whole plan (a cap on the runs, the candidates'
+        // timing and their rescheduling together), half of it the runs' planning time.
+        a.iterations = 0;
+        a.time_limit_s = 0.5 * budget;
+        a.max_wall_time_s = budget;
+        const double a_cpu0 = thread_cpu_s();
+        const PlanResult p = planner::plan(a);
+        const double a_cpu = thread_cpu_s() - a_cpu0;
+        const std::string k = budget < 5.0 ? "1s" : "10s";
+        if (p.status != PlanStatus::Solved) {
+            j["unsolved_" + k] = p.reason;
+            continue;
+        }
+        j["duration_" + k] = p.cost;
+        j["wall_" + k] = p.planning_time_s;
+        j["time_to_first_" + k] = p.time_to_first_s;
+        j["cpu_" + k] = a_cpu;
+        j["candidate_" + k] = duration_choice(p)->candidate;
+        j["first_timed_" + k] = duration_choice(p)->first_timed_s;
+        j["first_timed_cpu_" + k] = duration_choice(p)->first_timed_cpu_s;
+        j["first_duration_" + k] = duration_choice(p)->first_duration_s;
+        j["first_candidate_" + k] = duration_choice(p)->first_candidate;
+    }
+    if (j.contains("duration_1s") && j.contains("duration_10s"))
+        j["ratio_1s_10s"] = j["duration_1s"].get<double>() / j["duration_10s"].get<double>();
+    return j;
 }
 
 /// One query: the duration plan, the sweep, each timed.
@@ -115,6 +151,10 @@ nlohmann::json run_query(const std::string& id, const PlanningSettings& settings
     PlanRequest d = r;
     d.objective = planner::Objective::Duration;
     d.timing = timing;
+    if (extras.anytime_only) {
+        rec["anytime"] = anytime_record(d, extras.budgets);
+        return rec;
+    }
     const auto t0 = Clock::now();
     const double cpu0 = thread_cpu_s();
     PlanResult by_duration;
@@ -191,36 +231,7 @@ nlohmann::json run_query(const std::string& id, const PlanningSettings& settings
         }
         rec["reference"] = j;
     }
-    if (extras.anytime) {
-        // A time budget instead of iterations (not reproducible: a figure, not a test).
-        nlohmann::json j = nlohmann::json::object();
-        for (const double budget : {1.0, 10.0}) {
-            PlanRequest a = d;
-            // `budget` of wall clock for the whole plan (a cap on the runs, the candidates'
-            // timing and their rescheduling together), half of it the runs' planning time.
-            a.iterations = 0;
-            a.time_limit_s = 0.5 * budget;
-            a.max_wall_time_s = budget;
-            const double a_cpu0 = thread_cpu_s();
-            const PlanResult p = planner::plan(a);
-            const double a_cpu = thread_cpu_s() - a_cpu0;
-            const std::string k = budget < 5.0 ? "1s" : "10s";
-            if (p.status != PlanStatus::Solved) {
-                j["unsolved_" + k] = p.reason;
-                continue;
-            }
-            j["duration_" + k] = p.cost;
-            j["wall_" + k] = p.planning_time_s;
-            j["time_to_first_" + k] = p.time_to_first_s;
-            j["cpu_" + k] = a_cpu;
-            j["candidate_" + k] = duration_choice(p)->candidate;
-            j["first_timed_" + k] = duration_choice(p)->first_timed_s;
-            j["first_timed_cpu_" + k] = duration_choice(p)->first_timed_cpu_s;
-        }
-        if (j.contains("duration_1s") && j.contains("duration_10s"))
-            j["ratio_1s_10s"] = j["duration_1s"].get<double>() / j["duration_10s"].get<double>();
-        rec["anytime"] = j;
-    }
+    if (extras.anytime) rec["anytime"] = anytime_record(d, extras.budgets);
     return rec;
 }
 
@@ -316,6 +327,12 @@ int main(int argc, char** argv) {
     app.add_option("--anytime-count", anytime_count,
                    "Dynamic queries per geometry also planned with 1 s and 10 s budgets")
         ->capture_default_str();
+    bool anytime_only = false;
+    std::vector<double> budgets{1.0, 10.0};
+    app.add_option("--anytime-budgets", budgets, "The wall-clock budgets of --anytime-count, s (at most one below 5 s and one above)")
+        ->capture_default_str();
+    app.add_flag("--anytime-only", anytime_only,
+                 "Only the 1 s and 10 s budgets of the --anytime-count queries (no iteration-budget plan, no sweep)");
     app.add_option("--json", json_out, "Write the JSON here (default: stdout)");
     app.add_option("--write-dynamic-set", write_dynamic,
                    "Derive the dynamic set and write it: for each dynamic geometry, the demonstration query and "
@@ -357,6 +374,9 @@ int main(int argc, char** argv) {
                     Extras extras;
                     extras.reference = n < reference_count;
                     extras.anytime = n < anytime_count;
+                    extras.anytime_only = anytime_only;
+                    extras.budgets = budgets;
+                    if (anytime_only && !extras.anytime) continue;
                     extras.reference_options = reference_options;
                     ++n;
                     nlohmann::json rec =
