@@ -46,6 +46,8 @@ std::optional<DurationChoice> duration_choice(const PlanResult& result) {
     c.skipped = static_cast<int>(g.integer("skipped"));
     c.first_timed_s = g.number("first_timed_s", -1.0);
     c.first_timed_cpu_s = g.number("first_timed_cpu_s", -1.0);
+    c.first_duration_s = g.number("first_duration_s", -1.0);
+    c.first_candidate = g.text("first_candidate");
     return c;
 }
 
@@ -58,6 +60,8 @@ void set_duration_choice(PlanResult& result, const DurationChoice& choice) {
     g.set_integer("skipped", choice.skipped);
     g.set_number("first_timed_s", choice.first_timed_s, /*in_document=*/false);
     g.set_number("first_timed_cpu_s", choice.first_timed_cpu_s, /*in_document=*/false);
+    g.set_number("first_duration_s", choice.first_duration_s, /*in_document=*/false);
+    g.set_text("first_candidate", choice.first_candidate, /*in_document=*/false);
     result.report.set_group(kDuration, g);
 }
 

@@ -16,6 +16,7 @@
 #include <tuple>
 #include <ctime>
 
+#include "duration_internal.hpp"
 #include "planner_internal.hpp"
 #include "vam/base/error.hpp"
 #include "vam/kinematics/inverse_kinematics.hpp"
@@ -49,6 +50,20 @@ constexpr double kBoundRunWeight = 4.0;
 /// milliseconds of search on the upright table-top (with a tenth of that it gives a path
 /// twice as slow): it takes most of a short budget.
 constexpr double kTorqueRunWeight = 8.0, kPlainRunWeight = 2.0, kSweepRunWeight = 0.5;
+
+/// Under a wall-clock cap, the first search's budget, s: a quick run that hands over its
+/// first path (the planner's first path comes within a few milliseconds), which the
+/// coarse timing below times at once: the first plan that can be returned. When it finds
+/// none, again with the next budget (each a few times the last).
+constexpr std::array<double, 3> kFirstRunBudgets{0.002, 0.006, 0.02};
+/// The coarse timing of that first path (duration_first_timing): the request's timing on
+/// a grid of at least this spacing and at most this many points a rest-to-rest piece.
+constexpr double kCoarseGridStep = 0.05;
+constexpr int kCoarseGridPerMotion = 10;
+/// Under a wall-clock cap, the refinement's moves stop this many exact timings of the
+/// best path (wall-clock, as last measured) before the cap, so that the pass under way is
+/// still timed exactly.
+constexpr double kConfirmReserve = 2.0;
 
 /// This thread's CPU time, s.
 double thread_cpu_s() {
@@ -133,6 +148,13 @@ double reschedule_lower_bound(const PlanningSettings& settings, const ModePath& 
 const std::vector<double>& duration_sweep_switch_costs() {
     static const std::vector<double> costs{0.1, 1.0, 3.0, 10.0};
     return costs;
+}
+
+TrajectoryOptions duration_first_timing(const TrajectoryOptions& timing) {
+    TrajectoryOptions t = timing;
+    t.grid_step = std::max(timing.grid_step, kCoarseGridStep);
+    t.grid_per_motion = std::min(timing.grid_per_motion, kCoarseGridPerMotion);
+    return t;
 }
 
 double rest_to_rest_time(double distance, double v, double a) {
@@ -310,6 +332,12 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
             return std::numeric_limits<double>::infinity();
         }
     };
+    // The first path's coarse timing (under a wall-clock cap only).
+    const TrajectoryOptions coarse_timing = duration_first_timing(timing);
+    // Whether the best so far is the first path timed coarsely.
+    bool coarse_best = false;
+    // The wall-clock time of the last exact timing, s: the reserve of the refinement's moves.
+    double exact_timing_s = 0.0;
     // Paths already compared, and already rescheduled.
     std::set<std::string> seen, rescheduled;
     const auto key = [](const ModePath& path) {
@@ -340,7 +368,9 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         }
         if (!d) {
             try {
+                const double t = elapsed();
                 d = durations.duration(r.path);
+                exact_timing_s = elapsed() - t;
             } catch (const Error& e) {
                 if (e.kind() != Error::Kind::InvalidInput) throw;
                 timing_failure = what + ": " + e.reason();
@@ -352,11 +382,43 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
             choice.first_timed_s = elapsed();
             choice.first_timed_cpu_s = thread_cpu_s() - cpu0;
         }
-        if (*d < best_duration) {
+        if (choice.first_duration_s < 0.0) {
+            choice.first_duration_s = *d;
+            choice.first_candidate = what;
+        }
+        if (*d < best_duration || (coarse_best && key(r.path) == key(best.path))) {
+            // (The coarsely timed first path, now timed exactly: its cost is then the
+            // duration of the trajectory time_parameterize gives it.)
             best_duration = *d;
             best = r;
             choice.candidate = what;
+            coarse_best = false;
         }
+    };
+    // The first path under a wall-clock cap, timed coarsely (a trajectory within every
+    // limit): the first plan that can be returned; a later candidate replaces it only when
+    // its exact duration is strictly shorter.
+    const auto consider_first = [&](const PlanResult& r, const std::string& what) {
+        if (r.status != PlanStatus::Solved) return false;
+        ++choice.candidates;
+        double d = 0.0;
+        try {
+            d = time_parameterize(settings, r.path, coarse_timing).duration;
+        } catch (const Error& e) {
+            if (e.kind() != Error::Kind::InvalidInput) throw;
+            timing_failure = what + ": " + e.reason();
+            return false;
+        }
+        ++choice.timed;
+        choice.first_timed_s = elapsed();
+        choice.first_timed_cpu_s = thread_cpu_s() - cpu0;
+        choice.first_duration_s = d;
+        best_duration = d;
+        best = r;
+        choice.candidate = what + ", coarse timing";
+        choice.first_candidate = choice.candidate;
+        coarse_best = true;
+        return true;
     };
     // A path with its modes rescheduled by time (which times it), compared.
     const auto consider_rescheduled = [&](const PlanResult& r, const std::string& what) {
@@ -383,12 +445,20 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         refined_candidate = choice.candidate;
         ModePath path = best.path;
         double d = best_duration;
-        if (!refine_by_time(settings, durations, rough, path, d, kRefineTimings, stopped)) return;
+        // Under a wall-clock cap the moves stop in time for the pass under way to be
+        // timed exactly.
+        const auto stop_moves = [&] {
+            if (stopped()) return true;
+            return request.max_wall_time_s > 0.0 &&
+                   elapsed() + kConfirmReserve * exact_timing_s > request.max_wall_time_s;
+        };
+        if (!refine_by_time(settings, durations, rough, path, d, kRefineTimings, stop_moves, stopped)) return;
         const PathCheck check = verify_path(settings.exact_evaluator(), path, 0.0, path.waypoints.front().pose,
                                             path.waypoints.back().pose);
         if (!check.ok) return;
         best.take_checked_path(std::move(path), check, settings.mechanism.characteristic_length());
         best_duration = d;
+        coarse_best = false;
         choice.candidate += ", refined by time";
         refined_candidate = choice.candidate;
     };
@@ -433,6 +503,35 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         return out;
     };
     std::vector<std::size_t> shortcut;  // the found paths shortcut by the length simplifier
+    if (request.max_wall_time_s > 0.0 && request.iterations == 0 && bound_plan) {
+        // Under a wall-clock cap and a time budget: a quick first search, not simplified
+        // (the length simplifier's shortcuts cost tens of milliseconds), its path timed
+        // coarsely at once, before the searches proper; again with a longer budget when
+        // it found none. (Not under an iteration budget, whose plan depends on the seed
+        // and the iterations alone.)
+        for (const double budget : kFirstRunBudgets) {
+            if (stopped()) break;
+            const double started = elapsed();
+            PlanRequest b = sub;
+            b.objective = Objective::Duration;
+            b.timing = timing;
+            b.simplify = false;
+            b.time_limit_s = std::min(budget, search_weight(0) * sub.time_limit_s);
+            std::vector<std::pair<PlanResult, std::string>> first = bound_plan(b, 0);
+            if (first.empty() || first.front().first.status != PlanStatus::Solved) {
+                if (!first.empty()) ran(first.front().first, started);
+                continue;
+            }
+            PlanResult& r = first.front().first;
+            ran(r, started);
+            const std::string what = first.front().second + ", first path";
+            if (consider_first(r, what)) {
+                shortcut.push_back(found.size());  // timed exactly with the searches' paths
+                found.emplace_back(std::move(r), what);
+            }
+            break;
+        }
+    }
     for (int search = 0; bound_plan && search < bound_searches && !stopped(); ++search) {
         const double started = elapsed();
         PlanRequest b = sub;

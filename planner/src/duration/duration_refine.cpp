@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "duration_internal.hpp"
 #include "planner_internal.hpp"
 #include "vam/base/error.hpp"
 #include "vam/path/motion_check.hpp"
@@ -24,6 +25,12 @@ int search_by_time(const PlanningSettings& settings, const ModeEvaluator& ev, Ti
 
 bool refine_by_time(const PlanningSettings& settings, TimedPathCache& durations, TimedPathCache& rough,
                     ModePath& path, double& duration, int max_timings, const std::function<bool()>& stopped) {
+    return refine_by_time(settings, durations, rough, path, duration, max_timings, stopped, stopped);
+}
+
+bool refine_by_time(const PlanningSettings& settings, TimedPathCache& durations, TimedPathCache& rough,
+                    ModePath& path, double& duration, int max_timings, const std::function<bool()>& stopped,
+                    const std::function<bool()>& stop_confirm) {
     if (path.waypoints.size() < 2 || max_timings <= 0 || stopped()) return false;
     const double rho = settings.mechanism.characteristic_length();
     const ModeEvaluator ev = settings.planning_evaluator();
@@ -33,7 +40,7 @@ bool refine_by_time(const PlanningSettings& settings, TimedPathCache& durations,
     ModePath best = path;
     double best_duration = duration;
     const auto confirm = [&](const ModePath& p) {
-        if (stopped() && !durations.find(p)) return;
+        if (stop_confirm() && !durations.find(p)) return;
         double d = 0.0;
         try {
             d = durations.duration(p);

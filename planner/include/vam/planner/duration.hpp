@@ -21,6 +21,16 @@ namespace vam::planner {
 /// under the default schedule and under the schedule by time): 0.1, 1, 3, 10.
 const std::vector<double>& duration_sweep_switch_costs();
 
+/// The coarse timing of the duration objective's first plan under a wall-clock cap
+/// (docs/planner.md, "Plans chosen by duration"): `timing` on a grid of at least 0.05
+/// spacing (grid_step) and at most 10 points a rest-to-rest piece (grid_per_motion), each
+/// kept when the request's is already coarser. time_parameterize samples the timed
+/// profile and dilates it until every limit holds (velocity, acceleration, jerk, torque),
+/// whatever the grid, so this is a timing of the same smoothed curve within every
+/// limit, a few times cheaper than the request's and slower than it by a few per cent
+/// to some tens of per cent.
+TrajectoryOptions duration_first_timing(const TrajectoryOptions& timing);
+
 /// The shortest time a joint can travel `distance` (radians, >= 0) from rest to rest
 /// under the speed limit `v` (rad/s) and acceleration limit `a` (rad/s^2): d/v + v/a
 /// once it reaches full speed (d >= v^2/a), 2 sqrt(d/a) otherwise.

@@ -32,6 +32,11 @@ struct DurationChoice {
     /// time and this thread's CPU time, s (negative: none was). Not in plan.json.
     double first_timed_s = -1.0;
     double first_timed_cpu_s = -1.0;
+    /// The first timed candidate: its duration, s (negative: none), and what it is. Under
+    /// a wall-clock cap that is the first search's first path, timed coarsely (its
+    /// candidate name ends in ", coarse timing"; docs/planner.md). Not in plan.json.
+    double first_duration_s = -1.0;
+    std::string first_candidate;
 };
 
 /// The planner's own data at its largest, by its estimate (vamrm's roadmap, the
