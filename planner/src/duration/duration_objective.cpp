@@ -64,6 +64,12 @@ constexpr int kCoarseGridPerMotion = 10;
 /// best path (wall-clock, as last measured) before the cap, so that the pass under way is
 /// still timed exactly.
 constexpr double kConfirmReserve = 2.0;
+/// Under a wall-clock cap of at most kShortCapS, the rough timing's grid: at least this
+/// spacing, at most this many points a rest-to-rest piece (about half the CPU time of the
+/// rough timing above on the dynamic queries' paths).
+constexpr double kShortCapS = 2.0;
+constexpr double kShortCapRoughGridStep = 0.02;
+constexpr int kShortCapRoughGridPerMotion = 20;
 
 /// This thread's CPU time, s.
 double thread_cpu_s() {
@@ -323,6 +329,12 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
     // The rough timing that guides the refinement and orders the candidates.
     TrajectoryOptions rough_timing = timing;
     rough_timing.grid_step = kRoughGridFactor * timing.grid_step;
+    if (request.max_wall_time_s > 0.0 && request.max_wall_time_s <= kShortCapS) {
+        // Under a short cap the refinement gets some tens of rough timings: coarser ones,
+        // the more of them.
+        rough_timing.grid_step = std::max(rough_timing.grid_step, kShortCapRoughGridStep);
+        rough_timing.grid_per_motion = std::min(timing.grid_per_motion, kShortCapRoughGridPerMotion);
+    }
     TimedPathCache rough(settings, rough_timing);
     const auto rough_duration = [&](const ModePath& path) {
         try {
