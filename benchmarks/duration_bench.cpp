@@ -31,6 +31,7 @@
 #include "duration_reference.hpp"
 #include "queries.hpp"
 #include "vam/base/error.hpp"
+#include "vam/planner/duration.hpp"
 #include "vam/planner/planner.hpp"
 #include "vam/trajectory/time_schedule.hpp"
 #include "vam/trajectory/trajectory.hpp"
@@ -181,11 +182,14 @@ nlohmann::json run_query(const std::string& id, const PlanningSettings& settings
     rec["first_timed_s"] = duration_choice(by_duration)->first_timed_s;
     rec["first_timed_cpu_s"] = duration_choice(by_duration)->first_timed_cpu_s;
     {
-        // What one exact timing of the returned path costs, and one on the refinement's
-        // grid twice as coarse (the least CPU time of three: the machine is shared).
+        // What one exact timing of the returned path costs, one on the refinement's grid
+        // twice as coarse, and the first plan's coarse timing (duration_first_timing)
+        // with the duration it gives (the least CPU time of three: the machine is shared).
         TrajectoryOptions rough = timing;
         rough.grid_step = 2.0 * timing.grid_step;
-        for (const auto& [key, options] : {std::make_pair("exact_timing_cpu_s", timing), std::make_pair("rough_timing_cpu_s", rough)}) {
+        rec["coarse_duration_s"] = time_parameterize(settings, by_duration.path, planner::duration_first_timing(timing)).duration;
+        for (const auto& [key, options] : {std::make_pair("exact_timing_cpu_s", timing), std::make_pair("rough_timing_cpu_s", rough),
+                                           std::make_pair("coarse_timing_cpu_s", planner::duration_first_timing(timing))}) {
             double least = 1e300;
             for (int k = 0; k < 3; ++k) {
                 const double c0 = thread_cpu_s();

@@ -65,8 +65,8 @@ constexpr int kCoarseGridPerMotion = 10;
 /// still timed exactly.
 constexpr double kConfirmReserve = 2.0;
 /// Under a wall-clock cap of at most kShortCapS, the rough timing's grid: at least this
-/// spacing, at most this many points a rest-to-rest piece (about half the CPU time of the
-/// rough timing above on the dynamic queries' paths).
+/// spacing, at most this many points a rest-to-rest piece (cheaper and less exact than
+/// the rough timing above; a move it keeps is still confirmed by the exact timing).
 constexpr double kShortCapS = 2.0;
 constexpr double kShortCapRoughGridStep = 0.02;
 constexpr int kShortCapRoughGridPerMotion = 20;
