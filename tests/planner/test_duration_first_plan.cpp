@@ -8,12 +8,14 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "committed_queries.hpp"
 #include "duration_fixtures.hpp"
+#include "path_compare.hpp"
 #include "trajectory_checks.hpp"
 #include "vam/base/error.hpp"
 #include "vam/dynamics/dynamics.hpp"
@@ -27,6 +29,7 @@ namespace test_duration_first_plan {
 
 using namespace vam;
 using namespace vam::planner;
+using test::same_path;
 
 namespace {
 
@@ -146,6 +149,37 @@ TEST_CASE("plans under tiny wall-clock caps are returned re-checked and their co
     CHECK(coarse_first >= 1);
     INFO("plans returned on their coarse timing: " << coarse_returned);
     SUCCEED();
+}
+
+}  // namespace test_duration_first_plan
+
+namespace test_duration_first_plan {
+
+TEST_CASE("under an iteration budget a short cap that does not bite changes nothing", "[duration][first]") {
+    // Caps of at most 2 s coarsen the refinement's rough timing and any cap adds the quick
+    // first search, but only under a time budget.
+    PlanRequest r = demonstration_request();
+    r.objective = Objective::Duration;
+    r.timing = TrajectoryOptions{};
+    r.iterations = 60;
+    r.seed = 4;
+    const auto t0 = std::chrono::steady_clock::now();
+    const PlanResult a = plan(r);
+    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    PlanRequest capped = r;
+    capped.max_wall_time_s = 2.0;
+    const PlanResult b = plan(capped);
+    REQUIRE(a.status == PlanStatus::Solved);
+    REQUIRE(b.status == PlanStatus::Solved);
+    INFO("uncapped plan " << took << " s, capped " << b.planning_time_s << " s");
+    // The cap bit nowhere when the capped plan ended well before it (a loaded or
+    // sanitized machine may be too slow for that: then nothing is compared).
+    if (took > 0.8 * capped.max_wall_time_s || b.planning_time_s > 0.8 * capped.max_wall_time_s) return;
+    CHECK(same_path(a.path, b.path));
+    CHECK(a.cost == b.cost);
+    CHECK(duration_choice(a)->candidate == duration_choice(b)->candidate);
+    CHECK(duration_choice(a)->timed == duration_choice(b)->timed);
+    CHECK(duration_choice(b)->first_candidate.find("coarse timing") == std::string::npos);
 }
 
 }  // namespace test_duration_first_plan

@@ -51,7 +51,7 @@ constexpr double kBoundRunWeight = 4.0;
 /// twice as slow): it takes most of a short budget.
 constexpr double kTorqueRunWeight = 8.0, kPlainRunWeight = 2.0, kSweepRunWeight = 0.5;
 
-/// Under a wall-clock cap, the first search's budget, s: a quick run that hands over its
+/// Under a wall-clock cap and a time budget, the first search's budget, s: a quick run that hands over its
 /// first path (the planner's first path comes within a few milliseconds), which the
 /// coarse timing below times at once: the first plan that can be returned. When it finds
 /// none, again with the next budget (each a few times the last).
@@ -61,10 +61,10 @@ constexpr std::array<double, 3> kFirstRunBudgets{0.002, 0.006, 0.02};
 constexpr double kCoarseGridStep = 0.05;
 constexpr int kCoarseGridPerMotion = 10;
 /// Under a wall-clock cap, the refinement's moves stop this many exact timings of the
-/// best path (wall-clock, as last measured) before the cap, so that the pass under way is
-/// still timed exactly.
+/// best path (wall-clock, as measured when it was timed) before the cap, so that the pass
+/// under way is still timed exactly.
 constexpr double kConfirmReserve = 2.0;
-/// Under a wall-clock cap of at most kShortCapS, the rough timing's grid: at least this
+/// Under a wall-clock cap of at most kShortCapS and a time budget, the rough timing's grid: at least this
 /// spacing, at most this many points a rest-to-rest piece (cheaper and less exact than
 /// the rough timing above; a move it keeps is still confirmed by the exact timing).
 constexpr double kShortCapS = 2.0;
@@ -329,9 +329,10 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
     // The rough timing that guides the refinement and orders the candidates.
     TrajectoryOptions rough_timing = timing;
     rough_timing.grid_step = kRoughGridFactor * timing.grid_step;
-    if (request.max_wall_time_s > 0.0 && request.max_wall_time_s <= kShortCapS) {
+    if (request.iterations == 0 && request.max_wall_time_s > 0.0 && request.max_wall_time_s <= kShortCapS) {
         // Under a short cap the refinement gets some tens of rough timings: coarser ones,
-        // the more of them.
+        // the more of them. (Not under an iteration budget, whose plan a cap that does not
+        // bite leaves unchanged.)
         rough_timing.grid_step = std::max(rough_timing.grid_step, kShortCapRoughGridStep);
         rough_timing.grid_per_motion = std::min(timing.grid_per_motion, kShortCapRoughGridPerMotion);
     }
@@ -348,8 +349,9 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
     const TrajectoryOptions coarse_timing = duration_first_timing(timing);
     // Whether the best so far is the first path timed coarsely.
     bool coarse_best = false;
-    // The wall-clock time of the last exact timing, s: the reserve of the refinement's moves.
-    double exact_timing_s = 0.0;
+    // The wall-clock time of the exact timing of the best path so far (of the last such
+    // timing made), s: the refinement's moves keep a reserve of it before the cap.
+    double best_timing_s = 0.0;
     // Paths already compared, and already rescheduled.
     std::set<std::string> seen, rescheduled;
     const auto key = [](const ModePath& path) {
@@ -378,11 +380,12 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
             ++choice.skipped;
             return;
         }
+        double timing_s = -1.0;  // this exact timing's wall-clock time, when made now
         if (!d) {
             try {
                 const double t = elapsed();
                 d = durations.duration(r.path);
-                exact_timing_s = elapsed() - t;
+                timing_s = elapsed() - t;
             } catch (const Error& e) {
                 if (e.kind() != Error::Kind::InvalidInput) throw;
                 timing_failure = what + ": " + e.reason();
@@ -405,6 +408,7 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
             best = r;
             choice.candidate = what;
             coarse_best = false;
+            if (timing_s >= 0.0) best_timing_s = timing_s;
         }
     };
     // The first path under a wall-clock cap, timed coarsely (a trajectory within every
@@ -462,7 +466,7 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         const auto stop_moves = [&] {
             if (stopped()) return true;
             return request.max_wall_time_s > 0.0 &&
-                   elapsed() + kConfirmReserve * exact_timing_s > request.max_wall_time_s;
+                   elapsed() + kConfirmReserve * best_timing_s > request.max_wall_time_s;
         };
         if (!refine_by_time(settings, durations, rough, path, d, kRefineTimings, stop_moves, stopped)) return;
         const PathCheck check = verify_path(settings.exact_evaluator(), path, 0.0, path.waypoints.front().pose,
@@ -563,7 +567,9 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
             consider(found.back().first, found.back().second + ", schedule switches");
     }
     if (!found.empty()) {
-        if (request.max_wall_time_s > 0.0 && !shortcut.empty()) {
+        // (Under a time budget only: under an iteration budget a cap that does not bite
+        // leaves the plan as it is without one.)
+        if (request.max_wall_time_s > 0.0 && request.iterations == 0 && !shortcut.empty()) {
             for (const std::size_t k : shortcut) consider(found[k].first, found[k].second + ", schedule switches");
         } else {
             const std::vector<std::size_t> early = by_rough();
