@@ -117,7 +117,7 @@ TEST_CASE("plans under tiny wall-clock caps are returned re-checked and their co
     r.settings.mechanism = test::example_table("tabletop_upright.json");
     r.objective = Objective::Duration;
     r.timing = test::fast_timing();
-    int solved = 0, coarse_first = 0, coarse_returned = 0;
+    int solved = 0, coarse_first = 0, first_returned_count = 0;
     for (const double cap : {0.02, 0.05, 0.1, 0.3}) {
         INFO("cap " << cap << " s");
         PlanRequest capped = r;
@@ -134,20 +134,21 @@ TEST_CASE("plans under tiny wall-clock caps are returned re-checked and their co
         if (ends_with(choice->first_candidate, ", first path, coarse timing")) ++coarse_first;
         CHECK(choice->first_timed_s >= 0.0);
         CHECK(choice->first_timed_s <= p.planning_time_s);
-        CHECK(choice->first_duration_s >= p.cost);
-        // The cost is the duration of the trajectory the plan was timed by: the coarse one
-        // when the first path was returned before its exact timing, the exact one else.
-        const bool coarse = ends_with(choice->candidate, ", coarse timing");
-        coarse_returned += coarse ? 1 : 0;
-        const TrajectoryOptions used = coarse ? duration_first_timing(*r.timing) : *r.timing;
-        const Trajectory tr = time_parameterize(r.settings, p.path, used);
+        // Another path replaced the first only when strictly faster.
+        const bool first_returned = choice->candidate.find(", first path") != std::string::npos;
+        first_returned_count += first_returned ? 1 : 0;
+        if (!first_returned) CHECK(choice->first_duration_s > p.cost);
+        // The cost is the duration of the trajectory the request's timing gives the path
+        // (what the front ends write), also when the first path was returned before its
+        // exact timing.
+        CHECK(choice->candidate.find("coarse timing") == std::string::npos);
+        const Trajectory tr = time_parameterize(r.settings, p.path, *r.timing);
         CHECK(p.cost == tr.duration);
         check_limits(r.settings, tr, *r.timing);
-        if (coarse) CHECK(choice->first_duration_s == p.cost);
     }
     CHECK(solved >= 2);
     CHECK(coarse_first >= 1);
-    INFO("plans returned on their coarse timing: " << coarse_returned);
+    INFO("plans that returned the first path: " << first_returned_count);
     SUCCEED();
 }
 

@@ -611,6 +611,20 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         set_duration_choice(out, choice);
         return out;
     }
+    if (coarse_best) {
+        // Still the first path as timed coarsely (the cap or a cancel came before its exact
+        // timing): timed exactly now, one timing more, so that the cost is the duration of
+        // the trajectory the request's timing gives the path, as for every other plan.
+        try {
+            best_duration = durations.duration(best.path);
+            const std::string coarse_suffix = ", coarse timing";
+            std::string& c = choice.candidate;
+            if (c.size() >= coarse_suffix.size() && c.compare(c.size() - coarse_suffix.size(), coarse_suffix.size(), coarse_suffix) == 0)
+                c.resize(c.size() - coarse_suffix.size());
+        } catch (const Error& e) {
+            if (e.kind() != Error::Kind::InvalidInput) throw;  // kept as timed coarsely
+        }
+    }
     best.cost = best_duration;
     best.switch_cost = request.settings.switch_cost;
     best.planning_time_s = elapsed();
