@@ -57,9 +57,12 @@ using BoundPlanner = std::function<std::vector<std::pair<PlanResult, std::string
 /// duration_sweep_switch_costs(), each as planned and rescheduled by time, timed exactly with
 /// request.timing; the fastest is refined (refine_by_time) and returned, its cost the
 /// duration in seconds. Each run gets the request's iterations, or a share of its time
-/// (a search by the estimate four sweep runs' share; under a wall-clock cap at most half
-/// of it for all runs); the wall-clock cap and the cancel flag hold over every step,
-/// checked between two timings. The fastest estimate-search path (by the rough timing)
+/// (weighed by kPlainRunWeight, kTorqueRunWeight and kSweepRunWeight; under a wall-clock
+/// cap kRunShareOfCap of it for all runs); the wall-clock cap and the cancel flag hold
+/// over every step, checked between two timings. Under a cap and a time budget a quick
+/// first search's path is timed coarsely at once (duration_first_timing: the first plan
+/// that can be returned), timed exactly before it is returned, and the refinement keeps
+/// a reserve of two exact timings before the cap. The fastest estimate-search path (by the rough timing)
 /// is timed and refined before the sweep runs; then every candidate is compared, most
 /// promising first by its rough duration, as planned and then rescheduled; each path is
 /// timed once (TimedPathCache); one whose duration_lower_bound is no shorter than the
