@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "vam/base/error.hpp"
+#include "vam/trajectory/jerk_optimal.hpp"
 #include "vam/trajectory/jerk_profile.hpp"
 #include "vam/trajectory/torque_constraint.hpp"
 
@@ -25,6 +26,9 @@ constexpr double kJerkSampleStep = 0.002;
 // pieces (jerk_limited_scaling; 0: the pieces whole): tighter bounds per part, more
 // junctions at zero acceleration; neither always wins.
 constexpr double kVariations[] = {0.0, 2.0, 1.25};
+// The share of each limit that the optimised candidate is solved under (its limits hold
+// at its grid points only; the sampled checks then dilate it within kSampledLimitShare).
+constexpr double kOptimisedShare = 0.98;
 // The averaged candidate's moving windows, as multiples of the shortest joint ramp a / j.
 constexpr double kWindowFactors[] = {0.5, 1.0, 2.0, 4.0};
 // The share of each joint's jerk limit that its path term |q'''| sdot^3 may take in the
@@ -170,6 +174,17 @@ TimeScaling CurveTiming::time_with(const SmoothCurve& c, const TrajectoryOptions
     });
     Shortest best;
     for (const auto& candidate : candidates) candidate(best);
+    // The path speed optimised under the joint limits at grid points of s
+    // (jerk_optimal.hpp), started from the best so far: kept only if shorter.
+    if (best.best()) {
+        const JointRateLimits l = joint_rate_limits(o, kOptimisedShare);
+        try {
+            best.keep(dilate_within(c, jerk_optimised_scaling(grid, *best.best(), l.velocity, l.acceleration, l.jerk),
+                                    0.0, sampled));
+        } catch (const Error& e) {
+            if (e.kind() != Error::Kind::Internal) throw;  // no such profile: the best so far remains
+        }
+    }
     if (!best.best()) throw Error(Error::Kind::Internal, "trajectory", "the jerk limit could not be met on a piece");
     return *best.best();
 }
