@@ -33,6 +33,10 @@ constexpr double kSpeedDip = 1e-9;
 // A start profile's extent may differ from the grid's by this share.
 constexpr double kExtentTolerance = 1e-9;
 constexpr int kMaxIntervals = 10000;
+// Knots are added inside an interval where the path varies by more than this share of a
+// limit from its interpolation between the knots (refine_knots), for at most this many rounds.
+constexpr double kSplitShare = 0.05;
+constexpr int kRefineRounds = 8;
 constexpr int kMaxEvaluations = 100000;
 
 struct SpeedLimits {
@@ -205,6 +209,53 @@ void interpolate_path(const std::vector<PathGridPoint>& grid, double s, Eigen::V
     qppp = (1.0 - w) * a.qppp + w * b.qppp;
 }
 
+// Knots added where the path varies between two knots more than their linear
+// interpolation follows: an interval is split at the grid point inside where the joint
+// acceleration and jerk terms of q'' and q''' at the start profile's speed, x q'' and
+// x^(3/2) q''' + 3 sqrt(x) sddot q'', differ most from those interpolated, when that
+// difference exceeds kSplitShare of a limit; at most `budget` knots in all; x at a new
+// knot by linear interpolation in s.
+void refine_knots(const std::vector<PathGridPoint>& grid, const SpeedLimits& l, int budget, std::vector<double>& s,
+                  std::vector<double>& x) {
+    for (int round = 0; round < kRefineRounds && budget > 0; ++round) {
+        std::vector<double> s2{s.front()}, x2{x.front()};
+        bool split = false;
+        for (std::size_t k = 0; k + 1 < s.size(); ++k) {
+            const auto lo = std::upper_bound(grid.begin(), grid.end(), s[k], [](double v, const PathGridPoint& g) { return v < g.s; });
+            const auto hi = std::lower_bound(grid.begin(), grid.end(), s[k + 1], [](const PathGridPoint& g, double v) { return g.s < v; });
+            Eigen::Vector3d p0, pp0, ppp0, p1, pp1, ppp1;
+            interpolate_path(grid, s[k], p0, pp0, ppp0);
+            interpolate_path(grid, s[k + 1], p1, pp1, ppp1);
+            const double ds = s[k + 1] - s[k], sddot = (x[k + 1] - x[k]) / (2.0 * ds);
+            double worst = 0.0, at = 0.0;
+            for (auto it = lo; it < hi; ++it) {
+                const double w = (it->s - s[k]) / ds, xs = x[k] + w * (x[k + 1] - x[k]), v = std::sqrt(std::max(0.0, xs));
+                const Eigen::Vector3d dpp = it->qpp - ((1.0 - w) * pp0 + w * pp1);
+                const Eigen::Vector3d dppp = it->qppp - ((1.0 - w) * ppp0 + w * ppp1);
+                for (int i = 0; i < 3; ++i) {
+                    const double e = std::max(std::abs(dpp[i]) * xs / l.a[i],
+                                              (std::abs(dppp[i]) * xs * v + 3.0 * std::abs(dpp[i] * v * sddot)) / l.j[i]);
+                    if (e > worst) {
+                        worst = e;
+                        at = it->s;
+                    }
+                }
+            }
+            if (budget > 0 && worst > kSplitShare && at > s[k] && at < s[k + 1]) {
+                s2.push_back(at);
+                x2.push_back(x[k] + (x[k + 1] - x[k]) * (at - s[k]) / ds);
+                --budget;
+                split = true;
+            }
+            s2.push_back(s[k + 1]);
+            x2.push_back(x[k + 1]);
+        }
+        s.swap(s2);
+        x.swap(x2);
+        if (!split) break;
+    }
+}
+
 // The piecewise-cubic profile of the speeds x on the grid (jerk_optimal.hpp).
 TimeScaling cubic_profile_of(const SpeedProblem& p, const SpeedMotion& m) {
     const int n = p.n;
@@ -300,6 +351,7 @@ TimeScaling jerk_optimised_scaling(const std::vector<PathGridPoint>& grid, const
     }
     p.s.push_back(grid.back().s);
     x0.push_back(0.0);
+    refine_knots(grid, p.limits, options.intervals, p.s, x0);
     p.n = static_cast<int>(p.s.size()) - 1;
     if (p.n < 4) throw Error(Error::Kind::Internal, "trajectory", "the start profile leaves too few grid points");
     const int n = p.n;
