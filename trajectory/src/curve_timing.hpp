@@ -26,8 +26,9 @@ public:
 
     /// The curve's time scaling: TOPP-RA under limit_fraction of the velocity and
     /// acceleration limits (and the torque limit); with a jerk limit, the shortest of the
-    /// jerk-limited profiles of jerk_profile.hpp and the averaged TOPP-RA profile, each
-    /// dilated within the sampled limits.
+    /// jerk-limited profiles of jerk_profile.hpp, the averaged TOPP-RA profile and the
+    /// profile optimised from the best of them (jerk_optimal.hpp), each dilated within the
+    /// sampled limits.
     TimeScaling time(const SmoothCurve& curve) const;
 
     /// `scaling` (time() of `curve`) kept within the torque limit between TOPP-RA's grid

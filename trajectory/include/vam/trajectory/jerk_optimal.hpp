@@ -4,7 +4,10 @@
 // and jerk limits written at those points, where the path's q', q'' and q''' vary.
 //
 // The grid: n + 1 points s_k taken at equal times of a start profile (so that they are
-// dense in s where the motion is slow, at rest and in tight bends), x_0 = x_n = 0. With
+// dense in s where the motion is slow, at rest and in tight bends), and up to n more
+// where the path's q'' or q''' between two points departs from their linear
+// interpolation by more than 5 % of a limit at the start's speed (a short, tight blend
+// that equal times step over); x = 0 at both ends. With
 // v_k = sqrt(x_k), the motion between grid points is
 //     dt_k = 2 (s_(k+1) - s_k) / (v_k + v_(k+1))     (constant sddot on the interval),
 // except on the first and the last interval, where it starts (ends) at rest with zero
@@ -33,7 +36,8 @@
 
 namespace vam {
 
-/// The optimiser's work: the grid's intervals and the most objective evaluations of SLSQP.
+/// The optimiser's work: the grid's intervals (before the points added where the path
+/// varies) and the most objective evaluations of SLSQP.
 struct JerkOptimisation {
     int intervals = 60;
     int max_evaluations = 30;
