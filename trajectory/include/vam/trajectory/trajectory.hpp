@@ -12,11 +12,14 @@
 // three actuated joints of its mode, with q' = K du/ds (K = B^-1 A, Eq. 8) and q'' its
 // derivative along the curve. Limits are applied with a safety factor (`limit_fraction`)
 // that absorbs the grid's discretisation error, so the sampled output respects the full
-// limits. Under a jerk limit each piece is timed by a third-order (S-curve) profile
-// with conservative bounds per piece (jerk_profile.hpp) and by the TOPP-RA profile
-// averaged over a moving time window (with a jerk speed bound where the path's third
-// derivative is large, and local speed caps), each dilated in time until its sampled
-// velocity, acceleration, jerk and torques are within the limits; the shorter wins. A
+// limits. Under a jerk limit each piece is timed by several candidates: third-order
+// (S-curve) profiles with conservative bounds per piece (jerk_profile.hpp; the pieces
+// whole and cut where the local speed bound varies), and the TOPP-RA profile averaged
+// over moving time windows (with a jerk speed bound where the path's third derivative is
+// large, plain and with local speed caps); then, started from the shortest of these, the
+// path speed optimised at grid points of s under the joint velocity, acceleration and jerk
+// limits (jerk_optimal.hpp). Each candidate is dilated in time until its sampled velocity,
+// acceleration, jerk and torques are within the limits; the shortest wins. A
 // blended piece is kept only where it is faster than the rest-to-rest motions along the
 // segments it replaces (as blend = 0 times them); otherwise the trajectory stops at those
 // corners (StopReason::Faster), so under a jerk limit smoothing is never slower than
