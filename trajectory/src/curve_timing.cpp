@@ -179,7 +179,8 @@ TimeScaling CurveTiming::time_with(const SmoothCurve& c, const TrajectoryOptions
     if (best.best()) {
         const JointRateLimits l = joint_rate_limits(o, kOptimisedShare);
         try {
-            best.keep(dilate_within(c, jerk_optimised_scaling(grid, *best.best(), l.velocity, l.acceleration, l.jerk),
+            best.keep(dilate_within(c, jerk_optimised_scaling(grid, c.junctions(), *best.best(), l.velocity,
+                                                           l.acceleration, l.jerk),
                                     0.0, sampled));
         } catch (const Error& e) {
             if (e.kind() != Error::Kind::Internal) throw;  // no such profile: the best so far remains

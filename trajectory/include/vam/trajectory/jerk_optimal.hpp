@@ -1,33 +1,36 @@
 #pragma once
 // A jerk-limited profile optimised along the path (docs/planner.md, "Jerk"): the path speed
-// itself, x = sdot^2 at grid points of s, maximised under the joint velocity, acceleration
-// and jerk limits written at those points, where the path's q', q'' and q''' vary.
+// itself, x = sdot^2 at knots s_k, maximised under the joint velocity, acceleration and
+// jerk limits of the motion that those speeds define.
 //
-// The grid: n + 1 points s_k taken at equal times of a start profile (so that they are
-// dense in s where the motion is slow, at rest and in tight bends), and up to n more
-// where the path's q'' or q''' between two points departs from their linear
-// interpolation by more than 5 % of a limit at the start's speed (a short, tight blend
-// that equal times step over); x = 0 at both ends. With
-// v_k = sqrt(x_k), the motion between grid points is
-//     dt_k = 2 (s_(k+1) - s_k) / (v_k + v_(k+1))     (constant sddot on the interval),
-// except on the first and the last interval, where it starts (ends) at rest with zero
-// sddot and a constant path jerk: dt_0 = 3 s_1 / v_1, sddot_1 = 2 v_1 / dt_0 (and the
-// mirror image at the end). At an inner point sddot_k = x'(s_k) / 2 by the three-point
-// difference of x on the uneven grid; the path jerk on interval k is
-// (sddot_(k+1) - sddot_k) / dt_k. The constraints, for every joint i:
-//     |q'_i| v_k <= vmax_i                                      (a bound on x_k)
-//     |q'_i sddot_k + q''_i x_k| <= amax_i                      at every inner point
-//     |q'''_i v^3 + 3 q''_i v sddot + q'_i sdddot_k| <= jmax_i    at both ends of every interval
-// and the objective is the total time sum dt_k. NLopt's SLSQP solves it from the start
-// profile's speeds, for a bounded number of evaluations (no clock: the result is a
-// function of the input alone); of every point it evaluates, the one with the smallest
-// time times the dilation its constraint excess would call for is kept.
+// The knots: n + 1 points taken at equal times of a start profile (dense in s where the
+// motion is slow, at rest and in tight bends), the curve's junctions, enough points
+// inside every piece between two junctions that none of its gaps exceeds 1 / per_piece
+// of the piece (a corner blend a few millimetres long, where q''' is large, gets
+// per_piece intervals of its own), and up to n / 2 more where the path's q'' or q'''
+// between two knots departs from their linear interpolation by more than 5 % of a limit
+// at the start's speed; x = 0 at both ends. With v_k = sqrt(x_k):
+//     dt_k = 2 (s_(k+1) - s_k) / (v_k + v_(k+1))
+// except on the first and the last interval, which start (end) at rest with a constant
+// path jerk: dt_0 = 3 s_1 / v_1, sddot_1 = 2 v_1 / dt_0 (and the mirror image at the end);
+// at an inner knot sddot_k = x'(s_k) / 2 by the three-point difference of x on the uneven
+// knots. The motion on interval k: three constant-jerk segments of dt_k / 3 each, the one
+// triple of jerks that takes (s_k, sdot_k, sddot_k) exactly to (s_(k+1), sdot_(k+1),
+// sddot_(k+1)). The constraints are those of this motion, for every joint i, with the
+// path's q', q'', q''' where it is:
+//     |q'_i| v_k <= vmax_i at the knots (a bound on x_k), and at the two inner segment ends
+//     |q'_i sddot + q''_i sdot^2| <= amax_i at the knots and the inner segment ends
+//     |q'''_i sdot^3 + 3 q''_i sdot sddot + q'_i sdddot| <= jmax_i at both ends of every segment
+//     sdot >= 0 at the inner segment ends
+// (per interval, the largest ratio of each kind is one constraint), and the objective is
+// the total time sum dt_k. NLopt's SLSQP solves it from the start profile's speeds, for a
+// bounded number of evaluations (no clock: the result is a function of the input alone);
+// of every point it evaluates, the one with the smallest time times the dilation its
+// constraint excess would call for is kept.
 //
-// The profile: sddot piecewise linear in time through the points (a constant path jerk on
-// each interval), corrected by the least squares change of the inner sddot_k that brings
-// the speed to rest at the end, then scaled to end exactly at the path's extent. It is a
-// piecewise-cubic TimeScaling; the limits hold at the grid points up to the
-// discretisation, and the caller checks its samples (and dilates) as for every candidate.
+// The profile is that motion itself: a piecewise-cubic TimeScaling through every knot at
+// its time. The limits hold where they are written, up to the path's variation between
+// those instants; the caller checks its samples (and dilates) as for every candidate.
 
 #include <Eigen/Core>
 #include <vector>
@@ -36,10 +39,12 @@
 
 namespace vam {
 
-/// The optimiser's work: the grid's intervals (before the points added where the path
-/// varies) and the most objective evaluations of SLSQP.
+/// The optimiser's work: the knots at equal times of the start profile, the fewest
+/// intervals of each piece between two junctions, and the most objective evaluations of
+/// SLSQP.
 struct JerkOptimisation {
     int intervals = 60;
+    int per_piece = 8;
     int max_evaluations = 30;
 };
 
@@ -47,11 +52,18 @@ struct JerkOptimisation {
 /// increasing s from 0 to the path's extent, interpolated linearly between its points),
 /// started from `start` (a rest-to-rest profile of the same extent, e.g. the best
 /// candidate so far), under the joint limits v, a, j (rad/s^k, per joint, positive).
-/// Throws vam::Error(InvalidInput) naming the argument for a limit that is not positive
-/// and finite, a grid that has fewer than two points, does not increase or is not finite,
-/// a `start` of another extent, or `options` out of range (intervals 4 .. 10 000,
-/// max_evaluations 0 .. 100 000); vam::Error(Internal) when no profile results (the path
-/// speed does not stay positive between rest and rest).
+/// `junctions` are the s of the path's pieces' ends (SmoothCurve::junctions(); those
+/// outside the grid's extent are ignored). Throws vam::Error(InvalidInput) naming the
+/// argument for a limit that is not positive and finite, a grid that has fewer than two
+/// points, does not increase or is not finite, a junction that is not finite, a `start`
+/// of another extent, or `options` out of range (intervals 4 .. 10 000, per_piece
+/// 1 .. 1000, max_evaluations 0 .. 100 000); vam::Error(Internal) when no profile results
+/// (the path speed does not stay positive between rest and rest).
+TimeScaling jerk_optimised_scaling(const std::vector<PathGridPoint>& grid, const std::vector<double>& junctions,
+                                   const TimeScaling& start, const Eigen::Vector3d& max_velocity,
+                                   const Eigen::Vector3d& max_acceleration, const Eigen::Vector3d& max_jerk,
+                                   const JerkOptimisation& options = {});
+/// The same for a path of one piece (junctions at its ends only).
 TimeScaling jerk_optimised_scaling(const std::vector<PathGridPoint>& grid, const TimeScaling& start,
                                    const Eigen::Vector3d& max_velocity, const Eigen::Vector3d& max_acceleration,
                                    const Eigen::Vector3d& max_jerk, const JerkOptimisation& options = {});
