@@ -132,7 +132,7 @@ struct SpeedProblem {
     std::vector<double> scale;  // x_k = scale_k y_k for k = 1 .. n - 1 (variable k - 1)
 
     static constexpr int kReads = 5;                 // the states read on each interval
-    static constexpr int kPerInterval = 3 * kReads;  // jerk, acceleration, speed at each
+    static constexpr int kPerInterval = kReads + 2;  // the jerk at each, acceleration, speed
     int constraints() const { return kPerInterval * n; }
 };
 
@@ -273,11 +273,10 @@ void interval_ratios(const SpeedProblem& p, const double* x, int k, IntervalRati
 
 // The constraints of interval k, each <= 0 within the limits.
 void interval_constraints(const IntervalRatios& r, double* out) {
-    for (int e = 0; e < SpeedProblem::kReads; ++e) {
-        out[3 * e] = r.jerk[e] * r.jerk[e] - 1.0;
-        out[3 * e + 1] = r.acceleration[e] * r.acceleration[e] - 1.0;
-        out[3 * e + 2] = std::max(r.velocity[e] * r.velocity[e] - 1.0, r.dip[e]);
-    }
+    for (int e = 0; e < SpeedProblem::kReads; ++e) out[e] = r.jerk[e] * r.jerk[e] - 1.0;
+    const double a = r.max_acceleration(), v = r.max_velocity();
+    out[SpeedProblem::kReads] = a * a - 1.0;
+    out[SpeedProblem::kReads + 1] = std::max(v * v - 1.0, r.max_dip());
 }
 
 // The optimisation's state: the problem, scratch space, and the best point seen (the
