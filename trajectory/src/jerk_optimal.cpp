@@ -50,6 +50,11 @@ constexpr int kMaxPerPiece = 1000;
 constexpr double kSplitShare = 0.05;
 constexpr int kRefineRounds = 8;
 constexpr int kMaxEvaluations = 100000;
+// A problem of more than kWindowFrom variables is optimised on windows of kWindow
+// variables (jerk_optimised_scaling): SLSQP's subproblem grows as the square of the
+// constraints, and a long curve with many blends has 150-200 knots.
+constexpr int kWindowFrom = 96;
+constexpr int kWindow = 48;
 
 struct SpeedLimits {
     Eigen::Vector3d v, a, j;
@@ -279,37 +284,56 @@ void interval_constraints(const IntervalRatios& r, double* out) {
     out[SpeedProblem::kReads + 1] = std::max(v * v - 1.0, r.max_dip());
 }
 
-// The optimisation's state: the problem, scratch space, and the best point seen (the
-// smallest time times the dilation its excess calls for).
+// The optimisation's state: the problem, every variable, the window being optimised
+// (variables first .. first + count - 1, the intervals lo .. hi they move), the time of
+// the intervals outside it (fixed while it is optimised), scratch space, and the
+// window's best point seen (the smallest time of the whole profile times the dilation
+// that the window's own excess calls for).
 struct SpeedSearch {
     const SpeedProblem* p = nullptr;
-    std::vector<double> x, lower;
+    std::vector<double> x, lower, y_all;
+    int first = 0, count = 0, lo = 0, hi = 0;
+    double out_time = 0.0;
     std::vector<double> best_y;
     double best_merit = std::numeric_limits<double>::infinity();
 
-    void set(const double* y) {
+    void window(int f, int c) {
         const int n = p->n;
+        first = f;
+        count = c;
+        lo = std::max(0, f - 1);
+        hi = std::min(n - 1, f + c + 1);
         x.assign(n + 1, 0.0);
-        for (int k = 1; k < n; ++k) x[k] = p->scale[k] * y[k - 1];
+        for (int k = 1; k < n; ++k) x[k] = p->scale[k] * y_all[k - 1];
+        out_time = 0.0;
+        for (int k = 0; k < n; ++k)
+            if (k < lo || k > hi) out_time += interval_time(*p, x.data(), k);
+        best_y.clear();
+        best_merit = std::numeric_limits<double>::infinity();
     }
-    // The total time, the constraints into `out` (when given), and the merit of y kept.
+    int constraints() const { return SpeedProblem::kPerInterval * (hi - lo + 1); }
+    void set(const double* y) {
+        for (int j = 0; j < count; ++j) x[first + j + 1] = p->scale[first + j + 1] * y[j];
+    }
+    // The total time, the window's constraints into `out` (when given), and the merit of
+    // y kept.
     double evaluate(const double* y, double* out) {
         set(y);
-        double time = 0.0, rj = 0.0, ra = 0.0, rv = 0.0, dip = -1.0;
+        double time = out_time, rj = 0.0, ra = 0.0, rv = 0.0, dip = -1.0;
         IntervalRatios r;
-        for (int k = 0; k < p->n; ++k) {
+        for (int k = lo; k <= hi; ++k) {
             interval_ratios(*p, x.data(), k, r);
             time += interval_time(*p, x.data(), k);
             rj = std::max(rj, r.max_jerk());
             ra = std::max(ra, r.max_acceleration());
             rv = std::max(rv, r.max_velocity());
             dip = std::max(dip, r.max_dip());
-            if (out) interval_constraints(r, out + SpeedProblem::kPerInterval * k);
+            if (out) interval_constraints(r, out + SpeedProblem::kPerInterval * (k - lo));
         }
         const double merit = dip > 0.0 ? HUGE_VAL : time * std::max({1.0, rv, std::sqrt(ra), std::cbrt(rj)});
         if (std::isfinite(merit) && merit < best_merit) {
             best_merit = merit;
-            best_y.assign(y, y + p->n - 1);
+            best_y.assign(y, y + count);
         }
         return time;
     }
@@ -325,7 +349,7 @@ void reach_of(const SpeedProblem& p, int k, int& lo, int& hi) {
 void difference_step(const SpeedSearch& search, const double* y, unsigned j, double& y_lo, double& y_hi) {
     const double h = kDifferenceStep * std::max(1.0, std::abs(y[j]));
     y_hi = y[j] + h;
-    y_lo = std::max(search.lower[j], y[j] - h);
+    y_lo = std::max(search.lower[search.first + j], y[j] - h);
 }
 
 double speed_objective(unsigned n_var, const double* y, double* grad, void* data) {
@@ -335,7 +359,7 @@ double speed_objective(unsigned n_var, const double* y, double* grad, void* data
     if (grad) {
         std::vector<double>& x = search.x;
         for (unsigned j = 0; j < n_var; ++j) {
-            const int k = static_cast<int>(j) + 1;
+            const int k = search.first + static_cast<int>(j) + 1;
             int lo, hi;
             reach_of(p, k, lo, hi);
             double y_lo, y_hi;
@@ -365,7 +389,7 @@ void speed_constraints(unsigned n_con, double* result, unsigned n_var, const dou
     IntervalRatios r;
     double plus[4 * per], minus[4 * per];
     for (unsigned j = 0; j < n_var; ++j) {
-        const int k = static_cast<int>(j) + 1;
+        const int k = search.first + static_cast<int>(j) + 1;
         int lo, hi;
         reach_of(p, k, lo, hi);
         double y_lo, y_hi;
@@ -384,7 +408,7 @@ void speed_constraints(unsigned n_con, double* result, unsigned n_var, const dou
         const double width = y_hi - y_lo;
         for (int q = lo; q <= hi; ++q)
             for (int c = 0; c < per; ++c)
-                grad[static_cast<std::size_t>(per * q + c) * n_var + j] =
+                grad[static_cast<std::size_t>(per * (q - search.lo) + c) * n_var + j] =
                     (plus[per * (q - lo) + c] - minus[per * (q - lo) + c]) / width;
     }
 }
@@ -618,27 +642,50 @@ TimeScaling jerk_optimised_scaling(const std::vector<PathGridPoint>& grid, const
         y[k - 1] = std::clamp(x0[k] / p.scale[k], lower[k - 1], upper[k - 1]);
     }
 
+    // SLSQP on all the variables, or on windows of kWindow of them (the others fixed) and
+    // then on windows shifted by half of one.
     SpeedSearch search;
     search.p = &p;
     search.lower = lower;
-    search.evaluate(y.data(), nullptr);
-    const int m = p.constraints();
-    if (options.max_evaluations > 0) {
-        const std::unique_ptr<nlopt_opt_s, NloptDeleter> opt(nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n - 1)));
-        if (!opt) throw Error(Error::Kind::Internal, "trajectory", "the optimiser could not be created");
-        const std::vector<double> tolerances(m, kConstraintTolerance);
-        nlopt_set_lower_bounds(opt.get(), lower.data());
-        nlopt_set_upper_bounds(opt.get(), upper.data());
-        nlopt_set_min_objective(opt.get(), speed_objective, &search);
-        nlopt_add_inequality_mconstraint(opt.get(), static_cast<unsigned>(m), speed_constraints, &search, tolerances.data());
-        nlopt_set_maxeval(opt.get(), options.max_evaluations);
-        nlopt_set_ftol_rel(opt.get(), kTimeTolerance);
-        nlopt_set_xtol_rel(opt.get(), kVariableTolerance);
-        double time = 0.0;
-        std::vector<double> y_opt = y;
-        nlopt_optimize(opt.get(), y_opt.data(), &time);  // any outcome: the best point seen is kept
-        search.evaluate(y_opt.data(), nullptr);
+    search.y_all = y;
+    const int variables = n - 1;
+    std::vector<std::pair<int, int>> windows;
+    if (variables <= kWindowFrom) {
+        windows.emplace_back(0, variables);
+    } else {
+        for (const int offset : {0, kWindow / 2})
+            for (int f = 0; f < variables;) {
+                const int c = std::min(variables - f, f == 0 && offset > 0 ? offset : kWindow);
+                windows.emplace_back(f, c);
+                f += c;
+            }
     }
+    for (const auto& [f, c] : windows) {
+        search.window(f, c);
+        std::vector<double> yw(search.y_all.begin() + f, search.y_all.begin() + f + c);
+        search.evaluate(yw.data(), nullptr);
+        if (options.max_evaluations > 0 && std::isfinite(search.best_merit)) {
+            const std::unique_ptr<nlopt_opt_s, NloptDeleter> opt(nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(c)));
+            if (!opt) throw Error(Error::Kind::Internal, "trajectory", "the optimiser could not be created");
+            const int m = search.constraints();
+            const std::vector<double> tolerances(m, kConstraintTolerance);
+            nlopt_set_lower_bounds(opt.get(), lower.data() + f);
+            nlopt_set_upper_bounds(opt.get(), upper.data() + f);
+            nlopt_set_min_objective(opt.get(), speed_objective, &search);
+            nlopt_add_inequality_mconstraint(opt.get(), static_cast<unsigned>(m), speed_constraints, &search,
+                                             tolerances.data());
+            nlopt_set_maxeval(opt.get(), options.max_evaluations);
+            nlopt_set_ftol_rel(opt.get(), kTimeTolerance);
+            nlopt_set_xtol_rel(opt.get(), kVariableTolerance);
+            double time = 0.0;
+            std::vector<double> y_opt = yw;
+            nlopt_optimize(opt.get(), y_opt.data(), &time);  // any outcome: the best point seen is kept
+            search.evaluate(y_opt.data(), nullptr);
+        }
+        if (!search.best_y.empty()) std::copy(search.best_y.begin(), search.best_y.end(), search.y_all.begin() + f);
+    }
+    search.window(0, variables);
+    search.evaluate(search.y_all.data(), nullptr);
     if (search.best_y.empty()) throw Error(Error::Kind::Internal, "trajectory", "no optimised profile keeps moving");
     search.set(search.best_y.data());
     return cubic_profile_of(p, search.x);
