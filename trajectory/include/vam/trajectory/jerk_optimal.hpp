@@ -9,28 +9,34 @@
 // of the piece (a corner blend a few millimetres long, where q''' is large, gets
 // per_piece intervals of its own), and up to n / 2 more where the path's q'' or q'''
 // between two knots departs from their linear interpolation by more than 5 % of a limit
-// at the start's speed; x = 0 at both ends. With v_k = sqrt(x_k):
-//     dt_k = 2 (s_(k+1) - s_k) / (v_k + v_(k+1))
-// except on the first and the last interval, which start (end) at rest with a constant
-// path jerk: dt_0 = 3 s_1 / v_1, sddot_1 = 2 v_1 / dt_0 (and the mirror image at the end);
-// at an inner knot sddot_k = x'(s_k) / 2 by the three-point difference of x on the uneven
-// knots. The motion on interval k: three constant-jerk segments of dt_k / 3 each, the one
-// triple of jerks that takes (s_k, sdot_k, sddot_k) exactly to (s_(k+1), sdot_(k+1),
-// sddot_(k+1)). The constraints are those of this motion, for every joint i, with the
-// path's q', q'', q''' where it is:
-//     |q'_i| v_k <= vmax_i at the knots (a bound on x_k), and at the two inner segment ends
-//     |q'_i sddot + q''_i sdot^2| <= amax_i at the knots and the inner segment ends
-//     |q'''_i sdot^3 + 3 q''_i sdot sddot + q'_i sdddot| <= jmax_i at both ends of every segment
-//     sdot >= 0 at the inner segment ends
-// (per interval, the largest ratio of each kind is one constraint), and the objective is
-// the total time sum dt_k. NLopt's SLSQP solves it from the start profile's speeds, for a
-// bounded number of evaluations (no clock: the result is a function of the input alone);
-// of every point it evaluates, the one with the smallest time times the dilation its
-// constraint excess would call for is kept.
+// at the start's speed; x = 0 at both ends.
+//
+// The motion: on the first and the last interval a constant path jerk from (to) rest,
+// dt = 3 (s_1 - s_0) / sdot_1; between inner knots x(s) is the cubic Hermite through x_k
+// and x_(k+1) with slopes x'(s_k) by the three-point difference on the uneven knots (at
+// knots 1 and n - 1 the slope of the constant-jerk motion, 4 x_1 / (3 (s_1 - s_0))), so
+// that sdot = sqrt(x), sddot = x' / 2 and sdddot = x'' sdot / 2 everywhere, and the time
+// of an interval is the integral of ds / sqrt(x) (three-point Gauss on each quarter).
+// The constraints, at five states of every interval (its ends and quarters), for every
+// joint i with the path's q', q'', q''' there (at a junction, q''' from the interval's
+// own side):
+//     |q'_i| sdot <= vmax_i                                       (at the knots: a bound on x_k)
+//     |q'_i sddot + q''_i sdot^2| <= amax_i
+//     |q'''_i sdot^3 + 3 q''_i sdot sddot + q'_i sdddot| <= jmax_i
+//     x >= x_min / 10 between two knots                           (no deeper dip than they resolve)
+// (per interval, the jerk ratio at each state, the largest acceleration ratio and the
+// largest speed ratio are its constraints), and the objective is the total time. NLopt's
+// SLSQP solves it from the start profile's speeds, for a bounded number of evaluations
+// (no clock: the result is a function of the input alone), on all the variables or, for
+// more than 96, on windows of 48 with the others fixed and then on windows shifted by
+// 24; of every point it evaluates, the one with the smallest time times the dilation its
+// window's constraint excess would call for is kept.
 //
 // The profile is that motion itself: a piecewise-cubic TimeScaling through every knot at
-// its time. The limits hold where they are written, up to the path's variation between
-// those instants; the caller checks its samples (and dilates) as for every candidate.
+// its time, each quarter of an inner interval three constant-jerk segments that reach the
+// Hermite's state (s, sdot, sddot) at the quarter's end. The limits hold where they are
+// read, up to the variation between those states; the caller checks its samples (and
+// dilates) as for every candidate.
 
 #include <Eigen/Core>
 #include <vector>
