@@ -27,7 +27,8 @@ constexpr double kJerkSampleStep = 0.002;
 // junctions at zero acceleration; neither always wins.
 constexpr double kVariations[] = {0.0, 2.0, 1.25};
 // The share of each limit that the optimised candidate is solved under (its limits hold
-// at its grid points only; the sampled checks then dilate it within kSampledLimitShare).
+// where they are read, five states an interval; the sampled checks then dilate it within
+// kSampledLimitShare).
 constexpr double kOptimisedShare = 0.98;
 // The averaged candidate's moving windows, as multiples of the shortest joint ramp a / j.
 constexpr double kWindowFactors[] = {0.5, 1.0, 2.0, 4.0};
@@ -174,8 +175,9 @@ TimeScaling CurveTiming::time_with(const SmoothCurve& c, const TrajectoryOptions
     });
     Shortest best;
     for (const auto& candidate : candidates) candidate(best);
-    // The path speed optimised under the joint limits at grid points of s
-    // (jerk_optimal.hpp), started from the best so far: kept only if shorter.
+    // The path speed optimised under the joint limits at knots of s, the curve's
+    // junctions among them (jerk_optimal.hpp), started from the best so far: kept only if
+    // shorter.
     if (best.best()) {
         const JointRateLimits l = joint_rate_limits(o, kOptimisedShare);
         try {
