@@ -20,11 +20,12 @@
 // path speed optimised at knots of s (every piece, a short blend too, with knots of its
 // own) under the joint velocity, acceleration and jerk limits (jerk_optimal.hpp). Each
 // candidate is dilated in time until its sampled velocity, acceleration, jerk and torques
-// are within the limits; the shortest wins. A blended piece is kept only where it is faster than the rest-to-rest motions along the
-// segments it replaces (as blend = 0 times them); otherwise the trajectory stops at those
-// corners (StopReason::Faster), so under a jerk limit smoothing is never slower than
-// stopping (docs/planner.md, "Jerk": neither is time-optimal under the jerk limit).
-// Each switch holds the pose still for the clutch-switch duration.
+// are within the limits; the shortest wins. A blended piece is kept only where it is
+// faster than the rest-to-rest motions along the segments it replaces (as blend = 0 times
+// them); otherwise the trajectory stops at those corners (StopReason::Faster), so under a
+// jerk limit smoothing is never slower than stopping (docs/planner.md, "Jerk": neither
+// is time-optimal under the jerk limit). Each switch holds the pose still for the
+// clutch-switch duration.
 
 #include <array>
 #include <optional>
