@@ -246,7 +246,7 @@ TEST_CASE("a straight segment under a jerk limit with the optimised candidate: e
     }
 }
 
-TEST_CASE("on a joint path with a short corner blend the optimised profile dilated within the limits is shorter than the S-curve chain",
+TEST_CASE("with a short corner blend the optimised profile dilated within the limits beats the S-curve chain",
           "[trajectory][jerk]") {
     // A blend 0.025 rad long (d = 0.01) at corners of 60 and 120 degrees: q''' of the order
     // of 1 / d^2, where the speed must drop; the lines on either side are 1 rad long.

@@ -85,8 +85,10 @@ void refine_knots(const std::vector<PathGridPoint>& grid, const SpeedLimits& l, 
         std::vector<double> s2{s.front()}, x2{x.front()};
         bool split = false;
         for (std::size_t k = 0; k + 1 < s.size(); ++k) {
-            const auto lo = std::upper_bound(grid.begin(), grid.end(), s[k], [](double v, const PathGridPoint& g) { return v < g.s; });
-            const auto hi = std::lower_bound(grid.begin(), grid.end(), s[k + 1], [](const PathGridPoint& g, double v) { return g.s < v; });
+            const auto lo = std::upper_bound(grid.begin(), grid.end(), s[k],
+                                             [](double v, const PathGridPoint& g) { return v < g.s; });
+            const auto hi = std::lower_bound(grid.begin(), grid.end(), s[k + 1],
+                                             [](const PathGridPoint& g, double v) { return g.s < v; });
             Eigen::Vector3d p0, pp0, ppp0, p1, pp1, ppp1;
             interpolate_path(grid, s[k], p0, pp0, ppp0);
             interpolate_path(grid, s[k + 1], p1, pp1, ppp1);
@@ -169,7 +171,9 @@ struct Hermite {
     void at(double u, double& x, double& d1, double& d2) const {
         const double u2 = u * u, u3 = u2 * u;
         x = (2 * u3 - 3 * u2 + 1) * x0 + (u3 - 2 * u2 + u) * h * m0 + (-2 * u3 + 3 * u2) * x1 + (u3 - u2) * h * m1;
-        d1 = ((6 * u2 - 6 * u) * x0 + (3 * u2 - 4 * u + 1) * h * m0 + (-6 * u2 + 6 * u) * x1 + (3 * u2 - 2 * u) * h * m1) / h;
+        d1 = ((6 * u2 - 6 * u) * x0 + (3 * u2 - 4 * u + 1) * h * m0 + (-6 * u2 + 6 * u) * x1 +
+              (3 * u2 - 2 * u) * h * m1) /
+             h;
         d2 = ((12 * u - 6) * x0 + (6 * u - 4) * h * m0 + (-12 * u + 6) * x1 + (6 * u - 2) * h * m1) / (h * h);
     }
     // The time from share u0 to u1 (three-point Gauss).
@@ -197,7 +201,8 @@ double interval_time(const SpeedProblem& p, const double* x, int k) {
     if (k == p.n - 1) return 3.0 * p.ds[k] / speed_of(x[k]);
     const Hermite hm = hermite_of(p, x, k);
     double t = 0.0;
-    for (int q = 0; q < kQuarters; ++q) t += hm.time(static_cast<double>(q) / kQuarters, static_cast<double>(q + 1) / kQuarters);
+    for (int q = 0; q < kQuarters; ++q)
+        t += hm.time(static_cast<double>(q) / kQuarters, static_cast<double>(q + 1) / kQuarters);
     return t;
 }
 
@@ -469,7 +474,8 @@ TimeScaling cubic_profile_of(const SpeedProblem& p, const std::vector<double>& x
             const double u1 = static_cast<double>(q) / kQuarters;
             double xs1, d11, d21;
             hm.at(u1, xs1, d11, d21);
-            if (!(xs1 > 0.0)) throw Error(Error::Kind::Internal, "trajectory", "the optimised path speed does not stay positive");
+            if (!(xs1 > 0.0))
+                throw Error(Error::Kind::Internal, "trajectory", "the optimised path speed does not stay positive");
             const double dt = hm.time(u0, u1);
             add_piece(t, dt, p.s[k] + u0 * hm.h, speed_of(xs0), d10 / 2.0, q == kQuarters ? p.s[k + 1] : p.s[k] + u1 * hm.h,
                       speed_of(xs1), d11 / 2.0, segments);
