@@ -2,7 +2,11 @@
 
 # Modules compiled at -O2 whatever the build type's flags, e.g. the sanitizer tree's
 # numerical core (scripts/extra-checks.sh): at -O1 Eigen's fixed-size expressions are
-# not inlined, and the dynamics, kinematics and timing run 19 % slower there.
+# not inlined, and the dynamics, kinematics and timing run 19 % slower there. Under
+# VAM_SANITIZE these modules also leave out AddressSanitizer's use-after-scope check
+# (every other check stays): it poisons and unpoisons each small Eigen temporary as its
+# scope opens and closes, and made the torque-limited timing 2.5 times slower
+# (docs/robustness.md).
 set(VAM_OPTIMISED_MODULES "" CACHE STRING "Modules (e.g. dynamics;kinematics) compiled at -O2 whatever the build type")
 function(vam_target_options target)
   target_compile_features(${target} PUBLIC cxx_std_17)
@@ -33,5 +37,8 @@ function(vam_add_module module)
   vam_target_options(vam_${module})
   if(module IN_LIST VAM_OPTIMISED_MODULES)
     target_compile_options(vam_${module} PRIVATE -O2)
+    if(VAM_SANITIZE)
+      target_compile_options(vam_${module} PRIVATE -fno-sanitize-address-use-after-scope)
+    endif()
   endif()
 endfunction()

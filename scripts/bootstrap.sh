@@ -45,7 +45,9 @@ case "$what" in
     VAM_REQUIRE_BROWSER=1 ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
     stage "tests passed"
     if [[ -x scripts/extra-checks.sh ]]; then
-      scripts/extra-checks.sh "$build_dir"
+      # The planner-off check in this tree, reconfigured and then configured back: a tree
+      # of its own would compile every library once more.
+      NOPLANNER_BUILD_DIR="${NOPLANNER_BUILD_DIR:-$build_dir}" scripts/extra-checks.sh "$build_dir"
       stage "extra checks passed"
     fi
     ;;

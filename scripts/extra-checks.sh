@@ -5,15 +5,18 @@
 #   2. a third tree with clang's libFuzzer targets, built without unity batches or
 #      precompiled headers (so a missing include fails there), each run for a bounded
 #      time on its committed seed corpus (fuzz/corpus/<target>/);
-#   3. a tree without the planner (-DVAM_BUILD_PLANNER=OFF, so no OMPL), built at -O1
-#      with its tests, plus vam_header_check (every public header compiled on its own);
-#      with NOPLANNER_BUILD_DIR=BUILD_DIR the main tree is reconfigured so instead.
+#   3. a tree without the planner (-DVAM_BUILD_PLANNER=OFF, so no OMPL) with its tests,
+#      plus vam_header_check (every public header compiled on its own): with
+#      NOPLANNER_BUILD_DIR=BUILD_DIR (scripts/bootstrap.sh test) the main tree,
+#      reconfigured so and then back, else a tree of its own at -O1.
 # Every stage prints its time. docs/robustness.md explains the choices.
 # Usage: scripts/extra-checks.sh BUILD_DIR
 # Environment: JOBS (default: number of cores), FUZZ_SECONDS per target (default 10),
 #   ASAN_BUILD_DIR / FUZZ_BUILD_DIR / NOPLANNER_BUILD_DIR (default BUILD_DIR-asan /
 #   BUILD_DIR-fuzz / BUILD_DIR-noplanner),
-#   VAM_SKIP_SANITIZE=1 / VAM_SKIP_FUZZ=1 / VAM_SKIP_NOPLANNER=1 to leave a stage out.
+#   VAM_SKIP_SANITIZE=1 / VAM_SKIP_FUZZ=1 / VAM_SKIP_NOPLANNER=1 to leave a stage out,
+#   VAM_LEAVE_NOPLANNER=1 to leave the main tree without the planner (.ci/run, whose
+#   tree is thrown away) instead of configuring it back.
 set -euo pipefail
 
 STAGE_PREFIX="[extra-checks] "
@@ -37,12 +40,13 @@ export UBSAN_OPTIONS="exitcode=86:print_stacktrace=1:halt_on_error=1"
 
 if [[ "${VAM_SKIP_SANITIZE:-0}" != 1 ]]; then
   # -O1 -g1: the sanitizers' usual optimisation with line tables for their reports,
-  # about half the compile time of -O2 -g; the numerical core (dynamics, kinematics,
-  # timing) at -O2 (VAM_OPTIMISED_MODULES, cmake/VamTargetOptions.cmake), where the
-  # duration objective spends most of its time: `vam plan --objective duration` on
-  # tabletop_upright.json took 63 s of CPU time there, 78 s with everything at -O1.
+  # about half the compile time of -O2 -g. The numerical core (collision, dynamics,
+  # kinematics, timing: VAM_OPTIMISED_MODULES, cmake/VamTargetOptions.cmake) at -O2 and
+  # without ASan's use-after-scope check, every other check kept: `vam plan --objective
+  # duration` on tabletop_upright.json took 78 s of CPU time with everything at -O1, 46 s
+  # with that core at -O2, 18 s without the check there (1.8 s in the main tree).
   cmake -S . -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
-    "-DVAM_OPTIMISED_MODULES=dynamics;kinematics;trajectory" -DVAM_SANITIZE=ON -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF -DVAM_BUILD_SERVER=OFF >/dev/null
+    "-DVAM_OPTIMISED_MODULES=collision;dynamics;kinematics;trajectory" -DVAM_SANITIZE=ON -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF -DVAM_BUILD_SERVER=OFF >/dev/null
   cmake --build "$asan_dir" -j "$jobs"
   stage "sanitizer build (ASan + UBSan) in $asan_dir"
   # The sweeps (test cases tagged [sweep]) run in the main tree only: tests/CMakeLists.txt
@@ -131,12 +135,19 @@ if [[ "${VAM_SKIP_NOPLANNER:-0}" != 1 ]]; then
   # batches or precompiled headers.
   noplanner_off=(-DVAM_BUILD_PLANNER=OFF -DVAM_BUILD_TESTS=ON -DVAM_BUILD_BENCHMARKS=OFF -DVAM_BUILD_PYTHON=OFF
     -DVAM_BUILD_SERVER=OFF)
-  if [[ "$(cd "$noplanner_dir" 2>/dev/null && pwd)" == "$(cd "$main_build" && pwd)" ]]; then
-    # NOPLANNER_BUILD_DIR=BUILD_DIR (.ci/run): the main tree, its tests done, is
-    # reconfigured without the planner. The libraries keep their flags, so make rebuilds
-    # only what the planner changes (the request layer, the program, the test
-    # registrations) and relinks; a tree of its own compiled everything again (about
-    # 420 s of CPU time). The tree is left without the planner.
+  in_main=0
+  if [[ "$(cd "$noplanner_dir" 2>/dev/null && pwd)" == "$(cd "$main_build" && pwd)" ]]; then in_main=1; fi
+  if (( in_main )); then
+    # NOPLANNER_BUILD_DIR=BUILD_DIR: the main tree, its tests done, is reconfigured
+    # without the planner. The libraries keep their flags, so make rebuilds only what the
+    # planner changes (the request layer, the program, the test registrations) and
+    # relinks; a tree of its own compiled everything again (about 420 s of CPU time).
+    # The options changed are recorded first, to be configured back after the tests.
+    restore=()
+    for option in VAM_BUILD_PLANNER VAM_BUILD_TESTS VAM_BUILD_BENCHMARKS VAM_BUILD_PYTHON VAM_BUILD_SERVER; do
+      value="$(sed -n "s/^${option}:[A-Z]*=//p" "$main_build/CMakeCache.txt")"
+      [[ -n "$value" ]] && restore+=("-D${option}=${value}")
+    done
     cmake -S . -B "$main_build" "${noplanner_off[@]}" >/dev/null
     cmake --build "$main_build" -j "$jobs" --target all vam_header_check
     stage "$main_build reconfigured without the planner, built with vam_header_check"
@@ -149,6 +160,13 @@ if [[ "${VAM_SKIP_NOPLANNER:-0}" != 1 ]]; then
   fi
   ctest --test-dir "$noplanner_dir" --output-on-failure -j "$jobs"
   stage "planner-off test suite passed"
+  if (( in_main )) && [[ "${VAM_LEAVE_NOPLANNER:-0}" != 1 ]]; then
+    # Back as it was, and `vam` rebuilt with the planner (the request layer and the
+    # program again; the rest is relinked at the next build of the tree).
+    cmake -S . -B "$main_build" "${restore[@]}" >/dev/null
+    cmake --build "$main_build" -j "$jobs" --target vam
+    stage "$main_build configured back (${restore[*]}), vam rebuilt"
+  fi
 fi
 
 echo "==> [extra-checks] total $((SECONDS - total_start)) s" >&2

@@ -134,8 +134,13 @@ TEST_CASE("plans under tiny wall-clock caps are returned re-checked and their co
         if (ends_with(choice->first_candidate, ", first path, coarse timing")) ++coarse_first;
         CHECK(choice->first_timed_s >= 0.0);
         CHECK(choice->first_timed_s <= p.planning_time_s);
-        // Another path replaced the first only when strictly faster.
-        const bool first_returned = choice->candidate.find(", first path") != std::string::npos;
+        // Another path replaced the first timed one only when strictly faster. (The first
+        // may come from a later search when the quick one finds nothing within its budget;
+        // returned, it has lost the coarse timing's suffix.)
+        std::string first_name = choice->first_candidate;
+        const std::string coarse = ", coarse timing";
+        if (ends_with(first_name, coarse)) first_name.resize(first_name.size() - coarse.size());
+        const bool first_returned = choice->candidate == first_name;
         first_returned_count += first_returned ? 1 : 0;
         if (!first_returned) CHECK(choice->first_duration_s > p.cost);
         // The cost is the duration of the trajectory the request's timing gives the path

@@ -9,6 +9,7 @@
 #include <boost/geometry/geometries/polygon.hpp>
 #include <boost/geometry/geometries/segment.hpp>
 
+#include "sanitizers.hpp"
 #include "test_support.hpp"
 #include "vam/collision/feasibility.hpp"
 #include "vam/validity/mode_evaluator.hpp"
@@ -112,7 +113,9 @@ Posture posture_at(const Mechanism& m, const Pose& p) {
 TEST_CASE("body-obstacle distances agree with a dense independent reference on random poses") {
     const Mechanism m;
     std::mt19937 rng(2024);
-    const int n = 400;
+    // Points per body of the reference; under the sanitizers, where the reference's loops
+    // are most of the test's time, fewer (its tolerance, the spacing, grows with them).
+    const int n = test::kSanitized ? 100 : 400;
     int compared = 0, overlapping = 0;
     for (const Pose& pose : test::random_reachable_poses(m, 60, 5)) {
         std::vector<Obstacle> obs;
