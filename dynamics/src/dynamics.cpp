@@ -33,23 +33,26 @@ Eigen::Vector2d perp(const Eigen::Vector2d& v) { return {-v.y(), v.x()}; }  // E
 
 using Matrix23 = Eigen::Matrix<double, 2, 3>;
 
-// `inertial`: M and c too; otherwise grad V alone (each sum accumulates in the same order either way).
+// Which sums a pass over the bodies adds to: grad V alone (the static torques), all three
+// (M, c and grad V), or c alone (update_dynamics_twist: the twist changed, not the pose).
+// Each sum accumulates in the same order whichever pass adds to it.
+enum class BodyTerms { Potential, All, Bias };
+
 void add_body(DynamicsData& data, const Eigen::Vector2d& gravity, double mass, double inertia, const Matrix23& v,
-              const Eigen::Vector2d& kappa, const Eigen::RowVector3d& w, double kappa_w, bool inertial) {
-    if (inertial) {
-        data.body_mass.noalias() += mass * v.transpose() * v + inertia * w.transpose() * w;
+              const Eigen::Vector2d& kappa, const Eigen::RowVector3d& w, double kappa_w, BodyTerms terms) {
+    if (terms == BodyTerms::All) data.body_mass.noalias() += mass * v.transpose() * v + inertia * w.transpose() * w;
+    if (terms != BodyTerms::Potential)
         data.body_bias.noalias() += mass * v.transpose() * kappa + inertia * w.transpose() * kappa_w;
-    }
-    data.potential_gradient.noalias() -= mass * v.transpose() * gravity;
+    if (terms != BodyTerms::Bias) data.potential_gradient.noalias() -= mass * v.transpose() * gravity;
 }
 
-void add_leg_body(DynamicsData& data, const Eigen::Vector2d& gravity, const LegBody& body, int i, bool inertial) {
+void add_leg_body(DynamicsData& data, const Eigen::Vector2d& gravity, const LegBody& body, int i, BodyTerms terms) {
     if (body.mass == 0.0 && body.inertia == 0.0) return;
     const Eigen::Vector2d er1 = perp(data.r1[i]), er2 = perp(data.r2[i]);
     const Matrix23 v = body.beta * er1 * data.a_row[i] + body.gamma * er2 * data.t_row[i];
-    if (!inertial) {
+    if (terms == BodyTerms::Potential) {
         add_body(data, gravity, body.mass, body.inertia, v, Eigen::Vector2d::Zero(), Eigen::RowVector3d::Zero(), 0.0,
-                 false);
+                 terms);
         return;
     }
     const double ad = data.alpha_rate[i], td = data.theta_rate[i];
@@ -57,23 +60,39 @@ void add_leg_body(DynamicsData& data, const Eigen::Vector2d& gravity, const LegB
                                   body.gamma * (data.theta_bias[i] * er2 - td * td * data.r2[i]);
     const Eigen::RowVector3d w = body.mu * data.a_row[i] + body.nu * data.t_row[i];
     add_body(data, gravity, body.mass, body.inertia, v, kappa, w, body.mu * data.alpha_bias[i] + body.nu * data.theta_bias[i],
-             true);
+             terms);
 }
 
 // The platform at P and the payload at P + R(phi) offset, both turning with phi.
-void add_platform_bodies(const DynamicsModel& model, DynamicsData& data, const Eigen::Vector3d& twist, bool inertial) {
+void add_platform_bodies(const DynamicsModel& model, DynamicsData& data, const Eigen::Vector3d& twist, BodyTerms terms) {
     const Eigen::RowVector3d w(0.0, 0.0, 1.0);
     Matrix23 v = Matrix23::Zero();
     v.leftCols<2>().setIdentity();
     add_body(data, model.gravity(), model.platform_mass(), model.platform_inertia(), v, Eigen::Vector2d::Zero(), w, 0.0,
-             inertial);
+             terms);
     const PayloadInertia& payload = model.payload();
     if (payload.mass == 0.0 && payload.inertia == 0.0) return;
     const double c = std::cos(data.posture.phi), s = std::sin(data.posture.phi);
     const Eigen::Vector2d uo = model.length_unit() * Eigen::Vector2d(c * payload.offset.x() - s * payload.offset.y(),
                                                                      s * payload.offset.x() + c * payload.offset.y());
     v.col(2) = perp(uo);
-    add_body(data, model.gravity(), payload.mass, payload.inertia, v, -twist[2] * twist[2] * uo, w, 0.0, inertial);
+    add_body(data, model.gravity(), payload.mass, payload.inertia, v, -twist[2] * twist[2] * uo, w, 0.0, terms);
+}
+
+// The joint rates and velocity-product terms of each leg for `twist`, from the leg's
+// vectors and rows in `data`.
+void fill_leg_rates(DynamicsData& data, const Eigen::Vector3d& twist) {
+    const double phid = twist[2];
+    for (int i = 0; i < 3; ++i) {
+        const Eigen::Vector2d &r1 = data.r1[i], &r2 = data.r2[i], &u = data.u[i];
+        const double s = data.s[i];
+        const double ad = data.a_row[i].dot(twist.transpose()), td = data.t_row[i].dot(twist.transpose());
+        data.alpha_rate[i] = ad;
+        data.theta_rate[i] = td;
+        const Eigen::Vector2d w0 = -phid * phid * u + ad * ad * r1 + td * td * r2;
+        data.alpha_bias[i] = r2.dot(w0) / s;
+        data.theta_bias[i] = -r1.dot(w0) / s;
+    }
 }
 
 // tau = J^T f = K^-T f: with k_i the rows of K, K^-1 = [k1 x k2, k2 x k0, k0 x k1] / det K.
@@ -167,7 +186,6 @@ DynamicsStatus detail::fill_dynamics_state(const DynamicsModel& model, DynamicsD
     const Mechanism& mech = model.mechanism();
     if (!inverse_kinematics(mech, pose, data.posture)) return DynamicsStatus::Unreachable;
     const double unit = model.length_unit();
-    const double phid = twist[2];
     const Posture& q = data.posture;
     for (int i = 0; i < 3; ++i) {
         const Eigen::Vector2d r1 = unit * (q.b[i] - q.a[i]), r2 = unit * (q.c[i] - q.b[i]), u = unit * (q.c[i] - q.p);
@@ -180,20 +198,24 @@ DynamicsStatus detail::fill_dynamics_state(const DynamicsModel& model, DynamicsD
         // C_dot = [I, E u] xdot and r . E u = u x r.
         data.a_row[i] = Eigen::RowVector3d(r2.x(), r2.y(), cross(u, r2)) / s;
         data.t_row[i] = -Eigen::RowVector3d(r1.x(), r1.y(), cross(u, r1)) / s;
-        const double ad = data.a_row[i].dot(twist.transpose()), td = data.t_row[i].dot(twist.transpose());
-        data.alpha_rate[i] = ad;
-        data.theta_rate[i] = td;
-        const Eigen::Vector2d w0 = -phid * phid * u + ad * ad * r1 + td * td * r2;
-        data.alpha_bias[i] = r2.dot(w0) / s;
-        data.theta_bias[i] = -r1.dot(w0) / s;
     }
+    fill_leg_rates(data, twist);
     data.body_mass.setZero();
     data.body_bias.setZero();
     data.potential_gradient.setZero();
+    const BodyTerms terms = inertial ? BodyTerms::All : BodyTerms::Potential;
     for (int i = 0; i < 3; ++i)
-        for (const LegBody& body : model.leg_bodies(i)) add_leg_body(data, model.gravity(), body, i, inertial);
-    add_platform_bodies(model, data, twist, inertial);
+        for (const LegBody& body : model.leg_bodies(i)) add_leg_body(data, model.gravity(), body, i, terms);
+    add_platform_bodies(model, data, twist, terms);
     return DynamicsStatus::Ok;
+}
+
+void update_dynamics_twist(const DynamicsModel& model, DynamicsData& data, const Eigen::Vector3d& twist) {
+    fill_leg_rates(data, twist);
+    data.body_bias.setZero();
+    for (int i = 0; i < 3; ++i)
+        for (const LegBody& body : model.leg_bodies(i)) add_leg_body(data, model.gravity(), body, i, BodyTerms::Bias);
+    add_platform_bodies(model, data, twist, BodyTerms::Bias);
 }
 
 std::optional<Eigen::Matrix3d> mass_matrix(const DynamicsModel& model, DynamicsData& data, const Pose& pose,

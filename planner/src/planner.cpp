@@ -95,9 +95,11 @@ constexpr double kSimplifyWindow = 1.02;
 bool simplifies(const PlanRequest& request) { return request.simplify && request.objective == Objective::Length; }
 
 /// `torque_share`: under the duration objective, the search cost that also weighs each
-/// mode's static torque share (DurationBoundObjective).
+/// mode's static torque share (DurationBoundObjective). `until_first`: the run ends at its
+/// first solution (the planner's first improving solution, or an exact one in the problem
+/// definition), or at the request's budget.
 detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_modes, ModeSet goal_modes,
-                                    bool torque_share = false) {
+                                    bool torque_share = false, bool until_first = false) {
     const PlanningSettings& settings = request.settings;
     const ob::SpaceInformationPtr si = make_space_information(settings);
     if (!planner_info(request.planner).plans_switches) {
@@ -129,11 +131,13 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
     // run (same seed) makes the same choices over a shorter run's solutions and then
     // more: its best simplified cost is never higher (checked_path).
     const bool simplify_improvements = request.planner == PlannerKind::Vamrm && simplifies(request);
+    const auto first_found = std::make_shared<std::atomic<bool>>(false);
     const double rho = settings.mechanism.characteristic_length();
     double best_simplified = std::numeric_limits<double>::infinity();
     pdef->setIntermediateSolutionCallback([&](const ob::Planner*, const std::vector<const ob::State*>& states,
                                               const ob::Cost) {
         if (run.time_to_first_s < 0.0) run.time_to_first_s = ompl::time::seconds(ompl::time::now() - t0);
+        first_found->store(true, std::memory_order_relaxed);
         if (!simplify_improvements) return;
         ModePath path;
         for (const ob::State* s : states) path.waypoints.push_back({ModeStateSpace::pose(s), ModeStateSpace::mode(s)});
@@ -153,7 +157,12 @@ detail::PlannerRun run_ompl_planner(const PlanRequest& request, ModeSet start_mo
     planner->setProblemDefinition(pdef);
     planner->setup();
     const auto stop = std::make_shared<std::atomic<EarlyStop>>(EarlyStop::None);
-    const ob::PlannerTerminationCondition ptc = budget_condition(request, stop);
+    const ob::PlannerTerminationCondition budget = budget_condition(request, stop);
+    const ob::PlannerTerminationCondition ptc =
+        until_first ? ob::PlannerTerminationCondition([budget, first_found, pdef] {
+            return first_found->load(std::memory_order_relaxed) || pdef->hasExactSolution() || budget.eval();
+        })
+                    : budget;
     t0 = ompl::time::now();
     const ob::PlannerStatus status = planner->solve(ptc);
     run.planning_time_s = ompl::time::seconds(ompl::time::now() - t0);
@@ -298,10 +307,10 @@ PlanResult plan(const PlanRequest& request) {
         const auto& dynamics = settings.mechanism.geometry().dynamics;
         const bool torque_limit = dynamics && dynamics->max_torque;
         if (request.planner != PlannerKind::Lattice) {
-            bound = [&](const PlanRequest& r, int search) {
+            bound = [&](const PlanRequest& r, int search, bool until_first) {
                 const bool torque_share = search == 1;
                 seed_ompl(r.seed);
-                const detail::PlannerRun run = run_ompl_planner(r, start_modes, goal_modes, torque_share);
+                const detail::PlannerRun run = run_ompl_planner(r, start_modes, goal_modes, torque_share, until_first);
                 const std::string name = to_string(r.planner);
                 const std::string what = torque_share ? "duration estimate with torques" : "duration estimate";
                 std::vector<std::pair<PlanResult, std::string>> out;

@@ -49,8 +49,10 @@ PlanResult finish(const PlanRequest& request, const std::string& name, const Pla
 using LengthPlanner = std::function<PlanResult(const PlanRequest&)>;
 /// Re-checked plans of a request searched by the duration objective's estimate number
 /// `search` (0: DurationBoundObjective; 1: the same weighing static torques), each with
-/// what it is ("duration estimate, simplified").
-using BoundPlanner = std::function<std::vector<std::pair<PlanResult, std::string>>(const PlanRequest&, int search)>;
+/// what it is ("duration estimate, simplified"). With `until_first` the search ends at its
+/// first path, or at the request's budget if it finds none before.
+using BoundPlanner =
+    std::function<std::vector<std::pair<PlanResult, std::string>>(const PlanRequest&, int search, bool until_first)>;
 
 /// The duration objective (docs/planner.md, "Plans chosen by duration"): the candidates
 /// of `bound_plan` (when given, for searches 0 .. bound_searches - 1) and of `length_plan` at each switch cost of

@@ -185,4 +185,39 @@ TEST_CASE("dynamics: the static case without gravity is J^T w", "[dynamics]") {
     });
 }
 
+TEST_CASE("dynamics: a state set to another twist is the state computed at that twist bit for bit", "[dynamics]") {
+    for_each_state([](const Mechanism&, const DynamicsParameters& d, const DynamicsModel& model, const Pose& pose,
+                      std::mt19937& rng) {
+        const double unit = d.length_unit_m;
+        const Eigen::Vector3d scale(unit, unit, 1.0);
+        const Eigen::Vector3d first = 5.0 * random_vector(rng, 1.0).cwiseProduct(scale);
+        const Eigen::Vector3d second = 5.0 * random_vector(rng, 1.0).cwiseProduct(scale);
+        for (const Eigen::Vector3d& from : {Eigen::Vector3d(Eigen::Vector3d::Zero()), first}) {
+            DynamicsData updated, computed;
+            REQUIRE(compute_dynamics_state(model, updated, pose, from) == DynamicsStatus::Ok);
+            update_dynamics_twist(model, updated, second);
+            REQUIRE(compute_dynamics_state(model, computed, pose, second) == DynamicsStatus::Ok);
+            for (int i = 0; i < 3; ++i) {
+                CHECK(updated.alpha_rate[i] == computed.alpha_rate[i]);
+                CHECK(updated.theta_rate[i] == computed.theta_rate[i]);
+                CHECK(updated.alpha_bias[i] == computed.alpha_bias[i]);
+                CHECK(updated.theta_bias[i] == computed.theta_bias[i]);
+                CHECK(updated.a_row[i] == computed.a_row[i]);
+                CHECK(updated.t_row[i] == computed.t_row[i]);
+            }
+            CHECK(updated.body_mass == computed.body_mass);
+            CHECK(updated.body_bias == computed.body_bias);
+            CHECK(updated.potential_gradient == computed.potential_gradient);
+            // And the torques of every mode from it.
+            const Eigen::Vector3d xddot = 20.0 * random_vector(rng, 1.0).cwiseProduct(scale);
+            for (ActuatingMode mode : all_actuating_modes()) {
+                const ModeTorques a = mode_inverse_dynamics(model, updated, mode, xddot, Eigen::Vector3d::Zero());
+                const ModeTorques b = mode_inverse_dynamics(model, computed, mode, xddot, Eigen::Vector3d::Zero());
+                CHECK(a.status == b.status);
+                CHECK(a.torque == b.torque);
+            }
+        }
+    });
+}
+
 }  // namespace test_dynamics

@@ -22,7 +22,15 @@ struct Interval {
     double lo = -kInf, hi = kInf;
 };
 
-Interval controls(const std::vector<ConstraintRow>& rows, double x) {
+// A run of rows in one of time_optimal_scaling's flat buffers.
+struct Rows {
+    const ConstraintRow* first = nullptr;
+    std::size_t count = 0;
+    const ConstraintRow* begin() const { return first; }
+    const ConstraintRow* end() const { return first + count; }
+};
+
+Interval controls(Rows rows, double x) {
     Interval u;
     for (const ConstraintRow& r : rows) {
         const double rest = r.b * x;
@@ -47,7 +55,7 @@ Interval controls(const std::vector<ConstraintRow>& rows, double x) {
 // converge; a row without one bounds b x itself. The least of those bounds is checked
 // against the rows (rounding may put it a few ulps outside), and bisection below it
 // finds the top in the rare case it is still not feasible.
-double largest_feasible_x(const std::vector<ConstraintRow>& rows, double cap) {
+double largest_feasible_x(Rows rows, double cap) {
     auto ok = [&](double x) {
         const Interval u = controls(rows, x);
         return u.lo <= u.hi;
@@ -91,19 +99,15 @@ double largest_feasible_x(const std::vector<ConstraintRow>& rows, double cap) {
 
 // The rows of interval [s_i, s_(i+1)], on which sddot = u is constant: those of s_i, and
 // those of s_(i+1) with x_(i+1) = x_i + 2 ds u substituted (a row a u + b x_(i+1) becomes
-// (a + 2 ds b) u + b x_i). Imposing the limits at both ends of every interval, not only at
-// its start (TOPP-RA's collocation), keeps them where the path's curvature changes fast,
-// as on a small corner blend.
-std::vector<ConstraintRow> interval_rows(const std::vector<ConstraintRow>& here, const std::vector<ConstraintRow>& next,
-                                         double ds) {
-    std::vector<ConstraintRow> r;
-    r.reserve(here.size() + next.size() + 1);  // and the controllable set's row
-    r.insert(r.end(), here.begin(), here.end());
+// (a + 2 ds b) u + b x_i), appended to `out`. Imposing the limits at both ends of every
+// interval, not only at its start (TOPP-RA's collocation), keeps them where the path's
+// curvature changes fast, as on a small corner blend.
+void append_interval_rows(Rows here, Rows next, double ds, std::vector<ConstraintRow>& out) {
+    out.insert(out.end(), here.begin(), here.end());
     for (ConstraintRow row : next) {
         row.a += 2.0 * ds * row.b;
-        r.push_back(row);
+        out.push_back(row);
     }
-    return r;
 }
 
 }  // namespace
@@ -248,34 +252,54 @@ TimeScaling time_optimal_scaling(const std::vector<PathGridPoint>& grid,
                                  const std::vector<std::shared_ptr<const PathConstraint>>& constraints) {
     const std::size_t n = grid.size();
     if (n < 2) throw Error(Error::Kind::Internal, "trajectory", "a time-scaling grid needs two points");
-    std::vector<std::vector<ConstraintRow>> rows(n);
+    // Every grid point's rows in one buffer (point i's from at[i] to at[i + 1]), every
+    // interval's in another (interval i's from interval_at[i]), reused by the calls of a
+    // thread: a timing calls this thousands of times, and a vector per point and per
+    // interval made allocation a fifth of its time. (Not re-entrant: no constraint's rows
+    // call it.)
+    thread_local std::vector<ConstraintRow> point_rows, interval_rows;
+    thread_local std::vector<std::size_t> at, interval_at;
+    point_rows.clear();
+    at.assign(1, 0);
     std::vector<double> cap(n, kMaxX);
     for (std::size_t i = 0; i < n; ++i) {
-        for (const auto& c : constraints) c->rows(grid[i], rows[i]);
+        for (const auto& c : constraints) c->rows(grid[i], point_rows);
+        at.push_back(point_rows.size());
         // Rows without sddot bound sdot^2 directly: they set the search interval.
-        for (const ConstraintRow& r : rows[i]) {
+        for (std::size_t k = at[i]; k < at[i + 1]; ++k) {
+            const ConstraintRow& r = point_rows[k];
             if (std::abs(r.a) > kTinyA || r.b <= 0.0) continue;
             cap[i] = std::min(cap[i], r.hi / r.b);
         }
         cap[i] = std::max(0.0, cap[i]);
     }
-    // Backward: the controllable set [0, reach[i]] (rest at the end).
+    const auto point = [&](std::size_t i) { return Rows{point_rows.data() + at[i], at[i + 1] - at[i]}; };
+    // Backward: the controllable set [0, reach[i]] (rest at the end). Each interval's rows
+    // are followed by one more, that x_(i+1) is in the next controllable set, which only
+    // the backward pass uses.
     std::vector<double> reach(n, 0.0);
-    std::vector<std::vector<ConstraintRow>> interval(n - 1);
-    for (std::size_t i = 0; i + 1 < n; ++i) interval[i] = interval_rows(rows[i], rows[i + 1], grid[i + 1].s - grid[i].s);
-    std::vector<ConstraintRow> r;  // one buffer for every interval
+    interval_rows.clear();
+    interval_at.assign(1, 0);
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        append_interval_rows(point(i), point(i + 1), grid[i + 1].s - grid[i].s, interval_rows);
+        interval_rows.push_back({});  // the controllable set's row, set below
+        interval_at.push_back(interval_rows.size());
+    }
+    const auto interval = [&](std::size_t i) {  // without the controllable set's row
+        return Rows{interval_rows.data() + interval_at[i], interval_at[i + 1] - interval_at[i] - 1};
+    };
     for (std::size_t i = n - 1; i-- > 0;) {
         const double ds = grid[i + 1].s - grid[i].s;
-        r.assign(interval[i].begin(), interval[i].end());
-        r.push_back({2.0 * ds, 1.0, 0.0, reach[i + 1]});  // x_(i+1) in the next controllable set
-        reach[i] = largest_feasible_x(r, cap[i]);
+        interval_rows[interval_at[i + 1] - 1] = {2.0 * ds, 1.0, 0.0, reach[i + 1]};  // x_(i+1) in the next controllable set
+        const Rows r = interval(i);
+        reach[i] = largest_feasible_x(Rows{r.first, r.count + 1}, cap[i]);
     }
     // Forward from rest: the largest control that stays controllable.
     std::vector<double> x(n, 0.0), s(n);
     for (std::size_t i = 0; i < n; ++i) s[i] = grid[i].s;
     for (std::size_t i = 0; i + 1 < n; ++i) {
         const double ds = s[i + 1] - s[i];
-        const Interval u = controls(interval[i], x[i]);
+        const Interval u = controls(interval(i), x[i]);
         const double u_max = std::min(u.hi, (reach[i + 1] - x[i]) / (2.0 * ds));
         x[i + 1] = std::clamp(x[i] + 2.0 * ds * std::max(u_max, u.lo), 0.0, reach[i + 1]);
     }

@@ -42,12 +42,12 @@ TorqueCoefficients torque_coefficients(const DynamicsModel& model, const SmoothC
     const ActuatingMode mode = curve.mode();
     TorqueCoefficients k;
     // c: at rest; a: unit sddot (xddot = x'); b: unit sdot (xdot = x', xddot = x''). The
-    // state at rest serves c and a, the state at xdot = x' serves b; only the curve's mode
-    // is solved for.
+    // state at rest serves c and a, the same state set to xdot = x' serves b (only its
+    // twist's terms computed again); only the curve's mode is solved for.
     if (compute_dynamics_state(model, data, pose, zero) != DynamicsStatus::Ok) throw_no_torques(pose, mode);
     k.c = mode_torque(model, data, pose, mode, zero, wrench);
     k.a = mode_torque(model, data, pose, mode, d1, wrench) - k.c;
-    if (compute_dynamics_state(model, data, pose, d1) != DynamicsStatus::Ok) throw_no_torques(pose, mode);
+    update_dynamics_twist(model, data, d1);
     k.b = mode_torque(model, data, pose, mode, d2, wrench) - k.c;
     return k;
 }

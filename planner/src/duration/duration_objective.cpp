@@ -51,11 +51,13 @@ constexpr double kBoundRunWeight = 4.0;
 /// twice as slow): it takes most of a short budget.
 constexpr double kTorqueRunWeight = 8.0, kPlainRunWeight = 2.0, kSweepRunWeight = 0.5;
 
-/// Under a wall-clock cap and a time budget, the first search's budget, s: a quick run that hands over its
-/// first path (the planner's first path comes within a few milliseconds), which the
-/// coarse timing below times at once: the first plan that can be returned. When it finds
-/// none, again with the next budget (each a few times the last).
-constexpr std::array<double, 3> kFirstRunBudgets{0.002, 0.006, 0.02};
+/// Under a wall-clock cap and a time budget, the first search's budget, s: a quick run that
+/// ends at its first path (the planner's first path comes within a few milliseconds, at
+/// most about 10 on the committed dynamic queries), which the coarse timing below times at
+/// once: the first plan that can be returned. (Runs of 2, then 6, then 20 ms, each to its
+/// end, lost the first runs' time where the first path took longer: 4 of the 54 dynamic
+/// queries missed 10 ms so.)
+constexpr double kFirstRunBudget = 0.02;
 /// The coarse timing of that first path (duration_first_timing): the request's timing on
 /// a grid of at least this spacing and at most this many points a rest-to-rest piece.
 constexpr double kCoarseGridStep = 0.05;
@@ -520,32 +522,28 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
     };
     std::vector<std::size_t> shortcut;  // the found paths shortcut by the length simplifier
     if (request.max_wall_time_s > 0.0 && request.iterations == 0 && bound_plan) {
-        // Under a wall-clock cap and a time budget: a quick first search, not simplified
-        // (the length simplifier's shortcuts cost tens of milliseconds), its path timed
-        // coarsely at once, before the searches proper; again with a longer budget when
-        // it found none. (Not under an iteration budget, whose plan depends on the seed
-        // and the iterations alone.)
-        for (const double budget : kFirstRunBudgets) {
-            if (stopped()) break;
+        // Under a wall-clock cap and a time budget: a quick first search that ends at its
+        // first path, not simplified (the length simplifier's shortcuts cost tens of
+        // milliseconds), the path timed coarsely at once, before the searches proper.
+        // (Not under an iteration budget, whose plan depends on the seed and the
+        // iterations alone.)
+        if (!stopped()) {
             const double started = elapsed();
             PlanRequest b = sub;
             b.objective = Objective::Duration;
             b.timing = timing;
             b.simplify = false;
-            b.time_limit_s = std::min(budget, search_weight(0) * sub.time_limit_s);
-            std::vector<std::pair<PlanResult, std::string>> first = bound_plan(b, 0);
-            if (first.empty() || first.front().first.status != PlanStatus::Solved) {
-                if (!first.empty()) ran(first.front().first, started);
-                continue;
+            b.time_limit_s = std::min(kFirstRunBudget, search_weight(0) * sub.time_limit_s);
+            std::vector<std::pair<PlanResult, std::string>> first = bound_plan(b, 0, true);
+            if (!first.empty()) ran(first.front().first, started);
+            if (!first.empty() && first.front().first.status == PlanStatus::Solved) {
+                PlanResult& r = first.front().first;
+                const std::string what = first.front().second + ", first path";
+                if (consider_first(r, what)) {
+                    shortcut.push_back(found.size());  // timed exactly with the searches' paths
+                    found.emplace_back(std::move(r), what);
+                }
             }
-            PlanResult& r = first.front().first;
-            ran(r, started);
-            const std::string what = first.front().second + ", first path";
-            if (consider_first(r, what)) {
-                shortcut.push_back(found.size());  // timed exactly with the searches' paths
-                found.emplace_back(std::move(r), what);
-            }
-            break;
         }
     }
     for (int search = 0; bound_plan && search < bound_searches && !stopped(); ++search) {
@@ -555,7 +553,7 @@ PlanResult plan_by_duration(const PlanRequest& request, const LengthPlanner& len
         b.timing = timing;
         b.time_limit_s = search_weight(search) * sub.time_limit_s;
         bool solved = false;
-        for (auto& [r, what] : bound_plan(b, search)) {
+        for (auto& [r, what] : bound_plan(b, search, false)) {
             ran(r, started);
             if (r.status != PlanStatus::Solved) continue;
             if (solved) shortcut.push_back(found.size());  // the first of a search's paths is as planned

@@ -102,6 +102,12 @@ ActuatedRow actuated_row(const DynamicsModel& model, const DynamicsData& data, i
 /// Fills data for the state (pose, twist); returns Ok, Unreachable or SerialSingularity.
 DynamicsStatus compute_dynamics_state(const DynamicsModel& model, DynamicsData& data, const Pose& pose,
                                       const Eigen::Vector3d& twist);
+/// `data`, filled by compute_dynamics_state (which returned Ok) at some pose and twist, set
+/// to the same pose at `twist`: only the twist's terms are computed again (the joint rates,
+/// the velocity-product terms, body_bias), and every value is the one
+/// compute_dynamics_state(model, data, pose, twist) gives. About half its cost: no inverse
+/// kinematics, no mass matrix.
+void update_dynamics_twist(const DynamicsModel& model, DynamicsData& data, const Eigen::Vector3d& twist);
 
 /// M(x): T = 1/2 xdot^T M xdot over every body and the mode's three rotors. Empty when
 /// the pose is unreachable or at a serial singularity.

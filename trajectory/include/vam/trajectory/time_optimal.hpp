@@ -37,6 +37,8 @@ struct ConstraintRow {
 class PathConstraint {
 public:
     virtual ~PathConstraint() = default;
+    /// Appends the rows at `point` to `out`, which already holds other rows (of other
+    /// constraints and points): never clears or changes it otherwise.
     virtual void rows(const PathGridPoint& point, std::vector<ConstraintRow>& out) const = 0;
 };
 
