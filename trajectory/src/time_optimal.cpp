@@ -285,21 +285,21 @@ TimeScaling time_optimal_scaling(const std::vector<PathGridPoint>& grid,
         interval_rows.push_back({});  // the controllable set's row, set below
         interval_at.push_back(interval_rows.size());
     }
-    const auto interval = [&](std::size_t i) {  // without the controllable set's row
-        return Rows{interval_rows.data() + interval_at[i], interval_at[i + 1] - interval_at[i] - 1};
+    // Interval i's rows, with or without the controllable set's row (its last).
+    const auto interval = [&](std::size_t i, bool with_reach) {
+        return Rows{interval_rows.data() + interval_at[i], interval_at[i + 1] - interval_at[i] - (with_reach ? 0 : 1)};
     };
     for (std::size_t i = n - 1; i-- > 0;) {
         const double ds = grid[i + 1].s - grid[i].s;
         interval_rows[interval_at[i + 1] - 1] = {2.0 * ds, 1.0, 0.0, reach[i + 1]};  // x_(i+1) in the next controllable set
-        const Rows r = interval(i);
-        reach[i] = largest_feasible_x(Rows{r.first, r.count + 1}, cap[i]);
+        reach[i] = largest_feasible_x(interval(i, true), cap[i]);
     }
     // Forward from rest: the largest control that stays controllable.
     std::vector<double> x(n, 0.0), s(n);
     for (std::size_t i = 0; i < n; ++i) s[i] = grid[i].s;
     for (std::size_t i = 0; i + 1 < n; ++i) {
         const double ds = s[i + 1] - s[i];
-        const Interval u = controls(interval(i), x[i]);
+        const Interval u = controls(interval(i, false), x[i]);
         const double u_max = std::min(u.hi, (reach[i + 1] - x[i]) / (2.0 * ds));
         x[i + 1] = std::clamp(x[i] + 2.0 * ds * std::max(u_max, u.lo), 0.0, reach[i + 1]);
     }
